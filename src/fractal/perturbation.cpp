@@ -341,10 +341,11 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
       return PhaseEnd::finished;
     }
     const T dz_norm = norm(dz);
-    Complex<T> z0;
-    if constexpr (extended_phase) z0 = ref.z_ext[0];
-    else z0 = ref.z[0];
-    const Complex<T> from_start = z_full - z0;
+    // z - Z_0 as (Z_m - Z_0) + dz: (Z_m + dz) - Z_0 would lose dz where Z_m
+    // is close to Z_0 (a Julia set's pixels at m = 0 lost all of it).
+    Complex<T> from_start;
+    if constexpr (extended_phase) from_start = (ref.z_ext[st.m] - ref.z_ext[0]) + dz;
+    else from_start = (ref.z[st.m] - ref.z[0]) + dz;
     if (st.m == ref.length || norm(from_start) < dz_norm) {
       dz = from_start;
       st.m = 0;
@@ -587,7 +588,7 @@ void iterate_pixel_wide(const EscapeParams& params, const Reference& ref, const 
       st.z = z;
       return;
     }
-    const Complex<W> from_start = z_full - ref.z_wide[0];
+    const Complex<W> from_start = (ref.z_wide[st.m] - ref.z_wide[0]) + dz;
     if (st.m == ref.length || norm_extended(from_start) < norm_extended(dz)) {
       dz = from_start;
       st.m = 0;

@@ -116,8 +116,8 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
         fr[s] = vzr;
         fi[s] = vzi;
       } else {
-        fr[s] = hn::Sub(vzr, z0r);
-        fi[s] = hn::Sub(vzi, z0i);
+        fr[s] = hn::Add(hn::Sub(zmr[s], z0r), vdzr[s]);  // (Z_m - Z_0) + dz keeps dz where Z_m is near Z_0
+        fi[s] = hn::Add(hn::Sub(zmi[s], z0i), vdzi[s]);
         f2 = hn::MulAdd(fr[s], fr[s], hn::Mul(fi[s], fi[s]));
       }
       rebase[s] = hn::Or(hn::Lt(f2, dz2), hn::RebindMask(d, hn::Eq(vm[s], end_index)));

@@ -241,6 +241,33 @@ TEST(MandelbrotEscape, BlaHandOffAgreesWithPlainPerturbation) {
   EXPECT_EQ(hybrid->stats.iterations, plain->stats.iterations);
 }
 
+TEST(MandelbrotEscape, DeepJuliaBlaAgreesWithPlainPerturbation) {
+  // A Julia set deep in: the basilica (c = -1) at 1e20 around its fixed
+  // point (1 + sqrt 5) / 2, where the filled set's real segment ends: the
+  // left half of the middle rows never escapes, the rest escapes after about
+  // 40 iterations (41 at pixel 0,0 and 38 at 39,0 by exact decimal
+  // iteration). Pixel offsets are 2^-60 of Z_0 here, so a rebase test
+  // computed as (Z_0 + dz) - Z_0 saw 0 and threw dz away. The scalar loop
+  // with BLA, the vectorised kernel and perturbation without BLA agree.
+  EscapeParams p = view("1.6180339887498948482045868343656381177203091798", "0", "1e20", 40, 40, 3000);
+  p.kind = SetKind::julia;
+  p.julia_re = -1.0;
+  auto hybrid = render_escape_time(p);
+  p.vector_perturbation = false;
+  auto scalar_bla = render_escape_time(p);
+  p.vector_perturbation = true;
+  p.use_bla = false;
+  auto plain = render_escape_time(p);
+  ASSERT_TRUE(hybrid.ok() && scalar_bla.ok() && plain.ok());
+  EXPECT_EQ(hybrid->stats.method, Method::perturbation_vector);
+  EXPECT_GT(scalar_bla->stats.skipped, 0u);
+  EXPECT_EQ(plain->counts[0], 41u);
+  EXPECT_EQ(plain->counts[39], 38u);
+  EXPECT_EQ(plain->counts[20 * 40], never_escaped);
+  EXPECT_EQ(hybrid->counts, plain->counts);
+  EXPECT_EQ(scalar_bla->counts, plain->counts);
+}
+
 TEST(MandelbrotEscape, ExtendedKernelPathAgreesWithScalarFloatExp) {
   // Past 1e300 dz starts below double's range: the path through the scalar
   // FloatExp loop, the double kernel and the double BLA loop over the table
