@@ -37,6 +37,8 @@ struct PerturbationBatch {
   bool leave_for_bla = false;
   // The largest r2_m: below it a pixel may leave, and r2_m is read.
   double max_exit_radius2 = 0;
+  // With leave_for_bla: a pixel at index 1 (after a rebase) leaves too.
+  bool leave_at_restart = false;
   double* dzr = nullptr;
   double* dzi = nullptr;
   const double* dcr = nullptr;

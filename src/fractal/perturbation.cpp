@@ -227,30 +227,33 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   return out;
 }
 
+// The plain step from m as a BLA entry: dz <- d Z_m^(d-1) dz + dc.
+template <class T>
+BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::size_t m) {
+  const int d = params.power;
+  BlaEntry<T> e;
+  Complex<T> z;
+  if constexpr (std::is_same_v<T, double>) z = ref.z[m];
+  else z = ref.z_ext[m];
+  Complex<T> power{T(1.0), T(0.0)};
+  for (int k = 1; k < d; ++k) power = power * z;
+  e.a = Complex<T>{T(static_cast<double>(d)), T(0.0)} * power;
+  e.b = Complex<T>{T(params.kind == SetKind::mandelbrot ? 1.0 : 0.0), T(0.0)};
+  // |nonlinear terms| <= epsilon |a dz| while |dz| <= epsilon |Z| / (d - 1);
+  // and |Z + dz| stays <= 2, so no escape hides inside a skip.
+  const T linear_limit = magnitude(z) * T(bla_epsilon / (d - 1));
+  const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
+  e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
+  e.radius2 = e.radius * e.radius;
+  return e;
+}
+
 template <class T>
 BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
   BlaTable<T> table;
   const std::size_t n = ref.length;
   if (n < 2) return table;
-  const int d = params.power;
-  const bool mandelbrot = params.kind == SetKind::mandelbrot;
-  auto single = [&](std::size_t m) {
-    BlaEntry<T> e;
-    Complex<T> z;
-    if constexpr (std::is_same_v<T, double>) z = ref.z[m];
-    else z = ref.z_ext[m];
-    Complex<T> power{T(1.0), T(0.0)};
-    for (int k = 1; k < d; ++k) power = power * z;
-    e.a = Complex<T>{T(static_cast<double>(d)), T(0.0)} * power;
-    e.b = Complex<T>{T(mandelbrot ? 1.0 : 0.0), T(0.0)};
-    // |nonlinear terms| <= epsilon |a dz| while |dz| <= epsilon |Z| / (d - 1);
-    // and |Z + dz| stays <= 2, so no escape hides inside a skip.
-    const T linear_limit = magnitude(z) * T(bla_epsilon / (d - 1));
-    const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
-    e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
-    e.radius2 = e.radius * e.radius;
-    return e;
-  };
+  auto single = [&](std::size_t m) { return single_step<T>(params, ref, m); };
   // Level k has size[k] entries, the skips of 2^(k+1) from j 2^(k+1); each
   // level is merged from the one below, read back from the table itself.
   std::vector<std::size_t> size{n / 2};
@@ -273,6 +276,125 @@ BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T&
   for (std::size_t j = 0; j < size[0]; ++j) at(0, j) = merge(single(2 * j), single(2 * j + 1), dc_max);
   for (std::size_t k = 1; k < size.size(); ++k)
     for (std::size_t j = 0; j < size[k]; ++j) at(k, j) = merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+  return table;
+}
+
+// The longest skip from m that is valid for every |dz| <= bound: the
+// table's, as run_phase looks for it, or where a pixel steps plainly (m odd
+// or 0), the plain step while it is linear. Returns the skip (0: none) and
+// its entry in step.
+template <class T>
+std::size_t longest_skip_within(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                                std::size_t m, const FloatExp& bound, BlaEntry<T>& step) {
+  std::size_t skip = 0;
+  if (m > 0 && (m & 1) == 0) {
+    std::size_t level_skip = 2;
+    for (std::uint32_t e = bla.first[m]; e < bla.first[m + 1]; ++e, level_skip *= 2) {
+      if (!(bound < FloatExp(bla.entries[e].radius))) break;
+      step = bla.entries[e];
+      skip = level_skip;
+    }
+  } else if (m < ref.length) {
+    step = single_step<T>(params, ref, m);
+    if (bound < FloatExp(step.radius)) skip = 1;
+  }
+  return skip;
+}
+
+// Where every pixel can start: z_1 = c (dz_1 = dc) for the Mandelbrot set,
+// z_0 for a Julia set, or further on. While dz is one multiple k of its
+// start for all pixels and the next skip is valid for the largest start
+// (start_max), every pixel would take that same skip (a valid skip keeps
+// |dz| far below |Z|, so no rebase comes between), so each starts after the
+// run with dz = k dz_start and dz/dc = k instead of taking the skips itself.
+struct SharedStart {
+  std::size_t m = 0;      // the reference index and iteration to start at
+  std::size_t steps = 0;  // skips taken to get there
+  Complex<FloatExp> k{FloatExp(1.0), FloatExp(0.0)};
+};
+
+template <class T>
+SharedStart shared_start(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                         const FloatExp& start_max) {
+  SharedStart start;
+  start.m = params.kind == SetKind::mandelbrot ? 1 : 0;
+  if (!params.use_bla || bla.first.empty()) return start;
+  for (;;) {
+    BlaEntry<T> step;
+    const std::size_t skip = longest_skip_within(params, ref, bla, start.m, magnitude(start.k) * start_max, step);
+    if (skip == 0 || start.m + skip > params.max_iterations) return start;
+    start.k = to_extended(step.a) * start.k + to_extended(step.b);
+    start.m += skip;
+    ++start.steps;
+  }
+}
+
+// After a rebase (dz <- z - Z_0 at index 0, then one plain step) every pixel
+// is at index 1 again and climbs the table's levels with a dozen or more
+// skips that depend only on |dz|. The restart table holds those runs, taken
+// once per binary order of magnitude of |dz|: entry i, for any |dz| <=
+// 2^(top - i) at index 1, goes to index 1 + skip with dz <- a dz + b dc in
+// one step (b dc: whatever a BLA step adds there, dc or an offset in pixels
+// for a scaled table, at most dc_max).
+template <class T>
+struct RestartTable {
+  struct Entry {
+    BlaEntry<T> step;
+    std::size_t skip = 0;
+  };
+  std::int64_t top = 1;
+  std::vector<Entry> entries;
+
+  // The entry for a pixel whose |dz|^2 is dz_norm (with binary exponent
+  // dz_norm_exponent), or none.
+  [[nodiscard]] const Entry* find(std::int64_t dz_norm_exponent) const {
+    // |dz|^2 < 2^(e + 1) <= 2^(2 j) for j = ceil((e + 1) / 2).
+    const std::int64_t j = (dz_norm_exponent + 2) >> 1;
+    if (entries.empty() || j > top) return nullptr;
+    const auto i = static_cast<std::size_t>(std::min<std::int64_t>(top - j, std::int64_t(entries.size()) - 1));
+    return entries[i].skip > 0 ? &entries[i] : nullptr;
+  }
+};
+
+std::int64_t binary_exponent(double x) { return x == 0.0 ? FloatExp::zero_exponent : std::ilogb(x); }
+std::int64_t binary_exponent(const FloatExp& x) { return x.exponent(); }
+
+template <class T>
+RestartTable<T> build_restarts(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                               const FloatExp& dc_max) {
+  RestartTable<T> table;
+  // Below double's range, or far below the largest dc (from there on the
+  // last entry, valid for any smaller |dz|, serves).
+  const std::int64_t lowest = std::is_same_v<T, double> ? -1022 : dc_max.exponent() - 64;
+  if (!params.use_bla || bla.first.empty() || ref.length < 2) return table;
+  const Complex<FloatExp> one{FloatExp(1.0), FloatExp(0.0)}, zero{FloatExp(0.0), FloatExp(0.0)};
+  for (std::int64_t j = table.top; j >= lowest; --j) {
+    const FloatExp r = FloatExp(1.0).times_pow2(j);
+    Complex<FloatExp> a = one, b = zero;
+    std::size_t m = 1;
+    for (;;) {
+      BlaEntry<T> step;
+      const FloatExp bound = magnitude(a) * r + magnitude(b) * dc_max;
+      const std::size_t skip = longest_skip_within(params, ref, bla, m, bound, step);
+      if (skip == 0 || m + skip > params.max_iterations) break;
+      const Complex<FloatExp> step_a = to_extended(step.a);
+      const Complex<FloatExp> next_a = step_a * a, next_b = step_a * b + to_extended(step.b);
+      if constexpr (std::is_same_v<T, double>) {  // a run whose a or b leaves double's range ends before
+        const Complex<double> da = to_double(next_a), db = to_double(next_b);
+        if (!std::isfinite(da.re) || !std::isfinite(da.im) || !std::isfinite(db.re) || !std::isfinite(db.im)) break;
+      }
+      a = next_a;
+      b = next_b;
+      m += skip;
+    }
+    typename RestartTable<T>::Entry entry;
+    entry.skip = m - 1;
+    entry.step.a = convert<T>(a);
+    entry.step.b = convert<T>(b);
+    table.entries.push_back(entry);
+    // Smaller |dz| take the same run once b dc bounds it.
+    if (magnitude(a) * r < (magnitude(b) * dc_max).times_pow2(-64)) break;
+  }
   return table;
 }
 
@@ -301,6 +423,8 @@ struct Context {
   // When not 0: a pixel that has taken this many plain perturbation steps in
   // a row (BLA has nothing to offer) leaves for the vectorised kernel.
   std::uint32_t plain_run_limit = 0;
+  // Runs of skips from index 1, taken at once after a rebase.
+  const RestartTable<Table>* restarts = nullptr;
 };
 
 enum class PhaseEnd {
@@ -366,6 +490,12 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         if (!(dz_norm < convert_real<T>(entry.radius2))) break;
         best = &entry;
         skip = level_skip;
+      }
+    } else if (st.m == 1 && ctx.restarts != nullptr) {
+      const auto* restart = ctx.restarts->find(binary_exponent(dz_norm));
+      if (restart != nullptr && st.n + restart->skip <= max) {
+        best = &restart->step;
+        skip = restart->skip;
       }
     }
     Complex<T> next;
@@ -461,6 +591,12 @@ void iterate_pixel(const Context<Table>& ctx, PixelState& st, const Complex<Floa
   }
 }
 
+// The largest |dz| at a pixel's start: half the image's diagonal.
+FloatExp start_radius(const EscapeParams& params, const ViewGeometry& geometry) {
+  const double w = params.width, h = params.height;
+  return geometry.scale * FloatExp(std::sqrt(w * w / 4.0 + h * h / 4.0));
+}
+
 // Pixel (x, y)'s offset from the centre and its start: dc, dz and the
 // state at z_1 = c (dz_1 = dc) for the Mandelbrot set, at z_0 for a Julia set.
 Complex<FloatExp> start_pixel(const EscapeParams& params, const ViewGeometry& geometry, int x, int y,
@@ -479,6 +615,15 @@ Complex<FloatExp> start_pixel(const EscapeParams& params, const ViewGeometry& ge
     dz0 = offset;
   }
   return offset;
+}
+
+// Moves a pixel from its start to the shared one (dz and dz/dc times k).
+void begin_at(const SharedStart& start, Complex<FloatExp>& dz0, PixelState& st, Counters& counters) {
+  counters.skipped += start.m - st.m;
+  counters.bla_steps += start.steps;
+  st.m = st.n = start.m;
+  dz0 = start.k * dz0;
+  st.derivative = start.k;
 }
 
 // The pixel's c in doubles (for smooth counts and distance estimates): the
@@ -517,7 +662,9 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
                     const BlaTable<Table>& bla, bool extended, EscapeField& field, const RenderControl& control,
                     std::vector<std::vector<std::size_t>>* sensitive = nullptr) {
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
-  const Context<Table> ctx{params, ref, bla, mandelbrot, extended, params.distance || sensitive != nullptr};
+  Context<Table> ctx{params, ref, bla, mandelbrot, extended, params.distance || sensitive != nullptr};
+  const RestartTable<Table> restarts = build_restarts(params, ref, bla, start_radius(params, geometry));
+  ctx.restarts = &restarts;
   constexpr int tile = 16;
   const int tiles_x = (params.width + tile - 1) / tile;
   const int tiles_y = (params.height + tile - 1) / tile;
@@ -526,6 +673,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   if (sensitive != nullptr) sensitive->assign(tile_count, {});
   TileProgress progress(control, tile_count);
   const FloatExp s = geometry.scale;
+  const SharedStart start = shared_start(params, ref, bla, start_radius(params, geometry));
 
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
@@ -537,6 +685,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         PixelState st;
         Complex<FloatExp> dc, dz0;
         const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc, dz0, st);
+        begin_at(start, dz0, st, counters);
         iterate_pixel(ctx, st, dc, dz0, counters);
         const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
                               static_cast<std::size_t>(x);
@@ -665,9 +814,10 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
 // plain steps after which the scalar loop hands it back: where BLA helps,
 // the scalar loop takes the skips; where dz is too large for any (most of
 // the plain steps, between the last skip and the escape), the kernel steps
-// several pixels at once.
+// several pixels at once. One plain step: a scalar plain step costs several
+// times a kernel one (at 5e113 runs of 16 took 3.5 s of CPU, runs of 1 2.9).
 constexpr std::size_t vector_exit_level = 3;  // skips of 16
-constexpr std::uint32_t scalar_plain_run = 16;
+constexpr std::uint32_t scalar_plain_run = 1;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
 // vector_exit_level starting at m (0 where none starts there) for every m.
@@ -704,6 +854,23 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
   return out;
 }
 
+// The same for the restart table (an entry out of double's range is none).
+RestartTable<double> scaled_for_doubles(const RestartTable<FloatExp>& table, const FloatExp& scale) {
+  RestartTable<double> out;
+  out.top = table.top;
+  out.entries.resize(table.entries.size());
+  for (std::size_t i = 0; i < table.entries.size(); ++i) {
+    const auto& in = table.entries[i];
+    auto& entry = out.entries[i];
+    entry.step.a = to_double(in.step.a);
+    entry.step.b = to_double(Complex<FloatExp>{in.step.b.re * scale, in.step.b.im * scale});
+    const bool finite = std::isfinite(entry.step.a.re) && std::isfinite(entry.step.a.im) &&
+                        std::isfinite(entry.step.b.re) && std::isfinite(entry.step.b.im);
+    entry.skip = finite ? in.skip : 0;
+  }
+  return out;
+}
+
 // The vectorised kernel over tiles of 32 x 32 pixels (z^2 + c, doubles).
 // With a BLA table, pixels move between the scalar BLA loop and the kernel
 // (each pixel's path depends only on its own state, so the result does not
@@ -723,8 +890,13 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const BlaTable<FloatExp> no_extended_bla;
   Context<double> ctx{params, ref, bla != nullptr ? *bla : no_bla, mandelbrot, extended, false};
   ctx.plain_run_limit = scalar_plain_run;
-  const Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true,
-                                       false};
+  Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
+  const FloatExp radius = start_radius(params, geometry);
+  const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
+  const RestartTable<double> restarts = extended ? scaled_for_doubles(extended_restarts, geometry.scale)
+                                                 : build_restarts(params, ref, ctx.bla, radius);
+  ctx.restarts = &restarts;
+  extended_ctx.restarts = &extended_restarts;
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
   const int tiles_y = (params.height + tile - 1) / tile;
@@ -735,6 +907,10 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const FloatExp scale = geometry.scale;
   const double s = scale.to_double();
   const double half_w = params.width / 2.0, half_h = params.height / 2.0;
+  const SharedStart start = extended       ? shared_start(params, ref, *extended_bla, radius)
+                            : bla != nullptr ? shared_start(params, ref, *bla, radius)
+                                             : SharedStart{mandelbrot ? std::size_t{1} : 0};
+  const Complex<double> start_k = to_double(start.k);
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
@@ -760,7 +936,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
           const Complex<FloatExp> offset{FloatExp(px) * scale, FloatExp(py) * scale};
           dc_ext[count] = mandelbrot ? Complex<FloatExp>{offset.re * FloatExp(sign), offset.im * FloatExp(sign)}
                                      : Complex<FloatExp>{};
-          dz_ext[count] = mandelbrot ? dc_ext[count] : offset;
+          dz_ext[count] = start.k * (mandelbrot ? dc_ext[count] : offset);
           dcr[count] = dc_ext[count].re.to_double();
           dci[count] = dc_ext[count].im.to_double();
           bcr[count] = mandelbrot ? sign * px : 0.0;
@@ -769,16 +945,19 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
           const double ox = px * s, oy = py * s;
           dcr[count] = bcr[count] = mandelbrot ? sign * ox : 0.0;
           dci[count] = bci[count] = mandelbrot ? sign * oy : 0.0;
-          dzr[count] = mandelbrot ? dcr[count] : ox;
-          dzi[count] = mandelbrot ? dci[count] : oy;
+          const Complex<double> dz = start_k * Complex<double>{mandelbrot ? dcr[count] : ox, mandelbrot ? dci[count] : oy};
+          dzr[count] = dz.re;
+          dzi[count] = dz.im;
         }
-        m[count] = n[count] = mandelbrot ? 1 : 0;  // Mandelbrot: z_1 = c, dz_1 = dc
+        m[count] = n[count] = static_cast<std::uint32_t>(start.m);
         index[count] = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
                        static_cast<std::size_t>(x);
         ++count;
       }
     }
     Counters& counters = tile_counters[t];
+    counters.skipped += count * (start.m - (mandelbrot ? 1 : 0));
+    counters.bla_steps += count * start.steps;
     std::size_t scalar_count = 0, batch_count = 0, extended_count = 0;
     auto queue_for_kernel = [&](std::size_t k) {
       batch_dzr[batch_count] = dzr[k];
@@ -853,6 +1032,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       batch.leave_for_bla = bla != nullptr;
       batch.leave_when_tiny = extended;
       batch.max_exit_radius2 = max_exit_radius2;
+      batch.leave_at_restart = !restarts.entries.empty();
       batch.dzr = batch_dzr;
       batch.dzi = batch_dzi;
       batch.dcr = batch_dcr;
@@ -984,8 +1164,7 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
   field.stats.reference_length = ref.length;
   field.stats.reference_precision_bits = geometry.precision_bits;
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_double;
-  const double half_diagonal = std::sqrt(params.width * params.width / 4.0 + params.height * params.height / 4.0);
-  const FloatExp dc_max = geometry.scale * FloatExp(half_diagonal);
+  const FloatExp dc_max = start_radius(params, geometry);
   const bool vector_possible = params.vector_perturbation && params.power == 2 && !params.distance;
   // The wide pass: the scalar loops, which carry dz/dc for the distance
   // estimates, then the sensitive pixels again.

@@ -23,6 +23,30 @@ namespace glint::fractal::detail {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Z_m for every lane. Gathers of 8 doubles cost about 5 ns each on the
+// AMD Zen 5 this was tuned on; on 512-bit targets, 8 loads of each lane's
+// (Re, Im) pair, combined and split into real and imaginary parts, take
+// less than half the time of the two gathers.
+template <class D, class VI>
+HWY_INLINE void ReferenceAt(D d, const double* HWY_RESTRICT reference, VI index, hn::Vec<D>& re, hn::Vec<D>& im) {
+#if HWY_TARGET <= HWY_AVX3
+  if constexpr (hn::MaxLanes(d) == 8) {
+    HWY_ALIGN std::int64_t m[8];
+    hn::Store(index, hn::RebindToSigned<D>(), m);
+    auto pair = [&](int lane) { return _mm_loadu_pd(reference + 4 * m[lane]); };
+    auto quad = [&](int lane) { return _mm256_insertf128_pd(_mm256_castpd128_pd256(pair(lane)), pair(lane + 1), 1); };
+    const __m512d low = _mm512_insertf64x4(_mm512_castpd256_pd512(quad(0)), quad(2), 1);
+    const __m512d high = _mm512_insertf64x4(_mm512_castpd256_pd512(quad(4)), quad(6), 1);
+    re = hn::Vec<D>{_mm512_permutex2var_pd(low, _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), high)};
+    im = hn::Vec<D>{_mm512_permutex2var_pd(low, _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1), high)};
+    return;
+  }
+#endif
+  const auto offset = hn::ShiftLeft<2>(index);
+  re = hn::GatherIndex(d, reference, offset);
+  im = hn::GatherIndex(d, reference + 1, offset);
+}
+
 // kZeroStart: Z_0 = 0 (the Mandelbrot set), so z - Z_0 is z. kTinyExit: a
 // step whose dz would fall below 2^-900 (an extended view, after a rebase)
 // is not taken in doubles: the lane leaves with left_for_extended.
@@ -73,8 +97,6 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   const auto one = hn::Set(d, 1.0);
   const auto max_v = hn::Set(d, static_cast<double>(batch.max_iterations));
   const auto z0r = hn::Set(d, batch.reference[0]), z0i = hn::Set(d, batch.reference[1]);
-  const double* ref_re = batch.reference;
-  const double* ref_im = batch.reference + 1;
   const double* ref_radius2 = batch.reference + 2;
   const auto end_index = hn::Set(di, static_cast<std::int64_t>(batch.ref_length));
   const auto zero_index = hn::Zero(di), one_index = hn::Set(di, 1);
@@ -102,9 +124,7 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
     bool any_retire = false;
     hn::Mask<D> escaped[streams], retire[streams];
     for (int s = 0; s < streams; ++s) {
-      const auto offset = hn::ShiftLeft<2>(vm[s]);
-      zmr[s] = hn::GatherIndex(d, ref_re, offset);
-      zmi[s] = hn::GatherIndex(d, ref_im, offset);
+      ReferenceAt(d, batch.reference, vm[s], zmr[s], zmi[s]);
       const auto vzr = hn::Add(zmr[s], vdzr[s]), vzi = hn::Add(zmi[s], vdzi[s]);
       const auto r2 = hn::MulAdd(vzr, vzr, hn::Mul(vzi, vzi));
       escaped[s] = hn::Gt(r2, four);
@@ -122,8 +142,12 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
       }
       rebase[s] = hn::Or(hn::Lt(f2, dz2), hn::RebindMask(d, hn::Eq(vm[s], end_index)));
       if constexpr (kLeaveForBla) {
+        // Index 1 (after a rebase): the scalar loop's restart table.
+        // (Idle lanes, whose n is -infinity, pass through index 1 too.)
+        if (batch.leave_at_restart)
+          retire[s] = hn::Or(retire[s], hn::And(hn::RebindMask(d, hn::Eq(vm[s], one_index)), hn::Ge(vn[s], one)));
         if (!hn::AllFalse(d, hn::Lt(dz2, max_exit_radius2))) {
-          const auto entry_radius2 = hn::GatherIndex(d, ref_radius2, offset);
+          const auto entry_radius2 = hn::GatherIndex(d, ref_radius2, hn::ShiftLeft<2>(vm[s]));
           retire[s] = hn::Or(retire[s], hn::AndNot(rebase[s], hn::Lt(dz2, entry_radius2)));
         }
       }
