@@ -1,7 +1,9 @@
 // Perturbation in doubles for z^2 + c, vectorised with Highway (runtime
 // dispatch): every lane holds one pixel with its own reference index m (Z_m
-// is gathered), and rebases on its own. Two independent vectors are stepped
-// together to hide the latency of the gathers and multiplies. Lanes are
+// is loaded per lane), and rebases on its own. The loop can step several
+// independent vectors together (streams); on AVX-512 two of them spill
+// registers and measured 5-15% slower than one (5e113 and 1e50, 1024 x
+// 1024), so it steps one. Lanes are
 // refilled as in the direct kernel: when a pixel escapes, reaches the
 // maximum or can take a BLA skip (it then leaves with its state), the next
 // pixel of the batch takes its lane.
@@ -57,7 +59,7 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   using DI = hn::RebindToSigned<D>;
   const D d;
   const DI di;
-  constexpr int streams = 2;
+  constexpr int streams = 1;
   const std::size_t lanes = hn::Lanes(d);
   constexpr std::size_t max_lanes = HWY_MAX_BYTES / sizeof(double);
   const double nan = std::numeric_limits<double>::quiet_NaN();
