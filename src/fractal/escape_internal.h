@@ -35,8 +35,10 @@ struct PerturbationBatch {
   const double* reference = nullptr;
   std::size_t ref_length = 0;
   bool leave_for_bla = false;
-  // The largest r2_m: below it a pixel may leave, and r2_m is read.
+  // The largest r2_m: below it a pixel may leave, and r2_m is read. r2_m is
+  // 0 except where m & exit_index_mask is 0 (where the entries start).
   double max_exit_radius2 = 0;
+  std::uint32_t exit_index_mask = 0;
   // With leave_for_bla: a pixel at index 1 (after a rebase) leaves too.
   bool leave_at_restart = false;
   double* dzr = nullptr;

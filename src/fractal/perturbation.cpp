@@ -1032,6 +1032,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       batch.leave_for_bla = bla != nullptr;
       batch.leave_when_tiny = extended;
       batch.max_exit_radius2 = max_exit_radius2;
+      batch.exit_index_mask = (std::uint32_t{2} << vector_exit_level) - 1;
       batch.leave_at_restart = !restarts.entries.empty();
       batch.dzr = batch_dzr;
       batch.dzi = batch_dzi;

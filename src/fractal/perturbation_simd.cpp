@@ -102,6 +102,7 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   const double* ref_radius2 = batch.reference + 2;
   const auto end_index = hn::Set(di, static_cast<std::int64_t>(batch.ref_length));
   const auto zero_index = hn::Zero(di), one_index = hn::Set(di, 1);
+  const auto exit_index_mask = hn::Set(di, static_cast<std::int64_t>(batch.exit_index_mask));
   const auto max_exit_radius2 = hn::Set(d, batch.max_exit_radius2);
   const auto tiny_magnitude = hn::Set(d, tiny_for_double);
   hn::Mask<D> tiny[streams];
@@ -148,7 +149,10 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
         // (Idle lanes, whose n is -infinity, pass through index 1 too.)
         if (batch.leave_at_restart)
           retire[s] = hn::Or(retire[s], hn::And(hn::RebindMask(d, hn::Eq(vm[s], one_index)), hn::Ge(vn[s], one)));
-        if (!hn::AllFalse(d, hn::Lt(dz2, max_exit_radius2))) {
+        // r2_m is read only where some lane could leave: its |dz| is small
+        // enough and an entry starts at its index.
+        const auto exit_index = hn::RebindMask(d, hn::Eq(hn::And(vm[s], exit_index_mask), zero_index));
+        if (!hn::AllFalse(d, hn::And(hn::Lt(dz2, max_exit_radius2), exit_index))) {
           const auto entry_radius2 = hn::GatherIndex(d, ref_radius2, hn::ShiftLeft<2>(vm[s]));
           retire[s] = hn::Or(retire[s], hn::AndNot(rebase[s], hn::Lt(dz2, entry_radius2)));
         }
