@@ -3,10 +3,9 @@
 // is loaded per lane), and rebases on its own. The loop can step several
 // independent vectors together (streams); on AVX-512 two of them spill
 // registers and measured 5-15% slower than one (5e113 and 1e50, 1024 x
-// 1024), so it steps one. Lanes are
-// refilled as in the direct kernel: when a pixel escapes, reaches the
-// maximum or can take a BLA skip (it then leaves with its state), the next
-// pixel of the batch takes its lane.
+// 1024), so it steps one. Lanes are refilled as in the direct kernel: when
+// a pixel escapes, reaches the maximum or can take a BLA skip (it then
+// leaves with its state), the next pixel of the batch takes its lane.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "perturbation_simd.cpp"
