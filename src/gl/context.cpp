@@ -152,6 +152,7 @@ Context::Context(int width, int height)
       texture_{glm::mat4(1.0f)} {
   framebuffer_.clear(glm::vec4(0), 1.0f);
   attributes.viewport.viewport = {0, 0, width, height};
+  attributes.scissor.box = {0, 0, width, height};
   // GL_LIGHT0 is white; the other lights start black (render::Light defaults to white).
   for (int i = 1; i < max_lights; ++i) {
     attributes.lighting.lights[i].diffuse = glm::vec4(0, 0, 0, 1);
@@ -198,6 +199,8 @@ render::DrawState Context::draw_state() const {
   s.cull_face = to_face(a.polygon.cull_face);
   s.front_face = a.polygon.front_face == GL_CW ? render::Winding::cw : render::Winding::ccw;
   s.depth_test = a.enable.depth_test;
+  s.scissor_test = a.enable.scissor_test;
+  s.scissor = a.scissor.box;
   s.depth_write = a.depth.mask;
   s.blend.enabled = a.enable.blend;
   s.blend.source = to_blend(a.color.blend_source);
@@ -256,6 +259,8 @@ void Context::settle_clear() {
 
 void Context::hand_clear_to(render::DrawState& state) {
   if (!clear_pending_) return;
+  // A clear of the whole framebuffer, while this draw is scissored.
+  if (state.scissor_test) return settle_clear();
   clear_pending_ = false;
   state.clear_first = true;
   state.clear_color = pending_clear_color_;
@@ -370,16 +375,17 @@ void Context::clear(GLbitfield mask) {
   const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
   const glm::vec4 clear_color = glm::clamp(attributes.color.clear, glm::vec4(0), glm::vec4(1));
   const float clear_depth = float(std::clamp(attributes.depth.clear, 0.0, 1.0));
-  if (color && depth) {
+  const Box box = drawable_box();
+  if (color && depth && box.whole) {
     clear_pending_ = true;
     pending_clear_color_ = clear_color;
     pending_clear_depth_ = clear_depth;
   } else if (color || depth) {
     settle_clear();
     const std::uint32_t packed = render::pack_rgba8(clear_color);
-    for (int y = 0; y < framebuffer_.height(); ++y) {
-      if (color) std::fill_n(framebuffer_.color_row(y), framebuffer_.width(), packed);
-      if (depth) std::fill_n(framebuffer_.depth_row(y), framebuffer_.width(), clear_depth);
+    for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
+      if (color) std::fill_n(framebuffer_.color_row(y) + box.x0, box.x1 - box.x0, packed);
+      if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
     }
   }
   damaged_ = true;
@@ -459,6 +465,17 @@ void Context::set_raster_position(const glm::vec4& object) {
   if (render_mode == GL_SELECT) selection.note_hit(c.raster_position.z);  // as a point would be
 }
 
+Context::Box Context::drawable_box() const {
+  const int w = framebuffer_.width(), h = framebuffer_.height();
+  if (!attributes.enable.scissor_test) return {0, 0, w, h, true};
+  const render::Viewport& s = attributes.scissor.box;
+  auto within = [](std::int64_t v, int size) { return int(std::clamp<std::int64_t>(v, 0, size)); };
+  Box box{within(s.x, w), within(s.y, h), within(std::int64_t(s.x) + s.width, w),
+          within(std::int64_t(s.y) + s.height, h), false};
+  box.whole = box.x0 == 0 && box.y0 == 0 && box.x1 == w && box.y1 == h;
+  return box;
+}
+
 void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
                      const GLubyte* bits) {
   if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
@@ -473,13 +490,14 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
   const float depth = c.raster_position.z;
   const bool depth_test = attributes.enable.depth_test;
+  const Box box = drawable_box();
   if (bits != nullptr && render_mode != GL_SELECT) {  // selection makes no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;
-      if (y < 0 || y >= framebuffer_.height()) continue;
+      if (y < box.y0 || y >= box.y1) continue;
       for (int i = 0; i < width; ++i) {
         const int x = x0 + i;
-        if (x < 0 || x >= framebuffer_.width()) continue;
+        if (x < box.x0 || x >= box.x1) continue;
         if ((bits[std::size_t(j) * row_bytes + std::size_t(i) / 8] & (0x80u >> (i % 8))) == 0) continue;
         float& stored = framebuffer_.depth_row(y)[x];
         if (depth_test && !(depth < stored)) continue;
@@ -564,6 +582,10 @@ void Context::pop_attrib() {
     a.enable.dither = s.enable.dither;
   }
   if (m & GL_VIEWPORT_BIT) a.viewport = s.viewport;
+  if (m & GL_SCISSOR_BIT) {
+    a.scissor = s.scissor;
+    a.enable.scissor_test = s.enable.scissor_test;
+  }
   if (m & GL_TRANSFORM_BIT) {
     a.transform = s.transform;
     a.enable.normalize = s.enable.normalize;

@@ -63,6 +63,7 @@ struct EnableState {  // GL_ENABLE_BIT
   bool texture_2d = false;
   bool blend = false;
   bool dither = true;
+  bool scissor_test = false;
   std::array<bool, geometry::map_target_count> map1{};
   std::array<bool, geometry::map_target_count> map2{};
 };
@@ -98,6 +99,10 @@ struct ViewportState {  // GL_VIEWPORT_BIT
   double depth_near = 0, depth_far = 1;
 };
 
+struct ScissorState {  // GL_SCISSOR_BIT (with the enable flag)
+  render::Viewport box;  // window coordinates: the window's size at first
+};
+
 struct TransformState {  // GL_TRANSFORM_BIT
   GLenum matrix_mode = GL_MODELVIEW;
 };
@@ -117,6 +122,7 @@ struct Attributes {
   DepthState depth;
   ColorBufferState color;
   ViewportState viewport;
+  ScissorState scissor;
   TransformState transform;
   TextureUnitState texture;
   float line_width = 1;  // GL_LINE_BIT
@@ -314,6 +320,13 @@ class Context {
   // tile as it reaches it; anything else that reads or writes the
   // framebuffer settles it first.
   void settle_clear();
+  // The pixels glClear and glBitmap may write: the framebuffer, or with
+  // GL_SCISSOR_TEST the scissor box within it ([x0, x1) x [y0, y1)).
+  struct Box {
+    int x0, y0, x1, y1;
+    bool whole;  // the whole framebuffer
+  };
+  [[nodiscard]] Box drawable_box() const;
   void hand_clear_to(render::DrawState& state);
 
   render::Framebuffer framebuffer_;

@@ -25,7 +25,6 @@ struct Unsupported {
 constexpr Unsupported unsupported_caps[] = {
     {GL_FOG, "GL_FOG"},
     {GL_ALPHA_TEST, "GL_ALPHA_TEST"},
-    {GL_SCISSOR_TEST, "GL_SCISSOR_TEST"},
     {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
     {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
     {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
@@ -85,6 +84,7 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_TEXTURE_2D: return &e.texture_2d;
     case GL_BLEND: return &e.blend;
     case GL_DITHER: return &e.dither;
+    case GL_SCISSOR_TEST: return &e.scissor_test;
     default: return nullptr;
   }
 }
@@ -165,6 +165,11 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
       return true;
     }
     case GL_DEPTH_RANGE: out = {a.viewport.depth_near, a.viewport.depth_far}; return true;
+    case GL_SCISSOR_BOX: {
+      const render::Viewport& b = a.scissor.box;
+      out = {double(b.x), double(b.y), double(b.width), double(b.height)};
+      return true;
+    }
     case GL_CURRENT_COLOR: push_vec(a.current.color, out); return true;
     case GL_CURRENT_NORMAL: out = {a.current.normal.x, a.current.normal.y, a.current.normal.z}; return true;
     case GL_CURRENT_TEXTURE_COORDS: push_vec(a.current.texcoord, out); return true;
@@ -353,6 +358,14 @@ void glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   ctx->touch();
   ctx->attributes.viewport.viewport = {x, y, std::min(width, GLsizei(render::max_image_side)),
                                        std::min(height, GLsizei(render::max_image_side))};
+}
+void glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glScissor(x, y, width, height));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
+  ctx->touch();
+  ctx->attributes.scissor.box = {x, y, width, height};
 }
 void glDepthRange(GLclampd near_val, GLclampd far_val) {
   GLINT_CONTEXT(ctx);

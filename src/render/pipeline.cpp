@@ -415,6 +415,20 @@ constexpr int tile_size = 128;
 constexpr std::uint32_t linear_flag = 0x80000000u;
 constexpr std::uint32_t fragment_flag = 0x40000000u;
 
+// The scissor box in framebuffer pixels, [x0, x1) x [y0, y1), within the framebuffer.
+struct PixelBox {
+  int x0, y0, x1, y1;
+};
+
+PixelBox scissor_box(const DrawState& state, const Framebuffer& fb) {
+  const std::int64_t samples = fb.samples_per_side();
+  const Viewport& s = state.scissor;
+  auto within = [](std::int64_t v, int size) { return int(std::clamp<std::int64_t>(v, 0, size)); };
+  return {within(s.x * samples, fb.width()), within(s.y * samples, fb.height()),
+          within((std::int64_t(s.x) + s.width) * samples, fb.width()),
+          within((std::int64_t(s.y) + s.height) * samples, fb.height())};
+}
+
 class Rasterizer {
  public:
   Rasterizer(Framebuffer& fb, const DrawState& state, const AttributeLayout& layout, const PhongTerms& phong,
@@ -426,6 +440,14 @@ class Rasterizer {
     y_begin_ = tile_y * tile_size;
     x_end_ = std::min(fb_.width(), x_begin_ + tile_size);
     y_end_ = std::min(fb_.height(), y_begin_ + tile_size);
+    if (state_.scissor_test) {
+      const PixelBox box = scissor_box(state_, fb_);
+      x_begin_ = std::max(x_begin_, box.x0);
+      y_begin_ = std::max(y_begin_, box.y0);
+      x_end_ = std::min(x_end_, box.x1);
+      y_end_ = std::min(y_end_, box.y1);
+      if (x_begin_ >= x_end_ || y_begin_ >= y_end_) return;
+    }
     for (const ScreenWork& work : chunks) {
       planes_ = reinterpret_cast<const Plane*>(work.planes.data());
       const std::vector<std::uint32_t>& bin = work.bins[std::size_t(tile_y * work.tiles_x + tile_x)];
@@ -560,6 +582,7 @@ class Rasterizer {
 
   // What the scalar loop of triangle() does with one pixel, the colour computed at set-up.
   void fragment(const Fragment& f) {
+    if (f.x < x_begin_ || f.x >= x_end_ || f.y < y_begin_ || f.y >= y_end_) return;  // outside the scissor box
     if (state_.depth_test) {
       float& stored = fb_.depth_row(f.y)[f.x];
       if (!(f.depth < stored)) return;
@@ -1553,11 +1576,18 @@ void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigne
     // the core shading it.
     const std::size_t tile = task % std::size_t(tiles_y) * std::size_t(tiles_x) + task / std::size_t(tiles_y);
     if (state.clear_first) {
-      const int x0 = int(tile % std::size_t(tiles_x)) * tile_size, y0 = int(tile / std::size_t(tiles_x)) * tile_size;
-      const int width = std::min(tile_size, fb.width() - x0);
-      for (int y = y0; y < std::min(fb.height(), y0 + tile_size); ++y) {
-        std::fill_n(fb.color_row(y) + x0, width, clear_packed);
-        std::fill_n(fb.depth_row(y) + x0, width, state.clear_depth);
+      int x0 = int(tile % std::size_t(tiles_x)) * tile_size, y0 = int(tile / std::size_t(tiles_x)) * tile_size;
+      int x1 = std::min(fb.width(), x0 + tile_size), y1 = std::min(fb.height(), y0 + tile_size);
+      if (state.scissor_test) {
+        const PixelBox box = scissor_box(state, fb);
+        x0 = std::max(x0, box.x0);
+        y0 = std::max(y0, box.y0);
+        x1 = std::min(x1, box.x1);
+        y1 = std::min(y1, box.y1);
+      }
+      for (int y = y0; y < y1 && x0 < x1; ++y) {
+        std::fill_n(fb.color_row(y) + x0, x1 - x0, clear_packed);
+        std::fill_n(fb.depth_row(y) + x0, x1 - x0, state.clear_depth);
       }
     }
     bool empty = true;

@@ -451,6 +451,53 @@ TEST_F(GlState, DisplayListsRecordAndReplay) {
   EXPECT_EQ(glIsList(base), GLboolean(GL_FALSE));
 }
 
+TEST_F(GlState, ScissorBoxLimitsClearsAndDrawsAndIsSavedWithItsBit) {
+  GLint box[4];
+  glGetIntegerv(GL_SCISSOR_BOX, box);  // the window's size at first
+  EXPECT_EQ(box[0], 0);
+  EXPECT_EQ(box[2], 32);
+  EXPECT_EQ(box[3], 32);
+  EXPECT_EQ(glIsEnabled(GL_SCISSOR_TEST), GLboolean(GL_FALSE));
+  glScissor(0, 0, -1, 4);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(4, 2, 8, 6);  // pixels 4..11 x 2..7
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glPushAttrib(GL_SCISSOR_BIT);
+  glScissor(20, 20, 4, 4);
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);  // the whole window, inside the box only
+  glPopAttrib();
+  glGetIntegerv(GL_SCISSOR_BOX, box);
+  EXPECT_EQ(box[0], 4);
+  EXPECT_EQ(box[3], 6);
+  EXPECT_EQ(glIsEnabled(GL_SCISSOR_TEST), GLboolean(GL_TRUE));
+  auto pixel = [](int x, int y) {
+    GLubyte rgb[3];
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return (rgb[0] > 128 ? 4 : 0) | (rgb[1] > 128 ? 2 : 0) | (rgb[2] > 128 ? 1 : 0);
+  };
+  EXPECT_EQ(pixel(4, 2), 4);    // cleared red
+  EXPECT_EQ(pixel(11, 7), 4);
+  EXPECT_EQ(pixel(12, 7), 1);   // outside: blue
+  EXPECT_EQ(pixel(3, 2), 1);
+  EXPECT_EQ(pixel(20, 20), 2);  // drawn green
+  EXPECT_EQ(pixel(23, 23), 2);
+  EXPECT_EQ(pixel(24, 23), 1);
+  EXPECT_EQ(pixel(19, 21), 1);
+  EXPECT_TRUE(messages.empty());
+  // A clear of the whole window, then a scissored draw: the clear stays whole.
+  glDisable(GL_SCISSOR_TEST);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  EXPECT_EQ(pixel(30, 30), 4);
+  EXPECT_EQ(pixel(5, 3), 2);
+}
+
 TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

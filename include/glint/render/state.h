@@ -119,6 +119,10 @@ struct DrawState {
   bool depth_test = true;
   bool depth_write = true;  // glDepthMask
   Blend blend;
+  // glScissor with GL_SCISSOR_TEST: only pixels inside the box are drawn
+  // (and cleared by clear_first); in output pixels, as the viewport.
+  bool scissor_test = false;
+  Viewport scissor;
 
   bool color_material = false;  // GL_COLOR_MATERIAL
   Face color_material_face = Face::front_and_back;
