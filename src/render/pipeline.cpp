@@ -415,18 +415,23 @@ constexpr int tile_size = 128;
 constexpr std::uint32_t linear_flag = 0x80000000u;
 constexpr std::uint32_t fragment_flag = 0x40000000u;
 
-// The scissor box in framebuffer pixels, [x0, x1) x [y0, y1), within the framebuffer.
+// Pixels [x0, x1) x [y0, y1) of the framebuffer.
 struct PixelBox {
   int x0, y0, x1, y1;
 };
 
-PixelBox scissor_box(const DrawState& state, const Framebuffer& fb) {
+// The pixels of the tile of tile_size pixels at (tile_x, tile_y) that a draw
+// may write: within the framebuffer and, with the scissor test, its box.
+PixelBox writable_box(const DrawState& state, const Framebuffer& fb, int tile_x, int tile_y) {
+  PixelBox box{tile_x * tile_size, tile_y * tile_size, std::min(fb.width(), (tile_x + 1) * tile_size),
+               std::min(fb.height(), (tile_y + 1) * tile_size)};
+  if (!state.scissor_test) return box;
   const std::int64_t samples = fb.samples_per_side();
   const Viewport& s = state.scissor;
-  auto within = [](std::int64_t v, int size) { return int(std::clamp<std::int64_t>(v, 0, size)); };
-  return {within(s.x * samples, fb.width()), within(s.y * samples, fb.height()),
-          within((std::int64_t(s.x) + s.width) * samples, fb.width()),
-          within((std::int64_t(s.y) + s.height) * samples, fb.height())};
+  auto within = [](std::int64_t v, int low, int high) { return int(std::clamp<std::int64_t>(v, low, high)); };
+  return {within(s.x * samples, box.x0, box.x1), within(s.y * samples, box.y0, box.y1),
+          within((std::int64_t(s.x) + s.width) * samples, box.x0, box.x1),
+          within((std::int64_t(s.y) + s.height) * samples, box.y0, box.y1)};
 }
 
 class Rasterizer {
@@ -436,18 +441,12 @@ class Rasterizer {
       : fb_(fb), state_(state), layout_(layout), phong_(phong), line_width_(line_width), point_size_(point_size) {}
 
   void draw_tile(std::span<const ScreenWork> chunks, int tile_x, int tile_y) {
-    x_begin_ = tile_x * tile_size;
-    y_begin_ = tile_y * tile_size;
-    x_end_ = std::min(fb_.width(), x_begin_ + tile_size);
-    y_end_ = std::min(fb_.height(), y_begin_ + tile_size);
-    if (state_.scissor_test) {
-      const PixelBox box = scissor_box(state_, fb_);
-      x_begin_ = std::max(x_begin_, box.x0);
-      y_begin_ = std::max(y_begin_, box.y0);
-      x_end_ = std::min(x_end_, box.x1);
-      y_end_ = std::min(y_end_, box.y1);
-      if (x_begin_ >= x_end_ || y_begin_ >= y_end_) return;
-    }
+    const PixelBox box = writable_box(state_, fb_, tile_x, tile_y);
+    x_begin_ = box.x0;
+    y_begin_ = box.y0;
+    x_end_ = box.x1;
+    y_end_ = box.y1;
+    if (x_begin_ >= x_end_ || y_begin_ >= y_end_) return;
     for (const ScreenWork& work : chunks) {
       planes_ = reinterpret_cast<const Plane*>(work.planes.data());
       const std::vector<std::uint32_t>& bin = work.bins[std::size_t(tile_y * work.tiles_x + tile_x)];
@@ -1576,18 +1575,10 @@ void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigne
     // the core shading it.
     const std::size_t tile = task % std::size_t(tiles_y) * std::size_t(tiles_x) + task / std::size_t(tiles_y);
     if (state.clear_first) {
-      int x0 = int(tile % std::size_t(tiles_x)) * tile_size, y0 = int(tile / std::size_t(tiles_x)) * tile_size;
-      int x1 = std::min(fb.width(), x0 + tile_size), y1 = std::min(fb.height(), y0 + tile_size);
-      if (state.scissor_test) {
-        const PixelBox box = scissor_box(state, fb);
-        x0 = std::max(x0, box.x0);
-        y0 = std::max(y0, box.y0);
-        x1 = std::min(x1, box.x1);
-        y1 = std::min(y1, box.y1);
-      }
-      for (int y = y0; y < y1 && x0 < x1; ++y) {
-        std::fill_n(fb.color_row(y) + x0, x1 - x0, clear_packed);
-        std::fill_n(fb.depth_row(y) + x0, x1 - x0, state.clear_depth);
+      const PixelBox box = writable_box(state, fb, int(tile % std::size_t(tiles_x)), int(tile / std::size_t(tiles_x)));
+      for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
+        std::fill_n(fb.color_row(y) + box.x0, box.x1 - box.x0, clear_packed);
+        std::fill_n(fb.depth_row(y) + box.x0, box.x1 - box.x0, state.clear_depth);
       }
     }
     bool empty = true;
