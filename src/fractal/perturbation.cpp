@@ -342,7 +342,7 @@ struct RestartTable {
     BlaEntry<T> step;
     std::size_t skip = 0;
   };
-  std::int64_t top = 1;
+  static constexpr std::int64_t top = 1;  // |dz| <= 2: any dz that has not escaped
   std::vector<Entry> entries;
 
   // The entry for a pixel whose |dz|^2 is dz_norm (with binary exponent
@@ -663,7 +663,8 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
                     std::vector<std::vector<std::size_t>>* sensitive = nullptr) {
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   Context<Table> ctx{params, ref, bla, mandelbrot, extended, params.distance || sensitive != nullptr};
-  const RestartTable<Table> restarts = build_restarts(params, ref, bla, start_radius(params, geometry));
+  const FloatExp radius = start_radius(params, geometry);
+  const RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
   ctx.restarts = &restarts;
   constexpr int tile = 16;
   const int tiles_x = (params.width + tile - 1) / tile;
@@ -673,7 +674,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   if (sensitive != nullptr) sensitive->assign(tile_count, {});
   TileProgress progress(control, tile_count);
   const FloatExp s = geometry.scale;
-  const SharedStart start = shared_start(params, ref, bla, start_radius(params, geometry));
+  const SharedStart start = shared_start(params, ref, bla, radius);
 
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
@@ -857,7 +858,6 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
 // The same for the restart table (an entry out of double's range is none).
 RestartTable<double> scaled_for_doubles(const RestartTable<FloatExp>& table, const FloatExp& scale) {
   RestartTable<double> out;
-  out.top = table.top;
   out.entries.resize(table.entries.size());
   for (std::size_t i = 0; i < table.entries.size(); ++i) {
     const auto& in = table.entries[i];

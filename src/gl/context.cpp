@@ -375,8 +375,9 @@ void Context::clear(GLbitfield mask) {
   const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
   const glm::vec4 clear_color = glm::clamp(attributes.color.clear, glm::vec4(0), glm::vec4(1));
   const float clear_depth = float(std::clamp(attributes.depth.clear, 0.0, 1.0));
-  const Box box = drawable_box();
-  if (color && depth && box.whole) {
+  const render::PixelBox box = drawable_box();
+  const bool whole = box.x0 == 0 && box.y0 == 0 && box.x1 == framebuffer_.width() && box.y1 == framebuffer_.height();
+  if (color && depth && whole) {
     clear_pending_ = true;
     pending_clear_color_ = clear_color;
     pending_clear_depth_ = clear_depth;
@@ -465,15 +466,9 @@ void Context::set_raster_position(const glm::vec4& object) {
   if (render_mode == GL_SELECT) selection.note_hit(c.raster_position.z);  // as a point would be
 }
 
-Context::Box Context::drawable_box() const {
-  const int w = framebuffer_.width(), h = framebuffer_.height();
-  if (!attributes.enable.scissor_test) return {0, 0, w, h, true};
-  const render::Viewport& s = attributes.scissor.box;
-  auto within = [](std::int64_t v, int size) { return int(std::clamp<std::int64_t>(v, 0, size)); };
-  Box box{within(s.x, w), within(s.y, h), within(std::int64_t(s.x) + s.width, w),
-          within(std::int64_t(s.y) + s.height, h), false};
-  box.whole = box.x0 == 0 && box.y0 == 0 && box.x1 == w && box.y1 == h;
-  return box;
+render::PixelBox Context::drawable_box() const {
+  const render::PixelBox whole{0, 0, framebuffer_.width(), framebuffer_.height()};
+  return attributes.enable.scissor_test ? render::pixels_within(attributes.scissor.box, 1, whole) : whole;
 }
 
 void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
@@ -490,7 +485,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
   const float depth = c.raster_position.z;
   const bool depth_test = attributes.enable.depth_test;
-  const Box box = drawable_box();
+  const render::PixelBox box = drawable_box();
   if (bits != nullptr && render_mode != GL_SELECT) {  // selection makes no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;

@@ -321,12 +321,8 @@ class Context {
   // framebuffer settles it first.
   void settle_clear();
   // The pixels glClear and glBitmap may write: the framebuffer, or with
-  // GL_SCISSOR_TEST the scissor box within it ([x0, x1) x [y0, y1)).
-  struct Box {
-    int x0, y0, x1, y1;
-    bool whole;  // the whole framebuffer
-  };
-  [[nodiscard]] Box drawable_box() const;
+  // GL_SCISSOR_TEST the scissor box within it.
+  [[nodiscard]] render::PixelBox drawable_box() const;
   void hand_clear_to(render::DrawState& state);
 
   render::Framebuffer framebuffer_;

@@ -415,23 +415,12 @@ constexpr int tile_size = 128;
 constexpr std::uint32_t linear_flag = 0x80000000u;
 constexpr std::uint32_t fragment_flag = 0x40000000u;
 
-// Pixels [x0, x1) x [y0, y1) of the framebuffer.
-struct PixelBox {
-  int x0, y0, x1, y1;
-};
-
 // The pixels of the tile of tile_size pixels at (tile_x, tile_y) that a draw
 // may write: within the framebuffer and, with the scissor test, its box.
 PixelBox writable_box(const DrawState& state, const Framebuffer& fb, int tile_x, int tile_y) {
   PixelBox box{tile_x * tile_size, tile_y * tile_size, std::min(fb.width(), (tile_x + 1) * tile_size),
                std::min(fb.height(), (tile_y + 1) * tile_size)};
-  if (!state.scissor_test) return box;
-  const std::int64_t samples = fb.samples_per_side();
-  const Viewport& s = state.scissor;
-  auto within = [](std::int64_t v, int low, int high) { return int(std::clamp<std::int64_t>(v, low, high)); };
-  return {within(s.x * samples, box.x0, box.x1), within(s.y * samples, box.y0, box.y1),
-          within((std::int64_t(s.x) + s.width) * samples, box.x0, box.x1),
-          within((std::int64_t(s.y) + s.height) * samples, box.y0, box.y1)};
+  return state.scissor_test ? pixels_within(state.scissor, fb.samples_per_side(), box) : box;
 }
 
 class Rasterizer {

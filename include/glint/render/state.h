@@ -3,6 +3,7 @@
 // glMaterial, glShadeModel, glCullFace, glFrontFace and the matrix stacks set
 // in OpenGL 1.x. Every default is OpenGL's own.
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -99,6 +100,21 @@ struct Blend {
 struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
 };
+
+// Pixels [x0, x1) x [y0, y1).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// The pixels of `box` (in output pixels, samples per side each) within
+// `limits`: what a scissor box leaves of a framebuffer or a tile of it.
+inline PixelBox pixels_within(const Viewport& box, int samples, const PixelBox& limits) {
+  auto within = [](std::int64_t v, int low, int high) { return int(v < low ? low : v > high ? high : v); };
+  return {within(std::int64_t(box.x) * samples, limits.x0, limits.x1),
+          within(std::int64_t(box.y) * samples, limits.y0, limits.y1),
+          within((std::int64_t(box.x) + box.width) * samples, limits.x0, limits.x1),
+          within((std::int64_t(box.y) + box.height) * samples, limits.y0, limits.y1)};
+}
 
 // Everything a draw call reads. Matrices map object -> eye -> clip space.
 struct DrawState {
