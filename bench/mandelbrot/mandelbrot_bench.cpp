@@ -119,10 +119,12 @@ int main(int argc, char** argv) {
     std::printf("%-11s %9s %8u %8.2f %12.3g %7.2f%% %9s %9s %9s\n", loc.file, zoom, p.max_iterations, elapsed, rate,
                 skipped, kf, vs_kf, vs_target);
     const double pixels = static_cast<double>(size) * size;
-    std::printf("            per pixel: %.0f steps, %.0f BLA steps, %.1f rebases; reference %zu iterations; "
-                "%llu of %llu sensitive pixels again at 106 bits\n",
+    std::printf("            per pixel: %.0f steps, %.0f BLA steps (%.0f quadratic, %.1f series), %.1f rebases; "
+                "reference %zu iterations; %llu of %llu sensitive pixels again at 106 bits\n",
                 static_cast<double>(field->stats.perturbation_steps) / pixels,
-                static_cast<double>(field->stats.bla_steps) / pixels, static_cast<double>(field->stats.rebases) / pixels,
+                static_cast<double>(field->stats.bla_steps) / pixels,
+                static_cast<double>(field->stats.quadratic_steps) / pixels,
+                static_cast<double>(field->stats.series_steps) / pixels, static_cast<double>(field->stats.rebases) / pixels,
                 field->stats.reference_length, static_cast<unsigned long long>(field->stats.wide_pixels),
                 static_cast<unsigned long long>(field->stats.sensitive_pixels));
     std::fflush(stdout);

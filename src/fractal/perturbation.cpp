@@ -8,7 +8,12 @@
 //    dz never loses its precision to a large Z and short references suffice;
 //  - bilinear approximation (BLA): where dz is small enough, 2^k iterations
 //    are one step dz <- A dz + B dc, with A, B and a validity radius merged
-//    in a binary table over the reference;
+//    in a binary table over the reference; for z^2 + c in doubles also
+//    dz <- A dz + B dc + C dz^2, valid for much larger dz (about 2^-23 |Z|
+//    instead of 2^-45 |Z|);
+//  - after a rebase, a Taylor series of the orbit in dz from index 1 (one
+//    per binary order of |dz|, with a bound on the terms it leaves out)
+//    that skips the first thousands of iterations in one step;
 //  - FloatExp (extended exponent) while dz is below double's range (zoom
 //    past 1e290), switching to doubles once dz has grown;
 //  - for views with wide precision, the pixels whose distance estimate is
@@ -16,6 +21,7 @@
 //    (DoubleDoubleExp dz and reference, plain steps).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -183,16 +189,21 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
   return {};
 }
 
-// One BLA step: from m to m + 2^(level+1), dz <- a dz + b dc, valid while
-// |dz| < radius.
 bool too_small_for_double(const Complex<double>& z) {
   return std::max(std::fabs(z.re), std::fabs(z.im)) < tiny_for_double;
 }
 
+// One BLA step: from m to m + 2^(level+1) (or one step),
+//   dz <- a dz + b dc            while |dz| <= radius (linear), and
+//   dz <- a dz + b dc + c dz^2   while |dz| <= quadratic_radius;
+// radius2 is the larger of the two squared, where the skip with c serves
+// (within the linear radius c dz^2 is a true term too small to matter).
+// The quadratic terms are kept for double tables of z^2 + c (c is 0 and
+// quadratic_radius 0 otherwise).
 template <class T>
 struct BlaEntry {
-  Complex<T> a, b;
-  T radius{}, radius2{};
+  Complex<T> a, b, c;
+  T radius{}, quadratic_radius{}, radius2{};
 };
 
 // The entries are stored by where they start: those starting at reference
@@ -211,6 +222,32 @@ T magnitude(const Complex<T>& a) {
   return sqrt_real(norm(a));
 }
 
+// The quadratic radius of x then y (out: their merged a, b, c). y applied
+// to x's quadratic gives, beyond out's terms, what the merge drops:
+//   c_y (2 a_x c_x dz^3 + c_x^2 dz^4 + 2 a_x b_x dz dc + 2 b_x c_x dz^2 dc + b_x^2 dc^2);
+// the radius keeps each of its four dz terms within epsilon / 4 of |a dz|
+// and the dc^2 term within epsilon / 2 of |b| dc_max, so the merge drops
+// at most epsilon of its linear terms, as each step of a linear skip may.
+// And dz after x, at most |a_x| t + |c_x| t^2 + |b_x| dc_max, stays
+// within y's quadratic radius.
+double quadratic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
+                              double dc_max) {
+  const double ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), cy = magnitude(y.c);
+  const double a = magnitude(out.a), b = magnitude(out.b);
+  const double slack = y.quadratic_radius - bx * dc_max;
+  if (!(slack > 0.0)) return 0.0;
+  double radius = std::min(x.quadratic_radius, 2.0 * slack / (ax + std::sqrt(ax * ax + 4.0 * cx * slack)));
+  if (cy == 0.0) return radius;
+  const double quarter = bla_epsilon / 4.0 * a;
+  if (2.0 * cy * ax * bx * dc_max > quarter || cy * bx * bx * dc_max > bla_epsilon / 2.0 * b) return 0.0;
+  if (cx > 0.0) {
+    radius = std::min(radius, std::sqrt(quarter / (2.0 * cy * ax * cx)));
+    radius = std::min(radius, std::cbrt(quarter / (cy * cx * cx)));
+    if (bx > 0.0 && dc_max > 0.0) radius = std::min(radius, quarter / (2.0 * cy * bx * cx * dc_max));
+  }
+  return radius;
+}
+
 template <class T>
 BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   // x first, then y: dz after x is at most |a_x| |dz| + |b_x| |dc|, which
@@ -223,7 +260,13 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   T radius_y_limit = T(0.0);
   if (slack > T(0.0)) radius_y_limit = ax > T(0.0) ? slack / ax : x.radius;
   out.radius = std::min(x.radius, radius_y_limit);
-  out.radius2 = out.radius * out.radius;
+  T largest = out.radius;
+  if constexpr (std::is_same_v<T, double>) {
+    out.c = y.a * x.c + y.c * (x.a * x.a);
+    out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
+    largest = std::max(largest, out.quadratic_radius);
+  }
+  out.radius2 = largest * largest;
   return out;
 }
 
@@ -245,6 +288,12 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
   e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
   e.radius2 = e.radius * e.radius;
+  if constexpr (std::is_same_v<T, double>) {
+    if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
+      e.c = {1.0, 0.0};
+      e.quadratic_radius = std::max(0.0, escape_room);
+    }
+  }
   return e;
 }
 
@@ -329,18 +378,59 @@ SharedStart shared_start(const EscapeParams& params, const Reference& ref, const
   }
 }
 
+// A restart series (double views of z^2 + c, Mandelbrot or Julia): from
+// index 1 with w = dz_1 to index 1 + skip in one step,
+//   dz = a w (1 + c_2 x + c_3 x^2 + ... + c_N x^(N-1)) + b dc,  x = w / sigma,
+// the Taylor polynomial of the orbit in w to order N (series_order) plus
+// the linear term in dc; sigma (a power of two near the series' radius of
+// convergence) keeps the coefficients within double's range.
+constexpr int series_order = 16;
+// Restart series for |dz| at index 1 down to 2^(2 - series_entries); below,
+// the linear entries serve (so small a |dz| after a rebase is rare, and
+// each entry's bound is work at every index of its run).
+constexpr std::size_t series_entries = 256;
+
+struct RestartSeries {
+  std::size_t skip = 0;  // 0: none
+  Complex<double> a, b;
+  double inverse_sigma = 1.0;
+  std::array<Complex<double>, series_order - 1> coefficients{};  // c_2 .. c_N
+};
+
+// dz at index 1 + series.skip for dz = w at index 1; with a derivative
+// (dz/dc at index 1), also dz/dc there.
+Complex<double> apply_series(const RestartSeries& series, const Complex<double>& w, const Complex<double>& dc,
+                             Complex<FloatExp>* derivative) {
+  const Complex<double> x{w.re * series.inverse_sigma, w.im * series.inverse_sigma};
+  const Complex<double> one{1.0, 0.0};
+  Complex<double> q = series.coefficients.back();
+  for (std::size_t i = series.coefficients.size() - 1; i-- > 0;) q = q * x + series.coefficients[i];
+  q = q * x + one;
+  if (derivative != nullptr) {  // d(w q(w / sigma))/dw = sum_i i c_i x^(i-1)
+    constexpr double top = series_order;
+    Complex<double> dq = Complex<double>{top, 0.0} * series.coefficients.back();
+    for (std::size_t i = series.coefficients.size() - 1; i-- > 0;)
+      dq = dq * x + Complex<double>{static_cast<double>(i + 2), 0.0} * series.coefficients[i];
+    dq = dq * x + one;
+    *derivative = to_extended(series.a * dq) * *derivative + to_extended(series.b);
+  }
+  return (series.a * w) * q + series.b * dc;
+}
+
 // After a rebase (dz <- z - Z_0 at index 0, then one plain step) every pixel
 // is at index 1 again and climbs the table's levels with a dozen or more
 // skips that depend only on |dz|. The restart table holds those runs, taken
 // once per binary order of magnitude of |dz|: entry i, for any |dz| <=
 // 2^(top - i) at index 1, goes to index 1 + skip with dz <- a dz + b dc in
 // one step (b dc: whatever a BLA step adds there, dc or an offset in pixels
-// for a scaled table, at most dc_max).
+// for a scaled table, at most dc_max), or by its series where that runs
+// further.
 template <class T>
 struct RestartTable {
   struct Entry {
     BlaEntry<T> step;
     std::size_t skip = 0;
+    RestartSeries series;  // a longer run, where there is one (double views)
   };
   static constexpr std::int64_t top = 1;  // |dz| <= 2: any dz that has not escaped
   std::vector<Entry> entries;
@@ -352,7 +442,7 @@ struct RestartTable {
     const std::int64_t j = (dz_norm_exponent + 2) >> 1;
     if (entries.empty() || j > top) return nullptr;
     const auto i = static_cast<std::size_t>(std::min<std::int64_t>(top - j, std::int64_t(entries.size()) - 1));
-    return entries[i].skip > 0 ? &entries[i] : nullptr;
+    return entries[i].skip > 0 || entries[i].series.skip > 0 ? &entries[i] : nullptr;
   }
 };
 
@@ -398,8 +488,134 @@ RestartTable<T> build_restarts(const EscapeParams& params, const Reference& ref,
   return table;
 }
 
+// Gives the restart table's entries (all but the last, which serves every
+// smaller |dz|) a series where it runs further than their linear step. The
+// series' coefficients follow the orbit from index 1 (P_1(w) = w):
+//   P_{n+1} = 2 Z_n P_n + [P_n^2] up to order N,  b_{n+1} = 2 Z_n b_n + 1,
+// and for each entry's |w| <= r (r = 2^j) and |dc| <= dc_max a bound e_n on
+// what they leave out, E_n = dz_n - P_n(w) - b_n dc:
+//   E_{n+1} = 2 Z_n E_n + [P_n^2] above order N + 2 P_n (b_n dc + E_n) + (b_n dc + E_n)^2,
+// with |P_n| at most p_n = sum |coefficient| r^i and |b_n dc| at most
+// beta_n = |b_n| dc_max. The run of an entry ends before the first index n
+// where e_n exceeds epsilon / 2 of its linear term |A_n| r (for |w| in
+// (r/2, r], epsilon of |A_n w|, as a BLA skip allows), where p_n exceeds
+// twice |A_n| r (the evaluation's rounding then grows beyond that), or
+// where |Z_n| + p_n + beta_n + e_n exceeds 2 (no escape hides inside).
+// The bounds are kept relative to |A_n| r, which stays in double's range.
+void add_restart_series(const EscapeParams& params, const Reference& ref, double dc_max, RestartTable<double>& table) {
+  constexpr std::size_t order = series_order;
+  if (params.power != 2 || !params.use_bla || table.entries.size() < 2 || ref.length < 3) return;
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const std::size_t last = std::min<std::size_t>(ref.length - 1, params.max_iterations);
+  // The open entries, structure of arrays so that the bounds of all of them
+  // are updated together: entry index, r and e_n / (|A_n| r).
+  const std::size_t bins = std::min(table.entries.size() - 1, series_entries);
+  std::vector<std::size_t> entry_of(bins);
+  std::vector<double> r(bins), eta(bins, 0.0), p(bins), tail(bins);
+  for (std::size_t i = 0; i < bins; ++i) {
+    entry_of[i] = i;
+    r[i] = std::ldexp(1.0, static_cast<int>(RestartTable<double>::top - static_cast<std::int64_t>(i)));
+  }
+  std::size_t open = bins;
+  // c[k] for k = 1 .. N (c[1] = 1): P_n's coefficients over A_n, times sigma^(k-1).
+  std::array<Complex<double>, order + 1> c{}, previous_c{};
+  c[1] = {1.0, 0.0};
+  Complex<double> a{1.0, 0.0}, b{0.0, 0.0}, previous_a, previous_b;
+  double sigma = 2.0, previous_sigma = sigma;
+  std::array<Complex<double>, 2 * order + 1> square{};
+  std::array<double, order + 1> c_abs{};
+  std::array<double, 2 * order + 1> square_abs{};
+  // Ends open entry q's run at index n - 1 (the previous step's state).
+  auto close = [&](std::size_t q, std::size_t n) {
+    auto& entry = table.entries[entry_of[q]];
+    if (n > 2 && n - 2 > entry.skip) {
+      RestartSeries& series = entry.series;
+      series.skip = n - 2;
+      series.a = previous_a;
+      series.b = previous_b;
+      series.inverse_sigma = 1.0 / previous_sigma;
+      std::copy(previous_c.begin() + 2, previous_c.end(), series.coefficients.begin());
+    }
+    --open;
+    entry_of[q] = entry_of[open];
+    r[q] = r[open];
+    eta[q] = eta[open];
+  };
+  for (std::size_t n = 1; open > 0; ++n) {
+    const Complex<double> zn = ref.z[n];
+    const double z_abs = std::sqrt(norm(zn));
+    const double a_abs = std::sqrt(norm(a));
+    const double beta = std::sqrt(norm(b)) * dc_max;
+    for (std::size_t k = 1; k <= order; ++k) c_abs[k] = std::sqrt(norm(c[k]));
+    for (std::size_t i = 2; i <= 2 * order; ++i) {  // square_i = sum of c_j c_l, j + l = i
+      Complex<double> sum{0.0, 0.0};
+      for (std::size_t j = i > order ? i - order : 1; 2 * j <= i; ++j) {
+        const Complex<double> product = c[j] * c[i - j];
+        sum = sum + (2 * j == i ? product : product + product);
+      }
+      square[i] = sum;
+      square_abs[i] = std::sqrt(norm(sum));
+    }
+    // p = sum |c_k| rho^(k-1) and tail = sum over k > N of |square_k| rho^(k-2), rho = r / sigma.
+    const double inverse_sigma = 1.0 / sigma;
+    for (std::size_t q = 0; q < open; ++q) {
+      const double rho = r[q] * inverse_sigma;
+      double sum = c_abs[order];
+      for (std::size_t k = order - 1; k >= 1; --k) sum = sum * rho + c_abs[k];
+      p[q] = sum;
+      double high = square_abs[2 * order];
+      for (std::size_t k = 2 * order - 1; k > order; --k) high = high * rho + square_abs[k];
+      double rho_power = 1.0;
+      for (std::size_t k = 2; k <= order; ++k) rho_power *= rho;
+      tail[q] = high * rho_power;
+    }
+    for (std::size_t q = open; q-- > 0;) {
+      const double linear = a_abs * r[q];
+      const bool valid = eta[q] <= bla_epsilon / 2 && p[q] <= 2.0 && z_abs + linear * (p[q] + eta[q]) + beta <= 2.0 &&
+                         z_abs > 0.0 && linear > 0.0 && n < last;
+      if (!valid) {
+        close(q, n);
+        continue;
+      }
+      const double half_linear_over_z = linear / (2.0 * z_abs);
+      eta[q] = eta[q] * (1.0 + (linear * p[q] + beta) / z_abs + eta[q] * half_linear_over_z) +
+               half_linear_over_z * tail[q] + p[q] * beta / z_abs + beta * (beta / (2.0 * z_abs * linear));
+    }
+    if (open == 0) break;
+    previous_c = c;
+    previous_a = a;
+    previous_b = b;
+    previous_sigma = sigma;
+    // c_k += a sigma / (2 Z_n) square_k; a <- 2 Z_n a; b <- 2 Z_n b + 1.
+    const Complex<double> two_z = zn + zn;
+    const double two_z_norm = norm(two_z);
+    const Complex<double> kappa = Complex<double>{a.re * sigma, a.im * sigma} *
+                                  Complex<double>{two_z.re / two_z_norm, -two_z.im / two_z_norm};
+    for (std::size_t k = 2; k <= order; ++k) c[k] = c[k] + kappa * square[k];
+    a = two_z * a;
+    b = two_z * b;
+    if (mandelbrot) b.re += 1.0;
+    // sigma near the series' radius of convergence, where the largest
+    // |c_k|^(1/(k-1)) is about 1: rescaled by powers of two, exactly.
+    double growth = -HUGE_VAL;
+    for (std::size_t k = 2; k <= order; ++k) {
+      const double largest = std::max(std::fabs(c[k].re), std::fabs(c[k].im));
+      if (largest > 0.0) growth = std::max(growth, static_cast<double>(std::ilogb(largest)) / static_cast<double>(k - 1));
+    }
+    const int shift = std::isfinite(growth) ? static_cast<int>(std::floor(growth)) : 0;
+    if (shift > 4 || shift < -4) {
+      sigma = std::ldexp(sigma, -shift);
+      for (std::size_t k = 2; k <= order; ++k) {
+        const int e = -shift * static_cast<int>(k - 1);
+        c[k] = {std::ldexp(c[k].re, e), std::ldexp(c[k].im, e)};
+      }
+    }
+  }
+}
+
 struct Counters {
   std::uint64_t iterations = 0, skipped = 0, perturbation_steps = 0, bla_steps = 0, rebases = 0;
+  std::uint64_t quadratic_steps = 0, series_steps = 0;
 };
 
 // A pixel's state between phases.
@@ -481,6 +697,8 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     }
     // The longest valid skip from m: levels nest, so stop at the first that fails.
     const BlaEntry<Table>* best = nullptr;
+    const RestartSeries* series = nullptr;
+    bool beyond_linear = false;  // best is valid only with its dz^2 term
     std::size_t skip = 1;
     if (ctx.params.use_bla && st.m > 0 && (st.m & 1) == 0 && !bla.first.empty()) {
       const std::uint32_t begin = bla.first[st.m], end = bla.first[st.m + 1];
@@ -491,17 +709,30 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         best = &entry;
         skip = level_skip;
       }
+      if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>)
+        beyond_linear = best != nullptr && !(dz_norm < best->radius * best->radius);
     } else if (st.m == 1 && ctx.restarts != nullptr) {
       const auto* restart = ctx.restarts->find(binary_exponent(dz_norm));
-      if (restart != nullptr && st.n + restart->skip <= max) {
-        best = &restart->step;
-        skip = restart->skip;
+      if (restart != nullptr) {
+        if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>) {
+          if (restart->series.skip > 0 && st.n + restart->series.skip <= max) series = &restart->series;
+        }
+        if (series != nullptr) {
+          skip = series->skip;
+        } else if (restart->skip > 0 && st.n + restart->skip <= max) {
+          best = &restart->step;
+          skip = restart->skip;
+        }
       }
     }
     Complex<T> next;
-    if (best != nullptr) {
+    if (series != nullptr) {
+      if constexpr (std::is_same_v<T, double>)
+        next = apply_series(*series, dz, dc_bla, ctx.want_derivative ? &st.derivative : nullptr);
+    } else if (best != nullptr) {
       if constexpr (std::is_same_v<T, Table>) {
         next = best->a * dz + best->b * dc_bla;
+        if constexpr (std::is_same_v<T, double>) next = next + best->c * (dz * dz);
       } else {  // doubles over an extended table: b dc may be out of double's range
         const Complex<FloatExp> bdc = best->b * dc_ext;
         next = convert<T>(best->a) * dz + to_double(bdc);
@@ -527,10 +758,14 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     if constexpr (!extended_phase) {
       if (ctx.extended_view && too_small_for_double(next)) return PhaseEnd::other_representation;
     }
+    const Complex<T> previous_dz = dz;
     dz = next;
-    if (ctx.want_derivative) {
+    if (ctx.want_derivative && series == nullptr) {
       if (best != nullptr) {
-        st.derivative = to_extended(best->a) * st.derivative + to_extended(best->b);
+        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2) / d dz
+        if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>)
+          slope = to_extended(best->a + (best->c + best->c) * previous_dz);
+        st.derivative = slope * st.derivative + to_extended(best->b);
       } else {
         // z in T: in FloatExp, z near 0 can be below double's range while
         // dz/dc is large enough for their product to count.
@@ -550,9 +785,14 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     }
     st.m += skip;
     st.n += skip;
-    if (best != nullptr) {
+    if (best != nullptr || series != nullptr) {
       counters.skipped += skip;
       ++counters.bla_steps;
+      if (series != nullptr) {
+        ++counters.series_steps;
+      } else if (beyond_linear) {
+        ++counters.quadratic_steps;
+      }
       plain_run = 0;
     } else {
       ++counters.perturbation_steps;
@@ -664,7 +904,10 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   Context<Table> ctx{params, ref, bla, mandelbrot, extended, params.distance || sensitive != nullptr};
   const FloatExp radius = start_radius(params, geometry);
-  const RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
+  RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
+  if constexpr (std::is_same_v<Table, double>) {
+    if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
+  }
   ctx.restarts = &restarts;
   constexpr int tile = 16;
   const int tiles_x = (params.width + tile - 1) / tile;
@@ -711,6 +954,8 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
     field.stats.perturbation_steps += c.perturbation_steps;
     field.stats.bla_steps += c.bla_steps;
     field.stats.rebases += c.rebases;
+    field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.series_steps += c.series_steps;
   }
   return {};
 }
@@ -893,8 +1138,9 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
   const FloatExp radius = start_radius(params, geometry);
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
-  const RestartTable<double> restarts = extended ? scaled_for_doubles(extended_restarts, geometry.scale)
-                                                 : build_restarts(params, ref, ctx.bla, radius);
+  RestartTable<double> restarts = extended ? scaled_for_doubles(extended_restarts, geometry.scale)
+                                           : build_restarts(params, ref, ctx.bla, radius);
+  if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
   ctx.restarts = &restarts;
   extended_ctx.restarts = &extended_restarts;
   constexpr int tile = 32;
@@ -1086,6 +1332,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     field.stats.perturbation_steps += c.perturbation_steps;
     field.stats.bla_steps += c.bla_steps;
     field.stats.rebases += c.rebases;
+    field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.series_steps += c.series_steps;
   }
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_vector;
   return {};

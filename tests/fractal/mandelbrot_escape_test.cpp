@@ -236,9 +236,46 @@ TEST(MandelbrotEscape, BlaHandOffAgreesWithPlainPerturbation) {
   EXPECT_GT(hybrid->stats.skipped, hybrid->stats.iterations / 2);
   EXPECT_GT(hybrid->stats.bla_steps, 0u);
   EXPECT_EQ(plain->stats.skipped, 0u);
+  // Both BLA paths take skips valid only with their dz^2 term and restart series.
+  EXPECT_GT(hybrid->stats.quadratic_steps, 0u);
+  EXPECT_GT(hybrid->stats.series_steps, 0u);
+  EXPECT_GT(scalar_bla->stats.quadratic_steps, 0u);
+  EXPECT_GT(scalar_bla->stats.series_steps, 0u);
   EXPECT_EQ(hybrid->counts, plain->counts);
   EXPECT_EQ(scalar_bla->counts, plain->counts);
   EXPECT_EQ(hybrid->stats.iterations, plain->stats.iterations);
+}
+
+TEST(MandelbrotEscape, QuadraticBlaAndRestartSeriesAgreeWithPlainPerturbation) {
+  // 1e50: most of its iterations are skipped with the dz^2 term (dz between
+  // 2^-45 and 2^-23 of Z, beyond a linear skip's reach) or after a rebase
+  // by a restart series. Against perturbation without BLA: at least 99.5%
+  // of the counts equal and none off by more than 1% (pixels within a tiny
+  // fraction of a pixel of the set change their count under any rounding;
+  // at 256 x 256, 0.19% of them differ, 0.29% before these skips).
+  const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/1e50.txt");
+  ASSERT_TRUE(location.ok());
+  EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 64, 64, location->iterations);
+  p.wide_precision = WidePrecision::off;
+  auto bla = render_escape_time(p);
+  p.use_bla = false;
+  auto plain = render_escape_time(p);
+  ASSERT_TRUE(bla.ok() && plain.ok());
+  EXPECT_GT(bla->stats.quadratic_steps, bla->stats.bla_steps / 2);
+  EXPECT_GT(bla->stats.series_steps, bla->counts.size());
+  std::size_t equal = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < plain->counts.size(); ++i) {
+    if (bla->counts[i] == plain->counts[i]) {
+      ++equal;
+      continue;
+    }
+    ASSERT_NE(plain->counts[i], never_escaped) << "pixel " << i;
+    ASSERT_NE(bla->counts[i], never_escaped) << "pixel " << i;
+    worst = std::max(worst, std::fabs(double(bla->counts[i]) - double(plain->counts[i])) / plain->counts[i]);
+  }
+  EXPECT_GE(equal * 1000, plain->counts.size() * 995) << equal << " of " << plain->counts.size();
+  EXPECT_LE(worst, 0.01);
 }
 
 TEST(MandelbrotEscape, DeepJuliaBlaAgreesWithPlainPerturbation) {

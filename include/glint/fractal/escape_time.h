@@ -103,6 +103,8 @@ struct RenderStats {
   std::uint64_t skipped = 0;      // iterations skipped by bilinear approximation
   std::uint64_t perturbation_steps = 0;
   std::uint64_t bla_steps = 0;
+  std::uint64_t quadratic_steps = 0;  // BLA steps valid only with their dz^2 term
+  std::uint64_t series_steps = 0;     // BLA steps by a restart series
   std::uint64_t rebases = 0;
   std::uint64_t sensitive_pixels = 0;  // distance estimate below sensitive_distance_pixels (when looked for)
   std::uint64_t wide_pixels = 0;       // pixels re-iterated with a 106-bit mantissa
