@@ -93,6 +93,8 @@ T convert_real(double a) {
 }
 double sqrt_real(double x) { return std::sqrt(x); }
 FloatExp sqrt_real(const FloatExp& x) { return x.sqrt(); }
+double cbrt_real(double x) { return std::cbrt(x); }
+FloatExp cbrt_real(const FloatExp& x) { return x.cbrt(); }
 
 struct Mpfr {
   mpfr_t v;
@@ -198,8 +200,7 @@ bool too_small_for_double(const Complex<double>& z) {
 //   dz <- a dz + b dc + c dz^2   while |dz| <= quadratic_radius;
 // radius2 is the larger of the two squared, where the skip with c serves
 // (within the linear radius c dz^2 is a true term too small to matter).
-// The quadratic terms are kept for double tables of z^2 + c (c is 0 and
-// quadratic_radius 0 otherwise).
+// For powers above 2, c is 0 and quadratic_radius 0.
 template <class T>
 struct BlaEntry {
   Complex<T> a, b, c;
@@ -230,20 +231,23 @@ T magnitude(const Complex<T>& a) {
 // at most epsilon of its linear terms, as each step of a linear skip may.
 // And dz after x, at most |a_x| t + |c_x| t^2 + |b_x| dc_max, stays
 // within y's quadratic radius.
-double quadratic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
-                              double dc_max) {
-  const double ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), cy = magnitude(y.c);
-  const double a = magnitude(out.a), b = magnitude(out.b);
-  const double slack = y.quadratic_radius - bx * dc_max;
-  if (!(slack > 0.0)) return 0.0;
-  double radius = std::min(x.quadratic_radius, 2.0 * slack / (ax + std::sqrt(ax * ax + 4.0 * cx * slack)));
-  if (cy == 0.0) return radius;
-  const double quarter = bla_epsilon / 4.0 * a;
-  if (2.0 * cy * ax * bx * dc_max > quarter || cy * bx * bx * dc_max > bla_epsilon / 2.0 * b) return 0.0;
-  if (cx > 0.0) {
-    radius = std::min(radius, std::sqrt(quarter / (2.0 * cy * ax * cx)));
-    radius = std::min(radius, std::cbrt(quarter / (cy * cx * cx)));
-    if (bx > 0.0 && dc_max > 0.0) radius = std::min(radius, quarter / (2.0 * cy * bx * cx * dc_max));
+template <class T>
+T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const BlaEntry<T>& out, const T& dc_max) {
+  const T zero(0.0);
+  const T ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), cy = magnitude(y.c);
+  const T a = magnitude(out.a), b = magnitude(out.b);
+  const T slack = y.quadratic_radius - bx * dc_max;
+  if (!(slack > zero)) return zero;
+  T radius = x.quadratic_radius;
+  const T reach = ax + sqrt_real(ax * ax + T(4.0) * cx * slack);  // t with a_x t + c_x t^2 = slack
+  if (reach > zero) radius = std::min(radius, T(2.0) * slack / reach);
+  if (!(cy > zero)) return radius;
+  const T quarter = T(bla_epsilon / 4.0) * a;
+  if (T(2.0) * cy * ax * bx * dc_max > quarter || cy * bx * bx * dc_max > T(bla_epsilon / 2.0) * b) return zero;
+  if (cx > zero) {
+    if (ax > zero) radius = std::min(radius, sqrt_real(quarter / (T(2.0) * cy * ax * cx)));
+    radius = std::min(radius, cbrt_real(quarter / (cy * cx * cx)));
+    if (bx > zero && dc_max > zero) radius = std::min(radius, quarter / (T(2.0) * cy * bx * cx * dc_max));
   }
   return radius;
 }
@@ -260,12 +264,9 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   T radius_y_limit = T(0.0);
   if (slack > T(0.0)) radius_y_limit = ax > T(0.0) ? slack / ax : x.radius;
   out.radius = std::min(x.radius, radius_y_limit);
-  T largest = out.radius;
-  if constexpr (std::is_same_v<T, double>) {
-    out.c = y.a * x.c + y.c * (x.a * x.a);
-    out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
-    largest = std::max(largest, out.quadratic_radius);
-  }
+  out.c = y.a * x.c + y.c * (x.a * x.a);
+  out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
+  const T largest = std::max(out.radius, out.quadratic_radius);
   out.radius2 = largest * largest;
   return out;
 }
@@ -288,11 +289,9 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
   e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
   e.radius2 = e.radius * e.radius;
-  if constexpr (std::is_same_v<T, double>) {
-    if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
-      e.c = {1.0, 0.0};
-      e.quadratic_radius = std::max(0.0, escape_room);
-    }
+  if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
+    e.c = {T(1.0), T(0.0)};
+    e.quadratic_radius = T(std::max(0.0, escape_room));
   }
   return e;
 }
@@ -698,7 +697,7 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     // The longest valid skip from m: levels nest, so stop at the first that fails.
     const BlaEntry<Table>* best = nullptr;
     const RestartSeries* series = nullptr;
-    bool beyond_linear = false;  // best is valid only with its dz^2 term
+    bool beyond_linear = false;  // best is valid only with its dz^2 term (else that is dropped)
     std::size_t skip = 1;
     if (ctx.params.use_bla && st.m > 0 && (st.m & 1) == 0 && !bla.first.empty()) {
       const std::uint32_t begin = bla.first[st.m], end = bla.first[st.m + 1];
@@ -709,8 +708,7 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         best = &entry;
         skip = level_skip;
       }
-      if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>)
-        beyond_linear = best != nullptr && !(dz_norm < best->radius * best->radius);
+      beyond_linear = best != nullptr && !(dz_norm < convert_real<T>(best->radius * best->radius));
     } else if (st.m == 1 && ctx.restarts != nullptr) {
       const auto* restart = ctx.restarts->find(binary_exponent(dz_norm));
       if (restart != nullptr) {
@@ -732,10 +730,14 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     } else if (best != nullptr) {
       if constexpr (std::is_same_v<T, Table>) {
         next = best->a * dz + best->b * dc_bla;
-        if constexpr (std::is_same_v<T, double>) next = next + best->c * (dz * dz);
-      } else {  // doubles over an extended table: b dc may be out of double's range
-        const Complex<FloatExp> bdc = best->b * dc_ext;
-        next = convert<T>(best->a) * dz + to_double(bdc);
+        if (beyond_linear) next = next + (best->c * dz) * dz;  // c dz first: dz^2 may underflow
+      } else {  // doubles over an extended table: b dc and c dz^2 may be out of double's range
+        Complex<FloatExp> rest = best->b * dc_ext;
+        if (beyond_linear) {
+          const Complex<FloatExp> dz_ext = to_extended(dz);
+          rest = rest + (best->c * dz_ext) * dz_ext;
+        }
+        next = convert<T>(best->a) * dz + to_double(rest);
       }
     } else {
       Complex<T> zm;
@@ -762,9 +764,11 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     dz = next;
     if (ctx.want_derivative && series == nullptr) {
       if (best != nullptr) {
-        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2) / d dz
-        if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>)
-          slope = to_extended(best->a + (best->c + best->c) * previous_dz);
+        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2) / d dz = a + 2 c dz
+        if (beyond_linear) {
+          const Complex<FloatExp> c = to_extended(best->c);
+          slope = slope + (c + c) * to_extended(previous_dz);
+        }
         st.derivative = slope * st.derivative + to_extended(best->b);
       } else {
         // z in T: in FloatExp, z near 0 can be below double's range while
@@ -1079,10 +1083,11 @@ std::vector<double> kernel_reference(const Reference& ref, const BlaTable<double
 }
 
 // An extended view's table for its pixels' double phase (|dz| above
-// 2^-880): a and b s in doubles, so that a BLA step is a dz + (b s)(dc / s)
-// with dc / s the pixel's offset in pixels (dc itself is below double's
-// range). An entry whose a or b s is out of double's range is never valid
-// there (its radius is far below 2^-880); its radius is set to 0.
+// 2^-880): a, b s and c in doubles, so that a BLA step is
+// a dz + (b s)(dc / s) + c dz^2 with dc / s the pixel's offset in pixels (dc
+// itself is below double's range). An entry whose a, b s or c is out of
+// double's range is never valid there (its radii are far below 2^-880);
+// its radii are set to 0.
 BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const FloatExp& scale) {
   BlaTable<double> out;
   out.first = table.first;
@@ -1092,10 +1097,13 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
     BlaEntry<double>& entry = out.entries[e];
     entry.a = to_double(in.a);
     entry.b = to_double(Complex<FloatExp>{in.b.re * scale, in.b.im * scale});
+    entry.c = to_double(in.c);
     const bool finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) && std::isfinite(entry.b.re) &&
-                        std::isfinite(entry.b.im);
+                        std::isfinite(entry.b.im) && std::isfinite(entry.c.re) && std::isfinite(entry.c.im);
     entry.radius = finite ? in.radius.to_double() : 0.0;
-    entry.radius2 = entry.radius * entry.radius;
+    entry.quadratic_radius = finite ? in.quadratic_radius.to_double() : 0.0;
+    const double largest = std::max(entry.radius, entry.quadratic_radius);
+    entry.radius2 = largest * largest;
   }
   return out;
 }

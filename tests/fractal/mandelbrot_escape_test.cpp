@@ -309,7 +309,8 @@ TEST(MandelbrotEscape, ExtendedKernelPathAgreesWithScalarFloatExp) {
   // Past 1e300 dz starts below double's range: the path through the scalar
   // FloatExp loop, the double kernel and the double BLA loop over the table
   // scaled by the pixel spacing gives the counts of the scalar loop that
-  // keeps the FloatExp table throughout, for one thread or two.
+  // keeps the FloatExp table throughout, for one thread or two; both take
+  // skips with the dz^2 term, and agree with perturbation without BLA.
   const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/4e533.txt");
   ASSERT_TRUE(location.ok());
   EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 24, 24, location->iterations);
@@ -322,8 +323,15 @@ TEST(MandelbrotEscape, ExtendedKernelPathAgreesWithScalarFloatExp) {
   ASSERT_TRUE(kernel.ok() && kernel_two_threads.ok() && scalar.ok());
   EXPECT_EQ(kernel->stats.method, Method::perturbation_extended);
   EXPECT_GT(kernel->stats.skipped, kernel->stats.iterations / 2);
+  EXPECT_GT(kernel->stats.quadratic_steps, 0u);
+  EXPECT_GT(scalar->stats.quadratic_steps, 0u);
   EXPECT_EQ(kernel->counts, kernel_two_threads->counts);
   EXPECT_EQ(kernel->counts, scalar->counts);
+  p.vector_perturbation = true;
+  p.use_bla = false;
+  auto plain = render_escape_time(p);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(kernel->counts, plain->counts);
 }
 
 TEST(MandelbrotEscape, CancelStopsTheRender) {

@@ -88,6 +88,13 @@ class FloatExp {
     return normalized(m, (exponent_ - (odd ? 1 : 0)) / 2);
   }
 
+  // Cube root of a non-negative value.
+  [[nodiscard]] FloatExp cbrt() const {
+    if (is_zero()) return *this;
+    const std::int64_t rest = ((exponent_ % 3) + 3) % 3;  // exponent_ - rest is a multiple of 3
+    return normalized(std::cbrt(std::ldexp(mantissa_, static_cast<int>(rest))), (exponent_ - rest) / 3);
+  }
+
   // Ordering of values (exact; zero below every positive value).
   friend bool operator<(const FloatExp& a, const FloatExp& b) {
     const bool a_negative = a.mantissa_ < 0, b_negative = b.mantissa_ < 0;
