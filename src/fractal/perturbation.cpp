@@ -1066,7 +1066,7 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
 // the plain steps, between the last skip and the escape), the kernel steps
 // several pixels at once. One plain step: a scalar plain step costs several
 // times a kernel one (at 5e113 runs of 16 took 3.5 s of CPU, runs of 1 2.9).
-constexpr std::size_t vector_exit_level = 3;  // skips of 16
+constexpr std::size_t vector_exit_level = 4;  // skips of 32
 constexpr std::uint32_t scalar_plain_run = 1;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
