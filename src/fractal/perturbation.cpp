@@ -927,7 +927,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
     const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
-    Counters& counters = tile_counters[t];
+    Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
     for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
         PixelState st;
@@ -949,6 +949,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         }
       }
     }
+    tile_counters[t] = counters;
     progress.tile_done();
   });
   if (progress.cancelled()) return make_error("interrupted");
@@ -1209,7 +1210,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         ++count;
       }
     }
-    Counters& counters = tile_counters[t];
+    Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
     counters.skipped += count * (start.m - (mandelbrot ? 1 : 0));
     counters.bla_steps += count * start.steps;
     std::size_t scalar_count = 0, batch_count = 0, extended_count = 0;
@@ -1331,6 +1332,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         field.smooth[i] = static_cast<float>(smooth_count(counts[k], zr[k], zi[k], cr, ci, 2));
       }
     }
+    tile_counters[t] = counters;
     progress.tile_done();
   });
   if (progress.cancelled()) return make_error("interrupted");
