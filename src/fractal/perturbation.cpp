@@ -8,12 +8,12 @@
 //    dz never loses its precision to a large Z and short references suffice;
 //  - bilinear approximation (BLA): where dz is small enough, 2^k iterations
 //    are one step dz <- A dz + B dc, with A, B and a validity radius merged
-//    in a binary table over the reference; for z^2 + c in doubles also
+//    in a binary table over the reference; for z^2 + c also
 //    dz <- A dz + B dc + C dz^2, valid for much larger dz (about 2^-23 |Z|
 //    instead of 2^-45 |Z|);
-//  - after a rebase, a Taylor series of the orbit in dz from index 1 (one
-//    per binary order of |dz|, with a bound on the terms it leaves out)
-//    that skips the first thousands of iterations in one step;
+//  - after a rebase, in double views of z^2 + c, a Taylor series of the
+//    orbit in dz from index 1 (one per binary order of |dz|, with a bound on
+//    the terms it leaves out) that skips thousands of iterations in one step;
 //  - FloatExp (extended exponent) while dz is below double's range (zoom
 //    past 1e290), switching to doubles once dz has grown;
 //  - for views with wide precision, the pixels whose distance estimate is
@@ -1086,9 +1086,10 @@ std::vector<double> kernel_reference(const Reference& ref, const BlaTable<double
 // An extended view's table for its pixels' double phase (|dz| above
 // 2^-880): a, b s and c in doubles, so that a BLA step is
 // a dz + (b s)(dc / s) + c dz^2 with dc / s the pixel's offset in pixels (dc
-// itself is below double's range). An entry whose a, b s or c is out of
-// double's range is never valid there (its radii are far below 2^-880);
-// its radii are set to 0.
+// itself is below double's range). An entry whose a or b s is out of
+// double's range is never valid there (its radii are far below 2^-880):
+// its radii are set to 0; one whose c is (valid only for |dz| far below
+// 1) keeps its linear step.
 BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const FloatExp& scale) {
   BlaTable<double> out;
   out.first = table.first;
@@ -1099,9 +1100,11 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
     entry.a = to_double(in.a);
     entry.b = to_double(Complex<FloatExp>{in.b.re * scale, in.b.im * scale});
     entry.c = to_double(in.c);
-    const bool finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) && std::isfinite(entry.b.re) &&
-                        std::isfinite(entry.b.im) && std::isfinite(entry.c.re) && std::isfinite(entry.c.im);
-    entry.radius = finite ? in.radius.to_double() : 0.0;
+    const bool linear_finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) &&
+                               std::isfinite(entry.b.re) && std::isfinite(entry.b.im);
+    const bool finite = linear_finite && std::isfinite(entry.c.re) && std::isfinite(entry.c.im);
+    if (!finite) entry.c = {};
+    entry.radius = linear_finite ? in.radius.to_double() : 0.0;
     entry.quadratic_radius = finite ? in.quadratic_radius.to_double() : 0.0;
     const double largest = std::max(entry.radius, entry.quadratic_radius);
     entry.radius2 = largest * largest;
