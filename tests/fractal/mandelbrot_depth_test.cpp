@@ -141,6 +141,8 @@ DepthCase shared_case(const std::string& file) {
 TEST(MandelbrotDepth, Location1e14) { check_against_brute_force(shared_case("1e14.txt")); }
 TEST(MandelbrotDepth, Location5e113) { check_against_brute_force(shared_case("5e113.txt")); }
 TEST(MandelbrotDepth, LocationFlake) { check_against_brute_force(shared_case("flake.txt")); }
+TEST(MandelbrotDepth, Location1e50) { check_against_brute_force(shared_case("1e50.txt")); }
+TEST(MandelbrotDepth, Location4e533) { check_against_brute_force(shared_case("4e533.txt")); }
 
 // Our own views, centred on the 1e1086 location's point (deep structure at
 // every scale) at shallower zooms.
@@ -182,12 +184,11 @@ TEST(MandelbrotDepth, WidePrecisionGivesTheSensitivePixelsCount) {
   EXPECT_EQ(one_thread->counts, automatic->counts);
 }
 
-// The heavy locations: hundreds of thousands of iterations at up to 3700
-// bits per pixel in the brute force, minutes in all. Disabled in the default
+// The heaviest locations: 600,000 and 1,200,000 iterations at up to 3700
+// bits per pixel in the brute force, and a wide-precision pass at 5e227:
+// 4.7 minutes on 2 cores in the sanitizer build. Disabled in the default
 // run; the ctest fractal_mandelbrot_depth_slow (label "slow", configured with
 // -DGLINT_SLOW_TESTS=ON) runs them.
-TEST(MandelbrotDepthSlow, DISABLED_Location1e50) { check_against_brute_force(shared_case("1e50.txt")); }
-TEST(MandelbrotDepthSlow, DISABLED_Location4e533) { check_against_brute_force(shared_case("4e533.txt")); }
 TEST(MandelbrotDepthSlow, DISABLED_Location5e227) { check_against_brute_force(shared_case("5e227.txt")); }
 TEST(MandelbrotDepthSlow, DISABLED_Location1e1086) { check_against_brute_force(shared_case("1e1086.txt")); }
 
