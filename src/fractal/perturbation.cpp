@@ -165,11 +165,11 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
     }
     if ((n & 4095) == 0 && control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed))
       return make_error("interrupted");
-    if (params.power == 2) {
-      mpfr_sqr(t1.v, zr.v, MPFR_RNDN);
-      mpfr_sqr(t2.v, zi.v, MPFR_RNDN);
+    if (params.power == 2) {  // two products, not three: x^2 - y^2 = (x + y)(x - y)
+      mpfr_add(t1.v, zr.v, zi.v, MPFR_RNDN);
+      mpfr_sub(t2.v, zr.v, zi.v, MPFR_RNDN);
       mpfr_mul(t3.v, zr.v, zi.v, MPFR_RNDN);
-      mpfr_sub(zr.v, t1.v, t2.v, MPFR_RNDN);
+      mpfr_mul(zr.v, t1.v, t2.v, MPFR_RNDN);
       mpfr_add(zr.v, zr.v, cr.v, MPFR_RNDN);
       mpfr_mul_2ui(zi.v, t3.v, 1, MPFR_RNDN);
       mpfr_add(zi.v, zi.v, ci.v, MPFR_RNDN);
@@ -321,9 +321,15 @@ BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T&
   auto at = [&](std::size_t k, std::size_t j) -> BlaEntry<T>& {
     return table.entries[table.first[j * (std::size_t{2} << k)] + k];
   };
-  for (std::size_t j = 0; j < size[0]; ++j) at(0, j) = merge(single(2 * j), single(2 * j + 1), dc_max);
-  for (std::size_t k = 1; k < size.size(); ++k)
-    for (std::size_t j = 0; j < size[k]; ++j) at(k, j) = merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+  // A level's merges are independent of each other: chunks of them run in parallel.
+  constexpr std::size_t chunk = 4096;
+  for (std::size_t k = 0; k < size.size(); ++k) {
+    parallel_for((size[k] + chunk - 1) / chunk, params.threads, [&](std::size_t c) {
+      for (std::size_t j = c * chunk; j < std::min(size[k], (c + 1) * chunk); ++j)
+        at(k, j) = k == 0 ? merge(single(2 * j), single(2 * j + 1), dc_max)
+                          : merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+    });
+  }
   return table;
 }
 
