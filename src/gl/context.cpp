@@ -202,6 +202,7 @@ render::DrawState Context::draw_state() const {
   s.scissor_test = a.enable.scissor_test;
   s.scissor = a.scissor.box;
   s.depth_write = a.depth.mask;
+  s.color_write_mask = color_write_mask();
   s.blend.enabled = a.enable.blend;
   s.blend.source = to_blend(a.color.blend_source);
   s.blend.destination = to_blend(a.color.blend_destination);
@@ -371,13 +372,16 @@ void Context::clear(GLbitfield mask) {
   if ((mask & ~known) != 0) return set_error(GL_INVALID_VALUE);
   flush();
   if (render_mode != GL_RENDER) return;  // selection draws nothing, clears included (as Mesa)
-  const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0;
-  const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
+  // The write masks hold for clears too: a masked channel keeps its value,
+  // the depth buffer without glDepthMask is not cleared.
+  const std::uint32_t write = color_write_mask();
+  const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0 && write != 0;
+  const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0 && attributes.depth.mask;
   const glm::vec4 clear_color = glm::clamp(attributes.color.clear, glm::vec4(0), glm::vec4(1));
   const float clear_depth = float(std::clamp(attributes.depth.clear, 0.0, 1.0));
   const render::PixelBox box = drawable_box();
   const bool whole = box.x0 == 0 && box.y0 == 0 && box.x1 == framebuffer_.width() && box.y1 == framebuffer_.height();
-  if (color && depth && whole) {
+  if (color && depth && whole && write == 0xffffffffu) {
     clear_pending_ = true;
     pending_clear_color_ = clear_color;
     pending_clear_depth_ = clear_depth;
@@ -385,7 +389,10 @@ void Context::clear(GLbitfield mask) {
     settle_clear();
     const std::uint32_t packed = render::pack_rgba8(clear_color);
     for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
-      if (color) std::fill_n(framebuffer_.color_row(y) + box.x0, box.x1 - box.x0, packed);
+      if (color) {
+        std::uint32_t* row = framebuffer_.color_row(y);
+        for (int x = box.x0; x < box.x1; ++x) row[x] = (packed & write) | (row[x] & ~write);
+      }
       if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
     }
   }
@@ -466,6 +473,11 @@ void Context::set_raster_position(const glm::vec4& object) {
   if (render_mode == GL_SELECT) selection.note_hit(c.raster_position.z);  // as a point would be
 }
 
+std::uint32_t Context::color_write_mask() const {
+  const glm::bvec4& w = attributes.color.write;
+  return (w.r ? 0xffu : 0u) | (w.g ? 0xff00u : 0u) | (w.b ? 0xff0000u : 0u) | (w.a ? 0xff000000u : 0u);
+}
+
 render::PixelBox Context::drawable_box() const {
   const render::PixelBox whole{0, 0, framebuffer_.width(), framebuffer_.height()};
   return attributes.enable.scissor_test ? render::pixels_within(attributes.scissor.box, 1, whole) : whole;
@@ -483,6 +495,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const std::size_t alignment = std::size_t(client.unpack_alignment);
   const std::size_t row_bytes = ((std::size_t(width) + 7) / 8 + alignment - 1) / alignment * alignment;
   const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
+  const std::uint32_t write = color_write_mask();
   const float depth = c.raster_position.z;
   const bool depth_test = attributes.enable.depth_test;
   const render::PixelBox box = drawable_box();
@@ -497,7 +510,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
         float& stored = framebuffer_.depth_row(y)[x];
         if (depth_test && !(depth < stored)) continue;
         if (depth_test && attributes.depth.mask) stored = depth;
-        framebuffer_.color_row(y)[x] = color;
+        std::uint32_t& pixel = framebuffer_.color_row(y)[x];
+        pixel = (color & write) | (pixel & ~write);
       }
     }
   }

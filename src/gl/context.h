@@ -91,6 +91,7 @@ struct DepthState {  // GL_DEPTH_BUFFER_BIT
 
 struct ColorBufferState {  // GL_COLOR_BUFFER_BIT
   glm::vec4 clear{0, 0, 0, 0};
+  glm::bvec4 write{true, true, true, true};  // glColorMask
   GLenum blend_source = GL_ONE, blend_destination = GL_ZERO;
 };
 
@@ -323,6 +324,8 @@ class Context {
   // The pixels glClear and glBitmap may write: the framebuffer, or with
   // GL_SCISSOR_TEST the scissor box within it.
   [[nodiscard]] render::PixelBox drawable_box() const;
+  // glColorMask as the bits of a packed RGBA8 pixel that may be written.
+  [[nodiscard]] std::uint32_t color_write_mask() const;
   void hand_clear_to(render::DrawState& state);
 
   render::Framebuffer framebuffer_;

@@ -180,6 +180,10 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_DEPTH_CLEAR_VALUE: out.push_back(a.depth.clear); return true;
     case GL_DEPTH_FUNC: out.push_back(a.depth.func); return true;
     case GL_DEPTH_WRITEMASK: out.push_back(a.depth.mask ? 1 : 0); return true;
+    case GL_COLOR_WRITEMASK:
+      out = {a.color.write.r ? 1.0 : 0.0, a.color.write.g ? 1.0 : 0.0, a.color.write.b ? 1.0 : 0.0,
+             a.color.write.a ? 1.0 : 0.0};
+      return true;
     case GL_SHADE_MODEL: out.push_back(a.lighting.shade_model); return true;
     case GL_CULL_FACE_MODE: out.push_back(a.polygon.cull_face); return true;
     case GL_FRONT_FACE: out.push_back(a.polygon.front_face); return true;
@@ -389,6 +393,13 @@ void glDepthMask(GLboolean flag) {
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
   ctx->attributes.depth.mask = flag != GL_FALSE;
+}
+void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glColorMask(red, green, blue, alpha));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  ctx->touch();
+  ctx->attributes.color.write = {red != GL_FALSE, green != GL_FALSE, blue != GL_FALSE, alpha != GL_FALSE};
 }
 void glBlendFunc(GLenum sfactor, GLenum dfactor) {
   GLINT_CONTEXT(ctx);

@@ -510,7 +510,13 @@ class Rasterizer {
     if (state_.depth_test && !(depth < stored)) return;
     if (state_.depth_test && state_.depth_write) stored = depth;
     std::uint32_t& pixel = fb_.color_row(y)[x];
-    pixel = pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(pixel)) : color);
+    store(pixel, pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(pixel)) : color));
+  }
+
+  // Writes a packed pixel, keeping the bits glColorMask protects.
+  void store(std::uint32_t& pixel, std::uint32_t value) const {
+    const std::uint32_t write = state_.color_write_mask;
+    pixel = write == 0xffffffffu ? value : (value & write) | (pixel & ~write);
   }
 
   glm::vec4 blend(const glm::vec4& source, const glm::vec4& destination) const {
@@ -576,7 +582,7 @@ class Rasterizer {
       if (!(f.depth < stored)) return;
       if (state_.depth_write) stored = f.depth;
     }
-    fb_.color_row(f.y)[f.x] = f.color;
+    store(fb_.color_row(f.y)[f.x], f.color);
   }
 
   void triangle(const TriangleSetup& t) {
@@ -699,6 +705,7 @@ class Rasterizer {
         span.light_count = int(side.lights.size());
         span.depth_test = state_.depth_test;
         span.depth_write = state_.depth_write;
+        span.color_write_mask = state_.color_write_mask;
         span.depth_row = depth_row;
         span.color_row = color_row;
         detail::shade_phong_span(span);
@@ -715,6 +722,7 @@ class Rasterizer {
         span.constant_q = t.q.fx == 0;
         span.depth_test = state_.depth_test;
         span.depth_write = state_.depth_write;
+        span.color_write_mask = state_.color_write_mask;
         span.depth_row = depth_row;
         span.color_row = color_row;
         if (simple_flat) {
@@ -737,15 +745,15 @@ class Rasterizer {
           if (state_.depth_write) depth_row[px] = depth;
         }
         if (simple_flat) {
-          color_row[px] = flat_packed;
+          store(color_row[px], flat_packed);
         } else if (simple_smooth) {
           const float inv_q = 1.0f / t.q.at(fx, fy);
           const Plane* c = planes + layout_.color;
-          color_row[px] = pack_rgba8({c[0].at(fx, fy) * inv_q, c[1].at(fx, fy) * inv_q, c[2].at(fx, fy) * inv_q,
-                                      c[3].at(fx, fy) * inv_q});
+          store(color_row[px], pack_rgba8({c[0].at(fx, fy) * inv_q, c[1].at(fx, fy) * inv_q,
+                                           c[2].at(fx, fy) * inv_q, c[3].at(fx, fy) * inv_q}));
         } else {
           const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
-          color_row[px] = pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(color_row[px])) : color);
+          store(color_row[px], pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(color_row[px])) : color));
         }
       }
     }

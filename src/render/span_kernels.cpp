@@ -22,6 +22,19 @@ HWY_INLINE V Evaluate(DF d, const SpanPlane& p, V x) {
   return hn::Add(hn::Set(d, p.base), hn::Mul(hn::Set(d, p.fx), x));
 }
 
+// Stores the packed pixels of the lanes in mask; bits glColorMask protects
+// keep the framebuffer's (read only then, and only in those lanes).
+template <class S>
+HWY_INLINE void StoreColor(const S& s, hn::Vec<DU> packed, hn::Mask<DF> mask, int px) {
+  const DU du;
+  const auto lanes = hn::RebindMask(du, mask);
+  if (s.color_write_mask != 0xffffffffu) {
+    const auto write = hn::Set(du, s.color_write_mask);
+    packed = hn::Or(hn::And(packed, write), hn::AndNot(write, hn::MaskedLoad(lanes, du, s.color_row + px)));
+  }
+  hn::BlendedStore(packed, lanes, du, s.color_row + px);
+}
+
 // to_unorm8: clamp to [0, 1], then truncate value * 255 + 0.5.
 template <class V>
 HWY_INLINE hn::Vec<DU> ToUnorm8(DF d, V v) {
@@ -79,16 +92,14 @@ void ShadeSmoothSpan(const Span& s) {
       const auto channel = ToUnorm8(d, hn::Mul(Evaluate(d, s.color[c], x), inv_q));
       packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
     }
-    hn::BlendedStore(packed, hn::RebindMask(du, mask), du, s.color_row + px);
+    StoreColor(s, packed, mask, px);
   });
 }
 
 void ShadeFlatSpan(const Span& s) {
   const DU du;
   const auto color = hn::Set(du, s.flat_color);
-  ForEachVisible(s, [&](hn::Vec<DF>, hn::Mask<DF> mask, int px) {
-    hn::BlendedStore(color, hn::RebindMask(du, mask), du, s.color_row + px);
-  });
+  ForEachVisible(s, [&](hn::Vec<DF>, hn::Mask<DF> mask, int px) { StoreColor(s, color, mask, px); });
 }
 
 // log2 of x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), and
@@ -213,7 +224,7 @@ void ShadePhongSpan(const PhongSpan& s) {
     auto packed = hn::Or(ToUnorm8(d, r), hn::Set(du, alpha));
     packed = hn::Or(packed, hn::ShiftLeft<8>(ToUnorm8(d, g)));
     packed = hn::Or(packed, hn::ShiftLeft<16>(ToUnorm8(d, b)));
-    hn::BlendedStore(packed, hn::RebindMask(du, mask), du, s.color_row + px);
+    StoreColor(s, packed, mask, px);
   });
 }
 

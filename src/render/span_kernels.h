@@ -23,6 +23,7 @@ struct Span {
   SpanPlane color[4];        // RGBA planes times q (smooth spans)
   std::uint32_t flat_color;  // packed RGBA8 (flat spans)
   bool depth_test = true, depth_write = true;
+  std::uint32_t color_write_mask = 0xffffffffu;  // the bits of a packed pixel written (glColorMask)
   float* depth_row = nullptr;
   std::uint32_t* color_row = nullptr;
 };
@@ -55,6 +56,7 @@ struct PhongSpan {
   const PhongLight* lights = nullptr;
   int light_count = 0;
   bool depth_test = true, depth_write = true;
+  std::uint32_t color_write_mask = 0xffffffffu;  // the bits of a packed pixel written (glColorMask)
   float* depth_row = nullptr;
   std::uint32_t* color_row = nullptr;
 };

@@ -498,6 +498,76 @@ TEST_F(GlState, ScissorBoxLimitsClearsAndDrawsAndIsSavedWithItsBit) {
   EXPECT_EQ(pixel(5, 3), 2);
 }
 
+TEST_F(GlState, ColorAndDepthMasksHoldForDrawingAndClearing) {
+  GLboolean write[4];
+  glGetBooleanv(GL_COLOR_WRITEMASK, write);
+  EXPECT_TRUE(write[0] && write[1] && write[2] && write[3]);
+  auto pixel = [](int x, int y) {
+    GLubyte rgb[3];
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return (rgb[0] > 128 ? 4 : 0) | (rgb[1] > 128 ? 2 : 0) | (rgb[2] > 128 ? 1 : 0);
+  };
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  // Red writes only, with the colour buffer state saved and restored.
+  glPushAttrib(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glGetBooleanv(GL_COLOR_WRITEMASK, write);
+  EXPECT_TRUE(write[0] && !write[1] && !write[2] && write[3]);
+  glColor3f(1.0f, 1.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 0.0f, 1.0f);  // the left half: red added to the blue
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(24, 0, 8, 32);
+  glClear(GL_COLOR_BUFFER_BIT);       // the right quarter: red set, blue kept
+  glDisable(GL_SCISSOR_TEST);
+  glPopAttrib();
+  glGetBooleanv(GL_COLOR_WRITEMASK, write);
+  EXPECT_TRUE(write[0] && write[1] && write[2] && write[3]);
+  EXPECT_EQ(pixel(4, 16), 5);
+  EXPECT_EQ(pixel(20, 16), 1);
+  EXPECT_EQ(pixel(28, 16), 5);
+  // A masked whole-window clear leaves the unmasked channels.
+  glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
+  glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  EXPECT_EQ(pixel(4, 16), 7);
+  EXPECT_EQ(pixel(20, 16), 3);
+  // Without depth writes neither drawing nor glClear changes the depth buffer.
+  glDepthMask(GL_FALSE);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // depth 1 everywhere
+  glDepthMask(GL_FALSE);
+  glColor3f(1.0f, 0.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);   // at depth 0.5, not stored
+  glClearDepth(0.0);
+  glClear(GL_DEPTH_BUFFER_BIT);        // not done
+  glDepthMask(GL_TRUE);
+  GLfloat depth = -1;
+  glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_FLOAT_EQ(depth, 1.0f);
+  EXPECT_EQ(pixel(5, 5), 4);
+  // Recorded in a display list like any state call.
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_TRUE, GL_FALSE);
+  glEndList();
+  glGetBooleanv(GL_COLOR_WRITEMASK, write);
+  EXPECT_TRUE(write[0]);
+  glCallList(list);
+  glGetBooleanv(GL_COLOR_WRITEMASK, write);
+  EXPECT_TRUE(!write[0] && !write[1] && write[2] && !write[3]);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearDepth(1.0);
+  glDisable(GL_DEPTH_TEST);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_TRUE(messages.empty());
+}
+
 TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

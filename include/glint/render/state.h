@@ -134,6 +134,9 @@ struct DrawState {
   Winding front_face = Winding::ccw;
   bool depth_test = true;
   bool depth_write = true;  // glDepthMask
+  // glColorMask: the bits of each packed RGBA8 pixel that drawing writes
+  // (0xff for red, 0xff00 green, 0xff0000 blue, 0xff000000 alpha).
+  std::uint32_t color_write_mask = 0xffffffffu;
   Blend blend;
   // glScissor with GL_SCISSOR_TEST: only pixels inside the box are drawn
   // (and cleared by clear_first); in output pixels, as the viewport.
