@@ -203,6 +203,9 @@ render::DrawState Context::draw_state() const {
   s.scissor = a.scissor.box;
   s.depth_write = a.depth.mask;
   s.color_write_mask = color_write_mask();
+  s.alpha_test = a.enable.alpha_test;
+  s.alpha_func = static_cast<render::CompareFunc>(a.color.alpha_func - GL_NEVER);
+  s.alpha_reference = float(a.color.alpha_reference);
   s.blend.enabled = a.enable.blend;
   s.blend.source = to_blend(a.color.blend_source);
   s.blend.destination = to_blend(a.color.blend_destination);
@@ -499,7 +502,11 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const float depth = c.raster_position.z;
   const bool depth_test = attributes.enable.depth_test;
   const render::PixelBox box = drawable_box();
-  if (bits != nullptr && render_mode != GL_SELECT) {  // selection makes no pixels
+  const bool alpha_passes = !attributes.enable.alpha_test ||
+                            render::compare(static_cast<render::CompareFunc>(attributes.color.alpha_func - GL_NEVER),
+                                            glm::clamp(c.raster_color.a, 0.0f, 1.0f),
+                                            float(attributes.color.alpha_reference));
+  if (bits != nullptr && render_mode != GL_SELECT && alpha_passes) {  // selection makes no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;
       if (y < box.y0 || y >= box.y1) continue;
@@ -588,6 +595,7 @@ void Context::pop_attrib() {
   if (m & GL_COLOR_BUFFER_BIT) {
     a.color = s.color;
     a.enable.blend = s.enable.blend;
+    a.enable.alpha_test = s.enable.alpha_test;
     a.enable.dither = s.enable.dither;
   }
   if (m & GL_VIEWPORT_BIT) a.viewport = s.viewport;

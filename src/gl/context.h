@@ -64,6 +64,7 @@ struct EnableState {  // GL_ENABLE_BIT
   bool blend = false;
   bool dither = true;
   bool scissor_test = false;
+  bool alpha_test = false;
   std::array<bool, geometry::map_target_count> map1{};
   std::array<bool, geometry::map_target_count> map2{};
 };
@@ -92,6 +93,8 @@ struct DepthState {  // GL_DEPTH_BUFFER_BIT
 struct ColorBufferState {  // GL_COLOR_BUFFER_BIT
   glm::vec4 clear{0, 0, 0, 0};
   glm::bvec4 write{true, true, true, true};  // glColorMask
+  GLenum alpha_func = GL_ALWAYS;             // glAlphaFunc
+  double alpha_reference = 0;
   GLenum blend_source = GL_ONE, blend_destination = GL_ZERO;
 };
 

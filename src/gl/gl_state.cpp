@@ -24,7 +24,6 @@ struct Unsupported {
 };
 constexpr Unsupported unsupported_caps[] = {
     {GL_FOG, "GL_FOG"},
-    {GL_ALPHA_TEST, "GL_ALPHA_TEST"},
     {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
     {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
     {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
@@ -85,6 +84,7 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_BLEND: return &e.blend;
     case GL_DITHER: return &e.dither;
     case GL_SCISSOR_TEST: return &e.scissor_test;
+    case GL_ALPHA_TEST: return &e.alpha_test;
     default: return nullptr;
   }
 }
@@ -180,6 +180,8 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_DEPTH_CLEAR_VALUE: out.push_back(a.depth.clear); return true;
     case GL_DEPTH_FUNC: out.push_back(a.depth.func); return true;
     case GL_DEPTH_WRITEMASK: out.push_back(a.depth.mask ? 1 : 0); return true;
+    case GL_ALPHA_TEST_FUNC: out.push_back(a.color.alpha_func); return true;
+    case GL_ALPHA_TEST_REF: out.push_back(a.color.alpha_reference); return true;
     case GL_COLOR_WRITEMASK:
       out = {a.color.write.r ? 1.0 : 0.0, a.color.write.g ? 1.0 : 0.0, a.color.write.b ? 1.0 : 0.0,
              a.color.write.a ? 1.0 : 0.0};
@@ -393,6 +395,15 @@ void glDepthMask(GLboolean flag) {
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
   ctx->attributes.depth.mask = flag != GL_FALSE;
+}
+void glAlphaFunc(GLenum func, GLclampf ref) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glAlphaFunc(func, ref));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (func < GL_NEVER || func > GL_ALWAYS) return ctx->set_error(GL_INVALID_ENUM);
+  ctx->touch();
+  ctx->attributes.color.alpha_func = func;
+  ctx->attributes.color.alpha_reference = std::clamp(double(ref), 0.0, 1.0);
 }
 void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha) {
   GLINT_CONTEXT(ctx);

@@ -506,11 +506,17 @@ class Rasterizer {
   }
 
   void write(int x, int y, float depth, const glm::vec4& color) {
+    if (!alpha_passes(color.a)) return;
     float& stored = fb_.depth_row(y)[x];
     if (state_.depth_test && !(depth < stored)) return;
     if (state_.depth_test && state_.depth_write) stored = depth;
     std::uint32_t& pixel = fb_.color_row(y)[x];
     store(pixel, pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(pixel)) : color));
+  }
+
+  // The alpha test; a fragment that fails it changes neither buffer.
+  bool alpha_passes(float alpha) const {
+    return !state_.alpha_test || compare(state_.alpha_func, alpha, state_.alpha_reference);
   }
 
   // Writes a packed pixel, keeping the bits glColorMask protects.
@@ -590,7 +596,7 @@ class Rasterizer {
     const int py0 = std::max(t.y0, y_begin_), py1 = std::min(t.y1, y_end_ - 1);
     if (px0 > px1 || py0 > py1) return;
     const Plane* planes = planes_ + t.first_attribute;
-    const bool plain = state_.texture == nullptr && !state_.blend.enabled;
+    const bool plain = state_.texture == nullptr && !state_.blend.enabled && !state_.alpha_test;
     const bool simple_flat = layout_.flat >= 0 && plain;
     const bool simple_smooth = plain && layout_.color >= 0;
     const std::uint32_t flat_packed = simple_flat ? pack_rgba8(flat_color(planes)) : 0;
@@ -684,6 +690,7 @@ class Rasterizer {
         // Every run, however short, so that each pixel takes the kernel's arithmetic.
         const bool back = t.back_facing && phong_.two_sided;
         const PhongSide& side = back ? phong_.back : phong_.front;
+        if (!alpha_passes(float(side.alpha) / 255.0f)) continue;  // one alpha for the whole run
         detail::PhongSpan span;
         span.x_first = px0 + first;
         span.count = last - first + 1;
@@ -740,10 +747,15 @@ class Rasterizer {
       for (int px = px0 + first; px <= px0 + last; ++px) {
         const float fx = float(px);
         const float depth = t.z.at(fx, fy);
-        if (state_.depth_test) {
-          if (!(depth < depth_row[px])) continue;
-          if (state_.depth_write) depth_row[px] = depth;
+        if (state_.depth_test && !(depth < depth_row[px])) continue;
+        if (!simple_flat && !simple_smooth) {  // the alpha test comes before the depth write
+          const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
+          if (!alpha_passes(color.a)) continue;
+          if (state_.depth_test && state_.depth_write) depth_row[px] = depth;
+          store(color_row[px], pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(color_row[px])) : color));
+          continue;
         }
+        if (state_.depth_test && state_.depth_write) depth_row[px] = depth;
         if (simple_flat) {
           store(color_row[px], flat_packed);
         } else if (simple_smooth) {
@@ -751,9 +763,6 @@ class Rasterizer {
           const Plane* c = planes + layout_.color;
           store(color_row[px], pack_rgba8({c[0].at(fx, fy) * inv_q, c[1].at(fx, fy) * inv_q,
                                            c[2].at(fx, fy) * inv_q, c[3].at(fx, fy) * inv_q}));
-        } else {
-          const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
-          store(color_row[px], pack_rgba8(state_.blend.enabled ? blend(color, unpack_rgba8(color_row[px])) : color));
         }
       }
     }
@@ -1316,7 +1325,7 @@ void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigne
 
   const bool fill_only = state.polygon_front == PolygonMode::fill && state.polygon_back == PolygonMode::fill;
   // Small triangles of the plain flat and Gouraud cases are shaded at set-up (see add_triangle).
-  const bool shade_small = state.texture == nullptr && !state.blend.enabled &&
+  const bool shade_small = state.texture == nullptr && !state.blend.enabled && !state.alpha_test &&
                            (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 
   // Filled triangles are first filtered in SIMD (triangle_filter.h), which

@@ -568,6 +568,50 @@ TEST_F(GlState, ColorAndDepthMasksHoldForDrawingAndClearing) {
   EXPECT_TRUE(messages.empty());
 }
 
+TEST_F(GlState, AlphaTestDiscardsFragmentsAndIsSavedWithTheColourBits) {
+  GLint func = 0;
+  GLfloat reference = -1;
+  glGetIntegerv(GL_ALPHA_TEST_FUNC, &func);
+  glGetFloatv(GL_ALPHA_TEST_REF, &reference);
+  EXPECT_EQ(func, GL_ALWAYS);
+  EXPECT_EQ(reference, 0.0f);
+  glAlphaFunc(GL_ZERO, 0.5f);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glAlphaFunc(GL_GREATER, 1.5f);  // clamped to 1
+  glGetFloatv(GL_ALPHA_TEST_REF, &reference);
+  EXPECT_EQ(reference, 1.0f);
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glPushAttrib(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_ALPHA_TEST);
+  glAlphaFunc(GL_GREATER, 0.5f);
+  glColor4f(1.0f, 0.0f, 0.0f, 0.4f);
+  glRectf(-1.0f, -1.0f, 0.0f, 1.0f);  // fails: neither colour nor depth written
+  glColor4f(0.0f, 1.0f, 0.0f, 0.6f);
+  glRectf(0.0f, -1.0f, 1.0f, 1.0f);   // passes
+  glPopAttrib();
+  EXPECT_EQ(glIsEnabled(GL_ALPHA_TEST), GLboolean(GL_FALSE));
+  glGetIntegerv(GL_ALPHA_TEST_FUNC, &func);
+  EXPECT_EQ(func, GL_GREATER);  // as set before the push
+  auto pixel = [](int x, int y) {
+    GLubyte rgb[3];
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return (rgb[0] > 128 ? 4 : 0) | (rgb[1] > 128 ? 2 : 0) | (rgb[2] > 128 ? 1 : 0);
+  };
+  EXPECT_EQ(pixel(8, 16), 1);
+  EXPECT_EQ(pixel(24, 16), 2);
+  GLfloat depth = -1;
+  glReadPixels(8, 16, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_FLOAT_EQ(depth, 1.0f);
+  glReadPixels(24, 16, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_FLOAT_EQ(depth, 0.5f);
+  glAlphaFunc(GL_ALWAYS, 0.0f);
+  glDisable(GL_DEPTH_TEST);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_TRUE(messages.empty());  // implemented: no "not implemented" line
+}
+
 TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

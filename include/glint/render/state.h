@@ -75,6 +75,24 @@ enum class ColorMaterialMode { emission, ambient, diffuse, specular, ambient_and
 
 // glPolygonMode.
 enum class PolygonMode { point, line, fill };
+
+// A comparison of the fragment's value with a reference (GL_NEVER ..
+// GL_ALWAYS, in GL's order).
+enum class CompareFunc { never, less, equal, less_or_equal, greater, not_equal, greater_or_equal, always };
+
+inline bool compare(CompareFunc func, float value, float reference) {
+  switch (func) {
+    case CompareFunc::never: return false;
+    case CompareFunc::less: return value < reference;
+    case CompareFunc::equal: return value == reference;
+    case CompareFunc::less_or_equal: return value <= reference;
+    case CompareFunc::greater: return value > reference;
+    case CompareFunc::not_equal: return value != reference;
+    case CompareFunc::greater_or_equal: return value >= reference;
+    case CompareFunc::always: return true;
+  }
+  return true;
+}
 enum class Winding { ccw, cw };
 
 // glBlendFunc's factors.
@@ -137,6 +155,11 @@ struct DrawState {
   // glColorMask: the bits of each packed RGBA8 pixel that drawing writes
   // (0xff for red, 0xff00 green, 0xff0000 blue, 0xff000000 alpha).
   std::uint32_t color_write_mask = 0xffffffffu;
+  // The alpha test (glAlphaFunc): a fragment is drawn only where its alpha,
+  // before blending, compares with alpha_reference as alpha_func says.
+  bool alpha_test = false;
+  CompareFunc alpha_func = CompareFunc::always;
+  float alpha_reference = 0;
   Blend blend;
   // glScissor with GL_SCISSOR_TEST: only pixels inside the box are drawn
   // (and cleared by clear_first); in output pixels, as the viewport.
