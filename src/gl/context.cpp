@@ -204,6 +204,9 @@ render::DrawState Context::draw_state() const {
   s.depth_write = a.depth.mask;
   s.color_write_mask = color_write_mask();
   s.alpha_test = a.enable.alpha_test;
+  s.polygon_offset_fill = a.enable.polygon_offset_fill;
+  s.offset_factor = float(a.polygon.offset_factor);
+  s.offset_units = float(a.polygon.offset_units);
   s.alpha_func = static_cast<render::CompareFunc>(a.color.alpha_func - GL_NEVER);
   s.alpha_reference = float(a.color.alpha_reference);
   s.blend.enabled = a.enable.blend;
@@ -587,6 +590,7 @@ void Context::pop_attrib() {
   if (m & GL_POLYGON_BIT) {
     a.polygon = s.polygon;
     a.enable.cull_face = s.enable.cull_face;
+    a.enable.polygon_offset_fill = s.enable.polygon_offset_fill;
   }
   if (m & GL_DEPTH_BUFFER_BIT) {
     a.depth = s.depth;

@@ -65,6 +65,7 @@ struct EnableState {  // GL_ENABLE_BIT
   bool dither = true;
   bool scissor_test = false;
   bool alpha_test = false;
+  bool polygon_offset_fill = false;
   std::array<bool, geometry::map_target_count> map1{};
   std::array<bool, geometry::map_target_count> map2{};
 };
@@ -82,6 +83,7 @@ struct PolygonState {  // GL_POLYGON_BIT
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
   GLenum mode_front = GL_FILL, mode_back = GL_FILL;
+  double offset_factor = 0, offset_units = 0;  // glPolygonOffset
 };
 
 struct DepthState {  // GL_DEPTH_BUFFER_BIT

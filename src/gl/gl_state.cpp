@@ -30,7 +30,6 @@ constexpr Unsupported unsupported_caps[] = {
     {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
     {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
     {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
-    {GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"},
     {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
     {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
     {GL_CLIP_PLANE0, "GL_CLIP_PLANE0"},
@@ -85,6 +84,7 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_DITHER: return &e.dither;
     case GL_SCISSOR_TEST: return &e.scissor_test;
     case GL_ALPHA_TEST: return &e.alpha_test;
+    case GL_POLYGON_OFFSET_FILL: return &e.polygon_offset_fill;
     default: return nullptr;
   }
 }
@@ -181,6 +181,8 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_DEPTH_FUNC: out.push_back(a.depth.func); return true;
     case GL_DEPTH_WRITEMASK: out.push_back(a.depth.mask ? 1 : 0); return true;
     case GL_ALPHA_TEST_FUNC: out.push_back(a.color.alpha_func); return true;
+    case GL_POLYGON_OFFSET_FACTOR: out.push_back(a.polygon.offset_factor); return true;
+    case GL_POLYGON_OFFSET_UNITS: out.push_back(a.polygon.offset_units); return true;
     case GL_ALPHA_TEST_REF: out.push_back(a.color.alpha_reference); return true;
     case GL_COLOR_WRITEMASK:
       out = {a.color.write.r ? 1.0 : 0.0, a.color.write.g ? 1.0 : 0.0, a.color.write.b ? 1.0 : 0.0,
@@ -395,6 +397,14 @@ void glDepthMask(GLboolean flag) {
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
   ctx->attributes.depth.mask = flag != GL_FALSE;
+}
+void glPolygonOffset(GLfloat factor, GLfloat units) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glPolygonOffset(factor, units));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  ctx->touch();
+  ctx->attributes.polygon.offset_factor = factor;
+  ctx->attributes.polygon.offset_units = units;
 }
 void glAlphaFunc(GLenum func, GLclampf ref) {
   GLINT_CONTEXT(ctx);

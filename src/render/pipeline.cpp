@@ -925,7 +925,7 @@ const glm::vec4& corner_color(const Corner& c, bool back_facing) {
 // Sets up one window-space triangle (any winding) and bins it, or its
 // fragments when it is small (shade_small); nothing if it covers no pixel centre.
 void add_triangle(ScreenWork& work, const Framebuffer& fb, const AttributeLayout& layout, bool shade_small,
-                  Corner a, Corner b, Corner c, bool back_facing, const glm::vec4& flat_color) {
+                  const DrawState& state, Corner a, Corner b, Corner c, bool back_facing, const glm::vec4& flat_color) {
   const Corner* v[3] = {&a, &b, &c};
   std::int64_t fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
@@ -1011,6 +1011,11 @@ void add_triangle(ScreenWork& work, const Framebuffer& fb, const AttributeLayout
     return p;
   };
   t.z = plane(v[0]->pos->z, v[1]->pos->z, v[2]->pos->z);
+  if (state.polygon_offset_fill) {
+    constexpr float depth_resolution = 0x1p-24f;
+    t.z.f0 += state.offset_factor * std::max(std::fabs(t.z.fx), std::fabs(t.z.fy)) +
+              state.offset_units * depth_resolution;
+  }
   const float q[3] = {v[0]->pos->w, v[1]->pos->w, v[2]->pos->w};
   t.q = plane(q[0], q[1], q[2]);
   if (small && shade_small && covered_count <= most_small_fragments) {
@@ -1335,7 +1340,7 @@ void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigne
   std::size_t listed_triangles = 0;
   for (const geometry::PrimitiveRange& range : ranges)
     if (range.type == Primitive::triangles) listed_triangles += range.count / 3;
-  const bool filter_triangles = fill_only && vertex_count < (std::size_t{1} << 27) &&
+  const bool filter_triangles = fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
                                 listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
   // It also shades the small Gouraud triangles add_triangle would shade at
   // set-up where every vertex has one colour for both faces and nothing is culled.
@@ -1489,8 +1494,8 @@ void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigne
           if (mode == PolygonMode::fill) {
             const glm::vec4& flat_color = front_facing ? flat_front : flat_back;
             for (std::size_t k = 1; k + 1 < count; ++k)
-              add_triangle(work, fb, layout, shade_small, window[0], window[k], window[k + 1], !front_facing,
-                           flat_color);
+              add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1],
+                           !front_facing, flat_color);
             return;
           }
           // Only lines and points carry their vertices (a ScreenPrimitive is 320 bytes).

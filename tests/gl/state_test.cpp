@@ -612,6 +612,40 @@ TEST_F(GlState, AlphaTestDiscardsFragmentsAndIsSavedWithTheColourBits) {
   EXPECT_TRUE(messages.empty());  // implemented: no "not implemented" line
 }
 
+TEST_F(GlState, PolygonOffsetMovesFilledPolygonsAndIsSavedWithThePolygonBits) {
+  auto red_at = [](int x, int y) {
+    GLubyte rgb[3];
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return rgb[0] > 128 && rgb[1] < 128;
+  };
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  glColor3f(1.0f, 0.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);  // the same depth: GL_LESS keeps the green
+  EXPECT_FALSE(red_at(16, 16));
+  glPushAttrib(GL_POLYGON_BIT);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(0.0f, -4.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);  // pulled forward by 4 units: drawn
+  GLfloat value = 0;
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &value);
+  EXPECT_EQ(value, -4.0f);
+  glPopAttrib();
+  EXPECT_TRUE(red_at(16, 16));
+  EXPECT_EQ(glIsEnabled(GL_POLYGON_OFFSET_FILL), GLboolean(GL_FALSE));
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &value);
+  EXPECT_EQ(value, 0.0f);
+  GLfloat depth = -1;
+  glReadPixels(16, 16, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_FLOAT_EQ(depth, 0.5f - 4.0f * 0x1p-24f);
+  glDisable(GL_DEPTH_TEST);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_TRUE(messages.empty());
+}
+
 TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

@@ -160,6 +160,11 @@ struct DrawState {
   bool alpha_test = false;
   CompareFunc alpha_func = CompareFunc::always;
   float alpha_reference = 0;
+  // glPolygonOffset for filled polygons (GL_POLYGON_OFFSET_FILL): their
+  // window depth moves by factor times its largest slope plus units times
+  // the depth buffer's resolution (2^-24, a 24-bit buffer's).
+  bool polygon_offset_fill = false;
+  float offset_factor = 0, offset_units = 0;
   Blend blend;
   // glScissor with GL_SCISSOR_TEST: only pixels inside the box are drawn
   // (and cleared by clear_first); in output pixels, as the viewport.
