@@ -205,6 +205,11 @@ template <class T>
 struct BlaEntry {
   Complex<T> a, b, c;
   T radius{}, quadratic_radius{}, radius2{};
+
+  void set_radius2() {
+    const T largest = std::max(radius, quadratic_radius);
+    radius2 = largest * largest;
+  }
 };
 
 // The entries are stored by where they start: those starting at reference
@@ -266,8 +271,7 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   out.radius = std::min(x.radius, radius_y_limit);
   out.c = y.a * x.c + y.c * (x.a * x.a);
   out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
-  const T largest = std::max(out.radius, out.quadratic_radius);
-  out.radius2 = largest * largest;
+  out.set_radius2();
   return out;
 }
 
@@ -288,11 +292,11 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   const T linear_limit = magnitude(z) * T(bla_epsilon / (d - 1));
   const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
   e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
-  e.radius2 = e.radius * e.radius;
   if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
     e.c = {T(1.0), T(0.0)};
     e.quadratic_radius = T(std::max(0.0, escape_room));
   }
+  e.set_radius2();
   return e;
 }
 
@@ -1112,8 +1116,7 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
     if (!finite) entry.c = {};
     entry.radius = linear_finite ? in.radius.to_double() : 0.0;
     entry.quadratic_radius = finite ? in.quadratic_radius.to_double() : 0.0;
-    const double largest = std::max(entry.radius, entry.quadratic_radius);
-    entry.radius2 = largest * largest;
+    entry.set_radius2();
   }
   return out;
 }

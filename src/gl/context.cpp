@@ -24,6 +24,9 @@ render::Face to_face(GLenum face) {
   return face == GL_FRONT ? render::Face::front : face == GL_BACK ? render::Face::back : render::Face::front_and_back;
 }
 
+// GL_NEVER .. GL_ALWAYS, in the same order.
+render::CompareFunc to_compare(GLenum func) { return static_cast<render::CompareFunc>(func - GL_NEVER); }
+
 render::BlendFactor to_blend(GLenum f) {
   switch (f) {
     case GL_ZERO: return render::BlendFactor::zero;
@@ -207,7 +210,7 @@ render::DrawState Context::draw_state() const {
   s.polygon_offset_fill = a.enable.polygon_offset_fill;
   s.offset_factor = float(a.polygon.offset_factor);
   s.offset_units = float(a.polygon.offset_units);
-  s.alpha_func = static_cast<render::CompareFunc>(a.color.alpha_func - GL_NEVER);
+  s.alpha_func = to_compare(a.color.alpha_func);
   s.alpha_reference = float(a.color.alpha_reference);
   s.blend.enabled = a.enable.blend;
   s.blend.source = to_blend(a.color.blend_source);
@@ -397,7 +400,7 @@ void Context::clear(GLbitfield mask) {
     for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
       if (color) {
         std::uint32_t* row = framebuffer_.color_row(y);
-        for (int x = box.x0; x < box.x1; ++x) row[x] = (packed & write) | (row[x] & ~write);
+        for (int x = box.x0; x < box.x1; ++x) row[x] = render::write_masked(row[x], packed, write);
       }
       if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
     }
@@ -506,7 +509,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const bool depth_test = attributes.enable.depth_test;
   const render::PixelBox box = drawable_box();
   const bool alpha_passes = !attributes.enable.alpha_test ||
-                            render::compare(static_cast<render::CompareFunc>(attributes.color.alpha_func - GL_NEVER),
+                            render::compare(to_compare(attributes.color.alpha_func),
                                             glm::clamp(c.raster_color.a, 0.0f, 1.0f),
                                             float(attributes.color.alpha_reference));
   if (bits != nullptr && render_mode != GL_SELECT && alpha_passes) {  // selection makes no pixels
@@ -521,7 +524,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
         if (depth_test && !(depth < stored)) continue;
         if (depth_test && attributes.depth.mask) stored = depth;
         std::uint32_t& pixel = framebuffer_.color_row(y)[x];
-        pixel = (color & write) | (pixel & ~write);
+        pixel = render::write_masked(pixel, color, write);
       }
     }
   }

@@ -522,7 +522,7 @@ class Rasterizer {
   // Writes a packed pixel, keeping the bits glColorMask protects.
   void store(std::uint32_t& pixel, std::uint32_t value) const {
     const std::uint32_t write = state_.color_write_mask;
-    pixel = write == 0xffffffffu ? value : (value & write) | (pixel & ~write);
+    pixel = write == 0xffffffffu ? value : write_masked(pixel, value, write);
   }
 
   glm::vec4 blend(const glm::vec4& source, const glm::vec4& destination) const {

@@ -65,6 +65,12 @@ inline std::uint32_t pack_rgba8(const glm::vec4& c) {
          std::uint32_t{to_unorm8(c.a)} << 24;
 }
 
+// A packed pixel after writing value with a glColorMask write mask: the
+// bits outside the mask keep pixel's.
+inline std::uint32_t write_masked(std::uint32_t pixel, std::uint32_t value, std::uint32_t mask) {
+  return (value & mask) | (pixel & ~mask);
+}
+
 inline glm::vec4 unpack_rgba8(std::uint32_t c) {
   return glm::vec4(float(c & 0xffu), float((c >> 8) & 0xffu), float((c >> 16) & 0xffu), float(c >> 24)) / 255.0f;
 }
