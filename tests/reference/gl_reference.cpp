@@ -189,13 +189,11 @@ Result<Image8> render_with_mesa(const scene::SceneDescription& scene) {
   if (!OSMesaMakeCurrent(context.get(), buffer.data(), GL_UNSIGNED_BYTE, width, height))
     return make_error("OSMesaMakeCurrent failed");
 
-  GLINT_TRY(set_scene_state(scene, width, height));
-
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   std::map<std::string, GLuint> textures;
   scene::BuildContext build_context;
   build_context.base_dir = scene.base_dir;
-  for (const scene::SceneObject& object : scene.objects) {
+  GLINT_TRY(draw_scene(scene, [&](const scene::SceneObject& object) -> Status {
     if (!object.texture.empty()) {
       auto name = load_texture((std::filesystem::path(scene.base_dir) / object.texture).string(), textures);
       if (!name) return name.error();
@@ -204,25 +202,9 @@ Result<Image8> render_with_mesa(const scene::SceneDescription& scene) {
     } else {
       glDisable(GL_TEXTURE_2D);
     }
-    set_object_state(scene, object);
-    glPushMatrix();
-    glMultMatrixf(glm::value_ptr(object.transform));
-    Status drawn =
-        is_glu_quadric(object.type) ? draw_quadric(object) : draw_built_mesh(scene, object, build_context, textures);
-    glPopMatrix();
-    if (!drawn) return drawn.error();
-  }
-  glFinish();
-  if (glGetError() != GL_NO_ERROR) return make_error("OpenGL reported an error");
-
-  // OSMesa's rows run bottom-up; images run top-down.
-  Image8 image(width, height, 3);
-  for (int y = 0; y < height; ++y) {
-    const unsigned char* row = buffer.data() + std::size_t(height - 1 - y) * width * 4;
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 3; ++c) image.pixel(x, y)[c] = row[x * 4 + c];
-  }
-  return image;
+    return is_glu_quadric(object.type) ? draw_quadric(object) : draw_built_mesh(scene, object, build_context, textures);
+  }));
+  return image_from_gl_rows(buffer, width, height);
 }
 
 }  // namespace glint::test

@@ -197,31 +197,13 @@ Result<Image8> render_with_glut(const scene::SceneDescription& scene) {
   glutSetWindow(state.window);
   glDrawBuffer(GL_BACK);
   glReadBuffer(GL_BACK);
-  GLINT_TRY(set_scene_state(scene, width, height));
   const bool lighting = scene.lighting.enabled;
-
-  for (const scene::SceneObject& object : scene.objects) {
-    set_object_state(scene, object);
-    glPushMatrix();
-    glMultMatrixf(glm::value_ptr(object.transform));
-    Status drawn = draw_object(object, lighting);
-    glPopMatrix();
-    if (!drawn) return drawn.error();
-  }
-  glFinish();
-  if (glGetError() != GL_NO_ERROR) return make_error("OpenGL reported an error");
+  GLINT_TRY(draw_scene(scene, [lighting](const scene::SceneObject& object) { return draw_object(object, lighting); }));
 
   std::vector<unsigned char> pixels(std::size_t(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  // GL's rows run bottom-up; images run top-down.
-  Image8 image(width, height, 3);
-  for (int y = 0; y < height; ++y) {
-    const unsigned char* row = pixels.data() + std::size_t(height - 1 - y) * width * 4;
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 3; ++c) image.pixel(x, y)[c] = row[x * 4 + c];
-  }
-  return image;
+  return image_from_gl_rows(pixels, width, height);
 }
 
 }  // namespace glint::test

@@ -4,26 +4,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 namespace glint::test {
+namespace {
 
-void set_material(GLenum face, const render::Material& m) {
-  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
-  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
-  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
-  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
-  glMaterialf(face, GL_SHININESS, m.shininess);
-}
-
-Status check_fixed_function(const scene::SceneDescription& scene) {
-  if (scene.image.samples != 1) return make_error("OpenGL has no N x N supersampling to compare with");
-  if (scene.lighting.model.specular != render::SpecularModel::halfway)
-    return make_error("OpenGL has no reflection-vector specular");
-  if (scene.shading == render::Shading::phong) return make_error("OpenGL 1.x has no Phong shading");
-  for (const auto& o : scene.objects)
-    if (o.shading == render::Shading::phong) return make_error("OpenGL 1.x has no Phong shading");
-  return {};
-}
-
-Status set_scene_state(const scene::SceneDescription& scene, int width, int height) {
+Status set_scene_state(const scene::SceneDescription& scene) {
+  const int width = scene.image.width, height = scene.image.height;
   if (scene.lights.size() > 8) return make_error("Mesa has 8 lights");
   glViewport(0, 0, width, height);
   glClearColor(scene.image.background.r, scene.image.background.g, scene.image.background.b, 1);
@@ -85,6 +69,51 @@ void set_object_state(const scene::SceneDescription& scene, const scene::SceneOb
   set_material(GL_FRONT, object.front_material);
   set_material(GL_BACK, object.back_material);
   glColor4fv(glm::value_ptr(object.front_material.diffuse));
+}
+
+}  // namespace
+
+void set_material(GLenum face, const render::Material& m) {
+  glMaterialfv(face, GL_AMBIENT, glm::value_ptr(m.ambient));
+  glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(m.diffuse));
+  glMaterialfv(face, GL_SPECULAR, glm::value_ptr(m.specular));
+  glMaterialfv(face, GL_EMISSION, glm::value_ptr(m.emission));
+  glMaterialf(face, GL_SHININESS, m.shininess);
+}
+
+Status check_fixed_function(const scene::SceneDescription& scene) {
+  if (scene.image.samples != 1) return make_error("OpenGL has no N x N supersampling to compare with");
+  if (scene.lighting.model.specular != render::SpecularModel::halfway)
+    return make_error("OpenGL has no reflection-vector specular");
+  if (scene.shading == render::Shading::phong) return make_error("OpenGL 1.x has no Phong shading");
+  for (const auto& o : scene.objects)
+    if (o.shading == render::Shading::phong) return make_error("OpenGL 1.x has no Phong shading");
+  return {};
+}
+
+Status draw_scene(const scene::SceneDescription& scene, const ObjectCalls& draw) {
+  GLINT_TRY(set_scene_state(scene));
+  for (const scene::SceneObject& object : scene.objects) {
+    set_object_state(scene, object);
+    glPushMatrix();
+    glMultMatrixf(glm::value_ptr(object.transform));
+    Status drawn = draw(object);
+    glPopMatrix();
+    if (!drawn) return drawn.error();
+  }
+  glFinish();
+  if (glGetError() != GL_NO_ERROR) return make_error("OpenGL reported an error");
+  return {};
+}
+
+Image8 image_from_gl_rows(std::span<const unsigned char> rgba, int width, int height) {
+  Image8 image(width, height, 3);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* row = rgba.data() + std::size_t(height - 1 - y) * std::size_t(width) * 4;
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) image.pixel(x, y)[c] = row[x * 4 + c];
+  }
+  return image;
 }
 
 }  // namespace glint::test
