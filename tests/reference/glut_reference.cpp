@@ -1,20 +1,12 @@
 #include "reference/glut_reference.h"
 
 #include "reference/scene_calls.h"
+#include "support/xvfb.h"
 
 #include <cmath>
-#include <cstdio>
-#include <chrono>
-#include <csignal>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <GL/freeglut.h>
 #include <GL/gl.h>
@@ -24,55 +16,11 @@ namespace glint::test {
 namespace {
 
 struct ReferenceState {
-  pid_t server = -1;
+  XServer server;
   int window = 0;
   bool started = false;
 };
 ReferenceState state;
-
-// Runs `Xvfb -displayfd FD` and reads back the display number it chose.
-Result<int> start_xvfb(pid_t& pid) {
-  int fds[2];
-  if (pipe(fds) != 0) return make_error("pipe failed");
-  const pid_t parent = getpid();
-  pid = fork();
-  if (pid < 0) return make_error("fork failed");
-  if (pid == 0) {
-    // The server dies with the test program, however that ends.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(1);
-    close(fds[0]);
-    const int null = open("/dev/null", O_RDWR);
-    dup2(null, STDIN_FILENO);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    char fd[16], screen[32];
-    std::snprintf(fd, sizeof fd, "%d", fds[1]);
-    std::snprintf(screen, sizeof screen, "%dx%dx24", glut_reference_max_side, glut_reference_max_side);
-    execlp("Xvfb", "Xvfb", "-displayfd", fd, "-screen", "0", screen, "-nolisten", "tcp", "-noreset",
-           static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[1]);
-  std::string text;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (text.find('\n') == std::string::npos && std::chrono::steady_clock::now() < deadline) {
-    pollfd p{fds[0], POLLIN, 0};
-    if (poll(&p, 1, 200) <= 0) continue;
-    char buffer[32];
-    const ssize_t got = read(fds[0], buffer, sizeof buffer);
-    if (got <= 0) break;
-    text.append(buffer, std::size_t(got));
-  }
-  close(fds[0]);
-  if (text.find('\n') == std::string::npos) {
-    kill(pid, SIGTERM);
-    waitpid(pid, nullptr, 0);
-    pid = -1;
-    return make_error("Xvfb did not start (is the xvfb package installed?)");
-  }
-  return std::stoi(text);
-}
 
 std::vector<float> flat_points(const scene::Json& points, int& k) {
   std::vector<float> out;
@@ -158,11 +106,10 @@ Status draw_object(const scene::SceneObject& object, bool lighting) {
 
 Status start_glut_reference() {
   if (state.started) return {};
-  auto display = start_xvfb(state.server);
-  if (!display) return display.error();
-  char name[16];
-  std::snprintf(name, sizeof name, ":%d", *display);
-  setenv("DISPLAY", name, 1);
+  auto server = start_xvfb(glut_reference_max_side, glut_reference_max_side);
+  if (!server) return server.error();
+  state.server = *server;
+  setenv("DISPLAY", state.server.display.c_str(), 1);
   int argc = 1;
   char program[] = "glint_geometry_golden_tests";
   char* argv[] = {program, nullptr};
@@ -180,11 +127,7 @@ void stop_glut_reference() {
     glutExit();
     state.started = false;
   }
-  if (state.server > 0) {
-    kill(state.server, SIGTERM);
-    waitpid(state.server, nullptr, 0);
-    state.server = -1;
-  }
+  stop_xvfb(state.server);
 }
 
 Result<Image8> render_with_glut(const scene::SceneDescription& scene) {

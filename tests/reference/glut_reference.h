@@ -3,9 +3,8 @@
 // (glutSolid*/glutWire*) and real OpenGL evaluators (glMap1f/glMap2f,
 // glMapGrid, glEvalMesh), drawn by Mesa through GLX on a private Xvfb
 // server. freeglut refuses to draw before glutInit, and glutInit needs an X
-// display, hence the server: it is started on a free display number
-// (Xvfb -displayfd), killed with the test program (PR_SET_PDEATHSIG) and
-// stopped when the reference is torn down.
+// display, hence the server (support/xvfb.h), stopped when the reference is
+// torn down.
 
 #include <glint/core/image.h>
 #include <glint/core/result.h>

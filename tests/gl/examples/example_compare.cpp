@@ -1,8 +1,7 @@
 // Each program in examples/gl, built against glint and against Mesa +
 // freeglut from the same source, must write the same frames (to the
 // rendering core's tolerance). The Mesa builds run on a private Xvfb server
-// that this test starts on a free display (Xvfb -displayfd) and stops.
-#include <fcntl.h>
+// that this test starts (support/xvfb.h) and stops.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,6 +20,7 @@
 #include <glint/core/png.h>
 
 #include "support/image_compare.h"
+#include "support/xvfb.h"
 
 namespace {
 
@@ -47,43 +47,15 @@ std::vector<Example> read_examples() {
 // The X server for the Mesa runs, shared by every test in this binary.
 class Xvfb : public testing::Environment {
  public:
-  static std::string display;
+  static inline glint::test::XServer server;
 
   void SetUp() override {
-    int fds[2];
-    ASSERT_EQ(pipe(fds), 0);
-    pid_ = fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      close(fds[0]);
-      const int devnull = open("/dev/null", O_WRONLY);
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-      const std::string fd = std::to_string(fds[1]);
-      execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "640x480x24", "-nolisten", "tcp", nullptr);
-      _exit(127);
-    }
-    close(fds[1]);
-    std::string number;
-    char c;
-    while (read(fds[0], &c, 1) == 1 && c != '\n') number += c;
-    close(fds[0]);
-    ASSERT_FALSE(number.empty()) << "Xvfb did not start (is the xvfb package installed?)";
-    display = ":" + number;
+    auto started = glint::test::start_xvfb(640, 480);
+    ASSERT_TRUE(started) << started.error().message();
+    server = *started;
   }
-
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
+  void TearDown() override { glint::test::stop_xvfb(server); }
 };
-std::string Xvfb::display;
 
 // Runs `binary` with the frame variables set; its exit status, or -1 on a time-out.
 int run(const std::string& binary, const std::string& output, int frames, bool on_x) {
@@ -92,7 +64,7 @@ int run(const std::string& binary, const std::string& output, int frames, bool o
     setenv("GLINT_OUTPUT", output.c_str(), 1);
     setenv("GLINT_FRAMES", std::to_string(frames).c_str(), 1);
     if (on_x) {
-      setenv("DISPLAY", Xvfb::display.c_str(), 1);
+      setenv("DISPLAY", Xvfb::server.display.c_str(), 1);
       setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
       // Leaks inside Mesa, GLX and freeglut are the reference's, not glint's.
       setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
