@@ -15,16 +15,18 @@ function(glint_apply_defaults target)
   endif()
 endfunction()
 
-# glint_module(NAME [DEPS targets...]): a library glint_NAME (alias glint::NAME)
+# glint_module(NAME [NO_ALIAS] [DEPS targets...]): a library glint_NAME (alias glint::NAME unless NO_ALIAS)
 # built from every .cpp under src/NAME, with public headers in include/glint/NAME.
 function(glint_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_ALIAS" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT sources)
     return()  # a module whose first sources are still being written
   endif()
   add_library(glint_${name} STATIC ${sources})
-  add_library(glint::${name} ALIAS glint_${name})
+  if(NOT ARG_NO_ALIAS)
+    add_library(glint::${name} ALIAS glint_${name})
+  endif()
   target_include_directories(glint_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(glint_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})

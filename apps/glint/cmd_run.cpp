@@ -2,7 +2,7 @@
 // Runs an OpenGL/GLUT program linked against glint_gl headless: its window's
 // frames go to DIR/frame-NNNN.png, scripted key presses feed its keyboard
 // callbacks. The options reach the program through the variables of
-// <glint/gl/headless.h>.
+// <glint/glut/headless.h>.
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include <glint/gl/headless.h>
+#include <glint/glut/headless.h>
 #include <glint/render/framebuffer.h>
 
 #include "command.h"
@@ -72,7 +72,7 @@ int run_program(const RunArgs& args) {
   if (!args.size.empty()) {
     if (Status s = check_size(args.size); !s) return report(s.error(), exit_bad_input);
   }
-  if (auto keys = gl::parse_keys(args.keys); !keys) return report("--keys: " + keys.error().message(), exit_bad_input);
+  if (auto keys = glut::parse_keys(args.keys); !keys) return report("--keys: " + keys.error().message(), exit_bad_input);
 
   std::error_code ec;
   fs::create_directories(args.output, ec);
@@ -85,11 +85,11 @@ int run_program(const RunArgs& args) {
   const pid_t pid = fork();
   if (pid < 0) return report(where + ": cannot start: " + std::strerror(errno), exit_failure);
   if (pid == 0) {
-    setenv(gl::frames_variable, std::to_string(args.frames).c_str(), 1);
-    setenv(gl::output_variable, args.output.c_str(), 1);
-    if (!args.size.empty()) setenv(gl::size_variable, args.size.c_str(), 1);
-    if (!args.keys.empty()) setenv(gl::keys_variable, args.keys.c_str(), 1);
-    if (args.threads >= 0) setenv(gl::threads_variable, std::to_string(args.threads).c_str(), 1);
+    setenv(glut::frames_variable, std::to_string(args.frames).c_str(), 1);
+    setenv(glut::output_variable, args.output.c_str(), 1);
+    if (!args.size.empty()) setenv(glut::size_variable, args.size.c_str(), 1);
+    if (!args.keys.empty()) setenv(glut::keys_variable, args.keys.c_str(), 1);
+    if (args.threads >= 0) setenv(glut::threads_variable, std::to_string(args.threads).c_str(), 1);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(args.program.c_str()));
     for (const std::string& a : args.arguments) argv.push_back(const_cast<char*>(a.c_str()));

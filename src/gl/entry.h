@@ -2,7 +2,9 @@
 // Helpers shared by the C entry points: the current context, display-list
 // recording, and GL's argument checks.
 
-#include "context.h"
+#include <glint/gl/context.h>
+
+#include "gl_context.h"
 
 // Binds `ctx` to the current context; without one the call does nothing (as without a GL context).
 #define GLINT_CONTEXT(ctx)   \

@@ -71,7 +71,7 @@ bool culled(const render::DrawState& state, const ClipPolygon& polygon) {
 void Context::select_primitives(const render::DrawState& state, const geometry::Mesh& mesh) {
   const glm::mat4 to_clip = state.projection * state.modelview;
   const auto clip_position = [&](std::uint32_t index) { return to_clip * glm::vec4(mesh.positions[index], 1.0f); };
-  SelectionState& s = selection;
+  SelectionState& s = selection_;
   const auto test = [&](std::initializer_list<std::uint32_t> corners, bool filled) {
     ClipPolygon polygon;
     for (const std::uint32_t c : corners) polygon.vertices[polygon.count++] = clip_position(c);
@@ -128,7 +128,7 @@ void Context::select_primitives(const render::DrawState& state, const geometry::
 }
 
 void Context::write_hit_record() {
-  SelectionState& s = selection;
+  SelectionState& s = selection_;
   if (!s.hit) return;
   const auto scaled = [](double z) { return GLuint(z * 4294967295.0); };
   const std::array<GLuint, 3> head = {GLuint(s.names.size()), scaled(s.min_z), scaled(s.max_z)};
@@ -157,9 +157,9 @@ void glSelectBuffer(GLsizei size, GLuint* buffer) {
   GLINT_CONTEXT(ctx);
   GLINT_OUTSIDE_BEGIN(ctx);
   if (size < 0) return ctx->set_error(GL_INVALID_VALUE);
-  if (ctx->render_mode == GL_SELECT) return ctx->set_error(GL_INVALID_OPERATION);
-  ctx->selection.buffer = buffer;
-  ctx->selection.size = size;
+  if (ctx->render_mode() == GL_SELECT) return ctx->set_error(GL_INVALID_OPERATION);
+  ctx->selection().buffer = buffer;
+  ctx->selection().size = size;
 }
 
 GLint glRenderMode(GLenum mode) {
@@ -173,14 +173,14 @@ GLint glRenderMode(GLenum mode) {
     ctx->set_error(GL_INVALID_OPERATION);
     return 0;
   }
-  if (mode == GL_SELECT && ctx->selection.buffer == nullptr) {
+  if (mode == GL_SELECT && ctx->selection().buffer == nullptr) {
     ctx->set_error(GL_INVALID_OPERATION);
     return 0;
   }
   ctx->flush();
   GLint result = 0;
-  SelectionState& s = ctx->selection;
-  if (ctx->render_mode == GL_SELECT) {
+  SelectionState& s = ctx->selection();
+  if (ctx->render_mode() == GL_SELECT) {
     ctx->write_hit_record();
     result = s.overflow ? -1 : s.hits;
   }
@@ -191,7 +191,7 @@ GLint glRenderMode(GLenum mode) {
   s.min_z = 1;
   s.max_z = 0;
   s.names.clear();
-  ctx->render_mode = mode;
+  ctx->set_render_mode(mode);
   return result;
 }
 
@@ -200,43 +200,43 @@ void glInitNames(void) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glInitNames());
   GLINT_OUTSIDE_BEGIN(ctx);
-  if (ctx->render_mode != GL_SELECT) return;
+  if (ctx->render_mode() != GL_SELECT) return;
   ctx->flush();
   ctx->write_hit_record();
-  ctx->selection.names.clear();
+  ctx->selection().names.clear();
 }
 
 void glLoadName(GLuint name) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glLoadName(name));
   GLINT_OUTSIDE_BEGIN(ctx);
-  if (ctx->render_mode != GL_SELECT) return;
-  if (ctx->selection.names.empty()) return ctx->set_error(GL_INVALID_OPERATION);
+  if (ctx->render_mode() != GL_SELECT) return;
+  if (ctx->selection().names.empty()) return ctx->set_error(GL_INVALID_OPERATION);
   ctx->flush();
   ctx->write_hit_record();
-  ctx->selection.names.back() = name;
+  ctx->selection().names.back() = name;
 }
 
 void glPushName(GLuint name) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glPushName(name));
   GLINT_OUTSIDE_BEGIN(ctx);
-  if (ctx->render_mode != GL_SELECT) return;
-  if (ctx->selection.names.size() >= std::size_t(name_stack_depth)) return ctx->set_error(GL_STACK_OVERFLOW);
+  if (ctx->render_mode() != GL_SELECT) return;
+  if (ctx->selection().names.size() >= std::size_t(name_stack_depth)) return ctx->set_error(GL_STACK_OVERFLOW);
   ctx->flush();
   ctx->write_hit_record();
-  ctx->selection.names.push_back(name);
+  ctx->selection().names.push_back(name);
 }
 
 void glPopName(void) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glPopName());
   GLINT_OUTSIDE_BEGIN(ctx);
-  if (ctx->render_mode != GL_SELECT) return;
-  if (ctx->selection.names.empty()) return ctx->set_error(GL_STACK_UNDERFLOW);
+  if (ctx->render_mode() != GL_SELECT) return;
+  if (ctx->selection().names.empty()) return ctx->set_error(GL_STACK_UNDERFLOW);
   ctx->flush();
   ctx->write_hit_record();
-  ctx->selection.names.pop_back();
+  ctx->selection().names.pop_back();
 }
 
 }  // extern "C"

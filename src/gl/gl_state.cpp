@@ -51,40 +51,41 @@ std::set<GLenum>& unsupported_enabled() {
   return caps;
 }
 
-// GL_MULTISAMPLE has no effect on a single-sample drawable, so it is accepted silently.
+// The flag of a capability, in the attribute group GL assigns it. GL_MULTISAMPLE,
+// which has no effect on a single-sample drawable, is accepted silently.
 bool* capability(Context& ctx, GLenum cap) {
-  EnableState& e = ctx.attributes.enable;
-  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + max_lights) return &e.light[cap - GL_LIGHT0];
+  Attributes& a = ctx.attributes();
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + max_lights) return &a.lighting.light_enabled[cap - GL_LIGHT0];
   if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) {
     // GL's map enums are ordered colour, index, normal, texture 1-4, vertex 3, 4.
     static constexpr geometry::MapTarget order[] = {
         geometry::MapTarget::color4,         geometry::MapTarget::index,          geometry::MapTarget::normal,
         geometry::MapTarget::texture_coord1, geometry::MapTarget::texture_coord2, geometry::MapTarget::texture_coord3,
         geometry::MapTarget::texture_coord4, geometry::MapTarget::vertex3,        geometry::MapTarget::vertex4};
-    return &e.map1[int(order[cap - GL_MAP1_COLOR_4])];
+    return &a.eval.map1[int(order[cap - GL_MAP1_COLOR_4])];
   }
   if (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4) {
     static constexpr geometry::MapTarget order[] = {
         geometry::MapTarget::color4,         geometry::MapTarget::index,          geometry::MapTarget::normal,
         geometry::MapTarget::texture_coord1, geometry::MapTarget::texture_coord2, geometry::MapTarget::texture_coord3,
         geometry::MapTarget::texture_coord4, geometry::MapTarget::vertex3,        geometry::MapTarget::vertex4};
-    return &e.map2[int(order[cap - GL_MAP2_COLOR_4])];
+    return &a.eval.map2[int(order[cap - GL_MAP2_COLOR_4])];
   }
   switch (cap) {
-    case GL_LIGHTING: return &e.lighting;
-    case GL_DEPTH_TEST: return &e.depth_test;
-    case GL_CULL_FACE: return &e.cull_face;
-    case GL_NORMALIZE: return &e.normalize;
-    case GL_RESCALE_NORMAL: return &e.rescale_normal;
-    case GL_COLOR_MATERIAL: return &e.color_material;
-    case GL_AUTO_NORMAL: return &e.auto_normal;
-    case GL_TEXTURE_1D: return &e.texture_1d;
-    case GL_TEXTURE_2D: return &e.texture_2d;
-    case GL_BLEND: return &e.blend;
-    case GL_DITHER: return &e.dither;
-    case GL_SCISSOR_TEST: return &e.scissor_test;
-    case GL_ALPHA_TEST: return &e.alpha_test;
-    case GL_POLYGON_OFFSET_FILL: return &e.polygon_offset_fill;
+    case GL_LIGHTING: return &a.lighting.enabled;
+    case GL_DEPTH_TEST: return &a.depth.test;
+    case GL_CULL_FACE: return &a.polygon.cull;
+    case GL_NORMALIZE: return &a.transform.normalize;
+    case GL_RESCALE_NORMAL: return &a.transform.rescale_normal;
+    case GL_COLOR_MATERIAL: return &a.lighting.color_material;
+    case GL_AUTO_NORMAL: return &a.eval.auto_normal;
+    case GL_TEXTURE_1D: return &a.texture.enabled_1d;
+    case GL_TEXTURE_2D: return &a.texture.enabled_2d;
+    case GL_BLEND: return &a.color.blend;
+    case GL_DITHER: return &a.color.dither;
+    case GL_SCISSOR_TEST: return &a.scissor.test;
+    case GL_ALPHA_TEST: return &a.color.alpha_test;
+    case GL_POLYGON_OFFSET_FILL: return &a.polygon.offset_fill;
     default: return nullptr;
   }
 }
@@ -131,7 +132,7 @@ void push_vec(const glm::vec4& v, std::vector<double>& out) {
 
 // The values of a glGet query, false for an unknown name.
 bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
-  const Attributes& a = ctx.attributes;
+  const Attributes& a = ctx.attributes();
   if (bool* flag = capability(ctx, pname)) {
     out.push_back(*flag ? 1 : 0);
     return true;
@@ -141,16 +142,16 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_MODELVIEW_MATRIX: push_matrix_values(ctx.modelview(), out); return true;
     case GL_PROJECTION_MATRIX: push_matrix_values(ctx.projection(), out); return true;
     case GL_TEXTURE_MATRIX: push_matrix_values(ctx.texture_matrix(), out); return true;
-    case GL_MODELVIEW_STACK_DEPTH: out.push_back(double(ctx.modelview_stack().size())); return true;
-    case GL_PROJECTION_STACK_DEPTH: out.push_back(double(ctx.projection_stack().size())); return true;
-    case GL_TEXTURE_STACK_DEPTH: out.push_back(double(ctx.texture_stack().size())); return true;
+    case GL_MODELVIEW_STACK_DEPTH: out.push_back(double(ctx.modelview_depth())); return true;
+    case GL_PROJECTION_STACK_DEPTH: out.push_back(double(ctx.projection_depth())); return true;
+    case GL_TEXTURE_STACK_DEPTH: out.push_back(double(ctx.texture_depth())); return true;
     case GL_MAX_MODELVIEW_STACK_DEPTH: out.push_back(modelview_stack_depth); return true;
     case GL_MAX_PROJECTION_STACK_DEPTH: out.push_back(projection_stack_depth); return true;
     case GL_MAX_TEXTURE_STACK_DEPTH: out.push_back(texture_stack_depth); return true;
     case GL_MAX_ATTRIB_STACK_DEPTH: out.push_back(attrib_stack_depth); return true;
     case GL_ATTRIB_STACK_DEPTH: out.push_back(ctx.attrib_depth()); return true;
-    case GL_RENDER_MODE: out.push_back(ctx.render_mode); return true;
-    case GL_NAME_STACK_DEPTH: out.push_back(double(ctx.selection.names.size())); return true;
+    case GL_RENDER_MODE: out.push_back(ctx.render_mode()); return true;
+    case GL_NAME_STACK_DEPTH: out.push_back(double(ctx.selection().names.size())); return true;
     case GL_MAX_NAME_STACK_DEPTH: out.push_back(name_stack_depth); return true;
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.push_back(attrib_stack_depth); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.push_back(ctx.client_attrib_depth()); return true;
@@ -213,14 +214,14 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_STENCIL_BITS: case GL_INDEX_MODE: case GL_STEREO: case GL_AUX_BUFFERS: out.push_back(0); return true;
     case GL_SUBPIXEL_BITS: out.push_back(8); return true;
     case GL_RGBA_MODE: case GL_DOUBLEBUFFER: out.push_back(1); return true;
-    case GL_PACK_ALIGNMENT: out.push_back(ctx.client.pack_alignment); return true;
-    case GL_UNPACK_ALIGNMENT: out.push_back(ctx.client.unpack_alignment); return true;
-    case GL_PACK_ROW_LENGTH: out.push_back(ctx.client.pack_row_length); return true;
-    case GL_UNPACK_ROW_LENGTH: out.push_back(ctx.client.unpack_row_length); return true;
-    case GL_VERTEX_ARRAY: out.push_back(ctx.client.vertex.enabled); return true;
-    case GL_NORMAL_ARRAY: out.push_back(ctx.client.normal.enabled); return true;
-    case GL_COLOR_ARRAY: out.push_back(ctx.client.color.enabled); return true;
-    case GL_TEXTURE_COORD_ARRAY: out.push_back(ctx.client.texcoord.enabled); return true;
+    case GL_PACK_ALIGNMENT: out.push_back(ctx.client().pack_alignment); return true;
+    case GL_UNPACK_ALIGNMENT: out.push_back(ctx.client().unpack_alignment); return true;
+    case GL_PACK_ROW_LENGTH: out.push_back(ctx.client().pack_row_length); return true;
+    case GL_UNPACK_ROW_LENGTH: out.push_back(ctx.client().unpack_row_length); return true;
+    case GL_VERTEX_ARRAY: out.push_back(ctx.client().vertex.enabled); return true;
+    case GL_NORMAL_ARRAY: out.push_back(ctx.client().normal.enabled); return true;
+    case GL_COLOR_ARRAY: out.push_back(ctx.client().color.enabled); return true;
+    case GL_TEXTURE_COORD_ARRAY: out.push_back(ctx.client().texcoord.enabled); return true;
     default: break;
   }
   for (const Unsupported& u : unsupported_caps) {
@@ -257,7 +258,7 @@ GLboolean glIsEnabled(GLenum cap) {
   GLINT_CONTEXT_OR(ctx, GL_FALSE);
   if (ctx->refuse_inside_begin()) return GL_FALSE;
   if (bool* flag = capability(*ctx, cap)) return *flag ? GL_TRUE : GL_FALSE;
-  const ClientState& c = ctx->client;
+  const ClientState& c = ctx->client();
   switch (cap) {
     case GL_VERTEX_ARRAY: return c.vertex.enabled ? GL_TRUE : GL_FALSE;
     case GL_NORMAL_ARRAY: return c.normal.enabled ? GL_TRUE : GL_FALSE;
@@ -350,13 +351,13 @@ void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glClearColor(red, green, blue, alpha));
   GLINT_OUTSIDE_BEGIN(ctx);
-  ctx->attributes.color.clear = glm::clamp(glm::vec4(red, green, blue, alpha), glm::vec4(0), glm::vec4(1));
+  ctx->attributes().color.clear = glm::clamp(glm::vec4(red, green, blue, alpha), glm::vec4(0), glm::vec4(1));
 }
 void glClearDepth(GLclampd depth) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glClearDepth(depth));
   GLINT_OUTSIDE_BEGIN(ctx);
-  ctx->attributes.depth.clear = std::clamp(depth, 0.0, 1.0);
+  ctx->attributes().depth.clear = std::clamp(depth, 0.0, 1.0);
 }
 void glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   GLINT_CONTEXT(ctx);
@@ -364,7 +365,7 @@ void glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes.viewport.viewport = {x, y, std::min(width, GLsizei(render::max_image_side)),
+  ctx->attributes().viewport.viewport = {x, y, std::min(width, GLsizei(render::max_image_side)),
                                        std::min(height, GLsizei(render::max_image_side))};
 }
 void glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
@@ -373,15 +374,15 @@ void glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes.scissor.box = {x, y, width, height};
+  ctx->attributes().scissor.box = {x, y, width, height};
 }
 void glDepthRange(GLclampd near_val, GLclampd far_val) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glDepthRange(near_val, far_val));
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
-  ctx->attributes.viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
-  ctx->attributes.viewport.depth_far = std::clamp(far_val, 0.0, 1.0);
+  ctx->attributes().viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
+  ctx->attributes().viewport.depth_far = std::clamp(far_val, 0.0, 1.0);
 }
 void glDepthFunc(GLenum func) {
   GLINT_CONTEXT(ctx);
@@ -389,22 +390,22 @@ void glDepthFunc(GLenum func) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (func < GL_NEVER || func > GL_ALWAYS) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.depth.func = func;
+  ctx->attributes().depth.func = func;
 }
 void glDepthMask(GLboolean flag) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glDepthMask(flag));
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
-  ctx->attributes.depth.mask = flag != GL_FALSE;
+  ctx->attributes().depth.mask = flag != GL_FALSE;
 }
 void glPolygonOffset(GLfloat factor, GLfloat units) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glPolygonOffset(factor, units));
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
-  ctx->attributes.polygon.offset_factor = factor;
-  ctx->attributes.polygon.offset_units = units;
+  ctx->attributes().polygon.offset_factor = factor;
+  ctx->attributes().polygon.offset_units = units;
 }
 void glAlphaFunc(GLenum func, GLclampf ref) {
   GLINT_CONTEXT(ctx);
@@ -412,15 +413,15 @@ void glAlphaFunc(GLenum func, GLclampf ref) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (func < GL_NEVER || func > GL_ALWAYS) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.color.alpha_func = func;
-  ctx->attributes.color.alpha_reference = std::clamp(double(ref), 0.0, 1.0);
+  ctx->attributes().color.alpha_func = func;
+  ctx->attributes().color.alpha_reference = std::clamp(double(ref), 0.0, 1.0);
 }
 void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glColorMask(red, green, blue, alpha));
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->touch();
-  ctx->attributes.color.write = {red != GL_FALSE, green != GL_FALSE, blue != GL_FALSE, alpha != GL_FALSE};
+  ctx->attributes().color.write = {red != GL_FALSE, green != GL_FALSE, blue != GL_FALSE, alpha != GL_FALSE};
 }
 void glBlendFunc(GLenum sfactor, GLenum dfactor) {
   GLINT_CONTEXT(ctx);
@@ -442,8 +443,8 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor) {
   }
   if (!valid(sfactor, true) || !valid(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.color.blend_source = sfactor;
-  ctx->attributes.color.blend_destination = dfactor;
+  ctx->attributes().color.blend_source = sfactor;
+  ctx->attributes().color.blend_destination = dfactor;
 }
 void glShadeModel(GLenum mode) {
   GLINT_CONTEXT(ctx);
@@ -451,7 +452,7 @@ void glShadeModel(GLenum mode) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.lighting.shade_model = mode;
+  ctx->attributes().lighting.shade_model = mode;
 }
 void glCullFace(GLenum mode) {
   GLINT_CONTEXT(ctx);
@@ -459,7 +460,7 @@ void glCullFace(GLenum mode) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.polygon.cull_face = mode;
+  ctx->attributes().polygon.cull_face = mode;
 }
 void glFrontFace(GLenum mode) {
   GLINT_CONTEXT(ctx);
@@ -467,7 +468,7 @@ void glFrontFace(GLenum mode) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_CW && mode != GL_CCW) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.polygon.front_face = mode;
+  ctx->attributes().polygon.front_face = mode;
 }
 void glPolygonMode(GLenum face, GLenum mode) {
   GLINT_CONTEXT(ctx);
@@ -476,8 +477,8 @@ void glPolygonMode(GLenum face, GLenum mode) {
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return ctx->set_error(GL_INVALID_ENUM);
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  if (face != GL_BACK) ctx->attributes.polygon.mode_front = mode;
-  if (face != GL_FRONT) ctx->attributes.polygon.mode_back = mode;
+  if (face != GL_BACK) ctx->attributes().polygon.mode_front = mode;
+  if (face != GL_FRONT) ctx->attributes().polygon.mode_back = mode;
 }
 void glLineWidth(GLfloat width) {
   GLINT_CONTEXT(ctx);
@@ -485,7 +486,7 @@ void glLineWidth(GLfloat width) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (!(width > 0)) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes.line_width = std::min(width, 64.0f);
+  ctx->attributes().line_width = std::min(width, 64.0f);
 }
 void glPointSize(GLfloat size) {
   GLINT_CONTEXT(ctx);
@@ -493,7 +494,7 @@ void glPointSize(GLfloat size) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (!(size > 0)) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes.point_size = std::min(size, 64.0f);
+  ctx->attributes().point_size = std::min(size, 64.0f);
 }
 void glDrawBuffer(GLenum mode) {
   GLINT_CONTEXT(ctx);
@@ -522,7 +523,7 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
 void glPixelStorei(GLenum pname, GLint param) {
   GLINT_CONTEXT(ctx);
   GLINT_OUTSIDE_BEGIN(ctx);
-  ClientState& c = ctx->client;
+  ClientState& c = ctx->client();
   switch (pname) {
     case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
       if (param != 1 && param != 2 && param != 4 && param != 8) return ctx->set_error(GL_INVALID_VALUE);

@@ -3,11 +3,12 @@
 
 #include <cmath>
 
-#include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
+
+#include <glint/render/transforms.h>
 
 #include "entry.h"
 
@@ -44,7 +45,7 @@ render::Light* light_of(Context& ctx, GLenum light) {
     ctx.set_error(GL_INVALID_ENUM);
     return nullptr;
   }
-  return &ctx.attributes.lighting.lights[light - GL_LIGHT0];
+  return &ctx.attributes().lighting.lights[light - GL_LIGHT0];
 }
 
 int light_parameter_count(GLenum pname) {
@@ -98,7 +99,7 @@ void light_model(GLenum pname, std::array<float, 4> p) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, light_model(pname, p));
   GLINT_OUTSIDE_BEGIN(ctx);
-  render::LightModel& m = ctx->attributes.lighting.model;
+  render::LightModel& m = ctx->attributes().lighting.model;
   switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT: ctx->touch(); m.ambient = glm::vec4(p[0], p[1], p[2], p[3]); return;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: ctx->touch(); m.local_viewer = p[0] != 0; return;
@@ -145,8 +146,8 @@ void material(GLenum face, GLenum pname, std::array<float, 4> p) {
       default: m.ambient = m.diffuse = v; break;
     }
   };
-  if (face != GL_BACK) set(ctx->attributes.lighting.front);
-  if (face != GL_FRONT) set(ctx->attributes.lighting.back);
+  if (face != GL_BACK) set(ctx->attributes().lighting.front);
+  if (face != GL_FRONT) set(ctx->attributes().lighting.back);
 }
 
 // Integer forms of colour parameters map the integer range onto [-1, 1].
@@ -165,7 +166,7 @@ void glMatrixMode(GLenum mode) {
   GLINT_LIST(ctx, glMatrixMode(mode));
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) return ctx->set_error(GL_INVALID_ENUM);
-  ctx->attributes.transform.matrix_mode = mode;
+  ctx->attributes().transform.matrix_mode = mode;
 }
 void glLoadIdentity(void) { load(glm::mat4(1.0f)); }
 void glPushMatrix(void) {
@@ -173,7 +174,7 @@ void glPushMatrix(void) {
   GLINT_LIST(ctx, glPushMatrix());
   GLINT_OUTSIDE_BEGIN(ctx);
   auto& stack = ctx->current_stack();
-  if (int(stack.size()) >= stack_limit(ctx->attributes.transform.matrix_mode)) return ctx->set_error(GL_STACK_OVERFLOW);
+  if (int(stack.size()) >= stack_limit(ctx->attributes().transform.matrix_mode)) return ctx->set_error(GL_STACK_OVERFLOW);
   const glm::mat4 top = stack.back();
   stack.push_back(top);
 }
@@ -208,7 +209,7 @@ void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdou
     GLINT_OUTSIDE_BEGIN(ctx);
     return ctx->set_error(GL_INVALID_VALUE);
   }
-  multiply(glm::mat4(glm::ortho(left, right, bottom, top, near_val, far_val)));
+  multiply(glm::mat4(render::ortho(left, right, bottom, top, near_val, far_val)));
 }
 void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val, GLdouble far_val) {
   GLINT_CONTEXT(ctx);
@@ -217,7 +218,7 @@ void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLd
     GLINT_OUTSIDE_BEGIN(ctx);
     return ctx->set_error(GL_INVALID_VALUE);
   }
-  multiply(glm::mat4(glm::frustum(left, right, bottom, top, near_val, far_val)));
+  multiply(glm::mat4(render::frustum(left, right, bottom, top, near_val, far_val)));
 }
 
 void glLightf(GLenum l, GLenum pname, GLfloat param) {
@@ -304,7 +305,7 @@ bool get_material(GLenum face, GLenum pname, GLfloat* params) {
     ctx->set_error(GL_INVALID_ENUM);
     return false;
   }
-  const render::Material& m = face == GL_FRONT ? ctx->attributes.lighting.front : ctx->attributes.lighting.back;
+  const render::Material& m = face == GL_FRONT ? ctx->attributes().lighting.front : ctx->attributes().lighting.back;
   auto put = [&](const glm::vec4& v) {
     for (int i = 0; i < 4; ++i) params[i] = v[i];
   };
@@ -351,8 +352,8 @@ void glColorMaterial(GLenum face, GLenum mode) {
       mode != GL_AMBIENT_AND_DIFFUSE)
     return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  ctx->attributes.lighting.color_material_face = face;
-  ctx->attributes.lighting.color_material_mode = mode;
+  ctx->attributes().lighting.color_material_face = face;
+  ctx->attributes().lighting.color_material_mode = mode;
 }
 
 }  // extern "C"

@@ -24,7 +24,7 @@ float normalized(T value) {
 
 void apply_color_material(Context& ctx, const glm::vec4& c) {
   // GL_COLOR_MATERIAL makes glColor set the tracked material property itself.
-  LightingState& l = ctx.attributes.lighting;
+  LightingState& l = ctx.attributes().lighting;
   auto set = [&](render::Material& m) {
     switch (l.color_material_mode) {
       case GL_EMISSION: m.emission = c; break;
@@ -43,18 +43,18 @@ void apply_color_material(Context& ctx, const glm::vec4& c) {
 void set_color(const glm::vec4& c) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, set_color(c));
-  ctx->attributes.current.color = c;
-  if (ctx->attributes.enable.color_material) apply_color_material(*ctx, c);
+  ctx->attributes().current.color = c;
+  if (ctx->attributes().lighting.color_material) apply_color_material(*ctx, c);
 }
 void set_normal(const glm::vec3& n) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, set_normal(n));
-  ctx->attributes.current.normal = n;
+  ctx->attributes().current.normal = n;
 }
 void set_texcoord(const glm::vec4& t) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, set_texcoord(t));
-  ctx->attributes.current.texcoord = t;
+  ctx->attributes().current.texcoord = t;
 }
 void send_vertex(const glm::vec4& p) {
   GLINT_CONTEXT(ctx);
@@ -172,16 +172,16 @@ void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLflo
   GLINT_CONTEXT(ctx);
   if (ctx->recording()) {
     // The list keeps its own copy of the bits, packed as the unpack alignment says now.
-    const std::size_t alignment = std::size_t(ctx->client.unpack_alignment);
+    const std::size_t alignment = std::size_t(ctx->client().unpack_alignment);
     const std::size_t row = ((std::size_t(std::max(width, 0)) + 7) / 8 + alignment - 1) / alignment * alignment;
     auto bits = std::make_shared<std::vector<GLubyte>>();
     if (bitmap != nullptr) bits->assign(bitmap, bitmap + row * std::size_t(std::max(height, 0)));
     ctx->record([=] {
       if (Context* c = current()) {
-        const GLint saved = c->client.unpack_alignment;
-        c->client.unpack_alignment = GLint(alignment);
+        const GLint saved = c->client().unpack_alignment;
+        c->client().unpack_alignment = GLint(alignment);
         c->bitmap(width, height, xorig, yorig, xmove, ymove, bits->empty() ? nullptr : bits->data());
-        c->client.unpack_alignment = saved;
+        c->client().unpack_alignment = saved;
       }
     });
     if (!ctx->executing()) return;

@@ -8,9 +8,11 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glint/core/image.h>
 #include <glint/core/result.h>
+#include <glint/geometry/mesh.h>
 
 namespace glint::gl {
 
@@ -37,5 +39,29 @@ void set_threads(unsigned threads);
 // tests can collect them instead.
 using DiagnosticSink = void (*)(const std::string& message);
 void set_diagnostic_sink(DiagnosticSink sink);  // nullptr: standard error
+// Says "glint_gl: MESSAGE" through the sink, once per distinct message.
+void diagnostic(const std::string& message);
+
+// What GLU and GLUT (glint_glu, glint_glut) build on besides GL's entry
+// points, each doing nothing without a current context.
+
+// Draws `mesh` as if its primitives were sent with glBegin/glEnd now, the
+// attributes it lacks taking the current values; inside glNewList it is
+// recorded (and drawn in GL_COMPILE_AND_EXECUTE mode).
+void draw_mesh(const geometry::Mesh& mesh);
+// Draws everything sent so far into the drawable (glFlush without the flush hook).
+void draw_pending();
+// Whether anything was drawn or cleared since the last call.
+bool take_damage();
+// Called after each glFlush and glFinish has drawn everything (GLUT's single-buffered frames).
+void set_flush_hook(void (*hook)());
+// Decodes client pixels by the unpack state (alignment, row length) into
+// `components` floats per pixel, rows bottom-up as given, integers
+// normalised to [0, 1] or [-1, 1]; errors name a bad format or type.
+Result<std::vector<float>> unpack_pixels(int width, int height, unsigned format, unsigned type, const void* pixels,
+                                         int& components);
+// The same pixels as a texture image: RGBA8 with the components the internal format keeps.
+Result<Image8> unpack_texture_image(int width, int height, unsigned format, unsigned type, const void* pixels,
+                                    int internal_format);
 
 }  // namespace glint::gl

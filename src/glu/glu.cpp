@@ -14,9 +14,12 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
-#include <glint/geometry/quadrics.h>
+#include <GL/gl.h>
 
-#include "entry.h"
+#include <glint/geometry/quadrics.h>
+#include <glint/gl/context.h>
+#include <glint/render/texture.h>
+#include <glint/render/transforms.h>
 
 class GLUquadric {
  public:
@@ -24,7 +27,7 @@ class GLUquadric {
   void (*error_callback)(GLenum) = nullptr;
 };
 
-namespace glint::gl {
+namespace glint::glu {
 namespace {
 
 void draw_quadric(GLUquadric* quad, const Result<geometry::Mesh>& mesh, const glm::vec3& normal_after) {
@@ -32,10 +35,9 @@ void draw_quadric(GLUquadric* quad, const Result<geometry::Mesh>& mesh, const gl
     if (quad->error_callback != nullptr) quad->error_callback(GLU_INVALID_VALUE);
     return;
   }
-  Context* ctx = current();
-  if (ctx == nullptr) return;
-  ctx->emit_mesh(*mesh);
-  set_normal(normal_after);  // GLU leaves the current normal at the last one it sent
+  if (!gl::has_context()) return;
+  gl::draw_mesh(*mesh);
+  glNormal3f(normal_after.x, normal_after.y, normal_after.z);  // GLU leaves the current normal at the last one it sent
 }
 
 // GLU's image scaling: every output pixel averages the input pixels that its
@@ -78,7 +80,7 @@ std::vector<double> scale_box(const std::vector<double>& in, int components, int
 }
 
 // Writes 16-bit component values as `type` with the pack alignment and row length.
-bool pack_components(const Context& ctx, const std::vector<double>& values, int components, int width, int height,
+bool pack_components(const std::vector<double>& values, int components, int width, int height,
                      GLenum type, void* data) {
   std::size_t size = 0;
   switch (type) {
@@ -87,9 +89,11 @@ bool pack_components(const Context& ctx, const std::vector<double>& values, int 
     case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: size = 4; break;
     default: return false;
   }
-  const std::size_t row_pixels =
-      ctx.client.pack_row_length > 0 ? std::size_t(ctx.client.pack_row_length) : std::size_t(width);
-  const std::size_t alignment = std::size_t(ctx.client.pack_alignment);
+  GLint row_length = 0, pack_alignment = 4;
+  glGetIntegerv(GL_PACK_ROW_LENGTH, &row_length);
+  glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
+  const std::size_t row_pixels = row_length > 0 ? std::size_t(row_length) : std::size_t(width);
+  const std::size_t alignment = std::size_t(pack_alignment);
   const std::size_t row_bytes = (row_pixels * std::size_t(components) * size + alignment - 1) / alignment * alignment;
   const double* v = values.data();
   for (int y = 0; y < height; ++y) {
@@ -123,8 +127,16 @@ int nearest_power_of_two(int value) {
 }
 
 glm::vec3& current_normal_of(glm::vec3& fallback) {
-  if (Context* ctx = current()) fallback = ctx->attributes.current.normal;
+  GLfloat normal[3] = {fallback.x, fallback.y, fallback.z};
+  glGetFloatv(GL_CURRENT_NORMAL, normal);
+  fallback = {normal[0], normal[1], normal[2]};
   return fallback;
+}
+
+GLint max_texture_size() {
+  GLint size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+  return size;
 }
 
 bool project(const glm::dvec4& in, const GLdouble* model, const GLdouble* proj, glm::dvec4& out) {
@@ -133,10 +145,10 @@ bool project(const glm::dvec4& in, const GLdouble* model, const GLdouble* proj, 
 }
 
 }  // namespace
-}  // namespace glint::gl
+}  // namespace glint::glu
 
 using namespace glint;
-using namespace glint::gl;
+using namespace glint::glu;
 
 extern "C" {
 
@@ -146,34 +158,14 @@ void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top) {
 
 void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar) {
   // As GLU: nothing happens for a degenerate frustum.
-  const double half = fovy / 2 * M_PI / 180;
-  const double depth = zFar - zNear;
-  const double sine = std::sin(half);
-  if (depth == 0 || sine == 0 || aspect == 0) return;
-  const double cotangent = std::cos(half) / sine;
-  GLdouble m[16] = {};
-  m[0] = cotangent / aspect;
-  m[5] = cotangent;
-  m[10] = -(zFar + zNear) / depth;
-  m[11] = -1;
-  m[14] = -2 * zNear * zFar / depth;
-  glMultMatrixd(m);
+  if (const auto m = render::perspective(fovy, aspect, zNear, zFar)) glMultMatrixd(glm::value_ptr(*m));
 }
 
 void gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLdouble centerX, GLdouble centerY, GLdouble centerZ,
                GLdouble upX, GLdouble upY, GLdouble upZ) {
-  glm::dvec3 forward(centerX - eyeX, centerY - eyeY, centerZ - eyeZ);
-  const glm::dvec3 up(upX, upY, upZ);
-  auto normalize = [](glm::dvec3 v) {
-    const double length = glm::length(v);
-    return length == 0 ? v : v / length;
-  };
-  forward = normalize(forward);
-  const glm::dvec3 side = normalize(glm::cross(forward, up));
-  const glm::dvec3 true_up = glm::cross(side, forward);
-  GLdouble m[16] = {side.x, true_up.x, -forward.x, 0, side.y, true_up.y, -forward.y, 0,
-                    side.z, true_up.z, -forward.z, 0, 0,      0,         0,          1};
-  glMultMatrixd(m);
+  const glm::dmat4 rotation =
+      render::look_at_rotation({eyeX, eyeY, eyeZ}, {centerX, centerY, centerZ}, {upX, upY, upZ});
+  glMultMatrixd(glm::value_ptr(rotation));
   glTranslated(-eyeX, -eyeY, -eyeZ);
 }
 
@@ -250,30 +242,29 @@ GLboolean gluCheckExtension(const GLubyte* extName, const GLubyte* extString) {
 
 GLint gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn, GLsizei wOut,
                     GLsizei hOut, GLenum typeOut, GLvoid* dataOut) {
-  Context* ctx = current();
-  if (ctx == nullptr) return GLU_INVALID_OPERATION;
+  if (!gl::has_context()) return GLU_INVALID_OPERATION;
   if (wIn < 0 || hIn < 0 || wOut < 0 || hOut < 0) return GLU_INVALID_VALUE;
   if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0) return 0;
   int components = 0;
-  Result<std::vector<float>> in = unpack_components(*ctx, wIn, hIn, format, typeIn, dataIn, components);
+  Result<std::vector<float>> in = gl::unpack_pixels(wIn, hIn, format, typeIn, dataIn, components);
   if (!in) return GLU_INVALID_ENUM;
   std::vector<double> values(in->size());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = std::round(std::clamp((*in)[i], 0.0f, 1.0f) * 65535.0);
   const std::vector<double> out = scale_box(values, components, wIn, hIn, wOut, hOut, false);
-  return pack_components(*ctx, out, components, wOut, hOut, typeOut, dataOut) ? 0 : GLU_INVALID_ENUM;
+  return pack_components(out, components, wOut, hOut, typeOut, dataOut) ? 0 : GLU_INVALID_ENUM;
 }
 
 GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
                         GLenum type, const void* data) {
-  Context* ctx = current();
-  if (ctx == nullptr) return GLU_INVALID_OPERATION;
+  if (!gl::has_context()) return GLU_INVALID_OPERATION;
   if (target != GL_TEXTURE_2D) return GLU_INVALID_ENUM;
-  if (width < 1 || height < 1 || width > max_texture_size || height > max_texture_size) return GLU_INVALID_VALUE;
-  auto image = unpack_image(*ctx, width, height, format, type, data, internalFormat);
+  const GLint max_size = max_texture_size();
+  if (width < 1 || height < 1 || width > max_size || height > max_size) return GLU_INVALID_VALUE;
+  auto image = gl::unpack_texture_image(width, height, format, type, data, internalFormat);
   if (!image) return GLU_INVALID_ENUM;
   // As GLU: sides that are not powers of two are first scaled to the nearer powers.
-  const int scaled_width = std::min(nearest_power_of_two(width), max_texture_size);
-  const int scaled_height = std::min(nearest_power_of_two(height), max_texture_size);
+  const int scaled_width = std::min(nearest_power_of_two(width), max_size);
+  const int scaled_height = std::min(nearest_power_of_two(height), max_size);
   if (scaled_width != width || scaled_height != height) {
     const std::vector<double> values(image->samples.begin(), image->samples.end());
     const std::vector<double> scaled = scale_box(values, 4, width, height, scaled_width, scaled_height, true);

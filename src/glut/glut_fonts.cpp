@@ -1,5 +1,6 @@
 // GLUT's fonts. Bitmap fonts are read from the X11 fonts GLUT was made from
-// (Debian's xfonts-base and xfonts-75dpi, PCF format) and drawn the way
+// (Debian's xfonts-base and xfonts-75dpi, PCF format; found as
+// <glint/glut/font_files.h> says) and drawn the way
 // freeglut draws its tables: one glBitmap per character, a cell as wide as
 // the advance and as tall as the font, the origin at the baseline. Stroke
 // fonts are read from the Hershey fonts (below). Both are loaded on first use.
@@ -18,9 +19,10 @@
 
 #include <glm/vec2.hpp>
 
-#include "entry.h"
+#include <glint/gl/context.h>
+#include <glint/glut/font_files.h>
 
-namespace glint::gl {
+namespace glint::glut {
 namespace {
 
 struct Glyph {
@@ -35,18 +37,18 @@ struct BitmapFont {
 
 struct FontFile {
   void* handle;
-  const char* path;
+  const char* file;
   const char* glut_name;
 };
 
 const FontFile font_files[] = {
-    {GLUT_BITMAP_8_BY_13, "/usr/share/fonts/X11/misc/8x13-ISO8859-1.pcf.gz", "GLUT_BITMAP_8_BY_13"},
-    {GLUT_BITMAP_9_BY_15, "/usr/share/fonts/X11/misc/9x15-ISO8859-1.pcf.gz", "GLUT_BITMAP_9_BY_15"},
-    {GLUT_BITMAP_TIMES_ROMAN_10, "/usr/share/fonts/X11/75dpi/timR10-ISO8859-1.pcf.gz", "GLUT_BITMAP_TIMES_ROMAN_10"},
-    {GLUT_BITMAP_TIMES_ROMAN_24, "/usr/share/fonts/X11/75dpi/timR24-ISO8859-1.pcf.gz", "GLUT_BITMAP_TIMES_ROMAN_24"},
-    {GLUT_BITMAP_HELVETICA_10, "/usr/share/fonts/X11/75dpi/helvR10-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_10"},
-    {GLUT_BITMAP_HELVETICA_12, "/usr/share/fonts/X11/75dpi/helvR12-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_12"},
-    {GLUT_BITMAP_HELVETICA_18, "/usr/share/fonts/X11/75dpi/helvR18-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_18"},
+    {GLUT_BITMAP_8_BY_13, "8x13-ISO8859-1.pcf.gz", "GLUT_BITMAP_8_BY_13"},
+    {GLUT_BITMAP_9_BY_15, "9x15-ISO8859-1.pcf.gz", "GLUT_BITMAP_9_BY_15"},
+    {GLUT_BITMAP_TIMES_ROMAN_10, "timR10-ISO8859-1.pcf.gz", "GLUT_BITMAP_TIMES_ROMAN_10"},
+    {GLUT_BITMAP_TIMES_ROMAN_24, "timR24-ISO8859-1.pcf.gz", "GLUT_BITMAP_TIMES_ROMAN_24"},
+    {GLUT_BITMAP_HELVETICA_10, "helvR10-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_10"},
+    {GLUT_BITMAP_HELVETICA_12, "helvR12-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_12"},
+    {GLUT_BITMAP_HELVETICA_18, "helvR18-ISO8859-1.pcf.gz", "GLUT_BITMAP_HELVETICA_18"},
 };
 
 constexpr std::size_t max_font_file = std::size_t{1} << 24;
@@ -217,15 +219,18 @@ const BitmapFont* bitmap_font(void* handle, const char* function) {
   for (const FontFile& f : font_files) {
     if (f.handle != handle) continue;
     std::unique_ptr<BitmapFont> font;
-    if (auto data = read_gzip(f.path)) {
+    const Result<std::string> path = find_font_file(f.file);
+    if (!path) {
+      gl::diagnostic(std::string(function) + "(" + f.glut_name + "): cannot find the font " + path.error().message() +
+                     " (Debian packages xfonts-base and xfonts-75dpi); drawing no text");
+    } else if (auto data = read_gzip(path->c_str())) {
       if (auto parsed = parse_pcf(*data)) font = std::make_unique<BitmapFont>(std::move(*parsed));
     }
-    if (!font)
-      diagnostic(std::string(function) + "(" + f.glut_name + "): cannot read the font " + f.path +
-                 " (Debian packages xfonts-base and xfonts-75dpi); drawing no text");
+    if (path && !font)
+      gl::diagnostic(std::string(function) + "(" + f.glut_name + "): cannot read the font " + *path + "; drawing no text");
     return (loaded[handle] = std::move(font)).get();
   }
-  diagnostic(std::string(function) + ": not a GLUT bitmap font");
+  gl::diagnostic(std::string(function) + ": not a GLUT bitmap font");
   loaded[handle] = nullptr;
   return nullptr;
 }
@@ -248,12 +253,12 @@ void draw_character(const BitmapFont& font, int character) {
       bits[std::size_t(y) * row_bytes + std::size_t(x) / 8] |= GLubyte(0x80u >> (x % 8));
     }
   }
-  Context* ctx = current();
-  if (ctx == nullptr) return;
-  const GLint saved = ctx->client.unpack_alignment;
-  ctx->client.unpack_alignment = 1;
+  if (!gl::has_context()) return;
+  GLint saved = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &saved);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glBitmap(width, height, 0.0f, float(font.descent), float(g.advance), 0.0f, bits.data());
-  ctx->client.unpack_alignment = saved;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, saved);
 }
 
 int advance(const BitmapFont& font, int character) {
@@ -267,7 +272,7 @@ int advance(const BitmapFont& font, int character) {
 // y up; GLUT_STROKE_MONO_ROMAN centres the same strokes in a fixed advance of
 // 104.76 units. Advances follow Hershey's spacing, which is not freeglut's
 // table character for character.
-constexpr const char* hershey_roman = "/usr/share/hershey-fonts/rowmans.jhf";
+constexpr const char* hershey_roman = "rowmans.jhf";
 constexpr double hershey_scale = 100.0 / 21.0;
 constexpr double mono_advance = 104.76;
 constexpr double stroke_height = 152.38;  // Hershey's 32 units
@@ -327,7 +332,7 @@ std::optional<std::vector<StrokeGlyph>> parse_jhf(const std::vector<std::uint8_t
 // The glyphs for ASCII 32..127, or nullptr (and one message).
 const std::vector<StrokeGlyph>* stroke_font(void* handle, const char* function) {
   if (handle != GLUT_STROKE_ROMAN && handle != GLUT_STROKE_MONO_ROMAN) {
-    diagnostic(std::string(function) + ": not a GLUT stroke font");
+    gl::diagnostic(std::string(function) + ": not a GLUT stroke font");
     return nullptr;
   }
   static std::optional<std::vector<StrokeGlyph>> glyphs;
@@ -335,7 +340,9 @@ const std::vector<StrokeGlyph>* stroke_font(void* handle, const char* function) 
   if (!tried) {
     tried = true;
     std::vector<std::uint8_t> data;
-    if (FILE* file = std::fopen(hershey_roman, "rb")) {
+    const Result<std::string> path = find_font_file(hershey_roman);
+    FILE* file = path ? std::fopen(path->c_str(), "rb") : nullptr;
+    if (file != nullptr) {
       std::array<std::uint8_t, 65536> buffer;
       std::size_t n;
       while ((n = std::fread(buffer.data(), 1, buffer.size(), file)) > 0 && data.size() < max_font_file)
@@ -344,9 +351,11 @@ const std::vector<StrokeGlyph>* stroke_font(void* handle, const char* function) 
       glyphs = parse_jhf(data);
       if (glyphs && glyphs->size() < 95) glyphs.reset();
     }
-    if (!glyphs)
-      diagnostic(std::string(function) + ": cannot read the Hershey font " + hershey_roman +
-                 " (Debian package hershey-fonts-data); drawing no text");
+    if (!glyphs) {
+      const std::string what = path ? "cannot read the Hershey font " + *path
+                                    : "cannot find the Hershey font " + path.error().message();
+      gl::diagnostic(std::string(function) + ": " + what + " (Debian package hershey-fonts-data); drawing no text");
+    }
   }
   return glyphs ? &*glyphs : nullptr;
 }
@@ -361,10 +370,10 @@ double stroke_advance(void* font, const StrokeGlyph& g) {
 }
 
 }  // namespace
-}  // namespace glint::gl
+}  // namespace glint::glut
 
 using namespace glint;
-using namespace glint::gl;
+using namespace glint::glut;
 
 extern "C" {
 

@@ -1,13 +1,13 @@
 #pragma once
 // The headless GLUT's run controls, shared with `glint run`: the environment
-// variables a program linked against glint_gl reads, and the key script.
+// variables a program linked against glint_glut (glint::gl) reads, and the key script.
 
 #include <string>
 #include <vector>
 
 #include <glint/core/result.h>
 
-namespace glint::gl {
+namespace glint::glut {
 
 // Environment variables read at glutInit (or glutCreateWindow).
 inline constexpr const char* frames_variable = "GLINT_FRAMES";   // frames to write (default 1)
@@ -27,4 +27,4 @@ struct ScriptedKey {
 // tab backspace delete lt wait). One press is delivered per main-loop tick.
 Result<std::vector<ScriptedKey>> parse_keys(const std::string& script);
 
-}  // namespace glint::gl
+}  // namespace glint::glut

@@ -26,11 +26,10 @@
 
 #include <glint/core/png.h>
 #include <glint/gl/context.h>
-#include <glint/gl/headless.h>
+#include <glint/glut/headless.h>
+#include <glint/render/framebuffer.h>
 
-#include "entry.h"
-
-namespace glint::gl {
+namespace glint::glut {
 namespace {
 
 constexpr double tick_ms = 1000.0 / 60.0;
@@ -84,7 +83,7 @@ struct Glut {
   int next_menu = 1;
 };
 
-Glut& glut() {
+Glut& glut_state() {
   static Glut g;
   return g;
 }
@@ -104,48 +103,6 @@ bool parse_size(const std::string& text, int& width, int& height) {
   height = std::stoi(text.substr(x + 1));
   return width >= 1 && height >= 1 && width <= render::max_image_side && height <= render::max_image_side;
 }
-
-struct NamedKey {
-  const char* name;
-  bool special;
-  int key;
-};
-constexpr NamedKey named_keys[] = {
-    {"left", true, GLUT_KEY_LEFT},    {"right", true, GLUT_KEY_RIGHT},      {"up", true, GLUT_KEY_UP},
-    {"down", true, GLUT_KEY_DOWN},    {"pageup", true, GLUT_KEY_PAGE_UP},  {"pagedown", true, GLUT_KEY_PAGE_DOWN},
-    {"home", true, GLUT_KEY_HOME},    {"end", true, GLUT_KEY_END},          {"insert", true, GLUT_KEY_INSERT},
-    {"f1", true, GLUT_KEY_F1},        {"f2", true, GLUT_KEY_F2},            {"f3", true, GLUT_KEY_F3},
-    {"f4", true, GLUT_KEY_F4},        {"f5", true, GLUT_KEY_F5},            {"f6", true, GLUT_KEY_F6},
-    {"f7", true, GLUT_KEY_F7},        {"f8", true, GLUT_KEY_F8},            {"f9", true, GLUT_KEY_F9},
-    {"f10", true, GLUT_KEY_F10},      {"f11", true, GLUT_KEY_F11},          {"f12", true, GLUT_KEY_F12},
-    {"space", false, ' '},            {"esc", false, 27},                   {"enter", false, 13},
-    {"tab", false, 9},                {"backspace", false, 8},              {"delete", false, 127},
-    {"lt", false, '<'},               {"wait", false, -1},
-};
-
-}  // namespace
-
-Result<std::vector<ScriptedKey>> parse_keys(const std::string& script) {
-  std::vector<ScriptedKey> keys;
-  for (std::size_t i = 0; i < script.size(); ++i) {
-    if (script[i] != '<') {
-      keys.push_back({false, static_cast<unsigned char>(script[i])});
-      continue;
-    }
-    const auto close = script.find('>', i);
-    if (close == std::string::npos) return make_error("unclosed '<' at character " + std::to_string(i + 1));
-    const std::string name = script.substr(i + 1, close - i - 1);
-    const NamedKey* found = nullptr;
-    for (const NamedKey& k : named_keys)
-      if (name == k.name) found = &k;
-    if (found == nullptr) return make_error("unknown key <" + name + "> (write <lt> for a '<')");
-    keys.push_back({found->special, found->key});
-    i = close;
-  }
-  return keys;
-}
-
-namespace {
 
 void read_environment(Glut& g) {
   if (const char* frames = std::getenv(frames_variable)) {
@@ -174,38 +131,37 @@ void read_environment(Glut& g) {
     const long n = std::strtol(threads, &end, 10);
     if (end == threads || *end != '\0' || n < 0 || n > 1024)
       fatal(std::string("GLINT_THREADS: expected 0 (all cores) to 1024, got \"") + threads + "\"", 2);
-    set_threads(unsigned(n));
+    gl::set_threads(unsigned(n));
   }
 }
 
 void ensure_initialised() {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (g.initialised) return;
   g.initialised = true;
   read_environment(g);
 }
 
 void write_frame() {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (!g.window || g.frames_written >= g.max_frames) return;
   char name[32];
   std::snprintf(name, sizeof name, "frame-%04ld.png", g.frames_written);
   std::error_code ec;
   std::filesystem::create_directories(g.output, ec);
   const std::string path = (std::filesystem::path(g.output) / name).string();
-  if (Status written = write_png(path, read_drawable(3)); !written) fatal(written.error().message());
+  if (Status written = write_png(path, gl::read_drawable(3)); !written) fatal(written.error().message());
   ++g.frames_written;
-  if (Context* ctx = current()) ctx->take_damage();
+  gl::take_damage();
 }
 
 void on_flush() {
-  Glut& g = glut();
-  Context* ctx = current();
-  if (g.window && !g.double_buffered && ctx != nullptr && ctx->take_damage()) write_frame();
+  Glut& g = glut_state();
+  if (g.window && !g.double_buffered && gl::take_damage()) write_frame();
 }
 
 void call_reshape() {
-  Glut& g = glut();
+  Glut& g = glut_state();
   g.reshape_pending = false;
   if (g.reshape != nullptr) {
     g.reshape(g.width, g.height);
@@ -215,7 +171,7 @@ void call_reshape() {
 }
 
 void deliver_key(const ScriptedKey& key) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (key.key < 0) return;  // <wait>
   if (key.special) {
     if (g.special != nullptr) g.special(key.key, 0, 0);
@@ -228,7 +184,7 @@ void deliver_key(const ScriptedKey& key) {
 
 // One tick of the loop; false when the loop should end.
 bool run_tick() {
-  Glut& g = glut();
+  Glut& g = glut_state();
   const double now = double(g.tick) * tick_ms;
   if (g.tick > 0 && g.next_key < g.keys.size()) deliver_key(g.keys[g.next_key++]);
   if (g.reshape_pending) call_reshape();
@@ -258,23 +214,23 @@ bool run_tick() {
 }
 
 void finish_loop() {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (g.close != nullptr) g.close();
   if (g.frames_written == 0)
-    diagnostic(std::string("no frame was written: the display callback never called ") +
+    gl::diagnostic(std::string("no frame was written: the display callback never called ") +
                (g.double_buffered ? "glutSwapBuffers" : "glFlush or glFinish after drawing"));
 }
 
 }  // namespace
-}  // namespace glint::gl
+}  // namespace glint::glut
 
 using namespace glint;
-using namespace glint::gl;
+using namespace glint::glut;
 
 extern "C" {
 
 void glutInit(int* pargc, char** argv) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   ensure_initialised();
   if (pargc == nullptr || argv == nullptr) return;
   // Removes GLUT's own options from the command line, as GLUT does.
@@ -303,82 +259,81 @@ void glutInit(int* pargc, char** argv) {
 }
 
 void glutInitWindowPosition(int x, int y) {
-  glut().init_x = x;
-  glut().init_y = y;
+  glut_state().init_x = x;
+  glut_state().init_y = y;
 }
 void glutInitWindowSize(int width, int height) {
   if (width > 0 && height > 0) {
-    glut().init_width = width;
-    glut().init_height = height;
+    glut_state().init_width = width;
+    glut_state().init_height = height;
   }
 }
-void glutInitDisplayMode(unsigned int displayMode) { glut().display_mode = displayMode; }
+void glutInitDisplayMode(unsigned int displayMode) { glut_state().display_mode = displayMode; }
 void glutInitDisplayString(const char* displayMode) {
   const std::string mode = displayMode != nullptr ? displayMode : "";
-  glut().display_mode = (mode.find("double") != std::string::npos ? GLUT_DOUBLE : GLUT_SINGLE) |
+  glut_state().display_mode = (mode.find("double") != std::string::npos ? GLUT_DOUBLE : GLUT_SINGLE) |
                         (mode.find("depth") != std::string::npos ? GLUT_DEPTH : 0u);
 }
 
 int glutCreateWindow(const char* /*title*/) {
   ensure_initialised();
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (g.window) fatal("glutCreateWindow: glint's headless GLUT has a single window; a second one is not supported");
   g.width = g.forced_width > 0 ? g.forced_width : std::min(g.init_width, render::max_image_side);
   g.height = g.forced_height > 0 ? g.forced_height : std::min(g.init_height, render::max_image_side);
-  if (Status created = create_context(g.width, g.height); !created) fatal("glutCreateWindow: " + created.error().message());
+  if (Status created = gl::create_context(g.width, g.height); !created) fatal("glutCreateWindow: " + created.error().message());
   g.window = true;
   g.double_buffered = (g.display_mode & GLUT_DOUBLE) != 0;
-  flush_hook = on_flush;
+  gl::set_flush_hook(on_flush);
   return 1;
 }
 int glutCreateSubWindow(int, int, int, int, int) {
   fatal("glutCreateSubWindow: sub-windows are not supported by glint's headless GLUT");
 }
 void glutDestroyWindow(int) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   g.leave = true;
 }
 void glutSetWindow(int) {}
-int glutGetWindow(void) { return glut().window ? 1 : 0; }
+int glutGetWindow(void) { return glut_state().window ? 1 : 0; }
 void glutSetWindowTitle(const char*) {}
 void glutSetIconTitle(const char*) {}
 void glutReshapeWindow(int width, int height) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (!g.window || g.forced_width > 0 || width < 1 || height < 1) return;
   width = std::min(width, render::max_image_side);
   height = std::min(height, render::max_image_side);
   if (width == g.width && height == g.height) return;
-  if (Status resized = resize_drawable(width, height); !resized) fatal("glutReshapeWindow: " + resized.error().message());
+  if (Status resized = gl::resize_drawable(width, height); !resized) fatal("glutReshapeWindow: " + resized.error().message());
   g.width = width;
   g.height = height;
   g.reshape_pending = true;
   g.redisplay = true;
 }
 void glutPositionWindow(int x, int y) {
-  glut().init_x = x;
-  glut().init_y = y;
+  glut_state().init_x = x;
+  glut_state().init_y = y;
 }
 void glutShowWindow(void) {}
 void glutHideWindow(void) {}
 void glutIconifyWindow(void) {}
 void glutPushWindow(void) {}
 void glutPopWindow(void) {}
-void glutFullScreen(void) { diagnostic("glutFullScreen: the window keeps its size (there is no screen)"); }
-void glutPostRedisplay(void) { glut().redisplay = true; }
-void glutPostWindowRedisplay(int) { glut().redisplay = true; }
+void glutFullScreen(void) { gl::diagnostic("glutFullScreen: the window keeps its size (there is no screen)"); }
+void glutPostRedisplay(void) { glut_state().redisplay = true; }
+void glutPostWindowRedisplay(int) { glut_state().redisplay = true; }
 void glutSwapBuffers(void) {
-  Context* ctx = current();
-  if (ctx == nullptr) return;
-  ctx->flush();
-  if (glut().double_buffered) write_frame();
+  if (!gl::has_context()) return;
+  gl::draw_pending();
+  if (glut_state().double_buffered) write_frame();
 }
 void glutWarpPointer(int, int) {}
 void glutSetCursor(int) {}
 
 // Menus never open without a pointer; they are accepted so that programs that build them run.
-int glutCreateMenu(void (*)(int)) { return glut().next_menu++; }
+int glutCreateMenu(void (*)(int)) { return glut_state().next_menu++; }
 void glutDestroyMenu(int) {}
-int glutGetMenu(void) { return glut().next_menu - 1; }
+int glutGetMenu(void) { return glut_state().next_menu - 1; }
 void glutSetMenu(int) {}
 void glutAddMenuEntry(const char*, int) {}
 void glutAddSubMenu(const char*, int) {}
@@ -389,32 +344,32 @@ void glutAttachMenu(int) {}
 void glutDetachMenu(int) {}
 
 void glutTimerFunc(unsigned int time, void (*callback)(int), int value) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   if (callback == nullptr) return;
   const double now = double(g.tick) * tick_ms;
   g.timers.push_back({now + time, g.timer_order++, callback, value});
 }
-void glutIdleFunc(void (*callback)(void)) { glut().idle = callback; }
-void glutKeyboardFunc(void (*callback)(unsigned char, int, int)) { glut().keyboard = callback; }
-void glutKeyboardUpFunc(void (*callback)(unsigned char, int, int)) { glut().keyboard_up = callback; }
-void glutSpecialFunc(void (*callback)(int, int, int)) { glut().special = callback; }
-void glutSpecialUpFunc(void (*callback)(int, int, int)) { glut().special_up = callback; }
-void glutReshapeFunc(void (*callback)(int, int)) { glut().reshape = callback; }
-void glutVisibilityFunc(void (*callback)(int)) { glut().visibility = callback; }
-void glutDisplayFunc(void (*callback)(void)) { glut().display = callback; }
-void glutMouseFunc(void (*callback)(int, int, int, int)) { glut().mouse = callback; }
-void glutMotionFunc(void (*callback)(int, int)) { glut().motion = callback; }
-void glutPassiveMotionFunc(void (*callback)(int, int)) { glut().passive_motion = callback; }
+void glutIdleFunc(void (*callback)(void)) { glut_state().idle = callback; }
+void glutKeyboardFunc(void (*callback)(unsigned char, int, int)) { glut_state().keyboard = callback; }
+void glutKeyboardUpFunc(void (*callback)(unsigned char, int, int)) { glut_state().keyboard_up = callback; }
+void glutSpecialFunc(void (*callback)(int, int, int)) { glut_state().special = callback; }
+void glutSpecialUpFunc(void (*callback)(int, int, int)) { glut_state().special_up = callback; }
+void glutReshapeFunc(void (*callback)(int, int)) { glut_state().reshape = callback; }
+void glutVisibilityFunc(void (*callback)(int)) { glut_state().visibility = callback; }
+void glutDisplayFunc(void (*callback)(void)) { glut_state().display = callback; }
+void glutMouseFunc(void (*callback)(int, int, int, int)) { glut_state().mouse = callback; }
+void glutMotionFunc(void (*callback)(int, int)) { glut_state().motion = callback; }
+void glutPassiveMotionFunc(void (*callback)(int, int)) { glut_state().passive_motion = callback; }
 void glutEntryFunc(void (*)(int)) {}
 void glutMenuStateFunc(void (*)(int)) {}
 void glutMenuStatusFunc(void (*)(int, int, int)) {}
 void glutWindowStatusFunc(void (*)(int)) {}
-void glutCloseFunc(void (*callback)(void)) { glut().close = callback; }
-void glutWMCloseFunc(void (*callback)(void)) { glut().close = callback; }
+void glutCloseFunc(void (*callback)(void)) { glut_state().close = callback; }
+void glutWMCloseFunc(void (*callback)(void)) { glut_state().close = callback; }
 void glutMouseWheelFunc(void (*)(int, int, int, int)) {}
 
 void glutMainLoop(void) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   ensure_initialised();
   if (!g.window) fatal("glutMainLoop: no window (call glutCreateWindow first)");
   if (g.display == nullptr) fatal("glutMainLoop: no display callback was registered with glutDisplayFunc");
@@ -426,7 +381,7 @@ void glutMainLoop(void) {
     idle_ticks = g.frames_written == last_frames ? idle_ticks + 1 : 0;
     last_frames = g.frames_written;
     if (idle_ticks > idle_tick_limit) {
-      diagnostic("glutMainLoop: no new frame in " + std::to_string(idle_tick_limit) + " ticks; stopping");
+      gl::diagnostic("glutMainLoop: no new frame in " + std::to_string(idle_tick_limit) + " ticks; stopping");
       break;
     }
   }
@@ -435,7 +390,7 @@ void glutMainLoop(void) {
 }
 
 void glutMainLoopEvent(void) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   ensure_initialised();
   if (!g.window) return;
   if (g.tick == 0) {
@@ -448,16 +403,16 @@ void glutMainLoopEvent(void) {
   }
 }
 
-void glutLeaveMainLoop(void) { glut().leave = true; }
-void glutExit(void) { glut().leave = true; }
+void glutLeaveMainLoop(void) { glut_state().leave = true; }
+void glutExit(void) { glut_state().leave = true; }
 void glutSetOption(GLenum option, int value) {
-  if (option == GLUT_ACTION_ON_WINDOW_CLOSE) glut().action_on_close = value;
+  if (option == GLUT_ACTION_ON_WINDOW_CLOSE) glut_state().action_on_close = value;
 }
 void* glutGetWindowData(void) { return nullptr; }
 void glutSetWindowData(void*) {}
 
 int glutGet(GLenum query) {
-  Glut& g = glut();
+  Glut& g = glut_state();
   const bool depth = (g.display_mode & GLUT_DEPTH) != 0;
   switch (query) {
     case GLUT_WINDOW_X: return std::max(g.init_x, 0);
@@ -492,7 +447,7 @@ int glutGet(GLenum query) {
     case GLUT_ACTION_ON_WINDOW_CLOSE: return g.action_on_close;
     case GLUT_FULL_SCREEN: return 0;
     default:
-      diagnostic("glutGet(" + std::to_string(query) + "): unknown query, returning -1");
+      gl::diagnostic("glutGet(" + std::to_string(query) + "): unknown query, returning -1");
       return -1;
   }
 }

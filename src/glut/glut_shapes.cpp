@@ -4,13 +4,13 @@
 #include <glint/geometry/glut_shapes.h>
 #include <glint/geometry/teapot.h>
 
-#include "entry.h"
+#include <glint/gl/context.h>
 
-namespace glint::gl {
+namespace glint::glut {
 namespace {
 
 void draw(const geometry::Mesh& mesh) {
-  if (Context* ctx = current()) ctx->emit_mesh(mesh);
+  gl::draw_mesh(mesh);
 }
 
 void draw(const Result<geometry::Mesh>& mesh) {
@@ -25,10 +25,10 @@ constexpr auto solid = geometry::GlutStyle::solid;
 constexpr auto wire = geometry::GlutStyle::wire;
 
 }  // namespace
-}  // namespace glint::gl
+}  // namespace glint::glut
 
 using namespace glint;
-using namespace glint::gl;
+using namespace glint::glut;
 using geometry::PlatonicSolid;
 
 extern "C" {

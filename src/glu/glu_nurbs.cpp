@@ -6,9 +6,12 @@
 #include <optional>
 #include <vector>
 
-#include <glint/geometry/nurbs.h>
+#include <GL/gl.h>
 
-#include "entry.h"
+#include <glm/gtc/type_ptr.hpp>
+
+#include <glint/geometry/nurbs.h>
+#include <glint/gl/context.h>
 
 class GLUnurbs {
  public:
@@ -25,26 +28,29 @@ class GLUnurbs {
   glm::dmat4 loaded_sampling{1.0};  // gluLoadSamplingMatrices, used when GLU_AUTO_LOAD_MATRIX is off
 };
 
-namespace glint::gl {
+namespace glint::glu {
 namespace {
 
 void fail(GLUnurbs* nurb, const std::string& what) {
-  diagnostic("GLU NURBS: " + what);
+  gl::diagnostic("GLU NURBS: " + what);
   if (nurb->error_callback != nullptr) nurb->error_callback(GLU_NURBS_ERROR1);
 }
 
 // The window-space transform GLU measures sampling tolerances in: viewport x projection x modelview.
 glm::dmat4 screen_matrix(const GLUnurbs* nurb) {
   if (nurb->properties.at(GLU_AUTO_LOAD_MATRIX) == 0) return nurb->loaded_sampling;
-  Context* ctx = current();
-  if (ctx == nullptr) return glm::dmat4(1.0);
-  const render::Viewport& v = ctx->attributes.viewport.viewport;
+  if (!gl::has_context()) return glm::dmat4(1.0);
+  GLint v[4] = {0, 0, 0, 0};
+  GLdouble projection[16], modelview[16];
+  glGetIntegerv(GL_VIEWPORT, v);
+  glGetDoublev(GL_PROJECTION_MATRIX, projection);
+  glGetDoublev(GL_MODELVIEW_MATRIX, modelview);
   glm::dmat4 viewport(1.0);
-  viewport[0][0] = v.width / 2.0;
-  viewport[1][1] = v.height / 2.0;
-  viewport[3][0] = v.x + v.width / 2.0;
-  viewport[3][1] = v.y + v.height / 2.0;
-  return viewport * glm::dmat4(ctx->projection()) * glm::dmat4(ctx->modelview());
+  viewport[0][0] = v[2] / 2.0;
+  viewport[1][1] = v[3] / 2.0;
+  viewport[3][0] = v[0] + v[2] / 2.0;
+  viewport[3][1] = v[1] + v[3] / 2.0;
+  return viewport * glm::make_mat4(projection) * glm::make_mat4(modelview);
 }
 
 geometry::Sampling sampling_of(const GLUnurbs* nurb) {
@@ -90,10 +96,10 @@ void add_trim_points(GLUnurbs* nurb, const std::vector<glm::dvec2>& points) {
 }
 
 }  // namespace
-}  // namespace glint::gl
+}  // namespace glint::glu
 
 using namespace glint;
-using namespace glint::gl;
+using namespace glint::glu;
 
 extern "C" {
 
@@ -116,12 +122,12 @@ void gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value) {
       const auto m = GLenum(value);
       if (m != GLU_FILL && m != GLU_OUTLINE_POLYGON && m != GLU_OUTLINE_PATCH)
         return fail(nurb, "gluNurbsProperty: unknown GLU_DISPLAY_MODE");
-      if (m == GLU_OUTLINE_PATCH) diagnostic("GLU_OUTLINE_PATCH is drawn as GLU_OUTLINE_POLYGON");
+      if (m == GLU_OUTLINE_PATCH) gl::diagnostic("GLU_OUTLINE_PATCH is drawn as GLU_OUTLINE_POLYGON");
       break;
     }
     case GLU_CULLING: case GLU_AUTO_LOAD_MATRIX: break;
     case GLU_NURBS_MODE:
-      if (GLenum(value) == GLU_NURBS_TESSELLATOR) diagnostic("GLU_NURBS_TESSELLATOR mode is not implemented");
+      if (GLenum(value) == GLU_NURBS_TESSELLATOR) gl::diagnostic("GLU_NURBS_TESSELLATOR mode is not implemented");
       return;
     default: return fail(nurb, "gluNurbsProperty: unknown property");
   }
@@ -151,7 +157,7 @@ void gluNurbsCallback(GLUnurbs* nurb, GLenum which, _GLUfuncptr callback) {
   if (which == GLU_NURBS_ERROR || which == GLU_ERROR) {
     nurb->error_callback = reinterpret_cast<void (*)(GLenum)>(callback);
   } else {
-    diagnostic("gluNurbsCallback: only the error callback is implemented (GLU_NURBS_RENDERER mode)");
+    gl::diagnostic("gluNurbsCallback: only the error callback is implemented (GLU_NURBS_RENDERER mode)");
   }
 }
 
@@ -165,7 +171,7 @@ void gluNurbsCurve(GLUnurbs* nurb, GLint knotCount, GLfloat* knots, GLint stride
   const bool trim = type == GLU_MAP1_TRIM_2 || type == GLU_MAP1_TRIM_3;
   if (trim != nurb->in_trim) return fail(nurb, "gluNurbsCurve: a trimming curve outside gluBeginTrim, or the reverse");
   if (type != GL_MAP1_VERTEX_3 && type != GL_MAP1_VERTEX_4 && !trim) {
-    diagnostic("gluNurbsCurve: only GL_MAP1_VERTEX_3/4 and trimming curves are implemented; this curve is ignored");
+    gl::diagnostic("gluNurbsCurve: only GL_MAP1_VERTEX_3/4 and trimming curves are implemented; this curve is ignored");
     return;
   }
   if (order < 1 || knotCount < 2 * order || stride < 1) return fail(nurb, "gluNurbsCurve: bad order, knot count or stride");
@@ -206,11 +212,9 @@ void gluEndCurve(GLUnurbs* nurb) {
   auto mesh = geometry::tessellate(*nurb->curve, sampling_of(nurb));
   nurb->curve.reset();
   if (!mesh) return fail(nurb, mesh.error().message());
-  if (Context* ctx = current()) {
-    // The curve's vertices carry no normal of their own in GL: they take the current one.
-    mesh->normals.clear();
-    ctx->emit_mesh(*mesh);
-  }
+  // The curve's vertices carry no normal of their own in GL: they take the current one.
+  mesh->normals.clear();
+  gl::draw_mesh(*mesh);
 }
 
 void gluBeginSurface(GLUnurbs* nurb) {
@@ -222,7 +226,7 @@ void gluBeginSurface(GLUnurbs* nurb) {
 void gluNurbsSurface(GLUnurbs* nurb, GLint sKnotCount, GLfloat* sKnots, GLint tKnotCount, GLfloat* tKnots,
                      GLint sStride, GLint tStride, GLfloat* control, GLint sOrder, GLint tOrder, GLenum type) {
   if (type != GL_MAP2_VERTEX_3 && type != GL_MAP2_VERTEX_4) {
-    diagnostic("gluNurbsSurface: only GL_MAP2_VERTEX_3/4 surfaces are implemented; this one is ignored");
+    gl::diagnostic("gluNurbsSurface: only GL_MAP2_VERTEX_3/4 surfaces are implemented; this one is ignored");
     return;
   }
   if (sOrder < 1 || tOrder < 1 || sKnotCount < 2 * sOrder || tKnotCount < 2 * tOrder || sStride < 1 || tStride < 1)
@@ -285,11 +289,10 @@ void gluEndSurface(GLUnurbs* nurb) {
   nurb->surface.reset();
   nurb->trims.clear();
   if (!mesh) return fail(nurb, mesh.error().message());
-  Context* ctx = current();
-  if (ctx == nullptr) return;
+  if (!gl::has_context()) return;
   // GLU draws surfaces through GL's evaluators: normals exist only with GL_AUTO_NORMAL.
-  if (!ctx->attributes.enable.auto_normal) mesh->normals.clear();
-  ctx->emit_mesh(*mesh);
+  if (glIsEnabled(GL_AUTO_NORMAL) == GL_FALSE) mesh->normals.clear();
+  gl::draw_mesh(*mesh);
 }
 
 }  // extern "C"

@@ -26,6 +26,7 @@
 #include <glint/geometry/evaluator.h>
 #include <glint/geometry/mesh.h>
 #include <glint/render/framebuffer.h>
+#include <glint/render/pipeline.h>
 #include <glint/render/state.h>
 #include <glint/render/texture.h>
 
@@ -50,27 +51,14 @@ struct CurrentState {  // GL_CURRENT_BIT
   bool raster_valid = true;
 };
 
-struct EnableState {  // GL_ENABLE_BIT
-  bool lighting = false;
-  std::array<bool, max_lights> light{};
-  bool depth_test = false;
-  bool cull_face = false;
-  bool normalize = false;
-  bool rescale_normal = false;
-  bool color_material = false;
-  bool auto_normal = false;
-  bool texture_1d = false;
-  bool texture_2d = false;
-  bool blend = false;
-  bool dither = true;
-  bool scissor_test = false;
-  bool alpha_test = false;
-  bool polygon_offset_fill = false;
-  std::array<bool, geometry::map_target_count> map1{};
-  std::array<bool, geometry::map_target_count> map2{};
-};
+// Each glEnable flag lives in the attribute group GL assigns it (GL 1.1
+// table 6.x), so that glPushAttrib and glPopAttrib copy whole groups;
+// GL_ENABLE_BIT saves all of them (copy_enable_flags).
 
 struct LightingState {  // GL_LIGHTING_BIT
+  bool enabled = false;                          // GL_LIGHTING
+  std::array<bool, max_lights> light_enabled{};  // GL_LIGHT0 ..
+  bool color_material = false;                   // GL_COLOR_MATERIAL
   GLenum shade_model = GL_SMOOTH;
   std::array<render::Light, max_lights> lights;
   render::LightModel model;
@@ -80,6 +68,8 @@ struct LightingState {  // GL_LIGHTING_BIT
 };
 
 struct PolygonState {  // GL_POLYGON_BIT
+  bool cull = false;         // GL_CULL_FACE
+  bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
   GLenum mode_front = GL_FILL, mode_back = GL_FILL;
@@ -87,12 +77,16 @@ struct PolygonState {  // GL_POLYGON_BIT
 };
 
 struct DepthState {  // GL_DEPTH_BUFFER_BIT
+  bool test = false;  // GL_DEPTH_TEST
   GLenum func = GL_LESS;
   bool mask = true;
   double clear = 1.0;
 };
 
 struct ColorBufferState {  // GL_COLOR_BUFFER_BIT
+  bool alpha_test = false;  // GL_ALPHA_TEST
+  bool blend = false;       // GL_BLEND
+  bool dither = true;       // GL_DITHER
   glm::vec4 clear{0, 0, 0, 0};
   glm::bvec4 write{true, true, true, true};  // glColorMask
   GLenum alpha_func = GL_ALWAYS;             // glAlphaFunc
@@ -105,24 +99,34 @@ struct ViewportState {  // GL_VIEWPORT_BIT
   double depth_near = 0, depth_far = 1;
 };
 
-struct ScissorState {  // GL_SCISSOR_BIT (with the enable flag)
+struct ScissorState {  // GL_SCISSOR_BIT
+  bool test = false;     // GL_SCISSOR_TEST
   render::Viewport box;  // window coordinates: the window's size at first
 };
 
 struct TransformState {  // GL_TRANSFORM_BIT
+  bool normalize = false;       // GL_NORMALIZE
+  bool rescale_normal = false;  // GL_RESCALE_NORMAL
   GLenum matrix_mode = GL_MODELVIEW;
 };
 
 struct TextureUnitState {  // GL_TEXTURE_BIT
+  bool enabled_1d = false;  // GL_TEXTURE_1D
+  bool enabled_2d = false;  // GL_TEXTURE_2D
   GLuint bound_1d = 0;
   GLuint bound_2d = 0;
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
 };
 
+struct EvalState {  // GL_EVAL_BIT
+  std::array<bool, geometry::map_target_count> map1{};  // GL_MAP1_*
+  std::array<bool, geometry::map_target_count> map2{};  // GL_MAP2_*
+  bool auto_normal = false;                             // GL_AUTO_NORMAL
+};
+
 struct Attributes {
   CurrentState current;
-  EnableState enable;
   LightingState lighting;
   PolygonState polygon;
   DepthState depth;
@@ -131,10 +135,14 @@ struct Attributes {
   ScissorState scissor;
   TransformState transform;
   TextureUnitState texture;
+  EvalState eval;
   float line_width = 1;  // GL_LINE_BIT
   float point_size = 1;  // GL_POINT_BIT
   GLuint list_base = 0;  // GL_LIST_BIT
 };
+
+// GL_ENABLE_BIT: copies every enable flag of `from`, whichever group holds it, into `to`.
+void copy_enable_flags(const Attributes& from, Attributes& to);
 
 struct SavedAttributes {
   GLbitfield mask;
@@ -198,6 +206,14 @@ class Context {
  public:
   Context(int width, int height);
 
+  // The state glPushAttrib groups, and the client state (glPushClientAttrib's).
+  // Callers that change what drawing depends on call touch() first.
+  Attributes& attributes() { return attributes_; }
+  [[nodiscard]] const Attributes& attributes() const { return attributes_; }
+  ClientState& client() { return client_; }
+  [[nodiscard]] const ClientState& client() const { return client_; }
+  void set_threads(unsigned threads) { threads_ = threads; }
+
   // Errors: the first error since the last glGetError is kept.
   void set_error(GLenum error) {
     if (error_ == GL_NO_ERROR) error_ = error;
@@ -214,7 +230,7 @@ class Context {
     return true;
   }
 
-  // Display lists. `recording()` is true while a glNewList is open and no list is being replayed.
+  // Display lists (gl_lists.cpp). `recording()` is true while a glNewList is open and no list is being replayed.
   [[nodiscard]] bool recording() const { return compiling_ != 0 && replay_depth_ == 0; }
   // Whether a recorded call also runs now (GL_COMPILE_AND_EXECUTE, or not compiling).
   [[nodiscard]] bool executing() const { return !recording() || compile_mode_ == GL_COMPILE_AND_EXECUTE; }
@@ -225,6 +241,8 @@ class Context {
   GLuint gen_lists(GLsizei range);
   void delete_lists(GLuint list, GLsizei range);
   [[nodiscard]] bool is_list(GLuint list) const { return lists_.count(list) != 0; }
+  [[nodiscard]] GLenum list_mode() const { return compiling_ != 0 ? compile_mode_ : 0; }
+  [[nodiscard]] GLuint list_index() const { return compiling_; }
 
   // Drawing.
   void begin(GLenum mode);
@@ -251,9 +269,9 @@ class Context {
   [[nodiscard]] const glm::mat4& modelview() const { return modelview_.back(); }
   [[nodiscard]] const glm::mat4& projection() const { return projection_.back(); }
   [[nodiscard]] const glm::mat4& texture_matrix() const { return texture_.back(); }
-  std::vector<glm::mat4>& modelview_stack() { return modelview_; }
-  std::vector<glm::mat4>& projection_stack() { return projection_; }
-  std::vector<glm::mat4>& texture_stack() { return texture_; }
+  [[nodiscard]] std::size_t modelview_depth() const { return modelview_.size(); }
+  [[nodiscard]] std::size_t projection_depth() const { return projection_.size(); }
+  [[nodiscard]] std::size_t texture_depth() const { return texture_.size(); }
   void multiply(const glm::mat4& m);
 
   // Attribute stack.
@@ -265,15 +283,15 @@ class Context {
   void pop_client_attrib();
   [[nodiscard]] int client_attrib_depth() const { return int(client_stack_.size()); }
 
-  // Selection: in GL_SELECT mode drawing records hits instead of pixels.
-  GLenum render_mode = GL_RENDER;
-  SelectionState selection;
-  // Notes the window depths of the pending primitives' parts inside the view volume.
-  void select_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
+  // Selection (gl_select.cpp): in GL_SELECT mode drawing records hits instead of pixels.
+  [[nodiscard]] GLenum render_mode() const { return render_mode_; }
+  void set_render_mode(GLenum mode) { render_mode_ = mode; }
+  SelectionState& selection() { return selection_; }
+  [[nodiscard]] const SelectionState& selection() const { return selection_; }
   // Writes the hit record of the names now on the stack, if there was a hit.
   void write_hit_record();
 
-  // Textures.
+  // Texture objects (gl_textures.cpp).
   // The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D (each has its own default object, name 0).
   TextureObject* bound_texture(GLenum target);
   TextureObject& texture_object(GLuint name);
@@ -281,11 +299,11 @@ class Context {
   [[nodiscard]] bool is_texture(GLuint name) const { return textures_.count(name) != 0; }
   GLuint gen_texture_name();
 
-  // Arrays (glDrawArrays, glDrawElements outside display lists: the fast path into the batch).
+  // Arrays (gl_arrays.cpp; glDrawArrays, glDrawElements outside display lists: the fast path into the batch).
   void draw_arrays(geometry::Primitive type, GLint first, GLsizei count);
   void draw_elements(geometry::Primitive type, GLsizei count, GLenum index_type, const GLvoid* indices);
 
-  // Evaluators, with the enables and current values of this context applied.
+  // Evaluators (gl_eval.cpp), with the enables and current values of this context applied.
   geometry::Evaluators& evaluators();
   void emit_evaluated(const geometry::EvaluatedVertex& v);
 
@@ -296,8 +314,6 @@ class Context {
   }
   Status resize(int width, int height);
   [[nodiscard]] bool inside_begin() const { return inside_begin_; }
-  [[nodiscard]] GLenum list_mode() const { return compiling_ != 0 ? compile_mode_ : 0; }
-  [[nodiscard]] GLuint list_index() const { return compiling_; }
   // Whether anything was drawn or cleared since the last call (for single-buffered frames).
   bool take_damage() {
     const bool d = damaged_;
@@ -305,12 +321,13 @@ class Context {
     return d;
   }
 
-  Attributes attributes;
-  ClientState client;
-  unsigned threads = 0;
-
  private:
   render::DrawState draw_state() const;
+  // The one way into the renderer: draws `ranges` of `mesh` with the state
+  // in force (the pending batch, or client arrays in place).
+  void render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges);
+  // Notes the window depths of the pending primitives' parts inside the view volume.
+  void select_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
                      const glm::vec2& texcoord);
   void append_array_vertex(std::size_t index);
@@ -320,7 +337,7 @@ class Context {
   // array elements from `lowest`, as many as the range's count.
   bool draw_in_place(geometry::Primitive type, std::size_t lowest, std::size_t highest,
                      std::span<const std::uint32_t> indices);
-  // What flush() tells about a draw state glint draws differently from GL.
+  // What a draw tells about a draw state glint draws differently from GL.
   void warn_about(const render::DrawState& state) const;
   // A glClear of colour and depth waits for the next draw, which clears each
   // tile as it reaches it; anything else that reads or writes the
@@ -332,6 +349,12 @@ class Context {
   // glColorMask as the bits of a packed RGBA8 pixel that may be written.
   [[nodiscard]] std::uint32_t color_write_mask() const;
   void hand_clear_to(render::DrawState& state);
+
+  Attributes attributes_;
+  ClientState client_;
+  unsigned threads_ = 0;
+  GLenum render_mode_ = GL_RENDER;
+  SelectionState selection_;
 
   render::Framebuffer framebuffer_;
   GLenum error_ = GL_NO_ERROR;
@@ -358,17 +381,13 @@ class Context {
   TextureObject default_1d_;
   GLuint next_texture_ = 1;
   geometry::Evaluators evaluators_;
-  geometry::Mesh eval_scratch_;
 };
 
 // The current context, or nullptr before one is created.
 Context* current();
 
-// Called after glFlush and glFinish have drawn everything (GLUT's single-buffered frames).
+// Called after glFlush and glFinish have drawn everything (set_flush_hook).
 extern void (*flush_hook)();
-
-// Prints "glint_gl: MESSAGE" once per distinct message (through the diagnostic sink).
-void diagnostic(const std::string& message);
 
 // Decodes client pixels (format, type, unpack alignment and row length) into
 // their components (`components` per pixel, rows bottom-up as given), integers

@@ -1,0 +1,553 @@
+// The Context: its drawing batch, the clear, pixels, the raster position,
+// matrices and the attribute stack.
+#include "gl_context.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <glint/gl/context.h>
+#include <glint/render/pipeline.h>
+
+namespace glint::gl {
+namespace {
+
+render::Face to_face(GLenum face) {
+  return face == GL_FRONT ? render::Face::front : face == GL_BACK ? render::Face::back : render::Face::front_and_back;
+}
+
+// GL_NEVER .. GL_ALWAYS, in the same order.
+render::CompareFunc to_compare(GLenum func) { return static_cast<render::CompareFunc>(func - GL_NEVER); }
+
+render::BlendFactor to_blend(GLenum f) {
+  switch (f) {
+    case GL_ZERO: return render::BlendFactor::zero;
+    case GL_SRC_COLOR: return render::BlendFactor::src_color;
+    case GL_ONE_MINUS_SRC_COLOR: return render::BlendFactor::one_minus_src_color;
+    case GL_DST_COLOR: return render::BlendFactor::dst_color;
+    case GL_ONE_MINUS_DST_COLOR: return render::BlendFactor::one_minus_dst_color;
+    case GL_SRC_ALPHA: return render::BlendFactor::src_alpha;
+    case GL_ONE_MINUS_SRC_ALPHA: return render::BlendFactor::one_minus_src_alpha;
+    case GL_DST_ALPHA: return render::BlendFactor::dst_alpha;
+    case GL_ONE_MINUS_DST_ALPHA: return render::BlendFactor::one_minus_dst_alpha;
+    default: return render::BlendFactor::one;
+  }
+}
+
+render::PolygonMode to_polygon_mode(GLenum mode) {
+  return mode == GL_POINT ? render::PolygonMode::point
+         : mode == GL_LINE ? render::PolygonMode::line
+                           : render::PolygonMode::fill;
+}
+
+render::ColorMaterialMode to_color_material(GLenum mode) {
+  switch (mode) {
+    case GL_EMISSION: return render::ColorMaterialMode::emission;
+    case GL_AMBIENT: return render::ColorMaterialMode::ambient;
+    case GL_DIFFUSE: return render::ColorMaterialMode::diffuse;
+    case GL_SPECULAR: return render::ColorMaterialMode::specular;
+    default: return render::ColorMaterialMode::ambient_and_diffuse;
+  }
+}
+
+render::TextureEnvMode to_env(GLenum mode) {
+  switch (mode) {
+    case GL_REPLACE: return render::TextureEnvMode::replace;
+    case GL_DECAL: return render::TextureEnvMode::decal;
+    case GL_BLEND: return render::TextureEnvMode::blend;
+    default: return render::TextureEnvMode::modulate;
+  }
+}
+
+// How many vertices one primitive of an independent type takes (0: a connected type).
+std::uint32_t independent_size(geometry::Primitive type) {
+  switch (type) {
+    case geometry::Primitive::points: return 1;
+    case geometry::Primitive::lines: return 2;
+    case geometry::Primitive::triangles: return 3;
+    case geometry::Primitive::quads: return 4;
+    default: return 0;
+  }
+}
+
+// Whether a matrix's upper 3x3 keeps lengths (so GL_NORMALIZE off makes no difference).
+bool preserves_lengths(const glm::mat4& m) {
+  const glm::mat3 n = glm::mat3(m);
+  for (int i = 0; i < 3; ++i)
+    if (std::fabs(glm::length(n[i]) - 1.0f) > 1e-3f) return false;
+  return true;
+}
+
+}  // namespace
+
+bool to_primitive(GLenum mode, geometry::Primitive& out) {
+  using geometry::Primitive;
+  switch (mode) {
+    case GL_POINTS: out = Primitive::points; return true;
+    case GL_LINES: out = Primitive::lines; return true;
+    case GL_LINE_LOOP: out = Primitive::line_loop; return true;
+    case GL_LINE_STRIP: out = Primitive::line_strip; return true;
+    case GL_TRIANGLES: out = Primitive::triangles; return true;
+    case GL_TRIANGLE_STRIP: out = Primitive::triangle_strip; return true;
+    case GL_TRIANGLE_FAN: out = Primitive::triangle_fan; return true;
+    case GL_QUADS: out = Primitive::quads; return true;
+    case GL_QUAD_STRIP: out = Primitive::quad_strip; return true;
+    case GL_POLYGON: out = Primitive::polygon; return true;
+    default: return false;
+  }
+}
+
+Context::Context(int width, int height)
+    : framebuffer_(std::move(render::Framebuffer::create(width, height, 1).value())),
+      modelview_{glm::mat4(1.0f)},
+      projection_{glm::mat4(1.0f)},
+      texture_{glm::mat4(1.0f)} {
+  framebuffer_.clear(glm::vec4(0), 1.0f);
+  attributes_.viewport.viewport = {0, 0, width, height};
+  attributes_.scissor.box = {0, 0, width, height};
+  // GL_LIGHT0 is white; the other lights start black (render::Light defaults to white).
+  for (int i = 1; i < max_lights; ++i) {
+    attributes_.lighting.lights[i].diffuse = glm::vec4(0, 0, 0, 1);
+    attributes_.lighting.lights[i].specular = glm::vec4(0, 0, 0, 1);
+  }
+  textures_[0].target = GL_TEXTURE_2D;  // the default texture objects
+  default_1d_.target = GL_TEXTURE_1D;
+  default_1d_.texture.wrap_t = render::Wrap::clamp_to_edge;
+}
+
+Status Context::resize(int width, int height) {
+  auto fb = render::Framebuffer::create(width, height, 1);
+  if (!fb) return fb.error();
+  flush();
+  clear_pending_ = false;  // the new framebuffer is cleared below
+  framebuffer_ = std::move(*fb);
+  framebuffer_.clear(glm::vec4(0), 1.0f);
+  return {};
+}
+
+render::DrawState Context::draw_state() const {
+  const Attributes& a = attributes_;
+  render::DrawState s;
+  s.modelview = modelview();
+  s.projection = projection();
+  s.viewport = a.viewport.viewport;
+  s.depth_near = float(a.viewport.depth_near);
+  s.depth_far = float(a.viewport.depth_far);
+  s.lighting.enabled = a.lighting.enabled;
+  s.lighting.model = a.lighting.model;
+  if (a.lighting.enabled) {
+    for (int i = 0; i < max_lights; ++i)
+      if (a.lighting.light_enabled[i]) s.lighting.lights.push_back(a.lighting.lights[i]);
+  }
+  s.front_material = a.lighting.front;
+  s.back_material = a.lighting.back;
+  switch (a.lighting.shade_model) {
+    case GL_FLAT: s.shading = render::Shading::flat; break;
+    case GL_PHONG_WIN: s.shading = render::Shading::phong; break;
+    default: s.shading = render::Shading::gouraud; break;
+  }
+  s.flat_point = render::FlatPoint::provoking;
+  s.cull = a.polygon.cull;
+  s.cull_face = to_face(a.polygon.cull_face);
+  s.front_face = a.polygon.front_face == GL_CW ? render::Winding::cw : render::Winding::ccw;
+  s.depth_test = a.depth.test;
+  s.scissor_test = a.scissor.test;
+  s.scissor = a.scissor.box;
+  s.depth_write = a.depth.mask;
+  s.color_write_mask = color_write_mask();
+  s.alpha_test = a.color.alpha_test;
+  s.polygon_offset_fill = a.polygon.offset_fill;
+  s.offset_factor = float(a.polygon.offset_factor);
+  s.offset_units = float(a.polygon.offset_units);
+  s.alpha_func = to_compare(a.color.alpha_func);
+  s.alpha_reference = float(a.color.alpha_reference);
+  s.blend.enabled = a.color.blend;
+  s.blend.source = to_blend(a.color.blend_source);
+  s.blend.destination = to_blend(a.color.blend_destination);
+  s.color_material = a.lighting.color_material;
+  s.color_material_face = to_face(a.lighting.color_material_face);
+  s.color_material_mode = to_color_material(a.lighting.color_material_mode);
+  s.polygon_front = to_polygon_mode(a.polygon.mode_front);
+  s.polygon_back = to_polygon_mode(a.polygon.mode_back);
+  // GL_TEXTURE_2D takes precedence over GL_TEXTURE_1D; an incomplete texture is as none.
+  const auto find = [&](GLuint name) -> const TextureObject* {
+    const auto it = textures_.find(name);
+    return it == textures_.end() ? nullptr : &it->second;
+  };
+  const TextureObject* object = nullptr;
+  if (a.texture.enabled_2d) {
+    object = find(a.texture.bound_2d);
+  } else if (a.texture.enabled_1d) {
+    object = a.texture.bound_1d == 0 ? &default_1d_ : find(a.texture.bound_1d);
+  }
+  if (object != nullptr && object->texture.complete()) s.texture = &object->texture;
+  s.texture_env = to_env(a.texture.env_mode);
+  s.texture_env_color = a.texture.env_color;
+  s.texture_matrix = texture_matrix();
+  s.current_color = a.current.color;
+  s.current_normal = a.current.normal;
+  s.line_width = a.line_width;
+  s.point_size = a.point_size;
+  return s;
+}
+
+void Context::render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges) {
+  render::DrawState state = draw_state();
+  warn_about(state);
+  hand_clear_to(state);
+  render::draw(framebuffer_, state, mesh, threads_, ranges);
+  damaged_ = true;
+}
+
+void Context::flush() {
+  if (pending_.ranges.empty()) return;
+  if (render_mode_ == GL_SELECT) {
+    select_primitives(draw_state(), pending_);
+  } else {
+    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices},
+               pending_.ranges);
+  }
+  pending_.positions.clear();
+  pending_.normals.clear();
+  pending_.colors.clear();
+  pending_.texcoords.clear();
+  pending_.indices.clear();
+  pending_.ranges.clear();
+}
+
+void Context::settle_clear() {
+  if (!clear_pending_) return;
+  clear_pending_ = false;
+  framebuffer_.clear(pending_clear_color_, pending_clear_depth_);
+}
+
+void Context::hand_clear_to(render::DrawState& state) {
+  if (!clear_pending_) return;
+  // A clear of the whole framebuffer, while this draw is scissored.
+  if (state.scissor_test) return settle_clear();
+  clear_pending_ = false;
+  state.clear_first = true;
+  state.clear_color = pending_clear_color_;
+  state.clear_depth = pending_clear_depth_;
+}
+
+void Context::warn_about(const render::DrawState& state) const {
+  if (state.lighting.enabled && !attributes_.transform.normalize && !attributes_.transform.rescale_normal &&
+      !preserves_lengths(state.modelview)) {
+    diagnostic("lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
+               "as if GL_NORMALIZE were enabled");
+  }
+  if (attributes_.depth.func != GL_LESS && state.depth_test) {
+    diagnostic("glDepthFunc: only GL_LESS is implemented; drawing with GL_LESS");
+  }
+}
+
+void Context::begin(GLenum mode) {
+  geometry::Primitive type;
+  if (!to_primitive(mode, type)) return set_error(GL_INVALID_ENUM);
+  if (inside_begin_) return set_error(GL_INVALID_OPERATION);
+  inside_begin_ = true;
+  begin_type_ = type;
+  // Consecutive independent primitives of one type continue the same range.
+  const std::uint32_t size = independent_size(type);
+  if (size != 0 && !pending_.ranges.empty()) {
+    const geometry::PrimitiveRange& last = pending_.ranges.back();
+    if (last.type == type && last.count % size == 0 && last.first + last.count == pending_.indices.size()) return;
+  }
+  pending_.begin(type);
+}
+
+void Context::end() {
+  if (!inside_begin_) return set_error(GL_INVALID_OPERATION);
+  inside_begin_ = false;
+  geometry::PrimitiveRange& range = pending_.ranges.back();
+  // An incomplete last primitive draws nothing: drop its vertices.
+  const std::uint32_t size = independent_size(range.type);
+  const std::uint32_t extra = size != 0 ? range.count % size : 0;
+  if (extra != 0) {
+    range.count -= extra;
+    const std::size_t keep = pending_.positions.size() - extra;
+    pending_.positions.resize(keep);
+    pending_.normals.resize(keep);
+    pending_.colors.resize(keep);
+    pending_.texcoords.resize(keep);
+    pending_.indices.resize(pending_.indices.size() - extra);
+  }
+  if (range.count == 0) pending_.ranges.pop_back();
+  if (pending_.positions.size() >= flush_vertex_threshold) flush();
+}
+
+void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
+                            const glm::vec2& texcoord) {
+  pending_.indices.push_back(static_cast<std::uint32_t>(pending_.positions.size()));
+  pending_.positions.push_back(position);
+  pending_.normals.push_back(normal);
+  pending_.colors.push_back(color);
+  pending_.texcoords.push_back(texcoord);
+  pending_.ranges.back().count += 1;
+}
+
+void Context::vertex(const glm::vec4& p) {
+  if (!inside_begin_) return;  // a vertex outside glBegin/glEnd has no effect
+  const CurrentState& c = attributes_.current;
+  const glm::vec3 position = p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w;
+  append_vertex(position, c.normal, c.color, glm::vec2(c.texcoord));
+}
+
+void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
+  if (record_it && recording()) {
+    auto copy = std::make_shared<const geometry::Mesh>(mesh);
+    record([copy] {
+      if (Context* ctx = current()) ctx->emit_mesh(*copy);
+    });
+    if (!executing()) return;
+  }
+  if (inside_begin_) return set_error(GL_INVALID_OPERATION);
+  const CurrentState& c = attributes_.current;
+  const auto base = static_cast<std::uint32_t>(pending_.positions.size());
+  const std::size_t n = mesh.positions.size();
+  pending_.positions.insert(pending_.positions.end(), mesh.positions.begin(), mesh.positions.end());
+  if (mesh.normals.size() == n) {
+    pending_.normals.insert(pending_.normals.end(), mesh.normals.begin(), mesh.normals.end());
+  } else {
+    pending_.normals.resize(base + n, c.normal);
+  }
+  if (mesh.colors.size() == n) {
+    pending_.colors.insert(pending_.colors.end(), mesh.colors.begin(), mesh.colors.end());
+  } else {
+    pending_.colors.resize(base + n, c.color);
+  }
+  if (mesh.texcoords.size() == n) {
+    pending_.texcoords.insert(pending_.texcoords.end(), mesh.texcoords.begin(), mesh.texcoords.end());
+  } else {
+    pending_.texcoords.resize(base + n, glm::vec2(c.texcoord));
+  }
+  for (const geometry::PrimitiveRange& range : mesh.ranges) {
+    pending_.begin(range.type);
+    for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);
+    pending_.ranges.back().count = range.count;
+  }
+  if (pending_.positions.size() >= flush_vertex_threshold) flush();
+}
+
+void Context::clear(GLbitfield mask) {
+  constexpr GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+  if ((mask & ~known) != 0) return set_error(GL_INVALID_VALUE);
+  flush();
+  if (render_mode_ != GL_RENDER) return;  // selection draws nothing, clears included (as Mesa)
+  // The write masks hold for clears too: a masked channel keeps its value,
+  // the depth buffer without glDepthMask is not cleared.
+  const std::uint32_t write = color_write_mask();
+  const bool color = (mask & GL_COLOR_BUFFER_BIT) != 0 && write != 0;
+  const bool depth = (mask & GL_DEPTH_BUFFER_BIT) != 0 && attributes_.depth.mask;
+  const glm::vec4 clear_color = glm::clamp(attributes_.color.clear, glm::vec4(0), glm::vec4(1));
+  const float clear_depth = float(std::clamp(attributes_.depth.clear, 0.0, 1.0));
+  const render::PixelBox box = drawable_box();
+  const bool whole = box.x0 == 0 && box.y0 == 0 && box.x1 == framebuffer_.width() && box.y1 == framebuffer_.height();
+  if (color && depth && whole && write == 0xffffffffu) {
+    clear_pending_ = true;
+    pending_clear_color_ = clear_color;
+    pending_clear_depth_ = clear_depth;
+  } else if (color || depth) {
+    settle_clear();
+    const std::uint32_t packed = render::pack_rgba8(clear_color);
+    for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
+      if (color) {
+        std::uint32_t* row = framebuffer_.color_row(y);
+        for (int x = box.x0; x < box.x1; ++x) row[x] = render::write_masked(row[x], packed, write);
+      }
+      if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
+    }
+  }
+  damaged_ = true;
+}
+
+void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                          GLvoid* pixels) {
+  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
+  int components = 0;
+  switch (format) {
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: case GL_DEPTH_COMPONENT:
+      components = 1;
+      break;
+    case GL_LUMINANCE_ALPHA: components = 2; break;
+    case GL_RGB: case GL_BGR: components = 3; break;
+    case GL_RGBA: case GL_BGRA: components = 4; break;
+    default: return set_error(GL_INVALID_ENUM);
+  }
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
+  flush();
+  settle_clear();
+  const std::size_t component_size = type == GL_FLOAT ? 4 : 1;
+  const std::size_t row_pixels = client_.pack_row_length > 0 ? std::size_t(client_.pack_row_length) : std::size_t(width);
+  const std::size_t alignment = std::size_t(client_.pack_alignment);
+  const std::size_t row_bytes = (row_pixels * components * component_size + alignment - 1) / alignment * alignment;
+  auto* out = static_cast<unsigned char*>(pixels);
+  for (int j = 0; j < height; ++j) {
+    const int fy = y + j;
+    if (fy < 0 || fy >= framebuffer_.height()) continue;
+    for (int i = 0; i < width; ++i) {
+      const int fx = x + i;
+      if (fx < 0 || fx >= framebuffer_.width()) continue;
+      float values[4];
+      if (format == GL_DEPTH_COMPONENT) {
+        values[0] = framebuffer_.depth_at(fx, fy);
+      } else {
+        const glm::vec4 c = render::unpack_rgba8(framebuffer_.color_at(fx, fy));
+        switch (format) {
+          case GL_RED: values[0] = c.r; break;
+          case GL_GREEN: values[0] = c.g; break;
+          case GL_BLUE: values[0] = c.b; break;
+          case GL_ALPHA: values[0] = c.a; break;
+          case GL_LUMINANCE: values[0] = std::min(1.0f, c.r + c.g + c.b); break;
+          case GL_LUMINANCE_ALPHA: values[0] = std::min(1.0f, c.r + c.g + c.b); values[1] = c.a; break;
+          case GL_RGB: values[0] = c.r; values[1] = c.g; values[2] = c.b; break;
+          case GL_BGR: values[0] = c.b; values[1] = c.g; values[2] = c.r; break;
+          case GL_RGBA: values[0] = c.r; values[1] = c.g; values[2] = c.b; values[3] = c.a; break;
+          default: values[0] = c.b; values[1] = c.g; values[2] = c.r; values[3] = c.a; break;
+        }
+      }
+      unsigned char* p = out + std::size_t(j) * row_bytes + std::size_t(i) * components * component_size;
+      for (int k = 0; k < components; ++k) {
+        if (type == GL_FLOAT) {
+          std::memcpy(p + 4 * k, &values[k], 4);
+        } else {
+          p[k] = to_unorm8(values[k]);
+        }
+      }
+    }
+  }
+}
+
+void Context::set_raster_position(const glm::vec4& object) {
+  const glm::vec4 clip = projection() * (modelview() * object);
+  CurrentState& c = attributes_.current;
+  const bool inside = clip.w > 0 && std::fabs(clip.x) <= clip.w && std::fabs(clip.y) <= clip.w &&
+                      std::fabs(clip.z) <= clip.w;
+  c.raster_valid = inside;
+  if (!inside) return;
+  const render::Viewport& v = attributes_.viewport.viewport;
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  const double n = attributes_.viewport.depth_near, f = attributes_.viewport.depth_far;
+  c.raster_position = {float(v.x) + (ndc.x + 1) * float(v.width) / 2, float(v.y) + (ndc.y + 1) * float(v.height) / 2,
+                       float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
+  if (attributes_.lighting.enabled) diagnostic("glRasterPos with lighting on: the raster colour is the current colour, unlit");
+  c.raster_color = c.color;
+  if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
+}
+
+std::uint32_t Context::color_write_mask() const {
+  const glm::bvec4& w = attributes_.color.write;
+  return (w.r ? 0xffu : 0u) | (w.g ? 0xff00u : 0u) | (w.b ? 0xff0000u : 0u) | (w.a ? 0xff000000u : 0u);
+}
+
+render::PixelBox Context::drawable_box() const {
+  const render::PixelBox whole{0, 0, framebuffer_.width(), framebuffer_.height()};
+  return attributes_.scissor.test ? render::pixels_within(attributes_.scissor.box, 1, whole) : whole;
+}
+
+void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+                     const GLubyte* bits) {
+  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
+  CurrentState& c = attributes_.current;
+  if (!c.raster_valid) return;
+  flush();
+  settle_clear();
+  const int x0 = int(std::floor(c.raster_position.x - xorig));
+  const int y0 = int(std::floor(c.raster_position.y - yorig));
+  const std::size_t alignment = std::size_t(client_.unpack_alignment);
+  const std::size_t row_bytes = ((std::size_t(width) + 7) / 8 + alignment - 1) / alignment * alignment;
+  const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
+  const std::uint32_t write = color_write_mask();
+  const float depth = c.raster_position.z;
+  const bool depth_test = attributes_.depth.test;
+  const render::PixelBox box = drawable_box();
+  const bool alpha_passes = !attributes_.color.alpha_test ||
+                            render::compare(to_compare(attributes_.color.alpha_func),
+                                            glm::clamp(c.raster_color.a, 0.0f, 1.0f),
+                                            float(attributes_.color.alpha_reference));
+  if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
+    for (int j = 0; j < height; ++j) {
+      const int y = y0 + j;
+      if (y < box.y0 || y >= box.y1) continue;
+      for (int i = 0; i < width; ++i) {
+        const int x = x0 + i;
+        if (x < box.x0 || x >= box.x1) continue;
+        if ((bits[std::size_t(j) * row_bytes + std::size_t(i) / 8] & (0x80u >> (i % 8))) == 0) continue;
+        float& stored = framebuffer_.depth_row(y)[x];
+        if (depth_test && !(depth < stored)) continue;
+        if (depth_test && attributes_.depth.mask) stored = depth;
+        std::uint32_t& pixel = framebuffer_.color_row(y)[x];
+        pixel = render::write_masked(pixel, color, write);
+      }
+    }
+  }
+  c.raster_position.x += xmove;
+  c.raster_position.y += ymove;
+  damaged_ = true;
+}
+
+std::vector<glm::mat4>& Context::current_stack() {
+  switch (attributes_.transform.matrix_mode) {
+    case GL_PROJECTION: return projection_;
+    case GL_TEXTURE: return texture_;
+    default: return modelview_;
+  }
+}
+
+void Context::multiply(const glm::mat4& m) {
+  touch();
+  matrix() = matrix() * m;
+}
+
+void Context::push_attrib(GLbitfield mask) {
+  if (attrib_stack_.size() >= std::size_t(attrib_stack_depth)) return set_error(GL_STACK_OVERFLOW);
+  attrib_stack_.push_back({mask, attributes_});
+}
+
+void Context::pop_attrib() {
+  if (attrib_stack_.empty()) return set_error(GL_STACK_UNDERFLOW);
+  touch();
+  const SavedAttributes saved = std::move(attrib_stack_.back());
+  attrib_stack_.pop_back();
+  const Attributes& s = saved.attributes;
+  Attributes& a = attributes_;
+  const GLbitfield m = saved.mask;
+  if (m & GL_CURRENT_BIT) a.current = s.current;
+  if (m & GL_ENABLE_BIT) copy_enable_flags(s, a);
+  if (m & GL_LIGHTING_BIT) a.lighting = s.lighting;
+  if (m & GL_POLYGON_BIT) a.polygon = s.polygon;
+  if (m & GL_DEPTH_BUFFER_BIT) a.depth = s.depth;
+  if (m & GL_COLOR_BUFFER_BIT) a.color = s.color;
+  if (m & GL_VIEWPORT_BIT) a.viewport = s.viewport;
+  if (m & GL_SCISSOR_BIT) a.scissor = s.scissor;
+  if (m & GL_TRANSFORM_BIT) a.transform = s.transform;
+  if (m & GL_TEXTURE_BIT) a.texture = s.texture;
+  if (m & GL_EVAL_BIT) a.eval = s.eval;
+  if (m & GL_LINE_BIT) a.line_width = s.line_width;
+  if (m & GL_POINT_BIT) a.point_size = s.point_size;
+  if (m & GL_LIST_BIT) a.list_base = s.list_base;
+}
+
+void copy_enable_flags(const Attributes& from, Attributes& to) {
+  to.lighting.enabled = from.lighting.enabled;
+  to.lighting.light_enabled = from.lighting.light_enabled;
+  to.lighting.color_material = from.lighting.color_material;
+  to.polygon.cull = from.polygon.cull;
+  to.polygon.offset_fill = from.polygon.offset_fill;
+  to.depth.test = from.depth.test;
+  to.color.alpha_test = from.color.alpha_test;
+  to.color.blend = from.color.blend;
+  to.color.dither = from.color.dither;
+  to.scissor.test = from.scissor.test;
+  to.transform.normalize = from.transform.normalize;
+  to.transform.rescale_normal = from.transform.rescale_normal;
+  to.texture.enabled_1d = from.texture.enabled_1d;
+  to.texture.enabled_2d = from.texture.enabled_2d;
+  to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
+}
+
+}  // namespace glint::gl

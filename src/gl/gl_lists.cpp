@@ -1,0 +1,120 @@
+// Display lists (Mesa's dlist.c): glNewList records each call as a closure
+// over its copied arguments; glCallList replays them.
+#include <GL/gl.h>
+
+#include <memory>
+#include <vector>
+
+#include "entry.h"
+#include "gl_arrays.h"
+
+namespace glint::gl {
+
+void Context::new_list(GLuint list, GLenum mode) {
+  if (list == 0) return set_error(GL_INVALID_VALUE);
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return set_error(GL_INVALID_ENUM);
+  if (compiling_ != 0 || inside_begin_) return set_error(GL_INVALID_OPERATION);
+  compiling_ = list;
+  compile_mode_ = mode;
+  compiled_.clear();
+}
+
+void Context::end_list() {
+  if (compiling_ == 0 || inside_begin_) return set_error(GL_INVALID_OPERATION);
+  lists_[compiling_] = std::make_shared<const std::vector<ListCommand>>(std::move(compiled_));
+  compiled_.clear();
+  compiling_ = 0;
+}
+
+void Context::call_list(GLuint list) {
+  if (recording()) {
+    record([list] {
+      if (Context* ctx = current()) ctx->call_list(list);
+    });
+    if (!executing()) return;
+  }
+  if (replay_depth_ >= max_list_nesting) return;
+  auto it = lists_.find(list);
+  if (it == lists_.end() || !it->second) return;
+  const auto commands = it->second;  // kept alive if the list deletes itself
+  ++replay_depth_;
+  for (const ListCommand& command : *commands) command();
+  --replay_depth_;
+}
+
+GLuint Context::gen_lists(GLsizei range) {
+  if (range < 0) {
+    set_error(GL_INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  GLuint first = 1;
+  for (auto it = lists_.lower_bound(first); it != lists_.end(); it = lists_.lower_bound(first)) {
+    if (it->first >= first + GLuint(range)) break;
+    first = it->first + 1;
+  }
+  for (GLuint i = 0; i < GLuint(range); ++i) lists_[first + i] = std::make_shared<const std::vector<ListCommand>>();
+  return first;
+}
+
+void Context::delete_lists(GLuint list, GLsizei range) {
+  if (range < 0) return set_error(GL_INVALID_VALUE);
+  lists_.erase(lists_.lower_bound(list), lists_.lower_bound(list + GLuint(range)));
+}
+
+}  // namespace glint::gl
+
+using namespace glint;
+using namespace glint::gl;
+
+extern "C" {
+
+GLboolean glIsList(GLuint list) {
+  GLINT_CONTEXT_OR(ctx, GL_FALSE);
+  return ctx->is_list(list) ? GL_TRUE : GL_FALSE;
+}
+void glDeleteLists(GLuint list, GLsizei range) {
+  GLINT_CONTEXT(ctx);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  ctx->delete_lists(list, range);
+}
+GLuint glGenLists(GLsizei range) {
+  GLINT_CONTEXT_OR(ctx, 0);
+  if (ctx->refuse_inside_begin()) return 0;
+  return ctx->gen_lists(range);
+}
+void glNewList(GLuint list, GLenum mode) {
+  GLINT_CONTEXT(ctx);
+  ctx->new_list(list, mode);
+}
+void glEndList(void) {
+  GLINT_CONTEXT(ctx);
+  ctx->end_list();
+}
+void glCallList(GLuint list) {
+  GLINT_CONTEXT(ctx);
+  ctx->call_list(list);
+}
+void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  GLINT_CONTEXT(ctx);
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE);
+  if (type != GL_BYTE && type != GL_UNSIGNED_BYTE && type != GL_SHORT && type != GL_UNSIGNED_SHORT &&
+      type != GL_INT && type != GL_UNSIGNED_INT && type != GL_FLOAT)
+    return ctx->set_error(GL_INVALID_ENUM);
+  ClientArray names;
+  names.size = 1;
+  names.type = type;
+  names.pointer = lists;
+  for (GLsizei k = 0; k < n; ++k) {
+    const auto name = GLuint(GLint(fetch(names, std::size_t(k), 0, false)) + GLint(ctx->attributes().list_base));
+    glCallList(name);
+  }
+}
+void glListBase(GLuint base) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glListBase(base));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  ctx->attributes().list_base = base;
+}
+
+}  // extern "C"
