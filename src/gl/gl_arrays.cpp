@@ -193,18 +193,8 @@ void Context::pop_client_attrib() {
   if (client_stack_.empty()) return set_error(GL_STACK_UNDERFLOW);
   const SavedClientState saved = client_stack_.back();
   client_stack_.pop_back();
-  if (saved.mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
-    client_.vertex = saved.state.vertex;
-    client_.normal = saved.state.normal;
-    client_.color = saved.state.color;
-    client_.texcoord = saved.state.texcoord;
-  }
-  if (saved.mask & GL_CLIENT_PIXEL_STORE_BIT) {
-    client_.pack_alignment = saved.state.pack_alignment;
-    client_.unpack_alignment = saved.state.unpack_alignment;
-    client_.pack_row_length = saved.state.pack_row_length;
-    client_.unpack_row_length = saved.state.unpack_row_length;
-  }
+  if (saved.mask & GL_CLIENT_VERTEX_ARRAY_BIT) static_cast<VertexArrayState&>(client_) = saved.state;
+  if (saved.mask & GL_CLIENT_PIXEL_STORE_BIT) static_cast<PixelStoreState&>(client_) = saved.state;
 }
 
 }  // namespace glint::gl

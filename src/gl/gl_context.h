@@ -157,11 +157,17 @@ struct ClientArray {
   const GLvoid* pointer = nullptr;
 };
 
-struct ClientState {
-  ClientArray vertex, normal, color, texcoord;  // GL_CLIENT_VERTEX_ARRAY_BIT
-  GLint pack_alignment = 4, unpack_alignment = 4;  // GL_CLIENT_PIXEL_STORE_BIT
+struct VertexArrayState {  // GL_CLIENT_VERTEX_ARRAY_BIT
+  ClientArray vertex, normal, color, texcoord;
+};
+
+struct PixelStoreState {  // GL_CLIENT_PIXEL_STORE_BIT
+  GLint pack_alignment = 4, unpack_alignment = 4;
   GLint unpack_row_length = 0, pack_row_length = 0;
 };
+
+// The client state, as glPushClientAttrib groups it.
+struct ClientState : VertexArrayState, PixelStoreState {};
 
 // Selection (glRenderMode(GL_SELECT)): the name stack and the hit being gathered.
 inline constexpr int name_stack_depth = 64;  // Mesa's GL_MAX_NAME_STACK_DEPTH
