@@ -3,6 +3,8 @@
 // enable flags alone.
 #include <GL/gl.h>
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include <glint/gl/context.h>
@@ -10,21 +12,31 @@
 namespace {
 
 struct Capability {
+  const char* name;
   GLenum cap;
   GLbitfield group;
   bool initially = false;
 };
 
 constexpr Capability capabilities[] = {
-    {GL_LIGHTING, GL_LIGHTING_BIT},          {GL_LIGHT0, GL_LIGHTING_BIT},
-    {GL_LIGHT7, GL_LIGHTING_BIT},            {GL_COLOR_MATERIAL, GL_LIGHTING_BIT},
-    {GL_CULL_FACE, GL_POLYGON_BIT},          {GL_POLYGON_OFFSET_FILL, GL_POLYGON_BIT},
-    {GL_DEPTH_TEST, GL_DEPTH_BUFFER_BIT},    {GL_ALPHA_TEST, GL_COLOR_BUFFER_BIT},
-    {GL_BLEND, GL_COLOR_BUFFER_BIT},         {GL_DITHER, GL_COLOR_BUFFER_BIT, true},
-    {GL_SCISSOR_TEST, GL_SCISSOR_BIT},       {GL_NORMALIZE, GL_TRANSFORM_BIT},
-    {GL_RESCALE_NORMAL, GL_TRANSFORM_BIT},   {GL_TEXTURE_1D, GL_TEXTURE_BIT},
-    {GL_TEXTURE_2D, GL_TEXTURE_BIT},         {GL_AUTO_NORMAL, GL_EVAL_BIT},
-    {GL_MAP1_VERTEX_3, GL_EVAL_BIT},         {GL_MAP2_TEXTURE_COORD_2, GL_EVAL_BIT},
+    {"LIGHTING", GL_LIGHTING, GL_LIGHTING_BIT},
+    {"LIGHT0", GL_LIGHT0, GL_LIGHTING_BIT},
+    {"LIGHT7", GL_LIGHT7, GL_LIGHTING_BIT},
+    {"COLOR_MATERIAL", GL_COLOR_MATERIAL, GL_LIGHTING_BIT},
+    {"CULL_FACE", GL_CULL_FACE, GL_POLYGON_BIT},
+    {"POLYGON_OFFSET_FILL", GL_POLYGON_OFFSET_FILL, GL_POLYGON_BIT},
+    {"DEPTH_TEST", GL_DEPTH_TEST, GL_DEPTH_BUFFER_BIT},
+    {"ALPHA_TEST", GL_ALPHA_TEST, GL_COLOR_BUFFER_BIT},
+    {"BLEND", GL_BLEND, GL_COLOR_BUFFER_BIT},
+    {"DITHER", GL_DITHER, GL_COLOR_BUFFER_BIT, true},
+    {"SCISSOR_TEST", GL_SCISSOR_TEST, GL_SCISSOR_BIT},
+    {"NORMALIZE", GL_NORMALIZE, GL_TRANSFORM_BIT},
+    {"RESCALE_NORMAL", GL_RESCALE_NORMAL, GL_TRANSFORM_BIT},
+    {"TEXTURE_1D", GL_TEXTURE_1D, GL_TEXTURE_BIT},
+    {"TEXTURE_2D", GL_TEXTURE_2D, GL_TEXTURE_BIT},
+    {"AUTO_NORMAL", GL_AUTO_NORMAL, GL_EVAL_BIT},
+    {"MAP1_VERTEX_3", GL_MAP1_VERTEX_3, GL_EVAL_BIT},
+    {"MAP2_TEXTURE_COORD_2", GL_MAP2_TEXTURE_COORD_2, GL_EVAL_BIT},
 };
 
 class AttributeGroups : public testing::TestWithParam<Capability> {
@@ -61,7 +73,8 @@ TEST_P(AttributeGroups, OtherGroupsLeaveTheFlagAsSet) {
   EXPECT_EQ(glIsEnabled(c.cap), c.initially ? GL_FALSE : GL_TRUE);
 }
 
-INSTANTIATE_TEST_SUITE_P(Gl11Table6, AttributeGroups, testing::ValuesIn(capabilities));
+INSTANTIATE_TEST_SUITE_P(Gl11Table6, AttributeGroups, testing::ValuesIn(capabilities),
+                         [](const testing::TestParamInfo<Capability>& param) { return std::string(param.param.name); });
 
 class EnableBit : public testing::Test {
  protected:
