@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <glint/core/memory.h>
 #include <glint/core/parallel.h>
 #include <glint/io/model.h>
 #include <glint/io/triangulate.h>
@@ -32,11 +33,7 @@ constexpr std::size_t faces_per_block = 16384;
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t reserve) {
   v.reserve(reserve);
-  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t end = begin + v.capacity() * sizeof(T);
-  const std::uintptr_t first = (begin + huge_page - 1) & ~(huge_page - 1), last = end & ~(huge_page - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
 template <class T>

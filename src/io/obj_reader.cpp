@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <glint/core/memory.h>
 #include <glint/core/parallel.h>
 #include <glint/io/mtl.h>
 
@@ -194,11 +195,7 @@ void reserve_for(std::vector<T>& v, std::size_t needed, std::size_t remaining_by
   }
   // Large outputs are written once, front to back: huge pages make that
   // 512 times fewer page faults (the kernel zeroes 2 MiB at a time).
-  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t end = begin + v.capacity() * sizeof(T);
-  const std::uintptr_t first = (begin + huge_page - 1) & ~(huge_page - 1), last = end & ~(huge_page - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
 template <class T>
