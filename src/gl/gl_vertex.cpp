@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include <glint/render/lighting.h>
+
 #include "entry.h"
 
 namespace glint::gl {
@@ -25,17 +27,18 @@ float normalized(T value) {
 void apply_color_material(Context& ctx, const glm::vec4& c) {
   // GL_COLOR_MATERIAL makes glColor set the tracked material property itself.
   LightingState& l = ctx.attributes.lighting;
-  auto set = [&](render::Material& m) {
-    switch (l.color_material_mode) {
-      case GL_EMISSION: m.emission = c; break;
-      case GL_AMBIENT: m.ambient = c; break;
-      case GL_DIFFUSE: m.diffuse = c; break;
-      case GL_SPECULAR: m.specular = c; break;
-      default: m.ambient = m.diffuse = c; break;
-    }
-  };
-  if (l.color_material_face != GL_BACK) set(l.front);
-  if (l.color_material_face != GL_FRONT) set(l.back);
+  using Mode = render::ColorMaterialMode;
+  const GLenum m = l.color_material_mode;
+  const Mode mode = m == GL_EMISSION ? Mode::emission
+                    : m == GL_AMBIENT ? Mode::ambient
+                    : m == GL_DIFFUSE ? Mode::diffuse
+                    : m == GL_SPECULAR ? Mode::specular
+                                       : Mode::ambient_and_diffuse;
+  const render::Face face = l.color_material_face == GL_FRONT  ? render::Face::front
+                            : l.color_material_face == GL_BACK ? render::Face::back
+                                                               : render::Face::front_and_back;
+  render::apply_color_material(face, mode, false, c, l.front);
+  render::apply_color_material(face, mode, true, c, l.back);
 }
 
 }  // namespace

@@ -178,5 +178,37 @@ TEST(NormalMatrix, InverseTransposeKeepsNormalsPerpendicular) {
   EXPECT_NEAR(glm::dot(t, n), 0.0f, 1e-6);
 }
 
+// glColorMaterial's face and mode, as the GL layer (at glColor) and the
+// pipeline (per vertex) both apply them.
+TEST(ColorMaterial, SetsTheTrackedPropertyOnTheNamedSidesOnly) {
+  const glm::vec4 color{0.1f, 0.2f, 0.3f, 0.4f};
+  const Material untouched;
+  Material front, back;
+  apply_color_material(Face::front, ColorMaterialMode::diffuse, false, color, front);
+  apply_color_material(Face::front, ColorMaterialMode::diffuse, true, color, back);
+  EXPECT_EQ(front.diffuse, color);
+  EXPECT_EQ(front.ambient, untouched.ambient);
+  EXPECT_EQ(back.diffuse, untouched.diffuse);
+
+  Material back_only;
+  apply_color_material(Face::back, ColorMaterialMode::emission, true, color, back_only);
+  EXPECT_EQ(back_only.emission, color);
+  Material front_of_back;
+  apply_color_material(Face::back, ColorMaterialMode::emission, false, color, front_of_back);
+  EXPECT_EQ(front_of_back.emission, untouched.emission);
+
+  for (bool side : {false, true}) {
+    Material both;
+    apply_color_material(Face::front_and_back, ColorMaterialMode::ambient_and_diffuse, side, color, both);
+    EXPECT_EQ(both.ambient, color);
+    EXPECT_EQ(both.diffuse, color);
+    EXPECT_EQ(both.specular, untouched.specular);
+    Material specular;
+    apply_color_material(Face::front_and_back, ColorMaterialMode::specular, side, color, specular);
+    EXPECT_EQ(specular.specular, color);
+    EXPECT_EQ(specular.diffuse, untouched.diffuse);
+  }
+}
+
 }  // namespace
 }  // namespace glint::render
