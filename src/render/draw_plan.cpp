@@ -1,0 +1,135 @@
+// The draw plan: everything the draw state implies for the stages, derived
+// once per draw call, as Mesa's swrast derives _RasterMask when GL state
+// changes and chooses its triangle function to match (choose_triangle).
+#include <algorithm>
+#include <cstddef>
+
+#include <glm/geometric.hpp>
+
+#include "stages.h"
+#include "vertex_stage.h"
+
+namespace glint::render::detail {
+namespace {
+
+PhongSide phong_side(const Lighting& lighting, const Material& m) {
+  PhongSide side;
+  glm::vec3 base = glm::vec3(m.emission) + glm::vec3(m.ambient) * glm::vec3(lighting.model.ambient);
+  for (const Light& light : lighting.lights) {
+    base += glm::vec3(m.ambient) * glm::vec3(light.ambient);
+    PhongLight terms;
+    const glm::vec3 to_light = glm::normalize(glm::vec3(light.position));
+    const glm::vec3 halfway = glm::normalize(to_light + glm::vec3(0, 0, 1));
+    const glm::vec3 diffuse = glm::vec3(m.diffuse) * glm::vec3(light.diffuse);
+    const glm::vec3 specular = glm::vec3(m.specular) * glm::vec3(light.specular);
+    for (int k = 0; k < 3; ++k) {
+      terms.to_light[k] = to_light[k];
+      terms.halfway[k] = halfway[k];
+      terms.diffuse[k] = diffuse[k];
+      terms.specular[k] = specular[k];
+    }
+    side.lights.push_back(terms);
+  }
+  for (int k = 0; k < 3; ++k) side.base[k] = base[k];
+  side.alpha = to_unorm8(std::clamp(m.diffuse.a, 0.0f, 1.0f));
+  side.shininess = m.shininess;
+  return side;
+}
+
+PhongTerms phong_terms(const DrawState& state, const AttributeLayout& layout) {
+  PhongTerms terms;
+  if (layout.eye < 0 || layout.vertex_color >= 0 || state.texture != nullptr || state.blend.enabled) return terms;
+  for (const Light& light : state.lighting.lights)
+    if (light.position.w != 0 || light.spot_cutoff != 180) return terms;
+  terms.enabled = true;
+  terms.local_viewer = state.lighting.model.local_viewer;
+  terms.reflection = state.lighting.model.specular == SpecularModel::reflection;
+  terms.two_sided = state.lighting.model.two_sided;
+  terms.front = phong_side(state.lighting, state.front_material);
+  if (terms.two_sided) terms.back = phong_side(state.lighting, state.back_material);
+  return terms;
+}
+
+}  // namespace
+
+DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t vertex_count,
+                   std::span<const geometry::PrimitiveRange> ranges) {
+  DrawPlan plan;
+  const int samples = fb.samples_per_side();
+  plan.samples = samples;
+  plan.view = {float(state.viewport.x * samples),
+               float(state.viewport.y * samples),
+               float(state.viewport.width * samples) / 2,
+               float(state.viewport.height * samples) / 2,
+               (state.depth_far - state.depth_near) / 2,
+               (state.depth_near + state.depth_far) / 2};
+  plan.line_width = state.line_width * float(samples);
+  plan.point_size = state.point_size * float(samples);
+  plan.tiles_x = (fb.width() + tile_size - 1) / tile_size;
+  plan.tiles_y = (fb.height() + tile_size - 1) / tile_size;
+
+  // 1. Vertex stage.
+  const bool lit = state.lighting.enabled;
+  plan.lit = lit;
+  plan.per_vertex_colors = !(lit && state.shading == Shading::phong);
+  plan.two_sided = lit && state.lighting.model.two_sided;
+  plan.texture_matrix = state.texture != nullptr && state.texture_matrix != glm::mat4(1.0f);
+  plan.fill_only = state.polygon_front == PolygonMode::fill && state.polygon_back == PolygonMode::fill;
+  bool all_polygonal = true;
+  for (const geometry::PrimitiveRange& range : ranges)
+    all_polygonal = all_polygonal && geometry::is_polygonal(range.type);
+  plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided &&
+                     state.texture == nullptr && plan.fill_only;
+  plan.directional = lit && DirectionalLighting::applies(state.lighting);
+  const bool color_material_front = state.color_material && state.color_material_face != Face::back;
+  const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
+  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular &&
+                       !DirectionalLighting::has_specular(state.front_material);
+
+  // 3. What set-up interpolates (planned before assembly, which reads it).
+  plan.flat = state.shading == Shading::flat;
+  AttributeLayout& layout = plan.layout;
+  if (plan.flat) {
+    layout.flat = layout.count;
+    layout.count += 2;
+  } else {
+    if (lit && state.shading == Shading::phong) {
+      layout.eye = layout.count;
+      layout.normal = layout.count + 3;
+      layout.count += 6;
+      if (state.color_material) {
+        layout.vertex_color = layout.count;
+        layout.count += 4;
+      }
+    } else {
+      layout.color = layout.count;
+      layout.count += 4;
+    }
+  }
+  if (state.texture != nullptr) {
+    layout.tex = layout.count;
+    layout.count += 2;
+  }
+  // No texture, blending or alpha test: a pixel needs nothing but its depth and colour.
+  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test;
+  plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
+
+  // 2. Primitive assembly: the triangle filter.
+  std::size_t listed_triangles = 0;
+  for (const geometry::PrimitiveRange& range : ranges)
+    if (range.type == geometry::Primitive::triangles) listed_triangles += range.count / 3;
+  plan.filter_triangles = plan.fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
+                          listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
+  plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull;
+
+  // 4. Rasterization: the triangle kernel.
+  plan.phong = phong_terms(state, layout);
+  using Kernel = DrawPlan::TriangleKernel;
+  plan.triangle_kernel = plan.phong.enabled               ? Kernel::phong
+                         : plain && layout.flat >= 0  ? Kernel::flat
+                         : plain && layout.color >= 0 ? Kernel::smooth
+                                                      : Kernel::general;
+  return plan;
+}
+
+}  // namespace glint::render::detail

@@ -1,0 +1,322 @@
+// Stage 2, primitive assembly and clipping, handing each primitive to
+// stage 3, set-up and binning (setup.h): the draw's ranges are cut into
+// chunks of about 16384 triangles, set up in parallel. A triangle goes
+// through the SIMD filter (triangle_filter.h) or straight to assembly, is
+// clipped where it crosses a plane, faced, culled, given its flat colour and
+// filled (set-up) or drawn as its edges or vertices (glPolygonMode).
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glint/core/parallel.h>
+#include <glint/render/lighting.h>
+
+#include "assembly.h"
+#include "clipping.h"
+#include "setup.h"
+#include "stages.h"
+#include "triangle_filter.h"
+#include "vertex_stage.h"
+
+namespace glint::render::detail {
+namespace {
+
+// Cuts `ranges` into pieces, grouped into chunks of about chunk_triangles
+// triangles (lines and points count one each) in submission order: chunk c
+// is pieces [chunk_first[c], chunk_first[c + 1]).
+void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, std::vector<Piece>& pieces,
+                       std::vector<std::size_t>& chunk_first) {
+  constexpr std::size_t chunk_triangles = 16384;
+  pieces.clear();
+  chunk_first.assign(1, 0);
+  std::size_t chunk_size = 0;
+  for (std::uint32_t r = 0; r < ranges.size(); ++r) {
+    const geometry::PrimitiveRange& range = ranges[r];
+    if (!geometry::is_polygonal(range.type)) {
+      pieces.push_back({r, 0, range.count});
+      chunk_size += range.count;
+    } else {
+      const std::uint32_t step = assembly_step(range.type);
+      const std::uint32_t per_step = triangles_per_step(range.type);
+      for (std::uint32_t i = 0; i < range.count;) {
+        const std::size_t room = (chunk_triangles - std::min(chunk_size, chunk_triangles - 1)) / per_step;
+        const std::uint32_t end =
+            std::uint32_t(std::min<std::size_t>(range.count, i + std::max<std::size_t>(room, 1) * step));
+        pieces.push_back({r, i, end});
+        chunk_size += std::size_t(end - i) / step * per_step;
+        i = end;
+        if (chunk_size >= chunk_triangles) {
+          chunk_first.push_back(pieces.size());
+          chunk_size = 0;
+        }
+      }
+      continue;
+    }
+    if (chunk_size >= chunk_triangles) {
+      chunk_first.push_back(pieces.size());
+      chunk_size = 0;
+    }
+  }
+  if (chunk_first.back() != pieces.size()) chunk_first.push_back(pieces.size());
+}
+
+}  // namespace
+
+std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
+                                                std::span<const geometry::PrimitiveRange> ranges,
+                                                const VertexShader& shader, const VertexRecords& vertices,
+                                                const Framebuffer& fb, unsigned threads) {
+  const std::span<const ShadedVertex> shaded = vertices.shaded;
+  const std::span<const ScreenVertex> screen = vertices.screen;
+  const bool lit = plan.lit, two_sided = plan.two_sided, per_vertex_colors = plan.per_vertex_colors;
+  const bool screen_only = plan.screen_only, flat = plan.flat, fill_only = plan.fill_only;
+  const bool shade_small = plan.shade_small;
+  const AttributeLayout& layout = plan.layout;
+  const Viewing& view = plan.view;
+  const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
+  const float line_width = plan.line_width, point_size = plan.point_size;
+
+  // Buffers kept per calling thread between draw calls (their capacity, not
+  // their contents). References, so that worker threads use the caller's.
+  thread_local std::vector<Piece> piece_buffer;
+  thread_local std::vector<std::size_t> chunk_buffer;
+  std::vector<Piece>& pieces = piece_buffer;
+  std::vector<std::size_t>& chunk_first = chunk_buffer;
+  split_into_chunks(ranges, pieces, chunk_first);
+  const std::size_t chunk_count = chunk_first.size() - 1;
+  thread_local std::vector<ScreenWork> work_buffer;
+  std::vector<ScreenWork>& chunks = work_buffer;
+  if (chunks.size() < chunk_count) chunks.resize(chunk_count);
+
+  // The SIMD triangle filter's view of the vertex records.
+  const FilterVertices filter_vertices{
+      reinterpret_cast<const std::int32_t*>(screen.data()), int(offsetof(ScreenVertex, fixed.x) / 4),
+      int(offsetof(ScreenVertex, fixed.y) / 4), int(offsetof(ScreenVertex, outcode) / 4), plan.filter_shades,
+      int(offsetof(ScreenVertex, pos) / 4), int(offsetof(ScreenVertex, color) / 4)};
+
+  // Primitive assembly, clipping, set-up and binning: chunks in parallel.
+  parallel_for(chunk_count, threads, [&](std::size_t chunk) {
+    ScreenWork& work = chunks[chunk];
+    reset_work(work, tiles_x, tiles_y);
+    // Room for the chunk's triangles as they come (clipping may add a few more).
+    std::size_t expected = 0;
+    for (std::size_t piece = chunk_first[chunk]; piece < chunk_first[chunk + 1]; ++piece) {
+      const Primitive type = ranges[pieces[piece].range].type;
+      if (!geometry::is_polygonal(type)) continue;
+      expected += (pieces[piece].end - pieces[piece].begin) / assembly_step(type) * triangles_per_step(type);
+    }
+    reserve_fresh(work.triangles, expected);
+    reserve_fresh(work.planes, expected * std::size_t(layout.count) * 3);
+    // The one colour of a flat-shaded polygon whose vertices are `corners`
+    // (mesh vertex indices), the provoking vertex's being `provoking`.
+    std::vector<std::uint32_t> corners;
+    auto light_both_sides = [&](const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color,
+                                glm::vec4& front, glm::vec4& back) {
+      Material front_material = state.front_material, back_material = state.back_material;
+      if (state.color_material) {
+        apply_color_material(state.color_material_face, state.color_material_mode, false, color, front_material);
+        apply_color_material(state.color_material_face, state.color_material_mode, true, color, back_material);
+      }
+      front = illuminate(state.lighting, front_material, eye, normal);
+      back = two_sided ? illuminate(state.lighting, back_material, eye, -normal) : front;
+    };
+    auto polygon_flat_colors = [&](std::uint32_t provoking, glm::vec4& front, glm::vec4& back) {
+      if (state.flat_point == FlatPoint::provoking || !lit) {
+        const ShadedVertex& v = shaded[provoking];
+        if (per_vertex_colors) {
+          front = v.front;
+          back = v.back;
+        } else {
+          light_both_sides(v.eye, v.normal, v.color, front, back);
+        }
+        return;
+      }
+      glm::vec3 centre(0), normal(0);
+      glm::vec4 color(0);
+      for (std::uint32_t corner : corners) {
+        centre += shaded[corner].eye;
+        normal += shaded[corner].normal;
+        color += shaded[corner].color;
+      }
+      centre /= float(corners.size());
+      color /= float(corners.size());
+      light_both_sides(centre, safe_normalize(normal), color, front, back);
+    };
+    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style) {
+      if (!clip_segment(a, b)) return;
+      ScreenPrimitive p = style;
+      p.kind = Kind::line;
+      p.v[0] = to_window(a, view);
+      p.v[1] = to_window(b, view);
+      add_linear(work, fb, p, line_width);
+    };
+    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style) {
+      for (int plane = 0; plane < 6; ++plane)
+        if (plane_distance(v.clip, plane) < 0) return;
+      ScreenPrimitive p = style;
+      p.kind = Kind::point;
+      p.v[0] = to_window(v, view);
+      add_linear(work, fb, p, point_size);
+    };
+
+    std::vector<ShadedVertex> polygon, scratch;
+    thread_local FilterBlock filtered;
+    Corner window[9];
+    glm::vec4 clipped_positions[9];
+    for (std::size_t piece = chunk_first[chunk]; piece < chunk_first[chunk + 1]; ++piece) {
+      const geometry::PrimitiveRange& range = ranges[pieces[piece].range];
+      const std::uint32_t* idx = mesh.indices.data() + range.first;
+      const std::uint32_t n = range.count;
+      if (geometry::is_polygonal(range.type)) {
+        // Vertices a dozen triangles on are fetched while these are set up
+        // (a fine mesh reaches its vertices in scattered order).
+        const std::uint32_t ahead = range.type == Primitive::triangles ? 36 : 12;
+        auto assemble = [&](const AssembledTriangle& t) {
+          if (t.c + ahead < n) {
+            __builtin_prefetch(&screen[idx[t.a + ahead]]);
+            __builtin_prefetch(&screen[idx[t.b + ahead]]);
+            __builtin_prefetch(&screen[idx[t.c + ahead]]);
+          }
+          const std::uint32_t corner[3] = {idx[t.a], idx[t.b], idx[t.c]};
+          const ScreenVertex* sv[3] = {&screen[corner[0]], &screen[corner[1]], &screen[corner[2]]};
+          const std::uint32_t codes[3] = {sv[0]->outcode, sv[1]->outcode, sv[2]->outcode};
+          if (codes[0] & codes[1] & codes[2]) return;  // wholly outside one plane
+          std::size_t count = 3;
+          if ((codes[0] | codes[1] | codes[2]) == 0) {
+            // Filled, a triangle whose box holds no pixel centre of the
+            // framebuffer draws nothing, whichever way it faces: most of a
+            // fine mesh's triangles stop here, before facing and set-up.
+            if (fill_only) {
+              const FixedPosition &p0 = sv[0]->fixed, &p1 = sv[1]->fixed, &p2 = sv[2]->fixed;
+              const int x0 = std::max(0, first_pixel(std::min({p0.x, p1.x, p2.x})));
+              const int x1 = std::min(fb.width() - 1, last_pixel(std::max({p0.x, p1.x, p2.x})));
+              const int y0 = std::max(0, first_pixel(std::min({p0.y, p1.y, p2.y})));
+              const int y1 = std::min(fb.height() - 1, last_pixel(std::max({p0.y, p1.y, p2.y})));
+              if (x0 > x1 || y0 > y1) return;
+            }
+            for (int k = 0; k < 3; ++k)
+              window[k] = {&sv[k]->pos, screen_only ? nullptr : &shaded[corner[k]], &sv[k]->fixed,
+                           two_sided ? nullptr : &sv[k]->color};
+          } else {
+            polygon.resize(3);
+            for (int k = 0; k < 3; ++k) {
+              if (screen_only) shader.shade(corner[k], polygon[std::size_t(k)]);
+              else polygon[std::size_t(k)] = shaded[corner[k]];
+            }
+            clip_polygon(polygon, scratch);
+            // Six planes add at most six vertices to a triangle.
+            count = std::min<std::size_t>(polygon.size(), 9);
+            if (count < 3) return;
+            for (std::size_t k = 0; k < count; ++k) {
+              clipped_positions[k] = window_position(polygon[k].clip, view);
+              window[k] = {&clipped_positions[k], &polygon[k]};
+            }
+          }
+          float area = 0;
+          for (std::size_t k = 0; k < count; ++k) {
+            const glm::vec4& a = *window[k].pos;
+            const glm::vec4& b = *window[k + 1 == count ? 0 : k + 1].pos;
+            area += a.x * b.y - b.x * a.y;
+          }
+          if (area == 0) return;
+          const bool front_facing = (state.front_face == Winding::ccw) == (area > 0);
+          if (state.cull) {
+            if (state.cull_face == Face::front_and_back) return;
+            if ((state.cull_face == Face::back) != front_facing) return;
+          }
+          glm::vec4 flat_front(0), flat_back(0);
+          if (flat) {
+            if (t.polygon_count == 0) {
+              corners.assign(corner, corner + 3);
+            } else {
+              corners.assign(idx + t.polygon_first, idx + t.polygon_first + t.polygon_count);
+            }
+            polygon_flat_colors(idx[t.provoking], flat_front, flat_back);
+          }
+          const PolygonMode mode = front_facing ? state.polygon_front : state.polygon_back;
+          if (mode == PolygonMode::fill) {
+            const glm::vec4& flat_color = front_facing ? flat_front : flat_back;
+            for (std::size_t k = 1; k + 1 < count; ++k)
+              add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1],
+                           !front_facing, flat_color);
+            return;
+          }
+          // Only lines and points carry their vertices (a ScreenPrimitive is 320 bytes).
+          ScreenPrimitive p{};
+          p.flat = flat;
+          p.back_facing = !front_facing;
+          p.flat_front = flat_front;
+          p.flat_back = flat_back;
+          // glPolygonMode: the polygon's own edges (not the diagonals that split
+          // it into triangles) or its vertices, with the face's colours.
+          for (int k = 0; k < 3; ++k) {
+            if ((t.boundary >> k & 1) == 0) continue;
+            if (mode == PolygonMode::line) add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p);
+            else add_point(shaded[corner[k]], p);
+          }
+        };
+        if (range.type == Primitive::triangles && plan.filter_triangles) {
+          // Filled triangles that surely draw nothing are passed over a vector at a time.
+          const std::uint32_t end = std::min(pieces[piece].end, n - n % 3);
+          constexpr std::uint32_t block = 64;
+          for (std::uint32_t i = pieces[piece].begin; i < end; i += 3 * block) {
+            const int count = int(std::min(block, (end - i) / 3));
+            // The vertex records of the next block, fetched while this one is filtered.
+            const std::uint32_t next = i + 3 * block, next_end = std::min(end, next + 3 * block);
+            for (std::uint32_t k = next; k < next_end; ++k) __builtin_prefetch(&screen[idx[k]]);
+            filter_triangles(idx + i, count, filter_vertices, fb.width(), fb.height(), filtered);
+            for (std::uint64_t keep = filtered.may_draw; keep != 0; keep &= keep - 1) {
+              const int t = __builtin_ctzll(keep);
+              if ((filtered.shaded >> t & 1) == 0) {
+                const std::uint32_t first = i + 3 * std::uint32_t(t);
+                assemble({first, first + 1, first + 2, first + 2, 0, 0});
+                continue;
+              }
+              // Shaded by the filter, as add_triangle would have: its fragments, row by row.
+              const int slot = filtered.slot[t];
+              for (unsigned cover = filtered.coverage[slot]; cover != 0; cover &= cover - 1) {
+                const int at = __builtin_ctz(cover);
+                bin_fragment(work, {filtered.x0[slot] + at % 4, filtered.y0[slot] + at / 4, filtered.depth[at][slot],
+                                    filtered.color[at][slot]});
+              }
+            }
+          }
+        } else {
+          assemble_triangles(range.type, n, pieces[piece].begin, pieces[piece].end, assemble);
+        }
+      } else if (range.type == Primitive::points) {
+        for (std::uint32_t i = 0; i < n; ++i) {
+          ScreenPrimitive p{};
+          p.flat = flat;
+          if (flat) {
+            corners = {idx[i]};
+            polygon_flat_colors(idx[i], p.flat_front, p.flat_back);
+          }
+          add_point(shaded[idx[i]], p);
+        }
+      } else {
+        // Lines: each segment's provoking vertex is its second.
+        auto segment = [&](std::uint32_t i, std::uint32_t j) {
+          ScreenPrimitive p{};
+          p.flat = flat;
+          if (flat) {
+            corners = {idx[i], idx[j]};
+            polygon_flat_colors(idx[j], p.flat_front, p.flat_back);
+          }
+          add_segment(shaded[idx[i]], shaded[idx[j]], p);
+        };
+        if (range.type == Primitive::lines) {
+          for (std::uint32_t i = 0; i + 1 < n; i += 2) segment(i, i + 1);
+        } else {
+          for (std::uint32_t i = 0; i + 1 < n; ++i) segment(i, i + 1);
+          if (range.type == Primitive::line_loop && n >= 2) segment(n - 1, 0);
+        }
+      }
+    }
+  });
+
+  return {chunks.data(), chunk_count};
+}
+
+}  // namespace glint::render::detail

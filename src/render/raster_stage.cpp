@@ -1,0 +1,439 @@
+// Stage 4, rasterization: tiles in parallel, each drawing every chunk's
+// binned triangles, lines, points and set-up fragments in submission order,
+// with GL's rules (pixel centres at half-integers, the top-left fill rule,
+// perspective-correct attributes, diamond-exit lines); each pixel's colour,
+// texture included, then goes through the fragment operations (fragment_ops.h).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include <glint/core/parallel.h>
+#include <glint/render/lighting.h>
+
+#include "fragment_ops.h"
+#include "span_kernels.h"
+#include "stages.h"
+
+namespace glint::render::detail {
+namespace {
+
+// Integer division rounding down (floor_div) or up (ceil_div), for b > 0.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+
+// The pixels of the tile of tile_size pixels at (tile_x, tile_y) that a draw
+// may write: within the framebuffer and, with the scissor test, its box.
+PixelBox writable_box(const DrawState& state, const Framebuffer& fb, int tile_x, int tile_y) {
+  PixelBox box{tile_x * tile_size, tile_y * tile_size, std::min(fb.width(), (tile_x + 1) * tile_size),
+               std::min(fb.height(), (tile_y + 1) * tile_size)};
+  return state.scissor_test ? pixels_within(state.scissor, fb.samples_per_side(), box) : box;
+}
+
+class Rasterizer {
+ public:
+  Rasterizer(Framebuffer& fb, const DrawState& state, const DrawPlan& plan)
+      : fb_(fb),
+        state_(state),
+        plan_(plan),
+        layout_(plan.layout),
+        phong_(plan.phong),
+        ops_(state),
+        line_width_(plan.line_width),
+        point_size_(plan.point_size) {}
+
+  void draw_tile(std::span<const ScreenWork> chunks, int tile_x, int tile_y) {
+    const PixelBox box = writable_box(state_, fb_, tile_x, tile_y);
+    x_begin_ = box.x0;
+    y_begin_ = box.y0;
+    x_end_ = box.x1;
+    y_end_ = box.y1;
+    if (x_begin_ >= x_end_ || y_begin_ >= y_end_) return;
+    for (const ScreenWork& work : chunks) {
+      planes_ = reinterpret_cast<const Plane*>(work.planes.data());
+      const std::vector<std::uint32_t>& bin = work.bins[std::size_t(tile_y * work.tiles_x + tile_x)];
+      for (std::size_t i = 0; i < bin.size(); ++i) {
+        const std::uint32_t entry = bin[i];
+        // The depth and colour of a fragment a few entries on, fetched ahead
+        // (a fine mesh's fragments land in scattered order over the tile).
+        constexpr std::size_t ahead = 8;
+        if (i + ahead < bin.size() && (bin[i + ahead] & (linear_flag | fragment_flag)) == fragment_flag) {
+          const Fragment& next = work.fragments[bin[i + ahead] & ~fragment_flag];
+          __builtin_prefetch(fb_.depth_row(next.y) + next.x);
+          __builtin_prefetch(fb_.color_row(next.y) + next.x);
+        }
+        if (entry & linear_flag) {
+          const ScreenPrimitive& p = work.linear[entry & ~linear_flag];
+          if (p.kind == Kind::line) line(p);
+          else point(p);
+        } else if (entry & fragment_flag) {
+          fragment(work.fragments[entry & ~fragment_flag]);
+        } else {
+          triangle(work.triangles[entry]);
+        }
+      }
+    }
+  }
+
+ private:
+  // Colour of a line or point fragment from perspective-correct weights of its vertices.
+  glm::vec4 shade(const ScreenPrimitive& p, const float* weights, int count) const {
+    glm::vec4 color = untextured(p, weights, count);
+    if (state_.texture == nullptr) return color;
+    glm::vec2 st(0);
+    for (int i = 0; i < count; ++i) st += weights[i] * p.v[i].tex;
+    return apply_texture_env(state_.texture_env, color, state_.texture->sample(st, 0), state_.texture_env_color);
+  }
+
+  glm::vec4 untextured(const ScreenPrimitive& p, const float* weights, int count) const {
+    if (p.flat) return p.back_facing ? p.flat_back : p.flat_front;
+    if (state_.shading == Shading::phong && state_.lighting.enabled) {
+      glm::vec3 eye(0);
+      glm::vec3 normals[3];
+      glm::vec4 vertex_color(0);
+      for (int i = 0; i < count; ++i) {
+        eye += weights[i] * p.v[i].eye;
+        normals[i] = p.v[i].normal;
+        vertex_color += weights[i] * p.v[i].color;
+      }
+      return phong(p.back_facing, eye, interpolate_normal(normals, weights, count), vertex_color);
+    }
+    glm::vec4 color(0);
+    for (int i = 0; i < count; ++i) color += weights[i] * (p.back_facing ? p.v[i].back : p.v[i].front);
+    return color;
+  }
+
+  glm::vec4 phong(bool back_facing, const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color) const {
+    const bool back = back_facing && state_.lighting.model.two_sided;
+    Material material = back ? state_.back_material : state_.front_material;
+    if (state_.color_material)
+      apply_color_material(state_.color_material_face, state_.color_material_mode, back, color, material);
+    return illuminate(state_.lighting, material, eye, back ? -normal : normal);
+  }
+
+  // log2 of the texels a pixel step covers (GL's lambda, from the scale factor rho).
+  float level_of_detail(glm::vec2 dx, glm::vec2 dy) const {
+    const Image8& base = state_.texture->levels[0];
+    const glm::vec2 size(float(base.width), float(base.height));
+    const float rho = std::max(glm::length(dx * size), glm::length(dy * size)) / float(fb_.samples_per_side());
+    return rho > 0 ? std::log2(rho) : -1.0f;
+  }
+
+  glm::vec4 flat_color(const Plane* planes) const {
+    const Plane* c = planes + layout_.flat;
+    return {c[0].f0, c[0].fx, c[0].fy, c[1].f0};
+  }
+
+  // The fragment colour of a triangle at pixel (x, y) whose q plane value is q.
+  glm::vec4 triangle_color(const TriangleSetup& t, const Plane* planes, float x, float y, float q) const {
+    glm::vec4 color;
+    const float inv_q = 1.0f / q;
+    auto value = [&](int plane) { return planes[plane].at(x, y) * inv_q; };
+    if (layout_.eye >= 0) {
+      const glm::vec3 eye(value(layout_.eye), value(layout_.eye + 1), value(layout_.eye + 2));
+      const glm::vec3 normal(value(layout_.normal), value(layout_.normal + 1), value(layout_.normal + 2));
+      glm::vec4 vertex_color(0);
+      if (layout_.vertex_color >= 0) {
+        for (int c = 0; c < 4; ++c) vertex_color[c] = value(layout_.vertex_color + c);
+      }
+      color = phong(t.back_facing, eye, safe_normalize(normal), vertex_color);
+    } else if (layout_.color >= 0) {
+      color = {value(layout_.color), value(layout_.color + 1), value(layout_.color + 2), value(layout_.color + 3)};
+    } else {
+      color = flat_color(planes);
+    }
+    if (state_.texture != nullptr) {
+      const Plane& ps = planes[layout_.tex];
+      const Plane& pt = planes[layout_.tex + 1];
+      const glm::vec2 st(ps.at(x, y) * inv_q, pt.at(x, y) * inv_q);
+      // d(S/Q)/dx = (S_x - s Q_x) / Q, and likewise in y.
+      const glm::vec2 dx((ps.fx - st.x * t.q.fx) * inv_q, (pt.fx - st.y * t.q.fx) * inv_q);
+      const glm::vec2 dy((ps.fy - st.x * t.q.fy) * inv_q, (pt.fy - st.y * t.q.fy) * inv_q);
+      color = apply_texture_env(state_.texture_env, color, state_.texture->sample(st, level_of_detail(dx, dy)),
+                                state_.texture_env_color);
+    }
+    return color;
+  }
+
+  // What the scalar loop of triangle() does with one pixel, the colour computed at set-up.
+  void fragment(const Fragment& f) {
+    if (f.x < x_begin_ || f.x >= x_end_ || f.y < y_begin_ || f.y >= y_end_) return;  // outside the scissor box
+    ops_.write_shaded(fb_, f);
+  }
+
+  void triangle(const TriangleSetup& t) {
+    const int px0 = std::max(t.x0, x_begin_), px1 = std::min(t.x1, x_end_ - 1);
+    const int py0 = std::max(t.y0, y_begin_), py1 = std::min(t.y1, y_end_ - 1);
+    if (px0 > px1 || py0 > py1) return;
+    const Plane* planes = planes_ + t.first_attribute;
+    const DrawPlan::TriangleKernel kernel = plan_.triangle_kernel;
+    const bool simple_flat = kernel == DrawPlan::TriangleKernel::flat;
+    const bool simple_smooth = kernel == DrawPlan::TriangleKernel::smooth;
+    const std::uint32_t flat_packed = simple_flat ? pack_rgba8(flat_color(planes)) : 0;
+    const std::int64_t cx0 = std::int64_t(px0) * subpixel_one + subpixel_one / 2;
+    const std::int64_t step[3] = {t.ea[0] * subpixel_one, t.ea[1] * subpixel_one, t.ea[2] * subpixel_one};
+    // Edges that every pixel of this tile's part of the box is inside (E is
+    // linear, so its least value is at a corner) need no test: in a tile
+    // wholly inside the triangle every row is the full width.
+    // The others are walked row by row without dividing: each keeps the
+    // first (or last) inside pixel of the row and the remainder of the
+    // division that defines it, E(px0 + i) = E(px0) + i * step >= 0.
+    struct EdgeWalk {
+      int kind;               // 0: bounds the run from below, 1: from above, 2: horizontal
+      std::int64_t bound;     // the run's first (kind 0) or last (kind 1) pixel, from px0
+      std::int64_t rest;      // kind 0: bound * step + E >= 0, less than step; kind 1: E - bound * |step|
+      std::int64_t divisor;   // |step|
+      std::int64_t row_bound, row_rest;  // what one row up adds (kind 2: E itself and its change)
+    };
+    EdgeWalk walks[3];
+    int walk_count = 0;
+    {
+      const std::int64_t cy0 = std::int64_t(py0) * subpixel_one + subpixel_one / 2;
+      for (int k = 0; k < 3; ++k) {
+        const std::int64_t e = t.ea[k] * cx0 + t.eb[k] * cy0 + t.ec[k];
+        const std::int64_t row_step = std::int64_t(t.eb[k]) * subpixel_one;
+        const std::int64_t least = e + std::min<std::int64_t>(0, step[k] * (px1 - px0)) +
+                                   std::min<std::int64_t>(0, row_step * (py1 - py0));
+        if (least >= 0) continue;
+        EdgeWalk& w = walks[walk_count++];
+        if (step[k] > 0) {
+          // First inside pixel: ceil(-E / step); one row up E grows by row_step.
+          w.kind = 0;
+          w.divisor = step[k];
+          w.bound = ceil_div(-e, w.divisor);
+          w.rest = w.bound * w.divisor + e;
+          w.row_bound = floor_div(-row_step, w.divisor);
+          w.row_rest = -row_step - w.row_bound * w.divisor;
+        } else if (step[k] < 0) {
+          // Last inside pixel: floor(E / -step).
+          w.kind = 1;
+          w.divisor = -step[k];
+          w.bound = floor_div(e, w.divisor);
+          w.rest = e - w.bound * w.divisor;
+          w.row_bound = floor_div(row_step, w.divisor);
+          w.row_rest = row_step - w.row_bound * w.divisor;
+        } else {
+          w.kind = 2;
+          w.bound = e;
+          w.row_bound = row_step;
+        }
+      }
+    }
+    for (int py = py0; py <= py1; ++py) {
+      std::int64_t lo = 0, hi = px1 - px0;
+      for (int j = 0; j < walk_count; ++j) {
+        EdgeWalk& w = walks[j];
+        switch (w.kind) {
+          case 0: {
+            lo = std::max(lo, w.bound);
+            // -E one row up is (bound + row_bound) * divisor - (rest - row_rest).
+            // The carry without a branch (a slanted edge carries every other row
+            // or so, which a branch predicts badly): all ones when rest < 0.
+            w.bound += w.row_bound;
+            w.rest -= w.row_rest;
+            const std::int64_t carry = w.rest >> 63;
+            w.rest += w.divisor & carry;
+            w.bound -= carry;
+            break;
+          }
+          case 1: {
+            hi = std::min(hi, w.bound);
+            w.bound += w.row_bound;
+            w.rest += w.row_rest;
+            const std::int64_t carry = ~((w.rest - w.divisor) >> 63);  // all ones when rest >= divisor
+            w.rest -= w.divisor & carry;
+            w.bound -= carry;
+            break;
+          }
+          default:
+            if (w.bound < 0) hi = -1;
+            w.bound += w.row_bound;
+            break;
+        }
+      }
+      if (lo > hi) continue;
+      const int first = int(lo), last = int(hi);
+      float* depth_row = fb_.depth_row(py);
+      std::uint32_t* color_row = fb_.color_row(py);
+      const float fy = float(py);
+      if (kernel == DrawPlan::TriangleKernel::phong) {
+        // Every run, however short, so that each pixel takes the kernel's arithmetic.
+        const bool back = t.back_facing && phong_.two_sided;
+        const PhongSide& side = back ? phong_.back : phong_.front;
+        if (!ops_.alpha_passes(float(side.alpha) / 255.0f)) continue;  // one alpha for the whole run
+        PhongSpan span;
+        span.x_first = px0 + first;
+        span.count = last - first + 1;
+        span.z = {t.z.row_base(fy), t.z.fx};
+        span.q = {t.q.row_base(fy), t.q.fx};
+        for (int k = 0; k < 3; ++k) {
+          const Plane& n = planes[layout_.normal + k];
+          span.normal[k] = {n.row_base(fy), n.fx};
+          const Plane& e = planes[layout_.eye + k];
+          span.eye[k] = {e.row_base(fy), e.fx};
+          span.base[k] = side.base[k];
+        }
+        span.negate_normal = back;
+        span.local_viewer = phong_.local_viewer;
+        span.reflection = phong_.reflection;
+        span.alpha = side.alpha;
+        span.shininess = side.shininess;
+        span.lights = side.lights.data();
+        span.light_count = int(side.lights.size());
+        span.depth_test = state_.depth_test;
+        span.depth_write = state_.depth_write;
+        span.color_write_mask = state_.color_write_mask;
+        span.depth_row = depth_row;
+        span.color_row = color_row;
+        shade_phong_span(span);
+        continue;
+      }
+      // Short runs (small triangles) stay scalar: the same arithmetic, without the call.
+      constexpr int shortest_simd_run = 8;
+      if ((simple_flat || simple_smooth) && last - first + 1 >= shortest_simd_run) {
+        Span span;
+        span.x_first = px0 + first;
+        span.count = last - first + 1;
+        span.z = {t.z.row_base(fy), t.z.fx};
+        span.q = {t.q.row_base(fy), t.q.fx};
+        span.constant_q = t.q.fx == 0;
+        span.depth_test = state_.depth_test;
+        span.depth_write = state_.depth_write;
+        span.color_write_mask = state_.color_write_mask;
+        span.depth_row = depth_row;
+        span.color_row = color_row;
+        if (simple_flat) {
+          span.flat_color = flat_packed;
+          shade_flat_span(span);
+        } else {
+          for (int c = 0; c < 4; ++c) {
+            const Plane& p = planes[layout_.color + c];
+            span.color[c] = {p.row_base(fy), p.fx};
+          }
+          shade_smooth_span(span);
+        }
+        continue;
+      }
+      for (int px = px0 + first; px <= px0 + last; ++px) {
+        const float fx = float(px);
+        const float depth = t.z.at(fx, fy);
+        if (!ops_.depth_passes(depth, depth_row[px])) continue;
+        if (!simple_flat && !simple_smooth) {  // the alpha test comes before the depth write
+          const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
+          if (!ops_.alpha_passes(color.a)) continue;
+          ops_.write_depth(depth, depth_row[px]);
+          ops_.store(color_row[px], ops_.blend(color, color_row[px]));
+          continue;
+        }
+        ops_.write_depth(depth, depth_row[px]);
+        if (simple_flat) {
+          ops_.store(color_row[px], flat_packed);
+        } else if (simple_smooth) {
+          const float inv_q = 1.0f / t.q.at(fx, fy);
+          const Plane* c = planes + layout_.color;
+          ops_.store(color_row[px], pack_rgba8({c[0].at(fx, fy) * inv_q, c[1].at(fx, fy) * inv_q,
+                                                c[2].at(fx, fy) * inv_q, c[3].at(fx, fy) * inv_q}));
+        }
+      }
+    }
+  }
+
+  void line(const ScreenPrimitive& p) {
+    const WindowVertex& a = p.v[0];
+    const WindowVertex& b = p.v[1];
+    const float dx = b.pos.x - a.pos.x, dy = b.pos.y - a.pos.y;
+    if (dx == 0 && dy == 0) return;
+    const bool x_major = std::fabs(dx) >= std::fabs(dy);
+    const float major_a = x_major ? a.pos.x : a.pos.y;
+    const float major_b = x_major ? b.pos.x : b.pos.y;
+    const float minor_a = x_major ? a.pos.y : a.pos.x;
+    const float minor_b = x_major ? b.pos.y : b.pos.x;
+    const float delta = major_b - major_a;
+    // Diamond exit: fragments at the major-axis pixel centres the segment
+    // crosses, half-open so that the last endpoint's pixel belongs to the next segment.
+    int first, last;
+    if (delta > 0) {
+      first = int(std::ceil(major_a - 0.5f));
+      last = int(std::ceil(major_b - 0.5f)) - 1;
+    } else {
+      first = int(std::floor(major_b - 0.5f)) + 1;
+      last = int(std::floor(major_a - 0.5f));
+    }
+    first = std::max(first, x_major ? x_begin_ : y_begin_);
+    last = std::min(last, (x_major ? x_end_ : y_end_) - 1);
+    const int width = std::max(1, int(std::lround(line_width_)));
+    for (int m = first; m <= last; ++m) {
+      const float t = (float(m) + 0.5f - major_a) / delta;
+      const float minor = minor_a + t * (minor_b - minor_a);
+      // A minor coordinate exactly between two pixel centres goes to the lower pixel, as in Mesa.
+      const int minor_first = int(std::ceil(minor - float(width - 1) / 2.0f)) - 1;
+      const float depth = a.pos.z + t * (b.pos.z - a.pos.z);
+      float w[2] = {(1 - t) * a.pos.w, t * b.pos.w};
+      const float sum = w[0] + w[1];
+      float weights[3] = {w[0] / sum, w[1] / sum, 0};
+      std::optional<glm::vec4> color;
+      for (int k = 0; k < width; ++k) {
+        const int x = x_major ? m : minor_first + k;
+        const int y = x_major ? minor_first + k : m;
+        if (x < x_begin_ || x >= x_end_ || y < y_begin_ || y >= y_end_) continue;
+        if (!color) color = shade(p, weights, 2);
+        ops_.write(fb_, x, y, depth, *color);
+      }
+    }
+  }
+
+  void point(const ScreenPrimitive& p) {
+    const WindowVertex& v = p.v[0];
+    const int size = std::max(1, int(std::lround(point_size_)));
+    const int x0 = int(std::floor(v.pos.x - float(size - 1) / 2.0f));
+    const int y0 = int(std::floor(v.pos.y - float(size - 1) / 2.0f));
+    float weights[3] = {1, 0, 0};
+    const glm::vec4 color = shade(p, weights, 1);
+    for (int y = std::max(y0, y_begin_); y < std::min(y0 + size, y_end_); ++y)
+      for (int x = std::max(x0, x_begin_); x < std::min(x0 + size, x_end_); ++x)
+        ops_.write(fb_, x, y, v.pos.z, color);
+  }
+
+  Framebuffer& fb_;
+  const DrawState& state_;
+  const DrawPlan& plan_;
+  const AttributeLayout& layout_;
+  const PhongTerms& phong_;
+  const FragmentOps ops_;
+  const Plane* planes_ = nullptr;  // the attribute planes of the chunk being drawn
+  float line_width_, point_size_;
+  int x_begin_ = 0, y_begin_ = 0, x_end_ = 0, y_end_ = 0;
+};
+
+}  // namespace
+
+void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
+                      unsigned threads) {
+  const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
+  const std::uint32_t clear_packed = pack_rgba8(state.clear_color);
+  parallel_for(std::size_t(tiles_x) * std::size_t(tiles_y), threads, [&](std::size_t task) {
+    // Tasks go down the columns of tiles: threads then shade tiles one above
+    // the other, whose rows lie apart in memory, instead of side by side,
+    // where a core's prefetching into the next tile's lines takes them from
+    // the core shading it.
+    const std::size_t tile = task % std::size_t(tiles_y) * std::size_t(tiles_x) + task / std::size_t(tiles_y);
+    if (state.clear_first) {
+      const PixelBox box = writable_box(state, fb, int(tile % std::size_t(tiles_x)), int(tile / std::size_t(tiles_x)));
+      for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
+        std::fill_n(fb.color_row(y) + box.x0, box.x1 - box.x0, clear_packed);
+        std::fill_n(fb.depth_row(y) + box.x0, box.x1 - box.x0, state.clear_depth);
+      }
+    }
+    bool empty = true;
+    for (const ScreenWork& w : work) empty = empty && w.bins[tile].empty();
+    if (empty) return;
+    Rasterizer rasterizer(fb, state, plan);
+    rasterizer.draw_tile(work, int(tile % std::size_t(tiles_x)), int(tile / std::size_t(tiles_x)));
+  });
+}
+
+}  // namespace glint::render::detail

@@ -1,0 +1,283 @@
+#pragma once
+// The stages of render::draw and the records they hand on. Like Mesa's
+// swrast, each stage has a file of its own, and what the draw state implies
+// is derived once per draw (DrawPlan, as swrast's _RasterMask and
+// choose_triangle) instead of tested again in the loops:
+//
+//   draw_plan.cpp        the plan: which stages, paths and span kernels run
+//   vertex_stage.cpp     1. vertex: transform, lighting, texture matrix, outcodes and
+//                        window positions (vertex_kernels.cpp: its SIMD form)
+//   primitive_stage.cpp  2. primitive assembly (assembly.h) and clipping (clipping.h):
+//                        facing, culling, flat colours, polygon modes, in parallel
+//                        chunks (triangle_filter.cpp: a SIMD pre-pass over GL_TRIANGLES)
+//   setup.h              3. set-up and binning: edge functions, attribute planes,
+//                        small triangles shaded into fragments, bins per tile
+//   raster_stage.cpp     4. rasterization, tile by tile: triangles, lines and points,
+//                        their colour and texture (span_kernels.cpp: SIMD runs of pixels)
+//   fragment_ops.h       5. per-fragment operations in GL's order (and the place for
+//                        fog, stencil, logic op and accumulation)
+//   pipeline.cpp         draw(): the stages in order
+//
+// What a stage calls per vertex, triangle or pixel is inline in these
+// headers or local to the stage's file, so that its loops compile as one.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <glint/core/memory.h>
+#include <glint/render/framebuffer.h>
+#include <glint/render/pipeline.h>
+#include <glint/render/state.h>
+
+#include "span_kernels.h"
+#include "vertex_kernels.h"
+
+namespace glint::render::detail {
+
+// Per-vertex results of transform and lighting.
+struct ShadedVertex {
+  glm::vec4 clip;
+  glm::vec3 eye;
+  glm::vec3 normal;
+  glm::vec4 front;  // colour for front faces (lit, or the unlit colour)
+  glm::vec4 back;   // colour for back faces under two-sided lighting
+  glm::vec4 color;  // the vertex's own (unlit) colour, for per-pixel colour material
+  glm::vec2 tex;
+};
+
+// A vertex after clipping, in window coordinates: pos = (x, y, z, 1 / w_clip).
+struct WindowVertex {
+  glm::vec4 pos;
+  glm::vec4 front, back, color;
+  glm::vec3 eye, normal;
+  glm::vec2 tex;
+};
+
+enum class Kind : std::uint8_t { point, line };  // triangles have their own TriangleSetup
+
+struct ScreenPrimitive {
+  Kind kind;
+  bool back_facing = false;
+  bool flat = false;
+  glm::vec4 flat_front{0}, flat_back{0};
+  std::array<WindowVertex, 3> v;
+};
+
+inline glm::vec3 safe_normalize(const glm::vec3& n) {
+  const float length = glm::length(n);
+  return length > 0 ? n / length : n;
+}
+
+// The viewport mapping: window x = (ndc x + 1) half_width + x, likewise y;
+// window z = ndc z depth_scale + depth_offset (glDepthRange).
+struct Viewing {
+  float x, y, half_width, half_height, depth_scale, depth_offset;
+};
+
+// A triangle ready to rasterize: fixed-point edge functions, and planes
+// f(px, py) = f0 + fx px + fy py giving window z, q = 1/w and each attribute
+// times q at the centre of pixel (px, py), so that attributes interpolate
+// perspective-correctly as plane / q.
+struct Plane {
+  float f0 = 0, fx = 0, fy = 0;
+  // The row's part first, so that a run of pixels on one row evaluates
+  // row_base + fx x with the very same arithmetic (see span_kernels.h).
+  [[nodiscard]] float at(float x, float y) const { return (f0 + fy * y) + fx * x; }
+  [[nodiscard]] float row_base(float y) const { return f0 + fy * y; }
+};
+
+constexpr int subpixel_bits = 8;
+constexpr std::int64_t subpixel_one = std::int64_t{1} << subpixel_bits;
+
+// Kept small (96 bytes): a draw of millions of small triangles streams
+// them through memory twice, once written by set-up, once read by the tiles.
+struct TriangleSetup {
+  // E_k(X, Y) = ea X + eb Y + ec at fixed-point pixel centres; a pixel is
+  // inside edge k when E_k >= 0 (the fill rule's bias is folded into ec).
+  // Set-up only gets here for triangles whose box meets the framebuffer, so
+  // their vertices (clipped to the viewport, at most 16384 x 8 samples wide)
+  // lie within 2^18 pixels of it and the coefficients fit 32 bits.
+  std::int32_t ea[3], eb[3];
+  std::int64_t ec[3];
+  int x0, y0, x1, y1;                // inclusive pixel bounds, inside the framebuffer
+  Plane z, q;
+  std::uint32_t first_attribute;     // index into the draw's attribute planes
+  bool back_facing;
+};
+static_assert(sizeof(TriangleSetup) == 96);
+
+// What each triangle interpolates, fixed for a whole draw call.
+struct AttributeLayout {
+  int flat = -1;    // 2 planes: the flat colour's RGBA in their first 4 floats
+  int color = -1;   // 4 planes: the colour to interpolate (lit or unlit)
+  int eye = -1;     // 3 planes: eye-space position (Phong)
+  int normal = -1;  // 3 planes: eye-space normal (Phong)
+  int vertex_color = -1;  // 4 planes: vertex colour for per-pixel colour material
+  int tex = -1;     // 2 planes: texture coordinates
+  int count = 0;
+};
+
+// Per-pixel Phong shading by the SIMD span kernel, for draws it covers:
+// directional lights without spotlights, no colour material, texture or
+// blending. The material is folded into each light's terms once per draw.
+struct PhongSide {
+  std::vector<PhongLight> lights;
+  float base[3] = {0, 0, 0};
+  std::uint8_t alpha = 255;
+  float shininess = 0;
+};
+
+struct PhongTerms {
+  bool enabled = false;
+  bool local_viewer = false, reflection = false, two_sided = false;
+  PhongSide front, back;
+};
+
+static_assert(subpixel_one == 256, "detail::to_fixed works in 1/256 pixels");
+
+// A pixel of a small triangle resolved at set-up: its window depth and
+// packed colour, waiting for the depth test in its tile.
+struct Fragment {
+  std::int32_t x, y;
+  float depth;
+  std::uint32_t color;
+};
+
+// The primitives of one chunk of a draw call, in submission order, and
+// which tiles each touches. Chunks are set up in parallel; a tile draws the
+// chunks in order, so the result is the same as one chunk of everything.
+// Each on its own cache lines: threads filling neighbouring chunks would
+// otherwise write the same line at every push_back.
+struct alignas(64) ScreenWork {
+  std::vector<TriangleSetup> triangles;
+  std::vector<Fragment> fragments;      // pixels of small triangles shaded at set-up
+  std::vector<float> planes;            // AttributeLayout::count Plane triples per triangle
+  std::vector<ScreenPrimitive> linear;  // lines and points
+  std::vector<std::vector<std::uint32_t>> bins;
+  int tiles_x = 0, tiles_y = 0;
+};
+
+constexpr int tile_size = 128;
+constexpr std::uint32_t linear_flag = 0x80000000u;
+constexpr std::uint32_t fragment_flag = 0x40000000u;
+
+// The first and last pixels whose centres (i + 1/2) lie in [p, ...] and [..., p].
+inline int first_pixel(std::int64_t p) { return int((p - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits); }
+inline int last_pixel(std::int64_t p) { return int((p - subpixel_one / 2) >> subpixel_bits); }
+
+// Window x and y in 1/256 pixels (to_fixed), kept per vertex so that the
+// triangles sharing it do not convert it again. Only vertices inside the
+// clip volume have one: those lie in the viewport (at most 2^18 pixels
+// wide), so 32 bits hold it.
+struct FixedPosition {
+  std::int32_t x, y;
+};
+
+// What set-up reads of a vertex, in one cache line: a fine mesh's triangles
+// reach their vertices in scattered order, so each separate array read
+// per corner would cost a cache miss of its own.
+struct alignas(64) ScreenVertex {
+  glm::vec4 pos;          // window (x, y, z, 1 / w); only for vertices inside the clip volume
+  FixedPosition fixed;    // pos.x and pos.y in fixed point (likewise)
+  glm::vec4 color;        // the colour interpolated on either face (unless lighting is two-sided)
+  std::uint32_t outcode;  // the clip planes the vertex is outside (bit per plane)
+};
+static_assert(sizeof(ScreenVertex) == 64, "the triangle filter reads 16 words per vertex");
+
+// Makes room for n elements without keeping the old contents, asking for
+// transparent huge pages where the system offers them: the first frame of a
+// big draw otherwise takes one page fault per 4 KiB it touches.
+template <class T>
+void reserve_fresh(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() >= n) return;
+  v = std::vector<T>();
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+}
+
+// What a draw's state implies for each stage, derived once per draw call
+// (plan_draw) so that the stages read decisions instead of state.
+struct DrawPlan {
+  int samples = 1;                       // the framebuffer's samples per side
+  Viewing view{};                        // the viewport in framebuffer pixels, and the depth range
+  float line_width = 1, point_size = 1;  // in framebuffer pixels
+  int tiles_x = 0, tiles_y = 0;          // tiles of tile_size pixels over the framebuffer
+
+  // 1. Vertex stage.
+  bool lit = false;
+  bool per_vertex_colors = true;  // colours at the vertices (all but lit Phong shading)
+  bool two_sided = false;         // two-sided lighting: a back colour per vertex
+  bool texture_matrix = false;    // texture coordinates go through a texture matrix other than the identity
+  // Filled Gouraud triangles without texture or two-sided lighting read
+  // nothing of a vertex but its ScreenVertex, except where clipping makes
+  // new vertices: then the vertex stage keeps only that (64 bytes, not 160
+  // per vertex) and clipping shades its corners again.
+  bool screen_only = false;
+  bool directional = false;     // DirectionalLighting lights the vertices
+  bool simd_vertices = false;   // the SIMD vertex stage (vertex_kernels.h) does it all
+
+  // 2. Primitive assembly and clipping.
+  bool flat = false;       // one colour per primitive
+  bool fill_only = false;  // both faces filled (no glPolygonMode lines or points)
+  // Filled triangles are first filtered in SIMD (triangle_filter.h), which
+  // reads the vertex records as 32-bit words and their indices as below 2^27.
+  // It pays where triangles are small: only for draws of at least one
+  // triangle per 8 pixels (any draw gives the same picture either way).
+  bool filter_triangles = false;
+  // It also shades the small Gouraud triangles add_triangle would shade at
+  // set-up where every vertex has one colour for both faces and nothing is culled.
+  bool filter_shades = false;
+
+  // 3. Set-up and binning: small triangles of the plain flat and Gouraud
+  // cases are shaded at set-up (see add_triangle).
+  bool shade_small = false;
+  AttributeLayout layout;
+
+  // 4. Rasterization: the kernel that fills a triangle's runs of pixels.
+  enum class TriangleKernel : std::uint8_t {
+    flat,    // depth test and one packed colour (SIMD for long runs)
+    smooth,  // depth test and the interpolated colour (SIMD for long runs)
+    phong,   // the SIMD Phong span kernel, lighting every pixel (phong)
+    general, // every fragment through colour, texture and the fragment operations
+  };
+  TriangleKernel triangle_kernel = TriangleKernel::general;
+  PhongTerms phong;
+};
+
+DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t vertex_count,
+                   std::span<const geometry::PrimitiveRange> ranges);
+
+// 1. What the vertex stage keeps of every vertex: the full record (none
+// where plan.screen_only) and what set-up reads.
+struct VertexRecords {
+  std::span<const ShadedVertex> shaded;
+  std::span<const ScreenVertex> screen;
+};
+
+class VertexShader;
+
+VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
+                               const VertexShader& shader, unsigned threads);
+
+// 2 and 3. Primitive assembly, clipping, set-up and binning of `ranges`, in
+// chunks set up in parallel: the primitives of every chunk, in submission order.
+std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
+                                                std::span<const geometry::PrimitiveRange> ranges,
+                                                const VertexShader& shader, const VertexRecords& vertices,
+                                                const Framebuffer& fb, unsigned threads);
+
+// 4 and 5. Rasterization and the fragment operations, tiles in parallel,
+// each drawing the chunks' primitives in submission order (and first the
+// clear of clear_first).
+void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
+                      unsigned threads);
+
+}  // namespace glint::render::detail

@@ -1,0 +1,174 @@
+// Stage 1, the vertex stage: every vertex transformed to clip space and
+// lit (or given its colour), with the clip planes it is outside; those inside
+// them all go to window coordinates here, once for all their triangles.
+#include "vertex_stage.h"
+
+#include <algorithm>
+#include <cstdint>
+
+#include <glint/core/parallel.h>
+
+#include "clipping.h"
+
+namespace glint::render::detail {
+namespace {
+
+// The SIMD vertex stage's inputs for a draw that keeps only its window-space
+// records (`screen`), lit by `lighting`'s directional lights; `lights`
+// holds the per-light data the batch points to.
+VertexBatch vertex_batch(const DrawState& state, const MeshView& mesh, const glm::mat4& mvp,
+                                 const glm::mat3& to_eye_normal, const DirectionalLighting& lighting,
+                                 const Viewing& view, std::vector<ScreenVertex>& screen,
+                                 std::vector<VertexLight>& lights) {
+  VertexBatch b;
+  b.positions = &mesh.positions.data()->x;
+  b.normal_per_vertex = !mesh.normals.empty();
+  b.normals = b.normal_per_vertex ? &mesh.normals.data()->x : &state.current_normal.x;
+  b.color_per_vertex = !mesh.colors.empty();
+  b.colors = b.color_per_vertex ? &mesh.colors.data()->x : &state.current_color.x;
+  std::copy_n(&mvp[0][0], 16, b.mvp);
+  std::copy_n(&to_eye_normal[0][0], 9, b.normal_matrix);
+  const Material& m = state.front_material;
+  for (int k = 0; k < 4; ++k) {
+    b.emission[k] = m.emission[k];
+    b.ambient[k] = m.ambient[k];
+    b.diffuse[k] = m.diffuse[k];
+  }
+  if (state.color_material && state.color_material_face != Face::back) {
+    const ColorMaterialMode mode = state.color_material_mode;
+    b.tracks_emission = mode == ColorMaterialMode::emission;
+    b.tracks_ambient = mode == ColorMaterialMode::ambient || mode == ColorMaterialMode::ambient_and_diffuse;
+    b.tracks_diffuse = mode == ColorMaterialMode::diffuse || mode == ColorMaterialMode::ambient_and_diffuse;
+  }
+  for (int k = 0; k < 3; ++k) b.model_ambient[k] = state.lighting.model.ambient[k];
+  for (std::size_t i = 0; i < state.lighting.lights.size(); ++i) {
+    const Light& light = state.lighting.lights[i];
+    VertexLight& l = lights.emplace_back();
+    for (int k = 0; k < 3; ++k) {
+      l.to_light[k] = lighting.to_light(i)[k];
+      l.ambient[k] = light.ambient[k];
+      l.diffuse[k] = light.diffuse[k];
+    }
+  }
+  b.lights = lights.data();
+  b.light_count = int(lights.size());
+  b.view_x = view.x;
+  b.view_y = view.y;
+  b.half_width = view.half_width;
+  b.half_height = view.half_height;
+  b.depth_scale = view.depth_scale;
+  b.depth_offset = view.depth_offset;
+  b.records = reinterpret_cast<std::uint32_t*>(screen.data());
+  b.pos = int(offsetof(ScreenVertex, pos) / 4);
+  b.fixed = int(offsetof(ScreenVertex, fixed) / 4);
+  b.color = int(offsetof(ScreenVertex, color) / 4);
+  b.outcode = int(offsetof(ScreenVertex, outcode) / 4);
+  return b;
+}
+
+}  // namespace
+
+VertexShader::VertexShader(const DrawPlan& plan, const DrawState& state, const MeshView& mesh)
+    : plan_(plan),
+      state_(state),
+      mesh_(mesh),
+      mvp_(state.projection * state.modelview),
+      to_eye_normal_(normal_matrix(state.modelview)) {
+  if (plan.directional) directional_.emplace(state.lighting);
+}
+
+void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
+  const DrawState& state = state_;
+  const MeshView& mesh = mesh_;
+  const glm::vec4 object(mesh.positions[i], 1.0f);
+  v.clip = mvp_ * object;
+  v.eye = glm::vec3(state.modelview * object);
+  v.normal = safe_normalize(to_eye_normal_ * (mesh.normals.empty() ? state.current_normal : mesh.normals[i]));
+  const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[i];
+  if (plan_.texture_matrix) {
+    const glm::vec4 t = state.texture_matrix * glm::vec4(st, 0, 1);
+    v.tex = glm::vec2(t) / t.w;
+  } else {
+    v.tex = st;
+  }
+  v.color = mesh.colors.empty() ? state.current_color : mesh.colors[i];
+  if (!plan_.lit) {
+    v.front = v.back = v.color;
+  } else if (plan_.per_vertex_colors) {
+    // The materials are copied only where the vertex colour changes them.
+    Material tracked;
+    const Material* front = &state.front_material;
+    if (state.color_material) {
+      tracked = state.front_material;
+      apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, tracked);
+      front = &tracked;
+    }
+    v.front = directional_ ? directional_->illuminate(*front, v.normal)
+                           : illuminate(state.lighting, *front, v.eye, v.normal);
+    if (plan_.two_sided) {
+      Material back = state.back_material;
+      if (state.color_material)
+        apply_color_material(state.color_material_face, state.color_material_mode, true, v.color, back);
+      v.back = directional_ ? directional_->illuminate(back, -v.normal)
+                            : illuminate(state.lighting, back, v.eye, -v.normal);
+    } else {
+      v.back = v.front;
+    }
+  }
+}
+
+VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
+                               const VertexShader& shader, unsigned threads) {
+  const std::size_t vertex_count = mesh.positions.size();
+  const bool screen_only = plan.screen_only;
+  const bool per_vertex_colors = plan.per_vertex_colors;
+  const Viewing& view = plan.view;
+  // Buffers kept per calling thread between draw calls (their capacity, not
+  // their contents). References, so that worker threads use the caller's.
+  thread_local std::vector<ShadedVertex> shaded_buffer;
+  thread_local std::vector<ScreenVertex> screen_buffer;
+  std::vector<ShadedVertex>& shaded = shaded_buffer;
+  std::vector<ScreenVertex>& screen = screen_buffer;
+  if (!screen_only) {
+    reserve_fresh(shaded, vertex_count);
+    shaded.resize(vertex_count);
+  }
+  reserve_fresh(screen, vertex_count);
+  screen.resize(vertex_count);
+  // The SIMD vertex stage (vertex_kernels.h) where it applies: only the
+  // window-space records are kept, the lights are directional and the
+  // lit colour has no specular term.
+  std::optional<VertexBatch> batch;
+  std::vector<VertexLight> batch_lights;
+  if (plan.simd_vertices)
+    batch = vertex_batch(state, mesh, shader.mvp(), shader.to_eye_normal(), *shader.directional(), view, screen,
+                         batch_lights);
+  constexpr std::size_t vertex_chunk = 4096;
+  parallel_for((vertex_count + vertex_chunk - 1) / vertex_chunk, threads, [&](std::size_t c) {
+    const std::size_t end = std::min(vertex_count, (c + 1) * vertex_chunk);
+    if (batch) {
+      shade_vertices(*batch, c * vertex_chunk, end - c * vertex_chunk);
+      return;
+    }
+    ShadedVertex local;
+    for (std::size_t i = c * vertex_chunk; i < end; ++i) {
+      ShadedVertex& v = screen_only ? local : shaded[i];
+      shader.shade(i, v);
+      // Which clip planes the vertex is outside; vertices inside them all go
+      // to window coordinates once here, and their triangles skip clipping.
+      std::uint8_t code = 0;
+      for (int plane = 0; plane < 6; ++plane)
+        if (plane_distance(v.clip, plane) < 0) code = std::uint8_t(code | (1u << plane));
+      ScreenVertex& sv = screen[i];
+      sv.outcode = code;
+      sv.color = per_vertex_colors ? v.front : glm::vec4(0);
+      if (code == 0) {
+        sv.pos = window_position(v.clip, view);
+        sv.fixed = {std::int32_t(to_fixed(sv.pos.x)), std::int32_t(to_fixed(sv.pos.y))};
+      }
+    }
+  });
+  return {screen_only ? std::span<const ShadedVertex>() : std::span<const ShadedVertex>(shaded), screen};
+}
+
+}  // namespace glint::render::detail
