@@ -56,7 +56,6 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
                    std::span<const geometry::PrimitiveRange> ranges) {
   DrawPlan plan;
   const int samples = fb.samples_per_side();
-  plan.samples = samples;
   plan.view = {float(state.viewport.x * samples),
                float(state.viewport.y * samples),
                float(state.viewport.width * samples) / 2,

@@ -206,7 +206,6 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 // What a draw's state implies for each stage, derived once per draw call
 // (plan_draw) so that the stages read decisions instead of state.
 struct DrawPlan {
-  int samples = 1;                       // the framebuffer's samples per side
   Viewing view{};                        // the viewport in framebuffer pixels, and the depth range
   float line_width = 1, point_size = 1;  // in framebuffer pixels
   int tiles_x = 0, tiles_y = 0;          // tiles of tile_size pixels over the framebuffer
