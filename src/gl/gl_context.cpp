@@ -13,11 +13,22 @@
 #include <glint/render/pipeline.h>
 
 namespace glint::gl {
-namespace {
 
 render::Face to_face(GLenum face) {
   return face == GL_FRONT ? render::Face::front : face == GL_BACK ? render::Face::back : render::Face::front_and_back;
 }
+
+render::ColorMaterialMode to_color_material(GLenum mode) {
+  switch (mode) {
+    case GL_EMISSION: return render::ColorMaterialMode::emission;
+    case GL_AMBIENT: return render::ColorMaterialMode::ambient;
+    case GL_DIFFUSE: return render::ColorMaterialMode::diffuse;
+    case GL_SPECULAR: return render::ColorMaterialMode::specular;
+    default: return render::ColorMaterialMode::ambient_and_diffuse;
+  }
+}
+
+namespace {
 
 // GL_NEVER .. GL_ALWAYS, in the same order.
 render::CompareFunc to_compare(GLenum func) { return static_cast<render::CompareFunc>(func - GL_NEVER); }
@@ -41,16 +52,6 @@ render::PolygonMode to_polygon_mode(GLenum mode) {
   return mode == GL_POINT ? render::PolygonMode::point
          : mode == GL_LINE ? render::PolygonMode::line
                            : render::PolygonMode::fill;
-}
-
-render::ColorMaterialMode to_color_material(GLenum mode) {
-  switch (mode) {
-    case GL_EMISSION: return render::ColorMaterialMode::emission;
-    case GL_AMBIENT: return render::ColorMaterialMode::ambient;
-    case GL_DIFFUSE: return render::ColorMaterialMode::diffuse;
-    case GL_SPECULAR: return render::ColorMaterialMode::specular;
-    default: return render::ColorMaterialMode::ambient_and_diffuse;
-  }
 }
 
 render::TextureEnvMode to_env(GLenum mode) {

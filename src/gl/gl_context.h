@@ -42,6 +42,10 @@ inline constexpr int max_texture_size = 8192;
 // Pending vertices above this are drawn at the next glEnd, bounding the batch's memory.
 inline constexpr std::size_t flush_vertex_threshold = std::size_t{1} << 20;
 
+// GL's face and colour-material enums as the render layer names them.
+render::Face to_face(GLenum face);
+render::ColorMaterialMode to_color_material(GLenum mode);
+
 struct CurrentState {  // GL_CURRENT_BIT
   glm::vec4 color{1, 1, 1, 1};
   glm::vec3 normal{0, 0, 1};

@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include <glint/render/lighting.h>
+
 #include "entry.h"
 
 namespace glint::gl {
@@ -25,17 +27,10 @@ float normalized(T value) {
 void apply_color_material(Context& ctx, const glm::vec4& c) {
   // GL_COLOR_MATERIAL makes glColor set the tracked material property itself.
   LightingState& l = ctx.attributes().lighting;
-  auto set = [&](render::Material& m) {
-    switch (l.color_material_mode) {
-      case GL_EMISSION: m.emission = c; break;
-      case GL_AMBIENT: m.ambient = c; break;
-      case GL_DIFFUSE: m.diffuse = c; break;
-      case GL_SPECULAR: m.specular = c; break;
-      default: m.ambient = m.diffuse = c; break;
-    }
-  };
-  if (l.color_material_face != GL_BACK) set(l.front);
-  if (l.color_material_face != GL_FRONT) set(l.back);
+  const render::Face face = to_face(l.color_material_face);
+  const render::ColorMaterialMode mode = to_color_material(l.color_material_mode);
+  render::apply_color_material(face, mode, false, c, l.front);
+  render::apply_color_material(face, mode, true, c, l.back);
 }
 
 }  // namespace
