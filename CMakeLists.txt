@@ -39,6 +39,8 @@ add_library(glint::glint ALIAS glint)
 target_link_libraries(glint INTERFACE ${GLINT_MODULE_TARGETS})
 
 add_subdirectory(apps/glint)
+include(GlintInstall)
+include(GlintPackage)
 
 if(GLINT_BUILD_TESTS)
   enable_testing()
