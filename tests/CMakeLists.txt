@@ -26,8 +26,8 @@ endif()
 # Deep-zoom correctness at the heaviest shared locations against brute-force
 # MPFR (minutes on 2 cores): opt in with -DGLINT_SLOW_TESTS=ON, run with ctest -L slow.
 option(GLINT_SLOW_TESTS "Add the slow deep-zoom correctness test" OFF)
-if(GLINT_SLOW_TESTS AND TARGET glint_fractal_tests)
-  add_test(NAME fractal_mandelbrot_depth_slow COMMAND glint_fractal_tests --gtest_also_run_disabled_tests
+if(GLINT_SLOW_TESTS AND TARGET glint_escape_tests)
+  add_test(NAME escape_mandelbrot_depth_slow COMMAND glint_escape_tests --gtest_also_run_disabled_tests
            --gtest_filter=MandelbrotDepthSlow.* WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(fractal_mandelbrot_depth_slow PROPERTIES LABELS slow TIMEOUT 3600)
+  set_tests_properties(escape_mandelbrot_depth_slow PROPERTIES LABELS slow TIMEOUT 3600)
 endif()

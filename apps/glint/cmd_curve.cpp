@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include <glint/fractal/curve_io.h>
-#include <glint/fractal/generator_curve.h>
-#include <glint/fractal/lsystem.h>
-#include <glint/fractal/space_filling.h>
+#include <glint/curves/curve_io.h>
+#include <glint/curves/generator_curve.h>
+#include <glint/curves/lsystem.h>
+#include <glint/curves/space_filling.h>
 
 #include "command.h"
 
@@ -28,7 +28,7 @@ struct CurveOptions {
   std::string draw = "FG";
   double heading = 0;
   std::string output;
-  fractal::PlotStyle style;
+  curves::PlotStyle style;
 };
 
 const char* kinds_text = "koch, snowflake, dragon, levy, hilbert, peano, sierpinski, arrowhead, plant, lsystem";
@@ -40,7 +40,7 @@ int default_depth(const std::string& kind) {
   return 4;
 }
 
-Result<fractal::BuiltCurve> build(const CurveOptions& options, int depth) {
+Result<curves::BuiltCurve> build(const CurveOptions& options, int depth) {
   const std::string& kind = options.kind;
   if (kind == "koch" || kind == "snowflake" || kind == "dragon" || kind == "levy") {
     std::string initiator_text = options.initiator.empty() ? (kind == "snowflake" ? "triangle" : "segment") : options.initiator;
@@ -48,23 +48,23 @@ Result<fractal::BuiltCurve> build(const CurveOptions& options, int depth) {
                                                            : options.generator;
     if ((kind == "dragon" || kind == "levy") && !options.generator.empty())
       return make_error("--generator: '" + kind + "' has its own generator; use 'glint curve koch --generator ...'");
-    auto initiator = fractal::parse_initiator(initiator_text);
+    auto initiator = curves::parse_initiator(initiator_text);
     if (!initiator) return with_location(initiator.error(), "--initiator");
-    auto generator = fractal::parse_generator(generator_text);
+    auto generator = curves::parse_generator(generator_text);
     if (!generator) return with_location(generator.error(), "--generator");
     if (options.bump != "out" && options.bump != "in") return make_error("--bump: expected 'out' or 'in'");
-    return fractal::generator_curve(*initiator, *generator, depth,
-                                    options.bump == "in" ? fractal::BumpSide::inward : fractal::BumpSide::outward);
+    return curves::generator_curve(*initiator, *generator, depth,
+                                    options.bump == "in" ? curves::BumpSide::inward : curves::BumpSide::outward);
   }
-  if (kind == "hilbert") return fractal::hilbert_curve(depth);
-  if (kind == "peano") return fractal::peano_curve(depth);
-  if (kind == "sierpinski" || kind == "arrowhead" || kind == "plant") return fractal::builtin_lsystem_curve(kind, depth);
+  if (kind == "hilbert") return curves::hilbert_curve(depth);
+  if (kind == "peano") return curves::peano_curve(depth);
+  if (kind == "sierpinski" || kind == "arrowhead" || kind == "plant") return curves::builtin_lsystem_curve(kind, depth);
   if (kind == "lsystem") {
     if (options.axiom.empty()) return make_error("lsystem: --axiom is required (with --rule and --angle)");
-    auto system = fractal::make_lsystem(options.axiom, options.rules, options.angle, options.draw);
+    auto system = curves::make_lsystem(options.axiom, options.rules, options.angle, options.draw);
     if (!system) return system.error();
     system->initial_heading_degrees = options.heading;
-    return fractal::lsystem_curve(*system, depth);
+    return curves::lsystem_curve(*system, depth);
   }
   return make_error("unknown curve '" + kind + "'; expected one of " + kinds_text);
 }
@@ -72,9 +72,9 @@ Result<fractal::BuiltCurve> build(const CurveOptions& options, int depth) {
 int run_curve(const CurveOptions& options) {
   const int depth = options.depth >= 0 ? options.depth : default_depth(options.kind);
   if (!options.output.empty()) {
-    auto format = fractal::curve_file_format(options.output);
+    auto format = curves::curve_file_format(options.output);
     if (!format) return report(with_location(format.error(), "curve: -o"), exit_bad_input);
-    const Status style = fractal::validate_plot_style(options.style);
+    const Status style = curves::validate_plot_style(options.style);
     if (!style) return report(with_location(style.error(), "curve"), exit_bad_input);
   }
   auto built = build(options, depth);
@@ -88,7 +88,7 @@ int run_curve(const CurveOptions& options) {
     std::printf("similarity dimension: not known for this system (measure it: glint dimension FILE)\n");
   }
   if (!options.output.empty()) {
-    const Status written = fractal::write_curve_file(options.output, built->curve, options.style);
+    const Status written = curves::write_curve_file(options.output, built->curve, options.style);
     if (!written) return report(with_location(written.error(), "curve"), exit_failure);
     std::printf("wrote %s\n", options.output.c_str());
   }
@@ -119,8 +119,8 @@ const bool registered = register_command({
       app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)");
       app.footer(
           "Prints the description, the number of segments, the exact length and the similarity dimension.\n"
-          "Limits: " + std::to_string(fractal::max_curve_segments) + " segments and " +
-          std::to_string(fractal::max_curve_generations) + " generations, checked before any work.\n"
+          "Limits: " + std::to_string(curves::max_curve_segments) + " segments and " +
+          std::to_string(curves::max_curve_generations) + " generations, checked before any work.\n"
           "Examples:\n"
           "  glint curve koch --initiator square --generator square-bump --depth 4 -o c4.svg\n"
           "  glint curve hilbert --order 6 -o hilbert.png\n"

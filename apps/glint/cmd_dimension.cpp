@@ -9,8 +9,8 @@
 #include <variant>
 
 #include <glint/core/png.h>
-#include <glint/fractal/curve_io.h>
-#include <glint/fractal/dimension.h>
+#include <glint/curves/curve_io.h>
+#include <glint/curves/dimension.h>
 
 #include "command.h"
 
@@ -31,12 +31,12 @@ struct DimensionOptions {
 };
 
 struct Measurement {
-  fractal::DimensionFit fit;
-  std::optional<fractal::DimensionFit> cross_check;  // heightmaps: the power spectrum's estimate
+  curves::DimensionFit fit;
+  std::optional<curves::DimensionFit> cross_check;  // heightmaps: the power spectrum's estimate
   std::string input;  // what was read, in words
 };
 
-bool looks_like_profile(const fractal::Curve& curve) {
+bool looks_like_profile(const curves::Curve& curve) {
   if (curve.polylines.size() != 1 || curve.polylines.front().points.size() < 4) return false;
   const auto& points = curve.polylines.front().points;
   for (std::size_t i = 1; i < points.size(); ++i)
@@ -44,38 +44,38 @@ bool looks_like_profile(const fractal::Curve& curve) {
   return true;
 }
 
-Result<Measurement> measure_curve(const fractal::Curve& curve, const DimensionOptions& options) {
+Result<Measurement> measure_curve(const curves::Curve& curve, const DimensionOptions& options) {
   Measurement measurement;
   const bool profile = looks_like_profile(curve);
   measurement.input = std::to_string(curve.polylines.size()) + (curve.polylines.size() == 1 ? " polyline, " : " polylines, ") +
-                      std::to_string(fractal::point_count(curve)) + " points" +
+                      std::to_string(curves::point_count(curve)) + " points" +
                       (profile ? " (a profile: x increases)" : "");
   std::string method = options.method;
   if (method == "auto") method = profile && !options.points ? "madogram" : "box";
   if (method == "madogram" || method == "variogram") {
     if (!profile)
       return make_error("the " + method + " needs a profile (one polyline with increasing x); use --method box");
-    fractal::ProfileDimensionOptions profile_options;
+    curves::ProfileDimensionOptions profile_options;
     profile_options.order = method == "madogram" ? 1 : 2;
     if (options.max_lag != 0) profile_options.max_lag = options.max_lag;
-    auto fit = fractal::profile_dimension(curve.polylines.front().points, profile_options);
+    auto fit = curves::profile_dimension(curve.polylines.front().points, profile_options);
     if (!fit) return fit.error();
     measurement.fit = std::move(*fit);
     return measurement;
   }
   if (method != "box") return make_error("--method: expected auto, box, madogram or variogram; got '" + method + "'");
-  fractal::BoxCountingOptions box_options;
+  curves::BoxCountingOptions box_options;
   box_options.min_scale = options.min_scale;
   box_options.max_scale = options.max_scale;
   box_options.scale_count = options.scales;
   box_options.grid_offsets = options.offsets;
-  Result<fractal::DimensionFit> fit = make_error("no data");
+  Result<curves::DimensionFit> fit = make_error("no data");
   if (options.points) {
     std::vector<glm::dvec2> all;
     for (const auto& polyline : curve.polylines) all.insert(all.end(), polyline.points.begin(), polyline.points.end());
-    fit = fractal::box_counting_dimension(all, fractal::PointConnection::separate_points, box_options);
+    fit = curves::box_counting_dimension(all, curves::PointConnection::separate_points, box_options);
   } else {
-    fit = fractal::box_counting_dimension(curve, box_options);
+    fit = curves::box_counting_dimension(curve, box_options);
   }
   if (!fit) return fit.error();
   measurement.fit = std::move(*fit);
@@ -110,19 +110,19 @@ Result<Measurement> measure_heightmap(const DimensionOptions& options) {
                       (channels >= 3 ? "colour image (the mean of R, G, B as heights)" : "heightmap");
   std::string method = options.method == "auto" ? "madogram" : options.method;
   if (method == "madogram" || method == "variogram") {
-    fractal::SurfaceDimensionOptions surface;
+    curves::SurfaceDimensionOptions surface;
     surface.order = method == "madogram" ? 1 : 2;
     surface.max_lag = options.max_lag;
-    auto fit = fractal::surface_dimension(heights, width, height, surface);
+    auto fit = curves::surface_dimension(heights, width, height, surface);
     if (!fit) return fit.error();
     measurement.fit = std::move(*fit);
   } else if (method != "spectrum") {
     return make_error("--method: a heightmap is measured by auto, madogram, variogram or spectrum; got '" + method + "'");
   }
-  fractal::SpectrumDimensionOptions spectrum;
+  curves::SpectrumDimensionOptions spectrum;
   spectrum.min_frequency = options.min_frequency;
   spectrum.max_frequency = options.max_frequency;
-  auto cross_check = fractal::surface_spectrum_dimension(heights, width, height, spectrum);
+  auto cross_check = curves::surface_spectrum_dimension(heights, width, height, spectrum);
   if (method == "spectrum") {
     if (!cross_check) return cross_check.error();
     measurement.fit = std::move(*cross_check);
@@ -140,16 +140,16 @@ Result<Measurement> measure_file(const DimensionOptions& options) {
     if (!measurement) return with_location(measurement.error(), options.file);
     return measurement;
   }
-  auto format = fractal::curve_file_format(options.file);
+  auto format = curves::curve_file_format(options.file);
   if (!format) return format.error();
-  auto curve = fractal::read_curve_file(options.file);
+  auto curve = curves::read_curve_file(options.file);
   if (!curve) return curve.error();
   auto measurement = measure_curve(*curve, options);
   if (!measurement) return with_location(measurement.error(), options.file);
   return measurement;
 }
 
-void print_fit(const fractal::DimensionFit& fit) {
+void print_fit(const curves::DimensionFit& fit) {
   const bool boxes = fit.method == "box counting";
   const bool spectrum = fit.method == "power spectrum";
   const char* scale_name = boxes ? "scales" : spectrum ? "frequencies" : "lags";
@@ -160,7 +160,7 @@ void print_fit(const fractal::DimensionFit& fit) {
 int run_dimension(const DimensionOptions& options) {
   auto measurement = measure_file(options);
   if (!measurement) return report(with_location(measurement.error(), "dimension"), exit_bad_input);
-  const fractal::DimensionFit& fit = measurement->fit;
+  const curves::DimensionFit& fit = measurement->fit;
   std::printf("read %s: %s\n", options.file.c_str(), measurement->input.c_str());
   print_fit(fit);
   if (measurement->cross_check) {

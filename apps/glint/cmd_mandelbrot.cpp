@@ -15,17 +15,17 @@
 
 #include <glint/color/palette.h>
 #include <glint/core/png.h>
-#include <glint/fractal/escape_time.h>
-#include <glint/fractal/location.h>
-#include <glint/fractal/mandelbrot.h>
-#include <glint/fractal/npy.h>
+#include <glint/escape/escape_time.h>
+#include <glint/escape/location.h>
+#include <glint/escape/mandelbrot.h>
+#include <glint/escape/npy.h>
 
 #include "command.h"
 
 namespace glint::cli {
 namespace {
 
-using namespace glint::fractal;
+using namespace glint::escape;
 
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler needs a lock-free flag");

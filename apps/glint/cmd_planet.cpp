@@ -8,10 +8,10 @@
 #include <memory>
 
 #include <glint/core/png.h>
-#include <glint/fractal/planet.h>
 #include <glint/geometry/export.h>
 #include <glint/render/framebuffer.h>
 #include <glint/scene/render.h>
+#include <glint/terrain/planet.h>
 
 #include "command.h"
 #include "image_size.h"
@@ -20,7 +20,7 @@ namespace glint::cli {
 namespace {
 
 struct PlanetArgs {
-  fractal::PlanetOptions planet;
+  terrain::PlanetOptions planet;
   std::int64_t seed = 1;
   bool no_atmosphere = false;
   std::string output;
@@ -51,7 +51,7 @@ std::string flag_of(const std::string& field) {
 }
 
 // The scene the command draws: what examples/planets/planet.json spells out.
-scene::SceneDescription planet_scene(const fractal::PlanetOptions& o, int width, int height, int samples) {
+scene::SceneDescription planet_scene(const terrain::PlanetOptions& o, int width, int height, int samples) {
   scene::SceneDescription s;
   s.source = "glint planet";
   s.image.width = width;
@@ -84,12 +84,12 @@ scene::SceneDescription planet_scene(const fractal::PlanetOptions& o, int width,
 }
 
 int run_planet(PlanetArgs args) {
-  fractal::PlanetOptions& options = args.planet;
+  terrain::PlanetOptions& options = args.planet;
   if (args.seed < 0 || args.seed > 4294967295)
     return report("--seed: expected an integer in [0, 4294967295], got " + std::to_string(args.seed), exit_bad_input);
   options.seed = std::uint32_t(args.seed);
   options.atmosphere = !args.no_atmosphere;
-  if (Status valid = fractal::validate_planet_options(options); !valid) {
+  if (Status valid = terrain::validate_planet_options(options); !valid) {
     Error error = valid.error();
     error.where = flag_of(error.where);
     return report(error, exit_bad_input);
@@ -109,7 +109,7 @@ int run_planet(PlanetArgs args) {
   // Everything is computed before anything is written.
   std::optional<geometry::Mesh> surface;
   if (!args.mesh.empty()) {
-    auto planet = fractal::build_planet(options, {}, args.threads, {false, false});
+    auto planet = terrain::build_planet(options, {}, args.threads, {false, false});
     if (!planet) return report(planet.error(), exit_bad_input);
     surface = std::move(planet->mesh);
   }
@@ -131,7 +131,7 @@ const bool registered = register_command(
     {"planet", "Render a fractal planet (fBm on a sphere, oceans, snow, clouds) to PNG, optionally its mesh",
      [](CLI::App& app) -> std::function<int()> {
        auto args = std::make_shared<PlanetArgs>();
-       fractal::PlanetOptions& o = args->planet;
+       terrain::PlanetOptions& o = args->planet;
        app.add_option("-o,--output", args->output, "Output PNG file")->required();
        app.add_option("--mesh", args->mesh, "Also write the surface (land and water) as .ply or .obj");
        app.add_option("--seed", args->seed, "Random seed, 0 .. 4294967295 (default 1)");
@@ -143,7 +143,7 @@ const bool registered = register_command(
        app.add_option("--snow-line", o.snow_line,
                       "Snow line at the equator as a share of the highest peak, 0 .. 1 (default 0.75)");
        app.add_option("--subdivisions", o.subdivisions,
-                      "Icosphere level, 0 .. " + std::to_string(fractal::max_planet_subdivisions) + " (default 7)");
+                      "Icosphere level, 0 .. " + std::to_string(terrain::max_planet_subdivisions) + " (default 7)");
        app.add_option("--size", args->size, "Image size WIDTHxHEIGHT (default 800x800)");
        app.add_option("--samples", args->samples, "N x N supersampling per pixel (default 2)")
            ->check(CLI::Range(1, render::max_samples_per_side));

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include <glint/fractal/curve_io.h>
-#include <glint/fractal/dimension.h>
-#include <glint/fractal/profile.h>
+#include <glint/curves/curve_io.h>
+#include <glint/curves/dimension.h>
+#include <glint/curves/profile.h>
 
 #include "command.h"
 
@@ -27,7 +27,7 @@ struct ProfileCommandOptions {
   double jitter = 0;
   std::string probabilities;
   std::string output;
-  fractal::PlotStyle style;
+  curves::PlotStyle style;
 };
 
 Result<std::array<double, 3>> parse_probabilities(const std::string& text) {
@@ -51,13 +51,13 @@ Result<std::array<double, 3>> parse_probabilities(const std::string& text) {
 }
 
 int run_profile(const ProfileCommandOptions& command) {
-  fractal::ProfileOptions options;
-  auto method = fractal::parse_profile_method(command.method);
+  curves::ProfileOptions options;
+  auto method = curves::parse_profile_method(command.method);
   if (!method) return report(with_location(method.error(), "profile: --method"), exit_bad_input);
   options.method = *method;
   if (command.dimension != 0 && command.hurst != 0)
     return report("profile: give --dimension D or --hurst H (D = 2 - H), not both", exit_bad_input);
-  if (options.method == fractal::ProfileMethod::brownian) {
+  if (options.method == curves::ProfileMethod::brownian) {
     if ((command.dimension != 0 && command.dimension != 1.5) || (command.hurst != 0 && command.hurst != 0.5))
       return report("profile: a Brownian walk has D = 1.5 (H = 0.5); --dimension and --hurst apply to midpoint and spectral",
                     exit_bad_input);
@@ -73,36 +73,36 @@ int run_profile(const ProfileCommandOptions& command) {
   options.amplitude = command.amplitude;
   options.split_jitter = command.jitter;
   if (!command.control.empty()) {
-    auto controls = fractal::parse_point_list(command.control, 10000);
+    auto controls = curves::parse_point_list(command.control, 10000);
     if (!controls) return report(with_location(controls.error(), "profile: --control"), exit_bad_input);
     options.control_points = std::move(*controls);
   }
   if (!command.probabilities.empty()) {
-    if (options.method != fractal::ProfileMethod::brownian)
+    if (options.method != curves::ProfileMethod::brownian)
       return report("profile: --probabilities applies to --method brownian", exit_bad_input);
     auto probabilities = parse_probabilities(command.probabilities);
     if (!probabilities) return report(with_location(probabilities.error(), "profile"), exit_bad_input);
     options.step_probabilities = *probabilities;
   }
-  const Status valid = fractal::validate_profile_options(options);
+  const Status valid = curves::validate_profile_options(options);
   if (!valid) return report(with_location(valid.error(), "profile"), exit_bad_input);
   if (!command.output.empty()) {
-    auto format = fractal::curve_file_format(command.output);
+    auto format = curves::curve_file_format(command.output);
     if (!format) return report(with_location(format.error(), "profile: -o"), exit_bad_input);
-    const Status style = fractal::validate_plot_style(command.style);
+    const Status style = curves::validate_plot_style(command.style);
     if (!style) return report(with_location(style.error(), "profile"), exit_bad_input);
   }
 
-  auto profile = fractal::generate_profile(options);
+  auto profile = curves::generate_profile(options);
   if (!profile) return report(with_location(profile.error(), "profile"), exit_failure);
   std::printf("%s\n", profile->description.c_str());
-  auto measured = fractal::profile_dimension(profile->points);
+  auto measured = curves::profile_dimension(profile->points);
   if (measured) {
     std::printf("measured: D = %.3f (%s over lags %g to %g, r^2 = %.4f)\n", measured->dimension,
                 measured->method.c_str(), measured->scales.front(), measured->scales.back(), measured->r_squared);
   }
   if (!command.output.empty()) {
-    const Status written = fractal::write_curve_file(command.output, fractal::profile_curve(*profile), command.style);
+    const Status written = curves::write_curve_file(command.output, curves::profile_curve(*profile), command.style);
     if (!written) return report(with_location(written.error(), "profile"), exit_failure);
     std::printf("wrote %s\n", command.output.c_str());
   }

@@ -8,10 +8,10 @@
 #include <memory>
 
 #include <glint/core/png.h>
-#include <glint/fractal/terrain.h>
 #include <glint/geometry/export.h>
 #include <glint/scene/loader.h>
 #include <glint/scene/render.h>
+#include <glint/terrain/terrain.h>
 
 #include "command.h"
 #include "file_names.h"
@@ -43,16 +43,16 @@ struct TerrainArgs {
 };
 
 // A greyscale image as control heights in [0, peak] (white highest).
-Result<fractal::TerrainShape> image_shape(const std::string& path, double peak) {
+Result<terrain::TerrainShape> image_shape(const std::string& path, double peak) {
   auto image = read_png(path);
   if (!image) return image.error();
   const auto [width, height] = std::visit([](const auto& img) { return std::pair{img.width, img.height}; }, *image);
-  if (std::size_t(width) * std::size_t(height) > fractal::max_shape_controls)
-    return make_error("a shape image holds control heights, at most " + std::to_string(fractal::max_shape_controls) +
+  if (std::size_t(width) * std::size_t(height) > terrain::max_shape_controls)
+    return make_error("a shape image holds control heights, at most " + std::to_string(terrain::max_shape_controls) +
                           " of them (256 x 256), got " +
                           std::to_string(width) + " x " + std::to_string(height),
                       path);
-  fractal::TerrainShape shape;
+  terrain::TerrainShape shape;
   std::visit(
       [&](const auto& img) {
         const double full = sizeof(img.samples[0]) == 1 ? 255.0 : 65535.0;
@@ -72,8 +72,8 @@ Result<fractal::TerrainShape> image_shape(const std::string& path, double peak) 
 }
 
 // "0,1,0;1,3,1;0,1,0": rows of control heights separated by semicolons.
-Result<fractal::TerrainShape> parse_controls(const std::string& text) {
-  fractal::TerrainShape shape;
+Result<terrain::TerrainShape> parse_controls(const std::string& text) {
+  terrain::TerrainShape shape;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t end = std::min(text.find(';', start), text.size());
@@ -102,7 +102,7 @@ Result<fractal::TerrainShape> parse_controls(const std::string& text) {
   return shape;
 }
 
-Status parse_tile(const std::string& text, fractal::TerrainOptions& options) {
+Status parse_tile(const std::string& text, terrain::TerrainOptions& options) {
   const auto comma = text.find(',');
   try {
     std::size_t used = 0, used_y = 0;
@@ -128,7 +128,7 @@ Error as_flag_error(Error error) {
   return error;
 }
 
-Result<Image8> render_view(const TerrainArgs& args, const fractal::TerrainLook& look, geometry::Mesh mesh) {
+Result<Image8> render_view(const TerrainArgs& args, const terrain::TerrainLook& look, geometry::Mesh mesh) {
   int width = 0, height = 0;
   GLINT_TRY(parse_image_size(args.image_size, "--image-size", width, height));
   // The mesh is already built: the scene's one object hands it over.
@@ -154,7 +154,7 @@ Result<Image8> render_view(const TerrainArgs& args, const fractal::TerrainLook& 
 }
 
 // Heights as 16-bit samples, from `low` (0) to `high` (65535), clamped.
-Image16 heightmap_image(const fractal::Heightfield& field, float low, float high) {
+Image16 heightmap_image(const terrain::Heightfield& field, float low, float high) {
   Image16 image(field.width, field.height, 1);
   const float range = high > low ? high - low : 1.0f;
   for (std::size_t i = 0; i < field.heights.size(); ++i)
@@ -162,7 +162,7 @@ Image16 heightmap_image(const fractal::Heightfield& field, float low, float high
   return image;
 }
 
-Image8 colour_map(const fractal::Heightfield& field, const std::vector<glm::vec4>& colors) {
+Image8 colour_map(const terrain::Heightfield& field, const std::vector<glm::vec4>& colors) {
   Image8 image(field.width, field.height, 3);
   for (std::size_t i = 0; i < colors.size(); ++i)
     for (int c = 0; c < 3; ++c) image.samples[i * 3 + std::size_t(c)] = to_unorm8(colors[i][c]);
@@ -184,8 +184,8 @@ int run_terrain(const TerrainArgs& args) {
       return report(s.error(), exit_bad_input);
   }
 
-  fractal::TerrainOptions options;
-  auto method = fractal::parse_terrain_method(args.method);
+  terrain::TerrainOptions options;
+  auto method = terrain::parse_terrain_method(args.method);
   if (!method) return report(with_location(method.error(), "--method"), exit_bad_input);
   options.method = *method;
   options.dimension = args.dimension;
@@ -197,9 +197,9 @@ int run_terrain(const TerrainArgs& args) {
   options.octaves = args.octaves;
   options.normalize = !args.raw;
   if (args.shape == "cone") {
-    options.shape = fractal::cone_shape(args.shape_height);
+    options.shape = terrain::cone_shape(args.shape_height);
   } else if (args.shape == "ridge") {
-    options.shape = fractal::ridge_shape(args.shape_height);
+    options.shape = terrain::ridge_shape(args.shape_height);
   } else if (args.shape.find(',') != std::string::npos) {
     auto shape = parse_controls(args.shape);
     if (!shape) return report(shape.error(), exit_bad_input);
@@ -211,23 +211,23 @@ int run_terrain(const TerrainArgs& args) {
   }
   if (!args.tile.empty())
     if (Status s = parse_tile(args.tile, options); !s) return report(s.error(), exit_bad_input);
-  if (Status s = fractal::validate_terrain_options(options); !s) return report(as_flag_error(s.error()), exit_bad_input);
+  if (Status s = terrain::validate_terrain_options(options); !s) return report(as_flag_error(s.error()), exit_bad_input);
   // A mesh (for the view or the file) holds every sample as a vertex.
   constexpr int max_mesh_size = 4097;
   if ((!args.output.empty() || !args.mesh.empty()) && args.size > max_mesh_size)
     return report("--size: a view or mesh of " + std::to_string(args.size) + "^2 vertices is over the limit of " +
                       std::to_string(max_mesh_size) + "^2 (heightmaps and colour maps alone go to " +
-                      std::to_string(fractal::max_terrain_size) + ")",
+                      std::to_string(terrain::max_terrain_size) + ")",
                   exit_bad_input);
-  fractal::TerrainLook look;
+  terrain::TerrainLook look;
   look.height_scale = args.height_scale;
   look.sea_level = args.sea_level;
   look.snow_line = args.snow_line;
-  if (Status s = fractal::validate_terrain_look(look); !s) return report(as_flag_error(s.error()), exit_bad_input);
+  if (Status s = terrain::validate_terrain_look(look); !s) return report(as_flag_error(s.error()), exit_bad_input);
 
-  auto field = fractal::generate_terrain(options, int(args.threads));
+  auto field = terrain::generate_terrain(options, int(args.threads));
   if (!field) return report(field.error(), exit_failure);
-  fractal::TerrainModel model = fractal::terrain_model(*field, look);
+  terrain::TerrainModel model = terrain::terrain_model(*field, look);
   std::printf("terrain: %s, D = %.3f, %d x %d samples, seed %llu; sea level at %.4g, snow line at %.4g\n",
               args.method.c_str(), args.dimension, field->width, field->height,
               static_cast<unsigned long long>(args.seed), double(model.sea_height), double(model.snow_height));

@@ -34,10 +34,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <glint/core/png.h>
-#include <glint/fractal/terrain.h>
 #include <glint/geometry/normals.h>
 #include <glint/geometry/teapot.h>
 #include <glint/io/model.h>
+#include <glint/terrain/terrain.h>
 
 namespace {
 
@@ -169,12 +169,12 @@ Model bunny() {
 // A 1025 x 1025 fBm terrain (2,097,152 triangles), vertex colours by elevation.
 Model terrain(double& generate_seconds) {
   const auto start = Clock::now();
-  glint::fractal::TerrainOptions options;
+  glint::terrain::TerrainOptions options;
   options.size = 1025;
   options.dimension = 2.2;
-  auto field = glint::fractal::generate_terrain(options);
+  auto field = glint::terrain::generate_terrain(options);
   if (!field) fail("terrain: " + field.error().what);
-  const glint::fractal::TerrainModel model = glint::fractal::terrain_model(*field, {});
+  const glint::terrain::TerrainModel model = glint::terrain::terrain_model(*field, {});
   generate_seconds = seconds_since(start);
   return from_mesh(model.mesh);
 }

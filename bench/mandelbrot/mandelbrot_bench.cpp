@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include <glint/fractal/escape_time.h>
-#include <glint/fractal/location.h>
+#include <glint/escape/escape_time.h>
+#include <glint/escape/location.h>
 
 namespace {
 
-using namespace glint::fractal;
+using namespace glint::escape;
 using Clock = std::chrono::steady_clock;
 
 struct Published {

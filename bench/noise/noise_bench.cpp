@@ -29,7 +29,7 @@
 #include <libnoise/noise.h>
 
 #include <glint/core/parallel.h>
-#include <glint/fractal/noise.h>
+#include <glint/terrain/noise.h>
 
 namespace {
 
@@ -114,10 +114,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  glint::fractal::FbmOptions options;  // 8 octaves, lacunarity 2, gain 0.5, frequency 1
+  glint::terrain::FbmOptions options;  // 8 octaves, lacunarity 2, gain 0.5, frequency 1
   const noise::module::Perlin perlin = make_perlin();
   std::printf("glint kernel: %s; best of %d runs; libnoise on 1/%d of the rows or slices; load average %s\n",
-              glint::fractal::fbm_kernel_target(), reps, libnoise_share, load_average().c_str());
+              glint::terrain::fbm_kernel_target(), reps, libnoise_share, load_average().c_str());
 
   // 2D.
   std::vector<float> grid(static_cast<std::size_t>(grid_2d) * grid_2d);
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
 
   for (unsigned threads : {1u, 2u}) {
     const int t = static_cast<int>(threads);
-    const Timing glint_2d = time_of([&] { glint::fractal::fbm_grid_2d(options, 0, 0, step_2d, grid_2d, grid_2d, grid, t); }, reps);
+    const Timing glint_2d = time_of([&] { glint::terrain::fbm_grid_2d(options, 0, 0, step_2d, grid_2d, grid_2d, grid, t); }, reps);
     const Timing libnoise_2d = time_of(
         [&] {
           glint::parallel_for(static_cast<std::size_t>(libnoise_row_count), threads, [&](std::size_t row) {
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
           glint::parallel_for(grid_3d, threads, [&](std::size_t k) {
             thread_local std::vector<float> z;
             z.assign(slice, static_cast<float>(static_cast<double>(k) * step_3d));
-            glint::fractal::fbm_3d(options, slice_x, slice_y, z,
+            glint::terrain::fbm_3d(options, slice_x, slice_y, z,
                                    std::span<float>(volume).subspan(k * slice, slice));
           });
         },

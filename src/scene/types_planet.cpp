@@ -1,7 +1,7 @@
 // The planet object type: fBm elevation on an icosphere with oceans, land
 // colours, clouds and a limb glow (docs/planets.md), drawn with its own
 // materials [land, ocean, clouds, glow].
-#include <glint/fractal/planet.h>
+#include <glint/terrain/planet.h>
 
 #include "builtin_types.h"
 
@@ -9,7 +9,7 @@ namespace glint::scene {
 namespace {
 
 Result<geometry::Mesh> build_planet(const ParamValues& v, BuildContext& ctx) {
-  fractal::PlanetOptions options;
+  terrain::PlanetOptions options;
   options.radius = v.number("radius");
   options.dimension = v.number("dimension");
   options.seed = std::uint32_t(v.integer("seed"));
@@ -19,7 +19,7 @@ Result<geometry::Mesh> build_planet(const ParamValues& v, BuildContext& ctx) {
   options.subdivisions = int(v.integer("subdivisions"));
   options.clouds = v.number("clouds");
   options.atmosphere = v.boolean("atmosphere");
-  auto planet = fractal::build_planet(options, ctx.eye, ctx.threads);
+  auto planet = terrain::build_planet(options, ctx.eye, ctx.threads);
   if (!planet) return planet.error();
   return std::move(planet->mesh);
 }
@@ -27,7 +27,7 @@ Result<geometry::Mesh> build_planet(const ParamValues& v, BuildContext& ctx) {
 }  // namespace
 
 void register_planet_types(TypeRegistry& registry) {
-  const fractal::PlanetOptions d;
+  const terrain::PlanetOptions d;
   registry.add(
       {"planet",
        "a fractal planet: fBm elevation on an icosphere, oceans, snow, clouds and a limb glow (+y is north)",
@@ -39,7 +39,7 @@ void register_planet_types(TypeRegistry& registry) {
          "snow line at the equator, as a share of the highest peak's height; it falls towards the poles"},
         {"relief", ParamKind::number, d.relief, 0, 0.5, false, {}, {},
          "height of the highest peak above the sea, as a share of the radius"},
-        {"subdivisions", ParamKind::integer, d.subdivisions, 0, fractal::max_planet_subdivisions, false, {}, {},
+        {"subdivisions", ParamKind::integer, d.subdivisions, 0, terrain::max_planet_subdivisions, false, {}, {},
          "icosphere level: 10 * 4^n + 2 vertices"},
         {"clouds", ParamKind::number, d.clouds, 0, 1, false, {}, {}, "share of the sky covered by clouds (0: none)"},
         {"atmosphere", ParamKind::boolean, d.atmosphere, 0, 0, false, {}, {}, "draw the limb glow"}},

@@ -1,6 +1,6 @@
-// The `terrain` object type: a fractal heightfield (include/glint/fractal/terrain.h)
+// The `terrain` object type: a fractal heightfield (include/glint/terrain/terrain.h)
 // as a coloured landscape mesh with water, lit by the scene's lights.
-#include <glint/fractal/terrain.h>
+#include <glint/terrain/terrain.h>
 
 #include "builtin_types.h"
 
@@ -12,9 +12,9 @@ ParamSpec number(const std::string& name, double default_value, double min, doub
   return {name, ParamKind::number, default_value, min, max, min_exclusive, {}, {}, help};
 }
 
-Result<fractal::TerrainOptions> terrain_options(const ParamValues& v) {
-  fractal::TerrainOptions options;
-  auto method = fractal::parse_terrain_method(v.string("method"));
+Result<terrain::TerrainOptions> terrain_options(const ParamValues& v) {
+  terrain::TerrainOptions options;
+  auto method = terrain::parse_terrain_method(v.string("method"));
   if (!method) return with_location(method.error(), "method");
   options.method = *method;
   options.dimension = v.number("dimension");
@@ -24,8 +24,8 @@ Result<fractal::TerrainOptions> terrain_options(const ParamValues& v) {
   options.lacunarity = v.number("lacunarity");
   options.octaves = int(v.integer("octaves"));
   const std::string& shape = v.string("shape");
-  if (shape == "cone") options.shape = fractal::cone_shape(v.number("shapeHeight"));
-  if (shape == "ridge") options.shape = fractal::ridge_shape(v.number("shapeHeight"));
+  if (shape == "cone") options.shape = terrain::cone_shape(v.number("shapeHeight"));
+  if (shape == "ridge") options.shape = terrain::ridge_shape(v.number("shapeHeight"));
   const Json& controls = v.json("controls");
   if (!(controls.is_array() && controls.empty())) {
     if (shape != "none") return make_error("give either a shape or control heights, not both", "controls");
@@ -71,15 +71,15 @@ void register_terrain_types(TypeRegistry& registry) {
        [](const ParamValues& v, BuildContext& context) -> Result<geometry::Mesh> {
          auto options = terrain_options(v);
          if (!options) return options.error();
-         fractal::TerrainLook look;
+         terrain::TerrainLook look;
          look.extent = v.number("extent");
          look.height_scale = v.number("heightScale");
          look.sea_level = v.number("seaLevel");
          look.snow_line = v.number("snowLine");
-         GLINT_TRY(fractal::validate_terrain_look(look));
-         auto field = fractal::generate_terrain(*options, int(context.threads));
+         GLINT_TRY(terrain::validate_terrain_look(look));
+         auto field = terrain::generate_terrain(*options, int(context.threads));
          if (!field) return field.error();
-         return std::move(fractal::terrain_model(*field, look).mesh);
+         return std::move(terrain::terrain_model(*field, look).mesh);
        }});
 }
 

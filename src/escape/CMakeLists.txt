@@ -1,0 +1,4 @@
+# Escape-time sets (Mandelbrot, Julia), deep zoom by perturbation, location files.
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
+glint_module(escape DEPS glint::core glint::color glm::glm PRIVATE_DEPS PkgConfig::MPFR PkgConfig::HWY)

@@ -1,0 +1,119 @@
+#pragma once
+// Pieces shared by the escape-time renderer's source files (not installed).
+
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+
+#include <glint/escape/escape_time.h>
+#include <glint/escape/extended_float.h>
+
+namespace glint::escape::detail {
+
+// Iterates z <- z^2 + c for `count` pixels from z0[i] with c[i], in double
+// precision, vectorised with Highway (runtime dispatch). Each step is exactly
+//   x' = (x*x - y*y) + cx,  y' = (2*x)*y + cy,  escaped when x*x + y*y > 4,
+// the plain loop's operations in its order, so the counts are bit-identical
+// to it. counts[i] = first n with |z_n| > 2, or never_escaped; (zr, zi)[i] =
+// z_n there. With cycle_check, an orbit that returns exactly to an earlier
+// value (it will then never escape) stops early as never_escaped.
+// Returns the iterations done.
+std::uint64_t escape_quadratic_batch(const double* z0r, const double* z0i, const double* cr, const double* ci,
+                                     std::size_t count, std::uint32_t max_iterations, bool cycle_check,
+                                     std::uint32_t* counts, double* zr, double* zi);
+
+// A batch of pixels for the vectorised perturbation kernel (z^2 + c in
+// doubles, rebasing, no BLA of its own): reference Z_0..Z_ref_length, pixel
+// i at reference index m[i] and iteration n[i] with dz[i], adding dc per step
+// for the Mandelbrot set (not for Julia sets). The state arrays are updated
+// in place for pixels that leave for BLA.
+struct PerturbationBatch {
+  // reference[4 m .. 4 m + 3] = Re Z_m, Im Z_m, r2_m, unused (one cache line
+  // holds two indices, and a pixel reads them in order). With leave_for_bla,
+  // a pixel at index m whose |dz|^2 is below r2_m leaves the kernel (count
+  // left_for_bla) so that a BLA skip can be taken from there.
+  const double* reference = nullptr;
+  std::size_t ref_length = 0;
+  bool leave_for_bla = false;
+  // The largest r2_m: below it a pixel may leave, and r2_m is read. r2_m is
+  // 0 except where m & exit_index_mask is 0 (where the entries start).
+  double max_exit_radius2 = 0;
+  std::uint32_t exit_index_mask = 0;
+  // With leave_for_bla: a pixel at index 1 (after a rebase) leaves too.
+  bool leave_at_restart = false;
+  double* dzr = nullptr;
+  double* dzi = nullptr;
+  const double* dcr = nullptr;
+  const double* dci = nullptr;
+  std::uint32_t* m = nullptr;
+  std::uint32_t* n = nullptr;
+  std::size_t count = 0;
+  bool add_dc = true;
+  std::uint32_t max_iterations = 0;
+  // An extended view's pixels: a step that would take dz below
+  // tiny_for_double leaves the kernel (count left_for_extended) untaken, to
+  // be redone with FloatExp.
+  bool leave_when_tiny = false;
+};
+
+inline constexpr double tiny_for_double = 0x1p-900;
+
+// The count of a pixel that left the kernel for a BLA skip (never a real
+// count: deep views allow at most max_deep_iterations).
+inline constexpr std::uint32_t left_for_bla = 0xfffffffeu;
+inline constexpr std::uint32_t left_for_extended = 0xfffffffdu;
+
+struct PerturbationWork {
+  std::uint64_t steps = 0;    // perturbation steps taken
+  std::uint64_t rebases = 0;
+};
+
+// Counts (first n with |Z_m + dz| > 2, never_escaped, or left_for_bla) and z
+// at the escape.
+PerturbationWork perturb_quadratic_batch(const PerturbationBatch& batch, std::uint32_t* counts, double* zr,
+                                         double* zi);
+
+// Which instruction set the batch kernel dispatches to on this machine.
+const char* escape_kernel_target();
+
+}  // namespace glint::escape::detail
+
+namespace glint::escape::detail {
+
+// The view's scale and the working precision, decoded from its strings.
+struct ViewGeometry {
+  FloatExp scale;                 // s = 4 / (zoom H), the pixel spacing
+  FloatExp scale_low;             // s - scale, to about 2^-106 s
+  double direct_scale = 0;        // 4.0 / (zoom H) in doubles, as the plain loop computes it
+  double centre_re = 0, centre_im = 0;  // nearest doubles
+  long precision_bits = 64;       // for the reference orbit
+  double log10_zoom = 0;
+};
+
+Result<ViewGeometry> decode_view(const EscapeParams& params);
+
+// Renders a perturbation view into `field` (counts, smooth, distance, stats).
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended,
+                           EscapeField& field, const RenderControl& control);
+
+// After escape at count n with z (|z| > 2): continues in doubles to |z| >
+// 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).
+double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci, int power);
+
+// Reports tiles as done and answers whether the render was cancelled.
+class TileProgress {
+ public:
+  TileProgress(const RenderControl& control, std::size_t total);
+  void tile_done();
+  [[nodiscard]] bool cancelled() const {
+    return control_.cancel != nullptr && control_.cancel->load(std::memory_order_relaxed);
+  }
+
+ private:
+  const RenderControl& control_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+};
+
+}  // namespace glint::escape::detail

@@ -1,0 +1,296 @@
+// The escape-time renderer's front: checks, view decoding, the choice of
+// method by depth, and the direct double-precision path for shallow views.
+
+#include <glint/escape/escape_time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include <mpfr.h>
+
+#include <glint/core/parallel.h>
+#include <glint/escape/location.h>
+
+#include "escape_internal.h"
+
+namespace glint::escape {
+namespace detail {
+
+TileProgress::TileProgress(const RenderControl& control, std::size_t total) : control_(control), total_(total) {}
+
+void TileProgress::tile_done() {
+  if (!control_.progress) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  control_.progress(++done_, total_);
+}
+
+double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci, int power) {
+  double extra = 0;
+  for (int k = 0; k < 64 && zr * zr + zi * zi <= 0x1p32; ++k) {
+    double pr = zr, pi = zi;
+    for (int j = 1; j < power; ++j) {
+      const double t = pr * zr - pi * zi;
+      pi = pr * zi + pi * zr;
+      pr = t;
+    }
+    zr = pr + cr;
+    zi = pi + ci;
+    ++extra;
+  }
+  const double log2_abs = 0.5 * std::log2(zr * zr + zi * zi);
+  return n + extra + 1.0 - std::log(log2_abs) / std::log(static_cast<double>(power));
+}
+
+Result<ViewGeometry> decode_view(const EscapeParams& params) {
+  ViewGeometry g;
+  auto log10_zoom = log10_of_decimal(params.view.zoom, "zoom");
+  if (!log10_zoom) return log10_zoom.error();
+  g.log10_zoom = *log10_zoom;
+  mpfr_t zoom, s;
+  mpfr_init2(zoom, 80);
+  mpfr_init2(s, 80);
+  mpfr_set_str(zoom, params.view.zoom.c_str(), 10, MPFR_RNDN);
+  mpfr_mul_si(s, zoom, params.height, MPFR_RNDN);
+  mpfr_si_div(s, 4, s, MPFR_RNDN);
+  long exponent = 0;
+  const double mantissa = mpfr_get_d_2exp(&exponent, s, MPFR_RNDN);
+  g.scale = FloatExp::from_parts(mantissa, exponent);
+  // s - scale, from s at 160 bits, for pixels iterated with a 106-bit mantissa.
+  mpfr_t wide_s;
+  mpfr_init2(wide_s, 160);
+  mpfr_set_prec(zoom, 160);
+  mpfr_set_str(zoom, params.view.zoom.c_str(), 10, MPFR_RNDN);
+  mpfr_mul_si(wide_s, zoom, params.height, MPFR_RNDN);
+  mpfr_si_div(wide_s, 4, wide_s, MPFR_RNDN);
+  mpfr_set_d(s, mantissa, MPFR_RNDN);
+  mpfr_mul_2si(s, s, exponent, MPFR_RNDN);
+  mpfr_sub(wide_s, wide_s, s, MPFR_RNDN);
+  if (!mpfr_zero_p(wide_s)) {
+    const double low = mpfr_get_d_2exp(&exponent, wide_s, MPFR_RNDN);
+    g.scale_low = FloatExp::from_parts(low, exponent);
+  }
+  mpfr_clear(wide_s);
+  mpfr_clear(zoom);
+  mpfr_clear(s);
+  g.direct_scale = 4.0 / (std::strtod(params.view.zoom.c_str(), nullptr) * params.height);
+  g.centre_re = std::strtod(params.view.re.c_str(), nullptr);
+  g.centre_im = std::strtod(params.view.im.c_str(), nullptr);
+  // Bits to tell the pixels apart (log2 1/s), 20 for a centre up to 10^6
+  // away, and 64 to spare for the reference orbit's rounding.
+  const double bits = -g.scale.log2_magnitude() + 20 + 64;
+  g.precision_bits = std::max(64L, static_cast<long>(std::ceil(bits)));
+  return g;
+}
+
+namespace {
+
+bool in_main_cardioid_or_bulb(double x, double y) {
+  const double xq = x - 0.25;
+  const double q = xq * xq + y * y;
+  if (q * (q + xq) <= 0.25 * y * y) return true;
+  return (x + 1.0) * (x + 1.0) + y * y <= 0.0625;
+}
+
+// The plain loop for any power, with dz/dc (Mandelbrot) or dz/dz_0 (Julia)
+// when asked; for d = 2 its operations are those of the vector kernel.
+std::uint32_t direct_pixel(double zr, double zi, double cr, double ci, int power, std::uint32_t max, bool mandelbrot,
+                           bool derivative, double& out_r, double& out_i, double& dr, double& di) {
+  dr = mandelbrot ? 0.0 : 1.0;
+  di = 0.0;
+  for (std::uint32_t n = 0;; ++n) {
+    if (zr * zr + zi * zi > 4.0) {
+      out_r = zr;
+      out_i = zi;
+      return n;
+    }
+    if (n >= max) return never_escaped;
+    if (derivative) {  // dz' = d z^(d-1) dz (+ 1)
+      double pr = 1.0, pi = 0.0;
+      for (int j = 1; j < power; ++j) {
+        const double t = pr * zr - pi * zi;
+        pi = pr * zi + pi * zr;
+        pr = t;
+      }
+      const double t = power * (pr * dr - pi * di) + (mandelbrot ? 1.0 : 0.0);
+      di = power * (pr * di + pi * dr);
+      dr = t;
+    }
+    if (power == 2) {
+      const double x2 = zr * zr, y2 = zi * zi;
+      zi = 2 * zr * zi + ci;
+      zr = x2 - y2 + cr;
+    } else {
+      double pr = zr, pi = zi;
+      for (int j = 1; j < power; ++j) {
+        const double t = pr * zr - pi * zi;
+        pi = pr * zi + pi * zr;
+        pr = t;
+      }
+      zr = pr + cr;
+      zi = pi + ci;
+    }
+  }
+}
+
+Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeField& field,
+                     const RenderControl& control) {
+  constexpr int tile = 32;
+  const int tiles_x = (params.width + tile - 1) / tile;
+  const int tiles_y = (params.height + tile - 1) / tile;
+  const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  TileProgress progress(control, tile_count);
+  std::vector<std::uint64_t> tile_iterations(tile_count, 0);
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  const bool vector_kernel = params.power == 2 && !params.distance;
+  const bool bulb_check = params.interior_detection && mandelbrot && params.power == 2;
+  const double s = g.direct_scale;
+  const double half_w = params.width / 2.0, half_h = params.height / 2.0;
+
+  parallel_for(tile_count, params.threads, [&](std::size_t t) {
+    if (progress.cancelled()) return;
+    const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int x_end = std::min(tx + tile, params.width), y_end = std::min(ty + tile, params.height);
+    constexpr std::size_t capacity = tile * tile;
+    double z0r[capacity], z0i[capacity], cr[capacity], ci[capacity], zr[capacity], zi[capacity];
+    std::uint32_t counts[capacity];
+    std::size_t index[capacity];
+    std::size_t batch = 0;
+    std::uint64_t iterations = 0;
+    for (int y = ty; y < y_end; ++y) {
+      for (int x = tx; x < x_end; ++x) {
+        // The view's formula, evaluated as written, in doubles.
+        const double px = g.centre_re + (x + 0.5 - half_w) * s;
+        const double py = g.centre_im + (half_h - y - 0.5) * s;
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
+                              static_cast<std::size_t>(x);
+        double c_re = 0, c_im = 0, start_re = 0, start_im = 0;
+        if (mandelbrot) {
+          c_re = sign * px;
+          c_im = sign * py;
+        } else {
+          c_re = sign * params.julia_re;
+          c_im = sign * params.julia_im;
+          start_re = px;
+          start_im = py;
+        }
+        if (bulb_check && in_main_cardioid_or_bulb(c_re, c_im)) {
+          field.counts[i] = never_escaped;
+          iterations += params.max_iterations;
+          continue;
+        }
+        z0r[batch] = start_re;
+        z0i[batch] = start_im;
+        cr[batch] = c_re;
+        ci[batch] = c_im;
+        index[batch] = i;
+        ++batch;
+      }
+    }
+    if (vector_kernel) {
+      detail::escape_quadratic_batch(z0r, z0i, cr, ci, batch, params.max_iterations, params.interior_detection,
+                                     counts, zr, zi);
+    }
+    for (std::size_t k = 0; k < batch; ++k) {
+      const std::size_t i = index[k];
+      double dr = 0, di = 0;
+      if (!vector_kernel) {
+        counts[k] = direct_pixel(z0r[k], z0i[k], cr[k], ci[k], params.power, params.max_iterations, mandelbrot,
+                                 params.distance, zr[k], zi[k], dr, di);
+      }
+      field.counts[i] = counts[k];
+      iterations += counts[k] == never_escaped ? params.max_iterations : counts[k];
+      if (counts[k] == never_escaped) continue;
+      if (params.smooth)
+        field.smooth[i] = static_cast<float>(detail::smooth_count(counts[k], zr[k], zi[k], cr[k], ci[k], params.power));
+      if (params.distance) {
+        double r = zr[k], im = zi[k];
+        for (int e = 0; e < 64 && r * r + im * im <= 0x1p32; ++e) {  // continue to a large radius
+          double pr = 1.0, pi = 0.0;
+          for (int j = 1; j < params.power; ++j) {
+            const double tmp = pr * r - pi * im;
+            pi = pr * im + pi * r;
+            pr = tmp;
+          }
+          const double tmp = params.power * (pr * dr - pi * di) + (mandelbrot ? 1.0 : 0.0);
+          di = params.power * (pr * di + pi * dr);
+          dr = tmp;
+          const double nr = pr * r - pi * im, ni = pr * im + pi * r;
+          r = nr + cr[k];
+          im = ni + ci[k];
+        }
+        const double abs_z = std::sqrt(r * r + im * im);
+        const double abs_dz = std::sqrt(dr * dr + di * di);
+        field.distance[i] = static_cast<float>(std::min(abs_z * std::log(abs_z) / (abs_dz * s), 1e30));
+      }
+    }
+    tile_iterations[t] = iterations;
+    progress.tile_done();
+  });
+  if (progress.cancelled()) return make_error("interrupted");
+  for (std::uint64_t n : tile_iterations) field.stats.iterations += n;
+  field.stats.method = Method::direct_double;
+  return {};
+}
+
+}  // namespace
+}  // namespace detail
+
+Status validate(const EscapeParams& params) {
+  if (params.width < 1 || params.height < 1 || params.width > max_image_side || params.height > max_image_side ||
+      static_cast<std::size_t>(params.width) * static_cast<std::size_t>(params.height) > max_image_pixels)
+    return make_error("image size " + std::to_string(params.width) + "x" + std::to_string(params.height) +
+                      " is outside 1x1 .. " + std::to_string(max_image_side) + "x" + std::to_string(max_image_side) +
+                      " with at most " + std::to_string(max_image_pixels) + " pixels");
+  if (params.max_iterations < 1 || params.max_iterations > max_iteration_limit)
+    return make_error("iterations must be from 1 to " + std::to_string(max_iteration_limit) + ", not " +
+                      std::to_string(params.max_iterations));
+  if (params.power < 2 || params.power > max_power)
+    return make_error("power must be from 2 to " + std::to_string(max_power) + ", not " +
+                      std::to_string(params.power));
+  GLINT_TRY(check_decimal(params.view.re, "re"));
+  GLINT_TRY(check_decimal(params.view.im, "im"));
+  auto log10_zoom = log10_of_decimal(params.view.zoom, "zoom");
+  if (!log10_zoom) return log10_zoom.error();
+  if (*log10_zoom >= static_cast<double>(max_zoom_exponent))
+    return make_error("zoom " + params.view.zoom.substr(0, 40) + " is beyond the limit 1e" +
+                      std::to_string(max_zoom_exponent));
+  if (*log10_zoom < -6) return make_error("zoom must be at least 1e-6, not " + params.view.zoom.substr(0, 40));
+  const double centre_re = std::strtod(params.view.re.c_str(), nullptr);
+  const double centre_im = std::strtod(params.view.im.c_str(), nullptr);
+  if (!(std::fabs(centre_re) <= 1e6 && std::fabs(centre_im) <= 1e6))
+    return make_error("the centre must lie within 10^6 of 0");
+  if (!(std::fabs(params.julia_re) <= 1e6 && std::fabs(params.julia_im) <= 1e6))
+    return make_error("the Julia parameter c must lie within 10^6 of 0");
+  return {};
+}
+
+Result<EscapeField> render_escape_time(const EscapeParams& params, const RenderControl& control) {
+  GLINT_TRY(validate(params));
+  auto geometry = detail::decode_view(params);
+  if (!geometry) return geometry.error();
+  const bool direct = !(geometry->scale < FloatExp(1e-10));
+  const bool extended = geometry->scale < FloatExp(1e-290);
+  if (!direct && params.max_iterations > max_deep_iterations)
+    return make_error("a deep view (pixel spacing below 1e-10) allows at most " + std::to_string(max_deep_iterations) +
+                      " iterations, not " + std::to_string(params.max_iterations));
+  EscapeField field;
+  field.width = params.width;
+  field.height = params.height;
+  field.max_iterations = params.max_iterations;
+  field.power = params.power;
+  const std::size_t pixels = static_cast<std::size_t>(params.width) * static_cast<std::size_t>(params.height);
+  field.counts.assign(pixels, never_escaped);
+  if (params.smooth) field.smooth.assign(pixels, 0.0f);
+  if (params.distance) field.distance.assign(pixels, 0.0f);
+  if (direct) {
+    GLINT_TRY(detail::render_direct(params, *geometry, field, control));
+  } else {
+    GLINT_TRY(detail::render_perturbation(params, *geometry, extended, field, control));
+  }
+  return field;
+}
+
+}  // namespace glint::escape

@@ -1,0 +1,117 @@
+#include <glint/escape/mandelbrot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glint/color/srgb.h>
+
+namespace glint::escape {
+namespace {
+
+// Linear RGB colours of every pixel.
+Result<std::vector<glm::vec3>> colour_linear(const EscapeField& field, const color::Palette& palette,
+                                             const ColourParams& params) {
+  const std::size_t pixels = field.counts.size();
+  const bool use_smooth = !field.smooth.empty();
+  if (params.mode == Colouring::smooth && !use_smooth)
+    return make_error("smooth colouring needs a field rendered with smooth values");
+  if (params.distance_shading && field.distance.size() != pixels)
+    return make_error("distance shading needs a field rendered with distance estimates");
+  auto value = [&](std::size_t i) -> double {
+    return use_smooth ? static_cast<double>(field.smooth[i]) : static_cast<double>(field.counts[i]);
+  };
+  std::vector<double> sorted;
+  if (params.mode == Colouring::equalised) {
+    for (std::size_t i = 0; i < pixels; ++i)
+      if (field.counts[i] != never_escaped) sorted.push_back(value(i));
+    std::sort(sorted.begin(), sorted.end());
+  }
+  const double size = static_cast<double>(palette.size());
+  const double cycle = params.cycle > 0 ? params.cycle : size;
+  std::vector<glm::vec3> out(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    if (field.counts[i] == never_escaped) {
+      out[i] = params.interior;
+      continue;
+    }
+    glm::vec3 colour;
+    switch (params.mode) {
+      case Colouring::bands: {
+        const double position = std::fmod(static_cast<double>(field.counts[i]), cycle) / cycle * size;
+        colour = palette[std::min(palette.size() - 1, static_cast<std::size_t>(position))];
+        break;
+      }
+      case Colouring::smooth: {
+        const double mu = std::max(0.0, value(i));
+        colour = palette.sample(std::fmod(mu, cycle) / cycle);
+        break;
+      }
+      case Colouring::equalised: {
+        const auto rank = std::upper_bound(sorted.begin(), sorted.end(), value(i)) - sorted.begin();
+        colour = palette.sample(static_cast<double>(rank) / static_cast<double>(sorted.size()));
+        break;
+      }
+    }
+    if (params.distance_shading)
+      colour *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
+    out[i] = colour;
+  }
+  return out;
+}
+
+template <class Sample>
+Result<Image<Sample>> colour_field(const EscapeField& field, const color::Palette& palette,
+                                   const ColourParams& params) {
+  auto linear = colour_linear(field, palette, params);
+  if (!linear) return linear.error();
+  Image<Sample> image(field.width, field.height, 3);
+  for (std::size_t i = 0; i < linear->size(); ++i) {
+    const glm::vec3& c = (*linear)[i];
+    Sample* px = image.samples.data() + 3 * i;
+    if constexpr (sizeof(Sample) == 1) {
+      const auto srgb = color::linear_to_srgb8(c);
+      px[0] = srgb[0];
+      px[1] = srgb[1];
+      px[2] = srgb[2];
+    } else {
+      for (int k = 0; k < 3; ++k)
+        px[k] = to_unorm16(static_cast<float>(color::linear_to_srgb(std::clamp(static_cast<double>(c[k]), 0.0, 1.0))));
+    }
+  }
+  return image;
+}
+
+}  // namespace
+
+Result<Image8> colour_field8(const EscapeField& field, const color::Palette& palette, const ColourParams& params) {
+  return colour_field<std::uint8_t>(field, palette, params);
+}
+
+Result<Image16> colour_field16(const EscapeField& field, const color::Palette& palette, const ColourParams& params) {
+  return colour_field<std::uint16_t>(field, palette, params);
+}
+
+std::string frame_zoom(double log10_zoom, int index, int frames, bool zoom_in) {
+  const double share = frames <= 1 ? 0.0 : static_cast<double>(index) / static_cast<double>(frames - 1);
+  const double exponent = log10_zoom * (zoom_in ? share : 1.0 - share);
+  // Mantissa and exponent written apart, so any depth stays exact enough.
+  const double whole = std::floor(exponent);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.15fe%.0f", std::pow(10.0, exponent - whole), whole);
+  return text;
+}
+
+std::string frame_path(const std::string& path, int index, int frames) {
+  int digits = 1;
+  for (int last = frames - 1; last >= 10; last /= 10) ++digits;
+  digits = std::max(digits, 4);
+  char number[32];
+  std::snprintf(number, sizeof number, "-%0*d", digits, index);
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + number;
+  return path.substr(0, dot) + number + path.substr(dot);
+}
+
+}  // namespace glint::escape

@@ -1,0 +1,1465 @@
+// Deep zoom: one reference orbit Z_n at the centre, computed with MPFR at
+// the precision the zoom needs, and every pixel iterating only its small
+// difference dz from it in hardware floating point:
+//   z_n = Z_m + dz,  dz' = dz (Z^(d-1) + Z^(d-2) z + ... + z^(d-1)) + dc
+// (for d = 2: dz' = dz (2 Z + dz) + dc), with
+//  - rebasing (Zhuoran): when |z - Z_0| < |dz|, or at the end of the
+//    reference, continue from the reference's start with dz <- z - Z_0, so
+//    dz never loses its precision to a large Z and short references suffice;
+//  - bilinear approximation (BLA): where dz is small enough, 2^k iterations
+//    are one step dz <- A dz + B dc, with A, B and a validity radius merged
+//    in a binary table over the reference; for z^2 + c also
+//    dz <- A dz + B dc + C dz^2, valid for much larger dz (about 2^-23 |Z|
+//    instead of 2^-45 |Z|);
+//  - after a rebase, in double views of z^2 + c, a Taylor series of the
+//    orbit in dz from index 1 (one per binary order of |dz|, with a bound on
+//    the terms it leaves out) that skips thousands of iterations in one step;
+//  - FloatExp (extended exponent) while dz is below double's range (zoom
+//    past 1e290), switching to doubles once dz has grown;
+//  - for views with wide precision, the pixels whose distance estimate is
+//    below sensitive_distance_pixels iterated again with a 106-bit mantissa
+//    (DoubleDoubleExp dz and reference, plain steps).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <mpfr.h>
+
+#include <glint/core/parallel.h>
+
+#include "double_double.h"
+#include "escape_internal.h"
+
+namespace glint::escape::detail {
+namespace {
+
+// BLA validity: each of the skipped steps may drop nonlinear terms at most
+// this fraction of its linear term, so a skip of l steps has relative error
+// at most about l * epsilon (under 3e-8 even for l = 10^6). Counts near
+// 10^5 iterations change over very small distances: 2^-40 already let one
+// pixel in 200 of the 1e50 location drift by one iteration, 2^-45 none.
+constexpr double bla_epsilon = 0x1p-45;
+// Extended views keep dz in FloatExp below 2^-900 (tiny_for_double) and in
+// doubles above 2^-880 (the gap stops a pixel flipping back and forth).
+constexpr std::int64_t to_double_exponent = -880;
+constexpr double smooth_radius2 = 0x1p32;  // |z| > 2^16
+
+template <class T>
+struct Complex {
+  T re{}, im{};
+};
+
+template <class T>
+Complex<T> operator+(const Complex<T>& a, const Complex<T>& b) {
+  return {a.re + b.re, a.im + b.im};
+}
+template <class T>
+Complex<T> operator-(const Complex<T>& a, const Complex<T>& b) {
+  return {a.re - b.re, a.im - b.im};
+}
+template <class T>
+Complex<T> operator*(const Complex<T>& a, const Complex<T>& b) {
+  return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+}
+template <class T>
+T norm(const Complex<T>& a) {
+  return a.re * a.re + a.im * a.im;
+}
+Complex<double> to_double(const Complex<FloatExp>& a) { return {a.re.to_double(), a.im.to_double()}; }
+Complex<double> to_double(const Complex<double>& a) { return a; }
+Complex<FloatExp> to_extended(const Complex<double>& a) { return {FloatExp(a.re), FloatExp(a.im)}; }
+Complex<FloatExp> to_extended(const Complex<FloatExp>& a) { return a; }
+template <class T>
+Complex<T> convert(const Complex<FloatExp>& a) {
+  if constexpr (std::is_same_v<T, double>) return to_double(a);
+  else return a;
+}
+template <class T>
+Complex<T> convert(const Complex<double>& a) {
+  if constexpr (std::is_same_v<T, double>) return a;
+  else return to_extended(a);
+}
+template <class T>
+T convert_real(const FloatExp& a) {
+  if constexpr (std::is_same_v<T, double>) return a.to_double();
+  else return a;
+}
+template <class T>
+T convert_real(double a) {
+  return T(a);
+}
+double sqrt_real(double x) { return std::sqrt(x); }
+FloatExp sqrt_real(const FloatExp& x) { return x.sqrt(); }
+double cbrt_real(double x) { return std::cbrt(x); }
+FloatExp cbrt_real(const FloatExp& x) { return x.cbrt(); }
+
+struct Mpfr {
+  mpfr_t v;
+  explicit Mpfr(long precision) { mpfr_init2(v, precision); }
+  ~Mpfr() { mpfr_clear(v); }
+  Mpfr(const Mpfr&) = delete;
+  Mpfr& operator=(const Mpfr&) = delete;
+};
+
+FloatExp extended_of(const mpfr_t x) {
+  if (mpfr_zero_p(x)) return FloatExp(0.0);
+  long exponent = 0;
+  const double mantissa = mpfr_get_d_2exp(&exponent, x, MPFR_RNDN);
+  return FloatExp::from_parts(mantissa, exponent);
+}
+
+// x to about 106 bits (x needs no more than MPFR's working range).
+DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
+  if (mpfr_zero_p(x)) return DoubleDoubleExp(0.0);
+  long exponent = 0;
+  const double hi = mpfr_get_d_2exp(&exponent, x, MPFR_RNDN);  // x ~ hi 2^exponent
+  mpfr_set_d(remainder, hi, MPFR_RNDN);
+  mpfr_mul_2si(remainder, remainder, exponent, MPFR_RNDN);
+  mpfr_sub(remainder, x, remainder, MPFR_RNDN);  // exact: remainder has x's precision
+  mpfr_mul_2si(remainder, remainder, -exponent, MPFR_RNDN);
+  return DoubleDoubleExp::from_parts(hi, mpfr_get_d(remainder, MPFR_RNDN), exponent);
+}
+
+struct Reference {
+  std::vector<Complex<double>> z;         // Z_0 .. Z_N
+  std::vector<Complex<FloatExp>> z_ext;   // the same, for extended views
+  std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
+  std::size_t length = 0;                 // N: the last stored index
+};
+
+Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                         const RenderControl& control, Reference& ref) {
+  const long precision = geometry.precision_bits;
+  Mpfr zr(precision), zi(precision), cr(precision), ci(precision), t1(precision), t2(precision), t3(precision),
+      pr(precision), pi(precision), remainder(precision);
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  if (mandelbrot) {
+    mpfr_set_str(cr.v, params.view.re.c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(ci.v, params.view.im.c_str(), 10, MPFR_RNDN);
+    if (sign < 0) {
+      mpfr_neg(cr.v, cr.v, MPFR_RNDN);
+      mpfr_neg(ci.v, ci.v, MPFR_RNDN);
+    }
+    mpfr_set_zero(zr.v, 1);
+    mpfr_set_zero(zi.v, 1);
+  } else {
+    mpfr_set_d(cr.v, sign * params.julia_re, MPFR_RNDN);
+    mpfr_set_d(ci.v, sign * params.julia_im, MPFR_RNDN);
+    mpfr_set_str(zr.v, params.view.re.c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(zi.v, params.view.im.c_str(), 10, MPFR_RNDN);
+  }
+  const std::size_t max = params.max_iterations;
+  ref.z.reserve(std::min<std::size_t>(max + 1, std::size_t{1} << 22));
+  for (std::size_t n = 0;; ++n) {
+    const Complex<double> value{mpfr_get_d(zr.v, MPFR_RNDN), mpfr_get_d(zi.v, MPFR_RNDN)};
+    ref.z.push_back(value);
+    if (extended) ref.z_ext.push_back({extended_of(zr.v), extended_of(zi.v)});
+    if (wide) ref.z_wide.push_back({wide_of(zr.v, remainder.v), wide_of(zi.v, remainder.v)});
+    if (n == max || norm(value) > 4.0) {
+      ref.length = n;
+      break;
+    }
+    if ((n & 4095) == 0 && control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed))
+      return make_error("interrupted");
+    if (params.power == 2) {  // two products, not three: x^2 - y^2 = (x + y)(x - y)
+      mpfr_add(t1.v, zr.v, zi.v, MPFR_RNDN);
+      mpfr_sub(t2.v, zr.v, zi.v, MPFR_RNDN);
+      mpfr_mul(t3.v, zr.v, zi.v, MPFR_RNDN);
+      mpfr_mul(zr.v, t1.v, t2.v, MPFR_RNDN);
+      mpfr_add(zr.v, zr.v, cr.v, MPFR_RNDN);
+      mpfr_mul_2ui(zi.v, t3.v, 1, MPFR_RNDN);
+      mpfr_add(zi.v, zi.v, ci.v, MPFR_RNDN);
+    } else {
+      mpfr_set(pr.v, zr.v, MPFR_RNDN);
+      mpfr_set(pi.v, zi.v, MPFR_RNDN);
+      for (int k = 1; k < params.power; ++k) {  // p <- p z
+        mpfr_mul(t1.v, pr.v, zr.v, MPFR_RNDN);
+        mpfr_mul(t2.v, pi.v, zi.v, MPFR_RNDN);
+        mpfr_mul(t3.v, pr.v, zi.v, MPFR_RNDN);
+        mpfr_mul(pi.v, pi.v, zr.v, MPFR_RNDN);
+        mpfr_add(pi.v, pi.v, t3.v, MPFR_RNDN);
+        mpfr_sub(pr.v, t1.v, t2.v, MPFR_RNDN);
+      }
+      mpfr_add(zr.v, pr.v, cr.v, MPFR_RNDN);
+      mpfr_add(zi.v, pi.v, ci.v, MPFR_RNDN);
+    }
+  }
+  return {};
+}
+
+bool too_small_for_double(const Complex<double>& z) {
+  return std::max(std::fabs(z.re), std::fabs(z.im)) < tiny_for_double;
+}
+
+// One BLA step: from m to m + 2^(level+1) (or one step),
+//   dz <- a dz + b dc            while |dz| <= radius (linear), and
+//   dz <- a dz + b dc + c dz^2   while |dz| <= quadratic_radius;
+// radius2 is the larger of the two squared, where the skip with c serves
+// (within the linear radius c dz^2 is a true term too small to matter).
+// For powers above 2, c is 0 and quadratic_radius 0.
+template <class T>
+struct BlaEntry {
+  Complex<T> a, b, c;
+  T radius{}, quadratic_radius{}, radius2{};
+
+  void set_radius2() {
+    const T largest = std::max(radius, quadratic_radius);
+    radius2 = largest * largest;
+  }
+};
+
+// The entries are stored by where they start: those starting at reference
+// index m, of skips 2, 4, 8, ... (levels 0, 1, 2, ...), are
+// entries[first[m]] .. entries[first[m + 1] - 1], so that one pixel's search
+// for its longest skip reads one contiguous run instead of one line of memory
+// per level.
+template <class T>
+struct BlaTable {
+  std::vector<std::uint32_t> first;
+  std::vector<BlaEntry<T>> entries;
+};
+
+template <class T>
+T magnitude(const Complex<T>& a) {
+  return sqrt_real(norm(a));
+}
+
+// The quadratic radius of x then y (out: their merged a, b, c). y applied
+// to x's quadratic gives, beyond out's terms, what the merge drops:
+//   c_y (2 a_x c_x dz^3 + c_x^2 dz^4 + 2 a_x b_x dz dc + 2 b_x c_x dz^2 dc + b_x^2 dc^2);
+// the radius keeps each of its four dz terms within epsilon / 4 of |a dz|
+// and the dc^2 term within epsilon / 2 of |b| dc_max, so the merge drops
+// at most epsilon of its linear terms, as each step of a linear skip may.
+// And dz after x, at most |a_x| t + |c_x| t^2 + |b_x| dc_max, stays
+// within y's quadratic radius.
+template <class T>
+T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const BlaEntry<T>& out, const T& dc_max) {
+  const T zero(0.0);
+  const T ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), cy = magnitude(y.c);
+  const T a = magnitude(out.a), b = magnitude(out.b);
+  const T slack = y.quadratic_radius - bx * dc_max;
+  if (!(slack > zero)) return zero;
+  T radius = x.quadratic_radius;
+  const T reach = ax + sqrt_real(ax * ax + T(4.0) * cx * slack);  // t with a_x t + c_x t^2 = slack
+  if (reach > zero) radius = std::min(radius, T(2.0) * slack / reach);
+  if (!(cy > zero)) return radius;
+  const T quarter = T(bla_epsilon / 4.0) * a;
+  if (T(2.0) * cy * ax * bx * dc_max > quarter || cy * bx * bx * dc_max > T(bla_epsilon / 2.0) * b) return zero;
+  if (cx > zero) {
+    if (ax > zero) radius = std::min(radius, sqrt_real(quarter / (T(2.0) * cy * ax * cx)));
+    radius = std::min(radius, cbrt_real(quarter / (cy * cx * cx)));
+    if (bx > zero && dc_max > zero) radius = std::min(radius, quarter / (T(2.0) * cy * bx * cx * dc_max));
+  }
+  return radius;
+}
+
+template <class T>
+BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
+  // x first, then y: dz after x is at most |a_x| |dz| + |b_x| |dc|, which
+  // must be below y's radius.
+  BlaEntry<T> out;
+  out.a = y.a * x.a;
+  out.b = y.a * x.b + y.b;
+  const T ax = magnitude(x.a);
+  const T slack = y.radius - magnitude(x.b) * dc_max;
+  T radius_y_limit = T(0.0);
+  if (slack > T(0.0)) radius_y_limit = ax > T(0.0) ? slack / ax : x.radius;
+  out.radius = std::min(x.radius, radius_y_limit);
+  out.c = y.a * x.c + y.c * (x.a * x.a);
+  out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
+  out.set_radius2();
+  return out;
+}
+
+// The plain step from m as a BLA entry: dz <- d Z_m^(d-1) dz + dc.
+template <class T>
+BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::size_t m) {
+  const int d = params.power;
+  BlaEntry<T> e;
+  Complex<T> z;
+  if constexpr (std::is_same_v<T, double>) z = ref.z[m];
+  else z = ref.z_ext[m];
+  Complex<T> power{T(1.0), T(0.0)};
+  for (int k = 1; k < d; ++k) power = power * z;
+  e.a = Complex<T>{T(static_cast<double>(d)), T(0.0)} * power;
+  e.b = Complex<T>{T(params.kind == SetKind::mandelbrot ? 1.0 : 0.0), T(0.0)};
+  // |nonlinear terms| <= epsilon |a dz| while |dz| <= epsilon |Z| / (d - 1);
+  // and |Z + dz| stays <= 2, so no escape hides inside a skip.
+  const T linear_limit = magnitude(z) * T(bla_epsilon / (d - 1));
+  const double escape_room = 2.0 - std::sqrt(norm(ref.z[m]));
+  e.radius = std::min(linear_limit, T(std::max(0.0, escape_room)));
+  if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
+    e.c = {T(1.0), T(0.0)};
+    e.quadratic_radius = T(std::max(0.0, escape_room));
+  }
+  e.set_radius2();
+  return e;
+}
+
+template <class T>
+BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
+  BlaTable<T> table;
+  const std::size_t n = ref.length;
+  if (n < 2) return table;
+  auto single = [&](std::size_t m) { return single_step<T>(params, ref, m); };
+  // Level k has size[k] entries, the skips of 2^(k+1) from j 2^(k+1); each
+  // level is merged from the one below, read back from the table itself.
+  std::vector<std::size_t> size{n / 2};
+  while (size.back() >= 2) size.push_back(size.back() / 2);
+  table.first.assign(n + 2, 0);
+  std::size_t total = 0;
+  for (std::size_t m = 0; m <= n; ++m) {
+    table.first[m] = static_cast<std::uint32_t>(total);
+    for (std::size_t k = 0; k < size.size(); ++k) {
+      const std::size_t skip = std::size_t{2} << k;
+      if (m % skip != 0 || m / skip >= size[k]) break;
+      ++total;
+    }
+  }
+  table.first[n + 1] = static_cast<std::uint32_t>(total);
+  table.entries.resize(total);
+  auto at = [&](std::size_t k, std::size_t j) -> BlaEntry<T>& {
+    return table.entries[table.first[j * (std::size_t{2} << k)] + k];
+  };
+  // A level's merges are independent of each other: chunks of them run in parallel.
+  constexpr std::size_t chunk = 4096;
+  for (std::size_t k = 0; k < size.size(); ++k) {
+    parallel_for((size[k] + chunk - 1) / chunk, params.threads, [&](std::size_t c) {
+      for (std::size_t j = c * chunk; j < std::min(size[k], (c + 1) * chunk); ++j)
+        at(k, j) = k == 0 ? merge(single(2 * j), single(2 * j + 1), dc_max)
+                          : merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+    });
+  }
+  return table;
+}
+
+// The longest skip from m that is valid for every |dz| <= bound: the
+// table's, as run_phase looks for it, or where a pixel steps plainly (m odd
+// or 0), the plain step while it is linear. Returns the skip (0: none) and
+// its entry in step.
+template <class T>
+std::size_t longest_skip_within(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                                std::size_t m, const FloatExp& bound, BlaEntry<T>& step) {
+  std::size_t skip = 0;
+  if (m > 0 && (m & 1) == 0) {
+    std::size_t level_skip = 2;
+    for (std::uint32_t e = bla.first[m]; e < bla.first[m + 1]; ++e, level_skip *= 2) {
+      if (!(bound < FloatExp(bla.entries[e].radius))) break;
+      step = bla.entries[e];
+      skip = level_skip;
+    }
+  } else if (m < ref.length) {
+    step = single_step<T>(params, ref, m);
+    if (bound < FloatExp(step.radius)) skip = 1;
+  }
+  return skip;
+}
+
+// Where every pixel can start: z_1 = c (dz_1 = dc) for the Mandelbrot set,
+// z_0 for a Julia set, or further on. While dz is one multiple k of its
+// start for all pixels and the next skip is valid for the largest start
+// (start_max), every pixel would take that same skip (a valid skip keeps
+// |dz| far below |Z|, so no rebase comes between), so each starts after the
+// run with dz = k dz_start and dz/dc = k instead of taking the skips itself.
+struct SharedStart {
+  std::size_t m = 0;      // the reference index and iteration to start at
+  std::size_t steps = 0;  // skips taken to get there
+  Complex<FloatExp> k{FloatExp(1.0), FloatExp(0.0)};
+};
+
+template <class T>
+SharedStart shared_start(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                         const FloatExp& start_max) {
+  SharedStart start;
+  start.m = params.kind == SetKind::mandelbrot ? 1 : 0;
+  if (!params.use_bla || bla.first.empty()) return start;
+  for (;;) {
+    BlaEntry<T> step;
+    const std::size_t skip = longest_skip_within(params, ref, bla, start.m, magnitude(start.k) * start_max, step);
+    if (skip == 0 || start.m + skip > params.max_iterations) return start;
+    start.k = to_extended(step.a) * start.k + to_extended(step.b);
+    start.m += skip;
+    ++start.steps;
+  }
+}
+
+// A restart series (double views of z^2 + c, Mandelbrot or Julia): from
+// index 1 with w = dz_1 to index 1 + skip in one step,
+//   dz = a w (1 + c_2 x + c_3 x^2 + ... + c_N x^(N-1)) + b dc,  x = w / sigma,
+// the Taylor polynomial of the orbit in w to order N (series_order) plus
+// the linear term in dc; sigma (a power of two near the series' radius of
+// convergence) keeps the coefficients within double's range.
+constexpr int series_order = 16;
+// Restart series for |dz| at index 1 down to 2^(2 - series_entries); below,
+// the linear entries serve (so small a |dz| after a rebase is rare, and
+// each entry's bound is work at every index of its run).
+constexpr std::size_t series_entries = 256;
+
+struct RestartSeries {
+  std::size_t skip = 0;  // 0: none
+  Complex<double> a, b;
+  double inverse_sigma = 1.0;
+  std::array<Complex<double>, series_order - 1> coefficients{};  // c_2 .. c_N
+};
+
+// dz at index 1 + series.skip for dz = w at index 1; with a derivative
+// (dz/dc at index 1), also dz/dc there.
+Complex<double> apply_series(const RestartSeries& series, const Complex<double>& w, const Complex<double>& dc,
+                             Complex<FloatExp>* derivative) {
+  const Complex<double> x{w.re * series.inverse_sigma, w.im * series.inverse_sigma};
+  const Complex<double> one{1.0, 0.0};
+  Complex<double> q = series.coefficients.back();
+  for (std::size_t i = series.coefficients.size() - 1; i-- > 0;) q = q * x + series.coefficients[i];
+  q = q * x + one;
+  if (derivative != nullptr) {  // d(w q(w / sigma))/dw = sum_i i c_i x^(i-1)
+    constexpr double top = series_order;
+    Complex<double> dq = Complex<double>{top, 0.0} * series.coefficients.back();
+    for (std::size_t i = series.coefficients.size() - 1; i-- > 0;)
+      dq = dq * x + Complex<double>{static_cast<double>(i + 2), 0.0} * series.coefficients[i];
+    dq = dq * x + one;
+    *derivative = to_extended(series.a * dq) * *derivative + to_extended(series.b);
+  }
+  return (series.a * w) * q + series.b * dc;
+}
+
+// After a rebase (dz <- z - Z_0 at index 0, then one plain step) every pixel
+// is at index 1 again and climbs the table's levels with a dozen or more
+// skips that depend only on |dz|. The restart table holds those runs, taken
+// once per binary order of magnitude of |dz|: entry i, for any |dz| <=
+// 2^(top - i) at index 1, goes to index 1 + skip with dz <- a dz + b dc in
+// one step (b dc: whatever a BLA step adds there, dc or an offset in pixels
+// for a scaled table, at most dc_max), or by its series where that runs
+// further.
+template <class T>
+struct RestartTable {
+  struct Entry {
+    BlaEntry<T> step;
+    std::size_t skip = 0;
+    RestartSeries series;  // a longer run, where there is one (double views)
+  };
+  static constexpr std::int64_t top = 1;  // |dz| <= 2: any dz that has not escaped
+  std::vector<Entry> entries;
+
+  // The entry for a pixel whose |dz|^2 is dz_norm (with binary exponent
+  // dz_norm_exponent), or none.
+  [[nodiscard]] const Entry* find(std::int64_t dz_norm_exponent) const {
+    // |dz|^2 < 2^(e + 1) <= 2^(2 j) for j = ceil((e + 1) / 2).
+    const std::int64_t j = (dz_norm_exponent + 2) >> 1;
+    if (entries.empty() || j > top) return nullptr;
+    const auto i = static_cast<std::size_t>(std::min<std::int64_t>(top - j, std::int64_t(entries.size()) - 1));
+    return entries[i].skip > 0 || entries[i].series.skip > 0 ? &entries[i] : nullptr;
+  }
+};
+
+std::int64_t binary_exponent(double x) { return x == 0.0 ? FloatExp::zero_exponent : std::ilogb(x); }
+std::int64_t binary_exponent(const FloatExp& x) { return x.exponent(); }
+
+template <class T>
+RestartTable<T> build_restarts(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
+                               const FloatExp& dc_max) {
+  RestartTable<T> table;
+  // Below double's range, or far below the largest dc (from there on the
+  // last entry, valid for any smaller |dz|, serves).
+  const std::int64_t lowest = std::is_same_v<T, double> ? -1022 : dc_max.exponent() - 64;
+  if (!params.use_bla || bla.first.empty() || ref.length < 2) return table;
+  const Complex<FloatExp> one{FloatExp(1.0), FloatExp(0.0)}, zero{FloatExp(0.0), FloatExp(0.0)};
+  for (std::int64_t j = table.top; j >= lowest; --j) {
+    const FloatExp r = FloatExp(1.0).times_pow2(j);
+    Complex<FloatExp> a = one, b = zero;
+    std::size_t m = 1;
+    for (;;) {
+      BlaEntry<T> step;
+      const FloatExp bound = magnitude(a) * r + magnitude(b) * dc_max;
+      const std::size_t skip = longest_skip_within(params, ref, bla, m, bound, step);
+      if (skip == 0 || m + skip > params.max_iterations) break;
+      const Complex<FloatExp> step_a = to_extended(step.a);
+      const Complex<FloatExp> next_a = step_a * a, next_b = step_a * b + to_extended(step.b);
+      if constexpr (std::is_same_v<T, double>) {  // a run whose a or b leaves double's range ends before
+        const Complex<double> da = to_double(next_a), db = to_double(next_b);
+        if (!std::isfinite(da.re) || !std::isfinite(da.im) || !std::isfinite(db.re) || !std::isfinite(db.im)) break;
+      }
+      a = next_a;
+      b = next_b;
+      m += skip;
+    }
+    typename RestartTable<T>::Entry entry;
+    entry.skip = m - 1;
+    entry.step.a = convert<T>(a);
+    entry.step.b = convert<T>(b);
+    table.entries.push_back(entry);
+    // Smaller |dz| take the same run once b dc bounds it.
+    if (magnitude(a) * r < (magnitude(b) * dc_max).times_pow2(-64)) break;
+  }
+  return table;
+}
+
+// Gives the restart table's entries (all but the last, which serves every
+// smaller |dz|) a series where it runs further than their linear step. The
+// series' coefficients follow the orbit from index 1 (P_1(w) = w):
+//   P_{n+1} = 2 Z_n P_n + [P_n^2] up to order N,  b_{n+1} = 2 Z_n b_n + 1,
+// and for each entry's |w| <= r (r = 2^j) and |dc| <= dc_max a bound e_n on
+// what they leave out, E_n = dz_n - P_n(w) - b_n dc:
+//   E_{n+1} = 2 Z_n E_n + [P_n^2] above order N + 2 P_n (b_n dc + E_n) + (b_n dc + E_n)^2,
+// with |P_n| at most p_n = sum |coefficient| r^i and |b_n dc| at most
+// beta_n = |b_n| dc_max. The run of an entry ends before the first index n
+// where e_n exceeds epsilon / 2 of its linear term |A_n| r (for |w| in
+// (r/2, r], epsilon of |A_n w|, as a BLA skip allows), where p_n exceeds
+// twice |A_n| r (the evaluation's rounding then grows beyond that), or
+// where |Z_n| + p_n + beta_n + e_n exceeds 2 (no escape hides inside).
+// The bounds are kept relative to |A_n| r, which stays in double's range.
+void add_restart_series(const EscapeParams& params, const Reference& ref, double dc_max, RestartTable<double>& table) {
+  constexpr std::size_t order = series_order;
+  if (params.power != 2 || !params.use_bla || table.entries.size() < 2 || ref.length < 3) return;
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const std::size_t last = std::min<std::size_t>(ref.length - 1, params.max_iterations);
+  // The open entries, structure of arrays so that the bounds of all of them
+  // are updated together: entry index, r and e_n / (|A_n| r).
+  const std::size_t bins = std::min(table.entries.size() - 1, series_entries);
+  std::vector<std::size_t> entry_of(bins);
+  std::vector<double> r(bins), eta(bins, 0.0), p(bins), tail(bins);
+  for (std::size_t i = 0; i < bins; ++i) {
+    entry_of[i] = i;
+    r[i] = std::ldexp(1.0, static_cast<int>(RestartTable<double>::top - static_cast<std::int64_t>(i)));
+  }
+  std::size_t open = bins;
+  // c[k] for k = 1 .. N (c[1] = 1): P_n's coefficients over A_n, times sigma^(k-1).
+  std::array<Complex<double>, order + 1> c{}, previous_c{};
+  c[1] = {1.0, 0.0};
+  Complex<double> a{1.0, 0.0}, b{0.0, 0.0}, previous_a, previous_b;
+  double sigma = 2.0, previous_sigma = sigma;
+  std::array<Complex<double>, 2 * order + 1> square{};
+  std::array<double, order + 1> c_abs{};
+  std::array<double, 2 * order + 1> square_abs{};
+  // Ends open entry q's run at index n - 1 (the previous step's state).
+  auto close = [&](std::size_t q, std::size_t n) {
+    auto& entry = table.entries[entry_of[q]];
+    if (n > 2 && n - 2 > entry.skip) {
+      RestartSeries& series = entry.series;
+      series.skip = n - 2;
+      series.a = previous_a;
+      series.b = previous_b;
+      series.inverse_sigma = 1.0 / previous_sigma;
+      std::copy(previous_c.begin() + 2, previous_c.end(), series.coefficients.begin());
+    }
+    --open;
+    entry_of[q] = entry_of[open];
+    r[q] = r[open];
+    eta[q] = eta[open];
+  };
+  for (std::size_t n = 1; open > 0; ++n) {
+    const Complex<double> zn = ref.z[n];
+    const double z_abs = std::sqrt(norm(zn));
+    const double a_abs = std::sqrt(norm(a));
+    const double beta = std::sqrt(norm(b)) * dc_max;
+    for (std::size_t k = 1; k <= order; ++k) c_abs[k] = std::sqrt(norm(c[k]));
+    for (std::size_t i = 2; i <= 2 * order; ++i) {  // square_i = sum of c_j c_l, j + l = i
+      Complex<double> sum{0.0, 0.0};
+      for (std::size_t j = i > order ? i - order : 1; 2 * j <= i; ++j) {
+        const Complex<double> product = c[j] * c[i - j];
+        sum = sum + (2 * j == i ? product : product + product);
+      }
+      square[i] = sum;
+      square_abs[i] = std::sqrt(norm(sum));
+    }
+    // p = sum |c_k| rho^(k-1) and tail = sum over k > N of |square_k| rho^(k-2), rho = r / sigma.
+    const double inverse_sigma = 1.0 / sigma;
+    for (std::size_t q = 0; q < open; ++q) {
+      const double rho = r[q] * inverse_sigma;
+      double sum = c_abs[order];
+      for (std::size_t k = order - 1; k >= 1; --k) sum = sum * rho + c_abs[k];
+      p[q] = sum;
+      double high = square_abs[2 * order];
+      for (std::size_t k = 2 * order - 1; k > order; --k) high = high * rho + square_abs[k];
+      double rho_power = 1.0;
+      for (std::size_t k = 2; k <= order; ++k) rho_power *= rho;
+      tail[q] = high * rho_power;
+    }
+    for (std::size_t q = open; q-- > 0;) {
+      const double linear = a_abs * r[q];
+      const bool valid = eta[q] <= bla_epsilon / 2 && p[q] <= 2.0 && z_abs + linear * (p[q] + eta[q]) + beta <= 2.0 &&
+                         z_abs > 0.0 && linear > 0.0 && n < last;
+      if (!valid) {
+        close(q, n);
+        continue;
+      }
+      const double half_linear_over_z = linear / (2.0 * z_abs);
+      eta[q] = eta[q] * (1.0 + (linear * p[q] + beta) / z_abs + eta[q] * half_linear_over_z) +
+               half_linear_over_z * tail[q] + p[q] * beta / z_abs + beta * (beta / (2.0 * z_abs * linear));
+    }
+    if (open == 0) break;
+    previous_c = c;
+    previous_a = a;
+    previous_b = b;
+    previous_sigma = sigma;
+    // c_k += a sigma / (2 Z_n) square_k; a <- 2 Z_n a; b <- 2 Z_n b + 1.
+    const Complex<double> two_z = zn + zn;
+    const double two_z_norm = norm(two_z);
+    const Complex<double> kappa = Complex<double>{a.re * sigma, a.im * sigma} *
+                                  Complex<double>{two_z.re / two_z_norm, -two_z.im / two_z_norm};
+    for (std::size_t k = 2; k <= order; ++k) c[k] = c[k] + kappa * square[k];
+    a = two_z * a;
+    b = two_z * b;
+    if (mandelbrot) b.re += 1.0;
+    // sigma near the series' radius of convergence, where the largest
+    // |c_k|^(1/(k-1)) is about 1: rescaled by powers of two, exactly.
+    double growth = -HUGE_VAL;
+    for (std::size_t k = 2; k <= order; ++k) {
+      const double largest = std::max(std::fabs(c[k].re), std::fabs(c[k].im));
+      if (largest > 0.0) growth = std::max(growth, static_cast<double>(std::ilogb(largest)) / static_cast<double>(k - 1));
+    }
+    const int shift = std::isfinite(growth) ? static_cast<int>(std::floor(growth)) : 0;
+    if (shift > 4 || shift < -4) {
+      sigma = std::ldexp(sigma, -shift);
+      for (std::size_t k = 2; k <= order; ++k) {
+        const int e = -shift * static_cast<int>(k - 1);
+        c[k] = {std::ldexp(c[k].re, e), std::ldexp(c[k].im, e)};
+      }
+    }
+  }
+}
+
+struct Counters {
+  std::uint64_t iterations = 0, skipped = 0, perturbation_steps = 0, bla_steps = 0, rebases = 0;
+  std::uint64_t quadratic_steps = 0, series_steps = 0;
+};
+
+// A pixel's state between phases.
+struct PixelState {
+  std::size_t m = 0;
+  std::uint64_t n = 0;
+  Complex<FloatExp> derivative{FloatExp(1.0), FloatExp(0.0)};
+  bool finished = false;
+  std::uint32_t count = never_escaped;
+  Complex<double> z;
+};
+
+template <class Table>
+struct Context {
+  const EscapeParams& params;
+  const Reference& ref;
+  const BlaTable<Table>& bla;
+  bool mandelbrot;
+  bool extended_view;
+  bool want_derivative;
+  // When not 0: a pixel that has taken this many plain perturbation steps in
+  // a row (BLA has nothing to offer) leaves for the vectorised kernel.
+  std::uint32_t plain_run_limit = 0;
+  // Runs of skips from index 1, taken at once after a rebase.
+  const RestartTable<Table>* restarts = nullptr;
+};
+
+enum class PhaseEnd {
+  finished,             // escaped or at the maximum
+  other_representation, // dz left T's useful range in an extended view
+  plain_run,            // plain_run_limit plain steps in a row
+};
+
+// Iterates one pixel with dz in representation T until it escapes, reaches
+// the maximum or, in an extended view, dz leaves T's useful range (to
+// continue in the other representation), or it has run plain for long.
+// Plain steps add dc; BLA steps add b dc_bla, which is dc itself except over
+// a table scaled for an extended view's doubles (b s and dc / s there).
+template <class T, class Table>
+PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, const Complex<T>& dc,
+                   const Complex<FloatExp>& dc_ext, const Complex<T>& dc_bla, Counters& counters) {
+  const Reference& ref = ctx.ref;
+  const std::uint64_t max = ctx.params.max_iterations;
+  const int d = ctx.params.power;
+  const BlaTable<Table>& bla = ctx.bla;
+  constexpr bool extended_phase = std::is_same_v<T, FloatExp>;
+  std::uint32_t plain_run = 0;
+  for (;;) {
+    Complex<T> z_full;
+    if constexpr (extended_phase) z_full = ref.z_ext[st.m] + dz;
+    else z_full = ref.z[st.m] + dz;
+    const Complex<double> z = to_double(z_full);
+    if (norm(z) > 4.0) {
+      st.finished = true;
+      st.count = static_cast<std::uint32_t>(st.n);
+      st.z = z;
+      return PhaseEnd::finished;
+    }
+    if (st.n >= max) {
+      st.finished = true;
+      st.count = never_escaped;
+      st.z = z;
+      return PhaseEnd::finished;
+    }
+    const T dz_norm = norm(dz);
+    // z - Z_0 as (Z_m - Z_0) + dz: (Z_m + dz) - Z_0 would lose dz where Z_m
+    // is close to Z_0 (a Julia set's pixels at m = 0 lost all of it).
+    Complex<T> from_start;
+    if constexpr (extended_phase) from_start = (ref.z_ext[st.m] - ref.z_ext[0]) + dz;
+    else from_start = (ref.z[st.m] - ref.z[0]) + dz;
+    if (st.m == ref.length || norm(from_start) < dz_norm) {
+      dz = from_start;
+      st.m = 0;
+      ++counters.rebases;
+      continue;
+    }
+    if constexpr (!extended_phase) {
+      if (ctx.extended_view && too_small_for_double(dz)) return PhaseEnd::other_representation;  // e.g. after a rebase
+    }
+    // The longest valid skip from m: levels nest, so stop at the first that fails.
+    const BlaEntry<Table>* best = nullptr;
+    const RestartSeries* series = nullptr;
+    bool beyond_linear = false;  // best is valid only with its dz^2 term (else that is dropped)
+    std::size_t skip = 1;
+    if (ctx.params.use_bla && st.m > 0 && (st.m & 1) == 0 && !bla.first.empty()) {
+      const std::uint32_t begin = bla.first[st.m], end = bla.first[st.m + 1];
+      std::size_t level_skip = 2;
+      for (std::uint32_t e = begin; e < end && st.n + level_skip <= max; ++e, level_skip *= 2) {
+        const BlaEntry<Table>& entry = bla.entries[e];
+        if (!(dz_norm < convert_real<T>(entry.radius2))) break;
+        best = &entry;
+        skip = level_skip;
+      }
+      beyond_linear = best != nullptr && !(dz_norm < convert_real<T>(best->radius * best->radius));
+    } else if (st.m == 1 && ctx.restarts != nullptr) {
+      const auto* restart = ctx.restarts->find(binary_exponent(dz_norm));
+      if (restart != nullptr) {
+        if constexpr (std::is_same_v<T, double> && std::is_same_v<Table, double>) {
+          if (restart->series.skip > 0 && st.n + restart->series.skip <= max) series = &restart->series;
+        }
+        if (series != nullptr) {
+          skip = series->skip;
+        } else if (restart->skip > 0 && st.n + restart->skip <= max) {
+          best = &restart->step;
+          skip = restart->skip;
+        }
+      }
+    }
+    Complex<T> next;
+    if (series != nullptr) {
+      if constexpr (std::is_same_v<T, double>)
+        next = apply_series(*series, dz, dc_bla, ctx.want_derivative ? &st.derivative : nullptr);
+    } else if (best != nullptr) {
+      if constexpr (std::is_same_v<T, Table>) {
+        next = best->a * dz + best->b * dc_bla;
+        if (beyond_linear) next = next + (best->c * dz) * dz;  // c dz first: dz^2 may underflow
+      } else {  // doubles over an extended table: b dc and c dz^2 may be out of double's range
+        Complex<FloatExp> rest = best->b * dc_ext;
+        if (beyond_linear) {
+          const Complex<FloatExp> dz_ext = to_extended(dz);
+          rest = rest + (best->c * dz_ext) * dz_ext;
+        }
+        next = convert<T>(best->a) * dz + to_double(rest);
+      }
+    } else {
+      Complex<T> zm;
+      if constexpr (extended_phase) zm = ref.z_ext[st.m];
+      else zm = ref.z[st.m];
+      if (d == 2) {
+        next = dz * (zm + zm + dz);
+      } else {  // z^d - Z^d = dz * sum_{k<d} z^k Z^(d-1-k)
+        Complex<T> sum{T(1.0), T(0.0)}, zm_power{T(1.0), T(0.0)};
+        for (int k = 1; k < d; ++k) {
+          zm_power = zm_power * zm;
+          sum = sum * z_full + zm_power;
+        }
+        next = dz * sum;
+      }
+      if (ctx.mandelbrot) next = next + dc;
+    }
+    // A step that takes dz below double's range (|Z_m| near 0 shrinks it
+    // at once) is not taken in doubles: it is redone in FloatExp.
+    if constexpr (!extended_phase) {
+      if (ctx.extended_view && too_small_for_double(next)) return PhaseEnd::other_representation;
+    }
+    const Complex<T> previous_dz = dz;
+    dz = next;
+    if (ctx.want_derivative && series == nullptr) {
+      if (best != nullptr) {
+        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2) / d dz = a + 2 c dz
+        if (beyond_linear) {
+          const Complex<FloatExp> c = to_extended(best->c);
+          slope = slope + (c + c) * to_extended(previous_dz);
+        }
+        st.derivative = slope * st.derivative + to_extended(best->b);
+      } else {
+        // z in T: in FloatExp, z near 0 can be below double's range while
+        // dz/dc is large enough for their product to count.
+        Complex<FloatExp> zp;
+        if constexpr (extended_phase) {
+          zp = {FloatExp(1.0), FloatExp(0.0)};
+          for (int k = 1; k < d; ++k) zp = zp * z_full;
+          zp = {zp.re * FloatExp(static_cast<double>(d)), zp.im * FloatExp(static_cast<double>(d))};
+        } else {  // the same values, fewer FloatExp operations
+          Complex<double> zd{1.0, 0.0};
+          for (int k = 1; k < d; ++k) zd = zd * z;
+          zp = to_extended(Complex<double>{zd.re * d, zd.im * d});
+        }
+        st.derivative = zp * st.derivative;
+        if (ctx.mandelbrot) st.derivative.re += FloatExp(1.0);
+      }
+    }
+    st.m += skip;
+    st.n += skip;
+    if (best != nullptr || series != nullptr) {
+      counters.skipped += skip;
+      ++counters.bla_steps;
+      if (series != nullptr) {
+        ++counters.series_steps;
+      } else if (beyond_linear) {
+        ++counters.quadratic_steps;
+      }
+      plain_run = 0;
+    } else {
+      ++counters.perturbation_steps;
+      if (++plain_run == ctx.plain_run_limit) return PhaseEnd::plain_run;
+    }
+    if constexpr (extended_phase) {
+      if (ctx.extended_view && std::max(dz.re.exponent(), dz.im.exponent()) > to_double_exponent)
+        return PhaseEnd::other_representation;
+    }
+  }
+}
+
+template <class Table>
+void iterate_pixel(const Context<Table>& ctx, PixelState& st, const Complex<FloatExp>& dc_ext,
+                   const Complex<FloatExp>& dz0_ext, Counters& counters) {
+  const Complex<double> dc = to_double(dc_ext);
+  if constexpr (std::is_same_v<Table, double>) {  // a double view: doubles throughout
+    Complex<double> dz = to_double(dz0_ext);
+    run_phase<double>(ctx, st, dz, dc, dc_ext, dc, counters);
+    return;
+  } else {
+  Complex<FloatExp> dz_ext = dz0_ext;
+  Complex<double> dz;
+  bool extended = true;
+  while (!st.finished) {
+    if (extended) {
+      if (run_phase<FloatExp>(ctx, st, dz_ext, dc_ext, dc_ext, dc_ext, counters) != PhaseEnd::finished) {
+        dz = to_double(dz_ext);
+        extended = false;
+      }
+    } else if (run_phase<double>(ctx, st, dz, dc, dc_ext, dc, counters) != PhaseEnd::finished) {
+      dz_ext = to_extended(dz);
+      extended = true;
+    }
+  }
+  }
+}
+
+// The largest |dz| at a pixel's start: half the image's diagonal.
+FloatExp start_radius(const EscapeParams& params, const ViewGeometry& geometry) {
+  const double w = params.width, h = params.height;
+  return geometry.scale * FloatExp(std::sqrt(w * w / 4.0 + h * h / 4.0));
+}
+
+// Pixel (x, y)'s offset from the centre and its start: dc, dz and the
+// state at z_1 = c (dz_1 = dc) for the Mandelbrot set, at z_0 for a Julia set.
+Complex<FloatExp> start_pixel(const EscapeParams& params, const ViewGeometry& geometry, int x, int y,
+                              Complex<FloatExp>& dc, Complex<FloatExp>& dz0, PixelState& st) {
+  const FloatExp& s = geometry.scale;
+  const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0) * s,
+                                 FloatExp(params.height / 2.0 - y - 0.5) * s};
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  if (params.kind == SetKind::mandelbrot) {
+    dc = {offset.re * FloatExp(sign), offset.im * FloatExp(sign)};
+    dz0 = dc;
+    st.m = 1;
+    st.n = 1;
+  } else {
+    dc = {};
+    dz0 = offset;
+  }
+  return offset;
+}
+
+// Moves a pixel from its start to the shared one (dz and dz/dc times k).
+void begin_at(const SharedStart& start, Complex<FloatExp>& dz0, PixelState& st, Counters& counters) {
+  counters.skipped += start.m - st.m;
+  counters.bla_steps += start.steps;
+  st.m = st.n = start.m;
+  dz0 = start.k * dz0;
+  st.derivative = start.k;
+}
+
+// The pixel's c in doubles (for smooth counts and distance estimates): the
+// centre plus its offset for the Mandelbrot set, the Julia set's c otherwise,
+// mirrored by the formula's sign.
+Complex<double> full_c(const EscapeParams& params, const ViewGeometry& geometry, const Complex<FloatExp>& offset) {
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  if (params.kind != SetKind::mandelbrot) return {sign * params.julia_re, sign * params.julia_im};
+  return {sign * (geometry.centre_re + offset.re.to_double()), sign * (geometry.centre_im + offset.im.to_double())};
+}
+
+// The exterior distance estimate |z| ln|z| / |dz/dc| in pixels of an
+// escaped pixel, with z and dz/dc continued past the escape for a better
+// estimate.
+FloatExp distance_estimate(const EscapeParams& params, const PixelState& st, const Complex<double>& c_full,
+                           const FloatExp& s) {
+  Complex<double> z = st.z;
+  Complex<FloatExp> derivative = st.derivative;
+  for (int k = 0; k < 64 && norm(z) <= smooth_radius2; ++k) {
+    Complex<double> zp{1.0, 0.0};
+    for (int j = 1; j < params.power; ++j) zp = zp * z;
+    derivative = to_extended(Complex<double>{zp.re * params.power, zp.im * params.power}) * derivative;
+    if (params.kind == SetKind::mandelbrot) derivative.re += FloatExp(1.0);
+    z = zp * z + c_full;
+  }
+  const double abs_z = std::sqrt(norm(z));
+  return FloatExp(abs_z * std::log(abs_z)) / (magnitude(derivative) * s);
+}
+
+// The scalar loops over tiles of 16 x 16 pixels. With `sensitive`, every
+// pixel's distance estimate is computed (dz/dc is carried along), and the
+// escaped pixels whose estimate is below sensitive_distance_pixels are
+// listed there, per tile in row order.
+template <class Table>
+Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
+                    const BlaTable<Table>& bla, bool extended, EscapeField& field, const RenderControl& control,
+                    std::vector<std::vector<std::size_t>>* sensitive = nullptr) {
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  Context<Table> ctx{params, ref, bla, mandelbrot, extended, params.distance || sensitive != nullptr};
+  const FloatExp radius = start_radius(params, geometry);
+  RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
+  if constexpr (std::is_same_v<Table, double>) {
+    if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
+  }
+  ctx.restarts = &restarts;
+  constexpr int tile = 16;
+  const int tiles_x = (params.width + tile - 1) / tile;
+  const int tiles_y = (params.height + tile - 1) / tile;
+  const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  std::vector<Counters> tile_counters(tile_count);
+  if (sensitive != nullptr) sensitive->assign(tile_count, {});
+  TileProgress progress(control, tile_count);
+  const FloatExp s = geometry.scale;
+  const SharedStart start = shared_start(params, ref, bla, radius);
+
+  parallel_for(tile_count, params.threads, [&](std::size_t t) {
+    if (progress.cancelled()) return;
+    const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
+    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+      for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
+        PixelState st;
+        Complex<FloatExp> dc, dz0;
+        const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc, dz0, st);
+        begin_at(start, dz0, st, counters);
+        iterate_pixel(ctx, st, dc, dz0, counters);
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
+                              static_cast<std::size_t>(x);
+        field.counts[i] = st.count;
+        counters.iterations += st.count == never_escaped ? params.max_iterations : st.count;
+        if (st.count == never_escaped) continue;
+        const Complex<double> c_full = full_c(params, geometry, offset);
+        if (params.smooth) field.smooth[i] = static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
+        if (ctx.want_derivative) {
+          const FloatExp dist = distance_estimate(params, st, c_full, s);
+          if (params.distance) field.distance[i] = static_cast<float>(std::min(dist.to_double(), 1e30));
+          if (sensitive != nullptr && dist < FloatExp(sensitive_distance_pixels)) (*sensitive)[t].push_back(i);
+        }
+      }
+    }
+    tile_counters[t] = counters;
+    progress.tile_done();
+  });
+  if (progress.cancelled()) return make_error("interrupted");
+  for (const Counters& c : tile_counters) {
+    field.stats.iterations += c.iterations;
+    field.stats.skipped += c.skipped;
+    field.stats.perturbation_steps += c.perturbation_steps;
+    field.stats.bla_steps += c.bla_steps;
+    field.stats.rebases += c.rebases;
+    field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.series_steps += c.series_steps;
+  }
+  return {};
+}
+
+FloatExp norm_extended(const Complex<DoubleDoubleExp>& a) {
+  const FloatExp re = a.re.to_extended(), im = a.im.to_extended();
+  return re * re + im * im;
+}
+
+// Iterates one pixel from its start with DoubleDoubleExp dz and reference:
+// plain steps with rebasing, as run_phase takes them, but no BLA (a skip's
+// error, up to 2^-45 of dz, is a shift of c that these pixels cannot take).
+void iterate_pixel_wide(const EscapeParams& params, const Reference& ref, const Complex<DoubleDoubleExp>& dc,
+                        Complex<DoubleDoubleExp> dz, PixelState& st) {
+  using W = DoubleDoubleExp;
+  const std::uint64_t max = params.max_iterations;
+  const int d = params.power;
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  for (;;) {
+    const Complex<W> z_full = ref.z_wide[st.m] + dz;
+    const Complex<double> z{z_full.re.to_double(), z_full.im.to_double()};
+    if (norm(z) > 4.0 || st.n >= max) {
+      st.finished = true;
+      st.count = norm(z) > 4.0 ? static_cast<std::uint32_t>(st.n) : never_escaped;
+      st.z = z;
+      return;
+    }
+    const Complex<W> from_start = (ref.z_wide[st.m] - ref.z_wide[0]) + dz;
+    if (st.m == ref.length || norm_extended(from_start) < norm_extended(dz)) {
+      dz = from_start;
+      st.m = 0;
+      continue;
+    }
+    const Complex<W>& zm = ref.z_wide[st.m];
+    Complex<W> next;
+    if (d == 2) {
+      next = dz * (zm + zm + dz);
+    } else {  // z^d - Z^d = dz * sum_{k<d} z^k Z^(d-1-k)
+      Complex<W> sum{W(1.0), W(0.0)}, zm_power{W(1.0), W(0.0)};
+      for (int k = 1; k < d; ++k) {
+        zm_power = zm_power * zm;
+        sum = sum * z_full + zm_power;
+      }
+      next = dz * sum;
+    }
+    dz = mandelbrot ? next + dc : next;
+    ++st.m;
+    ++st.n;
+  }
+}
+
+// Iterates the listed pixels again with iterate_pixel_wide and replaces
+// their counts, smooth values and share of the iterations (the automatic
+// choice leaves them as they are beyond wide_iteration_budget).
+Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
+                     const std::vector<std::vector<std::size_t>>& sensitive, EscapeField& field,
+                     const RenderControl& control) {
+  std::vector<std::size_t> pixels;
+  for (const std::vector<std::size_t>& tile : sensitive) pixels.insert(pixels.end(), tile.begin(), tile.end());
+  field.stats.sensitive_pixels = pixels.size();
+  if (params.wide_precision == WidePrecision::automatic &&
+      pixels.size() * std::uint64_t{params.max_iterations} > wide_iteration_budget)
+    return {};
+  std::vector<std::int64_t> added(pixels.size(), 0);
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const auto iterations = [&](std::uint32_t count) {
+    return static_cast<std::int64_t>(count == never_escaped ? params.max_iterations : count);
+  };
+  const std::atomic<bool>* cancel = control.cancel;
+  parallel_for(pixels.size(), params.threads, [&](std::size_t k) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
+    const std::size_t i = pixels[k];
+    const int x = static_cast<int>(i % static_cast<std::size_t>(params.width));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(params.width));
+    PixelState st;
+    Complex<FloatExp> dc_ext, dz0_ext;
+    const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc_ext, dz0_ext, st);
+    // The offset again with s to 106 bits: these pixels' counts change when
+    // c moves by s 2^-53 (2^-48 pixel at 5e227).
+    using W = DoubleDoubleExp;
+    const W s = W(geometry.scale) + W(geometry.scale_low);
+    const Complex<W> wide_offset{W(x + 0.5 - params.width / 2.0) * s, W(params.height / 2.0 - y - 0.5) * s};
+    const Complex<W> dc = mandelbrot ? Complex<W>{wide_offset.re * W(sign), wide_offset.im * W(sign)} : Complex<W>{};
+    iterate_pixel_wide(params, ref, dc, mandelbrot ? dc : wide_offset, st);
+    added[k] = iterations(st.count) - iterations(field.counts[i]);
+    field.counts[i] = st.count;
+    if (params.smooth && st.count != never_escaped) {
+      const Complex<double> c_full = full_c(params, geometry, offset);
+      field.smooth[i] = static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
+    }
+  });
+  if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return make_error("interrupted");
+  for (const std::int64_t a : added) field.stats.iterations = static_cast<std::uint64_t>(
+      static_cast<std::int64_t>(field.stats.iterations) + a);
+  field.stats.wide_pixels = pixels.size();
+  return {};
+}
+
+// Level of the BLA entries (skips of 2 << level iterations) at which a pixel
+// in the vectorised kernel leaves for the scalar BLA loop, and the run of
+// plain steps after which the scalar loop hands it back: where BLA helps,
+// the scalar loop takes the skips; where dz is too large for any (most of
+// the plain steps, between the last skip and the escape), the kernel steps
+// several pixels at once. One plain step: a scalar plain step costs several
+// times a kernel one (at 5e113 runs of 16 took 3.5 s of CPU, runs of 1 2.9).
+constexpr std::size_t vector_exit_level = 4;  // skips of 32
+constexpr std::uint32_t scalar_plain_run = 1;
+
+// The kernel's reference: Z_m and the squared radius of the BLA entry of
+// vector_exit_level starting at m (0 where none starts there) for every m.
+std::vector<double> kernel_reference(const Reference& ref, const BlaTable<double>* bla) {
+  std::vector<double> out(4 * (ref.length + 1), 0.0);
+  for (std::size_t m = 0; m <= ref.length; ++m) {
+    out[4 * m] = ref.z[m].re;
+    out[4 * m + 1] = ref.z[m].im;
+    if (bla != nullptr && m > 0 && !bla->first.empty() && bla->first[m + 1] - bla->first[m] > vector_exit_level)
+      out[4 * m + 2] = bla->entries[bla->first[m] + vector_exit_level].radius2;
+  }
+  return out;
+}
+
+// An extended view's table for its pixels' double phase (|dz| above
+// 2^-880): a, b s and c in doubles, so that a BLA step is
+// a dz + (b s)(dc / s) + c dz^2 with dc / s the pixel's offset in pixels (dc
+// itself is below double's range). An entry whose a or b s is out of
+// double's range is never valid there (its radii are far below 2^-880):
+// its radii are set to 0; one whose c is (valid only for |dz| far below
+// 1) keeps its linear step.
+BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const FloatExp& scale) {
+  BlaTable<double> out;
+  out.first = table.first;
+  out.entries.resize(table.entries.size());
+  for (std::size_t e = 0; e < table.entries.size(); ++e) {
+    const BlaEntry<FloatExp>& in = table.entries[e];
+    BlaEntry<double>& entry = out.entries[e];
+    entry.a = to_double(in.a);
+    entry.b = to_double(Complex<FloatExp>{in.b.re * scale, in.b.im * scale});
+    entry.c = to_double(in.c);
+    const bool linear_finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) &&
+                               std::isfinite(entry.b.re) && std::isfinite(entry.b.im);
+    const bool finite = linear_finite && std::isfinite(entry.c.re) && std::isfinite(entry.c.im);
+    if (!finite) entry.c = {};
+    entry.radius = linear_finite ? in.radius.to_double() : 0.0;
+    entry.quadratic_radius = finite ? in.quadratic_radius.to_double() : 0.0;
+    entry.set_radius2();
+  }
+  return out;
+}
+
+// The same for the restart table (an entry out of double's range is none).
+RestartTable<double> scaled_for_doubles(const RestartTable<FloatExp>& table, const FloatExp& scale) {
+  RestartTable<double> out;
+  out.entries.resize(table.entries.size());
+  for (std::size_t i = 0; i < table.entries.size(); ++i) {
+    const auto& in = table.entries[i];
+    auto& entry = out.entries[i];
+    entry.step.a = to_double(in.step.a);
+    entry.step.b = to_double(Complex<FloatExp>{in.step.b.re * scale, in.step.b.im * scale});
+    const bool finite = std::isfinite(entry.step.a.re) && std::isfinite(entry.step.a.im) &&
+                        std::isfinite(entry.step.b.re) && std::isfinite(entry.step.b.im);
+    entry.skip = finite ? in.skip : 0;
+  }
+  return out;
+}
+
+// The vectorised kernel over tiles of 32 x 32 pixels (z^2 + c, doubles).
+// With a BLA table, pixels move between the scalar BLA loop and the kernel
+// (each pixel's path depends only on its own state, so the result does not
+// depend on which pixels share a batch); without, the kernel does all steps.
+// An extended view (extended_bla set, bla its scaled_for_doubles table)
+// adds a third place: the scalar FloatExp loop, where every pixel starts
+// and to which it returns whenever dz falls below double's range.
+Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
+                           const BlaTable<double>* bla, const BlaTable<FloatExp>* extended_bla, EscapeField& field,
+                           const RenderControl& control) {
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const bool extended = extended_bla != nullptr;
+  const std::vector<double> reference = kernel_reference(ref, bla);
+  double max_exit_radius2 = 0;
+  for (std::size_t m = 0; m <= ref.length; ++m) max_exit_radius2 = std::max(max_exit_radius2, reference[4 * m + 2]);
+  const BlaTable<double> no_bla;
+  const BlaTable<FloatExp> no_extended_bla;
+  Context<double> ctx{params, ref, bla != nullptr ? *bla : no_bla, mandelbrot, extended, false};
+  ctx.plain_run_limit = scalar_plain_run;
+  Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
+  const FloatExp radius = start_radius(params, geometry);
+  const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
+  RestartTable<double> restarts = extended ? scaled_for_doubles(extended_restarts, geometry.scale)
+                                           : build_restarts(params, ref, ctx.bla, radius);
+  if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
+  ctx.restarts = &restarts;
+  extended_ctx.restarts = &extended_restarts;
+  constexpr int tile = 32;
+  const int tiles_x = (params.width + tile - 1) / tile;
+  const int tiles_y = (params.height + tile - 1) / tile;
+  const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  std::vector<Counters> tile_counters(tile_count);
+  TileProgress progress(control, tile_count);
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  const FloatExp scale = geometry.scale;
+  const double s = scale.to_double();
+  const double half_w = params.width / 2.0, half_h = params.height / 2.0;
+  const SharedStart start = extended       ? shared_start(params, ref, *extended_bla, radius)
+                            : bla != nullptr ? shared_start(params, ref, *bla, radius)
+                                             : SharedStart{mandelbrot ? std::size_t{1} : 0};
+  const Complex<double> start_k = to_double(start.k);
+  parallel_for(tile_count, params.threads, [&](std::size_t t) {
+    if (progress.cancelled()) return;
+    const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    constexpr std::size_t capacity = tile * tile;
+    // The tile's pixels (dz, dc, m, n, result) and the batch for the kernel.
+    // BLA steps add b (bcr, bci): dc itself, or for an extended view the
+    // offset in pixels; dz_ext is dz while a pixel is in FloatExp.
+    double dzr[capacity], dzi[capacity], dcr[capacity], dci[capacity], bcr[capacity], bci[capacity],
+        zr[capacity], zi[capacity];
+    std::uint32_t m[capacity], n[capacity], counts[capacity];
+    std::size_t index[capacity];
+    double batch_dzr[capacity], batch_dzi[capacity], batch_dcr[capacity], batch_dci[capacity], batch_zr[capacity],
+        batch_zi[capacity];
+    std::uint32_t batch_m[capacity], batch_n[capacity], batch_counts[capacity];
+    std::size_t batch_pixel[capacity], scalar_pixels[capacity], extended_pixels[capacity];
+    std::vector<Complex<FloatExp>> dz_ext(extended ? capacity : 0), dc_ext(extended ? capacity : 0);
+    std::size_t count = 0;
+    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+      for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
+        const double px = x + 0.5 - half_w, py = half_h - y - 0.5;
+        if (extended) {
+          const Complex<FloatExp> offset{FloatExp(px) * scale, FloatExp(py) * scale};
+          dc_ext[count] = mandelbrot ? Complex<FloatExp>{offset.re * FloatExp(sign), offset.im * FloatExp(sign)}
+                                     : Complex<FloatExp>{};
+          dz_ext[count] = start.k * (mandelbrot ? dc_ext[count] : offset);
+          dcr[count] = dc_ext[count].re.to_double();
+          dci[count] = dc_ext[count].im.to_double();
+          bcr[count] = mandelbrot ? sign * px : 0.0;
+          bci[count] = mandelbrot ? sign * py : 0.0;
+        } else {
+          const double ox = px * s, oy = py * s;
+          dcr[count] = bcr[count] = mandelbrot ? sign * ox : 0.0;
+          dci[count] = bci[count] = mandelbrot ? sign * oy : 0.0;
+          const Complex<double> dz = start_k * Complex<double>{mandelbrot ? dcr[count] : ox, mandelbrot ? dci[count] : oy};
+          dzr[count] = dz.re;
+          dzi[count] = dz.im;
+        }
+        m[count] = n[count] = static_cast<std::uint32_t>(start.m);
+        index[count] = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
+                       static_cast<std::size_t>(x);
+        ++count;
+      }
+    }
+    Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
+    counters.skipped += count * (start.m - (mandelbrot ? 1 : 0));
+    counters.bla_steps += count * start.steps;
+    std::size_t scalar_count = 0, batch_count = 0, extended_count = 0;
+    auto queue_for_kernel = [&](std::size_t k) {
+      batch_dzr[batch_count] = dzr[k];
+      batch_dzi[batch_count] = dzi[k];
+      batch_dcr[batch_count] = dcr[k];
+      batch_dci[batch_count] = dci[k];
+      batch_m[batch_count] = m[k];
+      batch_n[batch_count] = n[k];
+      batch_pixel[batch_count] = k;
+      ++batch_count;
+    };
+    auto finish = [&](std::size_t k, const PixelState& st) {
+      counts[k] = st.count;
+      zr[k] = st.z.re;
+      zi[k] = st.z.im;
+    };
+    if (extended) {
+      for (std::size_t k = 0; k < count; ++k) extended_pixels[extended_count++] = k;
+    } else if (bla != nullptr) {
+      for (std::size_t k = 0; k < count; ++k) scalar_pixels[scalar_count++] = k;
+    } else {
+      for (std::size_t k = 0; k < count; ++k) queue_for_kernel(k);
+    }
+    while (extended_count + scalar_count + batch_count > 0) {
+      for (std::size_t q = 0; q < extended_count; ++q) {
+        const std::size_t k = extended_pixels[q];
+        PixelState st;
+        st.m = m[k];
+        st.n = n[k];
+        Complex<FloatExp> dz = dz_ext[k];
+        if (run_phase<FloatExp>(extended_ctx, st, dz, dc_ext[k], dc_ext[k], dc_ext[k], counters) ==
+            PhaseEnd::finished) {
+          finish(k, st);
+          continue;
+        }
+        dzr[k] = dz.re.to_double();
+        dzi[k] = dz.im.to_double();
+        m[k] = static_cast<std::uint32_t>(st.m);
+        n[k] = static_cast<std::uint32_t>(st.n);
+        scalar_pixels[scalar_count++] = k;
+      }
+      extended_count = 0;
+      for (std::size_t q = 0; q < scalar_count; ++q) {
+        const std::size_t k = scalar_pixels[q];
+        PixelState st;
+        st.m = m[k];
+        st.n = n[k];
+        Complex<double> dz{dzr[k], dzi[k]};
+        const Complex<double> dc{dcr[k], dci[k]};
+        const PhaseEnd end = run_phase<double>(ctx, st, dz, dc, to_extended(dc), Complex<double>{bcr[k], bci[k]},
+                                               counters);
+        if (end == PhaseEnd::finished) {
+          finish(k, st);
+          continue;
+        }
+        dzr[k] = dz.re;
+        dzi[k] = dz.im;
+        m[k] = static_cast<std::uint32_t>(st.m);
+        n[k] = static_cast<std::uint32_t>(st.n);
+        if (end == PhaseEnd::other_representation) {
+          dz_ext[k] = to_extended(dz);
+          extended_pixels[extended_count++] = k;
+        } else {
+          queue_for_kernel(k);
+        }
+      }
+      scalar_count = 0;
+      if (batch_count == 0) continue;
+      PerturbationBatch batch;
+      batch.reference = reference.data();
+      batch.ref_length = ref.length;
+      batch.leave_for_bla = bla != nullptr;
+      batch.leave_when_tiny = extended;
+      batch.max_exit_radius2 = max_exit_radius2;
+      batch.exit_index_mask = (std::uint32_t{2} << vector_exit_level) - 1;
+      batch.leave_at_restart = !restarts.entries.empty();
+      batch.dzr = batch_dzr;
+      batch.dzi = batch_dzi;
+      batch.dcr = batch_dcr;
+      batch.dci = batch_dci;
+      batch.m = batch_m;
+      batch.n = batch_n;
+      batch.count = batch_count;
+      batch.add_dc = mandelbrot;
+      batch.max_iterations = params.max_iterations;
+      const PerturbationWork work = perturb_quadratic_batch(batch, batch_counts, batch_zr, batch_zi);
+      counters.perturbation_steps += work.steps;
+      counters.rebases += work.rebases;
+      for (std::size_t j = 0; j < batch_count; ++j) {
+        const std::size_t k = batch_pixel[j];
+        if (batch_counts[j] == left_for_bla || batch_counts[j] == left_for_extended) {
+          dzr[k] = batch_dzr[j];
+          dzi[k] = batch_dzi[j];
+          m[k] = batch_m[j];
+          n[k] = batch_n[j];
+          if (batch_counts[j] == left_for_bla) {
+            scalar_pixels[scalar_count++] = k;
+          } else {
+            dz_ext[k] = to_extended(Complex<double>{dzr[k], dzi[k]});
+            extended_pixels[extended_count++] = k;
+          }
+          continue;
+        }
+        counts[k] = batch_counts[j];
+        zr[k] = batch_zr[j];
+        zi[k] = batch_zi[j];
+      }
+      batch_count = 0;
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = index[k];
+      field.counts[i] = counts[k];
+      counters.iterations += counts[k] == never_escaped ? params.max_iterations : counts[k];
+      if (params.smooth && counts[k] != never_escaped) {
+        const double cr = mandelbrot ? sign * geometry.centre_re + dcr[k] : sign * params.julia_re;
+        const double ci = mandelbrot ? sign * geometry.centre_im + dci[k] : sign * params.julia_im;
+        field.smooth[i] = static_cast<float>(smooth_count(counts[k], zr[k], zi[k], cr, ci, 2));
+      }
+    }
+    tile_counters[t] = counters;
+    progress.tile_done();
+  });
+  if (progress.cancelled()) return make_error("interrupted");
+  for (const Counters& c : tile_counters) {
+    field.stats.iterations += c.iterations;
+    field.stats.skipped += c.skipped;
+    field.stats.perturbation_steps += c.perturbation_steps;
+    field.stats.bla_steps += c.bla_steps;
+    field.stats.rebases += c.rebases;
+    field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.series_steps += c.series_steps;
+  }
+  field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_vector;
+  return {};
+}
+
+// The share of iterations BLA skips on a grid of up to 16 x 16 pixels.
+double sampled_bla_share(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
+                         const BlaTable<double>& bla) {
+  const Context<double> ctx{params, ref, bla, params.kind == SetKind::mandelbrot, false, false};
+  const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
+  const int nx = std::min(params.width, 16), ny = std::min(params.height, 16);
+  std::vector<Counters> counters(static_cast<std::size_t>(nx * ny));
+  parallel_for(counters.size(), params.threads, [&](std::size_t k) {
+    const int x = static_cast<int>(k % static_cast<std::size_t>(nx)) * params.width / nx;
+    const int y = static_cast<int>(k / static_cast<std::size_t>(nx)) * params.height / ny;
+    const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0) * geometry.scale,
+                                   FloatExp(params.height / 2.0 - y - 0.5) * geometry.scale};
+    PixelState st;
+    Complex<FloatExp> dc, dz0 = offset;
+    if (ctx.mandelbrot) {
+      dc = {offset.re * FloatExp(sign), offset.im * FloatExp(sign)};
+      dz0 = dc;
+      st.m = st.n = 1;
+    }
+    iterate_pixel(ctx, st, dc, dz0, counters[k]);
+    counters[k].iterations = st.count == never_escaped ? params.max_iterations : st.count;
+  });
+  std::uint64_t iterations = 0, skipped = 0;
+  for (const Counters& c : counters) {
+    iterations += c.iterations;
+    skipped += c.skipped;
+  }
+  return iterations == 0 ? 0.0 : static_cast<double>(skipped) / static_cast<double>(iterations);
+}
+
+// Whether the automatic choice can afford the wide pass: the share of
+// sensitive pixels on a grid of up to 16 x 16 pixels (scalar loops with
+// dz/dc), times the image's pixels and the maximum iterations, within
+// wide_iteration_budget.
+template <class Table>
+bool wide_pass_affordable(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
+                          const BlaTable<Table>& bla, bool extended) {
+  const bool mandelbrot = params.kind == SetKind::mandelbrot;
+  const Context<Table> ctx{params, ref, bla, mandelbrot, extended, true};
+  const int nx = std::min(params.width, 16), ny = std::min(params.height, 16);
+  std::vector<std::uint8_t> sensitive(static_cast<std::size_t>(nx * ny), 0);
+  parallel_for(sensitive.size(), params.threads, [&](std::size_t k) {
+    const int x = static_cast<int>(k % static_cast<std::size_t>(nx)) * params.width / nx;
+    const int y = static_cast<int>(k / static_cast<std::size_t>(nx)) * params.height / ny;
+    PixelState st;
+    Complex<FloatExp> dc, dz0;
+    const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc, dz0, st);
+    Counters counters;
+    iterate_pixel(ctx, st, dc, dz0, counters);
+    if (st.count == never_escaped) return;
+    const Complex<double> c_full = full_c(params, geometry, offset);
+    sensitive[k] = distance_estimate(params, st, c_full, geometry.scale) < FloatExp(sensitive_distance_pixels);
+  });
+  const double share = static_cast<double>(std::count(sensitive.begin(), sensitive.end(), 1)) /
+                       static_cast<double>(sensitive.size());
+  const double pixels = static_cast<double>(params.width) * static_cast<double>(params.height);
+  return share * pixels * params.max_iterations <= static_cast<double>(wide_iteration_budget);
+}
+
+}  // namespace
+
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended,
+                           EscapeField& field, const RenderControl& control) {
+  const bool automatic = params.wide_precision == WidePrecision::automatic;
+  const std::uint64_t render_iterations = std::uint64_t(params.width) * std::uint64_t(params.height) *
+                                          std::uint64_t{params.max_iterations};
+  bool wide = params.wide_precision == WidePrecision::sensitive_pixels ||
+              (automatic && params.max_iterations >= wide_precision_iterations &&
+               render_iterations <= wide_render_budget);
+  Reference ref;
+  GLINT_TRY(compute_reference(params, geometry, extended, wide, control, ref));
+  field.stats.reference_length = ref.length;
+  field.stats.reference_precision_bits = geometry.precision_bits;
+  field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_double;
+  const FloatExp dc_max = start_radius(params, geometry);
+  const bool vector_possible = params.vector_perturbation && params.power == 2 && !params.distance;
+  // The wide pass: the scalar loops, which carry dz/dc for the distance
+  // estimates, then the sensitive pixels again.
+  std::vector<std::vector<std::size_t>> sensitive;
+  if (extended) {
+    const BlaTable<FloatExp> bla = params.use_bla ? build_bla<FloatExp>(params, ref, dc_max) : BlaTable<FloatExp>{};
+    if (wide && automatic) wide = wide_pass_affordable(params, geometry, ref, bla, true);
+    if (wide) {
+      GLINT_TRY(render_tiles(params, geometry, ref, bla, true, field, control, &sensitive));
+      return rerender_wide(params, geometry, ref, sensitive, field, control);
+    }
+    if (!vector_possible || !params.use_bla) return render_tiles(params, geometry, ref, bla, true, field, control);
+    const BlaTable<double> scaled = scaled_for_doubles(bla, geometry.scale);
+    return render_tiles_vector(params, geometry, ref, &scaled, &bla, field, control);
+  }
+  const BlaTable<double> bla = params.use_bla ? build_bla<double>(params, ref, dc_max.to_double()) : BlaTable<double>{};
+  if (wide && automatic) wide = wide_pass_affordable(params, geometry, ref, bla, false);
+  if (wide) {
+    GLINT_TRY(render_tiles(params, geometry, ref, bla, false, field, control, &sensitive));
+    return rerender_wide(params, geometry, ref, sensitive, field, control);
+  }
+  if (!vector_possible) return render_tiles(params, geometry, ref, bla, false, field, control);
+  const bool bla_helps = params.use_bla && sampled_bla_share(params, geometry, ref, bla) >= 0.5;
+  return render_tiles_vector(params, geometry, ref, bla_helps ? &bla : nullptr, nullptr, field, control);
+}
+
+}  // namespace glint::escape::detail
