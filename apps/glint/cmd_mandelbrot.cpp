@@ -15,6 +15,7 @@
 
 #include <glint/color/palette.h>
 #include <glint/core/png.h>
+#include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 #include <glint/escape/mandelbrot.h>

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 

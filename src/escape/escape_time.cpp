@@ -10,7 +10,7 @@
 #include <mpfr.h>
 
 #include <glint/core/parallel.h>
-#include <glint/escape/location.h>
+#include <glint/escape/decimal.h>
 
 #include "escape_internal.h"
 

@@ -17,6 +17,7 @@
 #include <mpfr.h>
 
 #include <glint/core/parallel.h>
+#include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 

@@ -5,7 +5,8 @@
 //   Im: -0.0125933107...
 //   Zoom: 1.00e014
 //   Iterations: 4036
-// One "Key: value" per line, keys case-insensitive, other keys ignored.
+// One "Key: value" per line, keys case-insensitive, other keys ignored; Re, Im
+// and Zoom are decimals as decimal.h checks them.
 
 #include <cstdint>
 #include <string>
@@ -16,20 +17,10 @@
 
 namespace glint::escape {
 
-inline constexpr std::size_t max_decimal_length = 200000;  // characters in one coordinate
-
 struct Location {
   View view;
   std::uint32_t iterations = 256;
 };
-
-// Checks that text is a decimal number ([+-]digits[.digits][e[+-]digits]),
-// at most max_decimal_length characters, exponent within +-10^9.
-Status check_decimal(std::string_view text, std::string_view what);
-
-// The zoom's base-10 logarithm (any exponent), or an error if it is not a
-// decimal > 0.
-Result<double> log10_of_decimal(std::string_view text, std::string_view what);
 
 Result<Location> parse_location(std::string_view text, const std::string& where);
 Result<Location> read_location(const std::string& path);
