@@ -94,14 +94,14 @@ Result<Measurement> measure_heightmap(const DimensionOptions& options) {
         height = img.height;
         channels = img.channels;
         bits = sizeof(img.samples[0]) * 8;
-        const int colours = img.channels >= 3 ? 3 : 1;
+        const int color_channels = img.channels >= 3 ? 3 : 1;
         heights.reserve(std::size_t(width) * std::size_t(height));
         for (int y = 0; y < height; ++y)
           for (int x = 0; x < width; ++x) {
             const auto* p = img.pixel(x, y);
             float sum = 0;
-            for (int c = 0; c < colours; ++c) sum += float(p[c]);
-            heights.push_back(sum / float(colours));
+            for (int c = 0; c < color_channels; ++c) sum += float(p[c]);
+            heights.push_back(sum / float(color_channels));
           }
       },
       *image);

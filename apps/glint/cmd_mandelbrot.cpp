@@ -15,10 +15,10 @@
 
 #include <glint/color/palette.h>
 #include <glint/core/png.h>
+#include <glint/escape/coloring.h>
 #include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
-#include <glint/escape/mandelbrot.h>
 #include <glint/escape/npy.h>
 
 #include "command.h"
@@ -158,11 +158,11 @@ int run_escape(EscapeOptions& o) {
   if (!palette) return report(with_location(palette.error(), cmd + ": --palette"), exit_bad_input);
   const double log10_zoom = *log10_of_decimal(params.view.zoom, "zoom");
 
-  ColourParams colours;
-  colours.mode = o.equalize ? Colouring::equalised : o.smooth ? Colouring::smooth : Colouring::bands;
-  colours.distance_shading = o.distance;
+  ColorParams color_params;
+  color_params.mode = o.equalize ? Coloring::equalised : o.smooth ? Coloring::smooth : Coloring::bands;
+  color_params.distance_shading = o.distance;
   if (!(o.cycle >= 0 && o.cycle <= 1e9)) return bad("--cycle: expected 0 to 1e9 iterations");
-  colours.cycle = o.cycle;
+  color_params.cycle = o.cycle;
 
   interrupted.store(false);
   struct sigaction action {};
@@ -191,10 +191,10 @@ int run_escape(EscapeOptions& o) {
     const std::string out = o.frames > 1 ? frame_path(o.output, frame, o.frames) : o.output;
     Status written;
     if (o.depth == 16) {
-      auto image = colour_field16(*field, *palette, colours);
+      auto image = color_field16(*field, *palette, color_params);
       written = image ? write_png(out, *image) : Status(image.error());
     } else {
-      auto image = colour_field8(*field, *palette, colours);
+      auto image = color_field8(*field, *palette, color_params);
       written = image ? write_png(out, *image) : Status(image.error());
     }
     if (!written) return report(with_location(written.error(), cmd), exit_failure);

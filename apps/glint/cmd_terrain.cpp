@@ -61,10 +61,10 @@ Result<terrain::TerrainShape> image_shape(const std::string& path, double peak) 
         for (int y = 0; y < img.height; ++y)
           for (int x = 0; x < img.width; ++x) {
             const auto* p = img.pixel(x, y);
-            const int colours = img.channels >= 3 ? 3 : 1;
+            const int color_channels = img.channels >= 3 ? 3 : 1;
             double sum = 0;
-            for (int c = 0; c < colours; ++c) sum += p[c];
-            shape.controls.push_back(peak * sum / colours / full);
+            for (int c = 0; c < color_channels; ++c) sum += p[c];
+            shape.controls.push_back(peak * sum / color_channels / full);
           }
       },
       *image);
@@ -162,7 +162,7 @@ Image16 heightmap_image(const terrain::Heightfield& field, float low, float high
   return image;
 }
 
-Image8 colour_map(const terrain::Heightfield& field, const std::vector<glm::vec4>& colors) {
+Image8 color_map(const terrain::Heightfield& field, const std::vector<glm::vec4>& colors) {
   Image8 image(field.width, field.height, 3);
   for (std::size_t i = 0; i < colors.size(); ++i)
     for (int c = 0; c < 3; ++c) image.samples[i * 3 + std::size_t(c)] = to_unorm8(colors[i][c]);
@@ -243,7 +243,7 @@ int run_terrain(const TerrainArgs& args) {
     if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s) return report(s.error(), exit_failure);
   }
   if (!args.texture.empty())
-    if (Status s = write_png(args.texture, colour_map(*field, model.colors)); !s) return report(s.error(), exit_failure);
+    if (Status s = write_png(args.texture, color_map(*field, model.colors)); !s) return report(s.error(), exit_failure);
   if (!args.mesh.empty()) {
     Status written;
     if (mesh_ext == ".ply") {

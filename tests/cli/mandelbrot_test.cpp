@@ -125,7 +125,7 @@ TEST(MandelbrotCli, SameBytesForAnyThreadCount) {
   }
 }
 
-TEST(MandelbrotCli, JuliaSixteenBitAndColourings) {
+TEST(MandelbrotCli, JuliaSixteenBitAndColorings) {
   const std::string png = scratch_path("julia16.png");
   CliRun run = run_glint({"julia", "--c", "-1,0", "--zoom", "1.5", "--size", "30x20", "--depth", "16", "--equalize",
                           "--distance", "--palette", "ocean", "-o", png});

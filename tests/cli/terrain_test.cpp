@@ -24,7 +24,7 @@ Image16 read_heightmap(const std::string& path) {
   return std::get<Image16>(*image);
 }
 
-TEST(TerrainCli, WritesViewHeightmapMeshAndColourMap) {
+TEST(TerrainCli, WritesViewHeightmapMeshAndColorMap) {
   const std::string view = scratch_path("terrain_view.png"), heights = scratch_path("terrain_heights.png");
   const std::string mesh = scratch_path("terrain_mesh.obj"), colours = scratch_path("terrain_colours.png");
   const CliRun run = run_glint({"terrain", "--size", "129", "--seed", "7", "-o", view, "--image-size", "160x90",

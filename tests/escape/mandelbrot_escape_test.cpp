@@ -11,9 +11,9 @@
 
 #include <glint/color/palette.h>
 #include <glint/color/srgb.h>
+#include <glint/escape/coloring.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
-#include <glint/escape/mandelbrot.h>
 
 #include "support/image_compare.h"
 
@@ -379,15 +379,15 @@ TEST(MandelbrotEscape, BadInputIsRefused) {
   EXPECT_NE(field.error().what.find("at most"), std::string::npos);
 }
 
-TEST(MandelbrotColour, BandsSmoothAndEqualised) {
+TEST(MandelbrotColor, BandsSmoothAndEqualised) {
   EscapeParams p = view("-0.75", "0", "1", 64, 48, 200);
   p.smooth = true;
   auto field = render_escape_time(p);
   ASSERT_TRUE(field.ok());
   auto palette = color::named_palette("grey", 256);
   ASSERT_TRUE(palette.ok());
-  ColourParams bands;
-  auto image = colour_field8(*field, *palette, bands);
+  ColorParams bands;
+  auto image = color_field8(*field, *palette, bands);
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image->width, 64);
   EXPECT_EQ(image->channels, 3);
@@ -403,9 +403,9 @@ TEST(MandelbrotColour, BandsSmoothAndEqualised) {
   }
   // Equalised grey: the escaped pixels' brightness ranks are spread evenly,
   // so about half of them lie below the median grey.
-  ColourParams equalised;
-  equalised.mode = Colouring::equalised;
-  auto eq = colour_field16(*field, *palette, equalised);
+  ColorParams equalised;
+  equalised.mode = Coloring::equalised;
+  auto eq = color_field16(*field, *palette, equalised);
   ASSERT_TRUE(eq.ok());
   std::vector<std::uint16_t> escaped;
   for (std::size_t i = 0; i < field->counts.size(); ++i)
@@ -415,11 +415,11 @@ TEST(MandelbrotColour, BandsSmoothAndEqualised) {
   EXPECT_GT(escaped.back(), 60000);  // the top rank reaches white (16-bit)
   // The grey table is even in sRGB, so the median pixel's grey is near half.
   EXPECT_NEAR(escaped[escaped.size() / 2] / 65535.0, 0.5, 0.1);
-  ColourParams smooth;
-  smooth.mode = Colouring::smooth;
-  EXPECT_TRUE(colour_field8(*field, *palette, smooth).ok());
+  ColorParams smooth;
+  smooth.mode = Coloring::smooth;
+  EXPECT_TRUE(color_field8(*field, *palette, smooth).ok());
   smooth.distance_shading = true;
-  EXPECT_FALSE(colour_field8(*field, *palette, smooth).ok());  // no distance values rendered
+  EXPECT_FALSE(color_field8(*field, *palette, smooth).ok());  // no distance values rendered
 }
 
 TEST(MandelbrotFrames, ZoomsAndPaths) {

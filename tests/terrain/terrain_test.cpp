@@ -283,7 +283,7 @@ TEST(TerrainMesh, GridMeshHasAveragedUnitNormalsAndTheHeights) {
   }
 }
 
-TEST(TerrainLook, WaterCoversTheAskedFractionAndColoursFollowElevation) {
+TEST(TerrainLook, WaterCoversTheAskedFractionAndColorsFollowElevation) {
   TerrainOptions options;
   options.size = 257;
   const Heightfield field = make(options);

@@ -1,7 +1,7 @@
 #pragma once
 // Colouring escape-time fields into images, and zoom sequences.
 //
-// Colouring modes:
+// Coloring modes:
 //   bands     the course's: palette[count mod palette size] (with a cycle of
 //             C iterations: palette[floor((count mod C) / C * size)]);
 //   smooth    the continuous count mu = n + 1 - log_d(log2 |z_n|) (taken at
@@ -25,10 +25,10 @@
 
 namespace glint::escape {
 
-enum class Colouring { bands, smooth, equalised };
+enum class Coloring { bands, smooth, equalised };
 
-struct ColourParams {
-  Colouring mode = Colouring::bands;
+struct ColorParams {
+  Coloring mode = Coloring::bands;
   double cycle = 0;                // bands and smooth: iterations per trip through the palette (0: its size)
   bool distance_shading = false;   // needs the field's distance values
   glm::vec3 interior{0.0f};        // linear RGB
@@ -36,8 +36,8 @@ struct ColourParams {
 
 // 8- or 16-bit sRGB images (3 channels), row 0 at the top. smooth mode and
 // equalisation of mu need field.smooth; distance shading needs field.distance.
-Result<Image8> colour_field8(const EscapeField& field, const color::Palette& palette, const ColourParams& params);
-Result<Image16> colour_field16(const EscapeField& field, const color::Palette& palette, const ColourParams& params);
+Result<Image8> color_field8(const EscapeField& field, const color::Palette& palette, const ColorParams& params);
+Result<Image16> color_field16(const EscapeField& field, const color::Palette& palette, const ColorParams& params);
 
 // The zoom of frame `index` of `frames` (0-based), evenly spaced in log zoom
 // from `zoom` (frame 0) out to 1, the whole set (frame frames - 1); with

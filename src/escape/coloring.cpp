@@ -1,4 +1,4 @@
-#include <glint/escape/mandelbrot.h>
+#include <glint/escape/coloring.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +10,11 @@ namespace glint::escape {
 namespace {
 
 // Linear RGB colours of every pixel.
-Result<std::vector<glm::vec3>> colour_linear(const EscapeField& field, const color::Palette& palette,
-                                             const ColourParams& params) {
+Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const color::Palette& palette,
+                                             const ColorParams& params) {
   const std::size_t pixels = field.counts.size();
   const bool use_smooth = !field.smooth.empty();
-  if (params.mode == Colouring::smooth && !use_smooth)
+  if (params.mode == Coloring::smooth && !use_smooth)
     return make_error("smooth colouring needs a field rendered with smooth values");
   if (params.distance_shading && field.distance.size() != pixels)
     return make_error("distance shading needs a field rendered with distance estimates");
@@ -22,7 +22,7 @@ Result<std::vector<glm::vec3>> colour_linear(const EscapeField& field, const col
     return use_smooth ? static_cast<double>(field.smooth[i]) : static_cast<double>(field.counts[i]);
   };
   std::vector<double> sorted;
-  if (params.mode == Colouring::equalised) {
+  if (params.mode == Coloring::equalised) {
     for (std::size_t i = 0; i < pixels; ++i)
       if (field.counts[i] != never_escaped) sorted.push_back(value(i));
     std::sort(sorted.begin(), sorted.end());
@@ -35,35 +35,35 @@ Result<std::vector<glm::vec3>> colour_linear(const EscapeField& field, const col
       out[i] = params.interior;
       continue;
     }
-    glm::vec3 colour;
+    glm::vec3 rgb;
     switch (params.mode) {
-      case Colouring::bands: {
+      case Coloring::bands: {
         const double position = std::fmod(static_cast<double>(field.counts[i]), cycle) / cycle * size;
-        colour = palette[std::min(palette.size() - 1, static_cast<std::size_t>(position))];
+        rgb = palette[std::min(palette.size() - 1, static_cast<std::size_t>(position))];
         break;
       }
-      case Colouring::smooth: {
+      case Coloring::smooth: {
         const double mu = std::max(0.0, value(i));
-        colour = palette.sample(std::fmod(mu, cycle) / cycle);
+        rgb = palette.sample(std::fmod(mu, cycle) / cycle);
         break;
       }
-      case Colouring::equalised: {
+      case Coloring::equalised: {
         const auto rank = std::upper_bound(sorted.begin(), sorted.end(), value(i)) - sorted.begin();
-        colour = palette.sample(static_cast<double>(rank) / static_cast<double>(sorted.size()));
+        rgb = palette.sample(static_cast<double>(rank) / static_cast<double>(sorted.size()));
         break;
       }
     }
     if (params.distance_shading)
-      colour *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
-    out[i] = colour;
+      rgb *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
+    out[i] = rgb;
   }
   return out;
 }
 
 template <class Sample>
-Result<Image<Sample>> colour_field(const EscapeField& field, const color::Palette& palette,
-                                   const ColourParams& params) {
-  auto linear = colour_linear(field, palette, params);
+Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette& palette,
+                                   const ColorParams& params) {
+  auto linear = color_linear(field, palette, params);
   if (!linear) return linear.error();
   Image<Sample> image(field.width, field.height, 3);
   for (std::size_t i = 0; i < linear->size(); ++i) {
@@ -84,12 +84,12 @@ Result<Image<Sample>> colour_field(const EscapeField& field, const color::Palett
 
 }  // namespace
 
-Result<Image8> colour_field8(const EscapeField& field, const color::Palette& palette, const ColourParams& params) {
-  return colour_field<std::uint8_t>(field, palette, params);
+Result<Image8> color_field8(const EscapeField& field, const color::Palette& palette, const ColorParams& params) {
+  return color_field<std::uint8_t>(field, palette, params);
 }
 
-Result<Image16> colour_field16(const EscapeField& field, const color::Palette& palette, const ColourParams& params) {
-  return colour_field<std::uint16_t>(field, palette, params);
+Result<Image16> color_field16(const EscapeField& field, const color::Palette& palette, const ColorParams& params) {
+  return color_field<std::uint16_t>(field, palette, params);
 }
 
 std::string frame_zoom(double log10_zoom, int index, int frames, bool zoom_in) {
