@@ -11,6 +11,7 @@
 #include <glint/core/png.h>
 #include <glint/curves/curve_io.h>
 #include <glint/curves/dimension.h>
+#include <glint/curves/surface_dimension.h>
 
 #include "command.h"
 

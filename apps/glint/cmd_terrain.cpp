@@ -12,6 +12,7 @@
 #include <glint/scene/loader.h>
 #include <glint/scene/render.h>
 #include <glint/terrain/terrain.h>
+#include <glint/terrain/terrain_mesh.h>
 
 #include "command.h"
 #include "file_names.h"

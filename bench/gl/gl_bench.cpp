@@ -38,6 +38,7 @@
 #include <glint/geometry/teapot.h>
 #include <glint/io/model.h>
 #include <glint/terrain/terrain.h>
+#include <glint/terrain/terrain_mesh.h>
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Fractal dimensions of heightfields: pooled increments and the power spectrum.
-#include <glint/curves/dimension.h>
+#include <glint/curves/surface_dimension.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 // The `terrain` object type: a fractal heightfield (include/glint/terrain/terrain.h)
 // as a coloured landscape mesh with water, lit by the scene's lights.
 #include <glint/terrain/terrain.h>
+#include <glint/terrain/terrain_mesh.h>
 
 #include "builtin_types.h"
 

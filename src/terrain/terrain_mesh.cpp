@@ -1,5 +1,5 @@
 // Heightfields as meshes and colour maps.
-#include <glint/terrain/terrain.h>
+#include <glint/terrain/terrain_mesh.h>
 
 #include <algorithm>
 #include <cmath>

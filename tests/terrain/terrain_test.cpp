@@ -11,7 +11,9 @@
 #include <glm/geometric.hpp>
 
 #include <glint/curves/dimension.h>
+#include <glint/curves/surface_dimension.h>
 #include <glint/terrain/terrain.h>
+#include <glint/terrain/terrain_mesh.h>
 
 namespace glint::terrain {
 namespace {

@@ -1,7 +1,8 @@
 #pragma once
 // Fractal dimensions: the similarity dimension of a construction, and
 // estimates measured on data (box counting for any curve or point set; the
-// madogram / variogram for profiles, reusable for surfaces).
+// madogram / variogram for profiles; surface_dimension.h applies it to
+// heightfields).
 
 #include <cstddef>
 #include <cstdint>
@@ -113,31 +114,5 @@ Result<DimensionFit> profile_dimension(std::span<const glm::dvec2> profile,
 
 // True when x increases strictly and evenly (to 1e-6 of the spacing).
 bool is_evenly_spaced_profile(std::span<const glm::dvec2> points);
-
-// Surfaces z(x, y) sampled on a grid (row-major, `width` samples a row).
-struct SurfaceDimensionOptions {
-  double order = 1;         // 1 madogram, 2 variogram
-  std::size_t max_lag = 0;  // 0: (shorter side - 1) / 64, at least 4 and at most 32
-};
-
-// The increments along every row and every column pooled (the lags in
-// samples, the spacing 1 / (width - 1)); D = 3 - slope / order.
-Result<DimensionFit> surface_dimension(std::span<const float> heights, int width, int height,
-                                       const SurfaceDimensionOptions& options = {});
-
-struct SpectrumDimensionOptions {
-  // The band fitted, in cycles across the analysed square; 0: from 4 to a
-  // quarter of the square's side (the lowest frequencies are few and noisy,
-  // the highest carry the sampling's and the generator's artefacts).
-  double min_frequency = 0;
-  double max_frequency = 0;
-};
-
-// The radially averaged power spectrum of the largest power-of-two square
-// at the centre, with a Hann window: fBm has P(k) ~ k^-(2H + 2), so
-// D = (8 - beta) / 2 for the fitted slope -beta. The cross-check for the
-// increment estimate.
-Result<DimensionFit> surface_spectrum_dimension(std::span<const float> heights, int width, int height,
-                                                const SpectrumDimensionOptions& options = {});
 
 }  // namespace glint::curves
