@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <filesystem>
 
 namespace glint {
 namespace {
@@ -53,7 +54,80 @@ void fill(Image8& image, int x0, int y0, int size, const std::uint8_t* rgb) {
       for (int c = 0; c < 3; ++c) image.pixel(x, y)[c] = rgb[c];
 }
 
+// The length of the UTF-8 sequence starting at text[i] when it is well
+// formed (shortest form, no surrogate, at most U+10FFFF) and not a C1
+// control, else 0.
+std::size_t utf8_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : 2;
+  if (lead < 0xC2 || lead > 0xF4 || i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  const unsigned char second = byte(i + 1);
+  if (lead == 0xC2 && second < 0xA0) return 0;                  // U+0080..U+009F, the C1 controls
+  if (lead == 0xE0 && second < 0xA0) return 0;                  // overlong
+  if (lead == 0xED && second >= 0xA0) return 0;                 // surrogates
+  if (lead == 0xF0 && second < 0x90) return 0;                  // overlong
+  if (lead == 0xF4 && second >= 0x90) return 0;                 // past U+10FFFF
+  return length;
+}
+
 }  // namespace
+
+std::string quoted_excerpt(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < text.size(); ++chars) {
+    if (chars == max_chars) return out + "...";
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte >= 0x20 && byte < 0x7F) {
+      out += text[i++];
+    } else if (const std::size_t length = byte >= 0x80 ? utf8_length(text, i) : 0) {
+      out.append(text.substr(i, length));
+      i += length;
+    } else {
+      static constexpr char hex[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xF];
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string_view without_utf8_bom(std::string_view text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
+}
+
+std::string file_extension(std::string_view path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return extension;
+}
+
+Result<ImageSize> parse_image_size(std::string_view text, int max_side) {
+  const std::size_t x = text.find_first_of("xX");
+  const auto digits_only = [](std::string_view part) {
+    return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (x == std::string_view::npos || !digits_only(text.substr(0, x)) || !digits_only(text.substr(x + 1)))
+    return make_error("expected WIDTHxHEIGHT such as 640x480, got \"" + quoted_excerpt(text, 40) + "\"");
+  // Sides are read saturating at max_side + 1, so any number of digits is safe.
+  const auto side = [&](std::string_view part) {
+    long long value = 0;
+    for (const char c : part) value = std::min<long long>(value * 10 + (c - '0'), max_side + 1LL);
+    return static_cast<int>(value);
+  };
+  const ImageSize size{side(text.substr(0, x)), side(text.substr(x + 1))};
+  const std::string shown = quoted_excerpt(text, 40);
+  if (size.width < 1 || size.height < 1) return make_error(shown + " has a side of 0 pixels; each side must be 1 or more");
+  if (size.width > max_side || size.height > max_side)
+    return make_error(shown + " is over the limit of " + std::to_string(max_side) + " pixels per side");
+  return size;
+}
 
 int text_width(std::string_view text, const TextStyle& style) {
   return text.empty() ? 0 : (int(text.size()) * advance - 1) * style.scale;
