@@ -6,6 +6,8 @@
 #include <random>
 #include <unistd.h>
 
+#include <glint/core/input_file.h>
+
 namespace glint {
 namespace {
 
@@ -44,10 +46,9 @@ Status write_text_file(const std::string& path, const std::string& text) {
 }
 
 Result<std::string> read_file(const std::string& path, std::size_t max_bytes) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return make_error("is a directory, not a file", path);
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return make_error("cannot open: " + system_error_text(), path);
+  auto opened = open_regular_file(path);
+  if (!opened) return opened.error();
+  std::FILE* file = opened->release();
   std::string text;
   char buffer[1 << 16];
   std::size_t got = 0;

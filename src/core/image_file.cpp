@@ -3,15 +3,12 @@
 #include <cstdio>
 #include <memory>
 
+#include <glint/core/input_file.h>
 #include <glint/core/jpeg.h>
 #include <glint/core/png.h>
 
 namespace glint {
 namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
 
 Image8 rgb_to_rgba(const Image8& image) {
   Image8 out(image.width, image.height, 4);
@@ -33,9 +30,9 @@ Image8 rgb_to_rgba(const Image8& image) {
 Result<Image8> read_image_rgba8(const std::string& path) {
   unsigned char signature[8] = {};
   {
-    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-    if (!file) return make_error("cannot open", path);
-    if (std::fread(signature, 1, sizeof signature, file.get()) < 3)
+    auto file = open_regular_file(path);
+    if (!file) return file.error();
+    if (std::fread(signature, 1, sizeof signature, file->get()) < 3)
       return make_error("not a PNG or JPEG image (too short)", path);
   }
   if (signature[0] == 0x89 && signature[1] == 'P' && signature[2] == 'N' && signature[3] == 'G')

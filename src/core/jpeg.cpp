@@ -7,6 +7,7 @@
 #include <jpeglib.h>
 
 #include <glint/core/file.h>
+#include <glint/core/input_file.h>
 
 namespace glint {
 namespace {
@@ -27,15 +28,12 @@ void jump_on_error(j_common_ptr info) {
 
 void ignore_message(j_common_ptr, int) {}
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 }  // namespace
 
 Result<Image8> read_jpeg(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) return make_error("cannot open", path);
+  auto opened = open_regular_file(path);
+  if (!opened) return opened.error();
+  InputFile file = std::move(*opened);
   jpeg_decompress_struct info{};
   ErrorManager errors{};
   info.err = jpeg_std_error(&errors.base);
@@ -50,10 +48,11 @@ Result<Image8> read_jpeg(const std::string& path) {
   jpeg_create_decompress(&info);
   jpeg_stdio_src(&info, file.get());
   jpeg_read_header(&info, TRUE);
-  if (long(info.image_width) * long(info.image_height) > max_jpeg_pixels) {
+  if (std::size_t{info.image_width} * info.image_height > max_image_pixels) {
+    const std::string size = std::to_string(info.image_width) + " x " + std::to_string(info.image_height);
     jpeg_destroy_decompress(&info);
-    return make_error("image is too large (" + std::to_string(info.image_width) + " x " +
-                          std::to_string(info.image_height) + ", the limit is 2^28 pixels)",
+    return make_error("image is too large (" + size + "; the limit is " + std::to_string(max_image_pixels) +
+                          " pixels)",
                       path);
   }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;

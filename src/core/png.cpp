@@ -7,6 +7,7 @@
 #include <png.h>
 
 #include <glint/core/file.h>
+#include <glint/core/input_file.h>
 
 namespace glint {
 namespace {
@@ -22,12 +23,15 @@ int png_color_type(int channels) {
 
 void ignore_warning(png_structp, png_const_charp) {}
 
+// libpng's own handler prints the error before it jumps; the library never prints.
+[[noreturn]] void jump_on_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+
 template <class Sample>
 Status write_png_image(const std::string& path, const Image<Sample>& image) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
     return make_error("cannot write an empty image", path);
   return write_file_atomically(path, [&](std::FILE* file) -> Status {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, ignore_warning);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, ignore_warning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (info == nullptr) {
       png_destroy_write_struct(&png, nullptr);
@@ -55,23 +59,52 @@ Status write_png_image(const std::string& path, const Image<Sample>& image) {
   });
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 }  // namespace
 
 Status write_png(const std::string& path, const Image8& image) { return write_png_image(path, image); }
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
 
-Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) return make_error("cannot open", path);
+Result<PngHeader> read_png_header(const std::string& path) {
+  auto opened = open_regular_file(path);
+  if (!opened) return opened.error();
+  InputFile file = std::move(*opened);
+  unsigned char signature[8] = {};
+  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    return make_error("not a PNG file", path);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, ignore_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return make_error("out of memory while reading PNG", path);
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return make_error("corrupt or truncated PNG", path);
+  }
+  png_init_io(png, file.get());
+  png_set_sig_bytes(png, 8);
+  png_set_user_limits(png, 1u << 16, 1u << 16);
+  png_read_info(png, info);
+  png_set_expand(png);  // as read_png does, so that channels and depth are what it returns
+  png_read_update_info(png, info);
+  PngHeader header;
+  header.width = static_cast<int>(png_get_image_width(png, info));
+  header.height = static_cast<int>(png_get_image_height(png, info));
+  header.channels = png_get_channels(png, info);
+  header.bit_depth = png_get_bit_depth(png, info);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return header;
+}
+
+Result<std::variant<Image8, Image16>> read_png(const std::string& path, std::size_t max_pixels) {
+  auto opened = open_regular_file(path);
+  if (!opened) return opened.error();
+  InputFile file = std::move(*opened);
   unsigned char signature[8] = {};
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
     return make_error("not a PNG file", path);
 
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, ignore_warning);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, ignore_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);
@@ -87,6 +120,14 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
   png_set_sig_bytes(png, 8);
   png_set_user_limits(png, 1u << 16, 1u << 16);
   png_read_info(png, info);
+  const std::size_t pixels = std::size_t{png_get_image_width(png, info)} * png_get_image_height(png, info);
+  if (pixels > max_pixels) {
+    const std::string size = std::to_string(png_get_image_width(png, info)) + " x " +
+                             std::to_string(png_get_image_height(png, info));
+    png_destroy_read_struct(&png, &info, nullptr);
+    return make_error("image is too large (" + size + "; the limit is " + std::to_string(max_pixels) + " pixels)",
+                      path);
+  }
   png_set_expand(png);  // palette -> RGB, low-bit grey -> 8 bits, tRNS -> alpha
   png_set_swap(png);    // 16-bit samples to native (little-endian) order
   png_read_update_info(png, info);
@@ -95,10 +136,6 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
   const auto height = static_cast<int>(png_get_image_height(png, info));
   const int channels = png_get_channels(png, info);
   const int depth = png_get_bit_depth(png, info);
-  if (static_cast<double>(width) * height * channels > double(1u << 30)) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    return make_error("image is too large", path);
-  }
   auto read_rows = [&](auto& image) {
     for (int y = 0; y < height; ++y) png_read_row(png, reinterpret_cast<png_bytep>(image.row(y).data()), nullptr);
   };
@@ -114,8 +151,8 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
   return result;
 }
 
-Result<Image8> read_png_rgba8(const std::string& path) {
-  auto decoded = read_png(path);
+Result<Image8> read_png_rgba8(const std::string& path, std::size_t max_pixels) {
+  auto decoded = read_png(path, max_pixels);
   if (!decoded) return decoded.error();
   Image8 out;
   std::visit(

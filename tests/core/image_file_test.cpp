@@ -102,6 +102,73 @@ TEST(Jpeg, TruncatedOrCorruptFilesAreErrorsNotCrashes) {
   EXPECT_NE(result.error().message().find("JPEG"), std::string::npos) << result.error().message();
 }
 
+// A PNG chunk: length, type, data, and the CRC-32 of type and data.
+std::string png_chunk(const std::string& type, const std::string& data) {
+  auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16 & 0xFF), char(v >> 8 & 0xFF), char(v & 0xFF)};
+  };
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (const char c : type + data) {
+    crc ^= static_cast<unsigned char>(c);
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return be32(std::uint32_t(data.size())) + type + data + be32(crc ^ 0xFFFFFFFFu);
+}
+
+// A small file whose header claims width x height grey pixels: what a
+// decompression bomb shows a reader before its first row.
+std::string claimed_png(int width, int height) {
+  auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16 & 0xFF), char(v >> 8 & 0xFF), char(v & 0xFF)};
+  };
+  const std::string header = be32(std::uint32_t(width)) + be32(std::uint32_t(height)) + std::string("\x08\0\0\0\0", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", header) + png_chunk("IDAT", std::string(64, '\0')) +
+         png_chunk("IEND", "");
+}
+
+TEST(Png, ASizeOverTheLimitIsRefusedFromTheHeader) {
+  const std::string bomb = scratch("bomb.png");
+  ASSERT_TRUE(write_text_file(bomb, claimed_png(20000, 20000)));
+  auto header = read_png_header(bomb);
+  ASSERT_TRUE(header) << header.error().message();
+  EXPECT_EQ(header->width, 20000);
+  EXPECT_EQ(header->height, 20000);
+  EXPECT_EQ(header->channels, 1);
+  const std::string refusal = bomb + ": image is too large (20000 x 20000; the limit is 67108864 pixels)";
+  auto png = read_png(bomb);
+  ASSERT_FALSE(png);
+  EXPECT_EQ(png.error().message(), refusal);
+  auto texture = read_image_rgba8(bomb);
+  ASSERT_FALSE(texture);
+  EXPECT_EQ(texture.error().message(), refusal);
+  // At the limit the header passes, and the missing rows are what fails.
+  ASSERT_TRUE(write_text_file(bomb, claimed_png(8192, 8192)));
+  png = read_png(bomb);
+  ASSERT_FALSE(png);
+  EXPECT_EQ(png.error().what, "corrupt or truncated PNG");
+}
+
+TEST(Png, ACallerMayAskForASmallerLimit) {
+  const std::string path = scratch("300.png");
+  ASSERT_TRUE(write_png(path, Image8(300, 300, 1)));
+  EXPECT_TRUE(read_png(path));
+  auto small = read_png(path, 256 * 256);
+  ASSERT_FALSE(small);
+  EXPECT_EQ(small.error().what, "image is too large (300 x 300; the limit is 65536 pixels)");
+}
+
+TEST(ImageFile, OnlyRegularFilesAreRead) {
+  auto device = read_image_rgba8("/dev/zero");
+  ASSERT_FALSE(device);
+  EXPECT_EQ(device.error().what, "cannot open: not a regular file (a device, pipe or socket)");
+  auto png = read_png("/dev/zero");
+  ASSERT_FALSE(png);
+  EXPECT_EQ(png.error().what, "cannot open: not a regular file (a device, pipe or socket)");
+  auto jpeg = read_jpeg("/dev/zero");
+  ASSERT_FALSE(jpeg);
+  EXPECT_EQ(jpeg.error().what, "cannot open: not a regular file (a device, pipe or socket)");
+}
+
 TEST(Jpeg, WriterRefusesWhatJpegCannotHold) {
   EXPECT_FALSE(write_jpeg(scratch("rgba.jpg"), Image8(4, 4, 4)));
   EXPECT_FALSE(write_jpeg(scratch("empty.jpg"), Image8()));

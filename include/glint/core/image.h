@@ -8,6 +8,11 @@
 
 namespace glint {
 
+// The most pixels glint decodes from an image file (PNG or JPEG): 2^26, such
+// as 8192 x 8192, 256 MiB as 8-bit RGBA. Readers check it against the file's
+// header before decoding, so a small file claiming a huge size costs nothing.
+inline constexpr std::size_t max_image_pixels = std::size_t{1} << 26;
+
 template <class Sample>
 struct Image {
   int width = 0;

@@ -9,12 +9,9 @@
 
 namespace glint {
 
-// Largest JPEG glint reads: the format's own limit per side, and at most
-// this many pixels in all.
-inline constexpr long max_jpeg_pixels = 1L << 28;
-
 // Reads a baseline or progressive JPEG as 8-bit grey (1 channel) or RGB (3);
-// CMYK and other colour spaces are converted to RGB by libjpeg.
+// CMYK and other colour spaces are converted to RGB by libjpeg. An image of
+// more than max_image_pixels (image.h) is refused from its header.
 Result<Image8> read_jpeg(const std::string& path);
 
 // Writes a grey (1 channel) or RGB (3 channels) image; quality 1 to 100.

@@ -12,10 +12,20 @@ namespace glint {
 Status write_png(const std::string& path, const Image8& image);
 Status write_png(const std::string& path, const Image16& image);
 
+// What a PNG's header says, read without decoding any pixel.
+struct PngHeader {
+  int width = 0, height = 0;
+  int channels = 0;   // 1 grey, 2 grey+alpha, 3 RGB (palette images too), 4 RGBA
+  int bit_depth = 0;  // of each sample as read_png returns it: 8 or 16
+};
+Result<PngHeader> read_png_header(const std::string& path);
+
 // Reads any PNG; 1-, 2- and 4-bit and palette images are expanded to 8 bits.
-Result<std::variant<Image8, Image16>> read_png(const std::string& path);
+// An image of more than `max_pixels` pixels is refused from its header,
+// before anything is decoded; so is any file but a regular one.
+Result<std::variant<Image8, Image16>> read_png(const std::string& path, std::size_t max_pixels = max_image_pixels);
 
 // Reads a PNG as 8-bit RGBA (16-bit samples are scaled down).
-Result<Image8> read_png_rgba8(const std::string& path);
+Result<Image8> read_png_rgba8(const std::string& path, std::size_t max_pixels = max_image_pixels);
 
 }  // namespace glint

@@ -1,0 +1,64 @@
+#include <glint/core/input_file.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace glint {
+namespace {
+
+std::string open_failure(int error) {
+  switch (error) {
+    case ENOENT:
+    case ENOTDIR: return "cannot open: no such file";
+    case EACCES:
+    case EPERM: return "cannot open: permission denied";
+    default: return std::string("cannot open: ") + std::strerror(error);
+  }
+}
+
+}  // namespace
+
+Result<InputFile> open_regular_file(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) return make_error(open_failure(errno), path);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    const bool directory = S_ISDIR(info.st_mode);
+    ::close(fd);
+    return make_error(directory ? "is a directory, not a file" : "cannot open: not a regular file (a device, pipe or socket)",
+                      path);
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  std::FILE* file = flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0 ? nullptr : ::fdopen(fd, "rb");
+  if (file == nullptr) {
+    const int error = errno;
+    ::close(fd);
+    return make_error(open_failure(error), path);
+  }
+  return InputFile(file);
+}
+
+Status check_regular_file(const std::string& path) {
+  auto file = open_regular_file(path);
+  if (!file) return file.error();
+  return {};
+}
+
+bool is_inside_folder(const std::string& path, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) return false;
+  const fs::path root = fs::weakly_canonical(fs::absolute(folder.empty() ? "." : folder, ec), ec);
+  if (ec) return false;
+  const fs::path relative = target.lexically_relative(root);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+}  // namespace glint
