@@ -2,9 +2,9 @@
 // polygons are triangulated by glint's own triangulator (so `glint info`
 // can count faces by degree), and node transforms are applied.
 
-#include <cctype>
 #include <filesystem>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
@@ -14,11 +14,34 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include <glint/core/input_file.h>
+#include <glint/core/text.h>
 #include <glint/io/model.h>
 #include <glint/io/triangulate.h>
 
 namespace glint::io {
 namespace {
+
+// Assimp opens the files a model names (glTF buffers, textures it embeds)
+// through this: only regular files, and with a folder given only those in it.
+class CheckedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit CheckedIOSystem(std::string confine_to) : confine_to_(std::move(confine_to)) {}
+  bool Exists(const char* file) const override { return allowed(file) && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return allowed(file) ? DefaultIOSystem::Open(file, mode) : nullptr;
+  }
+
+ private:
+  [[nodiscard]] bool allowed(const char* file) const {
+    return (confine_to_.empty() || is_inside_folder(file, confine_to_)) && check_regular_file(file).ok();
+  }
+  std::string confine_to_;
+};
+
+// Names from the file quoted in a message: escaped, and cut past 1000
+// characters (a texture's path is no use without its end).
+std::string quote(std::string_view text) { return "'" + quoted_excerpt(text, 1000) + "'"; }
 
 glm::mat4 to_glm(const aiMatrix4x4& m) {
   // Assimp's matrices are row-major; GLM's are column-major.
@@ -158,15 +181,19 @@ class SceneConverter {
 
 }  // namespace
 
-Result<LoadedModel> import_with_assimp(const std::string& path) {
+Result<LoadedModel> import_with_assimp(const std::string& path, const std::string& confine_to) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return make_error("no such file", path);
+  if (!std::filesystem::exists(path, ec)) return make_error("no such file", path);
+  GLINT_TRY(check_regular_file(path));
   Assimp::Importer importer;
+  importer.SetIOHandler(new CheckedIOSystem(confine_to));  // the importer owns it
   // Polygons stay polygons (glint triangulates them); identical vertices are
   // joined so that vertex counts mean what they say.
   const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure |
                                                      aiProcess_GenSmoothNormals);
-  if (scene == nullptr) return make_error(std::string("Assimp could not read it: ") + importer.GetErrorString(), path);
+  if (scene == nullptr) {
+    return make_error("Assimp could not read it: " + quoted_excerpt(importer.GetErrorString(), 200), path);
+  }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr) {
     return make_error("Assimp read no complete scene from it (a file with animation or cameras only?)", path);
   }
@@ -182,7 +209,7 @@ Result<LoadedModel> import_with_assimp(const std::string& path) {
 
   ModelStats& stats = out.stats;
   const aiImporterDesc* description = nullptr;
-  const std::string extension = std::filesystem::path(path).extension().string();
+  const std::string extension = file_extension(path);
   if (!extension.empty()) description = importer.GetImporterInfo(importer.GetImporterIndex(extension.c_str()));
   stats.format = description != nullptr ? description->mName : "Assimp";
   for (const geometry::MeshPart& part : out.mesh.objects) stats.objects.push_back(part.name);
@@ -198,9 +225,14 @@ Result<LoadedModel> import_with_assimp(const std::string& path) {
   }
   for (const geometry::MeshMaterial& m : out.mesh.materials) {
     for (const auto& [key, map] : m.maps) {
-      if (!map.file.empty() && map.file[0] != '*' && !std::filesystem::is_regular_file(map.file, ec)) {
-        stats.warnings.push_back(path + ": texture '" + map.file + "' (" + key + " of material '" + m.name +
-                                 "') not found");
+      if (map.file.empty() || map.file[0] == '*') continue;  // "*0": embedded in the model file
+      const std::string texture = "texture " + quote(map.file) + " (" + key + " of material " + quote(m.name) + ")";
+      if (!confine_to.empty() && !is_inside_folder(map.file, confine_to))
+        return make_error(texture + " is outside the model's folder; refused (reading is confined to it)", path);
+      if (!std::filesystem::exists(map.file, ec)) {
+        stats.warnings.push_back(path + ": " + texture + " not found");
+      } else if (Status readable = check_regular_file(map.file); !readable) {
+        stats.warnings.push_back(path + ": " + texture + ": " + readable.error().what);
       }
     }
   }
@@ -208,10 +240,12 @@ Result<LoadedModel> import_with_assimp(const std::string& path) {
 }
 
 Result<LoadedModel> load_model(const std::string& path, const LoadOptions& options) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".obj") return import_with_assimp(path);
-  Result<ObjModel> model = read_obj(path, options.obj);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  const std::string confine_to = options.confine ? (folder.empty() ? "." : folder) : "";
+  if (file_extension(path) != ".obj") return import_with_assimp(path, confine_to);
+  ObjOptions obj = options.obj;
+  obj.confine_to = confine_to;
+  Result<ObjModel> model = read_obj(path, obj);
   if (!model) return model.error();
   LoadedModel out;
   out.stats = obj_stats(*model);

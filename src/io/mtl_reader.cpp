@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include <glint/core/file.h>
+#include <glint/core/input_file.h>
 
 #include "obj_text.h"
 
@@ -94,9 +95,9 @@ bool MtlParser::read_number(const char*& p, const char* end, float& value, const
   if (status == NumberStatus::ok) return true;
   const std::string text(token_at(token, end));
   std::string message = status == NumberStatus::missing      ? std::string("expected ") + what
-                        : status == NumberStatus::not_finite ? "'" + text + "' is not a finite number"
-                        : status == NumberStatus::too_large  ? "'" + text + "' is too large for a float"
-                                                             : "malformed number '" + text + "'";
+                        : status == NumberStatus::not_finite ? quote(text) + " is not a finite number"
+                        : status == NumberStatus::too_large  ? quote(text) + " is too large for a float"
+                                                             : "malformed number " + quote(text);
   problem(token, message);
   return false;
 }
@@ -228,9 +229,15 @@ Result<std::vector<geometry::MeshMaterial>> MtlParser::run() {
                            [&](std::string_view k) { return equal_ignoring_case(k, keyword); }) ||
                (keyword.size() > 4 && equal_ignoring_case(keyword.substr(0, 4), "map_"))) {
       ok = read_texture(p, end, statement, keyword);
+    } else if (materials_.empty()) {
+      // Before any newmtl, an unknown word means this is some other file
+      // (mtllib naming ../../etc/passwd): no line of it is repeated.
+      error_ = LocatedMessage{static_cast<std::size_t>(statement - text_.data()),
+                              "not a material library: this line is no MTL statement"};
+      failed_ = true;
     } else if (std::find(std::begin(quiet_keywords), std::end(quiet_keywords), keyword) == std::end(quiet_keywords)) {
       messages_.push_back({static_cast<std::size_t>(statement - text_.data()),
-                           "unknown statement '" + std::string(keyword) + "' ignored"});
+                           "unknown statement " + quote(keyword) + " ignored"});
     }
     if (!ok || failed_) break;
     skip_statement(p, end);
@@ -266,10 +273,14 @@ Result<std::vector<geometry::MeshMaterial>> read_mtl(const std::string& path, st
   if (!materials) return materials;
   for (const geometry::MeshMaterial& material : *materials) {
     for (const auto& [key, map] : material.maps) {
+      const std::string texture = "texture " + quote_path(map.file) + " (" + key + " of material " + quote(material.name) + ")";
+      if (!options.confine_to.empty() && !is_inside_folder(map.file, options.confine_to))
+        return make_error(texture + " is outside the model's folder; refused (reading is confined to it)", path);
       std::error_code ec;
-      if (!std::filesystem::is_regular_file(map.file, ec)) {
-        warnings.push_back(path + ": texture '" + map.file + "' (" + key + " of material '" + material.name +
-                           "') not found");
+      if (!std::filesystem::exists(map.file, ec)) {
+        warnings.push_back(path + ": " + texture + " not found");
+      } else if (Status readable = check_regular_file(map.file); !readable) {
+        warnings.push_back(path + ": " + texture + ": " + readable.error().what);
       }
     }
   }

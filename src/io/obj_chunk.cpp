@@ -23,9 +23,9 @@ bool is_ignored_keyword(std::string_view keyword) {
 std::string number_problem(NumberStatus status, std::string_view token, const char* what) {
   switch (status) {
     case NumberStatus::missing: return std::string("expected ") + what;
-    case NumberStatus::not_finite: return "'" + std::string(token) + "' is not a finite number";
-    case NumberStatus::too_large: return "'" + std::string(token) + "' is too large for a float";
-    default: return "malformed number '" + std::string(token) + "'";
+    case NumberStatus::not_finite: return quote(token) + " is not a finite number";
+    case NumberStatus::too_large: return quote(token) + " is too large for a float";
+    default: return "malformed number " + quote(token);
   }
 }
 
@@ -45,6 +45,8 @@ void ChunkResult::clear() {
   final_state = {};
   warnings.clear();
   dropped_warnings = 0;
+  unknown_statements = 0;
+  first_unknown_offset = 0;
   failed = false;
   error = {};
   located = false;
@@ -191,13 +193,19 @@ void ChunkParser::run(const char* begin, const char* end, std::size_t offset, Ch
   }
   out.final_state = state_;
   for (const KeywordSeen& seen : keywords_) {
+    if (!is_ignored_keyword(seen.keyword)) {
+      if (out.unknown_statements == 0 || seen.first_offset < out.first_unknown_offset)
+        out.first_unknown_offset = seen.first_offset;
+      out.unknown_statements += seen.count;
+    }
     const std::string count = std::to_string(seen.count) + (seen.count == 1 ? " statement" : " statements");
     std::string what = is_ignored_keyword(seen.keyword)
-                           ? "'" + seen.keyword + "' is not supported; " + count + " ignored"
-                           : "unknown statement '" + seen.keyword + "'; " + count + " ignored";
+                           ? quote(seen.keyword) + " is not supported; " + count + " ignored"
+                           : "unknown statement " + quote(seen.keyword) + "; " + count + " ignored";
     warn(seen.first_offset, std::move(what));
   }
   if (other_keywords_.count > 0) {
+    out.unknown_statements += other_keywords_.count;
     warn(other_keywords_.first_offset,
          std::to_string(other_keywords_.count) + " more statements of other unknown kinds ignored");
   }
@@ -308,7 +316,7 @@ bool ChunkParser::parse_vector(const char*& p, const char* end, int required, in
   }
   skip_blanks(p, end);
   if (!at_statement_end(p, end)) {
-    return problem(p, std::string("unexpected '") + std::string(token_at(p, end)) + "' after " + what);
+    return problem(p, "unexpected " + quote(token_at(p, end)) + " after " + what);
   }
   return true;
 }
@@ -393,8 +401,7 @@ bool ChunkParser::parse_element(const char*& p, const char* end, ElementKind kin
       std::uint64_t magnitude = 0;
       if (read_digits(p, end, magnitude) == 0) {
         bad_at = number;
-        bad_what = std::string("expected a ") + element_word[kind] + " index, found '" +
-                   std::string(token_at(token, end)) + "'";
+        bad_what = std::string("expected a ") + element_word[kind] + " index, found " + quote(token_at(token, end));
         break;
       }
       if (magnitude == 0) {
@@ -404,7 +411,7 @@ bool ChunkParser::parse_element(const char*& p, const char* end, ElementKind kin
       }
       if (magnitude >= no_index_value) {
         bad_at = number;
-        bad_what = "index " + std::string(token_at(number, end)) + " is too large";
+        bad_what = "index " + quote(token_at(number, end)) + " is too large";
         break;
       }
       if (negative) {
@@ -418,8 +425,8 @@ bool ChunkParser::parse_element(const char*& p, const char* end, ElementKind kin
     }
     if (bad_at == nullptr && !ends_token(p, end)) {
       bad_at = token;
-      bad_what = std::string("malformed ") + element_word[kind] + " corner '" + std::string(token_at(token, end)) +
-                 "' (expected v, v/vt, v//vn or v/vt/vn)";
+      bad_what = std::string("malformed ") + element_word[kind] + " corner " + quote(token_at(token, end)) +
+                 " (expected v, v/vt, v//vn or v/vt/vn)";
     }
     if (bad_at != nullptr) break;
     positions.push_back(values[0]);
@@ -494,7 +501,7 @@ bool ChunkParser::parse_smoothing(const char*& p, const char* end) {
     const char* digits = p;
     while (p < end && *p >= '0' && *p <= '9' && p - digits < 10) value = value * 10 + static_cast<std::uint64_t>(*p++ - '0');
     if (p == digits || !ends_token(p, end) || value >= inherit) {
-      return problem(digits, "expected a smoothing group number or 'off' after 's', found '" + std::string(token) + "'");
+      return problem(digits, "expected a smoothing group number or 'off' after 's', found " + quote(token));
     }
     group = static_cast<std::uint32_t>(value);
   }

@@ -74,6 +74,9 @@ struct ChunkResult {
   ChunkRun final_state;                 // the state when the chunk ends
   std::vector<LocatedMessage> warnings;
   std::size_t dropped_warnings = 0;
+  // Statements of unknown kinds (not those glint knows and ignores), and where the first is.
+  std::size_t unknown_statements = 0;
+  std::size_t first_unknown_offset = 0;
   bool failed = false;
   LocatedMessage error;
   // Locate mode: where the target corner's token starts, and its text.

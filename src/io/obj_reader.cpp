@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <glint/core/input_file.h>
 #include <glint/core/parallel.h>
 #include <glint/io/mtl.h>
 
@@ -65,12 +66,13 @@ class MappedFile {
     if (fd_ >= 0) ::close(fd_);
   }
   Status open(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return make_error(std::string("cannot open: ") + std::strerror(errno), path);
+    auto file = open_regular_file(path);
+    if (!file) return file.error();
+    const int fd = ::fcntl(::fileno(file->get()), F_DUPFD_CLOEXEC, 0);
     struct stat info {};
-    if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-      ::close(fd);
-      return make_error("not a regular file", path);
+    if (fd < 0 || fstat(fd, &info) != 0) {
+      if (fd >= 0) ::close(fd);
+      return make_error(std::string("cannot open: ") + std::strerror(errno), path);
     }
     size_ = static_cast<std::size_t>(info.st_size);
     if (size_ > 0) {
@@ -261,6 +263,7 @@ class Reader {
   std::size_t dropped_warnings_ = 0;
   std::size_t warned_ = 0;  // index warnings given in full
   std::vector<LocatedMessage> mtllibs_;
+  std::size_t unknown_statements_ = 0, first_unknown_offset_ = 0;
   std::vector<std::string> material_names_;
   std::vector<std::string> extra_warnings_;  // already formatted (from the MTL files)
   std::unordered_map<std::string, std::uint32_t> object_ids_, group_ids_, material_ids_;
@@ -379,6 +382,8 @@ Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
   warnings_.insert(warnings_.end(), chunk.warnings.begin(), chunk.warnings.end());
   dropped_warnings_ += chunk.dropped_warnings;
   mtllibs_.insert(mtllibs_.end(), chunk.mtllibs.begin(), chunk.mtllibs.end());
+  if (chunk.unknown_statements > 0 && unknown_statements_ == 0) first_unknown_offset_ = chunk.first_unknown_offset;
+  unknown_statements_ += chunk.unknown_statements;
   return {};
 }
 
@@ -514,11 +519,13 @@ Status Reader::read_materials(const std::string& base_dir) {
   std::vector<std::string> warnings;
   std::vector<std::string> folders{base_dir};
   folders.insert(folders.end(), options_.material_search_paths.begin(), options_.material_search_paths.end());
+  // The first folder where the name exists (as a file or anything else: what
+  // is not a regular file is refused by name below, not passed over).
   auto find = [&](const std::string& file) -> std::string {
     for (const std::string& folder : folders) {
       const fs::path candidate = fs::path(file).is_absolute() || folder.empty() ? fs::path(file) : fs::path(folder) / file;
       std::error_code ec;
-      if (fs::is_regular_file(candidate, ec)) return candidate.string();
+      if (fs::exists(candidate, ec)) return candidate.string();
     }
     return {};
   };
@@ -542,7 +549,16 @@ Status Reader::read_materials(const std::string& base_dir) {
     for (const std::string& file : files) {
       const std::string path = find(file);
       if (path.empty()) {
-        warnings_.push_back({mtllib.offset, "material library '" + file + "' not found; its materials use the default"});
+        warnings_.push_back({mtllib.offset, "material library " + quote_path(file) + " not found; its materials use the default"});
+        continue;
+      }
+      if (!options_.confine_to.empty() && !is_inside_folder(path, options_.confine_to)) {
+        return error_at(mtllib.offset, "material library " + quote_path(file) +
+                                           " is outside the model's folder; refused (reading is confined to it)");
+      }
+      if (Status regular = check_regular_file(path); !regular) {
+        warnings_.push_back({mtllib.offset, "material library " + quote_path(file) + ": " + regular.error().what +
+                                                "; its materials use the default"});
         continue;
       }
       if (std::find(model_.material_libraries.begin(), model_.material_libraries.end(), path) !=
@@ -552,6 +568,7 @@ Status Reader::read_materials(const std::string& base_dir) {
       MtlOptions mtl_options;
       mtl_options.skip_bad_statements = skip_;
       mtl_options.max_warnings = options_.max_warnings;
+      mtl_options.confine_to = options_.confine_to;
       Result<std::vector<geometry::MeshMaterial>> materials = read_mtl(path, warnings, mtl_options);
       if (!materials) {
         // A broken library fails the load, or with the skip policy is a warning.
@@ -571,7 +588,7 @@ Status Reader::read_materials(const std::string& base_dir) {
       geometry::MeshMaterial fallback;
       fallback.name = name;
       model_.materials.push_back(fallback);
-      if (options_.read_materials) warnings.push_back(name_ + ": material '" + name + "' is not defined; using the default");
+      if (options_.read_materials) warnings.push_back(name_ + ": material " + quote(name) + " is not defined; using the default");
     } else {
       used[static_cast<std::size_t>(it - library.begin())] = true;
       model_.materials.push_back(*it);
@@ -687,6 +704,14 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   GLINT_TRY(status);
   results.clear();
   parsers.clear();
+  // Text with no OBJ statement in it is some other file: its lines are not
+  // repeated in messages, which would show what it holds.
+  const ObjModel& m = model_;
+  if (unknown_statements_ > 0 && m.positions.empty() && m.texcoords.empty() && m.normals.empty() &&
+      m.faces.count() == 0 && m.lines.count() == 0 && m.points.count() == 0 && m.objects.empty() &&
+      m.groups.empty() && material_names_.empty() && mtllibs_.empty()) {
+    return error_at(first_unknown_offset_, "not an OBJ file: this line is no OBJ statement, nor is any other");
+  }
   GLINT_TRY(check_indices());
   GLINT_TRY(read_materials(base_dir));
   model_.warnings = format_messages(std::move(warnings_), data_, size_, name_, options_.max_warnings, dropped_warnings_);

@@ -13,6 +13,8 @@
 
 #include <fast_float/fast_float.h>
 
+#include <glint/core/text.h>
+
 namespace glint::io::detail {
 
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -67,12 +69,21 @@ inline bool ends_token(const char* p, const char* end) {
   return p >= end || is_blank(*p) || *p == '\n' || continuation_length(p, end) != 0;
 }
 
-// The token starting at p (up to the next blank or line end), for messages.
+// The token starting at p (up to the next blank or line end; at most 64
+// bytes, more than a message quotes).
 inline std::string_view token_at(const char* p, const char* end) {
   const char* q = p;
-  while (q < end && !is_blank(*q) && *q != '\n' && q - p < 40) ++q;
+  while (q < end && !is_blank(*q) && *q != '\n' && q - p < 64) ++q;
   return {p, static_cast<std::size_t>(q - p)};
 }
+
+// Text of the file quoted in a message: in quotes, control characters and
+// bytes that are not UTF-8 escaped, cut after 40 characters.
+inline std::string quote(std::string_view text) { return "'" + quoted_excerpt(text, 40) + "'"; }
+
+// A file name from the file, quoted the same way but cut only past 1000
+// characters: a path is no use to the reader without its end.
+inline std::string quote_path(std::string_view path) { return "'" + quoted_excerpt(path, 1000) + "'"; }
 
 // Reads up to 12 decimal digits at p into value, advancing p; returns how
 // many were read. Eight bytes at a time where the text allows (SWAR: a

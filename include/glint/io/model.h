@@ -35,10 +35,15 @@ struct LoadedModel {
 
 struct LoadOptions {
   ObjOptions obj;
+  // Refuse (an error) every file the model names outside the model's own
+  // folder: MTL libraries, textures, a glTF's buffers. For input from
+  // anyone, as `glint info --confine` and the server read models.
+  bool confine = false;
 };
 
 // Reads MODEL (format chosen by extension; .obj uses glint's reader) and
-// converts it into a mesh. Missing MTL or texture files are warnings.
+// converts it into a mesh. Missing MTL or texture files are warnings. Only
+// regular files are read: a device, pipe or socket is refused.
 Result<LoadedModel> load_model(const std::string& path, const LoadOptions& options = {});
 
 // The statistics of an OBJ model (no conversion needed).
@@ -58,7 +63,8 @@ ModelStats obj_stats(const ObjModel& model);
 // cores) and the mesh is the same for any thread count.
 geometry::Mesh to_mesh(const ObjModel& model, std::vector<std::string>* warnings = nullptr, unsigned threads = 0);
 
-// Reads a non-OBJ model through Assimp; Assimp's own error text is passed on.
-Result<LoadedModel> import_with_assimp(const std::string& path);
+// Reads a non-OBJ model through Assimp; Assimp's own error text is passed
+// on. Not empty, `confine_to` is the folder outside which no file is read.
+Result<LoadedModel> import_with_assimp(const std::string& path, const std::string& confine_to = {});
 
 }  // namespace glint::io

@@ -15,16 +15,21 @@ namespace glint::io {
 struct MtlOptions {
   bool skip_bad_statements = false;  // warn and go on instead of failing
   std::size_t max_warnings = 100;
+  std::string confine_to;  // not empty: read_mtl refuses a texture outside this folder
 };
 
 // Parses MTL text. Texture files are joined to `base_dir` (the MTL file's
 // folder) unless absolute; `name` is used in messages. Warnings (unknown
-// statements, skipped bad ones) are appended to `warnings`.
+// statements, skipped bad ones) are appended to `warnings`. Text whose first
+// statement is not one of MTL's is no material library: the error names the
+// line, and nothing the text holds is quoted.
 Result<std::vector<geometry::MeshMaterial>> parse_mtl(std::string_view text, const std::string& name,
                                                       const std::string& base_dir,
                                                       std::vector<std::string>& warnings,
                                                       const MtlOptions& options = {});
 
+// Reads an MTL file (a regular file only). A texture that is missing or not
+// a readable regular file is a warning.
 Result<std::vector<geometry::MeshMaterial>> read_mtl(const std::string& path, std::vector<std::string>& warnings,
                                                      const MtlOptions& options = {});
 

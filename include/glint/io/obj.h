@@ -36,6 +36,9 @@ struct ObjOptions {
   bool read_materials = true;             // read the mtllib files
   std::vector<std::string> material_search_paths;  // folders tried after the OBJ's own
   std::size_t max_warnings = 100;         // warnings kept in full; the rest are counted
+  // Not empty: an mtllib file or texture outside this folder (after "..",
+  // "." and symbolic links are resolved) is an error, and nothing of it is read.
+  std::string confine_to;
 };
 
 // The state an element was written under: indices into ObjModel::materials,
