@@ -6,6 +6,7 @@
 
 #include <glint/core/file.h>
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 
 #include "curve_text.h"
 #include "plot_frame.h"
@@ -166,15 +167,6 @@ std::string text_position(std::string_view text, std::size_t offset) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-std::string lowercase_extension(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string extension = path.substr(dot + 1);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension;
-}
-
 }  // namespace
 
 std::string curve_to_csv(const Curve& curve) {
@@ -323,11 +315,11 @@ Result<Curve> parse_curve_svg(std::string_view text, const std::string& where) {
 }
 
 Result<CurveFileFormat> curve_file_format(const std::string& path) {
-  const std::string extension = lowercase_extension(path);
-  if (extension == "csv") return CurveFileFormat::csv;
-  if (extension == "svg") return CurveFileFormat::svg;
-  if (extension == "png") return CurveFileFormat::png;
-  return make_error("unknown file type '." + extension + "'; expected .svg, .png or .csv", path);
+  const std::string extension = file_extension(path);
+  if (extension == ".csv") return CurveFileFormat::csv;
+  if (extension == ".svg") return CurveFileFormat::svg;
+  if (extension == ".png") return CurveFileFormat::png;
+  return make_error("unknown file type '" + quoted_excerpt(extension, 40) + "'; expected .svg, .png or .csv", path);
 }
 
 Result<Curve> read_curve_file(const std::string& path) {
@@ -337,7 +329,7 @@ Result<Curve> read_curve_file(const std::string& path) {
     return make_error("a PNG holds pixels, not a curve; give the curve as .csv or .svg", path);
   auto text = read_file(path, max_curve_file_bytes);
   if (!text) return text.error();
-  return *format == CurveFileFormat::csv ? parse_curve_csv(*text, path) : parse_curve_svg(*text, path);
+  return *format == CurveFileFormat::csv ? parse_curve_csv(without_utf8_bom(*text), path) : parse_curve_svg(*text, path);
 }
 
 Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <glint/core/file.h>
+#include <glint/core/text.h>
 
 namespace glint::fractal {
 namespace {
@@ -127,7 +128,7 @@ Result<Location> parse_location(std::string_view text, const std::string& where)
 Result<Location> read_location(const std::string& path) {
   auto text = read_file(path, std::size_t{1} << 22);
   if (!text) return text.error();
-  return parse_location(*text, path);
+  return parse_location(without_utf8_bom(*text), path);
 }
 
 std::string format_location(const Location& location) {

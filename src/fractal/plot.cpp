@@ -54,6 +54,10 @@ Result<PlotFrame> plot_frame(const Curve& curve, const PlotStyle& style) {
   if (point_count(curve) == 0) return make_error("the curve has no points to draw");
   PlotFrame frame;
   frame.bounds = curve_bounds(curve);
+  // The picture spans the curve plus its margin in the curve's units: near
+  // the largest double that overflows, and an SVG would say width="inf".
+  for (const double c : {frame.bounds.min.x, frame.bounds.min.y, frame.bounds.max.x, frame.bounds.max.y})
+    if (!(std::abs(c) <= 1e300)) return make_error("the curve's coordinates pass 1e300, too large to draw");
   const glm::dvec2 extent = frame.bounds.max - frame.bounds.min;
   const double longer = std::max(extent.x, extent.y);
   if (!(longer > 0) || !std::isfinite(longer)) return make_error("the curve has no extent to draw");

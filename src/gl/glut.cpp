@@ -25,6 +25,7 @@
 #include <vector>
 
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 #include <glint/gl/context.h>
 #include <glint/gl/headless.h>
 
@@ -96,13 +97,11 @@ Glut& glut() {
 }
 
 bool parse_size(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 5 || text.size() - x - 1 > 5) return false;
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (i != x && (text[i] < '0' || text[i] > '9')) return false;
-  width = std::stoi(text.substr(0, x));
-  height = std::stoi(text.substr(x + 1));
-  return width >= 1 && height >= 1 && width <= render::max_image_side && height <= render::max_image_side;
+  const auto size = glint::parse_image_size(text, render::max_image_side);
+  if (!size) return false;
+  width = size->width;
+  height = size->height;
+  return true;
 }
 
 struct NamedKey {

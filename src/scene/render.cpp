@@ -146,7 +146,7 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
     }
     // A model with its own materials: each material's ranges in turn, in
     // index order. A texture the model names but that cannot be read leaves
-    // that material untextured (the model reader has already warned of it).
+    // that material untextured, with a warning.
     // Translucent materials (opacity < 1) are blended over what is drawn
     // (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) without writing depth; illum 0
     // (colour on, ambient off) is drawn unlit.
@@ -165,7 +165,12 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
       state.texture = nullptr;
       if (auto map = material.maps.find("map_Kd"); map != material.maps.end() && !mesh->texcoords.empty()) {
         auto texture = textures.get(map->second.file);
-        if (texture) state.texture = *texture;
+        if (texture) {
+          state.texture = *texture;
+        } else if (options.warnings != nullptr) {
+          options.warnings->push_back(texture.error().message() + " (map_Kd of material '" + material.name +
+                                      "'): drawn untextured");
+        }
       }
       render::draw(*framebuffer, state, *mesh, options.threads, ranges);
     }

@@ -39,7 +39,12 @@ Sampling sampling_of(const ParamValues& v) {
   return s;
 }
 
-// Knot errors name the knots key; sampling limits name the tolerance.
+// The key a sampling limit's error names: the one the chosen method reads.
+const char* sampling_key(const ParamValues& v) {
+  return v.string("sampling") == "domainDistance" ? "steps" : "tolerance";
+}
+
+// Knot errors name the knots key; sampling limits name sampling_key's.
 Error knot_error(const Error& e, const std::string& key) { return make_error(e.what, key); }
 
 Result<geometry::Mesh> build_curve(const ParamValues& v, BuildContext&) {
@@ -55,7 +60,7 @@ Result<geometry::Mesh> build_curve(const ParamValues& v, BuildContext&) {
   curve.knots = std::move(*knots);
   if (Status valid = geometry::validate(curve); !valid) return knot_error(valid.error(), "knots");
   auto mesh = geometry::tessellate(curve, sampling_of(v));
-  if (!mesh) return make_error(mesh.error().what, "tolerance");
+  if (!mesh) return make_error(mesh.error().what, sampling_key(v));
   return mesh;
 }
 
@@ -115,7 +120,7 @@ Result<geometry::Mesh> build_surface(const ParamValues& v, BuildContext&) {
   auto mesh = geometry::tessellate(s, sampling_of(v), *trim,
                                    v.string("style") == "line" ? geometry::SurfaceStyle::outline
                                                                : geometry::SurfaceStyle::fill);
-  if (!mesh) return make_error(mesh.error().what, "tolerance");
+  if (!mesh) return make_error(mesh.error().what, sampling_key(v));
   return mesh;
 }
 

@@ -3,6 +3,8 @@
 // draw calls as the equivalent OpenGL 1.x program.
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <glint/core/image.h>
 #include <glint/core/result.h>
@@ -18,6 +20,9 @@ struct RenderOptions {
   std::optional<int> samples;
   std::optional<render::Shading> shading;  // replaces the scene's and every object's
   unsigned threads = 0;                    // 0: all cores
+  // Not null: gets a line for each model texture that could not be read
+  // (its material is drawn untextured), so the caller can warn of it.
+  std::vector<std::string>* warnings = nullptr;
 };
 
 // Largest number of vertices a whole scene may generate.
