@@ -12,6 +12,7 @@
 #include <glint/fractal/space_filling.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -102,7 +103,8 @@ const bool registered = register_command({
       auto options = std::make_shared<CurveOptions>();
       app.add_option("kind", options->kind, std::string("The curve: ") + kinds_text)->required();
       app.add_option("--depth,--order,-d", options->depth,
-                     "Generations (the order of a space-filling curve); default 4 (peano 3, dragon and levy 12, plant 5)");
+                     "Generations (the order of a space-filling curve); default 4 (peano 3, dragon and levy 12, plant 5)")
+          ->check(whole_number(0, 1u << 30));
       app.add_option("--initiator", options->initiator,
                      "koch: segment, triangle, square or a polyline 'x,y x,y ...' (closed if it ends where it starts)");
       app.add_option("--generator", options->generator,
@@ -111,12 +113,16 @@ const bool registered = register_command({
       app.add_option("--bump", options->bump, "koch: the generator's bump points 'out' of the figure (default) or 'in'");
       app.add_option("--axiom", options->axiom, "lsystem: the start string");
       app.add_option("--rule", options->rules, "lsystem: a rule such as F=F+F-F-F+F (repeat for more)");
-      app.add_option("--angle", options->angle, "lsystem: the turning angle in degrees (default 90)");
+      app.add_option("--angle", options->angle, "lsystem: the turning angle in degrees (default 90)")
+          ->check(finite_number());
       app.add_option("--draw", options->draw, "lsystem: the symbols that draw a step (default FG; f moves)");
-      app.add_option("--heading", options->heading, "lsystem: the initial heading in degrees (0 = +x)");
+      app.add_option("--heading", options->heading, "lsystem: the initial heading in degrees (0 = +x)")
+          ->check(finite_number());
       app.add_option("-o,--output", options->output, "Write the curve: .svg, .png or .csv");
-      app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)");
-      app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)");
+      app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)")
+          ->check(whole_number(1, 1u << 30));
+      app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)")
+          ->check(finite_number());
       app.footer(
           "Prints the description, the number of segments, the exact length and the similarity dimension.\n"
           "Limits: " + std::to_string(fractal::max_curve_segments) + " segments and " +

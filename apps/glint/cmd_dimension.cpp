@@ -2,17 +2,18 @@
 // or profile read from CSV or SVG, or of a surface from a heightmap PNG.
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 #include <glint/fractal/curve_io.h>
 #include <glint/fractal/dimension.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -134,10 +135,10 @@ Result<Measurement> measure_heightmap(const DimensionOptions& options) {
 
 // One branch per kind of input file.
 Result<Measurement> measure_file(const DimensionOptions& options) {
-  const std::string extension = std::filesystem::path(options.file).extension().string();
-  if (extension == ".png" || extension == ".PNG") {
+  if (file_extension(options.file) == ".png") {
     auto measurement = measure_heightmap(options);
-    if (!measurement) return with_location(measurement.error(), options.file);
+    // Errors reading the image already name the file.
+    if (!measurement && measurement.error().where.empty()) return with_location(measurement.error(), options.file);
     return measurement;
   }
   auto format = fractal::curve_file_format(options.file);
@@ -186,16 +187,22 @@ const bool registered = register_command({
       app.add_option("--method", options->method,
                      "auto (default: madogram for a profile or heightmap, else box counting), box, madogram, "
                      "variogram, or spectrum (heightmaps)");
-      app.add_option("--min-scale", options->min_scale, "box: the smallest box side (default: twice the median segment)");
-      app.add_option("--max-scale", options->max_scale, "box: the largest box side (default: a quarter of the extent)");
-      app.add_option("--scales", options->scales, "box: how many box sizes (default 10)");
-      app.add_option("--offsets", options->offsets, "box: shifted grids per size; the fewest boxes is kept (default 4)");
+      app.add_option("--min-scale", options->min_scale, "box: the smallest box side (default: twice the median segment)")
+          ->check(finite_number(0));
+      app.add_option("--max-scale", options->max_scale, "box: the largest box side (default: a quarter of the extent)")
+          ->check(finite_number(0));
+      app.add_option("--scales", options->scales, "box: how many box sizes (default 10)")->check(whole_number(1, 1000));
+      app.add_option("--offsets", options->offsets, "box: shifted grids per size; the fewest boxes is kept (default 4)")
+          ->check(whole_number(1, 1000));
       app.add_option("--max-lag", options->max_lag,
-                     "madogram/variogram: the largest lag in samples (profiles: lags 1, 2, 4, ... up to it, default 4; heightmaps: default (n-1)/64, 4..32)");
+                     "madogram/variogram: the largest lag in samples (profiles: lags 1, 2, 4, ... up to it, default 4; heightmaps: default (n-1)/64, 4..32)")
+          ->check(whole_number(0, 1u << 30));
       app.add_option("--min-frequency", options->min_frequency,
-                     "heightmap spectrum: the fitted band's low end, cycles across the image (default 4)");
+                     "heightmap spectrum: the fitted band's low end, cycles across the image (default 4)")
+          ->check(finite_number(0));
       app.add_option("--max-frequency", options->max_frequency,
-                     "heightmap spectrum: the band's high end (default a quarter of the analysed square's side)");
+                     "heightmap spectrum: the band's high end (default a quarter of the analysed square's side)")
+          ->check(finite_number(0));
       app.add_flag("--points", options->points, "box: count the points alone, not the segments between them");
       app.footer("Examples: glint dimension c4.csv  ->  D = 1.4 (box counting over 10 scales ..., r^2 = 0.999)\n"
                  "          glint dimension heightmap.png  ->  D = 2.16 (madogram ...), cross-check: D = 2.15 (power spectrum ...)");

@@ -5,9 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <glint/core/text.h>
 #include <glint/io/model.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -16,12 +18,15 @@ struct InfoOptions {
   std::string model;
   bool json = false;
   bool skip_bad = false;
+  bool confine = false;
   unsigned threads = 0;
 };
 
+// Names and warnings come from the file: escaped, so that none can move the
+// cursor or forge a line of this report.
 std::string join(const std::vector<std::string>& names) {
   std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + quoted_excerpt(name, 200);
   return out;
 }
 
@@ -72,7 +77,7 @@ std::string to_text(const std::string& file, const io::ModelStats& s) {
     out << "bounds       none (no vertices)\n";
   }
   out << "warnings     " << s.warnings.size() << "\n";
-  for (const std::string& w : s.warnings) out << "  " << w << "\n";
+  for (const std::string& w : s.warnings) out << "  " << quoted_excerpt(w, 1000) << "\n";
   return out.str();
 }
 
@@ -86,11 +91,16 @@ const bool registered = register_command({
       app.add_flag("--json", options->json, "Print one JSON object instead of text");
       app.add_flag("--skip-bad", options->skip_bad,
                    "Leave out bad elements (out-of-range indices, malformed numbers) with a warning instead of failing");
-      app.add_option("--threads", options->threads, "Threads for parsing OBJ (0 = all cores)");
+      app.add_flag("--confine", options->confine,
+                   "Read nothing outside the model's folder: an MTL library, texture or other file the model "
+                   "names there is an error (for models from anyone)");
+      app.add_option("--threads", options->threads, "Threads for parsing OBJ (0 = all cores)")
+          ->check(whole_number(0, 1024));
       return [options]() {
         io::LoadOptions load;
         load.obj.threads = options->threads;
         load.obj.on_bad_element = options->skip_bad ? io::BadElementPolicy::skip : io::BadElementPolicy::fail;
+        load.confine = options->confine;
         Result<io::LoadedModel> model = io::load_model(options->model, load);
         if (!model) return report(model.error(), exit_bad_input);
         const io::ModelStats& stats = model->stats;

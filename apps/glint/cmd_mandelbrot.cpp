@@ -15,12 +15,14 @@
 
 #include <glint/color/palette.h>
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 #include <glint/fractal/escape_time.h>
 #include <glint/fractal/location.h>
 #include <glint/fractal/mandelbrot.h>
 #include <glint/fractal/npy.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -82,20 +84,6 @@ class ProgressBar {
   Clock::time_point start_, last_;
 };
 
-std::optional<std::pair<int, int>> parse_size(const std::string& text) {
-  const std::size_t x = text.find_first_of("xX");
-  if (x == std::string::npos) return std::nullopt;
-  auto number = [](std::string_view part) -> std::optional<int> {
-    long long value = 0;
-    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    if (error != std::errc{} || end != part.data() + part.size() || part.empty()) return std::nullopt;
-    return static_cast<int>(std::clamp<long long>(value, -1, 1LL << 30));  // far past the limit still fails it
-  };
-  const auto w = number(std::string_view(text).substr(0, x)), h = number(std::string_view(text).substr(x + 1));
-  if (!w || !h) return std::nullopt;
-  return std::pair{*w, *h};
-}
-
 std::optional<std::pair<double, double>> parse_pair(const std::string& text) {
   const std::size_t comma = text.find(',');
   if (comma == std::string::npos) return std::nullopt;
@@ -130,14 +118,12 @@ int run_escape(EscapeOptions& o) {
   if (!o.re.empty()) params.view.re = o.re;
   if (!o.im.empty()) params.view.im = o.im;
   if (!o.zoom.empty()) params.view.zoom = o.zoom;
-  if (o.iterations != -1 && (o.iterations < 1 || o.iterations > max_iteration_limit))
-    return bad("--iterations: expected 1 to " + std::to_string(max_iteration_limit) + ", not " +
-               std::to_string(o.iterations));
+  // --iterations is checked to be 1 .. max_iteration_limit as it is parsed.
   params.max_iterations = o.iterations != -1 ? static_cast<std::uint32_t>(o.iterations) : iterations;
-  const auto size = parse_size(o.size);
-  if (!size) return bad("--size: expected WxH, for example 1024x768, not '" + o.size + "'");
-  params.width = size->first;
-  params.height = size->second;
+  const auto size = glint::parse_image_size(o.size, fractal::max_image_side);
+  if (!size) return report(with_location(size.error(), cmd + ": --size"), exit_bad_input);
+  params.width = size->width;
+  params.height = size->height;
   if (o.formula != "plus" && o.formula != "minus")
     return bad("--formula: expected plus or minus, not '" + o.formula + "'");
   params.formula = o.formula == "minus" ? Formula::minus : Formula::plus;
@@ -221,13 +207,15 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--im", o->im, "Centre, imaginary part");
   app.add_option("--zoom", o->zoom, "Zoom: the image's height spans 4/zoom (any exponent, e.g. 1e300)");
   app.add_option("--location", o->location, "A location file (Re:, Im:, Zoom:, Iterations:)");
-  app.add_option("--iterations", o->iterations, "Maximum iterations (default 256, or the location's)");
-  app.add_option("--size", o->size, "Image size WxH (default 512x512)");
+  app.add_option("--iterations", o->iterations, "Maximum iterations (default 256, or the location's)")
+      ->check(whole_number(1, fractal::max_iteration_limit));
+  app.add_option("--size", o->size, "Image size WxH (default 512x512)")->check(non_empty());
   app.add_option("--formula", o->formula, "plus: z^d + c (default); minus: z^d - c, the course's form");
-  app.add_option("--power", o->power, "d in z^d + c, 2 to 64 (default 2)");
+  app.add_option("--power", o->power, "d in z^d + c, 2 to 64 (default 2)")->check(whole_number(0, 1u << 30));
   app.add_option("--palette", o->palette, "Colour table: fire (default), grey, ocean, rainbow, classic");
   app.add_flag("--smooth", o->smooth, "Smooth (continuous) iteration counts instead of bands");
-  app.add_option("--cycle", o->cycle, "Iterations per trip through the palette (default: its 256 entries)");
+  app.add_option("--cycle", o->cycle, "Iterations per trip through the palette (default: its 256 entries)")
+      ->check(finite_number());
   app.add_flag("--equalize", o->equalize, "Histogram-equalised colours");
   app.add_flag("--distance", o->distance, "Shade the exterior by the distance estimate (outlines filaments)");
   app.add_option("--wide-precision", o->wide,
@@ -236,13 +224,14 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
                  "at least 524288 iterations in renders of at most 2^34 pixels x iterations, while sensitive "
                  "pixels x iterations <= 2^30, judged on a 16x16 sample first), off, sensitive (any deep "
                  "view, any cost)");
-  app.add_option("--depth", o->depth, "PNG bits per sample: 8 (default) or 16");
+  app.add_option("--depth", o->depth, "PNG bits per sample: 8 (default) or 16")->check(whole_number(0, 1u << 30));
   app.add_option("-o,--output", o->output, "Output PNG")->required();
   app.add_option("--counts", o->counts, "Also write the escape counts as a NumPy .npy (uint32, shape (H, W))");
   app.add_option("--write-location", o->write_location, "Also write the rendered view as a location file");
-  app.add_option("--frames", o->frames, "Render N frames from the view out to the whole set (OUT-0000.png ...)");
+  app.add_option("--frames", o->frames, "Render N frames from the view out to the whole set (OUT-0000.png ...)")
+      ->check(whole_number(1, 100000));
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
-  app.add_option("--threads", o->threads, "Worker threads (default: all cores)");
+  app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   return [o] { return run_escape(*o); };
 }

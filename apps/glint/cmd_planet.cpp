@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 #include <glint/fractal/planet.h>
 #include <glint/geometry/export.h>
 #include <glint/render/framebuffer.h>
@@ -15,6 +16,7 @@
 
 #include "command.h"
 #include "image_size.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -29,12 +31,6 @@ struct PlanetArgs {
   int samples = 2;
   unsigned threads = 0;
 };
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // The option fields' names as flags: "snowLine" -> "--snow-line".
 std::string flag_of(const std::string& field) {
@@ -96,9 +92,9 @@ int run_planet(PlanetArgs args) {
   }
   int width = 0, height = 0;
   if (Status s = parse_image_size(args.size, "--size", width, height); !s) return report(s.error(), exit_bad_input);
-  if (lower_extension(args.output) != ".png")
+  if (file_extension(args.output) != ".png")
     return report("-o: the picture must be a .png file, got \"" + args.output + "\"", exit_bad_input);
-  const std::string mesh_ext = lower_extension(args.mesh);
+  const std::string mesh_ext = file_extension(args.mesh);
   if (!args.mesh.empty() && mesh_ext != ".ply" && mesh_ext != ".obj")
     return report("--mesh: the mesh must be a .ply or .obj file, got \"" + args.mesh + "\"", exit_bad_input);
 
@@ -134,17 +130,24 @@ const bool registered = register_command(
        fractal::PlanetOptions& o = args->planet;
        app.add_option("-o,--output", args->output, "Output PNG file")->required();
        app.add_option("--mesh", args->mesh, "Also write the surface (land and water) as .ply or .obj");
-       app.add_option("--seed", args->seed, "Random seed, 0 .. 4294967295 (default 1)");
-       app.add_option("--ocean", o.ocean, "Share of the surface area under water, 0 .. 1 (default 0.7)");
-       app.add_option("--dimension", o.dimension, "Surface fractal dimension D, 2 < D < 3 (default 2.2)");
-       app.add_option("--clouds", o.clouds, "Share of the sky covered by clouds, 0 (none) .. 1 (default 0.4)");
+       app.add_option("--seed", args->seed, "Random seed, 0 .. 4294967295 (default 1)")
+           ->check(whole_number(0, 4294967295u));
+       app.add_option("--ocean", o.ocean, "Share of the surface area under water, 0 .. 1 (default 0.7)")
+           ->check(finite_number());
+       app.add_option("--dimension", o.dimension, "Surface fractal dimension D, 2 < D < 3 (default 2.2)")
+           ->check(finite_number());
+       app.add_option("--clouds", o.clouds, "Share of the sky covered by clouds, 0 (none) .. 1 (default 0.4)")
+           ->check(finite_number());
        app.add_flag("--no-atmosphere", args->no_atmosphere, "Leave out the limb glow");
-       app.add_option("--relief", o.relief, "Highest peak's height as a share of the radius, 0 .. 0.5 (default 0.03)");
+       app.add_option("--relief", o.relief, "Highest peak's height as a share of the radius, 0 .. 0.5 (default 0.03)")
+           ->check(finite_number());
        app.add_option("--snow-line", o.snow_line,
-                      "Snow line at the equator as a share of the highest peak, 0 .. 1 (default 0.75)");
+                      "Snow line at the equator as a share of the highest peak, 0 .. 1 (default 0.75)")
+           ->check(finite_number());
        app.add_option("--subdivisions", o.subdivisions,
-                      "Icosphere level, 0 .. " + std::to_string(fractal::max_planet_subdivisions) + " (default 7)");
-       app.add_option("--size", args->size, "Image size WIDTHxHEIGHT (default 800x800)");
+                      "Icosphere level, 0 .. " + std::to_string(fractal::max_planet_subdivisions) + " (default 7)")
+           ->check(whole_number(0, 1u << 30));
+       app.add_option("--size", args->size, "Image size WIDTHxHEIGHT (default 800x800)")->check(non_empty());
        app.add_option("--samples", args->samples, "N x N supersampling per pixel (default 2)")
            ->check(CLI::Range(1, render::max_samples_per_side));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));

@@ -1,6 +1,7 @@
 // glint profile: mountain profiles by Brownian walk, random midpoint
 // displacement or spectral synthesis, with their measured dimension.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <glint/fractal/profile.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -95,6 +97,11 @@ int run_profile(const ProfileCommandOptions& command) {
 
   auto profile = fractal::generate_profile(options);
   if (!profile) return report(with_location(profile.error(), "profile"), exit_failure);
+  const bool finite = std::all_of(profile->points.begin(), profile->points.end(),
+                                  [](glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+  if (!finite)
+    return report("profile: --amplitude or --control: the heights pass the largest double; give smaller ones",
+                  exit_bad_input);
   std::printf("%s\n", profile->description.c_str());
   auto measured = fractal::profile_dimension(profile->points);
   if (measured) {
@@ -115,20 +122,28 @@ const bool registered = register_command({
     [](CLI::App& app) -> std::function<int()> {
       auto options = std::make_shared<ProfileCommandOptions>();
       app.add_option("--method", options->method, "brownian, midpoint (default) or spectral");
-      app.add_option("--dimension", options->dimension, "The profile's dimension D = 2 - H in (1, 2); default 1.15");
-      app.add_option("--hurst", options->hurst, "The Hurst exponent H in (0, 1), instead of --dimension");
-      app.add_option("--points", options->points, "Number of points (midpoint: (controls - 1) x 2^k + 1); default 1025");
-      app.add_option("--seed", options->seed, "Random seed; the same seed gives the same profile everywhere");
+      app.add_option("--dimension", options->dimension, "The profile's dimension D = 2 - H in (1, 2); default 1.15")
+          ->check(finite_number());
+      app.add_option("--hurst", options->hurst, "The Hurst exponent H in (0, 1), instead of --dimension")
+          ->check(finite_number());
+      app.add_option("--points", options->points, "Number of points (midpoint: (controls - 1) x 2^k + 1); default 1025")
+          ->check(whole_number(0, 1u << 30));
+      app.add_option("--seed", options->seed, "Random seed; the same seed gives the same profile everywhere")
+          ->check(whole_number(0, UINT64_MAX));
       app.add_option("--amplitude", options->amplitude,
-                     "Standard deviation of the rise across the whole width (default a quarter of the width)");
+                     "Standard deviation of the rise across the whole width (default a quarter of the width)")
+          ->check(finite_number(0));
       app.add_option("--control", options->control, "The basic shape as points 'x,y x,y ...' with increasing x");
       app.add_option("--jitter", options->jitter,
-                     "midpoint: split each interval at a random point in its middle fraction J instead of its midpoint");
+                     "midpoint: split each interval at a random point in its middle fraction J instead of its midpoint")
+          ->check(finite_number());
       app.add_option("--probabilities", options->probabilities,
                      "brownian: probabilities of the steps NE,E,SE (default 1/3 each)");
       app.add_option("-o,--output", options->output, "Write the profile: .svg, .png or .csv");
-      app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)");
-      app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)");
+      app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)")
+          ->check(whole_number(1, 1u << 30));
+      app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)")
+          ->check(finite_number());
       app.footer(
           "Prints what was generated and its dimension measured by the madogram.\n"
           "Example: glint profile --method midpoint --dimension 1.15 --points 1025 --seed 7 -o profile.svg");

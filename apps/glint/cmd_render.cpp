@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "image_size.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -37,8 +38,11 @@ int run_render(const RenderArgs& args) {
   }
   auto scene = scene::load_scene(args.scene);
   if (!scene) return report(scene.error(), exit_bad_input);
+  std::vector<std::string> warnings;
+  options.warnings = &warnings;
   auto image = scene::render_scene(*scene, options);
   if (!image) return report(image.error(), exit_bad_input);
+  for (const std::string& warning : warnings) report("warning: " + warning, exit_ok);
   if (Status written = write_png(args.output, *image); !written) return report(written.error(), exit_failure);
   return exit_ok;
 }
@@ -48,7 +52,7 @@ const bool registered = register_command(
        auto args = std::make_shared<RenderArgs>();
        app.add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
        app.add_option("-o,--output", args->output, "Output PNG file")->required();
-       app.add_option("--size", args->size, "Image size WIDTHxHEIGHT, overriding the scene's");
+       app.add_option("--size", args->size, "Image size WIDTHxHEIGHT, overriding the scene's")->check(non_empty());
        app.add_option("--samples", args->samples, "N x N supersampling per pixel (1 = none)")
            ->check(CLI::Range(1, render::max_samples_per_side));
        app.add_option("--shading", args->shading, "Shading for every object: flat, gouraud or phong")

@@ -18,6 +18,7 @@
 #include <glint/render/framebuffer.h>
 
 #include "command.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -123,7 +124,7 @@ const bool registered = register_command(
        app.add_option("--frames", args->frames, "Frames to write before the main loop ends (default 1)")
            ->check(CLI::Range(1L, max_frames));
        app.add_option("-o,--output", args->output, "Folder for frame-0000.png, frame-0001.png, ... (default .)");
-       app.add_option("--size", args->size, "Window size WIDTHxHEIGHT, overriding the program's");
+       app.add_option("--size", args->size, "Window size WIDTHxHEIGHT, overriding the program's")->check(non_empty());
        app.add_option("--keys", args->keys,
                       "Key presses, one per frame tick: characters, or <left> <right> <up> <down> <f1>.. <esc> "
                       "<space> <enter> <wait> <lt>");

@@ -16,6 +16,7 @@
 #include "command.h"
 #include "file_names.h"
 #include "image_size.h"
+#include "option_checks.h"
 
 namespace glint::cli {
 namespace {
@@ -44,14 +45,17 @@ struct TerrainArgs {
 
 // A greyscale image as control heights in [0, peak] (white highest).
 Result<fractal::TerrainShape> image_shape(const std::string& path, double peak) {
-  auto image = read_png(path);
-  if (!image) return image.error();
-  const auto [width, height] = std::visit([](const auto& img) { return std::pair{img.width, img.height}; }, *image);
+  // The header first: a small file may claim a huge image.
+  auto header = read_png_header(path);
+  if (!header) return header.error();
+  const int width = header->width, height = header->height;
   if (std::size_t(width) * std::size_t(height) > fractal::max_shape_controls)
     return make_error("a shape image holds control heights, at most " + std::to_string(fractal::max_shape_controls) +
                           " of them (256 x 256), got " +
                           std::to_string(width) + " x " + std::to_string(height),
                       path);
+  auto image = read_png(path, fractal::max_shape_controls);
+  if (!image) return image.error();
   fractal::TerrainShape shape;
   std::visit(
       [&](const auto& img) {
@@ -277,29 +281,40 @@ const bool registered = register_command({
     [](CLI::App& app) -> std::function<int()> {
       auto a = std::make_shared<TerrainArgs>();
       app.add_option("--method", a->method, "fbm (default), spectral, midpoint, diamond-square or triangles (the course's)");
-      app.add_option("--dimension", a->dimension, "The surface's fractal dimension D in (2, 3); H = 3 - D (default 2.15)");
-      app.add_option("--size", a->size, "Samples per side (default 513; 2^k + 1 for midpoint and diamond-square)");
-      app.add_option("--seed", a->seed, "Random seed (default 1)");
-      app.add_option("--amplitude", a->amplitude, "Std. deviation of increments across the width, before normalising (0.25)");
-      app.add_option("--frequency", a->frequency, "fbm: the first octave's cycles per terrain width (default 1)");
-      app.add_option("--lacunarity", a->lacunarity, "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H");
-      app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)");
+      app.add_option("--dimension", a->dimension, "The surface's fractal dimension D in (2, 3); H = 3 - D (default 2.15)")
+          ->check(finite_number());
+      app.add_option("--size", a->size, "Samples per side (default 513; 2^k + 1 for midpoint and diamond-square)")
+          ->check(whole_number(2, 1u << 30));
+      app.add_option("--seed", a->seed, "Random seed (default 1)")->check(whole_number(0, UINT64_MAX));
+      app.add_option("--amplitude", a->amplitude, "Std. deviation of increments across the width, before normalising (0.25)")
+          ->check(finite_number());
+      app.add_option("--frequency", a->frequency, "fbm: the first octave's cycles per terrain width (default 1)")
+          ->check(finite_number());
+      app.add_option("--lacunarity", a->lacunarity, "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H")
+          ->check(finite_number());
+      app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)")
+          ->check(whole_number(0, 1u << 30));
       app.add_option("--shape", a->shape,
                      "The coarse shape refined: none, cone, ridge, control heights as rows (0,1,0;1,3,1;0,1,0, "
                      "the first row at y = 0), or a greyscale PNG of control heights");
-      app.add_option("--shape-height", a->shape_height, "The shape's peak, in the fractal's units (default 0.5)");
+      app.add_option("--shape-height", a->shape_height, "The shape's peak, in the fractal's units (default 0.5)")
+          ->check(finite_number());
       app.add_option("--tile", a->tile, "X,Y: tile (X, Y) of a larger terrain, joining its neighbours (fbm, midpoint)");
       app.add_flag("--raw", a->raw, "Keep the generator's heights instead of mapping them onto [0, 1]");
-      app.add_option("--sea-level", a->sea_level, "The fraction of the terrain under water (default 0.3)");
-      app.add_option("--snow-line", a->snow_line, "The fraction of the terrain below the snow line (default 0.9)");
-      app.add_option("--height-scale", a->height_scale, "The view's and mesh's height of the highest point (default 0.2)");
+      app.add_option("--sea-level", a->sea_level, "The fraction of the terrain under water (default 0.3)")
+          ->check(finite_number());
+      app.add_option("--snow-line", a->snow_line, "The fraction of the terrain below the snow line (default 0.9)")
+          ->check(finite_number());
+      app.add_option("--height-scale", a->height_scale, "The view's and mesh's height of the highest point (default 0.2)")
+          ->check(finite_number());
       app.add_option("-o,--output", a->output, "The rendered view (.png)");
       app.add_option("--heightmap", a->heightmap,
                      "A 16-bit greyscale heightmap (.png): lowest 0, highest 65535 (--raw, tiles: +-4 amplitude)");
       app.add_option("--mesh", a->mesh, "The landscape mesh (.obj with .mtl, or binary .ply), water flat at sea level");
       app.add_option("--texture", a->texture, "The colour map (.png), one pixel per sample; the .obj's texture");
-      app.add_option("--image-size", a->image_size, "The view's size WxH (default 960x540)");
-      app.add_option("--samples", a->samples, "Supersampling per side for the view (default 2)")->check(CLI::Range(1, 8));
+      app.add_option("--image-size", a->image_size, "The view's size WxH (default 960x540)")->check(non_empty());
+      app.add_option("--samples", a->samples, "Supersampling per side for the view (default 2)")
+          ->check(CLI::Range(1, 8));
       app.add_option("--threads", a->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
       app.footer("Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
                  "--heightmap h.png --mesh t.obj --texture colour.png");

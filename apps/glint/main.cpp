@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <glint/core/text.h>
+
 #include "command.h"
 
 namespace glint::cli {
@@ -24,7 +26,9 @@ bool register_command(Command command) {
 }
 
 int report(const std::string& message, int status) {
-  std::fprintf(stderr, "glint: %s\n", message.c_str());
+  // Messages quote input (file names, tokens, option values): escaped and cut
+  // here, whatever their source, each stays one line of bounded length.
+  std::fprintf(stderr, "glint: %s\n", quoted_excerpt(message, 1000).c_str());
   return status;
 }
 
@@ -48,6 +52,12 @@ int main(int argc, char** argv) {
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Show help for a command: glint help COMMAND");
   help->add_option("command", help_topic, "The command to describe");
+
+  // CLI11 would answer a misspelt command with "A subcommand is required".
+  const std::vector<CLI::App*> subcommands = app.get_subcommands({});
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(subcommands.begin(), subcommands.end(), [&](CLI::App* sub) { return sub->check_name(argv[1]); }))
+    return report("unknown command '" + std::string(argv[1]) + "'; run 'glint --help' for the list", exit_bad_input);
 
   try {
     app.parse(argc, argv);
