@@ -41,7 +41,7 @@ CLI::Validator whole_number(std::int64_t min, std::uint64_t max) {
         }
         return {};
       },
-      "INT in " + range);
+      range);
 }
 
 CLI::Validator finite_number(double min, double max) {
@@ -61,7 +61,7 @@ CLI::Validator finite_number(double min, double max) {
         }
         return {};
       },
-      "NUMBER" + range);
+      "finite" + (range.empty() ? "" : "," + range.substr(range.find(' ', 1))));
 }
 
 CLI::Validator non_empty() {
