@@ -85,4 +85,38 @@ void draw_text(Image8& image, int x, int y, std::string_view text, const TextSty
   }
 }
 
+std::string quoted_excerpt(std::string_view text, std::size_t max_chars) {
+  std::string out(1, '"');
+  std::size_t chars = 0, at = 0;
+  for (; at < text.size() && chars < max_chars; ++chars) {
+    const auto c = static_cast<unsigned char>(text[at]);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7f) {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else if (c >= 0x80) {
+      // A multi-byte UTF-8 character is kept whole: its lead byte and the
+      // continuation bytes (10xxxxxx) after it.
+      out += char(c);
+      while (at + 1 < text.size() && (static_cast<unsigned char>(text[at + 1]) & 0xC0) == 0x80) out += text[++at];
+    } else {
+      out += char(c);
+    }
+    ++at;
+  }
+  out += '"';
+  if (at < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
 }  // namespace glint

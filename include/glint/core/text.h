@@ -3,6 +3,8 @@
 // the letters A-Z (lower case drawn as upper case), digits, space, '-', '.'
 // and '/', scaled by whole pixels.
 
+#include <cstddef>
+#include <string>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -24,5 +26,11 @@ int text_height(const TextStyle& style);
 // Draws `text` centred on (x, y) (image pixels, row 0 at the top) into an RGB
 // or RGBA image; characters without a glyph are drawn as spaces.
 void draw_text(Image8& image, int x, int y, std::string_view text, const TextStyle& style);
+
+// Input text as it may appear in a message: in double quotes, with quotes,
+// backslashes and control characters escaped (\n, \t, \u001b, ...), and cut
+// after `max_chars` characters (at a UTF-8 boundary) with "..." and the full
+// length in bytes, so that a hostile 60 MB string gives a short, one-line message.
+std::string quoted_excerpt(std::string_view text, std::size_t max_chars = 80);
 
 }  // namespace glint
