@@ -3,15 +3,94 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <glint/core/file.h>
+#include <glint/core/text.h>
 #include <glint/render/framebuffer.h>
 
 namespace glint::scene {
 namespace {
+
+// nlohmann's parser keeps the last of two equal keys in an object; a scene
+// with one is refused instead. The parser's callback sees every key in text
+// order but not where it is, so keys are numbered here and found in the text
+// (key_offsets) only when a duplicate needs its places reported.
+class DuplicateKeyFinder {
+ public:
+  struct Duplicate {
+    std::string key;
+    std::size_t first = 0, second = 0;  // the keys' numbers in text order
+  };
+
+  Json::parser_callback_t callback() {
+    return [this](int, Json::parse_event_t event, Json& parsed) {
+      if (event == Json::parse_event_t::object_start) {
+        open_.emplace_back();
+      } else if (event == Json::parse_event_t::object_end) {
+        open_.pop_back();
+      } else if (event == Json::parse_event_t::key) {
+        const std::size_t number = keys_++;
+        auto [at, inserted] = open_.back().emplace(parsed.get<std::string>(), number);
+        if (!inserted && !duplicate_) duplicate_ = Duplicate{at->first, at->second, number};
+      }
+      return true;
+    };
+  }
+  [[nodiscard]] const std::optional<Duplicate>& first_duplicate() const { return duplicate_; }
+
+ private:
+  std::vector<std::map<std::string, std::size_t>> open_;  // each open object's keys and their numbers
+  std::size_t keys_ = 0;
+  std::optional<Duplicate> duplicate_;
+};
+
+// The byte offsets of every object key in well-formed JSON text, in order: a
+// key is a string followed, after white space, by a colon.
+std::vector<std::size_t> key_offsets(const std::string& text) {
+  std::vector<std::size_t> offsets;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '"') continue;
+    const std::size_t start = i;
+    for (++i; i < text.size() && text[i] != '"'; ++i)
+      if (text[i] == '\\') ++i;
+    std::size_t next = i + 1;
+    while (next < text.size() && (text[next] == ' ' || text[next] == '\t' || text[next] == '\n' || text[next] == '\r'))
+      ++next;
+    if (next < text.size() && text[next] == ':') offsets.push_back(start);
+  }
+  return offsets;
+}
+
+// Where the text's arrays and objects first nest deeper than `limit`, if they
+// do (strings skipped); deeper values are refused before parsing, as copying
+// and destroying them recurses once per level.
+std::optional<std::size_t> too_deep_at(const std::string& text, int limit) {
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+// A message from the JSON parser, which may quote input: control characters
+// escaped, cut to a line's length.
+std::string plain_excerpt(const std::string& message) {
+  const std::string quoted = quoted_excerpt(message, 200);
+  const auto closing = quoted.rfind('"');
+  return quoted.substr(1, closing - 1) + quoted.substr(closing + 1);
+}
 
 constexpr int max_lights = 64;
 constexpr std::size_t max_objects = 100000;
@@ -66,7 +145,7 @@ Result<SceneMaterial> material_reference(const Json& value, const std::string& p
     if (it == named.end()) {
       std::vector<std::string> names;
       for (const auto& [name, m] : named) names.push_back(name);
-      return make_error("no material named \"" + value.get<std::string>() + "\"" +
+      return make_error("no material named " + quoted_excerpt(value.get_ref<const std::string&>()) +
                             (names.empty() ? std::string(" (the scene defines none)")
                                            : " (the scene defines " + join_choices(names) + ")"),
                         path);
@@ -102,9 +181,6 @@ Result<glm::mat4> read_transform(const Json& json, const std::string& path) {
   }
   return m;
 }
-
-const std::vector<std::pair<std::string, render::Shading>> shading_names = {
-    {"flat", render::Shading::flat}, {"gouraud", render::Shading::gouraud}, {"phong", render::Shading::phong}};
 
 Status read_image(FieldReader& top, ImageSettings& image) {
   const Json* json = top.take("image");
@@ -222,7 +298,8 @@ Result<SceneObject> read_object(const Json& json, const std::string& path, const
   object.type = type->get<std::string>();
   const ObjectType* spec = types.find(object.type);
   if (spec == nullptr)
-    return make_error("unknown object type \"" + object.type + "\" (known types: " + join_choices(types.names()) + ")",
+    return make_error("unknown object type " + quoted_excerpt(object.type) + " (known types: " +
+                          join_choices(types.names()) + ")",
                       path + ".type");
   if (const Json* m = fields->take("material")) {
     auto material = material_reference(*m, path + ".material", materials);
@@ -243,7 +320,7 @@ Result<SceneObject> read_object(const Json& json, const std::string& path, const
   }
   if (fields->has("shading")) {
     render::Shading shading{};
-    GLINT_TRY(fields->choice("shading", shading, shading_names));
+    GLINT_TRY(fields->choice("shading", shading, shading_choices()));
     object.shading = shading;
   }
   auto params = read_params(*spec, json, path, {"type", "material", "backMaterial", "transform", "shading"});
@@ -261,7 +338,7 @@ Result<SceneDescription> parse_json_scene(const Json& root, const TypeRegistry& 
   }
   GLINT_TRY(read_image(*top, scene.image));
   GLINT_TRY(read_camera(*top, scene.camera));
-  GLINT_TRY(top->choice("shading", scene.shading, shading_names));
+  GLINT_TRY(top->choice("shading", scene.shading, shading_choices()));
   GLINT_TRY(read_lighting(*top, scene.lighting));
   GLINT_TRY(top->choice("cullFace", scene.cull_face,
                         {{"back", render::Face::back}, {"front", render::Face::front},
@@ -285,7 +362,7 @@ Result<SceneDescription> parse_json_scene(const Json& root, const TypeRegistry& 
     if (!named->is_object())
       return make_error("expected an object of named materials, got " + describe_json(*named), "materials");
     for (auto it = named->begin(); it != named->end(); ++it) {
-      auto material = read_material(it.value(), "materials." + it.key());
+      auto material = read_material(it.value(), "materials." + key_in_path(it.key()));
       if (!material) return material.error();
       materials[it.key()] = *material;
     }
@@ -309,16 +386,21 @@ Result<SceneDescription> parse_json_scene(const Json& root, const TypeRegistry& 
 
 Result<SceneDescription> parse_scene(const std::string& text, const std::string& name, const std::string& base_dir,
                                      const TypeRegistry& types) {
+  if (auto deep = too_deep_at(text, max_json_depth))
+    return make_error("arrays and objects nest more than " + std::to_string(max_json_depth) + " deep",
+                      name + ":" + line_column(text, *deep));
   Json root;
+  DuplicateKeyFinder duplicates;
   try {
-    root = Json::parse(text);
+    root = Json::parse(text, duplicates.callback());
   } catch (const Json::parse_error& e) {
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     std::string what = e.what();
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: REASON".
+    // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: REASON";
+    // REASON quotes the last token read, which may be any length.
     const auto colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    return make_error("JSON syntax error: " + what, name + ":" + line_column(text, offset));
+    return make_error("JSON syntax error: " + plain_excerpt(what), name + ":" + line_column(text, offset));
   } catch (const Json::out_of_range& e) {
     // A number too large for a double ("1e999"); nlohmann names the token but
     // not where it is, so find its first occurrence.
@@ -331,11 +413,23 @@ Result<SceneDescription> parse_scene(const std::string& text, const std::string&
     }
     return make_error("number is out of range (numbers must be finite)", where);
   }
+  if (auto duplicate = duplicates.first_duplicate()) {
+    const std::vector<std::size_t> offsets = key_offsets(text);
+    return make_error("duplicate key " + quoted_excerpt(duplicate->key) + " (first at " +
+                          line_column(text, offsets.at(duplicate->first)) + ")",
+                      name + ":" + line_column(text, offsets.at(duplicate->second)));
+  }
   auto scene = parse_json_scene(root, types);
   if (!scene) return with_location(scene.error(), name);
   scene->source = name;
   scene->base_dir = base_dir;
   return scene;
+}
+
+const Choices<render::Shading>& shading_choices() {
+  static const Choices<render::Shading> choices = {
+      {"flat", render::Shading::flat}, {"gouraud", render::Shading::gouraud}, {"phong", render::Shading::phong}};
+  return choices;
 }
 
 Result<SceneDescription> load_scene(const std::string& path, const TypeRegistry& types) {

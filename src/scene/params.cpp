@@ -1,8 +1,11 @@
 #include <glint/scene/params.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
+
+#include <glint/core/text.h>
 
 namespace glint::scene {
 namespace {
@@ -31,16 +34,21 @@ std::string range_text(double min, double max, bool min_exclusive, const char* n
 }  // namespace
 
 std::string describe_json(const Json& value) {
-  if (value.is_string()) {
-    std::string quoted(1, '"');
-    quoted.append(value.get<std::string>()).push_back('"');
-    return quoted;
-  }
+  if (value.is_string()) return quoted_excerpt(value.get_ref<const std::string&>());
   if (value.is_number_float()) return format_number(value.get<double>());
   if (value.is_array()) return "an array of " + std::to_string(value.size());
   if (value.is_object()) return "an object";
   if (value.is_null()) return "null";
   return value.dump();
+}
+
+std::string key_in_path(const std::string& key) {
+  constexpr std::size_t longest_plain = 80;
+  const bool plain = !key.empty() && key.size() <= longest_plain &&
+                     std::all_of(key.begin(), key.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                     });
+  return plain ? key : quoted_excerpt(key);
 }
 
 std::string join_choices(const std::vector<std::string>& choices) {
@@ -78,7 +86,11 @@ Result<ParamValue> validate_param(const ParamSpec& spec, const Json& value, cons
     case ParamKind::choice:
       if (value.is_string()) {
         const auto s = value.get<std::string>();
-        if (std::find(spec.choices.begin(), spec.choices.end(), s) != spec.choices.end()) return ParamValue{s};
+        const auto found = std::find(spec.choices.begin(), spec.choices.end(), s);
+        if (found != spec.choices.end()) {
+          const auto index = std::size_t(found - spec.choices.begin());
+          return ParamValue{ChoiceValue{s, index < spec.choice_values.size() ? spec.choice_values[index] : int(index)}};
+        }
       }
       return expected(path, "one of " + join_choices(spec.choices), value);
     case ParamKind::vector: {
@@ -208,7 +220,7 @@ Status FieldReader::vec4(const std::string& key, std::vector<float>& out, std::v
 Status FieldReader::finish() const {
   for (auto it = object_->begin(); it != object_->end(); ++it) {
     if (std::find(used_.begin(), used_.end(), it.key()) == used_.end())
-      return make_error("unknown key \"" + it.key() + "\"", path_of(it.key()));
+      return make_error("unknown key " + quoted_excerpt(it.key()), path_of(key_in_path(it.key())));
   }
   return {};
 }

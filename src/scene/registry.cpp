@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glint/core/text.h>
+
 #include "builtin_types.h"
 
 namespace glint::scene {
@@ -51,9 +53,9 @@ Result<ParamValues> read_params(const ObjectType& type, const Json& object, cons
     if (!common && !declared) {
       std::vector<std::string> known;
       for (const ParamSpec& spec : type.params) known.push_back(spec.name);
-      return make_error("unknown key \"" + key + "\" for type \"" + type.name + "\" (its parameters: " +
+      return make_error("unknown key " + quoted_excerpt(key) + " for type \"" + type.name + "\" (its parameters: " +
                             (known.empty() ? std::string("none") : join_choices(known)) + ")",
-                        path + "." + key);
+                        path + "." + key_in_path(key));
     }
   }
   for (const ParamSpec& spec : type.params) {

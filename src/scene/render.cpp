@@ -4,43 +4,14 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
-#include <filesystem>
-#include <map>
+#include <cmath>
 
-#include <glint/core/image_file.h>
 #include <glint/core/text.h>
 #include <glint/render/framebuffer.h>
 #include <glint/render/pipeline.h>
+#include <glint/scene/loader.h>
 
 namespace glint::scene {
-namespace {
-
-// Images loaded once per render, as mipmapped, repeating, trilinear textures.
-class TextureCache {
- public:
-  Result<const render::Texture*> get(const std::string& path) {
-    auto found = textures_.find(path);
-    if (found != textures_.end()) return &found->second;
-    auto image = read_image_rgba8(path);
-    if (!image) return image.error();
-    render::Texture texture;
-    texture.levels.push_back(std::move(*image));
-    texture.generate_mipmaps();
-    texture.min_filter = render::Filter::linear_mipmap_linear;
-    texture.mag_filter = render::Filter::linear;
-    return &(textures_[path] = std::move(texture));
-  }
-
- private:
-  std::map<std::string, render::Texture> textures_;
-};
-
-std::string resolve(const std::string& base_dir, const std::string& file) {
-  const std::filesystem::path p(file);
-  return p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
-}
-
-}  // namespace
 
 render::Material gl_material(const geometry::MeshMaterial& m) {
   render::Material gl;
@@ -57,7 +28,14 @@ glm::vec3 eye_in_object(const Camera& camera, const glm::mat4& transform) {
   return glm::vec3(eye) / eye.w;
 }
 
-Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& options, const TypeRegistry& types) {
+namespace {
+
+constexpr float max_label_ndc = 1e4f;
+
+}  // namespace
+
+Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOptions& options) {
+  const SceneDescription& scene = prepared.description;
   const int width = options.width.value_or(scene.image.width);
   const int height = options.height.value_or(scene.image.height);
   const int samples = options.samples.value_or(scene.image.samples);
@@ -87,37 +65,25 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
     state.lighting.lights.push_back(light);
   }
 
-  std::size_t total_vertices = 0;
-  TextureCache textures;
-  BuildContext context;
-  context.base_dir = scene.base_dir;
-  context.threads = options.threads;
+  auto texture_of = [&](std::size_t index) { return index == no_texture ? nullptr : &prepared.textures[index]; };
   // Labels in window coordinates (GL's: y up, output pixels), written after the picture is resolved.
   struct PlacedLabel {
     glm::vec3 window;
     Label label;
   };
   std::vector<PlacedLabel> placed;
-  for (const SceneObject& object : scene.objects) {
-    const ObjectType* type = types.find(object.type);
-    if (type == nullptr) return make_error("unknown object type \"" + object.type + "\"", scene.source + ": " + object.path);
-    context.labels.clear();
-    context.eye = eye_in_object(scene.camera, object.transform);
-    auto mesh = type->build(object.params, context);
-    if (!mesh) {
-      Error error = mesh.error();
-      error.where = scene.source + ": " + object.path + (error.where.empty() ? "" : "." + error.where);
-      return error;
-    }
-    total_vertices += mesh->positions.size();
-    if (total_vertices > max_scene_vertices)
-      return make_error("the scene generates more than " + std::to_string(max_scene_vertices) + " vertices",
-                        scene.source + ": " + object.path);
+  for (std::size_t i = 0; i < scene.objects.size() && i < prepared.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    const PreparedObject& built = prepared.objects[i];
+    const geometry::Mesh& mesh = built.mesh;
     state.modelview = *view * object.transform;
-    for (const Label& label : context.labels) {
+    for (const Label& label : built.labels) {
       const glm::vec4 clip = state.projection * state.modelview * glm::vec4(label.position, 1);
       if (clip.w <= 0) continue;  // behind the eye
       const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+      // Far outside the view (or not a number): never visible, and its pixel
+      // coordinates would not fit an int.
+      if (!(std::abs(ndc.x) <= max_label_ndc && std::abs(ndc.y) <= max_label_ndc)) continue;
       placed.push_back({{(ndc.x + 1) * 0.5f * float(width), (ndc.y + 1) * 0.5f * float(height), (ndc.z + 1) * 0.5f},
                         label});
     }
@@ -125,49 +91,38 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
     state.back_material = object.back_material;
     state.shading = options.shading.value_or(object.shading.value_or(scene.shading));
     state.current_color = object.front_material.diffuse;
-    state.lighting.enabled = scene.lighting.enabled && !type->unlit;
+    state.lighting.enabled = scene.lighting.enabled && !built.unlit;
     // Vertex colours drawn lit are the material's ambient and diffuse
     // colours (glEnable(GL_COLOR_MATERIAL), glColorMaterial(GL_FRONT_AND_BACK,
     // GL_AMBIENT_AND_DIFFUSE)).
-    state.color_material = !mesh->colors.empty();
+    state.color_material = !mesh.colors.empty();
     state.color_material_face = render::Face::front_and_back;
     state.color_material_mode = render::ColorMaterialMode::ambient_and_diffuse;
     state.blend = {};
     state.depth_write = true;
-    state.texture = nullptr;
-    if (!object.texture.empty()) {
-      auto texture = textures.get(resolve(scene.base_dir, object.texture));
-      if (!texture) return with_location(texture.error(), scene.source + ": " + object.path + ".material.texture");
-      state.texture = *texture;
-    }
-    if (object.has_material || mesh->materials.empty()) {
-      render::draw(*framebuffer, state, *mesh, options.threads);
+    state.texture = texture_of(built.texture);
+    if (object.has_material || mesh.materials.empty()) {
+      render::draw(*framebuffer, state, mesh, options.threads);
       continue;
     }
     // A model with its own materials: each material's ranges in turn, in
-    // index order. A texture the model names but that cannot be read leaves
-    // that material untextured (the model reader has already warned of it).
-    // Translucent materials (opacity < 1) are blended over what is drawn
-    // (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) without writing depth; illum 0
-    // (colour on, ambient off) is drawn unlit.
-    for (std::uint32_t m = 0; m < mesh->materials.size(); ++m) {
+    // index order. Translucent materials (opacity < 1) are blended over what
+    // is drawn (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) without writing depth;
+    // illum 0 (colour on, ambient off) is drawn unlit.
+    for (std::uint32_t m = 0; m < mesh.materials.size(); ++m) {
       std::vector<geometry::PrimitiveRange> ranges;
-      for (const auto& range : mesh->ranges)
+      for (const auto& range : mesh.ranges)
         if (range.material == m) ranges.push_back(range);
       if (ranges.empty()) continue;
-      const geometry::MeshMaterial& material = mesh->materials[m];
+      const geometry::MeshMaterial& material = mesh.materials[m];
       state.front_material = state.back_material = gl_material(material);
       state.current_color = state.front_material.diffuse;
-      state.lighting.enabled = scene.lighting.enabled && !type->unlit && material.illum != 0;
+      state.lighting.enabled = scene.lighting.enabled && !built.unlit && material.illum != 0;
       const bool translucent = material.opacity < 1.0f;
       state.blend = {translucent, render::BlendFactor::src_alpha, render::BlendFactor::one_minus_src_alpha};
       state.depth_write = !translucent;
-      state.texture = nullptr;
-      if (auto map = material.maps.find("map_Kd"); map != material.maps.end() && !mesh->texcoords.empty()) {
-        auto texture = textures.get(map->second.file);
-        if (texture) state.texture = *texture;
-      }
-      render::draw(*framebuffer, state, *mesh, options.threads, ranges);
+      state.texture = m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
+      render::draw(*framebuffer, state, mesh, options.threads, ranges);
     }
   }
   Image8 image = framebuffer->resolve(3);
@@ -183,6 +138,27 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
     draw_text(image, int(std::lround(p.window.x)), height - 1 - int(std::lround(p.window.y)), p.label.text, style);
   }
   return image;
+}
+
+Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& options, const TypeRegistry& types) {
+  PrepareOptions prepare;
+  prepare.threads = options.threads;
+  auto prepared = prepare_scene(scene, prepare, types);
+  if (!prepared) return prepared.error();
+  return render_prepared(*prepared, options);
+}
+
+Result<Image8> render_scene_file(const std::string& path, const RenderOptions& options) {
+  auto scene = load_scene(path);
+  if (!scene) return scene.error();
+  return render_scene(*scene, options);
+}
+
+Result<Image8> render_scene_text(const std::string& text, const std::string& name, const std::string& base_dir,
+                                 const RenderOptions& options) {
+  auto scene = parse_scene(text, name, base_dir);
+  if (!scene) return scene.error();
+  return render_scene(*scene, options);
 }
 
 }  // namespace glint::scene

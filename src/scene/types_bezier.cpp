@@ -45,7 +45,7 @@ Result<geometry::Mesh> build_curve(const ParamValues& v, BuildContext&) {
   const int grid = int(v.integer("grid"));
   (void)gl.map_grid1(grid, 0, 1);
   geometry::Mesh mesh;
-  (void)gl.eval_mesh1(v.string("style") == "point" ? EvalMeshMode::point : EvalMeshMode::line, 0, grid, mesh);
+  (void)gl.eval_mesh1(v.choice<EvalMeshMode>("style"), 0, grid, mesh);
   return mesh;
 }
 
@@ -72,12 +72,8 @@ Result<geometry::Mesh> build_surface(const ParamValues& v, BuildContext&) {
   gl.enable_map2(target, true);
   gl.set_auto_normal(true);
   (void)gl.map_grid2(nu, 0, 1, nv, 0, 1);
-  const std::string& style = v.string("style");
-  const EvalMeshMode mode = style == "line" ? EvalMeshMode::line
-                            : style == "point" ? EvalMeshMode::point
-                                               : EvalMeshMode::fill;
   geometry::Mesh mesh;
-  (void)gl.eval_mesh2(mode, 0, nu, 0, nv, mesh);
+  (void)gl.eval_mesh2(v.choice<EvalMeshMode>("style"), 0, nu, 0, nv, mesh);
   return mesh;
 }
 
@@ -89,7 +85,9 @@ void register_bezier_types(TypeRegistry& registry) {
                    {{"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {},
                      "[[x, y, z] or [x, y, z, w], ...]: 1 to 30 points; order = their number"},
                     {"grid", ParamKind::integer, 32, 1, max_grid, false, {}, {}, "steps (grid + 1 points)"},
-                    {"style", ParamKind::choice, "line", 0, 0, false, {"line", "point"}, {}, "glEvalMesh1 mode"}},
+                    choice_param<EvalMeshMode>("style", "line",
+                                               {{"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
+                                               "glEvalMesh1 mode")},
                    build_curve};
   curve.unlit = true;
   registry.add(std::move(curve));
@@ -98,8 +96,10 @@ void register_bezier_types(TypeRegistry& registry) {
                 {{"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {},
                   "[[P00, P01, ...], [P10, ...], ...]: row i along u, up to 30 x 30"},
                  {"grid", ParamKind::vector, Json::array({16, 16}), 1, max_grid, false, {}, {2}, "[nu, nv] steps"},
-                 {"style", ParamKind::choice, "fill", 0, 0, false, {"fill", "line", "point"}, {},
-                  "glEvalMesh2 mode"}},
+                 choice_param<EvalMeshMode>(
+                     "style", "fill",
+                     {{"fill", EvalMeshMode::fill}, {"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
+                     "glEvalMesh2 mode")},
                 build_surface});
 }
 

@@ -10,6 +10,8 @@ namespace {
 using geometry::Mesh;
 using geometry::Primitive;
 
+enum class ColorModel { rgb, cmy };
+
 // The cube's corners as coordinates in the model, and their names: in RGB
 // the corner (1, 0, 0) is red; in CMY it is cyan, and (1, 1, 1) is black.
 struct Corner {
@@ -23,7 +25,7 @@ constexpr Corner corners[8] = {
 };
 
 Result<Mesh> color_cube(const ParamValues& v, BuildContext& ctx) {
-  const bool cmy = v.string("model") == "cmy";
+  const bool cmy = v.choice<ColorModel>("model") == ColorModel::cmy;
   const auto size = float(v.number("size"));
   // A vertex's colour is its coordinates in the model: RGB directly, CMY as (1 - C, 1 - M, 1 - Y).
   auto color_of = [&](const glm::vec3& c) { return cmy ? glm::vec4(1.0f - c, 1) : glm::vec4(c, 1); };
@@ -102,7 +104,8 @@ Result<Mesh> spectrum(const ParamValues& v, BuildContext& ctx) {
 
 void register_color_types(TypeRegistry& registry) {
   ObjectType cube{"colorCube", "the RGB or CMY colour cube: vertex colours are their coordinates, corners labelled",
-                  {{"model", ParamKind::choice, "rgb", 0, 0, false, {"rgb", "cmy"}, {}, "colour model"},
+                  {choice_param<ColorModel>("model", "rgb", {{"rgb", ColorModel::rgb}, {"cmy", ColorModel::cmy}},
+                                            "colour model"),
                    {"size", ParamKind::number, 1, 0, 1e6, true, {}, {}, "edge length"},
                    {"labels", ParamKind::boolean, true, 0, 0, false, {}, {}, "label the eight corners"}},
                   color_cube};

@@ -20,7 +20,7 @@ void register_mesh_types(TypeRegistry& registry) {
                   const std::filesystem::path file(v.string("file"));
                   const std::filesystem::path path = file.is_absolute() ? file : std::filesystem::path(ctx.base_dir) / file;
                   auto model = io::load_model(path.string());
-                  if (!model) return model.error();
+                  if (!model) return with_location(model.error(), "file");
                   geometry::Mesh mesh = std::move(model->mesh);
                   if (mesh.positions.size() > max_object_vertices)
                     return make_error("the model has " + std::to_string(mesh.positions.size()) +

@@ -20,9 +20,11 @@ constexpr std::size_t max_points = 4096;  // control points per curve, or per si
 constexpr std::size_t max_trim_points = 100000;
 
 std::vector<ParamSpec> sampling_params() {
-  return {{"sampling", ParamKind::choice, "parametricError", 0, 0, false,
-           {"parametricError", "pathLength", "domainDistance"}, {},
-           "GLU_PARAMETRIC_ERROR, GLU_PATH_LENGTH or GLU_DOMAIN_DISTANCE"},
+  return {choice_param<SamplingMethod>("sampling", "parametricError",
+                                       {{"parametricError", SamplingMethod::parametric_error},
+                                        {"pathLength", SamplingMethod::path_length},
+                                        {"domainDistance", SamplingMethod::domain_distance}},
+                                       "GLU_PARAMETRIC_ERROR, GLU_PATH_LENGTH or GLU_DOMAIN_DISTANCE"),
           {"tolerance", ParamKind::number, 0.005, 1e-9, 1e12, false, {}, {},
            "largest distance (parametricError) or edge length (pathLength), in object units"},
           {"steps", ParamKind::number, 100, 1e-9, 1e9, false, {}, {}, "samples per unit of parameter (domainDistance)"}};
@@ -30,10 +32,7 @@ std::vector<ParamSpec> sampling_params() {
 
 Sampling sampling_of(const ParamValues& v) {
   Sampling s;
-  const std::string& method = v.string("sampling");
-  s.method = method == "pathLength"       ? SamplingMethod::path_length
-             : method == "domainDistance" ? SamplingMethod::domain_distance
-                                          : SamplingMethod::parametric_error;
+  s.method = v.choice<SamplingMethod>("sampling");
   s.tolerance = v.number("tolerance");
   s.u_step = s.v_step = v.number("steps");
   return s;
@@ -112,9 +111,7 @@ Result<geometry::Mesh> build_surface(const ParamValues& v, BuildContext&) {
     return knot_error(k.error(), "knotsV");
   auto trim = read_trim(v.json("trim"));
   if (!trim) return trim.error();
-  auto mesh = geometry::tessellate(s, sampling_of(v), *trim,
-                                   v.string("style") == "line" ? geometry::SurfaceStyle::outline
-                                                               : geometry::SurfaceStyle::fill);
+  auto mesh = geometry::tessellate(s, sampling_of(v), *trim, v.choice<geometry::SurfaceStyle>("style"));
   if (!mesh) return make_error(mesh.error().what, "tolerance");
   return mesh;
 }
@@ -140,7 +137,10 @@ void register_nurbs_types(TypeRegistry& registry) {
       {"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {}, "[[P00, P01, ...], [P10, ...], ...]: row i along u"},
       {"trim", ParamKind::json, Json::array(), 0, 0, false, {}, {},
        "closed [u, v] polylines: outer loops counter-clockwise, holes clockwise"},
-      {"style", ParamKind::choice, "fill", 0, 0, false, {"fill", "line"}, {}, "GLU_FILL or GLU_OUTLINE_POLYGON"}};
+      choice_param<geometry::SurfaceStyle>("style", "fill",
+                                           {{"fill", geometry::SurfaceStyle::fill},
+                                            {"line", geometry::SurfaceStyle::outline}},
+                                           "GLU_FILL or GLU_OUTLINE_POLYGON")};
   for (auto& p : sampling_params()) surface_params.push_back(p);
   registry.add({"nurbsSurface", "a NURBS surface (gluNurbsSurface), optionally trimmed", std::move(surface_params),
                 build_surface});

@@ -17,26 +17,27 @@ using geometry::QuadricStyle;
 constexpr double max_count = 100000;
 
 std::vector<ParamSpec> with_style(std::vector<ParamSpec> params) {
-  params.push_back({"style", ParamKind::choice, "fill", 0, 0, false, {"fill", "line", "point", "silhouette"}, {},
-                    "gluQuadricDrawStyle"});
-  params.push_back({"normals", ParamKind::choice, "smooth", 0, 0, false, {"smooth", "flat", "none"}, {},
-                    "gluQuadricNormals"});
-  params.push_back({"orientation", ParamKind::choice, "outside", 0, 0, false, {"outside", "inside"}, {},
-                    "gluQuadricOrientation"});
+  params.push_back(choice_param<DrawStyle>("style", "fill",
+                                           {{"fill", DrawStyle::fill},
+                                            {"line", DrawStyle::line},
+                                            {"point", DrawStyle::point},
+                                            {"silhouette", DrawStyle::silhouette}},
+                                           "gluQuadricDrawStyle"));
+  params.push_back(choice_param<NormalMode>(
+      "normals", "smooth", {{"smooth", NormalMode::smooth}, {"flat", NormalMode::flat}, {"none", NormalMode::none}},
+      "gluQuadricNormals"));
+  params.push_back(choice_param<Orientation>(
+      "orientation", "outside", {{"outside", Orientation::outside}, {"inside", Orientation::inside}},
+      "gluQuadricOrientation"));
   params.push_back({"texture", ParamKind::boolean, false, 0, 0, false, {}, {}, "gluQuadricTexture"});
   return params;
 }
 
 QuadricStyle style_of(const ParamValues& v) {
   QuadricStyle style;
-  const std::string& draw = v.string("style");
-  style.draw = draw == "line" ? DrawStyle::line
-               : draw == "point" ? DrawStyle::point
-               : draw == "silhouette" ? DrawStyle::silhouette
-                                      : DrawStyle::fill;
-  const std::string& normals = v.string("normals");
-  style.normals = normals == "flat" ? NormalMode::flat : normals == "none" ? NormalMode::none : NormalMode::smooth;
-  style.orientation = v.string("orientation") == "inside" ? Orientation::inside : Orientation::outside;
+  style.draw = v.choice<DrawStyle>("style");
+  style.normals = v.choice<NormalMode>("normals");
+  style.orientation = v.choice<Orientation>("orientation");
   style.texture = v.boolean("texture");
   return style;
 }

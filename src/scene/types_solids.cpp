@@ -16,7 +16,8 @@ using geometry::PlatonicSolid;
 constexpr double max_count = 100000;
 
 ParamSpec style_param() {
-  return {"style", ParamKind::choice, "fill", 0, 0, false, {"fill", "line"}, {}, "fill: glutSolid*, line: glutWire*"};
+  return choice_param<GlutStyle>("style", "fill", {{"fill", GlutStyle::solid}, {"line", GlutStyle::wire}},
+                                 "fill: glutSolid*, line: glutWire*");
 }
 ParamSpec count(const std::string& name, double default_value, double min, const std::string& help) {
   return {name, ParamKind::integer, default_value, min, max_count, false, {}, {}, help};
@@ -24,7 +25,7 @@ ParamSpec count(const std::string& name, double default_value, double min, const
 ParamSpec length(const std::string& name, double default_value, const std::string& help) {
   return {name, ParamKind::number, default_value, 0, 1e12, true, {}, {}, help};
 }
-GlutStyle style_of(const ParamValues& v) { return v.string("style") == "line" ? GlutStyle::wire : GlutStyle::solid; }
+GlutStyle style_of(const ParamValues& v) { return v.choice<GlutStyle>("style"); }
 
 // GLUT shape errors concern the tessellation counts: report them on `key`.
 Result<geometry::Mesh> on_key(Result<geometry::Mesh> mesh, const std::string& key) {

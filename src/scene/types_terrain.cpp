@@ -7,6 +7,8 @@
 namespace glint::scene {
 namespace {
 
+enum class ShapeKind { none, cone, ridge };
+
 ParamSpec number(const std::string& name, double default_value, double min, double max, const std::string& help,
                  bool min_exclusive = false) {
   return {name, ParamKind::number, default_value, min, max, min_exclusive, {}, {}, help};
@@ -14,21 +16,19 @@ ParamSpec number(const std::string& name, double default_value, double min, doub
 
 Result<fractal::TerrainOptions> terrain_options(const ParamValues& v) {
   fractal::TerrainOptions options;
-  auto method = fractal::parse_terrain_method(v.string("method"));
-  if (!method) return with_location(method.error(), "method");
-  options.method = *method;
+  options.method = v.choice<fractal::TerrainMethod>("method");
   options.dimension = v.number("dimension");
   options.size = int(v.integer("size"));
   options.seed = std::uint64_t(v.integer("seed"));
   options.frequency = v.number("frequency");
   options.lacunarity = v.number("lacunarity");
   options.octaves = int(v.integer("octaves"));
-  const std::string& shape = v.string("shape");
-  if (shape == "cone") options.shape = fractal::cone_shape(v.number("shapeHeight"));
-  if (shape == "ridge") options.shape = fractal::ridge_shape(v.number("shapeHeight"));
+  const auto shape = v.choice<ShapeKind>("shape");
+  if (shape == ShapeKind::cone) options.shape = fractal::cone_shape(v.number("shapeHeight"));
+  if (shape == ShapeKind::ridge) options.shape = fractal::ridge_shape(v.number("shapeHeight"));
   const Json& controls = v.json("controls");
   if (!(controls.is_array() && controls.empty())) {
-    if (shape != "none") return make_error("give either a shape or control heights, not both", "controls");
+    if (shape != ShapeKind::none) return make_error("give either a shape or control heights, not both", "controls");
     // Rows of control heights, the first row at y = 0.
     auto bad = [] { return make_error("expected rows of numbers of equal length, e.g. [[0, 1, 0], [1, 3, 1], [0, 1, 0]]", "controls"); };
     if (!controls.is_array() || controls.size() < 2) return bad();
@@ -48,19 +48,23 @@ Result<fractal::TerrainOptions> terrain_options(const ParamValues& v) {
 }  // namespace
 
 void register_terrain_types(TypeRegistry& registry) {
+  Choices<fractal::TerrainMethod> methods;
+  for (auto method : {fractal::TerrainMethod::fbm, fractal::TerrainMethod::spectral, fractal::TerrainMethod::midpoint,
+                      fractal::TerrainMethod::diamond_square, fractal::TerrainMethod::triangles})
+    methods.emplace_back(fractal::terrain_method_name(method), method);
   registry.add(
       {"terrain",
        "a fractal landscape of dimension D (2 < D < 3) over [-extent/2, extent/2]^2, z up, with water and snow",
-       {{"method", ParamKind::choice, "fbm", 0, 0, false, {"fbm", "spectral", "midpoint", "diamond-square", "triangles"}, {},
-         "the generator"},
+       {choice_param<fractal::TerrainMethod>("method", "fbm", methods, "the generator"),
         number("dimension", 2.15, 2, 3, "the surface's fractal dimension D = 3 - H", true),
         {"size", ParamKind::integer, 257, 2, 4097, false, {}, {}, "samples per side (2^k + 1 for the displacement methods)"},
         {"seed", ParamKind::integer, 1, 0, 9007199254740992.0, false, {}, {}, "the random seed"},
         number("frequency", 1, 0, 1e6, "fbm: the first octave's cycles per terrain width", true),
         number("lacunarity", 2, 1, 16, "fbm: the frequency ratio of successive octaves", true),
         {"octaves", ParamKind::integer, 0, 0, 30, false, {}, {}, "fbm: octaves (0: down to a wavelength of one sample)"},
-        {"shape", ParamKind::choice, "none", 0, 0, false, {"none", "cone", "ridge"}, {},
-         "the coarse shape the fractal detail refines"},
+        choice_param<ShapeKind>("shape", "none",
+                                {{"none", ShapeKind::none}, {"cone", ShapeKind::cone}, {"ridge", ShapeKind::ridge}},
+                                "the coarse shape the fractal detail refines"),
         number("shapeHeight", 0.5, 0, 1e6, "the shape's peak, in the fractal's units (amplitude 0.25)"),
         {"controls", ParamKind::json, Json::array(), 0, 0, false, {}, {},
          "control heights as rows of numbers (the first row at y = 0), refined by the fractal"},

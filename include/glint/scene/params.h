@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -29,6 +30,10 @@ enum class ParamKind {
   json,     // any JSON value, validated by the object type itself
 };
 
+// A choice's names and the enum values they stand for, in the order help lists them.
+template <class Enum>
+using Choices = std::vector<std::pair<std::string, Enum>>;
+
 struct ParamSpec {
   std::string name;
   ParamKind kind = ParamKind::number;
@@ -38,9 +43,29 @@ struct ParamSpec {
   std::vector<std::string> choices;
   std::vector<int> lengths;
   std::string help;
+  // A choice's enum values, one per name in `choices` (see choice_param).
+  std::vector<int> choice_values{};
 };
 
-using ParamValue = std::variant<std::int64_t, double, bool, std::string, std::vector<double>, Json>;
+// A choice parameter whose validated value is one of an enum's values.
+template <class Enum>
+ParamSpec choice_param(std::string name, const std::string& default_name, const Choices<Enum>& options,
+                       std::string help) {
+  ParamSpec spec{std::move(name), ParamKind::choice, default_name, 0, 0, false, {}, {}, std::move(help), {}};
+  for (const auto& [option_name, value] : options) {
+    spec.choices.push_back(option_name);
+    spec.choice_values.push_back(static_cast<int>(value));
+  }
+  return spec;
+}
+
+// A validated choice: the name as written and the enum value it stands for.
+struct ChoiceValue {
+  std::string name;
+  int value = 0;
+};
+
+using ParamValue = std::variant<std::int64_t, double, bool, std::string, std::vector<double>, Json, ChoiceValue>;
 
 // Validated values by parameter name; every declared parameter is present.
 class ParamValues {
@@ -49,8 +74,16 @@ class ParamValues {
   [[nodiscard]] std::int64_t integer(const std::string& name) const { return std::get<std::int64_t>(values_.at(name)); }
   [[nodiscard]] double number(const std::string& name) const { return std::get<double>(values_.at(name)); }
   [[nodiscard]] bool boolean(const std::string& name) const { return std::get<bool>(values_.at(name)); }
+  // A string parameter, or a choice's name.
   [[nodiscard]] const std::string& string(const std::string& name) const {
-    return std::get<std::string>(values_.at(name));
+    const ParamValue& value = values_.at(name);
+    if (const auto* choice = std::get_if<ChoiceValue>(&value)) return choice->name;
+    return std::get<std::string>(value);
+  }
+  // A choice declared with choice_param<Enum>, as its enum value.
+  template <class Enum>
+  [[nodiscard]] Enum choice(const std::string& name) const {
+    return static_cast<Enum>(std::get<ChoiceValue>(values_.at(name)).value);
   }
   [[nodiscard]] const std::vector<double>& vector(const std::string& name) const {
     return std::get<std::vector<double>>(values_.at(name));
@@ -93,7 +126,7 @@ class FieldReader {
   // A 3- or 4-component vector; 3 components get `fourth` as w.
   Status vec4(const std::string& key, std::vector<float>& out, std::vector<int> lengths);
   template <class Enum>
-  Status choice(const std::string& key, Enum& out, const std::vector<std::pair<std::string, Enum>>& options);
+  Status choice(const std::string& key, Enum& out, const Choices<Enum>& options);
 
   // Fails if the object has keys that were never read.
   Status finish() const;
@@ -106,8 +139,12 @@ class FieldReader {
 
 std::string join_choices(const std::vector<std::string>& choices);
 
+// A key as it appears in a key path: as written when it is a short name of
+// letters, digits, '_' and '-'; otherwise quoted, escaped and cut (quoted_excerpt).
+std::string key_in_path(const std::string& key);
+
 template <class Enum>
-Status FieldReader::choice(const std::string& key, Enum& out, const std::vector<std::pair<std::string, Enum>>& options) {
+Status FieldReader::choice(const std::string& key, Enum& out, const Choices<Enum>& options) {
   const Json* value = take(key);
   if (value == nullptr) return {};
   std::vector<std::string> names;

@@ -1,13 +1,16 @@
 #pragma once
-// Renders a validated scene with glint's pipeline, issuing the same state and
-// draw calls as the equivalent OpenGL 1.x program.
+// The last stage of drawing a scene, parse (loader.h) -> prepare (prepare.h)
+// -> draw: glint's pipeline issuing the same state and draw calls as the
+// equivalent OpenGL 1.x program.
 
 #include <optional>
+#include <string>
 
 #include <glint/core/image.h>
 #include <glint/core/result.h>
 #include <glint/render/state.h>
 #include <glint/scene/description.h>
+#include <glint/scene/prepare.h>
 #include <glint/scene/registry.h>
 
 namespace glint::scene {
@@ -20,11 +23,18 @@ struct RenderOptions {
   unsigned threads = 0;                    // 0: all cores
 };
 
-// Largest number of vertices a whole scene may generate.
-inline constexpr std::size_t max_scene_vertices = std::size_t{1} << 26;
+// Draws a prepared scene (prepare.h): no file is read and nothing is built here.
+Result<Image8> render_prepared(const PreparedScene& scene, const RenderOptions& options = {});
 
+// Prepares and draws a parsed scene, building with `types` on options.threads.
 Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& options = {},
                             const TypeRegistry& types = builtin_types());
+
+// The whole path in one call, from a scene file or from scene text (`name`
+// for messages, `base_dir` for relative file names): parse, prepare, draw.
+Result<Image8> render_scene_file(const std::string& path, const RenderOptions& options = {});
+Result<Image8> render_scene_text(const std::string& text, const std::string& name, const std::string& base_dir,
+                                 const RenderOptions& options = {});
 
 // A model file's material (Wavefront MTL's fields) as OpenGL's: Ka ambient,
 // Kd diffuse with d as alpha, Ks specular for illum >= 2, Ke emission, Ns
