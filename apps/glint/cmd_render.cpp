@@ -19,7 +19,6 @@ struct RenderArgs {
   unsigned threads = 0;
 };
 
-
 int run_render(const RenderArgs& args) {
   scene::RenderOptions options;
   options.threads = args.threads;
@@ -30,14 +29,9 @@ int run_render(const RenderArgs& args) {
     options.height = height;
   }
   if (args.samples != 0) options.samples = args.samples;
-  if (!args.shading.empty()) {
-    options.shading = args.shading == "flat" ? render::Shading::flat
-                      : args.shading == "phong" ? render::Shading::phong
-                                                : render::Shading::gouraud;
-  }
-  auto scene = scene::load_scene(args.scene);
-  if (!scene) return report(scene.error(), exit_bad_input);
-  auto image = scene::render_scene(*scene, options);
+  for (const auto& [name, shading] : scene::shading_choices())
+    if (name == args.shading) options.shading = shading;
+  auto image = scene::render_scene_file(args.scene, options);
   if (!image) return report(image.error(), exit_bad_input);
   if (Status written = write_png(args.output, *image); !written) return report(written.error(), exit_failure);
   return exit_ok;
@@ -51,8 +45,10 @@ const bool registered = register_command(
        app.add_option("--size", args->size, "Image size WIDTHxHEIGHT, overriding the scene's");
        app.add_option("--samples", args->samples, "N x N supersampling per pixel (1 = none)")
            ->check(CLI::Range(1, render::max_samples_per_side));
-       app.add_option("--shading", args->shading, "Shading for every object: flat, gouraud or phong")
-           ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+       std::vector<std::string> shadings;
+       for (const auto& choice : scene::shading_choices()) shadings.push_back(choice.first);
+       app.add_option("--shading", args->shading, "Shading for every object: " + scene::join_choices(shadings))
+           ->check(CLI::IsMember(shadings));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
        return [args] { return run_render(*args); };
      }});

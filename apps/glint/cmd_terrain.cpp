@@ -10,7 +10,6 @@
 #include <glint/core/png.h>
 #include <glint/fractal/terrain.h>
 #include <glint/geometry/export.h>
-#include <glint/scene/loader.h>
 #include <glint/scene/render.h>
 
 #include "command.h"
@@ -128,6 +127,35 @@ Error as_flag_error(Error error) {
   return error;
 }
 
+// The view: the terrain seen from the south, above its edge, lit by a low sun from the north-west.
+scene::SceneDescription view_scene(const fractal::TerrainLook& look, int width, int height, int samples) {
+  scene::SceneDescription s;
+  s.source = "terrain view";
+  s.base_dir = ".";
+  s.image.width = width;
+  s.image.height = height;
+  s.image.background = glm::vec3(0.58f, 0.72f, 0.9f);
+  s.image.samples = samples;
+  const double e = look.extent, top = look.height_scale;
+  s.camera.eye = glm::vec3(0, float(-1.15 * e), float(0.6 * e + top));
+  s.camera.center = glm::vec3(0, float(0.05 * e), float(0.1 * top));
+  s.camera.up = glm::vec3(0, 0, 1);
+  s.camera.fovy = 45;
+  s.camera.near = 0.02 * e;
+  s.camera.far = 10 * e;
+  s.shading = render::Shading::gouraud;
+  s.lighting.model.ambient = glm::vec4(0.3f, 0.3f, 0.33f, 1);
+  scene::SceneLight sun;
+  sun.light.position = glm::vec4(-0.6f, 0.35f, 0.7f, 0);
+  sun.light.diffuse = glm::vec4(1.0f, 0.96f, 0.88f, 1);
+  s.lights.push_back(sun);
+  scene::SceneObject terrain;
+  terrain.type = "terrain";
+  terrain.path = "terrain";
+  s.objects.push_back(terrain);
+  return s;
+}
+
 Result<Image8> render_view(const TerrainArgs& args, const fractal::TerrainLook& look, geometry::Mesh mesh) {
   int width = 0, height = 0;
   GLINT_TRY(parse_image_size(args.image_size, "--image-size", width, height));
@@ -136,21 +164,9 @@ Result<Image8> render_view(const TerrainArgs& args, const fractal::TerrainLook& 
   types.add({"terrain", "the generated terrain", {}, [&mesh](const scene::ParamValues&, scene::BuildContext&) {
                return Result<geometry::Mesh>(std::move(mesh));
              }});
-  const double e = look.extent, top = look.height_scale;
-  const scene::Json description = {
-      {"image", {{"width", width}, {"height", height}, {"background", {0.58, 0.72, 0.9}}, {"samples", args.samples}}},
-      {"camera",
-       {{"eye", {0, -1.15 * e, 0.6 * e + top}}, {"center", {0, 0.05 * e, 0.1 * top}}, {"up", {0, 0, 1}},
-        {"fovy", 45}, {"near", 0.02 * e}, {"far", 10 * e}}},
-      {"shading", "gouraud"},
-      {"lighting", {{"ambient", {0.3, 0.3, 0.33, 1}}}},
-      {"lights", {{{"position", {-0.6, 0.35, 0.7, 0}}, {"diffuse", {1.0, 0.96, 0.88, 1}}}}},
-      {"objects", {{{"type", "terrain"}}}}};
-  auto scene = scene::parse_scene(description.dump(), "terrain view", ".", types);
-  if (!scene) return scene.error();
   scene::RenderOptions options;
   options.threads = args.threads;
-  return scene::render_scene(*scene, options, types);
+  return scene::render_scene(view_scene(look, width, height, args.samples), options, types);
 }
 
 // Heights as 16-bit samples, from `low` (0) to `high` (65535), clamped.
