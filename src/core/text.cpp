@@ -159,4 +159,5 @@ void draw_text(Image8& image, int x, int y, std::string_view text, const TextSty
   }
 }
 
+
 }  // namespace glint

@@ -36,6 +36,11 @@ void draw_text(Image8& image, int x, int y, std::string_view text, const TextSty
 // `max_chars` characters it is cut, ending in "...".
 std::string quoted_excerpt(std::string_view text, std::size_t max_chars = 80);
 
+// The same in double quotes, as scene files write their strings.
+inline std::string double_quoted_excerpt(std::string_view text, std::size_t max_chars = 80) {
+  return '"' + quoted_excerpt(text, max_chars) + '"';
+}
+
 // `text` without a leading UTF-8 byte-order mark (EF BB BF).
 std::string_view without_utf8_bom(std::string_view text);
 
