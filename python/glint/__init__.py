@@ -1,0 +1,98 @@
+"""glint from Python: scenes, escape-time sets, terrain, curves, colour and models.
+
+Every function calls the same C++ API as the glint command line, so results
+match the CLI's byte for byte; bad input raises ValueError with the CLI's
+message (file:line:column or the scene key's path). Renders release the GIL,
+and threads= (0: all cores) sets how many cores a call uses.
+"""
+
+import json
+import os
+import tempfile
+
+import numpy as np
+
+from . import _glint
+
+__all__ = ["Image", "render", "mandelbrot", "julia", "colorize", "write_png"]
+
+write_png = _glint.write_png
+
+
+class Image(np.ndarray):
+    """A uint8 array (H, W, channels) that shows itself as a PNG in a notebook."""
+
+    def __new__(cls, pixels):
+        return np.asarray(pixels, dtype=np.uint8).view(cls)
+
+    def save(self, path):
+        """Writes the image as a PNG, as the CLI's -o does."""
+        _glint.write_png(os.fspath(path), np.ascontiguousarray(self, dtype=np.uint8).view(np.ndarray))
+
+    def _repr_png_(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "image.png")
+            self.save(path)
+            with open(path, "rb") as png:
+                return png.read()
+
+
+def render(scene, size=None, samples=None, shading=None, threads=0):
+    """Renders a scene (docs/scene-format.md) -> Image, uint8 (H, W, 3 or 4).
+
+    scene: a dict, JSON text, or a path to a scene file. size: (width, height)
+    overriding the scene's; samples: N for N x N supersampling; shading:
+    "flat", "gouraud" or "phong" for every object. A dict or text's relative
+    paths are taken from the current directory.
+    """
+    path = text = None
+    name = "<scene>"
+    if isinstance(scene, dict):
+        text = json.dumps(scene)
+    elif isinstance(scene, str) and scene.lstrip().startswith("{"):
+        text = scene
+    else:
+        path = os.fspath(scene)
+    if size is not None:
+        size = (int(size[0]), int(size[1]))
+    return Image(_glint._render(path, text, name, os.getcwd(), size, samples, shading, threads))
+
+
+def _escape(julia, re, im, zoom, c, iterations, size, formula, power, smooth, distance, wide_precision, threads):
+    c_re, c_im = (str(c[0]), str(c[1])) if julia else ("0", "0")
+    counts, smooth_values, distances = _glint._escape_time(
+        julia, str(re), str(im), str(zoom), c_re, c_im, int(iterations), (int(size[0]), int(size[1])), formula,
+        power, smooth, distance, wide_precision, threads)
+    extra = ([smooth_values] if smooth else []) + ([distances] if distance else [])
+    return (counts, *extra) if extra else counts
+
+
+def mandelbrot(re="-0.75", im="0", zoom="1", iterations=256, size=(512, 512), *, formula="plus", power=2,
+               smooth=False, distance=False, wide_precision="auto", threads=0):
+    """Escape counts of the Mandelbrot set -> uint32 (H, W), never escaped = 0xffffffff.
+
+    The CLI's view: the centre re + i im and the zoom as decimals of any
+    length (strings keep deep views exact), the image's height spanning
+    4/zoom. With smooth=True and/or distance=True, returns a tuple
+    (counts, smooth, distance) holding the float32 (H, W) arrays asked for.
+    The counts are the render's own buffer (no copy).
+    """
+    return _escape(False, re, im, zoom, None, iterations, size, formula, power, smooth, distance, wide_precision,
+                   threads)
+
+
+def julia(c, re="0", im="0", zoom="1", iterations=256, size=(512, 512), *, formula="plus", power=2, smooth=False,
+          distance=False, wide_precision="auto", threads=0):
+    """Escape counts of the Julia set of c = (re, im), as mandelbrot() returns them."""
+    return _escape(True, re, im, zoom, c, iterations, size, formula, power, smooth, distance, wide_precision,
+                   threads)
+
+
+def colorize(counts, palette="fire", *, smooth=None, distance=None, equalize=False, cycle=0, power=2):
+    """Colours escape counts as `glint mandelbrot` does -> Image (H, W, 3).
+
+    smooth: the smooth counts (smooth colouring, the CLI's --smooth);
+    distance: the distance estimates (--distance shading); equalize: --equalize.
+    """
+    return Image(_glint._colorize(counts, palette=palette, smooth=smooth, distance=distance, equalize=equalize,
+                                  cycle=cycle, power=power))
