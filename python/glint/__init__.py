@@ -13,10 +13,20 @@ import tempfile
 import numpy as np
 
 from . import _glint
+from ._glint import color, curve, dimension, terrain
 
-__all__ = ["Image", "render", "mandelbrot", "julia", "colorize", "write_png"]
+__all__ = ["Image", "render", "mandelbrot", "julia", "colorize", "terrain", "dimension", "curve", "color",
+           "read_png", "write_png"]
 
-write_png = _glint.write_png
+
+def read_png(path):
+    """Reads any PNG -> uint8 or uint16 (H, W, channels)."""
+    return _glint.read_png(os.fspath(path))
+
+
+def write_png(path, pixels):
+    """Writes a uint8 array (H, W, channels) as a PNG, as the CLI writes its images."""
+    _glint.write_png(os.fspath(path), np.ascontiguousarray(pixels, dtype=np.uint8))
 
 
 class Image(np.ndarray):
@@ -27,7 +37,7 @@ class Image(np.ndarray):
 
     def save(self, path):
         """Writes the image as a PNG, as the CLI's -o does."""
-        _glint.write_png(os.fspath(path), np.ascontiguousarray(self, dtype=np.uint8).view(np.ndarray))
+        write_png(path, self.view(np.ndarray))
 
     def _repr_png_(self):
         with tempfile.TemporaryDirectory() as folder:

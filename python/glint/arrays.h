@@ -39,5 +39,7 @@ inline void check(const Status& status) {
 
 void bind_scene(py::module_& m);
 void bind_escape(py::module_& m);
+void bind_fractal(py::module_& m);
+void bind_color(py::module_& m);
 
 }  // namespace glint::python

@@ -6,4 +6,6 @@ PYBIND11_MODULE(_glint, m) {
   m.doc() = "glint's C++ library: scenes, escape-time sets, terrain, curves, colour, models";
   glint::python::bind_scene(m);
   glint::python::bind_escape(m);
+  glint::python::bind_fractal(m);
+  glint::python::bind_color(m);
 }

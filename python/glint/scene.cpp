@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include <glint/core/png.h>
 #include <glint/render/framebuffer.h>
@@ -72,6 +73,21 @@ void write_png_array(const std::string& path, const py::array_t<std::uint8_t, py
   check(write_png(path, image));
 }
 
+// Any PNG -> uint8 or uint16 (H, W, channels), as the CLI's commands read them.
+py::array read_png_array(const std::string& path) {
+  Result<std::variant<Image8, Image16>> read = make_error("not read");
+  {
+    py::gil_scoped_release unlocked;
+    read = read_png(path);
+  }
+  return std::visit(
+      [](auto&& image) -> py::array {
+        const std::vector<py::ssize_t> shape{image.height, image.width, image.channels};
+        return adopt(std::move(image.samples), shape);
+      },
+      take(std::move(read)));
+}
+
 }  // namespace
 
 void bind_scene(py::module_& m) {
@@ -79,6 +95,7 @@ void bind_scene(py::module_& m) {
         py::arg("samples"), py::arg("shading"), py::arg("threads"));
   m.def("write_png", &write_png_array, py::arg("path"), py::arg("pixels"),
         "Writes a uint8 array (H, W, channels) as a PNG, as the CLI writes its images.");
+  m.def("read_png", &read_png_array, py::arg("path"), "Reads a PNG -> uint8 or uint16 (H, W, channels).");
 }
 
 }  // namespace glint::python
