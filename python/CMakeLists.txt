@@ -10,10 +10,10 @@ set_target_properties(glint_python PROPERTIES OUTPUT_NAME _glint LIBRARY_OUTPUT_
 target_link_libraries(glint_python PRIVATE glint::glint)
 glint_apply_defaults(glint_python)
 
-foreach(file ${package_files})
-  get_filename_component(name ${file} NAME)
-  configure_file(${file} ${package_dir}/${name} COPYONLY)
-endforeach()
+add_custom_target(glint_python_files ALL
+                  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_files} ${package_dir}
+                  DEPENDS ${package_files} COMMENT "Copying the glint package's Python files")
+add_dependencies(glint_python glint_python_files)
 
 set(GLINT_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH "Where cmake --install puts the glint package")
 install(TARGETS glint_python LIBRARY DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint)

@@ -13,10 +13,10 @@ import tempfile
 import numpy as np
 
 from . import _glint
-from ._glint import color, curve, dimension, terrain
+from ._glint import Model, color, curve, dimension, terrain
 
 __all__ = ["Image", "render", "mandelbrot", "julia", "colorize", "terrain", "dimension", "curve", "color",
-           "read_png", "write_png"]
+           "Model", "read_model", "mesh", "write_mesh", "planet", "read_png", "write_png"]
 
 
 def read_png(path):
@@ -106,3 +106,46 @@ def colorize(counts, palette="fire", *, smooth=None, distance=None, equalize=Fal
     """
     return Image(_glint._colorize(counts, palette=palette, smooth=smooth, distance=distance, equalize=equalize,
                                   cycle=cycle, power=power))
+
+
+def read_model(path):
+    """Reads a model (OBJ by glint's reader, other formats by Assimp) -> Model.
+
+    vertices, normals, texcoords and colors are (N, 3|2|4) float32 views of
+    the mesh (no copy); faces are its polygons as triangles (M, 3); groups,
+    objects and materials are lists of dicts. Missing MTL or texture files
+    are listed in model.warnings.
+    """
+    return _glint.read_model(os.fspath(path))
+
+
+def mesh(type, threads=0, **params):
+    """Builds a scene object type as `glint mesh TYPE --PARAM VALUE ...` does -> Model.
+
+    Parameters are named like the scene keys (docs/scene-format.md), e.g.
+    glint.mesh("sphere", radius=2, slices=12).
+    """
+    return _glint._mesh(type, json.dumps(params), threads)
+
+
+def write_mesh(path, model, ascii=False):
+    """Writes a Model as `glint mesh -o` does: .obj (with .mtl), .ply (binary unless ascii), .stl or .svg."""
+    _glint._write_mesh(os.fspath(path), model, ascii)
+
+
+def planet(seed=1, ocean=0.7, dimension=2.2, clouds=0.4, atmosphere=True, relief=0.03, snow_line=0.75,
+           subdivisions=7, size=(800, 800), samples=2, threads=0):
+    """Renders a fractal planet as `glint planet` does -> Image (docs/planets.md).
+
+    The same scene as the CLI's: the planet (radius 1) seen from a little above
+    its equator, lit from the left, on black.
+    """
+    scene = {
+        "image": {"width": int(size[0]), "height": int(size[1]), "background": [0, 0, 0], "samples": samples},
+        "camera": {"eye": [0, 1.1, 3.6], "center": [0, 0, 0], "up": [0, 1, 0], "fovy": 36, "near": 0.5, "far": 10},
+        "lighting": {"ambient": [0.04, 0.04, 0.05, 1]},
+        "lights": [{"position": [-1, 0.35, 0.55, 0], "diffuse": [1, 0.97, 0.92, 1]}],
+        "objects": [{"type": "planet", "seed": seed, "ocean": ocean, "dimension": dimension, "snowLine": snow_line,
+                     "relief": relief, "subdivisions": subdivisions, "clouds": clouds, "atmosphere": atmosphere}],
+    }
+    return render(scene, threads=threads)

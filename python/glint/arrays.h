@@ -41,5 +41,6 @@ void bind_scene(py::module_& m);
 void bind_escape(py::module_& m);
 void bind_fractal(py::module_& m);
 void bind_color(py::module_& m);
+void bind_model(py::module_& m);
 
 }  // namespace glint::python

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_glint, m) {
   glint::python::bind_escape(m);
   glint::python::bind_fractal(m);
   glint::python::bind_color(m);
+  glint::python::bind_model(m);
 }
