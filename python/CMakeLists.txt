@@ -16,8 +16,8 @@ add_custom_target(glint_python_files ALL
 add_dependencies(glint_python glint_python_files)
 
 set(GLINT_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH "Where cmake --install puts the glint package")
-install(TARGETS glint_python LIBRARY DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint)
-install(FILES ${package_files} DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint)
+install(TARGETS glint_python LIBRARY DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint COMPONENT python)
+install(FILES ${package_files} DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint COMPONENT python)
 
 if(GLINT_BUILD_TESTS)
   # One ctest test runs the whole pytest suite (any failure, or pytest's 5 for
