@@ -82,10 +82,8 @@ def test_errors_carry_the_cli_message(cli, tmp_path, command, args, kwargs):
     assert done.returncode == 2
     with pytest.raises(ValueError) as raised:
         glint.mandelbrot(**kwargs)
-    cli_message = done.stderr.strip().removeprefix("glint: mandelbrot: ")
-    ours = str(raised.value).removeprefix("mandelbrot: ")
-    # The CLI names its flags (--zoom), Python its keywords (zoom).
-    assert ours.replace("_", "-") in cli_message.replace("--", "") or cli_message.endswith(ours.split(": ", 1)[-1])
+    # The CLI names its flags (--iterations), Python its keywords (iterations).
+    assert "glint: " + str(raised.value) == done.stderr.strip().replace(": --", ": ")
 
 
 def test_bad_julia_c_and_options():
