@@ -137,7 +137,7 @@ TEST(PrepareStage, BuildsEveryMeshAndReadsEveryTexture) {
                   {"type": "sphere", "radius": 0.3, "slices": 8, "stacks": 4, "texture": true,
                    "material": {"texture": "checker.png"}},
                   {"type": "cube", "material": {"texture": "./checker.png"}}]})",
-                                  "s.json", source_dir() + "/tests/golden/textures");
+                                  "s.json", source_dir() + "/tests/golden/scene/textures");
   ASSERT_TRUE(scene) << scene.error().message();
   auto prepared = scene::prepare_scene(*scene);
   ASSERT_TRUE(prepared) << prepared.error().message();
