@@ -1,5 +1,6 @@
 #include <glint/core/png.h>
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
@@ -20,24 +21,62 @@ int png_color_type(int channels) {
   }
 }
 
-void ignore_warning(png_structp, png_const_charp) {}
+// libpng reports through these, never on standard error: an error is kept
+// and jumps back to the setjmp; warnings are dropped.
+struct PngErrors {
+  std::jmp_buf jump;
+  char message[200] = "";
+};
+
+extern "C" [[noreturn]] void keep_error(png_structp png, png_const_charp message) {
+  auto* errors = static_cast<PngErrors*>(png_get_error_ptr(png));
+  std::snprintf(errors->message, sizeof errors->message, "%s", message);
+  std::longjmp(errors->jump, 1);
+}
+
+extern "C" void ignore_warning(png_structp, png_const_charp) {}
+
+// Where a PNG's bytes go, with the system's cause of a failed write.
+struct PngSink {
+  std::FILE* file = nullptr;
+  int error_number = 0;
+};
+
+extern "C" void write_to_sink(png_structp png, png_bytep data, png_size_t length) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fwrite(data, 1, length, sink->file) != length) {
+    sink->error_number = errno;
+    png_error(png, "write failed");
+  }
+}
+
+extern "C" void flush_sink(png_structp png) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fflush(sink->file) != 0) {
+    sink->error_number = errno;
+    png_error(png, "write failed");
+  }
+}
 
 template <class Sample>
 Status write_png_image(const std::string& path, const Image<Sample>& image) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
     return make_error("cannot write an empty image", path);
   return write_file_atomically(path, [&](std::FILE* file) -> Status {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, ignore_warning);
+    PngErrors errors;
+    PngSink sink{file, 0};
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (info == nullptr) {
       png_destroy_write_struct(&png, nullptr);
       return make_error("out of memory while writing PNG", path);
     }
-    if (setjmp(png_jmpbuf(png))) {
+    if (setjmp(errors.jump)) {
       png_destroy_write_struct(&png, &info);
-      return make_error("libpng failed while writing", path);
+      if (sink.error_number != 0) return make_error(errno_text(sink.error_number), path);
+      return make_error(std::string("libpng failed while writing: ") + errors.message, path);
     }
-    png_init_io(png, file);
+    png_set_write_fn(png, &sink, write_to_sink, flush_sink);
     constexpr int bit_depth = sizeof(Sample) * 8;
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height),
                  bit_depth, png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
@@ -71,7 +110,8 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
   if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
     return make_error("not a PNG file", path);
 
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, ignore_warning);
+  PngErrors errors;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);
@@ -79,7 +119,7 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path) {
   }
   // Declared before setjmp so that a longjmp does not skip their cleanup.
   std::variant<Image8, Image16> result;
-  if (setjmp(png_jmpbuf(png))) {
+  if (setjmp(errors.jump)) {
     png_destroy_read_struct(&png, &info, nullptr);
     return make_error("corrupt or truncated PNG", path);
   }
