@@ -50,6 +50,16 @@ function(glint_test_defaults target)
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector>)
 endfunction()
 
+# Registers a GoogleTest binary's tests with ctest. Suites named *Shared* read
+# ../shared beside the checkout (real models): they carry the label "shared"
+# and skip, saying why, when it is absent.
+function(glint_discover_tests target)
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    TEST_FILTER "-*Shared*.*")
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    TEST_FILTER "*Shared*.*" PROPERTIES LABELS shared)
+endfunction()
+
 # glint_test(MODULE [DEPS targets...]): one GoogleTest binary from tests/MODULE/*.cpp.
 function(glint_test module)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -66,7 +76,5 @@ function(glint_test module)
   target_link_libraries(glint_${module}_tests PRIVATE glint::${module} ${ARG_DEPS}
                         GTest::gtest GTest::gtest_main glint_test_support)
   glint_test_defaults(glint_${module}_tests)
-  gtest_discover_tests(glint_${module}_tests
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60)
+  glint_discover_tests(glint_${module}_tests)
 endfunction()

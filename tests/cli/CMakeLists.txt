@@ -4,6 +4,4 @@ add_executable(glint_cli_tests ${sources})
 target_link_libraries(glint_cli_tests PRIVATE glint::glint GTest::gtest GTest::gtest_main glint_test_support)
 add_dependencies(glint_cli_tests glint_cli)
 glint_test_defaults(glint_cli_tests)
-gtest_discover_tests(glint_cli_tests
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_cli_tests)

@@ -11,7 +11,7 @@
 namespace glint::test {
 namespace {
 
-std::string model(const std::string& name) { return source_dir() + "/../shared/models/" + name; }
+std::string model(const std::string& name) { return shared_dir() + "/models/" + name; }
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string path = scratch_path(name);
@@ -19,7 +19,27 @@ std::string write(const std::string& name, const std::string& text) {
   return path;
 }
 
-TEST(CliInfo, JsonHasTheDocumentedKeysAndCounts) {
+TEST(CliInfo, JsonHasTheDocumentedKeysAndCountsOfTheWalls) {
+  CliRun run = run_glint({"info", source_dir() + "/tests/data/models/walls.obj", "--json"});
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  const nlohmann::json info = nlohmann::json::parse(run.out);
+  for (const char* key : {"vertices", "texcoords", "normals", "faces", "triangles", "lines", "points", "objects",
+                          "groups", "materials", "bounds", "warnings"}) {
+    EXPECT_TRUE(info.contains(key)) << key;
+  }
+  EXPECT_EQ(info["vertices"], 8);
+  EXPECT_EQ(info["faces"], 5);
+  EXPECT_EQ(info["faces_by_degree"]["4"], 5);
+  EXPECT_EQ(info["triangles"], 10);
+  EXPECT_EQ(info["objects"].size(), 5u);
+  EXPECT_EQ(info["objects"][0], "floor");
+  EXPECT_EQ(info["materials"].size(), 3u);
+  EXPECT_EQ(info["bounds"]["max"][1], 1.0f);
+  EXPECT_TRUE(info["warnings"].empty());
+}
+
+TEST(CliInfoShared, JsonHasTheDocumentedKeysAndCounts) {
+  GLINT_REQUIRE_SHARED();
   CliRun run = run_glint({"info", model("cornell_box/cornell_box.obj"), "--json"});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   const nlohmann::json info = nlohmann::json::parse(run.out);
@@ -38,7 +58,8 @@ TEST(CliInfo, JsonHasTheDocumentedKeysAndCounts) {
   EXPECT_TRUE(info["warnings"].empty());
 }
 
-TEST(CliInfo, TextListsCountsAndWarnings) {
+TEST(CliInfoShared, TextListsCountsAndWarnings) {
+  GLINT_REQUIRE_SHARED();
   CliRun run = run_glint({"info", model("suzanne/suzanne.obj")});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   EXPECT_NE(run.out.find("vertices     507\n"), std::string::npos) << run.out;

@@ -1,6 +1,6 @@
 // Correctness at depth: perturbation renders against brute-force MPFR
-// iteration of the same pixels, for every shared location and for views of
-// our own at 1e25, 1e100 and 1e300.
+// iteration of the same pixels, for every benchmark location in
+// tests/data/mandelbrot and for views of our own at 1e25, 1e100 and 1e300.
 
 #include <gtest/gtest.h>
 
@@ -73,8 +73,8 @@ struct DepthCase {
   std::uint32_t iterations;
 };
 
-Location load_shared(const std::string& file) {
-  auto location = read_location(test::source_dir() + "/../shared/mandelbrot/" + file);
+Location load_benchmark(const std::string& file) {
+  auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/" + file);
   EXPECT_TRUE(location.ok()) << (location.ok() ? "" : location.error().message());
   return location.ok() ? *location : Location{};
 }
@@ -133,29 +133,29 @@ void check_against_brute_force(const DepthCase& c) {
                                                   : 100 * field->stats.skipped / field->stats.iterations));
 }
 
-DepthCase shared_case(const std::string& file) {
-  const Location location = load_shared(file);
+DepthCase benchmark_case(const std::string& file) {
+  const Location location = load_benchmark(file);
   return {file, location.view, location.iterations};
 }
 
-TEST(MandelbrotDepth, Location1e14) { check_against_brute_force(shared_case("1e14.txt")); }
-TEST(MandelbrotDepth, Location5e113) { check_against_brute_force(shared_case("5e113.txt")); }
-TEST(MandelbrotDepth, LocationFlake) { check_against_brute_force(shared_case("flake.txt")); }
-TEST(MandelbrotDepth, Location1e50) { check_against_brute_force(shared_case("1e50.txt")); }
-TEST(MandelbrotDepth, Location4e533) { check_against_brute_force(shared_case("4e533.txt")); }
+TEST(MandelbrotDepth, Location1e14) { check_against_brute_force(benchmark_case("1e14.txt")); }
+TEST(MandelbrotDepth, Location5e113) { check_against_brute_force(benchmark_case("5e113.txt")); }
+TEST(MandelbrotDepth, LocationFlake) { check_against_brute_force(benchmark_case("flake.txt")); }
+TEST(MandelbrotDepth, Location1e50) { check_against_brute_force(benchmark_case("1e50.txt")); }
+TEST(MandelbrotDepth, Location4e533) { check_against_brute_force(benchmark_case("4e533.txt")); }
 
 // Our own views, centred on the 1e1086 location's point (deep structure at
 // every scale) at shallower zooms.
 TEST(MandelbrotDepth, View1e25) {
-  const Location deep = load_shared("1e1086.txt");
+  const Location deep = load_benchmark("1e1086.txt");
   check_against_brute_force({"own 1e25", View{deep.view.re, deep.view.im, "1e25"}, 20000});
 }
 TEST(MandelbrotDepth, View1e100) {
-  const Location deep = load_shared("1e1086.txt");
+  const Location deep = load_benchmark("1e1086.txt");
   check_against_brute_force({"own 1e100", View{deep.view.re, deep.view.im, "1e100"}, 20000});
 }
 TEST(MandelbrotDepth, View1e300) {
-  const Location deep = load_shared("1e1086.txt");
+  const Location deep = load_benchmark("1e1086.txt");
   check_against_brute_force({"own 1e300", View{deep.view.re, deep.view.im, "1e300"}, 50000});
 }
 
@@ -165,7 +165,7 @@ TEST(MandelbrotDepth, View1e300) {
 // automatic choice re-iterates it with the 106-bit mantissa, the same way
 // for any thread count.
 TEST(MandelbrotDepth, WidePrecisionGivesTheSensitivePixelsCount) {
-  const Location deep = load_shared("1e1086.txt");
+  const Location deep = load_benchmark("1e1086.txt");
   EscapeParams params;
   params.view = deep.view;
   params.width = params.height = 64;
@@ -189,8 +189,8 @@ TEST(MandelbrotDepth, WidePrecisionGivesTheSensitivePixelsCount) {
 // 4.7 minutes on 2 cores in the sanitizer build. Disabled in the default
 // run; the ctest fractal_mandelbrot_depth_slow (label "slow", configured with
 // -DGLINT_SLOW_TESTS=ON) runs them.
-TEST(MandelbrotDepthSlow, DISABLED_Location5e227) { check_against_brute_force(shared_case("5e227.txt")); }
-TEST(MandelbrotDepthSlow, DISABLED_Location1e1086) { check_against_brute_force(shared_case("1e1086.txt")); }
+TEST(MandelbrotDepthSlow, DISABLED_Location5e227) { check_against_brute_force(benchmark_case("5e227.txt")); }
+TEST(MandelbrotDepthSlow, DISABLED_Location1e1086) { check_against_brute_force(benchmark_case("1e1086.txt")); }
 
 }  // namespace
 }  // namespace glint::fractal

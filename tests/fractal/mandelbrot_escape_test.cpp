@@ -144,7 +144,7 @@ TEST(MandelbrotEscape, BasilicaHasItsSymmetries) {
 TEST(MandelbrotEscape, SameCountsForAnyThreadCount) {
   // The last view (BLA skips most of its iterations) moves pixels between
   // the scalar BLA loop and the vectorised kernel.
-  const auto deep = read_location(test::source_dir() + "/../shared/mandelbrot/5e113.txt");
+  const auto deep = read_location(test::source_dir() + "/tests/data/mandelbrot/5e113.txt");
   ASSERT_TRUE(deep.ok());
   for (EscapeParams p : {view("-0.75", "0", "1", 130, 70, 500),
                          view("-1.75981713080484781361082501056", "-0.01259331079974986538374663184", "1e14", 70,
@@ -201,7 +201,7 @@ TEST(MandelbrotEscape, PowersAndTheirSymmetry) {
 TEST(MandelbrotEscape, ScalarBlaAndVectorKernelsAgree) {
   // The scalar loop with BLA, the scalar loop without, and the vectorised
   // kernel (no BLA) give the same counts.
-  const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/1e14.txt");
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/1e14.txt");
   ASSERT_TRUE(location.ok());
   EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 48, 48, location->iterations);
   p.vector_perturbation = false;
@@ -222,7 +222,7 @@ TEST(MandelbrotEscape, BlaHandOffAgreesWithPlainPerturbation) {
   // A deep view where BLA skips most iterations: the vectorised kernel that
   // hands pixels to the scalar BLA loop and back, the scalar loop with BLA
   // throughout, and perturbation without BLA (every step taken) agree.
-  const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/5e113.txt");
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/5e113.txt");
   ASSERT_TRUE(location.ok());
   EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 40, 40, location->iterations);
   auto hybrid = render_escape_time(p);
@@ -253,7 +253,7 @@ TEST(MandelbrotEscape, QuadraticBlaAndRestartSeriesAgreeWithPlainPerturbation) {
   // of the counts equal and none off by more than 1% (pixels within a tiny
   // fraction of a pixel of the set change their count under any rounding;
   // at 256 x 256, 0.19% of them differ, 0.29% before these skips).
-  const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/1e50.txt");
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/1e50.txt");
   ASSERT_TRUE(location.ok());
   EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 64, 64, location->iterations);
   p.wide_precision = WidePrecision::off;
@@ -311,7 +311,7 @@ TEST(MandelbrotEscape, ExtendedKernelPathAgreesWithScalarFloatExp) {
   // scaled by the pixel spacing gives the counts of the scalar loop that
   // keeps the FloatExp table throughout, for one thread or two; both take
   // skips with the dz^2 term, and agree with perturbation without BLA.
-  const auto location = read_location(test::source_dir() + "/../shared/mandelbrot/4e533.txt");
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/4e533.txt");
   ASSERT_TRUE(location.ok());
   EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 24, 24, location->iterations);
   p.threads = 1;

@@ -7,4 +7,4 @@ add_executable(glint_io_tests ${sources})
 target_link_libraries(glint_io_tests PRIVATE glint::io tinyobjloader::tinyobjloader assimp::assimp
                       GTest::gtest GTest::gtest_main glint_test_support)
 glint_test_defaults(glint_io_tests)
-gtest_discover_tests(glint_io_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_io_tests)

@@ -83,6 +83,7 @@ const std::map<std::string, std::string> broken_on_purpose{
 };
 
 TEST(SharedModels, EveryModelLoadsWithThePeersCounts) {
+  GLINT_REQUIRE_SHARED();
   std::vector<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(models_dir())) {
     if (entry.path().extension() == ".obj") files.push_back(entry.path().string());
@@ -145,6 +146,7 @@ TEST(SharedModels, EveryModelLoadsWithThePeersCounts) {
 }
 
 TEST(SharedModels, WellKnownModelsHaveTheirPublishedCounts) {
+  GLINT_REQUIRE_SHARED();
   const std::pair<const char*, Counts> known[] = {
       {"stanford-bunny/stanford-bunny.obj", {true, 35947, 0, 0, 69451, 3 * 69451, 0, 0}},
       {"spot/spot.obj", {true, 2930, 3225, 0, 5856, 3 * 5856, 0, 0}},

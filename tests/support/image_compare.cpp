@@ -18,6 +18,12 @@ std::string output_dir() {
 
 std::string source_dir() { return GLINT_SOURCE_DIR; }
 
+std::string shared_dir() {
+  const std::string shared = source_dir() + "/../shared";
+  std::error_code ec;
+  return std::filesystem::is_directory(shared, ec) ? shared : std::string();
+}
+
 Comparison compare_images(const Image8& actual, const Image8& expected, const Tolerance& tolerance,
                           const std::string& name) {
   Comparison result;

@@ -32,7 +32,19 @@ Comparison compare_images(const Image8& actual, const Image8& expected, const To
 // Where tests write their files: $GLINT_TEST_OUTPUT, else the build tree's test-output/.
 std::string output_dir();
 
-// The source tree's root, for reading examples/ and ../shared.
+// The source tree's root, for reading examples/ and tests/data/.
 std::string source_dir();
 
+// ../shared beside the checkout (the deep-zoom locations and real models
+// that CI provides), or "" when it is absent.
+std::string shared_dir();
+
 }  // namespace glint::test
+
+// Skips a test that needs ../shared when the checkout has none beside it; such
+// tests carry the ctest label "shared".
+#define GLINT_REQUIRE_SHARED()                                                                \
+  do {                                                                                       \
+    if (::glint::test::shared_dir().empty())                                                 \
+      GTEST_SKIP() << "needs ../shared beside the checkout (real models, deep-zoom locations)"; \
+  } while (false)
