@@ -1,7 +1,6 @@
 #include <glint/core/file.h>
 
 #include <atomic>
-#include <cassert>
 #include <cctype>
 #include <cerrno>
 #include <climits>
@@ -344,24 +343,28 @@ std::atomic<OutputSet::State*> open_set{nullptr};
 }  // namespace
 
 OutputSet::OutputSet() : state_(std::make_unique<State>()) {
-  OutputSet::State* none = nullptr;
-  const bool opened = open_set.compare_exchange_strong(none, state_.get());
-  assert(opened && "one OutputSet at a time");
-  static_cast<void>(opened);
+  OutputSet::State* open = nullptr;
+  if (!open_set.compare_exchange_strong(open, state_.get())) {
+    joined_ = open;
+    state_.reset();
+  }
 }
 
 OutputSet::~OutputSet() {
+  if (!state_) return;
   OutputSet::State* mine = state_.get();
   open_set.compare_exchange_strong(mine, nullptr);
   for (Pending& pending : state_->outputs) discard(pending);
 }
 
 Status OutputSet::add(const std::string& path) {
-  const std::lock_guard guard(state_->lock);
-  return state_->add(path);
+  State& state = state_ ? *state_ : *joined_;
+  const std::lock_guard guard(state.lock);
+  return state.add(path);
 }
 
 Status OutputSet::commit() {
+  if (!state_) return {};
   const std::lock_guard guard(state_->lock);
   OutputSet::State* mine = state_.get();
   open_set.compare_exchange_strong(mine, nullptr);

@@ -125,12 +125,10 @@ Status write_obj(const std::string& path, const Mesh& mesh, const std::string& m
   for (const auto& m : materials) append_material(mtl, m);
 
   const std::string mtl_path = (std::filesystem::path(path).parent_path() / mtl_name).string();
+  OutputSet files;  // the OBJ and its MTL, or neither
   GLINT_TRY(write_text_file(path, obj));
-  if (Status written = write_text_file(mtl_path, mtl); !written) {
-    std::remove(path.c_str());
-    return written;
-  }
-  return {};
+  GLINT_TRY(write_text_file(mtl_path, mtl));
+  return files.commit();
 }
 
 Status write_ply(const std::string& path, const Mesh& mesh, PlyFormat format) {

@@ -229,6 +229,21 @@ TEST(OutputSet, TheSameFileTwiceIsAnError) {
   EXPECT_NE(alias.error().what.find("twice"), std::string::npos);
 }
 
+TEST(OutputSet, AnInnerSetJoinsTheOpenOne) {
+  const std::string dir = folder("nested");
+  OutputSet outer;
+  {
+    OutputSet inner;
+    ASSERT_TRUE(inner.add(dir + "/a.txt"));
+    ASSERT_TRUE(write_text_file(dir + "/a.txt", "a"));
+    ASSERT_TRUE(inner.commit());
+  }
+  EXPECT_FALSE(fs::exists(dir + "/a.txt"));
+  EXPECT_FALSE(outer.add(dir + "/a.txt"));  // already the outer set's
+  ASSERT_TRUE(outer.commit());
+  EXPECT_EQ(contents(dir + "/a.txt"), "a");
+}
+
 TEST(OutputSet, AFullDiskAtCommitLeavesTheRenamesUndone) {
   const std::string dir = folder("set-full");
   const std::string full = device_node(dir, "full", 7);

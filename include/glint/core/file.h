@@ -38,8 +38,10 @@ Status write_text_file(const std::string& path, const std::string& text);
 // created then, so that a bad path fails before any work); every
 // write_file_atomically of the process until commit() is held back in its
 // temporary file, whatever module writes it, and commit() puts them all in
-// place. An OutputSet destroyed uncommitted removes its temporary files. One
-// set is open at a time.
+// place. An OutputSet destroyed uncommitted removes its temporary files. A
+// set opened while another is open joins it: its paths are the outer set's,
+// and the outer set commits them (a writer of several files, such as an OBJ
+// with its MTL, opens one of its own).
 class OutputSet {
  public:
   OutputSet();
@@ -56,7 +58,8 @@ class OutputSet {
   struct State;
 
  private:
-  std::unique_ptr<State> state_;
+  std::unique_ptr<State> state_;  // null when this set joined an open one
+  State* joined_ = nullptr;
 };
 
 // Removes every temporary output file of the process and keeps any more
