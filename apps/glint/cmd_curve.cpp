@@ -12,6 +12,7 @@
 #include <glint/fractal/space_filling.h>
 
 #include "command.h"
+#include "file_names.h"
 
 namespace glint::cli {
 namespace {
@@ -77,6 +78,8 @@ int run_curve(const CurveOptions& options) {
     const Status style = fractal::validate_plot_style(options.style);
     if (!style) return report(with_location(style.error(), "curve"), exit_bad_input);
   }
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {options.output}); !s) return report(with_location(s.error(), "curve"), exit_failure);
   auto built = build(options, depth);
   if (!built) return report(with_location(built.error(), "curve"), exit_bad_input);
   std::printf("%s\n", built->description.c_str());
@@ -90,6 +93,8 @@ int run_curve(const CurveOptions& options) {
   if (!options.output.empty()) {
     const Status written = fractal::write_curve_file(options.output, built->curve, options.style);
     if (!written) return report(with_location(written.error(), "curve"), exit_failure);
+    if (Status committed = outputs.commit(); !committed)
+      return report(with_location(committed.error(), "curve"), exit_failure);
     std::printf("wrote %s\n", options.output.c_str());
   }
   return exit_ok;

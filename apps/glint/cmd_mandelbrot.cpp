@@ -2,14 +2,13 @@
 // location files, zoom sequences, count arrays and a progress bar.
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -21,16 +20,12 @@
 #include <glint/fractal/npy.h>
 
 #include "command.h"
+#include "file_names.h"
 
 namespace glint::cli {
 namespace {
 
 using namespace glint::fractal;
-
-std::atomic<bool> interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler needs a lock-free flag");
-
-extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 struct EscapeOptions {
   bool julia = false;
@@ -163,31 +158,35 @@ int run_escape(EscapeOptions& o) {
   if (!(o.cycle >= 0 && o.cycle <= 1e9)) return bad("--cycle: expected 0 to 1e9 iterations");
   colours.cycle = o.cycle;
 
-  interrupted.store(false);
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous {};
-  sigaction(SIGINT, &action, &previous);
-  struct RestoreSignal {
-    struct sigaction saved;
-    ~RestoreSignal() { sigaction(SIGINT, &saved, nullptr); }
-  } restore{previous};
+  // Each frame's picture, counts and location, put in place together, so that
+  // a zoom sequence stopped part way keeps its finished frames. Every frame's
+  // paths are checked before the first frame is drawn.
+  auto frame_outputs = [&](int frame) {
+    auto name = [&](const std::string& path) {
+      return path.empty() || o.frames == 1 ? path : frame_path(path, frame, o.frames);
+    };
+    return std::vector<std::string>{name(o.output), name(o.counts), name(o.write_location)};
+  };
+  for (int frame = 0; frame < o.frames; ++frame)
+    for (const std::string& path : frame_outputs(frame))
+      if (Status s = path.empty() ? Status{} : check_output_path(path); !s)
+        return report(with_location(s.error(), cmd), exit_failure);
 
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO) != 0);
   for (int frame = 0; frame < o.frames; ++frame) {
+    const std::vector<std::string> paths = frame_outputs(frame);
+    OutputSet outputs;
+    if (Status s = reserve_outputs(outputs, paths); !s) return report(with_location(s.error(), cmd), exit_failure);
     if (o.frames > 1) params.view.zoom = frame_zoom(log10_zoom, frame, o.frames, o.zoom_in);
     const std::string label =
         o.frames > 1 ? cmd + " " + std::to_string(frame + 1) + "/" + std::to_string(o.frames) : cmd;
     RenderControl control;
-    control.cancel = &interrupted;
     control.progress = [&](std::size_t done, std::size_t total) {
       bar.show((frame + static_cast<double>(done) / static_cast<double>(total)) / o.frames, label);
     };
     auto field = render_escape_time(params, control);
-    if (interrupted.load()) return report(cmd + ": interrupted; no file written for this frame", exit_failure);
     if (!field) return report(with_location(field.error(), cmd), exit_failure);
-    const std::string out = o.frames > 1 ? frame_path(o.output, frame, o.frames) : o.output;
+    const std::string& out = paths[0];
     Status written;
     if (o.depth == 16) {
       auto image = colour_field16(*field, *palette, colours);
@@ -198,16 +197,15 @@ int run_escape(EscapeOptions& o) {
     }
     if (!written) return report(with_location(written.error(), cmd), exit_failure);
     if (!o.counts.empty()) {
-      const std::string counts_out = o.frames > 1 ? frame_path(o.counts, frame, o.frames) : o.counts;
-      Status saved = write_npy_u32(counts_out, field->counts, static_cast<std::size_t>(field->height),
+      Status saved = write_npy_u32(paths[1], field->counts, static_cast<std::size_t>(field->height),
                                    static_cast<std::size_t>(field->width));
       if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
     }
     if (!o.write_location.empty()) {
-      const std::string loc_out = o.frames > 1 ? frame_path(o.write_location, frame, o.frames) : o.write_location;
-      Status saved = write_location(loc_out, Location{params.view, params.max_iterations});
+      Status saved = write_location(paths[2], Location{params.view, params.max_iterations});
       if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
     }
+    if (Status committed = outputs.commit(); !committed) return report(with_location(committed.error(), cmd), exit_failure);
   }
   return exit_ok;
 }
@@ -244,6 +242,9 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)");
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
+  app.footer("Memory: about 20 bytes per pixel, 35 with --smooth, --distance and --depth 16 (the 2^28-pixel limit: "
+             "5 to 9 GB), and for a deep view about 120 bytes per iteration of its reference orbit (300 past zoom "
+             "1e290)");
   return [o] { return run_escape(*o); };
 }
 

@@ -84,6 +84,9 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
   }
   auto params = scene::read_params(*type, object, "mesh", {"type"});
   if (!params) return report(as_flag_error(params.error()), exit_bad_input);
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {args.output, ext == ".obj" ? mtl_beside(args.output) : ""}); !s)
+    return report(s.error(), exit_failure);
   scene::BuildContext context;
   context.base_dir = ".";
   auto mesh = type->build(*params, context);
@@ -124,6 +127,7 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
     written = geometry::write_svg(args.output, lines);
   }
   if (!written) return report(written.error(), exit_failure);
+  if (Status committed = outputs.commit(); !committed) return report(committed.error(), exit_failure);
   return exit_ok;
 }
 

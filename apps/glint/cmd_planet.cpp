@@ -14,6 +14,7 @@
 #include <glint/scene/render.h>
 
 #include "command.h"
+#include "file_names.h"
 #include "image_size.h"
 
 namespace glint::cli {
@@ -102,6 +103,9 @@ int run_planet(PlanetArgs args) {
   if (!args.mesh.empty() && mesh_ext != ".ply" && mesh_ext != ".obj")
     return report("--mesh: the mesh must be a .ply or .obj file, got \"" + args.mesh + "\"", exit_bad_input);
 
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {args.output, args.mesh, mesh_ext == ".obj" ? mtl_beside(args.mesh) : ""}); !s)
+    return report(s.error(), exit_failure);
   scene::RenderOptions render_options;
   render_options.threads = args.threads;
   auto image = scene::render_scene(planet_scene(options, width, height, args.samples), render_options);
@@ -119,11 +123,9 @@ int run_planet(PlanetArgs args) {
         mesh_ext == ".ply"
             ? geometry::write_ply(args.mesh, *surface, geometry::PlyFormat::binary)
             : geometry::write_obj(args.mesh, *surface, std::filesystem::path(args.mesh).stem().string() + ".mtl");
-    if (!written) {
-      std::filesystem::remove(args.output);
-      return report(written.error(), exit_failure);
-    }
+    if (!written) return report(written.error(), exit_failure);
   }
+  if (Status committed = outputs.commit(); !committed) return report(committed.error(), exit_failure);
   return exit_ok;
 }
 

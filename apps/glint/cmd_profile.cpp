@@ -12,6 +12,7 @@
 #include <glint/fractal/profile.h>
 
 #include "command.h"
+#include "file_names.h"
 
 namespace glint::cli {
 namespace {
@@ -93,6 +94,9 @@ int run_profile(const ProfileCommandOptions& command) {
     if (!style) return report(with_location(style.error(), "profile"), exit_bad_input);
   }
 
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {command.output}); !s)
+    return report(with_location(s.error(), "profile"), exit_failure);
   auto profile = fractal::generate_profile(options);
   if (!profile) return report(with_location(profile.error(), "profile"), exit_failure);
   std::printf("%s\n", profile->description.c_str());
@@ -104,6 +108,8 @@ int run_profile(const ProfileCommandOptions& command) {
   if (!command.output.empty()) {
     const Status written = fractal::write_curve_file(command.output, fractal::profile_curve(*profile), command.style);
     if (!written) return report(with_location(written.error(), "profile"), exit_failure);
+    if (Status committed = outputs.commit(); !committed)
+      return report(with_location(committed.error(), "profile"), exit_failure);
     std::printf("wrote %s\n", command.output.c_str());
   }
   return exit_ok;

@@ -1,4 +1,5 @@
 // glint render SCENE.json -o OUT.png [--size WxH] [--samples N] [--shading flat|gouraud|phong] [--threads N]
+#include <glint/core/file.h>
 #include <glint/core/png.h>
 #include <glint/render/framebuffer.h>
 #include <glint/scene/loader.h>
@@ -37,9 +38,12 @@ int run_render(const RenderArgs& args) {
   }
   auto scene = scene::load_scene(args.scene);
   if (!scene) return report(scene.error(), exit_bad_input);
+  OutputSet outputs;
+  if (Status s = outputs.add(args.output); !s) return report(s.error(), exit_failure);
   auto image = scene::render_scene(*scene, options);
   if (!image) return report(image.error(), exit_bad_input);
   if (Status written = write_png(args.output, *image); !written) return report(written.error(), exit_failure);
+  if (Status committed = outputs.commit(); !committed) return report(committed.error(), exit_failure);
   return exit_ok;
 }
 
@@ -54,6 +58,8 @@ const bool registered = register_command(
        app.add_option("--shading", args->shading, "Shading for every object: flat, gouraud or phong")
            ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
+       app.footer("Memory: about 9 bytes per pixel and subsample, colour and depth (1920x1080 with --samples 4: "
+                  "300 MB), plus the scene's meshes and textures");
        return [args] { return run_render(*args); };
      }});
 

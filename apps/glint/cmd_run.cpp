@@ -85,6 +85,7 @@ int run_program(const RunArgs& args) {
   const pid_t pid = fork();
   if (pid < 0) return report(where + ": cannot start: " + std::strerror(errno), exit_failure);
   if (pid == 0) {
+    unblock_signals_for_child();
     setenv(gl::frames_variable, std::to_string(args.frames).c_str(), 1);
     setenv(gl::output_variable, args.output.c_str(), 1);
     if (!args.size.empty()) setenv(gl::size_variable, args.size.c_str(), 1);

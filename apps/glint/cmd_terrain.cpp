@@ -169,6 +169,19 @@ Image8 colour_map(const fractal::Heightfield& field, const std::vector<glm::vec4
   return image;
 }
 
+// What terrain_model gives but the mesh, for runs that write no view or
+// mesh: the mesh takes about 200 bytes per sample (13 GB at 8193^2).
+fractal::TerrainModel levels_and_colours(const fractal::Heightfield& field, const fractal::TerrainLook& look,
+                                         bool colours) {
+  fractal::TerrainModel model;
+  model.sea_height = look.sea_level > 0 ? fractal::height_quantile(field, look.sea_level)
+                                        : *std::min_element(field.heights.begin(), field.heights.end());
+  model.snow_height = std::max(fractal::height_quantile(field, look.snow_line), model.sea_height);
+  if (colours)
+    model.colors = fractal::terrain_colors(field, model.sea_height, model.snow_height, look.extent, look.height_scale);
+  return model;
+}
+
 int run_terrain(const TerrainArgs& args) {
   if (args.output.empty() && args.heightmap.empty() && args.mesh.empty() && args.texture.empty())
     return report("nothing to write: give -o VIEW.png, --heightmap, --mesh or --texture", exit_bad_input);
@@ -225,9 +238,16 @@ int run_terrain(const TerrainArgs& args) {
   look.snow_line = args.snow_line;
   if (Status s = fractal::validate_terrain_look(look); !s) return report(as_flag_error(s.error()), exit_bad_input);
 
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {args.output, args.heightmap, args.texture, args.mesh,
+                                           mesh_ext == ".obj" ? mtl_beside(args.mesh) : ""});
+      !s)
+    return report(s.error(), exit_failure);
   auto field = fractal::generate_terrain(options, int(args.threads));
   if (!field) return report(field.error(), exit_failure);
-  fractal::TerrainModel model = fractal::terrain_model(*field, look);
+  const bool needs_mesh = !args.output.empty() || !args.mesh.empty();
+  fractal::TerrainModel model =
+      needs_mesh ? fractal::terrain_model(*field, look) : levels_and_colours(*field, look, !args.texture.empty());
   std::printf("terrain: %s, D = %.3f, %d x %d samples, seed %llu; sea level at %.4g, snow line at %.4g\n",
               args.method.c_str(), args.dimension, field->width, field->height,
               static_cast<unsigned long long>(args.seed), double(model.sea_height), double(model.snow_height));
@@ -268,6 +288,7 @@ int run_terrain(const TerrainArgs& args) {
     if (!image) return report(image.error(), exit_failure);
     if (Status s = write_png(args.output, *image); !s) return report(s.error(), exit_failure);
   }
+  if (Status committed = outputs.commit(); !committed) return report(committed.error(), exit_failure);
   return exit_ok;
 }
 
@@ -301,7 +322,10 @@ const bool registered = register_command({
       app.add_option("--image-size", a->image_size, "The view's size WxH (default 960x540)");
       app.add_option("--samples", a->samples, "Supersampling per side for the view (default 2)")->check(CLI::Range(1, 8));
       app.add_option("--threads", a->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
-      app.footer("Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
+      app.footer("Memory: about 8 bytes per sample for a heightmap alone (8193^2: 0.5 GB), 25 with a colour map, "
+                 "200 with a view or a .ply mesh and 500 with an .obj, which hold every sample as a vertex "
+                 "(4097^2: 3.4 and 8.4 GB)\n"
+                 "Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
                  "--heightmap h.png --mesh t.obj --texture colour.png");
       return [a] { return run_terrain(*a); };
     },

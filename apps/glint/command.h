@@ -27,6 +27,11 @@ struct Command {
 // Registers a subcommand; call it from a namespace-scope initialiser.
 bool register_command(Command command);
 
+// main() takes SIGINT, SIGTERM and SIGHUP in a thread of its own, blocked in
+// every other one; a forked child calls this before exec so that the program
+// it runs gets them as usual.
+void unblock_signals_for_child();
+
 // Prints "glint: MESSAGE" on standard error and returns `status`.
 int report(const std::string& message, int status);
 inline int report(const Error& error, int status) { return report(error.message(), status); }

@@ -1,10 +1,17 @@
 // glint: the command-line tool over the public API.
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <thread>
 #include <vector>
+
+#include <pthread.h>
+#include <unistd.h>
+
+#include <glint/core/file.h>
 
 #include "command.h"
 
@@ -16,7 +23,38 @@ std::vector<Command>& registry() {
   return commands;
 }
 
+sigset_t stopping_signals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, signal);
+  return signals;
+}
+
+// SIGINT, SIGTERM and SIGHUP go to one thread, which removes the temporary
+// output files and ends the program with 128 + the signal. Blocked here,
+// before any other thread starts, so that every thread inherits the mask and
+// no write is cut short by a handler; a thread (not a handler) may take the
+// lock that keeps temporary files from escaping.
+void stop_cleanly_on_signals() {
+  const sigset_t signals = stopping_signals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::thread([signals] {
+    int signal = 0;
+    if (sigwait(&signals, &signal) != 0) return;
+    glint::remove_temporary_files();
+    // A progress bar may hold the line: start a new one.
+    std::fprintf(stderr, "%sglint: stopped by SIG%s; unfinished outputs removed\n",
+                 isatty(STDERR_FILENO) != 0 ? "\n" : "", sigabbrev_np(signal));
+    _exit(128 + signal);
+  }).detach();
+}
+
 }  // namespace
+
+void unblock_signals_for_child() {
+  const sigset_t signals = stopping_signals();
+  sigprocmask(SIG_UNBLOCK, &signals, nullptr);
+}
 
 bool register_command(Command command) {
   registry().push_back(std::move(command));
@@ -32,6 +70,7 @@ int report(const std::string& message, int status) {
 
 int main(int argc, char** argv) {
   using namespace glint::cli;
+  stop_cleanly_on_signals();
   CLI::App app{"glint: the classic graphics course's OpenGL 1.x pipeline, geometry, colour and fractals, headless"};
   app.set_version_flag("--version", std::string("glint ") + GLINT_VERSION);
   app.require_subcommand(1);

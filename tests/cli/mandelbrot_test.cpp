@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -39,7 +40,7 @@ bool exists(const std::string& path) {
   return stat(path.c_str(), &info) == 0;
 }
 
-std::string shared(const std::string& file) { return source_dir() + "/../shared/mandelbrot/" + file; }
+std::string location_file(const std::string& file) { return source_dir() + "/tests/data/mandelbrot/" + file; }
 
 // The uint32 values of a (rows, columns) .npy written by glint.
 std::vector<std::uint32_t> read_npy(const std::string& path, std::string& header) {
@@ -92,7 +93,7 @@ TEST(MandelbrotCli, WritesPngAndCountsOfThePlainLoop) {
 
 TEST(MandelbrotCli, LocationFileInAndOut) {
   const std::string png = scratch_path("mandel_loc.png"), loc = scratch_path("mandel_loc.txt");
-  CliRun run = run_glint({"mandelbrot", "--location", shared("1e14.txt"), "--size", "32x24", "--smooth", "-o", png,
+  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--size", "32x24", "--smooth", "-o", png,
                           "--write-location", loc});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   const std::string written = read_bytes(loc);
@@ -109,7 +110,7 @@ TEST(MandelbrotCli, LocationFileInAndOut) {
 TEST(MandelbrotCli, SameBytesForAnyThreadCount) {
   for (const std::vector<std::string>& view :
        {std::vector<std::string>{"--re", "-0.75", "--im", "0", "--zoom", "1", "--iterations", "300"},
-        std::vector<std::string>{"--location", shared("5e113.txt")}}) {
+        std::vector<std::string>{"--location", location_file("5e113.txt")}}) {
     std::vector<std::string> outputs;
     for (const char* threads : {"1", "2"}) {
       const std::string png = scratch_path(std::string("mandel_threads") + threads + ".png");
@@ -141,7 +142,7 @@ TEST(MandelbrotCli, JuliaSixteenBitAndColourings) {
 TEST(MandelbrotCli, FramesFromTheViewOut) {
   const std::string base = scratch_path("zoomseq.png");
   for (int i = 0; i < 3; ++i) std::remove(scratch_path("zoomseq-000" + std::to_string(i) + ".png").c_str());
-  CliRun run = run_glint({"mandelbrot", "--location", shared("1e14.txt"), "--iterations", "2000", "--size", "24x16",
+  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--iterations", "2000", "--size", "24x16",
                           "--frames", "3", "-o", base, "--write-location", scratch_path("zoomseq.txt")});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(exists(scratch_path("zoomseq-000" + std::to_string(i) + ".png"))) << i;
@@ -165,7 +166,7 @@ TEST(MandelbrotCli, BadInputIsExitTwoWithOneLine) {
       {"mandelbrot", "--power", "1", "-o", png},
       {"mandelbrot", "--depth", "12", "-o", png},
       {"mandelbrot", "--location", scratch_path("no-such-location.txt"), "-o", png},
-      {"mandelbrot", "--location", shared("1e14.txt"), "--zoom", "5", "-o", png},
+      {"mandelbrot", "--location", location_file("1e14.txt"), "--zoom", "5", "-o", png},
       {"julia", "--c", "1;2", "-o", png},
       {"julia", "-o", png},
       {"mandelbrot"},
@@ -212,11 +213,20 @@ TEST(MandelbrotCli, InterruptLeavesNoFile) {
     const int devnull = open("/dev/null", O_RDWR);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(binary.c_str(), binary.c_str(), "mandelbrot", "--location", shared("1e50.txt").c_str(), "--size",
+    execl(binary.c_str(), binary.c_str(), "mandelbrot", "--location", location_file("1e50.txt").c_str(), "--size",
           "2048x2048", "-o", png.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Its temporary file exists from before the render starts: then glint is
+  // ready for the signal (under the sanitizers, start-up alone takes a while).
+  auto temporary_exists = [&] {
+    for (const auto& entry : std::filesystem::directory_iterator(output_dir()))
+      if (entry.path().filename().string().rfind("mandel_interrupted.png.tmp", 0) == 0) return true;
+    return false;
+  };
+  for (int waited_ms = 0; !temporary_exists() && waited_ms < 60000; waited_ms += 10)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(temporary_exists()) << "glint did not start rendering";
   kill(child, SIGINT);
   int status = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -229,8 +239,9 @@ TEST(MandelbrotCli, InterruptLeavesNoFile) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
-  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
   EXPECT_FALSE(exists(png));
+  EXPECT_FALSE(temporary_exists());
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 

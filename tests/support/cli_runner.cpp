@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
@@ -14,6 +15,45 @@
 namespace glint::test {
 
 std::string scratch_path(const std::string& name) { return output_dir() + "/" + name; }
+
+std::string fresh_folder(const std::string& name) {
+  const std::string folder = scratch_path(name);
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+int start_glint(const std::vector<std::string>& args) {
+  const char* binary = std::getenv("GLINT_CLI");
+  if (binary == nullptr || *binary == '\0') binary = GLINT_DEFAULT_CLI;
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(binary));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  if (child == 0) {
+    const int devnull = open("/dev/null", O_RDWR);
+    dup2(devnull, 0);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(binary, argv.data());
+    _exit(127);
+  }
+  return child;
+}
+
+int wait_for_exit(int pid, int timeout_seconds) {
+  int status = 0;
+  for (int waited_ms = 0; waitpid(pid, &status, WNOHANG) == 0; waited_ms += 10) {
+    if (waited_ms > timeout_seconds * 1000) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    usleep(10000);
+  }
+  return status;
+}
 
 CliRun run_glint(const std::vector<std::string>& args, int timeout_seconds) {
   CliRun run;

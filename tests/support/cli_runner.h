@@ -19,4 +19,13 @@ CliRun run_glint(const std::vector<std::string>& args, int timeout_seconds = 120
 // Where a test's scratch file NAME goes (under output_dir()).
 std::string scratch_path(const std::string& name);
 
+// An empty folder of the test's own, NAME under output_dir(), emptied first.
+std::string fresh_folder(const std::string& name);
+
+// Starts `glint ARGS...` with its output to /dev/null and returns its process
+// id, for a test that signals it; wait_for_exit gives its wait status (for
+// WIFEXITED, WEXITSTATUS), killing it after `timeout_seconds`.
+int start_glint(const std::vector<std::string>& args);
+int wait_for_exit(int pid, int timeout_seconds = 60);
+
 }  // namespace glint::test
