@@ -13,6 +13,7 @@
 #include <glint/curves/profile.h>
 
 #include "command.h"
+#include "file_names.h"
 #include "option_checks.h"
 
 namespace glint::cli {
@@ -95,6 +96,9 @@ int run_profile(const ProfileCommandOptions& command) {
     if (!style) return report(with_location(style.error(), "profile"), exit_bad_input);
   }
 
+  OutputSet outputs;
+  if (Status s = reserve_outputs(outputs, {command.output}); !s)
+    return report(with_location(s.error(), "profile"), exit_failure);
   auto profile = curves::generate_profile(options);
   if (!profile) return report(with_location(profile.error(), "profile"), exit_failure);
   const bool finite = std::all_of(profile->points.begin(), profile->points.end(),
@@ -111,6 +115,8 @@ int run_profile(const ProfileCommandOptions& command) {
   if (!command.output.empty()) {
     const Status written = curves::write_curve_file(command.output, curves::profile_curve(*profile), command.style);
     if (!written) return report(with_location(written.error(), "profile"), exit_failure);
+    if (Status committed = outputs.commit(); !committed)
+      return report(with_location(committed.error(), "profile"), exit_failure);
     std::printf("wrote %s\n", command.output.c_str());
   }
   return exit_ok;
