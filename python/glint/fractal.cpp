@@ -14,6 +14,7 @@
 #include <glint/curves/generator_curve.h>
 #include <glint/curves/lsystem.h>
 #include <glint/curves/space_filling.h>
+#include <glint/curves/surface_dimension.h>
 #include <glint/terrain/terrain.h>
 
 #include "arrays.h"
