@@ -330,8 +330,7 @@ const bool registered = register_command({
           ->check(finite_number());
       app.add_option("--lacunarity", a->lacunarity, "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H")
           ->check(finite_number());
-      app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)")
-          ->check(whole_number(0, 1u << 30));
+      app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)");
       app.add_option("--shape", a->shape,
                      "The coarse shape refined: none, cone, ridge, control heights as rows (0,1,0;1,3,1;0,1,0, "
                      "the first row at y = 0), or a greyscale PNG of control heights");

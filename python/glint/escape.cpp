@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <glint/color/palette.h>
+#include <glint/core/text.h>
 #include <glint/escape/coloring.h>
 #include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
@@ -41,12 +42,16 @@ EscapeParams escape_params(const EscapeArgs& a) {
     params.julia_im = std::stod(a.c_im);
   }
   params.view = View{a.re, a.im, a.zoom};
+  // The CLI's checks, with its messages: the iterations' range as the
+  // library states it, the size as the command line's WxH is parsed.
   if (a.iterations < 1 || a.iterations > max_iteration_limit)
-    throw bad("iterations: expected 1 to " + std::to_string(max_iteration_limit) + ", not " +
+    throw bad("iterations must be from 1 to " + std::to_string(max_iteration_limit) + ", not " +
               std::to_string(a.iterations));
   params.max_iterations = static_cast<std::uint32_t>(a.iterations);
-  params.width = a.size.first;
-  params.height = a.size.second;
+  auto size = parse_image_size(std::to_string(a.size.first) + "x" + std::to_string(a.size.second), max_image_side);
+  if (!size) throw bad("size: " + size.error().what);
+  params.width = size->width;
+  params.height = size->height;
   if (a.formula != "plus" && a.formula != "minus") throw bad("formula: expected plus or minus, not '" + a.formula + "'");
   params.formula = a.formula == "minus" ? Formula::minus : Formula::plus;
   params.power = a.power;
