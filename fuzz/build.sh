@@ -15,26 +15,10 @@ out=${1:-$root/build/fuzz}
 mkdir -p "$out/corpus" "$out/scene-corpus" "$out/scene-files"
 cxx=${CXX:-clang++-14}
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp \
-  -fsanitize=fuzzer $sanitize \
-  -I"$root/include" -I"$root/src/io" \
-  "$root/fuzz/obj_mtl_fuzzer.cpp" \
-  "$root/src/io/obj_chunk.cpp" "$root/src/io/obj_reader.cpp" "$root/src/io/mtl_reader.cpp" \
-  "$root/src/io/obj_mesh.cpp" "$root/src/io/triangulate.cpp" \
-  "$root/src/core/parallel.cpp" "$root/src/core/file.cpp" \
-  -o "$out/obj_mtl_fuzzer"
-models="$root/../shared/models"
-if [ -d "$models" ]; then
-  find "$models" -type f \( -name '*.obj' -o -name '*.mtl' \) -size -100k | while read -r f; do
-    cp "$f" "$out/corpus/$(echo "$f" | sed 's|.*/models/||; s|/|_|g')"
-  done
-fi
-echo "built $out/obj_mtl_fuzzer; corpus: $out/corpus ($(ls "$out/corpus" | wc -l) seeds)"
-
-# The scene path needs most of the library: built by CMake with the same
-# compiler, instrumented for the fuzzer (fuzzer-no-link), then linked here.
-# The scene module needs no escape-time code (whose SIMD kernels clang cannot
-# compile under ASan), so its targets are all that is built.
+# The library is built by CMake with the same compiler, instrumented for the
+# fuzzer (fuzzer-no-link), then linked into each target. The scene module
+# needs no escape-time code (whose SIMD kernels clang cannot compile under
+# ASan), so its targets are all that is built.
 cmake -S "$root" -B "$out/lib" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link $sanitize" \
   -DGLINT_BUILD_TESTS=OFF >/dev/null
@@ -47,6 +31,18 @@ for module in $scene_modules; do
   libs="$libs $out/lib/src/$module/libglint_$module.a"
 done
 cmake --build "$out/lib" --parallel "$jobs" --target $targets
+$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp -fsanitize=fuzzer $sanitize \
+  -I"$root/include" -I"$root/src/io" "$root/fuzz/obj_mtl_fuzzer.cpp" \
+  "$out/lib/src/io/libglint_io.a" "$out/lib/src/geometry/libglint_geometry.a" "$out/lib/src/core/libglint_core.a" \
+  $(pkg-config --libs libpng libjpeg) -lassimp -o "$out/obj_mtl_fuzzer"
+models="$root/../shared/models"
+if [ -d "$models" ]; then
+  find "$models" -type f \( -name '*.obj' -o -name '*.mtl' \) -size -100k | while read -r f; do
+    cp "$f" "$out/corpus/$(echo "$f" | sed 's|.*/models/||; s|/|_|g')"
+  done
+fi
+echo "built $out/obj_mtl_fuzzer; corpus: $out/corpus ($(ls "$out/corpus" | wc -l) seeds)"
+
 $cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp -fsanitize=fuzzer $sanitize -I"$root/include" \
   "$root/fuzz/scene_fuzzer.cpp" $libs \
   $(pkg-config --libs libpng libjpeg libhwy) -lassimp -o "$out/scene_fuzzer"

@@ -26,8 +26,7 @@ int run_color(const ColorOptions& options) {
   if (!options.to.empty()) {
     target = color::space_from_name(options.to);
     if (!target) {
-      return report("color: --to: unknown colour space '" + options.to + "'; expected one of " +
-                        color::space_list(),
+      return report("color: --to: unknown colour space '" + options.to + "'; expected one of " + color::space_list(),
                     exit_bad_input);
     }
   }

@@ -45,9 +45,10 @@ int default_depth(const std::string& kind) {
 Result<curves::BuiltCurve> build(const CurveOptions& options, int depth) {
   const std::string& kind = options.kind;
   if (kind == "koch" || kind == "snowflake" || kind == "dragon" || kind == "levy") {
-    std::string initiator_text = options.initiator.empty() ? (kind == "snowflake" ? "triangle" : "segment") : options.initiator;
-    std::string generator_text = options.generator.empty() ? (kind == "koch" || kind == "snowflake" ? "koch" : kind)
-                                                           : options.generator;
+    std::string initiator_text =
+        options.initiator.empty() ? (kind == "snowflake" ? "triangle" : "segment") : options.initiator;
+    std::string generator_text =
+        options.generator.empty() ? (kind == "koch" || kind == "snowflake" ? "koch" : kind) : options.generator;
     if ((kind == "dragon" || kind == "levy") && !options.generator.empty())
       return make_error("--generator: '" + kind + "' has its own generator; use 'glint curve koch --generator ...'");
     auto initiator = curves::parse_initiator(initiator_text);
@@ -56,7 +57,7 @@ Result<curves::BuiltCurve> build(const CurveOptions& options, int depth) {
     if (!generator) return with_location(generator.error(), "--generator");
     if (options.bump != "out" && options.bump != "in") return make_error("--bump: expected 'out' or 'in'");
     return curves::generator_curve(*initiator, *generator, depth,
-                                    options.bump == "in" ? curves::BumpSide::inward : curves::BumpSide::outward);
+                                   options.bump == "in" ? curves::BumpSide::inward : curves::BumpSide::outward);
   }
   if (kind == "hilbert") return curves::hilbert_curve(depth);
   if (kind == "peano") return curves::peano_curve(depth);
@@ -80,7 +81,8 @@ int run_curve(const CurveOptions& options) {
     if (!style) return report(with_location(style.error(), "curve"), exit_bad_input);
   }
   OutputSet outputs;
-  if (Status s = reserve_outputs(outputs, {options.output}); !s) return report(with_location(s.error(), "curve"), exit_failure);
+  if (Status s = reserve_outputs(outputs, {options.output}); !s)
+    return report(with_location(s.error(), "curve"), exit_failure);
   auto built = build(options, depth);
   if (!built) return report(with_location(built.error(), "curve"), exit_bad_input);
   std::printf("%s\n", built->description.c_str());
@@ -107,15 +109,17 @@ const bool registered = register_command({
     [](CLI::App& app) -> std::function<int()> {
       auto options = std::make_shared<CurveOptions>();
       app.add_option("kind", options->kind, std::string("The curve: ") + kinds_text)->required();
-      app.add_option("--depth,--order,-d", options->depth,
-                     "Generations (the order of a space-filling curve); default 4 (peano 3, dragon and levy 12, plant 5)")
+      app.add_option(
+             "--depth,--order,-d", options->depth,
+             "Generations (the order of a space-filling curve); default 4 (peano 3, dragon and levy 12, plant 5)")
           ->check(whole_number(0, 1u << 30));
       app.add_option("--initiator", options->initiator,
                      "koch: segment, triangle, square or a polyline 'x,y x,y ...' (closed if it ends where it starts)");
       app.add_option("--generator", options->generator,
                      "koch: square-bump, koch, quadratic-koch, levy, dragon or points from 0,0 to 1,0: "
                      "'0,0 0.333,0 0.5,0.289 0.667,0 1,0'");
-      app.add_option("--bump", options->bump, "koch: the generator's bump points 'out' of the figure (default) or 'in'");
+      app.add_option("--bump", options->bump,
+                     "koch: the generator's bump points 'out' of the figure (default) or 'in'");
       app.add_option("--axiom", options->axiom, "lsystem: the start string");
       app.add_option("--rule", options->rules, "lsystem: a rule such as F=F+F-F-F+F (repeat for more)");
       app.add_option("--angle", options->angle, "lsystem: the turning angle in degrees (default 90)")
@@ -130,8 +134,10 @@ const bool registered = register_command({
           ->check(finite_number());
       app.footer(
           "Prints the description, the number of segments, the exact length and the similarity dimension.\n"
-          "Limits: " + std::to_string(curves::max_curve_segments) + " segments and " +
-          std::to_string(curves::max_curve_generations) + " generations, checked before any work.\n"
+          "Limits: " +
+          std::to_string(curves::max_curve_segments) + " segments and " +
+          std::to_string(curves::max_curve_generations) +
+          " generations, checked before any work.\n"
           "Examples:\n"
           "  glint curve koch --initiator square --generator square-bump --depth 4 -o c4.svg\n"
           "  glint curve hilbert --order 6 -o hilbert.png\n"

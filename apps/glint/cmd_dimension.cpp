@@ -35,7 +35,7 @@ struct DimensionOptions {
 struct Measurement {
   curves::DimensionFit fit;
   std::optional<curves::DimensionFit> cross_check;  // heightmaps: the power spectrum's estimate
-  std::string input;  // what was read, in words
+  std::string input;                                // what was read, in words
 };
 
 bool looks_like_profile(const curves::Curve& curve) {
@@ -49,9 +49,9 @@ bool looks_like_profile(const curves::Curve& curve) {
 Result<Measurement> measure_curve(const curves::Curve& curve, const DimensionOptions& options) {
   Measurement measurement;
   const bool profile = looks_like_profile(curve);
-  measurement.input = std::to_string(curve.polylines.size()) + (curve.polylines.size() == 1 ? " polyline, " : " polylines, ") +
-                      std::to_string(curves::point_count(curve)) + " points" +
-                      (profile ? " (a profile: x increases)" : "");
+  measurement.input =
+      std::to_string(curve.polylines.size()) + (curve.polylines.size() == 1 ? " polyline, " : " polylines, ") +
+      std::to_string(curves::point_count(curve)) + " points" + (profile ? " (a profile: x increases)" : "");
   std::string method = options.method;
   if (method == "auto") method = profile && !options.points ? "madogram" : "box";
   if (method == "madogram" || method == "variogram") {
@@ -119,7 +119,8 @@ Result<Measurement> measure_heightmap(const DimensionOptions& options) {
     if (!fit) return fit.error();
     measurement.fit = std::move(*fit);
   } else if (method != "spectrum") {
-    return make_error("--method: a heightmap is measured by auto, madogram, variogram or spectrum; got '" + method + "'");
+    return make_error("--method: a heightmap is measured by auto, madogram, variogram or spectrum; got '" + method +
+                      "'");
   }
   curves::SpectrumDimensionOptions spectrum;
   spectrum.min_frequency = options.min_frequency;
@@ -171,10 +172,14 @@ int run_dimension(const DimensionOptions& options) {
   }
   const bool boxes = fit.method == "box counting";
   const bool spectrum = fit.method == "power spectrum";
-  std::printf("%s  %s\n", boxes ? "box size" : spectrum ? "frequency" : "lag",
-              boxes ? "boxes" : spectrum ? "mean power" : "mean increment");
-  for (std::size_t i = 0; i < fit.scales.size(); ++i)
-    std::printf("%.6g  %.6g\n", fit.scales[i], fit.values[i]);
+  std::printf("%s  %s\n",
+              boxes      ? "box size"
+              : spectrum ? "frequency"
+                         : "lag",
+              boxes      ? "boxes"
+              : spectrum ? "mean power"
+                         : "mean increment");
+  for (std::size_t i = 0; i < fit.scales.size(); ++i) std::printf("%.6g  %.6g\n", fit.scales[i], fit.values[i]);
   return exit_ok;
 }
 
@@ -188,7 +193,8 @@ const bool registered = register_command({
       app.add_option("--method", options->method,
                      "auto (default: madogram for a profile or heightmap, else box counting), box, madogram, "
                      "variogram, or spectrum (heightmaps)");
-      app.add_option("--min-scale", options->min_scale, "box: the smallest box side (default: twice the median segment)")
+      app.add_option("--min-scale", options->min_scale,
+                     "box: the smallest box side (default: twice the median segment)")
           ->check(finite_number(0));
       app.add_option("--max-scale", options->max_scale, "box: the largest box side (default: a quarter of the extent)")
           ->check(finite_number(0));
@@ -196,7 +202,8 @@ const bool registered = register_command({
       app.add_option("--offsets", options->offsets, "box: shifted grids per size; the fewest boxes is kept (default 4)")
           ->check(whole_number(1, 1000));
       app.add_option("--max-lag", options->max_lag,
-                     "madogram/variogram: the largest lag in samples (profiles: lags 1, 2, 4, ... up to it, default 4; heightmaps: default (n-1)/64, 4..32)")
+                     "madogram/variogram: the largest lag in samples (profiles: lags 1, 2, 4, ... up to it, default 4; "
+                     "heightmaps: default (n-1)/64, 4..32)")
           ->check(whole_number(0, 1u << 30));
       app.add_option("--min-frequency", options->min_frequency,
                      "heightmap spectrum: the fitted band's low end, cycles across the image (default 4)")
@@ -205,8 +212,10 @@ const bool registered = register_command({
                      "heightmap spectrum: the band's high end (default a quarter of the analysed square's side)")
           ->check(finite_number(0));
       app.add_flag("--points", options->points, "box: count the points alone, not the segments between them");
-      app.footer("Examples: glint dimension c4.csv  ->  D = 1.4 (box counting over 10 scales ..., r^2 = 0.999)\n"
-                 "          glint dimension heightmap.png  ->  D = 2.16 (madogram ...), cross-check: D = 2.15 (power spectrum ...)");
+      app.footer(
+          "Examples: glint dimension c4.csv  ->  D = 1.4 (box counting over 10 scales ..., r^2 = 0.999)\n"
+          "          glint dimension heightmap.png  ->  D = 2.16 (madogram ...), cross-check: D = 2.15 (power spectrum "
+          "...)");
       return [options] { return run_dimension(*options); };
     },
 });

@@ -38,11 +38,11 @@ nlohmann::json to_json(const io::ModelStats& s) {
     bounds = {{"min", {s.bounds_min.x, s.bounds_min.y, s.bounds_min.z}},
               {"max", {s.bounds_max.x, s.bounds_max.y, s.bounds_max.z}}};
   }
-  return {{"format", s.format},       {"vertices", s.vertices},         {"texcoords", s.texcoords},
-          {"normals", s.normals},     {"faces", s.faces},               {"faces_by_degree", by_degree},
-          {"triangles", s.triangles}, {"lines", s.lines},               {"line_segments", s.line_segments},
-          {"points", s.points},       {"objects", s.objects},           {"groups", s.groups},
-          {"materials", s.materials}, {"bounds", bounds},               {"warnings", s.warnings}};
+  return {{"format", s.format},       {"vertices", s.vertices}, {"texcoords", s.texcoords},
+          {"normals", s.normals},     {"faces", s.faces},       {"faces_by_degree", by_degree},
+          {"triangles", s.triangles}, {"lines", s.lines},       {"line_segments", s.line_segments},
+          {"points", s.points},       {"objects", s.objects},   {"groups", s.groups},
+          {"materials", s.materials}, {"bounds", bounds},       {"warnings", s.warnings}};
 }
 
 std::string to_text(const std::string& file, const io::ModelStats& s) {
@@ -57,7 +57,9 @@ std::string to_text(const std::string& file, const io::ModelStats& s) {
   out << "faces        " << s.faces;
   std::string degrees;
   for (const auto& [degree, count] : s.faces_by_degree) {
-    const std::string kind = (degree == 3 ? "triangle" : degree == 4 ? "quad" : std::to_string(degree) + "-gon") +
+    const std::string kind = (degree == 3   ? "triangle"
+                              : degree == 4 ? "quad"
+                                            : std::to_string(degree) + "-gon") +
                              std::string(count == 1 ? "" : "s");
     degrees += (degrees.empty() ? "" : ", ") + std::to_string(count) + " " + kind;
   }
@@ -89,8 +91,9 @@ const bool registered = register_command({
       app.add_option("model", options->model, "The model file (.obj, .ply, .stl, .gltf, .fbx, .dae, .3ds, ...)")
           ->required();
       app.add_flag("--json", options->json, "Print one JSON object instead of text");
-      app.add_flag("--skip-bad", options->skip_bad,
-                   "Leave out bad elements (out-of-range indices, malformed numbers) with a warning instead of failing");
+      app.add_flag(
+          "--skip-bad", options->skip_bad,
+          "Leave out bad elements (out-of-range indices, malformed numbers) with a warning instead of failing");
       app.add_flag("--confine", options->confine,
                    "Read nothing outside the model's folder: an MTL library, texture or other file the model "
                    "names there is an error (for models from anyone)");

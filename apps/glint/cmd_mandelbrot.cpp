@@ -68,8 +68,7 @@ class ProgressBar {
       const long left = static_cast<long>(elapsed * (1.0 - fraction) / fraction + 0.5);
       std::snprintf(eta, sizeof eta, "%ld:%02ld", left / 60, left % 60);
     }
-    std::fprintf(stderr, "\r%s [%s] %3d%%  ETA %s ", label.c_str(), bar.c_str(), static_cast<int>(fraction * 100),
-                 eta);
+    std::fprintf(stderr, "\r%s [%s] %3d%%  ETA %s ", label.c_str(), bar.c_str(), static_cast<int>(fraction * 100), eta);
     std::fflush(stderr);
   }
 
@@ -192,7 +191,8 @@ int run_escape(EscapeOptions& o) {
       Status saved = write_location(paths[2], Location{params.view, params.max_iterations});
       if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
     }
-    if (Status committed = outputs.commit(); !committed) return report(with_location(committed.error(), cmd), exit_failure);
+    if (Status committed = outputs.commit(); !committed)
+      return report(with_location(committed.error(), cmd), exit_failure);
   }
   return exit_ok;
 }
@@ -232,9 +232,10 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
-  app.footer("Memory: about 20 bytes per pixel, 35 with --smooth, --distance and --depth 16 (the 2^28-pixel limit: "
-             "5 to 9 GB), and for a deep view about 120 bytes per iteration of its reference orbit (300 past zoom "
-             "1e290)");
+  app.footer(
+      "Memory: about 20 bytes per pixel, 35 with --smooth, --distance and --depth 16 (the 2^28-pixel limit: "
+      "5 to 9 GB), and for a deep view about 120 bytes per iteration of its reference orbit (300 past zoom "
+      "1e290)");
   return [o] { return run_escape(*o); };
 }
 

@@ -26,8 +26,10 @@ struct MeshArgs {
 // "mesh.slices" (a parameter's path) -> "--slices".
 Error as_flag_error(Error error) {
   const std::string prefix = "mesh.";
-  if (error.where.rfind(prefix, 0) == 0) error.where = "--" + error.where.substr(prefix.size());
-  else if (error.where == "mesh") error.where.clear();
+  if (error.where.rfind(prefix, 0) == 0)
+    error.where = "--" + error.where.substr(prefix.size());
+  else if (error.where == "mesh")
+    error.where.clear();
   return error;
 }
 
@@ -73,8 +75,8 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
     if (spec == nullptr) {
       std::string known;
       for (const auto& p : type->params) known += (known.empty() ? "--" : ", --") + p.name;
-      return report("--" + flag + ": not a parameter of " + args.type + " (its parameters: " +
-                        (known.empty() ? std::string("none") : known) + ")",
+      return report("--" + flag + ": not a parameter of " + args.type +
+                        " (its parameters: " + (known.empty() ? std::string("none") : known) + ")",
                     exit_bad_input);
     }
     if (object.contains(flag)) return report("--" + flag + ": given twice", exit_bad_input);
@@ -96,8 +98,7 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
     return report(error, exit_bad_input);
   }
   if (mesh->positions.size() > scene::max_object_vertices)
-    return report("the mesh has more than " + std::to_string(scene::max_object_vertices) + " vertices",
-                  exit_bad_input);
+    return report("the mesh has more than " + std::to_string(scene::max_object_vertices) + " vertices", exit_bad_input);
 
   geometry::Mesh out = std::move(*mesh);
   if (args.crease >= 0) {
@@ -116,7 +117,8 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
     const std::string mtl = std::filesystem::path(args.output).stem().string() + ".mtl";
     written = geometry::write_obj(args.output, out, mtl, material);
   } else if (ext == ".ply") {
-    written = geometry::write_ply(args.output, out, args.ascii ? geometry::PlyFormat::ascii : geometry::PlyFormat::binary);
+    written =
+        geometry::write_ply(args.output, out, args.ascii ? geometry::PlyFormat::ascii : geometry::PlyFormat::binary);
   } else if (ext == ".stl") {
     written = geometry::write_stl(args.output, out);
     if (!written && written.error().what.find("no filled polygons") != std::string::npos)

@@ -100,7 +100,8 @@ int run_planet(PlanetArgs args) {
     return report("--mesh: the mesh must be a .ply or .obj file, got \"" + args.mesh + "\"", exit_bad_input);
 
   OutputSet outputs;
-  if (Status s = reserve_outputs(outputs, {args.output, args.mesh, mesh_ext == ".obj" ? mtl_beside(args.mesh) : ""}); !s)
+  if (Status s = reserve_outputs(outputs, {args.output, args.mesh, mesh_ext == ".obj" ? mtl_beside(args.mesh) : ""});
+      !s)
     return report(s.error(), exit_failure);
   scene::RenderOptions render_options;
   render_options.threads = args.threads;

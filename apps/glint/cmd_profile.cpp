@@ -62,8 +62,9 @@ int run_profile(const ProfileCommandOptions& command) {
     return report("profile: give --dimension D or --hurst H (D = 2 - H), not both", exit_bad_input);
   if (options.method == curves::ProfileMethod::brownian) {
     if ((command.dimension != 0 && command.dimension != 1.5) || (command.hurst != 0 && command.hurst != 0.5))
-      return report("profile: a Brownian walk has D = 1.5 (H = 0.5); --dimension and --hurst apply to midpoint and spectral",
-                    exit_bad_input);
+      return report(
+          "profile: a Brownian walk has D = 1.5 (H = 0.5); --dimension and --hurst apply to midpoint and spectral",
+          exit_bad_input);
   } else {
     const double dimension = command.dimension != 0 ? command.dimension : 1.15;
     if (command.hurst == 0 && !(dimension > 1 && dimension < 2))

@@ -60,8 +60,9 @@ const bool registered = register_command(
        app.add_option("--shading", args->shading, "Shading for every object: " + scene::join_choices(shadings))
            ->check(CLI::IsMember(shadings));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
-       app.footer("Memory: about 9 bytes per pixel and subsample, colour and depth (1920x1080 with --samples 4: "
-                  "300 MB), plus the scene's meshes and textures");
+       app.footer(
+           "Memory: about 9 bytes per pixel and subsample, colour and depth (1920x1080 with --samples 4: "
+           "300 MB), plus the scene's meshes and textures");
        return [args] { return run_render(*args); };
      }});
 

@@ -44,7 +44,8 @@ Status check_size(const std::string& text) {
   for (std::size_t i = 0; i < text.size(); ++i)
     if (i != x && (text[i] < '0' || text[i] > '9')) return bad();
   const std::string limit = std::to_string(render::max_image_side);
-  if (x > 5 || text.size() - x - 1 > 5) return make_error("--size: " + text + " is over the limit of " + limit + " per side");
+  if (x > 5 || text.size() - x - 1 > 5)
+    return make_error("--size: " + text + " is over the limit of " + limit + " per side");
   const int width = std::stoi(text.substr(0, x)), height = std::stoi(text.substr(x + 1));
   if (width < 1 || height < 1 || width > render::max_image_side || height > render::max_image_side)
     return make_error("--size: " + text + " is outside 1x1 .. " + limit + "x" + limit);
@@ -73,7 +74,8 @@ int run_program(const RunArgs& args) {
   if (!args.size.empty()) {
     if (Status s = check_size(args.size); !s) return report(s.error(), exit_bad_input);
   }
-  if (auto keys = glut::parse_keys(args.keys); !keys) return report("--keys: " + keys.error().message(), exit_bad_input);
+  if (auto keys = glut::parse_keys(args.keys); !keys)
+    return report("--keys: " + keys.error().message(), exit_bad_input);
 
   std::error_code ec;
   fs::create_directories(args.output, ec);
@@ -100,8 +102,7 @@ int run_program(const RunArgs& args) {
     _exit(127);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (WIFSIGNALED(status))
     return report(where + ": killed by signal " + std::to_string(WTERMSIG(status)), exit_failure);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return report(where + ": cannot be executed", exit_failure);
@@ -109,8 +110,9 @@ int run_program(const RunArgs& args) {
     return report(where + ": exited with status " + std::to_string(WEXITSTATUS(status)), exit_failure);
   const long frames = count_new_frames(args.output, start);
   if (frames == 0)
-    return report(where + ": wrote no frame (is it linked against glint_gl, and does its display callback call "
-                          "glutSwapBuffers or glFlush?)",
+    return report(where +
+                      ": wrote no frame (is it linked against glint_gl, and does its display callback call "
+                      "glutSwapBuffers or glFlush?)",
                   exit_failure);
   std::printf("%ld frame%s in %s\n", frames, frames == 1 ? "" : "s", args.output.c_str());
   return exit_ok;

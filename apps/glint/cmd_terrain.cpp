@@ -51,8 +51,7 @@ Result<terrain::TerrainShape> image_shape(const std::string& path, double peak) 
   const int width = header->width, height = header->height;
   if (std::size_t(width) * std::size_t(height) > terrain::max_shape_controls)
     return make_error("a shape image holds control heights, at most " + std::to_string(terrain::max_shape_controls) +
-                          " of them (256 x 256), got " +
-                          std::to_string(width) + " x " + std::to_string(height),
+                          " of them (256 x 256), got " + std::to_string(width) + " x " + std::to_string(height),
                       path);
   auto image = read_png(path, terrain::max_shape_controls);
   if (!image) return image.error();
@@ -193,7 +192,7 @@ Image8 color_map(const terrain::Heightfield& field, const std::vector<glm::vec4>
 // What terrain_model gives but the mesh, for runs that write no view or
 // mesh: the mesh takes about 200 bytes per sample (13 GB at 8193^2).
 terrain::TerrainModel levels_and_colors(const terrain::Heightfield& field, const terrain::TerrainLook& look,
-                                         bool colours) {
+                                        bool colours) {
   terrain::TerrainModel model;
   model.sea_height = look.sea_level > 0 ? terrain::height_quantile(field, look.sea_level)
                                         : *std::min_element(field.heights.begin(), field.heights.end());
@@ -245,7 +244,8 @@ int run_terrain(const TerrainArgs& args) {
   }
   if (!args.tile.empty())
     if (Status s = parse_tile(args.tile, options); !s) return report(s.error(), exit_bad_input);
-  if (Status s = terrain::validate_terrain_options(options); !s) return report(as_flag_error(s.error()), exit_bad_input);
+  if (Status s = terrain::validate_terrain_options(options); !s)
+    return report(as_flag_error(s.error()), exit_bad_input);
   // A mesh (for the view or the file) holds every sample as a vertex.
   constexpr int max_mesh_size = 4097;
   if ((!args.output.empty() || !args.mesh.empty()) && args.size > max_mesh_size)
@@ -281,7 +281,8 @@ int run_terrain(const TerrainArgs& args) {
     const float low = fixed ? float(-4 * args.amplitude) : *lowest;
     const float high = fixed ? float(4 * args.amplitude) : *highest;
     if (fixed) std::printf("heightmap: 0 is height %.6g, 65535 is %.6g (clamped)\n", double(low), double(high));
-    if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s) return report(s.error(), exit_failure);
+    if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s)
+      return report(s.error(), exit_failure);
   }
   if (!args.texture.empty())
     if (Status s = write_png(args.texture, color_map(*field, model.colors)); !s) return report(s.error(), exit_failure);
@@ -299,8 +300,8 @@ int run_terrain(const TerrainArgs& args) {
                                                              std::filesystem::absolute(args.mesh).parent_path())
                                        .string(),
                                    ""};
-      written = geometry::write_obj(args.mesh, model.mesh,
-                                    std::filesystem::path(args.mesh).stem().string() + ".mtl", material);
+      written = geometry::write_obj(args.mesh, model.mesh, std::filesystem::path(args.mesh).stem().string() + ".mtl",
+                                    material);
     }
     if (!written) return report(written.error(), exit_failure);
   }
@@ -318,17 +319,21 @@ const bool registered = register_command({
     "Generate a fractal terrain of a given dimension: a rendered view, a 16-bit heightmap, a mesh, a colour map",
     [](CLI::App& app) -> std::function<int()> {
       auto a = std::make_shared<TerrainArgs>();
-      app.add_option("--method", a->method, "fbm (default), spectral, midpoint, diamond-square or triangles (the course's)");
-      app.add_option("--dimension", a->dimension, "The surface's fractal dimension D in (2, 3); H = 3 - D (default 2.15)")
+      app.add_option("--method", a->method,
+                     "fbm (default), spectral, midpoint, diamond-square or triangles (the course's)");
+      app.add_option("--dimension", a->dimension,
+                     "The surface's fractal dimension D in (2, 3); H = 3 - D (default 2.15)")
           ->check(finite_number());
       app.add_option("--size", a->size, "Samples per side (default 513; 2^k + 1 for midpoint and diamond-square)")
           ->check(whole_number(2, 1u << 30));
       app.add_option("--seed", a->seed, "Random seed (default 1)")->check(whole_number(0, UINT64_MAX));
-      app.add_option("--amplitude", a->amplitude, "Std. deviation of increments across the width, before normalising (0.25)")
+      app.add_option("--amplitude", a->amplitude,
+                     "Std. deviation of increments across the width, before normalising (0.25)")
           ->check(finite_number());
       app.add_option("--frequency", a->frequency, "fbm: the first octave's cycles per terrain width (default 1)")
           ->check(finite_number());
-      app.add_option("--lacunarity", a->lacunarity, "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H")
+      app.add_option("--lacunarity", a->lacunarity,
+                     "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H")
           ->check(finite_number());
       app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)");
       app.add_option("--shape", a->shape,
@@ -342,7 +347,8 @@ const bool registered = register_command({
           ->check(finite_number());
       app.add_option("--snow-line", a->snow_line, "The fraction of the terrain below the snow line (default 0.9)")
           ->check(finite_number());
-      app.add_option("--height-scale", a->height_scale, "The view's and mesh's height of the highest point (default 0.2)")
+      app.add_option("--height-scale", a->height_scale,
+                     "The view's and mesh's height of the highest point (default 0.2)")
           ->check(finite_number());
       app.add_option("-o,--output", a->output, "The rendered view (.png)");
       app.add_option("--heightmap", a->heightmap,
@@ -353,11 +359,12 @@ const bool registered = register_command({
       app.add_option("--samples", a->samples, "Supersampling per side for the view (default 2)")
           ->check(CLI::Range(1, 8));
       app.add_option("--threads", a->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
-      app.footer("Memory: about 8 bytes per sample for a heightmap alone (8193^2: 0.5 GB), 25 with a colour map, "
-                 "200 with a view or a .ply mesh and 500 with an .obj, which hold every sample as a vertex "
-                 "(4097^2: 3.4 and 8.4 GB)\n"
-                 "Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
-                 "--heightmap h.png --mesh t.obj --texture colour.png");
+      app.footer(
+          "Memory: about 8 bytes per sample for a heightmap alone (8193^2: 0.5 GB), 25 with a colour map, "
+          "200 with a view or a .ply mesh and 500 with an .obj, which hold every sample as a vertex "
+          "(4097^2: 3.4 and 8.4 GB)\n"
+          "Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
+          "--heightmap h.png --mesh t.obj --texture colour.png");
       return [a] { return run_terrain(*a); };
     },
 });

@@ -370,8 +370,10 @@ void setup_state(const Scene& s) {
 
 void draw_frame(const Scene& s) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (s.immediate) draw_immediate_sphere(s.model);
-  else draw_arrays(s.model);
+  if (s.immediate)
+    draw_immediate_sphere(s.model);
+  else
+    draw_arrays(s.model);
   glFinish();
 }
 
@@ -429,10 +431,11 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double fps = frames / elapsed;
-  std::printf("scene=%s impl=%s threads=%d size=%dx%d triangles=%zu frames=%d setup_s=%.3f first_frame_s=%.4f "
-              "fps=%.3f triangles_per_s=%.4g pixels_per_s=%.4g peak_rss_mib=%.1f\n",
-              name.c_str(), implementation, threads, scene.width, scene.height, scene.model.triangles(), frames,
-              scene.setup_seconds, first_frame, fps, fps * double(scene.model.triangles()),
-              fps * double(scene.width) * double(scene.height), double(usage.ru_maxrss) / 1024.0);
+  std::printf(
+      "scene=%s impl=%s threads=%d size=%dx%d triangles=%zu frames=%d setup_s=%.3f first_frame_s=%.4f "
+      "fps=%.3f triangles_per_s=%.4g pixels_per_s=%.4g peak_rss_mib=%.1f\n",
+      name.c_str(), implementation, threads, scene.width, scene.height, scene.model.triangles(), frames,
+      scene.setup_seconds, first_frame, fps, fps * double(scene.model.triangles()),
+      fps * double(scene.width) * double(scene.height), double(usage.ru_maxrss) / 1024.0);
   return 0;
 }

@@ -32,7 +32,7 @@ struct Published {
 };
 
 constexpr Published locations[] = {
-    {"1e14.txt", 7.6},   {"1e50.txt", 29.5},  {"5e113.txt", 10.6}, {"5e227.txt", 268.0},
+    {"1e14.txt", 7.6},   {"1e50.txt", 29.5},    {"5e113.txt", 10.6}, {"5e227.txt", 268.0},
     {"4e533.txt", 22.0}, {"1e1086.txt", 274.0}, {"flake.txt", 0.0},
 };
 
@@ -73,17 +73,20 @@ int main(int argc, char** argv) {
   std::string only;
   WidePrecision wide = WidePrecision::automatic;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--size") == 0) size = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
-    else if (std::strcmp(argv[i], "--threads") == 0) threads = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    if (std::strcmp(argv[i], "--size") == 0)
+      size = std::atoi(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--only") == 0)
+      only = argv[i + 1];
+    else if (std::strcmp(argv[i], "--threads") == 0)
+      threads = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (std::strcmp(argv[i], "--wide-precision") == 0)  // auto (default), off or sensitive
       wide = std::strcmp(argv[i + 1], "off") == 0         ? WidePrecision::off
              : std::strcmp(argv[i + 1], "sensitive") == 0 ? WidePrecision::sensitive_pixels
                                                           : WidePrecision::automatic;
   }
   std::printf("glint escape-time benchmark, %dx%d, threads %u (0 = all)\n\n", size, size, threads);
-  std::printf("%-11s %9s %8s %8s %12s %8s %9s %9s %9s\n", "location", "zoom", "iters", "time s", "iter/s",
-              "skipped", "KF 2.12 s", "vs KF", "vs target");
+  std::printf("%-11s %9s %8s %8s %12s %8s %9s %9s %9s\n", "location", "zoom", "iters", "time s", "iter/s", "skipped",
+              "KF 2.12 s", "vs KF", "vs target");
   for (const Published& loc : locations) {
     if (!only.empty() && only != loc.file) continue;
     auto location = read_location(std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot/" + loc.file);
@@ -120,14 +123,15 @@ int main(int argc, char** argv) {
     std::printf("%-11s %9s %8u %8.2f %12.3g %7.2f%% %9s %9s %9s\n", loc.file, zoom, p.max_iterations, elapsed, rate,
                 skipped, kf, vs_kf, vs_target);
     const double pixels = static_cast<double>(size) * size;
-    std::printf("            per pixel: %.0f steps, %.0f BLA steps (%.0f quadratic, %.1f series), %.1f rebases; "
-                "reference %zu iterations; %llu of %llu sensitive pixels again at 106 bits\n",
-                static_cast<double>(field->stats.perturbation_steps) / pixels,
-                static_cast<double>(field->stats.bla_steps) / pixels,
-                static_cast<double>(field->stats.quadratic_steps) / pixels,
-                static_cast<double>(field->stats.series_steps) / pixels, static_cast<double>(field->stats.rebases) / pixels,
-                field->stats.reference_length, static_cast<unsigned long long>(field->stats.wide_pixels),
-                static_cast<unsigned long long>(field->stats.sensitive_pixels));
+    std::printf(
+        "            per pixel: %.0f steps, %.0f BLA steps (%.0f quadratic, %.1f series), %.1f rebases; "
+        "reference %zu iterations; %llu of %llu sensitive pixels again at 106 bits\n",
+        static_cast<double>(field->stats.perturbation_steps) / pixels,
+        static_cast<double>(field->stats.bla_steps) / pixels,
+        static_cast<double>(field->stats.quadratic_steps) / pixels,
+        static_cast<double>(field->stats.series_steps) / pixels, static_cast<double>(field->stats.rebases) / pixels,
+        field->stats.reference_length, static_cast<unsigned long long>(field->stats.wide_pixels),
+        static_cast<unsigned long long>(field->stats.sensitive_pixels));
     std::fflush(stdout);
   }
   if (!only.empty() && only != "shallow") return 0;
@@ -158,8 +162,8 @@ int main(int argc, char** argv) {
     const double plain = plain_loop_rate(p, plain_iterations);
     std::printf("%-22s %10.3g %8.2f %12.3g %14.3g %7.1fx\n", view.name, static_cast<double>(field->stats.iterations),
                 elapsed, rate, plain, rate / plain);
-    if (plain_iterations != field->stats.iterations) std::printf("  (iteration totals differ: %llu plain)\n",
-                                                                 static_cast<unsigned long long>(plain_iterations));
+    if (plain_iterations != field->stats.iterations)
+      std::printf("  (iteration totals differ: %llu plain)\n", static_cast<unsigned long long>(plain_iterations));
     std::fflush(stdout);
   }
   return 0;

@@ -73,8 +73,7 @@ std::string load_average() {
   return line;
 }
 
-void report(const char* what, std::size_t glint_samples, Timing glint, std::size_t libnoise_samples,
-            Timing libnoise) {
+void report(const char* what, std::size_t glint_samples, Timing glint, std::size_t libnoise_samples, Timing libnoise) {
   const double g = static_cast<double>(glint_samples), l = static_cast<double>(libnoise_samples);
   std::printf("  %s glint %6.1f M/s, libnoise %5.2f M/s: ratio %5.1fx | per CPU second: %6.1f M, %5.2f M: %5.1fx\n",
               what, g / glint.wall / 1e6, l / libnoise.wall / 1e6, (g / glint.wall) / (l / libnoise.wall),
@@ -137,7 +136,8 @@ int main(int argc, char** argv) {
 
   for (unsigned threads : {1u, 2u}) {
     const int t = static_cast<int>(threads);
-    const Timing glint_2d = time_of([&] { glint::terrain::fbm_grid_2d(options, 0, 0, step_2d, grid_2d, grid_2d, grid, t); }, reps);
+    const Timing glint_2d =
+        time_of([&] { glint::terrain::fbm_grid_2d(options, 0, 0, step_2d, grid_2d, grid_2d, grid, t); }, reps);
     const Timing libnoise_2d = time_of(
         [&] {
           glint::parallel_for(static_cast<std::size_t>(libnoise_row_count), threads, [&](std::size_t row) {
@@ -152,8 +152,7 @@ int main(int argc, char** argv) {
           glint::parallel_for(grid_3d, threads, [&](std::size_t k) {
             thread_local std::vector<float> z;
             z.assign(slice, static_cast<float>(static_cast<double>(k) * step_3d));
-            glint::terrain::fbm_3d(options, slice_x, slice_y, z,
-                                   std::span<float>(volume).subspan(k * slice, slice));
+            glint::terrain::fbm_3d(options, slice_x, slice_y, z, std::span<float>(volume).subspan(k * slice, slice));
           });
         },
         reps);

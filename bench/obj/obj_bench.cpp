@@ -47,7 +47,8 @@ double load_once(const std::string& loader, const std::string& path, unsigned th
       return -1;
     }
     double check = static_cast<double>(model->positions.size() + model->faces.corner_count());
-    if (loader == "glint+mesh") check += static_cast<double>(glint::io::to_mesh(*model, nullptr, options.threads).indices.size());
+    if (loader == "glint+mesh")
+      check += static_cast<double>(glint::io::to_mesh(*model, nullptr, options.threads).indices.size());
     return check;
   }
   if (loader == "tinyobjloader") {
@@ -126,7 +127,9 @@ Measurement run_child(const std::string& self, const std::string& loader, const 
       std::sscanf(output.c_str(), "%lf %lf", &m.seconds, &m.check) == 2) {
     m.ok = true;
     m.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
-    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    const auto seconds = [](const timeval& t) {
+      return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
     m.cpu_seconds = (seconds(usage.ru_utime) + seconds(usage.ru_stime)) / reps;
   }
   return m;
@@ -197,8 +200,7 @@ void warm_cache(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return;
   std::vector<char> buffer(1 << 20);
-  while (std::fread(buffer.data(), 1, buffer.size(), f) > 0) {
-  }
+  while (std::fread(buffer.data(), 1, buffer.size(), f) > 0) {}
   std::fclose(f);
 }
 
@@ -217,26 +219,34 @@ int main(int argc, char** argv) {
   std::string file_filter;  // empty: every file; else a comma-separated list of labels' first words
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--models" && i + 1 < argc) models = argv[++i];
-    else if (arg == "--size-mb" && i + 1 < argc) size_mb = std::atof(argv[++i]);
-    else if (arg == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
-    else if (arg == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::atoi(argv[++i]));
-    else if (arg == "--keep") keep = true;
-    else if (arg == "--loaders" && i + 1 < argc) loader_list = argv[++i];
-    else if (arg == "--files" && i + 1 < argc) file_filter = argv[++i];
+    if (arg == "--models" && i + 1 < argc)
+      models = argv[++i];
+    else if (arg == "--size-mb" && i + 1 < argc)
+      size_mb = std::atof(argv[++i]);
+    else if (arg == "--reps" && i + 1 < argc)
+      reps = std::atoi(argv[++i]);
+    else if (arg == "--threads" && i + 1 < argc)
+      threads = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (arg == "--keep")
+      keep = true;
+    else if (arg == "--loaders" && i + 1 < argc)
+      loader_list = argv[++i];
+    else if (arg == "--files" && i + 1 < argc)
+      file_filter = argv[++i];
     else {
-      std::fprintf(stderr,
-                   "usage: %s [--models DIR] [--size-mb 250] [--reps 3] [--threads 2] [--keep]\n"
-                   "       [--loaders glint,glint-1t,glint+mesh,tinyobjloader,assimp] [--files positions,v/vt/vn,...]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--models DIR] [--size-mb 250] [--reps 3] [--threads 2] [--keep]\n"
+          "       [--loaders glint,glint-1t,glint+mesh,tinyobjloader,assimp] [--files positions,v/vt/vn,...]\n",
+          argv[0]);
       return 2;
     }
   }
   const std::string self = fs::canonical("/proc/self/exe").string();
 
   std::vector<std::pair<std::string, std::string>> files;  // label, path
-  for (const char* name : {"stanford-bunny/stanford-bunny.obj", "spot/spot.obj", "suzanne/suzanne.obj",
-                           "cornell_box/cornell_box.obj"}) {
+  for (const char* name :
+       {"stanford-bunny/stanford-bunny.obj", "spot/spot.obj", "suzanne/suzanne.obj", "cornell_box/cornell_box.obj"}) {
     if (fs::exists(models + "/" + name)) files.emplace_back(fs::path(name).filename().string(), models + "/" + name);
   }
   std::vector<std::string> generated;
@@ -252,20 +262,21 @@ int main(int argc, char** argv) {
     }
   }
   const Measurement baseline = run_child(self, "none", "", 1, threads);
-  std::printf("loaders: glint (%u threads), glint-1t (1 thread), glint+mesh (read + to_mesh, %u threads),\n"
-              "         tinyobjloader (LoadObj, no triangulation), assimp (ReadFile, no post-processing)\n",
-              threads, threads);
-  std::printf("seconds = best of %d loads (wall clock, warm page cache); CPU s = user + system time per load;\n"
-              "peak = the child process's peak RSS (an idle child: %.1f MB)\n\n",
-              reps, baseline.peak_mb);
-  std::printf("%-22s %8s  %-14s %9s %9s %9s %9s  %s\n", "file", "MB", "loader", "seconds", "MB/s", "CPU s",
-              "peak MB", "glint speed-up / memory ratio");
+  std::printf(
+      "loaders: glint (%u threads), glint-1t (1 thread), glint+mesh (read + to_mesh, %u threads),\n"
+      "         tinyobjloader (LoadObj, no triangulation), assimp (ReadFile, no post-processing)\n",
+      threads, threads);
+  std::printf(
+      "seconds = best of %d loads (wall clock, warm page cache); CPU s = user + system time per load;\n"
+      "peak = the child process's peak RSS (an idle child: %.1f MB)\n\n",
+      reps, baseline.peak_mb);
+  std::printf("%-22s %8s  %-14s %9s %9s %9s %9s  %s\n", "file", "MB", "loader", "seconds", "MB/s", "CPU s", "peak MB",
+              "glint speed-up / memory ratio");
   const std::vector<std::string> loaders = split_list(loader_list);
   const std::vector<std::string> wanted = split_list(file_filter);
   for (const auto& [label, path] : files) {
-    if (!wanted.empty() && std::none_of(wanted.begin(), wanted.end(), [&](const std::string& w) {
-          return label.find(w) != std::string::npos;
-        })) {
+    if (!wanted.empty() && std::none_of(wanted.begin(), wanted.end(),
+                                        [&](const std::string& w) { return label.find(w) != std::string::npos; })) {
       continue;
     }
     const double mb = static_cast<double>(fs::file_size(path)) / 1e6;
@@ -278,8 +289,8 @@ int main(int argc, char** argv) {
         std::printf("%-22s %8.2f  %-14s failed\n", label.c_str(), mb, loader.c_str());
         continue;
       }
-      std::printf("%-22s %8.2f  %-14s %9.4f %9.1f %9.4f %9.1f", label.c_str(), mb, loader.c_str(), m.seconds, mb / m.seconds,
-                  m.cpu_seconds, m.peak_mb);
+      std::printf("%-22s %8.2f  %-14s %9.4f %9.1f %9.4f %9.1f", label.c_str(), mb, loader.c_str(), m.seconds,
+                  mb / m.seconds, m.cpu_seconds, m.peak_mb);
       if (glint.ok && loader.rfind("glint", 0) != 0) {
         std::printf("  %.1fx faster, %.2fx the memory", m.seconds / glint.seconds, glint.peak_mb / m.peak_mb);
       }

@@ -63,12 +63,36 @@ void from_rgb(Model model, const Rgb& rgb, double* out) {
   auto put = [out](std::initializer_list<double> values) { std::copy(values.begin(), values.end(), out); };
   switch (model) {
     case Model::rgb: put({rgb.r, rgb.g, rgb.b}); return;
-    case Model::cmy: { const Cmy c = rgb_to_cmy(rgb); put({c.c, c.m, c.y}); return; }
-    case Model::cmyk: { const Cmyk c = rgb_to_cmyk(rgb); put({c.c, c.m, c.y, c.k}); return; }
-    case Model::hsv: { const Hsv h = rgb_to_hsv(rgb); put({h.h, h.s, h.v}); return; }
-    case Model::hsl: { const Hsl h = rgb_to_hsl(rgb); put({h.h, h.s, h.l}); return; }
-    case Model::xyz: { const Xyz x = rgb_to_xyz(rgb); put({x.x, x.y, x.z}); return; }
-    case Model::lab: { const Lab l = xyz_to_lab(rgb_to_xyz(rgb)); put({l.l, l.a, l.b}); return; }
+    case Model::cmy: {
+      const Cmy c = rgb_to_cmy(rgb);
+      put({c.c, c.m, c.y});
+      return;
+    }
+    case Model::cmyk: {
+      const Cmyk c = rgb_to_cmyk(rgb);
+      put({c.c, c.m, c.y, c.k});
+      return;
+    }
+    case Model::hsv: {
+      const Hsv h = rgb_to_hsv(rgb);
+      put({h.h, h.s, h.v});
+      return;
+    }
+    case Model::hsl: {
+      const Hsl h = rgb_to_hsl(rgb);
+      put({h.h, h.s, h.l});
+      return;
+    }
+    case Model::xyz: {
+      const Xyz x = rgb_to_xyz(rgb);
+      put({x.x, x.y, x.z});
+      return;
+    }
+    case Model::lab: {
+      const Lab l = xyz_to_lab(rgb_to_xyz(rgb));
+      put({l.l, l.a, l.b});
+      return;
+    }
     case Model::srgb_linear: {
       const glm::dvec3 linear = srgb_to_linear(glm::dvec3(rgb.r, rgb.g, rgb.b));
       put({linear.x, linear.y, linear.z});

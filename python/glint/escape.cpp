@@ -52,7 +52,8 @@ EscapeParams escape_params(const EscapeArgs& a) {
   if (!size) throw bad("size: " + size.error().what);
   params.width = size->width;
   params.height = size->height;
-  if (a.formula != "plus" && a.formula != "minus") throw bad("formula: expected plus or minus, not '" + a.formula + "'");
+  if (a.formula != "plus" && a.formula != "minus")
+    throw bad("formula: expected plus or minus, not '" + a.formula + "'");
   params.formula = a.formula == "minus" ? Formula::minus : Formula::plus;
   params.power = a.power;
   params.smooth = a.smooth;
@@ -94,11 +95,12 @@ std::vector<T> field_values(const py::array_t<T, py::array::c_style | py::array:
 
 // `glint mandelbrot`'s colouring: smooth mode when smooth values are given,
 // equalised with equalize, distance shading when distances are given.
-py::array_t<std::uint8_t> colorize(const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& counts,
-                                   const std::string& palette_name,
-                                   const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& smooth,
-                                   const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& distance,
-                                   bool equalize, double cycle, int power) {
+py::array_t<std::uint8_t> colorize(
+    const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& counts,
+    const std::string& palette_name,
+    const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& smooth,
+    const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& distance, bool equalize,
+    double cycle, int power) {
   if (counts.ndim() != 2) throw py::value_error("colorize: counts must be a 2-d array (H, W)");
   EscapeField field;
   field.height = static_cast<int>(counts.shape(0));

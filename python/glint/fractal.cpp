@@ -51,7 +51,8 @@ struct TerrainArgs {
 };
 
 terrain::TerrainShape control_shape(const DoubleArray& controls) {
-  if (controls.ndim() != 2) throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights");
+  if (controls.ndim() != 2)
+    throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights");
   terrain::TerrainShape shape;
   shape.rows = static_cast<int>(controls.shape(0));
   shape.columns = static_cast<int>(controls.shape(1));
@@ -74,9 +75,13 @@ py::array_t<float> generate(const TerrainArgs& a) {
   options.normalize = !a.raw;
   if (py::isinstance<py::str>(a.shape)) {
     const auto name = a.shape.cast<std::string>();
-    if (name == "cone") options.shape = terrain::cone_shape(a.shape_height);
-    else if (name == "ridge") options.shape = terrain::ridge_shape(a.shape_height);
-    else if (name != "none") throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights, not '" + name + "'");
+    if (name == "cone")
+      options.shape = terrain::cone_shape(a.shape_height);
+    else if (name == "ridge")
+      options.shape = terrain::ridge_shape(a.shape_height);
+    else if (name != "none")
+      throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights, not '" + name +
+                            "'");
   } else {
     options.shape = control_shape(a.shape.cast<DoubleArray>());
   }
@@ -128,29 +133,30 @@ py::dict dimension(const py::array& data, std::string method, bool points, doubl
     if (method == "auto") method = profile && !points ? "madogram" : "box";
     Result<curves::DimensionFit> fit = make_error("no data");
     {
-    py::gil_scoped_release unlocked;
-    if (method == "madogram" || method == "variogram") {
-      if (!profile) fail(make_error("the " + method + " needs a profile (one polyline with increasing x); use method='box'"));
-      curves::ProfileDimensionOptions options;
-      options.order = method == "madogram" ? 1 : 2;
-      if (max_lag != 0) options.max_lag = max_lag;
-      fit = curves::profile_dimension(polyline, options);
-    } else if (method == "box") {
-      curves::BoxCountingOptions options;
-      options.min_scale = min_scale;
-      options.max_scale = max_scale;
-      options.scale_count = scales;
-      options.grid_offsets = offsets;
-      if (points) {
-        fit = curves::box_counting_dimension(polyline, curves::PointConnection::separate_points, options);
+      py::gil_scoped_release unlocked;
+      if (method == "madogram" || method == "variogram") {
+        if (!profile)
+          fail(make_error("the " + method + " needs a profile (one polyline with increasing x); use method='box'"));
+        curves::ProfileDimensionOptions options;
+        options.order = method == "madogram" ? 1 : 2;
+        if (max_lag != 0) options.max_lag = max_lag;
+        fit = curves::profile_dimension(polyline, options);
+      } else if (method == "box") {
+        curves::BoxCountingOptions options;
+        options.min_scale = min_scale;
+        options.max_scale = max_scale;
+        options.scale_count = scales;
+        options.grid_offsets = offsets;
+        if (points) {
+          fit = curves::box_counting_dimension(polyline, curves::PointConnection::separate_points, options);
+        } else {
+          curves::Curve curve;
+          curve.polylines.push_back({std::move(polyline)});
+          fit = curves::box_counting_dimension(curve, options);
+        }
       } else {
-        curves::Curve curve;
-        curve.polylines.push_back({std::move(polyline)});
-        fit = curves::box_counting_dimension(curve, options);
+        fail(make_error("method: expected auto, box, madogram or variogram; got '" + method + "'"));
       }
-    } else {
-      fail(make_error("method: expected auto, box, madogram or variogram; got '" + method + "'"));
-    }
     }
     if (!fit) fail(fit.error());
     return fit_dict(*fit);
@@ -206,7 +212,8 @@ int default_depth(const std::string& kind) {
 Result<curves::BuiltCurve> build(const CurveArgs& a, int depth) {
   const std::string& kind = a.kind;
   if (kind == "koch" || kind == "snowflake" || kind == "dragon" || kind == "levy") {
-    const std::string initiator_text = a.initiator.empty() ? (kind == "snowflake" ? "triangle" : "segment") : a.initiator;
+    const std::string initiator_text =
+        a.initiator.empty() ? (kind == "snowflake" ? "triangle" : "segment") : a.initiator;
     const std::string generator_text =
         a.generator.empty() ? (kind == "koch" || kind == "snowflake" ? "koch" : kind) : a.generator;
     if ((kind == "dragon" || kind == "levy") && !a.generator.empty())
@@ -217,7 +224,7 @@ Result<curves::BuiltCurve> build(const CurveArgs& a, int depth) {
     if (!generator) return with_location(generator.error(), "generator");
     if (a.bump != "out" && a.bump != "in") return make_error("bump: expected 'out' or 'in'");
     return curves::generator_curve(*initiator, *generator, depth,
-                                    a.bump == "in" ? curves::BumpSide::inward : curves::BumpSide::outward);
+                                   a.bump == "in" ? curves::BumpSide::inward : curves::BumpSide::outward);
   }
   if (kind == "hilbert") return curves::hilbert_curve(depth);
   if (kind == "peano") return curves::peano_curve(depth);
@@ -229,8 +236,9 @@ Result<curves::BuiltCurve> build(const CurveArgs& a, int depth) {
     system->initial_heading_degrees = a.heading;
     return curves::lsystem_curve(*system, depth);
   }
-  return make_error("unknown curve '" + kind +
-                    "'; expected one of koch, snowflake, dragon, levy, hilbert, peano, sierpinski, arrowhead, plant, lsystem");
+  return make_error(
+      "unknown curve '" + kind +
+      "'; expected one of koch, snowflake, dragon, levy, hilbert, peano, sierpinski, arrowhead, plant, lsystem");
 }
 
 // (N, 2) float64, polylines separated by a row of NaN (as matplotlib breaks lines).
@@ -264,11 +272,12 @@ void bind_fractal(py::module_& m) {
         return generate(TerrainArgs{std::move(method), dimension, size, seed, amplitude, frequency, lacunarity, octaves,
                                     std::move(shape), shape_height, tile, raw, threads});
       },
-      py::arg("method") = "fbm", py::arg("dimension") = 2.15, py::arg("size") = 513, py::arg("seed") = 1,
-      py::kw_only(), py::arg("amplitude") = 0.25, py::arg("frequency") = 1.0, py::arg("lacunarity") = 2.0,
-      py::arg("octaves") = 0, py::arg("shape") = "none", py::arg("shape_height") = 0.5, py::arg("tile") = py::none(),
-      py::arg("raw") = false, py::arg("threads") = 0,
-      "A fractal heightmap as `glint terrain` makes it -> float32 (size, size), heights in [0, 1] unless raw or tiled.");
+      py::arg("method") = "fbm", py::arg("dimension") = 2.15, py::arg("size") = 513, py::arg("seed") = 1, py::kw_only(),
+      py::arg("amplitude") = 0.25, py::arg("frequency") = 1.0, py::arg("lacunarity") = 2.0, py::arg("octaves") = 0,
+      py::arg("shape") = "none", py::arg("shape_height") = 0.5, py::arg("tile") = py::none(), py::arg("raw") = false,
+      py::arg("threads") = 0,
+      "A fractal heightmap as `glint terrain` makes it -> float32 (size, size), heights in [0, 1] unless raw or "
+      "tiled.");
   m.def("dimension", &dimension, py::arg("data"), py::kw_only(), py::arg("method") = "auto", py::arg("points") = false,
         py::arg("min_scale") = 0.0, py::arg("max_scale") = 0.0, py::arg("scales") = 10, py::arg("offsets") = 4,
         py::arg("max_lag") = 0, py::arg("min_frequency") = 0.0, py::arg("max_frequency") = 0.0,
@@ -276,8 +285,8 @@ void bind_fractal(py::module_& m) {
         "(dimension, method, scales, values, slope, intercept, r_squared; heightmaps: cross_check).");
   m.def(
       "curve",
-      [](std::string kind, int depth, std::string initiator, std::string generator, std::string bump,
-         std::string axiom, std::vector<std::string> rules, double angle, std::string draw, double heading) {
+      [](std::string kind, int depth, std::string initiator, std::string generator, std::string bump, std::string axiom,
+         std::vector<std::string> rules, double angle, std::string draw, double heading) {
         return curve(CurveArgs{std::move(kind), depth, std::move(initiator), std::move(generator), std::move(bump),
                                std::move(axiom), std::move(rules), angle, std::move(draw), heading});
       },

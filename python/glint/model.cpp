@@ -33,8 +33,8 @@ py::array_t<float> view(const std::vector<Vec>& values, py::handle owner) {
 }
 
 const char* primitive_name(geometry::Primitive type) {
-  static constexpr const char* names[] = {"points",    "lines",          "line_strip",   "line_loop", "triangles",
-                                          "triangle_strip", "triangle_fan", "quads", "quad_strip", "polygon"};
+  static constexpr const char* names[] = {"points",         "lines",        "line_strip", "line_loop",  "triangles",
+                                          "triangle_strip", "triangle_fan", "quads",      "quad_strip", "polygon"};
   return names[static_cast<std::size_t>(type)];
 }
 
@@ -87,16 +87,18 @@ std::shared_ptr<Model> build_mesh(const std::string& type_name, const std::strin
     if (!known) {
       std::string names;
       for (const auto& p : type->params) names += (names.empty() ? "" : ", ") + p.name;
-      throw py::value_error(key + ": not a parameter of " + type_name + " (its parameters: " +
-                            (names.empty() ? std::string("none") : names) + ")");
+      throw py::value_error(key + ": not a parameter of " + type_name +
+                            " (its parameters: " + (names.empty() ? std::string("none") : names) + ")");
     }
   }
   object["type"] = type_name;
   auto params = scene::read_params(*type, object, "mesh", {"type"});
   if (!params) {
     Error error = params.error();
-    if (error.where.rfind("mesh.", 0) == 0) error.where = error.where.substr(5);
-    else if (error.where == "mesh") error.where.clear();
+    if (error.where.rfind("mesh.", 0) == 0)
+      error.where = error.where.substr(5);
+    else if (error.where == "mesh")
+      error.where.clear();
     raise(error);
   }
   Result<geometry::Mesh> mesh = make_error("not built");
@@ -140,10 +142,14 @@ void write_mesh(const std::string& path, const Model& model, bool ascii) {
 void bind_model(py::module_& m) {
   py::class_<Model, std::shared_ptr<Model>>(m, "Model",
                                             "A mesh: vertex arrays (views, no copy), faces, groups and materials")
-      .def_property_readonly("vertices", [](py::object self) { return view(self.cast<const Model&>().mesh.positions, self); })
-      .def_property_readonly("normals", [](py::object self) { return view(self.cast<const Model&>().mesh.normals, self); })
-      .def_property_readonly("texcoords", [](py::object self) { return view(self.cast<const Model&>().mesh.texcoords, self); })
-      .def_property_readonly("colors", [](py::object self) { return view(self.cast<const Model&>().mesh.colors, self); })
+      .def_property_readonly("vertices",
+                             [](py::object self) { return view(self.cast<const Model&>().mesh.positions, self); })
+      .def_property_readonly("normals",
+                             [](py::object self) { return view(self.cast<const Model&>().mesh.normals, self); })
+      .def_property_readonly("texcoords",
+                             [](py::object self) { return view(self.cast<const Model&>().mesh.texcoords, self); })
+      .def_property_readonly("colors",
+                             [](py::object self) { return view(self.cast<const Model&>().mesh.colors, self); })
       .def_property_readonly("indices",
                              [](py::object self) {
                                const auto& indices = self.cast<const Model&>().mesh.indices;

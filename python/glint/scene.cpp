@@ -36,10 +36,14 @@ scene::RenderOptions render_options(std::optional<std::pair<int, int>> size, std
     options.samples = *samples;
   }
   if (shading) {
-    if (*shading == "flat") options.shading = render::Shading::flat;
-    else if (*shading == "gouraud") options.shading = render::Shading::gouraud;
-    else if (*shading == "phong") options.shading = render::Shading::phong;
-    else throw py::value_error("shading: expected flat, gouraud or phong, not '" + *shading + "'");
+    if (*shading == "flat")
+      options.shading = render::Shading::flat;
+    else if (*shading == "gouraud")
+      options.shading = render::Shading::gouraud;
+    else if (*shading == "phong")
+      options.shading = render::Shading::phong;
+    else
+      throw py::value_error("shading: expected flat, gouraud or phong, not '" + *shading + "'");
   }
   return options;
 }

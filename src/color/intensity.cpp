@@ -38,8 +38,7 @@ std::string to_hex(const Rgb& rgb) {
 glint::Result<Rgb> parse_hex(std::string_view text) {
   const std::string_view digits = text.starts_with('#') ? text.substr(1) : text;
   if (digits.size() != 6) {
-    return make_error("expected #rrggbb (6 hexadecimal digits), got " + std::to_string(digits.size()) +
-                      " characters");
+    return make_error("expected #rrggbb (6 hexadecimal digits), got " + std::to_string(digits.size()) + " characters");
   }
   std::uint32_t bytes[3] = {0, 0, 0};
   for (std::size_t i = 0; i < 6; ++i) {

@@ -14,12 +14,11 @@
 namespace glint::color {
 namespace {
 
-constexpr std::array<Space, 13> spaces{Space::rgb,   Space::cmy, Space::cmyk, Space::rgb8,        Space::rgb15,
-                                       Space::rgb16, Space::hsv, Space::hsl,  Space::hex,         Space::xyz,
+constexpr std::array<Space, 13> spaces{Space::rgb,   Space::cmy,         Space::cmyk,      Space::rgb8, Space::rgb15,
+                                       Space::rgb16, Space::hsv,         Space::hsl,       Space::hex,  Space::xyz,
                                        Space::lab,   Space::srgb_linear, Space::wavelength};
-constexpr std::array<std::string_view, 13> names{"rgb", "cmy", "cmyk", "rgb8",        "rgb15",
-                                                 "rgb16", "hsv", "hsl", "hex",         "xyz",
-                                                 "lab", "srgb-linear", "wavelength"};
+constexpr std::array<std::string_view, 13> names{"rgb", "cmy", "cmyk", "rgb8", "rgb15",       "rgb16",     "hsv",
+                                                 "hsl", "hex", "xyz",  "lab",  "srgb-linear", "wavelength"};
 
 // Rounding error below this (such as a white point printed to 6 decimals and
 // read back) is not reported as leaving the gamut.
@@ -54,8 +53,7 @@ std::string range_text(const Component& c) { return format_number(c.min) + ".." 
 // Parses the components against their names and ranges.
 template <std::size_t N>
 glint::Result<std::array<double, N>> parse_components(const std::string& components,
-                                                      const std::array<Component, N>& expected,
-                                                      bool integers) {
+                                                      const std::array<Component, N>& expected, bool integers) {
   const std::vector<std::string> parts = split_components(components);
   std::string names_text;
   for (const Component& c : expected) {
@@ -105,9 +103,9 @@ glint::Result<Rgb> parse_integer_rgb(const std::string& components, std::uint32_
   auto values = parse_components<3>(components, {{{"R", 0, top}, {"G", 0, top}, {"B", 0, top}}}, true);
   if (!values) return values.error();
   const auto& v = *values;
-  return to_unit(IntegerRgb{static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]),
-                            static_cast<std::uint32_t>(v[2])},
-                 max);
+  return to_unit(
+      IntegerRgb{static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]), static_cast<std::uint32_t>(v[2])},
+      max);
 }
 
 glint::Result<ColorValue> parse_in_space(Space space, const std::string& components) {
@@ -205,9 +203,8 @@ glint::Result<ColorValue> parse_in_space(Space space, const std::string& compone
       const std::optional<Band> band = band_of(nm);
       if (band) {
         const BandRange& range = course_bands()[static_cast<std::size_t>(*band)];
-        value.notes.push_back("wavelength " + format_number(nm) + " nm is in the course's " +
-                              std::string(range.name) + " band (" + format_number(range.min_nm) + "-" +
-                              format_number(range.max_nm) + " nm)");
+        value.notes.push_back("wavelength " + format_number(nm) + " nm is in the course's " + std::string(range.name) +
+                              " band (" + format_number(range.min_nm) + "-" + format_number(range.max_nm) + " nm)");
       } else {
         value.notes.push_back("wavelength " + format_number(nm) + " nm is outside the course's " +
                               format_number(course_min_nm) + "-" + format_number(course_max_nm) + " nm range");

@@ -27,13 +27,11 @@ std::vector<glm::vec3> linear_keys(std::span<const Srgb8> keys) {
   return out;
 }
 
-constexpr std::array<Srgb8, 6> fire_keys{{
-    {0, 0, 0}, {96, 0, 0}, {200, 16, 0}, {255, 96, 0}, {255, 176, 32}, {255, 240, 160}}};
-constexpr std::array<Srgb8, 5> ocean_keys{{
-    {0, 0, 16}, {0, 32, 96}, {0, 96, 160}, {32, 176, 208}, {200, 240, 255}}};
+constexpr std::array<Srgb8, 6> fire_keys{
+    {{0, 0, 0}, {96, 0, 0}, {200, 16, 0}, {255, 96, 0}, {255, 176, 32}, {255, 240, 160}}};
+constexpr std::array<Srgb8, 5> ocean_keys{{{0, 0, 16}, {0, 32, 96}, {0, 96, 160}, {32, 176, 208}, {200, 240, 255}}};
 // The gradient most Mandelbrot renderers ship as their default.
-constexpr std::array<Srgb8, 5> classic_keys{{
-    {0, 7, 100}, {32, 107, 203}, {237, 255, 255}, {255, 170, 0}, {0, 2, 0}}};
+constexpr std::array<Srgb8, 5> classic_keys{{{0, 7, 100}, {32, 107, 203}, {237, 255, 255}, {255, 170, 0}, {0, 2, 0}}};
 
 Palette grey_palette(std::size_t size) {
   std::vector<glm::vec3> entries(size);

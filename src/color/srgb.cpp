@@ -28,9 +28,7 @@ double srgb_to_linear(double encoded) {
   return encoded < 0.0 ? -decode_magnitude(-encoded) : decode_magnitude(encoded);
 }
 
-double linear_to_srgb(double linear) {
-  return linear < 0.0 ? -encode_magnitude(-linear) : encode_magnitude(linear);
-}
+double linear_to_srgb(double linear) { return linear < 0.0 ? -encode_magnitude(-linear) : encode_magnitude(linear); }
 
 glm::dvec3 srgb_to_linear(const glm::dvec3& encoded) {
   return {srgb_to_linear(encoded.x), srgb_to_linear(encoded.y), srgb_to_linear(encoded.z)};

@@ -182,9 +182,8 @@ Status close_after(std::FILE* file, const std::string& path, Status status) {
 }
 
 Result<int> open_stream(const Target& target) {
-  const int fd = target.kind == TargetKind::standard_output
-                     ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0)
-                     : ::open(target.resolved.c_str(), O_WRONLY | O_CLOEXEC);
+  const int fd = target.kind == TargetKind::standard_output ? ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0)
+                                                            : ::open(target.resolved.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) return make_error("cannot write: " + errno_text(errno), target.path);
   return fd;
 }
@@ -276,7 +275,8 @@ Status commit_pending(Pending& pending) {
   if (pending.temporary.empty()) return pending.held != nullptr ? write_held(pending) : Status{};
   TemporaryFiles& files = temporary_files();
   const std::lock_guard guard(files.lock);
-  if (files.paths.count(pending.temporary) == 0) return make_error("not written: the program is stopping", pending.target.path);
+  if (files.paths.count(pending.temporary) == 0)
+    return make_error("not written: the program is stopping", pending.target.path);
   Status status;
   if (is_in_place(pending)) {
     status = rewrite_in_place(pending);

@@ -31,8 +31,8 @@ Result<InputFile> open_regular_file(const std::string& path) {
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
     const bool directory = S_ISDIR(info.st_mode);
     ::close(fd);
-    return make_error(directory ? "is a directory, not a file" : "cannot open: not a regular file (a device, pipe or socket)",
-                      path);
+    return make_error(
+        directory ? "is a directory, not a file" : "cannot open: not a regular file (a device, pipe or socket)", path);
   }
   const int flags = ::fcntl(fd, F_GETFL);
   std::FILE* file = flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0 ? nullptr : ::fdopen(fd, "rb");

@@ -51,8 +51,7 @@ Result<Image8> read_jpeg(const std::string& path) {
   if (std::size_t{info.image_width} * info.image_height > max_image_pixels) {
     const std::string size = std::to_string(info.image_width) + " x " + std::to_string(info.image_height);
     jpeg_destroy_decompress(&info);
-    return make_error("image is too large (" + size + "; the limit is " + std::to_string(max_image_pixels) +
-                          " pixels)",
+    return make_error("image is too large (" + size + "; the limit is " + std::to_string(max_image_pixels) + " pixels)",
                       path);
   }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;

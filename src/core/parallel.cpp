@@ -16,7 +16,7 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
     return;
   }
   const auto n = static_cast<long long>(count);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(static_cast<int>(threads))
+#pragma omp parallel for schedule(dynamic, 1) num_threads(static_cast <int>(threads))
   for (long long i = 0; i < n; ++i) body(static_cast<std::size_t>(i));
 }
 

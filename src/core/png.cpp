@@ -79,8 +79,8 @@ Status write_png_image(const std::string& path, const Image<Sample>& image) {
     }
     png_set_write_fn(png, &sink, write_to_sink, flush_sink);
     constexpr int bit_depth = sizeof(Sample) * 8;
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height),
-                 bit_depth, png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
+                 png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, 6);
     png_write_info(png, info);
@@ -160,8 +160,8 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path, std::siz
   png_read_info(png, info);
   const std::size_t pixels = std::size_t{png_get_image_width(png, info)} * png_get_image_height(png, info);
   if (pixels > max_pixels) {
-    const std::string size = std::to_string(png_get_image_width(png, info)) + " x " +
-                             std::to_string(png_get_image_height(png, info));
+    const std::string size =
+        std::to_string(png_get_image_width(png, info)) + " x " + std::to_string(png_get_image_height(png, info));
     png_destroy_read_struct(&png, &info, nullptr);
     return make_error("image is too large (" + size + "; the limit is " + std::to_string(max_pixels) + " pixels)",
                       path);
@@ -202,8 +202,10 @@ Result<Image8> read_png_rgba8(const std::string& path, std::size_t max_pixels) {
             const auto* in = image.pixel(x, y);
             std::uint8_t* o = out.pixel(x, y);
             auto get = [&](int c) -> std::uint8_t {
-              if constexpr (wide) return static_cast<std::uint8_t>((in[c] * 255u + 32767u) / 65535u);
-              else return static_cast<std::uint8_t>(in[c]);
+              if constexpr (wide)
+                return static_cast<std::uint8_t>((in[c] * 255u + 32767u) / 65535u);
+              else
+                return static_cast<std::uint8_t>(in[c]);
             };
             const bool grey = image.channels <= 2;
             o[0] = get(0);

@@ -15,7 +15,7 @@ constexpr double quarter_pi = 0.78539816339744830962;
 // sin and cos on [0, π/4] by their Taylor series, written as Horner sums.
 double sin_small(double x) {
   const double x2 = x * x;
-  double sum = 1.0 / 355687428096000.0;  // 1/17!
+  double sum = 1.0 / 355687428096000.0;    // 1/17!
   sum = 1.0 / 1307674368000.0 - x2 * sum;  // 1/15!
   sum = 1.0 / 6227020800.0 - x2 * sum;
   sum = 1.0 / 39916800.0 - x2 * sum;
@@ -28,7 +28,7 @@ double sin_small(double x) {
 
 double cos_small(double x) {
   const double x2 = x * x;
-  double sum = 1.0 / 6402373705728000.0;  // 1/18!
+  double sum = 1.0 / 6402373705728000.0;    // 1/18!
   sum = 1.0 / 20922789888000.0 - x2 * sum;  // 1/16!
   sum = 1.0 / 87178291200.0 - x2 * sum;
   sum = 1.0 / 479001600.0 - x2 * sum;

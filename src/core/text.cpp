@@ -65,11 +65,11 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   for (std::size_t k = 1; k < length; ++k)
     if ((byte(i + k) & 0xC0) != 0x80) return 0;
   const unsigned char second = byte(i + 1);
-  if (lead == 0xC2 && second < 0xA0) return 0;                  // U+0080..U+009F, the C1 controls
-  if (lead == 0xE0 && second < 0xA0) return 0;                  // overlong
-  if (lead == 0xED && second >= 0xA0) return 0;                 // surrogates
-  if (lead == 0xF0 && second < 0x90) return 0;                  // overlong
-  if (lead == 0xF4 && second >= 0x90) return 0;                 // past U+10FFFF
+  if (lead == 0xC2 && second < 0xA0) return 0;   // U+0080..U+009F, the C1 controls
+  if (lead == 0xE0 && second < 0xA0) return 0;   // overlong
+  if (lead == 0xED && second >= 0xA0) return 0;  // surrogates
+  if (lead == 0xF0 && second < 0x90) return 0;   // overlong
+  if (lead == 0xF4 && second >= 0x90) return 0;  // past U+10FFFF
   return length;
 }
 
@@ -123,7 +123,8 @@ Result<ImageSize> parse_image_size(std::string_view text, int max_side) {
   };
   const ImageSize size{side(text.substr(0, x)), side(text.substr(x + 1))};
   const std::string shown = quoted_excerpt(text, 40);
-  if (size.width < 1 || size.height < 1) return make_error(shown + " has a side of 0 pixels; each side must be 1 or more");
+  if (size.width < 1 || size.height < 1)
+    return make_error(shown + " has a side of 0 pixels; each side must be 1 or more");
   if (size.width > max_side || size.height > max_side)
     return make_error(shown + " is over the limit of " + std::to_string(max_side) + " pixels per side");
   return size;
@@ -151,13 +152,14 @@ void draw_text(Image8& image, int x, int y, std::string_view text, const TextSty
         for (int col = 0; col < glyph_width; ++col) {
           if (((*glyph)[std::size_t(row)] >> (glyph_width - 1 - col) & 1) == 0) continue;
           const int px = gx + col * s, py = top + row * s;
-          if (pass == 0) fill(image, px - 1, py - 1, s + 2, dark);
-          else fill(image, px, py, s, color);
+          if (pass == 0)
+            fill(image, px - 1, py - 1, s + 2, dark);
+          else
+            fill(image, px, py, s, color);
         }
       }
     }
   }
 }
-
 
 }  // namespace glint

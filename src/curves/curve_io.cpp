@@ -123,7 +123,8 @@ Status parse_path_data(std::string_view data, Curve& curve, const std::string& w
                           where);
     }
     if (command == 0 || command == 'Z' || command == 'z')
-      return make_error("path: numbers before a command near character " + std::to_string(scanner.position() + 1), where);
+      return make_error("path: numbers before a command near character " + std::to_string(scanner.position() + 1),
+                        where);
     const bool relative = std::islower(static_cast<unsigned char>(command)) != 0;
     const glm::dvec2 base = relative ? position : glm::dvec2(0, 0);
     glm::dvec2 next = position;
@@ -276,7 +277,8 @@ Result<Curve> parse_curve_svg(std::string_view text, const std::string& where) {
       continue;
     }
     const std::size_t end = text.find('>', position);
-    if (end == std::string_view::npos) return make_error("an unterminated tag", where + ":" + text_position(text, position));
+    if (end == std::string_view::npos)
+      return make_error("an unterminated tag", where + ":" + text_position(text, position));
     const std::string_view tag = text.substr(position + 1, end - position - 1);
     const std::size_t tag_start = position;
     position = end + 1;
@@ -309,8 +311,7 @@ Result<Curve> parse_curve_svg(std::string_view text, const std::string& where) {
       GLINT_TRY(parse_path_data(*data, curve, location));
     }
   }
-  if (curve.polylines.empty())
-    return make_error("no <polyline>, <polygon>, <line> or <path> with points found", where);
+  if (curve.polylines.empty()) return make_error("no <polyline>, <polygon>, <line> or <path> with points found", where);
   return curve;
 }
 
@@ -329,7 +330,8 @@ Result<Curve> read_curve_file(const std::string& path) {
     return make_error("a PNG holds pixels, not a curve; give the curve as .csv or .svg", path);
   auto text = read_file(path, max_curve_file_bytes);
   if (!text) return text.error();
-  return *format == CurveFileFormat::csv ? parse_curve_csv(without_utf8_bom(*text), path) : parse_curve_svg(*text, path);
+  return *format == CurveFileFormat::csv ? parse_curve_csv(without_utf8_bom(*text), path)
+                                         : parse_curve_svg(*text, path);
 }
 
 Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style) {

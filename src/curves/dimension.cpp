@@ -91,7 +91,8 @@ double predicted_visits(const BoxInput& input, double box, int offsets) {
 
 Result<DimensionFit> box_count(const BoxInput& input, const BoxCountingOptions& options) {
   if (options.scale_count < 2 || options.scale_count > 100)
-    return make_error("box counting: the number of scales must be in 2..100; got " + std::to_string(options.scale_count));
+    return make_error("box counting: the number of scales must be in 2..100; got " +
+                      std::to_string(options.scale_count));
   if (options.grid_offsets < 1 || options.grid_offsets > 64)
     return make_error("box counting: the number of grid offsets must be in 1..64; got " +
                       std::to_string(options.grid_offsets));

@@ -28,8 +28,7 @@ std::string limits_text() {
 // Twice the signed area (positive when counter-clockwise) of a closed polyline.
 double twice_signed_area(const std::vector<glm::dvec2>& points) {
   double sum = 0;
-  for (std::size_t i = 1; i < points.size(); ++i)
-    sum += points[i - 1].x * points[i].y - points[i].x * points[i - 1].y;
+  for (std::size_t i = 1; i < points.size(); ++i) sum += points[i - 1].x * points[i].y - points[i].x * points[i - 1].y;
   return sum;
 }
 
@@ -44,18 +43,22 @@ std::string generator_phrase(const Generator& generator) {
 
 }  // namespace
 
-std::vector<std::string> builtin_generator_names() { return {"square-bump", "koch", "quadratic-koch", "levy", "dragon"}; }
+std::vector<std::string> builtin_generator_names() {
+  return {"square-bump", "koch", "quadratic-koch", "levy", "dragon"};
+}
 
 Result<Generator> parse_generator(std::string_view text) {
   const double third = 1.0 / 3;
   const double sixth_root3 = std::sqrt(3.0) / 6;
   if (text == "square-bump")
-    return Generator{"square-bump", {{0, 0}, {third, 0}, {third, third}, {2 * third, third}, {2 * third, 0}, {1, 0}}, {}};
+    return Generator{
+        "square-bump", {{0, 0}, {third, 0}, {third, third}, {2 * third, third}, {2 * third, 0}, {1, 0}}, {}};
   if (text == "koch") return Generator{"koch", {{0, 0}, {third, 0}, {0.5, sixth_root3}, {2 * third, 0}, {1, 0}}, {}};
   if (text == "quadratic-koch")
-    return Generator{"quadratic-koch",
-                     {{0, 0}, {0.25, 0}, {0.25, 0.25}, {0.5, 0.25}, {0.5, 0}, {0.5, -0.25}, {0.75, -0.25}, {0.75, 0}, {1, 0}},
-                     {}};
+    return Generator{
+        "quadratic-koch",
+        {{0, 0}, {0.25, 0}, {0.25, 0.25}, {0.5, 0.25}, {0.5, 0}, {0.5, -0.25}, {0.75, -0.25}, {0.75, 0}, {1, 0}},
+        {}};
   if (text == "levy") return Generator{"levy", {{0, 0}, {0.5, 0.5}, {1, 0}}, {}};
   if (text == "dragon") return Generator{"dragon", {{0, 0}, {0.5, 0.5}, {1, 0}}, {false, true}};
   auto points = parse_point_list(text, max_generator_points);
@@ -74,7 +77,8 @@ Result<Generator> parse_generator(std::string_view text) {
 
 Status validate_generator(const Generator& generator) {
   const auto& points = generator.points;
-  if (points.size() < 3) return make_error("generator: needs at least 3 points (2 pieces); got " + std::to_string(points.size()));
+  if (points.size() < 3)
+    return make_error("generator: needs at least 3 points (2 pieces); got " + std::to_string(points.size()));
   if (points.size() > max_generator_points)
     return make_error("generator: more than " + std::to_string(max_generator_points) + " points (the limit)");
   if (glm::length(points.front()) > endpoint_tolerance)
@@ -145,17 +149,17 @@ Result<BuiltCurve> plan_generator_curve(const Initiator& initiator, const Genera
   bool equal_ratios = true;
   for (double r : ratios) equal_ratios = equal_ratios && std::abs(r - ratios.front()) <= 1e-12 * ratios.front();
   if (equal_ratios) {
-    plan.dimension = SimilarityDimension{similarity_dimension(pieces, ratios.front()),
-                                         "log " + std::to_string(pieces) + " / log " +
-                                             detail::significant_text(1 / ratios.front(), 6)};
+    plan.dimension = SimilarityDimension{
+        similarity_dimension(pieces, ratios.front()),
+        "log " + std::to_string(pieces) + " / log " + detail::significant_text(1 / ratios.front(), 6)};
   } else {
     auto dimension = similarity_dimension(ratios);
     if (!dimension) return dimension.error();
-    plan.dimension = SimilarityDimension{*dimension, "solves sum of r_i^D = 1 over the " + std::to_string(pieces) +
-                                                         " pieces of unequal scale"};
+    plan.dimension = SimilarityDimension{
+        *dimension, "solves sum of r_i^D = 1 over the " + std::to_string(pieces) + " pieces of unequal scale"};
   }
-  plan.description = "koch: " + initiator_phrase(initiator) + ", " + generator_phrase(generator) + ", depth " +
-                     std::to_string(depth);
+  plan.description =
+      "koch: " + initiator_phrase(initiator) + ", " + generator_phrase(generator) + ", depth " + std::to_string(depth);
   return plan;
 }
 
@@ -173,7 +177,9 @@ Result<BuiltCurve> generator_curve(const Initiator& initiator, const Generator& 
   std::vector<glm::dvec2> points = initiator.points;
   std::vector<bool> reversed(points.size() - 1, false);
   const std::size_t pieces = generator.points.size() - 1;
-  auto piece_reversed = [&](std::size_t p) { return !generator.reversed_pieces.empty() && generator.reversed_pieces[p]; };
+  auto piece_reversed = [&](std::size_t p) {
+    return !generator.reversed_pieces.empty() && generator.reversed_pieces[p];
+  };
   // The generator placed on the segment from `from` to `to`: its point p.
   auto place = [&](glm::dvec2 from, glm::dvec2 to, std::size_t p) {
     const glm::dvec2 along = to - from;

@@ -234,7 +234,8 @@ Result<LSystem> builtin_lsystem(std::string_view name) {
     if (plant) plant->initial_heading_degrees = 65;
     return plant;
   }
-  return make_error("no built-in L-system named '" + std::string(name) + "'; the built-ins are sierpinski, arrowhead, plant");
+  return make_error("no built-in L-system named '" + std::string(name) +
+                    "'; the built-ins are sierpinski, arrowhead, plant");
 }
 
 Result<BuiltCurve> builtin_lsystem_curve(std::string_view name, int depth) {

@@ -76,7 +76,8 @@ Status validate_plot_style(const PlotStyle& style) {
     return make_error("size: must be in 8.." + std::to_string(max_plot_size) + " pixels; got " +
                       std::to_string(style.size));
   if (!(style.stroke_width > 0 && style.stroke_width <= 256))
-    return make_error("stroke width: must be in (0, 256] pixels; got " + detail::significant_text(style.stroke_width, 6));
+    return make_error("stroke width: must be in (0, 256] pixels; got " +
+                      detail::significant_text(style.stroke_width, 6));
   if (!(style.margin >= 0 && style.margin <= 0.45))
     return make_error("margin: must be in [0, 0.45]; got " + detail::significant_text(style.margin, 6));
   return {};

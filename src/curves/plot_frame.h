@@ -12,8 +12,8 @@ namespace glint::curves::detail {
 
 struct PlotFrame {
   Bounds bounds;
-  double scale = 1;        // pixels per curve unit
-  glm::dvec2 offset{0, 0}; // pixels from the picture's lower left corner to bounds.min
+  double scale = 1;         // pixels per curve unit
+  glm::dvec2 offset{0, 0};  // pixels from the picture's lower left corner to bounds.min
   int width = 0;
   int height = 0;
 };

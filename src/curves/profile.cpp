@@ -73,8 +73,8 @@ Profile midpoint_displacement(const ProfileOptions& options) {
       const glm::dvec2 b = points[start + step];
       const double t = options.split_jitter == 0 ? 0.5 : 0.5 + options.split_jitter * (random.uniform() - 0.5);
       const double length = b.x - a.x;
-      const double deviation = sigma * portable_pow(length, options.hurst) *
-                               std::sqrt(split_variance_factor(t, options.hurst));
+      const double deviation =
+          sigma * portable_pow(length, options.hurst) * std::sqrt(split_variance_factor(t, options.hurst));
       points[start + step / 2] = {a.x + t * length, (1 - t) * a.y + t * b.y + deviation * random.gaussian()};
     }
   }
@@ -149,8 +149,8 @@ Result<Profile> spectral_synthesis(const ProfileOptions& options) {
     profile.points[j] = {x, shape_height(controls, x) + height};
   }
   profile.hurst = options.hurst;
-  profile.description = "spectral synthesis (exact fBm, Davies-Harte): H = " + number(options.hurst) + " (D = " +
-                        number(2 - options.hurst) + "), " + std::to_string(n) + " points from a " +
+  profile.description = "spectral synthesis (exact fBm, Davies-Harte): H = " + number(options.hurst) +
+                        " (D = " + number(2 - options.hurst) + "), " + std::to_string(n) + " points from a " +
                         std::to_string(size) + "-point FFT, seed " + std::to_string(options.seed);
   return profile;
 }
@@ -185,13 +185,12 @@ Status validate_profile_options(const ProfileOptions& options) {
     if (std::abs(sum - 1) > 1e-9) return make_error("probabilities: must add up to 1; they add up to " + number(sum));
     if (!options.control_points.empty())
       return make_error("control points: a Brownian walk takes a start point, not control points");
-    if (!std::isfinite(options.start.x) || !std::isfinite(options.start.y))
-      return make_error("start: must be finite");
+    if (!std::isfinite(options.start.x) || !std::isfinite(options.start.y)) return make_error("start: must be finite");
     return {};
   }
   if (!(options.hurst > 0 && options.hurst < 1))
-    return make_error("Hurst exponent: H = " + number(options.hurst) + " is outside (0, 1), so D = 2 - H = " +
-                      number(2 - options.hurst) + " is outside (1, 2)");
+    return make_error("Hurst exponent: H = " + number(options.hurst) +
+                      " is outside (0, 1), so D = 2 - H = " + number(2 - options.hurst) + " is outside (1, 2)");
   if (!(options.amplitude >= 0) || !std::isfinite(options.amplitude))
     return make_error("amplitude: must be positive and finite (0 for a quarter of the width)");
   if (!(options.split_jitter >= 0 && options.split_jitter < 1))
@@ -215,9 +214,10 @@ Status validate_profile_options(const ProfileOptions& options) {
       std::size_t suggestion = 1;
       while (intervals * suggestion * 2 + 1 <= options.points) suggestion *= 2;
       return make_error("points: midpoint displacement over " + std::to_string(intervals) +
-                        (intervals == 1 ? " interval" : " intervals") + " needs (intervals x 2^k) + 1 points, such as " +
-                        std::to_string(intervals * suggestion + 1) + " or " + std::to_string(intervals * suggestion * 2 + 1) +
-                        "; got " + std::to_string(options.points));
+                        (intervals == 1 ? " interval" : " intervals") +
+                        " needs (intervals x 2^k) + 1 points, such as " + std::to_string(intervals * suggestion + 1) +
+                        " or " + std::to_string(intervals * suggestion * 2 + 1) + "; got " +
+                        std::to_string(options.points));
     }
   }
   return {};

@@ -14,8 +14,8 @@ Result<BuiltCurve> curve_through_cells(const std::vector<glm::ivec2>& cells, int
   built.segments = cells.size() - 1;
   built.exact_length = double(cells.size() - 1) * cell;
   built.dimension = SimilarityDimension{2.0, "log " + std::to_string(copies) + " / log " + std::to_string(scale)};
-  built.description = name + ": order " + std::to_string(order) + ", " + std::to_string(side) + " x " +
-                      std::to_string(side) + " cells";
+  built.description =
+      name + ": order " + std::to_string(order) + ", " + std::to_string(side) + " x " + std::to_string(side) + " cells";
   return built;
 }
 

@@ -42,7 +42,8 @@ Result<DimensionFit> surface_dimension(std::span<const float> heights, int width
   }
   line.resize(std::size_t(height));
   for (int x = 0; x < width; ++x) {
-    for (int y = 0; y < height; ++y) line[std::size_t(y)] = heights[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+    for (int y = 0; y < height; ++y)
+      line[std::size_t(y)] = heights[std::size_t(y) * std::size_t(width) + std::size_t(x)];
     statistics->add_series(line);
   }
   return statistics->fit(1.0 / double(std::max(width, height) - 1), 2);

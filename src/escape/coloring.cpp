@@ -11,7 +11,7 @@ namespace {
 
 // Linear RGB colours of every pixel.
 Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const color::Palette& palette,
-                                             const ColorParams& params) {
+                                            const ColorParams& params) {
   const std::size_t pixels = field.counts.size();
   const bool use_smooth = !field.smooth.empty();
   if (params.mode == Coloring::smooth && !use_smooth)
@@ -53,16 +53,14 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
         break;
       }
     }
-    if (params.distance_shading)
-      rgb *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
+    if (params.distance_shading) rgb *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
     out[i] = rgb;
   }
   return out;
 }
 
 template <class Sample>
-Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette& palette,
-                                   const ColorParams& params) {
+Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette& palette, const ColorParams& params) {
   auto linear = color_linear(field, palette, params);
   if (!linear) return linear.error();
   Image<Sample> image(field.width, field.height, 3);

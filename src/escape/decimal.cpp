@@ -21,8 +21,7 @@ Result<DecimalParts> split_decimal(std::string_view text, std::string_view what)
                       "' is not a decimal number: " + why);
   };
   if (text.empty()) return bad("it is empty");
-  if (text.size() > max_decimal_length)
-    return bad("longer than " + std::to_string(max_decimal_length) + " characters");
+  if (text.size() > max_decimal_length) return bad("longer than " + std::to_string(max_decimal_length) + " characters");
   DecimalParts parts;
   std::size_t i = 0;
   if (text[i] == '+' || text[i] == '-') parts.negative = text[i++] == '-';

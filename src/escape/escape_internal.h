@@ -64,14 +64,13 @@ inline constexpr std::uint32_t left_for_bla = 0xfffffffeu;
 inline constexpr std::uint32_t left_for_extended = 0xfffffffdu;
 
 struct PerturbationWork {
-  std::uint64_t steps = 0;    // perturbation steps taken
+  std::uint64_t steps = 0;  // perturbation steps taken
   std::uint64_t rebases = 0;
 };
 
 // Counts (first n with |Z_m + dz| > 2, never_escaped, or left_for_bla) and z
 // at the escape.
-PerturbationWork perturb_quadratic_batch(const PerturbationBatch& batch, std::uint32_t* counts, double* zr,
-                                         double* zi);
+PerturbationWork perturb_quadratic_batch(const PerturbationBatch& batch, std::uint32_t* counts, double* zr, double* zi);
 
 // Which instruction set the batch kernel dispatches to on this machine.
 const char* escape_kernel_target();
@@ -82,19 +81,19 @@ namespace glint::escape::detail {
 
 // The view's scale and the working precision, decoded from its strings.
 struct ViewGeometry {
-  FloatExp scale;                 // s = 4 / (zoom H), the pixel spacing
-  FloatExp scale_low;             // s - scale, to about 2^-106 s
-  double direct_scale = 0;        // 4.0 / (zoom H) in doubles, as the plain loop computes it
+  FloatExp scale;                       // s = 4 / (zoom H), the pixel spacing
+  FloatExp scale_low;                   // s - scale, to about 2^-106 s
+  double direct_scale = 0;              // 4.0 / (zoom H) in doubles, as the plain loop computes it
   double centre_re = 0, centre_im = 0;  // nearest doubles
-  long precision_bits = 64;       // for the reference orbit
+  long precision_bits = 64;             // for the reference orbit
   double log10_zoom = 0;
 };
 
 Result<ViewGeometry> decode_view(const EscapeParams& params);
 
 // Renders a perturbation view into `field` (counts, smooth, distance, stats).
-Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended,
-                           EscapeField& field, const RenderControl& control);
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
+                           const RenderControl& control);
 
 // After escape at count n with z (|z| > 2): continues in doubles to |z| >
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).

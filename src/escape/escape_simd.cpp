@@ -187,8 +187,8 @@ HWY_EXPORT(KernelTarget);
 std::uint64_t escape_quadratic_batch(const double* z0r, const double* z0i, const double* cr, const double* ci,
                                      std::size_t count, std::uint32_t max_iterations, bool cycle_check,
                                      std::uint32_t* counts, double* zr, double* zi) {
-  return HWY_DYNAMIC_DISPATCH(EscapeQuadraticBatch)(z0r, z0i, cr, ci, count, max_iterations, cycle_check, counts,
-                                                    zr, zi);
+  return HWY_DYNAMIC_DISPATCH(EscapeQuadraticBatch)(z0r, z0i, cr, ci, count, max_iterations, cycle_check, counts, zr,
+                                                    zi);
 }
 
 const char* escape_kernel_target() { return HWY_DYNAMIC_DISPATCH(KernelTarget)(); }

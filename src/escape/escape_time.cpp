@@ -164,8 +164,8 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
         // The view's formula, evaluated as written, in doubles.
         const double px = g.centre_re + (x + 0.5 - half_w) * s;
         const double py = g.centre_im + (half_h - y - 0.5) * s;
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
-                              static_cast<std::size_t>(x);
+        const std::size_t i =
+            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         double c_re = 0, c_im = 0, start_re = 0, start_im = 0;
         if (mandelbrot) {
           c_re = sign * px;
@@ -190,8 +190,8 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
       }
     }
     if (vector_kernel) {
-      detail::escape_quadratic_batch(z0r, z0i, cr, ci, batch, params.max_iterations, params.interior_detection,
-                                     counts, zr, zi);
+      detail::escape_quadratic_batch(z0r, z0i, cr, ci, batch, params.max_iterations, params.interior_detection, counts,
+                                     zr, zi);
     }
     for (std::size_t k = 0; k < batch; ++k) {
       const std::size_t i = index[k];
@@ -248,8 +248,7 @@ Status validate(const EscapeParams& params) {
     return make_error("iterations must be from 1 to " + std::to_string(max_iteration_limit) + ", not " +
                       std::to_string(params.max_iterations));
   if (params.power < 2 || params.power > max_power)
-    return make_error("power must be from 2 to " + std::to_string(max_power) + ", not " +
-                      std::to_string(params.power));
+    return make_error("power must be from 2 to " + std::to_string(max_power) + ", not " + std::to_string(params.power));
   GLINT_TRY(check_decimal(params.view.re, "re"));
   GLINT_TRY(check_decimal(params.view.im, "im"));
   auto log10_zoom = log10_of_decimal(params.view.zoom, "zoom");

@@ -1,3 +1,8 @@
+// (One file of about 1,500 lines on purpose: the reference orbit, the BLA
+// tables, the restart series and the per-pixel loop share private record
+// types and invariants about radii and rebasing that must be read together;
+// the SIMD kernel is apart in perturbation_simd.cpp.)
+//
 // Deep zoom: one reference orbit Z_n at the centre, computed with MPFR at
 // the precision the zoom needs, and every pixel iterating only its small
 // difference dz from it in hardware floating point:
@@ -74,18 +79,24 @@ Complex<FloatExp> to_extended(const Complex<double>& a) { return {FloatExp(a.re)
 Complex<FloatExp> to_extended(const Complex<FloatExp>& a) { return a; }
 template <class T>
 Complex<T> convert(const Complex<FloatExp>& a) {
-  if constexpr (std::is_same_v<T, double>) return to_double(a);
-  else return a;
+  if constexpr (std::is_same_v<T, double>)
+    return to_double(a);
+  else
+    return a;
 }
 template <class T>
 Complex<T> convert(const Complex<double>& a) {
-  if constexpr (std::is_same_v<T, double>) return a;
-  else return to_extended(a);
+  if constexpr (std::is_same_v<T, double>)
+    return a;
+  else
+    return to_extended(a);
 }
 template <class T>
 T convert_real(const FloatExp& a) {
-  if constexpr (std::is_same_v<T, double>) return a.to_double();
-  else return a;
+  if constexpr (std::is_same_v<T, double>)
+    return a.to_double();
+  else
+    return a;
 }
 template <class T>
 T convert_real(double a) {
@@ -124,10 +135,10 @@ DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
 }
 
 struct Reference {
-  std::vector<Complex<double>> z;         // Z_0 .. Z_N
-  std::vector<Complex<FloatExp>> z_ext;   // the same, for extended views
+  std::vector<Complex<double>> z;                // Z_0 .. Z_N
+  std::vector<Complex<FloatExp>> z_ext;          // the same, for extended views
   std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
-  std::size_t length = 0;                 // N: the last stored index
+  std::size_t length = 0;                        // N: the last stored index
 };
 
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
@@ -281,8 +292,10 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   const int d = params.power;
   BlaEntry<T> e;
   Complex<T> z;
-  if constexpr (std::is_same_v<T, double>) z = ref.z[m];
-  else z = ref.z_ext[m];
+  if constexpr (std::is_same_v<T, double>)
+    z = ref.z[m];
+  else
+    z = ref.z_ext[m];
   Complex<T> power{T(1.0), T(0.0)};
   for (int k = 1; k < d; ++k) power = power * z;
   e.a = Complex<T>{T(static_cast<double>(d)), T(0.0)} * power;
@@ -342,8 +355,8 @@ BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T&
 // or 0), the plain step while it is linear. Returns the skip (0: none) and
 // its entry in step.
 template <class T>
-std::size_t longest_skip_within(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla,
-                                std::size_t m, const FloatExp& bound, BlaEntry<T>& step) {
+std::size_t longest_skip_within(const EscapeParams& params, const Reference& ref, const BlaTable<T>& bla, std::size_t m,
+                                const FloatExp& bound, BlaEntry<T>& step) {
   std::size_t skip = 0;
   if (m > 0 && (m & 1) == 0) {
     std::size_t level_skip = 2;
@@ -598,8 +611,8 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
     // c_k += a sigma / (2 Z_n) square_k; a <- 2 Z_n a; b <- 2 Z_n b + 1.
     const Complex<double> two_z = zn + zn;
     const double two_z_norm = norm(two_z);
-    const Complex<double> kappa = Complex<double>{a.re * sigma, a.im * sigma} *
-                                  Complex<double>{two_z.re / two_z_norm, -two_z.im / two_z_norm};
+    const Complex<double> kappa =
+        Complex<double>{a.re * sigma, a.im * sigma} * Complex<double>{two_z.re / two_z_norm, -two_z.im / two_z_norm};
     for (std::size_t k = 2; k <= order; ++k) c[k] = c[k] + kappa * square[k];
     a = two_z * a;
     b = two_z * b;
@@ -609,7 +622,8 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
     double growth = -HUGE_VAL;
     for (std::size_t k = 2; k <= order; ++k) {
       const double largest = std::max(std::fabs(c[k].re), std::fabs(c[k].im));
-      if (largest > 0.0) growth = std::max(growth, static_cast<double>(std::ilogb(largest)) / static_cast<double>(k - 1));
+      if (largest > 0.0)
+        growth = std::max(growth, static_cast<double>(std::ilogb(largest)) / static_cast<double>(k - 1));
     }
     const int shift = std::isfinite(growth) ? static_cast<int>(std::floor(growth)) : 0;
     if (shift > 4 || shift < -4) {
@@ -653,9 +667,9 @@ struct Context {
 };
 
 enum class PhaseEnd {
-  finished,             // escaped or at the maximum
-  other_representation, // dz left T's useful range in an extended view
-  plain_run,            // plain_run_limit plain steps in a row
+  finished,              // escaped or at the maximum
+  other_representation,  // dz left T's useful range in an extended view
+  plain_run,             // plain_run_limit plain steps in a row
 };
 
 // Iterates one pixel with dz in representation T until it escapes, reaches
@@ -674,8 +688,10 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
   std::uint32_t plain_run = 0;
   for (;;) {
     Complex<T> z_full;
-    if constexpr (extended_phase) z_full = ref.z_ext[st.m] + dz;
-    else z_full = ref.z[st.m] + dz;
+    if constexpr (extended_phase)
+      z_full = ref.z_ext[st.m] + dz;
+    else
+      z_full = ref.z[st.m] + dz;
     const Complex<double> z = to_double(z_full);
     if (norm(z) > 4.0) {
       st.finished = true;
@@ -693,8 +709,10 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     // z - Z_0 as (Z_m - Z_0) + dz: (Z_m + dz) - Z_0 would lose dz where Z_m
     // is close to Z_0 (a Julia set's pixels at m = 0 lost all of it).
     Complex<T> from_start;
-    if constexpr (extended_phase) from_start = (ref.z_ext[st.m] - ref.z_ext[0]) + dz;
-    else from_start = (ref.z[st.m] - ref.z[0]) + dz;
+    if constexpr (extended_phase)
+      from_start = (ref.z_ext[st.m] - ref.z_ext[0]) + dz;
+    else
+      from_start = (ref.z[st.m] - ref.z[0]) + dz;
     if (st.m == ref.length || norm(from_start) < dz_norm) {
       dz = from_start;
       st.m = 0;
@@ -751,8 +769,10 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
       }
     } else {
       Complex<T> zm;
-      if constexpr (extended_phase) zm = ref.z_ext[st.m];
-      else zm = ref.z[st.m];
+      if constexpr (extended_phase)
+        zm = ref.z_ext[st.m];
+      else
+        zm = ref.z[st.m];
       if (d == 2) {
         next = dz * (zm + zm + dz);
       } else {  // z^d - Z^d = dz * sum_{k<d} z^k Z^(d-1-k)
@@ -828,20 +848,20 @@ void iterate_pixel(const Context<Table>& ctx, PixelState& st, const Complex<Floa
     run_phase<double>(ctx, st, dz, dc, dc_ext, dc, counters);
     return;
   } else {
-  Complex<FloatExp> dz_ext = dz0_ext;
-  Complex<double> dz;
-  bool extended = true;
-  while (!st.finished) {
-    if (extended) {
-      if (run_phase<FloatExp>(ctx, st, dz_ext, dc_ext, dc_ext, dc_ext, counters) != PhaseEnd::finished) {
-        dz = to_double(dz_ext);
-        extended = false;
+    Complex<FloatExp> dz_ext = dz0_ext;
+    Complex<double> dz;
+    bool extended = true;
+    while (!st.finished) {
+      if (extended) {
+        if (run_phase<FloatExp>(ctx, st, dz_ext, dc_ext, dc_ext, dc_ext, counters) != PhaseEnd::finished) {
+          dz = to_double(dz_ext);
+          extended = false;
+        }
+      } else if (run_phase<double>(ctx, st, dz, dc, dc_ext, dc, counters) != PhaseEnd::finished) {
+        dz_ext = to_extended(dz);
+        extended = true;
       }
-    } else if (run_phase<double>(ctx, st, dz, dc, dc_ext, dc, counters) != PhaseEnd::finished) {
-      dz_ext = to_extended(dz);
-      extended = true;
     }
-  }
   }
 }
 
@@ -945,13 +965,15 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc, dz0, st);
         begin_at(start, dz0, st, counters);
         iterate_pixel(ctx, st, dc, dz0, counters);
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
-                              static_cast<std::size_t>(x);
+        const std::size_t i =
+            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         field.counts[i] = st.count;
         counters.iterations += st.count == never_escaped ? params.max_iterations : st.count;
         if (st.count == never_escaped) continue;
         const Complex<double> c_full = full_c(params, geometry, offset);
-        if (params.smooth) field.smooth[i] = static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
+        if (params.smooth)
+          field.smooth[i] =
+              static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
         if (ctx.want_derivative) {
           const FloatExp dist = distance_estimate(params, st, c_full, s);
           if (params.distance) field.distance[i] = static_cast<float>(std::min(dist.to_double(), 1e30));
@@ -1060,12 +1082,13 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
     field.counts[i] = st.count;
     if (params.smooth && st.count != never_escaped) {
       const Complex<double> c_full = full_c(params, geometry, offset);
-      field.smooth[i] = static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
+      field.smooth[i] =
+          static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
     }
   });
   if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return make_error("interrupted");
-  for (const std::int64_t a : added) field.stats.iterations = static_cast<std::uint64_t>(
-      static_cast<std::int64_t>(field.stats.iterations) + a);
+  for (const std::int64_t a : added)
+    field.stats.iterations = static_cast<std::uint64_t>(static_cast<std::int64_t>(field.stats.iterations) + a);
   field.stats.wide_pixels = pixels.size();
   return {};
 }
@@ -1110,8 +1133,8 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
     entry.a = to_double(in.a);
     entry.b = to_double(Complex<FloatExp>{in.b.re * scale, in.b.im * scale});
     entry.c = to_double(in.c);
-    const bool linear_finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) &&
-                               std::isfinite(entry.b.re) && std::isfinite(entry.b.im);
+    const bool linear_finite = std::isfinite(entry.a.re) && std::isfinite(entry.a.im) && std::isfinite(entry.b.re) &&
+                               std::isfinite(entry.b.im);
     const bool finite = linear_finite && std::isfinite(entry.c.re) && std::isfinite(entry.c.im);
     if (!finite) entry.c = {};
     entry.radius = linear_finite ? in.radius.to_double() : 0.0;
@@ -1159,8 +1182,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
   const FloatExp radius = start_radius(params, geometry);
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
-  RestartTable<double> restarts = extended ? scaled_for_doubles(extended_restarts, geometry.scale)
-                                           : build_restarts(params, ref, ctx.bla, radius);
+  RestartTable<double> restarts =
+      extended ? scaled_for_doubles(extended_restarts, geometry.scale) : build_restarts(params, ref, ctx.bla, radius);
   if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
   ctx.restarts = &restarts;
   extended_ctx.restarts = &extended_restarts;
@@ -1174,7 +1197,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const FloatExp scale = geometry.scale;
   const double s = scale.to_double();
   const double half_w = params.width / 2.0, half_h = params.height / 2.0;
-  const SharedStart start = extended       ? shared_start(params, ref, *extended_bla, radius)
+  const SharedStart start = extended         ? shared_start(params, ref, *extended_bla, radius)
                             : bla != nullptr ? shared_start(params, ref, *bla, radius)
                                              : SharedStart{mandelbrot ? std::size_t{1} : 0};
   const Complex<double> start_k = to_double(start.k);
@@ -1186,8 +1209,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     // The tile's pixels (dz, dc, m, n, result) and the batch for the kernel.
     // BLA steps add b (bcr, bci): dc itself, or for an extended view the
     // offset in pixels; dz_ext is dz while a pixel is in FloatExp.
-    double dzr[capacity], dzi[capacity], dcr[capacity], dci[capacity], bcr[capacity], bci[capacity],
-        zr[capacity], zi[capacity];
+    double dzr[capacity], dzi[capacity], dcr[capacity], dci[capacity], bcr[capacity], bci[capacity], zr[capacity],
+        zi[capacity];
     std::uint32_t m[capacity], n[capacity], counts[capacity];
     std::size_t index[capacity];
     double batch_dzr[capacity], batch_dzi[capacity], batch_dcr[capacity], batch_dci[capacity], batch_zr[capacity],
@@ -1212,13 +1235,14 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
           const double ox = px * s, oy = py * s;
           dcr[count] = bcr[count] = mandelbrot ? sign * ox : 0.0;
           dci[count] = bci[count] = mandelbrot ? sign * oy : 0.0;
-          const Complex<double> dz = start_k * Complex<double>{mandelbrot ? dcr[count] : ox, mandelbrot ? dci[count] : oy};
+          const Complex<double> dz =
+              start_k * Complex<double>{mandelbrot ? dcr[count] : ox, mandelbrot ? dci[count] : oy};
           dzr[count] = dz.re;
           dzi[count] = dz.im;
         }
         m[count] = n[count] = static_cast<std::uint32_t>(start.m);
-        index[count] = static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) +
-                       static_cast<std::size_t>(x);
+        index[count] =
+            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         ++count;
       }
     }
@@ -1274,8 +1298,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         st.n = n[k];
         Complex<double> dz{dzr[k], dzi[k]};
         const Complex<double> dc{dcr[k], dci[k]};
-        const PhaseEnd end = run_phase<double>(ctx, st, dz, dc, to_extended(dc), Complex<double>{bcr[k], bci[k]},
-                                               counters);
+        const PhaseEnd end =
+            run_phase<double>(ctx, st, dz, dc, to_extended(dc), Complex<double>{bcr[k], bci[k]}, counters);
         if (end == PhaseEnd::finished) {
           finish(k, st);
           continue;
@@ -1414,22 +1438,22 @@ bool wide_pass_affordable(const EscapeParams& params, const ViewGeometry& geomet
     const Complex<double> c_full = full_c(params, geometry, offset);
     sensitive[k] = distance_estimate(params, st, c_full, geometry.scale) < FloatExp(sensitive_distance_pixels);
   });
-  const double share = static_cast<double>(std::count(sensitive.begin(), sensitive.end(), 1)) /
-                       static_cast<double>(sensitive.size());
+  const double share =
+      static_cast<double>(std::count(sensitive.begin(), sensitive.end(), 1)) / static_cast<double>(sensitive.size());
   const double pixels = static_cast<double>(params.width) * static_cast<double>(params.height);
   return share * pixels * params.max_iterations <= static_cast<double>(wide_iteration_budget);
 }
 
 }  // namespace
 
-Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended,
-                           EscapeField& field, const RenderControl& control) {
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
+                           const RenderControl& control) {
   const bool automatic = params.wide_precision == WidePrecision::automatic;
-  const std::uint64_t render_iterations = std::uint64_t(params.width) * std::uint64_t(params.height) *
-                                          std::uint64_t{params.max_iterations};
-  bool wide = params.wide_precision == WidePrecision::sensitive_pixels ||
-              (automatic && params.max_iterations >= wide_precision_iterations &&
-               render_iterations <= wide_render_budget);
+  const std::uint64_t render_iterations =
+      std::uint64_t(params.width) * std::uint64_t(params.height) * std::uint64_t{params.max_iterations};
+  bool wide =
+      params.wide_precision == WidePrecision::sensitive_pixels ||
+      (automatic && params.max_iterations >= wide_precision_iterations && render_iterations <= wide_render_budget);
   Reference ref;
   GLINT_TRY(compute_reference(params, geometry, extended, wide, control, ref));
   field.stats.reference_length = ref.length;

@@ -64,9 +64,9 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double idle_count = -std::numeric_limits<double>::infinity();
 
-  HWY_ALIGN double dzr[streams][max_lanes], dzi[streams][max_lanes], dcr[streams][max_lanes],
-      dci[streams][max_lanes], n[streams][max_lanes], zr[streams][max_lanes], zi[streams][max_lanes],
-      escaped_flag[streams][max_lanes], done_flag[streams][max_lanes], tiny_flag[streams][max_lanes];
+  HWY_ALIGN double dzr[streams][max_lanes], dzi[streams][max_lanes], dcr[streams][max_lanes], dci[streams][max_lanes],
+      n[streams][max_lanes], zr[streams][max_lanes], zi[streams][max_lanes], escaped_flag[streams][max_lanes],
+      done_flag[streams][max_lanes], tiny_flag[streams][max_lanes];
   HWY_ALIGN std::int64_t m[streams][max_lanes];
   std::int64_t pixel[streams][max_lanes];
   std::size_t next = 0, active = 0;

@@ -93,18 +93,20 @@ GlStatus Evaluators::map2(MapTarget target, double u1, double u2, int ustride, i
                           int vstride, int vorder, std::span<const float> points) {
   if (u1 == u2) return gl_error(GlError::invalid_value, "glMap2: u1 and u2 are equal");
   if (uorder < 1 || uorder > max_eval_order)
-    return gl_error(GlError::invalid_value, "glMap2: uorder " + std::to_string(uorder) + " is outside 1.." +
-                                                std::to_string(max_eval_order));
+    return gl_error(GlError::invalid_value,
+                    "glMap2: uorder " + std::to_string(uorder) + " is outside 1.." + std::to_string(max_eval_order));
   if (v1 == v2) return gl_error(GlError::invalid_value, "glMap2: v1 and v2 are equal");
   if (vorder < 1 || vorder > max_eval_order)
-    return gl_error(GlError::invalid_value, "glMap2: vorder " + std::to_string(vorder) + " is outside 1.." +
-                                                std::to_string(max_eval_order));
+    return gl_error(GlError::invalid_value,
+                    "glMap2: vorder " + std::to_string(vorder) + " is outside 1.." + std::to_string(max_eval_order));
   if (!valid_target(target)) return gl_error(GlError::invalid_enum, "glMap2: not a map target");
   const int k = map_dimension(target);
-  if (ustride < k) return gl_error(GlError::invalid_value, "glMap2: ustride " + std::to_string(ustride) +
-                                                               " is less than " + std::to_string(k));
-  if (vstride < k) return gl_error(GlError::invalid_value, "glMap2: vstride " + std::to_string(vstride) +
-                                                               " is less than " + std::to_string(k));
+  if (ustride < k)
+    return gl_error(GlError::invalid_value,
+                    "glMap2: ustride " + std::to_string(ustride) + " is less than " + std::to_string(k));
+  if (vstride < k)
+    return gl_error(GlError::invalid_value,
+                    "glMap2: vstride " + std::to_string(vstride) + " is less than " + std::to_string(k));
   const std::size_t needed =
       std::size_t(uorder - 1) * std::size_t(ustride) + std::size_t(vorder - 1) * std::size_t(vstride) + std::size_t(k);
   if (points.size() < needed)
@@ -188,8 +190,8 @@ std::optional<EvaluatedVertex> Evaluators::eval(bool two_d, double u, double v) 
     out.normal = {value[0], value[1], value[2]};
   }
   // The highest-dimensional texture map wins, as in Mesa.
-  for (MapTarget t : {MapTarget::texture_coord4, MapTarget::texture_coord3, MapTarget::texture_coord2,
-                      MapTarget::texture_coord1}) {
+  for (MapTarget t :
+       {MapTarget::texture_coord4, MapTarget::texture_coord3, MapTarget::texture_coord2, MapTarget::texture_coord1}) {
     if (!on(t)) continue;
     double tex[4] = {0, 0, 0, 1};
     evaluate(maps[int(t)], u, v, tex, du, dv, false);
@@ -232,8 +234,7 @@ void Evaluators::append_vertex(const EvaluatedVertex& vertex, Mesh& out) const {
   if (vertex.has_color && out.colors.size() < before) out.colors.resize(before, glm::vec4(current_.color));
   if (vertex.has_color || !out.colors.empty())
     out.colors.push_back(glm::vec4(vertex.has_color ? vertex.color : current_.color));
-  if (vertex.has_texcoord && out.texcoords.size() < before)
-    out.texcoords.resize(before, glm::vec2(current_.texcoord));
+  if (vertex.has_texcoord && out.texcoords.size() < before) out.texcoords.resize(before, glm::vec2(current_.texcoord));
   if (vertex.has_texcoord || !out.texcoords.empty())
     out.texcoords.push_back(glm::vec2(vertex.has_texcoord ? vertex.texcoord : current_.texcoord));
   out.indices.push_back(static_cast<std::uint32_t>(before));

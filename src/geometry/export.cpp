@@ -58,8 +58,7 @@ void append_material(std::string& out, const MeshMaterial& m) {
 
 }  // namespace
 
-Status write_obj(const std::string& path, const Mesh& mesh, const std::string& mtl_name,
-                 const MeshMaterial& material) {
+Status write_obj(const std::string& path, const Mesh& mesh, const std::string& mtl_name, const MeshMaterial& material) {
   GLINT_TRY(check_finite(mesh));
   if (mtl_name.empty() || mtl_name.find('/') != std::string::npos)
     return make_error("the material file name must be a plain file name", path);
@@ -88,10 +87,14 @@ Status write_obj(const std::string& path, const Mesh& mesh, const std::string& m
   auto ref = [&](std::uint32_t i) {
     char text[48];
     const unsigned k = i + 1;
-    if (has_t && has_n) std::snprintf(text, sizeof text, "%u/%u/%u", k, k, k);
-    else if (has_t) std::snprintf(text, sizeof text, "%u/%u", k, k);
-    else if (has_n) std::snprintf(text, sizeof text, "%u//%u", k, k);
-    else std::snprintf(text, sizeof text, "%u", k);
+    if (has_t && has_n)
+      std::snprintf(text, sizeof text, "%u/%u/%u", k, k, k);
+    else if (has_t)
+      std::snprintf(text, sizeof text, "%u/%u", k, k);
+    else if (has_n)
+      std::snprintf(text, sizeof text, "%u//%u", k, k);
+    else
+      std::snprintf(text, sizeof text, "%u", k);
     return std::string(text);
   };
   std::uint32_t current_material = UINT32_MAX;
@@ -112,8 +115,7 @@ Status write_obj(const std::string& path, const Mesh& mesh, const std::string& m
     } else if (r.type == Primitive::points) {
       for (std::uint32_t k = 0; k < r.count; ++k) append(obj, "p %u\n", v[k] + 1);
     } else if (r.type == Primitive::lines) {
-      for (std::uint32_t k = 0; k + 1 < r.count; k += 2)
-        append(obj, "l %u %u\n", v[k] + 1, v[k + 1] + 1);
+      for (std::uint32_t k = 0; k + 1 < r.count; k += 2) append(obj, "l %u %u\n", v[k] + 1, v[k + 1] + 1);
     } else if (r.count >= 2) {
       obj += "l";
       for (std::uint32_t k = 0; k < r.count; ++k) append(obj, " %u", v[k] + 1);
@@ -152,7 +154,8 @@ Status write_ply(const std::string& path, const Mesh& mesh, PlyFormat format) {
     if (format == PlyFormat::ascii) {
       append(out, "%.9g %.9g %.9g", p.x, p.y, p.z);
       if (has_n) append(out, " %.9g %.9g %.9g", n.x, n.y, n.z);
-      if (has_c) append(out, " %u %u %u %u", unsigned{rgba[0]}, unsigned{rgba[1]}, unsigned{rgba[2]}, unsigned{rgba[3]});
+      if (has_c)
+        append(out, " %u %u %u %u", unsigned{rgba[0]}, unsigned{rgba[1]}, unsigned{rgba[2]}, unsigned{rgba[3]});
       out += "\n";
     } else {
       for (float x : {p.x, p.y, p.z}) append_binary(out, x);
@@ -224,12 +227,13 @@ Status write_svg(const std::string& path, const std::vector<std::vector<glm::dve
   const double margin = options.margin * side;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   // SVG's y runs down: drawing (x, -y) keeps GL's y up.
-  append(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"%.9g %.9g %.9g %.9g\">\n", x0 - margin,
-         -y1 - margin, x1 - x0 + 2 * margin, y1 - y0 + 2 * margin);
+  append(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"%.9g %.9g %.9g %.9g\">\n", x0 - margin, -y1 - margin,
+         x1 - x0 + 2 * margin, y1 - y0 + 2 * margin);
   for (const auto& line : polylines) {
     out += "  <polyline fill=\"none\" stroke=\"" + options.stroke + "\"";
     append(out, " stroke-width=\"%.9g\" points=\"", options.stroke_width);
-    for (std::size_t i = 0; i < line.size(); ++i) append(out, i == 0 ? "%.9g,%.9g" : " %.9g,%.9g", line[i].x, -line[i].y);
+    for (std::size_t i = 0; i < line.size(); ++i)
+      append(out, i == 0 ? "%.9g,%.9g" : " %.9g,%.9g", line[i].x, -line[i].y);
     out += "\"/>\n";
   }
   out += "</svg>\n";

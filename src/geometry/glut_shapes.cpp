@@ -79,8 +79,8 @@ Polyhedron platonic_polyhedron(PlatonicSolid solid) {
       break;
     }
     case PlatonicSolid::cube:
-      p.vertices = {{.5, .5, .5},   {-.5, .5, .5},  {-.5, -.5, .5}, {.5, -.5, .5},
-                    {.5, -.5, -.5}, {.5, .5, -.5},  {-.5, .5, -.5}, {-.5, -.5, -.5}};
+      p.vertices = {{.5, .5, .5},   {-.5, .5, .5}, {-.5, -.5, .5}, {.5, -.5, .5},
+                    {.5, -.5, -.5}, {.5, .5, -.5}, {-.5, .5, -.5}, {-.5, -.5, -.5}};
       p.faces = {{0, 1, 2, 3}, {0, 3, 4, 5}, {0, 5, 6, 1}, {1, 6, 7, 2}, {7, 4, 3, 2}, {4, 7, 6, 5}};
       break;
     case PlatonicSolid::octahedron:
@@ -90,12 +90,12 @@ Polyhedron platonic_polyhedron(PlatonicSolid solid) {
     case PlatonicSolid::dodecahedron: {
       // Two pentagons on each face of the cube (±1, ±1, ±1): golden ratio z, its inverse x.
       const double z = (1 + std::sqrt(5.0)) / 2, x = z - 1;
-      p.vertices = {{0, z, x},   {-1, 1, 1},  {-x, 0, z},  {x, 0, z},   {1, 1, 1},   {0, z, -x},  {1, 1, -1},
-                    {x, 0, -z},  {-x, 0, -z}, {-1, 1, -1}, {0, -z, x},  {1, -1, 1},  {-1, -1, 1}, {0, -z, -x},
-                    {-1, -1, -1}, {1, -1, -1}, {z, -x, 0},  {z, x, 0},   {-z, x, 0},  {-z, -x, 0}};
-      p.faces = {{0, 1, 2, 3, 4},     {5, 6, 7, 8, 9},     {10, 11, 3, 2, 12},  {13, 14, 8, 7, 15},
-                 {3, 11, 16, 17, 4},  {2, 1, 18, 19, 12},  {7, 6, 17, 16, 15},  {8, 14, 19, 18, 9},
-                 {17, 6, 5, 0, 4},    {16, 11, 10, 13, 15}, {18, 1, 0, 5, 9},   {19, 14, 13, 10, 12}};
+      p.vertices = {{0, z, x},    {-1, 1, 1},  {-x, 0, z},  {x, 0, z},  {1, 1, 1},  {0, z, -x},  {1, 1, -1},
+                    {x, 0, -z},   {-x, 0, -z}, {-1, 1, -1}, {0, -z, x}, {1, -1, 1}, {-1, -1, 1}, {0, -z, -x},
+                    {-1, -1, -1}, {1, -1, -1}, {z, -x, 0},  {z, x, 0},  {-z, x, 0}, {-z, -x, 0}};
+      p.faces = {{0, 1, 2, 3, 4},    {5, 6, 7, 8, 9},      {10, 11, 3, 2, 12}, {13, 14, 8, 7, 15},
+                 {3, 11, 16, 17, 4}, {2, 1, 18, 19, 12},   {7, 6, 17, 16, 15}, {8, 14, 19, 18, 9},
+                 {17, 6, 5, 0, 4},   {16, 11, 10, 13, 15}, {18, 1, 0, 5, 9},   {19, 14, 13, 10, 12}};
       break;
     }
     case PlatonicSolid::icosahedron: {
@@ -111,8 +111,8 @@ Polyhedron platonic_polyhedron(PlatonicSolid solid) {
         p.vertices.push_back({-a, r * std::cos(angle), r * std::sin(angle)});
       }
       p.vertices.push_back({-1, 0, 0});
-      p.faces = {{0, 1, 2},  {0, 2, 3},  {0, 3, 4},  {0, 4, 5},   {0, 5, 1},  {1, 8, 2},   {2, 7, 3},
-                 {3, 6, 4},  {4, 10, 5}, {5, 9, 1},  {1, 9, 8},   {2, 8, 7},  {3, 7, 6},   {4, 6, 10},
+      p.faces = {{0, 1, 2},  {0, 2, 3},   {0, 3, 4},  {0, 4, 5},  {0, 5, 1},  {1, 8, 2},  {2, 7, 3},
+                 {3, 6, 4},  {4, 10, 5},  {5, 9, 1},  {1, 9, 8},  {2, 8, 7},  {3, 7, 6},  {4, 6, 10},
                  {5, 10, 9}, {11, 9, 10}, {11, 8, 9}, {11, 7, 8}, {11, 6, 7}, {11, 10, 6}};
       break;
     }
@@ -123,7 +123,7 @@ Polyhedron platonic_polyhedron(PlatonicSolid solid) {
 Polyhedron rhombic_dodecahedron() {
   Polyhedron p;
   const double h = std::sqrt(0.5);
-  p.vertices = {{0, 0, 1},  {h, 0, .5},  {0, h, .5},   {-h, 0, .5},  {0, -h, .5}, {h, h, 0},   {-h, h, 0},
+  p.vertices = {{0, 0, 1},   {h, 0, .5}, {0, h, .5},  {-h, 0, .5}, {0, -h, .5},  {h, h, 0},    {-h, h, 0},
                 {-h, -h, 0}, {h, -h, 0}, {h, 0, -.5}, {0, h, -.5}, {-h, 0, -.5}, {0, -h, -.5}, {0, 0, -1}};
   // A face joins two 4-valent vertices a quarter turn apart and the two
   // 3-valent vertices next to both (at the edge's length, √3/2, from each).
@@ -194,9 +194,9 @@ void add_base_and_side_strips(IndexedBuilder& gl, std::uint32_t slices, int stac
 // quirks kept on purpose (lit without GL_NORMALIZE they are darker than GL's
 // unit normals, as in freeglut).
 enum class FaceNormal {
-  unit,          // the Platonic solids but the icosahedron
-  edge_cross,    // the icosahedron: the cross product of two edges (length 0.9578)
-  face_centre,   // the rhombic dodecahedron: the face's centre itself (length √½)
+  unit,         // the Platonic solids but the icosahedron
+  edge_cross,   // the icosahedron: the cross product of two edges (length 0.9578)
+  face_centre,  // the rhombic dodecahedron: the face's centre itself (length √½)
 };
 
 // Flat-shaded faces of a polyhedron centred on the origin, each face's

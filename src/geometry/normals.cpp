@@ -56,8 +56,10 @@ std::vector<std::uint32_t> triangulate_ranges(const Mesh& mesh) {
       case Primitive::triangle_strip:
         // Odd triangles are flipped to keep one winding (as GL does).
         for (std::uint32_t i = 0; i + 2 < n; ++i) {
-          if (i % 2 == 0) tri(i, i + 1, i + 2);
-          else tri(i + 1, i, i + 2);
+          if (i % 2 == 0)
+            tri(i, i + 1, i + 2);
+          else
+            tri(i + 1, i, i + 2);
         }
         break;
       case Primitive::triangle_fan:

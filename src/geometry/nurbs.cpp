@@ -32,9 +32,7 @@ void insert_into(int order, std::vector<double>& knots, std::vector<glm::dvec4>&
   points = std::move(refined);
 }
 
-int multiplicity(std::span<const double> knots, double t) {
-  return int(std::count(knots.begin(), knots.end(), t));
-}
+int multiplicity(std::span<const double> knots, double t) { return int(std::count(knots.begin(), knots.end(), t)); }
 
 // The knots to insert so that every distinct knot value in [start, end] has multiplicity >= order − 1.
 std::vector<double> bezier_insertions(int order, std::span<const double> knots, double start, double end) {
@@ -77,7 +75,8 @@ double bezier_steps(std::span<const glm::dvec4> polygon, double length, const Sa
   // A chord of a curve with |C''| <= M over a parameter step h is within h² M / 8 of it;
   // for a Bézier curve M <= n (n − 1) max |P[i+2] − 2 P[i+1] + P[i]|.
   double second = 0;
-  for (std::size_t i = 0; i + 2 < p.size(); ++i) second = std::max(second, glm::length(p[i + 2] - 2.0 * p[i + 1] + p[i]));
+  for (std::size_t i = 0; i + 2 < p.size(); ++i)
+    second = std::max(second, glm::length(p[i + 2] - 2.0 * p[i + 1] + p[i]));
   const double bound = degree * (degree - 1) * second;
   return std::ceil(std::sqrt(bound / (8 * sampling.tolerance)));
 }
@@ -123,8 +122,8 @@ Status validate_knots(int order, std::span<const double> knots, std::size_t poin
                       " (at least " + std::to_string(2 * order) + ")");
   if (knots.size() != point_count + std::size_t(order))
     return make_error(std::to_string(knots.size()) + " knots for " + std::to_string(point_count) +
-                      " control points of order " + std::to_string(order) + " (needs points + order = " +
-                      std::to_string(point_count + order) + ")");
+                      " control points of order " + std::to_string(order) +
+                      " (needs points + order = " + std::to_string(point_count + order) + ")");
   if (!(knots[knots.size() - order] > knots[order - 1]))
     return make_error("the valid knot range [knot " + std::to_string(order - 1) + ", knot " +
                       std::to_string(knots.size() - order) + "] is empty");
@@ -158,8 +157,10 @@ int find_span(int order, std::span<const double> knots, std::size_t point_count,
   }
   while (high - low > 1) {
     const int mid = (low + high) / 2;
-    if (t < knots[mid]) high = mid;
-    else low = mid;
+    if (t < knots[mid])
+      high = mid;
+    else
+      low = mid;
   }
   return low;
 }
@@ -254,8 +255,8 @@ std::vector<BezierCurve<4>> to_bezier(const NurbsCurve& curve, std::vector<glm::
   std::vector<BezierCurve<4>> pieces;
   if (intervals != nullptr) intervals->clear();
   for (int s : bezier_spans(refined.order, refined.knots, refined.points.size(), start, end)) {
-    pieces.emplace_back(std::vector<glm::dvec4>(refined.points.begin() + (s - refined.order + 1),
-                                                refined.points.begin() + s + 1));
+    pieces.emplace_back(
+        std::vector<glm::dvec4>(refined.points.begin() + (s - refined.order + 1), refined.points.begin() + s + 1));
     if (intervals != nullptr) intervals->push_back({refined.knots[s], refined.knots[s + 1]});
   }
   return pieces;
@@ -269,8 +270,8 @@ Result<std::vector<double>> sample_parameters(const NurbsCurve& curve, const Sam
   std::vector<double> steps;
   double total = 0;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const double s = std::max(1.0, bezier_steps(pieces[k].points(), intervals[k].y - intervals[k].x, sampling,
-                                                sampling.u_step));
+    const double s =
+        std::max(1.0, bezier_steps(pieces[k].points(), intervals[k].y - intervals[k].x, sampling, sampling.u_step));
     if (!(s <= double(max_tessellation_steps))) return too_many_steps(s);
     total += s;
     steps.push_back(s);
@@ -312,8 +313,7 @@ namespace {
 void surface_point(const NurbsSurface& s, double u, double v, glm::dvec4& point, glm::dvec4* du, glm::dvec4* dv) {
   const int su = find_span(s.order_u, s.knots_u, std::size_t(s.count_u), u);
   const int sv = find_span(s.order_v, s.knots_v, std::size_t(s.count_v), v);
-  double nu[glu_max_nurbs_order], nv[glu_max_nurbs_order], du_basis[glu_max_nurbs_order],
-      dv_basis[glu_max_nurbs_order];
+  double nu[glu_max_nurbs_order], nv[glu_max_nurbs_order], du_basis[glu_max_nurbs_order], dv_basis[glu_max_nurbs_order];
   basis_functions(su, s.order_u, s.knots_u, u, nu);
   basis_functions(sv, s.order_v, s.knots_v, v, nv);
   if (du != nullptr) {
@@ -458,7 +458,8 @@ Result<Mesh> tessellate(const NurbsSurface& surface, const Sampling& sampling, s
   const std::vector<double> v_insert = bezier_insertions(s.order_v, s.knots_v, v0, v1);
   for (int i = 0; i < s.count_u; ++i) {
     std::vector<double> k = s.knots_v;
-    rows[i].assign(s.points.begin() + std::ptrdiff_t(i) * s.count_v, s.points.begin() + std::ptrdiff_t(i + 1) * s.count_v);
+    rows[i].assign(s.points.begin() + std::ptrdiff_t(i) * s.count_v,
+                   s.points.begin() + std::ptrdiff_t(i + 1) * s.count_v);
     for (double t : v_insert) insert_into(s.order_v, k, rows[i], t);
     knots_v = k;
   }
@@ -487,14 +488,14 @@ Result<Mesh> tessellate(const NurbsSurface& surface, const Sampling& sampling, s
       const int iu = spans_u[a] - s.order_u + 1, iv = spans_v[b] - s.order_v + 1;
       for (int j = iv; j <= spans_v[b]; ++j) {
         line.assign(columns[j].begin() + iu, columns[j].begin() + spans_u[a] + 1);
-        steps_u[a] = std::max(steps_u[a], bezier_steps(line, intervals_u[a].y - intervals_u[a].x, sampling,
-                                                       sampling.u_step));
+        steps_u[a] =
+            std::max(steps_u[a], bezier_steps(line, intervals_u[a].y - intervals_u[a].x, sampling, sampling.u_step));
       }
       for (int i = iu; i <= spans_u[a]; ++i) {
         line.clear();
         for (int j = iv; j <= spans_v[b]; ++j) line.push_back(columns[j][i]);
-        steps_v[b] = std::max(steps_v[b], bezier_steps(line, intervals_v[b].y - intervals_v[b].x, sampling,
-                                                       sampling.v_step));
+        steps_v[b] =
+            std::max(steps_v[b], bezier_steps(line, intervals_v[b].y - intervals_v[b].x, sampling, sampling.v_step));
       }
     }
   double total_u = 0, total_v = 0;
@@ -502,7 +503,8 @@ Result<Mesh> tessellate(const NurbsSurface& surface, const Sampling& sampling, s
   for (double x : steps_v) total_v += x;
   if (!(total_u <= double(max_tessellation_steps))) return too_many_steps(total_u);
   if (!(total_v <= double(max_tessellation_steps))) return too_many_steps(total_v);
-  if ((total_u + 1) * (total_v + 1) > double(std::size_t{1} << 22)) return too_many_steps((total_u + 1) * (total_v + 1));
+  if ((total_u + 1) * (total_v + 1) > double(std::size_t{1} << 22))
+    return too_many_steps((total_u + 1) * (total_v + 1));
   const std::vector<double> us = spread(intervals_u, steps_u), vs = spread(intervals_v, steps_v);
 
   Mesh mesh;
@@ -533,15 +535,15 @@ Result<Mesh> tessellate(const NurbsSurface& surface, const Sampling& sampling, s
       const std::size_t corner[2][3] = {{i * nv + j, (i + 1) * nv + j, (i + 1) * nv + j + 1},
                                         {i * nv + j, (i + 1) * nv + j + 1, i * nv + j + 1}};
       for (const auto& tri : corner) {
-        const glm::dvec2 uv[3] = {{us[tri[0] / nv], vs[tri[0] % nv]},
-                                  {us[tri[1] / nv], vs[tri[1] % nv]},
-                                  {us[tri[2] / nv], vs[tri[2] % nv]}};
+        const glm::dvec2 uv[3] = {
+            {us[tri[0] / nv], vs[tri[0] % nv]}, {us[tri[1] / nv], vs[tri[1] % nv]}, {us[tri[2] / nv], vs[tri[2] % nv]}};
         bool crossed = false;
         for (int e = 0; e < 3 && !trim.empty() && !crossed; ++e)
           crossed = next_crossing(trim, uv[e], uv[(e + 1) % 3], 0) <= 1;
         if (!crossed) {
           // Wholly on one side of every loop (corners may touch one): the centre decides.
-          if (inside_trim(trim, (uv[0] + uv[1] + uv[2]) / 3.0)) emit_polygon({grid[tri[0]], grid[tri[1]], grid[tri[2]]});
+          if (inside_trim(trim, (uv[0] + uv[1] + uv[2]) / 3.0))
+            emit_polygon({grid[tri[0]], grid[tri[1]], grid[tri[2]]});
           continue;
         }
         // Walk the triangle's edges, adding the kept corners and every point where an edge crosses the trim.

@@ -82,8 +82,10 @@ Result<Mesh> glu_cylinder(double base_radius, double top_radius, double height, 
     return static_cast<float>(base_radius - delta_radius * (static_cast<float>(j) / static_cast<float>(stacks)));
   };
   auto set_normal = [&](int i) {
-    if (normals == NormalMode::flat) gl.normal(sin3[i], cos3[i], z_normal);
-    else if (normals == NormalMode::smooth) gl.normal(sin2[i], cos2[i], z_normal);
+    if (normals == NormalMode::flat)
+      gl.normal(sin3[i], cos3[i], z_normal);
+    else if (normals == NormalMode::smooth)
+      gl.normal(sin2[i], cos2[i], z_normal);
   };
   auto s_at = [&](int i) { return 1 - static_cast<float>(i) / static_cast<float>(slices); };
   auto t_at = [&](int j) { return static_cast<float>(j) / static_cast<float>(stacks); };
@@ -336,14 +338,17 @@ Result<Mesh> glu_sphere(double radius, int slices, int stacks, const QuadricStyl
         gl.begin(Primitive::triangle_fan);
         gl.vertex(0.0f, 0.0f, r);
         auto cap_vertex = [&](int i, bool skip_flat_normal_at_seam) {
-          if (normals == NormalMode::smooth) gl.normal(sin2a[i] * s3, cos2a[i] * s3, c3);
+          if (normals == NormalMode::smooth)
+            gl.normal(sin2a[i] * s3, cos2a[i] * s3, c3);
           else if (normals == NormalMode::flat && !skip_flat_normal_at_seam)
             gl.normal(sin3a[i + 1] * s3, cos3a[i + 1] * s3, c3);
           gl.vertex(s2 * sin1a[i], s2 * cos1a[i], z_high);
         };
         auto cap_vertex_forward = [&](int i) {
-          if (normals == NormalMode::smooth) gl.normal(sin2a[i] * s3, cos2a[i] * s3, c3);
-          else if (normals == NormalMode::flat) gl.normal(sin3a[i] * s3, cos3a[i] * s3, c3);
+          if (normals == NormalMode::smooth)
+            gl.normal(sin2a[i] * s3, cos2a[i] * s3, c3);
+          else if (normals == NormalMode::flat)
+            gl.normal(sin3a[i] * s3, cos3a[i] * s3, c3);
           gl.vertex(s2 * sin1a[i], s2 * cos1a[i], z_high);
         };
         // GLU's quirk: walking backwards, the first rim vertex (i = slices) keeps the current normal.
@@ -405,8 +410,10 @@ Result<Mesh> glu_sphere(double radius, int slices, int stacks, const QuadricStyl
             gl.tex(s, 1 - static_cast<float>(j) / static_cast<float>(stacks));
             gl.vertex(s1 * sin1a[i], s1 * cos1a[i], z_low);
           }
-          if (normals == NormalMode::smooth) gl.normal(sin2a[i] * s4, cos2a[i] * s4, c4);
-          else if (normals == NormalMode::flat) gl.normal(sin3a[i] * s4, cos3a[i] * s4, c4);
+          if (normals == NormalMode::smooth)
+            gl.normal(sin2a[i] * s4, cos2a[i] * s4, c4);
+          else if (normals == NormalMode::flat)
+            gl.normal(sin3a[i] * s4, cos3a[i] * s4, c4);
           if (outside) {
             gl.tex(s, 1 - static_cast<float>(j) / static_cast<float>(stacks));
             gl.vertex(s1 * sin1a[i], s1 * cos1a[i], z_low);
@@ -435,8 +442,10 @@ Result<Mesh> glu_sphere(double radius, int slices, int stacks, const QuadricStyl
       for (int j = 1; j < stacks; ++j) {
         gl.begin(Primitive::line_strip);
         for (int i = 0; i <= slices; ++i) {
-          if (normals == NormalMode::flat) gl.normal(sin3a[i] * sin2b[j], cos3a[i] * sin2b[j], cos2b[j]);
-          else if (normals == NormalMode::smooth) gl.normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+          if (normals == NormalMode::flat)
+            gl.normal(sin3a[i] * sin2b[j], cos3a[i] * sin2b[j], cos2b[j]);
+          else if (normals == NormalMode::smooth)
+            gl.normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
           gl.tex(1 - static_cast<float>(i) / static_cast<float>(slices),
                  1 - static_cast<float>(j) / static_cast<float>(stacks));
           gl.vertex(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]);
@@ -445,8 +454,10 @@ Result<Mesh> glu_sphere(double radius, int slices, int stacks, const QuadricStyl
       for (int i = 0; i < slices; ++i) {
         gl.begin(Primitive::line_strip);
         for (int j = 0; j <= stacks; ++j) {
-          if (normals == NormalMode::flat) gl.normal(sin2a[i] * sin3b[j], cos2a[i] * sin3b[j], cos3b[j]);
-          else if (normals == NormalMode::smooth) gl.normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+          if (normals == NormalMode::flat)
+            gl.normal(sin2a[i] * sin3b[j], cos2a[i] * sin3b[j], cos3b[j]);
+          else if (normals == NormalMode::smooth)
+            gl.normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
           gl.tex(1 - static_cast<float>(i) / static_cast<float>(slices),
                  1 - static_cast<float>(j) / static_cast<float>(stacks));
           gl.vertex(sin1a[i] * sin1b[j], cos1a[i] * sin1b[j], cos1b[j]);

@@ -7,19 +7,19 @@
 #include "gl_context.h"
 
 // Binds `ctx` to the current context; without one the call does nothing (as without a GL context).
-#define GLINT_CONTEXT(ctx)   \
+#define GLINT_CONTEXT(ctx)                            \
   ::glint::gl::Context* ctx = ::glint::gl::current(); \
   if (ctx == nullptr) return
-#define GLINT_CONTEXT_OR(ctx, value) \
+#define GLINT_CONTEXT_OR(ctx, value)                  \
   ::glint::gl::Context* ctx = ::glint::gl::current(); \
   if (ctx == nullptr) return value
 
 // Inside glNewList: records `call` (an entry-point call on copied arguments)
 // and, in GL_COMPILE mode, returns without executing it.
-#define GLINT_LIST(ctx, call)                 \
-  if (ctx->recording()) {                     \
-    ctx->record([=] { call; });               \
-    if (!ctx->executing()) return;            \
+#define GLINT_LIST(ctx, call)      \
+  if (ctx->recording()) {          \
+    ctx->record([=] { call; });    \
+    if (!ctx->executing()) return; \
   }
 
 // GL_INVALID_OPERATION between glBegin and glEnd.

@@ -14,9 +14,13 @@ namespace glint::gl {
 
 std::size_t type_size(GLenum type) {
   switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_FLOAT: return 4;
     case GL_DOUBLE: return 8;
     default: return 0;
   }
@@ -33,12 +37,30 @@ float fetch(const ClientArray& a, std::size_t i, int k, bool normalize) {
   switch (a.type) {
     case GL_FLOAT: return read(float{});
     case GL_DOUBLE: return float(read(double{}));
-    case GL_BYTE: { const auto v = read(std::int8_t{}); return normalize ? float((2.0 * v + 1) / 255.0) : float(v); }
-    case GL_UNSIGNED_BYTE: { const auto v = read(std::uint8_t{}); return normalize ? float(v) / 255.0f : float(v); }
-    case GL_SHORT: { const auto v = read(std::int16_t{}); return normalize ? float((2.0 * v + 1) / 65535.0) : float(v); }
-    case GL_UNSIGNED_SHORT: { const auto v = read(std::uint16_t{}); return normalize ? float(v / 65535.0) : float(v); }
-    case GL_INT: { const auto v = read(std::int32_t{}); return normalize ? float((2.0 * v + 1) / 4294967295.0) : float(v); }
-    default: { const auto v = read(std::uint32_t{}); return normalize ? float(v / 4294967295.0) : float(v); }
+    case GL_BYTE: {
+      const auto v = read(std::int8_t{});
+      return normalize ? float((2.0 * v + 1) / 255.0) : float(v);
+    }
+    case GL_UNSIGNED_BYTE: {
+      const auto v = read(std::uint8_t{});
+      return normalize ? float(v) / 255.0f : float(v);
+    }
+    case GL_SHORT: {
+      const auto v = read(std::int16_t{});
+      return normalize ? float((2.0 * v + 1) / 65535.0) : float(v);
+    }
+    case GL_UNSIGNED_SHORT: {
+      const auto v = read(std::uint16_t{});
+      return normalize ? float(v / 65535.0) : float(v);
+    }
+    case GL_INT: {
+      const auto v = read(std::int32_t{});
+      return normalize ? float((2.0 * v + 1) / 4294967295.0) : float(v);
+    }
+    default: {
+      const auto v = read(std::uint32_t{});
+      return normalize ? float(v / 4294967295.0) : float(v);
+    }
   }
 }
 
@@ -73,8 +95,8 @@ void Context::append_array_vertex(std::size_t i) {
   const glm::vec3 position = p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w;
   const glm::vec3 normal = client_.normal.enabled ? glm::vec3(fetch4(client_.normal, i, true, glm::vec4(0))) : c.normal;
   const glm::vec4 color = client_.color.enabled ? fetch4(client_.color, i, true, {0, 0, 0, 1}) : c.color;
-  const glm::vec2 tex = client_.texcoord.enabled ? glm::vec2(fetch4(client_.texcoord, i, false, {0, 0, 0, 1}))
-                                                : glm::vec2(c.texcoord);
+  const glm::vec2 tex =
+      client_.texcoord.enabled ? glm::vec2(fetch4(client_.texcoord, i, false, {0, 0, 0, 1})) : glm::vec2(c.texcoord);
   pending_.positions.push_back(position);
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
@@ -212,9 +234,8 @@ void glEnableClientState(GLenum cap) {
     case GL_NORMAL_ARRAY: c.normal.enabled = true; return;
     case GL_COLOR_ARRAY: c.color.enabled = true; return;
     case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = true; return;
-    case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
-      diagnostic("glEnableClientState: index and edge-flag arrays are not implemented");
-      return;
+    case GL_INDEX_ARRAY:
+    case GL_EDGE_FLAG_ARRAY: diagnostic("glEnableClientState: index and edge-flag arrays are not implemented"); return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -226,14 +247,16 @@ void glDisableClientState(GLenum cap) {
     case GL_NORMAL_ARRAY: c.normal.enabled = false; return;
     case GL_COLOR_ARRAY: c.color.enabled = false; return;
     case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = false; return;
-    case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY: return;
+    case GL_INDEX_ARRAY:
+    case GL_EDGE_FLAG_ARRAY: return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
 void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
   GLINT_CONTEXT(ctx);
   if (size < 2 || size > 4 || stride < 0) return ctx->set_error(GL_INVALID_VALUE);
-  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) return ctx->set_error(GL_INVALID_ENUM);
+  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return ctx->set_error(GL_INVALID_ENUM);
   set_pointer(ctx->client().vertex, size, type, stride, ptr);
 }
 void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
@@ -252,7 +275,8 @@ void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) 
 void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
   GLINT_CONTEXT(ctx);
   if (size < 1 || size > 4 || stride < 0) return ctx->set_error(GL_INVALID_VALUE);
-  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) return ctx->set_error(GL_INVALID_ENUM);
+  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return ctx->set_error(GL_INVALID_ENUM);
   set_pointer(ctx->client().texcoord, size, type, stride, ptr);
 }
 void glPushClientAttrib(GLbitfield mask) {
@@ -306,7 +330,8 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   if (layout == nullptr) return ctx->set_error(GL_INVALID_ENUM);
   if (stride < 0) return ctx->set_error(GL_INVALID_VALUE);
   const std::size_t color_bytes = layout->color_type == GL_UNSIGNED_BYTE ? 4 : std::size_t(layout->colors) * 4;
-  const std::size_t texcoord_bytes = std::size_t(layout->texcoords) * 4, normal_bytes = std::size_t(layout->normals) * 4;
+  const std::size_t texcoord_bytes = std::size_t(layout->texcoords) * 4,
+                    normal_bytes = std::size_t(layout->normals) * 4;
   const std::size_t vertex_offset = texcoord_bytes + color_bytes + normal_bytes;
   const auto packed = GLsizei(vertex_offset + std::size_t(layout->vertices) * 4);
   const GLsizei step = stride == 0 ? packed : stride;

@@ -49,7 +49,7 @@ render::BlendFactor to_blend(GLenum f) {
 }
 
 render::PolygonMode to_polygon_mode(GLenum mode) {
-  return mode == GL_POINT ? render::PolygonMode::point
+  return mode == GL_POINT  ? render::PolygonMode::point
          : mode == GL_LINE ? render::PolygonMode::line
                            : render::PolygonMode::fill;
 }
@@ -238,8 +238,9 @@ void Context::hand_clear_to(render::DrawState& state) {
 void Context::warn_about(const render::DrawState& state) const {
   if (state.lighting.enabled && !attributes_.transform.normalize && !attributes_.transform.rescale_normal &&
       !preserves_lengths(state.modelview)) {
-    diagnostic("lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
-               "as if GL_NORMALIZE were enabled");
+    diagnostic(
+        "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
+        "as if GL_NORMALIZE were enabled");
   }
   if (attributes_.depth.func != GL_LESS && state.depth_test) {
     diagnostic("glDepthFunc: only GL_LESS is implemented; drawing with GL_LESS");
@@ -366,24 +367,29 @@ void Context::clear(GLbitfield mask) {
   damaged_ = true;
 }
 
-void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                          GLvoid* pixels) {
+void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid* pixels) {
   if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
   int components = 0;
   switch (format) {
-    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: case GL_DEPTH_COMPONENT:
-      components = 1;
-      break;
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_DEPTH_COMPONENT: components = 1; break;
     case GL_LUMINANCE_ALPHA: components = 2; break;
-    case GL_RGB: case GL_BGR: components = 3; break;
-    case GL_RGBA: case GL_BGRA: components = 4; break;
+    case GL_RGB:
+    case GL_BGR: components = 3; break;
+    case GL_RGBA:
+    case GL_BGRA: components = 4; break;
     default: return set_error(GL_INVALID_ENUM);
   }
   if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
   flush();
   settle_clear();
   const std::size_t component_size = type == GL_FLOAT ? 4 : 1;
-  const std::size_t row_pixels = client_.pack_row_length > 0 ? std::size_t(client_.pack_row_length) : std::size_t(width);
+  const std::size_t row_pixels =
+      client_.pack_row_length > 0 ? std::size_t(client_.pack_row_length) : std::size_t(width);
   const std::size_t alignment = std::size_t(client_.pack_alignment);
   const std::size_t row_bytes = (row_pixels * components * component_size + alignment - 1) / alignment * alignment;
   auto* out = static_cast<unsigned char*>(pixels);
@@ -404,11 +410,32 @@ void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
           case GL_BLUE: values[0] = c.b; break;
           case GL_ALPHA: values[0] = c.a; break;
           case GL_LUMINANCE: values[0] = std::min(1.0f, c.r + c.g + c.b); break;
-          case GL_LUMINANCE_ALPHA: values[0] = std::min(1.0f, c.r + c.g + c.b); values[1] = c.a; break;
-          case GL_RGB: values[0] = c.r; values[1] = c.g; values[2] = c.b; break;
-          case GL_BGR: values[0] = c.b; values[1] = c.g; values[2] = c.r; break;
-          case GL_RGBA: values[0] = c.r; values[1] = c.g; values[2] = c.b; values[3] = c.a; break;
-          default: values[0] = c.b; values[1] = c.g; values[2] = c.r; values[3] = c.a; break;
+          case GL_LUMINANCE_ALPHA:
+            values[0] = std::min(1.0f, c.r + c.g + c.b);
+            values[1] = c.a;
+            break;
+          case GL_RGB:
+            values[0] = c.r;
+            values[1] = c.g;
+            values[2] = c.b;
+            break;
+          case GL_BGR:
+            values[0] = c.b;
+            values[1] = c.g;
+            values[2] = c.r;
+            break;
+          case GL_RGBA:
+            values[0] = c.r;
+            values[1] = c.g;
+            values[2] = c.b;
+            values[3] = c.a;
+            break;
+          default:
+            values[0] = c.b;
+            values[1] = c.g;
+            values[2] = c.r;
+            values[3] = c.a;
+            break;
         }
       }
       unsigned char* p = out + std::size_t(j) * row_bytes + std::size_t(i) * components * component_size;
@@ -426,8 +453,8 @@ void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
 void Context::set_raster_position(const glm::vec4& object) {
   const glm::vec4 clip = projection() * (modelview() * object);
   CurrentState& c = attributes_.current;
-  const bool inside = clip.w > 0 && std::fabs(clip.x) <= clip.w && std::fabs(clip.y) <= clip.w &&
-                      std::fabs(clip.z) <= clip.w;
+  const bool inside =
+      clip.w > 0 && std::fabs(clip.x) <= clip.w && std::fabs(clip.y) <= clip.w && std::fabs(clip.z) <= clip.w;
   c.raster_valid = inside;
   if (!inside) return;
   const render::Viewport& v = attributes_.viewport.viewport;
@@ -435,7 +462,8 @@ void Context::set_raster_position(const glm::vec4& object) {
   const double n = attributes_.viewport.depth_near, f = attributes_.viewport.depth_far;
   c.raster_position = {float(v.x) + (ndc.x + 1) * float(v.width) / 2, float(v.y) + (ndc.y + 1) * float(v.height) / 2,
                        float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
-  if (attributes_.lighting.enabled) diagnostic("glRasterPos with lighting on: the raster colour is the current colour, unlit");
+  if (attributes_.lighting.enabled)
+    diagnostic("glRasterPos with lighting on: the raster colour is the current colour, unlit");
   c.raster_color = c.color;
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
 }
@@ -466,10 +494,9 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const float depth = c.raster_position.z;
   const bool depth_test = attributes_.depth.test;
   const render::PixelBox box = drawable_box();
-  const bool alpha_passes = !attributes_.color.alpha_test ||
-                            render::compare(to_compare(attributes_.color.alpha_func),
-                                            glm::clamp(c.raster_color.a, 0.0f, 1.0f),
-                                            float(attributes_.color.alpha_reference));
+  const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
+                                                                             glm::clamp(c.raster_color.a, 0.0f, 1.0f),
+                                                                             float(attributes_.color.alpha_reference));
   if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;

@@ -59,7 +59,7 @@ struct CurrentState {  // GL_CURRENT_BIT
 // table 6.x), so that glPushAttrib and glPopAttrib copy whole groups;
 // GL_ENABLE_BIT saves all of them (copy_enable_flags).
 
-struct LightingState {  // GL_LIGHTING_BIT
+struct LightingState {                           // GL_LIGHTING_BIT
   bool enabled = false;                          // GL_LIGHTING
   std::array<bool, max_lights> light_enabled{};  // GL_LIGHT0 ..
   bool color_material = false;                   // GL_COLOR_MATERIAL
@@ -71,7 +71,7 @@ struct LightingState {  // GL_LIGHTING_BIT
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
 };
 
-struct PolygonState {  // GL_POLYGON_BIT
+struct PolygonState {        // GL_POLYGON_BIT
   bool cull = false;         // GL_CULL_FACE
   bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
   GLenum cull_face = GL_BACK;
@@ -80,14 +80,14 @@ struct PolygonState {  // GL_POLYGON_BIT
   double offset_factor = 0, offset_units = 0;  // glPolygonOffset
 };
 
-struct DepthState {  // GL_DEPTH_BUFFER_BIT
+struct DepthState {   // GL_DEPTH_BUFFER_BIT
   bool test = false;  // GL_DEPTH_TEST
   GLenum func = GL_LESS;
   bool mask = true;
   double clear = 1.0;
 };
 
-struct ColorBufferState {  // GL_COLOR_BUFFER_BIT
+struct ColorBufferState {   // GL_COLOR_BUFFER_BIT
   bool alpha_test = false;  // GL_ALPHA_TEST
   bool blend = false;       // GL_BLEND
   bool dither = true;       // GL_DITHER
@@ -103,18 +103,18 @@ struct ViewportState {  // GL_VIEWPORT_BIT
   double depth_near = 0, depth_far = 1;
 };
 
-struct ScissorState {  // GL_SCISSOR_BIT
+struct ScissorState {    // GL_SCISSOR_BIT
   bool test = false;     // GL_SCISSOR_TEST
   render::Viewport box;  // window coordinates: the window's size at first
 };
 
-struct TransformState {  // GL_TRANSFORM_BIT
+struct TransformState {         // GL_TRANSFORM_BIT
   bool normalize = false;       // GL_NORMALIZE
   bool rescale_normal = false;  // GL_RESCALE_NORMAL
   GLenum matrix_mode = GL_MODELVIEW;
 };
 
-struct TextureUnitState {  // GL_TEXTURE_BIT
+struct TextureUnitState {   // GL_TEXTURE_BIT
   bool enabled_1d = false;  // GL_TEXTURE_1D
   bool enabled_2d = false;  // GL_TEXTURE_2D
   GLuint bound_1d = 0;
@@ -123,7 +123,7 @@ struct TextureUnitState {  // GL_TEXTURE_BIT
   glm::vec4 env_color{0, 0, 0, 0};
 };
 
-struct EvalState {  // GL_EVAL_BIT
+struct EvalState {                                      // GL_EVAL_BIT
   std::array<bool, geometry::map_target_count> map1{};  // GL_MAP1_*
   std::array<bool, geometry::map_target_count> map2{};  // GL_MAP2_*
   bool auto_normal = false;                             // GL_AUTO_NORMAL
@@ -203,7 +203,7 @@ struct SavedClientState {
 // so that every t samples its single row (GL ignores t for 1D textures).
 struct TextureObject {
   render::Texture texture;
-  std::vector<Image8> requested;  // levels as given, before completeness is checked
+  std::vector<Image8> requested;        // levels as given, before completeness is checked
   std::vector<GLint> internal_formats;  // each requested level's, for glTexSubImage2D
   GLenum target = 0;                    // GL_TEXTURE_1D or GL_TEXTURE_2D once first bound
   GLenum wrap_t = GL_REPEAT;            // as set (a 1D texture's sampler clamps t)

@@ -55,12 +55,12 @@ void map2(GLenum target, double u1, double u2, GLint ustride, GLint uorder, doub
 
 // How many floats glMap1/glMap2 read: (order - 1) * stride + k, per direction.
 template <class T>
-std::shared_ptr<std::vector<float>> copy_points(const T* points, GLint ustride, GLint uorder, GLint vstride, GLint vorder,
-                                                int dimension) {
+std::shared_ptr<std::vector<float>> copy_points(const T* points, GLint ustride, GLint uorder, GLint vstride,
+                                                GLint vorder, int dimension) {
   auto out = std::make_shared<std::vector<float>>();
   if (points == nullptr || uorder < 1 || vorder < 1 || ustride < 1 || vstride < 1 || dimension < 1) return out;
-  const std::size_t n = std::size_t(uorder - 1) * std::size_t(ustride) + std::size_t(vorder - 1) * std::size_t(vstride) +
-                        std::size_t(dimension);
+  const std::size_t n = std::size_t(uorder - 1) * std::size_t(ustride) +
+                        std::size_t(vorder - 1) * std::size_t(vstride) + std::size_t(dimension);
   out->reserve(n);
   for (std::size_t i = 0; i < n; ++i) out->push_back(float(points[i]));
   return out;
@@ -130,8 +130,8 @@ void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, c
 void glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble* points) {
   map1(target, u1, u2, stride, order, copy_points(points, stride, order, 1, 1, target_dimension(target, false)));
 }
-void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
-             GLint vstride, GLint vorder, const GLfloat* points) {
+void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+             GLint vorder, const GLfloat* points) {
   map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder,
        copy_points(points, ustride, uorder, vstride, vorder, target_dimension(target, true)));
 }
@@ -164,8 +164,8 @@ void glEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_POINT && mode != GL_LINE) return ctx->set_error(GL_INVALID_ENUM);
   geometry::Mesh mesh;
-  report(*ctx, ctx->evaluators().eval_mesh1(mode == GL_POINT ? geometry::EvalMeshMode::point : geometry::EvalMeshMode::line,
-                                            i1, i2, mesh));
+  report(*ctx, ctx->evaluators().eval_mesh1(
+                   mode == GL_POINT ? geometry::EvalMeshMode::point : geometry::EvalMeshMode::line, i1, i2, mesh));
   ctx->emit_mesh(mesh, false);
 }
 void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
@@ -173,7 +173,7 @@ void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   GLINT_LIST(ctx, glEvalMesh2(mode, i1, i2, j1, j2));
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return ctx->set_error(GL_INVALID_ENUM);
-  const auto m = mode == GL_POINT ? geometry::EvalMeshMode::point
+  const auto m = mode == GL_POINT  ? geometry::EvalMeshMode::point
                  : mode == GL_LINE ? geometry::EvalMeshMode::line
                                    : geometry::EvalMeshMode::fill;
   geometry::Mesh mesh;

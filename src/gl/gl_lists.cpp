@@ -98,8 +98,8 @@ void glCallList(GLuint list) {
 void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
   GLINT_CONTEXT(ctx);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE);
-  if (type != GL_BYTE && type != GL_UNSIGNED_BYTE && type != GL_SHORT && type != GL_UNSIGNED_SHORT &&
-      type != GL_INT && type != GL_UNSIGNED_INT && type != GL_FLOAT)
+  if (type != GL_BYTE && type != GL_UNSIGNED_BYTE && type != GL_SHORT && type != GL_UNSIGNED_SHORT && type != GL_INT &&
+      type != GL_UNSIGNED_INT && type != GL_FLOAT)
     return ctx->set_error(GL_INVALID_ENUM);
   ClientArray names;
   names.size = 1;

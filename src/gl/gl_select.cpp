@@ -103,8 +103,10 @@ void Context::select_primitives(const render::DrawState& state, const geometry::
         break;
       case Primitive::triangle_strip:
         for (std::uint32_t i = 0; i + 2 < n; ++i) {
-          if (i % 2 == 0) test({v[i], v[i + 1], v[i + 2]}, true);
-          else test({v[i + 1], v[i], v[i + 2]}, true);
+          if (i % 2 == 0)
+            test({v[i], v[i + 1], v[i + 2]}, true);
+          else
+            test({v[i + 1], v[i], v[i + 2]}, true);
         }
         break;
       case Primitive::triangle_fan:

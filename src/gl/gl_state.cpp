@@ -115,8 +115,10 @@ void set_capability(GLenum cap, bool on) {
 
 bool is_color_query(GLenum pname) {
   switch (pname) {
-    case GL_CURRENT_COLOR: case GL_CURRENT_RASTER_COLOR: case GL_COLOR_CLEAR_VALUE: case GL_LIGHT_MODEL_AMBIENT:
-      return true;
+    case GL_CURRENT_COLOR:
+    case GL_CURRENT_RASTER_COLOR:
+    case GL_COLOR_CLEAR_VALUE:
+    case GL_LIGHT_MODEL_AMBIENT: return true;
     default: return false;
   }
 }
@@ -195,8 +197,10 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_POLYGON_MODE: out = {double(a.polygon.mode_front), double(a.polygon.mode_back)}; return true;
     case GL_LINE_WIDTH: out.push_back(a.line_width); return true;
     case GL_POINT_SIZE: out.push_back(a.point_size); return true;
-    case GL_LINE_WIDTH_RANGE: case GL_POINT_SIZE_RANGE: out = {1, 64}; return true;
-    case GL_LINE_WIDTH_GRANULARITY: case GL_POINT_SIZE_GRANULARITY: out.push_back(1); return true;
+    case GL_LINE_WIDTH_RANGE:
+    case GL_POINT_SIZE_RANGE: out = {1, 64}; return true;
+    case GL_LINE_WIDTH_GRANULARITY:
+    case GL_POINT_SIZE_GRANULARITY: out.push_back(1); return true;
     case GL_LIGHT_MODEL_AMBIENT: push_vec(a.lighting.model.ambient, out); return true;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: out.push_back(a.lighting.model.local_viewer ? 1 : 0); return true;
     case GL_LIGHT_MODEL_TWO_SIDE: out.push_back(a.lighting.model.two_sided ? 1 : 0); return true;
@@ -209,11 +213,18 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_LIST_MODE: out.push_back(ctx.list_mode()); return true;
     case GL_TEXTURE_BINDING_1D: out.push_back(a.texture.bound_1d); return true;
     case GL_TEXTURE_BINDING_2D: out.push_back(a.texture.bound_2d); return true;
-    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: out.push_back(8); return true;
+    case GL_RED_BITS:
+    case GL_GREEN_BITS:
+    case GL_BLUE_BITS:
+    case GL_ALPHA_BITS: out.push_back(8); return true;
     case GL_DEPTH_BITS: out.push_back(24); return true;
-    case GL_STENCIL_BITS: case GL_INDEX_MODE: case GL_STEREO: case GL_AUX_BUFFERS: out.push_back(0); return true;
+    case GL_STENCIL_BITS:
+    case GL_INDEX_MODE:
+    case GL_STEREO:
+    case GL_AUX_BUFFERS: out.push_back(0); return true;
     case GL_SUBPIXEL_BITS: out.push_back(8); return true;
-    case GL_RGBA_MODE: case GL_DOUBLEBUFFER: out.push_back(1); return true;
+    case GL_RGBA_MODE:
+    case GL_DOUBLEBUFFER: out.push_back(1); return true;
     case GL_PACK_ALIGNMENT: out.push_back(ctx.client().pack_alignment); return true;
     case GL_UNPACK_ALIGNMENT: out.push_back(ctx.client().unpack_alignment); return true;
     case GL_PACK_ROW_LENGTH: out.push_back(ctx.client().pack_row_length); return true;
@@ -313,9 +324,11 @@ void glHint(GLenum target, GLenum mode) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return ctx->set_error(GL_INVALID_ENUM);
   switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT: case GL_POINT_SMOOTH_HINT: case GL_LINE_SMOOTH_HINT:
-    case GL_POLYGON_SMOOTH_HINT: case GL_FOG_HINT:
-      return;  // glint always interpolates with perspective correction
+    case GL_PERSPECTIVE_CORRECTION_HINT:
+    case GL_POINT_SMOOTH_HINT:
+    case GL_LINE_SMOOTH_HINT:
+    case GL_POLYGON_SMOOTH_HINT:
+    case GL_FOG_HINT: return;  // glint always interpolates with perspective correction
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -366,7 +379,7 @@ void glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
   ctx->attributes().viewport.viewport = {x, y, std::min(width, GLsizei(render::max_image_side)),
-                                       std::min(height, GLsizei(render::max_image_side))};
+                                         std::min(height, GLsizei(render::max_image_side))};
 }
 void glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   GLINT_CONTEXT(ctx);
@@ -429,11 +442,16 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor) {
   GLINT_OUTSIDE_BEGIN(ctx);
   auto valid = [](GLenum f, bool source) {
     switch (f) {
-      case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
-      case GL_ONE_MINUS_DST_ALPHA:
-        return true;
-      case GL_DST_COLOR: case GL_ONE_MINUS_DST_COLOR: return source;
-      case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: return !source;
+      case GL_ZERO:
+      case GL_ONE:
+      case GL_SRC_ALPHA:
+      case GL_ONE_MINUS_SRC_ALPHA:
+      case GL_DST_ALPHA:
+      case GL_ONE_MINUS_DST_ALPHA: return true;
+      case GL_DST_COLOR:
+      case GL_ONE_MINUS_DST_COLOR: return source;
+      case GL_SRC_COLOR:
+      case GL_ONE_MINUS_SRC_COLOR: return !source;
       default: return false;
     }
   };
@@ -502,8 +520,12 @@ void glDrawBuffer(GLenum mode) {
   GLINT_OUTSIDE_BEGIN(ctx);
   // One colour buffer: drawing to the front or the back is the same picture.
   switch (mode) {
-    case GL_FRONT: case GL_BACK: case GL_FRONT_LEFT: case GL_BACK_LEFT: case GL_LEFT: case GL_FRONT_AND_BACK:
-      return;
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_LEFT:
+    case GL_FRONT_AND_BACK: return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -511,7 +533,11 @@ void glReadBuffer(GLenum mode) {
   GLINT_CONTEXT(ctx);
   GLINT_OUTSIDE_BEGIN(ctx);
   switch (mode) {
-    case GL_FRONT: case GL_BACK: case GL_FRONT_LEFT: case GL_BACK_LEFT: case GL_LEFT: return;
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_LEFT: return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -525,16 +551,24 @@ void glPixelStorei(GLenum pname, GLint param) {
   GLINT_OUTSIDE_BEGIN(ctx);
   ClientState& c = ctx->client();
   switch (pname) {
-    case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
+    case GL_PACK_ALIGNMENT:
+    case GL_UNPACK_ALIGNMENT:
       if (param != 1 && param != 2 && param != 4 && param != 8) return ctx->set_error(GL_INVALID_VALUE);
       (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = param;
       return;
-    case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH:
+    case GL_PACK_ROW_LENGTH:
+    case GL_UNPACK_ROW_LENGTH:
       if (param < 0) return ctx->set_error(GL_INVALID_VALUE);
       (pname == GL_PACK_ROW_LENGTH ? c.pack_row_length : c.unpack_row_length) = param;
       return;
-    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_UNPACK_SWAP_BYTES: case GL_UNPACK_LSB_FIRST:
-    case GL_PACK_SKIP_PIXELS: case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_PIXELS: case GL_UNPACK_SKIP_ROWS:
+    case GL_PACK_SWAP_BYTES:
+    case GL_PACK_LSB_FIRST:
+    case GL_UNPACK_SWAP_BYTES:
+    case GL_UNPACK_LSB_FIRST:
+    case GL_PACK_SKIP_PIXELS:
+    case GL_PACK_SKIP_ROWS:
+    case GL_UNPACK_SKIP_PIXELS:
+    case GL_UNPACK_SKIP_ROWS:
       if (param != 0) diagnostic("glPixelStorei: only the default byte order, bit order and skips are implemented");
       return;
     default: ctx->set_error(GL_INVALID_ENUM);

@@ -18,10 +18,16 @@ namespace {
 // Texture images: converted to RGBA8 rows, first row first (t = 0 at row 0, as GL stores them).
 bool texel_components(GLenum format, int& components) {
   switch (format) {
-    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: components = 1; return true;
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE: components = 1; return true;
     case GL_LUMINANCE_ALPHA: components = 2; return true;
-    case GL_RGB: case GL_BGR: components = 3; return true;
-    case GL_RGBA: case GL_BGRA: components = 4; return true;
+    case GL_RGB:
+    case GL_BGR: components = 3; return true;
+    case GL_RGBA:
+    case GL_BGRA: components = 4; return true;
     default: return false;
   }
 }
@@ -44,11 +50,21 @@ glm::vec4 to_rgba(GLenum format, const float* v) {
 // The internal format's base: which texel components survive (GL 1.1 table 3.15).
 glm::vec4 apply_internal_format(GLint internal, glm::vec4 c) {
   switch (internal) {
-    case 1: case GL_LUMINANCE: case GL_LUMINANCE8: c = {c.r, c.r, c.r, 1}; break;
-    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: c = {c.r, c.r, c.r, c.a}; break;
-    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: c = {0, 0, 0, c.a}; break;
-    case GL_INTENSITY: case GL_INTENSITY8: c = {c.r, c.r, c.r, c.r}; break;
-    case 3: case GL_RGB: case GL_RGB5: case GL_RGB8: c.a = 1; break;
+    case 1:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE8: c = {c.r, c.r, c.r, 1}; break;
+    case 2:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE8_ALPHA8: c = {c.r, c.r, c.r, c.a}; break;
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8: c = {0, 0, 0, c.a}; break;
+    case GL_INTENSITY:
+    case GL_INTENSITY8: c = {c.r, c.r, c.r, c.r}; break;
+    case 3:
+    case GL_RGB:
+    case GL_RGB5:
+    case GL_RGB8: c.a = 1; break;
     default: break;
   }
   return c;
@@ -56,10 +72,26 @@ glm::vec4 apply_internal_format(GLint internal, glm::vec4 c) {
 
 bool valid_internal_format(GLint internal) {
   switch (internal) {
-    case 1: case 2: case 3: case 4: case GL_LUMINANCE: case GL_LUMINANCE8: case GL_LUMINANCE_ALPHA:
-    case GL_LUMINANCE8_ALPHA8: case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_INTENSITY: case GL_INTENSITY8:
-    case GL_RGB: case GL_RGB5: case GL_RGB8: case GL_RGBA: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8:
-      return true;
+    case 1:
+    case 2:
+    case 3:
+    case 4:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE8:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_INTENSITY:
+    case GL_INTENSITY8:
+    case GL_RGB:
+    case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGBA:
+    case GL_RGBA4:
+    case GL_RGB5_A1:
+    case GL_RGBA8: return true;
     default: return false;
   }
 }
@@ -197,9 +229,12 @@ void tex_parameter(GLenum target, GLenum pname, std::array<float, 4> p) {
       return;
     }
     case GL_TEXTURE_MAG_FILTER:
-      if (value == GL_NEAREST) t.mag_filter = render::Filter::nearest;
-      else if (value == GL_LINEAR) t.mag_filter = render::Filter::linear;
-      else ctx->set_error(GL_INVALID_ENUM);
+      if (value == GL_NEAREST)
+        t.mag_filter = render::Filter::nearest;
+      else if (value == GL_LINEAR)
+        t.mag_filter = render::Filter::linear;
+      else
+        ctx->set_error(GL_INVALID_ENUM);
       return;
     case GL_TEXTURE_MIN_FILTER:
       switch (value) {
@@ -262,8 +297,8 @@ Result<std::vector<float>> unpack_components(const Context& ctx, GLsizei width, 
   std::vector<float> values(std::size_t(width) * std::size_t(height) * std::size_t(components), 0.0f);
   if (pixels == nullptr) return values;
   const std::size_t size = type_size(type);
-  const std::size_t row_pixels = ctx.client().unpack_row_length > 0 ? std::size_t(ctx.client().unpack_row_length)
-                                                                   : std::size_t(width);
+  const std::size_t row_pixels =
+      ctx.client().unpack_row_length > 0 ? std::size_t(ctx.client().unpack_row_length) : std::size_t(width);
   const std::size_t alignment = std::size_t(ctx.client().unpack_alignment);
   const std::size_t row_bytes = (row_pixels * std::size_t(components) * size + alignment - 1) / alignment * alignment;
   ClientArray element;
@@ -356,8 +391,8 @@ void glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLs
   if (!image) return ctx->set_error(GL_INVALID_ENUM);
   tex_image(GL_TEXTURE_2D, level, internal, std::make_shared<Image8>(std::move(*image)));
 }
-void glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border, GLenum format,
-                  GLenum type, const GLvoid* pixels) {
+void glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border, GLenum format, GLenum type,
+                  const GLvoid* pixels) {
   GLINT_CONTEXT(ctx);
   if (target != GL_TEXTURE_1D) {
     if (target != GL_PROXY_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM);
@@ -397,7 +432,9 @@ void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
     params[0] = GLint(values[0]);
   }
 }
-void glTexParameteri(GLenum target, GLenum pname, GLint param) { tex_parameter(target, pname, {float(param), 0, 0, 0}); }
+void glTexParameteri(GLenum target, GLenum pname, GLint param) {
+  tex_parameter(target, pname, {float(param), 0, 0, 0});
+}
 void glTexParameterf(GLenum target, GLenum pname, GLfloat param) { tex_parameter(target, pname, {param, 0, 0, 0}); }
 void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* p) {
   if (pname == GL_TEXTURE_BORDER_COLOR) return tex_parameter(target, pname, {p[0], p[1], p[2], p[3]});
@@ -405,8 +442,9 @@ void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* p) {
 }
 void glTexParameteriv(GLenum target, GLenum pname, const GLint* p) {
   if (pname == GL_TEXTURE_BORDER_COLOR)
-    return tex_parameter(target, pname, {float(p[0] / 2147483647.0), float(p[1] / 2147483647.0),
-                                         float(p[2] / 2147483647.0), float(p[3] / 2147483647.0)});
+    return tex_parameter(target, pname,
+                         {float(p[0] / 2147483647.0), float(p[1] / 2147483647.0), float(p[2] / 2147483647.0),
+                          float(p[3] / 2147483647.0)});
   tex_parameter(target, pname, {float(p[0]), 0, 0, 0});
 }
 void glTexEnvi(GLenum target, GLenum pname, GLint param) { tex_env(target, pname, {float(param), 0, 0, 0}); }
@@ -417,8 +455,9 @@ void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* p) {
 }
 void glTexEnviv(GLenum target, GLenum pname, const GLint* p) {
   if (pname == GL_TEXTURE_ENV_COLOR)
-    return tex_env(target, pname, {float(p[0] / 2147483647.0), float(p[1] / 2147483647.0),
-                                   float(p[2] / 2147483647.0), float(p[3] / 2147483647.0)});
+    return tex_env(target, pname,
+                   {float(p[0] / 2147483647.0), float(p[1] / 2147483647.0), float(p[2] / 2147483647.0),
+                    float(p[3] / 2147483647.0)});
   tex_env(target, pname, {float(p[0]), 0, 0, 0});
 }
 

@@ -16,7 +16,9 @@ namespace glint::gl {
 namespace {
 
 int stack_limit(GLenum mode) {
-  return mode == GL_PROJECTION ? projection_stack_depth : mode == GL_TEXTURE ? texture_stack_depth : modelview_stack_depth;
+  return mode == GL_PROJECTION ? projection_stack_depth
+         : mode == GL_TEXTURE  ? texture_stack_depth
+                               : modelview_stack_depth;
 }
 
 void load(const glm::mat4& m) {
@@ -50,11 +52,16 @@ render::Light* light_of(Context& ctx, GLenum light) {
 
 int light_parameter_count(GLenum pname) {
   switch (pname) {
-    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return 4;
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR:
+    case GL_POSITION: return 4;
     case GL_SPOT_DIRECTION: return 3;
-    case GL_SPOT_EXPONENT: case GL_SPOT_CUTOFF: case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION:
-    case GL_QUADRATIC_ATTENUATION:
-      return 1;
+    case GL_SPOT_EXPONENT:
+    case GL_SPOT_CUTOFF:
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION: return 1;
     default: return 0;
   }
 }
@@ -74,7 +81,9 @@ void light(GLenum which, GLenum pname, std::array<float, 4> p) {
     case GL_SPOT_CUTOFF:
       if ((p[0] < 0 || p[0] > 90) && p[0] != 180) return ctx->set_error(GL_INVALID_VALUE);
       break;
-    case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION:
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION:
       if (p[0] < 0) return ctx->set_error(GL_INVALID_VALUE);
       break;
     default: break;
@@ -101,9 +110,18 @@ void light_model(GLenum pname, std::array<float, 4> p) {
   GLINT_OUTSIDE_BEGIN(ctx);
   render::LightModel& m = ctx->attributes().lighting.model;
   switch (pname) {
-    case GL_LIGHT_MODEL_AMBIENT: ctx->touch(); m.ambient = glm::vec4(p[0], p[1], p[2], p[3]); return;
-    case GL_LIGHT_MODEL_LOCAL_VIEWER: ctx->touch(); m.local_viewer = p[0] != 0; return;
-    case GL_LIGHT_MODEL_TWO_SIDE: ctx->touch(); m.two_sided = p[0] != 0; return;
+    case GL_LIGHT_MODEL_AMBIENT:
+      ctx->touch();
+      m.ambient = glm::vec4(p[0], p[1], p[2], p[3]);
+      return;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER:
+      ctx->touch();
+      m.local_viewer = p[0] != 0;
+      return;
+    case GL_LIGHT_MODEL_TWO_SIDE:
+      ctx->touch();
+      m.two_sided = p[0] != 0;
+      return;
     case GL_LIGHT_MODEL_COLOR_CONTROL:
       if (p[0] == float(GL_SEPARATE_SPECULAR_COLOR))
         diagnostic("glLightModel(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR): not implemented");
@@ -116,9 +134,13 @@ void light_model(GLenum pname, std::array<float, 4> p) {
 
 bool is_material_parameter(GLenum pname) {
   switch (pname) {
-    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION: case GL_SHININESS:
-    case GL_AMBIENT_AND_DIFFUSE: case GL_COLOR_INDEXES:
-      return true;
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR:
+    case GL_EMISSION:
+    case GL_SHININESS:
+    case GL_AMBIENT_AND_DIFFUSE:
+    case GL_COLOR_INDEXES: return true;
     default: return false;
   }
 }
@@ -174,7 +196,8 @@ void glPushMatrix(void) {
   GLINT_LIST(ctx, glPushMatrix());
   GLINT_OUTSIDE_BEGIN(ctx);
   auto& stack = ctx->current_stack();
-  if (int(stack.size()) >= stack_limit(ctx->attributes().transform.matrix_mode)) return ctx->set_error(GL_STACK_OVERFLOW);
+  if (int(stack.size()) >= stack_limit(ctx->attributes().transform.matrix_mode))
+    return ctx->set_error(GL_STACK_OVERFLOW);
   const glm::mat4 top = stack.back();
   stack.push_back(top);
 }
@@ -197,9 +220,7 @@ void glScalef(GLfloat x, GLfloat y, GLfloat z) { multiply(glm::scale(glm::mat4(1
 void glScaled(GLdouble x, GLdouble y, GLdouble z) {
   multiply(glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(x, y, z))));
 }
-void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
-  multiply(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)));
-}
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { multiply(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z))); }
 void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
   multiply(glm::mat4(glm::translate(glm::dmat4(1.0), glm::dvec3(x, y, z))));
 }
@@ -213,8 +234,7 @@ void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdou
 }
 void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val, GLdouble far_val) {
   GLINT_CONTEXT(ctx);
-  if (!ctx->recording() &&
-      (near_val <= 0 || far_val <= 0 || left == right || bottom == top || near_val == far_val)) {
+  if (!ctx->recording() && (near_val <= 0 || far_val <= 0 || left == right || bottom == top || near_val == far_val)) {
     GLINT_OUTSIDE_BEGIN(ctx);
     return ctx->set_error(GL_INVALID_VALUE);
   }
@@ -285,11 +305,21 @@ bool get_light(GLenum l, GLenum pname, GLfloat* params) {
   const render::Light* light = light_of(*ctx, l);
   if (light == nullptr) return false;
   switch (pname) {
-    case GL_AMBIENT: for (int i = 0; i < 4; ++i) params[i] = light->ambient[i]; return true;
-    case GL_DIFFUSE: for (int i = 0; i < 4; ++i) params[i] = light->diffuse[i]; return true;
-    case GL_SPECULAR: for (int i = 0; i < 4; ++i) params[i] = light->specular[i]; return true;
-    case GL_POSITION: for (int i = 0; i < 4; ++i) params[i] = light->position[i]; return true;
-    case GL_SPOT_DIRECTION: for (int i = 0; i < 3; ++i) params[i] = light->spot_direction[i]; return true;
+    case GL_AMBIENT:
+      for (int i = 0; i < 4; ++i) params[i] = light->ambient[i];
+      return true;
+    case GL_DIFFUSE:
+      for (int i = 0; i < 4; ++i) params[i] = light->diffuse[i];
+      return true;
+    case GL_SPECULAR:
+      for (int i = 0; i < 4; ++i) params[i] = light->specular[i];
+      return true;
+    case GL_POSITION:
+      for (int i = 0; i < 4; ++i) params[i] = light->position[i];
+      return true;
+    case GL_SPOT_DIRECTION:
+      for (int i = 0; i < 3; ++i) params[i] = light->spot_direction[i];
+      return true;
     case GL_SPOT_EXPONENT: params[0] = light->spot_exponent; return true;
     case GL_SPOT_CUTOFF: params[0] = light->spot_cutoff; return true;
     case GL_CONSTANT_ATTENUATION: params[0] = light->constant_attenuation; return true;

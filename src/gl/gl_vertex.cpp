@@ -81,41 +81,41 @@ constexpr T opaque() {
 using namespace glint;
 using namespace glint::gl;
 
-#define GLINT_VERTEX_VARIANTS(suffix, T)                                                                   \
-  void glVertex2##suffix(T x, T y) { send_vertex({float(x), float(y), 0, 1}); }                            \
-  void glVertex3##suffix(T x, T y, T z) { send_vertex({float(x), float(y), float(z), 1}); }                \
-  void glVertex4##suffix(T x, T y, T z, T w) { send_vertex({float(x), float(y), float(z), float(w)}); }    \
-  void glVertex2##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), 0, 1}); }                 \
-  void glVertex3##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), float(v[2]), 1}); }       \
-  void glVertex4##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); } \
-  void glTexCoord1##suffix(T s) { set_texcoord({float(s), 0, 0, 1}); }                                      \
-  void glTexCoord2##suffix(T s, T t) { set_texcoord({float(s), float(t), 0, 1}); }                          \
-  void glTexCoord3##suffix(T s, T t, T r) { set_texcoord({float(s), float(t), float(r), 1}); }              \
-  void glTexCoord4##suffix(T s, T t, T r, T q) { set_texcoord({float(s), float(t), float(r), float(q)}); }  \
-  void glTexCoord1##suffix##v(const T* v) { set_texcoord({float(v[0]), 0, 0, 1}); }                         \
-  void glTexCoord2##suffix##v(const T* v) { set_texcoord({float(v[0]), float(v[1]), 0, 1}); }               \
-  void glTexCoord3##suffix##v(const T* v) { set_texcoord({float(v[0]), float(v[1]), float(v[2]), 1}); }     \
+#define GLINT_VERTEX_VARIANTS(suffix, T)                                                                          \
+  void glVertex2##suffix(T x, T y) { send_vertex({float(x), float(y), 0, 1}); }                                   \
+  void glVertex3##suffix(T x, T y, T z) { send_vertex({float(x), float(y), float(z), 1}); }                       \
+  void glVertex4##suffix(T x, T y, T z, T w) { send_vertex({float(x), float(y), float(z), float(w)}); }           \
+  void glVertex2##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), 0, 1}); }                        \
+  void glVertex3##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), float(v[2]), 1}); }              \
+  void glVertex4##suffix##v(const T* v) { send_vertex({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); }    \
+  void glTexCoord1##suffix(T s) { set_texcoord({float(s), 0, 0, 1}); }                                            \
+  void glTexCoord2##suffix(T s, T t) { set_texcoord({float(s), float(t), 0, 1}); }                                \
+  void glTexCoord3##suffix(T s, T t, T r) { set_texcoord({float(s), float(t), float(r), 1}); }                    \
+  void glTexCoord4##suffix(T s, T t, T r, T q) { set_texcoord({float(s), float(t), float(r), float(q)}); }        \
+  void glTexCoord1##suffix##v(const T* v) { set_texcoord({float(v[0]), 0, 0, 1}); }                               \
+  void glTexCoord2##suffix##v(const T* v) { set_texcoord({float(v[0]), float(v[1]), 0, 1}); }                     \
+  void glTexCoord3##suffix##v(const T* v) { set_texcoord({float(v[0]), float(v[1]), float(v[2]), 1}); }           \
   void glTexCoord4##suffix##v(const T* v) { set_texcoord({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); } \
-  void glRasterPos2##suffix(T x, T y) { raster_position({float(x), float(y), 0, 1}); }                     \
-  void glRasterPos3##suffix(T x, T y, T z) { raster_position({float(x), float(y), float(z), 1}); }         \
-  void glRasterPos4##suffix(T x, T y, T z, T w) { raster_position({float(x), float(y), float(z), float(w)}); } \
-  void glRect##suffix(T x1, T y1, T x2, T y2) {                                                             \
-    glBegin(GL_POLYGON);                                                                                   \
-    glVertex2##suffix(x1, y1);                                                                             \
-    glVertex2##suffix(x2, y1);                                                                             \
-    glVertex2##suffix(x2, y2);                                                                             \
-    glVertex2##suffix(x1, y2);                                                                             \
-    glEnd();                                                                                               \
-  }                                                                                                        \
+  void glRasterPos2##suffix(T x, T y) { raster_position({float(x), float(y), 0, 1}); }                            \
+  void glRasterPos3##suffix(T x, T y, T z) { raster_position({float(x), float(y), float(z), 1}); }                \
+  void glRasterPos4##suffix(T x, T y, T z, T w) { raster_position({float(x), float(y), float(z), float(w)}); }    \
+  void glRect##suffix(T x1, T y1, T x2, T y2) {                                                                   \
+    glBegin(GL_POLYGON);                                                                                          \
+    glVertex2##suffix(x1, y1);                                                                                    \
+    glVertex2##suffix(x2, y1);                                                                                    \
+    glVertex2##suffix(x2, y2);                                                                                    \
+    glVertex2##suffix(x1, y2);                                                                                    \
+    glEnd();                                                                                                      \
+  }                                                                                                               \
   void glRect##suffix##v(const T* a, const T* b) { glRect##suffix(a[0], a[1], b[0], b[1]); }
 
-#define GLINT_COLOR_VARIANTS(suffix, T)                                                             \
-  void glColor3##suffix(T r, T g, T b) { set_color(color_of<T>(r, g, b, opaque<T>())); }            \
-  void glColor4##suffix(T r, T g, T b, T a) { set_color(color_of<T>(r, g, b, a)); }                 \
-  void glColor3##suffix##v(const T* v) { set_color(color_of<T>(v[0], v[1], v[2], opaque<T>())); }   \
+#define GLINT_COLOR_VARIANTS(suffix, T)                                                           \
+  void glColor3##suffix(T r, T g, T b) { set_color(color_of<T>(r, g, b, opaque<T>())); }          \
+  void glColor4##suffix(T r, T g, T b, T a) { set_color(color_of<T>(r, g, b, a)); }               \
+  void glColor3##suffix##v(const T* v) { set_color(color_of<T>(v[0], v[1], v[2], opaque<T>())); } \
   void glColor4##suffix##v(const T* v) { set_color(color_of<T>(v[0], v[1], v[2], v[3])); }
 
-#define GLINT_NORMAL_VARIANTS(suffix, T)                                                          \
+#define GLINT_NORMAL_VARIANTS(suffix, T)                                                               \
   void glNormal3##suffix(T x, T y, T z) { set_normal({normalized(x), normalized(y), normalized(z)}); } \
   void glNormal3##suffix##v(const T* v) { set_normal({normalized(v[0]), normalized(v[1]), normalized(v[2])}); }
 

@@ -80,13 +80,17 @@ std::vector<double> scale_box(const std::vector<double>& in, int components, int
 }
 
 // Writes 16-bit component values as `type` with the pack alignment and row length.
-bool pack_components(const std::vector<double>& values, int components, int width, int height,
-                     GLenum type, void* data) {
+bool pack_components(const std::vector<double>& values, int components, int width, int height, GLenum type,
+                     void* data) {
   std::size_t size = 0;
   switch (type) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: size = 1; break;
-    case GL_UNSIGNED_SHORT: case GL_SHORT: size = 2; break;
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: size = 4; break;
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE: size = 1; break;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: size = 2; break;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: size = 4; break;
     default: return false;
   }
   GLint row_length = 0, pack_alignment = 4;
@@ -254,8 +258,8 @@ GLint gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, cons
   return pack_components(out, components, wOut, hOut, typeOut, dataOut) ? 0 : GLU_INVALID_ENUM;
 }
 
-GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
-                        GLenum type, const void* data) {
+GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                        const void* data) {
   if (!gl::has_context()) return GLU_INVALID_OPERATION;
   if (target != GL_TEXTURE_2D) return GLU_INVALID_ENUM;
   const GLint max_size = max_texture_size();

@@ -15,10 +15,15 @@
 
 class GLUnurbs {
  public:
-  std::map<GLenum, float> properties{
-      {GLU_SAMPLING_TOLERANCE, 50.0f}, {GLU_PARAMETRIC_TOLERANCE, 0.5f}, {GLU_SAMPLING_METHOD, float(GLU_PATH_LENGTH)},
-      {GLU_U_STEP, 100.0f},            {GLU_V_STEP, 100.0f},             {GLU_DISPLAY_MODE, float(GLU_FILL)},
-      {GLU_CULLING, 0.0f},             {GLU_AUTO_LOAD_MATRIX, 1.0f},     {GLU_NURBS_MODE, float(GLU_NURBS_RENDERER)}};
+  std::map<GLenum, float> properties{{GLU_SAMPLING_TOLERANCE, 50.0f},
+                                     {GLU_PARAMETRIC_TOLERANCE, 0.5f},
+                                     {GLU_SAMPLING_METHOD, float(GLU_PATH_LENGTH)},
+                                     {GLU_U_STEP, 100.0f},
+                                     {GLU_V_STEP, 100.0f},
+                                     {GLU_DISPLAY_MODE, float(GLU_FILL)},
+                                     {GLU_CULLING, 0.0f},
+                                     {GLU_AUTO_LOAD_MATRIX, 1.0f},
+                                     {GLU_NURBS_MODE, float(GLU_NURBS_RENDERER)}};
   void (*error_callback)(GLenum) = nullptr;
   bool in_curve = false, in_surface = false, in_trim = false;
   std::optional<glint::geometry::NurbsCurve> curve;
@@ -108,7 +113,10 @@ void gluDeleteNurbsRenderer(GLUnurbs* nurb) { delete nurb; }
 
 void gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value) {
   switch (property) {
-    case GLU_SAMPLING_TOLERANCE: case GLU_PARAMETRIC_TOLERANCE: case GLU_U_STEP: case GLU_V_STEP:
+    case GLU_SAMPLING_TOLERANCE:
+    case GLU_PARAMETRIC_TOLERANCE:
+    case GLU_U_STEP:
+    case GLU_V_STEP:
       if (!(value > 0)) return fail(nurb, "gluNurbsProperty: the value must be positive");
       break;
     case GLU_SAMPLING_METHOD: {
@@ -125,7 +133,8 @@ void gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value) {
       if (m == GLU_OUTLINE_PATCH) gl::diagnostic("GLU_OUTLINE_PATCH is drawn as GLU_OUTLINE_POLYGON");
       break;
     }
-    case GLU_CULLING: case GLU_AUTO_LOAD_MATRIX: break;
+    case GLU_CULLING:
+    case GLU_AUTO_LOAD_MATRIX: break;
     case GLU_NURBS_MODE:
       if (GLenum(value) == GLU_NURBS_TESSELLATOR) gl::diagnostic("GLU_NURBS_TESSELLATOR mode is not implemented");
       return;
@@ -174,7 +183,8 @@ void gluNurbsCurve(GLUnurbs* nurb, GLint knotCount, GLfloat* knots, GLint stride
     gl::diagnostic("gluNurbsCurve: only GL_MAP1_VERTEX_3/4 and trimming curves are implemented; this curve is ignored");
     return;
   }
-  if (order < 1 || knotCount < 2 * order || stride < 1) return fail(nurb, "gluNurbsCurve: bad order, knot count or stride");
+  if (order < 1 || knotCount < 2 * order || stride < 1)
+    return fail(nurb, "gluNurbsCurve: bad order, knot count or stride");
   const int dimension = type == GL_MAP1_VERTEX_4 || type == GLU_MAP1_TRIM_3 ? (trim ? 3 : 4) : (trim ? 2 : 3);
   if (stride < dimension) return fail(nurb, "gluNurbsCurve: the stride is smaller than a control point");
   geometry::NurbsCurve curve;

@@ -207,8 +207,8 @@ bool run_tick() {
   }
   ++g.tick;
   if (g.leave || g.frames_written >= g.max_frames) return false;
-  const bool quiet = g.idle == nullptr && g.timers.empty() && g.next_key >= g.keys.size() && !g.redisplay &&
-                     !g.reshape_pending;
+  const bool quiet =
+      g.idle == nullptr && g.timers.empty() && g.next_key >= g.keys.size() && !g.redisplay && !g.reshape_pending;
   return !quiet;
 }
 
@@ -217,7 +217,7 @@ void finish_loop() {
   if (g.close != nullptr) g.close();
   if (g.frames_written == 0)
     gl::diagnostic(std::string("no frame was written: the display callback never called ") +
-               (g.double_buffered ? "glutSwapBuffers" : "glFlush or glFinish after drawing"));
+                   (g.double_buffered ? "glutSwapBuffers" : "glFlush or glFinish after drawing"));
 }
 
 }  // namespace
@@ -271,7 +271,7 @@ void glutInitDisplayMode(unsigned int displayMode) { glut_state().display_mode =
 void glutInitDisplayString(const char* displayMode) {
   const std::string mode = displayMode != nullptr ? displayMode : "";
   glut_state().display_mode = (mode.find("double") != std::string::npos ? GLUT_DOUBLE : GLUT_SINGLE) |
-                        (mode.find("depth") != std::string::npos ? GLUT_DEPTH : 0u);
+                              (mode.find("depth") != std::string::npos ? GLUT_DEPTH : 0u);
 }
 
 int glutCreateWindow(const char* /*title*/) {
@@ -280,7 +280,8 @@ int glutCreateWindow(const char* /*title*/) {
   if (g.window) fatal("glutCreateWindow: glint's headless GLUT has a single window; a second one is not supported");
   g.width = g.forced_width > 0 ? g.forced_width : std::min(g.init_width, render::max_image_side);
   g.height = g.forced_height > 0 ? g.forced_height : std::min(g.init_height, render::max_image_side);
-  if (Status created = gl::create_context(g.width, g.height); !created) fatal("glutCreateWindow: " + created.error().message());
+  if (Status created = gl::create_context(g.width, g.height); !created)
+    fatal("glutCreateWindow: " + created.error().message());
   g.window = true;
   g.double_buffered = (g.display_mode & GLUT_DOUBLE) != 0;
   gl::set_flush_hook(on_flush);
@@ -303,7 +304,8 @@ void glutReshapeWindow(int width, int height) {
   width = std::min(width, render::max_image_side);
   height = std::min(height, render::max_image_side);
   if (width == g.width && height == g.height) return;
-  if (Status resized = gl::resize_drawable(width, height); !resized) fatal("glutReshapeWindow: " + resized.error().message());
+  if (Status resized = gl::resize_drawable(width, height); !resized)
+    fatal("glutReshapeWindow: " + resized.error().message());
   g.width = width;
   g.height = height;
   g.reshape_pending = true;
@@ -421,13 +423,23 @@ int glutGet(GLenum query) {
     case GLUT_WINDOW_BUFFER_SIZE: return 32;
     case GLUT_WINDOW_STENCIL_SIZE: return 0;
     case GLUT_WINDOW_DEPTH_SIZE: return depth ? 24 : 0;
-    case GLUT_WINDOW_RED_SIZE: case GLUT_WINDOW_GREEN_SIZE: case GLUT_WINDOW_BLUE_SIZE: case GLUT_WINDOW_ALPHA_SIZE:
-      return 8;
-    case GLUT_WINDOW_ACCUM_RED_SIZE: case GLUT_WINDOW_ACCUM_GREEN_SIZE: case GLUT_WINDOW_ACCUM_BLUE_SIZE:
-    case GLUT_WINDOW_ACCUM_ALPHA_SIZE: case GLUT_WINDOW_NUM_SAMPLES: case GLUT_WINDOW_STEREO:
-    case GLUT_WINDOW_PARENT: case GLUT_WINDOW_NUM_CHILDREN: case GLUT_WINDOW_COLORMAP_SIZE: case GLUT_WINDOW_CURSOR:
-    case GLUT_MENU_NUM_ITEMS: case GLUT_WINDOW_BORDER_WIDTH: case GLUT_WINDOW_BORDER_HEIGHT:
-      return 0;
+    case GLUT_WINDOW_RED_SIZE:
+    case GLUT_WINDOW_GREEN_SIZE:
+    case GLUT_WINDOW_BLUE_SIZE:
+    case GLUT_WINDOW_ALPHA_SIZE: return 8;
+    case GLUT_WINDOW_ACCUM_RED_SIZE:
+    case GLUT_WINDOW_ACCUM_GREEN_SIZE:
+    case GLUT_WINDOW_ACCUM_BLUE_SIZE:
+    case GLUT_WINDOW_ACCUM_ALPHA_SIZE:
+    case GLUT_WINDOW_NUM_SAMPLES:
+    case GLUT_WINDOW_STEREO:
+    case GLUT_WINDOW_PARENT:
+    case GLUT_WINDOW_NUM_CHILDREN:
+    case GLUT_WINDOW_COLORMAP_SIZE:
+    case GLUT_WINDOW_CURSOR:
+    case GLUT_MENU_NUM_ITEMS:
+    case GLUT_WINDOW_BORDER_WIDTH:
+    case GLUT_WINDOW_BORDER_HEIGHT: return 0;
     case GLUT_WINDOW_DOUBLEBUFFER: return g.double_buffered ? 1 : 0;
     case GLUT_WINDOW_RGBA: return 1;
     case GLUT_SCREEN_WIDTH: return std::max(g.width, 1920);
@@ -445,15 +457,14 @@ int glutGet(GLenum query) {
     case GLUT_VERSION: return 30400;
     case GLUT_ACTION_ON_WINDOW_CLOSE: return g.action_on_close;
     case GLUT_FULL_SCREEN: return 0;
-    default:
-      gl::diagnostic("glutGet(" + std::to_string(query) + "): unknown query, returning -1");
-      return -1;
+    default: gl::diagnostic("glutGet(" + std::to_string(query) + "): unknown query, returning -1"); return -1;
   }
 }
 
 int glutDeviceGet(GLenum query) {
   switch (query) {
-    case GLUT_HAS_KEYBOARD: case GLUT_HAS_MOUSE: return 1;
+    case GLUT_HAS_KEYBOARD:
+    case GLUT_HAS_MOUSE: return 1;
     case GLUT_NUM_MOUSE_BUTTONS: return 3;
     default: return 0;
   }

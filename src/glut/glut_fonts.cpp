@@ -81,8 +81,9 @@ class Table {
     if (!need(4)) return 0;
     const std::uint8_t* p = &data_[at_];
     at_ += 4;
-    return ordered && big_endian_ ? std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3]
-                                  : std::uint32_t(p[3]) << 24 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[1]) << 8 | p[0];
+    return ordered && big_endian_
+               ? std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3]
+               : std::uint32_t(p[3]) << 24 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[1]) << 8 | p[0];
   }
   std::uint16_t u16() {
     if (!need(2)) return 0;
@@ -125,7 +126,8 @@ std::optional<BitmapFont> parse_pcf(const std::vector<std::uint8_t>& data) {
     header.u32(false);  // size
     offsets[type] = header.u32(false);
   }
-  if (!header.ok() || !offsets.count(metrics) || !offsets.count(bitmaps) || !offsets.count(encodings)) return std::nullopt;
+  if (!header.ok() || !offsets.count(metrics) || !offsets.count(bitmaps) || !offsets.count(encodings))
+    return std::nullopt;
 
   BitmapFont font;
   std::vector<Glyph> glyphs;
@@ -227,7 +229,8 @@ const BitmapFont* bitmap_font(void* handle, const char* function) {
       if (auto parsed = parse_pcf(*data)) font = std::make_unique<BitmapFont>(std::move(*parsed));
     }
     if (path && !font)
-      gl::diagnostic(std::string(function) + "(" + f.glut_name + "): cannot read the font " + *path + "; drawing no text");
+      gl::diagnostic(std::string(function) + "(" + f.glut_name + "): cannot read the font " + *path +
+                     "; drawing no text");
     return (loaded[handle] = std::move(font)).get();
   }
   gl::diagnostic(std::string(function) + ": not a GLUT bitmap font");
@@ -352,8 +355,8 @@ const std::vector<StrokeGlyph>* stroke_font(void* handle, const char* function) 
       if (glyphs && glyphs->size() < 95) glyphs.reset();
     }
     if (!glyphs) {
-      const std::string what = path ? "cannot read the Hershey font " + *path
-                                    : "cannot find the Hershey font " + path.error().message();
+      const std::string what =
+          path ? "cannot read the Hershey font " + *path : "cannot find the Hershey font " + path.error().message();
       gl::diagnostic(std::string(function) + ": " + what + " (Debian package hershey-fonts-data); drawing no text");
     }
   }

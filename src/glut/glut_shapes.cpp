@@ -9,9 +9,7 @@
 namespace glint::glut {
 namespace {
 
-void draw(const geometry::Mesh& mesh) {
-  gl::draw_mesh(mesh);
-}
+void draw(const geometry::Mesh& mesh) { gl::draw_mesh(mesh); }
 
 void draw(const Result<geometry::Mesh>& mesh) {
   if (mesh) draw(*mesh);  // freeglut draws nothing for counts it refuses
@@ -43,7 +41,9 @@ void glutWireDodecahedron(void) { platonic(PlatonicSolid::dodecahedron, wire); }
 void glutSolidDodecahedron(void) { platonic(PlatonicSolid::dodecahedron, solid); }
 void glutWireIcosahedron(void) { platonic(PlatonicSolid::icosahedron, wire); }
 void glutSolidIcosahedron(void) { platonic(PlatonicSolid::icosahedron, solid); }
-void glutWireSphere(GLdouble radius, GLint slices, GLint stacks) { draw(geometry::glut_sphere(radius, slices, stacks, wire)); }
+void glutWireSphere(GLdouble radius, GLint slices, GLint stacks) {
+  draw(geometry::glut_sphere(radius, slices, stacks, wire));
+}
 void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) {
   draw(geometry::glut_sphere(radius, slices, stacks, solid));
 }

@@ -1,4 +1,5 @@
-// Formats other than OBJ, through the Open Asset Import Library. Assimp's
+// <glint/io/model.h>: load_model, which reads OBJ through glint's own reader
+// and every other format through the Open Asset Import Library. Assimp's
 // polygons are triangulated by glint's own triangulator (so `glint info`
 // can count faces by degree), and node transforms are applied.
 
@@ -66,7 +67,7 @@ geometry::MeshMaterial convert_material(const aiMaterial& source, const std::fil
   if (source.Get(AI_MATKEY_SHININESS, value) == AI_SUCCESS) m.shininess = value;
   if (source.Get(AI_MATKEY_OPACITY, value) == AI_SUCCESS) m.opacity = value;
   const std::pair<aiTextureType, const char*> maps[] = {
-      {aiTextureType_DIFFUSE, "map_Kd"},  {aiTextureType_SPECULAR, "map_Ks"}, {aiTextureType_AMBIENT, "map_Ka"},
+      {aiTextureType_DIFFUSE, "map_Kd"},  {aiTextureType_SPECULAR, "map_Ks"},  {aiTextureType_AMBIENT, "map_Ka"},
       {aiTextureType_EMISSIVE, "map_Ke"}, {aiTextureType_SHININESS, "map_Ns"}, {aiTextureType_OPACITY, "map_d"},
       {aiTextureType_HEIGHT, "map_bump"}, {aiTextureType_NORMALS, "norm"},     {aiTextureType_DISPLACEMENT, "disp"}};
   for (const auto& [type, key] : maps) {
@@ -117,8 +118,9 @@ class SceneConverter {
       } else {
         m.normals.emplace_back(0.0f, 0.0f, 1.0f);
       }
-      m.texcoords.push_back(mesh.HasTextureCoords(0) ? glm::vec2(mesh.mTextureCoords[0][v].x, mesh.mTextureCoords[0][v].y)
-                                                     : glm::vec2(0.0f));
+      m.texcoords.push_back(mesh.HasTextureCoords(0)
+                                ? glm::vec2(mesh.mTextureCoords[0][v].x, mesh.mTextureCoords[0][v].y)
+                                : glm::vec2(0.0f));
       if (mesh.HasVertexColors(0)) {
         const aiColor4D& c = mesh.mColors[0][v];
         m.colors.emplace_back(c.r, c.g, c.b, c.a);
@@ -189,8 +191,8 @@ Result<LoadedModel> import_with_assimp(const std::string& path, const std::strin
   importer.SetIOHandler(new CheckedIOSystem(confine_to));  // the importer owns it
   // Polygons stay polygons (glint triangulates them); identical vertices are
   // joined so that vertex counts mean what they say.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure |
-                                                     aiProcess_GenSmoothNormals);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure | aiProcess_GenSmoothNormals);
   if (scene == nullptr) {
     return make_error("Assimp could not read it: " + quoted_excerpt(importer.GetErrorString(), 200), path);
   }

@@ -15,13 +15,12 @@ namespace {
 using namespace detail;
 
 // Texture statements, in their usual spelling (matched without regard to case).
-constexpr std::string_view texture_keywords[] = {"map_Ka", "map_Kd", "map_Ks", "map_Ke", "map_Ns", "map_d",
-                                                 "map_Tr", "map_bump", "bump", "disp", "decal", "refl",
-                                                 "norm", "map_Pr", "map_Pm", "map_Ps", "map_Pc", "map_Pcr",
-                                                 "map_aniso", "map_Ni"};
+constexpr std::string_view texture_keywords[] = {
+    "map_Ka", "map_Kd", "map_Ks", "map_Ke", "map_Ns", "map_d",  "map_Tr", "map_bump", "bump",      "disp",
+    "decal",  "refl",   "norm",   "map_Pr", "map_Pm", "map_Ps", "map_Pc", "map_Pcr",  "map_aniso", "map_Ni"};
 // Statements glint reads but has no use for (kept out of the warnings).
-constexpr std::string_view quiet_keywords[] = {"Ni", "Tf", "sharpness", "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso",
-                                               "anisor", "Kt"};
+constexpr std::string_view quiet_keywords[] = {"Ni", "Tf",  "sharpness", "Pr",     "Pm", "Ps",
+                                               "Pc", "Pcr", "aniso",     "anisor", "Kt"};
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -34,8 +33,8 @@ int option_arguments(std::string_view option, bool& up_to_three) {
   up_to_three = option == "-o" || option == "-s" || option == "-t";
   if (up_to_three) return 3;
   if (option == "-mm") return 2;
-  if (option == "-blendu" || option == "-blendv" || option == "-boost" || option == "-texres" ||
-      option == "-clamp" || option == "-bm" || option == "-imfchan" || option == "-type" || option == "-cc") {
+  if (option == "-blendu" || option == "-blendv" || option == "-boost" || option == "-texres" || option == "-clamp" ||
+      option == "-bm" || option == "-imfchan" || option == "-type" || option == "-cc") {
     return 1;
   }
   return -1;
@@ -200,11 +199,11 @@ Result<std::vector<geometry::MeshMaterial>> MtlParser::run() {
     } else if (keyword == "Ka" || keyword == "Kd" || keyword == "Ks" || keyword == "Ke") {
       geometry::MeshMaterial* m = current(statement);
       glm::vec3 unused;
-      glm::vec3& target = m == nullptr            ? unused
-                          : keyword == "Ka"       ? m->ambient
-                          : keyword == "Kd"       ? m->diffuse
-                          : keyword == "Ks"       ? m->specular
-                                                  : m->emission;
+      glm::vec3& target = m == nullptr      ? unused
+                          : keyword == "Ka" ? m->ambient
+                          : keyword == "Kd" ? m->diffuse
+                          : keyword == "Ks" ? m->specular
+                                            : m->emission;
       ok = m == nullptr ? !failed_ : read_color(p, end, target) || !failed_;
     } else if (keyword == "Ns" || keyword == "d" || keyword == "Tr" || keyword == "illum") {
       geometry::MeshMaterial* m = current(statement);
@@ -236,8 +235,8 @@ Result<std::vector<geometry::MeshMaterial>> MtlParser::run() {
                               "not a material library: this line is no MTL statement"};
       failed_ = true;
     } else if (std::find(std::begin(quiet_keywords), std::end(quiet_keywords), keyword) == std::end(quiet_keywords)) {
-      messages_.push_back({static_cast<std::size_t>(statement - text_.data()),
-                           "unknown statement " + quote(keyword) + " ignored"});
+      messages_.push_back(
+          {static_cast<std::size_t>(statement - text_.data()), "unknown statement " + quote(keyword) + " ignored"});
     }
     if (!ok || failed_) break;
     skip_statement(p, end);
@@ -255,8 +254,7 @@ Result<std::vector<geometry::MeshMaterial>> MtlParser::run() {
 }  // namespace
 
 Result<std::vector<geometry::MeshMaterial>> parse_mtl(std::string_view text, const std::string& name,
-                                                      const std::string& base_dir,
-                                                      std::vector<std::string>& warnings,
+                                                      const std::string& base_dir, std::vector<std::string>& warnings,
                                                       const MtlOptions& options) {
   MtlParser parser(text, name, base_dir, warnings, options);
   return parser.run();
@@ -273,7 +271,8 @@ Result<std::vector<geometry::MeshMaterial>> read_mtl(const std::string& path, st
   if (!materials) return materials;
   for (const geometry::MeshMaterial& material : *materials) {
     for (const auto& [key, map] : material.maps) {
-      const std::string texture = "texture " + quote_path(map.file) + " (" + key + " of material " + quote(material.name) + ")";
+      const std::string texture =
+          "texture " + quote_path(map.file) + " (" + key + " of material " + quote(material.name) + ")";
       if (!options.confine_to.empty() && !is_inside_folder(map.file, options.confine_to))
         return make_error(texture + " is outside the model's folder; refused (reading is confined to it)", path);
       std::error_code ec;

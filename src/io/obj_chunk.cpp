@@ -14,9 +14,9 @@ constexpr std::size_t prefetch_distance = 1024;
 // geometry, display attributes, tinyobjloader's extensions).
 bool is_ignored_keyword(std::string_view keyword) {
   static constexpr std::string_view ignored[] = {
-      "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv",
-      "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp", "lod", "usemap", "maplib", "shadow_obj",
-      "trace_obj", "ctech", "stech", "call", "csh", "vw", "t"};
+      "vp",     "cstype", "deg",        "bmat",      "step",  "curv",  "curv2", "surf",     "parm",     "trim",
+      "hole",   "scrv",   "sp",         "end",       "con",   "mg",    "bevel", "c_interp", "d_interp", "lod",
+      "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech", "call",  "csh",      "vw",       "t"};
   return std::find(std::begin(ignored), std::end(ignored), keyword) != std::end(ignored);
 }
 
@@ -180,8 +180,7 @@ void ChunkParser::run(const char* begin, const char* end, std::size_t offset, Ch
         if (stop == start) {
           warn(offset_of(statement), "mtllib names no file");
         } else {
-          out.mtllibs.push_back({offset_of(statement),
-                                 std::string(start, static_cast<std::size_t>(stop - start))});
+          out.mtllibs.push_back({offset_of(statement), std::string(start, static_cast<std::size_t>(stop - start))});
         }
         p = stop;
       } else {
@@ -416,9 +415,9 @@ bool ChunkParser::parse_element(const char*& p, const char* end, ElementKind kin
       }
       if (negative) {
         values[attribute] = 0;
-        elements.relative.push_back({corner, static_cast<Attribute>(attribute),
-                                     static_cast<std::int64_t>(local_counts[attribute]) -
-                                         static_cast<std::int64_t>(magnitude)});
+        elements.relative.push_back(
+            {corner, static_cast<Attribute>(attribute),
+             static_cast<std::int64_t>(local_counts[attribute]) - static_cast<std::int64_t>(magnitude)});
       } else {
         values[attribute] = static_cast<std::uint32_t>(magnitude - 1);
       }
@@ -499,7 +498,8 @@ bool ChunkParser::parse_smoothing(const char*& p, const char* end) {
   } else {
     std::uint64_t value = 0;
     const char* digits = p;
-    while (p < end && *p >= '0' && *p <= '9' && p - digits < 10) value = value * 10 + static_cast<std::uint64_t>(*p++ - '0');
+    while (p < end && *p >= '0' && *p <= '9' && p - digits < 10)
+      value = value * 10 + static_cast<std::uint64_t>(*p++ - '0');
     if (p == digits || !ends_token(p, end) || value >= inherit) {
       return problem(digits, "expected a smoothing group number or 'off' after 's', found " + quote(token));
     }

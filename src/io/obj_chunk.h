@@ -63,8 +63,8 @@ struct CornerTarget {
 
 struct ChunkResult {
   std::vector<glm::vec3> positions;
-  std::vector<float> weights;      // empty until a `v` has w
-  std::vector<glm::vec3> colors;   // empty until a `v` has r g b
+  std::vector<float> weights;     // empty until a `v` has w
+  std::vector<glm::vec3> colors;  // empty until a `v` has r g b
   std::vector<glm::vec2> texcoords;
   std::vector<glm::vec3> normals;
   std::array<ChunkElements, 3> elements;  // by ElementKind

@@ -66,7 +66,8 @@ void prefault(std::initializer_list<ByteRange> ranges, unsigned threads) {
     if (range.bytes < piece) continue;  // small outputs: not worth starting threads for
     const auto begin = reinterpret_cast<std::uintptr_t>(range.begin);
     const std::uintptr_t end = begin + range.bytes;
-    for (std::uintptr_t at = begin / page * page; at < end; at += piece) pieces.emplace_back(at, std::min(end, at + piece));
+    for (std::uintptr_t at = begin / page * page; at < end; at += piece)
+      pieces.emplace_back(at, std::min(end, at + piece));
   }
   parallel_for(pieces.size(), threads, [&](std::size_t i) {
     madvise(reinterpret_cast<void*>(pieces[i].first), pieces[i].second - pieces[i].first, MADV_POPULATE_WRITE);
@@ -84,9 +85,9 @@ void prefault(std::initializer_list<ByteRange> ranges, unsigned threads) {
 struct SharedVertex {
   std::uint32_t next = none;  // the next shared vertex with the same position
   std::uint32_t texcoord = none;
-  std::uint32_t which = 0;    // the file normal, or the smoothing entry
+  std::uint32_t which = 0;  // the file normal, or the smoothing entry
   NormalSource source = NormalSource::from_file;
-  std::uint32_t vertex = 0;   // its mesh vertex
+  std::uint32_t vertex = 0;  // its mesh vertex
 };
 
 // A (position, smoothing group) pair and the sum of its faces' normals.
@@ -133,7 +134,7 @@ class MeshBuilder {
   std::vector<SharedVertex> shared_;
   std::vector<std::uint32_t> first_smoothing_;  // by position; empty without smoothing groups
   std::vector<SmoothingEntry> smoothing_;
-  std::vector<glm::vec3> smooth_sums_;  // by smoothing entry, normalised once summed
+  std::vector<glm::vec3> smooth_sums_;         // by smoothing entry, normalised once summed
   std::vector<std::uint8_t> corner_is_first_;  // whether the face corner is its vertex's first use
   std::vector<FaceBlock> blocks_;
   std::size_t face_indices_ = 0;
@@ -142,8 +143,8 @@ class MeshBuilder {
   bool uses_default_material_ = false;
 };
 
-std::pair<std::uint32_t, bool> MeshBuilder::assign(std::uint32_t position, std::uint32_t texcoord,
-                                                   NormalSource source, std::uint32_t which) {
+std::pair<std::uint32_t, bool> MeshBuilder::assign(std::uint32_t position, std::uint32_t texcoord, NormalSource source,
+                                                   std::uint32_t which) {
   // Flat-shaded corners are never shared with another face.
   if (source == NormalSource::from_face) return {vertex_count_++, true};
   if (first_shared_.empty()) {
@@ -268,8 +269,8 @@ void MeshBuilder::assign_face_corners() {
       if (normal != no_index) {
         assigned = assign(position, texcoord, NormalSource::from_file, normal);
       } else if (state.smoothing != 0) {
-        assigned = assign(position, texcoord, NormalSource::from_smoothing_group,
-                          smoothing_entry(position, state.smoothing));
+        assigned =
+            assign(position, texcoord, NormalSource::from_smoothing_group, smoothing_entry(position, state.smoothing));
       } else {
         assigned = assign(position, texcoord, NormalSource::from_face, 0);
       }
@@ -358,9 +359,8 @@ void MeshBuilder::polylines(const ObjElements& elements, geometry::Primitive typ
       const std::uint32_t texcoord = elements.texcoord_indices.empty() ? no_index : elements.texcoord_indices[k];
       const std::uint32_t normal = elements.normal_indices.empty() ? no_index : elements.normal_indices[k];
       // GL's current normal starts as (0, 0, 1).
-      const auto [vertex, first] = normal != no_index
-                                       ? assign(position, texcoord, NormalSource::from_file, normal)
-                                       : assign(position, texcoord, NormalSource::gl_default, 0);
+      const auto [vertex, first] = normal != no_index ? assign(position, texcoord, NormalSource::from_file, normal)
+                                                      : assign(position, texcoord, NormalSource::gl_default, 0);
       if (first) {
         mesh_.positions.emplace_back();
         mesh_.normals.emplace_back();

@@ -1,5 +1,7 @@
 // OBJ reading: chunking, the parallel parse, joining chunks in file order,
-// index checks, and the material libraries.
+// index checks, and the material libraries. (About 750 lines: the chunk
+// hand-off between threads and the join that renumbers relative indices
+// depend on each other's invariants; the per-chunk parser is obj_chunk.cpp.)
 
 #include <glint/io/obj.h>
 
@@ -228,7 +230,11 @@ constexpr std::uint32_t before_first = no_index - 1;
 class Reader {
  public:
   Reader(const char* data, std::size_t size, std::string name, const ObjOptions& options, const MappedFile* mapped)
-      : data_(data), size_(size), name_(std::move(name)), options_(options), mapped_(mapped),
+      : data_(data),
+        size_(size),
+        name_(std::move(name)),
+        options_(options),
+        mapped_(mapped),
         skip_(options.on_bad_element == BadElementPolicy::skip) {}
 
   Result<ObjModel> run(const std::string& base_dir);
@@ -346,7 +352,7 @@ Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
     for (const RelativeIndex& r : from.relative) {
       const std::int64_t target = static_cast<std::int64_t>(bases.vertex_base[r.attribute]) + r.local;
       const std::size_t slot = corner_base + r.corner;
-      std::vector<std::uint32_t>& list = r.attribute == position_attribute ? to.position_indices
+      std::vector<std::uint32_t>& list = r.attribute == position_attribute   ? to.position_indices
                                          : r.attribute == texcoord_attribute ? to.texcoord_indices
                                                                              : to.normal_indices;
       list[slot] = target < 0 ? before_first : static_cast<std::uint32_t>(target);
@@ -520,7 +526,8 @@ Status Reader::read_materials(const std::string& base_dir) {
   // is not a regular file is refused by name below, not passed over).
   auto find = [&](const std::string& file) -> std::string {
     for (const std::string& folder : folders) {
-      const fs::path candidate = fs::path(file).is_absolute() || folder.empty() ? fs::path(file) : fs::path(folder) / file;
+      const fs::path candidate =
+          fs::path(file).is_absolute() || folder.empty() ? fs::path(file) : fs::path(folder) / file;
       std::error_code ec;
       if (fs::exists(candidate, ec)) return candidate.string();
     }
@@ -546,7 +553,8 @@ Status Reader::read_materials(const std::string& base_dir) {
     for (const std::string& file : files) {
       const std::string path = find(file);
       if (path.empty()) {
-        warnings_.push_back({mtllib.offset, "material library " + quote_path(file) + " not found; its materials use the default"});
+        warnings_.push_back(
+            {mtllib.offset, "material library " + quote_path(file) + " not found; its materials use the default"});
         continue;
       }
       if (!options_.confine_to.empty() && !is_inside_folder(path, options_.confine_to)) {
@@ -585,7 +593,8 @@ Status Reader::read_materials(const std::string& base_dir) {
       geometry::MeshMaterial fallback;
       fallback.name = name;
       model_.materials.push_back(fallback);
-      if (options_.read_materials) warnings.push_back(name_ + ": material " + quote(name) + " is not defined; using the default");
+      if (options_.read_materials)
+        warnings.push_back(name_ + ": material " + quote(name) + " is not defined; using the default");
     } else {
       used[static_cast<std::size_t>(it - library.begin())] = true;
       model_.materials.push_back(*it);
@@ -604,8 +613,8 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // A thread per 4 chunks at most: for fewer, starting threads costs more
   // than they save (the shared models' spot.obj, 2 chunks: 6.5-7.7 ms on 2
   // threads, 2.1-2.6 ms on one).
-  const unsigned threads = static_cast<unsigned>(std::clamp<std::size_t>(
-      chunk_count / 4, 1, options_.threads == 0 ? hardware_threads() : options_.threads));
+  const unsigned threads = static_cast<unsigned>(
+      std::clamp<std::size_t>(chunk_count / 4, 1, options_.threads == 0 ? hardware_threads() : options_.threads));
   // One parallel loop over all the chunks (a loop per batch left the other
   // thread spinning in OpenMP's barrier while one thread joined the batch).
   // Chunk i is parsed into slot i % slots once the chunk that held the slot
@@ -651,8 +660,8 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
       bases.begin = starts[chunk];
       bases.end = starts[chunk + 1];
       parsed_bytes_ = bases.end;
-      Status joined_status = result.failed ? Status(error_at(result.error.offset, result.error.what))
-                                           : merge(result, bases);
+      Status joined_status =
+          result.failed ? Status(error_at(result.error.offset, result.error.what)) : merge(result, bases);
       if (mapped_ != nullptr && bases.end - released >= release_step) {
         mapped_->release(text_offset + bases.end);
         released = bases.end;
@@ -705,13 +714,14 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // repeated in messages, which would show what it holds.
   const ObjModel& m = model_;
   if (unknown_statements_ > 0 && m.positions.empty() && m.texcoords.empty() && m.normals.empty() &&
-      m.faces.count() == 0 && m.lines.count() == 0 && m.points.count() == 0 && m.objects.empty() &&
-      m.groups.empty() && material_names_.empty() && mtllibs_.empty()) {
+      m.faces.count() == 0 && m.lines.count() == 0 && m.points.count() == 0 && m.objects.empty() && m.groups.empty() &&
+      material_names_.empty() && mtllibs_.empty()) {
     return error_at(first_unknown_offset_, "not an OBJ file: this line is no OBJ statement, nor is any other");
   }
   GLINT_TRY(check_indices());
   GLINT_TRY(read_materials(base_dir));
-  model_.warnings = format_messages(std::move(warnings_), data_, size_, name_, options_.max_warnings, dropped_warnings_);
+  model_.warnings =
+      format_messages(std::move(warnings_), data_, size_, name_, options_.max_warnings, dropped_warnings_);
   model_.warnings.insert(model_.warnings.end(), extra_warnings_.begin(), extra_warnings_.end());
   if (mapped_ != nullptr) mapped_->release(text_offset + size_);
   return std::move(model_);

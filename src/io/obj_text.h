@@ -123,8 +123,9 @@ enum class NumberStatus { ok, missing, malformed, not_finite, too_large };
 // the same bits fast_float returns (this is its own exact path, Clinger's,
 // without its general set-up). Returns false, touching nothing, for every
 // other token: exponents, long mantissas, nan/inf, malformed text.
-[[gnu::always_inline]] inline bool parse_short_decimal(const char* p, const char* end, const char*& stop, float& value) {
-  static constexpr std::uint64_t powers[11] = {1,      10,      100,      1000,      10000,      100000,
+[[gnu::always_inline]] inline bool parse_short_decimal(const char* p, const char* end, const char*& stop,
+                                                       float& value) {
+  static constexpr std::uint64_t powers[11] = {1,       10,       100,       1000,       10000,      100000,
                                                1000000, 10000000, 100000000, 1000000000, 10000000000};
   static constexpr float float_powers[11] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
   const bool negative = p < end && *p == '-';

@@ -17,7 +17,7 @@ using geometry::Primitive;
 // orders follow Mesa's draw module with the last-vertex convention, so that
 // smooth shading of quads interpolates across the same diagonal.
 struct AssembledTriangle {
-  std::uint32_t a, b, c;   // positions in the range
+  std::uint32_t a, b, c;  // positions in the range
   std::uint32_t provoking;
   std::uint32_t polygon_first, polygon_count;
   std::uint8_t boundary = 7;  // bits: edges a-b, b-c, c-a that are the polygon's own edges
@@ -45,8 +45,10 @@ void assemble_triangles(Primitive type, std::uint32_t n, std::uint32_t begin, st
       break;
     case Primitive::triangle_strip:
       for (std::uint32_t i = begin; i < end && i + 2 < n; ++i) {
-        if (i % 2 == 0) emit({i, i + 1, i + 2, i + 2, 0, 0});
-        else emit({i + 1, i, i + 2, i + 2, 0, 0});
+        if (i % 2 == 0)
+          emit({i, i + 1, i + 2, i + 2, 0, 0});
+        else
+          emit({i + 1, i, i + 2, i + 2, 0, 0});
       }
       break;
     case Primitive::triangle_fan:

@@ -84,8 +84,10 @@ inline bool clip_segment(ShadedVertex& a, ShadedVertex& b) {
     const float da = plane_distance(a.clip, plane);
     const float db = plane_distance(b.clip, plane);
     if (da < 0 && db < 0) return false;
-    if (da < 0) t0 = std::max(t0, da / (da - db));
-    else if (db < 0) t1 = std::min(t1, da / (da - db));
+    if (da < 0)
+      t0 = std::max(t0, da / (da - db));
+    else if (db < 0)
+      t1 = std::min(t1, da / (da - db));
   }
   if (t0 > t1) return false;
   const ShadedVertex original_a = a;

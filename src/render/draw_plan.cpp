@@ -56,12 +56,9 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
                    std::span<const geometry::PrimitiveRange> ranges) {
   DrawPlan plan;
   const int samples = fb.samples_per_side();
-  plan.view = {float(state.viewport.x * samples),
-               float(state.viewport.y * samples),
-               float(state.viewport.width * samples) / 2,
-               float(state.viewport.height * samples) / 2,
-               (state.depth_far - state.depth_near) / 2,
-               (state.depth_near + state.depth_far) / 2};
+  plan.view = {float(state.viewport.x * samples),         float(state.viewport.y * samples),
+               float(state.viewport.width * samples) / 2, float(state.viewport.height * samples) / 2,
+               (state.depth_far - state.depth_near) / 2,  (state.depth_near + state.depth_far) / 2};
   plan.line_width = state.line_width * float(samples);
   plan.point_size = state.point_size * float(samples);
   plan.tiles_x = (fb.width() + tile_size - 1) / tile_size;
@@ -124,7 +121,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   // 4. Rasterization: the triangle kernel.
   plan.phong = phong_terms(state, layout);
   using Kernel = DrawPlan::TriangleKernel;
-  plan.triangle_kernel = plan.phong.enabled               ? Kernel::phong
+  plan.triangle_kernel = plan.phong.enabled           ? Kernel::phong
                          : plain && layout.flat >= 0  ? Kernel::flat
                          : plain && layout.color >= 0 ? Kernel::smooth
                                                       : Kernel::general;

@@ -7,18 +7,17 @@ namespace glint::render {
 
 Result<Framebuffer> Framebuffer::create(int width, int height, int samples_per_side) {
   if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)
-    return make_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                      " is outside 1x1 .. " + std::to_string(max_image_side) + "x" + std::to_string(max_image_side));
+    return make_error("image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
+                      std::to_string(max_image_side) + "x" + std::to_string(max_image_side));
   if (samples_per_side < 1 || samples_per_side > max_samples_per_side)
     return make_error("samples must be between 1 and " + std::to_string(max_samples_per_side) + ", got " +
                       std::to_string(samples_per_side));
-  const std::uint64_t total = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples_per_side) *
-                              std::uint64_t(samples_per_side);
+  const std::uint64_t total =
+      std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples_per_side) * std::uint64_t(samples_per_side);
   if (total > max_framebuffer_samples)
     return make_error("image of " + std::to_string(width) + "x" + std::to_string(height) + " with " +
-                      std::to_string(samples_per_side) + "x" + std::to_string(samples_per_side) +
-                      " samples needs " + std::to_string(total) + " samples, over the limit of " +
-                      std::to_string(max_framebuffer_samples));
+                      std::to_string(samples_per_side) + "x" + std::to_string(samples_per_side) + " samples needs " +
+                      std::to_string(total) + " samples, over the limit of " + std::to_string(max_framebuffer_samples));
   Framebuffer fb;
   fb.width_ = width * samples_per_side;
   fb.height_ = height * samples_per_side;

@@ -47,8 +47,8 @@ glm::vec4 illuminate(const Lighting& lighting, const Material& material, const g
         highlight = glm::dot(reflected, to_viewer);
       }
       if (highlight > 0) {
-        contribution += std::pow(highlight, material.shininess) * glm::vec3(material.specular) *
-                        glm::vec3(light.specular);
+        contribution +=
+            std::pow(highlight, material.shininess) * glm::vec3(material.specular) * glm::vec3(light.specular);
       }
     }
     color += attenuation * spot * contribution;

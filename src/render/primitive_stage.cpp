@@ -90,10 +90,13 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
   if (chunks.size() < chunk_count) chunks.resize(chunk_count);
 
   // The SIMD triangle filter's view of the vertex records.
-  const FilterVertices filter_vertices{
-      reinterpret_cast<const std::int32_t*>(screen.data()), int(offsetof(ScreenVertex, fixed.x) / 4),
-      int(offsetof(ScreenVertex, fixed.y) / 4), int(offsetof(ScreenVertex, outcode) / 4), plan.filter_shades,
-      int(offsetof(ScreenVertex, pos) / 4), int(offsetof(ScreenVertex, color) / 4)};
+  const FilterVertices filter_vertices{reinterpret_cast<const std::int32_t*>(screen.data()),
+                                       int(offsetof(ScreenVertex, fixed.x) / 4),
+                                       int(offsetof(ScreenVertex, fixed.y) / 4),
+                                       int(offsetof(ScreenVertex, outcode) / 4),
+                                       plan.filter_shades,
+                                       int(offsetof(ScreenVertex, pos) / 4),
+                                       int(offsetof(ScreenVertex, color) / 4)};
 
   // Primitive assembly, clipping, set-up and binning: chunks in parallel.
   parallel_for(chunk_count, threads, [&](std::size_t chunk) {
@@ -111,8 +114,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     // The one colour of a flat-shaded polygon whose vertices are `corners`
     // (mesh vertex indices), the provoking vertex's being `provoking`.
     std::vector<std::uint32_t> corners;
-    auto light_both_sides = [&](const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color,
-                                glm::vec4& front, glm::vec4& back) {
+    auto light_both_sides = [&](const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color, glm::vec4& front,
+                                glm::vec4& back) {
       Material front_material = state.front_material, back_material = state.back_material;
       if (state.color_material) {
         apply_color_material(state.color_material_face, state.color_material_mode, false, color, front_material);
@@ -201,8 +204,10 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           } else {
             polygon.resize(3);
             for (int k = 0; k < 3; ++k) {
-              if (screen_only) shader.shade(corner[k], polygon[std::size_t(k)]);
-              else polygon[std::size_t(k)] = shaded[corner[k]];
+              if (screen_only)
+                shader.shade(corner[k], polygon[std::size_t(k)]);
+              else
+                polygon[std::size_t(k)] = shaded[corner[k]];
             }
             clip_polygon(polygon, scratch);
             // Six planes add at most six vertices to a triangle.
@@ -238,8 +243,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           if (mode == PolygonMode::fill) {
             const glm::vec4& flat_color = front_facing ? flat_front : flat_back;
             for (std::size_t k = 1; k + 1 < count; ++k)
-              add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1],
-                           !front_facing, flat_color);
+              add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1], !front_facing,
+                           flat_color);
             return;
           }
           // Only lines and points carry their vertices (a ScreenPrimitive is 320 bytes).
@@ -252,8 +257,10 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           // it into triangles) or its vertices, with the face's colours.
           for (int k = 0; k < 3; ++k) {
             if ((t.boundary >> k & 1) == 0) continue;
-            if (mode == PolygonMode::line) add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p);
-            else add_point(shaded[corner[k]], p);
+            if (mode == PolygonMode::line)
+              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p);
+            else
+              add_point(shaded[corner[k]], p);
           }
         };
         if (range.type == Primitive::triangles && plan.filter_triangles) {

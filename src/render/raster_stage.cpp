@@ -68,8 +68,10 @@ class Rasterizer {
         }
         if (entry & linear_flag) {
           const ScreenPrimitive& p = work.linear[entry & ~linear_flag];
-          if (p.kind == Kind::line) line(p);
-          else point(p);
+          if (p.kind == Kind::line)
+            line(p);
+          else
+            point(p);
         } else if (entry & fragment_flag) {
           fragment(work.fragments[entry & ~fragment_flag]);
         } else {
@@ -183,10 +185,10 @@ class Rasterizer {
     // first (or last) inside pixel of the row and the remainder of the
     // division that defines it, E(px0 + i) = E(px0) + i * step >= 0.
     struct EdgeWalk {
-      int kind;               // 0: bounds the run from below, 1: from above, 2: horizontal
-      std::int64_t bound;     // the run's first (kind 0) or last (kind 1) pixel, from px0
-      std::int64_t rest;      // kind 0: bound * step + E >= 0, less than step; kind 1: E - bound * |step|
-      std::int64_t divisor;   // |step|
+      int kind;                          // 0: bounds the run from below, 1: from above, 2: horizontal
+      std::int64_t bound;                // the run's first (kind 0) or last (kind 1) pixel, from px0
+      std::int64_t rest;                 // kind 0: bound * step + E >= 0, less than step; kind 1: E - bound * |step|
+      std::int64_t divisor;              // |step|
       std::int64_t row_bound, row_rest;  // what one row up adds (kind 2: E itself and its change)
     };
     EdgeWalk walks[3];
@@ -196,8 +198,8 @@ class Rasterizer {
       for (int k = 0; k < 3; ++k) {
         const std::int64_t e = t.ea[k] * cx0 + t.eb[k] * cy0 + t.ec[k];
         const std::int64_t row_step = std::int64_t(t.eb[k]) * subpixel_one;
-        const std::int64_t least = e + std::min<std::int64_t>(0, step[k] * (px1 - px0)) +
-                                   std::min<std::int64_t>(0, row_step * (py1 - py0));
+        const std::int64_t least =
+            e + std::min<std::int64_t>(0, step[k] * (px1 - px0)) + std::min<std::int64_t>(0, row_step * (py1 - py0));
         if (least >= 0) continue;
         EdgeWalk& w = walks[walk_count++];
         if (step[k] > 0) {
@@ -394,8 +396,7 @@ class Rasterizer {
     float weights[3] = {1, 0, 0};
     const glm::vec4 color = shade(p, weights, 1);
     for (int y = std::max(y0, y_begin_); y < std::min(y0 + size, y_end_); ++y)
-      for (int x = std::max(x0, x_begin_); x < std::min(x0 + size, x_end_); ++x)
-        ops_.write(fb_, x, y, v.pos.z, color);
+      for (int x = std::max(x0, x_begin_); x < std::min(x0 + size, x_end_); ++x) ops_.write(fb_, x, y, v.pos.z, color);
   }
 
   Framebuffer& fb_;

@@ -39,7 +39,8 @@ inline void bin_fragment(ScreenWork& work, const Fragment& f) {
 // Sets up one window-space triangle (any winding) and bins it, or its
 // fragments when it is small (shade_small); nothing if it covers no pixel centre.
 inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const AttributeLayout& layout, bool shade_small,
-                  const DrawState& state, Corner a, Corner b, Corner c, bool back_facing, const glm::vec4& flat_color) {
+                         const DrawState& state, Corner a, Corner b, Corner c, bool back_facing,
+                         const glm::vec4& flat_color) {
   const Corner* v[3] = {&a, &b, &c};
   std::int64_t fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
@@ -127,8 +128,8 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   t.z = plane(v[0]->pos->z, v[1]->pos->z, v[2]->pos->z);
   if (state.polygon_offset_fill) {
     constexpr float depth_resolution = 0x1p-24f;
-    t.z.f0 += state.offset_factor * std::max(std::fabs(t.z.fx), std::fabs(t.z.fy)) +
-              state.offset_units * depth_resolution;
+    t.z.f0 +=
+        state.offset_factor * std::max(std::fabs(t.z.fx), std::fabs(t.z.fy)) + state.offset_units * depth_resolution;
   }
   const float q[3] = {v[0]->pos->w, v[1]->pos->w, v[2]->pos->w};
   t.q = plane(q[0], q[1], q[2]);
@@ -203,7 +204,6 @@ inline void add_linear(ScreenWork& work, const Framebuffer& fb, const ScreenPrim
     for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
       work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
 }
-
 
 // Empties a chunk's buffers, keeping their capacity, so that many small
 // draw calls (and every frame of an animation) do not allocate every time.

@@ -210,16 +210,19 @@ void ShadePhongSpan(const PhongSpan& s) {
         normalize(hx, hy, hz);
         highlight = Dot(nx, ny, nz, hx, hy, hz);
       } else {
-        highlight = Dot(nx, ny, nz, hn::Set(d, light.halfway[0]), hn::Set(d, light.halfway[1]),
-                        hn::Set(d, light.halfway[2]));
+        highlight =
+            Dot(nx, ny, nz, hn::Set(d, light.halfway[0]), hn::Set(d, light.halfway[1]), hn::Set(d, light.halfway[2]));
       }
       const auto shiny = hn::And(lit, hn::Gt(highlight, zero));
       // Lanes without a highlight take the power of 1 (any value would do: it is masked off).
       const auto power = hn::IfThenElseZero(shiny, Power(d, hn::IfThenElse(shiny, highlight, one), shininess));
       const auto diffuse = hn::IfThenElseZero(lit, n_dot_l);
-      r = hn::Add(r, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[0])), hn::Mul(power, hn::Set(d, light.specular[0]))));
-      g = hn::Add(g, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[1])), hn::Mul(power, hn::Set(d, light.specular[1]))));
-      b = hn::Add(b, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[2])), hn::Mul(power, hn::Set(d, light.specular[2]))));
+      r = hn::Add(
+          r, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[0])), hn::Mul(power, hn::Set(d, light.specular[0]))));
+      g = hn::Add(
+          g, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[1])), hn::Mul(power, hn::Set(d, light.specular[1]))));
+      b = hn::Add(
+          b, hn::Add(hn::Mul(diffuse, hn::Set(d, light.diffuse[2])), hn::Mul(power, hn::Set(d, light.specular[2]))));
     }
     auto packed = hn::Or(ToUnorm8(d, r), hn::Set(du, alpha));
     packed = hn::Or(packed, hn::ShiftLeft<8>(ToUnorm8(d, g)));

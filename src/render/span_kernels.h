@@ -45,13 +45,13 @@ struct PhongSpan {
   int x_first = 0;
   int count = 0;
   SpanPlane z, q;
-  SpanPlane normal[3];  // times q
-  SpanPlane eye[3];     // times q; read only for a local viewer
+  SpanPlane normal[3];         // times q
+  SpanPlane eye[3];            // times q; read only for a local viewer
   bool negate_normal = false;  // a back face under two-sided lighting
   bool local_viewer = false;
-  bool reflection = false;     // Phong's R.V instead of GL's N.H
-  float base[3];               // emission + ambient terms, the same at every pixel
-  std::uint8_t alpha = 255;    // the material's diffuse alpha as unorm8
+  bool reflection = false;   // Phong's R.V instead of GL's N.H
+  float base[3];             // emission + ambient terms, the same at every pixel
+  std::uint8_t alpha = 255;  // the material's diffuse alpha as unorm8
   float shininess = 0;
   const PhongLight* lights = nullptr;
   int light_count = 0;

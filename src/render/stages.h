@@ -107,21 +107,21 @@ struct TriangleSetup {
   // lie within 2^18 pixels of it and the coefficients fit 32 bits.
   std::int32_t ea[3], eb[3];
   std::int64_t ec[3];
-  int x0, y0, x1, y1;                // inclusive pixel bounds, inside the framebuffer
+  int x0, y0, x1, y1;  // inclusive pixel bounds, inside the framebuffer
   Plane z, q;
-  std::uint32_t first_attribute;     // index into the draw's attribute planes
+  std::uint32_t first_attribute;  // index into the draw's attribute planes
   bool back_facing;
 };
 static_assert(sizeof(TriangleSetup) == 96);
 
 // What each triangle interpolates, fixed for a whole draw call.
 struct AttributeLayout {
-  int flat = -1;    // 2 planes: the flat colour's RGBA in their first 4 floats
-  int color = -1;   // 4 planes: the colour to interpolate (lit or unlit)
-  int eye = -1;     // 3 planes: eye-space position (Phong)
-  int normal = -1;  // 3 planes: eye-space normal (Phong)
+  int flat = -1;          // 2 planes: the flat colour's RGBA in their first 4 floats
+  int color = -1;         // 4 planes: the colour to interpolate (lit or unlit)
+  int eye = -1;           // 3 planes: eye-space position (Phong)
+  int normal = -1;        // 3 planes: eye-space normal (Phong)
   int vertex_color = -1;  // 4 planes: vertex colour for per-pixel colour material
-  int tex = -1;     // 2 planes: texture coordinates
+  int tex = -1;           // 2 planes: texture coordinates
   int count = 0;
 };
 
@@ -220,8 +220,8 @@ struct DrawPlan {
   // new vertices: then the vertex stage keeps only that (64 bytes, not 160
   // per vertex) and clipping shades its corners again.
   bool screen_only = false;
-  bool directional = false;     // DirectionalLighting lights the vertices
-  bool simd_vertices = false;   // the SIMD vertex stage (vertex_kernels.h) does it all
+  bool directional = false;    // DirectionalLighting lights the vertices
+  bool simd_vertices = false;  // the SIMD vertex stage (vertex_kernels.h) does it all
 
   // 2. Primitive assembly and clipping.
   bool flat = false;       // one colour per primitive
@@ -242,10 +242,10 @@ struct DrawPlan {
 
   // 4. Rasterization: the kernel that fills a triangle's runs of pixels.
   enum class TriangleKernel : std::uint8_t {
-    flat,    // depth test and one packed colour (SIMD for long runs)
-    smooth,  // depth test and the interpolated colour (SIMD for long runs)
-    phong,   // the SIMD Phong span kernel, lighting every pixel (phong)
-    general, // every fragment through colour, texture and the fragment operations
+    flat,     // depth test and one packed colour (SIMD for long runs)
+    smooth,   // depth test and the interpolated colour (SIMD for long runs)
+    phong,    // the SIMD Phong span kernel, lighting every pixel (phong)
+    general,  // every fragment through colour, texture and the fragment operations
   };
   TriangleKernel triangle_kernel = TriangleKernel::general;
   PhongTerms phong;

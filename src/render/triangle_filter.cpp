@@ -67,8 +67,8 @@ HWY_INLINE VI Unorm8(VF v) {
   return hn::ConvertTo(DI(), hn::Add(hn::Mul(clamped, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
 }
 
-void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width,
-                     int height, FilterBlock& block) {
+void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
+                     FilterBlock& block) {
   const DI d;
   const DF df;
   const int lanes = int(hn::Lanes(d));
@@ -129,8 +129,8 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     // Under 8 pixels each way, every product below stays under 2^24 (so
     // that the area converts to float exactly).
     const VI extent_limit = hn::Set(d, 8 << 8);
-    const MI small = hn::And(unclipped, hn::And(hn::Lt(hn::Sub(max_x, min_x), extent_limit),
-                                                hn::Lt(hn::Sub(max_y, min_y), extent_limit)));
+    const MI small = hn::And(
+        unclipped, hn::And(hn::Lt(hn::Sub(max_x, min_x), extent_limit), hn::Lt(hn::Sub(max_y, min_y), extent_limit)));
     // The rest needs only small triangles with a pixel centre in their box;
     // the others' positions are zeroed, so that no lane leaves 32 bits.
     const MI testable = hn::AndNot(box_empty, small);
@@ -138,8 +138,8 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
       x[k] = hn::IfThenElseZero(testable, x[k]);
       y[k] = hn::IfThenElseZero(testable, y[k]);
     }
-    const VI area = hn::Sub(hn::Mul(hn::Sub(x[1], x[0]), hn::Sub(y[2], y[0])),
-                            hn::Mul(hn::Sub(x[2], x[0]), hn::Sub(y[1], y[0])));
+    const VI area =
+        hn::Sub(hn::Mul(hn::Sub(x[1], x[0]), hn::Sub(y[2], y[0])), hn::Mul(hn::Sub(x[2], x[0]), hn::Sub(y[1], y[0])));
     // add_triangle turns clockwise triangles counter-clockwise by swapping corners 1 and 2.
     const MI clockwise = hn::Lt(area, zero);
     const VI bx = hn::IfThenElse(clockwise, x[2], x[1]), cx = hn::IfThenElse(clockwise, x[1], x[2]);
@@ -175,8 +175,7 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
       for (int k = 0; k < 3; ++k) edges[k].e = hn::Add(edges[k].e, edges[k].step_y);
     }
     const MI nothing_covered = hn::Or(hn::Eq(area, zero), hn::AndNot(covered, tested));
-    const MI draws_nothing =
-        hn::Or(outside, hn::Or(hn::And(unclipped, box_empty), hn::And(small, nothing_covered)));
+    const MI draws_nothing = hn::Or(outside, hn::Or(hn::And(unclipped, box_empty), hn::And(small, nothing_covered)));
     const MI may_draw = hn::AndNot(draws_nothing, valid);
     block.may_draw |= mask_bits(may_draw) << first;
     if (!vertices.shade) continue;
@@ -241,8 +240,13 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     // float, and a quotient rounded to double and then to float is the
     // quotient rounded to float. Lanes past the end divide by 1.
     const VF area = hn::ConvertTo(df, hn::IfThenElse(valid, load(dense.area), hn::Set(d, 1)));
-    const Geometry g{X[0], Y[0], hn::Sub(X[1], X[0]), hn::Sub(X[2], X[0]),
-                     hn::Sub(Y[1], Y[0]), hn::Sub(Y[2], Y[0]), hn::Div(hn::Set(df, 65536.0f), area)};
+    const Geometry g{X[0],
+                     Y[0],
+                     hn::Sub(X[1], X[0]),
+                     hn::Sub(X[2], X[0]),
+                     hn::Sub(Y[1], Y[0]),
+                     hn::Sub(Y[2], Y[0]),
+                     hn::Div(hn::Set(df, 65536.0f), area)};
     const PlaneV z = MakePlane(g, pos[0][2], pos[1][2], pos[2][2]);
     const VF q[3] = {pos[0][3], pos[1][3], pos[2][3]};
     const PlaneV qp = MakePlane(g, q[0], q[1], q[2]);
@@ -285,8 +289,8 @@ namespace glint::render::detail {
 
 HWY_EXPORT(FilterTriangles);
 
-void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width,
-                      int height, FilterBlock& block) {
+void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
+                      FilterBlock& block) {
   HWY_DYNAMIC_DISPATCH(FilterTriangles)(indices, count, vertices, width, height, block);
 }
 

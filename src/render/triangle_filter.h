@@ -49,7 +49,7 @@ struct FilterBlock {
 
 // Filters `count` (at most 64) triangles, corners indices[3 t],
 // indices[3 t + 1] and indices[3 t + 2] (each below 2^27).
-void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width,
-                      int height, FilterBlock& block);
+void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
+                      FilterBlock& block);
 
 }  // namespace glint::render::detail

@@ -63,15 +63,16 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
       clip[r] = hn::Add(a, c);
     }
     // glm's mat3 x vec3, left to right; then safe_normalize.
-    const VF nx0 = attribute(b.normals, b.normal_per_vertex, 3, 0), ny0 = attribute(b.normals, b.normal_per_vertex, 3, 1),
+    const VF nx0 = attribute(b.normals, b.normal_per_vertex, 3, 0),
+             ny0 = attribute(b.normals, b.normal_per_vertex, 3, 1),
              nz0 = attribute(b.normals, b.normal_per_vertex, 3, 2);
     VF normal[3];
     for (int r = 0; r < 3; ++r) {
       normal[r] = hn::Add(hn::Add(hn::Mul(set(b.normal_matrix[r]), nx0), hn::Mul(set(b.normal_matrix[3 + r]), ny0)),
                           hn::Mul(set(b.normal_matrix[6 + r]), nz0));
     }
-    const VF length = hn::Sqrt(hn::Add(hn::Add(hn::Mul(normal[0], normal[0]), hn::Mul(normal[1], normal[1])),
-                                       hn::Mul(normal[2], normal[2])));
+    const VF length = hn::Sqrt(
+        hn::Add(hn::Add(hn::Mul(normal[0], normal[0]), hn::Mul(normal[1], normal[1])), hn::Mul(normal[2], normal[2])));
     const auto positive = hn::Gt(length, zero);
     for (VF& c : normal) c = hn::IfThenElse(positive, hn::Div(c, length), c);
     VF vertex_color[4];
@@ -84,13 +85,13 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
                          hn::Mul(material(b.tracks_ambient, b.ambient, k), set(b.model_ambient[k])));
     for (int l = 0; l < b.light_count; ++l) {
       const VertexLight& light = b.lights[l];
-      const VF n_dot_l = hn::Add(hn::Add(hn::Mul(normal[0], set(light.to_light[0])), hn::Mul(normal[1], set(light.to_light[1]))),
-                                 hn::Mul(normal[2], set(light.to_light[2])));
+      const VF n_dot_l =
+          hn::Add(hn::Add(hn::Mul(normal[0], set(light.to_light[0])), hn::Mul(normal[1], set(light.to_light[1]))),
+                  hn::Mul(normal[2], set(light.to_light[2])));
       const auto lit = hn::Gt(n_dot_l, zero);
       for (int k = 0; k < 3; ++k) {
         const VF contribution = hn::Mul(material(b.tracks_ambient, b.ambient, k), set(light.ambient[k]));
-        const VF diffuse =
-            hn::Mul(hn::Mul(n_dot_l, material(b.tracks_diffuse, b.diffuse, k)), set(light.diffuse[k]));
+        const VF diffuse = hn::Mul(hn::Mul(n_dot_l, material(b.tracks_diffuse, b.diffuse, k)), set(light.diffuse[k]));
         color[k] = hn::Add(color[k], hn::IfThenElse(lit, hn::Add(contribution, diffuse), contribution));
       }
     }

@@ -27,10 +27,10 @@ struct VertexBatch {
   const float* positions = nullptr;  // 3 floats per vertex
   const float* normals = nullptr;    // 3 floats per vertex, or one normal for all
   bool normal_per_vertex = true;
-  const float* colors = nullptr;     // 4 floats per vertex, or one colour for all
+  const float* colors = nullptr;  // 4 floats per vertex, or one colour for all
   bool color_per_vertex = true;
-  float mvp[16];            // column-major, as glm stores it
-  float normal_matrix[9];   // column-major
+  float mvp[16];           // column-major, as glm stores it
+  float normal_matrix[9];  // column-major
   // The front material; the members GL_COLOR_MATERIAL tracks take the vertex colour.
   float emission[4], ambient[4], diffuse[4];
   bool tracks_emission = false, tracks_ambient = false, tracks_diffuse = false;

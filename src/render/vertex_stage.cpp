@@ -17,9 +17,8 @@ namespace {
 // records (`screen`), lit by `lighting`'s directional lights; `lights`
 // holds the per-light data the batch points to.
 VertexBatch vertex_batch(const DrawState& state, const MeshView& mesh, const glm::mat4& mvp,
-                                 const glm::mat3& to_eye_normal, const DirectionalLighting& lighting,
-                                 const Viewing& view, std::vector<ScreenVertex>& screen,
-                                 std::vector<VertexLight>& lights) {
+                         const glm::mat3& to_eye_normal, const DirectionalLighting& lighting, const Viewing& view,
+                         std::vector<ScreenVertex>& screen, std::vector<VertexLight>& lights) {
   VertexBatch b;
   b.positions = &mesh.positions.data()->x;
   b.normal_per_vertex = !mesh.normals.empty();
@@ -103,14 +102,14 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
       apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, tracked);
       front = &tracked;
     }
-    v.front = directional_ ? directional_->illuminate(*front, v.normal)
-                           : illuminate(state.lighting, *front, v.eye, v.normal);
+    v.front =
+        directional_ ? directional_->illuminate(*front, v.normal) : illuminate(state.lighting, *front, v.eye, v.normal);
     if (plan_.two_sided) {
       Material back = state.back_material;
       if (state.color_material)
         apply_color_material(state.color_material_face, state.color_material_mode, true, v.color, back);
-      v.back = directional_ ? directional_->illuminate(back, -v.normal)
-                            : illuminate(state.lighting, back, v.eye, -v.normal);
+      v.back =
+          directional_ ? directional_->illuminate(back, -v.normal) : illuminate(state.lighting, back, v.eye, -v.normal);
     } else {
       v.back = v.front;
     }

@@ -57,8 +57,8 @@ class DirectionalLighting {
         contribution += n_dot_l * glm::vec3(material.diffuse) * glm::vec3(light.diffuse);
         const float highlight = specular ? glm::dot(normal, halfway_[i]) : 0.0f;
         if (highlight > 0) {
-          contribution += std::pow(highlight, material.shininess) * glm::vec3(material.specular) *
-                          glm::vec3(light.specular);
+          contribution +=
+              std::pow(highlight, material.shininess) * glm::vec3(material.specular) * glm::vec3(light.specular);
         }
       }
       color += contribution;  // illuminate's attenuation x spot is 1 x 1 here

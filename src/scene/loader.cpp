@@ -233,9 +233,9 @@ Status read_lighting(FieldReader& top, LightingSettings& lighting) {
   GLINT_TRY(read_color(*fields, "ambient", lighting.model.ambient));
   GLINT_TRY(fields->boolean("localViewer", lighting.model.local_viewer));
   GLINT_TRY(fields->boolean("twoSided", lighting.model.two_sided));
-  GLINT_TRY(fields->choice("specular", lighting.model.specular,
-                           {{"halfway", render::SpecularModel::halfway},
-                            {"reflection", render::SpecularModel::reflection}}));
+  GLINT_TRY(
+      fields->choice("specular", lighting.model.specular,
+                     {{"halfway", render::SpecularModel::halfway}, {"reflection", render::SpecularModel::reflection}}));
   GLINT_TRY(fields->choice("flatPoint", lighting.flat_point,
                            {{"provoking", render::FlatPoint::provoking}, {"centroid", render::FlatPoint::centroid}}));
   return fields->finish();
@@ -269,9 +269,9 @@ Result<SceneLight> read_light(const Json& json, const std::string& path) {
   GLINT_TRY(fields->number("spotExponent", l.spot_exponent, 0, 128));
   GLINT_TRY(fields->number("spotCutoff", l.spot_cutoff, 0, 180));
   if (l.spot_cutoff > 90 && l.spot_cutoff != 180)
-    return make_error("expected a number in [0, 90] or 180 (OpenGL's GL_SPOT_CUTOFF), got " +
-                          std::to_string(l.spot_cutoff),
-                      path + ".spotCutoff");
+    return make_error(
+        "expected a number in [0, 90] or 180 (OpenGL's GL_SPOT_CUTOFF), got " + std::to_string(l.spot_cutoff),
+        path + ".spotCutoff");
   if (l.spot_cutoff != 180 && glm::length(l.spot_direction) == 0)
     return make_error("spot direction has zero length", path + ".spotDirection");
   GLINT_TRY(fields->finish());
@@ -290,8 +290,8 @@ Result<SceneObject> read_object(const Json& json, const std::string& path, const
   object.type = type->get<std::string>();
   const ObjectType* spec = types.find(object.type);
   if (spec == nullptr)
-    return make_error("unknown object type " + double_quoted_excerpt(object.type) + " (known types: " +
-                          join_choices(types.names()) + ")",
+    return make_error("unknown object type " + double_quoted_excerpt(object.type) +
+                          " (known types: " + join_choices(types.names()) + ")",
                       path + ".type");
   if (const Json* m = fields->take("material")) {
     auto material = material_reference(*m, path + ".material", materials);
@@ -326,15 +326,16 @@ Result<SceneDescription> parse_json_scene(const Json& root, const TypeRegistry& 
   if (!top) return make_error("a scene must be a JSON object, got " + describe_json(root));
   SceneDescription scene;
   if (const Json* version = top->take("version")) {
-    if (*version != 1) return make_error("unsupported scene version " + describe_json(*version) + " (this is 1)", "version");
+    if (*version != 1)
+      return make_error("unsupported scene version " + describe_json(*version) + " (this is 1)", "version");
   }
   GLINT_TRY(read_image(*top, scene.image));
   GLINT_TRY(read_camera(*top, scene.camera));
   GLINT_TRY(top->choice("shading", scene.shading, shading_choices()));
   GLINT_TRY(read_lighting(*top, scene.lighting));
-  GLINT_TRY(top->choice("cullFace", scene.cull_face,
-                        {{"back", render::Face::back}, {"front", render::Face::front},
-                         {"frontAndBack", render::Face::front_and_back}}));
+  GLINT_TRY(top->choice(
+      "cullFace", scene.cull_face,
+      {{"back", render::Face::back}, {"front", render::Face::front}, {"frontAndBack", render::Face::front_and_back}}));
   scene.cull = root.contains("cullFace");
   GLINT_TRY(top->choice("frontFace", scene.front_face, {{"ccw", render::Winding::ccw}, {"cw", render::Winding::cw}}));
 

@@ -24,7 +24,8 @@ Error expected(const std::string& path, const std::string& what, const Json& got
 std::string range_text(double min, double max, bool min_exclusive, const char* noun) {
   const bool has_min = min > -1e299, has_max = max < 1e299;
   std::string text = noun;
-  if (has_min && has_max && !min_exclusive) return text + " in [" + format_number(min) + ", " + format_number(max) + "]";
+  if (has_min && has_max && !min_exclusive)
+    return text + " in [" + format_number(min) + ", " + format_number(max) + "]";
   if (has_min && has_max) return text + " in (" + format_number(min) + ", " + format_number(max) + "]";
   if (has_min) return text + (min_exclusive ? " > " : " >= ") + format_number(min);
   if (has_max) return text + " <= " + format_number(max);
@@ -44,10 +45,9 @@ std::string describe_json(const Json& value) {
 
 std::string key_in_path(const std::string& key) {
   constexpr std::size_t longest_plain = 80;
-  const bool plain = !key.empty() && key.size() <= longest_plain &&
-                     std::all_of(key.begin(), key.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                     });
+  const bool plain = !key.empty() && key.size() <= longest_plain && std::all_of(key.begin(), key.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
   return plain ? key : double_quoted_excerpt(key);
 }
 

@@ -87,8 +87,7 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
     }
     prepared.vertices += mesh->positions.size();
     if (prepared.vertices > options.max_vertices) {
-      errors.push_back(make_error("the scene generates more than " + std::to_string(options.max_vertices) +
-                                      " vertices",
+      errors.push_back(make_error("the scene generates more than " + std::to_string(options.max_vertices) + " vertices",
                                   object.path));
       return combined(errors, scene.source);
     }
@@ -96,15 +95,19 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
     out.labels = std::move(context.labels);
     if (!object.texture.empty()) {
       auto texture = textures.load(resolve(scene.base_dir, object.texture));
-      if (texture) out.texture = *texture;
-      else errors.push_back(with_location(texture.error(), object.path + ".material.texture"));
+      if (texture)
+        out.texture = *texture;
+      else
+        errors.push_back(with_location(texture.error(), object.path + ".material.texture"));
     }
     for (const geometry::MeshMaterial& material : out.mesh.materials) {
       std::size_t texture = no_texture;
       if (auto map = material.maps.find("map_Kd"); map != material.maps.end() && !out.mesh.texcoords.empty()) {
-        if (auto loaded = textures.load(map->second.file)) texture = *loaded;
-        else prepared.warnings.push_back(loaded.error().message() + " (map_Kd of material '" + material.name +
-                                         "'): drawn untextured");
+        if (auto loaded = textures.load(map->second.file))
+          texture = *loaded;
+        else
+          prepared.warnings.push_back(loaded.error().message() + " (map_Kd of material '" + material.name +
+                                      "'): drawn untextured");
       }
       out.material_textures.push_back(texture);
     }

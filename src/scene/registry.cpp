@@ -10,8 +10,10 @@ namespace glint::scene {
 
 void TypeRegistry::add(ObjectType type) {
   auto existing = std::find_if(types_.begin(), types_.end(), [&](const ObjectType& t) { return t.name == type.name; });
-  if (existing != types_.end()) *existing = std::move(type);
-  else types_.push_back(std::move(type));
+  if (existing != types_.end())
+    *existing = std::move(type);
+  else
+    types_.push_back(std::move(type));
 }
 
 const ObjectType* TypeRegistry::find(const std::string& name) const {
@@ -48,13 +50,13 @@ Result<ParamValues> read_params(const ObjectType& type, const Json& object, cons
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string& key = it.key();
     const bool common = std::find(common_keys.begin(), common_keys.end(), key) != common_keys.end();
-    const bool declared = std::any_of(type.params.begin(), type.params.end(),
-                                      [&](const ParamSpec& spec) { return spec.name == key; });
+    const bool declared =
+        std::any_of(type.params.begin(), type.params.end(), [&](const ParamSpec& spec) { return spec.name == key; });
     if (!common && !declared) {
       std::vector<std::string> known;
       for (const ParamSpec& spec : type.params) known.push_back(spec.name);
-      return make_error("unknown key " + double_quoted_excerpt(key) + " for type \"" + type.name + "\" (its parameters: " +
-                            (known.empty() ? std::string("none") : join_choices(known)) + ")",
+      return make_error("unknown key " + double_quoted_excerpt(key) + " for type \"" + type.name +
+                            "\" (its parameters: " + (known.empty() ? std::string("none") : join_choices(known)) + ")",
                         path + "." + key_in_path(key));
     }
   }

@@ -86,8 +86,8 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
       // Far outside the view (or not a number): never visible, and its pixel
       // coordinates would not fit an int.
       if (!(std::abs(ndc.x) <= max_label_ndc && std::abs(ndc.y) <= max_label_ndc)) continue;
-      placed.push_back({{(ndc.x + 1) * 0.5f * float(width), (ndc.y + 1) * 0.5f * float(height), (ndc.z + 1) * 0.5f},
-                        label});
+      placed.push_back(
+          {{(ndc.x + 1) * 0.5f * float(width), (ndc.y + 1) * 0.5f * float(height), (ndc.z + 1) * 0.5f}, label});
     }
     state.front_material = object.front_material;
     state.back_material = object.back_material;

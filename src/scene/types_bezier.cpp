@@ -31,8 +31,8 @@ Status check_vertices(double vertices, const std::string& key) {
 
 Result<geometry::Mesh> build_curve(const ParamValues& v, BuildContext&) {
   int dimension = 0;
-  auto points = geometry_json::points(v.json("controlPoints"), "controlPoints", 1, geometry::max_eval_order,
-                                      dimension, "control points (the curve's order, GL's limit 30)");
+  auto points = geometry_json::points(v.json("controlPoints"), "controlPoints", 1, geometry::max_eval_order, dimension,
+                                      "control points (the curve's order, GL's limit 30)");
   if (!points) return points.error();
   const int k = dimension == 4 ? 4 : 3;
   std::vector<float> data;
@@ -80,20 +80,34 @@ Result<geometry::Mesh> build_surface(const ParamValues& v, BuildContext&) {
 }  // namespace
 
 void register_bezier_types(TypeRegistry& registry) {
-  ObjectType curve{"bezierCurve",
-                   "a Bezier curve of any order through OpenGL's evaluators (glMap1f, glMapGrid1f, glEvalMesh1)",
-                   {{"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {},
-                     "[[x, y, z] or [x, y, z, w], ...]: 1 to 30 points; order = their number"},
-                    {"grid", ParamKind::integer, 32, 1, max_grid, false, {}, {}, "steps (grid + 1 points)"},
-                    choice_param<EvalMeshMode>("style", "line",
-                                               {{"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
-                                               "glEvalMesh1 mode")},
-                   build_curve};
+  ObjectType curve{
+      "bezierCurve",
+      "a Bezier curve of any order through OpenGL's evaluators (glMap1f, glMapGrid1f, glEvalMesh1)",
+      {{"controlPoints",
+        ParamKind::json,
+        Json(),
+        0,
+        0,
+        false,
+        {},
+        {},
+        "[[x, y, z] or [x, y, z, w], ...]: 1 to 30 points; order = their number"},
+       {"grid", ParamKind::integer, 32, 1, max_grid, false, {}, {}, "steps (grid + 1 points)"},
+       choice_param<EvalMeshMode>("style", "line", {{"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
+                                  "glEvalMesh1 mode")},
+      build_curve};
   curve.unlit = true;
   registry.add(std::move(curve));
   registry.add({"bezierSurface",
                 "a Bezier patch through OpenGL's evaluators (glMap2f, glMapGrid2f, glEvalMesh2, GL_AUTO_NORMAL)",
-                {{"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {},
+                {{"controlPoints",
+                  ParamKind::json,
+                  Json(),
+                  0,
+                  0,
+                  false,
+                  {},
+                  {},
                   "[[P00, P01, ...], [P10, ...], ...]: row i along u, up to 30 x 30"},
                  {"grid", ParamKind::vector, Json::array({16, 16}), 1, max_grid, false, {}, {2}, "[nu, nv] steps"},
                  choice_param<EvalMeshMode>(

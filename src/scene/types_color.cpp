@@ -62,7 +62,8 @@ Result<Mesh> color_cube(const ParamValues& v, BuildContext& ctx) {
 
 Result<Mesh> spectrum(const ParamValues& v, BuildContext& ctx) {
   const double from = v.number("from"), to = v.number("to");
-  if (!(from < to)) return make_error("expected from < to, got " + std::to_string(from) + " and " + std::to_string(to), "to");
+  if (!(from < to))
+    return make_error("expected from < to, got " + std::to_string(from) + " and " + std::to_string(to), "to");
   const auto length = float(v.number("length")), height = float(v.number("height"));
   auto x_of = [&](double nm) { return float((nm - from) / (to - from) - 0.5) * length; };
   Mesh mesh;
@@ -103,15 +104,17 @@ Result<Mesh> spectrum(const ParamValues& v, BuildContext& ctx) {
 }  // namespace
 
 void register_color_types(TypeRegistry& registry) {
-  ObjectType cube{"colorCube", "the RGB or CMY colour cube: vertex colours are their coordinates, corners labelled",
-                  {choice_param<ColorModel>("model", "rgb", {{"rgb", ColorModel::rgb}, {"cmy", ColorModel::cmy}},
-                                            "colour model"),
-                   {"size", ParamKind::number, 1, 0, 1e6, true, {}, {}, "edge length"},
-                   {"labels", ParamKind::boolean, true, 0, 0, false, {}, {}, "label the eight corners"}},
-                  color_cube};
+  ObjectType cube{
+      "colorCube",
+      "the RGB or CMY colour cube: vertex colours are their coordinates, corners labelled",
+      {choice_param<ColorModel>("model", "rgb", {{"rgb", ColorModel::rgb}, {"cmy", ColorModel::cmy}}, "colour model"),
+       {"size", ParamKind::number, 1, 0, 1e6, true, {}, {}, "edge length"},
+       {"labels", ParamKind::boolean, true, 0, 0, false, {}, {}, "label the eight corners"}},
+      color_cube};
   cube.unlit = true;
   registry.add(cube);
-  ObjectType strip{"spectrum", "the visible spectrum as a strip along x, with the course's seven bands marked",
+  ObjectType strip{"spectrum",
+                   "the visible spectrum as a strip along x, with the course's seven bands marked",
                    {{"from", ParamKind::number, 380, 380, 780, false, {}, {}, "shortest wavelength, nm"},
                     {"to", ParamKind::number, 780, 380, 780, false, {}, {}, "longest wavelength, nm"},
                     {"length", ParamKind::number, 2, 0, 1e6, true, {}, {}, "strip length along x"},

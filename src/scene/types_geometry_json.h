@@ -31,9 +31,9 @@ inline Result<glm::dvec4> point(const Json& value, const std::string& path, int&
   if (!value.is_array() || value.size() < 2 || value.size() > 4)
     return make_error("expected a point [x, y], [x, y, z] or [x, y, z, w], got " + describe_json(value), path);
   if (dimension != 0 && int(value.size()) != dimension)
-    return make_error("expected " + std::to_string(dimension) + " numbers like the first point, got " +
-                          std::to_string(value.size()),
-                      path);
+    return make_error(
+        "expected " + std::to_string(dimension) + " numbers like the first point, got " + std::to_string(value.size()),
+        path);
   dimension = int(value.size());
   glm::dvec4 p(0, 0, 0, 1);
   for (std::size_t c = 0; c < value.size(); ++c) {
@@ -67,9 +67,8 @@ struct Grid {
 };
 inline Result<Grid> grid(const Json& value, const std::string& path, std::size_t max_side, int& dimension) {
   if (!value.is_array() || value.empty() || value.size() > max_side)
-    return make_error("expected 1 to " + std::to_string(max_side) + " rows of control points, got " +
-                          describe_json(value),
-                      path);
+    return make_error(
+        "expected 1 to " + std::to_string(max_side) + " rows of control points, got " + describe_json(value), path);
   Grid g;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string row_path = path + "[" + std::to_string(i) + "]";
@@ -85,9 +84,8 @@ inline Result<Grid> grid(const Json& value, const std::string& path, std::size_t
 
 inline Result<std::vector<double>> numbers(const Json& value, const std::string& path, std::size_t max_count) {
   if (!value.is_array() || value.size() > max_count)
-    return make_error("expected an array of at most " + std::to_string(max_count) + " numbers, got " +
-                          describe_json(value),
-                      path);
+    return make_error(
+        "expected an array of at most " + std::to_string(max_count) + " numbers, got " + describe_json(value), path);
   std::vector<double> out;
   for (std::size_t i = 0; i < value.size(); ++i) {
     auto x = finite_number(value[i], path + "[" + std::to_string(i) + "]");

@@ -12,13 +12,22 @@
 namespace glint::scene {
 
 void register_mesh_types(TypeRegistry& registry) {
-  registry.add({"mesh", "a model file (Wavefront OBJ, or any format Assimp reads), relative to the scene",
+  registry.add({"mesh",
+                "a model file (Wavefront OBJ, or any format Assimp reads), relative to the scene",
                 {{"file", ParamKind::string, nullptr, 0, 0, false, {}, {}, "the model file"},
-                 {"fit", ParamKind::boolean, false, 0, 0, false, {}, {},
+                 {"fit",
+                  ParamKind::boolean,
+                  false,
+                  0,
+                  0,
+                  false,
+                  {},
+                  {},
                   "scale and centre the model into the unit cube [-0.5, 0.5]^3"}},
                 [](const ParamValues& v, BuildContext& ctx) -> Result<geometry::Mesh> {
                   const std::filesystem::path file(v.string("file"));
-                  const std::filesystem::path path = file.is_absolute() ? file : std::filesystem::path(ctx.base_dir) / file;
+                  const std::filesystem::path path =
+                      file.is_absolute() ? file : std::filesystem::path(ctx.base_dir) / file;
                   auto model = io::load_model(path.string());
                   if (!model) return with_location(model.error(), "file");
                   geometry::Mesh mesh = std::move(model->mesh);

@@ -20,14 +20,22 @@ constexpr std::size_t max_points = 4096;  // control points per curve, or per si
 constexpr std::size_t max_trim_points = 100000;
 
 std::vector<ParamSpec> sampling_params() {
-  return {choice_param<SamplingMethod>("sampling", "parametricError",
-                                       {{"parametricError", SamplingMethod::parametric_error},
-                                        {"pathLength", SamplingMethod::path_length},
-                                        {"domainDistance", SamplingMethod::domain_distance}},
-                                       "GLU_PARAMETRIC_ERROR, GLU_PATH_LENGTH or GLU_DOMAIN_DISTANCE"),
-          {"tolerance", ParamKind::number, 0.005, 1e-9, 1e12, false, {}, {},
-           "largest distance (parametricError) or edge length (pathLength), in object units"},
-          {"steps", ParamKind::number, 100, 1e-9, 1e9, false, {}, {}, "samples per unit of parameter (domainDistance)"}};
+  return {
+      choice_param<SamplingMethod>("sampling", "parametricError",
+                                   {{"parametricError", SamplingMethod::parametric_error},
+                                    {"pathLength", SamplingMethod::path_length},
+                                    {"domainDistance", SamplingMethod::domain_distance}},
+                                   "GLU_PARAMETRIC_ERROR, GLU_PATH_LENGTH or GLU_DOMAIN_DISTANCE"),
+      {"tolerance",
+       ParamKind::number,
+       0.005,
+       1e-9,
+       1e12,
+       false,
+       {},
+       {},
+       "largest distance (parametricError) or edge length (pathLength), in object units"},
+      {"steps", ParamKind::number, 100, 1e-9, 1e9, false, {}, {}, "samples per unit of parameter (domainDistance)"}};
 }
 
 Sampling sampling_of(const ParamValues& v) {
@@ -50,8 +58,8 @@ Result<geometry::Mesh> build_curve(const ParamValues& v, BuildContext&) {
   int dimension = 0;
   NurbsCurve curve;
   curve.order = int(v.integer("order"));
-  auto points = geometry_json::points(v.json("controlPoints"), "controlPoints", 1, max_points, dimension,
-                                      "control points");
+  auto points =
+      geometry_json::points(v.json("controlPoints"), "controlPoints", 1, max_points, dimension, "control points");
   if (!points) return points.error();
   curve.points = std::move(*points);
   auto knots = geometry_json::numbers(v.json("knots"), "knots", max_points + geometry::glu_max_nurbs_order);
@@ -139,13 +147,27 @@ void register_nurbs_types(TypeRegistry& registry) {
       {"orderV", ParamKind::integer, 4, 1, geometry::glu_max_nurbs_order, false, {}, {}, "order along v"},
       {"knotsU", ParamKind::json, Json(), 0, 0, false, {}, {}, "knots along u: rows + orderU of them"},
       {"knotsV", ParamKind::json, Json(), 0, 0, false, {}, {}, "knots along v: columns + orderV of them"},
-      {"controlPoints", ParamKind::json, Json(), 0, 0, false, {}, {}, "[[P00, P01, ...], [P10, ...], ...]: row i along u"},
-      {"trim", ParamKind::json, Json::array(), 0, 0, false, {}, {},
+      {"controlPoints",
+       ParamKind::json,
+       Json(),
+       0,
+       0,
+       false,
+       {},
+       {},
+       "[[P00, P01, ...], [P10, ...], ...]: row i along u"},
+      {"trim",
+       ParamKind::json,
+       Json::array(),
+       0,
+       0,
+       false,
+       {},
+       {},
        "closed [u, v] polylines: outer loops counter-clockwise, holes clockwise"},
-      choice_param<geometry::SurfaceStyle>("style", "fill",
-                                           {{"fill", geometry::SurfaceStyle::fill},
-                                            {"line", geometry::SurfaceStyle::outline}},
-                                           "GLU_FILL or GLU_OUTLINE_POLYGON")};
+      choice_param<geometry::SurfaceStyle>(
+          "style", "fill", {{"fill", geometry::SurfaceStyle::fill}, {"line", geometry::SurfaceStyle::outline}},
+          "GLU_FILL or GLU_OUTLINE_POLYGON")};
   for (auto& p : sampling_params()) surface_params.push_back(p);
   registry.add({"nurbsSurface", "a NURBS surface (gluNurbsSurface), optionally trimmed", std::move(surface_params),
                 build_surface});

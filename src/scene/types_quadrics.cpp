@@ -26,9 +26,9 @@ std::vector<ParamSpec> with_style(std::vector<ParamSpec> params) {
   params.push_back(choice_param<NormalMode>(
       "normals", "smooth", {{"smooth", NormalMode::smooth}, {"flat", NormalMode::flat}, {"none", NormalMode::none}},
       "gluQuadricNormals"));
-  params.push_back(choice_param<Orientation>(
-      "orientation", "outside", {{"outside", Orientation::outside}, {"inside", Orientation::inside}},
-      "gluQuadricOrientation"));
+  params.push_back(choice_param<Orientation>("orientation", "outside",
+                                             {{"outside", Orientation::outside}, {"inside", Orientation::inside}},
+                                             "gluQuadricOrientation"));
   params.push_back({"texture", ParamKind::boolean, false, 0, 0, false, {}, {}, "gluQuadricTexture"});
   return params;
 }
@@ -83,13 +83,11 @@ void register_quadric_types(TypeRegistry& registry) {
                                                 int(slices), int(stacks), style_of(v), ctx.current_normal);
                 }});
   auto disk_params = [](bool partial) {
-    std::vector<ParamSpec> p = {length("innerRadius", 0, "radius of the hole"),
-                                length("outerRadius", 1, "outer radius", true),
-                                count("slices", 32, 2, "subdivisions around z"),
-                                count("loops", 1, 1, "concentric rings")};
+    std::vector<ParamSpec> p = {
+        length("innerRadius", 0, "radius of the hole"), length("outerRadius", 1, "outer radius", true),
+        count("slices", 32, 2, "subdivisions around z"), count("loops", 1, 1, "concentric rings")};
     if (partial) {
-      p.push_back({"startAngle", ParamKind::number, 0, -1e6, 1e6, false, {}, {},
-                   "degrees clockwise from +y"});
+      p.push_back({"startAngle", ParamKind::number, 0, -1e6, 1e6, false, {}, {}, "degrees clockwise from +y"});
       p.push_back({"sweepAngle", ParamKind::number, 90, -1e6, 1e6, false, {}, {}, "degrees swept"});
     }
     return with_style(p);
@@ -107,8 +105,8 @@ void register_quadric_types(TypeRegistry& registry) {
     };
   };
   registry.add({"disk", "gluDisk: a flat ring in the z = 0 plane", disk_params(false), build_disk(false)});
-  registry.add({"partialDisk", "gluPartialDisk: a sector of a ring in the z = 0 plane", disk_params(true),
-                build_disk(true)});
+  registry.add(
+      {"partialDisk", "gluPartialDisk: a sector of a ring in the z = 0 plane", disk_params(true), build_disk(true)});
 }
 
 }  // namespace glint::scene

@@ -46,27 +46,31 @@ void register_solid_types(TypeRegistry& registry) {
   add_solid(registry, "octahedron", PlatonicSolid::octahedron, "glutSolidOctahedron: circumradius 1");
   add_solid(registry, "dodecahedron", PlatonicSolid::dodecahedron, "glutSolidDodecahedron: circumradius sqrt(3)");
   add_solid(registry, "icosahedron", PlatonicSolid::icosahedron, "glutSolidIcosahedron: circumradius 1");
-  registry.add({"cube", "glutSolidCube: a cube spanning -size/2 .. size/2",
+  registry.add({"cube",
+                "glutSolidCube: a cube spanning -size/2 .. size/2",
                 {length("size", 1, "edge length"), style_param()},
                 [](const ParamValues& v, BuildContext&) -> Result<geometry::Mesh> {
                   return geometry::glut_platonic(PlatonicSolid::cube, style_of(v), v.number("size"));
                 }});
-  registry.add({"teapot", "glutSolidTeapot: the Utah teapot from Newell's 32 Bezier patches",
+  registry.add({"teapot",
+                "glutSolidTeapot: the Utah teapot from Newell's 32 Bezier patches",
                 {length("size", 1, "glutSolidTeapot's size"), style_param()},
                 [](const ParamValues& v, BuildContext&) -> Result<geometry::Mesh> {
                   return geometry::glut_teapot(v.number("size"), style_of(v));
                 }});
-  registry.add({"torus", "glutSolidTorus: a torus around the z axis",
-                {length("innerRadius", 0.25, "radius of the tube"),
-                 length("outerRadius", 1, "radius of the tube's centre line"),
-                 count("sides", 16, 2, "subdivisions around the tube"),
-                 count("rings", 32, 2, "subdivisions around the z axis"), style_param()},
-                [](const ParamValues& v, BuildContext&) -> Result<geometry::Mesh> {
-                  return on_key(geometry::glut_torus(v.number("innerRadius"), v.number("outerRadius"),
-                                                     int(v.integer("sides")), int(v.integer("rings")), style_of(v)),
-                                "rings");
-                }});
-  registry.add({"cone", "glutSolidCone: base circle at z = 0, apex at z = height",
+  registry.add(
+      {"torus",
+       "glutSolidTorus: a torus around the z axis",
+       {length("innerRadius", 0.25, "radius of the tube"), length("outerRadius", 1, "radius of the tube's centre line"),
+        count("sides", 16, 2, "subdivisions around the tube"), count("rings", 32, 2, "subdivisions around the z axis"),
+        style_param()},
+       [](const ParamValues& v, BuildContext&) -> Result<geometry::Mesh> {
+         return on_key(geometry::glut_torus(v.number("innerRadius"), v.number("outerRadius"), int(v.integer("sides")),
+                                            int(v.integer("rings")), style_of(v)),
+                       "rings");
+       }});
+  registry.add({"cone",
+                "glutSolidCone: base circle at z = 0, apex at z = height",
                 {length("base", 1, "radius of the base"), length("height", 2, "height along z"),
                  count("slices", 32, 2, "subdivisions around the z axis"),
                  count("stacks", 8, 1, "subdivisions along the z axis"), style_param()},
@@ -75,9 +79,11 @@ void register_solid_types(TypeRegistry& registry) {
                                                     int(v.integer("stacks")), style_of(v)),
                                 "stacks");
                 }});
-  registry.add({"regularPolygon", "a regular polygon in the z = 0 plane, vertex k at angle 2 pi k / sides",
+  registry.add({"regularPolygon",
+                "a regular polygon in the z = 0 plane, vertex k at angle 2 pi k / sides",
                 {{"sides", ParamKind::integer, 6, 3, geometry::glut_max_vertices, false, {}, {}, "number of sides"},
-                 length("radius", 1, "circumradius"), style_param()},
+                 length("radius", 1, "circumradius"),
+                 style_param()},
                 [](const ParamValues& v, BuildContext&) -> Result<geometry::Mesh> {
                   return on_key(geometry::regular_polygon(int(v.integer("sides")), v.number("radius"), style_of(v)),
                                 "sides");

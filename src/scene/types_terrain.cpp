@@ -31,7 +31,9 @@ Result<terrain::TerrainOptions> terrain_options(const ParamValues& v) {
   if (!(controls.is_array() && controls.empty())) {
     if (shape != ShapeKind::none) return make_error("give either a shape or control heights, not both", "controls");
     // Rows of control heights, the first row at y = 0.
-    auto bad = [] { return make_error("expected rows of numbers of equal length, e.g. [[0, 1, 0], [1, 3, 1], [0, 1, 0]]", "controls"); };
+    auto bad = [] {
+      return make_error("expected rows of numbers of equal length, e.g. [[0, 1, 0], [1, 3, 1], [0, 1, 0]]", "controls");
+    };
     if (!controls.is_array() || controls.size() < 2) return bad();
     for (const Json& row : controls) {
       if (!row.is_array() || row.size() != controls.front().size() || row.size() < 2) return bad();
@@ -58,16 +60,39 @@ void register_terrain_types(TypeRegistry& registry) {
        "a fractal landscape of dimension D (2 < D < 3) over [-extent/2, extent/2]^2, z up, with water and snow",
        {choice_param<terrain::TerrainMethod>("method", "fbm", methods, "the generator"),
         number("dimension", 2.15, 2, 3, "the surface's fractal dimension D = 3 - H", true),
-        {"size", ParamKind::integer, 257, 2, 4097, false, {}, {}, "samples per side (2^k + 1 for the displacement methods)"},
+        {"size",
+         ParamKind::integer,
+         257,
+         2,
+         4097,
+         false,
+         {},
+         {},
+         "samples per side (2^k + 1 for the displacement methods)"},
         {"seed", ParamKind::integer, 1, 0, 9007199254740992.0, false, {}, {}, "the random seed"},
         number("frequency", 1, 0, 1e6, "fbm: the first octave's cycles per terrain width", true),
         number("lacunarity", 2, 1, 16, "fbm: the frequency ratio of successive octaves", true),
-        {"octaves", ParamKind::integer, 0, 0, 30, false, {}, {}, "fbm: octaves (0: down to a wavelength of one sample)"},
+        {"octaves",
+         ParamKind::integer,
+         0,
+         0,
+         30,
+         false,
+         {},
+         {},
+         "fbm: octaves (0: down to a wavelength of one sample)"},
         choice_param<ShapeKind>("shape", "none",
                                 {{"none", ShapeKind::none}, {"cone", ShapeKind::cone}, {"ridge", ShapeKind::ridge}},
                                 "the coarse shape the fractal detail refines"),
         number("shapeHeight", 0.5, 0, 1e6, "the shape's peak, in the fractal's units (amplitude 0.25)"),
-        {"controls", ParamKind::json, Json::array(), 0, 0, false, {}, {},
+        {"controls",
+         ParamKind::json,
+         Json::array(),
+         0,
+         0,
+         false,
+         {},
+         {},
          "control heights as rows of numbers (the first row at y = 0), refined by the fractal"},
         number("extent", 1, 0, 1e9, "the side of the square the terrain covers", true),
         number("heightScale", 0.2, 0, 1e9, "z of the highest point (heights are normalised to [0, 1])"),

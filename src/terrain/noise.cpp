@@ -233,10 +233,9 @@ Status validate_fbm_options(const FbmOptions& options) {
   if (!(options.gain > 0.0f && options.gain < 1.0f))
     return make_error("fBm gain must be between 0 and 1 (exclusive), got " + std::to_string(options.gain));
   if (!(options.frequency > 0.0f) || !std::isfinite(options.frequency))
-    return make_error("fBm frequency must be a finite number greater than 0, got " +
-                      std::to_string(options.frequency));
-  const double highest = static_cast<double>(options.frequency) *
-                         std::pow(static_cast<double>(options.lacunarity), options.octaves - 1);
+    return make_error("fBm frequency must be a finite number greater than 0, got " + std::to_string(options.frequency));
+  const double highest =
+      static_cast<double>(options.frequency) * std::pow(static_cast<double>(options.lacunarity), options.octaves - 1);
   if (!(highest <= max_fbm_frequency))
     return make_error("fBm highest octave frequency (frequency * lacunarity^(octaves - 1)) must be at most " +
                       std::to_string(static_cast<long long>(max_fbm_frequency)) + ", got " + std::to_string(highest));

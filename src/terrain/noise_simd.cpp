@@ -42,8 +42,8 @@ HWY_INLINE VF Kernel2(VF dx, VF dy, VF dot) {
 
 HWY_INLINE VF Kernel3(VF dx, VF dy, VF dz, VF dot) {
   const DF df;
-  VF t = hn::Sub(hn::Sub(hn::Sub(hn::Set(df, kernel_radius_squared), hn::Mul(dx, dx)), hn::Mul(dy, dy)),
-                 hn::Mul(dz, dz));
+  VF t =
+      hn::Sub(hn::Sub(hn::Sub(hn::Set(df, kernel_radius_squared), hn::Mul(dx, dx)), hn::Mul(dy, dy)), hn::Mul(dz, dz));
   t = hn::Max(t, hn::Zero(df));  // t is never NaN or -0, so this is the scalar's t > 0 ? t : 0
   const VF t2 = hn::Mul(t, t);
   return hn::Mul(hn::Mul(t2, t2), dot);
@@ -133,8 +133,7 @@ HWY_INLINE VF GradientDot3(VU hash, VF dx, VF dy, VF dz) {
   // top = hash >> 28; top < 8, top < 4 and (top | 2) == 14 read off the top bits.
   const MF top_at_least_8 = hn::RebindMask(df, hn::TestBit(hash, hn::Set(du, 0x80000000u)));
   const MF top_below_4 = hn::RebindMask(df, hn::Eq(hn::And(hash, hn::Set(du, 0xC0000000u)), hn::Zero(du)));
-  const MF top_12_or_14 =
-      hn::RebindMask(df, hn::Eq(hn::And(hash, hn::Set(du, 0xD0000000u)), hn::Set(du, 0xC0000000u)));
+  const MF top_12_or_14 = hn::RebindMask(df, hn::Eq(hn::And(hash, hn::Set(du, 0xD0000000u)), hn::Set(du, 0xC0000000u)));
   const VF u = hn::IfThenElse(top_at_least_8, dy, dx);
   const VF v = hn::IfThenElse(top_below_4, dy, hn::IfThenElse(top_12_or_14, dx, dz));
   return hn::Add(FlipSign(u, hn::ShiftLeft<3>(hash)), FlipSign(v, hn::ShiftLeft<2>(hash)));
@@ -310,8 +309,7 @@ HWY_INLINE void Fbm3(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N],
     const VU seed = hn::Set(du, plan.seed[octave]);
     const VF weight = hn::Set(df, plan.weight[octave]);
     for (int k = 0; k < N; ++k)
-      sum[k] = hn::Add(sum[k],
-                       hn::Mul(weight, Simplex3(hn::Mul(u[k], f), hn::Mul(v[k], f), hn::Mul(w[k], f), seed)));
+      sum[k] = hn::Add(sum[k], hn::Mul(weight, Simplex3(hn::Mul(u[k], f), hn::Mul(v[k], f), hn::Mul(w[k], f), seed)));
   }
   for (int k = 0; k < N; ++k) out[k] = hn::IfThenElseZero(valid[k], sum[k]);
 }
@@ -364,8 +362,7 @@ void Fbm2Batch(const OctavePlan& plan, const float* HWY_RESTRICT x, const float*
   Fbm2Points(plan, x, y, 0.0f, out, count);
 }
 
-void Fbm2Row(const OctavePlan& plan, const float* HWY_RESTRICT x, float y, float* HWY_RESTRICT out,
-             std::size_t count) {
+void Fbm2Row(const OctavePlan& plan, const float* HWY_RESTRICT x, float y, float* HWY_RESTRICT out, std::size_t count) {
   Fbm2Points(plan, x, nullptr, y, out, count);
 }
 

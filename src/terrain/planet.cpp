@@ -81,7 +81,8 @@ std::vector<float> weighted_percentiles(std::span<const float> values, std::span
     std::size_t count = 0;
     while (count < order.size() && std::abs(below + weights[order[count]] - target) < std::abs(below - target))
       below += weights[order[count++]];
-    if (count == 0) out.push_back(values[order.front()]);
+    if (count == 0)
+      out.push_back(values[order.front()]);
     else if (count == order.size())
       out.push_back(std::nextafter(values[order.back()], std::numeric_limits<float>::infinity()));
     else
@@ -244,9 +245,9 @@ Status validate_planet_options(const PlanetOptions& o) {
   if (!std::isfinite(o.radius) || o.radius <= 0 || o.radius > 1e12)
     return make_error("expected a radius in (0, 1e12], got " + format_number(o.radius), "radius");
   if (!std::isfinite(o.dimension) || o.dimension <= 2 || o.dimension >= 3)
-    return make_error("expected a surface dimension D with 2 < D < 3 (H = 3 - D in (0, 1)), got " +
-                          format_number(o.dimension),
-                      "dimension");
+    return make_error(
+        "expected a surface dimension D with 2 < D < 3 (H = 3 - D in (0, 1)), got " + format_number(o.dimension),
+        "dimension");
   GLINT_TRY(check_range(o.ocean, 0, 1, "ocean", "a share of the surface"));
   GLINT_TRY(check_range(o.relief, 0, 0.5, "relief", "a height as a share of the radius"));
   GLINT_TRY(check_range(o.snow_line, 0, 1, "snowLine", "a share of the highest peak's height"));
@@ -308,12 +309,12 @@ Icosphere make_icosphere(int level) {
   // The icosahedron with vertices (0, ±1, ±φ) and their cyclic permutations, normalised.
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0, norm = std::sqrt(1.0 + phi * phi);
   const double a = 1.0 / norm, b = phi / norm;
-  const double corners[12][3] = {{-a, b, 0}, {a, b, 0}, {-a, -b, 0}, {a, -b, 0}, {0, -a, b}, {0, a, b},
-                                 {0, -a, -b}, {0, a, -b}, {b, 0, -a}, {b, 0, a}, {-b, 0, -a}, {-b, 0, a}};
+  const double corners[12][3] = {{-a, b, 0},  {a, b, 0},  {-a, -b, 0}, {a, -b, 0}, {0, -a, b},  {0, a, b},
+                                 {0, -a, -b}, {0, a, -b}, {b, 0, -a},  {b, 0, a},  {-b, 0, -a}, {-b, 0, a}};
   for (const auto& c : corners) sphere.vertices.emplace_back(float(c[0]), float(c[1]), float(c[2]));
-  sphere.triangles = {0, 11, 5, 0, 5,  1,  0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6,
-                      7, 1,  8, 3, 9,  4,  3, 4, 2, 3, 2,  6,  3, 6,  8,  3, 8, 9, 4, 9,  5,  2,  4,  11, 6,  2, 10,
-                      8, 6,  7, 9, 8,  1};
+  sphere.triangles = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                      4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                      6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
   for (int l = 0; l < level; ++l) {
     // Each edge's midpoint, found from the edge's lower-numbered end: no
     // icosphere vertex has more than 6 neighbours.
@@ -350,9 +351,9 @@ Icosphere make_icosphere(int level) {
 glm::vec3 land_color(double h, double sin_latitude, double snow_line) {
   const double lat = std::abs(sin_latitude);
   const glm::vec3 sand(0.76f, 0.70f, 0.50f), tropical(0.16f, 0.38f, 0.11f), temperate(0.30f, 0.42f, 0.17f),
-      tundra(0.44f, 0.42f, 0.33f), rock(0.42f, 0.35f, 0.28f), high_rock(0.52f, 0.50f, 0.48f),
-      snow(0.95f, 0.96f, 0.98f);
-  const glm::vec3 vegetation = mix(mix(tropical, temperate, smoothstep(0.2, 0.5, lat)), tundra, smoothstep(0.6, 0.85, lat));
+      tundra(0.44f, 0.42f, 0.33f), rock(0.42f, 0.35f, 0.28f), high_rock(0.52f, 0.50f, 0.48f), snow(0.95f, 0.96f, 0.98f);
+  const glm::vec3 vegetation =
+      mix(mix(tropical, temperate, smoothstep(0.2, 0.5, lat)), tundra, smoothstep(0.6, 0.85, lat));
   glm::vec3 c = mix(sand, vegetation, smoothstep(0.01, 0.05, h));
   c = mix(c, rock, smoothstep(0.25, 0.5, h));
   c = mix(c, high_rock, smoothstep(0.5, 0.8, h));
@@ -469,8 +470,8 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
   auto add_range = [&](const char* name, std::vector<std::uint32_t>& indices, std::uint32_t material) {
     if (indices.empty()) return;
     mesh.groups.push_back({name, std::uint32_t(mesh.ranges.size()), 1});
-    mesh.ranges.push_back({geometry::Primitive::triangles, std::uint32_t(mesh.indices.size()),
-                           std::uint32_t(indices.size()), material});
+    mesh.ranges.push_back(
+        {geometry::Primitive::triangles, std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), material});
     mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
   };
   mesh.materials.push_back(material("land", glm::vec3(0.8f), 1, 1.0f));
@@ -504,7 +505,7 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
     const double ramp = 1.2 * std::sqrt(std::max(square / total - mean * mean, 0.0));
     constexpr float cloud_opacity = 0.85f;
     planet.cloud_radius = options.radius * (1 + 0.35 * options.relief + 0.003);
-        std::vector<float> alpha(density.size());
+    std::vector<float> alpha(density.size());
     for (std::size_t i = 0; i < density.size(); ++i)
       alpha[i] = cloud_opacity * float(smoothstep(threshold, threshold + ramp, density[i]));
     // Only triangles with some cloud are drawn; their vertices are renumbered.

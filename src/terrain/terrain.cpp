@@ -56,7 +56,8 @@ double shape_at(const TerrainShape& shape, double u, double v) {
   const int x0 = std::min(int(x), shape.columns - 2), y0 = std::min(int(y), shape.rows - 2);
   const double fx = x - x0, fy = y - y0;
   auto c = [&](int i, int j) { return shape.controls[std::size_t(j) * std::size_t(shape.columns) + std::size_t(i)]; };
-  return (1 - fy) * ((1 - fx) * c(x0, y0) + fx * c(x0 + 1, y0)) + fy * ((1 - fx) * c(x0, y0 + 1) + fx * c(x0 + 1, y0 + 1));
+  return (1 - fy) * ((1 - fx) * c(x0, y0) + fx * c(x0 + 1, y0)) +
+         fy * ((1 - fx) * c(x0, y0 + 1) + fx * c(x0 + 1, y0 + 1));
 }
 
 void add_shape(Heightfield& field, const TerrainShape& shape, int threads) {
@@ -141,9 +142,8 @@ Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads)
     }
   });
   std::vector<Status> row_status(m);
-  parallel_for(m, unsigned(threads), [&](std::size_t row) {
-    row_status[row] = fft(std::span(grid).subspan(row * m, m), true);
-  });
+  parallel_for(m, unsigned(threads),
+               [&](std::size_t row) { row_status[row] = fft(std::span(grid).subspan(row * m, m), true); });
   std::vector<std::complex<double>> columns(m * m);
   parallel_for(m, unsigned(threads), [&](std::size_t column) {
     std::span<std::complex<double>> line(columns.data() + column * m, m);
@@ -217,8 +217,8 @@ Heightfield midpoint_terrain(const TerrainOptions& options, int threads) {
         for (int x = 0; x < size; x += step)
           at(x, y) = float(0.5 * (double(at(x, y - half)) + double(at(x, y + half))) + straight * noise(x, y));
         for (int x = half; x < size; x += step)
-          at(x, y) = float(0.5 * (double(at(x - half, y - half)) + double(at(x + half, y + half))) +
-                           diagonal * noise(x, y));
+          at(x, y) =
+              float(0.5 * (double(at(x - half, y - half)) + double(at(x + half, y + half))) + diagonal * noise(x, y));
       }
     });
   }
@@ -276,8 +276,7 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads) 
   Random random(options.seed);
   std::vector<Vertex> vertices;
   const double corner = options.amplitude * std::sqrt(0.5);
-  for (int i = 0; i < 4; ++i)
-    vertices.push_back({double(i & 1), double(i >> 1), corner * random.gaussian()});
+  for (int i = 0; i < 4; ++i) vertices.push_back({double(i & 1), double(i >> 1), corner * random.gaussian()});
   std::vector<std::array<std::uint32_t, 3>> triangles = {{0, 1, 3}, {0, 3, 2}};
   // For an equilateral triangle of side l, the corners' mean differs from a
   // corner with variance sigma^2 l^2H / 3, while fBm wants sigma^2 (l / sqrt 3)^2H
@@ -338,7 +337,8 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads) 
       if (!(low <= high)) continue;
       low *= last;
       high *= last;
-      for (int x = std::max(0, int(std::ceil(low - 1e-6))); x <= int(std::floor(high + 1e-6)) && x < options.size; ++x) {
+      for (int x = std::max(0, int(std::ceil(low - 1e-6))); x <= int(std::floor(high + 1e-6)) && x < options.size;
+           ++x) {
         const double px = x / last;
         const double wa = ((b.x - px) * (c.y - y) - (c.x - px) * (b.y - y)) / area;
         const double wb = ((c.x - px) * (a.y - y) - (a.x - px) * (c.y - y)) / area;
@@ -417,9 +417,9 @@ Status validate_terrain_options(const TerrainOptions& o) {
     if (!(o.lacunarity > 1) || o.lacunarity > 16)
       return make_error("must be in (1, 16], got " + number(o.lacunarity), "lacunarity");
     if (o.octaves < 0 || o.octaves > max_fbm_octaves)
-      return make_error("must be in [0, " + std::to_string(max_fbm_octaves) + "] (0: automatic), got " +
-                            std::to_string(o.octaves),
-                        "octaves");
+      return make_error(
+          "must be in [0, " + std::to_string(max_fbm_octaves) + "] (0: automatic), got " + std::to_string(o.octaves),
+          "octaves");
   }
   const bool displaced = o.method == TerrainMethod::midpoint || o.method == TerrainMethod::diamond_square;
   if (o.tiled) {
@@ -442,16 +442,18 @@ Status validate_terrain_options(const TerrainOptions& o) {
       if (!std::isfinite(c) || std::abs(c) > 1e12) return make_error("control heights must be finite", "shape");
     if (displaced) {
       const int intervals = s.columns - 1;
-      if (s.rows != s.columns || (o.size - 1) % intervals != 0 || !is_power_of_two(std::uint64_t((o.size - 1) / intervals)))
-        return make_error(terrain_method_name(o.method) + " refines a square shape of n x n controls, so the size must be (n - 1) 2^k + 1: with " +
+      if (s.rows != s.columns || (o.size - 1) % intervals != 0 ||
+          !is_power_of_two(std::uint64_t((o.size - 1) / intervals)))
+        return make_error(terrain_method_name(o.method) +
+                              " refines a square shape of n x n controls, so the size must be (n - 1) 2^k + 1: with " +
                               std::to_string(s.columns) + " x " + std::to_string(s.rows) + " controls, e.g. " +
                               std::to_string(intervals * 64 + 1) + " or " + std::to_string(intervals * 128 + 1),
                           "size");
     }
   } else if (displaced && !is_power_of_two(std::uint64_t(o.size - 1))) {
-    return make_error(terrain_method_name(o.method) + " needs a size of 2^k + 1 (e.g. 257, 513, 1025), got " +
-                          std::to_string(o.size),
-                      "size");
+    return make_error(
+        terrain_method_name(o.method) + " needs a size of 2^k + 1 (e.g. 257, 513, 1025), got " + std::to_string(o.size),
+        "size");
   }
   return {};
 }

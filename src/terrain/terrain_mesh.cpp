@@ -97,7 +97,7 @@ std::vector<glm::vec4> terrain_colors(const Heightfield& field, float sea_level,
         color = mix(shallow, deep, (sea_level - height) / depth_range * 1.5f);
       } else {
         const float t = (height - sea_level) / land_range;
-        color = t < 0.03f ? sand
+        color = t < 0.03f  ? sand
                 : t < 0.4f ? mix(grass, forest, (t - 0.03f) / 0.37f)
                 : t < 1.0f ? mix(forest, rock, (t - 0.4f) / 0.3f)
                            : mix(rock, snow, (t - 1.0f) / 0.05f);

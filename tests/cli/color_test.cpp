@@ -23,8 +23,8 @@ TEST(CliColor, ConvertsTheCoursesExercise) {
 
 TEST(CliColor, OutputFeedsBackIn) {
   // An 8-bit colour survives a trip through every finer space exactly.
-  for (const char* space : {"rgb", "cmy", "cmyk", "rgb8", "rgb15", "rgb16", "hsv", "hsl", "hex", "xyz", "lab",
-                            "srgb-linear"}) {
+  for (const char* space :
+       {"rgb", "cmy", "cmyk", "rgb8", "rgb15", "rgb16", "hsv", "hsl", "hex", "xyz", "lab", "srgb-linear"}) {
     CliRun there = run_glint({"color", "hex:#4d3366", "--to", space});
     ASSERT_EQ(there.exit_status, 0) << space << ": " << there.err;
     const std::string value = there.out.substr(0, there.out.size() - 1);

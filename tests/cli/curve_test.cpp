@@ -19,7 +19,8 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 TEST(CurveCommand, TheCoursesSquareC2MatchesTheGoldenFile) {
   const std::string out = scratch_path("cli_course_square_c2.csv");
-  CliRun run = run_glint({"curve", "koch", "--initiator", "square", "--generator", "square-bump", "--depth", "2", "-o", out});
+  CliRun run =
+      run_glint({"curve", "koch", "--initiator", "square", "--generator", "square-bump", "--depth", "2", "-o", out});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   EXPECT_TRUE(contains(run.out, "segments: 100\n")) << run.out;
   EXPECT_TRUE(contains(run.out, "length: 11.11111111\n")) << run.out;  // 4 (5/3)^2
@@ -38,8 +39,8 @@ TEST(CurveCommand, SpaceFillingAndLSystemCurves) {
   CliRun peano = run_glint({"curve", "peano", "--order", "4"});
   EXPECT_TRUE(contains(peano.out, "segments: 6560\n")) << peano.out;
   const std::string svg = scratch_path("cli_quadratic.svg");
-  CliRun lsystem = run_glint({"curve", "lsystem", "--axiom", "F", "--rule", "F=F+F-F-F+F", "--angle", "90", "--depth",
-                              "4", "-o", svg});
+  CliRun lsystem = run_glint(
+      {"curve", "lsystem", "--axiom", "F", "--rule", "F=F+F-F-F+F", "--angle", "90", "--depth", "4", "-o", svg});
   ASSERT_EQ(lsystem.exit_status, 0) << lsystem.err;
   EXPECT_TRUE(contains(lsystem.out, "segments: 625\n"));
   EXPECT_TRUE(contains(lsystem.out, "similarity dimension: 1.46497 (log 5 / log 3)"));
@@ -63,7 +64,8 @@ TEST(CurveCommand, WritesAPngOfTheAskedSize) {
 TEST(CurveCommand, BadInputIsAnErrorBeforeAnyWorkAndLeavesNoFile) {
   const std::string out = scratch_path("cli_too_deep.svg");
   std::filesystem::remove(out);
-  CliRun deep = run_glint({"curve", "koch", "--initiator", "square", "--generator", "square-bump", "--depth", "40", "-o", out});
+  CliRun deep =
+      run_glint({"curve", "koch", "--initiator", "square", "--generator", "square-bump", "--depth", "40", "-o", out});
   EXPECT_EQ(deep.exit_status, 2);
   EXPECT_EQ(deep.err.rfind("glint: curve: ", 0), 0u) << deep.err;
   EXPECT_TRUE(contains(deep.err, "4 x 5^40 = 3.638e+28 segments")) << deep.err;
@@ -81,7 +83,8 @@ TEST(CurveCommand, BadInputIsAnErrorBeforeAnyWorkAndLeavesNoFile) {
 
 TEST(ProfileCommand, WritesAProfileAndMeasuresIt) {
   const std::string out = scratch_path("cli_profile.csv");
-  CliRun run = run_glint({"profile", "--method", "spectral", "--dimension", "1.3", "--points", "1025", "--seed", "7", "-o", out});
+  CliRun run = run_glint(
+      {"profile", "--method", "spectral", "--dimension", "1.3", "--points", "1025", "--seed", "7", "-o", out});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   EXPECT_TRUE(contains(run.out, "H = 0.7 (D = 1.3)")) << run.out;
   EXPECT_TRUE(contains(run.out, "measured: D = 1.")) << run.out;
@@ -133,7 +136,8 @@ TEST(DimensionCommand, BadFilesAreClearErrors) {
   CliRun garbage = run_glint({"dimension", text});
   EXPECT_EQ(garbage.exit_status, 2);
   EXPECT_TRUE(contains(garbage.err, "cli_garbage.csv:2")) << garbage.err;
-  CliRun madogram = run_glint({"dimension", source_dir() + "/examples/curves/course-square-c2.svg", "--method", "madogram"});
+  CliRun madogram =
+      run_glint({"dimension", source_dir() + "/examples/curves/course-square-c2.svg", "--method", "madogram"});
   EXPECT_EQ(madogram.exit_status, 2);
   EXPECT_TRUE(contains(madogram.err, "needs a profile")) << madogram.err;
 }

@@ -86,8 +86,7 @@ TEST(CliInfo, BrokenFileIsOneLineWithFileLineColumn) {
   const nlohmann::json info = nlohmann::json::parse(run.out);
   EXPECT_EQ(info["faces"], 1);
   ASSERT_EQ(info["warnings"].size(), 1u);
-  EXPECT_EQ(info["warnings"][0],
-            path + ":5:7: face index 905 is out of range (the file has 3 vertices); skipped");
+  EXPECT_EQ(info["warnings"][0], path + ":5:7: face index 905 is out of range (the file has 3 vertices); skipped");
 }
 
 TEST(CliInfo, MissingFileAndOtherFormats) {

@@ -39,7 +39,8 @@ TEST(InputCli, NegativeEmptyOrHugeValuesAreRefusedNotReplacedByDefaults) {
   expect_refused({"mandelbrot", "--iterations", "-1", "-o", png}, "--iterations: expected a whole number from 1 to");
   expect_refused({"mandelbrot", "--size", "", "-o", png}, "--size: must not be empty");
   expect_refused({"planet", "--size", "", "-o", png}, "--size: must not be empty");
-  expect_refused({"profile", "--seed", "-1"}, "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'");
+  expect_refused({"profile", "--seed", "-1"},
+                 "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'");
   expect_refused({"profile", "--seed", "99999999999999999999"}, "--seed: expected a whole number");
   expect_refused({"terrain", "--seed", "-1", "-o", png}, "--seed");
   expect_refused({"profile", "--points", "-5"}, "--points");
@@ -77,8 +78,9 @@ TEST(InputCli, SizesSayTheirCause) {
 
 TEST(InputCli, SamplingErrorsNameTheKeyOfTheChosenMethod) {
   const std::string out = scratch_path("input-nurbs.obj");
-  const std::vector<std::string> curve = {"mesh", "nurbsCurve", "--order", "2", "--knots", "[0,0,1,1]",
-                                          "--controlPoints", "[[0,0,0],[1e6,0,0]]", "-o", out};
+  const std::vector<std::string> curve = {"mesh",    "nurbsCurve", "--order",         "2",
+                                          "--knots", "[0,0,1,1]",  "--controlPoints", "[[0,0,0],[1e6,0,0]]",
+                                          "-o",      out};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = curve;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -105,7 +107,8 @@ TEST(InputCli, ConfineRefusesFilesOutsideTheModelsFolder) {
   const fs::path folder = fs::path(scratch_path("input-confine"));
   fs::remove_all(folder);
   fs::create_directories(folder);
-  std::ofstream(folder / "escape.obj") << "mtllib ../../../../../../../../etc/passwd\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(folder / "escape.obj")
+      << "mtllib ../../../../../../../../etc/passwd\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   expect_refused({"info", "--confine", (folder / "escape.obj").string()},
                  "material library '../../../../../../../../etc/passwd' is outside the model's folder");
   // Without --confine the file is opened, found to be no MTL, and none of its lines is shown.
@@ -124,7 +127,8 @@ TEST(InputCli, InputCannotForgeLinesOrSendEscapes) {
   EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
   EXPECT_NE(run.err.find("malformed number '\\x1B[2J\\x1B]0;owned\\x07'"), std::string::npos) << run.err;
 
-  const std::string names = write("input-names.obj", "o \x1b[31mred\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nbad\x1b[K 1\n");
+  const std::string names =
+      write("input-names.obj", "o \x1b[31mred\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nbad\x1b[K 1\n");
   const CliRun info = run_glint({"info", names});
   EXPECT_EQ(info.exit_status, 0) << info.err;
   EXPECT_EQ(info.out.find('\x1b'), std::string::npos) << info.out;
@@ -146,15 +150,18 @@ TEST(InputCli, AByteOrderMarkIsNotAPoint) {
   ASSERT_EQ(b.exit_status, 0) << b.err;
   EXPECT_EQ(a.out.substr(a.out.find('\n')), b.out.substr(b.out.find('\n'))) << "the same points, the same D";
 
-  const std::string location = write("input-bom-location.txt", "\xef\xbb\xbfRe: -0.75\nIm: 0\nZoom: 1\nIterations: 50\n");
-  const CliRun view = run_glint({"mandelbrot", "--location", location, "--size", "16x12", "-q", "-o",
-                                 scratch_path("input-bom-location.png")});
+  const std::string location =
+      write("input-bom-location.txt", "\xef\xbb\xbfRe: -0.75\nIm: 0\nZoom: 1\nIterations: 50\n");
+  const CliRun view = run_glint(
+      {"mandelbrot", "--location", location, "--size", "16x12", "-q", "-o", scratch_path("input-bom-location.png")});
   EXPECT_EQ(view.exit_status, 0) << view.err;
 }
 
 TEST(InputCli, AShapeImageIsMeasuredFromItsHeader) {
   // The header claims 20000 x 20000; nothing past it is decoded.
-  auto be32 = [](unsigned v) { return std::string{char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)}; };
+  auto be32 = [](unsigned v) {
+    return std::string{char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)};
+  };
   std::string ihdr = "IHDR" + be32(20000) + be32(20000) + std::string("\x08\0\0\0\0", 5);
   unsigned crc = 0xFFFFFFFFu;
   for (const char c : ihdr) {
@@ -162,9 +169,9 @@ TEST(InputCli, AShapeImageIsMeasuredFromItsHeader) {
     for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
   }
   // IDAT's bytes are never inflated; IEND's CRC is fixed.
-  const std::string bomb = write("input-bomb.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(~crc) +
-                                                       be32(2) + "IDAT" + std::string(2, '\0') + be32(0x12345678) +
-                                                       be32(0) + "IEND" + be32(0xAE426082));
+  const std::string bomb =
+      write("input-bomb.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(~crc) + be32(2) + "IDAT" +
+                                  std::string(2, '\0') + be32(0x12345678) + be32(0) + "IEND" + be32(0xAE426082));
   expect_refused({"terrain", "--size", "65", "--shape", bomb, "--heightmap", scratch_path("input-unused.png")},
                  "at most 65536 of them (256 x 256), got 20000 x 20000");
   expect_refused({"dimension", bomb}, "image is too large (20000 x 20000; the limit is 67108864 pixels)");

@@ -93,8 +93,8 @@ TEST(MandelbrotCli, WritesPngAndCountsOfThePlainLoop) {
 
 TEST(MandelbrotCli, LocationFileInAndOut) {
   const std::string png = scratch_path("mandel_loc.png"), loc = scratch_path("mandel_loc.txt");
-  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--size", "32x24", "--smooth", "-o", png,
-                          "--write-location", loc});
+  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--size", "32x24", "--smooth", "-o",
+                          png, "--write-location", loc});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   const std::string written = read_bytes(loc);
   EXPECT_NE(written.find("Re: -1.759817130804847813610825010561798238243999999999999999999800\n"), std::string::npos);
@@ -115,8 +115,8 @@ TEST(MandelbrotCli, SameBytesForAnyThreadCount) {
     for (const char* threads : {"1", "2"}) {
       const std::string png = scratch_path(std::string("mandel_threads") + threads + ".png");
       const std::string npy = scratch_path(std::string("mandel_threads") + threads + ".npy");
-      std::vector<std::string> args{"mandelbrot", "--size", "48x36", "--smooth", "--threads", threads, "-o", png,
-                                    "--counts", npy};
+      std::vector<std::string> args{"mandelbrot", "--size", "48x36", "--smooth", "--threads",
+                                    threads,      "-o",     png,     "--counts", npy};
       args.insert(args.end(), view.begin(), view.end());
       CliRun run = run_glint(args);
       ASSERT_EQ(run.exit_status, 0) << run.err;
@@ -142,8 +142,8 @@ TEST(MandelbrotCli, JuliaSixteenBitAndColorings) {
 TEST(MandelbrotCli, FramesFromTheViewOut) {
   const std::string base = scratch_path("zoomseq.png");
   for (int i = 0; i < 3; ++i) std::remove(scratch_path("zoomseq-000" + std::to_string(i) + ".png").c_str());
-  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--iterations", "2000", "--size", "24x16",
-                          "--frames", "3", "-o", base, "--write-location", scratch_path("zoomseq.txt")});
+  CliRun run = run_glint({"mandelbrot", "--location", location_file("1e14.txt"), "--iterations", "2000", "--size",
+                          "24x16", "--frames", "3", "-o", base, "--write-location", scratch_path("zoomseq.txt")});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(exists(scratch_path("zoomseq-000" + std::to_string(i) + ".png"))) << i;
   EXPECT_NE(read_bytes(scratch_path("zoomseq-0001.txt")).find("Zoom: 1.000000000000000e7"), std::string::npos);

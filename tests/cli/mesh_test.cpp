@@ -73,8 +73,8 @@ TEST(MeshCommand, WritesTheTeapotAsStlAndPly) {
 
 TEST(MeshCommand, TakesJsonValuedParametersAndWritesCurvesAsSvg) {
   const std::string svg = scratch_path("mesh_curve.svg");
-  const CliRun run = run_glint({"mesh", "bezierCurve", "--controlPoints", "[[0,0,0],[1,2,0],[3,2,0],[4,0,0]]",
-                                "--grid", "16", "-o", svg});
+  const CliRun run = run_glint(
+      {"mesh", "bezierCurve", "--controlPoints", "[[0,0,0],[1,2,0],[3,2,0],[4,0,0]]", "--grid", "16", "-o", svg});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   const std::string text = contents(svg);
   EXPECT_NE(text.find("<polyline"), std::string::npos);
@@ -120,8 +120,10 @@ TEST(MeshCommand, RefusesBadParametersNamingTheFlag) {
   for (const BadCase& c : cases) {
     const CliRun run = run_glint(c.args);
     EXPECT_EQ(run.exit_status, 2) << c.args[1] << ": " << run.err;
-    if (!c.message.empty()) EXPECT_EQ(run.err, c.message);
-    else EXPECT_EQ(run.err.rfind("glint: ", 0), 0u) << run.err;
+    if (!c.message.empty())
+      EXPECT_EQ(run.err, c.message);
+    else
+      EXPECT_EQ(run.err.rfind("glint: ", 0), 0u) << run.err;
   }
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_FALSE(std::filesystem::exists(scratch_path("mesh_never.stl")));

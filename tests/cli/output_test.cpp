@@ -93,8 +93,8 @@ TEST(Outputs, ReadOnlyFileIsRefused) {
   ASSERT_EQ(::chmod(path.c_str(), 0444), 0);
   const CliRun run = run_glint(small_mandelbrot(path));
   EXPECT_EQ(run.exit_status, 1);
-  EXPECT_EQ(run.err, "glint: mandelbrot: " + path +
-                         ": is read-only; glint does not replace a file without write permission\n");
+  EXPECT_EQ(run.err,
+            "glint: mandelbrot: " + path + ": is read-only; glint does not replace a file without write permission\n");
   EXPECT_EQ(contents(path), "precious");
   EXPECT_EQ(names_in(dir), std::vector<std::string>{"keep.png"});
 }
@@ -142,7 +142,8 @@ TEST(Outputs, FullDiskIsOneLineWithTheCause) {
 
 TEST(Outputs, EveryPathIsCheckedBeforeTheWork) {
   const std::string dir = fresh_folder("outputs-check");
-  CliRun run = run_glint({"mandelbrot", "--size", "16x16", "-q", "-o", dir + "/m.png", "--counts", dir + "/nodir/c.npy"});
+  CliRun run =
+      run_glint({"mandelbrot", "--size", "16x16", "-q", "-o", dir + "/m.png", "--counts", dir + "/nodir/c.npy"});
   EXPECT_EQ(run.exit_status, 1);
   EXPECT_NE(run.err.find(dir + "/nodir/c.npy"), std::string::npos) << run.err;
   run = run_glint({"terrain", "--size", "65", "--heightmap", dir + "/h.png", "--texture", dir + "/t.png", "--mesh",
@@ -157,15 +158,14 @@ TEST(Outputs, AllOutputsOrNone) {
   const std::string dir = fresh_folder("outputs-none");
   const std::string full = device_node(dir, "full.png", 7);
   if (full.empty()) GTEST_SKIP() << "mknod needs CAP_MKNOD (the suite runs as root)";
-  const CliRun run =
-      run_glint({"terrain", "--size", "65", "--heightmap", dir + "/h.png", "--texture", full, "--mesh", dir + "/m.obj"});
+  const CliRun run = run_glint(
+      {"terrain", "--size", "65", "--heightmap", dir + "/h.png", "--texture", full, "--mesh", dir + "/m.obj"});
   EXPECT_EQ(run.exit_status, 1);
   EXPECT_EQ(run.err, "glint: " + full + ": no space left on device\n");
   EXPECT_EQ(names_in(dir), std::vector<std::string>{"full.png"});
 
-  const CliRun written =
-      run_glint({"terrain", "--size", "65", "--heightmap", dir + "/h.png", "--texture", dir + "/t.png", "--mesh",
-                 dir + "/m.obj"});
+  const CliRun written = run_glint({"terrain", "--size", "65", "--heightmap", dir + "/h.png", "--texture",
+                                    dir + "/t.png", "--mesh", dir + "/m.obj"});
   ASSERT_EQ(written.exit_status, 0) << written.err;
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"full.png", "h.png", "m.mtl", "m.obj", "t.png"}));
 }
@@ -204,12 +204,14 @@ TEST_P(OutputsOnSignal, RemovesTemporaryFilesAndExitsWith128PlusTheSignal) {
 }
 
 std::vector<std::string> long_render(const std::string& dir) {
-  return {"render", source_dir() + "/examples/showcase.json", "--size", "2000x2000", "--samples", "4", "-o",
+  return {"render",      source_dir() + "/examples/showcase.json", "--size", "2000x2000", "--samples", "4", "-o",
           dir + "/r.png"};
 }
 std::vector<std::string> long_mandelbrot(const std::string& dir) {
-  return {"mandelbrot", "--location", source_dir() + "/tests/data/mandelbrot/1e50.txt", "--size", "2048x2048", "-q",
-          "-o", dir + "/m.png", "--counts", dir + "/m.npy"};
+  return {"mandelbrot",  "--location",   source_dir() + "/tests/data/mandelbrot/1e50.txt",
+          "--size",      "2048x2048",    "-q",
+          "-o",          dir + "/m.png", "--counts",
+          dir + "/m.npy"};
 }
 std::vector<std::string> long_terrain(const std::string& dir) {
   return {"terrain", "--size", "4097", "--method", "spectral", "--heightmap", dir + "/h.png", "-o", dir + "/v.png"};
@@ -225,7 +227,9 @@ INSTANTIATE_TEST_SUITE_P(EveryKind, OutputsOnSignal,
                                          Interrupted{"terrain_int", SIGINT, long_terrain},
                                          Interrupted{"terrain_term", SIGTERM, long_terrain},
                                          Interrupted{"terrain_hup", SIGHUP, long_terrain}),
-                         [](const testing::TestParamInfo<Interrupted>& param) { return std::string(param.param.name); });
+                         [](const testing::TestParamInfo<Interrupted>& param) {
+                           return std::string(param.param.name);
+                         });
 
 }  // namespace
 }  // namespace glint::test

@@ -15,12 +15,11 @@
 namespace glint::test {
 namespace {
 
-const std::string good_object =
-    R"({"type": "sphere", "radius": 1, "slices": 12, "stacks": 8})";
+const std::string good_object = R"({"type": "sphere", "radius": 1, "slices": 12, "stacks": 8})";
 
 std::string scene_with(const std::string& camera, const std::string& objects, const std::string& image = "") {
-  return R"({"image": )" + (image.empty() ? std::string(R"({"width": 64, "height": 48})") : image) +
-         R"(, "camera": )" + camera + R"(, "lights": [{"position": [1, 1, 1, 0]}], "objects": [)" + objects + "]}";
+  return R"({"image": )" + (image.empty() ? std::string(R"({"width": 64, "height": 48})") : image) + R"(, "camera": )" +
+         camera + R"(, "lights": [{"position": [1, 1, 1, 0]}], "objects": [)" + objects + "]}";
 }
 const std::string good_camera = R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0]})";
 
@@ -84,17 +83,18 @@ TEST(RenderCli, AbsurdImageSizeInTheFileAndOnTheCommandLine) {
                  "image.width: expected an integer <= 16384, got 1000000");
   expect_refused(render_text("hugeflag", scene_with(good_camera, good_object), {"--size", "1000000x1000000"}),
                  "--size");
-  expect_refused(render_text("hugesamples", scene_with(good_camera, good_object, R"({"width": 16384, "height": 16384})"),
-                             {"--samples", "8"}),
-                 "over the limit");
+  expect_refused(
+      render_text("hugesamples", scene_with(good_camera, good_object, R"({"width": 16384, "height": 16384})"),
+                  {"--samples", "8"}),
+      "over the limit");
 }
 
 TEST(RenderCli, AbsurdTessellation) {
   expect_refused(render_text("slices", scene_with(good_camera, R"({"type": "sphere", "slices": 1000000000})")),
                  "objects[0].slices: expected an integer <= 100000, got 1000000000");
-  expect_refused(render_text("stacks", scene_with(good_camera,
-                                                  R"({"type": "cylinder", "slices": 200, "stacks": 100000})")),
-                 "objects[0].stacks: would generate");
+  expect_refused(
+      render_text("stacks", scene_with(good_camera, R"({"type": "cylinder", "slices": 200, "stacks": 100000})")),
+      "objects[0].stacks: would generate");
 }
 
 TEST(RenderCli, NonFiniteNumbers) {
@@ -105,19 +105,20 @@ TEST(RenderCli, NonFiniteNumbers) {
 }
 
 TEST(RenderCli, DegenerateCamera) {
-  expect_refused(render_text("zeroup", scene_with(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 0, 0]})",
-                                                  good_object)),
-                 "camera.up: up vector has zero length");
-  expect_refused(render_text("parallelup", scene_with(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 0, 2]})",
-                                                      good_object)),
-                 "camera.up: up vector is parallel to the direction of view");
+  expect_refused(
+      render_text("zeroup", scene_with(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 0, 0]})", good_object)),
+      "camera.up: up vector has zero length");
+  expect_refused(
+      render_text("parallelup", scene_with(R"({"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 0, 2]})", good_object)),
+      "camera.up: up vector is parallel to the direction of view");
   expect_refused(render_text("sameeye", scene_with(R"({"eye": [1, 2, 3], "center": [1, 2, 3]})", good_object)),
                  "eye and center are the same point");
 }
 
 TEST(RenderCli, ZeroLengthDirections) {
-  expect_refused(render_text("axis", scene_with(good_camera, R"({"type": "sphere", "transform": [{"rotate": [30, 0, 0, 0]}]})")),
-                 "objects[0].transform[0].rotate: rotation axis has zero length");
+  expect_refused(
+      render_text("axis", scene_with(good_camera, R"({"type": "sphere", "transform": [{"rotate": [30, 0, 0, 0]}]})")),
+      "objects[0].transform[0].rotate: rotation axis has zero length");
   const std::string spot = R"({"image": {"width": 8, "height": 8}, "lights": [{"position": [0, 0, 1, 1],
       "spotCutoff": 30, "spotDirection": [0, 0, 0]}]})";
   expect_refused(render_text("spot", spot), "lights[0].spotDirection: spot direction has zero length");
@@ -125,9 +126,12 @@ TEST(RenderCli, ZeroLengthDirections) {
 
 TEST(RenderCli, DegenerateTrianglesRenderAsNothing) {
   // A cone of zero radius and a sphere of radius zero: every triangle has zero area.
-  Outcome o = render_text("degenerate", scene_with(good_camera,
-      R"({"type": "cylinder", "baseRadius": 0, "topRadius": 0, "height": 2}, {"type": "sphere", "radius": 0})",
-      R"({"width": 16, "height": 16, "background": [0.2, 0.4, 0.6]})"));
+  Outcome o = render_text(
+      "degenerate",
+      scene_with(
+          good_camera,
+          R"({"type": "cylinder", "baseRadius": 0, "topRadius": 0, "height": 2}, {"type": "sphere", "radius": 0})",
+          R"({"width": 16, "height": 16, "background": [0.2, 0.4, 0.6]})"));
   ASSERT_EQ(o.run.exit_status, 0) << o.run.err;
   auto image = read_png(scratch_path("degenerate.png"));
   ASSERT_TRUE(image);

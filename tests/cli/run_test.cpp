@@ -46,13 +46,15 @@ TEST(RunCli, WritesTheRequestedFramesAtTheRequestedSize) {
 TEST(RunCli, ScriptedKeysReachTheKeyboardCallback) {
   // Space pauses the animation at the first tick: every later frame repeats the first.
   const fs::path dir = fresh_dir("run-keys");
-  const CliRun run = run_glint({"run", animation, "--frames", "3", "--size", "40x30", "--keys", " ", "-o", dir.string()});
+  const CliRun run =
+      run_glint({"run", animation, "--frames", "3", "--size", "40x30", "--keys", " ", "-o", dir.string()});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   EXPECT_EQ(frame(dir, 0).samples, frame(dir, 1).samples);
   EXPECT_EQ(frame(dir, 1).samples, frame(dir, 2).samples);
   // q quits the program (exit(0) in its callback) after the first frame.
   const fs::path quit = fresh_dir("run-quit");
-  const CliRun q = run_glint({"run", animation, "--frames", "5", "--size", "40x30", "--keys", "q", "-o", quit.string()});
+  const CliRun q =
+      run_glint({"run", animation, "--frames", "5", "--size", "40x30", "--keys", "q", "-o", quit.string()});
   ASSERT_EQ(q.exit_status, 0) << q.err;
   EXPECT_EQ(q.out, "1 frame in " + quit.string() + "\n");
 }

@@ -92,9 +92,9 @@ TEST(TerrainCli, DimensionOfTheWrittenHeightmapIsTheOneAsked) {
 TEST(TerrainCli, TilesHeightmapsJoinAtTheirEdges) {
   const std::string west = scratch_path("tile_0_0.png"), east = scratch_path("tile_1_0.png");
   for (const auto& [tile, path] : {std::pair{"0,0", west}, std::pair{"1,0", east}})
-    ASSERT_EQ(run_glint({"terrain", "--method", "midpoint", "--size", "65", "--tile", tile, "--heightmap", path})
-                  .exit_status,
-              0);
+    ASSERT_EQ(
+        run_glint({"terrain", "--method", "midpoint", "--size", "65", "--tile", tile, "--heightmap", path}).exit_status,
+        0);
   const Image16 a = read_heightmap(west), b = read_heightmap(east);
   ASSERT_EQ(a.width, 65);
   ASSERT_EQ(b.width, 65);
@@ -104,9 +104,9 @@ TEST(TerrainCli, TilesHeightmapsJoinAtTheirEdges) {
 TEST(TerrainCli, SameBytesForAnyThreadCount) {
   const std::string one = scratch_path("terrain_t1.png"), two = scratch_path("terrain_t2.png");
   for (const auto& [threads, path] : {std::pair{"1", one}, std::pair{"2", two}})
-    ASSERT_EQ(run_glint({"terrain", "--size", "65", "--image-size", "96x64", "--threads", threads, "-o", path})
-                  .exit_status,
-              0);
+    ASSERT_EQ(
+        run_glint({"terrain", "--size", "65", "--image-size", "96x64", "--threads", threads, "-o", path}).exit_status,
+        0);
   auto a = read_file(one), b = read_file(two);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(*a, *b);
@@ -126,7 +126,8 @@ TEST(TerrainCli, BadParametersAreOneClearLineAndNoFile) {
       {{"--tile", "one"}, "--tile: expected two whole numbers"},
       {{"--shape", "missing.png"}, "--shape"},
       {{"--shape", "0,1;1"}, "--shape: every row of control heights needs the same number of values"},
-      {{"--method", "midpoint", "--shape", "0,1,0;1,3,1;0,1,0", "--size", "64"}, "--size: midpoint refines a square shape"},
+      {{"--method", "midpoint", "--shape", "0,1,0;1,3,1;0,1,0", "--size", "64"},
+       "--size: midpoint refines a square shape"},
       {{"--mesh", scratch_path("terrain_bad.stl")}, "--mesh: the mesh must end in .obj or .ply"},
       {{"--image-size", "0x10"}, "--image-size"},
   };

@@ -24,7 +24,8 @@ TEST(Srgb, TransferFunctionKnotsAndInverse) {
     const double encoded = i / 1000.0;
     EXPECT_NEAR(linear_to_srgb(srgb_to_linear(encoded)), encoded, 1e-12);
   }
-  EXPECT_EQ(linear_to_srgb8(glm::vec3(0.2145f, 0.0f, 1.0f)), (std::array<std::uint8_t, 3>{128, 0, 255}));  // 0.2145 encodes to 0.5006
+  EXPECT_EQ(linear_to_srgb8(glm::vec3(0.2145f, 0.0f, 1.0f)),
+            (std::array<std::uint8_t, 3>{128, 0, 255}));  // 0.2145 encodes to 0.5006
 }
 
 TEST(Xyz, MatrixMatchesIec61966) {
@@ -85,8 +86,8 @@ TEST(Lab, ClosedFormValues) {
   const double knee = std::pow(6.0 / 29.0, 3.0);
   EXPECT_NEAR(xyz_to_lab({knee * d65_white().x, knee, knee * d65_white().z}).l, 8.0, 1e-9);
   // Below the knee L* = (29/3)^3 Y (CIE 15:2004 eq. 8.1).
-  EXPECT_NEAR(xyz_to_lab({0.001 * d65_white().x, 0.001, 0.001 * d65_white().z}).l,
-              std::pow(29.0 / 3.0, 3.0) * 0.001, 1e-9);
+  EXPECT_NEAR(xyz_to_lab({0.001 * d65_white().x, 0.001, 0.001 * d65_white().z}).l, std::pow(29.0 / 3.0, 3.0) * 0.001,
+              1e-9);
   // Middle grey: Y = 0.18 gives L* = 116 * 0.18^(1/3) - 16 = 49.496.
   EXPECT_NEAR(xyz_to_lab({0.18 * d65_white().x, 0.18, 0.18 * d65_white().z}).l, 49.4961, 1e-4);
 }
@@ -98,9 +99,8 @@ TEST(Lab, PublishedValuesOfTheSrgbPrimaries) {
   const struct {
     Rgb rgb;
     Lab lab;
-  } references[] = {{{1, 0, 0}, {53.24, 80.09, 67.20}},
-                    {{0, 1, 0}, {87.73, -86.18, 83.18}},
-                    {{0, 0, 1}, {32.30, 79.19, -107.86}}};
+  } references[] = {
+      {{1, 0, 0}, {53.24, 80.09, 67.20}}, {{0, 1, 0}, {87.73, -86.18, 83.18}}, {{0, 0, 1}, {32.30, 79.19, -107.86}}};
   for (const auto& reference : references) {
     const Lab lab = xyz_to_lab(rgb_to_xyz(reference.rgb));
     EXPECT_NEAR(lab.l, reference.lab.l, 0.01);

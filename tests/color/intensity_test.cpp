@@ -25,14 +25,14 @@ TEST(Intensity, StepsOfTheRangeRoundTripExactlyAsFloats) {
 }
 
 TEST(Intensity, RoundsToNearestWithHalvesUp) {
-  EXPECT_EQ(to_integer(0.5, max_8bit), 128u);        // 127.5 -> 128
-  EXPECT_EQ(to_integer(0.5, max_16bit), 32768u);     // 32767.5 -> 32768
-  EXPECT_EQ(to_integer(0.5, max_15bit), 16384u);     // 16383.5 -> 16384
-  EXPECT_EQ(to_integer(0.3, max_8bit), 77u);         // 76.5 -> 77
-  EXPECT_EQ(to_integer(0.2, max_8bit), 51u);         // exactly 51
+  EXPECT_EQ(to_integer(0.5, max_8bit), 128u);     // 127.5 -> 128
+  EXPECT_EQ(to_integer(0.5, max_16bit), 32768u);  // 32767.5 -> 32768
+  EXPECT_EQ(to_integer(0.5, max_15bit), 16384u);  // 16383.5 -> 16384
+  EXPECT_EQ(to_integer(0.3, max_8bit), 77u);      // 76.5 -> 77
+  EXPECT_EQ(to_integer(0.2, max_8bit), 51u);      // exactly 51
   EXPECT_EQ(to_integer(1.0 / 510.0 - 1e-9, max_8bit), 0u);
   EXPECT_EQ(to_integer(1.0 / 510.0 + 1e-9, max_8bit), 1u);
-  EXPECT_EQ(to_integer(-0.25, max_8bit), 0u);        // clamped
+  EXPECT_EQ(to_integer(-0.25, max_8bit), 0u);  // clamped
   EXPECT_EQ(to_integer(1.75, max_16bit), max_16bit);
   EXPECT_EQ(to_integer(std::nan(""), max_8bit), 0u);
 }

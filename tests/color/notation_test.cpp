@@ -99,10 +99,8 @@ TEST(Notation, WritesTheCoursesExampleAsTheIssueShows) {
   EXPECT_EQ(format_color_value(value->rgb, Space::hex)->text, "hex:#4d3366");
   EXPECT_EQ(format_color_value(value->rgb, Space::rgb8)->text, "rgb8:77,51,102");
   EXPECT_EQ(format_color_value(value->rgb, Space::hsv)->text, "hsv:270,0.5,0.4");
-  EXPECT_EQ(format_color_value(parse_color_value("cmyk:0.3,0.2,0.4,0.3")->rgb, Space::rgb)->text,
-            "rgb:0.4,0.5,0.3");
-  EXPECT_EQ(format_color_value(parse_color_value("cmy:0.5,0.2,0.7")->rgb, Space::cmyk)->text,
-            "cmyk:0.3,0,0.5,0.2");
+  EXPECT_EQ(format_color_value(parse_color_value("cmyk:0.3,0.2,0.4,0.3")->rgb, Space::rgb)->text, "rgb:0.4,0.5,0.3");
+  EXPECT_EQ(format_color_value(parse_color_value("cmy:0.5,0.2,0.7")->rgb, Space::cmyk)->text, "cmyk:0.3,0,0.5,0.2");
 }
 
 TEST(Notation, NumbersHaveAtMostSixDecimalsAndNoTrailingZeros) {
@@ -144,8 +142,7 @@ TEST(Notation, WavelengthsAreInputOnlyAndNamedByBand) {
   ASSERT_EQ(value->notes.size(), 2u);
   EXPECT_NE(value->notes[0].find("outside the sRGB gamut"), std::string::npos);
   EXPECT_NE(value->notes[1].find("green band"), std::string::npos);
-  EXPECT_NE(parse_color_value("wavelength:390")->notes[1].find("outside the course's 400-700 nm"),
-            std::string::npos);
+  EXPECT_NE(parse_color_value("wavelength:390")->notes[1].find("outside the course's 400-700 nm"), std::string::npos);
   EXPECT_FALSE(format_color_value(value->rgb, Space::wavelength).ok());
 }
 

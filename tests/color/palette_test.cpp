@@ -109,7 +109,7 @@ TEST(Palette, ClassicIsBlueWhiteOrange) {
   EXPECT_GT(classic[1].z, classic[1].x);                 // blue
   EXPECT_GT(classic[2].x, 0.8f);                         // near white
   EXPECT_GT(classic[2].z, 0.8f);
-  EXPECT_GT(classic[3].x, classic[3].z);                 // orange
+  EXPECT_GT(classic[3].x, classic[3].z);                         // orange
   EXPECT_LT(classic[4].x + classic[4].y + classic[4].z, 0.01f);  // black
 }
 

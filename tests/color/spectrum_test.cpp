@@ -80,10 +80,10 @@ TEST(Wavelength, EverySpectralColourIsOutOfGamutAndMappedToFullBrightness) {
     EXPECT_NEAR(lowest, 0.0, 1e-12) << nm;
     EXPECT_NEAR(highest, 1.0, 1e-12) << nm;
     // The mapping is exact_linear + white, scaled: undo it and compare.
-    const glm::dvec3 unmapped = color->linear * (std::max({color->exact_linear.x, color->exact_linear.y,
-                                                             color->exact_linear.z}) +
-                                                 color->white_added) -
-                                glm::dvec3(color->white_added);
+    const glm::dvec3 unmapped =
+        color->linear *
+            (std::max({color->exact_linear.x, color->exact_linear.y, color->exact_linear.z}) + color->white_added) -
+        glm::dvec3(color->white_added);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(unmapped[i], color->exact_linear[i], 1e-12) << nm;
   }
 }

@@ -28,7 +28,9 @@ TEST(QuotedExcerpt, CutsLongTextByCharacters) {
 }
 
 TEST(Utf8Bom, OnlyALeadingMarkIsRemoved) {
-  EXPECT_EQ(without_utf8_bom("\xef\xbb\xbf" "0,1\n"), "0,1\n");
+  EXPECT_EQ(without_utf8_bom("\xef\xbb\xbf"
+                             "0,1\n"),
+            "0,1\n");
   EXPECT_EQ(without_utf8_bom("0,1\n"), "0,1\n");
   EXPECT_EQ(without_utf8_bom("0\xef\xbb\xbf"), "0\xef\xbb\xbf");
   EXPECT_EQ(without_utf8_bom("\xef\xbb"), "\xef\xbb");

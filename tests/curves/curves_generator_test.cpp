@@ -38,12 +38,9 @@ struct Family {
 TEST(GeneratorCurve, SegmentCountsAndExactLengthsOfEveryBuiltIn) {
   const Family families[] = {
       {"square", "square-bump", 4, 5, 4.0, 5.0 / 3, 6},  // the course: 4 (5/3)^i
-      {"segment", "koch", 1, 4, 1.0, 4.0 / 3, 8},
-      {"triangle", "koch", 3, 4, 3.0, 4.0 / 3, 7},       // the snowflake
-      {"segment", "quadratic-koch", 1, 8, 1.0, 2.0, 5},
-      {"square", "quadratic-koch", 4, 8, 4.0, 2.0, 4},
-      {"segment", "levy", 1, 2, 1.0, std::sqrt(2.0), 16},
-      {"segment", "dragon", 1, 2, 1.0, std::sqrt(2.0), 16},
+      {"segment", "koch", 1, 4, 1.0, 4.0 / 3, 8},         {"triangle", "koch", 3, 4, 3.0, 4.0 / 3, 7},  // the snowflake
+      {"segment", "quadratic-koch", 1, 8, 1.0, 2.0, 5},   {"square", "quadratic-koch", 4, 8, 4.0, 2.0, 4},
+      {"segment", "levy", 1, 2, 1.0, std::sqrt(2.0), 16}, {"segment", "dragon", 1, 2, 1.0, std::sqrt(2.0), 16},
   };
   for (const Family& f : families) {
     std::uint64_t segments = f.initial_segments;
@@ -141,9 +138,9 @@ TEST(GeneratorCurve, BadGeneratorsAreClearErrors) {
   auto not_starting = parse_generator("0.1,0 0.5,0.5 1,0");
   ASSERT_FALSE(not_starting);
   EXPECT_NE(not_starting.error().what.find("must start at (0, 0)"), std::string::npos);
-  EXPECT_FALSE(parse_generator("0,0 1,0"));                 // one piece
-  EXPECT_FALSE(parse_generator("0,0 0,1 1,1 1,0"));         // pieces as long as the span
-  EXPECT_FALSE(parse_generator("0,0 0.5,0 0.5,0 1,0"));     // an empty piece
+  EXPECT_FALSE(parse_generator("0,0 1,0"));              // one piece
+  EXPECT_FALSE(parse_generator("0,0 0,1 1,1 1,0"));      // pieces as long as the span
+  EXPECT_FALSE(parse_generator("0,0 0.5,0 0.5,0 1,0"));  // an empty piece
   EXPECT_FALSE(parse_generator("0,0 0.5,zero 1,0"));
   EXPECT_FALSE(parse_generator("no-such-generator"));
   EXPECT_FALSE(parse_initiator("circle"));
@@ -162,7 +159,7 @@ TEST(GeneratorCurve, DepthLimitsStatedBeforeAnyWork) {
   EXPECT_NE(big.error().what.find("4194304 segments"), std::string::npos) << big.error().what;
   auto koch = parse_generator("koch");
   auto segment = parse_initiator("segment");
-  EXPECT_TRUE(plan_generator_curve(*segment, *koch, 11));   // 4^11 = 4194304: exactly the budget
+  EXPECT_TRUE(plan_generator_curve(*segment, *koch, 11));  // 4^11 = 4194304: exactly the budget
   EXPECT_FALSE(plan_generator_curve(*segment, *koch, 12));
   EXPECT_FALSE(plan_generator_curve(*segment, *koch, -1));
 }

@@ -20,8 +20,8 @@ TEST(LSystem, ExpandsByTheRules) {
     const std::string text = *expand_lsystem(*system, depth);
     const LSystemSize size = lsystem_size(*system, depth);
     EXPECT_EQ(size.symbols, text.size());
-    EXPECT_EQ(size.segments, std::uint64_t(std::count(text.begin(), text.end(), 'F') +
-                                            std::count(text.begin(), text.end(), 'G')));
+    EXPECT_EQ(size.segments,
+              std::uint64_t(std::count(text.begin(), text.end(), 'F') + std::count(text.begin(), text.end(), 'G')));
   }
 }
 

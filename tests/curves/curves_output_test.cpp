@@ -22,7 +22,8 @@ TEST(CurveCsv, RoundTripsEveryBitAndSeparatesStrokes) {
   auto read = parse_curve_csv(curve_to_csv(plant->curve), "plant.csv");
   ASSERT_TRUE(read) << read.error().message();
   ASSERT_EQ(read->polylines.size(), plant->curve.polylines.size());
-  for (std::size_t i = 0; i < read->polylines.size(); ++i) EXPECT_EQ(read->polylines[i].points, plant->curve.polylines[i].points);
+  for (std::size_t i = 0; i < read->polylines.size(); ++i)
+    EXPECT_EQ(read->polylines[i].points, plant->curve.polylines[i].points);
 }
 
 TEST(CurveCsv, AcceptsHeadersCommentsAndOtherSeparators) {

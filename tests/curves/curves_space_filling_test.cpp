@@ -116,7 +116,8 @@ TEST(Peano, VisitsEveryCellOnceByUnitSteps) {
     EXPECT_EQ(cells.back(), glm::ivec2(side - 1, side - 1));
   }
   // Order 1: up the first column, down the second, up the third.
-  EXPECT_EQ(peano_cells(1), (std::vector<glm::ivec2>{{0, 0}, {0, 1}, {0, 2}, {1, 2}, {1, 1}, {1, 0}, {2, 0}, {2, 1}, {2, 2}}));
+  EXPECT_EQ(peano_cells(1),
+            (std::vector<glm::ivec2>{{0, 0}, {0, 1}, {0, 2}, {1, 2}, {1, 1}, {1, 0}, {2, 0}, {2, 1}, {2, 2}}));
 }
 
 TEST(Peano, NoTwoSegmentsCrossAndLengthsAreExact) {

@@ -12,9 +12,9 @@ namespace {
 
 TEST(SimilarityDimension, TheCoursesExamples) {
   for (int n = 2; n <= 5; ++n) {
-    EXPECT_NEAR(similarity_dimension(n, 1.0 / n), 1.0, 1e-12);              // a line: n pieces of 1/n
-    EXPECT_NEAR(similarity_dimension(n * n, 1.0 / n), 2.0, 1e-12);          // a square
-    EXPECT_NEAR(similarity_dimension(n * n * n, 1.0 / n), 3.0, 1e-12);      // a cube
+    EXPECT_NEAR(similarity_dimension(n, 1.0 / n), 1.0, 1e-12);          // a line: n pieces of 1/n
+    EXPECT_NEAR(similarity_dimension(n * n, 1.0 / n), 2.0, 1e-12);      // a square
+    EXPECT_NEAR(similarity_dimension(n * n * n, 1.0 / n), 3.0, 1e-12);  // a cube
   }
   EXPECT_NEAR(similarity_dimension(5, 1.0 / 3), 1.4649735207179269, 1e-9);  // the course's square-bump
   EXPECT_NEAR(similarity_dimension(4, 1.0 / 3), 1.2618595071429148, 1e-9);  // Koch
@@ -65,8 +65,8 @@ TEST(SimilarityDimension, GeneratorsWithUnequalPieces) {
   EXPECT_NE(right_angle->dimension->formula.find("unequal"), std::string::npos);
   EXPECT_NEAR(right_angle->exact_length, 1.4 * 1.4, 1e-12);
   // Four pieces of 1/4 and one of 1/2: 4x^2 + x = 1 with x = 2^-D.
-  auto stepped = plan_generator_curve(*parse_initiator("segment"),
-                                      *parse_generator("0,0 0.25,0 0.25,0.25 0.5,0.25 0.5,0 1,0"), 1);
+  auto stepped =
+      plan_generator_curve(*parse_initiator("segment"), *parse_generator("0,0 0.25,0 0.25,0.25 0.5,0.25 0.5,0 1,0"), 1);
   ASSERT_TRUE(stepped);
   EXPECT_NEAR(stepped->dimension->value, -std::log2((std::sqrt(17.0) - 1) / 8), 1e-9);
 }

@@ -130,8 +130,8 @@ void check_against_brute_force(const DepthCase& c) {
               field->stats.method == Method::perturbation_extended ? "FloatExp"
               : field->stats.method == Method::perturbation_vector ? "vector kernel"
                                                                    : "double",
-              static_cast<unsigned long long>(field->stats.iterations == 0 ? 0
-                                                  : 100 * field->stats.skipped / field->stats.iterations));
+              static_cast<unsigned long long>(
+                  field->stats.iterations == 0 ? 0 : 100 * field->stats.skipped / field->stats.iterations));
 }
 
 DepthCase benchmark_case(const std::string& file) {

@@ -99,7 +99,8 @@ TEST(MandelbrotEscape, CourseFormulaIsTheExactMirrorImage) {
   // z^2 - c at centre (a, b) is z^2 + c at (-a, b) mirrored left to right,
   // shallow and deep alike.
   for (const auto& [re, im, zoom, iterations] :
-       {std::tuple{"-0.75", "0.1", "1.5", 300u}, std::tuple{"-1.75981713080484781361082501056", "-0.01259331079974986538374663184", "1e14", 4036u}}) {
+       {std::tuple{"-0.75", "0.1", "1.5", 300u},
+        std::tuple{"-1.75981713080484781361082501056", "-0.01259331079974986538374663184", "1e14", 4036u}}) {
     EscapeParams plus = view(re, im, zoom, 48, 40, iterations);
     EscapeParams minus = plus;
     minus.formula = Formula::minus;
@@ -146,13 +147,13 @@ TEST(MandelbrotEscape, SameCountsForAnyThreadCount) {
   // the scalar BLA loop and the vectorised kernel.
   const auto deep = read_location(test::source_dir() + "/tests/data/mandelbrot/5e113.txt");
   ASSERT_TRUE(deep.ok());
-  for (EscapeParams p : {view("-0.75", "0", "1", 130, 70, 500),
-                         view("-1.75981713080484781361082501056", "-0.01259331079974986538374663184", "1e14", 70,
-                              50, 4036),
-                         view("-0.0494700290631040937516922267273536301187457124882248793181049402326421947726869034",
-                              "-0.6747875758446753640113920531305976563347707068224034806979997947909941983454845",
-                              "1e300", 40, 30, 3000),
-                         view(deep->view.re, deep->view.im, deep->view.zoom, 37, 29, deep->iterations)}) {
+  for (EscapeParams p :
+       {view("-0.75", "0", "1", 130, 70, 500),
+        view("-1.75981713080484781361082501056", "-0.01259331079974986538374663184", "1e14", 70, 50, 4036),
+        view("-0.0494700290631040937516922267273536301187457124882248793181049402326421947726869034",
+             "-0.6747875758446753640113920531305976563347707068224034806979997947909941983454845", "1e300", 40, 30,
+             3000),
+        view(deep->view.re, deep->view.im, deep->view.zoom, 37, 29, deep->iterations)}) {
     p.smooth = true;
     p.threads = 1;
     auto one = render_escape_time(p);

@@ -116,8 +116,7 @@ TEST(Bezier, DegreeElevationKeepsTheCurve) {
   const BezierCurve<3> original = c;
   for (int k = 0; k < 5; ++k) c = c.elevate();
   EXPECT_EQ(c.order(), 9);
-  for (int s = 0; s <= 40; ++s)
-    EXPECT_LT(glm::length(c.evaluate(s / 40.0) - original.evaluate(s / 40.0)), 1e-12);
+  for (int s = 0; s <= 40; ++s) EXPECT_LT(glm::length(c.evaluate(s / 40.0) - original.evaluate(s / 40.0)), 1e-12);
   // Elevating a line gives the evenly spaced points on it.
   const BezierCurve<2> line(std::vector<glm::dvec2>{{0, 0}, {3, 0}});
   const auto raised = line.elevate().elevate();

@@ -227,10 +227,9 @@ std::vector<SurfaceCase> surface_cases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(Orders2To12, SurfaceOrder, ::testing::ValuesIn(surface_cases()),
-                         [](const auto& param_info) {
-                           return std::to_string(param_info.param.uorder) + "x" + std::to_string(param_info.param.vorder);
-                         });
+INSTANTIATE_TEST_SUITE_P(Orders2To12, SurfaceOrder, ::testing::ValuesIn(surface_cases()), [](const auto& param_info) {
+  return std::to_string(param_info.param.uorder) + "x" + std::to_string(param_info.param.vorder);
+});
 
 }  // namespace
 }  // namespace glint::geometry

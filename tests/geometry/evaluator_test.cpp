@@ -28,9 +28,9 @@ TEST(Evaluators, RefuseWhatOpenGLRefuses) {
   EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 3, 0, p).error, GlError::invalid_value);   // order 0
   EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 3, 31, p).error, GlError::invalid_value);  // above Mesa's 30
   EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 3, 30, p).error, GlError::none);
-  EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 2, 4, p).error, GlError::invalid_value);   // stride < 3
-  EXPECT_EQ(gl.map1(MapTarget::vertex4, 0, 1, 3, 4, p).error, GlError::invalid_value);   // stride < 4
-  EXPECT_EQ(gl.map1(MapTarget::vertex3, 2, 2, 3, 4, p).error, GlError::invalid_value);   // u1 == u2
+  EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 2, 4, p).error, GlError::invalid_value);  // stride < 3
+  EXPECT_EQ(gl.map1(MapTarget::vertex4, 0, 1, 3, 4, p).error, GlError::invalid_value);  // stride < 4
+  EXPECT_EQ(gl.map1(MapTarget::vertex3, 2, 2, 3, 4, p).error, GlError::invalid_value);  // u1 == u2
   EXPECT_EQ(gl.map1(static_cast<MapTarget>(42), 0, 1, 3, 4, p).error, GlError::invalid_enum);
   EXPECT_EQ(gl.map1(MapTarget::vertex3, 0, 1, 3, 4, std::span<const float>(p).first(11)).error,
             GlError::invalid_value);  // needs 3 × 3 + 3 floats

@@ -121,8 +121,7 @@ TEST(Export, StlHoldsEveryTriangleWithItsFaceNormal) {
   EXPECT_NEAR(record[0], expected.x, 1e-6);
   EXPECT_NEAR(record[1], expected.y, 1e-6);
   EXPECT_NEAR(record[2], expected.z, 1e-6);
-  EXPECT_FALSE(write_stl(test::scratch_path("export_lines.stl"),
-                         glut_platonic(PlatonicSolid::cube, GlutStyle::wire)));
+  EXPECT_FALSE(write_stl(test::scratch_path("export_lines.stl"), glut_platonic(PlatonicSolid::cube, GlutStyle::wire)));
   EXPECT_FALSE(std::filesystem::exists(test::scratch_path("export_lines.stl")));
 }
 

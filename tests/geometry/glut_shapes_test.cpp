@@ -236,12 +236,14 @@ TEST(GlutRhombicDodecahedron, TwelveRhombiWithFreeglutsNormals) {
   ASSERT_EQ(p.faces.size(), 12u);
   for (const auto& face : p.faces) {
     ASSERT_EQ(face.size(), 4u);
-    const glm::dvec3 centre = (p.vertices[face[0]] + p.vertices[face[1]] + p.vertices[face[2]] + p.vertices[face[3]]) / 4.0;
+    const glm::dvec3 centre =
+        (p.vertices[face[0]] + p.vertices[face[1]] + p.vertices[face[2]] + p.vertices[face[3]]) / 4.0;
     for (int k = 0; k < 4; ++k) {  // equal sides of √3/2, diagonals crossing at the centre
       EXPECT_NEAR(glm::length(p.vertices[face[k]] - p.vertices[face[(k + 1) % 4]]), std::sqrt(0.75), 1e-12);
     }
     EXPECT_NEAR(glm::length((p.vertices[face[0]] + p.vertices[face[2]]) / 2.0 - centre), 0.0, 1e-12);
-    const glm::dvec3 turn = glm::cross(p.vertices[face[1]] - p.vertices[face[0]], p.vertices[face[2]] - p.vertices[face[0]]);
+    const glm::dvec3 turn =
+        glm::cross(p.vertices[face[1]] - p.vertices[face[0]], p.vertices[face[2]] - p.vertices[face[0]]);
     EXPECT_GT(glm::dot(turn, centre), 0.0);  // counter-clockwise seen from outside
   }
   const Mesh mesh = glut_rhombic_dodecahedron(GlutStyle::solid);
@@ -291,8 +293,8 @@ TEST(RegularPolygon, HasEqualSidesOnItsCircle) {
     for (int k = 0; k < n; ++k) {
       EXPECT_NEAR(glm::length(polygon->positions[k]), 2.0, 1e-6);
       EXPECT_NEAR(glm::distance(polygon->positions[k], polygon->positions[(k + 1) % n]), side, 1e-6);
-      EXPECT_NEAR(std::atan2(polygon->positions[k].y, polygon->positions[k].x),
-                  std::remainder(2 * pi * k / n, 2 * pi), 1e-6);
+      EXPECT_NEAR(std::atan2(polygon->positions[k].y, polygon->positions[k].x), std::remainder(2 * pi * k / n, 2 * pi),
+                  1e-6);
     }
   }
   EXPECT_FALSE(regular_polygon(2, 1, GlutStyle::solid));

@@ -111,7 +111,9 @@ TEST(VertexNormals, TriangulatesEveryFilledPrimitiveAsGL) {
   Mesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}, {1, 2, 0}};
   m.indices = {0, 1, 2, 3, 4, 5};
-  m.ranges = {{Primitive::triangle_strip, 0, 6, 0}, {Primitive::quad_strip, 0, 6, 0}, {Primitive::polygon, 0, 4, 0},
+  m.ranges = {{Primitive::triangle_strip, 0, 6, 0},
+              {Primitive::quad_strip, 0, 6, 0},
+              {Primitive::polygon, 0, 4, 0},
               {Primitive::line_strip, 0, 6, 0}};
   const auto tris = triangulate_ranges(m);
   EXPECT_EQ(tris.size(), (4 + 4 + 2) * 3u);

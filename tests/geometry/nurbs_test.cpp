@@ -42,10 +42,13 @@ TEST(Nurbs, ValidatesKnotsAsGluDoes) {
   EXPECT_NE(message(validate_knots(0, good, 6)).find("order 0 is not supported"), std::string::npos);
   EXPECT_NE(message(validate_knots(25, std::vector<double>(60, 0), 35)).find("not supported"), std::string::npos);
   EXPECT_NE(message(validate_knots(3, std::vector<double>{0, 0, 1, 1}, 1)).find("too few knots"), std::string::npos);
-  EXPECT_NE(message(validate_knots(3, std::vector<double>{0, 0, 0, 1, 0.5, 1}, 3)).find("decreasing knot sequence: knot 4"),
+  EXPECT_NE(
+      message(validate_knots(3, std::vector<double>{0, 0, 0, 1, 0.5, 1}, 3)).find("decreasing knot sequence: knot 4"),
+      std::string::npos);
+  EXPECT_NE(message(validate_knots(2, std::vector<double>{0, 0, 0, 1, 1}, 3)).find("multiplicity 3"),
             std::string::npos);
-  EXPECT_NE(message(validate_knots(2, std::vector<double>{0, 0, 0, 1, 1}, 3)).find("multiplicity 3"), std::string::npos);
-  EXPECT_NE(message(validate_knots(2, std::vector<double>{0, 0, 1, 1, 1, 2}, 4)).find("multiplicity"), std::string::npos);
+  EXPECT_NE(message(validate_knots(2, std::vector<double>{0, 0, 1, 1, 1, 2}, 4)).find("multiplicity"),
+            std::string::npos);
   EXPECT_NE(message(validate_knots(2, std::vector<double>{0, 1, 1, 1}, 2)).find("is empty"), std::string::npos);
   EXPECT_NE(message(validate_knots(3, good, 4)).find("needs points + order"), std::string::npos);
 }

@@ -44,7 +44,8 @@ TEST(GeometryTypes, AreRegisteredWithTheIssuesNames) {
 TEST(GeometryTypes, BuildTheGlutShapes) {
   auto cube = build(R"({"type": "cube", "size": 3, "style": "line"})");
   ASSERT_TRUE(cube);
-  EXPECT_EQ(cube->positions, geometry::glut_platonic(geometry::PlatonicSolid::cube, geometry::GlutStyle::wire, 3).positions);
+  EXPECT_EQ(cube->positions,
+            geometry::glut_platonic(geometry::PlatonicSolid::cube, geometry::GlutStyle::wire, 3).positions);
   auto torus = build(R"({"type": "torus", "innerRadius": 0.2, "outerRadius": 0.8, "sides": 5, "rings": 7})");
   ASSERT_TRUE(torus);
   EXPECT_EQ(torus->positions.size(), 35u);
@@ -85,7 +86,8 @@ TEST(GeometryTypes, NurbsTypesBuildFromKnotsAndPoints) {
 }
 
 TEST(GeometryTypes, BadParametersAreErrorsNamingTheParameter) {
-  EXPECT_EQ(error_of(R"({"type": "sphere", "slices": 1})"), "s.json: objects[0].slices: expected an integer >= 2, got 1");
+  EXPECT_EQ(error_of(R"({"type": "sphere", "slices": 1})"),
+            "s.json: objects[0].slices: expected an integer >= 2, got 1");
   EXPECT_EQ(error_of(R"({"type": "bezierCurve", "controlPoints": []})"),
             "s.json: objects[0].controlPoints: expected 1 to 30 control points (the curve's order, GL's limit 30), "
             "got an array of 0");

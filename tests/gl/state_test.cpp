@@ -93,7 +93,13 @@ TEST_F(GlState, InvalidValuesAreRefused) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
   glVertexPointer(5, GL_FLOAT, 0, nullptr);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
-  EXPECT_FLOAT_EQ([] { GLfloat w; glGetFloatv(GL_LINE_WIDTH, &w); return w; }(), 1.0f);
+  EXPECT_FLOAT_EQ(
+      [] {
+        GLfloat w;
+        glGetFloatv(GL_LINE_WIDTH, &w);
+        return w;
+      }(),
+      1.0f);
 }
 
 TEST_F(GlState, BeginEndNestingAndCallsInsideBeginAreInvalidOperations) {
@@ -480,9 +486,9 @@ TEST_F(GlState, ScissorBoxLimitsClearsAndDrawsAndIsSavedWithItsBit) {
     glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
     return (rgb[0] > 128 ? 4 : 0) | (rgb[1] > 128 ? 2 : 0) | (rgb[2] > 128 ? 1 : 0);
   };
-  EXPECT_EQ(pixel(4, 2), 4);    // cleared red
+  EXPECT_EQ(pixel(4, 2), 4);  // cleared red
   EXPECT_EQ(pixel(11, 7), 4);
-  EXPECT_EQ(pixel(12, 7), 1);   // outside: blue
+  EXPECT_EQ(pixel(12, 7), 1);  // outside: blue
   EXPECT_EQ(pixel(3, 2), 1);
   EXPECT_EQ(pixel(20, 20), 2);  // drawn green
   EXPECT_EQ(pixel(23, 23), 2);
@@ -520,7 +526,7 @@ TEST_F(GlState, ColorAndDepthMasksHoldForDrawingAndClearing) {
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glEnable(GL_SCISSOR_TEST);
   glScissor(24, 0, 8, 32);
-  glClear(GL_COLOR_BUFFER_BIT);       // the right quarter: red set, blue kept
+  glClear(GL_COLOR_BUFFER_BIT);  // the right quarter: red set, blue kept
   glDisable(GL_SCISSOR_TEST);
   glPopAttrib();
   glGetBooleanv(GL_COLOR_WRITEMASK, write);
@@ -543,9 +549,9 @@ TEST_F(GlState, ColorAndDepthMasksHoldForDrawingAndClearing) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // depth 1 everywhere
   glDepthMask(GL_FALSE);
   glColor3f(1.0f, 0.0f, 0.0f);
-  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);   // at depth 0.5, not stored
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);  // at depth 0.5, not stored
   glClearDepth(0.0);
-  glClear(GL_DEPTH_BUFFER_BIT);        // not done
+  glClear(GL_DEPTH_BUFFER_BIT);  // not done
   glDepthMask(GL_TRUE);
   GLfloat depth = -1;
   glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
@@ -589,7 +595,7 @@ TEST_F(GlState, AlphaTestDiscardsFragmentsAndIsSavedWithTheColourBits) {
   glColor4f(1.0f, 0.0f, 0.0f, 0.4f);
   glRectf(-1.0f, -1.0f, 0.0f, 1.0f);  // fails: neither colour nor depth written
   glColor4f(0.0f, 1.0f, 0.0f, 0.6f);
-  glRectf(0.0f, -1.0f, 1.0f, 1.0f);   // passes
+  glRectf(0.0f, -1.0f, 1.0f, 1.0f);  // passes
   glPopAttrib();
   EXPECT_EQ(glIsEnabled(GL_ALPHA_TEST), GLboolean(GL_FALSE));
   glGetIntegerv(GL_ALPHA_TEST_FUNC, &func);
@@ -654,7 +660,7 @@ TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   EXPECT_EQ(rgb[0], 255);
   EXPECT_EQ(rgb[1], 128);
   EXPECT_EQ(rgb[2], 0);
-  EXPECT_EQ(rgb[9], 7);   // padding untouched
+  EXPECT_EQ(rgb[9], 7);     // padding untouched
   EXPECT_EQ(rgb[12], 255);  // the second row starts at byte 12
   GLfloat depth = -1;
   glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);

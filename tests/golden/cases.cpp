@@ -55,7 +55,8 @@ Result<GoldenCase> read_case(const Json& json, const std::string& where, const T
     return make_error("expected \"osmesa\", \"freeglut\" or \"analytic\"", where + ".reference");
   golden_case.reference = json["reference"].get<std::string>();
   golden_case.tolerance = file_tolerance;
-  if (json.contains("tolerance")) GLINT_TRY(read_tolerance(json["tolerance"], where + ".tolerance", golden_case.tolerance));
+  if (json.contains("tolerance"))
+    GLINT_TRY(read_tolerance(json["tolerance"], where + ".tolerance", golden_case.tolerance));
   return golden_case;
 }
 

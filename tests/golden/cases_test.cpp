@@ -58,15 +58,15 @@ TEST(GoldenCases, BadCasesAreErrorsWithTheirPlace) {
       {R"({"cases": [{"scene": "scene/no_such_scene.json", "reference": "osmesa"}]})", "cases[0].scene"},
       {R"({"cases": [{"scene": "scene/wire_styles.json", "reference": "osmesa", "tolerence": {}}]})", "cases[0]"},
       {R"({"cases": [{"scene": "scene/wire_styles.json", "reference": "osmesa"},
-                     {"scene": "scene/wire_styles.json", "reference": "osmesa"}]})", "cases[1].scene"},
+                     {"scene": "scene/wire_styles.json", "reference": "osmesa"}]})",
+       "cases[1].scene"},
       {R"({"tolerance": {"share": 2}, "cases": []})", "tolerance.share"},
   };
   for (const auto& [text, place] : bad) {
     std::ofstream(path) << text;
     auto cases = read_cases(path.string());
     ASSERT_FALSE(cases) << text;
-    EXPECT_NE(cases.error().message().find(path.string() + ": " + place), std::string::npos)
-        << cases.error().message();
+    EXPECT_NE(cases.error().message().find(path.string() + ": " + place), std::string::npos) << cases.error().message();
   }
 }
 

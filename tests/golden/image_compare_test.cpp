@@ -65,7 +65,8 @@ TEST(ImageCompare, ADifferenceBeyondToleranceFailsAndWritesTheDiffAndStatistics)
 
 TEST(ImageCompare, AMeanDifferenceBeyondToleranceFailsAlone) {
   // Every pixel off by 2, under the threshold of 8, but a mean of 2 > 1.
-  const Comparison result = compare_images(filled(8, 8, 102), filled(8, 8, 100), Tolerance{}, "image-compare-test/mean");
+  const Comparison result =
+      compare_images(filled(8, 8, 102), filled(8, 8, 100), Tolerance{}, "image-compare-test/mean");
   EXPECT_FALSE(result.passed);
   EXPECT_EQ(result.pixels_over_threshold, 0u);
   EXPECT_DOUBLE_EQ(result.mean_difference, 2.0);

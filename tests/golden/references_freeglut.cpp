@@ -24,8 +24,7 @@ class GlutEnvironment : public ::testing::Environment {
   void TearDown() override { stop_glut_reference(); }
   static inline Status started = make_error("the freeglut reference is not started");
 };
-[[maybe_unused]] ::testing::Environment* const environment =
-    ::testing::AddGlobalTestEnvironment(new GlutEnvironment);
+[[maybe_unused]] ::testing::Environment* const environment = ::testing::AddGlobalTestEnvironment(new GlutEnvironment);
 
 Result<Image8> render_started(const scene::SceneDescription& scene) {
   if (!GlutEnvironment::started) return GlutEnvironment::started.error();

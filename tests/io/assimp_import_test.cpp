@@ -24,8 +24,9 @@ TEST(AssimpImport, PlyQuadAndTriangleAreTriangulatedByGlint) {
                                  "end_header\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n1 3 0\n4 0 1 2 3\n3 3 2 4\n");
   Result<LoadedModel> model = load_model(path);
   ASSERT_TRUE(model.ok()) << model.error().message();
-  EXPECT_EQ(model->stats.format.find("PLY") != std::string::npos || model->stats.format.find("Stanford") != std::string::npos,
-            true)
+  EXPECT_EQ(
+      model->stats.format.find("PLY") != std::string::npos || model->stats.format.find("Stanford") != std::string::npos,
+      true)
       << model->stats.format;
   EXPECT_EQ(model->stats.faces, 2u);
   EXPECT_EQ(model->stats.faces_by_degree, (std::map<std::size_t, std::size_t>{{3, 1}, {4, 1}}));

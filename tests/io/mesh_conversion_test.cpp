@@ -73,8 +73,8 @@ TEST(Triangulate, ConcavePolygonOnATiltedPlane) {
   const glm::vec3 normal = glm::normalize(newell_normal(tilted));
   double area = 0.0;
   for (std::size_t t = 0; t < triangles.size(); t += 3) {
-    const glm::vec3 c = glm::cross(tilted[triangles[t + 1]] - tilted[triangles[t]],
-                                   tilted[triangles[t + 2]] - tilted[triangles[t]]);
+    const glm::vec3 c =
+        glm::cross(tilted[triangles[t + 1]] - tilted[triangles[t]], tilted[triangles[t + 2]] - tilted[triangles[t]]);
     EXPECT_GT(glm::dot(c, normal), 0.0f);
     area += 0.5 * glm::length(c);
   }
@@ -104,7 +104,8 @@ TEST(MeshConversion, SmoothingGroupsAverageNormalsAndOffIsFlat) {
       EXPECT_EQ(n, glm::vec3(0, -1, 0));
     }
   }
-  Result<ObjModel> flat_model = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 -1\nv 1 0 -1\nf 1 2 3 4\nf 5 6 2 1\n", "m.obj");
+  Result<ObjModel> flat_model =
+      parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 -1\nv 1 0 -1\nf 1 2 3 4\nf 5 6 2 1\n", "m.obj");
   ASSERT_TRUE(flat_model.ok());
   const geometry::Mesh flat = to_mesh(*flat_model);
   ASSERT_EQ(flat.positions.size(), 8u);  // no sharing across a hard edge

@@ -34,12 +34,37 @@ TEST(ObjReader, CoordinatesHaveFastFloatsBitsExactly) {
   // Short decimals take the reader's own path, the rest fast_float's: both
   // must give fast_float's bits. Tokens around the short path's limits
   // (2^24 = 16777216 as the digits, 10 fraction digits), then random ones.
-  std::vector<std::string> tokens = {
-      "0",          "-0",         "-0.000000",  ".5",          "-.5",        "5.",         "+1.25",
-      "16777216",   "16777217",   "16.777216",  "16.777217",   "-1677.7215", "0.0000000001",
-      "0.00000000001", "1234567.8", "0.1",      "0.3",         "0.7",        "3.4028235e38",
-      "1e-05",      "007.500",    "123456789012", "1.23456789012", "9999999",  "0.9999999",
-      "8388608.5",  "8388609.5",  "0.33333334", "2.7182818",   "1E3",        "-2.5e-3"};
+  std::vector<std::string> tokens = {"0",
+                                     "-0",
+                                     "-0.000000",
+                                     ".5",
+                                     "-.5",
+                                     "5.",
+                                     "+1.25",
+                                     "16777216",
+                                     "16777217",
+                                     "16.777216",
+                                     "16.777217",
+                                     "-1677.7215",
+                                     "0.0000000001",
+                                     "0.00000000001",
+                                     "1234567.8",
+                                     "0.1",
+                                     "0.3",
+                                     "0.7",
+                                     "3.4028235e38",
+                                     "1e-05",
+                                     "007.500",
+                                     "123456789012",
+                                     "1.23456789012",
+                                     "9999999",
+                                     "0.9999999",
+                                     "8388608.5",
+                                     "8388609.5",
+                                     "0.33333334",
+                                     "2.7182818",
+                                     "1E3",
+                                     "-2.5e-3"};
   std::mt19937 random(20261213);
   for (int i = 0; i < 60000; ++i) {
     const int whole_digits = static_cast<int>(random() % 9), fraction_digits = static_cast<int>(random() % 12);
@@ -53,7 +78,8 @@ TEST(ObjReader, CoordinatesHaveFastFloatsBitsExactly) {
   }
   while (tokens.size() % 3 != 0) tokens.push_back("1");
   std::string text;
-  for (std::size_t i = 0; i < tokens.size(); i += 3) text += "v " + tokens[i] + " " + tokens[i + 1] + " " + tokens[i + 2] + "\n";
+  for (std::size_t i = 0; i < tokens.size(); i += 3)
+    text += "v " + tokens[i] + " " + tokens[i + 1] + " " + tokens[i + 2] + "\n";
   const ObjModel m = parse(text);
   ASSERT_EQ(m.positions.size(), tokens.size() / 3);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
@@ -88,11 +114,11 @@ TEST(ObjReader, AllCornerFormatsAndNegativeIndices) {
   ASSERT_EQ(m.faces.count(), 5u);
   const std::vector<std::uint32_t> positions{0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
   EXPECT_EQ(m.faces.position_indices, positions);
-  const std::vector<std::uint32_t> texcoords{no_index, no_index, no_index, 0, 1, 2, no_index, no_index, no_index,
-                                             0,        1,        2,        0, 1, 2};
+  const std::vector<std::uint32_t> texcoords{no_index, no_index, no_index, 0, 1, 2, no_index, no_index,
+                                             no_index, 0,        1,        2, 0, 1, 2};
   EXPECT_EQ(m.faces.texcoord_indices, texcoords);
-  const std::vector<std::uint32_t> normals{no_index, no_index, no_index, no_index, no_index, no_index, 0, 0, 0,
-                                           0,        0,        0,        0,        0,        0};
+  const std::vector<std::uint32_t> normals{no_index, no_index, no_index, no_index, no_index, no_index, 0, 0,
+                                           0,        0,        0,        0,        0,        0,        0};
   EXPECT_EQ(m.faces.normal_indices, normals);
   EXPECT_EQ(m.texcoords[2], glm::vec2(0, 1));
 }
@@ -226,7 +252,8 @@ TEST(ObjReader, NonFiniteAndOverflowingNumbersAreRefused) {
   EXPECT_EQ(parse_error("v 0 0 0\nv 1 2 -inf\n"), "model.obj:2:7: '-inf' is not a finite number");
   EXPECT_EQ(parse_error("vn 1e39 0 0\n"), "model.obj:1:4: '1e39' is too large for a float");
   EXPECT_EQ(parse_error("v 1 2 3.1+e2\n"), "model.obj:1:7: malformed number '3.1+e2'");
-  EXPECT_EQ(parse_error("v 1 2\n"), "model.obj:1:1: a vertex has x y z, optionally w or r g b (this one has 2 numbers)");
+  EXPECT_EQ(parse_error("v 1 2\n"),
+            "model.obj:1:1: a vertex has x y z, optionally w or r g b (this one has 2 numbers)");
 }
 
 TEST(ObjReader, FaceIndexOutOfRangeNamesLineAndColumn) {
@@ -241,8 +268,7 @@ TEST(ObjReader, FaceIndexOutOfRangeNamesLineAndColumn) {
   EXPECT_EQ(parse_error("v 0 0 0\nf 0 1 1\n"),
             "model.obj:2:3: index 0 is invalid (OBJ indices start at 1; negative ones count back from the last)");
   EXPECT_EQ(parse_error("v 0 0 0\nf 1 1\n"), "model.obj:2:1: a face needs at least 3 vertices; this one has 2");
-  EXPECT_EQ(parse_error("v 0 0 0\nf 1 1/x 1\n"),
-            "model.obj:2:7: expected a face index, found '1/x'");
+  EXPECT_EQ(parse_error("v 0 0 0\nf 1 1/x 1\n"), "model.obj:2:7: expected a face index, found '1/x'");
   EXPECT_EQ(parse_error("v 0 0 0\nl 1 1/1/1/1\n"),
             "model.obj:2:5: malformed line corner '1/1/1/1' (expected v, v/vt, v//vn or v/vt/vn)");
 }
@@ -263,9 +289,10 @@ TEST(ObjReader, SkipPolicyDropsBadElementsWithWarnings) {
   EXPECT_EQ(m.positions[2], glm::vec3(0, 1, 0));
   EXPECT_EQ(m.faces.position_indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 0}));
   EXPECT_EQ(m.faces.runs.size(), 1u);
-  const std::vector<std::string> expected{"model.obj:3:7: 'nan' is not a finite number; skipped",
-                                          "model.obj:5:7: face index 9 is out of range (the file has 3 vertices); skipped",
-                                          "model.obj:6:1: a face needs at least 3 vertices; this one has 2; skipped"};
+  const std::vector<std::string> expected{
+      "model.obj:3:7: 'nan' is not a finite number; skipped",
+      "model.obj:5:7: face index 9 is out of range (the file has 3 vertices); skipped",
+      "model.obj:6:1: a face needs at least 3 vertices; this one has 2; skipped"};
   EXPECT_EQ(m.warnings, expected);
 }
 
@@ -274,7 +301,9 @@ TEST(ObjReader, ChunkedParallelParseEqualsOneChunk) {
   std::string text;
   for (int i = 0; i < 300; ++i) {
     text += "v " + std::to_string(i) + " " + std::to_string(i % 7) + " \\\n 0\nvt 0." + std::to_string(i) + " 1\n";
-    if (i % 50 == 0) text += "o part" + std::to_string(i / 50) + "\ns " + std::to_string(i % 3) + "\nusemtl m" + std::to_string(i % 4) + "\n";
+    if (i % 50 == 0)
+      text += "o part" + std::to_string(i / 50) + "\ns " + std::to_string(i % 3) + "\nusemtl m" +
+              std::to_string(i % 4) + "\n";
     if (i >= 2) text += "f -1/-1 -2/-2 -3/-3\nl " + std::to_string(i) + " " + std::to_string(i + 1) + "\n";
   }
   ObjOptions one;
@@ -313,7 +342,8 @@ TEST(ObjReader, FileReadInChunksEqualsTheTextWithItsMessages) {
   for (int i = 0; i < 400; ++i) {
     text += "v " + std::to_string(i) + ".5 0.25 -1\nvn 0 0 1\n";
     if (i == 250) text += "frobnicate 1\n";
-    if (i >= 2) text += "f " + std::to_string(i - 1) + "//1 " + std::to_string(i) + "//1 " + std::to_string(i + 1) + "//1\n";
+    if (i >= 2)
+      text += "f " + std::to_string(i - 1) + "//1 " + std::to_string(i) + "//1 " + std::to_string(i + 1) + "//1\n";
   }
   const std::string bad = text + "f 1 2 999\n";
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "glint-obj-chunked-read";
@@ -366,7 +396,8 @@ TEST(ObjReader, MaterialLibraryAndTexturesResolveBesideTheMtl) {
   EXPECT_EQ(paint.maps.at("map_Ks").file, data_path("materials/missing specular.png"));
   ASSERT_EQ(m->warnings.size(), 1u);
   EXPECT_EQ(m->warnings[0], data_path("materials/textured.mtl") + ": texture '" +
-                                data_path("materials/missing specular.png") + "' (map_Ks of material 'checker paint') not found");
+                                data_path("materials/missing specular.png") +
+                                "' (map_Ks of material 'checker paint') not found");
 }
 
 TEST(ObjReader, MissingMaterialLibraryIsAWarning) {

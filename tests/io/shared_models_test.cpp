@@ -27,8 +27,14 @@ struct Counts {
 };
 
 Counts glint_counts(const ObjModel& m) {
-  return {true, m.positions.size(), m.texcoords.size(), m.normals.size(), m.faces.count(),
-          m.faces.corner_count(), m.lines.count(), m.points.corner_count()};
+  return {true,
+          m.positions.size(),
+          m.texcoords.size(),
+          m.normals.size(),
+          m.faces.count(),
+          m.faces.corner_count(),
+          m.lines.count(),
+          m.points.corner_count()};
 }
 
 Counts tinyobj_counts(const std::string& path) {

@@ -41,8 +41,8 @@ std::string all_text(const Result<LoadedModel>& model) {
 }
 
 TEST(UntrustedInput, ConfineRefusesAMaterialLibraryOutsideTheModelsFolder) {
-  const fs::path root = folder_with("confine-mtllib", {{"secret.txt", secret},
-                                                       {"model/a.obj", "mtllib ../secret.txt\n" + triangle}});
+  const fs::path root =
+      folder_with("confine-mtllib", {{"secret.txt", secret}, {"model/a.obj", "mtllib ../secret.txt\n" + triangle}});
   LoadOptions confined;
   confined.confine = true;
   auto model = load_model((root / "model" / "a.obj").string(), confined);
@@ -54,8 +54,8 @@ TEST(UntrustedInput, ConfineRefusesAMaterialLibraryOutsideTheModelsFolder) {
 }
 
 TEST(UntrustedInput, ConfineFollowsSymbolicLinksOutOfTheFolder) {
-  const fs::path root = folder_with("confine-link", {{"secret.mtl", "newmtl s\nKd 1 0 0\n"},
-                                                     {"model/a.obj", "mtllib inside.mtl\n" + triangle}});
+  const fs::path root = folder_with(
+      "confine-link", {{"secret.mtl", "newmtl s\nKd 1 0 0\n"}, {"model/a.obj", "mtllib inside.mtl\n" + triangle}});
   fs::create_symlink(root / "secret.mtl", root / "model" / "inside.mtl");
   LoadOptions confined;
   confined.confine = true;

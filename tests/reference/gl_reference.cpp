@@ -93,7 +93,8 @@ GLenum gl_primitive(geometry::Primitive type) {
 void draw_ranges(const geometry::Mesh& mesh, std::optional<std::uint32_t> material) {
   for (const geometry::PrimitiveRange& range : mesh.ranges)
     if (!material || range.material == *material)
-      glDrawElements(gl_primitive(range.type), GLsizei(range.count), GL_UNSIGNED_INT, mesh.indices.data() + range.first);
+      glDrawElements(gl_primitive(range.type), GLsizei(range.count), GL_UNSIGNED_INT,
+                     mesh.indices.data() + range.first);
 }
 
 // An object type without a GLU call: the mesh glint's own type builds (in
@@ -113,8 +114,10 @@ Status draw_built_mesh(const scene::SceneDescription& scene, const scene::SceneO
   if (!built) return built.error();
   const geometry::Mesh& mesh = *built;
   const bool lit = scene.lighting.enabled && !type->unlit;
-  if (lit) glEnable(GL_LIGHTING);
-  else glDisable(GL_LIGHTING);
+  if (lit)
+    glEnable(GL_LIGHTING);
+  else
+    glDisable(GL_LIGHTING);
   glEnableClientState(GL_VERTEX_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
   if (!mesh.normals.empty()) {
@@ -145,8 +148,10 @@ Status draw_built_mesh(const scene::SceneDescription& scene, const scene::SceneO
       set_material(GL_FRONT_AND_BACK, gl);
       if (!mesh.colors.empty()) glEnable(GL_COLOR_MATERIAL);
       glColor4fv(glm::value_ptr(gl.diffuse));
-      if (lit && material.illum != 0) glEnable(GL_LIGHTING);
-      else glDisable(GL_LIGHTING);
+      if (lit && material.illum != 0)
+        glEnable(GL_LIGHTING);
+      else
+        glDisable(GL_LIGHTING);
       const bool translucent = material.opacity < 1.0f;
       if (translucent) {
         glEnable(GL_BLEND);
@@ -172,8 +177,10 @@ Status draw_built_mesh(const scene::SceneDescription& scene, const scene::SceneO
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
-  if (scene.lighting.enabled) glEnable(GL_LIGHTING);
-  else glDisable(GL_LIGHTING);
+  if (scene.lighting.enabled)
+    glEnable(GL_LIGHTING);
+  else
+    glDisable(GL_LIGHTING);
   return {};
 }
 

@@ -92,8 +92,7 @@ Status draw_object(const scene::SceneObject& object, bool lighting) {
     glEnable(GL_AUTO_NORMAL);
     glMapGrid2f(int(grid[0]), 0, 1, int(grid[1]), 0, 1);
     const std::string& style = p.string("style");
-    glEvalMesh2(style == "line" ? GL_LINE : style == "point" ? GL_POINT : GL_FILL, 0, int(grid[0]), 0,
-                int(grid[1]));
+    glEvalMesh2(style == "line" ? GL_LINE : style == "point" ? GL_POINT : GL_FILL, 0, int(grid[0]), 0, int(grid[1]));
     glDisable(GL_AUTO_NORMAL);
     glDisable(target);
   } else {

@@ -39,8 +39,10 @@ Status set_scene_state(const scene::SceneDescription& scene) {
   gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.center.x, cam.center.y, cam.center.z, cam.up.x, cam.up.y, cam.up.z);
 
   const auto& model = scene.lighting.model;
-  if (scene.lighting.enabled) glEnable(GL_LIGHTING);
-  else glDisable(GL_LIGHTING);
+  if (scene.lighting.enabled)
+    glEnable(GL_LIGHTING);
+  else
+    glDisable(GL_LIGHTING);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(model.ambient));
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.local_viewer ? 1 : 0);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.two_sided ? 1 : 0);

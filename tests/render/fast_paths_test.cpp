@@ -50,8 +50,8 @@ Mesh walk_ranges(int count) {
     mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
     mesh.ranges.back().count += 1;
   };
-  const Primitive types[] = {Primitive::triangles, Primitive::triangle_strip, Primitive::quads,
-                             Primitive::quad_strip, Primitive::triangle_fan, Primitive::lines};
+  const Primitive types[] = {Primitive::triangles,  Primitive::triangle_strip, Primitive::quads,
+                             Primitive::quad_strip, Primitive::triangle_fan,   Primitive::lines};
   for (const Primitive type : types) {
     mesh.begin(type);
     for (int k = 0; k < count; ++k) vertex();
@@ -139,8 +139,8 @@ TEST(SmallTriangles, ShadedAtSetUpEqualTheGeneralPath) {
     reference->clear({0.1f, 0.2f, 0.3f, 1});
     draw(*reference, general, mesh, 1);
     std::vector<float> reference_depth;
-    for (int y = 0; y < side; ++y) reference_depth.insert(reference_depth.end(), reference->depth_row(y),
-                                                          reference->depth_row(y) + side);
+    for (int y = 0; y < side; ++y)
+      reference_depth.insert(reference_depth.end(), reference->depth_row(y), reference->depth_row(y) + side);
     const Image8 expected = reference->resolve(4);
     int background = 0;
     for (std::size_t i = 0; i < expected.samples.size(); i += 4) background += expected.samples[i] == 26;
@@ -152,8 +152,8 @@ TEST(SmallTriangles, ShadedAtSetUpEqualTheGeneralPath) {
       draw(*fb, state, mesh, threads);
       EXPECT_EQ(fb->resolve(4).samples, expected.samples) << threads << " threads";
       for (int y = 0; y < side; ++y)
-        EXPECT_EQ(0, std::memcmp(fb->depth_row(y), reference_depth.data() + std::size_t(y) * side,
-                                 side * sizeof(float)))
+        EXPECT_EQ(0,
+                  std::memcmp(fb->depth_row(y), reference_depth.data() + std::size_t(y) * side, side * sizeof(float)))
             << "depth row " << y << ", " << threads << " threads";
     }
   }

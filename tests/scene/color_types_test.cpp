@@ -20,9 +20,10 @@ Image8 render(const std::string& text) {
 
 std::string cube_scene(const std::string& model, bool labels, const std::string& eye) {
   return R"({"image": {"width": 96, "height": 96, "background": [0.5, 0.5, 0.5]},
-             "camera": {"eye": )" + eye + R"(, "center": [0, 0, 0], "up": [0, 1, 0], "ortho": [-1, 1, -1, 1, 0.1, 10]},
-             "objects": [{"type": "colorCube", "model": ")" + model + R"(", "labels": )" +
-         (labels ? "true" : "false") + "}]}";
+             "camera": {"eye": )" +
+         eye + R"(, "center": [0, 0, 0], "up": [0, 1, 0], "ortho": [-1, 1, -1, 1, 0.1, 10]},
+             "objects": [{"type": "colorCube", "model": ")" +
+         model + R"(", "labels": )" + (labels ? "true" : "false") + "}]}";
 }
 
 void expect_pixel(const Image8& image, int x, int y, int r, int g, int b, int tolerance) {
@@ -35,9 +36,9 @@ void expect_pixel(const Image8& image, int x, int y, int r, int g, int b, int to
 TEST(ColorCube, CornersAreTheirCoordinates) {
   // Looking down the diagonal from (1, 1, 1): the nearest corner is in the middle.
   const Image8 rgb = render(cube_scene("rgb", false, "[3, 3, 3]"));
-  expect_pixel(rgb, 48, 48, 255, 255, 255, 8);   // W = (1, 1, 1)
+  expect_pixel(rgb, 48, 48, 255, 255, 255, 8);  // W = (1, 1, 1)
   const Image8 cmy = render(cube_scene("cmy", false, "[3, 3, 3]"));
-  expect_pixel(cmy, 48, 48, 0, 0, 0, 8);         // (C, M, Y) = (1, 1, 1) is black
+  expect_pixel(cmy, 48, 48, 0, 0, 0, 8);  // (C, M, Y) = (1, 1, 1) is black
   // From the far side, (0, 0, 0): K in RGB, W in CMY.
   expect_pixel(render(cube_scene("rgb", false, "[-3, -3, -3]")), 48, 48, 0, 0, 0, 8);
   expect_pixel(render(cube_scene("cmy", false, "[-3, -3, -3]")), 48, 48, 255, 255, 255, 8);

@@ -41,8 +41,10 @@ void expect_red_left_green_right(const std::string& folder, const std::string& f
       "camera": {"eye": [0, 0, 1.9], "center": [0, 0, 0], "fovy": 40},
       "lighting": {"ambient": [0.3, 0.3, 0.3, 1]},
       "lights": [{"position": [0, 0.3, 1, 1]}],
-      "objects": [{"type": "mesh", "file": ")" + file + R"(", "fit": true,
-                   "transform": [{"rotate": [)" + rotation + R"(, 0, 1, 0]}]}]})",
+      "objects": [{"type": "mesh", "file": ")" +
+                                      file + R"(", "fit": true,
+                   "transform": [{"rotate": [)" +
+                                      rotation + R"(, 0, 1, 0]}]}]})",
                                   "walls.json", folder);
   ASSERT_TRUE(scene) << scene.error().message();
   auto image = scene::render_scene(*scene);

@@ -15,18 +15,21 @@ namespace {
 
 std::string sphere_scene(int slices, int stacks, const std::string& shading, int size) {
   return R"({
-    "image": {"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(,
+    "image": {"width": )" +
+         std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(,
               "background": [0.1, 0.1, 0.15]},
     "camera": {"eye": [0, 0, 4], "center": [0, 0, 0], "up": [0, 1, 0], "fovy": 40, "near": 1, "far": 10},
-    "shading": ")" + shading + R"(",
+    "shading": ")" +
+         shading + R"(",
     "lighting": {"ambient": [0.1, 0.1, 0.1, 1]},
     "lights": [{"position": [1, 1.5, 2, 0], "diffuse": [0.8, 0.8, 0.8, 1]},
                {"position": [-2, -0.5, 2, 1], "diffuse": [0.3, 0.3, 0.6, 1], "specular": [0.5, 0.5, 1, 1],
                 "attenuation": [1, 0.1, 0.02]}],
     "materials": {"m": {"ambient": [0.3, 0.2, 0.1, 1], "diffuse": [0.8, 0.5, 0.3, 1],
                         "specular": [0.9, 0.9, 0.9, 1], "shininess": 60}},
-    "objects": [{"type": "sphere", "radius": 1, "slices": )" + std::to_string(slices) + R"(, "stacks": )" +
-         std::to_string(stacks) + R"(, "material": "m", "transform": [{"rotate": [-90, 1, 0, 0]}]}]
+    "objects": [{"type": "sphere", "radius": 1, "slices": )" +
+         std::to_string(slices) + R"(, "stacks": )" + std::to_string(stacks) +
+         R"(, "material": "m", "transform": [{"rotate": [-90, 1, 0, 0]}]}]
   })";
 }
 

@@ -48,8 +48,7 @@ TEST(SceneText, QuotedInputIsEscapedAndCut) {
   const std::string message = error_of(R"({"objects": [{"type": ")" + long_name + R"("}]})");
   // The name cut to 80 characters, then the known types.
   EXPECT_LT(message.size(), 600u) << message.substr(0, 600);
-  EXPECT_NE(message.find("objects[0].type: unknown object type \"" + std::string(80, 'x') + "...\""),
-            std::string::npos)
+  EXPECT_NE(message.find("objects[0].type: unknown object type \"" + std::string(80, 'x') + "...\""), std::string::npos)
       << message.substr(0, 400);
 
   const std::string control = error_of(R"({"objects": [{"type": "a\u0001b\nc\"d"}]})");
@@ -133,7 +132,8 @@ TEST(PrepareStage, ReportsEveryErrorWithItsKeyPath) {
 TEST(PrepareStage, BuildsEveryMeshAndReadsEveryTexture) {
   auto scene = scene::parse_scene(R"({"image": {"width": 48, "height": 32},
       "lights": [{"position": [1, 1, 1, 0]}],
-      "objects": [{"type": "mesh", "file": ")" + examples + R"(/house.obj", "fit": true},
+      "objects": [{"type": "mesh", "file": ")" +
+                                      examples + R"(/house.obj", "fit": true},
                   {"type": "sphere", "radius": 0.3, "slices": 8, "stacks": 4, "texture": true,
                    "material": {"texture": "checker.png"}},
                   {"type": "cube", "material": {"texture": "./checker.png"}}]})",
@@ -148,8 +148,7 @@ TEST(PrepareStage, BuildsEveryMeshAndReadsEveryTexture) {
   EXPECT_EQ(prepared->objects[2].texture, 0u);
   EXPECT_EQ(prepared->objects[0].texture, scene::no_texture);
   // house.mtl's two materials: "tiles" names a PPM image, which glint does not read as a texture.
-  EXPECT_EQ(prepared->objects[0].material_textures,
-            (std::vector<std::size_t>{scene::no_texture, scene::no_texture}));
+  EXPECT_EQ(prepared->objects[0].material_textures, (std::vector<std::size_t>{scene::no_texture, scene::no_texture}));
   EXPECT_FALSE(prepared->objects[0].mesh.positions.empty());
   std::size_t vertices = 0;
   for (const auto& object : prepared->objects) vertices += object.mesh.positions.size();

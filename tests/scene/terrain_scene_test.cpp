@@ -35,8 +35,12 @@ TEST(TerrainType, MeshCoversTheExtentWithColouredVertices) {
 TEST(TerrainType, ControlHeightsShapeTheTerrain) {
   // A 3 x 3 grid with a high centre: midpoint displacement keeps it exactly,
   // so the centre sample is the highest point after normalisation.
-  auto mesh = build({{"type", "terrain"}, {"method", "midpoint"}, {"size", 33}, {"seaLevel", 0},
-                     {"heightScale", 1}, {"controls", {{0, 0, 0}, {0, 9, 0}, {0, 0, 0}}}});
+  auto mesh = build({{"type", "terrain"},
+                     {"method", "midpoint"},
+                     {"size", 33},
+                     {"seaLevel", 0},
+                     {"heightScale", 1},
+                     {"controls", {{0, 0, 0}, {0, 9, 0}, {0, 0, 0}}}});
   ASSERT_TRUE(mesh) << mesh.error().message();
   EXPECT_FLOAT_EQ(mesh->positions[16 * 33 + 16].z, 1.0f);
 }

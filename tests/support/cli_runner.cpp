@@ -110,9 +110,12 @@ CliRun run_glint(const std::vector<std::string>& args, int timeout_seconds) {
     if (fd.fd >= 0) close(fd.fd);
   int status = 0;
   waitpid(child, &status, 0);
-  if (killed) run.exit_status = 128 + SIGKILL;
-  else if (WIFEXITED(status)) run.exit_status = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) run.exit_status = 128 + WTERMSIG(status);
+  if (killed)
+    run.exit_status = 128 + SIGKILL;
+  else if (WIFEXITED(status))
+    run.exit_status = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    run.exit_status = 128 + WTERMSIG(status);
   return run;
 }
 

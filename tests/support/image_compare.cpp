@@ -44,8 +44,8 @@ std::string statistics_json(const std::string& name, const Comparison& result, c
 }
 
 // Writes the failure's files; the report says where they went, or what could not be written.
-void write_failure_files(const std::string& name, Comparison& result, const Tolerance& tolerance,
-                         const Image8& actual, const Image8& expected, const Image8* diff) {
+void write_failure_files(const std::string& name, Comparison& result, const Tolerance& tolerance, const Image8& actual,
+                         const Image8& expected, const Image8* diff) {
   result.files_base = output_dir() + "/" + name;
   const std::string& base = result.files_base;
   std::filesystem::create_directories(std::filesystem::path(base).parent_path());
@@ -53,7 +53,8 @@ void write_failure_files(const std::string& name, Comparison& result, const Tole
   if (written) written = write_png(base + ".expected.png", expected);
   if (written && diff != nullptr) written = write_png(base + ".diff.png", *diff);
   if (written)
-    written = write_text_file(base + ".json", statistics_json(name, result, tolerance, actual, expected, diff != nullptr));
+    written =
+        write_text_file(base + ".json", statistics_json(name, result, tolerance, actual, expected, diff != nullptr));
   result.report += written ? "; files written to " + base + ".{actual,expected" + (diff != nullptr ? ",diff" : "") +
                                  "}.png and " + base + ".json"
                            : "; writing the failure's files failed: " + written.error().message();
@@ -113,9 +114,8 @@ Comparison compare_images(const Image8& actual, const Image8& expected, const To
   std::snprintf(numbers, sizeof numbers,
                 "%s: mean difference %.4f (limit %.2f), %.3f%% of pixels off by more than %d (limit %.2f%%), "
                 "largest %d",
-                name.c_str(), result.mean_difference, tolerance.max_mean_difference,
-                100 * result.share_over_threshold, tolerance.pixel_threshold,
-                100 * tolerance.max_share_over_threshold, result.largest_difference);
+                name.c_str(), result.mean_difference, tolerance.max_mean_difference, 100 * result.share_over_threshold,
+                tolerance.pixel_threshold, 100 * tolerance.max_share_over_threshold, result.largest_difference);
   result.report = numbers;
   if (!result.passed) write_failure_files(name, result, tolerance, actual, expected, &diff);
   return result;

@@ -49,8 +49,8 @@ std::string shared_dir();
 
 // Skips a test that needs ../shared when the checkout has none beside it; such
 // tests carry the ctest label "shared".
-#define GLINT_REQUIRE_SHARED()                                                                \
-  do {                                                                                       \
-    if (::glint::test::shared_dir().empty())                                                 \
+#define GLINT_REQUIRE_SHARED()                                                                  \
+  do {                                                                                          \
+    if (::glint::test::shared_dir().empty())                                                    \
       GTEST_SKIP() << "needs ../shared beside the checkout (real models, deep-zoom locations)"; \
   } while (false)

@@ -33,7 +33,8 @@ TEST(NoiseBatch, TwoDimensionalBatchMatchesTheScalarBitForBit) {
   const std::size_t count = 5043;
   const auto x = random_coordinates(random, count, -300.0, 300.0);
   const auto y = random_coordinates(random, count, -300.0, 300.0);
-  for (const FbmOptions& options : {FbmOptions{}, FbmOptions{5, 2.3f, 0.6f, 0.37f, 99}, FbmOptions{1, 2.0f, 0.5f, 1.0f, 0}}) {
+  for (const FbmOptions& options :
+       {FbmOptions{}, FbmOptions{5, 2.3f, 0.6f, 0.37f, 99}, FbmOptions{1, 2.0f, 0.5f, 1.0f, 0}}) {
     std::vector<float> out(count);
     fbm_2d(options, x, y, out);
     int mismatches = 0;
@@ -48,7 +49,8 @@ TEST(NoiseBatch, ThreeDimensionalBatchMatchesTheScalarBitForBit) {
   const auto x = random_coordinates(random, count, -300.0, 300.0);
   const auto y = random_coordinates(random, count, -300.0, 300.0);
   const auto z = random_coordinates(random, count, -300.0, 300.0);
-  for (const FbmOptions& options : {FbmOptions{}, FbmOptions{5, 2.3f, 0.6f, 0.37f, 99}, FbmOptions{1, 2.0f, 0.5f, 1.0f, 0}}) {
+  for (const FbmOptions& options :
+       {FbmOptions{}, FbmOptions{5, 2.3f, 0.6f, 0.37f, 99}, FbmOptions{1, 2.0f, 0.5f, 1.0f, 0}}) {
     std::vector<float> out(count);
     fbm_3d(options, x, y, z, out);
     int mismatches = 0;
@@ -75,8 +77,8 @@ TEST(NoiseTargets, EveryInstructionSetGivesTheScalarBits) {
   std::vector<float> reference_grid(37 * 5);
   for (int row = 0; row < 5; ++row)
     for (int column = 0; column < 37; ++column)
-      reference_grid[row * 37 + column] = fbm_2d(options, static_cast<float>(1.5 + column * 0.37),
-                                                 static_cast<float>(-2.0 + row * 0.37));
+      reference_grid[row * 37 + column] =
+          fbm_2d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37));
   std::vector<std::string> tested;
   for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
@@ -185,8 +187,8 @@ TEST(NoiseValues, ZeroAtLatticePoints) {
       const double x = i - (i + j) * g2, y = j - (i + j) * g2;
       largest_at_lattice = std::max<double>(
           largest_at_lattice, std::fabs(gradient_noise_2d(static_cast<float>(x), static_cast<float>(y), 4)));
-      largest_off_lattice = std::max<double>(largest_off_lattice, std::fabs(gradient_noise_2d(static_cast<float>(x + 0.3),
-                                                                                      static_cast<float>(y), 4)));
+      largest_off_lattice = std::max<double>(
+          largest_off_lattice, std::fabs(gradient_noise_2d(static_cast<float>(x + 0.3), static_cast<float>(y), 4)));
     }
   EXPECT_LT(largest_at_lattice, 1e-4);
   EXPECT_GT(largest_off_lattice, 0.3);
@@ -237,8 +239,8 @@ TEST(NoiseValues, MeanVarianceAndRangeOverManySamples) {
   const Moments m2 = moments(out);
   fbm_3d(one_octave, x, y, z, out);
   const Moments m3 = moments(out);
-  std::printf("2D mean %.5f variance %.5f range [%.4f, %.4f]; 3D mean %.5f variance %.5f range [%.4f, %.4f]\n",
-              m2.mean, m2.variance, m2.low, m2.high, m3.mean, m3.variance, m3.low, m3.high);
+  std::printf("2D mean %.5f variance %.5f range [%.4f, %.4f]; 3D mean %.5f variance %.5f range [%.4f, %.4f]\n", m2.mean,
+              m2.variance, m2.low, m2.high, m3.mean, m3.variance, m3.low, m3.high);
   EXPECT_NEAR(m2.mean, 0.0, 0.002);
   EXPECT_NEAR(m2.variance, 0.295, 0.01);  // measured 0.2950 (2D) and 0.1537 (3D)
   EXPECT_NEAR(m3.variance, 0.154, 0.01);

@@ -102,7 +102,8 @@ TEST(Planet, OceanCoversTheAskedShareOfTheSurface) {
     }
     std::vector<float> elevation(count);
     planet_elevations(surface_only(ocean), points, elevation, 2);
-    const auto under = std::count_if(elevation.begin(), elevation.end(), [&](float e) { return e < planet->sea_level; });
+    const auto under =
+        std::count_if(elevation.begin(), elevation.end(), [&](float e) { return e < planet->sea_level; });
     EXPECT_NEAR(double(under) / count, ocean, 0.01) << "ocean " << ocean;
   }
 }
@@ -256,8 +257,8 @@ TEST(Planet, RefusesBadOptionsBeforeWork) {
   cases.push_back({with([](PlanetOptions& o) { o.dimension = NAN; }), "dimension", "2 < D < 3"});
   cases.push_back({with([](PlanetOptions& o) { o.ocean = -0.1; }), "ocean", "in [0, 1], got -0.1"});
   cases.push_back({with([](PlanetOptions& o) { o.ocean = 1.5; }), "ocean", "in [0, 1]"});
-  cases.push_back({with([](PlanetOptions& o) { o.subdivisions = 12; }), "subdivisions",
-                   "from 0 to 9 (2,621,442 vertices"});
+  cases.push_back(
+      {with([](PlanetOptions& o) { o.subdivisions = 12; }), "subdivisions", "from 0 to 9 (2,621,442 vertices"});
   cases.push_back({with([](PlanetOptions& o) { o.subdivisions = 1000; }), "subdivisions", "over 10^12"});
   cases.push_back({with([](PlanetOptions& o) { o.subdivisions = -1; }), "subdivisions", "from 0 to 9"});
   cases.push_back({with([](PlanetOptions& o) { o.radius = 0; }), "radius", "(0, 1e12]"});

@@ -53,21 +53,20 @@ TEST_P(TerrainDimension, MeasuredMadogramDimensionMatchesTheTarget) {
 
 INSTANTIATE_TEST_SUITE_P(
     Methods, TerrainDimension,
-    ::testing::Values(DimensionCase{TerrainMethod::fbm, 2.15, 0.05}, DimensionCase{TerrainMethod::fbm, 2.3, 0.05},
-                      DimensionCase{TerrainMethod::fbm, 2.5, 0.05}, DimensionCase{TerrainMethod::spectral, 2.15, 0.05},
-                      DimensionCase{TerrainMethod::spectral, 2.3, 0.05}, DimensionCase{TerrainMethod::spectral, 2.5, 0.05},
-                      DimensionCase{TerrainMethod::midpoint, 2.15, 0.1}, DimensionCase{TerrainMethod::midpoint, 2.3, 0.1},
-                      DimensionCase{TerrainMethod::midpoint, 2.5, 0.1},
-                      DimensionCase{TerrainMethod::diamond_square, 2.15, 0.1},
-                      DimensionCase{TerrainMethod::diamond_square, 2.3, 0.1},
-                      DimensionCase{TerrainMethod::diamond_square, 2.5, 0.1}),
+    ::testing::Values(
+        DimensionCase{TerrainMethod::fbm, 2.15, 0.05}, DimensionCase{TerrainMethod::fbm, 2.3, 0.05},
+        DimensionCase{TerrainMethod::fbm, 2.5, 0.05}, DimensionCase{TerrainMethod::spectral, 2.15, 0.05},
+        DimensionCase{TerrainMethod::spectral, 2.3, 0.05}, DimensionCase{TerrainMethod::spectral, 2.5, 0.05},
+        DimensionCase{TerrainMethod::midpoint, 2.15, 0.1}, DimensionCase{TerrainMethod::midpoint, 2.3, 0.1},
+        DimensionCase{TerrainMethod::midpoint, 2.5, 0.1}, DimensionCase{TerrainMethod::diamond_square, 2.15, 0.1},
+        DimensionCase{TerrainMethod::diamond_square, 2.3, 0.1}, DimensionCase{TerrainMethod::diamond_square, 2.5, 0.1}),
     [](const ::testing::TestParamInfo<DimensionCase>& param_info) {
-      std::string name = terrain_method_name(param_info.param.method) + "_D" + std::to_string(std::lround(param_info.param.dimension * 100));
+      std::string name = terrain_method_name(param_info.param.method) + "_D" +
+                         std::to_string(std::lround(param_info.param.dimension * 100));
       for (char& ch : name)
         if (ch == '-') ch = '_';
       return name;
     });
-
 
 TEST(TerrainDimension, CourseTriangleMethodReadsRougherAsDocumented) {
   // Displacing a point near each triangle's centre never splits the first

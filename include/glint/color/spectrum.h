@@ -17,7 +17,7 @@ namespace glint::color {
 
 inline constexpr double visible_min_nm = 380.0;  // the CIE table's range
 inline constexpr double visible_max_nm = 780.0;
-inline constexpr double course_min_nm = 400.0;   // the course's visible range
+inline constexpr double course_min_nm = 400.0;  // the course's visible range
 inline constexpr double course_max_nm = 700.0;
 
 // One row of the CIE table: x-bar, y-bar and z-bar at a wavelength.
@@ -47,7 +47,7 @@ struct SpectralColor {
   glm::dvec3 linear{};        // the displayable colour, linear light, max component 1
   Rgb rgb;                    // the same, sRGB-encoded (the course's RGB)
   bool out_of_gamut = false;
-  double white_added = 0;     // linear white added before scaling, relative to exact_linear
+  double white_added = 0;  // linear white added before scaling, relative to exact_linear
 };
 
 // Fails outside 380..780 nm.

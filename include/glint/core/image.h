@@ -22,7 +22,9 @@ struct Image {
 
   Image() = default;
   Image(int w, int h, int c)
-      : width(w), height(h), channels(c),
+      : width(w),
+        height(h),
+        channels(c),
         samples(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(c)) {}
 
   [[nodiscard]] std::size_t index(int x, int y) const {
@@ -31,9 +33,7 @@ struct Image {
   }
   Sample* pixel(int x, int y) { return samples.data() + index(x, y); }
   const Sample* pixel(int x, int y) const { return samples.data() + index(x, y); }
-  std::span<Sample> row(int y) {
-    return {samples.data() + index(0, y), static_cast<std::size_t>(width * channels)};
-  }
+  std::span<Sample> row(int y) { return {samples.data() + index(0, y), static_cast<std::size_t>(width * channels)}; }
   std::span<const Sample> row(int y) const {
     return {samples.data() + index(0, y), static_cast<std::size_t>(width * channels)};
   }

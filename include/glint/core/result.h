@@ -26,7 +26,7 @@ inline Error with_location(Error error, const std::string& outer) {
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
   Result(Error error) : state_(std::move(error)) {}  // NOLINT
 
   [[nodiscard]] bool ok() const { return state_.index() == 0; }
@@ -76,15 +76,13 @@ class [[nodiscard]] Status {
   bool failed_ = false;
 };
 
-inline Error make_error(std::string what, std::string where = {}) {
-  return Error{std::move(where), std::move(what)};
-}
+inline Error make_error(std::string what, std::string where = {}) { return Error{std::move(where), std::move(what)}; }
 
 }  // namespace glint
 
 // Propagates an error from an expression returning Result or Status.
-#define GLINT_TRY(expr)                          \
-  do {                                           \
-    auto glint_try_result_ = (expr);             \
+#define GLINT_TRY(expr)                                       \
+  do {                                                        \
+    auto glint_try_result_ = (expr);                          \
     if (!glint_try_result_) return glint_try_result_.error(); \
   } while (false)

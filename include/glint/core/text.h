@@ -17,9 +17,9 @@
 namespace glint {
 
 struct TextStyle {
-  glm::vec3 color{1, 1, 1};   // sRGB in 0..1
-  int scale = 2;              // each font pixel becomes scale x scale image pixels
-  bool outline = true;        // a one-pixel dark outline, legible on any background
+  glm::vec3 color{1, 1, 1};  // sRGB in 0..1
+  int scale = 2;             // each font pixel becomes scale x scale image pixels
+  bool outline = true;       // a one-pixel dark outline, legible on any background
 };
 
 // Width and height in image pixels of `text` drawn at `style.scale`.

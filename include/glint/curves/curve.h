@@ -49,10 +49,10 @@ struct SimilarityDimension {
 // A curve together with what theory says about it.
 struct BuiltCurve {
   Curve curve;
-  std::uint64_t segments = 0;  // predicted before building; equals segment_count(curve)
-  double exact_length = 0;     // from the construction's formula, not by summing
+  std::uint64_t segments = 0;                    // predicted before building; equals segment_count(curve)
+  double exact_length = 0;                       // from the construction's formula, not by summing
   std::optional<SimilarityDimension> dimension;  // absent where theory gives none
-  std::string description;     // "koch: square initiator, square-bump generator, depth 2"
+  std::string description;                       // "koch: square initiator, square-bump generator, depth 2"
 };
 
 // Limits every curve builder checks before doing any work.

@@ -30,7 +30,7 @@ struct DimensionFit {
   std::vector<double> values;  // boxes occupied, or mean |increment|^order, per scale
   double slope = 0;            // of log(value) against log(scale)
   double intercept = 0;
-  double r_squared = 0;        // the fit's coefficient of determination
+  double r_squared = 0;  // the fit's coefficient of determination
 };
 
 // The least-squares line through (log x, log y); needs two or more distinct x.
@@ -42,8 +42,8 @@ struct BoxCountingOptions {
   // size at which boxes hold one point each on average).
   double min_scale = 0;
   double max_scale = 0;
-  int scale_count = 10;   // geometric between min and max
-  int grid_offsets = 4;   // each scale counted on this many shifted grids; the fewest boxes is kept
+  int scale_count = 10;  // geometric between min and max
+  int grid_offsets = 4;  // each scale counted on this many shifted grids; the fewest boxes is kept
 };
 
 // Limits on box counting: at most this many box visits over all scales.

@@ -13,9 +13,9 @@ namespace glint::curves {
 inline constexpr int max_plot_size = 8192;  // pixels on the longer side
 
 struct PlotStyle {
-  int size = 1024;             // pixels along the curve's longer side, margins included
-  double stroke_width = 1.5;   // pixels
-  double margin = 0.04;        // share of `size` left empty on every side
+  int size = 1024;            // pixels along the curve's longer side, margins included
+  double stroke_width = 1.5;  // pixels
+  double margin = 0.04;       // share of `size` left empty on every side
   std::array<std::uint8_t, 3> stroke{0, 0, 0};
   std::array<std::uint8_t, 3> background{255, 255, 255};
 };

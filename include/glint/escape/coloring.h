@@ -29,9 +29,9 @@ enum class Coloring { bands, smooth, equalised };
 
 struct ColorParams {
   Coloring mode = Coloring::bands;
-  double cycle = 0;                // bands and smooth: iterations per trip through the palette (0: its size)
-  bool distance_shading = false;   // needs the field's distance values
-  glm::vec3 interior{0.0f};        // linear RGB
+  double cycle = 0;               // bands and smooth: iterations per trip through the palette (0: its size)
+  bool distance_shading = false;  // needs the field's distance values
+  glm::vec3 interior{0.0f};       // linear RGB
 };
 
 // 8- or 16-bit sRGB images (3 channels), row 0 at the top. smooth mode and

@@ -39,9 +39,9 @@ inline constexpr long max_zoom_exponent = 100000;  // zoom < 1e100000 (a 332,000
 inline constexpr std::uint32_t max_deep_iterations = 20'000'000u;
 
 struct View {
-  std::string re = "0";   // centre, decimal
+  std::string re = "0";  // centre, decimal
   std::string im = "0";
-  std::string zoom = "1"; // decimal, > 0; the height spans 4/zoom
+  std::string zoom = "1";  // decimal, > 0; the height spans 4/zoom
 };
 
 // Deep views whose orbits run for about 10^6 iterations (the 5e227 and
@@ -75,15 +75,15 @@ inline constexpr std::uint64_t wide_render_budget = std::uint64_t{1} << 34;
 struct EscapeParams {
   SetKind kind = SetKind::mandelbrot;
   Formula formula = Formula::plus;
-  int power = 2;                  // d in z^d + c, 2..max_power
+  int power = 2;                      // d in z^d + c, 2..max_power
   double julia_re = 0, julia_im = 0;  // c of a Julia set
   View view;
   int width = 512, height = 512;
   std::uint32_t max_iterations = 256;
-  bool smooth = false;            // also compute continuous iteration counts
-  bool distance = false;          // also compute exterior distance estimates
-  bool interior_detection = true; // find interior points early (cardioid, bulb, exact cycles)
-  bool use_bla = true;            // bilinear approximation in perturbation renders
+  bool smooth = false;             // also compute continuous iteration counts
+  bool distance = false;           // also compute exterior distance estimates
+  bool interior_detection = true;  // find interior points early (cardioid, bulb, exact cycles)
+  bool use_bla = true;             // bilinear approximation in perturbation renders
   // Views in doubles where BLA would skip under half the iterations (judged
   // on a sample of pixels) use the vectorised perturbation kernel instead.
   bool vector_perturbation = true;
@@ -91,7 +91,7 @@ struct EscapeParams {
   // perturbation loop with dz/dc (for the distance estimates) instead of the
   // vectorised kernel.
   WidePrecision wide_precision = WidePrecision::automatic;
-  unsigned threads = 0;           // 0 = all cores
+  unsigned threads = 0;  // 0 = all cores
 };
 
 // How a render was done, for benchmarks and tests.
@@ -99,8 +99,8 @@ enum class Method { direct_double, perturbation_double, perturbation_vector, per
 
 struct RenderStats {
   Method method = Method::direct_double;
-  std::uint64_t iterations = 0;   // sum of the pixels' iterations (skipped ones included)
-  std::uint64_t skipped = 0;      // iterations skipped by bilinear approximation
+  std::uint64_t iterations = 0;  // sum of the pixels' iterations (skipped ones included)
+  std::uint64_t skipped = 0;     // iterations skipped by bilinear approximation
   std::uint64_t perturbation_steps = 0;
   std::uint64_t bla_steps = 0;
   std::uint64_t quadratic_steps = 0;  // BLA steps valid only with their dz^2 term

@@ -115,7 +115,7 @@ class Evaluators {
  private:
   struct Map {
     bool defined = false;
-    int order_u = 0, order_v = 0;       // order_v = 1 for a 1D map
+    int order_u = 0, order_v = 0;  // order_v = 1 for a 1D map
     double u1 = 0, u2 = 1, v1 = 0, v2 = 1;
     int dimension = 0;
     std::vector<double> points;  // order_u × order_v × dimension, row i (along u) after row i − 1

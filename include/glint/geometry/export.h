@@ -38,7 +38,7 @@ Status write_stl(const std::string& path, const Mesh& mesh);
 struct SvgOptions {
   double stroke_width = 1.0;  // in user units of the drawing
   std::string stroke = "#000000";
-  double margin = 0.05;       // around the drawing, as a share of its larger side
+  double margin = 0.05;  // around the drawing, as a share of its larger side
 };
 // Polylines in the x-y plane (y up, as in GL), scaled into a viewBox.
 Status write_svg(const std::string& path, const std::vector<std::vector<glm::dvec2>>& polylines,

@@ -16,9 +16,9 @@
 
 namespace glint::geometry {
 
-enum class DrawStyle { fill, line, point, silhouette };   // GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE
-enum class NormalMode { smooth, flat, none };             // GLU_SMOOTH, GLU_FLAT, GLU_NONE
-enum class Orientation { outside, inside };               // GLU_OUTSIDE, GLU_INSIDE
+enum class DrawStyle { fill, line, point, silhouette };  // GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE
+enum class NormalMode { smooth, flat, none };            // GLU_SMOOTH, GLU_FLAT, GLU_NONE
+enum class Orientation { outside, inside };              // GLU_OUTSIDE, GLU_INSIDE
 
 struct QuadricStyle {
   DrawStyle draw = DrawStyle::fill;

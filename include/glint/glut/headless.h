@@ -10,11 +10,11 @@
 namespace glint::glut {
 
 // Environment variables read at glutInit (or glutCreateWindow).
-inline constexpr const char* frames_variable = "GLINT_FRAMES";   // frames to write (default 1)
-inline constexpr const char* output_variable = "GLINT_OUTPUT";   // folder for frame-NNNN.png (default .)
-inline constexpr const char* size_variable = "GLINT_SIZE";       // WxH, overriding the window size
-inline constexpr const char* keys_variable = "GLINT_KEYS";       // the key script
-inline constexpr const char* threads_variable = "GLINT_THREADS"; // rasterizer threads (0 = all cores)
+inline constexpr const char* frames_variable = "GLINT_FRAMES";    // frames to write (default 1)
+inline constexpr const char* output_variable = "GLINT_OUTPUT";    // folder for frame-NNNN.png (default .)
+inline constexpr const char* size_variable = "GLINT_SIZE";        // WxH, overriding the window size
+inline constexpr const char* keys_variable = "GLINT_KEYS";        // the key script
+inline constexpr const char* threads_variable = "GLINT_THREADS";  // rasterizer threads (0 = all cores)
 
 // One scripted key press: a character for the keyboard callback, or a GLUT_KEY_* code for the special one.
 struct ScriptedKey {

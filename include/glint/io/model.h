@@ -17,7 +17,7 @@ namespace glint::io {
 
 // What a model holds, as `glint info` shows it.
 struct ModelStats {
-  std::string format;                                  // "Wavefront OBJ", or Assimp's format name
+  std::string format;  // "Wavefront OBJ", or Assimp's format name
   std::size_t vertices = 0, texcoords = 0, normals = 0;
   std::map<std::size_t, std::size_t> faces_by_degree;  // corners -> faces
   std::size_t faces = 0, triangles = 0;                // triangles after triangulation

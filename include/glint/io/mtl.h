@@ -24,8 +24,7 @@ struct MtlOptions {
 // statement is not one of MTL's is no material library: the error names the
 // line, and nothing the text holds is quoted.
 Result<std::vector<geometry::MeshMaterial>> parse_mtl(std::string_view text, const std::string& name,
-                                                      const std::string& base_dir,
-                                                      std::vector<std::string>& warnings,
+                                                      const std::string& base_dir, std::vector<std::string>& warnings,
                                                       const MtlOptions& options = {});
 
 // Reads an MTL file (a regular file only). A texture that is missing or not

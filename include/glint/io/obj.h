@@ -31,11 +31,11 @@ enum class BadElementPolicy { fail, skip };
 
 struct ObjOptions {
   BadElementPolicy on_bad_element = BadElementPolicy::fail;
-  unsigned threads = 0;                   // at most; 0 = all cores (one thread per 4 chunks at most)
-  std::size_t chunk_bytes = 256u << 10;   // parallel work unit (tests use tiny ones)
-  bool read_materials = true;             // read the mtllib files
+  unsigned threads = 0;                            // at most; 0 = all cores (one thread per 4 chunks at most)
+  std::size_t chunk_bytes = 256u << 10;            // parallel work unit (tests use tiny ones)
+  bool read_materials = true;                      // read the mtllib files
   std::vector<std::string> material_search_paths;  // folders tried after the OBJ's own
-  std::size_t max_warnings = 100;         // warnings kept in full; the rest are counted
+  std::size_t max_warnings = 100;                  // warnings kept in full; the rest are counted
   // Not empty: an mtllib file or texture outside this folder (after "..",
   // "." and symbolic links are resolved) is an error, and nothing of it is read.
   std::string confine_to;
@@ -67,13 +67,13 @@ struct ObjElements {
 
 struct ObjModel {
   std::vector<glm::vec3> positions;
-  std::vector<float> weights;       // empty, or each `v`'s optional w (1 where absent)
-  std::vector<glm::vec3> colors;    // empty, or each `v`'s r g b extension (1 1 1 where absent)
-  std::vector<glm::vec2> texcoords; // u v (an optional w is read and dropped)
-  std::vector<glm::vec3> normals;   // as written, not renormalised
-  ObjElements faces;                // `f`
-  ObjElements lines;                // `l` polylines
-  ObjElements points;               // `p`
+  std::vector<float> weights;        // empty, or each `v`'s optional w (1 where absent)
+  std::vector<glm::vec3> colors;     // empty, or each `v`'s r g b extension (1 1 1 where absent)
+  std::vector<glm::vec2> texcoords;  // u v (an optional w is read and dropped)
+  std::vector<glm::vec3> normals;    // as written, not renormalised
+  ObjElements faces;                 // `f`
+  ObjElements lines;                 // `l` polylines
+  ObjElements points;                // `p`
   std::vector<std::string> objects;  // `o` names, first-use order
   std::vector<std::string> groups;   // `g` name lists (single spaces between names)
   // Materials named by `usemtl` (first-use order, a default where no library

@@ -18,7 +18,7 @@ namespace glint::render {
 // stores them after transforming by the modelview matrix in force at glLight.
 struct Light {
   glm::vec4 ambient{0, 0, 0, 1};
-  glm::vec4 diffuse{1, 1, 1, 1};   // GL's default for GL_LIGHT0 (others: 0); scenes default to 1
+  glm::vec4 diffuse{1, 1, 1, 1};  // GL's default for GL_LIGHT0 (others: 0); scenes default to 1
   glm::vec4 specular{1, 1, 1, 1};
   glm::vec4 position{0, 0, 1, 0};  // w = 0: directional
   glm::vec3 spot_direction{0, 0, -1};
@@ -184,8 +184,8 @@ struct DrawState {
   glm::vec4 texture_env_color{0, 0, 0, 0};
   glm::mat4 texture_matrix{1.0f};
 
-  glm::vec4 current_color{1, 1, 1, 1};   // glColor, used unlit when the mesh has no colours
-  glm::vec3 current_normal{0, 0, 1};     // glNormal, used when the mesh has no normals
+  glm::vec4 current_color{1, 1, 1, 1};  // glColor, used unlit when the mesh has no colours
+  glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals
   float line_width = 1;
   float point_size = 1;
 

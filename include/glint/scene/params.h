@@ -24,10 +24,10 @@ enum class ParamKind {
   integer,  // a whole number in [min, max]
   number,   // a finite number in [min, max] (or (min, max] with min_exclusive)
   boolean,
-  choice,   // one of `choices`
-  vector,   // an array of numbers with one of the lengths in `lengths`
+  choice,  // one of `choices`
+  vector,  // an array of numbers with one of the lengths in `lengths`
   string,
-  json,     // any JSON value, validated by the object type itself
+  json,  // any JSON value, validated by the object type itself
 };
 
 // A choice's names and the enum values they stand for, in the order help lists them.

@@ -20,7 +20,7 @@ namespace glint::scene {
 inline constexpr std::size_t max_scene_vertices = std::size_t{1} << 26;
 
 struct PrepareOptions {
-  unsigned threads = 0;                          // for builders that work in parallel (0: all cores)
+  unsigned threads = 0;                           // for builders that work in parallel (0: all cores)
   std::size_t max_vertices = max_scene_vertices;  // the whole scene's budget
 };
 
@@ -42,10 +42,10 @@ struct PreparedObject {
 
 struct PreparedScene {
   SceneDescription description;
-  std::vector<PreparedObject> objects;   // one per description.objects, in the same order
+  std::vector<PreparedObject> objects;    // one per description.objects, in the same order
   std::vector<render::Texture> textures;  // each image once, mipmapped, repeating, trilinear
-  std::size_t vertices = 0;              // over all objects
-  std::vector<std::string> warnings;     // model textures that could not be read (drawn untextured)
+  std::size_t vertices = 0;               // over all objects
+  std::vector<std::string> warnings;      // model textures that could not be read (drawn untextured)
 };
 
 // Builds every object of `scene` with the registry's builders, in order (the

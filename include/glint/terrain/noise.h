@@ -77,8 +77,8 @@ float fbm_3d(const FbmOptions& options, float x, float y, float z);
 // fBm at many points: out[i] = fbm(x[i], y[i] [, z[i]]), in SIMD. All spans
 // have the same length (if not, the shortest one's length is used).
 void fbm_2d(const FbmOptions& options, std::span<const float> x, std::span<const float> y, std::span<float> out);
-void fbm_3d(const FbmOptions& options, std::span<const float> x, std::span<const float> y,
-            std::span<const float> z, std::span<float> out);
+void fbm_3d(const FbmOptions& options, std::span<const float> x, std::span<const float> y, std::span<const float> z,
+            std::span<float> out);
 
 // fBm on a grid, rows in parallel: out[row * width + column] =
 // fbm(x0 + column * step, y0 + row * step), the coordinates computed in

@@ -39,20 +39,20 @@ namespace glint::terrain {
 inline constexpr int max_planet_subdivisions = 9;
 
 struct PlanetOptions {
-  double radius = 1.0;        // of the sea surface, > 0
-  double dimension = 2.2;     // surface fractal dimension D in (2, 3); H = 3 - D, fBm gain = lacunarity^-H
+  double radius = 1.0;     // of the sea surface, > 0
+  double dimension = 2.2;  // surface fractal dimension D in (2, 3); H = 3 - D, fBm gain = lacunarity^-H
   std::uint32_t seed = 1;
-  double ocean = 0.7;         // share of the surface area under water, in [0, 1]
-  double relief = 0.03;       // the highest peak's height above the sea as a share of the radius, in [0, 0.5]
+  double ocean = 0.7;    // share of the surface area under water, in [0, 1]
+  double relief = 0.03;  // the highest peak's height above the sea as a share of the radius, in [0, 0.5]
   // Snow covers land above this height at the equator, as a share of the
   // highest peak's height (0 = the shore, 1 = the peak); the line falls
   // towards the poles, below the sea at high latitudes, where the sea freezes.
-  double snow_line = 0.75;    // in [0, 1]
-  int subdivisions = 7;       // icosphere level, 0 .. max_planet_subdivisions
-  double clouds = 0.4;        // share of the sky covered by clouds, in [0, 1]; 0 = no cloud layer
-  bool atmosphere = true;     // the limb glow
-  int octaves = 10;           // of the elevation fBm, 1 .. max_fbm_octaves
-  double frequency = 1.2;     // of the first octave, in cycles per unit of the unit sphere, > 0
+  double snow_line = 0.75;  // in [0, 1]
+  int subdivisions = 7;     // icosphere level, 0 .. max_planet_subdivisions
+  double clouds = 0.4;      // share of the sky covered by clouds, in [0, 1]; 0 = no cloud layer
+  bool atmosphere = true;   // the limb glow
+  int octaves = 10;         // of the elevation fBm, 1 .. max_fbm_octaves
+  double frequency = 1.2;   // of the first octave, in cycles per unit of the unit sphere, > 0
 };
 
 // Checks every field against the limits above before any work is done.
@@ -91,10 +91,10 @@ struct Planet {
   // per-vertex alpha, lit, translucent (opacity < 1); the glow is unlit
   // (illum 0) and translucent.
   geometry::Mesh mesh;
-  float sea_level = 0;                  // the fBm elevation of the sea surface
-  float lowest = 0, highest = 0;        // the fBm elevations of the lowest and highest vertices
-  double cloud_radius = 0;              // 0 without clouds
-  double glow_radius = 0;               // the sphere whose silhouette the glow rings; 0 without a glow
+  float sea_level = 0;            // the fBm elevation of the sea surface
+  float lowest = 0, highest = 0;  // the fBm elevations of the lowest and highest vertices
+  double cloud_radius = 0;        // 0 without clouds
+  double glow_radius = 0;         // the sphere whose silhouette the glow rings; 0 without a glow
 };
 
 // Which parts build_planet makes.

@@ -29,7 +29,8 @@ namespace glint::terrain {
 
 enum class TerrainMethod { fbm, spectral, midpoint, diamond_square, triangles };
 
-Result<TerrainMethod> parse_terrain_method(std::string_view name);  // "fbm", "spectral", "midpoint", "diamond-square", "triangles"
+Result<TerrainMethod> parse_terrain_method(
+    std::string_view name);  // "fbm", "spectral", "midpoint", "diamond-square", "triangles"
 std::string terrain_method_name(TerrainMethod method);
 
 // Samples in row-major order, row 0 first.

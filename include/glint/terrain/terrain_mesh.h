@@ -37,7 +37,7 @@ struct TerrainLook {
 Status validate_terrain_look(const TerrainLook& look);
 
 struct TerrainModel {
-  float sea_height = 0;   // the heights at the two quantiles
+  float sea_height = 0;  // the heights at the two quantiles
   float snow_height = 0;
   std::vector<glm::vec4> colors;  // per sample, as terrain_colors
   geometry::Mesh mesh;            // flooded below sea level, centred, coloured, with texture coordinates

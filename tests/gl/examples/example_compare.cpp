@@ -114,15 +114,14 @@ void compare_example(const Example& e) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   for (const Example& e : read_examples()) {
-    testing::RegisterTest("GlExamples", e.name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
-                          [e]() -> testing::Test* {
-                            struct Compare : testing::Test {
-                              explicit Compare(Example ex) : example(std::move(ex)) {}
-                              void TestBody() override { compare_example(example); }
-                              Example example;
-                            };
-                            return new Compare(e);
-                          });
+    testing::RegisterTest("GlExamples", e.name.c_str(), nullptr, nullptr, __FILE__, __LINE__, [e]() -> testing::Test* {
+      struct Compare : testing::Test {
+        explicit Compare(Example ex) : example(std::move(ex)) {}
+        void TestBody() override { compare_example(example); }
+        Example example;
+      };
+      return new Compare(e);
+    });
   }
   // Listing the tests (ctest's discovery) needs no X server.
   bool listing = false;

@@ -2,7 +2,8 @@
  * of OpenGL 1.1 (with the few 1.2/1.3 enumerants the course uses), for
  * programs built against glint's software OpenGL (library glint_gl).
  * Functions declared here that glint does not implement fail at link time,
- * naming the function; see docs/opengl.md for what is implemented. */
+ * naming the function; see docs/opengl.md for what is implemented.
+ * (One long header on purpose: it stands in for the system's <GL/gl.h>.) */
 #ifndef GLINT_GL_GL_H
 #define GLINT_GL_GL_H
 
