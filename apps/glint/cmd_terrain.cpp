@@ -192,12 +192,12 @@ Image8 color_map(const terrain::Heightfield& field, const std::vector<glm::vec4>
 // What terrain_model gives but the mesh, for runs that write no view or
 // mesh: the mesh takes about 200 bytes per sample (13 GB at 8193^2).
 terrain::TerrainModel levels_and_colors(const terrain::Heightfield& field, const terrain::TerrainLook& look,
-                                        bool colours) {
+                                        bool with_colors) {
   terrain::TerrainModel model;
   model.sea_height = look.sea_level > 0 ? terrain::height_quantile(field, look.sea_level)
                                         : *std::min_element(field.heights.begin(), field.heights.end());
   model.snow_height = std::max(terrain::height_quantile(field, look.snow_line), model.sea_height);
-  if (colours)
+  if (with_colors)
     model.colors = terrain::terrain_colors(field, model.sea_height, model.snow_height, look.extent, look.height_scale);
   return model;
 }

@@ -26,9 +26,9 @@ Image16 read_heightmap(const std::string& path) {
 
 TEST(TerrainCli, WritesViewHeightmapMeshAndColorMap) {
   const std::string view = scratch_path("terrain_view.png"), heights = scratch_path("terrain_heights.png");
-  const std::string mesh = scratch_path("terrain_mesh.obj"), colours = scratch_path("terrain_colours.png");
+  const std::string mesh = scratch_path("terrain_mesh.obj"), colors = scratch_path("terrain_colors.png");
   const CliRun run = run_glint({"terrain", "--size", "129", "--seed", "7", "-o", view, "--image-size", "160x90",
-                                "--heightmap", heights, "--mesh", mesh, "--texture", colours});
+                                "--heightmap", heights, "--mesh", mesh, "--texture", colors});
   ASSERT_EQ(run.exit_status, 0) << run.err;
   EXPECT_NE(run.out.find("129 x 129 samples, seed 7"), std::string::npos) << run.out;
 
@@ -38,11 +38,11 @@ TEST(TerrainCli, WritesViewHeightmapMeshAndColorMap) {
   EXPECT_EQ(*std::min_element(map.samples.begin(), map.samples.end()), 0);
   EXPECT_EQ(*std::max_element(map.samples.begin(), map.samples.end()), 65535);
 
-  auto colour_image = read_png(colours);
-  ASSERT_TRUE(colour_image);
-  const Image8& colour = std::get<Image8>(*colour_image);
-  EXPECT_EQ(colour.width, 129);
-  EXPECT_EQ(colour.channels, 3);
+  auto color_image = read_png(colors);
+  ASSERT_TRUE(color_image);
+  const Image8& color = std::get<Image8>(*color_image);
+  EXPECT_EQ(color.width, 129);
+  EXPECT_EQ(color.channels, 3);
 
   auto picture = read_png(view);
   ASSERT_TRUE(picture);
@@ -67,7 +67,7 @@ TEST(TerrainCli, WritesViewHeightmapMeshAndColorMap) {
   EXPECT_TRUE(library);
   auto material = read_file(scratch_path("terrain_mesh.mtl"));
   ASSERT_TRUE(material);
-  EXPECT_NE(material->find("map_Kd terrain_colours.png"), std::string::npos) << *material;
+  EXPECT_NE(material->find("map_Kd terrain_colors.png"), std::string::npos) << *material;
 }
 
 TEST(TerrainCli, DimensionOfTheWrittenHeightmapIsTheOneAsked) {

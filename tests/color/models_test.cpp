@@ -41,7 +41,7 @@ TEST(CourseExamples, CmyToCmyk) {
   expect_cmyk(cmy_to_cmyk({0.3, 0.4, 0.0}), {0.3, 0.4, 0.0, 0.0});
 }
 
-TEST(CourseExamples, CmyAsBlackPlusColour) {
+TEST(CourseExamples, CmyAsBlackPlusColor) {
   // CMY (0.5, 0.2, 0.7) is black 0.2 plus (0.3, 0, 0.5).
   expect_cmyk(cmy_to_cmyk({0.5, 0.2, 0.7}), {0.3, 0.0, 0.5, 0.2});
   const CmyFromCmyk back = cmyk_to_cmy({0.3, 0.0, 0.5, 0.2});

@@ -114,7 +114,7 @@ TEST(Notation, NumbersHaveAtMostSixDecimalsAndNoTrailingZeros) {
   EXPECT_EQ(format_number(0.0000006), "0.000001");
 }
 
-TEST(Notation, OutOfGamutColoursAreFittedAndReported) {
+TEST(Notation, OutOfGamutColorsAreFittedAndReported) {
   // Saturated L*a*b* red beyond sRGB: the RGB-based spaces get a fitted
   // colour and a note; xyz and lab keep the value.
   const Result<ColorValue> value = parse_color_value("lab:50,100,60");

@@ -69,7 +69,7 @@ TEST(Cmf, EqualEnergyWhiteHasEqualTristimulusValues) {
   EXPECT_NEAR(y / (x + y + z), 1.0 / 3.0, 1e-4);
 }
 
-TEST(Wavelength, EverySpectralColourIsOutOfGamutAndMappedToFullBrightness) {
+TEST(Wavelength, EverySpectralColorIsOutOfGamutAndMappedToFullBrightness) {
   for (double nm = 380; nm <= 780; nm += 0.5) {
     const Result<SpectralColor> color = wavelength_to_color(nm);
     ASSERT_TRUE(color.ok()) << nm;

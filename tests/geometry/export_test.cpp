@@ -84,7 +84,7 @@ TEST(Export, PlyBinaryAndAsciiDescribeTheSameMesh) {
   EXPECT_EQ(first[2], octa.positions[0].z);
 }
 
-TEST(Export, VertexColoursReachPlyAndObj) {
+TEST(Export, VertexColorsReachPlyAndObj) {
   Mesh octa = glut_platonic(PlatonicSolid::octahedron, GlutStyle::solid);
   octa.colors.assign(octa.positions.size(), glm::vec4(1, 0.5f, 0, 1));
   octa.colors[0] = glm::vec4(0.2f, 0.4f, 0.6f, 0.8f);

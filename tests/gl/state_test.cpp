@@ -286,7 +286,7 @@ TEST_F(GlState, InterleavedArraysEnableTheirFormatsArrays) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
 }
 
-TEST_F(GlState, IntegerGettersOfLightsAndMaterialsMapColoursOntoTheIntegers) {
+TEST_F(GlState, IntegerGettersOfLightsAndMaterialsMapColorsOntoTheIntegers) {
   const GLfloat diffuse[4] = {0.5f, 1.0f, 0.0f, -1.0f};
   glLightfv(GL_LIGHT1, GL_DIFFUSE, diffuse);
   glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 44.6f);
@@ -574,7 +574,7 @@ TEST_F(GlState, ColorAndDepthMasksHoldForDrawingAndClearing) {
   EXPECT_TRUE(messages.empty());
 }
 
-TEST_F(GlState, AlphaTestDiscardsFragmentsAndIsSavedWithTheColourBits) {
+TEST_F(GlState, AlphaTestDiscardsFragmentsAndIsSavedWithTheColorBits) {
   GLint func = 0;
   GLfloat reference = -1;
   glGetIntegerv(GL_ALPHA_TEST_FUNC, &func);

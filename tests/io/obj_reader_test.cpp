@@ -94,7 +94,7 @@ TEST(ObjReader, CoordinatesHaveFastFloatsBitsExactly) {
   }
 }
 
-TEST(ObjReader, VerticesWithWeightAndColours) {
+TEST(ObjReader, VerticesWithWeightAndColors) {
   const ObjModel m = parse("v 1 2 3\nv 4 5 6 0.5\nv 7 8 9 0.25 0.5 0.75\n");
   ASSERT_EQ(m.positions.size(), 3u);
   EXPECT_EQ(m.positions[2], glm::vec3(7, 8, 9));

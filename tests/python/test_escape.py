@@ -16,7 +16,7 @@ def cli_escape(cli, tmp_path, command, *args):
     return png.read_bytes(), read_npy(counts)
 
 
-def test_mandelbrot_counts_and_colours_match_cli(cli, tmp_path):
+def test_mandelbrot_counts_and_colors_match_cli(cli, tmp_path):
     png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "48x32", "--iterations", "100")
     ours = glint.mandelbrot(size=(48, 32), iterations=100)
     assert ours.dtype == np.uint32 and ours.shape == (32, 48)
@@ -43,7 +43,7 @@ def test_deep_view_from_decimal_strings(cli, tmp_path):
 
 @pytest.mark.parametrize("flags", [["--smooth"], ["--distance"], ["--smooth", "--distance"], ["--equalize"],
                                    ["--smooth", "--cycle", "40", "--palette", "ocean"]])
-def test_smooth_distance_and_colouring_match_cli(cli, tmp_path, flags):
+def test_smooth_distance_and_coloring_match_cli(cli, tmp_path, flags):
     png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "40x30", "--zoom", "2", *flags)
     smooth = "--smooth" in flags or "--equalize" in flags
     distance = "--distance" in flags

@@ -54,7 +54,7 @@ TEST(ColorCube, LabelsAreWrittenNearTheVisibleCorners) {
   EXPECT_GT(changed, 100);
 }
 
-TEST(Spectrum, StripColoursAreTheWavelengthColours) {
+TEST(Spectrum, StripColorsAreTheWavelengthColors) {
   const Image8 image = render(R"({"image": {"width": 401, "height": 40},
       "camera": {"eye": [0, 0, 1], "center": [0, 0, 0], "ortho": [-1, 1, -0.1, 0.1, 0.1, 10]},
       "objects": [{"type": "spectrum", "from": 380, "to": 780, "length": 2, "height": 0.2, "bands": false}]})");

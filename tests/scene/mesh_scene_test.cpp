@@ -66,7 +66,7 @@ TEST(MeshType, MissingModelIsAnErrorNamingTheObject) {
 }
 
 // The left wall is red and the right wall green, as walls.mtl says.
-TEST(MeshType, ModelMaterialsColourTheWalls) { expect_red_left_green_right(models, "walls.obj", "0"); }
+TEST(MeshType, ModelMaterialsColorTheWalls) { expect_red_left_green_right(models, "walls.obj", "0"); }
 
 TEST(MeshTypeShared, FitScalesAndCentresTheBunnyIntoTheUnitCube) {
   GLINT_REQUIRE_SHARED();
@@ -74,7 +74,7 @@ TEST(MeshTypeShared, FitScalesAndCentresTheBunnyIntoTheUnitCube) {
 }
 
 // The left wall is red and the right wall green, as cornell_box.mtl says.
-TEST(MeshTypeShared, ModelMaterialsColourTheCornellBox) {
+TEST(MeshTypeShared, ModelMaterialsColorTheCornellBox) {
   GLINT_REQUIRE_SHARED();
   expect_red_left_green_right(shared_dir() + "/models", "cornell_box/cornell_box.obj", "180");
 }

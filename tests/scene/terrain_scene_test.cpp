@@ -16,7 +16,7 @@ Result<geometry::Mesh> build(const scene::Json& object) {
   return type->build(*params, context);
 }
 
-TEST(TerrainType, MeshCoversTheExtentWithColouredVertices) {
+TEST(TerrainType, MeshCoversTheExtentWithColoredVertices) {
   auto mesh = build({{"type", "terrain"}, {"size", 33}, {"extent", 4}, {"heightScale", 0.5}, {"seaLevel", 0}});
   ASSERT_TRUE(mesh) << mesh.error().message();
   ASSERT_EQ(mesh->positions.size(), 33u * 33u);
