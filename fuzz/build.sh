@@ -15,8 +15,8 @@ out=${1:-$root/build/fuzz}
 mkdir -p "$out/corpus" "$out/scene-corpus" "$out/scene-files"
 cxx=${CXX:-clang++-14}
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-# The library is built by CMake with the same compiler, instrumented for the
-# fuzzer (fuzzer-no-link), then linked into each target. The scene module
+# The scene target's library is built by CMake with the same compiler,
+# instrumented for the fuzzer (fuzzer-no-link), then linked into it. The scene module
 # needs no escape-time code (whose SIMD kernels clang cannot compile under
 # ASan), so its targets are all that is built.
 cmake -S "$root" -B "$out/lib" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
@@ -33,8 +33,10 @@ done
 cmake --build "$out/lib" --parallel "$jobs" --target $targets
 $cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp -fsanitize=fuzzer $sanitize \
   -I"$root/include" -I"$root/src/io" "$root/fuzz/obj_mtl_fuzzer.cpp" \
-  "$out/lib/src/io/libglint_io.a" "$out/lib/src/geometry/libglint_geometry.a" "$out/lib/src/core/libglint_core.a" \
-  $(pkg-config --libs libpng libjpeg) -lassimp -o "$out/obj_mtl_fuzzer"
+  "$root/src/io/obj_chunk.cpp" "$root/src/io/obj_reader.cpp" "$root/src/io/mtl_reader.cpp" \
+  "$root/src/io/obj_mesh.cpp" "$root/src/io/triangulate.cpp" "$root/src/io/model.cpp" "$root"/src/core/*.cpp \
+  "$root/src/geometry/mesh.cpp" "$root/src/geometry/normals.cpp" \
+  $(pkg-config --cflags --libs libpng libjpeg) -lassimp -o "$out/obj_mtl_fuzzer"
 models="$root/../shared/models"
 if [ -d "$models" ]; then
   find "$models" -type f \( -name '*.obj' -o -name '*.mtl' \) -size -100k | while read -r f; do
