@@ -15,7 +15,11 @@ add_custom_target(glint_python_files ALL
                   DEPENDS ${package_files} COMMENT "Copying the glint package's Python files")
 add_dependencies(glint_python glint_python_files)
 
-set(GLINT_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH "Where cmake --install puts the glint package")
+# Relative to the install prefix, so that `cmake --install --prefix P` stays
+# inside P: Debian's layout, where prefix /usr gives the interpreter's own
+# /usr/lib/python3/dist-packages. An absolute path may be given instead.
+set(GLINT_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the glint package (relative to the prefix, or absolute)")
 install(TARGETS glint_python LIBRARY DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint COMPONENT python)
 install(FILES ${package_files} DESTINATION ${GLINT_PYTHON_INSTALL_DIR}/glint COMPONENT python)
 
