@@ -95,18 +95,33 @@ Status write_png_image(const std::string& path, const Image<Sample>& image) {
   });
 }
 
+// A regular file that starts with PNG's signature, positioned after it.
+Result<InputFile> open_png(const std::string& path) {
+  auto opened = open_regular_file(path);
+  if (!opened) return opened.error();
+  unsigned char signature[8] = {};
+  if (std::fread(signature, 1, 8, opened->get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    return make_error("not a PNG file", path);
+  return opened;
+}
+
+// libpng reads the rest of `file` (its signature already read), refusing
+// images over 65536 pixels a side before it allocates for them.
+void start_reading(png_structp png, std::FILE* file) {
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_set_user_limits(png, 1u << 16, 1u << 16);
+}
+
 }  // namespace
 
 Status write_png(const std::string& path, const Image8& image) { return write_png_image(path, image); }
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
 
 Result<PngHeader> read_png_header(const std::string& path) {
-  auto opened = open_regular_file(path);
+  auto opened = open_png(path);
   if (!opened) return opened.error();
   InputFile file = std::move(*opened);
-  unsigned char signature[8] = {};
-  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-    return make_error("not a PNG file", path);
   PngErrors errors;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -118,9 +133,7 @@ Result<PngHeader> read_png_header(const std::string& path) {
     png_destroy_read_struct(&png, &info, nullptr);
     return make_error("corrupt or truncated PNG", path);
   }
-  png_init_io(png, file.get());
-  png_set_sig_bytes(png, 8);
-  png_set_user_limits(png, 1u << 16, 1u << 16);
+  start_reading(png, file.get());
   png_read_info(png, info);
   png_set_expand(png);  // as read_png does, so that channels and depth are what it returns
   png_read_update_info(png, info);
@@ -134,12 +147,9 @@ Result<PngHeader> read_png_header(const std::string& path) {
 }
 
 Result<std::variant<Image8, Image16>> read_png(const std::string& path, std::size_t max_pixels) {
-  auto opened = open_regular_file(path);
+  auto opened = open_png(path);
   if (!opened) return opened.error();
   InputFile file = std::move(*opened);
-  unsigned char signature[8] = {};
-  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
-    return make_error("not a PNG file", path);
 
   PngErrors errors;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
@@ -154,9 +164,7 @@ Result<std::variant<Image8, Image16>> read_png(const std::string& path, std::siz
     png_destroy_read_struct(&png, &info, nullptr);
     return make_error("corrupt or truncated PNG", path);
   }
-  png_init_io(png, file.get());
-  png_set_sig_bytes(png, 8);
-  png_set_user_limits(png, 1u << 16, 1u << 16);
+  start_reading(png, file.get());
   png_read_info(png, info);
   const std::size_t pixels = std::size_t{png_get_image_width(png, info)} * png_get_image_height(png, info);
   if (pixels > max_pixels) {
