@@ -218,6 +218,12 @@ const GLubyte* gluErrorString(GLenum error) {
     case GLU_OUT_OF_MEMORY: text = "out of memory"; break;
     case GLU_INCOMPATIBLE_GL_VERSION: text = "incompatible gl version"; break;
     case GLU_INVALID_OPERATION: text = "invalid operation"; break;
+    case GLU_TESS_MISSING_BEGIN_POLYGON: text = "gluTessBeginPolygon() must precede a gluTessEndPolygon()"; break;
+    case GLU_TESS_MISSING_BEGIN_CONTOUR: text = "gluTessBeginContour() must precede a gluTessEndContour()"; break;
+    case GLU_TESS_MISSING_END_POLYGON: text = "gluTessEndPolygon() must follow a gluTessBeginPolygon()"; break;
+    case GLU_TESS_MISSING_END_CONTOUR: text = "gluTessEndContour() must follow a gluTessBeginContour()"; break;
+    case GLU_TESS_COORD_TOO_LARGE: text = "a coordinate is too large"; break;
+    case GLU_TESS_NEED_COMBINE_CALLBACK: text = "need combine callback"; break;
     default:
       if (error >= GLU_NURBS_ERROR1 && error <= GLU_NURBS_ERROR37) text = "NURBS error";
       break;

@@ -139,6 +139,36 @@ extern "C" {
 #define GLU_TESS_WINDING_POSITIVE 100132
 #define GLU_TESS_WINDING_NEGATIVE 100133
 #define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
+#define GLU_TESS_BEGIN_DATA 100106
+#define GLU_TESS_VERTEX_DATA 100107
+#define GLU_TESS_END_DATA 100108
+#define GLU_TESS_ERROR_DATA 100109
+#define GLU_TESS_EDGE_FLAG_DATA 100110
+#define GLU_TESS_COMBINE_DATA 100111
+#define GLU_TESS_MAX_COORD 1.0e150
+
+/* Contour types of the GLU 1.0 polygon API (gluNextContour) */
+#define GLU_CW 100120
+#define GLU_CCW 100121
+#define GLU_INTERIOR 100122
+#define GLU_EXTERIOR 100123
+#define GLU_UNKNOWN 100124
+
+/* Tessellator errors */
+#define GLU_TESS_ERROR1 100151
+#define GLU_TESS_ERROR2 100152
+#define GLU_TESS_ERROR3 100153
+#define GLU_TESS_ERROR4 100154
+#define GLU_TESS_ERROR5 100155
+#define GLU_TESS_ERROR6 100156
+#define GLU_TESS_ERROR7 100157
+#define GLU_TESS_ERROR8 100158
+#define GLU_TESS_MISSING_BEGIN_POLYGON 100151
+#define GLU_TESS_MISSING_BEGIN_CONTOUR 100152
+#define GLU_TESS_MISSING_END_POLYGON 100153
+#define GLU_TESS_MISSING_END_CONTOUR 100154
+#define GLU_TESS_COORD_TOO_LARGE 100155
+#define GLU_TESS_NEED_COMBINE_CALLBACK 100156
 
 #ifdef __cplusplus
 class GLUnurbs;
@@ -227,6 +257,10 @@ GLAPI void GLAPIENTRY gluTessEndPolygon(GLUtesselator* tess);
 GLAPI void GLAPIENTRY gluTessCallback(GLUtesselator* tess, GLenum which, _GLUfuncptr CallBackFunc);
 GLAPI void GLAPIENTRY gluTessProperty(GLUtesselator* tess, GLenum which, GLdouble data);
 GLAPI void GLAPIENTRY gluTessNormal(GLUtesselator* tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
+GLAPI void GLAPIENTRY gluGetTessProperty(GLUtesselator* tess, GLenum which, GLdouble* data);
+GLAPI void GLAPIENTRY gluBeginPolygon(GLUtesselator* tess);
+GLAPI void GLAPIENTRY gluNextContour(GLUtesselator* tess, GLenum type);
+GLAPI void GLAPIENTRY gluEndPolygon(GLUtesselator* tess);
 
 #ifdef __cplusplus
 }
