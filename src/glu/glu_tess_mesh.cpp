@@ -76,6 +76,83 @@ void kill_face(Face* f_del, Face* new_lface) {
   delete f_del;
 }
 
+// Relabelling a face loop costs its length, and the loop libtess relabels
+// is at times the polygon's whole unprocessed outline, which made large
+// polygons quadratic. Splits and joins below relabel the shorter of the two
+// loops instead, and move the Face objects in the list so that the list, each
+// loop's face attributes and the face each edge names are as libtess's would
+// be; only which object stands for which face differs. True when a's loop is
+// longer than b's and b's has at least two edges (the two-edge faces that
+// remove_degenerate_faces deletes stay the ones deleted, keeping its loop
+// over the list safe). Walks both loops together: the cost is the shorter.
+bool first_loop_longer(const HalfEdge* a, const HalfEdge* b) {
+  const HalfEdge* ea = a;
+  const HalfEdge* eb = b;
+  for (int steps = 1;; ++steps) {
+    ea = ea->lnext;
+    eb = eb->lnext;
+    if (ea == a) return false;
+    if (eb == b) return steps >= 2;
+  }
+}
+
+void relabel_loop(HalfEdge* e_start, Face* f) {
+  HalfEdge* e = e_start;
+  do {
+    e->lface = f;
+    e = e->lnext;
+  } while (e != e_start);
+}
+
+void unlink_face(Face* f) {
+  f->prev->next = f->next;
+  f->next->prev = f->prev;
+}
+
+void link_face_after(Face* f, Face* f_prev) {
+  f->prev = f_prev;
+  f->next = f_prev->next;
+  f_prev->next->prev = f;
+  f_prev->next = f;
+}
+
+// libtess's attach_face(g, e_new_loop, f) after a loop of f split in two:
+// g becomes the face of e_new_loop's loop, before f in the list.
+void split_face(Face* g, HalfEdge* e_new_loop, Face* f, HalfEdge* e_other_loop) {
+  if (!first_loop_longer(e_new_loop, e_other_loop)) {
+    attach_face(g, e_new_loop, f);
+    return;
+  }
+  // g takes f's place and attributes and the other loop; f becomes the new face.
+  link_face_after(g, f);
+  g->an_edge = f->an_edge;
+  g->trail = f->trail;
+  g->marked = f->marked;
+  g->inside = f->inside;
+  relabel_loop(e_other_loop, g);
+  f->an_edge = e_new_loop;
+  f->trail = nullptr;
+  f->marked = false;
+}
+
+// libtess's kill_face(f_del, f_keep) before two separate loops join.
+void join_faces(Face* f_del, Face* f_keep) {
+  if (!first_loop_longer(f_del->an_edge, f_keep->an_edge)) {
+    kill_face(f_del, f_keep);
+    return;
+  }
+  // f_del takes f_keep's place and attributes and its loop; f_keep goes.
+  unlink_face(f_del);
+  link_face_after(f_del, f_keep);
+  unlink_face(f_keep);
+  f_del->an_edge = f_keep->an_edge;
+  f_del->trail = f_keep->trail;
+  f_del->marked = f_keep->marked;
+  f_del->inside = f_keep->inside;
+  relabel_loop(f_keep->an_edge, f_del);
+  delete f_keep;
+}
+
 }  // namespace
 
 Mesh::Mesh() {
@@ -156,7 +233,7 @@ void Mesh::splice(HalfEdge* e_org, HalfEdge* e_dst) {
   std::unique_ptr<Vertex> new_vertex = joining_vertices ? nullptr : std::make_unique<Vertex>();
   std::unique_ptr<Face> new_face = joining_loops ? nullptr : std::make_unique<Face>();
   if (joining_vertices) kill_vertex(e_dst->org, e_org->org);
-  if (joining_loops) kill_face(e_dst->lface, e_org->lface);
+  if (joining_loops) join_faces(e_dst->lface, e_org->lface);
   splice_rings(e_dst, e_org);
   if (!joining_vertices) {
     // One vertex became two: the new one is e_dst's origin.
@@ -165,7 +242,7 @@ void Mesh::splice(HalfEdge* e_org, HalfEdge* e_dst) {
   }
   if (!joining_loops) {
     // One loop became two: the new one is e_dst's left face.
-    attach_face(new_face.release(), e_dst, e_org->lface);
+    split_face(new_face.release(), e_dst, e_org->lface, e_org);
     e_org->lface->an_edge = e_org;
   }
 }
@@ -174,14 +251,15 @@ void Mesh::remove(HalfEdge* e_del) {
   HalfEdge* e_del_sym = e_del->sym;
   const bool joining_loops = e_del->lface != e_del->rface();
   std::unique_ptr<Face> new_face = (!joining_loops && e_del->onext != e_del) ? std::make_unique<Face>() : nullptr;
-  if (joining_loops) kill_face(e_del->lface, e_del->rface());
+  if (joining_loops) join_faces(e_del->lface, e_del->rface());
   if (e_del->onext == e_del) {
     kill_vertex(e_del->org, nullptr);
   } else {
-    e_del->rface()->an_edge = e_del->oprev();
+    HalfEdge* e_other_loop = e_del->oprev();
+    e_del->rface()->an_edge = e_other_loop;
     e_del->org->an_edge = e_del->onext;
     splice_rings(e_del, e_del->oprev());
-    if (!joining_loops) attach_face(new_face.release(), e_del, e_del->lface);
+    if (!joining_loops) split_face(new_face.release(), e_del, e_del->lface, e_other_loop);
   }
   // e_del's origin is now detached; do the same at its destination.
   if (e_del_sym->onext == e_del_sym) {
@@ -224,46 +302,15 @@ HalfEdge* Mesh::connect(HalfEdge* e_org, HalfEdge* e_dst) {
   std::unique_ptr<Face> new_face = joining_loops ? nullptr : std::make_unique<Face>();
   HalfEdge* e_new = new_edge_pair(e_org);
   HalfEdge* e_new_sym = e_new->sym;
-  if (joining_loops) kill_face(e_dst->lface, e_org->lface);
+  if (joining_loops) join_faces(e_dst->lface, e_org->lface);
   splice_rings(e_new, e_org->lnext);
   splice_rings(e_new_sym, e_dst);
   e_new->org = e_org->dst();
   e_new_sym->org = e_dst->org;
   e_new->lface = e_new_sym->lface = e_org->lface;
   e_org->lface->an_edge = e_new_sym;
-  if (!joining_loops) attach_face(new_face.release(), e_new, e_org->lface);
+  if (!joining_loops) split_face(new_face.release(), e_new, e_org->lface, e_new_sym);
   return e_new;
-}
-
-void Mesh::zap_face(Face* f_zap) {
-  HalfEdge* e_start = f_zap->an_edge;
-  HalfEdge* e_next = e_start->lnext;
-  bool last = false;
-  do {
-    HalfEdge* e = e_next;
-    last = e == e_start;
-    e_next = e->lnext;
-    e->lface = nullptr;
-    if (e->rface() == nullptr) {
-      if (e->onext == e) {
-        kill_vertex(e->org, nullptr);
-      } else {
-        e->org->an_edge = e->onext;
-        splice_rings(e, e->oprev());
-      }
-      HalfEdge* e_sym = e->sym;
-      if (e_sym->onext == e_sym) {
-        kill_vertex(e_sym->org, nullptr);
-      } else {
-        e_sym->org->an_edge = e_sym->onext;
-        splice_rings(e_sym, e_sym->oprev());
-      }
-      kill_edge(e);
-    }
-  } while (!last);
-  f_zap->prev->next = f_zap->next;
-  f_zap->next->prev = f_zap->prev;
-  delete f_zap;
 }
 
 }  // namespace glint::glu::tess

@@ -83,8 +83,6 @@ class Mesh {
   HalfEdge* split_edge(HalfEdge* e_org);
   // A new edge from e_org's destination to e_dst's origin.
   HalfEdge* connect(HalfEdge* e_org, HalfEdge* e_dst);
-  // Removes a face, and the edges whose other face is already gone.
-  void zap_face(Face* f_zap);
 
  private:
   HalfEdge* new_edge_pair(HalfEdge* e_next);

@@ -25,6 +25,11 @@ struct ActiveRegion {
   bool sentinel = false;  // one of the two edges bounding everything
   bool dirty = false;     // its edges changed: check them for ordering and intersections
   bool fix_upper_edge = false;  // e_up is a temporary edge to reconnect later
+  // The same order as a treap, for searching (see Sweep::search).
+  ActiveRegion* parent = nullptr;
+  ActiveRegion* left = nullptr;
+  ActiveRegion* right = nullptr;
+  std::uint32_t priority = 0;
 };
 
 namespace {
@@ -358,10 +363,16 @@ class Sweep {
   void remove_degenerate_edges();
   void remove_degenerate_faces();
 
+  void tree_insert_above(ActiveRegion* node, ActiveRegion* reg);
+  void tree_erase(ActiveRegion* reg);
+  void rotate_up(ActiveRegion* x);
+
   GLUtesselator& tess_;
   Mesh& mesh_;
   EventQueue queue_;
   ActiveRegion head_;  // the dictionary's list head; its e_up is null
+  ActiveRegion* root_ = nullptr;
+  std::uint32_t priority_state_ = 2463534242u;
   Vertex* event_ = nullptr;
 };
 
@@ -389,7 +400,7 @@ bool Sweep::edge_leq(const ActiveRegion* reg1, const ActiveRegion* reg2) const {
   return t1 >= t2;
 }
 
-// Inserts reg just below the first region at or below `node` that is <= reg.
+// Inserts reg just above the first region below `node` that is <= reg.
 ActiveRegion* Sweep::insert_before(ActiveRegion* node, ActiveRegion* reg) {
   do node = node->below;
   while (node != &head_ && !edge_leq(node, reg));
@@ -397,22 +408,89 @@ ActiveRegion* Sweep::insert_before(ActiveRegion* node, ActiveRegion* reg) {
   node->above->below = reg;
   reg->below = node;
   node->above = reg;
+  tree_insert_above(node, reg);
   return reg;
 }
 
-// The lowest region whose upper edge is >= key's; null when none.
+// The lowest region whose upper edge is >= key's; null when none. libtess
+// scans the list from the bottom, which is quadratic when many edges cross
+// the sweep line; the dictionary is ordered, so a descent of the treap that
+// mirrors the list finds the same region in logarithmic time.
 ActiveRegion* Sweep::search(const ActiveRegion& key) {
-  ActiveRegion* node = &head_;
-  do node = node->above;
-  while (node != &head_ && !edge_leq(&key, node));
-  return node == &head_ ? nullptr : node;
+  ActiveRegion* found = nullptr;
+  for (ActiveRegion* node = root_; node != nullptr;) {
+    if (edge_leq(&key, node)) {
+      found = node;
+      node = node->left;
+    } else {
+      node = node->right;
+    }
+  }
+  return found;
 }
 
 void Sweep::delete_region(ActiveRegion* reg) {
   reg->e_up->active_region = nullptr;
   reg->below->above = reg->above;
   reg->above->below = reg->below;
+  tree_erase(reg);
   delete reg;
+}
+
+// Makes x its parent's parent's child, keeping the in-order sequence.
+void Sweep::rotate_up(ActiveRegion* x) {
+  ActiveRegion* p = x->parent;
+  ActiveRegion* g = p->parent;
+  if (p->left == x) {
+    p->left = x->right;
+    if (x->right != nullptr) x->right->parent = p;
+    x->right = p;
+  } else {
+    p->right = x->left;
+    if (x->left != nullptr) x->left->parent = p;
+    x->left = p;
+  }
+  p->parent = x;
+  x->parent = g;
+  if (g == nullptr) root_ = x;
+  else if (g->left == p) g->left = x;
+  else g->right = x;
+}
+
+// reg goes right after `node` in order (first when node is the list head).
+void Sweep::tree_insert_above(ActiveRegion* node, ActiveRegion* reg) {
+  priority_state_ ^= priority_state_ << 13;
+  priority_state_ ^= priority_state_ >> 17;
+  priority_state_ ^= priority_state_ << 5;
+  reg->priority = priority_state_;
+  reg->left = reg->right = reg->parent = nullptr;
+  if (root_ == nullptr) {
+    root_ = reg;
+    return;
+  }
+  ActiveRegion* at = node == &head_ ? root_ : node->right;
+  if (node != &head_ && at == nullptr) {
+    node->right = reg;
+    reg->parent = node;
+  } else {
+    while (at->left != nullptr) at = at->left;
+    at->left = reg;
+    reg->parent = at;
+  }
+  while (reg->parent != nullptr && reg->parent->priority < reg->priority) rotate_up(reg);
+}
+
+void Sweep::tree_erase(ActiveRegion* reg) {
+  while (reg->left != nullptr || reg->right != nullptr) {
+    ActiveRegion* child = reg->left == nullptr                                   ? reg->right
+                          : reg->right == nullptr                                ? reg->left
+                          : reg->left->priority > reg->right->priority ? reg->left
+                                                                                 : reg->right;
+    rotate_up(child);
+  }
+  if (reg->parent == nullptr) root_ = nullptr;
+  else if (reg->parent->left == reg) reg->parent->left = nullptr;
+  else reg->parent->right = nullptr;
 }
 
 // Replaces a temporary upper edge (see connect_right_vertex).
