@@ -1,5 +1,6 @@
 // GLU's NURBS interface over glint's NURBS geometry: curves, surfaces,
-// trimming loops (piecewise-linear and NURBS), the sampling properties.
+// trimming loops (piecewise-linear and NURBS), the sampling properties, and
+// GLU_NURBS_TESSELLATOR mode, which hands the primitives to callbacks.
 #include <GL/glu.h>
 
 #include <map>
@@ -25,6 +26,21 @@ class GLUnurbs {
                                      {GLU_AUTO_LOAD_MATRIX, 1.0f},
                                      {GLU_NURBS_MODE, float(GLU_NURBS_RENDERER)}};
   void (*error_callback)(GLenum) = nullptr;
+  // GLU_NURBS_TESSELLATOR mode's callbacks: the primitives go to these
+  // instead of GL. The *_DATA forms, given user_data, win when both are set.
+  void(GLAPIENTRY* begin)(GLenum) = nullptr;
+  void(GLAPIENTRY* vertex)(GLfloat*) = nullptr;
+  void(GLAPIENTRY* normal)(GLfloat*) = nullptr;
+  void(GLAPIENTRY* color)(GLfloat*) = nullptr;
+  void(GLAPIENTRY* texcoord)(GLfloat*) = nullptr;
+  void(GLAPIENTRY* end)() = nullptr;
+  void(GLAPIENTRY* begin_data)(GLenum, void*) = nullptr;
+  void(GLAPIENTRY* vertex_data)(GLfloat*, void*) = nullptr;
+  void(GLAPIENTRY* normal_data)(GLfloat*, void*) = nullptr;
+  void(GLAPIENTRY* color_data)(GLfloat*, void*) = nullptr;
+  void(GLAPIENTRY* texcoord_data)(GLfloat*, void*) = nullptr;
+  void(GLAPIENTRY* end_data)(void*) = nullptr;
+  void* user_data = nullptr;
   bool in_curve = false, in_surface = false, in_trim = false;
   std::optional<glint::geometry::NurbsCurve> curve;
   std::optional<glint::geometry::NurbsSurface> surface;
@@ -100,6 +116,64 @@ void add_trim_points(GLUnurbs* nurb, const std::vector<glm::dvec2>& points) {
   }
 }
 
+bool tessellator_mode(const GLUnurbs* nurb) {
+  return GLenum(nurb->properties.at(GLU_NURBS_MODE)) == GLU_NURBS_TESSELLATOR;
+}
+
+GLenum gl_primitive(geometry::Primitive type) {
+  switch (type) {
+    case geometry::Primitive::points: return GL_POINTS;
+    case geometry::Primitive::lines: return GL_LINES;
+    case geometry::Primitive::line_strip: return GL_LINE_STRIP;
+    case geometry::Primitive::line_loop: return GL_LINE_LOOP;
+    case geometry::Primitive::triangles: return GL_TRIANGLES;
+    case geometry::Primitive::triangle_strip: return GL_TRIANGLE_STRIP;
+    case geometry::Primitive::triangle_fan: return GL_TRIANGLE_FAN;
+    case geometry::Primitive::quads: return GL_QUADS;
+    case geometry::Primitive::quad_strip: return GL_QUAD_STRIP;
+    case geometry::Primitive::polygon: return GL_POLYGON;
+  }
+  return GL_TRIANGLES;
+}
+
+// GLU_NURBS_TESSELLATOR mode: the tessellated primitives through the
+// callbacks, each vertex's normal, colour and texture coordinate (those the
+// mesh has) before its position, as GLU sends them to GL in renderer mode.
+void emit(const GLUnurbs* nurb, const geometry::Mesh& mesh) {
+  for (const geometry::PrimitiveRange& range : mesh.ranges) {
+    if (nurb->begin_data != nullptr) nurb->begin_data(gl_primitive(range.type), nurb->user_data);
+    else if (nurb->begin != nullptr) nurb->begin(gl_primitive(range.type));
+    for (std::uint32_t k = range.first; k < range.first + range.count; ++k) {
+      const std::uint32_t i = mesh.indices[k];
+      if (!mesh.normals.empty()) {
+        GLfloat n[3] = {mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z};
+        if (nurb->normal_data != nullptr) nurb->normal_data(n, nurb->user_data);
+        else if (nurb->normal != nullptr) nurb->normal(n);
+      }
+      if (!mesh.colors.empty()) {
+        GLfloat c[4] = {mesh.colors[i].r, mesh.colors[i].g, mesh.colors[i].b, mesh.colors[i].a};
+        if (nurb->color_data != nullptr) nurb->color_data(c, nurb->user_data);
+        else if (nurb->color != nullptr) nurb->color(c);
+      }
+      if (!mesh.texcoords.empty()) {
+        GLfloat t[2] = {mesh.texcoords[i].x, mesh.texcoords[i].y};
+        if (nurb->texcoord_data != nullptr) nurb->texcoord_data(t, nurb->user_data);
+        else if (nurb->texcoord != nullptr) nurb->texcoord(t);
+      }
+      GLfloat p[3] = {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z};
+      if (nurb->vertex_data != nullptr) nurb->vertex_data(p, nurb->user_data);
+      else if (nurb->vertex != nullptr) nurb->vertex(p);
+    }
+    if (nurb->end_data != nullptr) nurb->end_data(nurb->user_data);
+    else if (nurb->end != nullptr) nurb->end();
+  }
+}
+
+template <typename Function>
+void set_callback(Function& slot, _GLUfuncptr fn) {
+  slot = reinterpret_cast<Function>(fn);
+}
+
 }  // namespace
 }  // namespace glint::glu
 
@@ -136,8 +210,9 @@ void gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value) {
     case GLU_CULLING:
     case GLU_AUTO_LOAD_MATRIX: break;
     case GLU_NURBS_MODE:
-      if (GLenum(value) == GLU_NURBS_TESSELLATOR) gl::diagnostic("GLU_NURBS_TESSELLATOR mode is not implemented");
-      return;
+      if (GLenum(value) != GLU_NURBS_TESSELLATOR && GLenum(value) != GLU_NURBS_RENDERER)
+        return fail(nurb, "gluNurbsProperty: unknown GLU_NURBS_MODE");
+      break;
     default: return fail(nurb, "gluNurbsProperty: unknown property");
   }
   nurb->properties[property] = value;
@@ -163,12 +238,26 @@ void gluLoadSamplingMatrices(GLUnurbs* nurb, const GLfloat* model, const GLfloat
 }
 
 void gluNurbsCallback(GLUnurbs* nurb, GLenum which, _GLUfuncptr callback) {
-  if (which == GLU_NURBS_ERROR || which == GLU_ERROR) {
-    nurb->error_callback = reinterpret_cast<void (*)(GLenum)>(callback);
-  } else {
-    gl::diagnostic("gluNurbsCallback: only the error callback is implemented (GLU_NURBS_RENDERER mode)");
+  switch (which) {
+    case GLU_NURBS_ERROR: nurb->error_callback = reinterpret_cast<void (*)(GLenum)>(callback); break;
+    case GLU_NURBS_BEGIN: set_callback(nurb->begin, callback); break;
+    case GLU_NURBS_VERTEX: set_callback(nurb->vertex, callback); break;
+    case GLU_NURBS_NORMAL: set_callback(nurb->normal, callback); break;
+    case GLU_NURBS_COLOR: set_callback(nurb->color, callback); break;
+    case GLU_NURBS_TEXTURE_COORD: set_callback(nurb->texcoord, callback); break;
+    case GLU_NURBS_END: set_callback(nurb->end, callback); break;
+    case GLU_NURBS_BEGIN_DATA: set_callback(nurb->begin_data, callback); break;
+    case GLU_NURBS_VERTEX_DATA: set_callback(nurb->vertex_data, callback); break;
+    case GLU_NURBS_NORMAL_DATA: set_callback(nurb->normal_data, callback); break;
+    case GLU_NURBS_COLOR_DATA: set_callback(nurb->color_data, callback); break;
+    case GLU_NURBS_TEXTURE_COORD_DATA: set_callback(nurb->texcoord_data, callback); break;
+    case GLU_NURBS_END_DATA: set_callback(nurb->end_data, callback); break;
+    default: fail(nurb, "gluNurbsCallback: unknown callback"); break;
   }
 }
+
+void gluNurbsCallbackData(GLUnurbs* nurb, GLvoid* userData) { nurb->user_data = userData; }
+void gluNurbsCallbackDataEXT(GLUnurbs* nurb, GLvoid* userData) { nurb->user_data = userData; }
 
 void gluBeginCurve(GLUnurbs* nurb) {
   nurb->in_curve = true;
@@ -224,6 +313,7 @@ void gluEndCurve(GLUnurbs* nurb) {
   if (!mesh) return fail(nurb, mesh.error().message());
   // The curve's vertices carry no normal of their own in GL: they take the current one.
   mesh->normals.clear();
+  if (tessellator_mode(nurb)) return emit(nurb, *mesh);
   gl::draw_mesh(*mesh);
 }
 
@@ -299,6 +389,8 @@ void gluEndSurface(GLUnurbs* nurb) {
   nurb->surface.reset();
   nurb->trims.clear();
   if (!mesh) return fail(nurb, mesh.error().message());
+  // In tessellator mode the surface's normals always go to the normal callback.
+  if (tessellator_mode(nurb)) return emit(nurb, *mesh);
   if (!gl::has_context()) return;
   // GLU draws surfaces through GL's evaluators: normals exist only with GL_AUTO_NORMAL.
   if (glIsEnabled(GL_AUTO_NORMAL) == GL_FALSE) mesh->normals.clear();

@@ -1,7 +1,8 @@
 /* glint's GLU 1.3 header: the standard names, types and enumerant values of
  * the OpenGL Utility library, implemented by glint_gl on glint's geometry
- * (GLU's own quadric layout, NURBS). Declared functions that glint does not
- * implement fail at link time; see docs/opengl.md. */
+ * (GLU's own quadric layout, NURBS) and its own port of SGI's polygon
+ * tessellator. Declared functions that glint does not implement fail at
+ * link time; see docs/opengl.md. */
 #ifndef GLINT_GL_GLU_H
 #define GLINT_GL_GLU_H
 
@@ -82,6 +83,21 @@ extern "C" {
 #define GLU_NURBS_COLOR_DATA 100173
 #define GLU_NURBS_TEXTURE_COORD_DATA 100174
 #define GLU_NURBS_END_DATA 100175
+#define GLU_NURBS_MODE_EXT 100160
+#define GLU_NURBS_TESSELLATOR_EXT 100161
+#define GLU_NURBS_RENDERER_EXT 100162
+#define GLU_NURBS_BEGIN_EXT 100164
+#define GLU_NURBS_VERTEX_EXT 100165
+#define GLU_NURBS_NORMAL_EXT 100166
+#define GLU_NURBS_COLOR_EXT 100167
+#define GLU_NURBS_TEX_COORD_EXT 100168
+#define GLU_NURBS_END_EXT 100169
+#define GLU_NURBS_BEGIN_DATA_EXT 100170
+#define GLU_NURBS_VERTEX_DATA_EXT 100171
+#define GLU_NURBS_NORMAL_DATA_EXT 100172
+#define GLU_NURBS_COLOR_DATA_EXT 100173
+#define GLU_NURBS_TEX_COORD_DATA_EXT 100174
+#define GLU_NURBS_END_DATA_EXT 100175
 #define GLU_NURBS_ERROR1 100251
 #define GLU_NURBS_ERROR2 100252
 #define GLU_NURBS_ERROR3 100253
@@ -233,6 +249,8 @@ GLAPI void GLAPIENTRY gluGetNurbsProperty(GLUnurbs* nurb, GLenum property, GLflo
 GLAPI void GLAPIENTRY gluLoadSamplingMatrices(GLUnurbs* nurb, const GLfloat* model, const GLfloat* perspective,
                                               const GLint* view);
 GLAPI void GLAPIENTRY gluNurbsCallback(GLUnurbs* nurb, GLenum which, _GLUfuncptr CallBackFunc);
+GLAPI void GLAPIENTRY gluNurbsCallbackData(GLUnurbs* nurb, GLvoid* userData);
+GLAPI void GLAPIENTRY gluNurbsCallbackDataEXT(GLUnurbs* nurb, GLvoid* userData);
 GLAPI void GLAPIENTRY gluBeginCurve(GLUnurbs* nurb);
 GLAPI void GLAPIENTRY gluEndCurve(GLUnurbs* nurb);
 GLAPI void GLAPIENTRY gluNurbsCurve(GLUnurbs* nurb, GLint knotCount, GLfloat* knots, GLint stride,
