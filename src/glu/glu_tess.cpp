@@ -93,21 +93,16 @@ void tessellate_mono_region(Mesh& mesh, Face* face) {
   HalfEdge* lo = up->lprev();
   auto goes_left = [](const HalfEdge* e) { return vert_leq(e->dst(), e->org); };
   auto goes_right = [](const HalfEdge* e) { return vert_leq(e->org, e->dst()); };
-  auto sign = [](const Vertex* u, const Vertex* v, const Vertex* w) {
-    const double gap_l = v->s - u->s, gap_r = w->s - v->s;
-    if (gap_l + gap_r > 0) return (v->t - w->t) * gap_l + (v->t - u->t) * gap_r;
-    return 0.0;
-  };
   while (up->lnext != lo) {
     if (vert_leq(up->dst(), lo->org)) {
       // up->dst is on the left: make triangles from lo->org.
-      while (lo->lnext != up && (goes_left(lo->lnext) || sign(lo->org, lo->dst(), lo->lnext->dst()) <= 0)) {
+      while (lo->lnext != up && (goes_left(lo->lnext) || edge_sign(lo->org, lo->dst(), lo->lnext->dst()) <= 0)) {
         lo = mesh.connect(lo->lnext, lo)->sym;
       }
       lo = lo->lprev();
     } else {
       // lo->org is on the left: make triangles from up->dst.
-      while (lo->lnext != up && (goes_right(up->lprev()) || sign(up->dst(), up->org, up->lprev()->org) >= 0)) {
+      while (lo->lnext != up && (goes_right(up->lprev()) || edge_sign(up->dst(), up->org, up->lprev()->org) >= 0)) {
         up = mesh.connect(up, up->lprev())->sym;
       }
       up = up->lnext;

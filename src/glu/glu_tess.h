@@ -95,6 +95,13 @@ namespace glint::glu::tess {
 // Lexicographic order on the sweep plane: s first, then t.
 inline bool vert_eq(const Vertex* u, const Vertex* v) { return u->s == v->s && u->t == v->t; }
 inline bool vert_leq(const Vertex* u, const Vertex* v) { return u->s < v->s || (u->s == v->s && u->t <= v->t); }
+// For u <= v <= w: a number with the sign of v's t-distance above the
+// segment uw at v's s (zero for a vertical segment).
+inline double edge_sign(const Vertex* u, const Vertex* v, const Vertex* w) {
+  const double gap_l = v->s - u->s, gap_r = w->s - v->s;
+  if (gap_l + gap_r > 0) return (v->t - w->t) * gap_l + (v->t - u->t) * gap_r;
+  return 0;
+}
 
 // Projects the vertices onto the sweep plane (tess.s_unit, t_unit), computing
 // the normal from the vertices when the user gave none.

@@ -55,13 +55,6 @@ double edge_eval(const Vertex* u, const Vertex* v, const Vertex* w) {
   return 0;  // vertical segment
 }
 
-// The sign of edge_eval, cheaper.
-double edge_sign(const Vertex* u, const Vertex* v, const Vertex* w) {
-  const double gap_l = v->s - u->s, gap_r = w->s - v->s;
-  if (gap_l + gap_r > 0) return (v->t - w->t) * gap_l + (v->t - u->t) * gap_r;
-  return 0;
-}
-
 // edge_eval and edge_sign with s and t exchanged.
 double trans_eval(const Vertex* u, const Vertex* v, const Vertex* w) {
   const double gap_l = v->t - u->t, gap_r = w->t - v->t;

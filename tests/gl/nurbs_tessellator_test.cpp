@@ -76,11 +76,9 @@ class NurbsTessellator : public testing::Test {
 };
 
 TEST_F(NurbsTessellator, SurfaceComesThroughTheCallbacks) {
-  double mode = 0;
-  GLfloat value = 0;
-  gluGetNurbsProperty(nurb, GLU_NURBS_MODE, &value);
-  mode = value;
-  EXPECT_EQ(mode, GLU_NURBS_TESSELLATOR);
+  GLfloat mode = 0;
+  gluGetNurbsProperty(nurb, GLU_NURBS_MODE, &mode);
+  EXPECT_EQ(mode, float(GLU_NURBS_TESSELLATOR));
   gluNurbsCallback(nurb, GLU_NURBS_BEGIN, reinterpret_cast<_GLUfuncptr>(on_begin));
   gluNurbsCallback(nurb, GLU_NURBS_VERTEX, reinterpret_cast<_GLUfuncptr>(on_vertex));
   gluNurbsCallback(nurb, GLU_NURBS_NORMAL, reinterpret_cast<_GLUfuncptr>(on_normal));
