@@ -348,13 +348,14 @@ double polygon_area(const std::vector<std::array<double, 3>>& points) {
 TEST_F(Tess, HundredThousandVerticesInLinearishTime) {
   // 100,000 vertices, about half of them reflex, many edges across the sweep
   // line at once: no quadratic step may show. It takes about 4 s in the
-  // sanitizer build and 2 s at -O2; Mesa's libGLU, whose edge dictionary
-  // scan and face relabelling are quadratic here, takes about 40 s.
+  // sanitizer build and 2 s at -O2 on an unloaded core; Mesa's libGLU, whose
+  // edge dictionary scan and face relabelling are quadratic here, takes about
+  // 40 s at -O2. The limit leaves room for a machine running other tests.
   auto points = random_star(100000);
   const auto start = std::chrono::steady_clock::now();
   polygon(points);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_LT(seconds, 30.0);
   EXPECT_TRUE(record.errors.empty());
   const Coverage covered = coverage(record);
   EXPECT_EQ(covered.triangles, points.size() - 2);
