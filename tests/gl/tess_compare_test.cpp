@@ -61,6 +61,7 @@ TEST_P(TessCompare, CallbackStreamMatchesMesa) {
 INSTANTIATE_TEST_SUITE_P(Cases, TessCompare,
                          testing::Values("convex", "concave", "star", "self_intersecting", "no_combine", "holes",
                                          "degenerate", "edge_flags", "data_callbacks", "random_simple",
-                                         "random_intersecting", "normals", "errors", "large", "busy_sweep"));
+                                         "random_intersecting", "normals", "errors", "large", "busy_sweep",
+                                         "grid_degenerate"));
 
 }  // namespace

@@ -397,6 +397,38 @@ static void case_busy_sweep(void) {
   all_rules(WITH_COMBINE, 3, counts, xy);
 }
 
+/* Small random polygons on a coarse grid: coincident vertices, edges along
+ * edges and through vertices, zero-area loops, everything degenerate, under
+ * a random rule, boundary-only or with edge flags. */
+static void case_grid_degenerate(void) {
+  static double xy[2 * 48];
+  int counts[4];
+  unsigned long long seed;
+  int c, i;
+  for (seed = 1; seed <= 2000; ++seed) {
+    int grid, contours, flags, boundary, total = 0;
+    GLenum rule;
+    GLUtesselator* tess;
+    random_state = seed;
+    grid = 2 + (int)(random_unit() * 6);
+    contours = 1 + (int)(random_unit() * 4);
+    rule = winding_rules[(int)(random_unit() * 5)];
+    boundary = random_unit() < 0.25;
+    flags = WITH_COMBINE | (random_unit() < 0.3 ? WITH_EDGE_FLAG : 0);
+    for (c = 0; c < contours; ++c) {
+      counts[c] = 1 + (int)(random_unit() * 12);
+      for (i = 0; i < counts[c]; ++i, ++total) {
+        xy[2 * total] = (int)(random_unit() * grid) + (random_unit() < 0.2 ? 0.5 : 0.0);
+        xy[2 * total + 1] = (int)(random_unit() * grid);
+      }
+    }
+    printf("seed %llu rule %u boundary %d\n", seed, rule, boundary);
+    tess = new_tess(flags, rule, boundary);
+    tessellate(tess, "grid", contours, counts, xy);
+    gluDeleteTess(tess);
+  }
+}
+
 static const struct {
   const char* name;
   void (*run)(void);
@@ -416,6 +448,7 @@ static const struct {
     {"errors", case_errors},
     {"large", case_large},
     {"busy_sweep", case_busy_sweep},
+    {"grid_degenerate", case_grid_degenerate},
 };
 
 int main(int argc, char** argv) {
