@@ -25,6 +25,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
 endif()
 add_subdirectory(reference)
 add_subdirectory(golden)
+add_subdirectory(conformance)
 # Deep-zoom correctness at the heaviest shared locations against brute-force
 # MPFR (minutes on 2 cores): opt in with -DGLINT_SLOW_TESTS=ON, run with ctest -L slow.
 option(GLINT_SLOW_TESTS "Add the slow deep-zoom correctness test" OFF)
