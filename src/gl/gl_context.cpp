@@ -1,4 +1,4 @@
-// The Context: its drawing batch, the clear, pixels, the raster position,
+// The Context: its drawing batch, the clear, the raster position,
 // matrices and the attribute stack.
 #include "gl_context.h"
 
@@ -10,6 +10,7 @@
 #include <glm/mat3x3.hpp>
 
 #include <glint/gl/context.h>
+#include <glint/render/lighting.h>
 #include <glint/render/pipeline.h>
 
 namespace glint::gl {
@@ -114,6 +115,7 @@ Context::Context(int width, int height)
     attributes_.lighting.lights[i].diffuse = glm::vec4(0, 0, 0, 1);
     attributes_.lighting.lights[i].specular = glm::vec4(0, 0, 0, 1);
   }
+  for (std::vector<float>& map : pixel_maps_) map = {0.0f};
   textures_[0].target = GL_TEXTURE_2D;  // the default texture objects
   default_1d_.target = GL_TEXTURE_1D;
   default_1d_.texture.wrap_t = render::Wrap::clamp_to_edge;
@@ -367,105 +369,55 @@ void Context::clear(GLbitfield mask) {
   damaged_ = true;
 }
 
-void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid* pixels) {
-  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
-  int components = 0;
-  switch (format) {
-    case GL_RED:
-    case GL_GREEN:
-    case GL_BLUE:
-    case GL_ALPHA:
-    case GL_LUMINANCE:
-    case GL_DEPTH_COMPONENT: components = 1; break;
-    case GL_LUMINANCE_ALPHA: components = 2; break;
-    case GL_RGB:
-    case GL_BGR: components = 3; break;
-    case GL_RGBA:
-    case GL_BGRA: components = 4; break;
-    default: return set_error(GL_INVALID_ENUM);
-  }
-  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(GL_INVALID_ENUM);
-  flush();
-  settle_clear();
-  const std::size_t component_size = type == GL_FLOAT ? 4 : 1;
-  const std::size_t row_pixels =
-      client_.pack_row_length > 0 ? std::size_t(client_.pack_row_length) : std::size_t(width);
-  const std::size_t alignment = std::size_t(client_.pack_alignment);
-  const std::size_t row_bytes = (row_pixels * components * component_size + alignment - 1) / alignment * alignment;
-  auto* out = static_cast<unsigned char*>(pixels);
-  for (int j = 0; j < height; ++j) {
-    const int fy = y + j;
-    if (fy < 0 || fy >= framebuffer_.height()) continue;
-    for (int i = 0; i < width; ++i) {
-      const int fx = x + i;
-      if (fx < 0 || fx >= framebuffer_.width()) continue;
-      float values[4];
-      if (format == GL_DEPTH_COMPONENT) {
-        values[0] = framebuffer_.depth_at(fx, fy);
-      } else {
-        const glm::vec4 c = render::unpack_rgba8(framebuffer_.color_at(fx, fy));
-        switch (format) {
-          case GL_RED: values[0] = c.r; break;
-          case GL_GREEN: values[0] = c.g; break;
-          case GL_BLUE: values[0] = c.b; break;
-          case GL_ALPHA: values[0] = c.a; break;
-          case GL_LUMINANCE: values[0] = std::min(1.0f, c.r + c.g + c.b); break;
-          case GL_LUMINANCE_ALPHA:
-            values[0] = std::min(1.0f, c.r + c.g + c.b);
-            values[1] = c.a;
-            break;
-          case GL_RGB:
-            values[0] = c.r;
-            values[1] = c.g;
-            values[2] = c.b;
-            break;
-          case GL_BGR:
-            values[0] = c.b;
-            values[1] = c.g;
-            values[2] = c.r;
-            break;
-          case GL_RGBA:
-            values[0] = c.r;
-            values[1] = c.g;
-            values[2] = c.b;
-            values[3] = c.a;
-            break;
-          default:
-            values[0] = c.b;
-            values[1] = c.g;
-            values[2] = c.r;
-            values[3] = c.a;
-            break;
-        }
-      }
-      unsigned char* p = out + std::size_t(j) * row_bytes + std::size_t(i) * components * component_size;
-      for (int k = 0; k < components; ++k) {
-        if (type == GL_FLOAT) {
-          std::memcpy(p + 4 * k, &values[k], 4);
-        } else {
-          p[k] = to_unorm8(values[k]);
-        }
-      }
-    }
-  }
-}
-
 void Context::set_raster_position(const glm::vec4& object) {
-  const glm::vec4 clip = projection() * (modelview() * object);
+  // As Mesa's _mesa_RasterPos: the point is clipped against the view volume
+  // (compared with w as Mesa does, so a point at w = 0 on the axes passes),
+  // then lit, and its texture coordinates go through the texture matrix.
+  const glm::vec4 eye = modelview() * object;
+  const glm::vec4 clip = projection() * eye;
   CurrentState& c = attributes_.current;
-  const bool inside =
-      clip.w > 0 && std::fabs(clip.x) <= clip.w && std::fabs(clip.y) <= clip.w && std::fabs(clip.z) <= clip.w;
+  const bool inside = !(clip.x > clip.w || clip.x < -clip.w || clip.y > clip.w || clip.y < -clip.w ||
+                        clip.z > clip.w || clip.z < -clip.w);
   c.raster_valid = inside;
   if (!inside) return;
   const render::Viewport& v = attributes_.viewport.viewport;
-  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  const float d = clip.w == 0.0f ? 1.0f : 1.0f / clip.w;
+  const glm::vec3 ndc = glm::vec3(clip) * d;
   const double n = attributes_.viewport.depth_near, f = attributes_.viewport.depth_far;
   c.raster_position = {float(v.x) + (ndc.x + 1) * float(v.width) / 2, float(v.y) + (ndc.y + 1) * float(v.height) / 2,
                        float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
-  if (attributes_.lighting.enabled)
-    diagnostic("glRasterPos with lighting on: the raster colour is the current colour, unlit");
-  c.raster_color = c.color;
+  c.raster_distance = glm::length(glm::vec3(eye));
+  const glm::vec3 eye_position = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
+  c.raster_color = raster_color_at(eye_position, render::normal_matrix(modelview()) * c.normal);
+  c.raster_texcoord = texture_matrix() * c.texcoord;
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
+}
+
+void Context::set_window_position(const glm::vec3& window) {
+  // Mesa's window_pos3f: z within the depth range, the colour and texture
+  // coordinates as they are, no distance, always valid.
+  CurrentState& c = attributes_.current;
+  const double n = attributes_.viewport.depth_near, f = attributes_.viewport.depth_far;
+  c.raster_position = {window.x, window.y, float(std::clamp(double(window.z), 0.0, 1.0) * (f - n) + n), 1};
+  c.raster_valid = true;
+  c.raster_distance = 0;
+  c.raster_color = glm::clamp(c.color, glm::vec4(0), glm::vec4(1));
+  c.raster_texcoord = c.texcoord;
+  if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);
+}
+
+glm::vec4 Context::raster_color_at(const glm::vec3& eye, const glm::vec3& normal) const {
+  const LightingState& l = attributes_.lighting;
+  if (!l.enabled) return attributes_.current.color;
+  // Mesa's shade_rastpos: the front material, one-sided, whatever the light model says.
+  render::Lighting lighting;
+  lighting.enabled = true;
+  lighting.model = l.model;
+  for (int i = 0; i < max_lights; ++i)
+    if (l.light_enabled[std::size_t(i)]) lighting.lights.push_back(l.lights[std::size_t(i)]);
+  // glint renormalises normals as for every vertex (docs/opengl.md).
+  const float length = glm::length(normal);
+  return render::illuminate(lighting, l.front, eye, length > 0 ? normal / length : normal);
 }
 
 std::uint32_t Context::color_write_mask() const {
@@ -476,46 +428,6 @@ std::uint32_t Context::color_write_mask() const {
 render::PixelBox Context::drawable_box() const {
   const render::PixelBox whole{0, 0, framebuffer_.width(), framebuffer_.height()};
   return attributes_.scissor.test ? render::pixels_within(attributes_.scissor.box, 1, whole) : whole;
-}
-
-void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
-                     const GLubyte* bits) {
-  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
-  CurrentState& c = attributes_.current;
-  if (!c.raster_valid) return;
-  flush();
-  settle_clear();
-  const int x0 = int(std::floor(c.raster_position.x - xorig));
-  const int y0 = int(std::floor(c.raster_position.y - yorig));
-  const std::size_t alignment = std::size_t(client_.unpack_alignment);
-  const std::size_t row_bytes = ((std::size_t(width) + 7) / 8 + alignment - 1) / alignment * alignment;
-  const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
-  const std::uint32_t write = color_write_mask();
-  const float depth = c.raster_position.z;
-  const bool depth_test = attributes_.depth.test;
-  const render::PixelBox box = drawable_box();
-  const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
-                                                                             glm::clamp(c.raster_color.a, 0.0f, 1.0f),
-                                                                             float(attributes_.color.alpha_reference));
-  if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
-    for (int j = 0; j < height; ++j) {
-      const int y = y0 + j;
-      if (y < box.y0 || y >= box.y1) continue;
-      for (int i = 0; i < width; ++i) {
-        const int x = x0 + i;
-        if (x < box.x0 || x >= box.x1) continue;
-        if ((bits[std::size_t(j) * row_bytes + std::size_t(i) / 8] & (0x80u >> (i % 8))) == 0) continue;
-        float& stored = framebuffer_.depth_row(y)[x];
-        if (depth_test && !(depth < stored)) continue;
-        if (depth_test && attributes_.depth.mask) stored = depth;
-        std::uint32_t& pixel = framebuffer_.color_row(y)[x];
-        pixel = render::write_masked(pixel, color, write);
-      }
-    }
-  }
-  c.raster_position.x += xmove;
-  c.raster_position.y += ymove;
-  damaged_ = true;
 }
 
 std::vector<glm::mat4>& Context::current_stack() {
@@ -558,6 +470,7 @@ void Context::pop_attrib() {
   if (m & GL_LINE_BIT) a.line_width = s.line_width;
   if (m & GL_POINT_BIT) a.point_size = s.point_size;
   if (m & GL_LIST_BIT) a.list_base = s.list_base;
+  if (m & GL_PIXEL_MODE_BIT) a.pixel = s.pixel;
 }
 
 void copy_enable_flags(const Attributes& from, Attributes& to) {

@@ -50,8 +50,13 @@ struct CurrentState {  // GL_CURRENT_BIT
   glm::vec4 color{1, 1, 1, 1};
   glm::vec3 normal{0, 0, 1};
   glm::vec4 texcoord{0, 0, 0, 1};
-  glm::vec4 raster_position{0, 0, 0, 1};  // window coordinates
+  // The current raster state (glRasterPos, glWindowPos): window x, y, z
+  // and the clip w; the colour lit as a vertex would be; the texture
+  // coordinates through the texture matrix; the eye distance, for fog.
+  glm::vec4 raster_position{0, 0, 0, 1};
   glm::vec4 raster_color{1, 1, 1, 1};
+  glm::vec4 raster_texcoord{0, 0, 0, 1};
+  float raster_distance = 0;
   bool raster_valid = true;
 };
 
@@ -123,6 +128,26 @@ struct TextureUnitState {   // GL_TEXTURE_BIT
   glm::vec4 env_color{0, 0, 0, 0};
 };
 
+// GL_PIXEL_MODE_BIT: what glPixelTransfer and glPixelZoom set. The pixel
+// maps are not in any attribute group (as in Mesa), so they live in the Context.
+struct PixelModeState {
+  glm::vec4 scale{1, 1, 1, 1}, bias{0, 0, 0, 0};  // GL_RED_SCALE .. GL_ALPHA_BIAS
+  float depth_scale = 1, depth_bias = 0;
+  GLint index_shift = 0, index_offset = 0;
+  bool map_color = false, map_stencil = false;
+  float zoom_x = 1, zoom_y = 1;
+  // Whether colours go through scale and bias or the colour maps at all.
+  [[nodiscard]] bool transfers_color() const {
+    return map_color || scale != glm::vec4(1) || bias != glm::vec4(0);
+  }
+};
+
+// glPixelMap's ten tables, GL_PIXEL_MAP_I_TO_I .. GL_PIXEL_MAP_A_TO_A in
+// GL's order; each starts as one entry of 0.
+inline constexpr int pixel_map_count = 10;
+inline constexpr int max_pixel_map_table = 256;  // Mesa's MAX_PIXEL_MAP_TABLE
+using PixelMaps = std::array<std::vector<float>, pixel_map_count>;
+
 struct EvalState {                                      // GL_EVAL_BIT
   std::array<bool, geometry::map_target_count> map1{};  // GL_MAP1_*
   std::array<bool, geometry::map_target_count> map2{};  // GL_MAP2_*
@@ -140,6 +165,7 @@ struct Attributes {
   TransformState transform;
   TextureUnitState texture;
   EvalState eval;
+  PixelModeState pixel;
   float line_width = 1;  // GL_LINE_BIT
   float point_size = 1;  // GL_POINT_BIT
   GLuint list_base = 0;  // GL_LIST_BIT
@@ -165,9 +191,25 @@ struct VertexArrayState {  // GL_CLIENT_VERTEX_ARRAY_BIT
   ClientArray vertex, normal, color, texcoord;
 };
 
+// How client memory holds an image, one direction of glPixelStore.
+struct PixelStorage {
+  GLint alignment = 4, row_length = 0, skip_pixels = 0, skip_rows = 0;
+  bool swap_bytes = false, lsb_first = false;
+};
+
 struct PixelStoreState {  // GL_CLIENT_PIXEL_STORE_BIT
   GLint pack_alignment = 4, unpack_alignment = 4;
   GLint unpack_row_length = 0, pack_row_length = 0;
+  GLint pack_skip_pixels = 0, pack_skip_rows = 0, unpack_skip_pixels = 0, unpack_skip_rows = 0;
+  bool pack_swap_bytes = false, pack_lsb_first = false, unpack_swap_bytes = false, unpack_lsb_first = false;
+
+  [[nodiscard]] PixelStorage pack() const {
+    return {pack_alignment, pack_row_length, pack_skip_pixels, pack_skip_rows, pack_swap_bytes, pack_lsb_first};
+  }
+  [[nodiscard]] PixelStorage unpack() const {
+    return {unpack_alignment, unpack_row_length, unpack_skip_pixels, unpack_skip_rows, unpack_swap_bytes,
+            unpack_lsb_first};
+  }
 };
 
 // The client state, as glPushClientAttrib groups it.
@@ -269,9 +311,22 @@ class Context {
     if (!pending_.ranges.empty()) flush();
   }
   void clear(GLbitfield mask);
-  void read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid* pixels);
-  void bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove, const GLubyte* bits);
+  // Pixel rectangles (gl_pixels.cpp). `storage` says how the client's
+  // memory holds the image (the pack or unpack state, or a display list's
+  // own copy); formats and types are checked by the entry points.
+  void read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                   const PixelStorage& storage, GLvoid* pixels);
+  void draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const PixelStorage& storage,
+                   const GLvoid* pixels);
+  void copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+  void bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+              const PixelStorage& storage, const GLubyte* bits);
+  PixelMaps& pixel_maps() { return pixel_maps_; }
+  [[nodiscard]] const PixelMaps& pixel_maps() const { return pixel_maps_; }
+  // glRasterPos: `object` through the modelview, projection, clipping and
+  // lighting as a vertex; glWindowPos: window coordinates as given.
   void set_raster_position(const glm::vec4& object);
+  void set_window_position(const glm::vec3& window);
 
   // Matrices.
   glm::mat4& matrix() { return current_stack().back(); }
@@ -359,6 +414,9 @@ class Context {
   // glColorMask as the bits of a packed RGBA8 pixel that may be written.
   [[nodiscard]] std::uint32_t color_write_mask() const;
   void hand_clear_to(render::DrawState& state);
+  // The colour of the raster position: lit as a vertex at `eye` with
+  // normal `normal` (Mesa's shade_rastpos), or the current colour.
+  [[nodiscard]] glm::vec4 raster_color_at(const glm::vec3& eye, const glm::vec3& normal) const;
 
   Attributes attributes_;
   ClientState client_;
@@ -380,6 +438,8 @@ class Context {
   std::vector<glm::mat4> modelview_, projection_, texture_;
   std::vector<SavedAttributes> attrib_stack_;
   std::vector<SavedClientState> client_stack_;
+
+  PixelMaps pixel_maps_;
 
   std::map<GLuint, std::shared_ptr<const std::vector<ListCommand>>> lists_;
   GLuint compiling_ = 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "entry.h"
+#include "gl_pixels.h"
 
 namespace glint::gl {
 
@@ -235,6 +236,7 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_TEXTURE_COORD_ARRAY: out.push_back(ctx.client().texcoord.enabled); return true;
     default: break;
   }
+  if (query_pixel_state(ctx, pname, out)) return true;
   for (const Unsupported& u : unsupported_caps) {
     if (u.cap == pname) {
       out.push_back(unsupported_enabled().count(pname) != 0 ? 1 : 0);
@@ -541,39 +543,4 @@ void glReadBuffer(GLenum mode) {
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
-void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, GLvoid* pixels) {
-  GLINT_CONTEXT(ctx);
-  GLINT_OUTSIDE_BEGIN(ctx);
-  ctx->read_pixels(x, y, width, height, format, type, pixels);
-}
-void glPixelStorei(GLenum pname, GLint param) {
-  GLINT_CONTEXT(ctx);
-  GLINT_OUTSIDE_BEGIN(ctx);
-  ClientState& c = ctx->client();
-  switch (pname) {
-    case GL_PACK_ALIGNMENT:
-    case GL_UNPACK_ALIGNMENT:
-      if (param != 1 && param != 2 && param != 4 && param != 8) return ctx->set_error(GL_INVALID_VALUE);
-      (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = param;
-      return;
-    case GL_PACK_ROW_LENGTH:
-    case GL_UNPACK_ROW_LENGTH:
-      if (param < 0) return ctx->set_error(GL_INVALID_VALUE);
-      (pname == GL_PACK_ROW_LENGTH ? c.pack_row_length : c.unpack_row_length) = param;
-      return;
-    case GL_PACK_SWAP_BYTES:
-    case GL_PACK_LSB_FIRST:
-    case GL_UNPACK_SWAP_BYTES:
-    case GL_UNPACK_LSB_FIRST:
-    case GL_PACK_SKIP_PIXELS:
-    case GL_PACK_SKIP_ROWS:
-    case GL_UNPACK_SKIP_PIXELS:
-    case GL_UNPACK_SKIP_ROWS:
-      if (param != 0) diagnostic("glPixelStorei: only the default byte order, bit order and skips are implemented");
-      return;
-    default: ctx->set_error(GL_INVALID_ENUM);
-  }
-}
-void glPixelStoref(GLenum pname, GLfloat param) { glPixelStorei(pname, GLint(param)); }
-
 }  // extern "C"

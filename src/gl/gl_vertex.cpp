@@ -1,5 +1,5 @@
 // Immediate mode: glBegin/glEnd, glVertex, glNormal, glColor, glTexCoord in
-// their variants, glRect, glRasterPos and glBitmap.
+// their variants, glRect, glRasterPos and glWindowPos.
 #include <GL/gl.h>
 
 #include <limits>
@@ -61,6 +61,13 @@ void raster_position(const glm::vec4& p) {
   GLINT_LIST(ctx, raster_position(p));
   GLINT_OUTSIDE_BEGIN(ctx);
   ctx->set_raster_position(p);
+}
+
+void window_position(const glm::vec3& p) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, window_position(p));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  ctx->set_window_position(p);
 }
 
 template <class T>
@@ -162,27 +169,17 @@ void glEnd(void) {
   ctx->end();
 }
 
-void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
-              const GLubyte* bitmap) {
-  GLINT_CONTEXT(ctx);
-  if (ctx->recording()) {
-    // The list keeps its own copy of the bits, packed as the unpack alignment says now.
-    const std::size_t alignment = std::size_t(ctx->client().unpack_alignment);
-    const std::size_t row = ((std::size_t(std::max(width, 0)) + 7) / 8 + alignment - 1) / alignment * alignment;
-    auto bits = std::make_shared<std::vector<GLubyte>>();
-    if (bitmap != nullptr) bits->assign(bitmap, bitmap + row * std::size_t(std::max(height, 0)));
-    ctx->record([=] {
-      if (Context* c = current()) {
-        const GLint saved = c->client().unpack_alignment;
-        c->client().unpack_alignment = GLint(alignment);
-        c->bitmap(width, height, xorig, yorig, xmove, ymove, bits->empty() ? nullptr : bits->data());
-        c->client().unpack_alignment = saved;
-      }
-    });
-    if (!ctx->executing()) return;
-  }
-  GLINT_OUTSIDE_BEGIN(ctx);
-  ctx->bitmap(width, height, xorig, yorig, xmove, ymove, bitmap);
-}
+// glWindowPos (OpenGL 1.4; ARB_window_pos's names too): the raster position in window coordinates.
+#define GLINT_WINDOW_POS(suffix, T)                                                                     \
+  void glWindowPos2##suffix(T x, T y) { window_position({float(x), float(y), 0}); }                     \
+  void glWindowPos3##suffix(T x, T y, T z) { window_position({float(x), float(y), float(z)}); }         \
+  void glWindowPos2##suffix##v(const T* v) { window_position({float(v[0]), float(v[1]), 0}); }          \
+  void glWindowPos3##suffix##v(const T* v) { window_position({float(v[0]), float(v[1]), float(v[2])}); } \
+  void glWindowPos2##suffix##ARB(T x, T y) { window_position({float(x), float(y), 0}); }                \
+  void glWindowPos3##suffix##ARB(T x, T y, T z) { window_position({float(x), float(y), float(z)}); }
+GLINT_WINDOW_POS(s, GLshort)
+GLINT_WINDOW_POS(i, GLint)
+GLINT_WINDOW_POS(f, GLfloat)
+GLINT_WINDOW_POS(d, GLdouble)
 
 }  // extern "C"

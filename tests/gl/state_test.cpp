@@ -665,7 +665,8 @@ TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   GLfloat depth = -1;
   glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
   EXPECT_FLOAT_EQ(depth, 1.0f);
-  glReadPixels(0, 0, 1, 1, GL_RGB, GL_SHORT, rgb.data());
+  // GL_BITMAP goes only with the index formats (every other type is read: pixels_test.cpp).
+  glReadPixels(0, 0, 1, 1, GL_RGB, GL_BITMAP, rgb.data());
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
 }
 
