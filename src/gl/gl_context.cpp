@@ -7,10 +7,10 @@
 #include <cstring>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/mat3x3.hpp>
 
 #include <glint/gl/context.h>
-#include <glint/render/lighting.h>
 #include <glint/render/pipeline.h>
 
 namespace glint::gl {
@@ -387,8 +387,7 @@ void Context::set_raster_position(const glm::vec4& object) {
   c.raster_position = {float(v.x) + (ndc.x + 1) * float(v.width) / 2, float(v.y) + (ndc.y + 1) * float(v.height) / 2,
                        float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
   c.raster_distance = glm::length(glm::vec3(eye));
-  const glm::vec3 eye_position = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
-  c.raster_color = raster_color_at(eye_position, render::normal_matrix(modelview()) * c.normal);
+  c.raster_color = raster_color_at(glm::vec3(object), render::normal_matrix(modelview()) * c.normal);
   c.raster_texcoord = texture_matrix() * c.texcoord;
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
 }
@@ -406,18 +405,57 @@ void Context::set_window_position(const glm::vec3& window) {
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);
 }
 
-glm::vec4 Context::raster_color_at(const glm::vec3& eye, const glm::vec3& normal) const {
+glm::vec4 Context::raster_color_at(const glm::vec3& object, const glm::vec3& normal) const {
   const LightingState& l = attributes_.lighting;
   if (!l.enabled) return attributes_.current.color;
-  // Mesa's shade_rastpos: the front material, one-sided, whatever the light model says.
-  render::Lighting lighting;
-  lighting.enabled = true;
-  lighting.model = l.model;
-  for (int i = 0; i < max_lights; ++i)
-    if (l.light_enabled[std::size_t(i)]) lighting.lights.push_back(l.lights[std::size_t(i)]);
-  // glint renormalises normals as for every vertex (docs/opengl.md).
-  const float length = glm::length(normal);
-  return render::illuminate(lighting, l.front, eye, length > 0 ? normal / length : normal);
+  // Mesa's shade_rastpos, quirks included on purpose: the normal is used as
+  // transformed, not normalised; positional lights are reached from the
+  // OBJECT-space point (Mesa passes vObj while the lights are in eye space,
+  // as the state tracker always keeps them); only the front material, and
+  // a light behind the point adds only its ambient term.
+  const render::Material& m = l.front;
+  glm::vec3 color = glm::vec3(m.emission) + glm::vec3(l.model.ambient) * glm::vec3(m.ambient);
+  for (int i = 0; i < max_lights; ++i) {
+    if (!l.light_enabled[std::size_t(i)]) continue;
+    const render::Light& light = l.lights[std::size_t(i)];
+    float attenuation = 1;
+    glm::vec3 vp;
+    const bool positional = light.position.w != 0.0f;
+    if (!positional) {
+      vp = glm::normalize(glm::vec3(light.position));
+    } else {
+      vp = glm::vec3(light.position) / light.position.w - object;
+      const float d = glm::length(vp);
+      if (d > 1e-6f) vp /= d;
+      attenuation = 1.0f / (light.constant_attenuation + d * (light.linear_attenuation + d * light.quadratic_attenuation));
+      if (light.spot_cutoff != 180.0f) {
+        const float pv_dot_dir = -glm::dot(vp, glm::normalize(light.spot_direction));
+        if (pv_dot_dir < std::cos(glm::radians(light.spot_cutoff))) continue;
+        attenuation *= std::pow(pv_dot_dir, light.spot_exponent);
+      }
+    }
+    if (attenuation < 1e-3f) continue;
+    const glm::vec3 ambient = glm::vec3(light.ambient) * glm::vec3(m.ambient);
+    const float n_dot_vp = glm::dot(normal, vp);
+    if (n_dot_vp < 0.0f) {
+      color += attenuation * ambient;
+      continue;
+    }
+    glm::vec3 contribution = ambient + n_dot_vp * glm::vec3(light.diffuse) * glm::vec3(m.diffuse);
+    glm::vec3 h;
+    if (l.model.local_viewer) {
+      h = glm::normalize(vp - glm::normalize(object));
+    } else {
+      h = glm::normalize(vp + glm::vec3(0, 0, 1));  // the eye's z direction (Mesa's _EyeZDir, _h_inf_norm)
+    }
+    const float n_dot_h = glm::dot(normal, h);
+    if (n_dot_h > 0.0f) {
+      const float coefficient = std::pow(n_dot_h, m.shininess);
+      if (coefficient > 1e-10f) contribution += coefficient * glm::vec3(light.specular) * glm::vec3(m.specular);
+    }
+    color += attenuation * contribution;
+  }
+  return glm::clamp(glm::vec4(color, m.diffuse.a), glm::vec4(0), glm::vec4(1));
 }
 
 std::uint32_t Context::color_write_mask() const {

@@ -414,9 +414,9 @@ class Context {
   // glColorMask as the bits of a packed RGBA8 pixel that may be written.
   [[nodiscard]] std::uint32_t color_write_mask() const;
   void hand_clear_to(render::DrawState& state);
-  // The colour of the raster position: lit as a vertex at `eye` with
-  // normal `normal` (Mesa's shade_rastpos), or the current colour.
-  [[nodiscard]] glm::vec4 raster_color_at(const glm::vec3& eye, const glm::vec3& normal) const;
+  // The colour of a raster position at `object` (object coordinates) with
+  // the eye-space `normal`: lit as Mesa's shade_rastpos lights it, or the current colour.
+  [[nodiscard]] glm::vec4 raster_color_at(const glm::vec3& object, const glm::vec3& normal) const;
 
   Attributes attributes_;
   ClientState client_;

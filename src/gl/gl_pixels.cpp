@@ -508,8 +508,10 @@ struct ZoomAxis {
   }
   [[nodiscard]] int source(int pixel) const {
     if (zoom == 1.0f) return pixel - origin;
-    return std::clamp(int(std::floor((float(pixel) + 0.5f - float(origin)) / zoom)), 0, size - 1);
+    const float t = (float(pixel) + 0.5f - float(origin)) / zoom;
+    return std::clamp(int(lower_on_ties ? std::ceil(t) - 1.0f : std::floor(t)), 0, size - 1);
   }
+  bool lower_on_ties = false;  // a centre on a source pixels' boundary shows the lower one
 };
 
 int round_half_up(float v) { return int(std::floor(v + 0.5f)); }  // Mesa's IROUND
@@ -608,7 +610,11 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
   const float origin_x = c.raster_position.x + float(sx0 - x) * mode.zoom_x;
   const float origin_y = c.raster_position.y + float(sy0 - y) * mode.zoom_y;
   const ZoomAxis across(round_half_up(origin_x), mode.zoom_x, w, box.x0, box.x1);
-  const ZoomAxis up(round_half_up(origin_y), mode.zoom_y, h, box.y0, box.y1);
+  ZoomAxis up(round_half_up(origin_y), mode.zoom_y, h, box.y0, box.y1);
+  // The state tracker copies the source rows as the window system stores
+  // them, top down, so a pixel centre exactly between two source rows takes
+  // the lower one (glDrawPixels' client image, bottom up, takes the upper).
+  up.lower_on_ties = true;
   if (across.first >= across.last || up.first >= up.last) return;
   const auto span = std::size_t(across.last - across.first);
   std::vector<glm::vec4> row_colors(span, glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
