@@ -175,10 +175,11 @@ std::uint32_t index_component(GLenum type, std::uint32_t bits) {
   }
 }
 
-// A float in [0, 1] as a component element (Mesa's _mesa_float_to_unorm and
-// _mesa_float_to_snorm: rounded to nearest).
-std::uint32_t component_bits(GLenum type, float value) {
-  const double v = std::clamp(double(value), 0.0, 1.0);
+// A value in [0, 1] as a component element (Mesa's _mesa_float_to_unorm and
+// _mesa_float_to_snorm: rounded to nearest). In double precision, so that a
+// stored byte b becomes exactly b * (2^n - 1) / 255 rounded.
+std::uint32_t component_bits(GLenum type, double value) {
+  const double v = std::clamp(value, 0.0, 1.0);
   switch (type) {
     case GL_UNSIGNED_BYTE: return std::uint32_t(std::lround(v * 255.0));
     case GL_BYTE: return std::uint32_t(std::uint8_t(std::int8_t(std::lround(v * 127.0))));
@@ -209,8 +210,8 @@ glm::vec4 to_rgba(GLenum format, const float* c) {
 
 // RGBA as a format's components, in its order; luminance is R + G + B,
 // clamped (Mesa's _mesa_pack_luminance_from_rgba_float).
-int from_rgba(GLenum format, const glm::vec4& c, float* out) {
-  const float luminance = std::min(1.0f, c.r + c.g + c.b);
+int from_rgba(GLenum format, const glm::dvec4& c, double* out) {
+  const double luminance = std::min(1.0, c.r + c.g + c.b);
   switch (format) {
     case GL_RED: out[0] = c.r; return 1;
     case GL_GREEN: out[0] = c.g; return 1;
@@ -456,7 +457,7 @@ void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
   PackedLayout packed;
   const bool is_packed = packed_layout(type, packed);
   std::vector<glm::vec4> colors(std::size_t(x1 - x0));
-  float values[4];
+  double values[4];
   for (int fy = y0; fy < y1; ++fy) {
     unsigned char* row = base + std::size_t(fy - y) * l.row_stride;
     if (format == GL_DEPTH_COMPONENT) {
@@ -467,16 +468,24 @@ void Context::read_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
       }
       continue;
     }
-    for (int fx = x0; fx < x1; ++fx) colors[std::size_t(fx - x0)] = render::unpack_rgba8(framebuffer_.color_at(fx, fy));
-    if (mode.transfers_color()) transfer(std::span(colors), mode, pixel_maps_, read_map);
+    const bool transfers = mode.transfers_color();
+    if (transfers) {
+      for (int fx = x0; fx < x1; ++fx)
+        colors[std::size_t(fx - x0)] = render::unpack_rgba8(framebuffer_.color_at(fx, fy));
+      transfer(std::span(colors), mode, pixel_maps_, read_map);
+    }
     for (int fx = x0; fx < x1; ++fx) {
-      const int n = from_rgba(format, colors[std::size_t(fx - x0)], values);
+      const std::uint32_t stored = framebuffer_.color_at(fx, fy);
+      const glm::dvec4 c = transfers ? glm::dvec4(colors[std::size_t(fx - x0)])
+                                     : glm::dvec4(stored & 0xffu, (stored >> 8) & 0xffu, (stored >> 16) & 0xffu,
+                                                  stored >> 24) / 255.0;
+      const int n = from_rgba(format, c, values);
       unsigned char* p = row + std::size_t(fx - x) * l.pixel_stride;
       if (is_packed) {
         std::uint32_t bits = 0;
         for (int k = 0; k < n; ++k) {
           const std::uint32_t max = (1u << packed.bits[k]) - 1u;
-          bits |= std::uint32_t(std::lround(double(values[k]) * double(max))) << packed_shift(packed, k);
+          bits |= std::uint32_t(std::lround(values[k] * double(max))) << packed_shift(packed, k);
         }
         write_element(p, size, storage.swap_bytes, bits);
       } else {
