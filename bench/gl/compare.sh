@@ -9,7 +9,7 @@ frames=${2:-50}
 runs=${3:-5}
 shift $(($# < 3 ? $# : 3))
 scenes=("$@")
-[ ${#scenes[@]} -gt 0 ] || scenes=(sphere-immediate sphere-arrays fill phong-teapot model terrain)
+[ ${#scenes[@]} -gt 0 ] || scenes=(sphere-immediate sphere-arrays fill phong-teapot model terrain drawpixels)
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
 echo "# $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load at start: $(cut -d' ' -f1-3 /proc/loadavg)"

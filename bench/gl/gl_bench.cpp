@@ -4,7 +4,9 @@
 // per-pixel lighting differ: glint takes glShadeModel(GL_PHONG_WIN), Mesa an
 // equivalent GLSL 1.20 program.
 //   gl_bench_glint|gl_bench_mesa SCENE FRAMES THREADS [PNG]
-// SCENE: sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain.
+// SCENE: sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain,
+// drawpixels (a 1024 x 1024 RGBA image drawn with glDrawPixels each frame,
+// as course programs draw a Mandelbrot set).
 // Draws 3 warm-up frames, then times FRAMES frames (each cleared, drawn and
 // finished with glFinish) and prints one line of key=value pairs. THREADS
 // sets glint's rasterizer threads (glint::gl::set_threads) or LP_NUM_THREADS
@@ -292,7 +294,31 @@ struct Scene {
   glm::vec4 diffuse{0.8f, 0.6f, 0.3f, 1}, specular{0.5f, 0.5f, 0.5f, 1};
   float shininess = 30;
   double setup_seconds = 0;
+  std::vector<GLubyte> image;  // drawpixels: the RGBA image each frame draws
 };
+
+// An escape-time picture of the Mandelbrot set, RGBA bytes, rows bottom-up.
+std::vector<GLubyte> mandelbrot_image(int width, int height) {
+  std::vector<GLubyte> image(std::size_t(width) * std::size_t(height) * 4);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      const double cx = -2.2 + 3.0 * i / width, cy = -1.5 + 3.0 * j / height;
+      double x = 0, y = 0;
+      int n = 0;
+      for (; n < 64 && x * x + y * y < 4; ++n) {
+        const double t = x * x - y * y + cx;
+        y = 2 * x * y + cy;
+        x = t;
+      }
+      GLubyte* p = &image[(std::size_t(j) * std::size_t(width) + std::size_t(i)) * 4];
+      p[0] = GLubyte(n * 4 % 256);
+      p[1] = GLubyte(n * 9 % 256);
+      p[2] = GLubyte(n == 64 ? 0 : 255 - n * 3);
+      p[3] = 255;
+    }
+  }
+  return image;
+}
 
 Scene make_scene(const std::string& name) {
   Scene s;
@@ -331,8 +357,12 @@ Scene make_scene(const std::string& name) {
     s.specular = glm::vec4(0, 0, 0, 1);
     s.projection = glm::perspective(glm::radians(45.0f), aspect, 0.05f, 10.0f);
     s.view = glm::lookAt(glm::vec3(0, -1.05f, 0.75f), glm::vec3(0, 0, 0), glm::vec3(0, 0, 1));
+  } else if (name == "drawpixels") {
+    s.width = s.height = 1024;
+    s.image = mandelbrot_image(s.width, s.height);
   } else {
-    fail("unknown scene '" + name + "' (sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain)");
+    fail("unknown scene '" + name +
+         "' (sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain, drawpixels)");
   }
   s.setup_seconds = seconds_since(start);
   return s;
@@ -341,6 +371,10 @@ Scene make_scene(const std::string& name) {
 void setup_state(const Scene& s) {
   glViewport(0, 0, s.width, s.height);
   glClearColor(0.1f, 0.1f, 0.15f, 1);
+  if (!s.image.empty()) {  // a picture copied in: no depth test, no lighting, identity matrices
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    return;
+  }
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
   glShadeModel(GL_SMOOTH);
@@ -370,7 +404,10 @@ void setup_state(const Scene& s) {
 
 void draw_frame(const Scene& s) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (s.immediate)
+  if (!s.image.empty()) {
+    glRasterPos2f(-1, -1);  // the lower-left corner of the window
+    glDrawPixels(s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, s.image.data());
+  } else if (s.immediate)
     draw_immediate_sphere(s.model);
   else
     draw_arrays(s.model);
