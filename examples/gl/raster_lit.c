@@ -6,7 +6,8 @@
  * and glWindowPos3f place images in window coordinates whatever the
  * matrices, with the current colour unlit; glDrawPixels of
  * GL_DEPTH_COMPONENT writes depths at the raster position that hide a
- * later quad; and display lists record glRasterPos, glBitmap (with a copy
+ * later quad; images textured at the raster texture coordinates; and
+ * display lists record glRasterPos, glBitmap (with a copy
  * of its bits) and glDrawPixels. */
 #define GL_GLEXT_PROTOTYPES /* glWindowPos (OpenGL 1.4) */
 #include <GL/glut.h>
@@ -86,6 +87,27 @@ static void display(void) {
   glColor3f(0.9f, 0.2f, 0.6f);
   glRectf(190, 25, 240, 35);
   glDisable(GL_DEPTH_TEST);
+
+  /* Texturing on: every fragment of an image takes one texel. GL says at
+   * the raster texture coordinates; Mesa takes the current ones, without
+   * the texture matrix, and glint follows it: the second image too shows
+   * the green texel. Bitmaps are left out: Mesa samples the texture across
+   * them at their own coordinates. */
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glTexCoord2f(0.75f, 0.25f); /* the lower-right texel: green */
+  glWindowPos2i(100, 10);
+  glDrawPixels(8, 8, GL_RGB, GL_UNSIGNED_BYTE, image);
+  glMatrixMode(GL_TEXTURE);
+  glTranslatef(-0.5f, 0.5f, 0); /* the upper-left texel, as GL says it */
+  glMatrixMode(GL_MODELVIEW);
+  glColor3f(1, 1, 1);
+  glRasterPos2i(120, 10);
+  glDrawPixels(8, 8, GL_RGB, GL_UNSIGNED_BYTE, image);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glDisable(GL_TEXTURE_2D);
   glFlush();
 }
 
@@ -107,6 +129,16 @@ int main(int argc, char** argv) {
   for (i = 0; i < 32; i++) list_block[i] = (GLubyte)(0xF0 >> (i % 4));
   for (j = 0; j < 8; j++)
     for (i = 0; i < 8; i++) list_image[j][i][0] = list_image[j][i][1] = list_image[j][i][2] = (GLubyte)(255 - i * 20);
+  {
+    static const GLubyte texels[2][2][3] = {{{255, 60, 60}, {60, 255, 60}}, {{60, 60, 255}, {255, 255, 255}}};
+    GLuint name;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+  }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
   list = glGenLists(1);
   glNewList(list, GL_COMPILE);

@@ -417,6 +417,8 @@ class Context {
   // The colour of a raster position at `object` (object coordinates) with
   // the eye-space `normal`: lit as Mesa's shade_rastpos lights it, or the current colour.
   [[nodiscard]] glm::vec4 raster_color_at(const glm::vec3& object, const glm::vec3& normal) const;
+  // The texture coordinates glDrawPixels' and glCopyPixels' fragments are textured at.
+  [[nodiscard]] glm::vec4 pixel_texcoord() const;
 
   Attributes attributes_;
   ClientState client_;

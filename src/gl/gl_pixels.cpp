@@ -9,10 +9,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <climits>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
+#include <type_traits>
 
 #include <glint/render/pixel_rect.h>
 
@@ -280,9 +281,9 @@ GLenum check_pixel_format(GLenum format, GLenum type, bool reading) {
   if (reading && format == GL_COLOR_INDEX) return GL_INVALID_OPERATION;  // an RGBA drawable holds no indices
   PackedLayout packed;
   if (packed_layout(type, packed)) {
-    return packed.count == components && format != GL_LUMINANCE_ALPHA && (packed.count == 3) == (format == GL_RGB)
-               ? GL_NO_ERROR
-               : GL_INVALID_OPERATION;
+    // The three-component types go with GL_RGB alone, the four-component ones with GL_RGBA and GL_BGRA.
+    return packed.count == components && (packed.count == 3) == (format == GL_RGB) ? GL_NO_ERROR
+                                                                                     : GL_INVALID_OPERATION;
   }
   switch (type) {
     case GL_BITMAP: return is_index_format(format) ? GL_NO_ERROR : GL_INVALID_ENUM;
@@ -527,6 +528,14 @@ int round_half_up(float v) { return int(std::floor(v + 0.5f)); }  // Mesa's IROU
 
 }  // namespace
 
+glm::vec4 Context::pixel_texcoord() const {
+  // GL textures a pixel rectangle at the raster texture coordinates; Mesa's
+  // state tracker reads gl_MultiTexCoord0 there (nir_lower_drawpixels), the
+  // current texture coordinates as they are now, without the texture matrix.
+  // glint follows Mesa on purpose, the picture users compare with.
+  return attributes_.current.texcoord;
+}
+
 void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const PixelStorage& storage,
                           const GLvoid* pixels) {
   CurrentState& c = attributes_.current;
@@ -562,6 +571,7 @@ void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum t
     return;
   }
   const PixelGroups groups = unpack_groups(width, height, format, type, storage, pixels, mode, pixel_maps_);
+  const glm::vec4 texcoord = pixel_texcoord();
   const glm::vec4 raster_color = glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1));
   const auto span = std::size_t(across.last - across.first);
   std::vector<glm::vec4> colors(span, raster_color);
@@ -577,7 +587,7 @@ void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum t
         colors[std::size_t(x - across.first)] = groups.colors[i];
       }
     }
-    render::write_fragments(framebuffer_, state, {across.first, y, colors, depths, c.raster_position.z, {}});
+    render::write_fragments(framebuffer_, state, {across.first, y, colors, depths, c.raster_position.z, {}, texcoord});
   }
 }
 
@@ -625,6 +635,7 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
   // the lower one (glDrawPixels' client image, bottom up, takes the upper).
   up.lower_on_ties = true;
   if (across.first >= across.last || up.first >= up.last) return;
+  const glm::vec4 texcoord = pixel_texcoord();
   const auto span = std::size_t(across.last - across.first);
   std::vector<glm::vec4> row_colors(span, glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
   std::vector<float> row_depths(type == GL_DEPTH ? span : 0);
@@ -638,7 +649,8 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
         row_colors[std::size_t(dx - across.first)] = colors[i];
       }
     }
-    render::write_fragments(framebuffer_, state, {across.first, dy, row_colors, row_depths, c.raster_position.z, {}});
+    render::write_fragments(framebuffer_, state,
+                            {across.first, dy, row_colors, row_depths, c.raster_position.z, {}, texcoord});
   }
 }
 
@@ -666,7 +678,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
         const unsigned byte = row[bit / 8];
         coverage[std::size_t(i)] = std::uint8_t((storage.lsb_first ? byte >> (bit % 8) : byte >> (7 - bit % 8)) & 1u);
       }
-      render::write_fragments(framebuffer_, state, {x0, y0 + j, colors, {}, c.raster_position.z, coverage});
+      render::write_fragments(framebuffer_, state,
+                              {x0, y0 + j, colors, {}, c.raster_position.z, coverage, c.raster_texcoord});
     }
     damaged_ = true;
   }
@@ -754,26 +767,22 @@ void get_pixel_map(GLenum map, T* values, Index index, Color color) {
   for (std::size_t i = 0; i < m.size(); ++i) values[i] = is_index ? index(m[i]) : color(m[i]);
 }
 
+// glPixelMap{fv,uiv,usv}: the values as floats, integers normalised for
+// the colour maps (Mesa's UINT_TO_FLOAT, USHORT_TO_FLOAT), read only once
+// the size is known to be valid.
 template <class T>
-std::vector<float> map_values(GLsizei size, const T* values, bool is_index) {
+void pixel_map_from(GLenum map, GLsizei size, const T* values) {
+  GLINT_CONTEXT(ctx);
+  if (size < 1 || size > max_pixel_map_table) return ctx->set_error(GL_INVALID_VALUE);
+  if (values == nullptr) return;
+  const bool is_index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
   std::vector<float> out;
-  if (values == nullptr || size <= 0) return out;
   for (GLsizei i = 0; i < size; ++i) {
     const double v = double(values[i]);
     out.push_back(is_index || std::is_floating_point_v<T> ? float(v)
                                                            : float(v / double(std::numeric_limits<T>::max())));
   }
-  return out;
-}
-
-void pixel_map_from(GLenum map, GLsizei size, std::vector<float> values) {
-  GLINT_CONTEXT(ctx);
-  if (values.size() != std::size_t(std::max(size, 0))) {
-    // No values to read (a null pointer): the size is still checked.
-    if (size < 1 || size > max_pixel_map_table) return ctx->set_error(GL_INVALID_VALUE);
-    return;
-  }
-  pixel_map(map, size, std::move(values));
+  pixel_map(map, size, std::move(out));
 }
 
 }  // namespace
@@ -827,17 +836,9 @@ void glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
   ctx->attributes().pixel.zoom_y = yfactor;
 }
 
-void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) {
-  pixel_map_from(map, mapsize, map_values(mapsize, values, true));
-}
-void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) {
-  pixel_map_from(map, mapsize,
-                 map_values(mapsize, values, map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S));
-}
-void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) {
-  pixel_map_from(map, mapsize,
-                 map_values(mapsize, values, map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S));
-}
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) { pixel_map_from(map, mapsize, values); }
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) { pixel_map_from(map, mapsize, values); }
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) { pixel_map_from(map, mapsize, values); }
 
 void glGetPixelMapfv(GLenum map, GLfloat* values) {
   get_pixel_map(map, values, [](float v) { return v; }, [](float v) { return v; });

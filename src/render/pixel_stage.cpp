@@ -5,6 +5,10 @@
 
 #include <algorithm>
 
+#include <glm/vec2.hpp>
+
+#include <glint/render/texture.h>
+
 #include "fragment_ops.h"
 
 namespace glint::render {
@@ -16,17 +20,28 @@ void write_fragments(Framebuffer& fb, const DrawState& state, const FragmentRow&
   const auto count = int(row.colors.size());
   const int first = std::max(row.x, box.x0) - row.x;
   const int last = std::min(row.x + count, box.x1) - row.x;
+  // Every fragment has the same texture coordinates, so one texel, sampled
+  // as a magnified texture is (Mesa textures pixel rectangles likewise).
+  glm::vec4 texel(0);
+  if (state.texture != nullptr) {
+    const glm::vec4& t = row.texcoord;  // already through the texture matrix (glRasterPos)
+    texel = state.texture->sample(glm::vec2(t) / (t.w != 0.0f ? t.w : 1.0f), -1.0f);
+  }
   const detail::FragmentOps ops(state);
   for (int i = first; i < last; ++i) {
     if (!row.coverage.empty() && row.coverage[std::size_t(i)] == 0) continue;
     const float depth = row.depths.empty() ? row.depth : row.depths[std::size_t(i)];
-    ops.write(fb, row.x + i, row.y, depth, row.colors[std::size_t(i)]);
+    const glm::vec4& color = row.colors[std::size_t(i)];
+    ops.write(fb, row.x + i, row.y, depth,
+              state.texture != nullptr ? apply_texture_env(state.texture_env, color, texel, state.texture_env_color)
+                                       : color);
   }
 }
 
 bool stores_fragments_unchanged(const DrawState& state) {
   // Every switch FragmentOps reads: a new operation there joins this list.
-  return !state.alpha_test && !state.depth_test && !state.blend.enabled && state.color_write_mask == 0xffffffffu;
+  return state.texture == nullptr && !state.alpha_test && !state.depth_test && !state.blend.enabled &&
+         state.color_write_mask == 0xffffffffu;
 }
 
 }  // namespace glint::render

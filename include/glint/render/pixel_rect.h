@@ -25,16 +25,19 @@ struct FragmentRow {
   // glBitmap: a fragment only where the byte is nonzero (as many as the
   // colours); empty: every fragment is there.
   std::span<const std::uint8_t> coverage;
+  // The raster position's texture coordinates (s, t, r, q): with texturing
+  // on, every fragment takes the texel there through the texture environment.
+  glm::vec4 texcoord{0, 0, 0, 1};
 };
 
 // Puts the row's fragments inside the framebuffer and the state's scissor
-// box through the state's per-fragment operations (alpha test, depth test,
-// blending, colour mask, ...) into `framebuffer`.
+// box, textured as the state says, through its per-fragment operations
+// (alpha test, depth test, blending, colour mask, ...) into `framebuffer`.
 void write_fragments(Framebuffer& framebuffer, const DrawState& state, const FragmentRow& row);
 
-// Whether every per-fragment operation of `state` is off, so that a
-// fragment's colour is stored as it is and nothing else is written: then a
-// pixel rectangle may be copied into the colour buffer row by row.
+// Whether texturing and every per-fragment operation of `state` are off, so
+// that a fragment's colour is stored as it is and nothing else is written:
+// then a pixel rectangle may be copied into the colour buffer row by row.
 bool stores_fragments_unchanged(const DrawState& state);
 
 }  // namespace glint::render
