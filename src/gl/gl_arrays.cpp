@@ -160,6 +160,23 @@ void Context::draw_arrays(geometry::Primitive type, GLint first, GLsizei count) 
 
 void Context::draw_elements(geometry::Primitive type, GLsizei count, GLenum index_type, const GLvoid* indices) {
   if (!client_.vertex.enabled || count == 0) return;
+  const PolygonState& polygon = attributes_.polygon;
+  if (type == geometry::Primitive::quads && polygon.mode_front == GL_FILL && polygon.mode_back == GL_FILL) {
+    // Mesa splits glDrawElements' quads along the 1-3 diagonal, as the
+    // triangles (0 1 3) (1 2 3) (gallium's index translation, the last
+    // vertex provoking), where glBegin's and glDrawArrays' quads split along
+    // 0-2: filled, those triangles draw exactly what the quad would.
+    std::vector<std::uint32_t> triangles;
+    triangles.reserve(std::size_t(count / 4) * 6);
+    for (std::size_t k = 0; k + 3 < std::size_t(count); k += 4) {
+      std::uint32_t q[4];
+      for (std::size_t i = 0; i < 4; ++i) q[i] = std::uint32_t(index_at(index_type, indices, k + i));
+      triangles.insert(triangles.end(), {q[0], q[1], q[3], q[1], q[2], q[3]});
+    }
+    if (!triangles.empty())
+      draw_elements(geometry::Primitive::triangles, GLsizei(triangles.size()), GL_UNSIGNED_INT, triangles.data());
+    return;
+  }
   // The referenced span, by a loop per index type (one the compiler vectorises).
   std::size_t lowest = 0, highest = 0;
   auto bounds = [&](const auto* list) {

@@ -192,6 +192,14 @@ render::DrawState Context::draw_state() const {
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
   s.point_size = a.point_size;
+  for (int i = 0; i < max_clip_planes; ++i)
+    if (a.transform.clip_enabled[std::size_t(i)])
+      s.clip_planes.push_back(glm::vec4(a.transform.clip_planes[std::size_t(i)]));
+  s.line_stipple = a.line.stipple;
+  s.line_stipple_factor = a.line.stipple_factor;
+  s.line_stipple_pattern = a.line.stipple_pattern;
+  s.polygon_stipple = a.polygon.stipple;
+  s.polygon_stipple_rows = a.polygon_stipple;
   return s;
 }
 
@@ -245,6 +253,9 @@ void Context::warn_about(const render::DrawState& state) const {
   if (attributes_.depth.func != GL_LESS && state.depth_test) {
     diagnostic("glDepthFunc: only GL_LESS is implemented; drawing with GL_LESS");
   }
+  // llvmpipe antialiases points and lines (and ignores GL_POLYGON_SMOOTH, as glint does).
+  if (attributes_.line.smooth) diagnostic("GL_LINE_SMOOTH: not implemented; lines are drawn aliased");
+  if (attributes_.point_smooth) diagnostic("GL_POINT_SMOOTH: not implemented; points are drawn aliased");
 }
 
 void Context::begin(GLenum mode) {
@@ -555,8 +566,15 @@ void Context::pop_attrib() {
   if (m & GL_TRANSFORM_BIT) a.transform = s.transform;
   if (m & GL_TEXTURE_BIT) a.texture = s.texture;
   if (m & GL_EVAL_BIT) a.eval = s.eval;
-  if (m & GL_LINE_BIT) a.line_width = s.line_width;
-  if (m & GL_POINT_BIT) a.point_size = s.point_size;
+  if (m & GL_LINE_BIT) {
+    a.line_width = s.line_width;
+    a.line = s.line;
+  }
+  if (m & GL_POINT_BIT) {
+    a.point_size = s.point_size;
+    a.point_smooth = s.point_smooth;
+  }
+  if (m & GL_POLYGON_STIPPLE_BIT) a.polygon_stipple = s.polygon_stipple;
   if (m & GL_LIST_BIT) a.list_base = s.list_base;
 }
 
@@ -566,6 +584,12 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.lighting.color_material = from.lighting.color_material;
   to.polygon.cull = from.polygon.cull;
   to.polygon.offset_fill = from.polygon.offset_fill;
+  to.polygon.stipple = from.polygon.stipple;
+  to.polygon.smooth = from.polygon.smooth;
+  to.line.stipple = from.line.stipple;
+  to.line.smooth = from.line.smooth;
+  to.point_smooth = from.point_smooth;
+  to.transform.clip_enabled = from.transform.clip_enabled;
   to.depth.test = from.depth.test;
   to.color.alpha_test = from.color.alpha_test;
   to.color.blend = from.color.blend;

@@ -39,6 +39,7 @@ inline constexpr int texture_stack_depth = 10;
 inline constexpr int attrib_stack_depth = 16;
 inline constexpr int max_list_nesting = 64;
 inline constexpr int max_texture_size = 8192;
+inline constexpr int max_clip_planes = 8;  // Mesa's GL_MAX_CLIP_PLANES
 // Pending vertices above this are drawn at the next glEnd, bounding the batch's memory.
 inline constexpr std::size_t flush_vertex_threshold = std::size_t{1} << 20;
 
@@ -74,6 +75,8 @@ struct LightingState {                           // GL_LIGHTING_BIT
 struct PolygonState {        // GL_POLYGON_BIT
   bool cull = false;         // GL_CULL_FACE
   bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
+  bool stipple = false;      // GL_POLYGON_STIPPLE
+  bool smooth = false;       // GL_POLYGON_SMOOTH
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
   GLenum mode_front = GL_FILL, mode_back = GL_FILL;
@@ -112,7 +115,25 @@ struct TransformState {         // GL_TRANSFORM_BIT
   bool normalize = false;       // GL_NORMALIZE
   bool rescale_normal = false;  // GL_RESCALE_NORMAL
   GLenum matrix_mode = GL_MODELVIEW;
+  std::array<bool, max_clip_planes> clip_enabled{};       // GL_CLIP_PLANE0 ..
+  std::array<glm::dvec4, max_clip_planes> clip_planes{};  // glClipPlane, in eye coordinates
 };
+
+struct LineState {       // GL_LINE_BIT, with Attributes::line_width
+  bool smooth = false;   // GL_LINE_SMOOTH
+  bool stipple = false;  // GL_LINE_STIPPLE
+  GLint stipple_factor = 1;
+  GLushort stipple_pattern = 0xffff;
+};
+
+// glPolygonStipple's 32 x 32 pattern (GL_POLYGON_STIPPLE_BIT): row 0 is the
+// bottom one, each row's leftmost pixel its most significant bit.
+using PolygonStipple = std::array<std::uint32_t, 32>;
+inline constexpr PolygonStipple solid_stipple = [] {
+  PolygonStipple rows{};
+  rows.fill(0xffffffffu);
+  return rows;
+}();
 
 struct TextureUnitState {   // GL_TEXTURE_BIT
   bool enabled_1d = false;  // GL_TEXTURE_1D
@@ -141,7 +162,10 @@ struct Attributes {
   TextureUnitState texture;
   EvalState eval;
   float line_width = 1;  // GL_LINE_BIT
-  float point_size = 1;  // GL_POINT_BIT
+  LineState line;
+  float point_size = 1;       // GL_POINT_BIT
+  bool point_smooth = false;  // GL_POINT_SMOOTH
+  PolygonStipple polygon_stipple = solid_stipple;
   GLuint list_base = 0;  // GL_LIST_BIT
 };
 

@@ -3,13 +3,18 @@
 // rasterized; every primitive with a part inside the view volume makes a
 // hit, and the window depths of that part's vertices (after clipping) widen
 // the hit's depth range. A hit record (the number of names, the minimum and
-// maximum depth scaled to 0 .. 2^32 - 1, the names from the bottom of the
+// maximum depth scaled to 0 .. 2^32 - 1 as Mesa scales them, the names from the bottom of the
 // stack) is written when the name stack changes or selection ends.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
 #include "entry.h"
@@ -19,18 +24,21 @@ namespace {
 
 using geometry::Primitive;
 
-// A convex polygon in clip space, at most 3 + 6 vertices after clipping a triangle.
+// A convex polygon in clip space, at most 3 + 6 + max_clip_planes vertices after clipping a triangle.
 struct ClipPolygon {
-  std::array<glm::vec4, 12> vertices;
+  std::array<glm::vec4, 3 + 6 + max_clip_planes> vertices;
   int count = 0;
 };
 
-// Sutherland-Hodgman against -w <= x, y, z <= w; `closed` false for a segment.
-void clip(ClipPolygon& polygon, bool closed) {
-  for (int plane = 0; plane < 6; ++plane) {
-    const int axis = plane / 2;
-    const float sign = plane % 2 == 0 ? 1.0f : -1.0f;
-    const auto distance = [&](const glm::vec4& v) { return v.w + sign * v[axis]; };
+// Sutherland-Hodgman against -w <= x, y, z <= w and the enabled user clip
+// planes (`user`, in clip space); `closed` false for a segment.
+void clip(ClipPolygon& polygon, bool closed, std::span<const glm::vec4> user) {
+  for (int plane = 0; plane < 6 + int(user.size()); ++plane) {
+    const auto distance = [&](const glm::vec4& v) {
+      if (plane >= 6) return glm::dot(user[std::size_t(plane - 6)], v);
+      const int axis = plane / 2;
+      return v.w + (plane % 2 == 0 ? v[axis] : -v[axis]);
+    };
     ClipPolygon out;
     const int edges = closed ? polygon.count : polygon.count - 1;
     if (!closed && polygon.count == 1) {
@@ -72,15 +80,23 @@ void Context::select_primitives(const render::DrawState& state, const geometry::
   const glm::mat4 to_clip = state.projection * state.modelview;
   const auto clip_position = [&](std::uint32_t index) { return to_clip * glm::vec4(mesh.positions[index], 1.0f); };
   SelectionState& s = selection_;
+  // User clip planes in clip space, as the renderer clips them.
+  std::vector<glm::vec4> user_planes;
+  if (!state.clip_planes.empty()) {
+    const glm::mat4 inverse_projection = glm::inverse(state.projection);
+    for (const glm::vec4& plane : state.clip_planes) user_planes.push_back(plane * inverse_projection);
+  }
   const auto test = [&](std::initializer_list<std::uint32_t> corners, bool filled) {
     ClipPolygon polygon;
     for (const std::uint32_t c : corners) polygon.vertices[polygon.count++] = clip_position(c);
-    clip(polygon, filled);
+    clip(polygon, filled, user_planes);
     if (polygon.count == 0 || (filled && culled(state, polygon))) return;
+    // Window depths in single precision, as Mesa's viewport mapping gives them.
+    const float depth_scale = (state.depth_far - state.depth_near) / 2;
+    const float depth_offset = (state.depth_far + state.depth_near) / 2;
     for (int i = 0; i < polygon.count; ++i) {
       const glm::vec4& v = polygon.vertices[i];
-      const double ndc = std::clamp(double(v.z) / double(v.w), -1.0, 1.0);
-      s.note_hit(state.depth_near + (ndc + 1) / 2 * (state.depth_far - state.depth_near));
+      s.note_hit(double(v.z / v.w * depth_scale + depth_offset));
     }
   };
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
@@ -132,7 +148,11 @@ void Context::select_primitives(const render::DrawState& state, const geometry::
 void Context::write_hit_record() {
   SelectionState& s = selection_;
   if (!s.hit) return;
-  const auto scaled = [](double z) { return GLuint(z * 4294967295.0); };
+  // Mesa scales in single precision, (GLuint)((float)0xffffffff * z): the
+  // float is 2^32, so a hit at depth 1 (on the far plane) wraps to 0.
+  const auto scaled = [](double z) {
+    return GLuint(std::uint64_t(std::int64_t(float(4294967295.0) * float(z))) & 0xffffffffu);
+  };
   const std::array<GLuint, 3> head = {GLuint(s.names.size()), scaled(s.min_z), scaled(s.max_z)};
   const auto put = [&](GLuint value) {
     if (s.written < s.size) {

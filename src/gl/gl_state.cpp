@@ -25,19 +25,8 @@ struct Unsupported {
 constexpr Unsupported unsupported_caps[] = {
     {GL_FOG, "GL_FOG"},
     {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
-    {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
-    {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
-    {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
-    {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
-    {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
     {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
     {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
-    {GL_CLIP_PLANE0, "GL_CLIP_PLANE0"},
-    {GL_CLIP_PLANE1, "GL_CLIP_PLANE1"},
-    {GL_CLIP_PLANE2, "GL_CLIP_PLANE2"},
-    {GL_CLIP_PLANE3, "GL_CLIP_PLANE3"},
-    {GL_CLIP_PLANE4, "GL_CLIP_PLANE4"},
-    {GL_CLIP_PLANE5, "GL_CLIP_PLANE5"},
     {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
     {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
     {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
@@ -56,6 +45,8 @@ std::set<GLenum>& unsupported_enabled() {
 bool* capability(Context& ctx, GLenum cap) {
   Attributes& a = ctx.attributes();
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + max_lights) return &a.lighting.light_enabled[cap - GL_LIGHT0];
+  if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + max_clip_planes)
+    return &a.transform.clip_enabled[cap - GL_CLIP_PLANE0];
   if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) {
     // GL's map enums are ordered colour, index, normal, texture 1-4, vertex 3, 4.
     static constexpr geometry::MapTarget order[] = {
@@ -86,6 +77,11 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_SCISSOR_TEST: return &a.scissor.test;
     case GL_ALPHA_TEST: return &a.color.alpha_test;
     case GL_POLYGON_OFFSET_FILL: return &a.polygon.offset_fill;
+    case GL_LINE_STIPPLE: return &a.line.stipple;
+    case GL_POLYGON_STIPPLE: return &a.polygon.stipple;
+    case GL_LINE_SMOOTH: return &a.line.smooth;
+    case GL_POINT_SMOOTH: return &a.point_smooth;
+    case GL_POLYGON_SMOOTH: return &a.polygon.smooth;
     default: return nullptr;
   }
 }
@@ -197,10 +193,14 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_POLYGON_MODE: out = {double(a.polygon.mode_front), double(a.polygon.mode_back)}; return true;
     case GL_LINE_WIDTH: out.push_back(a.line_width); return true;
     case GL_POINT_SIZE: out.push_back(a.point_size); return true;
+    // llvmpipe's limits (the smooth and aliased ranges are the same there).
     case GL_LINE_WIDTH_RANGE:
-    case GL_POINT_SIZE_RANGE: out = {1, 64}; return true;
+    case GL_POINT_SIZE_RANGE: out = {1, 255}; return true;
     case GL_LINE_WIDTH_GRANULARITY:
-    case GL_POINT_SIZE_GRANULARITY: out.push_back(1); return true;
+    case GL_POINT_SIZE_GRANULARITY: out.push_back(0.1); return true;
+    case GL_LINE_STIPPLE_PATTERN: out.push_back(a.line.stipple_pattern); return true;
+    case GL_LINE_STIPPLE_REPEAT: out.push_back(a.line.stipple_factor); return true;
+    case GL_MAX_CLIP_PLANES: out.push_back(max_clip_planes); return true;
     case GL_LIGHT_MODEL_AMBIENT: push_vec(a.lighting.model.ambient, out); return true;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: out.push_back(a.lighting.model.local_viewer ? 1 : 0); return true;
     case GL_LIGHT_MODEL_TWO_SIDE: out.push_back(a.lighting.model.two_sided ? 1 : 0); return true;

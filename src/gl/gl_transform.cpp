@@ -1,12 +1,14 @@
-// Matrix stacks, glViewport's companions, lights, the light model and materials.
+// Matrix stacks, glViewport's companions, user clip planes, lights, the light model and materials.
 #include <GL/gl.h>
 
+#include <array>
 #include <cmath>
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <glint/render/transforms.h>
 
@@ -373,6 +375,29 @@ void glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
   }
   for (int i = 0; i < 4; ++i) params[i] = color_integer(values[i]);
 }
+void glClipPlane(GLenum plane, const GLdouble* equation) {
+  GLINT_CONTEXT(ctx);
+  const std::array<GLdouble, 4> values = copy_array<GLdouble, 4>(equation);
+  GLINT_LIST(ctx, glClipPlane(plane, values.data()));
+  const glm::dvec4 coefficients(values[0], values[1], values[2], values[3]);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (plane < GL_CLIP_PLANE0 || plane >= GLenum(GL_CLIP_PLANE0 + max_clip_planes))
+    return ctx->set_error(GL_INVALID_ENUM);
+  ctx->touch();
+  // Kept in eye coordinates, through the inverse of the modelview matrix now
+  // in force (as a row vector: p_eye = p M^-1).
+  ctx->attributes().transform.clip_planes[plane - GL_CLIP_PLANE0] =
+      coefficients * glm::inverse(glm::dmat4(ctx->modelview()));
+}
+void glGetClipPlane(GLenum plane, GLdouble* equation) {
+  GLINT_CONTEXT(ctx);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (plane < GL_CLIP_PLANE0 || plane >= GLenum(GL_CLIP_PLANE0 + max_clip_planes))
+    return ctx->set_error(GL_INVALID_ENUM);
+  const glm::dvec4& p = ctx->attributes().transform.clip_planes[plane - GL_CLIP_PLANE0];
+  for (int i = 0; i < 4; ++i) equation[i] = p[i];
+}
+
 void glColorMaterial(GLenum face, GLenum mode) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, glColorMaterial(face, mode));

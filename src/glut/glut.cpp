@@ -6,8 +6,8 @@
 //              $GLINT_OUTPUT/frame-0000.png, frame-0001.png, ...
 //   the loop   tick k is virtual time k * 1000/60 ms (glutGet(GLUT_ELAPSED_TIME));
 //              each tick delivers the next scripted key (from tick 1), fires the
-//              timers that are due, calls the idle callback, then the display
-//              callback if a redisplay was posted. It ends after $GLINT_FRAMES
+//              timers that are due, calls the display callback if a redisplay
+//              was posted, then the idle callback (freeglut's order). It ends after $GLINT_FRAMES
 //              frames (default 1), at glutLeaveMainLoop, or when nothing can
 //              change any more (no idle callback, timers or keys left, no
 //              redisplay posted).
@@ -200,11 +200,13 @@ bool run_tick() {
   std::sort(due.begin(), due.end(),
             [](const Timer& a, const Timer& b) { return a.due != b.due ? a.due < b.due : a.order < b.order; });
   for (const Timer& t : due) t.callback(t.value);
-  if (g.idle != nullptr) g.idle();
+  // freeglut's loop displays the windows that need it, then calls the idle
+  // callback: the first frame shows the state before the first idle call.
   if (g.redisplay && g.display != nullptr) {
     g.redisplay = false;
     g.display();
   }
+  if (g.idle != nullptr) g.idle();
   ++g.tick;
   if (g.leave || g.frames_written >= g.max_frames) return false;
   const bool quiet =

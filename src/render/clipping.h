@@ -1,10 +1,11 @@
 #pragma once
 // Part of stage 2: clipping in homogeneous clip space against the six
-// frustum planes, and the viewport mapping of what is left (the vertex
+// frustum planes and the user clip planes, and the viewport mapping of what is left (the vertex
 // stage maps the vertices inside them all).
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -23,6 +24,24 @@ inline float plane_distance(const glm::vec4& c, int plane) {
     case 4: return c.w + c.z;
     default: return c.w - c.z;
   }
+}
+
+// Signed distance to plane `plane` of `planes`: the view volume's first,
+// then the user clip planes, all in clip space.
+inline float clip_distance(const ClipPlanes& planes, const glm::vec4& c, int plane) {
+  if (plane < frustum_planes) return plane_distance(c, plane);
+  const glm::vec4& p = planes.user[std::size_t(plane - frustum_planes)];
+  return p.x * c.x + p.y * c.y + p.z * c.z + p.w * c.w;
+}
+
+// The planes a clip-space position is outside, a bit per plane.
+inline std::uint32_t outcode(const ClipPlanes& planes, const glm::vec4& c) {
+  std::uint32_t code = 0;
+  for (int plane = 0; plane < frustum_planes; ++plane)
+    if (plane_distance(c, plane) < 0) code |= 1u << plane;
+  for (int plane = frustum_planes; plane < planes.count; ++plane)
+    if (clip_distance(planes, c, plane) < 0) code |= 1u << plane;
+  return code;
 }
 
 // Window coordinates (x, y, z, 1 / w_clip) of a vertex inside the clip volume.
@@ -58,18 +77,33 @@ inline ShadedVertex lerp_vertex(const ShadedVertex& a, const ShadedVertex& b, fl
   return r;
 }
 
-// Sutherland-Hodgman against all six planes; the polygon is replaced by its clipped version.
-inline void clip_polygon(std::vector<ShadedVertex>& polygon, std::vector<ShadedVertex>& scratch) {
-  for (int plane = 0; plane < 6 && !polygon.empty(); ++plane) {
+// The window-space vertex a fraction t of the way from a to b, every
+// attribute linearly (a stippled line's pieces, as Mesa's draw module cuts them).
+inline WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
+  WindowVertex r;
+  r.pos = a.pos + t * (b.pos - a.pos);
+  r.front = a.front + t * (b.front - a.front);
+  r.back = a.back + t * (b.back - a.back);
+  r.color = a.color + t * (b.color - a.color);
+  r.eye = a.eye + t * (b.eye - a.eye);
+  r.normal = a.normal + t * (b.normal - a.normal);
+  r.tex = a.tex + t * (b.tex - a.tex);
+  return r;
+}
+
+// Sutherland-Hodgman against every plane; the polygon is replaced by its clipped version.
+inline void clip_polygon(std::vector<ShadedVertex>& polygon, std::vector<ShadedVertex>& scratch,
+                         const ClipPlanes& planes) {
+  for (int plane = 0; plane < planes.count && !polygon.empty(); ++plane) {
     bool all_inside = true;
-    for (const auto& v : polygon) all_inside = all_inside && plane_distance(v.clip, plane) >= 0;
+    for (const auto& v : polygon) all_inside = all_inside && clip_distance(planes, v.clip, plane) >= 0;
     if (all_inside) continue;
     scratch.clear();
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       const ShadedVertex& a = polygon[i];
       const ShadedVertex& b = polygon[(i + 1) % polygon.size()];
-      const float da = plane_distance(a.clip, plane);
-      const float db = plane_distance(b.clip, plane);
+      const float da = clip_distance(planes, a.clip, plane);
+      const float db = clip_distance(planes, b.clip, plane);
       if (da >= 0) scratch.push_back(a);
       if ((da >= 0) != (db >= 0)) scratch.push_back(lerp_vertex(a, b, da / (da - db)));
     }
@@ -78,11 +112,11 @@ inline void clip_polygon(std::vector<ShadedVertex>& polygon, std::vector<ShadedV
 }
 
 // Liang-Barsky on a segment in clip space; false if nothing is left.
-inline bool clip_segment(ShadedVertex& a, ShadedVertex& b) {
+inline bool clip_segment(ShadedVertex& a, ShadedVertex& b, const ClipPlanes& planes) {
   float t0 = 0, t1 = 1;
-  for (int plane = 0; plane < 6; ++plane) {
-    const float da = plane_distance(a.clip, plane);
-    const float db = plane_distance(b.clip, plane);
+  for (int plane = 0; plane < planes.count; ++plane) {
+    const float da = clip_distance(planes, a.clip, plane);
+    const float db = clip_distance(planes, b.clip, plane);
     if (da < 0 && db < 0) return false;
     if (da < 0)
       t0 = std::max(t0, da / (da - db));

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "stages.h"
 #include "vertex_stage.h"
@@ -38,7 +39,9 @@ PhongSide phong_side(const Lighting& lighting, const Material& m) {
 
 PhongTerms phong_terms(const DrawState& state, const AttributeLayout& layout) {
   PhongTerms terms;
-  if (layout.eye < 0 || layout.vertex_color >= 0 || state.texture != nullptr || state.blend.enabled) return terms;
+  if (layout.eye < 0 || layout.vertex_color >= 0 || state.texture != nullptr || state.blend.enabled ||
+      state.polygon_stipple)
+    return terms;
   for (const Light& light : state.lighting.lights)
     if (light.position.w != 0 || light.spot_cutoff != 180) return terms;
   terms.enabled = true;
@@ -63,6 +66,16 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   plan.point_size = state.point_size * float(samples);
   plan.tiles_x = (fb.width() + tile_size - 1) / tile_size;
   plan.tiles_y = (fb.height() + tile_size - 1) / tile_size;
+  if (!state.clip_planes.empty()) {
+    // In clip space, as Mesa clips them: dot(p_eye, e) = dot(p_eye P^-1, P e).
+    const glm::mat4 inverse_projection = glm::inverse(state.projection);
+    for (const glm::vec4& plane : state.clip_planes) {
+      if (plan.clip.count == frustum_planes + max_user_clip_planes) break;
+      plan.clip.user[std::size_t(plan.clip.count++ - frustum_planes)] = plane * inverse_projection;
+    }
+  }
+  plan.line_stipple = state.line_stipple;
+  plan.polygon_stipple = state.polygon_stipple;
 
   // 1. Vertex stage.
   const bool lit = state.lighting.enabled;
@@ -79,7 +92,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   plan.directional = lit && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
-  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular &&
+  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes &&
                        !DirectionalLighting::has_specular(state.front_material);
 
   // 3. What set-up interpolates (planned before assembly, which reads it).
@@ -106,8 +119,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
     layout.tex = layout.count;
     layout.count += 2;
   }
-  // No texture, blending or alpha test: a pixel needs nothing but its depth and colour.
-  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test;
+  // No texture, blending, alpha test or stipple: a pixel needs nothing but its depth and colour.
+  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 
   // 2. Primitive assembly: the triangle filter.

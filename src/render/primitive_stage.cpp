@@ -5,6 +5,7 @@
 // clipped where it crosses a plane, faced, culled, given its flat colour and
 // filled (set-up) or drawn as its edges or vertices (glPolygonMode).
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -146,17 +147,51 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       color /= float(corners.size());
       light_both_sides(centre, safe_normalize(normal), color, front, back);
     };
-    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style) {
-      if (!clip_segment(a, b)) return;
+    // glLineStipple as Mesa's draw module applies it, after clipping, in
+    // window coordinates (draw_pipe_stipple.c): a segment counts
+    // ceil(max(|dx|, |dy|)) fragments on from the counter, and each run of
+    // set pattern bits is drawn as a piece of the line.
+    std::uint32_t stipple_counter = 0;
+    auto add_stippled = [&](const ScreenPrimitive& line) {
+      const WindowVertex& a = line.v[0];
+      const WindowVertex& b = line.v[1];
+      const float length = std::max(std::fabs(b.pos.x - a.pos.x), std::fabs(b.pos.y - a.pos.y));
+      const std::uint32_t steps = std::isfinite(length) ? std::uint32_t(std::ceil(length)) : 0;
+      const auto factor = std::uint32_t(state.line_stipple_factor);
+      auto piece = [&](float t0, float t1) {
+        ScreenPrimitive p = line;
+        if (t0 > 0) p.v[0] = lerp_window(a, b, t0);
+        if (t1 < 1) p.v[1] = lerp_window(a, b, t1);
+        add_linear(work, fb, p, line_width);
+      };
+      bool drawing = false;
+      float start = 0;
+      for (std::uint32_t i = 0; i < steps; ++i) {
+        const bool on = (state.line_stipple_pattern >> ((stipple_counter + i) / factor % 16) & 1) != 0;
+        if (on == drawing) continue;
+        if (drawing)
+          piece(start / length, float(i) / length);
+        else
+          start = float(i);
+        drawing = on;
+      }
+      if (drawing && start < length) piece(start / length, 1);
+      stipple_counter += steps;
+    };
+    // `restart`: the segment starts a stipple over (each of GL_LINES, the
+    // first of a strip or loop); a segment clipped away leaves the counter.
+    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart) {
+      if (!clip_segment(a, b, plan.clip)) return;
       ScreenPrimitive p = style;
       p.kind = Kind::line;
       p.v[0] = to_window(a, view);
       p.v[1] = to_window(b, view);
-      add_linear(work, fb, p, line_width);
+      if (!plan.line_stipple) return add_linear(work, fb, p, line_width);
+      if (restart) stipple_counter = 0;
+      add_stippled(p);
     };
     auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style) {
-      for (int plane = 0; plane < 6; ++plane)
-        if (plane_distance(v.clip, plane) < 0) return;
+      if (outcode(plan.clip, v.clip) != 0) return;
       ScreenPrimitive p = style;
       p.kind = Kind::point;
       p.v[0] = to_window(v, view);
@@ -165,8 +200,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
 
     std::vector<ShadedVertex> polygon, scratch;
     thread_local FilterBlock filtered;
-    Corner window[9];
-    glm::vec4 clipped_positions[9];
+    Corner window[max_clipped_corners];
+    glm::vec4 clipped_positions[max_clipped_corners];
     for (std::size_t piece = chunk_first[chunk]; piece < chunk_first[chunk + 1]; ++piece) {
       const geometry::PrimitiveRange& range = ranges[pieces[piece].range];
       const std::uint32_t* idx = mesh.indices.data() + range.first;
@@ -209,9 +244,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
               else
                 polygon[std::size_t(k)] = shaded[corner[k]];
             }
-            clip_polygon(polygon, scratch);
-            // Six planes add at most six vertices to a triangle.
-            count = std::min<std::size_t>(polygon.size(), 9);
+            clip_polygon(polygon, scratch, plan.clip);
+            // Each plane adds at most one vertex to a triangle.
+            count = std::min<std::size_t>(polygon.size(), max_clipped_corners);
             if (count < 3) return;
             for (std::size_t k = 0; k < count; ++k) {
               clipped_positions[k] = window_position(polygon[k].clip, view);
@@ -255,12 +290,14 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat_back = flat_back;
           // glPolygonMode: the polygon's own edges (not the diagonals that split
           // it into triangles) or its vertices, with the face's colours.
+          bool first_edge = true;
           for (int k = 0; k < 3; ++k) {
             if ((t.boundary >> k & 1) == 0) continue;
             if (mode == PolygonMode::line)
-              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p);
+              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge);
             else
               add_point(shaded[corner[k]], p);
+            first_edge = false;
           }
         };
         if (range.type == Primitive::triangles && plan.filter_triangles) {
@@ -304,20 +341,20 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
         }
       } else {
         // Lines: each segment's provoking vertex is its second.
-        auto segment = [&](std::uint32_t i, std::uint32_t j) {
+        auto segment = [&](std::uint32_t i, std::uint32_t j, bool restart) {
           ScreenPrimitive p{};
           p.flat = flat;
           if (flat) {
             corners = {idx[i], idx[j]};
             polygon_flat_colors(idx[j], p.flat_front, p.flat_back);
           }
-          add_segment(shaded[idx[i]], shaded[idx[j]], p);
+          add_segment(shaded[idx[i]], shaded[idx[j]], p, restart);
         };
         if (range.type == Primitive::lines) {
-          for (std::uint32_t i = 0; i + 1 < n; i += 2) segment(i, i + 1);
+          for (std::uint32_t i = 0; i + 1 < n; i += 2) segment(i, i + 1, true);
         } else {
-          for (std::uint32_t i = 0; i + 1 < n; ++i) segment(i, i + 1);
-          if (range.type == Primitive::line_loop && n >= 2) segment(n - 1, 0);
+          for (std::uint32_t i = 0; i + 1 < n; ++i) segment(i, i + 1, i == 0);
+          if (range.type == Primitive::line_loop && n >= 2) segment(n - 1, 0, false);
         }
       }
     }

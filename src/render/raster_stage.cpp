@@ -1,6 +1,6 @@
 // Stage 4, rasterization: tiles in parallel, each drawing every chunk's
 // binned triangles, lines, points and set-up fragments in submission order,
-// with GL's rules (pixel centres at half-integers, the top-left fill rule,
+// with GL's rules (pixel centres at half-integers, Mesa's bottom-left fill rule,
 // perspective-correct attributes, diamond-exit lines); each pixel's colour,
 // texture included, then goes through the fragment operations (fragment_ops.h).
 #include <algorithm>
@@ -161,6 +161,14 @@ class Rasterizer {
     return color;
   }
 
+  // glPolygonStipple's bit for framebuffer pixel (x, y): the pattern is
+  // aligned to the window's pixels (not samples) and repeats every 32.
+  bool stipple_passes(int x, int y) const {
+    const int samples = fb_.samples_per_side();
+    const std::uint32_t row = state_.polygon_stipple_rows[std::size_t(y / samples % 32)];
+    return (row >> (31 - x / samples % 32) & 1u) != 0;
+  }
+
   // What the scalar loop of triangle() does with one pixel, the colour computed at set-up.
   void fragment(const Fragment& f) {
     if (f.x < x_begin_ || f.x >= x_end_ || f.y < y_begin_ || f.y >= y_end_) return;  // outside the scissor box
@@ -175,6 +183,7 @@ class Rasterizer {
     const DrawPlan::TriangleKernel kernel = plan_.triangle_kernel;
     const bool simple_flat = kernel == DrawPlan::TriangleKernel::flat;
     const bool simple_smooth = kernel == DrawPlan::TriangleKernel::smooth;
+    const bool stippled = plan_.polygon_stipple;  // then the kernel is the general one
     const std::uint32_t flat_packed = simple_flat ? pack_rgba8(flat_color(planes)) : 0;
     const std::int64_t cx0 = std::int64_t(px0) * subpixel_one + subpixel_one / 2;
     const std::int64_t step[3] = {t.ea[0] * subpixel_one, t.ea[1] * subpixel_one, t.ea[2] * subpixel_one};
@@ -321,6 +330,7 @@ class Rasterizer {
         continue;
       }
       for (int px = px0 + first; px <= px0 + last; ++px) {
+        if (stippled && !stipple_passes(px, py)) continue;
         const float fx = float(px);
         const float depth = t.z.at(fx, fy);
         if (!ops_.depth_passes(depth, depth_row[px])) continue;
@@ -344,55 +354,195 @@ class Rasterizer {
     }
   }
 
+  // llvmpipe's lines (lp_setup_line.c), reproduced on purpose: the diamond-exit rule
+  // decides whether each end's pixel is drawn, moving the end by up to a
+  // pixel along the major axis; the line becomes a parallelogram of the
+  // line width across the minor axis (corners snapped to 1/256 pixel,
+  // pixel centres at the half-integers), filled with the triangles' fill rule.
   void line(const ScreenPrimitive& p) {
     const WindowVertex& a = p.v[0];
     const WindowVertex& b = p.v[1];
-    const float dx = b.pos.x - a.pos.x, dy = b.pos.y - a.pos.y;
-    if (dx == 0 && dy == 0) return;
+    float v1[2] = {a.pos.x, a.pos.y}, v2[2] = {b.pos.x, b.pos.y};
+    float dx = v1[0] - v2[0], dy = v1[1] - v2[1];
+    if (dx * dx + dy * dy == 0) return;
+    auto sign = [](float v) { return v >= 0; };
+    auto frac = [](float v) { return v - std::floor(v); };
+    const float x1diff = v1[0] - std::floor(v1[0]) - 0.5f, y1diff = v1[1] - std::floor(v1[1]) - 0.5f;
+    float x2diff = v2[0] - std::floor(v2[0]) - 0.5f, y2diff = v2[1] - std::floor(v2[1]) - 0.5f;
     const bool x_major = std::fabs(dx) >= std::fabs(dy);
-    const float major_a = x_major ? a.pos.x : a.pos.y;
-    const float major_b = x_major ? b.pos.x : b.pos.y;
-    const float minor_a = x_major ? a.pos.y : a.pos.x;
-    const float minor_b = x_major ? b.pos.y : b.pos.x;
-    const float delta = major_b - major_a;
-    // Diamond exit: fragments at the major-axis pixel centres the segment
-    // crosses, half-open so that the last endpoint's pixel belongs to the next segment.
-    int first, last;
-    if (delta > 0) {
-      first = int(std::ceil(major_a - 0.5f));
-      last = int(std::ceil(major_b - 0.5f)) - 1;
+    const std::int64_t fixed_width = std::max<std::int64_t>(1, std::lround(line_width_)) * subpixel_one;
+    float x_offset = 0, y_offset = 0, x_offset_end = 0, y_offset_end = 0;
+    bool draw_start, draw_end, will_draw_start, will_draw_end;
+    if (x_major) {
+      const float dydx = dy / dx;
+      if (y2diff == -0.5f && dy < 0) y2diff = 0.5f;
+      if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f)
+        draw_start = true;
+      else if (sign(x1diff) == sign(-dx))
+        draw_start = false;
+      else if (sign(-y1diff) != sign(dy))
+        draw_start = true;
+      else {
+        const float y_intersect = frac(v1[1]) + x1diff * dydx;
+        draw_start = y_intersect < 1 && y_intersect > 0;
+      }
+      if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f)
+        draw_end = false;
+      else if (sign(x2diff) != sign(-dx))
+        draw_end = false;
+      else if (sign(-y2diff) == sign(dy))
+        draw_end = true;
+      else {
+        const float y_intersect = frac(v2[1]) + x2diff * dydx;
+        draw_end = y_intersect < 1 && y_intersect > 0;
+      }
+      will_draw_start = sign(-x1diff) != sign(dx);
+      will_draw_end = sign(x2diff) == sign(-dx) || x2diff == 0;
+      if (dx < 0) {
+        std::swap(v1, v2);
+        if (will_draw_start != draw_start) {
+          x_offset_end = -x1diff - 0.5f;
+          y_offset_end = x_offset_end * dydx;
+        }
+        if (will_draw_end != draw_end) {
+          x_offset = -x2diff - 0.5f;
+          y_offset = x_offset * dydx;
+        }
+      } else {
+        if (will_draw_start != draw_start) {
+          x_offset = -x1diff + 0.5f;
+          y_offset = x_offset * dydx;
+        }
+        if (will_draw_end != draw_end) {
+          x_offset_end = -x2diff + 0.5f;
+          y_offset_end = x_offset_end * dydx;
+        }
+      }
     } else {
-      first = int(std::floor(major_b - 0.5f)) + 1;
-      last = int(std::floor(major_a - 0.5f));
+      const float dxdy = dx / dy;
+      if (x2diff == -0.5f && dx < 0) x2diff = 0.5f;
+      if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f)
+        draw_start = true;
+      else if (sign(-y1diff) == sign(dy))
+        draw_start = false;
+      else if (sign(x1diff) != sign(-dx))
+        draw_start = true;
+      else {
+        const float x_intersect = frac(v1[0]) + y1diff * dxdy;
+        draw_start = x_intersect < 1 && x_intersect > 0;
+      }
+      if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f)
+        draw_end = false;
+      else if (sign(-y2diff) != sign(dy))
+        draw_end = false;
+      else if (sign(x2diff) == sign(-dx))
+        draw_end = true;
+      else {
+        const float x_intersect = frac(v2[0]) + y2diff * dxdy;
+        draw_end = x_intersect < 1 && x_intersect >= 0;
+      }
+      will_draw_start = sign(y1diff) == sign(dy);
+      will_draw_end = sign(-y2diff) == sign(dy) || y2diff == 0;
+      if (dy > 0) {
+        std::swap(v1, v2);
+        if (will_draw_start != draw_start) {
+          y_offset_end = -y1diff + 0.5f;
+          x_offset_end = y_offset_end * dxdy;
+        }
+        if (will_draw_end != draw_end) {
+          y_offset = -y2diff + 0.5f;
+          x_offset = y_offset * dxdy;
+        }
+      } else {
+        if (will_draw_start != draw_start) {
+          y_offset = -y1diff - 0.5f;
+          x_offset = y_offset * dxdy;
+        }
+        if (will_draw_end != draw_end) {
+          y_offset_end = -y2diff - 0.5f;
+          x_offset_end = y_offset_end * dxdy;
+        }
+      }
     }
-    first = std::max(first, x_major ? x_begin_ : y_begin_);
-    last = std::min(last, (x_major ? x_end_ : y_end_) - 1);
-    const int width = std::max(1, int(std::lround(line_width_)));
-    for (int m = first; m <= last; ++m) {
-      const float t = (float(m) + 0.5f - major_a) / delta;
-      const float minor = minor_a + t * (minor_b - minor_a);
-      // A minor coordinate exactly between two pixel centres goes to the lower pixel, as in Mesa.
-      const int minor_first = int(std::ceil(minor - float(width - 1) / 2.0f)) - 1;
+    // The parallelogram's corners, the pixel centre offset taken off.
+    const std::int64_t sx1 = to_fixed(v1[0] + x_offset - 0.5f), sy1 = to_fixed(v1[1] + y_offset - 0.5f);
+    const std::int64_t sx2 = to_fixed(v2[0] + x_offset_end - 0.5f), sy2 = to_fixed(v2[1] + y_offset_end - 0.5f);
+    const std::int64_t half = fixed_width / 2;
+    std::int64_t x[4], y[4];
+    if (x_major) {
+      x[0] = x[3] = sx1;
+      x[1] = x[2] = sx2;
+      y[0] = sy1 - half;
+      y[1] = sy2 - half;
+      y[2] = sy2 + half;
+      y[3] = sy1 + half;
+    } else {
+      x[0] = sx1 - half;
+      x[1] = sx2 - half;
+      x[2] = sx2 + half;
+      x[3] = sx1 + half;
+      y[0] = y[3] = sy1;
+      y[1] = y[2] = sy2;
+    }
+    // Edge k from corner k to k + 1: inside where c + dcdy Y - dcdx X > 0 at
+    // the pixel (X, Y) in 1/256 pixels, the fill rule (left and bottom edges
+    // in) folded into c.
+    std::int64_t c[4], dcdx[4], dcdy[4];
+    for (int k = 0; k < 4; ++k) {
+      const int next = (k + 1) % 4;
+      dcdy[k] = x[k] - x[next];
+      dcdx[k] = y[k] - y[next];
+      c[k] = dcdx[k] * x[k] - dcdy[k] * y[k];
+      if (dcdx[k] < 0 || (dcdx[k] == 0 && dcdy[k] > 0)) ++c[k];
+    }
+    const int x0 = int((std::min({x[0], x[1], x[2], x[3]}) + subpixel_one - 1) >> subpixel_bits);
+    const int x1 = int((std::max({x[0], x[1], x[2], x[3]}) + subpixel_one - 1) >> subpixel_bits) - 1;
+    const int y0 = int((std::min({y[0], y[1], y[2], y[3]}) + subpixel_one - 1) >> subpixel_bits);
+    const int y1 = int((std::max({y[0], y[1], y[2], y[3]}) + subpixel_one - 1) >> subpixel_bits) - 1;
+    // Columns (x-major) or rows (y-major) along the line, and across it the
+    // few pixels the parallelogram can reach there.
+    const int major_first = x_major ? std::max(x0, x_begin_) : std::max(y0, y_begin_);
+    const int major_last = x_major ? std::min(x1, x_end_ - 1) : std::min(y1, y_end_ - 1);
+    const float major_a = x_major ? a.pos.x : a.pos.y, delta = x_major ? b.pos.x - a.pos.x : b.pos.y - a.pos.y;
+    const int reach = int(fixed_width >> subpixel_bits) / 2 + 2;
+    for (int m = major_first; m <= major_last; ++m) {
+      // Where the line crosses this column or row.
+      const float centre_m = float(m) + 0.5f;
+      const float along = x_major ? (centre_m - float(v1[0])) / (v2[0] - v1[0]) : (centre_m - v1[1]) / (v2[1] - v1[1]);
+      const float across = x_major ? v1[1] + along * (v2[1] - v1[1]) : v1[0] + along * (v2[0] - v1[0]);
+      const int n_first = int(std::floor(across)) - reach, n_last = int(std::floor(across)) + reach;
+      // Attributes at the pixel centre's position along the line.
+      const float t = std::clamp((centre_m - major_a) / delta, 0.0f, 1.0f);
       const float depth = a.pos.z + t * (b.pos.z - a.pos.z);
       float w[2] = {(1 - t) * a.pos.w, t * b.pos.w};
       const float sum = w[0] + w[1];
       float weights[3] = {w[0] / sum, w[1] / sum, 0};
       std::optional<glm::vec4> color;
-      for (int k = 0; k < width; ++k) {
-        const int x = x_major ? m : minor_first + k;
-        const int y = x_major ? minor_first + k : m;
-        if (x < x_begin_ || x >= x_end_ || y < y_begin_ || y >= y_end_) continue;
+      for (int n = n_first; n <= n_last; ++n) {
+        const std::int64_t px = x_major ? m : n, py = x_major ? n : m;
+        bool inside = true;
+        for (int k = 0; k < 4 && inside; ++k)
+          inside = c[k] + dcdy[k] * (py << subpixel_bits) - dcdx[k] * (px << subpixel_bits) > 0;
+        if (!inside) continue;
+        if (px < x_begin_ || px >= x_end_ || py < y_begin_ || py >= y_end_) continue;
         if (!color) color = shade(p, weights, 2);
-        ops_.write(fb_, x, y, depth, *color);
+        ops_.write(fb_, int(px), int(py), depth, *color);
       }
     }
   }
 
+  // GL's square points on Mesa's grid (llvmpipe's legacy points): an odd
+  // size centres on the pixel holding the snapped position, an even one on
+  // the pixel corner nearest it.
   void point(const ScreenPrimitive& p) {
     const WindowVertex& v = p.v[0];
     const int size = std::max(1, int(std::lround(point_size_)));
-    const int x0 = int(std::floor(v.pos.x - float(size - 1) / 2.0f));
-    const int y0 = int(std::floor(v.pos.y - float(size - 1) / 2.0f));
+    auto first_pixel_of = [&](float coordinate) {
+      const std::int64_t fixed = to_fixed(coordinate);
+      return size % 2 == 1 ? int(fixed >> subpixel_bits) - (size - 1) / 2
+                           : int((fixed + subpixel_one / 2) >> subpixel_bits) - size / 2;
+    };
+    const int x0 = first_pixel_of(v.pos.x), y0 = first_pixel_of(v.pos.y);
     float weights[3] = {1, 0, 0};
     const glm::vec4 color = shade(p, weights, 1);
     for (int y = std::max(y0, y_begin_); y < std::min(y0 + size, y_end_); ++y)

@@ -77,9 +77,11 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
     t.ea[k] = std::int32_t(-dy);
     t.eb[k] = std::int32_t(dx);
     // In GL's y-up window space a counter-clockwise triangle's left edges run
-    // downwards and its top edge runs right to left: those own their pixels
-    // (E >= 0); the others need E >= 1.
-    const std::int64_t bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
+    // downwards and its bottom edge runs left to right: those own their
+    // pixels (E >= 0); the others need E >= 1. Mesa's llvmpipe keeps the
+    // bottom edge and drops the top one (its top-left rule applies to the
+    // y-down surface GL's window is flipped onto).
+    const std::int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : 1;
     t.ec[k] = -(-dy * fx[i] + dx * fy[i]) - bias;
   }
   // A small triangle's box may hold pixel centres that the triangle misses

@@ -82,6 +82,18 @@ struct Viewing {
   float x, y, half_width, half_height, depth_scale, depth_offset;
 };
 
+// The planes a draw clips against: the view volume's six (plane_distance
+// in clipping.h), then up to eight user clip planes, which Mesa also clips
+// in clip space (the eye-space plane times the inverse projection).
+constexpr int frustum_planes = 6;
+constexpr int max_user_clip_planes = 8;
+struct ClipPlanes {
+  int count = frustum_planes;
+  std::array<glm::vec4, max_user_clip_planes> user{};
+};
+// A triangle clipped by every plane has at most this many corners.
+constexpr int max_clipped_corners = 3 + frustum_planes + max_user_clip_planes;
+
 // A triangle ready to rasterize: fixed-point edge functions, and planes
 // f(px, py) = f0 + fx px + fy py giving window z, q = 1/w and each attribute
 // times q at the centre of pixel (px, py), so that attributes interpolate
@@ -207,6 +219,7 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 // (plan_draw) so that the stages read decisions instead of state.
 struct DrawPlan {
   Viewing view{};                        // the viewport in framebuffer pixels, and the depth range
+  ClipPlanes clip;                       // the view volume and the user clip planes
   float line_width = 1, point_size = 1;  // in framebuffer pixels
   int tiles_x = 0, tiles_y = 0;          // tiles of tile_size pixels over the framebuffer
 
@@ -240,7 +253,11 @@ struct DrawPlan {
   bool shade_small = false;
   AttributeLayout layout;
 
-  // 4. Rasterization: the kernel that fills a triangle's runs of pixels.
+  // 4. Rasterization: the stipples (their fragments are tested one by one,
+  // so a stippled draw takes the general kernel), and the kernel that fills
+  // a triangle's runs of pixels.
+  bool line_stipple = false;
+  bool polygon_stipple = false;
   enum class TriangleKernel : std::uint8_t {
     flat,     // depth test and one packed colour (SIMD for long runs)
     smooth,   // depth test and the interpolated colour (SIMD for long runs)

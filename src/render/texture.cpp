@@ -34,7 +34,15 @@ glm::vec4 sample_level(const Texture& t, int level_index, glm::vec2 st, bool lin
   const Image8& level = t.levels[std::size_t(level_index)];
   const float u = wrap_coordinate(st.x, t.wrap_s) * float(level.width);
   const float v = wrap_coordinate(st.y, t.wrap_t) * float(level.height);
-  if (!linear) return texel(t, level, int(std::floor(u)), int(std::floor(v)));
+  if (!linear) {
+    // Nearest filtering never reaches GL_CLAMP's border: s >= 1 gives the
+    // last texel, as GL's rule (and Mesa) clamp the index to [0, size - 1].
+    auto nearest = [](float coordinate, int size, Wrap wrap) {
+      const int i = int(std::floor(coordinate));
+      return wrap == Wrap::repeat ? i : std::clamp(i, 0, size - 1);
+    };
+    return texel(t, level, nearest(u, level.width, t.wrap_s), nearest(v, level.height, t.wrap_t));
+  }
   const float x = u - 0.5f, y = v - 0.5f;
   const int i0 = int(std::floor(x)), j0 = int(std::floor(y));
   const float a = x - float(i0), b = y - float(j0);

@@ -27,8 +27,8 @@ struct Edge {
 HWY_INLINE Edge EdgeAt(VI px, VI py, VI xi, VI yi, VI xj, VI yj) {
   const DI d;
   const VI dx = hn::Sub(xj, xi), dy = hn::Sub(yj, yi);
-  // Left edges (running down) and top edges (running right to left) own their pixels.
-  const MI owns = hn::Or(hn::Lt(dy, hn::Zero(d)), hn::And(hn::Eq(dy, hn::Zero(d)), hn::Lt(dx, hn::Zero(d))));
+  // Left edges (running down) and bottom edges (running left to right) own their pixels.
+  const MI owns = hn::Or(hn::Lt(dy, hn::Zero(d)), hn::And(hn::Eq(dy, hn::Zero(d)), hn::Gt(dx, hn::Zero(d))));
   const VI bias = hn::IfThenZeroElse(owns, hn::Set(d, 1));
   const VI e = hn::Sub(hn::Sub(hn::Mul(dx, hn::Sub(py, yi)), hn::Mul(dy, hn::Sub(px, xi))), bias);
   return {e, hn::Neg(hn::ShiftLeft<8>(dy)), hn::ShiftLeft<8>(dx)};

@@ -155,9 +155,7 @@ VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, con
       shader.shade(i, v);
       // Which clip planes the vertex is outside; vertices inside them all go
       // to window coordinates once here, and their triangles skip clipping.
-      std::uint8_t code = 0;
-      for (int plane = 0; plane < 6; ++plane)
-        if (plane_distance(v.clip, plane) < 0) code = std::uint8_t(code | (1u << plane));
+      const std::uint32_t code = outcode(plan.clip, v.clip);
       ScreenVertex& sv = screen[i];
       sv.outcode = code;
       sv.color = per_vertex_colors ? v.front : glm::vec4(0);

@@ -76,6 +76,7 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
       continue;
     }
     out.unlit = type->unlit;
+    out.clockwise = type->clockwise;
     context.labels.clear();
     context.eye = eye_in_object(scene.camera, object.transform);
     auto mesh = type->build(object.params, context);

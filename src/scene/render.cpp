@@ -94,6 +94,8 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
     state.shading = options.shading.value_or(object.shading.value_or(scene.shading));
     state.current_color = object.front_material.diffuse;
     state.lighting.enabled = scene.lighting.enabled && !built.unlit;
+    state.front_face =
+        built.clockwise == (scene.front_face == render::Winding::ccw) ? render::Winding::cw : render::Winding::ccw;
     // Vertex colours drawn lit are the material's ambient and diffuse
     // colours (glEnable(GL_COLOR_MATERIAL), glColorMaterial(GL_FRONT_AND_BACK,
     // GL_AMBIENT_AND_DIFFUSE)).

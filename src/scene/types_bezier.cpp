@@ -98,23 +98,27 @@ void register_bezier_types(TypeRegistry& registry) {
       build_curve};
   curve.unlit = true;
   registry.add(std::move(curve));
-  registry.add({"bezierSurface",
-                "a Bezier patch through OpenGL's evaluators (glMap2f, glMapGrid2f, glEvalMesh2, GL_AUTO_NORMAL)",
-                {{"controlPoints",
-                  ParamKind::json,
-                  Json(),
-                  0,
-                  0,
-                  false,
-                  {},
-                  {},
-                  "[[P00, P01, ...], [P10, ...], ...]: row i along u, up to 30 x 30"},
-                 {"grid", ParamKind::vector, Json::array({16, 16}), 1, max_grid, false, {}, {2}, "[nu, nv] steps"},
-                 choice_param<EvalMeshMode>(
-                     "style", "fill",
-                     {{"fill", EvalMeshMode::fill}, {"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
-                     "glEvalMesh2 mode")},
-                build_surface});
+  ObjectType surface{"bezierSurface",
+                     "a Bezier patch through OpenGL's evaluators (glMap2f, glMapGrid2f, glEvalMesh2, GL_AUTO_NORMAL)",
+                     {{"controlPoints",
+                       ParamKind::json,
+                       Json(),
+                       0,
+                       0,
+                       false,
+                       {},
+                       {},
+                       "[[P00, P01, ...], [P10, ...], ...]: row i along u, up to 30 x 30"},
+                      {"grid", ParamKind::vector, Json::array({16, 16}), 1, max_grid, false, {}, {2}, "[nu, nv] steps"},
+                      choice_param<EvalMeshMode>(
+                          "style", "fill",
+                          {{"fill", EvalMeshMode::fill}, {"line", EvalMeshMode::line}, {"point", EvalMeshMode::point}},
+                          "glEvalMesh2 mode")},
+                     build_surface};
+  // glEvalMesh2's quad strips pair (u, v + dv) with (u, v) along u: they wind
+  // clockwise around dP/du x dP/dv, the side this type calls the front.
+  surface.clockwise = true;
+  registry.add(std::move(surface));
 }
 
 }  // namespace glint::scene

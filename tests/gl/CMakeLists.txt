@@ -67,6 +67,13 @@ glint_gl_example(scissor 1)
 glint_gl_example(color_mask 1)
 glint_gl_example(alpha_test 1)
 glint_gl_example(polygon_offset 1)
+glint_gl_example(point_grid 1)
+glint_gl_example(clamp_nearest 1)
+glint_gl_example(quads_split 1)
+glint_gl_example(clip_planes 1)
+glint_gl_example(line_stipple 1)
+glint_gl_example(polygon_stipple 1)
+glint_gl_example(idle_order 3)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE

@@ -64,12 +64,12 @@ TEST(GlLink, AnUnimplementedFunctionFailsAtLinkTimeByName) {
   const std::string source = (dir / "missing.c").string();
   ASSERT_TRUE(glint::write_text_file(source,
                                      "#include <GL/freeglut.h>\n"
-                                     "int main(void) { gluNewTess(); glLineStipple(1, 0xF0F0);"
+                                     "int main(void) { gluNewTess(); glIndexMask(1);"
                                      " return 0; }\n"));
   const Shell built = shell(compile_command(source, (dir / "missing").string()));
   EXPECT_NE(built.status, 0);
   EXPECT_NE(built.output.find("undefined reference to `gluNewTess'"), std::string::npos) << built.output;
-  EXPECT_NE(built.output.find("undefined reference to `glLineStipple'"), std::string::npos) << built.output;
+  EXPECT_NE(built.output.find("undefined reference to `glIndexMask'"), std::string::npos) << built.output;
   EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 

@@ -49,10 +49,12 @@ long tick = 0;
 long last_frame_tick = -1;
 bool redisplay_posted = false;
 
-// Runs the virtual clock from the frame just written to the next redisplay.
+// Runs the virtual clock from the frame just written to the next redisplay:
+// at least one tick, so that a redisplay the idle callback posts makes the
+// next frame (glint's loop calls it once a tick, after the display).
 void advance_clock(int) {
   redisplay_posted = false;
-  for (long ticks = 0; !timers.empty() && !redisplay_posted && ticks < tick_limit; ++ticks) {
+  for (long ticks = 0; ticks == 0 || (!timers.empty() && !redisplay_posted && ticks < tick_limit); ++ticks) {
     ++tick;
     const double now = double(tick) * tick_ms;
     std::vector<Timer> due;

@@ -2,6 +2,7 @@
 #include <GL/glu.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -387,7 +388,9 @@ TEST_F(GlState, SelectionRecordsTheNamesAndDepthsOfWhatReachesTheViewVolume) {
   EXPECT_EQ(integer(GL_NAME_STACK_DEPTH), 2);
   EXPECT_EQ(glRenderMode(GL_RENDER), 2);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  const auto depth = [](double z) { return GLuint(z * 4294967295.0); };
+  // Mesa's scaling, in single precision: (GLuint)((float)0xffffffff * z),
+  // where the float is 2^32, so depth 1 (the far plane) wraps to 0.
+  const auto depth = [](double z) { return GLuint(std::uint64_t(float(4294967295.0) * float(z)) & 0xffffffffu); };
   EXPECT_EQ(buffer[0], 1u);
   EXPECT_EQ(buffer[1], depth(0.25));
   EXPECT_EQ(buffer[2], depth(0.5));

@@ -92,7 +92,12 @@ Status draw_object(const scene::SceneObject& object, bool lighting) {
     glEnable(GL_AUTO_NORMAL);
     glMapGrid2f(int(grid[0]), 0, 1, int(grid[1]), 0, 1);
     const std::string& style = p.string("style");
+    // The type's front is the dP/du x dP/dv side, around which the mesh winds clockwise.
+    GLint front_face = GL_CCW;
+    glGetIntegerv(GL_FRONT_FACE, &front_face);
+    glFrontFace(front_face == GL_CCW ? GL_CW : GL_CCW);
     glEvalMesh2(style == "line" ? GL_LINE : style == "point" ? GL_POINT : GL_FILL, 0, int(grid[0]), 0, int(grid[1]));
+    glFrontFace(GLenum(front_face));
     glDisable(GL_AUTO_NORMAL);
     glDisable(target);
   } else {

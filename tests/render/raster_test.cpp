@@ -90,7 +90,7 @@ TEST(FillRule, SharedEdgesCoverEachPixelExactlyOnce) {
 
 TEST(FillRule, EdgesThroughPixelCentresAreOwnedByOneTriangle) {
   // Grid vertices on pixel centres: many edges pass exactly through centres
-  // (horizontal, vertical and diagonal), where the top-left rule decides.
+  // (horizontal, vertical and diagonal), where the fill rule decides.
   auto fb = Framebuffer::create(64, 64);
   ASSERT_TRUE(fb);
   fb->clear({0, 0, 0, 0});
@@ -107,6 +107,26 @@ TEST(FillRule, EdgesThroughPixelCentresAreOwnedByOneTriangle) {
     }
   }
   EXPECT_EQ(errors, 0);
+}
+
+TEST(FillRule, BottomAndLeftEdgesThroughPixelCentresAreIn) {
+  // Mesa's rule in GL's y-up window: a square with its edges on pixel
+  // centres keeps its bottom row and left column, drops the top and right.
+  auto fb = Framebuffer::create(16, 16);
+  ASSERT_TRUE(fb);
+  fb->clear({0, 0, 0, 0});
+  Mesh mesh;
+  mesh.begin(Primitive::quads);
+  for (glm::vec3 p :
+       {glm::vec3(2.5f, 3.5f, 0), glm::vec3(7.5f, 3.5f, 0), glm::vec3(7.5f, 9.5f, 0), glm::vec3(2.5f, 9.5f, 0)})
+    mesh.add_vertex(p, {0, 0, 1});
+  draw(*fb, counting_state(16, 16), mesh, 1);
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const unsigned expected = x >= 2 && x < 7 && y >= 3 && y < 9 ? 1 : 0;
+      EXPECT_EQ(fb->color_at(x, y) & 0xffu, expected) << x << "," << y;
+    }
+  }
 }
 
 TEST(FillRule, FansAndStripsShareEdgesToo) {

@@ -49,6 +49,20 @@ TEST(Texture, ClampToEdgeRepeatsTheEdgeTexel) {
   EXPECT_EQ(t.sample({-3.0f, 0.0f}, -1), glm::vec4(1, 0, 0, 1));
 }
 
+TEST(Texture, ClampWithNearestTakesTheEdgeTexelNotTheBorder) {
+  Texture t = checker();
+  t.wrap_s = t.wrap_t = Wrap::clamp;
+  t.min_filter = t.mag_filter = Filter::nearest;
+  t.border = {0, 0, 1, 1};
+  // s >= 1 and s < 0 clamp to the last and first texels (GL's rule, and Mesa's).
+  EXPECT_EQ(t.sample({1.0f, 0.1f}, -1), glm::vec4(1, 1, 1, 1));  // texel (3, 0)
+  EXPECT_EQ(t.sample({1.7f, 1.2f}, -1), glm::vec4(0, 0, 0, 1));  // texel (3, 3)
+  EXPECT_EQ(t.sample({-0.5f, -0.5f}, -1), glm::vec4(1, 0, 0, 1));
+  // Linear filtering still blends the border in beyond the edge.
+  t.mag_filter = Filter::linear;
+  EXPECT_NEAR(t.sample({1.0f, 0.375f}, -1).b, 0.5f, 1e-6);  // black texel (3, 1) and the blue border
+}
+
 TEST(Texture, MipmapsAverageAndCompleteness) {
   Texture t = checker();
   EXPECT_FALSE(t.complete());  // the default minification filter needs mipmaps

@@ -3,7 +3,7 @@
 // lighting, primitive assembly with GL's provoking vertices, clipping in
 // homogeneous clip space against the six frustum planes, viewport mapping,
 // and rasterization with GL's rules (pixel centres at half-integers, a
-// top-left fill rule on 1/256-pixel fixed-point vertices, perspective-correct
+// bottom-left fill rule (Mesa's) on 1/256-pixel fixed-point vertices, perspective-correct
 // attributes, GL_LESS depth test, diamond-exit lines).
 
 #include <span>

@@ -3,6 +3,7 @@
 // glMaterial, glShadeModel, glCullFace, glFrontFace and the matrix stacks set
 // in OpenGL 1.x. Every default is OpenGL's own.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -188,6 +189,22 @@ struct DrawState {
   glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals
   float line_width = 1;
   float point_size = 1;
+
+  // User clip planes (glClipPlane with GL_CLIP_PLANEi enabled), in eye
+  // coordinates: a point is kept where dot(plane, eye position) >= 0.
+  // Empty: none, and no stage pays for them.
+  std::vector<glm::vec4> clip_planes;
+  // glLineStipple with GL_LINE_STIPPLE: fragment k of a line is drawn where
+  // bit (k / factor) % 16 of the pattern is set, k counting from each
+  // segment of GL_LINES and from the start of a strip or loop.
+  bool line_stipple = false;
+  int line_stipple_factor = 1;
+  std::uint16_t line_stipple_pattern = 0xffff;
+  // glPolygonStipple with GL_POLYGON_STIPPLE: filled polygons draw only the
+  // window pixels (x, y) whose bit (31 - x % 32) of row y % 32 is set (the
+  // bottom row first, each row's leftmost pixel its most significant bit).
+  bool polygon_stipple = false;
+  std::array<std::uint32_t, 32> polygon_stipple_rows{};
 
   // A glClear of colour and depth to do first, tile by tile as the draw
   // reaches each tile (while the tile is in cache), instead of a pass of its own.

@@ -32,6 +32,7 @@ struct PreparedObject {
   geometry::Mesh mesh;
   std::vector<Label> labels;  // text to write at points of the object (object coordinates)
   bool unlit = false;         // drawn with lighting off (the type's ObjectType::unlit)
+  bool clockwise = false;     // the front face reversed (the type's ObjectType::clockwise)
   // The scene material's texture, an index into PreparedScene::textures, or no_texture.
   std::size_t texture = no_texture;
   // For each of the mesh's own materials, its diffuse map (map_Kd) or

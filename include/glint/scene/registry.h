@@ -42,6 +42,10 @@ struct ObjectType {
   std::function<Result<geometry::Mesh>(const ParamValues&, BuildContext&)> build;
   // Drawn with lighting off, in the material's diffuse colour (curves).
   bool unlit = false;
+  // Its polygons wind clockwise around the side the type calls the front
+  // (GL's evaluator meshes around dP/du x dP/dv): drawn with the scene's
+  // front face reversed, as glFrontFace around the call would.
+  bool clockwise = false;
 };
 
 class TypeRegistry {

@@ -642,6 +642,7 @@ GLAPI void GLAPIENTRY glFrontFace(GLenum mode);
 GLAPI void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode);
 GLAPI void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units);
 GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask);
+GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask);
 GLAPI void GLAPIENTRY glLineWidth(GLfloat width);
 GLAPI void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern);
 GLAPI void GLAPIENTRY glPointSize(GLfloat size);
