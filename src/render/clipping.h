@@ -1,7 +1,7 @@
 #pragma once
 // Part of stage 2: clipping in homogeneous clip space against the six
-// frustum planes and the user clip planes, and the viewport mapping of what is left (the vertex
-// stage maps the vertices inside them all).
+// frustum planes and the user clip planes, and the viewport mapping of
+// what is left (the vertex stage maps the vertices inside them all).
 
 #include <algorithm>
 #include <cstddef>
