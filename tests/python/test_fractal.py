@@ -51,6 +51,32 @@ def test_terrain_errors(cli, tmp_path):
         glint.terrain(dimension=3.5)
 
 
+def keyword_message(cli_stderr):
+    """The CLI's one line with its flags (--shape-height) written as Python's keywords (shape_height)."""
+    return re.sub(r"--([a-z-]+)", lambda m: m.group(1).replace("-", "_"), cli_stderr.strip().removeprefix("glint: "))
+
+
+@pytest.mark.parametrize("args, kwargs", [
+    (["--dimension", "3.5"], {"dimension": 3.5}),
+    (["--size", "9000"], {"size": 9000}),
+    (["--method", "midpoint", "--size", "100"], {"method": "midpoint", "size": 100}),
+    (["--amplitude", "0"], {"amplitude": 0}),
+    (["--frequency", "0"], {"frequency": 0}),
+    (["--lacunarity", "1"], {"lacunarity": 1}),
+    (["--octaves", "99"], {"octaves": 99}),
+    (["--method", "spectral", "--tile", "1,0"], {"method": "spectral", "tile": (1, 0)}),
+    (["--method", "perlin"], {"method": "perlin"}),
+    (["--shape", "0,1,0;1,0,1", "--method", "diamond-square", "--size", "257"],
+     {"shape": np.array([[0, 1, 0], [1, 0, 1.]]), "method": "diamond-square", "size": 257}),
+])
+def test_terrain_refuses_what_the_cli_refuses_with_its_message(cli, tmp_path, args, kwargs):
+    done = cli("terrain", *args, "--heightmap", tmp_path / "h.png", check=False)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as raised:
+        glint.terrain(**kwargs)
+    assert str(raised.value) == keyword_message(done.stderr)
+
+
 def cli_dimension(cli, path, *args):
     out = cli("dimension", path, *args).stdout
     return [float(d) for d in re.findall(r"D = ([0-9.]+)", out)]
@@ -146,3 +172,56 @@ def test_color_convert_errors():
         glint.color.convert(np.zeros(3), "yuv", "rgb")
     with pytest.raises(ValueError, match="last axis must be 4"):
         glint.color.convert(np.zeros((2, 3)), "cmyk", "rgb")
+
+
+def color_text(space, values):
+    """glint color's text for numbers: at most 6 decimals, no trailing zeros (color::format_number)."""
+    def number(value):
+        text = f"{value:.6f}".rstrip("0").rstrip(".")
+        return "0" if text == "-0" else text
+    return space + ":" + ",".join(number(v) for v in values)
+
+
+# Outside the sRGB gamut (fitted for the RGB-based targets, as the CLI fits
+# them), an illegal CMYK (saturated), a spectral colour, and one inside.
+OUT_OF_GAMUT = [("lab", [50, 80, -100]), ("lab", [90, -100, 90]), ("xyz", [0.2, 0.6, 0.05]),
+                ("xyz", [1.5, 1.5, 1.5]), ("wavelength", [510]), ("cmyk", [0.5, 0.2, 0, 0.8]),
+                ("rgb8", [12, 200, 255]), ("rgb", [0.3, 0.2, 0.4])]
+
+
+@pytest.mark.parametrize("source, value", OUT_OF_GAMUT)
+@pytest.mark.parametrize("target", ["rgb", "cmyk", "cmy", "hsv", "hsl", "rgb8", "rgb16", "srgb-linear", "xyz",
+                                    "lab"])
+def test_color_convert_equals_cli_text_with_gamut_fitting(cli, source, value, target):
+    expected = cli("color", color_text(source, value), "--to", target).stdout.strip()
+    ours = glint.color.convert(np.array(value, dtype=float), source, target)
+    assert color_text(target, ours) == expected
+
+
+def test_color_convert_fits_every_colour_of_an_array_as_the_cli_does(cli):
+    values = np.array([v for s, v in OUT_OF_GAMUT if s == "lab"] * 3, dtype=float).reshape(3, 2, 3)
+    cmyk = glint.color.convert(values, "lab", "cmyk")
+    assert cmyk.shape == (3, 2, 4) and cmyk.min() >= 0 and cmyk.max() <= 1
+    for index in np.ndindex(3, 2):
+        assert color_text("cmyk", cmyk[index]) == cli("color", color_text("lab", values[index]), "--to",
+                                                       "cmyk").stdout.strip()
+
+
+@pytest.mark.parametrize("source, good, value", [
+    ("rgb", [0, 0, 0], [1.5, 0, 0]), ("wavelength", [550], [900]), ("rgb8", [0, 0, 0], [12.5, 0, 0]),
+    ("lab", [0, 0, 0], [100, -200, 200])])
+def test_color_convert_refuses_what_the_cli_refuses_with_its_message(cli, source, good, value):
+    text = color_text(source, value)
+    done = cli("color", text, "--to", "rgb", check=False)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as raised:
+        glint.color.convert(np.array([good, value], dtype=float), source, "rgb")
+    # The CLI names the value it read, Python the colour's place in the array.
+    assert str(raised.value) == done.stderr.strip().replace("glint: color: " + text, "color.convert: values[1]")
+
+
+def test_color_convert_has_no_numbers_for_hex_or_wavelength_targets():
+    with pytest.raises(ValueError, match="hex is text"):
+        glint.color.convert(np.zeros(3), "rgb", "hex")
+    with pytest.raises(ValueError, match="wavelength is an input space only"):
+        glint.color.convert(np.zeros(3), "rgb", "wavelength")
