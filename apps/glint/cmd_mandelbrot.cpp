@@ -2,11 +2,9 @@
 // location files, zoom sequences, count arrays and a progress bar.
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,12 +12,12 @@
 
 #include <glint/color/palette.h>
 #include <glint/core/png.h>
-#include <glint/core/text.h>
 #include <glint/escape/coloring.h>
 #include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 #include <glint/escape/npy.h>
+#include <glint/escape/settings.h>
 
 #include "command.h"
 #include "file_names.h"
@@ -79,61 +77,39 @@ class ProgressBar {
   Clock::time_point start_, last_;
 };
 
-std::optional<std::pair<double, double>> parse_pair(const std::string& text) {
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos) return std::nullopt;
-  const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
-  if (!check_decimal(a, "c") || !check_decimal(b, "c")) return std::nullopt;
-  return std::pair{std::stod(a), std::stod(b)};
-}
-
 int run_escape(EscapeOptions& o) {
   const std::string& cmd = o.name;
   auto bad = [&](const std::string& what) { return report(cmd + ": " + what, exit_bad_input); };
 
-  EscapeParams params;
-  params.kind = o.julia ? SetKind::julia : SetKind::mandelbrot;
-  if (o.julia) {
-    params.view = View{"0", "0", "1"};
-    const auto c = parse_pair(o.c);
-    if (!c) return bad("--c: expected RE,IM as two decimals, not '" + o.c + "'");
-    params.julia_re = c->first;
-    params.julia_im = c->second;
-  } else {
-    params.view = View{"-0.75", "0", "1"};
-  }
-  std::uint32_t iterations = 256;
+  EscapeSettings settings;
+  settings.kind = o.julia ? SetKind::julia : SetKind::mandelbrot;
+  settings.view = default_view(settings.kind);
+  settings.c = o.c;
+  settings.iterations = 256;
   if (!o.location.empty()) {
     if (!o.re.empty() || !o.im.empty() || !o.zoom.empty()) return bad("give either --location or --re/--im/--zoom");
     auto location = read_location(o.location);
     if (!location) return report(with_location(location.error(), cmd), exit_bad_input);
-    params.view = location->view;
-    iterations = location->iterations;
+    settings.view = location->view;
+    settings.iterations = location->iterations;
   }
-  if (!o.re.empty()) params.view.re = o.re;
-  if (!o.im.empty()) params.view.im = o.im;
-  if (!o.zoom.empty()) params.view.zoom = o.zoom;
+  if (!o.re.empty()) settings.view.re = o.re;
+  if (!o.im.empty()) settings.view.im = o.im;
+  if (!o.zoom.empty()) settings.view.zoom = o.zoom;
   // --iterations is checked to be 1 .. max_iteration_limit as it is parsed.
-  params.max_iterations = o.iterations != -1 ? static_cast<std::uint32_t>(o.iterations) : iterations;
-  const auto size = glint::parse_image_size(o.size, escape::max_image_side);
-  if (!size) return report(with_location(size.error(), cmd + ": --size"), exit_bad_input);
-  params.width = size->width;
-  params.height = size->height;
-  if (o.formula != "plus" && o.formula != "minus")
-    return bad("--formula: expected plus or minus, not '" + o.formula + "'");
-  params.formula = o.formula == "minus" ? Formula::minus : Formula::plus;
-  params.power = o.power;
-  params.smooth = o.smooth || o.equalize;
-  params.distance = o.distance;
-  params.threads = o.threads;
-  if (o.wide != "auto" && o.wide != "off" && o.wide != "sensitive")
-    return bad("--wide-precision: expected auto, off or sensitive, not '" + o.wide + "'");
-  params.wide_precision = o.wide == "off"         ? WidePrecision::off
-                          : o.wide == "sensitive" ? WidePrecision::sensitive_pixels
-                                                  : WidePrecision::automatic;
+  if (o.iterations != -1) settings.iterations = o.iterations;
+  settings.size = o.size;
+  settings.formula = o.formula;
+  settings.power = o.power;
+  settings.smooth = o.smooth || o.equalize;
+  settings.distance = o.distance;
+  settings.wide_precision = o.wide;
+  settings.threads = o.threads;
+  auto checked = escape_params(settings);
+  if (!checked) return report(with_location(as_flag_error(checked.error()), cmd), exit_bad_input);
+  EscapeParams params = std::move(*checked);
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
-  if (Status valid = validate(params); !valid) return report(with_location(valid.error(), cmd), exit_bad_input);
   auto palette = color::named_palette(o.palette, 256);
   if (!palette) return report(with_location(palette.error(), cmd + ": --palette"), exit_bad_input);
   const double log10_zoom = *log10_of_decimal(params.view.zoom, "zoom");
@@ -141,8 +117,9 @@ int run_escape(EscapeOptions& o) {
   ColorParams color_params;
   color_params.mode = o.equalize ? Coloring::equalised : o.smooth ? Coloring::smooth : Coloring::bands;
   color_params.distance_shading = o.distance;
-  if (!(o.cycle >= 0 && o.cycle <= 1e9)) return bad("--cycle: expected 0 to 1e9 iterations");
   color_params.cycle = o.cycle;
+  if (Status valid = validate(color_params); !valid)
+    return report(with_location(as_flag_error(valid.error()), cmd), exit_bad_input);
 
   // Each frame's picture, counts and location, put in place together, so that
   // a zoom sequence stopped part way keeps its finished frames. Every frame's

@@ -23,13 +23,9 @@ namespace {
 
 struct TerrainArgs {
   std::string method = "fbm";
-  double dimension = 2.15;
-  int size = 513;
-  std::uint64_t seed = 1;
-  double amplitude = 0.25;
-  double frequency = 1;
-  double lacunarity = 2;
-  int octaves = 0;
+  // --dimension, --size, --seed, --amplitude, --frequency, --lacunarity and
+  // --octaves, with the library's defaults; checked by validate_terrain_options.
+  terrain::TerrainOptions options;
   std::string shape = "none";
   double shape_height = 0.5;
   std::string tile;
@@ -120,17 +116,6 @@ Status parse_tile(const std::string& text, terrain::TerrainOptions& options) {
   return {};
 }
 
-// "size" (a library option's name) -> "--size".
-Error as_flag_error(Error error) {
-  std::string flag;
-  for (char c : error.where) {
-    if (c >= 'A' && c <= 'Z') flag += '-', c = char(c - 'A' + 'a');
-    flag += c;
-  }
-  if (!flag.empty()) error.where = "--" + flag;
-  return error;
-}
-
 // The view: the terrain seen from the south, above its edge, lit by a low sun from the north-west.
 scene::SceneDescription view_scene(const terrain::TerrainLook& look, int width, int height, int samples) {
   scene::SceneDescription s;
@@ -217,27 +202,18 @@ int run_terrain(const TerrainArgs& args) {
       return report(s.error(), exit_bad_input);
   }
 
-  terrain::TerrainOptions options;
+  terrain::TerrainOptions options = args.options;
   auto method = terrain::parse_terrain_method(args.method);
   if (!method) return report(with_location(method.error(), "--method"), exit_bad_input);
   options.method = *method;
-  options.dimension = args.dimension;
-  options.size = args.size;
-  options.seed = args.seed;
-  options.amplitude = args.amplitude;
-  options.frequency = args.frequency;
-  options.lacunarity = args.lacunarity;
-  options.octaves = args.octaves;
   options.normalize = !args.raw;
-  if (args.shape == "cone") {
-    options.shape = terrain::cone_shape(args.shape_height);
-  } else if (args.shape == "ridge") {
-    options.shape = terrain::ridge_shape(args.shape_height);
+  if (auto named = terrain::named_shape(args.shape, args.shape_height)) {
+    options.shape = std::move(*named);
   } else if (args.shape.find(',') != std::string::npos) {
     auto shape = parse_controls(args.shape);
     if (!shape) return report(shape.error(), exit_bad_input);
     options.shape = std::move(*shape);
-  } else if (args.shape != "none") {
+  } else {
     auto shape = image_shape(args.shape, args.shape_height);
     if (!shape) return report(with_location(shape.error(), "--shape"), exit_bad_input);
     options.shape = std::move(*shape);
@@ -248,8 +224,8 @@ int run_terrain(const TerrainArgs& args) {
     return report(as_flag_error(s.error()), exit_bad_input);
   // A mesh (for the view or the file) holds every sample as a vertex.
   constexpr int max_mesh_size = 4097;
-  if ((!args.output.empty() || !args.mesh.empty()) && args.size > max_mesh_size)
-    return report("--size: a view or mesh of " + std::to_string(args.size) + "^2 vertices is over the limit of " +
+  if ((!args.output.empty() || !args.mesh.empty()) && options.size > max_mesh_size)
+    return report("--size: a view or mesh of " + std::to_string(options.size) + "^2 vertices is over the limit of " +
                       std::to_string(max_mesh_size) + "^2 (heightmaps and colour maps alone go to " +
                       std::to_string(terrain::max_terrain_size) + ")",
                   exit_bad_input);
@@ -270,16 +246,16 @@ int run_terrain(const TerrainArgs& args) {
   terrain::TerrainModel model =
       needs_mesh ? terrain::terrain_model(*field, look) : levels_and_colors(*field, look, !args.texture.empty());
   std::printf("terrain: %s, D = %.3f, %d x %d samples, seed %llu; sea level at %.4g, snow line at %.4g\n",
-              args.method.c_str(), args.dimension, field->width, field->height,
-              static_cast<unsigned long long>(args.seed), double(model.sea_height), double(model.snow_height));
+              args.method.c_str(), options.dimension, field->width, field->height,
+              static_cast<unsigned long long>(options.seed), double(model.sea_height), double(model.snow_height));
 
   if (!args.heightmap.empty()) {
     // Normalised heights fill the samples' range; raw ones (tiles among them)
     // use one fixed range, so that tiles' heightmaps join.
     const bool fixed = args.raw || options.tiled;
     const auto [lowest, highest] = std::minmax_element(field->heights.begin(), field->heights.end());
-    const float low = fixed ? float(-4 * args.amplitude) : *lowest;
-    const float high = fixed ? float(4 * args.amplitude) : *highest;
+    const float low = fixed ? float(-4 * options.amplitude) : *lowest;
+    const float high = fixed ? float(4 * options.amplitude) : *highest;
     if (fixed) std::printf("heightmap: 0 is height %.6g, 65535 is %.6g (clamped)\n", double(low), double(high));
     if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s)
       return report(s.error(), exit_failure);
@@ -321,21 +297,23 @@ const bool registered = register_command({
       auto a = std::make_shared<TerrainArgs>();
       app.add_option("--method", a->method,
                      "fbm (default), spectral, midpoint, diamond-square or triangles (the course's)");
-      app.add_option("--dimension", a->dimension,
+      app.add_option("--dimension", a->options.dimension,
                      "The surface's fractal dimension D in (2, 3); H = 3 - D (default 2.15)")
           ->check(finite_number());
-      app.add_option("--size", a->size, "Samples per side (default 513; 2^k + 1 for midpoint and diamond-square)")
+      app.add_option("--size", a->options.size,
+                     "Samples per side (default 513; 2^k + 1 for midpoint and diamond-square)")
           ->check(whole_number(2, 1u << 30));
-      app.add_option("--seed", a->seed, "Random seed (default 1)")->check(whole_number(0, UINT64_MAX));
-      app.add_option("--amplitude", a->amplitude,
+      app.add_option("--seed", a->options.seed, "Random seed (default 1)")->check(whole_number(0, UINT64_MAX));
+      app.add_option("--amplitude", a->options.amplitude,
                      "Std. deviation of increments across the width, before normalising (0.25)")
           ->check(finite_number());
-      app.add_option("--frequency", a->frequency, "fbm: the first octave's cycles per terrain width (default 1)")
+      app.add_option("--frequency", a->options.frequency,
+                     "fbm: the first octave's cycles per terrain width (default 1)")
           ->check(finite_number());
-      app.add_option("--lacunarity", a->lacunarity,
+      app.add_option("--lacunarity", a->options.lacunarity,
                      "fbm: frequency ratio between octaves (default 2); gain = lacunarity^-H")
           ->check(finite_number());
-      app.add_option("--octaves", a->octaves, "fbm: octaves (default 0: down to a wavelength of one sample)");
+      app.add_option("--octaves", a->options.octaves, "fbm: octaves (default 0: down to a wavelength of one sample)");
       app.add_option("--shape", a->shape,
                      "The coarse shape refined: none, cone, ridge, control heights as rows (0,1,0;1,3,1;0,1,0, "
                      "the first row at y = 0), or a greyscale PNG of control heights");

@@ -69,4 +69,14 @@ CLI::Validator non_empty() {
                         "TEXT");
 }
 
+Error as_flag_error(Error error) {
+  std::string flag;
+  for (char c : error.where) {
+    if (c >= 'A' && c <= 'Z') flag += '-', c = char(c - 'A' + 'a');
+    flag += c;
+  }
+  if (!flag.empty()) error.where = "--" + flag;
+  return error;
+}
+
 }  // namespace glint::cli

@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <glint/core/result.h>
+
 namespace glint::cli {
 
 // A whole decimal number in [min, max]: digits, with a '-' only when min < 0.
@@ -21,5 +23,9 @@ CLI::Validator finite_number(double min = -std::numeric_limits<double>::max(),
 
 // Any text but the empty one (--size "" is not "the default").
 CLI::Validator non_empty();
+
+// A library error's key (widePrecision, the option's name in the library and
+// the scene format) written as the command line's flag (--wide-precision).
+Error as_flag_error(Error error);
 
 }  // namespace glint::cli

@@ -69,9 +69,10 @@ def render(scene, size=None, samples=None, shading=None, threads=0):
 
 
 def _escape(julia, re, im, zoom, c, iterations, size, formula, power, smooth, distance, wide_precision, threads):
-    c_re, c_im = (str(c[0]), str(c[1])) if julia else ("0", "0")
+    # The CLI's option texts (--c RE,IM, --size WxH), checked by the same library code.
+    c_text = f"{c[0]},{c[1]}" if julia else ""
     counts, smooth_values, distances = _glint._escape_time(
-        julia, str(re), str(im), str(zoom), c_re, c_im, int(iterations), (int(size[0]), int(size[1])), formula,
+        julia, str(re), str(im), str(zoom), c_text, int(iterations), f"{int(size[0])}x{int(size[1])}", formula,
         power, smooth, distance, wide_precision, threads)
     extra = ([smooth_values] if smooth else []) + ([distances] if distance else [])
     return (counts, *extra) if extra else counts

@@ -33,6 +33,18 @@ T take(Result<T>&& result) {
   return std::move(*result);
 }
 
+// A library error's key (widePrecision, as the scene format and the CLI's
+// --wide-precision name it) written as the Python keyword (wide_precision).
+inline Error as_keyword_error(Error error) {
+  std::string keyword;
+  for (char c : error.where) {
+    if (c >= 'A' && c <= 'Z') keyword += '_', c = char(c - 'A' + 'a');
+    keyword += c;
+  }
+  error.where = keyword;
+  return error;
+}
+
 inline void check(const Status& status) {
   if (!status) raise(status.error());
 }

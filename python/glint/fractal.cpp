@@ -25,31 +25,6 @@ namespace {
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// `glint terrain`'s errors name flags (--octaves); ours name keywords (octaves).
-Error as_keyword_error(Error error) {
-  std::string keyword;
-  for (char c : error.where) {
-    if (c >= 'A' && c <= 'Z') keyword += '_', c = char(c - 'A' + 'a');
-    keyword += c;
-  }
-  error.where = keyword;
-  return error;
-}
-
-struct TerrainArgs {
-  std::string method;
-  double dimension;
-  int size;
-  std::uint64_t seed;
-  double amplitude, frequency, lacunarity;
-  int octaves;
-  py::object shape;
-  double shape_height;
-  std::optional<std::pair<int, int>> tile;
-  bool raw;
-  unsigned threads;
-};
-
 terrain::TerrainShape control_shape(const DoubleArray& controls) {
   if (controls.ndim() != 2)
     throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights");
@@ -60,41 +35,34 @@ terrain::TerrainShape control_shape(const DoubleArray& controls) {
   return shape;
 }
 
-py::array_t<float> generate(const TerrainArgs& a) {
-  terrain::TerrainOptions options;
-  auto method = terrain::parse_terrain_method(a.method);
-  if (!method) raise(with_location(method.error(), "method"));
-  options.method = *method;
-  options.dimension = a.dimension;
-  options.size = a.size;
-  options.seed = a.seed;
-  options.amplitude = a.amplitude;
-  options.frequency = a.frequency;
-  options.lacunarity = a.lacunarity;
-  options.octaves = a.octaves;
-  options.normalize = !a.raw;
-  if (py::isinstance<py::str>(a.shape)) {
-    const auto name = a.shape.cast<std::string>();
-    if (name == "cone")
-      options.shape = terrain::cone_shape(a.shape_height);
-    else if (name == "ridge")
-      options.shape = terrain::ridge_shape(a.shape_height);
-    else if (name != "none")
+// `options` holds the numbers given by keyword; the method, shape and tile
+// are read here as `glint terrain` reads --method, --shape and --tile.
+py::array_t<float> generate(terrain::TerrainOptions options, const std::string& method, const py::object& shape,
+                            double shape_height, std::optional<std::pair<int, int>> tile, bool raw, unsigned threads) {
+  auto parsed = terrain::parse_terrain_method(method);
+  if (!parsed) raise(with_location(parsed.error(), "method"));
+  options.method = *parsed;
+  options.normalize = !raw;
+  if (py::isinstance<py::str>(shape)) {
+    const auto name = shape.cast<std::string>();
+    auto named = terrain::named_shape(name, shape_height);
+    if (!named)
       throw py::value_error("shape: expected 'none', 'cone', 'ridge' or a 2-d array of control heights, not '" + name +
                             "'");
+    options.shape = std::move(*named);
   } else {
-    options.shape = control_shape(a.shape.cast<DoubleArray>());
+    options.shape = control_shape(shape.cast<DoubleArray>());
   }
-  if (a.tile) {
+  if (tile) {
     options.tiled = true;
-    options.tile_x = a.tile->first;
-    options.tile_y = a.tile->second;
+    options.tile_x = tile->first;
+    options.tile_y = tile->second;
   }
   if (Status valid = terrain::validate_terrain_options(options); !valid) raise(as_keyword_error(valid.error()));
   Result<terrain::Heightfield> field = make_error("not generated");
   {
     py::gil_scoped_release unlocked;
-    field = terrain::generate_terrain(options, static_cast<int>(a.threads));
+    field = terrain::generate_terrain(options, static_cast<int>(threads));
   }
   terrain::Heightfield heights = take(std::move(field));
   return adopt(std::move(heights.heights), {heights.height, heights.width});
@@ -264,18 +232,27 @@ py::array_t<double> curve(const CurveArgs& args) {
 }  // namespace
 
 void bind_fractal(py::module_& m) {
+  const terrain::TerrainOptions defaults;
   m.def(
       "terrain",
       [](std::string method, double dimension, int size, std::uint64_t seed, double amplitude, double frequency,
          double lacunarity, int octaves, py::object shape, double shape_height, std::optional<std::pair<int, int>> tile,
          bool raw, unsigned threads) {
-        return generate(TerrainArgs{std::move(method), dimension, size, seed, amplitude, frequency, lacunarity, octaves,
-                                    std::move(shape), shape_height, tile, raw, threads});
+        terrain::TerrainOptions options;
+        options.dimension = dimension;
+        options.size = size;
+        options.seed = seed;
+        options.amplitude = amplitude;
+        options.frequency = frequency;
+        options.lacunarity = lacunarity;
+        options.octaves = octaves;
+        return generate(options, method, shape, shape_height, tile, raw, threads);
       },
-      py::arg("method") = "fbm", py::arg("dimension") = 2.15, py::arg("size") = 513, py::arg("seed") = 1, py::kw_only(),
-      py::arg("amplitude") = 0.25, py::arg("frequency") = 1.0, py::arg("lacunarity") = 2.0, py::arg("octaves") = 0,
-      py::arg("shape") = "none", py::arg("shape_height") = 0.5, py::arg("tile") = py::none(), py::arg("raw") = false,
-      py::arg("threads") = 0,
+      py::arg("method") = terrain::terrain_method_name(defaults.method), py::arg("dimension") = defaults.dimension,
+      py::arg("size") = defaults.size, py::arg("seed") = defaults.seed, py::kw_only(),
+      py::arg("amplitude") = defaults.amplitude, py::arg("frequency") = defaults.frequency,
+      py::arg("lacunarity") = defaults.lacunarity, py::arg("octaves") = defaults.octaves, py::arg("shape") = "none",
+      py::arg("shape_height") = 0.5, py::arg("tile") = py::none(), py::arg("raw") = false, py::arg("threads") = 0,
       "A fractal heightmap as `glint terrain` makes it -> float32 (size, size), heights in [0, 1] unless raw or "
       "tiled.");
   m.def("dimension", &dimension, py::arg("data"), py::kw_only(), py::arg("method") = "auto", py::arg("points") = false,

@@ -401,6 +401,13 @@ TerrainShape ridge_shape(double peak, int resolution) {
   return shape;
 }
 
+std::optional<TerrainShape> named_shape(std::string_view name, double peak) {
+  if (name == "none") return TerrainShape{};
+  if (name == "cone") return cone_shape(peak);
+  if (name == "ridge") return ridge_shape(peak);
+  return std::nullopt;
+}
+
 Status validate_terrain_options(const TerrainOptions& o) {
   if (!(o.dimension > 2 && o.dimension < 3))
     return make_error("must be in (2, 3) (the surface dimension D = 3 - H), got " + number(o.dimension), "dimension");

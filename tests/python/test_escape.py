@@ -86,6 +86,35 @@ def test_errors_carry_the_cli_message(cli, tmp_path, command, args, kwargs):
     assert "glint: " + str(raised.value) == done.stderr.strip().replace(": --", ": ")
 
 
+@pytest.mark.parametrize("command, args, call", [
+    ("mandelbrot", ["--formula", "times"], lambda: glint.mandelbrot(formula="times")),
+    ("mandelbrot", ["--wide-precision", "on"], lambda: glint.mandelbrot(wide_precision="on")),
+    ("mandelbrot", ["--size", "99999x48"], lambda: glint.mandelbrot(size=(99999, 48))),
+    ("mandelbrot", ["--re", "-0.7x5"], lambda: glint.mandelbrot(re="-0.7x5")),
+    ("mandelbrot", ["--zoom", "1e200000"], lambda: glint.mandelbrot(zoom="1e200000")),
+    ("mandelbrot", ["--power", "65"], lambda: glint.mandelbrot(power=65)),
+    ("julia", ["--c", "x,0"], lambda: glint.julia(("x", 0))),
+    ("julia", ["--c", "-0.8,0.156", "--formula", "minus", "--power", "99"],
+     lambda: glint.julia((-0.8, 0.156), formula="minus", power=99)),
+])
+def test_settings_are_refused_with_the_cli_message(cli, tmp_path, command, args, call):
+    done = cli(command, *args, "-o", tmp_path / "x.png", "-q", check=False)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as raised:
+        call()
+    # The CLI names its flags (--wide-precision), Python its keywords (wide_precision).
+    cli_message = done.stderr.strip().removeprefix("glint: ")
+    assert str(raised.value) == cli_message.replace("--wide-precision", "wide_precision").replace(": --", ": ")
+
+
+def test_colorize_cycle_is_refused_with_the_cli_message(cli, tmp_path):
+    done = cli("mandelbrot", "--cycle", "2e9", "-o", tmp_path / "x.png", "-q", check=False)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as raised:
+        glint.colorize(glint.mandelbrot(size=(8, 8), iterations=20), cycle=2e9)
+    assert str(raised.value) == done.stderr.strip().replace("glint: mandelbrot: --", "colorize: ")
+
+
 def test_bad_julia_c_and_options():
     with pytest.raises(ValueError, match="julia: c: expected RE,IM"):
         glint.julia(("x", 0))

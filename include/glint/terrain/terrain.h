@@ -19,6 +19,7 @@
 // the result is the same on every machine and for any thread count.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,11 @@ struct TerrainShape {
 // ridge (along the diagonal from (0, 0) to (1, 1)), as control grids.
 TerrainShape cone_shape(double peak, int resolution = 9);
 TerrainShape ridge_shape(double peak, int resolution = 9);
+
+// The shapes known by name, as `glint terrain --shape` and glint.terrain take
+// them: "none" (a flat start), "cone" and "ridge" of the given peak; nullopt
+// for any other name.
+std::optional<TerrainShape> named_shape(std::string_view name, double peak);
 
 struct TerrainOptions {
   TerrainMethod method = TerrainMethod::fbm;
