@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <glint/glut/font_files.h>
 #include <glint/glut/headless.h>
 #include <glint/render/framebuffer.h>
 
@@ -85,6 +86,10 @@ int run_program(const RunArgs& args) {
   // File times have the file system's resolution: take the start a little early.
   const auto start = fs::file_time_type::clock::now() - std::chrono::seconds(1);
 
+  // The program finds GLUT's fonts beside this glint, wherever its prefix was installed.
+  const std::string data_dir = glut::program_data_dir();
+  const bool has_data_dir = !data_dir.empty() && fs::is_directory(data_dir, ec);
+
   const pid_t pid = fork();
   if (pid < 0) return report(where + ": cannot start: " + std::strerror(errno), exit_failure);
   if (pid == 0) {
@@ -94,6 +99,7 @@ int run_program(const RunArgs& args) {
     if (!args.size.empty()) setenv(glut::size_variable, args.size.c_str(), 1);
     if (!args.keys.empty()) setenv(glut::keys_variable, args.keys.c_str(), 1);
     if (args.threads >= 0) setenv(glut::threads_variable, std::to_string(args.threads).c_str(), 1);
+    if (has_data_dir) setenv(glut::data_dir_variable, data_dir.c_str(), 0);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(args.program.c_str()));
     for (const std::string& a : args.arguments) argv.push_back(const_cast<char*>(a.c_str()));

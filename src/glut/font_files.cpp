@@ -20,12 +20,17 @@ std::filesystem::path program_prefix() {
 
 }  // namespace
 
+std::string program_data_dir() {
+  const std::filesystem::path prefix = program_prefix();
+  return prefix.empty() ? std::string() : (prefix / data_dir_relative).lexically_normal().string();
+}
+
 std::vector<std::string> font_search_path() {
   std::vector<std::string> folders;
   if (const char* data = std::getenv(data_dir_variable); data != nullptr && *data != '\0')
     folders.push_back((std::filesystem::path(data) / "fonts").string());
-  if (const std::filesystem::path prefix = program_prefix(); !prefix.empty())
-    folders.push_back((prefix / data_dir_relative / "fonts").lexically_normal().string());
+  if (const std::string data = program_data_dir(); !data.empty())
+    folders.push_back((std::filesystem::path(data) / "fonts").string());
   folders.push_back((std::filesystem::path(GLINT_INSTALL_PREFIX) / data_dir_relative / "fonts").string());
   const std::string_view found = GLINT_FONT_FALLBACK_DIRS;
   for (std::size_t start = 0; start < found.size();) {

@@ -39,7 +39,7 @@ expect_png() {
 }
 
 # Nothing below may reach the build or source tree through the environment.
-unset CMAKE_PREFIX_PATH PKG_CONFIG_PATH CPATH LIBRARY_PATH LD_LIBRARY_PATH
+unset CMAKE_PREFIX_PATH PKG_CONFIG_PATH CPATH LIBRARY_PATH LD_LIBRARY_PATH GLINT_DATA_DIR
 path=""
 IFS=: read -ra entries <<<"$PATH"
 for entry in "${entries[@]}"; do
@@ -55,6 +55,14 @@ for header in include/glint/core/result.h include/glint/glut/headless.h include/
   [[ -f $prefix/$header ]] || fail "$header is not installed"
 done
 [[ ! -e $prefix/include/GL ]] || fail "include/GL is installed, where it would shadow the system's OpenGL headers"
+
+# The Python package, when the build has it, inside the prefix (component python).
+if grep -q '^GLINT_BUILD_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  python_dir=$(sed -n 's/^GLINT_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+  [[ $python_dir == /* ]] || python_dir=$prefix/$python_dir
+  [[ -f $python_dir/glint/__init__.py ]] && ls "$python_dir"/glint/_glint*.so >/dev/null 2>&1 ||
+    fail "the Python package is not installed in $python_dir/glint"
+fi
 
 gl_pc=$(find "$prefix" -name glint-gl.pc -print -quit)
 config=$(find "$prefix" -name glintConfig.cmake -print -quit)
@@ -96,4 +104,13 @@ for frame in 0000 0001 0002; do
   expect_png "$work/spin-out/frame-$frame.png" 40x30
 done
 cmp -s "$work/spin-out/frame-0000.png" "$work/spin-out/frame-0001.png" && fail "spin's frames do not change"
+
+# GLUT's fonts are installed with the prefix, and the installed `glint run`
+# tells the programs it runs to look there (GLINT_DATA_DIR), wherever the
+# prefix is: spin's bitmap text above came from them.
+ls "$prefix"/share/glint/fonts/*.pcf.gz >/dev/null 2>&1 || fail "GLUT's fonts are not installed in share/glint/fonts"
+"$prefix/bin/glint" run /bin/sh -o "$work/env-out" -- -c 'printf %s "$GLINT_DATA_DIR" >"$0"' "$work/data-dir" \
+  >/dev/null 2>&1 || true
+[[ $(cat "$work/data-dir" 2>/dev/null) == "$prefix/share/glint" ]] ||
+  fail "glint run hands its programs GLINT_DATA_DIR='$(cat "$work/data-dir" 2>/dev/null)', not $prefix/share/glint"
 echo "install_test: installed into $prefix; the CMake consumer and the pkg-config GLUT program ran"

@@ -18,6 +18,12 @@ namespace glint::glut {
 
 inline constexpr const char* data_dir_variable = "GLINT_DATA_DIR";
 
+// glint's data folder beside the running program's install prefix
+// (<program's folder>/../share/glint), or "" when the program's path is
+// unknown. `glint run` hands its own to the programs it runs as
+// $GLINT_DATA_DIR, so they find the fonts of a relocated prefix.
+std::string program_data_dir();
+
 // The folders searched for font files, in order (see above).
 std::vector<std::string> font_search_path();
 // The path of the font file `name` (e.g. "8x13-ISO8859-1.pcf.gz"); the error
