@@ -1,57 +1,167 @@
-"""The Python module's overhead, against the same calls through the C++ API.
+"""The Python module against the C++ API, alternately, in one run.
 
-  PYTHONPATH=build/release/python /usr/bin/python3 bench/python/bench_python.py [--repeats N]
+  bench/python/run.sh BUILD_DIR [--rounds N] [--scene PATH] [--size WxH] [--threads N]
 
-Prints, for a scene render, the median time through glint.render and through
-the C++ API (scene::load_scene + scene::render_scene timed inside the module,
-no Python in between) and their ratio, which issue 20 wants within 1.05; and
-for mandelbrot, that the counts come back without a copy (the array is a view
-of the render's own buffer) and the time of the call against the render alone.
+(run.sh builds what is needed and runs this with PYTHONPATH=BUILD_DIR/python.)
+Each round renders the scene once through glint.render and once through
+glint_bench_python_peer (scene::load_scene + scene::render_scene in C++, a
+process started once and kept warm), in alternating order, and the same for
+glint.mandelbrot against escape::render_escape_time. Prints the machine, the
+load average before and after, every median and the ratio Python / C++,
+which issue 20 wants at most 1.05; checks that both renders give the same
+bytes; and measures that the mandelbrot counts come back without a copy:
+the array is a view of the render's own buffer (NumPy allocates nothing for
+it, by tracemalloc, which sees every NumPy data allocation) and a copy added
+to the call is slower by what a copy costs.
 """
 
 import argparse
+import os
+import platform
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+import tracemalloc
 from pathlib import Path
 
+import numpy as np
+
 import glint
-from glint import _glint
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def median_seconds(call, repeats):
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+def machine():
+    model = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return (f"{model}, {os.cpu_count()} logical CPUs ({usable} usable), {platform.system()} {platform.release()}, "
+            f"Python {platform.python_version()}, NumPy {np.__version__}")
+
+
+def load_average():
+    return "load average " + ", ".join(f"{value:.2f}" for value in os.getloadavg()) + " (1, 5, 15 min)"
+
+
+class Peer:
+    """glint_bench_python_peer, one request and one answer a line."""
+
+    def __init__(self, path):
+        self.process = subprocess.Popen([path], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
+
+    def ask(self, *words):
+        self.process.stdin.write(" ".join(map(str, words)) + "\n")
+        answer = self.process.stdout.readline().strip()
+        if answer.startswith("error:") or not answer:
+            raise SystemExit(f"glint_bench_python_peer: {answer or 'no answer'}")
+        return answer
+
+    def close(self):
+        self.process.stdin.close()
+        self.process.wait()
+
+
+def timed(call):
+    start = time.perf_counter()
+    call()
+    return time.perf_counter() - start
+
+
+def alternate(rounds, python_call, cpp_call):
+    """Per round one Python and one C++ time, the order swapped every round."""
+    python, cpp = [], []
+    for index in range(rounds):
+        if index % 2 == 0:
+            python.append(timed(python_call))
+            cpp.append(float(cpp_call()))
+        else:
+            cpp.append(float(cpp_call()))
+            python.append(timed(python_call))
+    return python, cpp
+
+
+def report(name, python, cpp):
+    ratio = statistics.median(python) / statistics.median(cpp)
+    paired = sorted(p / c for p, c in zip(python, cpp))
+    print(f"{name}: Python median {statistics.median(python) * 1e3:.2f} ms (min {min(python) * 1e3:.2f}), "
+          f"C++ API median {statistics.median(cpp) * 1e3:.2f} ms (min {min(cpp) * 1e3:.2f}), "
+          f"{len(python)} rounds")
+    print(f"{name}: ratio Python / C++ {ratio:.3f} (of medians; per round {paired[0]:.3f} .. {paired[-1]:.3f}, "
+          f"median {statistics.median(paired):.3f}): {'within' if ratio <= 1.05 else 'OVER'} 1.05")
+    return ratio
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--peer", required=True, help="the glint_bench_python_peer program")
+    parser.add_argument("--rounds", type=int, default=21)
     parser.add_argument("--scene", default=str(ROOT / "examples/showcase.json"))
     parser.add_argument("--size", default="640x480")
+    parser.add_argument("--mandelbrot-size", default="1024x1024")
+    parser.add_argument("--iterations", type=int, default=1000)
+    parser.add_argument("--threads", type=int, default=0, help="0: all cores")
     args = parser.parse_args()
     width, height = map(int, args.size.split("x"))
+    mwidth, mheight = map(int, args.mandelbrot_size.split("x"))
+    scene = str(Path(args.scene).resolve())
 
-    glint.render(args.scene, size=(width, height))  # warm caches and the thread pool
-    python = median_seconds(lambda: glint.render(args.scene, size=(width, height)), args.repeats)
-    cpp = statistics.median(_glint._render_seconds(args.scene, (width, height), None, 0, args.repeats))
-    ratio = python / cpp
-    print(f"render {Path(args.scene).name} {width}x{height}: Python {python * 1e3:.2f} ms, "
-          f"C++ API {cpp * 1e3:.2f} ms, ratio {ratio:.3f} ({'within' if ratio <= 1.05 else 'OVER'} 1.05)")
+    print("machine:", machine())
+    print("before:", load_average())
+    peer = Peer(args.peer)
 
-    counts = glint.mandelbrot(size=(1024, 1024), iterations=1000)
-    no_copy = not counts.flags.owndata and type(counts.base).__name__ == "PyCapsule"
-    whole = median_seconds(lambda: glint.mandelbrot(size=(1024, 1024), iterations=1000), args.repeats)
-    copied = median_seconds(lambda: glint.mandelbrot(size=(1024, 1024), iterations=1000).copy(), args.repeats)
-    print(f"mandelbrot 1024x1024: counts {'without a copy' if no_copy else 'COPIED'} (a view of the render's "
-          f"buffer), {whole * 1e3:.2f} ms per call; with one copy added {copied * 1e3:.2f} ms")
-    return 0 if ratio <= 1.05 and no_copy else 1
+    def python_render():
+        return glint.render(scene, size=(width, height), threads=args.threads)
+
+    # Both warm (file cache, thread pool), and the same bytes from both.
+    ours = python_render()
+    with tempfile.TemporaryDirectory() as folder:
+        raw = Path(folder) / "peer.rgb"
+        peer.ask("pixels", scene, width, height, args.threads, raw)
+        same = raw.read_bytes() == np.ascontiguousarray(ours).tobytes()
+    print(f"render {Path(scene).name} {width}x{height}, threads {args.threads or 'all'}: "
+          f"{'the same bytes' if same else 'DIFFERENT bytes'} through Python and C++")
+    python, cpp = alternate(args.rounds, python_render,
+                            lambda: peer.ask("render", scene, width, height, args.threads))
+    render_ratio = report(f"render {Path(scene).name} {width}x{height}", python, cpp)
+
+    def python_mandelbrot():
+        return glint.mandelbrot(size=(mwidth, mheight), iterations=args.iterations, threads=args.threads)
+
+    python_mandelbrot()
+    python, cpp = alternate(args.rounds, python_mandelbrot,
+                            lambda: peer.ask("mandelbrot", mwidth, mheight, args.iterations, args.threads))
+    mandelbrot_ratio = report(f"mandelbrot {mwidth}x{mheight} {args.iterations} iterations", python, cpp)
+
+    # Without a copy: the array does not own its data, which stays the
+    # buffer the render filled (a capsule keeps it alive), and NumPy allocated
+    # nothing of the counts' size during the call.
+    tracemalloc.start()
+    counts = python_mandelbrot()
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    view = not counts.flags.owndata and type(counts.base).__name__ == "PyCapsule"
+    buffer = counts.nbytes
+    copied = statistics.median(timed(lambda: python_mandelbrot().copy()) for _ in range(max(3, args.rounds // 3)))
+    plain = statistics.median(timed(python_mandelbrot) for _ in range(max(3, args.rounds // 3)))
+    no_copy = view and peak < buffer // 10
+    print(f"mandelbrot counts: {'a view of the render' if view else 'NOT a view'}'s buffer at "
+          f"0x{counts.ctypes.data:x} ({buffer} bytes), owndata={counts.flags.owndata}; NumPy allocated at most "
+          f"{peak} bytes during the call (a copy would be {buffer}): {'without a copy' if no_copy else 'COPIED'}")
+    print(f"mandelbrot counts: call {plain * 1e3:.2f} ms; with one copy added {copied * 1e3:.2f} ms "
+          f"(+{(copied - plain) * 1e3:.2f} ms, what returning a copy would cost)")
+    peer.close()
+    print("after:", load_average())
+    ok = same and render_ratio <= 1.05 and mandelbrot_ratio <= 1.05 and no_copy
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    sys.exit(main())

@@ -1,5 +1,4 @@
 // glint.render and PNG output: the same calls as `glint render`.
-#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -93,24 +92,6 @@ py::array read_png_array(const std::string& path) {
       take(std::move(read)));
 }
 
-// bench/python's reference: the same load and render as render(), timed in
-// C++ with nothing of Python around it, `repeats` times.
-std::vector<double> render_seconds(const std::string& path, std::optional<std::pair<int, int>> size,
-                                   std::optional<int> samples, unsigned threads, int repeats) {
-  const scene::RenderOptions options = render_options(size, samples, std::nullopt, threads);
-  std::vector<double> seconds;
-  py::gil_scoped_release unlocked;
-  for (int i = 0; i < repeats; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    auto description = scene::load_scene(path);
-    if (!description) raise(description.error());
-    auto image = scene::render_scene(*description, options);
-    if (!image) raise(image.error());
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  return seconds;
-}
-
 }  // namespace
 
 void bind_scene(py::module_& m) {
@@ -118,8 +99,6 @@ void bind_scene(py::module_& m) {
         py::arg("samples"), py::arg("shading"), py::arg("threads"));
   m.def("write_png", &write_png_array, py::arg("path"), py::arg("pixels"),
         "Writes a uint8 array (H, W, channels) as a PNG, as the CLI writes its images.");
-  m.def("_render_seconds", &render_seconds, py::arg("path"), py::arg("size"), py::arg("samples"), py::arg("threads"),
-        py::arg("repeats"));
   m.def("read_png", &read_png_array, py::arg("path"), "Reads a PNG -> uint8 or uint16 (H, W, channels).");
 }
 
