@@ -18,5 +18,14 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(glint_debian_depends ${GLINT_DEBIAN_DEV_PACKAGES} pkg-config xfonts-base xfonts-75dpi hershey-fonts-data)
 string(JOIN ", " CPACK_DEBIAN_PACKAGE_DEPENDS ${glint_debian_depends})
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gcc, g++, cmake")
+# Building against the package needs a compiler; the Python module (in
+# /usr/lib/python3/dist-packages, for the interpreter it was built for) NumPy.
+set(glint_debian_recommends gcc g++ cmake)
+if(GLINT_BUILD_PYTHON)
+  math(EXPR python_next_minor "${Python3_VERSION_MINOR} + 1")
+  list(APPEND glint_debian_recommends
+       "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${python_next_minor})"
+       python3-numpy)
+endif()
+string(JOIN ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS ${glint_debian_recommends})
 include(CPack)
