@@ -9,7 +9,10 @@ process started once and kept warm), in alternating order, and the same for
 glint.mandelbrot against escape::render_escape_time. Prints the machine, the
 load average before and after, every median and the ratio Python / C++,
 which issue 20 wants at most 1.05; checks that both renders give the same
-bytes; and measures that the mandelbrot counts come back without a copy:
+bytes; prints the binding's fixed cost per call (a whole glint.mandelbrot
+call around a 1-pixel render), which bounds what Python adds to any render
+however noisy the machine; and measures that the mandelbrot counts come back
+without a copy:
 the array is a view of the render's own buffer (NumPy allocates nothing for
 it, by tracemalloc, which sees every NumPy data allocation) and a copy added
 to the call is slower by what a copy costs.
@@ -157,6 +160,15 @@ def main():
           f"{peak} bytes during the call (a copy would be {buffer}): {'without a copy' if no_copy else 'COPIED'}")
     print(f"mandelbrot counts: call {plain * 1e3:.2f} ms; with one copy added {copied * 1e3:.2f} ms "
           f"(+{(copied - plain) * 1e3:.2f} ms, what returning a copy would cost)")
+    # The binding's fixed cost: a whole call (settings checked, GIL released
+    # and taken back, the array made) around a 1-pixel, 1-iteration render.
+    calls = 2000
+    start = time.perf_counter()
+    for _ in range(calls):
+        glint.mandelbrot(size=(1, 1), iterations=1, threads=1)
+    fixed = (time.perf_counter() - start) / calls
+    print(f"binding overhead: {fixed * 1e6:.1f} us per glint.mandelbrot call (1x1 pixel, 1 iteration, the render "
+          f"included), {fixed / statistics.median(python) * 100:.3f}% of the 1024x1024 call's median")
     peer.close()
     print("after:", load_average())
     ok = same and render_ratio <= 1.05 and mandelbrot_ratio <= 1.05 and no_copy
