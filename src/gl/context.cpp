@@ -34,10 +34,10 @@ void diagnostic(const std::string& message) {
   }
 }
 
-Status create_context(int width, int height) {
+Status create_context(int width, int height, const DrawableBuffers& buffers) {
   auto fb = render::Framebuffer::create(width, height, 1);
   if (!fb) return fb.error();
-  the_context = std::make_unique<Context>(width, height);
+  the_context = std::make_unique<Context>(width, height, buffers);
   the_context->set_threads(default_threads);
   return {};
 }

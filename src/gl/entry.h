@@ -2,6 +2,8 @@
 // Helpers shared by the C entry points: the current context, display-list
 // recording, and GL's argument checks.
 
+#include <vector>
+
 #include <glint/gl/context.h>
 
 #include "gl_context.h"
@@ -34,6 +36,10 @@ void set_color(const glm::vec4& c);
 void set_normal(const glm::vec3& n);
 void set_texcoord(const glm::vec4& t);
 void send_vertex(const glm::vec4& p);
+
+// The values of a glGet of fog, stencil, accumulation, logic-op or depth
+// buffer state (gl_fragment.cpp); false for any other name.
+bool query_fragment_state(const Context& ctx, GLenum pname, std::vector<double>& out);
 
 // Copies `count` values from a caller's array (for recording pointer arguments).
 template <class T, std::size_t N>

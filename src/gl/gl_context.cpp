@@ -44,6 +44,7 @@ render::BlendFactor to_blend(GLenum f) {
     case GL_ONE_MINUS_SRC_ALPHA: return render::BlendFactor::one_minus_src_alpha;
     case GL_DST_ALPHA: return render::BlendFactor::dst_alpha;
     case GL_ONE_MINUS_DST_ALPHA: return render::BlendFactor::one_minus_dst_alpha;
+    case GL_SRC_ALPHA_SATURATE: return render::BlendFactor::src_alpha_saturate;
     default: return render::BlendFactor::one;
   }
 }
@@ -101,12 +102,15 @@ bool to_primitive(GLenum mode, geometry::Primitive& out) {
   }
 }
 
-Context::Context(int width, int height)
+Context::Context(int width, int height, const DrawableBuffers& buffers)
     : framebuffer_(std::move(render::Framebuffer::create(width, height, 1).value())),
+      buffers_(buffers),
       modelview_{glm::mat4(1.0f)},
       projection_{glm::mat4(1.0f)},
       texture_{glm::mat4(1.0f)} {
   framebuffer_.clear(glm::vec4(0), 1.0f);
+  if (buffers_.stencil) framebuffer_.add_stencil();
+  if (buffers_.accum) framebuffer_.add_accum();
   attributes_.viewport.viewport = {0, 0, width, height};
   attributes_.scissor.box = {0, 0, width, height};
   // GL_LIGHT0 is white; the other lights start black (render::Light defaults to white).
@@ -126,6 +130,8 @@ Status Context::resize(int width, int height) {
   clear_pending_ = false;  // the new framebuffer is cleared below
   framebuffer_ = std::move(*fb);
   framebuffer_.clear(glm::vec4(0), 1.0f);
+  if (buffers_.stencil) framebuffer_.add_stencil();
+  if (buffers_.accum) framebuffer_.add_accum();
   return {};
 }
 
@@ -192,6 +198,7 @@ render::DrawState Context::draw_state() const {
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
   s.point_size = a.point_size;
+  apply_fragment_state(a, buffers_, s);
   return s;
 }
 
@@ -208,7 +215,8 @@ void Context::flush() {
   if (render_mode_ == GL_SELECT) {
     select_primitives(draw_state(), pending_);
   } else {
-    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices},
+    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
+                pending_fog_},
                pending_.ranges);
   }
   pending_.positions.clear();
@@ -217,6 +225,7 @@ void Context::flush() {
   pending_.texcoords.clear();
   pending_.indices.clear();
   pending_.ranges.clear();
+  pending_fog_.clear();
 }
 
 void Context::settle_clear() {
@@ -241,9 +250,6 @@ void Context::warn_about(const render::DrawState& state) const {
     diagnostic(
         "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
         "as if GL_NORMALIZE were enabled");
-  }
-  if (attributes_.depth.func != GL_LESS && state.depth_test) {
-    diagnostic("glDepthFunc: only GL_LESS is implemented; drawing with GL_LESS");
   }
 }
 
@@ -276,6 +282,7 @@ void Context::end() {
     pending_.normals.resize(keep);
     pending_.colors.resize(keep);
     pending_.texcoords.resize(keep);
+    pending_fog_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) pending_.ranges.pop_back();
@@ -289,6 +296,7 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(texcoord);
+  pending_fog_.push_back(attributes_.current.fog_coord);
   pending_.ranges.back().count += 1;
 }
 
@@ -327,6 +335,7 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
   } else {
     pending_.texcoords.resize(base + n, glm::vec2(c.texcoord));
   }
+  pending_fog_.resize(base + n, c.fog_coord);
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);
@@ -364,6 +373,12 @@ void Context::clear(GLbitfield mask) {
       if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
     }
   }
+  const auto stencil_write = std::uint8_t(attributes_.stencil.write_mask & 0xffu);
+  if ((mask & GL_STENCIL_BUFFER_BIT) != 0 && buffers_.stencil && stencil_write != 0)
+    framebuffer_.clear_stencil(box.x0, box.y0, box.x1, box.y1, std::uint8_t(attributes_.stencil.clear & 0xff),
+                               stencil_write);
+  if ((mask & GL_ACCUM_BUFFER_BIT) != 0 && buffers_.accum)
+    framebuffer_.clear_accum(box.x0, box.y0, box.x1, box.y1, attributes_.accum.clear);
   damaged_ = true;
 }
 
@@ -492,7 +507,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
   const std::uint32_t write = color_write_mask();
   const float depth = c.raster_position.z;
-  const bool depth_test = attributes_.depth.test;
+  const bool depth_test = attributes_.depth.test && buffers_.depth;
   const render::PixelBox box = drawable_box();
   const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
                                                                              glm::clamp(c.raster_color.a, 0.0f, 1.0f),
@@ -558,6 +573,10 @@ void Context::pop_attrib() {
   if (m & GL_LINE_BIT) a.line_width = s.line_width;
   if (m & GL_POINT_BIT) a.point_size = s.point_size;
   if (m & GL_LIST_BIT) a.list_base = s.list_base;
+  if (m & GL_FOG_BIT) a.fog = s.fog;
+  if (m & GL_STENCIL_BUFFER_BIT) a.stencil = s.stencil;
+  if (m & GL_ACCUM_BUFFER_BIT) a.accum = s.accum;
+  if (m & GL_HINT_BIT) a.fog_hint = s.fog_hint;
 }
 
 void copy_enable_flags(const Attributes& from, Attributes& to) {
@@ -570,6 +589,9 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.color.alpha_test = from.color.alpha_test;
   to.color.blend = from.color.blend;
   to.color.dither = from.color.dither;
+  to.color.logic_op = from.color.logic_op;
+  to.fog.enabled = from.fog.enabled;
+  to.stencil.test = from.stencil.test;
   to.scissor.test = from.scissor.test;
   to.transform.normalize = from.transform.normalize;
   to.transform.rescale_normal = from.transform.rescale_normal;

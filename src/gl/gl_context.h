@@ -24,6 +24,7 @@
 #include <glm/vec4.hpp>
 
 #include <glint/geometry/evaluator.h>
+#include <glint/gl/context.h>
 #include <glint/geometry/mesh.h>
 #include <glint/render/framebuffer.h>
 #include <glint/render/pipeline.h>
@@ -53,6 +54,7 @@ struct CurrentState {  // GL_CURRENT_BIT
   glm::vec4 raster_position{0, 0, 0, 1};  // window coordinates
   glm::vec4 raster_color{1, 1, 1, 1};
   bool raster_valid = true;
+  float fog_coord = 0;  // glFogCoordEXT
 };
 
 // Each glEnable flag lives in the attribute group GL assigns it (GL 1.1
@@ -96,6 +98,30 @@ struct ColorBufferState {   // GL_COLOR_BUFFER_BIT
   GLenum alpha_func = GL_ALWAYS;             // glAlphaFunc
   double alpha_reference = 0;
   GLenum blend_source = GL_ONE, blend_destination = GL_ZERO;
+  bool logic_op = false;  // GL_COLOR_LOGIC_OP
+  GLenum logic_op_mode = GL_COPY;
+};
+
+struct FogState {       // GL_FOG_BIT
+  bool enabled = false;  // GL_FOG
+  GLenum mode = GL_EXP;
+  double density = 1, start = 0, end = 1;
+  glm::vec4 color{0, 0, 0, 0};  // clamped to [0, 1]
+  GLenum coordinate_source = GL_FRAGMENT_DEPTH_EXT;  // GL_FOG_COORDINATE_SOURCE_EXT
+};
+
+struct StencilState {  // GL_STENCIL_BUFFER_BIT
+  bool test = false;   // GL_STENCIL_TEST
+  GLenum func = GL_ALWAYS;
+  GLint reference = 0;  // as given; drawing and glGet clamp it to the buffer's bits
+  GLuint value_mask = ~0u;
+  GLenum fail = GL_KEEP, depth_fail = GL_KEEP, depth_pass = GL_KEEP;
+  GLuint write_mask = ~0u;
+  GLint clear = 0;
+};
+
+struct AccumState {  // GL_ACCUM_BUFFER_BIT
+  glm::vec4 clear{0, 0, 0, 0};  // clamped to [-1, 1]
 };
 
 struct ViewportState {  // GL_VIEWPORT_BIT
@@ -140,6 +166,10 @@ struct Attributes {
   TransformState transform;
   TextureUnitState texture;
   EvalState eval;
+  FogState fog;
+  StencilState stencil;
+  AccumState accum;
+  GLenum fog_hint = GL_DONT_CARE;  // GL_HINT_BIT
   float line_width = 1;  // GL_LINE_BIT
   float point_size = 1;  // GL_POINT_BIT
   GLuint list_base = 0;  // GL_LIST_BIT
@@ -212,9 +242,13 @@ struct TextureObject {
 
 using ListCommand = std::function<void()>;
 
+// The fragment-operation state (fog, stencil, logic op, depth function) of
+// `a` in the render layer's terms, for a drawable with `buffers` (gl_fragment.cpp).
+void apply_fragment_state(const Attributes& a, const DrawableBuffers& buffers, render::DrawState& s);
+
 class Context {
  public:
-  Context(int width, int height);
+  Context(int width, int height, const DrawableBuffers& buffers = {});
 
   // The state glPushAttrib groups, and the client state (glPushClientAttrib's).
   // Callers that change what drawing depends on call touch() first.
@@ -323,6 +357,8 @@ class Context {
     return framebuffer_;
   }
   Status resize(int width, int height);
+  // The buffers the drawable has besides colour (GLUT's display mode).
+  [[nodiscard]] const DrawableBuffers& buffers() const { return buffers_; }
   [[nodiscard]] bool inside_begin() const { return inside_begin_; }
   // Whether anything was drawn or cleared since the last call (for single-buffered frames).
   bool take_damage() {
@@ -367,11 +403,13 @@ class Context {
   SelectionState selection_;
 
   render::Framebuffer framebuffer_;
+  DrawableBuffers buffers_;
   GLenum error_ = GL_NO_ERROR;
   bool inside_begin_ = false;
   bool damaged_ = false;
   geometry::Primitive begin_type_ = geometry::Primitive::points;
   geometry::Mesh pending_;
+  std::vector<float> pending_fog_;  // each pending vertex's glFogCoord
   bool clear_pending_ = false;
   glm::vec4 pending_clear_color_{0};
   float pending_clear_depth_ = 1;

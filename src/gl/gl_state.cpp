@@ -23,8 +23,6 @@ struct Unsupported {
   const char* name;
 };
 constexpr Unsupported unsupported_caps[] = {
-    {GL_FOG, "GL_FOG"},
-    {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
     {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
     {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
     {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
@@ -42,7 +40,6 @@ constexpr Unsupported unsupported_caps[] = {
     {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
     {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
     {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
-    {GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
 
@@ -86,6 +83,9 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_SCISSOR_TEST: return &a.scissor.test;
     case GL_ALPHA_TEST: return &a.color.alpha_test;
     case GL_POLYGON_OFFSET_FILL: return &a.polygon.offset_fill;
+    case GL_FOG: return &a.fog.enabled;
+    case GL_STENCIL_TEST: return &a.stencil.test;
+    case GL_COLOR_LOGIC_OP: return &a.color.logic_op;
     default: return nullptr;
   }
 }
@@ -118,7 +118,9 @@ bool is_color_query(GLenum pname) {
     case GL_CURRENT_COLOR:
     case GL_CURRENT_RASTER_COLOR:
     case GL_COLOR_CLEAR_VALUE:
-    case GL_LIGHT_MODEL_AMBIENT: return true;
+    case GL_LIGHT_MODEL_AMBIENT:
+    case GL_FOG_COLOR:
+    case GL_ACCUM_CLEAR_VALUE: return true;
     default: return false;
   }
 }
@@ -139,6 +141,7 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     out.push_back(*flag ? 1 : 0);
     return true;
   }
+  if (query_fragment_state(ctx, pname, out)) return true;
   switch (pname) {
     case GL_MATRIX_MODE: out.push_back(a.transform.matrix_mode); return true;
     case GL_MODELVIEW_MATRIX: push_matrix_values(ctx.modelview(), out); return true;
@@ -217,8 +220,6 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
     case GL_ALPHA_BITS: out.push_back(8); return true;
-    case GL_DEPTH_BITS: out.push_back(24); return true;
-    case GL_STENCIL_BITS:
     case GL_INDEX_MODE:
     case GL_STEREO:
     case GL_AUX_BUFFERS: out.push_back(0); return true;
@@ -327,8 +328,9 @@ void glHint(GLenum target, GLenum mode) {
     case GL_PERSPECTIVE_CORRECTION_HINT:
     case GL_POINT_SMOOTH_HINT:
     case GL_LINE_SMOOTH_HINT:
-    case GL_POLYGON_SMOOTH_HINT:
-    case GL_FOG_HINT: return;  // glint always interpolates with perspective correction
+    case GL_POLYGON_SMOOTH_HINT: return;  // glint always interpolates with perspective correction
+    // Kept for glGet only: Mesa's fog is per fragment whatever the hint.
+    case GL_FOG_HINT: ctx->attributes().fog_hint = mode; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -455,11 +457,7 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor) {
       default: return false;
     }
   };
-  if (sfactor == GL_SRC_ALPHA_SATURATE) {
-    diagnostic("glBlendFunc(GL_SRC_ALPHA_SATURATE): not implemented");
-    return;
-  }
-  if (!valid(sfactor, true) || !valid(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
+  if (!(sfactor == GL_SRC_ALPHA_SATURATE || valid(sfactor, true)) || !valid(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
   ctx->attributes().color.blend_source = sfactor;
   ctx->attributes().color.blend_destination = dfactor;

@@ -270,8 +270,9 @@ void glutInitWindowSize(int width, int height) {
 void glutInitDisplayMode(unsigned int displayMode) { glut_state().display_mode = displayMode; }
 void glutInitDisplayString(const char* displayMode) {
   const std::string mode = displayMode != nullptr ? displayMode : "";
-  glut_state().display_mode = (mode.find("double") != std::string::npos ? GLUT_DOUBLE : GLUT_SINGLE) |
-                              (mode.find("depth") != std::string::npos ? GLUT_DEPTH : 0u);
+  auto has = [&](const char* word) { return mode.find(word) != std::string::npos; };
+  glut_state().display_mode = (has("double") ? GLUT_DOUBLE : GLUT_SINGLE) | (has("depth") ? GLUT_DEPTH : 0u) |
+                              (has("stencil") ? GLUT_STENCIL : 0u) | (has("acc") ? GLUT_ACCUM : 0u);
 }
 
 int glutCreateWindow(const char* /*title*/) {
@@ -280,7 +281,12 @@ int glutCreateWindow(const char* /*title*/) {
   if (g.window) fatal("glutCreateWindow: glint's headless GLUT has a single window; a second one is not supported");
   g.width = g.forced_width > 0 ? g.forced_width : std::min(g.init_width, render::max_image_side);
   g.height = g.forced_height > 0 ? g.forced_height : std::min(g.init_height, render::max_image_side);
-  if (Status created = gl::create_context(g.width, g.height); !created)
+  // The buffers the display mode asks for, and only those: Mesa's GLX
+  // prefers visuals without the depth, stencil and accumulation buffers a
+  // program did not ask for.
+  const gl::DrawableBuffers buffers{(g.display_mode & GLUT_DEPTH) != 0, (g.display_mode & GLUT_STENCIL) != 0,
+                                    (g.display_mode & GLUT_ACCUM) != 0};
+  if (Status created = gl::create_context(g.width, g.height, buffers); !created)
     fatal("glutCreateWindow: " + created.error().message());
   g.window = true;
   g.double_buffered = (g.display_mode & GLUT_DOUBLE) != 0;
@@ -415,13 +421,15 @@ void glutSetWindowData(void*) {}
 int glutGet(GLenum query) {
   Glut& g = glut_state();
   const bool depth = (g.display_mode & GLUT_DEPTH) != 0;
+  const bool stencil = (g.display_mode & GLUT_STENCIL) != 0;
+  const bool accum = (g.display_mode & GLUT_ACCUM) != 0;
   switch (query) {
     case GLUT_WINDOW_X: return std::max(g.init_x, 0);
     case GLUT_WINDOW_Y: return std::max(g.init_y, 0);
     case GLUT_WINDOW_WIDTH: return g.width;
     case GLUT_WINDOW_HEIGHT: return g.height;
     case GLUT_WINDOW_BUFFER_SIZE: return 32;
-    case GLUT_WINDOW_STENCIL_SIZE: return 0;
+    case GLUT_WINDOW_STENCIL_SIZE: return stencil ? 8 : 0;
     case GLUT_WINDOW_DEPTH_SIZE: return depth ? 24 : 0;
     case GLUT_WINDOW_RED_SIZE:
     case GLUT_WINDOW_GREEN_SIZE:
@@ -430,7 +438,7 @@ int glutGet(GLenum query) {
     case GLUT_WINDOW_ACCUM_RED_SIZE:
     case GLUT_WINDOW_ACCUM_GREEN_SIZE:
     case GLUT_WINDOW_ACCUM_BLUE_SIZE:
-    case GLUT_WINDOW_ACCUM_ALPHA_SIZE:
+    case GLUT_WINDOW_ACCUM_ALPHA_SIZE: return accum ? 16 : 0;
     case GLUT_WINDOW_NUM_SAMPLES:
     case GLUT_WINDOW_STEREO:
     case GLUT_WINDOW_PARENT:
@@ -446,7 +454,7 @@ int glutGet(GLenum query) {
     case GLUT_SCREEN_HEIGHT: return std::max(g.height, 1080);
     case GLUT_SCREEN_WIDTH_MM: return 508;
     case GLUT_SCREEN_HEIGHT_MM: return 286;
-    case GLUT_DISPLAY_MODE_POSSIBLE: return (g.display_mode & (GLUT_INDEX | GLUT_STEREO | GLUT_ACCUM)) == 0 ? 1 : 0;
+    case GLUT_DISPLAY_MODE_POSSIBLE: return (g.display_mode & (GLUT_INDEX | GLUT_STEREO)) == 0 ? 1 : 0;
     case GLUT_INIT_WINDOW_X: return g.init_x;
     case GLUT_INIT_WINDOW_Y: return g.init_y;
     case GLUT_INIT_WINDOW_WIDTH: return g.init_width;

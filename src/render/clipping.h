@@ -42,6 +42,7 @@ inline WindowVertex to_window(const ShadedVertex& v, const Viewing& view) {
   w.eye = v.eye;
   w.normal = v.normal;
   w.tex = v.tex;
+  w.fog = v.fog;
   return w;
 }
 
@@ -55,6 +56,7 @@ inline ShadedVertex lerp_vertex(const ShadedVertex& a, const ShadedVertex& b, fl
   r.back = a.back + t * (b.back - a.back);
   r.color = a.color + t * (b.color - a.color);
   r.tex = a.tex + t * (b.tex - a.tex);
+  r.fog = a.fog + t * (b.fog - a.fog);
   return r;
 }
 

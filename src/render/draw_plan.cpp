@@ -2,6 +2,7 @@
 // once per draw call, as Mesa's swrast derives _RasterMask when GL state
 // changes and chooses its triangle function to match (choose_triangle).
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 
 #include <glm/geometric.hpp>
@@ -75,7 +76,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   for (const geometry::PrimitiveRange& range : ranges)
     all_polygonal = all_polygonal && geometry::is_polygonal(range.type);
   plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided &&
-                     state.texture == nullptr && plan.fill_only;
+                     state.texture == nullptr && plan.fill_only && !state.fog.enabled;
   plan.directional = lit && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
@@ -106,8 +107,17 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
     layout.tex = layout.count;
     layout.count += 2;
   }
-  // No texture, blending or alpha test: a pixel needs nothing but its depth and colour.
-  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test;
+  if (state.fog.enabled) {
+    layout.fog = layout.count;
+    layout.count += 1;
+  }
+  // No texture, blending or alpha test, and of the fragment operations only
+  // GL_LESS depth testing: a pixel needs nothing but its depth and colour.
+  // The fast kernels below are for such draws; any other stage enabled
+  // takes the general kernel, so that a disabled one costs them nothing.
+  const bool plain_fragment_ops = !state.fog.enabled && !state.stencil.enabled &&
+                                  state.depth_func == CompareFunc::less && !state.logic_op_enabled;
+  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test && plain_fragment_ops;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 
   // 2. Primitive assembly: the triangle filter.
@@ -119,12 +129,16 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull;
 
   // 4. Rasterization: the triangle kernel.
-  plan.phong = phong_terms(state, layout);
+  if (plain_fragment_ops) plan.phong = phong_terms(state, layout);
   using Kernel = DrawPlan::TriangleKernel;
   plan.triangle_kernel = plan.phong.enabled           ? Kernel::phong
                          : plain && layout.flat >= 0  ? Kernel::flat
                          : plain && layout.color >= 0 ? Kernel::smooth
                                                       : Kernel::general;
+
+  // 5. The fragment operations.
+  assert(!state.stencil.enabled || fb.has_stencil());
+  plan.ordered_fragments = state.stencil.enabled;
   return plan;
 }
 

@@ -32,6 +32,77 @@ void Framebuffer::clear(const glm::vec4& color, float depth) {
   std::fill(depth_.begin(), depth_.end(), std::clamp(depth, 0.0f, 1.0f));
 }
 
+void Framebuffer::add_stencil() { stencil_.assign(color_.size(), 0); }
+
+void Framebuffer::add_accum() { accum_.assign(color_.size() * 4, 0); }
+
+void Framebuffer::clear_stencil(int x0, int y0, int x1, int y1, std::uint8_t value, std::uint8_t write_mask) {
+  const auto kept = static_cast<std::uint8_t>(~write_mask);
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* row = stencil_row(y);
+    for (int x = x0; x < x1; ++x) row[x] = static_cast<std::uint8_t>((row[x] & kept) | (value & write_mask));
+  }
+}
+
+namespace {
+
+// Mesa's FLOAT_TO_SHORT: ((int)(65535 x) - 1) / 2.
+std::int16_t float_to_short(float x) { return static_cast<std::int16_t>((static_cast<int>(65535.0f * x) - 1) / 2); }
+
+// What a C assignment to a GLshort stores: the value modulo 2^16.
+std::int16_t wrap_short(int value) { return static_cast<std::int16_t>(static_cast<std::uint16_t>(value)); }
+
+}  // namespace
+
+void Framebuffer::clear_accum(int x0, int y0, int x1, int y1, const glm::vec4& color) {
+  std::int16_t value[4];
+  for (int k = 0; k < 4; ++k) value[k] = float_to_short(std::clamp(color[k], -1.0f, 1.0f));
+  for (int y = y0; y < y1; ++y) {
+    std::int16_t* row = accum_row(y);
+    for (int x = x0; x < x1; ++x) std::copy_n(value, 4, row + 4 * x);
+  }
+}
+
+void Framebuffer::accumulate(AccumOp op, float value, int x0, int y0, int x1, int y1, std::uint32_t write_mask) {
+  // Mesa skips the operations that would change nothing.
+  if ((op == AccumOp::add || op == AccumOp::accum) && value == 0.0f) return;
+  if (op == AccumOp::mult && value == 1.0f) return;
+  const auto increment = static_cast<std::int16_t>(value * 32767.0f);
+  const float load_scale = value * 32767.0f;
+  const float return_scale = value / 32767.0f;
+  for (int y = y0; y < y1; ++y) {
+    std::int16_t* acc = accum_row(y);
+    std::uint32_t* colors = color_row(y);
+    for (int x = x0; x < x1; ++x) {
+      std::int16_t* a = acc + 4 * x;
+      switch (op) {
+        case AccumOp::add:
+          for (int k = 0; k < 4; ++k) a[k] = wrap_short(a[k] + increment);
+          break;
+        case AccumOp::mult:
+          for (int k = 0; k < 4; ++k) a[k] = static_cast<std::int16_t>(float(a[k]) * value);
+          break;
+        case AccumOp::accum:
+        case AccumOp::load: {
+          const std::uint32_t c = colors[x];
+          for (int k = 0; k < 4; ++k) {
+            const float channel = float((c >> (8 * k)) & 0xffu) / 255.0f;
+            const auto term = static_cast<std::int16_t>(channel * load_scale);
+            a[k] = op == AccumOp::load ? term : wrap_short(a[k] + term);
+          }
+          break;
+        }
+        case AccumOp::return_: {
+          const glm::vec4 c{float(a[0]) * return_scale, float(a[1]) * return_scale, float(a[2]) * return_scale,
+                            float(a[3]) * return_scale};
+          colors[x] = write_masked(colors[x], pack_rgba8(c), write_mask);
+          break;
+        }
+      }
+    }
+  }
+}
+
 Image8 Framebuffer::resolve(int channels) const {
   const int out_width = width_ / samples_;
   const int out_height = height_ / samples_;

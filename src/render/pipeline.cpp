@@ -23,7 +23,7 @@ void draw(Framebuffer& fb, const DrawState& state, const geometry::Mesh& mesh, u
 
 void draw(Framebuffer& fb, const DrawState& state, const geometry::Mesh& mesh, unsigned threads,
           std::span<const geometry::PrimitiveRange> ranges) {
-  draw(fb, state, MeshView{mesh.positions, mesh.normals, mesh.texcoords, mesh.colors, mesh.indices}, threads, ranges);
+  draw(fb, state, MeshView{mesh.positions, mesh.normals, mesh.texcoords, mesh.colors, mesh.indices, {}}, threads, ranges);
 }
 
 void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigned threads,

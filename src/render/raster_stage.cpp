@@ -85,10 +85,17 @@ class Rasterizer {
   // Colour of a line or point fragment from perspective-correct weights of its vertices.
   glm::vec4 shade(const ScreenPrimitive& p, const float* weights, int count) const {
     glm::vec4 color = untextured(p, weights, count);
-    if (state_.texture == nullptr) return color;
-    glm::vec2 st(0);
-    for (int i = 0; i < count; ++i) st += weights[i] * p.v[i].tex;
-    return apply_texture_env(state_.texture_env, color, state_.texture->sample(st, 0), state_.texture_env_color);
+    if (state_.texture != nullptr) {
+      glm::vec2 st(0);
+      for (int i = 0; i < count; ++i) st += weights[i] * p.v[i].tex;
+      color = apply_texture_env(state_.texture_env, color, state_.texture->sample(st, 0), state_.texture_env_color);
+    }
+    if (state_.fog.enabled) {
+      float z = 0;
+      for (int i = 0; i < count; ++i) z += weights[i] * p.v[i].fog;
+      color = ops_.fog(color, z);
+    }
+    return color;
   }
 
   glm::vec4 untextured(const ScreenPrimitive& p, const float* weights, int count) const {
@@ -158,6 +165,7 @@ class Rasterizer {
       color = apply_texture_env(state_.texture_env, color, state_.texture->sample(st, level_of_detail(dx, dy)),
                                 state_.texture_env_color);
     }
+    if (layout_.fog >= 0) color = ops_.fog(color, value(layout_.fog));
     return color;
   }
 
@@ -323,6 +331,10 @@ class Rasterizer {
       for (int px = px0 + first; px <= px0 + last; ++px) {
         const float fx = float(px);
         const float depth = t.z.at(fx, fy);
+        if (plan_.ordered_fragments) {
+          ops_.write(fb_, px, py, depth, triangle_color(t, planes, fx, fy, t.q.at(fx, fy)));
+          continue;
+        }
         if (!ops_.depth_passes(depth, depth_row[px])) continue;
         if (!simple_flat && !simple_smooth) {  // the alpha test comes before the depth write
           const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));

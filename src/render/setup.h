@@ -177,6 +177,7 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   if (layout.normal >= 0) add_planes([](const ShadedVertex& w, int k) { return w.normal[k]; }, 3);
   if (layout.vertex_color >= 0) add_planes([](const ShadedVertex& w, int k) { return w.color[k]; }, 4);
   if (layout.tex >= 0) add_planes([](const ShadedVertex& w, int k) { return w.tex[k]; }, 2);
+  if (layout.fog >= 0) add_planes([](const ShadedVertex& w, int) { return w.fog; }, 1);
 
   const auto index = std::uint32_t(work.triangles.size());
   work.triangles.push_back(t);

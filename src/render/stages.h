@@ -14,8 +14,8 @@
 //                        small triangles shaded into fragments, bins per tile
 //   raster_stage.cpp     4. rasterization, tile by tile: triangles, lines and points,
 //                        their colour and texture (span_kernels.cpp: SIMD runs of pixels)
-//   fragment_ops.h       5. per-fragment operations in GL's order (and the place for
-//                        fog, stencil, logic op and accumulation)
+//   fragment_ops.h       5. per-fragment operations in GL's order: fog, the alpha,
+//                        stencil and depth tests, blending or the logic op, the mask
 //   pipeline.cpp         draw(): the stages in order
 //
 // What a stage calls per vertex, triangle or pixel is inline in these
@@ -51,6 +51,7 @@ struct ShadedVertex {
   glm::vec4 back;   // colour for back faces under two-sided lighting
   glm::vec4 color;  // the vertex's own (unlit) colour, for per-pixel colour material
   glm::vec2 tex;
+  float fog = 0;  // the fog coordinate (only where the draw has fog)
 };
 
 // A vertex after clipping, in window coordinates: pos = (x, y, z, 1 / w_clip).
@@ -59,6 +60,7 @@ struct WindowVertex {
   glm::vec4 front, back, color;
   glm::vec3 eye, normal;
   glm::vec2 tex;
+  float fog = 0;
 };
 
 enum class Kind : std::uint8_t { point, line };  // triangles have their own TriangleSetup
@@ -122,6 +124,7 @@ struct AttributeLayout {
   int normal = -1;        // 3 planes: eye-space normal (Phong)
   int vertex_color = -1;  // 4 planes: vertex colour for per-pixel colour material
   int tex = -1;           // 2 planes: texture coordinates
+  int fog = -1;           // 1 plane: the fog coordinate
   int count = 0;
 };
 
@@ -249,6 +252,12 @@ struct DrawPlan {
   };
   TriangleKernel triangle_kernel = TriangleKernel::general;
   PhongTerms phong;
+
+  // 5. The fragment operations: with the stencil test each fragment goes
+  // through them strictly in GL's order (its depth test comes after the
+  // colour, because a failing fragment still changes the stencil plane);
+  // otherwise the general kernel tests depth before it shades.
+  bool ordered_fragments = false;
 };
 
 DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t vertex_count,

@@ -4,6 +4,7 @@
 #include "vertex_stage.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include <glint/core/parallel.h>
@@ -91,6 +92,13 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
     v.tex = st;
   }
   v.color = mesh.colors.empty() ? state.current_color : mesh.colors[i];
+  if (plan_.layout.fog >= 0) {
+    // As Mesa's fixed-function vertex program: |z| in eye space (its
+    // default GL_EYE_PLANE_ABSOLUTE_NV distance), or the fog coordinate as given.
+    v.fog = state.fog.from_depth        ? std::fabs(v.eye.z)
+            : mesh.fog_coords.empty() ? state.current_fog_coord
+                                      : mesh.fog_coords[i];
+  }
   if (!plan_.lit) {
     v.front = v.back = v.color;
   } else if (plan_.per_vertex_colors) {

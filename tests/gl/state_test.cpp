@@ -409,13 +409,14 @@ TEST_F(GlState, SelectionRecordsTheNamesAndDepthsOfWhatReachesTheViewVolume) {
   EXPECT_EQ(integer(GL_NAME_STACK_DEPTH), 0);
 }
 
+// GL_INDEX_LOGIC_OP: a colour-index capability, which an RGBA drawable never uses.
 TEST_F(GlState, UnsupportedCapabilitiesAreNamedOnce) {
-  glEnable(GL_FOG);
-  glEnable(GL_FOG);
+  glEnable(GL_INDEX_LOGIC_OP);
+  glEnable(GL_INDEX_LOGIC_OP);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  EXPECT_EQ(glIsEnabled(GL_FOG), GLboolean(GL_TRUE));
+  EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GLboolean(GL_TRUE));
   ASSERT_EQ(messages.size(), 1u);
-  EXPECT_NE(messages[0].find("GL_FOG"), std::string::npos) << messages[0];
+  EXPECT_NE(messages[0].find("GL_INDEX_LOGIC_OP"), std::string::npos) << messages[0];
 }
 
 TEST_F(GlState, ErrorStringsAreGLUs) {

@@ -16,10 +16,21 @@
 
 namespace glint::gl {
 
-// Makes a fresh context with an RGBA8 + depth drawable of width x height
-// (1 .. render::max_image_side each) current, with every GL state at its
-// initial value and the viewport set to the whole drawable.
-Status create_context(int width, int height);
+// The buffers a drawable has besides its RGBA8 colour (GLUT_DEPTH,
+// GLUT_STENCIL, GLUT_ACCUM): a 24-bit depth buffer, an 8-bit stencil buffer,
+// a 16-bit signed accumulation buffer. Without a depth buffer the depth test
+// never runs (nor writes depth), and without a stencil buffer neither does
+// the stencil test, as GL specifies; glAccum needs the accumulation buffer.
+struct DrawableBuffers {
+  bool depth = true;
+  bool stencil = false;
+  bool accum = false;
+};
+
+// Makes a fresh context with an RGBA8 drawable of width x height
+// (1 .. render::max_image_side each) and `buffers` current, with every GL
+// state at its initial value and the viewport set to the whole drawable.
+Status create_context(int width, int height, const DrawableBuffers& buffers = {});
 // Resizes the drawable (contents undefined afterwards, as in a window resize);
 // the state is kept.
 Status resize_drawable(int width, int height);

@@ -1,7 +1,9 @@
 #pragma once
 // A colour + depth framebuffer in OpenGL's window coordinates: (0, 0) is the
 // lower-left pixel. Colour is RGBA8 per sample (what an RGBA8 GL context
-// stores), depth a float in [0, 1] cleared to 1.
+// stores), depth a float in [0, 1] cleared to 1. A stencil plane (8 bits per
+// sample) and an accumulation plane (four signed 16-bit channels per sample,
+// as Mesa keeps it: value times 32767) are added where a drawable asks for them.
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +37,9 @@ struct CacheLineAllocator {
   friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
 };
 
+// glAccum's operations.
+enum class AccumOp { accum, load, add, mult, return_ };
+
 class Framebuffer {
  public:
   // Refuses sizes beyond the limits above (each side, and width * height * samples^2).
@@ -45,6 +50,28 @@ class Framebuffer {
   [[nodiscard]] int samples_per_side() const { return samples_; }
 
   void clear(const glm::vec4& color, float depth = 1.0f);
+
+  // The optional planes, cleared to 0 when added.
+  void add_stencil();
+  void add_accum();
+  [[nodiscard]] bool has_stencil() const { return !stencil_.empty(); }
+  [[nodiscard]] bool has_accum() const { return !accum_.empty(); }
+  // Row y of the stencil plane (only with one).
+  std::uint8_t* stencil_row(int y) { return stencil_.data() + static_cast<std::size_t>(y) * width_; }
+  [[nodiscard]] std::uint8_t stencil_at(int x, int y) const { return stencil_[static_cast<std::size_t>(y) * width_ + x]; }
+  // Row y of the accumulation plane, RGBA per sample (only with one).
+  std::int16_t* accum_row(int y) { return accum_.data() + static_cast<std::size_t>(y) * width_ * 4; }
+
+  // The clears of the optional planes over samples [x0, x1) x [y0, y1):
+  // the stencil keeps the bits outside write_mask; the accumulation colour
+  // is clamped to [-1, 1].
+  void clear_stencil(int x0, int y0, int x1, int y1, std::uint8_t value, std::uint8_t write_mask);
+  void clear_accum(int x0, int y0, int x1, int y1, const glm::vec4& color);
+  // glAccum over samples [x0, x1) x [y0, y1) with Mesa's arithmetic on the
+  // 16-bit plane (values truncated towards zero, sums wrapping as its
+  // GLshort stores do); return_ writes the colour plane through write_mask
+  // (glColorMask as packed bits).
+  void accumulate(AccumOp op, float value, int x0, int y0, int x1, int y1, std::uint32_t write_mask);
 
   std::uint32_t* color_row(int y) { return color_.data() + static_cast<std::size_t>(y) * width_; }
   float* depth_row(int y) { return depth_.data() + static_cast<std::size_t>(y) * width_; }
@@ -58,6 +85,8 @@ class Framebuffer {
   int width_ = 0, height_ = 0, samples_ = 1;
   std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>> color_;  // R | G << 8 | B << 16 | A << 24
   std::vector<float, CacheLineAllocator<float>> depth_;
+  std::vector<std::uint8_t, CacheLineAllocator<std::uint8_t>> stencil_;
+  std::vector<std::int16_t> accum_;
 };
 
 inline std::uint32_t pack_rgba8(const glm::vec4& c) {

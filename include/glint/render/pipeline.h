@@ -36,6 +36,7 @@ struct MeshView {
   std::span<const glm::vec2> texcoords;
   std::span<const glm::vec4> colors;
   std::span<const std::uint32_t> indices;
+  std::span<const float> fog_coords;  // glFogCoord per vertex, for fog from GL_FOG_COORDINATE
 };
 
 // The same as the Mesh overloads, for vertex data viewed in place.

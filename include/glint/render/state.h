@@ -107,6 +107,7 @@ enum class BlendFactor {
   one_minus_src_alpha,
   dst_alpha,
   one_minus_dst_alpha,
+  src_alpha_saturate,  // (f, f, f, 1) with f = min(source alpha, 1 - destination alpha); source only
 };
 
 struct Blend {
@@ -117,6 +118,54 @@ struct Blend {
 
 struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
+};
+
+// glFog: the fog factor f of a fragment at fog coordinate z mixes its RGB
+// with the fog colour, f colour + (1 - f) fog colour, before the alpha test.
+enum class FogMode { linear, exp, exp2 };
+
+struct Fog {
+  bool enabled = false;  // GL_FOG
+  FogMode mode = FogMode::exp;
+  float density = 1, start = 0, end = 1;
+  glm::vec4 color{0, 0, 0, 0};  // in [0, 1]
+  // The fog coordinate: the eye-space |z| of each vertex (GL_FRAGMENT_DEPTH)
+  // or the vertex's own glFogCoord (GL_FOG_COORDINATE).
+  bool from_depth = true;
+};
+
+// glStencilOp's actions, in the order of GL_KEEP .. GL_DECR_WRAP as stencil_op_from_gl maps them.
+enum class StencilOp { keep, zero, replace, increment, decrement, invert, increment_wrap, decrement_wrap };
+
+// The stencil test (glStencilFunc, glStencilOp, glStencilMask): only on a
+// framebuffer with a stencil plane (Framebuffer::has_stencil).
+struct Stencil {
+  bool enabled = false;  // GL_STENCIL_TEST
+  CompareFunc func = CompareFunc::always;
+  std::uint8_t reference = 0;  // clamped to the 8 bits of the plane
+  std::uint8_t value_mask = 0xff, write_mask = 0xff;
+  StencilOp fail = StencilOp::keep, depth_fail = StencilOp::keep, depth_pass = StencilOp::keep;
+};
+
+// glLogicOp's operations on the packed source s and destination d, in GL's
+// order (GL_CLEAR .. GL_SET).
+enum class LogicOp {
+  clear,          // 0
+  and_,           // s & d
+  and_reverse,    // s & ~d
+  copy,           // s
+  and_inverted,   // ~s & d
+  noop,           // d
+  xor_,           // s ^ d
+  or_,            // s | d
+  nor,            // ~(s | d)
+  equiv,          // ~(s ^ d)
+  invert,         // ~d
+  or_reverse,     // s | ~d
+  copy_inverted,  // ~s
+  or_inverted,    // ~s | d
+  nand,           // ~(s & d)
+  set,            // all ones
 };
 
 // Pixels [x0, x1) x [y0, y1).
@@ -152,6 +201,13 @@ struct DrawState {
   Winding front_face = Winding::ccw;
   bool depth_test = true;
   bool depth_write = true;  // glDepthMask
+  CompareFunc depth_func = CompareFunc::less;  // glDepthFunc
+  Stencil stencil;
+  Fog fog;
+  // GL_COLOR_LOGIC_OP: the colour written is logic_op of the fragment's and
+  // the pixel's packed values, in place of blending.
+  bool logic_op_enabled = false;
+  LogicOp logic_op = LogicOp::copy;
   // glColorMask: the bits of each packed RGBA8 pixel that drawing writes
   // (0xff for red, 0xff00 green, 0xff0000 blue, 0xff000000 alpha).
   std::uint32_t color_write_mask = 0xffffffffu;
@@ -186,6 +242,7 @@ struct DrawState {
 
   glm::vec4 current_color{1, 1, 1, 1};  // glColor, used unlit when the mesh has no colours
   glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals
+  float current_fog_coord = 0;          // glFogCoord, used when the mesh has no fog coordinates
   float line_width = 1;
   float point_size = 1;
 

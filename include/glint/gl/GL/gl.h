@@ -911,6 +911,20 @@ GLAPI void GLAPIENTRY glLoadName(GLuint name);
 GLAPI void GLAPIENTRY glPushName(GLuint name);
 GLAPI void GLAPIENTRY glPopName(void);
 
+/* EXT_fog_coord, which Mesa's programs reach through glext.h: declared here
+ * under glext.h's own guard, so that either header may come first. */
+#ifndef GL_EXT_fog_coord
+#define GL_EXT_fog_coord 1
+#define GL_FOG_COORDINATE_SOURCE_EXT 0x8450
+#define GL_FOG_COORDINATE_EXT 0x8451
+#define GL_FRAGMENT_DEPTH_EXT 0x8452
+#define GL_CURRENT_FOG_COORDINATE_EXT 0x8453
+GLAPI void GLAPIENTRY glFogCoordfEXT(GLfloat coord);
+GLAPI void GLAPIENTRY glFogCoordfvEXT(const GLfloat* coord);
+GLAPI void GLAPIENTRY glFogCoorddEXT(GLdouble coord);
+GLAPI void GLAPIENTRY glFogCoorddvEXT(const GLdouble* coord);
+#endif
+
 #ifdef __cplusplus
 }
 #endif
