@@ -67,6 +67,12 @@ glint_gl_example(scissor 1)
 glint_gl_example(color_mask 1)
 glint_gl_example(alpha_test 1)
 glint_gl_example(polygon_offset 1)
+glint_gl_example(fog_modes 1)
+glint_gl_example(stencil_reflection 1)
+glint_gl_example(accum_antialias 1)
+glint_gl_example(logic_op_xor 1)
+glint_gl_example(no_depth_buffer 1)
+glint_gl_example(depth_funcs 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE
