@@ -1,7 +1,12 @@
 /* The accumulation buffer (GLUT_ACCUM, glAccum, glClearAccum): a scene
  * antialiased as the Programming Guide's accpersp.c does it, drawn eight
  * times with the projection jittered by a fraction of a pixel and summed
- * with GL_ACCUM 1/8 (the first pass GL_LOAD), then GL_RETURN. */
+ * with GL_ACCUM 1/8 (the first pass GL_LOAD); the sum dimmed (GL_MULT 0.8)
+ * and fading under a square moving in steps (a motion blur: each step
+ * GL_MULT 0.6 of the old sum plus GL_ACCUM 0.4 of the new frame);
+ * brightened with GL_ADD and returned, and the right half returned again
+ * at 1.2 through a colour mask that keeps the green. Mesa accumulates the
+ * linear values of its sRGB window, and so does glint. */
 #include <GL/glut.h>
 
 static const GLfloat jitter[8][2] = {{-0.334818f, 0.435331f}, {0.286438f, -0.393495f}, {0.459462f, 0.141540f},
@@ -45,12 +50,40 @@ static void antialiased(void) {
   }
 }
 
+static void blurred(void) {
+  int step;
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluOrtho2D(0.0, 1.0, 0.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  for (step = 0; step < 6; ++step) {
+    const float x = 0.05f + 0.12f * (float)step;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(0.9f, 0.8f, 0.3f);
+    glRectf(x, 0.05f + 0.04f * (float)step, x + 0.2f, 0.25f + 0.04f * (float)step);
+    glAccum(GL_MULT, 0.6f);
+    glAccum(GL_ACCUM, 0.4f);
+  }
+  glAccum(GL_ADD, 0.05f);
+}
+
 static void display(void) {
   glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
   glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_ACCUM_BUFFER_BIT);
   antialiased();
   glAccum(GL_RETURN, 1.0f);
+  glAccum(GL_MULT, 0.8f);
+  blurred();
+  glAccum(GL_RETURN, 1.0f);
+  /* The right half again at 1.2, through a colour mask that keeps the green. */
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(100, 0, 100, 200);
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+  glAccum(GL_RETURN, 1.2f);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_SCISSOR_TEST);
   glutSwapBuffers();
 }
 

@@ -1,6 +1,7 @@
 #include <glint/render/framebuffer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace glint::render {
@@ -52,6 +53,20 @@ std::int16_t float_to_short(float x) { return static_cast<std::int16_t>((static_
 // What a C assignment to a GLshort stores: the value modulo 2^16.
 std::int16_t wrap_short(int value) { return static_cast<std::int16_t>(static_cast<std::uint16_t>(value)); }
 
+// Mesa's llvmpipe windows have an sRGB-capable colour buffer, and its
+// glAccum converts through the buffer's format whatever GL_FRAMEBUFFER_SRGB
+// says: the red, green and blue it reads are decoded from sRGB to linear,
+// and those it returns encoded back (alpha as it is). Reproduced on purpose,
+// so that accumulated pictures match Mesa's.
+float srgb_to_linear(float c) {
+  return c <= 0.04045f ? c / 12.92f : float(std::pow((double(c) + 0.055) / 1.055, 2.4));
+}
+float linear_to_srgb(float c) {
+  if (!(c > 0.0f)) return 0.0f;
+  if (c >= 1.0f) return 1.0f;
+  return c <= 0.0031308f ? c * 12.92f : float(1.055 * std::pow(double(c), 1.0 / 2.4) - 0.055);
+}
+
 }  // namespace
 
 void Framebuffer::clear_accum(int x0, int y0, int x1, int y1, const glm::vec4& color) {
@@ -86,15 +101,16 @@ void Framebuffer::accumulate(AccumOp op, float value, int x0, int y0, int x1, in
         case AccumOp::load: {
           const std::uint32_t c = colors[x];
           for (int k = 0; k < 4; ++k) {
-            const float channel = float((c >> (8 * k)) & 0xffu) / 255.0f;
+            const float stored = float((c >> (8 * k)) & 0xffu) / 255.0f;
+            const float channel = k < 3 ? srgb_to_linear(stored) : stored;
             const auto term = static_cast<std::int16_t>(channel * load_scale);
             a[k] = op == AccumOp::load ? term : wrap_short(a[k] + term);
           }
           break;
         }
         case AccumOp::return_: {
-          const glm::vec4 c{float(a[0]) * return_scale, float(a[1]) * return_scale, float(a[2]) * return_scale,
-                            float(a[3]) * return_scale};
+          const glm::vec4 c{linear_to_srgb(float(a[0]) * return_scale), linear_to_srgb(float(a[1]) * return_scale),
+                            linear_to_srgb(float(a[2]) * return_scale), float(a[3]) * return_scale};
           colors[x] = write_masked(colors[x], pack_rgba8(c), write_mask);
           break;
         }

@@ -231,24 +231,40 @@ TEST_F(GlFragment, DepthFunctionsCompareAsNamed) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
-// Mesa's 16-bit arithmetic: LOAD of 0.8 by 0.5, ACCUM of it again, MULT by
-// 0.5, ADD 0.1 and RETURN at 2.
-TEST_F(GlFragment, AccumulationFollowsMesasShorts) {
-  glClearColor(0.8f, 0.2f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glAccum(GL_LOAD, 0.5f);
-  glAccum(GL_ACCUM, 0.5f);
+// Every operation in turn, with the pixels Mesa's llvmpipe gives for the
+// same calls in a GLUT window (its accumulation buffer holds linear values
+// of the sRGB-encoded colour buffer, 16 bits signed).
+TEST_F(GlFragment, AccumulationMatchesMesasPixels) {
+  auto expect = [](const char* what, int r, int g, int b) {
+    const auto p = pixel(5, 5);
+    EXPECT_EQ(p[0], r) << what;
+    EXPECT_EQ(p[1], g) << what;
+    EXPECT_EQ(p[2], b) << what;
+  };
+  glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+  glClearAccum(0, 0, 0, 0);
+  glClear(GL_ACCUM_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  expect("clear", 26, 26, 38);
+  glAccum(GL_LOAD, 1.0f);
+  glAccum(GL_RETURN, 1.0f);
+  expect("load 1, return 1", 26, 26, 38);
   glAccum(GL_MULT, 0.5f);
+  glAccum(GL_RETURN, 1.0f);
+  expect("mult 0.5", 16, 16, 25);
   glAccum(GL_ADD, 0.1f);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
+  glAccum(GL_RETURN, 1.0f);
+  expect("add 0.1", 91, 91, 93);
   glAccum(GL_RETURN, 2.0f);
-  // red: 204/255 * 0.5 * 32767 = 13106 (truncated), twice 26212, half 13106, + 3276 = 16382: 2 x 0.49996 -> 255.
-  // green: 51/255 * 16383.5 = 3276 (x2 = 6552, / 2 = 3276, + 3276 = 6552): 2 x 0.19996 = 0.3999 -> 102.
-  const auto p = pixel(3, 3);
-  EXPECT_EQ(p[0], 255);
-  EXPECT_EQ(p[1], 102);
-  EXPECT_EQ(p[2], 51);  // 0 + 0.1 at 2
+  expect("return 2", 126, 126, 129);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glAccum(GL_ACCUM, 0.5f);
+  glAccum(GL_RETURN, 1.0f);
+  expect("accum 0.5", 93, 93, 97);
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+  glAccum(GL_RETURN, 1.2f);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  expect("masked return 1.2", 102, 93, 106);
+
   glAccum(GL_ADD + 1, 1.0f);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   glClearAccum(2.0f, -0.5f, 0, 0);

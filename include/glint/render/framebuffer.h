@@ -69,8 +69,9 @@ class Framebuffer {
   void clear_accum(int x0, int y0, int x1, int y1, const glm::vec4& color);
   // glAccum over samples [x0, x1) x [y0, y1) with Mesa's arithmetic on the
   // 16-bit plane (values truncated towards zero, sums wrapping as its
-  // GLshort stores do); return_ writes the colour plane through write_mask
-  // (glColorMask as packed bits).
+  // GLshort stores do), which holds linear values of the sRGB-encoded
+  // colour plane as Mesa's llvmpipe windows do (see framebuffer.cpp);
+  // return_ writes the colour plane through write_mask (glColorMask as packed bits).
   void accumulate(AccumOp op, float value, int x0, int y0, int x1, int y1, std::uint32_t write_mask);
 
   std::uint32_t* color_row(int y) { return color_.data() + static_cast<std::size_t>(y) * width_; }
