@@ -101,7 +101,7 @@ void Context::append_array_vertex(std::size_t i) {
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(tex);
-  pending_fog_.push_back(c.fog_coord);
+  if (fog_coords_wanted()) pending_fog_.push_back(c.fog_coord);
 }
 
 namespace {

@@ -282,7 +282,7 @@ void Context::end() {
     pending_.normals.resize(keep);
     pending_.colors.resize(keep);
     pending_.texcoords.resize(keep);
-    pending_fog_.resize(keep);
+    if (fog_coords_wanted()) pending_fog_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) pending_.ranges.pop_back();
@@ -296,7 +296,7 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(texcoord);
-  pending_fog_.push_back(attributes_.current.fog_coord);
+  if (fog_coords_wanted()) pending_fog_.push_back(attributes_.current.fog_coord);
   pending_.ranges.back().count += 1;
 }
 
@@ -335,7 +335,7 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
   } else {
     pending_.texcoords.resize(base + n, glm::vec2(c.texcoord));
   }
-  pending_fog_.resize(base + n, c.fog_coord);
+  if (fog_coords_wanted()) pending_fog_.resize(base + n, c.fog_coord);
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);

@@ -409,7 +409,13 @@ class Context {
   bool damaged_ = false;
   geometry::Primitive begin_type_ = geometry::Primitive::points;
   geometry::Mesh pending_;
-  std::vector<float> pending_fog_;  // each pending vertex's glFogCoord
+  // Each pending vertex's glFogCoord, kept only while fog takes them
+  // (fog_coords_wanted): the calls that change that draw the batch first,
+  // so the list is either empty or as long as the pending positions.
+  std::vector<float> pending_fog_;
+  [[nodiscard]] bool fog_coords_wanted() const {
+    return attributes_.fog.enabled && attributes_.fog.coordinate_source == GL_FOG_COORDINATE_EXT;
+  }
   bool clear_pending_ = false;
   glm::vec4 pending_clear_color_{0};
   float pending_clear_depth_ = 1;

@@ -149,9 +149,9 @@ bool query_fragment_state(const Context& ctx, GLenum pname, std::vector<double>&
     case GL_STENCIL_BITS: out.push_back(buffers.stencil ? stencil_bits : 0); return true;
     case GL_STENCIL_FUNC: out.push_back(a.stencil.func); return true;
     case GL_STENCIL_REF: out.push_back(stencil_reference(a, buffers)); return true;
-    // The masks as Mesa's glGetIntegerv gives them: all 32 bits, ~0 reading as -1.
-    case GL_STENCIL_VALUE_MASK: out.push_back(GLint(a.stencil.value_mask)); return true;
-    case GL_STENCIL_WRITEMASK: out.push_back(GLint(a.stencil.write_mask)); return true;
+    // The masks as Mesa reports them: the bits of an 8-bit buffer.
+    case GL_STENCIL_VALUE_MASK: out.push_back(a.stencil.value_mask & 0xffu); return true;
+    case GL_STENCIL_WRITEMASK: out.push_back(a.stencil.write_mask & 0xffu); return true;
     case GL_STENCIL_FAIL: out.push_back(a.stencil.fail); return true;
     case GL_STENCIL_PASS_DEPTH_FAIL: out.push_back(a.stencil.depth_fail); return true;
     case GL_STENCIL_PASS_DEPTH_PASS: out.push_back(a.stencil.depth_pass); return true;

@@ -457,7 +457,9 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor) {
       default: return false;
     }
   };
-  if (!(sfactor == GL_SRC_ALPHA_SATURATE || valid(sfactor, true)) || !valid(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
+  // GL_SRC_ALPHA_SATURATE: GL 1.1 names it a source factor; Mesa takes it for either.
+  auto valid_or_saturate = [&](GLenum f, bool source) { return f == GL_SRC_ALPHA_SATURATE || valid(f, source); };
+  if (!valid_or_saturate(sfactor, true) || !valid_or_saturate(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
   ctx->attributes().color.blend_source = sfactor;
   ctx->attributes().color.blend_destination = dfactor;

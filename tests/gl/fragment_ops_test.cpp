@@ -84,6 +84,11 @@ TEST_F(GlFragment, FogStateHasGlsDefaultsAndChecksItsArguments) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   glFogCoordfEXT(3.5f);
   EXPECT_FLOAT_EQ(real(GL_CURRENT_FOG_COORDINATE_EXT), 3.5f);
+  glFogf(GL_FOG_COLOR, 0.5f);  // one value, as Mesa reads it: (0.5, 0, 0, 0)
+  glGetFloatv(GL_FOG_COLOR, got);
+  EXPECT_FLOAT_EQ(got[0], 0.5f);
+  EXPECT_FLOAT_EQ(got[1], 0.0f);
+  EXPECT_FLOAT_EQ(got[3], 0.0f);
 }
 
 // Linear fog from start 0 to end 4 under an orthographic camera: a quad at
@@ -126,8 +131,8 @@ TEST_F(GlFragment, FogCoordinatesReplaceTheDepthWhenAsked) {
 
 TEST_F(GlFragment, StencilStateAndErrors) {
   EXPECT_EQ(integer(GL_STENCIL_FUNC), GL_ALWAYS);
-  EXPECT_EQ(integer(GL_STENCIL_VALUE_MASK), -1);
-  EXPECT_EQ(integer(GL_STENCIL_WRITEMASK), -1);
+  EXPECT_EQ(integer(GL_STENCIL_VALUE_MASK), 255);  // Mesa's values
+  EXPECT_EQ(integer(GL_STENCIL_WRITEMASK), 255);
   EXPECT_EQ(integer(GL_STENCIL_FAIL), GL_KEEP);
   glStencilFunc(GL_GEQUAL, 300, 0x0f);
   glStencilOp(GL_ZERO, GL_INCR, GL_INVERT);
@@ -305,8 +310,9 @@ TEST_F(GlFragment, SourceAlphaSaturateIsAccepted) {
   glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   EXPECT_EQ(integer(GL_BLEND_SRC), GL_SRC_ALPHA_SATURATE);
-  glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE);  // a source factor only
-  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE);  // a source factor in GL 1.1, which Mesa takes for either
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(integer(GL_BLEND_DST), GL_SRC_ALPHA_SATURATE);
   // Destination alpha 0.75, source alpha 0.5: f = min(0.5, 0.25).
   glClearColor(0, 0, 0, 0.75f);
   glClear(GL_COLOR_BUFFER_BIT);
