@@ -45,6 +45,7 @@ render::BlendFactor to_blend(GLenum f) {
     case GL_ONE_MINUS_SRC_ALPHA: return render::BlendFactor::one_minus_src_alpha;
     case GL_DST_ALPHA: return render::BlendFactor::dst_alpha;
     case GL_ONE_MINUS_DST_ALPHA: return render::BlendFactor::one_minus_dst_alpha;
+    case GL_SRC_ALPHA_SATURATE: return render::BlendFactor::src_alpha_saturate;
     default: return render::BlendFactor::one;
   }
 }
@@ -102,12 +103,15 @@ bool to_primitive(GLenum mode, geometry::Primitive& out) {
   }
 }
 
-Context::Context(int width, int height)
+Context::Context(int width, int height, const DrawableBuffers& buffers)
     : framebuffer_(std::move(render::Framebuffer::create(width, height, 1).value())),
+      buffers_(buffers),
       modelview_{glm::mat4(1.0f)},
       projection_{glm::mat4(1.0f)},
       texture_{glm::mat4(1.0f)} {
   framebuffer_.clear(glm::vec4(0), 1.0f);
+  if (buffers_.stencil) framebuffer_.add_stencil();
+  if (buffers_.accum) framebuffer_.add_accum();
   attributes_.viewport.viewport = {0, 0, width, height};
   attributes_.scissor.box = {0, 0, width, height};
   // GL_LIGHT0 is white; the other lights start black (render::Light defaults to white).
@@ -128,6 +132,8 @@ Status Context::resize(int width, int height) {
   clear_pending_ = false;  // the new framebuffer is cleared below
   framebuffer_ = std::move(*fb);
   framebuffer_.clear(glm::vec4(0), 1.0f);
+  if (buffers_.stencil) framebuffer_.add_stencil();
+  if (buffers_.accum) framebuffer_.add_accum();
   return {};
 }
 
@@ -202,6 +208,7 @@ render::DrawState Context::draw_state() const {
   s.line_stipple_pattern = a.line.stipple_pattern;
   s.polygon_stipple = a.polygon.stipple;
   s.polygon_stipple_rows = a.polygon_stipple;
+  apply_fragment_state(a, buffers_, s);
   return s;
 }
 
@@ -218,7 +225,8 @@ void Context::flush() {
   if (render_mode_ == GL_SELECT) {
     select_primitives(draw_state(), pending_);
   } else {
-    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices},
+    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
+                pending_fog_},
                pending_.ranges);
   }
   pending_.positions.clear();
@@ -227,6 +235,7 @@ void Context::flush() {
   pending_.texcoords.clear();
   pending_.indices.clear();
   pending_.ranges.clear();
+  pending_fog_.clear();
 }
 
 void Context::settle_clear() {
@@ -251,9 +260,6 @@ void Context::warn_about(const render::DrawState& state) const {
     diagnostic(
         "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
         "as if GL_NORMALIZE were enabled");
-  }
-  if (attributes_.depth.func != GL_LESS && state.depth_test) {
-    diagnostic("glDepthFunc: only GL_LESS is implemented; drawing with GL_LESS");
   }
   // llvmpipe antialiases points and lines (and ignores GL_POLYGON_SMOOTH, as glint does).
   if (attributes_.line.smooth) diagnostic("GL_LINE_SMOOTH: not implemented; lines are drawn aliased");
@@ -289,6 +295,7 @@ void Context::end() {
     pending_.normals.resize(keep);
     pending_.colors.resize(keep);
     pending_.texcoords.resize(keep);
+    if (fog_coords_wanted()) pending_fog_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) pending_.ranges.pop_back();
@@ -302,6 +309,7 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(texcoord);
+  if (fog_coords_wanted()) pending_fog_.push_back(attributes_.current.fog_coord);
   pending_.ranges.back().count += 1;
 }
 
@@ -340,6 +348,7 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
   } else {
     pending_.texcoords.resize(base + n, glm::vec2(c.texcoord));
   }
+  if (fog_coords_wanted()) pending_fog_.resize(base + n, c.fog_coord);
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);
@@ -377,6 +386,12 @@ void Context::clear(GLbitfield mask) {
       if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
     }
   }
+  const auto stencil_write = std::uint8_t(attributes_.stencil.write_mask & 0xffu);
+  if ((mask & GL_STENCIL_BUFFER_BIT) != 0 && buffers_.stencil && stencil_write != 0)
+    framebuffer_.clear_stencil(box.x0, box.y0, box.x1, box.y1, std::uint8_t(attributes_.stencil.clear & 0xff),
+                               stencil_write);
+  if ((mask & GL_ACCUM_BUFFER_BIT) != 0 && buffers_.accum)
+    framebuffer_.clear_accum(box.x0, box.y0, box.x1, box.y1, attributes_.accum.clear);
   damaged_ = true;
 }
 
@@ -479,6 +494,46 @@ render::PixelBox Context::drawable_box() const {
   return attributes_.scissor.test ? render::pixels_within(attributes_.scissor.box, 1, whole) : whole;
 }
 
+void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+                     const GLubyte* bits) {
+  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
+  CurrentState& c = attributes_.current;
+  if (!c.raster_valid) return;
+  flush();
+  settle_clear();
+  const int x0 = int(std::floor(c.raster_position.x - xorig));
+  const int y0 = int(std::floor(c.raster_position.y - yorig));
+  const std::size_t alignment = std::size_t(client_.unpack_alignment);
+  const std::size_t row_bytes = ((std::size_t(width) + 7) / 8 + alignment - 1) / alignment * alignment;
+  const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
+  const std::uint32_t write = color_write_mask();
+  const float depth = c.raster_position.z;
+  const bool depth_test = attributes_.depth.test && buffers_.depth;
+  const render::PixelBox box = drawable_box();
+  const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
+                                                                             glm::clamp(c.raster_color.a, 0.0f, 1.0f),
+                                                                             float(attributes_.color.alpha_reference));
+  if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
+    for (int j = 0; j < height; ++j) {
+      const int y = y0 + j;
+      if (y < box.y0 || y >= box.y1) continue;
+      for (int i = 0; i < width; ++i) {
+        const int x = x0 + i;
+        if (x < box.x0 || x >= box.x1) continue;
+        if ((bits[std::size_t(j) * row_bytes + std::size_t(i) / 8] & (0x80u >> (i % 8))) == 0) continue;
+        float& stored = framebuffer_.depth_row(y)[x];
+        if (depth_test && !(depth < stored)) continue;
+        if (depth_test && attributes_.depth.mask) stored = depth;
+        std::uint32_t& pixel = framebuffer_.color_row(y)[x];
+        pixel = render::write_masked(pixel, color, write);
+      }
+    }
+  }
+  c.raster_position.x += xmove;
+  c.raster_position.y += ymove;
+  damaged_ = true;
+}
+
 std::vector<glm::mat4>& Context::current_stack() {
   switch (attributes_.transform.matrix_mode) {
     case GL_PROJECTION: return projection_;
@@ -527,6 +582,10 @@ void Context::pop_attrib() {
   if (m & GL_POLYGON_STIPPLE_BIT) a.polygon_stipple = s.polygon_stipple;
   if (m & GL_LIST_BIT) a.list_base = s.list_base;
   if (m & GL_PIXEL_MODE_BIT) a.pixel = s.pixel;
+  if (m & GL_FOG_BIT) a.fog = s.fog;
+  if (m & GL_STENCIL_BUFFER_BIT) a.stencil = s.stencil;
+  if (m & GL_ACCUM_BUFFER_BIT) a.accum = s.accum;
+  if (m & GL_HINT_BIT) a.fog_hint = s.fog_hint;
 }
 
 void copy_enable_flags(const Attributes& from, Attributes& to) {
@@ -545,6 +604,9 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.color.alpha_test = from.color.alpha_test;
   to.color.blend = from.color.blend;
   to.color.dither = from.color.dither;
+  to.color.logic_op = from.color.logic_op;
+  to.fog.enabled = from.fog.enabled;
+  to.stencil.test = from.stencil.test;
   to.scissor.test = from.scissor.test;
   to.transform.normalize = from.transform.normalize;
   to.transform.rescale_normal = from.transform.rescale_normal;

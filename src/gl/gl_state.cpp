@@ -24,15 +24,12 @@ struct Unsupported {
   const char* name;
 };
 constexpr Unsupported unsupported_caps[] = {
-    {GL_FOG, "GL_FOG"},
-    {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
     {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
     {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
     {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
     {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
     {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
     {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
-    {GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
 
@@ -83,6 +80,9 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_LINE_SMOOTH: return &a.line.smooth;
     case GL_POINT_SMOOTH: return &a.point_smooth;
     case GL_POLYGON_SMOOTH: return &a.polygon.smooth;
+    case GL_FOG: return &a.fog.enabled;
+    case GL_STENCIL_TEST: return &a.stencil.test;
+    case GL_COLOR_LOGIC_OP: return &a.color.logic_op;
     default: return nullptr;
   }
 }
@@ -115,7 +115,9 @@ bool is_color_query(GLenum pname) {
     case GL_CURRENT_COLOR:
     case GL_CURRENT_RASTER_COLOR:
     case GL_COLOR_CLEAR_VALUE:
-    case GL_LIGHT_MODEL_AMBIENT: return true;
+    case GL_LIGHT_MODEL_AMBIENT:
+    case GL_FOG_COLOR:
+    case GL_ACCUM_CLEAR_VALUE: return true;
     default: return false;
   }
 }
@@ -136,6 +138,7 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     out.push_back(*flag ? 1 : 0);
     return true;
   }
+  if (query_fragment_state(ctx, pname, out)) return true;
   switch (pname) {
     case GL_MATRIX_MODE: out.push_back(a.transform.matrix_mode); return true;
     case GL_MODELVIEW_MATRIX: push_matrix_values(ctx.modelview(), out); return true;
@@ -218,8 +221,6 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
     case GL_ALPHA_BITS: out.push_back(8); return true;
-    case GL_DEPTH_BITS: out.push_back(24); return true;
-    case GL_STENCIL_BITS:
     case GL_INDEX_MODE:
     case GL_STEREO:
     case GL_AUX_BUFFERS: out.push_back(0); return true;
@@ -329,8 +330,9 @@ void glHint(GLenum target, GLenum mode) {
     case GL_PERSPECTIVE_CORRECTION_HINT:
     case GL_POINT_SMOOTH_HINT:
     case GL_LINE_SMOOTH_HINT:
-    case GL_POLYGON_SMOOTH_HINT:
-    case GL_FOG_HINT: return;  // glint always interpolates with perspective correction
+    case GL_POLYGON_SMOOTH_HINT: return;  // glint always interpolates with perspective correction
+    // Kept for glGet only: Mesa's fog is per fragment whatever the hint.
+    case GL_FOG_HINT: ctx->attributes().fog_hint = mode; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -457,11 +459,9 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor) {
       default: return false;
     }
   };
-  if (sfactor == GL_SRC_ALPHA_SATURATE) {
-    diagnostic("glBlendFunc(GL_SRC_ALPHA_SATURATE): not implemented");
-    return;
-  }
-  if (!valid(sfactor, true) || !valid(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
+  // GL_SRC_ALPHA_SATURATE: GL 1.1 names it a source factor; Mesa takes it for either.
+  auto valid_or_saturate = [&](GLenum f, bool source) { return f == GL_SRC_ALPHA_SATURATE || valid(f, source); };
+  if (!valid_or_saturate(sfactor, true) || !valid_or_saturate(dfactor, false)) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
   ctx->attributes().color.blend_source = sfactor;
   ctx->attributes().color.blend_destination = dfactor;

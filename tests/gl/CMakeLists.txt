@@ -84,6 +84,12 @@ glint_gl_example(clip_planes 1)
 glint_gl_example(line_stipple 1)
 glint_gl_example(polygon_stipple 1)
 glint_gl_example(idle_order 3)
+glint_gl_example(fog_modes 1)
+glint_gl_example(stencil_reflection 1)
+glint_gl_example(accum_antialias 1)
+glint_gl_example(logic_op_xor 1)
+glint_gl_example(no_depth_buffer 1)
+glint_gl_example(depth_funcs 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE
