@@ -587,7 +587,7 @@ void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum t
         colors[std::size_t(x - across.first)] = groups.colors[i];
       }
     }
-    render::write_fragments(framebuffer_, state, {across.first, y, colors, depths, c.raster_position.z, {}, texcoord});
+    render::write_fragments(framebuffer_, state, {across.first, y, colors, depths, c.raster_position.z, {}, texcoord, c.raster_distance});
   }
 }
 
@@ -650,7 +650,8 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
       }
     }
     render::write_fragments(framebuffer_, state,
-                            {across.first, dy, row_colors, row_depths, c.raster_position.z, {}, texcoord});
+                            {across.first, dy, row_colors, row_depths, c.raster_position.z, {}, texcoord,
+                             c.raster_distance});
   }
 }
 
@@ -679,7 +680,7 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
         coverage[std::size_t(i)] = std::uint8_t((storage.lsb_first ? byte >> (bit % 8) : byte >> (7 - bit % 8)) & 1u);
       }
       render::write_fragments(framebuffer_, state,
-                              {x0, y0 + j, colors, {}, c.raster_position.z, coverage, c.raster_texcoord});
+                              {x0, y0 + j, colors, {}, c.raster_position.z, coverage, c.raster_texcoord, c.raster_distance});
     }
     damaged_ = true;
   }

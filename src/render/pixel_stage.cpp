@@ -32,16 +32,17 @@ void write_fragments(Framebuffer& fb, const DrawState& state, const FragmentRow&
     if (!row.coverage.empty() && row.coverage[std::size_t(i)] == 0) continue;
     const float depth = row.depths.empty() ? row.depth : row.depths[std::size_t(i)];
     const glm::vec4& color = row.colors[std::size_t(i)];
-    ops.write(fb, row.x + i, row.y, depth,
-              state.texture != nullptr ? apply_texture_env(state.texture_env, color, texel, state.texture_env_color)
-                                       : color);
+    const glm::vec4 textured =
+        state.texture != nullptr ? apply_texture_env(state.texture_env, color, texel, state.texture_env_color) : color;
+    ops.write(fb, row.x + i, row.y, depth, state.fog.enabled ? ops.fog(textured, row.fog_coordinate) : textured);
   }
 }
 
 bool stores_fragments_unchanged(const DrawState& state) {
   // Every switch FragmentOps reads: a new operation there joins this list.
   return state.texture == nullptr && !state.alpha_test && !state.depth_test && !state.blend.enabled &&
-         state.color_write_mask == 0xffffffffu;
+         state.color_write_mask == 0xffffffffu && !state.fog.enabled && !state.stencil.enabled &&
+         !state.logic_op_enabled;
 }
 
 }  // namespace glint::render

@@ -28,10 +28,13 @@ struct FragmentRow {
   // The raster position's texture coordinates (s, t, r, q): with texturing
   // on, every fragment takes the texel there through the texture environment.
   glm::vec4 texcoord{0, 0, 0, 1};
+  // The raster position's fog coordinate (GL_CURRENT_RASTER_DISTANCE), for
+  // every fragment of the row when fog is on.
+  float fog_coordinate = 0;
 };
 
 // Puts the row's fragments inside the framebuffer and the state's scissor
-// box, textured as the state says, through its per-fragment operations
+// box, textured and fogged as the state says, through its per-fragment operations
 // (alpha test, depth test, blending, colour mask, ...) into `framebuffer`.
 void write_fragments(Framebuffer& framebuffer, const DrawState& state, const FragmentRow& row);
 
