@@ -124,7 +124,7 @@ bool float_span(const ClientArray& a, GLint size, std::size_t lowest, std::size_
 
 bool Context::draw_in_place(geometry::Primitive type, std::size_t lowest, std::size_t highest,
                             std::span<const std::uint32_t> indices) {
-  if (render_mode_ == GL_SELECT) return false;  // selection reads the batch
+  if (render_mode_ != GL_RENDER) return false;  // selection and feedback read the batch
   const std::size_t count = highest - lowest + 1;
   render::MeshView view;
   view.indices = indices;
@@ -234,8 +234,8 @@ void glEnableClientState(GLenum cap) {
     case GL_NORMAL_ARRAY: c.normal.enabled = true; return;
     case GL_COLOR_ARRAY: c.color.enabled = true; return;
     case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = true; return;
-    case GL_INDEX_ARRAY:
-    case GL_EDGE_FLAG_ARRAY: diagnostic("glEnableClientState: index and edge-flag arrays are not implemented"); return;
+    case GL_INDEX_ARRAY: c.index.enabled = true; return;
+    case GL_EDGE_FLAG_ARRAY: c.edge_flag.enabled = true; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -247,8 +247,8 @@ void glDisableClientState(GLenum cap) {
     case GL_NORMAL_ARRAY: c.normal.enabled = false; return;
     case GL_COLOR_ARRAY: c.color.enabled = false; return;
     case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = false; return;
-    case GL_INDEX_ARRAY:
-    case GL_EDGE_FLAG_ARRAY: return;
+    case GL_INDEX_ARRAY: c.index.enabled = false; return;
+    case GL_EDGE_FLAG_ARRAY: c.edge_flag.enabled = false; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -279,6 +279,18 @@ void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pt
     return ctx->set_error(GL_INVALID_ENUM);
   set_pointer(ctx->client().texcoord, size, type, stride, ptr);
 }
+void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  GLINT_CONTEXT(ctx);
+  if (stride < 0) return ctx->set_error(GL_INVALID_VALUE);
+  if (type != GL_UNSIGNED_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return ctx->set_error(GL_INVALID_ENUM);
+  set_pointer(ctx->client().index, 1, type, stride, ptr);
+}
+void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+  GLINT_CONTEXT(ctx);
+  if (stride < 0) return ctx->set_error(GL_INVALID_VALUE);
+  set_pointer(ctx->client().edge_flag, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
 void glPushClientAttrib(GLbitfield mask) {
   GLINT_CONTEXT(ctx);
   ctx->push_client_attrib(mask);
@@ -295,6 +307,10 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_NORMAL_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.normal.pointer); return;
     case GL_COLOR_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.color.pointer); return;
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.texcoord.pointer); return;
+    case GL_INDEX_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.index.pointer); return;
+    case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.edge_flag.pointer); return;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->feedback().buffer; return;
+    case GL_SELECTION_BUFFER_POINTER: *params = ctx->selection().buffer; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
 }
@@ -385,6 +401,37 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indic
     return;
   }
   ctx->draw_elements(primitive, count, type, indices);
+}
+
+// OpenGL 1.2's glDrawRangeElements: glDrawElements with a promise about the indices, which glint does not need.
+void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
+  GLINT_CONTEXT(ctx);
+  if (end < start) return ctx->set_error(GL_INVALID_VALUE);
+  glDrawElements(mode, count, type, indices);
+}
+void glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                            const GLvoid* indices) {
+  glDrawRangeElements(mode, start, end, count, type, indices);
+}
+
+// OpenGL 1.4's glMultiDrawArrays and glMultiDrawElements: one draw per entry, as GL defines them.
+void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+  GLINT_CONTEXT(ctx);
+  if (drawcount < 0) return ctx->set_error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < drawcount; ++i) glDrawArrays(mode, first[i], count[i]);
+}
+void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                         GLsizei drawcount) {
+  GLINT_CONTEXT(ctx);
+  if (drawcount < 0) return ctx->set_error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < drawcount; ++i) glDrawElements(mode, count[i], type, indices[i]);
+}
+void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  glMultiDrawArrays(mode, first, count, primcount);
+}
+void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                            GLsizei primcount) {
+  glMultiDrawElements(mode, count, type, indices, primcount);
 }
 
 }  // extern "C"

@@ -207,6 +207,8 @@ void Context::flush() {
   if (pending_.ranges.empty()) return;
   if (render_mode_ == GL_SELECT) {
     select_primitives(draw_state(), pending_);
+  } else if (render_mode_ == GL_FEEDBACK) {
+    feedback_primitives(draw_state(), pending_);
   } else {
     render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices},
                pending_.ranges);
@@ -497,7 +499,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
                                                                              glm::clamp(c.raster_color.a, 0.0f, 1.0f),
                                                                              float(attributes_.color.alpha_reference));
-  if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
+  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_BITMAP_TOKEN);
+  if (bits != nullptr && render_mode_ == GL_RENDER && alpha_passes) {  // selection and feedback make no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;
       if (y < box.y0 || y >= box.y1) continue;

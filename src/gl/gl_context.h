@@ -53,6 +53,8 @@ struct CurrentState {  // GL_CURRENT_BIT
   glm::vec4 raster_position{0, 0, 0, 1};  // window coordinates
   glm::vec4 raster_color{1, 1, 1, 1};
   bool raster_valid = true;
+  bool edge_flag = true;  // glEdgeFlag
+  float index = 1;        // glIndex (kept, as an RGBA visual keeps it, without effect)
 };
 
 // Each glEnable flag lives in the attribute group GL assigns it (GL 1.1
@@ -142,6 +144,9 @@ struct Attributes {
   EvalState eval;
   float line_width = 1;  // GL_LINE_BIT
   float point_size = 1;  // GL_POINT_BIT
+  // glPointParameter (GL_POINT_BIT): the size range and distance attenuation (a, b, c) of points.
+  float point_size_min = 0, point_size_max = 64, point_fade_threshold = 1;  // 64: GL_POINT_SIZE_RANGE's end
+  glm::vec3 point_attenuation{1, 0, 0};
   GLuint list_base = 0;  // GL_LIST_BIT
 };
 
@@ -163,6 +168,7 @@ struct ClientArray {
 
 struct VertexArrayState {  // GL_CLIENT_VERTEX_ARRAY_BIT
   ClientArray vertex, normal, color, texcoord;
+  ClientArray index, edge_flag;  // accepted; glint's batch carries neither
 };
 
 struct PixelStoreState {  // GL_CLIENT_PIXEL_STORE_BIT
@@ -190,6 +196,22 @@ struct SelectionState {
     hit = true;
     min_z = std::min(min_z, z);
     max_z = std::max(max_z, z);
+  }
+};
+
+// Feedback (glRenderMode(GL_FEEDBACK)): the buffer, the vertex layout
+// (GL_2D .. GL_4D_COLOR_TEXTURE), and the values written so far, counted
+// past the buffer's end so that glRenderMode can report an overflow.
+struct FeedbackState {
+  GLfloat* buffer = nullptr;
+  GLsizei size = 0;
+  GLenum type = GL_2D;
+  GLsizei written = 0;
+  bool reset_line = true;  // the next line starts a stipple pattern (GL_LINE_RESET_TOKEN)
+
+  void put(GLfloat value) {
+    if (written < size) buffer[written] = value;
+    ++written;
   }
 };
 
@@ -300,6 +322,11 @@ class Context {
   [[nodiscard]] const SelectionState& selection() const { return selection_; }
   // Writes the hit record of the names now on the stack, if there was a hit.
   void write_hit_record();
+  // Feedback (gl_select.cpp): in GL_FEEDBACK mode drawing writes the primitives' window-space vertices.
+  FeedbackState& feedback() { return feedback_; }
+  // A raster operation's token (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN,
+  // GL_COPY_PIXEL_TOKEN) and the current raster position's vertex, if the raster position is valid.
+  void feedback_raster_token(GLenum token);
 
   // Texture objects (gl_textures.cpp).
   // The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D (each has its own default object, name 0).
@@ -338,6 +365,8 @@ class Context {
   void render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges);
   // Notes the window depths of the pending primitives' parts inside the view volume.
   void select_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
+  // Writes the pending primitives, clipped and in window coordinates, to the feedback buffer.
+  void feedback_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
                      const glm::vec2& texcoord);
   void append_array_vertex(std::size_t index);
@@ -365,6 +394,7 @@ class Context {
   unsigned threads_ = 0;
   GLenum render_mode_ = GL_RENDER;
   SelectionState selection_;
+  FeedbackState feedback_;
 
   render::Framebuffer framebuffer_;
   GLenum error_ = GL_NO_ERROR;

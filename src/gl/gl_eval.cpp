@@ -1,8 +1,10 @@
-// Evaluators (Mesa's eval.c): glMap1/glMap2, glEvalCoord, glEvalPoint,
-// glMapGrid and glEvalMesh over glint's geometry::Evaluators.
+// Evaluators (Mesa's eval.c): glMap1/glMap2, glGetMap, glEvalCoord,
+// glEvalPoint, glMapGrid and glEvalMesh over glint's geometry::Evaluators.
 #include <GL/gl.h>
 
+#include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "entry.h"
@@ -93,6 +95,46 @@ void map_grid(bool two_d, GLint un, double u1, double u2, GLint vn, double v1, d
   auto& e = ctx->evaluators();
   report(*ctx, two_d ? e.map_grid2(un, u1, u2, vn, v1, v2) : e.map_grid1(un, u1, u2));
 }
+// glGetMap{d,f,i}v: GL_COEFF (the control points), GL_ORDER (1 or 2 values)
+// or GL_DOMAIN (2 or 4 values) of a map; integers are rounded, as Mesa does.
+template <class T>
+void get_map(GLenum target, GLenum query, T* v) {
+  GLINT_CONTEXT(ctx);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  geometry::MapTarget t;
+  const bool two_d = map_target(target, true, t);
+  if (!two_d && !map_target(target, false, t)) return ctx->set_error(GL_INVALID_ENUM);
+  if (query != GL_COEFF && query != GL_ORDER && query != GL_DOMAIN) return ctx->set_error(GL_INVALID_ENUM);
+  if (v == nullptr) return;
+  const auto put = [&](std::size_t i, double value) {
+    if constexpr (std::is_integral_v<T>) {
+      v[i] = T(std::lround(value));
+    } else {
+      v[i] = T(value);
+    }
+  };
+  const auto map = ctx->evaluators().query(two_d, t);
+  const int order_u = map ? map->order_u : 1, order_v = map ? map->order_v : 1;
+  const double u1 = map ? map->u1 : 0, u2 = map ? map->u2 : 1, v1 = map ? map->v1 : 0, v2 = map ? map->v2 : 1;
+  switch (query) {
+    case GL_COEFF:
+      if (map)
+        for (std::size_t i = 0; i < map->points.size(); ++i) put(i, map->points[i]);
+      return;
+    case GL_ORDER:
+      put(0, order_u);
+      if (two_d) put(1, order_v);
+      return;
+    default:
+      put(0, u1);
+      put(1, u2);
+      if (two_d) {
+        put(2, v1);
+        put(3, v2);
+      }
+  }
+}
+
 
 }  // namespace
 
@@ -180,5 +222,9 @@ void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   report(*ctx, ctx->evaluators().eval_mesh2(m, i1, i2, j1, j2, mesh));
   ctx->emit_mesh(mesh, false);
 }
+
+void glGetMapdv(GLenum target, GLenum query, GLdouble* v) { get_map(target, query, v); }
+void glGetMapfv(GLenum target, GLenum query, GLfloat* v) { get_map(target, query, v); }
+void glGetMapiv(GLenum target, GLenum query, GLint* v) { get_map(target, query, v); }
 
 }  // extern "C"

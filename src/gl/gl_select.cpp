@@ -1,16 +1,30 @@
-// Selection (picking): glRenderMode(GL_SELECT), glSelectBuffer and the name
-// stack. In selection mode primitives are transformed and clipped but not
-// rasterized; every primitive with a part inside the view volume makes a
+// Selection (picking) and feedback: glRenderMode(GL_SELECT), glSelectBuffer
+// and the name stack; glRenderMode(GL_FEEDBACK), glFeedbackBuffer and
+// glPassThrough. In both modes primitives are transformed and clipped but
+// not rasterized.
+//
+// Selection: every primitive with a part inside the view volume makes a
 // hit, and the window depths of that part's vertices (after clipping) widen
 // the hit's depth range. A hit record (the number of names, the minimum and
 // maximum depth scaled to 0 .. 2^32 - 1, the names from the bottom of the
 // stack) is written when the name stack changes or selection ends.
+//
+// Feedback, as Mesa's draw module gives it: every primitive is decomposed
+// into points, lines and triangles (quads and polygons into triangles, in
+// Mesa's vertex order), clipped, and written as a token and its vertices in
+// window coordinates (x, y, depth, clip w), with the lit colour and the
+// transformed texture coordinates as the buffer's type asks; a clipped
+// triangle becomes a fan of triangles, each a GL_POLYGON_TOKEN of 3.
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+
+#include <glint/render/lighting.h>
+#include <glint/render/pipeline.h>
 
 #include "entry.h"
 
@@ -19,9 +33,21 @@ namespace {
 
 using geometry::Primitive;
 
+// What clipping carries for a vertex: its clip-space position, and for feedback its colour and texture coordinates.
+struct ClipVertex {
+  glm::vec4 position;
+  glm::vec4 color{0};
+  glm::vec4 texcoord{0};
+};
+
+ClipVertex mix(const ClipVertex& a, const ClipVertex& b, float t) {
+  return {a.position + (b.position - a.position) * t, a.color + (b.color - a.color) * t,
+          a.texcoord + (b.texcoord - a.texcoord) * t};
+}
+
 // A convex polygon in clip space, at most 3 + 6 vertices after clipping a triangle.
 struct ClipPolygon {
-  std::array<glm::vec4, 12> vertices;
+  std::array<ClipVertex, 12> vertices;
   int count = 0;
 };
 
@@ -30,7 +56,7 @@ void clip(ClipPolygon& polygon, bool closed) {
   for (int plane = 0; plane < 6; ++plane) {
     const int axis = plane / 2;
     const float sign = plane % 2 == 0 ? 1.0f : -1.0f;
-    const auto distance = [&](const glm::vec4& v) { return v.w + sign * v[axis]; };
+    const auto distance = [&](const ClipVertex& v) { return v.position.w + sign * v.position[axis]; };
     ClipPolygon out;
     const int edges = closed ? polygon.count : polygon.count - 1;
     if (!closed && polygon.count == 1) {
@@ -39,11 +65,11 @@ void clip(ClipPolygon& polygon, bool closed) {
       continue;
     }
     for (int i = 0; i < edges; ++i) {
-      const glm::vec4& a = polygon.vertices[i];
-      const glm::vec4& b = polygon.vertices[(i + 1) % polygon.count];
+      const ClipVertex& a = polygon.vertices[i];
+      const ClipVertex& b = polygon.vertices[(i + 1) % polygon.count];
       const float da = distance(a), db = distance(b);
       if (da >= 0 && (closed || i == 0)) out.vertices[out.count++] = a;
-      if ((da >= 0) != (db >= 0)) out.vertices[out.count++] = a + (b - a) * (da / (da - db));
+      if ((da >= 0) != (db >= 0)) out.vertices[out.count++] = mix(a, b, da / (da - db));
       if (!closed && db >= 0) out.vertices[out.count++] = b;
     }
     polygon = out;
@@ -51,19 +77,23 @@ void clip(ClipPolygon& polygon, bool closed) {
   }
 }
 
-// Whether a filled triangle, clipped, faces the culled way (window-space area, as GL culls).
-bool culled(const render::DrawState& state, const ClipPolygon& polygon) {
-  if (!state.cull || polygon.count < 3) return false;
-  if (state.cull_face == render::Face::front_and_back) return true;
+// Whether a clipped polygon shows its back (its window-space area, as GL decides).
+bool shows_back(const render::DrawState& state, const ClipPolygon& polygon) {
   double area = 0;
   for (int i = 0; i < polygon.count; ++i) {
-    const glm::vec4& a = polygon.vertices[i];
-    const glm::vec4& b = polygon.vertices[(i + 1) % polygon.count];
+    const glm::vec4& a = polygon.vertices[i].position;
+    const glm::vec4& b = polygon.vertices[(i + 1) % polygon.count].position;
     area += double(a.x / a.w) * double(b.y / b.w) - double(b.x / b.w) * double(a.y / a.w);
   }
   const bool ccw = area > 0;
-  const bool front = ccw == (state.front_face == render::Winding::ccw);
-  return front == (state.cull_face == render::Face::front);
+  return ccw != (state.front_face == render::Winding::ccw);
+}
+
+// Whether a filled triangle, clipped, faces the culled way.
+bool culled(const render::DrawState& state, const ClipPolygon& polygon) {
+  if (!state.cull || polygon.count < 3) return false;
+  if (state.cull_face == render::Face::front_and_back) return true;
+  return shows_back(state, polygon) == (state.cull_face == render::Face::back);
 }
 
 }  // namespace
@@ -74,11 +104,11 @@ void Context::select_primitives(const render::DrawState& state, const geometry::
   SelectionState& s = selection_;
   const auto test = [&](std::initializer_list<std::uint32_t> corners, bool filled) {
     ClipPolygon polygon;
-    for (const std::uint32_t c : corners) polygon.vertices[polygon.count++] = clip_position(c);
+    for (const std::uint32_t c : corners) polygon.vertices[polygon.count++].position = clip_position(c);
     clip(polygon, filled);
     if (polygon.count == 0 || (filled && culled(state, polygon))) return;
     for (int i = 0; i < polygon.count; ++i) {
-      const glm::vec4& v = polygon.vertices[i];
+      const glm::vec4& v = polygon.vertices[i].position;
       const double ndc = std::clamp(double(v.z) / double(v.w), -1.0, 1.0);
       s.note_hit(state.depth_near + (ndc + 1) / 2 * (state.depth_far - state.depth_near));
     }
@@ -149,6 +179,177 @@ void Context::write_hit_record() {
   s.max_z = 0;
 }
 
+namespace {
+
+// Values per vertex of each feedback type: window x and y, then depth, clip w, colour, texture coordinates.
+struct FeedbackLayout {
+  bool depth, w, color, texcoord;
+};
+
+FeedbackLayout feedback_layout(GLenum type) {
+  switch (type) {
+    case GL_2D: return {false, false, false, false};
+    case GL_3D: return {true, false, false, false};
+    case GL_3D_COLOR: return {true, false, true, false};
+    case GL_3D_COLOR_TEXTURE: return {true, false, true, true};
+    default: return {true, true, true, true};  // GL_4D_COLOR_TEXTURE
+  }
+}
+
+}  // namespace
+
+void Context::feedback_primitives(const render::DrawState& state, const geometry::Mesh& mesh) {
+  FeedbackState& f = feedback_;
+  const FeedbackLayout layout = feedback_layout(f.type);
+  const glm::mat4 to_clip = state.projection * state.modelview;
+  const glm::mat3 to_eye_normal = render::normal_matrix(state.modelview);
+  const render::Viewport& view = state.viewport;
+  const auto vertex = [&](std::uint32_t index) {
+    const glm::vec4 object(mesh.positions[index], 1.0f);
+    ClipVertex v;
+    v.position = to_clip * object;
+    v.color = mesh.colors.empty() ? state.current_color : mesh.colors[index];
+    if (state.lighting.enabled) {
+      render::Material material = state.front_material;
+      if (state.color_material)
+        render::apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, material);
+      const glm::vec3 normal = mesh.normals.empty() ? state.current_normal : mesh.normals[index];
+      const glm::vec3 eye_normal = glm::normalize(to_eye_normal * normal);
+      v.color = render::illuminate(state.lighting, material, glm::vec3(state.modelview * object), eye_normal);
+    }
+    const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[index];
+    v.texcoord = state.texture_matrix * glm::vec4(st, 0, 1);
+    return v;
+  };
+  const auto put_vertex = [&](const ClipVertex& v) {
+    const glm::vec4& c = v.position;
+    f.put(float(view.x) + (c.x / c.w + 1) * float(view.width) / 2);
+    f.put(float(view.y) + (c.y / c.w + 1) * float(view.height) / 2);
+    if (layout.depth) f.put(state.depth_near + (c.z / c.w + 1) / 2 * (state.depth_far - state.depth_near));
+    if (layout.w) f.put(c.w);
+    if (layout.color)
+      for (int i = 0; i < 4; ++i) f.put(std::clamp(v.color[i], 0.0f, 1.0f));
+    if (layout.texcoord)
+      for (int i = 0; i < 4; ++i) f.put(v.texcoord[i]);
+  };
+  const auto point = [&](std::uint32_t a) {
+    ClipPolygon p;
+    p.vertices[p.count++] = vertex(a);
+    clip(p, false);
+    if (p.count == 0) return;
+    f.put(GL_POINT_TOKEN);
+    put_vertex(p.vertices[0]);
+  };
+  const auto line = [&](const ClipVertex& a, const ClipVertex& b) {
+    ClipPolygon p;
+    p.vertices[p.count++] = a;
+    p.vertices[p.count++] = b;
+    clip(p, false);
+    if (p.count < 2) return;
+    f.put(f.reset_line ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN);
+    f.reset_line = false;
+    put_vertex(p.vertices[0]);
+    put_vertex(p.vertices[1]);
+  };
+  // A triangle in Mesa's vertex order: filled, or in GL_LINE or GL_POINT
+  // polygon mode the edges (and their first corners) that are edges of the
+  // primitive it came from: bit 0 for a-b, 1 for b-c, 2 for c-a.
+  const auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, unsigned edges = 7) {
+    ClipPolygon p;
+    for (const std::uint32_t i : {a, b, c}) p.vertices[p.count++] = vertex(i);
+    ClipPolygon clipped = p;
+    clip(clipped, true);
+    if (clipped.count < 3 || culled(state, clipped)) return;
+    const render::PolygonMode mode = shows_back(state, clipped) ? state.polygon_back : state.polygon_front;
+    if (mode == render::PolygonMode::line) {
+      for (int i = 0; i < 3; ++i)
+        if (edges & (1u << i)) line(p.vertices[i], p.vertices[(i + 1) % 3]);
+      return;
+    }
+    if (mode == render::PolygonMode::point) {
+      const std::uint32_t corners[] = {a, b, c};
+      for (int i = 0; i < 3; ++i)
+        if (edges & (1u << i)) point(corners[i]);
+      return;
+    }
+    for (int i = 2; i < clipped.count; ++i) {
+      f.put(GL_POLYGON_TOKEN);
+      f.put(3);
+      put_vertex(clipped.vertices[0]);
+      put_vertex(clipped.vertices[i - 1]);
+      put_vertex(clipped.vertices[i]);
+    }
+  };
+  for (const geometry::PrimitiveRange& range : mesh.ranges) {
+    const std::uint32_t* v = mesh.indices.data() + range.first;
+    const std::uint32_t n = range.count;
+    f.reset_line = true;
+    switch (range.type) {
+      case Primitive::points:
+        for (std::uint32_t i = 0; i < n; ++i) point(v[i]);
+        break;
+      case Primitive::lines:
+        for (std::uint32_t i = 0; i + 1 < n; i += 2) {
+          f.reset_line = true;  // each separate segment restarts the stipple
+          line(vertex(v[i]), vertex(v[i + 1]));
+        }
+        break;
+      case Primitive::line_strip:
+      case Primitive::line_loop:
+        for (std::uint32_t i = 0; i + 1 < n; ++i) line(vertex(v[i]), vertex(v[i + 1]));
+        if (range.type == Primitive::line_loop && n > 2) line(vertex(v[n - 1]), vertex(v[0]));
+        break;
+      case Primitive::triangles:
+        for (std::uint32_t i = 0; i + 2 < n; i += 3) triangle(v[i], v[i + 1], v[i + 2]);
+        break;
+      case Primitive::triangle_strip:
+        for (std::uint32_t i = 0; i + 2 < n; ++i) {
+          if (i % 2 == 0)
+            triangle(v[i], v[i + 1], v[i + 2]);
+          else
+            triangle(v[i + 1], v[i], v[i + 2]);
+        }
+        break;
+      case Primitive::triangle_fan:
+        // Mesa's draw module: the last vertex provokes, so the fan's centre comes last.
+        for (std::uint32_t i = 1; i + 1 < n; ++i) triangle(v[i], v[i + 1], v[0]);
+        break;
+      case Primitive::polygon:
+        for (std::uint32_t i = 1; i + 1 < n; ++i)
+          triangle(v[i], v[i + 1], v[0], 1u | (i + 2 == n ? 2u : 0u) | (i == 1 ? 4u : 0u));
+        break;
+      case Primitive::quads:
+        for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+          triangle(v[i], v[i + 1], v[i + 3], 1u | 4u);
+          triangle(v[i + 1], v[i + 2], v[i + 3], 1u | 2u);
+        }
+        break;
+      case Primitive::quad_strip:
+        for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+          triangle(v[i + 2], v[i], v[i + 3], 1u | 4u);
+          triangle(v[i], v[i + 1], v[i + 3], 1u | 2u);
+        }
+        break;
+    }
+  }
+}
+
+void Context::feedback_raster_token(GLenum token) {
+  const CurrentState& c = attributes_.current;
+  if (!c.raster_valid) return;
+  FeedbackState& f = feedback_;
+  const FeedbackLayout layout = feedback_layout(f.type);
+  f.put(GLfloat(token));
+  f.put(c.raster_position.x);
+  f.put(c.raster_position.y);
+  if (layout.depth) f.put(c.raster_position.z);
+  if (layout.w) f.put(c.raster_position.w);
+  if (layout.color)
+    for (int i = 0; i < 4; ++i) f.put(c.raster_color[i]);
+  if (layout.texcoord)
+    for (int i = 0; i < 4; ++i) f.put(c.texcoord[i]);
+}
+
 }  // namespace glint::gl
 
 using namespace glint::gl;
@@ -164,6 +365,30 @@ void glSelectBuffer(GLsizei size, GLuint* buffer) {
   ctx->selection().size = size;
 }
 
+void glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {
+  GLINT_CONTEXT(ctx);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (type != GL_2D && type != GL_3D && type != GL_3D_COLOR && type != GL_3D_COLOR_TEXTURE &&
+      type != GL_4D_COLOR_TEXTURE)
+    return ctx->set_error(GL_INVALID_ENUM);
+  if (size < 0) return ctx->set_error(GL_INVALID_VALUE);
+  if (ctx->render_mode() == GL_FEEDBACK) return ctx->set_error(GL_INVALID_OPERATION);
+  FeedbackState& f = ctx->feedback();
+  f.buffer = buffer;
+  f.size = size;
+  f.type = type;
+}
+
+void glPassThrough(GLfloat token) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, glPassThrough(token));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (ctx->render_mode() != GL_FEEDBACK) return;
+  ctx->flush();  // after the primitives sent before it
+  ctx->feedback().put(GL_PASS_THROUGH_TOKEN);
+  ctx->feedback().put(token);
+}
+
 GLint glRenderMode(GLenum mode) {
   GLINT_CONTEXT_OR(ctx, 0);
   if (ctx->refuse_inside_begin()) return 0;
@@ -171,11 +396,8 @@ GLint glRenderMode(GLenum mode) {
     ctx->set_error(GL_INVALID_ENUM);
     return 0;
   }
-  if (mode == GL_FEEDBACK) {  // glFeedbackBuffer is not implemented, so no buffer was given
-    ctx->set_error(GL_INVALID_OPERATION);
-    return 0;
-  }
-  if (mode == GL_SELECT && ctx->selection().buffer == nullptr) {
+  if ((mode == GL_SELECT && ctx->selection().buffer == nullptr) ||
+      (mode == GL_FEEDBACK && ctx->feedback().buffer == nullptr)) {
     ctx->set_error(GL_INVALID_OPERATION);
     return 0;
   }
@@ -186,6 +408,9 @@ GLint glRenderMode(GLenum mode) {
     ctx->write_hit_record();
     result = s.overflow ? -1 : s.hits;
   }
+  FeedbackState& f = ctx->feedback();
+  if (ctx->render_mode() == GL_FEEDBACK) result = f.written > f.size ? -1 : f.written;
+  f.written = 0;
   s.written = 0;
   s.hits = 0;
   s.overflow = false;

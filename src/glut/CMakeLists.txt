@@ -33,3 +33,16 @@ list(JOIN font_fallbacks ":" font_fallbacks)
 set(GLINT_FONT_FILES ${font_files} CACHE INTERNAL "GLUT's font files, to install into ${CMAKE_INSTALL_DATADIR}/glint/fonts")
 set_source_files_properties(font_files.cpp PROPERTIES COMPILE_DEFINITIONS
   "GLINT_INSTALL_PREFIX=\"${CMAKE_INSTALL_PREFIX}\";GLINT_DATA_DIR_RELATIVE=\"${CMAKE_INSTALL_DATADIR}/glint\";GLINT_FONT_FALLBACK_DIRS=\"${font_fallbacks}\"")
+
+# glutGetProcAddress's table, from the headers (cmake/GlintProcTable.cmake).
+set(glint_gl_headers ${PROJECT_SOURCE_DIR}/include/glint/gl/GL)
+set(proc_table ${CMAKE_CURRENT_BINARY_DIR}/proc_table.cpp)
+add_custom_command(
+  OUTPUT ${proc_table}
+  COMMAND ${CMAKE_COMMAND} -DHEADERS=${glint_gl_headers} -DOUTPUT=${proc_table}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GlintProcTable.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/GlintProcTable.cmake ${glint_gl_headers}/gl.h ${glint_gl_headers}/glext.h
+          ${glint_gl_headers}/glu.h ${glint_gl_headers}/freeglut_std.h ${glint_gl_headers}/freeglut_ext.h
+  COMMENT "Generating glutGetProcAddress's table")
+target_sources(glint_glut PRIVATE ${proc_table})
+target_link_libraries(glint_glut PUBLIC glint_glu)

@@ -30,6 +30,8 @@
 #include <glint/glut/headless.h>
 #include <glint/render/framebuffer.h>
 
+#include "glut_internal.h"
+
 namespace glint::glut {
 namespace {
 
@@ -89,9 +91,12 @@ Glut& glut_state() {
   return g;
 }
 
+// freeglut's fgError: the program's error function if it set one, else standard error; then the program ends.
 [[noreturn]] void fatal(const std::string& message, int status = 1) {
-  std::fprintf(stderr, "glint_gl: %s\n", message.c_str());
-  std::fflush(stderr);
+  if (!call_error_function(message)) {
+    std::fprintf(stderr, "glint_gl: %s\n", message.c_str());
+    std::fflush(stderr);
+  }
   std::exit(status);
 }
 
@@ -457,6 +462,10 @@ int glutGet(GLenum query) {
     case GLUT_VERSION: return 30400;
     case GLUT_ACTION_ON_WINDOW_CLOSE: return g.action_on_close;
     case GLUT_FULL_SCREEN: return 0;
+    case GLUT_INIT_MAJOR_VERSION:
+    case GLUT_INIT_MINOR_VERSION:
+    case GLUT_INIT_FLAGS:
+    case GLUT_INIT_PROFILE: return context_setting(query);
     default: gl::diagnostic("glutGet(" + std::to_string(query) + "): unknown query, returning -1"); return -1;
   }
 }

@@ -444,6 +444,27 @@ int glutStrokeWidth(void* font, int character) {
   return g != nullptr ? int(stroke_advance(font, *g) + 0.5) : 0;
 }
 
+GLfloat glutStrokeWidthf(void* font, int character) {
+  const auto* glyphs = stroke_font(font, "glutStrokeWidthf");
+  const StrokeGlyph* g = glyphs != nullptr ? stroke_glyph(*glyphs, character) : nullptr;
+  return g != nullptr ? GLfloat(stroke_advance(font, *g)) : 0.0f;
+}
+
+GLfloat glutStrokeLengthf(void* font, const unsigned char* string) {
+  const auto* glyphs = stroke_font(font, "glutStrokeLengthf");
+  if (glyphs == nullptr || string == nullptr) return 0.0f;
+  double longest = 0, line = 0;
+  for (const unsigned char* c = string; *c != 0; ++c) {
+    if (*c == '\n') {
+      longest = std::max(longest, line);
+      line = 0;
+    } else if (const StrokeGlyph* g = stroke_glyph(*glyphs, *c)) {
+      line += stroke_advance(font, *g);
+    }
+  }
+  return GLfloat(std::max(longest, line));
+}
+
 int glutStrokeLength(void* font, const unsigned char* string) {
   const auto* glyphs = stroke_font(font, "glutStrokeLength");
   if (glyphs == nullptr || string == nullptr) return 0;

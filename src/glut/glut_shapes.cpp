@@ -1,6 +1,8 @@
 // glutSolid* and glutWire*: freeglut's shapes from glint's geometry module.
 #include <GL/freeglut.h>
 
+#include <glm/geometric.hpp>
+
 #include <glint/geometry/glut_shapes.h>
 #include <glint/geometry/teapot.h>
 
@@ -21,6 +23,49 @@ void platonic(geometry::PlatonicSolid solid, geometry::GlutStyle style, double s
 
 constexpr auto solid = geometry::GlutStyle::solid;
 constexpr auto wire = geometry::GlutStyle::wire;
+
+// freeglut's Sierpinski sponge: at level 0 a tetrahedron (freeglut's, of
+// circumradius 1) scaled by `scale` about `offset`; at level n the four
+// sponges of level n − 1 at half the scale, one towards each vertex, in
+// vertex order. Each face carries its flat normal; the solid sponge is
+// GL_TRIANGLES, the wire one a GL_LINE_LOOP per face.
+void sponge_faces(const geometry::Polyhedron& tetrahedron, int levels, const glm::dvec3& offset, double scale,
+                  geometry::Mesh& mesh) {
+  if (levels == 0) {
+    for (const std::vector<int>& face : tetrahedron.faces) {
+      const glm::dvec3 &a = tetrahedron.vertices[std::size_t(face[0])], &b = tetrahedron.vertices[std::size_t(face[1])],
+                       &c = tetrahedron.vertices[std::size_t(face[2])];
+      const glm::vec3 normal(glm::normalize(glm::cross(b - a, c - a)));
+      for (const int v : face) {
+        mesh.positions.push_back(glm::vec3(offset + scale * tetrahedron.vertices[std::size_t(v)]));
+        mesh.normals.push_back(normal);
+      }
+    }
+    return;
+  }
+  for (const glm::dvec3& corner : tetrahedron.vertices)
+    sponge_faces(tetrahedron, levels - 1, offset + scale / 2 * corner, scale / 2, mesh);
+}
+
+void sierpinski_sponge(int levels, const double* offset, double scale, geometry::GlutStyle style) {
+  if (levels < 0 || offset == nullptr) return;  // freeglut draws nothing
+  geometry::Mesh mesh;
+  sponge_faces(geometry::platonic_polyhedron(geometry::PlatonicSolid::tetrahedron), levels,
+               {offset[0], offset[1], offset[2]}, scale, mesh);
+  const auto vertices = std::uint32_t(mesh.positions.size());
+  if (style == solid) {
+    mesh.begin(geometry::Primitive::triangles);
+    for (std::uint32_t i = 0; i < vertices; ++i) mesh.indices.push_back(i);
+    mesh.ranges.back().count = vertices;
+  } else {
+    for (std::uint32_t i = 0; i < vertices; i += 3) {
+      mesh.begin(geometry::Primitive::line_loop);
+      for (std::uint32_t k = 0; k < 3; ++k) mesh.indices.push_back(i + k);
+      mesh.ranges.back().count = 3;
+    }
+  }
+  draw(mesh);
+}
 
 }  // namespace
 }  // namespace glint::glut
@@ -69,5 +114,12 @@ void glutWireRhombicDodecahedron(void) { draw(geometry::glut_rhombic_dodecahedro
 void glutSolidRhombicDodecahedron(void) { draw(geometry::glut_rhombic_dodecahedron(solid)); }
 void glutWireTeapot(GLdouble size) { draw(geometry::glut_teapot(size, wire)); }
 void glutSolidTeapot(GLdouble size) { draw(geometry::glut_teapot(size, solid)); }
+
+void glutWireSierpinskiSponge(int num_levels, double offset[3], double scale) {
+  sierpinski_sponge(num_levels, offset, scale, wire);
+}
+void glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale) {
+  sierpinski_sponge(num_levels, offset, scale, solid);
+}
 
 }  // extern "C"

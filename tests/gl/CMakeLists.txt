@@ -82,12 +82,14 @@ cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR}/tests CALL
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR}/tests CALL
   add_dependencies glint_cli_tests gl_example_animation_timer_glint)
 
-# link_test.cpp compiles programs with the generated glint-gl.pc.
+# link_test.cpp compiles programs with the generated glint-gl.pc;
+# header_values_test.cpp compiles glint's prototypes against Mesa's headers.
 set(glint_gl_extra_flags "-w")
 if(GLINT_SANITIZE)
   set(glint_gl_extra_flags "-w -fsanitize=address,undefined")
 endif()
 target_compile_definitions(glint_gl_tests PRIVATE
   GLINT_C_COMPILER="${CMAKE_C_COMPILER}"
+  GLINT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   GLINT_GL_PC_DIR="${CMAKE_BINARY_DIR}"
   GLINT_EXTRA_FLAGS="${glint_gl_extra_flags}")

@@ -107,6 +107,19 @@ class Evaluators {
   GlStatus eval_mesh1(EvalMeshMode mode, int i1, int i2, Mesh& out) const;
   GlStatus eval_mesh2(EvalMeshMode mode, int i1, int i2, int j1, int j2, Mesh& out) const;
 
+  // What glGetMap reports of a map: its orders, domain and control points
+  // (order_u × order_v × k values, row i along u after row i − 1); false while it is undefined.
+  struct MapQuery {
+    int order_u = 0, order_v = 0;
+    double u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+    std::span<const double> points;
+  };
+  [[nodiscard]] std::optional<MapQuery> query(bool two_d, MapTarget target) const {
+    const Map& m = two_d ? map2_[int(target)] : map1_[int(target)];
+    if (!m.defined) return std::nullopt;
+    return MapQuery{m.order_u, m.order_v, m.u1, m.u2, m.v1, m.v2, m.points};
+  }
+
   // Adds a vertex to the current range of `out`: its position divided by w,
   // its normal, and a colour and texture coordinate (s, t) when any vertex of
   // `out` has one (vertices without take the current values).

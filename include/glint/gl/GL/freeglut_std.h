@@ -188,6 +188,29 @@ extern "C" {
 #define GLUT_KEY_REPEAT_ON 0x0001
 #define GLUT_KEY_REPEAT_DEFAULT 0x0002
 
+/* Game mode (glutGameModeGet), video resizing, joystick buttons */
+#define GLUT_GAME_MODE_ACTIVE 0x0000
+#define GLUT_GAME_MODE_POSSIBLE 0x0001
+#define GLUT_GAME_MODE_WIDTH 0x0002
+#define GLUT_GAME_MODE_HEIGHT 0x0003
+#define GLUT_GAME_MODE_PIXEL_DEPTH 0x0004
+#define GLUT_GAME_MODE_REFRESH_RATE 0x0005
+#define GLUT_GAME_MODE_DISPLAY_CHANGED 0x0006
+#define GLUT_VIDEO_RESIZE_POSSIBLE 0x0384
+#define GLUT_VIDEO_RESIZE_IN_USE 0x0385
+#define GLUT_VIDEO_RESIZE_X_DELTA 0x0386
+#define GLUT_VIDEO_RESIZE_Y_DELTA 0x0387
+#define GLUT_VIDEO_RESIZE_WIDTH_DELTA 0x0388
+#define GLUT_VIDEO_RESIZE_HEIGHT_DELTA 0x0389
+#define GLUT_VIDEO_RESIZE_X 0x038A
+#define GLUT_VIDEO_RESIZE_Y 0x038B
+#define GLUT_VIDEO_RESIZE_WIDTH 0x038C
+#define GLUT_VIDEO_RESIZE_HEIGHT 0x038D
+#define GLUT_JOYSTICK_BUTTON_A 0x0001
+#define GLUT_JOYSTICK_BUTTON_B 0x0002
+#define GLUT_JOYSTICK_BUTTON_C 0x0004
+#define GLUT_JOYSTICK_BUTTON_D 0x0008
+
 /* Initialisation */
 void glutInit(int* pargc, char** argv);
 void glutInitWindowPosition(int x, int y);
@@ -251,6 +274,42 @@ void glutMenuStateFunc(void (*callback)(int state));
 void glutMenuStatusFunc(void (*callback)(int status, int x, int y));
 void glutOverlayDisplayFunc(void (*callback)(void));
 void glutWindowStatusFunc(void (*callback)(int state));
+/* Devices a headless window never has: the callbacks are accepted and never called */
+void glutJoystickFunc(void (*callback)(unsigned int buttons, int x, int y, int z), int pollInterval);
+void glutForceJoystickFunc(void);
+void glutSpaceballMotionFunc(void (*callback)(int x, int y, int z));
+void glutSpaceballRotateFunc(void (*callback)(int x, int y, int z));
+void glutSpaceballButtonFunc(void (*callback)(int button, int state));
+void glutButtonBoxFunc(void (*callback)(int button, int state));
+void glutDialsFunc(void (*callback)(int dial, int value));
+void glutTabletMotionFunc(void (*callback)(int x, int y));
+void glutTabletButtonFunc(void (*callback)(int button, int state, int x, int y));
+
+/* Overlays (none: glutLayerGet(GLUT_OVERLAY_POSSIBLE) is 0) */
+void glutEstablishOverlay(void);
+void glutRemoveOverlay(void);
+void glutUseLayer(GLenum layer);
+void glutPostOverlayRedisplay(void);
+void glutPostWindowOverlayRedisplay(int window);
+void glutShowOverlay(void);
+void glutHideOverlay(void);
+
+/* Game mode and video resizing: the window is the game-mode window, at its own size */
+void glutGameModeString(const char* string);
+int glutEnterGameMode(void);
+void glutLeaveGameMode(void);
+int glutGameModeGet(GLenum query);
+int glutVideoResizeGet(GLenum query);
+void glutSetupVideoResizing(void);
+void glutStopVideoResizing(void);
+void glutVideoResize(int x, int y, int width, int height);
+void glutVideoPan(int x, int y, int width, int height);
+
+/* Colour maps (an RGBA window has none), errors */
+void glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+GLfloat glutGetColor(int color, int component);
+void glutCopyColormap(int window);
+void glutReportErrors(void);
 
 /* State */
 int glutGet(GLenum query);
@@ -268,6 +327,8 @@ void glutStrokeCharacter(void* font, int character);
 int glutStrokeWidth(void* font, int character);
 int glutBitmapLength(void* font, const unsigned char* string);
 int glutStrokeLength(void* font, const unsigned char* string);
+GLfloat glutStrokeWidthf(void* font, int character);
+GLfloat glutStrokeLengthf(void* font, const unsigned char* string);
 
 /* Shapes */
 void glutWireCube(GLdouble size);

@@ -1,8 +1,10 @@
 /* glint's OpenGL 1.x header: the standard names, types and enumerant values
- * of OpenGL 1.1 (with the few 1.2/1.3 enumerants the course uses), for
- * programs built against glint's software OpenGL (library glint_gl).
- * Functions declared here that glint does not implement fail at link time,
- * naming the function; see docs/opengl.md for what is implemented.
+ * of OpenGL 1.1 (with the 1.2/1.3 enumerants Mesa's gl.h also has), for
+ * programs built against glint's software OpenGL (library glint_gl), with
+ * Mesa's values. Every function declared here links: an OpenGL 1.1 function
+ * glint does not implement is not declared (docs/opengl.md lists them).
+ * OpenGL 1.2 to 1.4 and the extensions are in <GL/glext.h>, included at the
+ * end as Mesa's gl.h includes its own.
  * (One long header on purpose: it stands in for the system's <GL/gl.h>.) */
 #ifndef GLINT_GL_GL_H
 #define GLINT_GL_GL_H
@@ -97,6 +99,11 @@ typedef double GLclampd;
 #define GL_NORMAL_ARRAY_POINTER 0x808F
 #define GL_COLOR_ARRAY_POINTER 0x8090
 #define GL_TEXTURE_COORD_ARRAY_POINTER 0x8092
+#define GL_INDEX_ARRAY_TYPE 0x8085
+#define GL_INDEX_ARRAY_STRIDE 0x8086
+#define GL_INDEX_ARRAY_POINTER 0x8091
+#define GL_EDGE_FLAG_ARRAY_STRIDE 0x808C
+#define GL_EDGE_FLAG_ARRAY_POINTER 0x8093
 #define GL_V2F 0x2A20
 #define GL_V3F 0x2A21
 #define GL_C4UB_V2F 0x2A22
@@ -262,6 +269,24 @@ typedef double GLclampd;
 #define GL_FEEDBACK 0x1C01
 #define GL_RENDER 0x1C00
 #define GL_SELECT 0x1C02
+#define GL_2D 0x0600
+#define GL_3D 0x0601
+#define GL_3D_COLOR 0x0602
+#define GL_3D_COLOR_TEXTURE 0x0603
+#define GL_4D_COLOR_TEXTURE 0x0604
+#define GL_POINT_TOKEN 0x0701
+#define GL_LINE_TOKEN 0x0702
+#define GL_LINE_RESET_TOKEN 0x0707
+#define GL_POLYGON_TOKEN 0x0703
+#define GL_BITMAP_TOKEN 0x0704
+#define GL_DRAW_PIXEL_TOKEN 0x0705
+#define GL_COPY_PIXEL_TOKEN 0x0706
+#define GL_PASS_THROUGH_TOKEN 0x0700
+#define GL_FEEDBACK_BUFFER_POINTER 0x0DF0
+#define GL_FEEDBACK_BUFFER_SIZE 0x0DF1
+#define GL_FEEDBACK_BUFFER_TYPE 0x0DF2
+#define GL_SELECTION_BUFFER_POINTER 0x0DF3
+#define GL_SELECTION_BUFFER_SIZE 0x0DF4
 
 /* Fog */
 #define GL_FOG 0x0B60
@@ -467,6 +492,26 @@ typedef double GLclampd;
 #define GL_UNPACK_SWAP_BYTES 0x0CF0
 #define GL_ZOOM_X 0x0D16
 #define GL_ZOOM_Y 0x0D17
+#define GL_PIXEL_MAP_S_TO_S_SIZE 0x0CB1
+#define GL_PIXEL_MAP_I_TO_I_SIZE 0x0CB0
+#define GL_PIXEL_MAP_I_TO_R_SIZE 0x0CB2
+#define GL_PIXEL_MAP_I_TO_G_SIZE 0x0CB3
+#define GL_PIXEL_MAP_I_TO_B_SIZE 0x0CB4
+#define GL_PIXEL_MAP_I_TO_A_SIZE 0x0CB5
+#define GL_PIXEL_MAP_R_TO_R_SIZE 0x0CB6
+#define GL_PIXEL_MAP_G_TO_G_SIZE 0x0CB7
+#define GL_PIXEL_MAP_B_TO_B_SIZE 0x0CB8
+#define GL_PIXEL_MAP_A_TO_A_SIZE 0x0CB9
+#define GL_PIXEL_MAP_S_TO_S 0x0C71
+#define GL_PIXEL_MAP_I_TO_I 0x0C70
+#define GL_PIXEL_MAP_I_TO_R 0x0C72
+#define GL_PIXEL_MAP_I_TO_G 0x0C73
+#define GL_PIXEL_MAP_I_TO_B 0x0C74
+#define GL_PIXEL_MAP_I_TO_A 0x0C75
+#define GL_PIXEL_MAP_R_TO_R 0x0C76
+#define GL_PIXEL_MAP_G_TO_G 0x0C77
+#define GL_PIXEL_MAP_B_TO_B 0x0C78
+#define GL_PIXEL_MAP_A_TO_A 0x0C79
 
 /* Texture mapping */
 #define GL_TEXTURE_ENV 0x2300
@@ -528,6 +573,30 @@ typedef double GLclampd;
 #define GL_RGB5 0x8050
 #define GL_RGBA4 0x8056
 #define GL_RGB5_A1 0x8057
+#define GL_TEXTURE_LUMINANCE_SIZE 0x8060
+#define GL_TEXTURE_INTENSITY_SIZE 0x8061
+#define GL_ALPHA12 0x803D
+#define GL_ALPHA16 0x803E
+#define GL_LUMINANCE4 0x803F
+#define GL_LUMINANCE12 0x8041
+#define GL_LUMINANCE16 0x8042
+#define GL_LUMINANCE4_ALPHA4 0x8043
+#define GL_LUMINANCE6_ALPHA2 0x8044
+#define GL_LUMINANCE12_ALPHA4 0x8046
+#define GL_LUMINANCE12_ALPHA12 0x8047
+#define GL_LUMINANCE16_ALPHA16 0x8048
+#define GL_INTENSITY4 0x804A
+#define GL_INTENSITY12 0x804C
+#define GL_INTENSITY16 0x804D
+#define GL_R3_G3_B2 0x2A10
+#define GL_RGB4 0x804F
+#define GL_RGB10 0x8052
+#define GL_RGB12 0x8053
+#define GL_RGB16 0x8054
+#define GL_RGBA2 0x8055
+#define GL_RGB10_A2 0x8059
+#define GL_RGBA12 0x805A
+#define GL_RGBA16 0x805B
 
 /* OpenGL 1.2 and 1.3 enumerants the course's programs use */
 #define GL_RESCALE_NORMAL 0x803A
@@ -580,6 +649,7 @@ typedef double GLclampd;
 #define GL_CLIENT_PIXEL_STORE_BIT 0x00000001
 #define GL_CLIENT_VERTEX_ARRAY_BIT 0x00000002
 #define GL_CLIENT_ALL_ATTRIB_BITS 0xFFFFFFFF
+#define GL_ALL_CLIENT_ATTRIB_BITS 0xFFFFFFFF
 
 /* State and errors */
 GLAPI void GLAPIENTRY glEnable(GLenum cap);
@@ -606,9 +676,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask);
 GLAPI void GLAPIENTRY glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
 GLAPI void GLAPIENTRY glClearDepth(GLclampd depth);
 GLAPI void GLAPIENTRY glClearIndex(GLfloat c);
-GLAPI void GLAPIENTRY glClearStencil(GLint s);
-GLAPI void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
-GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value);
+GLAPI void GLAPIENTRY glIndexMask(GLuint mask);
 GLAPI void GLAPIENTRY glDrawBuffer(GLenum mode);
 GLAPI void GLAPIENTRY glReadBuffer(GLenum mode);
 GLAPI void GLAPIENTRY glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha);
@@ -617,21 +685,12 @@ GLAPI void GLAPIENTRY glDepthFunc(GLenum func);
 GLAPI void GLAPIENTRY glDepthRange(GLclampd near_val, GLclampd far_val);
 GLAPI void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor);
 GLAPI void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref);
-GLAPI void GLAPIENTRY glLogicOp(GLenum opcode);
-GLAPI void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask);
-GLAPI void GLAPIENTRY glStencilMask(GLuint mask);
-GLAPI void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 GLAPI void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                                    GLvoid* pixels);
-GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels);
-GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
 GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param);
-GLAPI void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param);
-GLAPI void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param);
-GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
                                GLfloat ymove, const GLubyte* bitmap);
 
@@ -641,18 +700,10 @@ GLAPI void GLAPIENTRY glCullFace(GLenum mode);
 GLAPI void GLAPIENTRY glFrontFace(GLenum mode);
 GLAPI void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode);
 GLAPI void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units);
-GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask);
 GLAPI void GLAPIENTRY glLineWidth(GLfloat width);
-GLAPI void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern);
 GLAPI void GLAPIENTRY glPointSize(GLfloat size);
 GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag);
 GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean* flag);
-GLAPI void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation);
-GLAPI void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation);
-GLAPI void GLAPIENTRY glFogf(GLenum pname, GLfloat param);
-GLAPI void GLAPIENTRY glFogi(GLenum pname, GLint param);
-GLAPI void GLAPIENTRY glFogfv(GLenum pname, const GLfloat* params);
-GLAPI void GLAPIENTRY glFogiv(GLenum pname, const GLint* params);
 
 /* Matrices */
 GLAPI void GLAPIENTRY glMatrixMode(GLenum mode);
@@ -743,6 +794,17 @@ GLAPI void GLAPIENTRY glColor4sv(const GLshort* v);
 GLAPI void GLAPIENTRY glColor4ubv(const GLubyte* v);
 GLAPI void GLAPIENTRY glColor4uiv(const GLuint* v);
 GLAPI void GLAPIENTRY glColor4usv(const GLushort* v);
+/* Colour indices (glint draws in RGBA: they are accepted and have no effect, as in an RGBA visual) */
+GLAPI void GLAPIENTRY glIndexd(GLdouble c);
+GLAPI void GLAPIENTRY glIndexf(GLfloat c);
+GLAPI void GLAPIENTRY glIndexi(GLint c);
+GLAPI void GLAPIENTRY glIndexs(GLshort c);
+GLAPI void GLAPIENTRY glIndexub(GLubyte c);
+GLAPI void GLAPIENTRY glIndexdv(const GLdouble* c);
+GLAPI void GLAPIENTRY glIndexfv(const GLfloat* c);
+GLAPI void GLAPIENTRY glIndexiv(const GLint* c);
+GLAPI void GLAPIENTRY glIndexsv(const GLshort* c);
+GLAPI void GLAPIENTRY glIndexubv(const GLubyte* c);
 GLAPI void GLAPIENTRY glTexCoord1d(GLdouble s);
 GLAPI void GLAPIENTRY glTexCoord1f(GLfloat s);
 GLAPI void GLAPIENTRY glTexCoord1i(GLint s);
@@ -887,8 +949,6 @@ GLAPI void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFor
                                    GLint border, GLenum format, GLenum type, const GLvoid* pixels);
 GLAPI void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
                                       GLsizei height, GLenum format, GLenum type, const GLvoid* pixels);
-GLAPI void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
-                                       GLsizei width, GLsizei height, GLint border);
 GLAPI void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param);
 GLAPI void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params);
@@ -899,13 +959,11 @@ GLAPI void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param);
 GLAPI void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params);
 GLAPI void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params);
-GLAPI void GLAPIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param);
-GLAPI void GLAPIENTRY glTexGenf(GLenum coord, GLenum pname, GLfloat param);
-GLAPI void GLAPIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat* params);
 
 /* Selection and feedback */
 GLAPI void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint* buffer);
 GLAPI void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer);
+GLAPI void GLAPIENTRY glPassThrough(GLfloat token);
 GLAPI void GLAPIENTRY glInitNames(void);
 GLAPI void GLAPIENTRY glLoadName(GLuint name);
 GLAPI void GLAPIENTRY glPushName(GLuint name);
@@ -914,5 +972,7 @@ GLAPI void GLAPIENTRY glPopName(void);
 #ifdef __cplusplus
 }
 #endif
+
+#include <GL/glext.h>
 
 #endif /* GLINT_GL_GL_H */

@@ -1,7 +1,7 @@
 /* glint's GLU 1.3 header: the standard names, types and enumerant values of
  * the OpenGL Utility library, implemented by glint_gl on glint's geometry
- * (GLU's own quadric layout, NURBS). Declared functions that glint does not
- * implement fail at link time; see docs/opengl.md. */
+ * (GLU's own quadric layout, NURBS). Every function declared here links;
+ * docs/opengl.md lists the GLU functions glint does not implement. */
 #ifndef GLINT_GL_GLU_H
 #define GLINT_GL_GLU_H
 
@@ -215,18 +215,6 @@ GLAPI void GLAPIENTRY gluNurbsSurface(GLUnurbs* nurb, GLint sKnotCount, GLfloat*
 GLAPI void GLAPIENTRY gluBeginTrim(GLUnurbs* nurb);
 GLAPI void GLAPIENTRY gluEndTrim(GLUnurbs* nurb);
 GLAPI void GLAPIENTRY gluPwlCurve(GLUnurbs* nurb, GLint count, GLfloat* data, GLint stride, GLenum type);
-
-/* Tessellation */
-GLAPI GLUtesselator* GLAPIENTRY gluNewTess(void);
-GLAPI void GLAPIENTRY gluDeleteTess(GLUtesselator* tess);
-GLAPI void GLAPIENTRY gluTessBeginPolygon(GLUtesselator* tess, GLvoid* data);
-GLAPI void GLAPIENTRY gluTessBeginContour(GLUtesselator* tess);
-GLAPI void GLAPIENTRY gluTessVertex(GLUtesselator* tess, GLdouble* location, GLvoid* data);
-GLAPI void GLAPIENTRY gluTessEndContour(GLUtesselator* tess);
-GLAPI void GLAPIENTRY gluTessEndPolygon(GLUtesselator* tess);
-GLAPI void GLAPIENTRY gluTessCallback(GLUtesselator* tess, GLenum which, _GLUfuncptr CallBackFunc);
-GLAPI void GLAPIENTRY gluTessProperty(GLUtesselator* tess, GLenum which, GLdouble data);
-GLAPI void GLAPIENTRY gluTessNormal(GLUtesselator* tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
 
 #ifdef __cplusplus
 }
