@@ -207,7 +207,6 @@ struct FeedbackState {
   GLsizei size = 0;
   GLenum type = GL_2D;
   GLsizei written = 0;
-  bool reset_line = true;  // the next line starts a stipple pattern (GL_LINE_RESET_TOKEN)
 
   void put(GLfloat value) {
     if (written < size) buffer[written] = value;

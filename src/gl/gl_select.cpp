@@ -33,11 +33,14 @@ namespace {
 
 using geometry::Primitive;
 
-// What clipping carries for a vertex: its clip-space position, and for feedback its colour and texture coordinates.
+// What clipping carries for a vertex: its clip-space position, and for
+// feedback its colour, texture coordinates and whether the polygon's edge
+// from it to the next vertex is a boundary edge (drawn in GL_LINE mode).
 struct ClipVertex {
   glm::vec4 position;
   glm::vec4 color{0};
   glm::vec4 texcoord{0};
+  bool edge = true;
 };
 
 ClipVertex mix(const ClipVertex& a, const ClipVertex& b, float t) {
@@ -69,7 +72,12 @@ void clip(ClipPolygon& polygon, bool closed) {
       const ClipVertex& b = polygon.vertices[(i + 1) % polygon.count];
       const float da = distance(a), db = distance(b);
       if (da >= 0 && (closed || i == 0)) out.vertices[out.count++] = a;
-      if ((da >= 0) != (db >= 0)) out.vertices[out.count++] = mix(a, b, da / (da - db));
+      if ((da >= 0) != (db >= 0)) {
+        // Entering, the new vertex starts the rest of edge a-b; leaving, an edge along the clip plane.
+        ClipVertex cut = mix(a, b, da / (da - db));
+        cut.edge = da < 0 && a.edge;
+        out.vertices[out.count++] = cut;
+      }
       if (!closed && db >= 0) out.vertices[out.count++] = b;
     }
     polygon = out;
@@ -218,7 +226,9 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
       v.color = render::illuminate(state.lighting, material, glm::vec3(state.modelview * object), eye_normal);
     }
     const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[index];
-    v.texcoord = state.texture_matrix * glm::vec4(st, 0, 1);
+    // Mesa applies the texture matrix only while a texture is enabled (its fixed-function vertex program's key).
+    v.texcoord = glm::vec4(st, 0, 1);
+    if (state.texture != nullptr) v.texcoord = state.texture_matrix * v.texcoord;
     return v;
   };
   const auto put_vertex = [&](const ClipVertex& v) {
@@ -246,53 +256,79 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
     p.vertices[p.count++] = b;
     clip(p, false);
     if (p.count < 2) return;
-    f.put(f.reset_line ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN);
-    f.reset_line = false;
+    f.put(GL_LINE_TOKEN);
     put_vertex(p.vertices[0]);
     put_vertex(p.vertices[1]);
   };
-  // A triangle in Mesa's vertex order: filled, or in GL_LINE or GL_POINT
-  // polygon mode the edges (and their first corners) that are edges of the
-  // primitive it came from: bit 0 for a-b, 1 for b-c, 2 for c-a.
+  // GL_LINE polygon mode, as Mesa's draw module's unfilled stage: each
+  // triangle's boundary edges in the order c-a, a-b, b-c; the first line
+  // after a primitive starts is a GL_LINE_RESET_TOKEN. GL_POINT mode: the
+  // corners that start a boundary edge, in the order a, b, c.
+  bool reset = true;
+  const auto unfilled = [&](render::PolygonMode mode, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                            unsigned edges) {
+    const ClipVertex* corners[] = {&a, &b, &c};
+    if (mode == render::PolygonMode::point) {
+      for (int i = 0; i < 3; ++i)
+        if (edges & (1u << i)) {
+          f.put(GL_POINT_TOKEN);
+          put_vertex(*corners[i]);
+        }
+      return;
+    }
+    for (const int i : {2, 0, 1}) {
+      if ((edges & (1u << i)) == 0) continue;
+      f.put(reset ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN);
+      reset = false;
+      put_vertex(*corners[i]);
+      put_vertex(*corners[(i + 1) % 3]);
+    }
+  };
+  // A triangle in Mesa's vertex order, filled or unfilled, with the edges
+  // (bit 0 a-b, 1 b-c, 2 c-a) that are boundary edges of the primitive it
+  // came from. One that crosses the view volume's boundary is clipped into a
+  // polygon p0 .. pn-1, drawn as Mesa's clipper draws it: the triangles
+  // (p[i-1], p[i], p0).
   const auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, unsigned edges = 7) {
     ClipPolygon p;
     for (const std::uint32_t i : {a, b, c}) p.vertices[p.count++] = vertex(i);
-    ClipPolygon clipped = p;
-    clip(clipped, true);
-    if (clipped.count < 3 || culled(state, clipped)) return;
-    const render::PolygonMode mode = shows_back(state, clipped) ? state.polygon_back : state.polygon_front;
-    if (mode == render::PolygonMode::line) {
-      for (int i = 0; i < 3; ++i)
-        if (edges & (1u << i)) line(p.vertices[i], p.vertices[(i + 1) % 3]);
-      return;
-    }
-    if (mode == render::PolygonMode::point) {
-      const std::uint32_t corners[] = {a, b, c};
-      for (int i = 0; i < 3; ++i)
-        if (edges & (1u << i)) point(corners[i]);
-      return;
-    }
-    for (int i = 2; i < clipped.count; ++i) {
+    for (int i = 0; i < 3; ++i) p.vertices[i].edge = (edges & (1u << i)) != 0;
+    const bool inside = std::all_of(p.vertices.begin(), p.vertices.begin() + 3, [](const ClipVertex& cv) {
+      const glm::vec4& q = cv.position;
+      return std::fabs(q.x) <= q.w && std::fabs(q.y) <= q.w && std::fabs(q.z) <= q.w;
+    });
+    if (!inside) clip(p, true);
+    if (p.count < 3 || culled(state, p)) return;
+    const render::PolygonMode mode = shows_back(state, p) ? state.polygon_back : state.polygon_front;
+    const int n = p.count;
+    for (int i = 2; i < n; ++i) {
+      const ClipVertex& first = inside ? p.vertices[0] : p.vertices[i - 1];
+      const ClipVertex& second = inside ? p.vertices[1] : p.vertices[i];
+      const ClipVertex& third = inside ? p.vertices[2] : p.vertices[0];
+      if (mode != render::PolygonMode::fill) {
+        const unsigned fan_edges = inside ? edges
+                                          : (p.vertices[i - 1].edge ? 1u : 0u) |
+                                                (i == n - 1 && p.vertices[i].edge ? 2u : 0u) |
+                                                (i == 2 && p.vertices[0].edge ? 4u : 0u);
+        unfilled(mode, first, second, third, fan_edges);
+        continue;
+      }
       f.put(GL_POLYGON_TOKEN);
       f.put(3);
-      put_vertex(clipped.vertices[0]);
-      put_vertex(clipped.vertices[i - 1]);
-      put_vertex(clipped.vertices[i]);
+      put_vertex(first);
+      put_vertex(second);
+      put_vertex(third);
     }
   };
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     const std::uint32_t* v = mesh.indices.data() + range.first;
     const std::uint32_t n = range.count;
-    f.reset_line = true;
     switch (range.type) {
       case Primitive::points:
         for (std::uint32_t i = 0; i < n; ++i) point(v[i]);
         break;
       case Primitive::lines:
-        for (std::uint32_t i = 0; i + 1 < n; i += 2) {
-          f.reset_line = true;  // each separate segment restarts the stipple
-          line(vertex(v[i]), vertex(v[i + 1]));
-        }
+        for (std::uint32_t i = 0; i + 1 < n; i += 2) line(vertex(v[i]), vertex(v[i + 1]));
         break;
       case Primitive::line_strip:
       case Primitive::line_loop:
@@ -300,10 +336,14 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
         if (range.type == Primitive::line_loop && n > 2) line(vertex(v[n - 1]), vertex(v[0]));
         break;
       case Primitive::triangles:
-        for (std::uint32_t i = 0; i + 2 < n; i += 3) triangle(v[i], v[i + 1], v[i + 2]);
+        for (std::uint32_t i = 0; i + 2 < n; i += 3) {
+          reset = true;
+          triangle(v[i], v[i + 1], v[i + 2]);
+        }
         break;
       case Primitive::triangle_strip:
         for (std::uint32_t i = 0; i + 2 < n; ++i) {
+          reset = true;
           if (i % 2 == 0)
             triangle(v[i], v[i + 1], v[i + 2]);
           else
@@ -311,21 +351,26 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
         }
         break;
       case Primitive::triangle_fan:
-        // Mesa's draw module: the last vertex provokes, so the fan's centre comes last.
-        for (std::uint32_t i = 1; i + 1 < n; ++i) triangle(v[i], v[i + 1], v[0]);
+        for (std::uint32_t i = 1; i + 1 < n; ++i) {
+          reset = true;
+          triangle(v[0], v[i], v[i + 1]);
+        }
         break;
-      case Primitive::polygon:
+      case Primitive::polygon:  // Mesa's draw module: the last vertex provokes, so the centre comes last
+        reset = true;
         for (std::uint32_t i = 1; i + 1 < n; ++i)
           triangle(v[i], v[i + 1], v[0], 1u | (i + 2 == n ? 2u : 0u) | (i == 1 ? 4u : 0u));
         break;
       case Primitive::quads:
         for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+          reset = true;
           triangle(v[i], v[i + 1], v[i + 3], 1u | 4u);
           triangle(v[i + 1], v[i + 2], v[i + 3], 1u | 2u);
         }
         break;
       case Primitive::quad_strip:
         for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+          reset = true;
           triangle(v[i + 2], v[i], v[i + 3], 1u | 4u);
           triangle(v[i], v[i + 1], v[i + 3], 1u | 2u);
         }
@@ -346,8 +391,10 @@ void Context::feedback_raster_token(GLenum token) {
   if (layout.w) f.put(c.raster_position.w);
   if (layout.color)
     for (int i = 0; i < 4; ++i) f.put(c.raster_color[i]);
+  // glRasterPos transforms the texture coordinates whether or not a texture is enabled (Mesa's rastpos.c).
+  const glm::vec4 texcoord = texture_matrix() * c.texcoord;
   if (layout.texcoord)
-    for (int i = 0; i < 4; ++i) f.put(c.texcoord[i]);
+    for (int i = 0; i < 4; ++i) f.put(texcoord[i]);
 }
 
 }  // namespace glint::gl

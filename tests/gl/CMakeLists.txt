@@ -67,6 +67,7 @@ glint_gl_example(scissor 1)
 glint_gl_example(color_mask 1)
 glint_gl_example(alpha_test 1)
 glint_gl_example(polygon_offset 1)
+glint_gl_example(feedback 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE

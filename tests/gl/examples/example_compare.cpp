@@ -1,12 +1,16 @@
 // Each program in examples/gl, built against glint and against Mesa +
 // freeglut from the same source, must write the same frames (to the
-// rendering core's tolerance). The Mesa builds run on a private Xvfb server
-// that this test starts (support/xvfb.h) and stops.
+// rendering core's tolerance), and the same text files where it writes any
+// (numbers equal to within text_tolerance, every other word exactly). The
+// Mesa builds run on a private Xvfb server that this test starts
+// (support/xvfb.h) and stops.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,6 +89,37 @@ int run(const std::string& binary, const std::string& output, int frames, bool o
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// Numbers in an example's text output (window coordinates, depths, colours printed to 3 decimals)
+// may differ by float rounding between the two pipelines, not by more.
+constexpr double text_tolerance = 0.002;
+
+std::vector<std::string> words(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+void compare_text(const fs::path& ours, const fs::path& theirs) {
+  const std::vector<std::string> a = words(ours), b = words(theirs);
+  ASSERT_FALSE(b.empty()) << theirs << " is missing or empty";
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double x = std::strtod(a[i].c_str(), &end_a), y = std::strtod(b[i].c_str(), &end_b);
+    const bool numbers = *end_a == '\0' && *end_b == '\0' && !a[i].empty() && !b[i].empty();
+    const bool same = numbers ? std::fabs(x - y) <= text_tolerance : a[i] == b[i];
+    if (!same) {
+      std::string context;
+      for (std::size_t k = i >= 6 ? i - 6 : 0; k < std::min(b.size(), i + 3); ++k) context += " " + b[k];
+      FAIL() << ours.filename() << " word " << i << ": glint " << a[i] << ", Mesa " << b[i] << " (Mesa's words around it:"
+             << context << ")";
+    }
+  }
+  EXPECT_EQ(a.size(), b.size()) << ours.filename() << ": glint and Mesa wrote different numbers of words";
+}
+
 void compare_example(const Example& e) {
   const fs::path base = fs::path(glint::test::output_dir()) / "gl-examples" / e.name;
   fs::remove_all(base);
@@ -103,6 +138,8 @@ void compare_example(const Example& e) {
         glint::test::compare_images(*ours, *theirs, glint::test::Tolerance{}, "gl-" + e.name + "-" + std::to_string(k));
     EXPECT_TRUE(result.passed) << e.name << " frame " << k << ": " << result.report;
   }
+  for (const auto& entry : fs::directory_iterator(base / "glint"))
+    if (entry.path().extension() == ".txt") compare_text(entry.path(), base / "mesa" / entry.path().filename());
   // Neither side wrote more frames than asked for.
   char extra[32];
   std::snprintf(extra, sizeof extra, "frame-%04d.png", e.frames);
