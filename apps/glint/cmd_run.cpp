@@ -1,7 +1,7 @@
 // glint run PROGRAM [--frames N] [--output DIR] [--size WxH] [--keys "..."] [--threads N] [-- ARGS...]
 // Runs an OpenGL/GLUT program linked against glint_gl headless: its window's
-// frames go to DIR/frame-NNNN.png, scripted key presses feed its keyboard
-// callbacks. The options reach the program through the variables of
+// frames go to DIR/frame-NNNN.png, scripted key, mouse and window events
+// feed its callbacks. The options reach the program through the variables of
 // <glint/glut/headless.h>.
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -74,8 +74,8 @@ int run_program(const RunArgs& args) {
   if (!args.size.empty()) {
     if (Status s = check_size(args.size); !s) return report(s.error(), exit_bad_input);
   }
-  if (auto keys = glut::parse_keys(args.keys); !keys)
-    return report("--keys: " + keys.error().message(), exit_bad_input);
+  if (auto script = glut::parse_script(args.keys); !script)
+    return report("--keys: " + script.error().message(), exit_bad_input);
 
   std::error_code ec;
   fs::create_directories(args.output, ec);
@@ -129,8 +129,10 @@ const bool registered = register_command(
        app.add_option("-o,--output", args->output, "Folder for frame-0000.png, frame-0001.png, ... (default .)");
        app.add_option("--size", args->size, "Window size WIDTHxHEIGHT, overriding the program's")->check(non_empty());
        app.add_option("--keys", args->keys,
-                      "Key presses, one per frame tick: characters, or <left> <right> <up> <down> <f1>.. <esc> "
-                      "<space> <enter> <wait> <lt>");
+                      "Events, one per frame tick: characters, <left> <right> <up> <down> <f1>.. <esc> <space> "
+                      "<enter> <wait> <lt>, mouse events <click left X Y> <press B X Y> <release B X Y> "
+                      "<drag B X1 Y1 X2 Y2> <move X Y> <wheel up X Y>, window events <reshape W H> <hide> <show> "
+                      "<enter> <leave>");
        app.add_option("--threads", args->threads, "Rasterizer threads (0 = all cores)")->check(CLI::Range(0L, 1024L));
        return [args] { return run_program(*args); };
      }});

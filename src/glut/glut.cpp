@@ -5,13 +5,14 @@
 //              glFlush/glFinish after drawing (single-buffered), named
 //              $GLINT_OUTPUT/frame-0000.png, frame-0001.png, ...
 //   the loop   tick k is virtual time k * 1000/60 ms (glutGet(GLUT_ELAPSED_TIME));
-//              each tick delivers the next scripted key (from tick 1), fires the
+//              each tick delivers the next scripted event (from tick 1), fires the
 //              timers that are due, calls the idle callback, then the display
 //              callback if a redisplay was posted. It ends after $GLINT_FRAMES
 //              frames (default 1), at glutLeaveMainLoop, or when nothing can
-//              change any more (no idle callback, timers or keys left, no
+//              change any more (no idle callback, timers or events left, no
 //              redisplay posted).
-//   keys       $GLINT_KEYS: characters, or <name> for a special key (see
+//   events     $GLINT_KEYS: characters, <name> for a special key, and mouse
+//              and window events such as <click left 10 20> (headless.h,
 //              docs/opengl.md), one per tick.
 //   size       $GLINT_SIZE=WxH overrides the program's window size.
 #include <GL/freeglut.h>
@@ -66,6 +67,9 @@ struct Glut {
   void (*passive_motion)(int, int) = nullptr;
   void (*idle)() = nullptr;
   void (*visibility)(int) = nullptr;
+  void (*window_status)(int) = nullptr;
+  void (*entry)(int) = nullptr;
+  void (*mouse_wheel)(int, int, int, int) = nullptr;
   void (*close)() = nullptr;
 
   std::vector<Timer> timers;
@@ -80,8 +84,9 @@ struct Glut {
   long max_frames = 1;
   std::string output = ".";
   int forced_width = 0, forced_height = 0;
-  std::vector<ScriptedKey> keys;
-  std::size_t next_key = 0;
+  std::vector<ScriptedEvent> events;
+  std::size_t next_event = 0;
+  unsigned buttons_down = 0;  // scripted buttons held, bit per GLUT button
   long frames_written = 0;
   int next_menu = 1;
 };
@@ -125,10 +130,10 @@ void read_environment(Glut& g) {
                 "x" + std::to_string(render::max_image_side) + ", got \"" + size + "\"",
             2);
   }
-  if (const char* keys = std::getenv(keys_variable)) {
-    auto parsed = parse_keys(keys);
+  if (const char* script = std::getenv(keys_variable)) {
+    auto parsed = parse_script(script);
     if (!parsed) fatal("GLINT_KEYS: " + parsed.error().message(), 2);
-    g.keys = std::move(*parsed);
+    g.events = std::move(*parsed);
   }
   if (const char* threads = std::getenv(threads_variable)) {
     char* end = nullptr;
@@ -174,23 +179,78 @@ void call_reshape() {
   }
 }
 
-void deliver_key(const ScriptedKey& key) {
+void resize_window(int width, int height);
+
+// One scripted event, to the callbacks freeglut would call for it.
+void deliver(const ScriptedEvent& e) {
   Glut& g = glut_state();
-  if (key.key < 0) return;  // <wait>
-  if (key.special) {
-    if (g.special != nullptr) g.special(key.key, 0, 0);
-    if (g.special_up != nullptr) g.special_up(key.key, 0, 0);
-  } else {
-    if (g.keyboard != nullptr) g.keyboard(static_cast<unsigned char>(key.key), 0, 0);
-    if (g.keyboard_up != nullptr) g.keyboard_up(static_cast<unsigned char>(key.key), 0, 0);
+  using Kind = ScriptedEvent::Kind;
+  switch (e.kind) {
+    case Kind::wait: return;
+    case Kind::special:
+      if (g.special != nullptr) g.special(e.key, 0, 0);
+      if (g.special_up != nullptr) g.special_up(e.key, 0, 0);
+      return;
+    case Kind::key:
+      if (g.keyboard != nullptr) g.keyboard(static_cast<unsigned char>(e.key), 0, 0);
+      if (g.keyboard_up != nullptr) g.keyboard_up(static_cast<unsigned char>(e.key), 0, 0);
+      return;
+    case Kind::mouse:
+      if (e.state == GLUT_DOWN) {
+        g.buttons_down |= 1u << e.button;
+      } else {
+        g.buttons_down &= ~(1u << e.button);
+      }
+      if (g.mouse != nullptr) g.mouse(e.button, e.state, e.x, e.y);
+      return;
+    case Kind::motion:
+      if (g.buttons_down != 0) {
+        if (g.motion != nullptr) g.motion(e.x, e.y);
+      } else if (g.passive_motion != nullptr) {
+        g.passive_motion(e.x, e.y);
+      }
+      return;
+    case Kind::wheel:
+      // freeglut on X11: the wheel callback if set, else X buttons 4 and 5 as GLUT buttons 3 and 4, down then up.
+      if (g.mouse_wheel != nullptr) {
+        g.mouse_wheel(0, e.direction, e.x, e.y);
+      } else if (g.mouse != nullptr) {
+        const int button = e.direction > 0 ? 3 : 4;
+        g.mouse(button, GLUT_DOWN, e.x, e.y);
+        g.mouse(button, GLUT_UP, e.x, e.y);
+      }
+      return;
+    case Kind::reshape: resize_window(e.width, e.height); return;
+    case Kind::visibility:
+      if (g.window_status != nullptr) g.window_status(e.state == GLUT_VISIBLE ? GLUT_FULLY_RETAINED : GLUT_HIDDEN);
+      if (g.visibility != nullptr) g.visibility(e.state);
+      if (e.state == GLUT_VISIBLE) g.redisplay = true;  // an exposed window repaints
+      return;
+    case Kind::entry:
+      if (g.entry != nullptr) g.entry(e.state);
+      return;
   }
+}
+
+void resize_window(int width, int height) {
+  Glut& g = glut_state();
+  if (!g.window || width < 1 || height < 1) return;
+  width = std::min(width, render::max_image_side);
+  height = std::min(height, render::max_image_side);
+  if (width == g.width && height == g.height) return;
+  if (Status resized = gl::resize_drawable(width, height); !resized)
+    fatal("glutReshapeWindow: " + resized.error().message());
+  g.width = width;
+  g.height = height;
+  g.reshape_pending = true;
+  g.redisplay = true;
 }
 
 // One tick of the loop; false when the loop should end.
 bool run_tick() {
   Glut& g = glut_state();
   const double now = double(g.tick) * tick_ms;
-  if (g.tick > 0 && g.next_key < g.keys.size()) deliver_key(g.keys[g.next_key++]);
+  if (g.tick > 0 && g.next_event < g.events.size()) deliver(g.events[g.next_event++]);
   if (g.reshape_pending) call_reshape();
   // Timers due now fire in due order; ones they register wait for a later tick.
   std::vector<Timer> due;
@@ -213,7 +273,7 @@ bool run_tick() {
   ++g.tick;
   if (g.leave || g.frames_written >= g.max_frames) return false;
   const bool quiet =
-      g.idle == nullptr && g.timers.empty() && g.next_key >= g.keys.size() && !g.redisplay && !g.reshape_pending;
+      g.idle == nullptr && g.timers.empty() && g.next_event >= g.events.size() && !g.redisplay && !g.reshape_pending;
   return !quiet;
 }
 
@@ -304,18 +364,12 @@ int glutGetWindow(void) { return glut_state().window ? 1 : 0; }
 void glutSetWindowTitle(const char*) {}
 void glutSetIconTitle(const char*) {}
 void glutReshapeWindow(int width, int height) {
-  Glut& g = glut_state();
-  if (!g.window || g.forced_width > 0 || width < 1 || height < 1) return;
-  width = std::min(width, render::max_image_side);
-  height = std::min(height, render::max_image_side);
-  if (width == g.width && height == g.height) return;
-  if (Status resized = gl::resize_drawable(width, height); !resized)
-    fatal("glutReshapeWindow: " + resized.error().message());
-  g.width = width;
-  g.height = height;
-  g.reshape_pending = true;
-  g.redisplay = true;
+  // $GLINT_SIZE fixes the window's size against the program; a scripted <reshape> still changes it.
+  if (glut_state().forced_width > 0) return;
+  resize_window(width, height);
 }
+
+
 void glutPositionWindow(int x, int y) {
   glut_state().init_x = x;
   glut_state().init_y = y;
@@ -366,13 +420,13 @@ void glutDisplayFunc(void (*callback)(void)) { glut_state().display = callback; 
 void glutMouseFunc(void (*callback)(int, int, int, int)) { glut_state().mouse = callback; }
 void glutMotionFunc(void (*callback)(int, int)) { glut_state().motion = callback; }
 void glutPassiveMotionFunc(void (*callback)(int, int)) { glut_state().passive_motion = callback; }
-void glutEntryFunc(void (*)(int)) {}
+void glutEntryFunc(void (*callback)(int)) { glut_state().entry = callback; }
 void glutMenuStateFunc(void (*)(int)) {}
 void glutMenuStatusFunc(void (*)(int, int, int)) {}
-void glutWindowStatusFunc(void (*)(int)) {}
+void glutWindowStatusFunc(void (*callback)(int)) { glut_state().window_status = callback; }
 void glutCloseFunc(void (*callback)(void)) { glut_state().close = callback; }
 void glutWMCloseFunc(void (*callback)(void)) { glut_state().close = callback; }
-void glutMouseWheelFunc(void (*)(int, int, int, int)) {}
+void glutMouseWheelFunc(void (*callback)(int, int, int, int)) { glut_state().mouse_wheel = callback; }
 
 void glutMainLoop(void) {
   Glut& g = glut_state();

@@ -17,18 +17,27 @@ glint_test_defaults(glint_gl_tests)
 set_source_files_properties(header_values_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 gtest_discover_tests(glint_gl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# glint_gl_example(NAME FRAMES): examples/gl/NAME.c as NAME_glint (glint) and
-# NAME_mesa (Mesa + freeglut, with the frame-capturing wrappers), and a line
-# "NAME FRAMES glint-binary mesa-binary" in the list the comparison test reads.
+# glint_gl_example(NAME FRAMES [SCRIPT]): examples/gl/NAME.c as NAME_glint
+# (glint) and NAME_mesa (Mesa + freeglut, with the frame-capturing and
+# event-scripting wrappers), and a line "NAME FRAMES glint-binary
+# mesa-binary [SCRIPT]" in the list the comparison test reads; SCRIPT, an
+# event script (GLINT_KEYS), drives both runs.
 set(GLINT_GL_EXAMPLE_LIST "")
+set(glint_glut_callbacks glutKeyboardFunc glutKeyboardUpFunc glutSpecialFunc glutSpecialUpFunc glutMouseFunc
+    glutMotionFunc glutPassiveMotionFunc glutMouseWheelFunc glutVisibilityFunc glutWindowStatusFunc glutEntryFunc)
 function(glint_gl_example name frames)
   set(source ${PROJECT_SOURCE_DIR}/examples/gl/${name}.c)
   add_executable(gl_example_${name}_glint ${source})
   target_link_libraries(gl_example_${name}_glint PRIVATE glint::gl m)
-  add_executable(gl_example_${name}_mesa ${source} ${CMAKE_CURRENT_SOURCE_DIR}/mesa_capture.cpp)
+  # The Mesa side parses the script with glint's own parser (it needs GLUT's constants only).
+  add_executable(gl_example_${name}_mesa ${source} ${CMAKE_CURRENT_SOURCE_DIR}/mesa_capture.cpp
+                 ${PROJECT_SOURCE_DIR}/src/glut/headless.cpp)
   target_link_libraries(gl_example_${name}_mesa PRIVATE PkgConfig::GL_MESA_GLUT glint::core m)
   target_link_options(gl_example_${name}_mesa PRIVATE -Wl,--wrap=glutSwapBuffers -Wl,--wrap=glFlush
                       -Wl,--wrap=glutTimerFunc -Wl,--wrap=glutPostRedisplay)
+  foreach(callback ${glint_glut_callbacks})
+    target_link_options(gl_example_${name}_mesa PRIVATE -Wl,--wrap=${callback})
+  endforeach()
   foreach(target gl_example_${name}_glint gl_example_${name}_mesa)
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples)
     if(GLINT_SANITIZE)
@@ -37,7 +46,11 @@ function(glint_gl_example name frames)
     endif()
   endforeach()
   add_dependencies(glint_gl_example_tests gl_example_${name}_glint gl_example_${name}_mesa)
-  set(GLINT_GL_EXAMPLE_LIST "${GLINT_GL_EXAMPLE_LIST}${name} ${frames} $<TARGET_FILE:gl_example_${name}_glint> $<TARGET_FILE:gl_example_${name}_mesa>\n" PARENT_SCOPE)
+  set(script "")
+  if(ARGC GREATER 2)
+    set(script " ${ARGV2}")
+  endif()
+  set(GLINT_GL_EXAMPLE_LIST "${GLINT_GL_EXAMPLE_LIST}${name} ${frames} $<TARGET_FILE:gl_example_${name}_glint> $<TARGET_FILE:gl_example_${name}_mesa>${script}\n" PARENT_SCOPE)
 endfunction()
 
 add_executable(glint_gl_example_tests ${CMAKE_CURRENT_SOURCE_DIR}/examples/example_compare.cpp)
@@ -68,6 +81,9 @@ glint_gl_example(color_mask 1)
 glint_gl_example(alpha_test 1)
 glint_gl_example(polygon_offset 1)
 glint_gl_example(feedback 1)
+# Nine frames: the first, then one per event (a click is a press and a release, a drag three events);
+# sizes where no edge passes through pixel centres, where glint's fill rule differs from Mesa's.
+glint_gl_example(mouse_pick 9 "<click left 78 80><drag right 20 20 80 20><wheel up 120 80><move 190 80><reshape 208 128>")
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE

@@ -5,6 +5,13 @@
 // headless GLUT does, and exits after $GLINT_FRAMES frames so that the real
 // freeglut main loop ends.
 //
+// The event script ($GLINT_KEYS, parsed by glint's own parser) is delivered
+// as glint's loop delivers it: one event per tick from tick 1, before the
+// timers due at that tick, straight to the callbacks the program registered
+// (the --wrap'd glut*Func calls record them); after the last event, a tick
+// that posts no redisplay ends the program, as glint's loop ends when nothing
+// can change any more.
+//
 // Timers run on glint's virtual clock (docs/opengl.md: tick k is at
 // k * 1000/60 ms), not on freeglut's wall clock: under load the wall clock
 // could let two timer steps pass between frames, or an Expose repaint could
@@ -21,12 +28,25 @@
 
 #include <glint/core/image.h>
 #include <glint/core/png.h>
+#include <glint/glut/headless.h>
 
 extern "C" {
 void __real_glutSwapBuffers(void);
 void __real_glFlush(void);
 void __real_glutTimerFunc(unsigned int time, void (*callback)(int), int value);
 void __real_glutPostRedisplay(void);
+void __wrap_glutPostRedisplay(void);
+void __real_glutKeyboardFunc(void (*callback)(unsigned char, int, int));
+void __real_glutKeyboardUpFunc(void (*callback)(unsigned char, int, int));
+void __real_glutSpecialFunc(void (*callback)(int, int, int));
+void __real_glutSpecialUpFunc(void (*callback)(int, int, int));
+void __real_glutMouseFunc(void (*callback)(int, int, int, int));
+void __real_glutMotionFunc(void (*callback)(int, int));
+void __real_glutPassiveMotionFunc(void (*callback)(int, int));
+void __real_glutMouseWheelFunc(void (*callback)(int, int, int, int));
+void __real_glutVisibilityFunc(void (*callback)(int));
+void __real_glutWindowStatusFunc(void (*callback)(int));
+void __real_glutEntryFunc(void (*callback)(int));
 }
 
 namespace {
@@ -49,11 +69,91 @@ long tick = 0;
 long last_frame_tick = -1;
 bool redisplay_posted = false;
 
+// The program's callbacks, as it registered them.
+struct Callbacks {
+  void (*keyboard)(unsigned char, int, int) = nullptr;
+  void (*keyboard_up)(unsigned char, int, int) = nullptr;
+  void (*special)(int, int, int) = nullptr;
+  void (*special_up)(int, int, int) = nullptr;
+  void (*mouse)(int, int, int, int) = nullptr;
+  void (*motion)(int, int) = nullptr;
+  void (*passive_motion)(int, int) = nullptr;
+  void (*mouse_wheel)(int, int, int, int) = nullptr;
+  void (*visibility)(int) = nullptr;
+  void (*window_status)(int) = nullptr;
+  void (*entry)(int) = nullptr;
+} callbacks;
+
+std::vector<glint::glut::ScriptedEvent> read_script() {
+  const char* script = std::getenv("GLINT_KEYS");
+  if (script == nullptr) return {};
+  auto parsed = glint::glut::parse_script(script);
+  if (!parsed) {
+    std::fprintf(stderr, "mesa_capture: GLINT_KEYS: %s\n", parsed.error().message().c_str());
+    std::exit(2);
+  }
+  return *parsed;
+}
+const std::vector<glint::glut::ScriptedEvent> events = read_script();
+std::size_t next_event = 0;
+unsigned buttons_down = 0;
+
+// The event to the callbacks freeglut calls for it (as src/glut/glut.cpp's deliver does).
+void deliver(const glint::glut::ScriptedEvent& e) {
+  using Kind = glint::glut::ScriptedEvent::Kind;
+  const Callbacks& c = callbacks;
+  switch (e.kind) {
+    case Kind::wait: return;
+    case Kind::special:
+      if (c.special != nullptr) c.special(e.key, 0, 0);
+      if (c.special_up != nullptr) c.special_up(e.key, 0, 0);
+      return;
+    case Kind::key:
+      if (c.keyboard != nullptr) c.keyboard(static_cast<unsigned char>(e.key), 0, 0);
+      if (c.keyboard_up != nullptr) c.keyboard_up(static_cast<unsigned char>(e.key), 0, 0);
+      return;
+    case Kind::mouse:
+      buttons_down = e.state == GLUT_DOWN ? buttons_down | (1u << e.button) : buttons_down & ~(1u << e.button);
+      if (c.mouse != nullptr) c.mouse(e.button, e.state, e.x, e.y);
+      return;
+    case Kind::motion:
+      if (buttons_down != 0) {
+        if (c.motion != nullptr) c.motion(e.x, e.y);
+      } else if (c.passive_motion != nullptr) {
+        c.passive_motion(e.x, e.y);
+      }
+      return;
+    case Kind::wheel:
+      if (c.mouse_wheel != nullptr) {
+        c.mouse_wheel(0, e.direction, e.x, e.y);
+      } else if (c.mouse != nullptr) {
+        c.mouse(e.direction > 0 ? 3 : 4, GLUT_DOWN, e.x, e.y);
+        c.mouse(e.direction > 0 ? 3 : 4, GLUT_UP, e.x, e.y);
+      }
+      return;
+    case Kind::reshape:
+      // freeglut reshapes and repaints when the X server has resized the window.
+      glutReshapeWindow(e.width, e.height);
+      redisplay_posted = true;
+      return;
+    case Kind::visibility:
+      if (c.window_status != nullptr) c.window_status(e.state == GLUT_VISIBLE ? GLUT_FULLY_RETAINED : GLUT_HIDDEN);
+      if (c.visibility != nullptr) c.visibility(e.state);
+      if (e.state == GLUT_VISIBLE) __wrap_glutPostRedisplay();
+      return;
+    case Kind::entry:
+      if (c.entry != nullptr) c.entry(e.state);
+      return;
+  }
+}
+
 // Runs the virtual clock from the frame just written to the next redisplay.
 void advance_clock(int) {
   redisplay_posted = false;
-  for (long ticks = 0; !timers.empty() && !redisplay_posted && ticks < tick_limit; ++ticks) {
+  for (long ticks = 0; (!timers.empty() || next_event < events.size()) && !redisplay_posted && ticks < tick_limit;
+       ++ticks) {
     ++tick;
+    if (next_event < events.size()) deliver(events[next_event++]);
     const double now = double(tick) * tick_ms;
     std::vector<Timer> due;
     for (auto it = timers.begin(); it != timers.end();) {
@@ -68,6 +168,7 @@ void advance_clock(int) {
               [](const Timer& a, const Timer& b) { return a.due != b.due ? a.due < b.due : a.order < b.order; });
     for (const Timer& t : due) t.callback(t.value);
   }
+  if (!events.empty() && !redisplay_posted && timers.empty() && next_event >= events.size()) std::exit(0);
 }
 
 // One frame a tick: a repaint at a tick that has its frame writes nothing.
@@ -129,6 +230,51 @@ void __wrap_glutTimerFunc(unsigned int time, void (*callback)(int), int value) {
 void __wrap_glutPostRedisplay(void) {
   redisplay_posted = true;
   __real_glutPostRedisplay();
+}
+
+void __wrap_glutKeyboardFunc(void (*callback)(unsigned char, int, int)) {
+  callbacks.keyboard = callback;
+  __real_glutKeyboardFunc(callback);
+}
+void __wrap_glutKeyboardUpFunc(void (*callback)(unsigned char, int, int)) {
+  callbacks.keyboard_up = callback;
+  __real_glutKeyboardUpFunc(callback);
+}
+void __wrap_glutSpecialFunc(void (*callback)(int, int, int)) {
+  callbacks.special = callback;
+  __real_glutSpecialFunc(callback);
+}
+void __wrap_glutSpecialUpFunc(void (*callback)(int, int, int)) {
+  callbacks.special_up = callback;
+  __real_glutSpecialUpFunc(callback);
+}
+void __wrap_glutMouseFunc(void (*callback)(int, int, int, int)) {
+  callbacks.mouse = callback;
+  __real_glutMouseFunc(callback);
+}
+void __wrap_glutMotionFunc(void (*callback)(int, int)) {
+  callbacks.motion = callback;
+  __real_glutMotionFunc(callback);
+}
+void __wrap_glutPassiveMotionFunc(void (*callback)(int, int)) {
+  callbacks.passive_motion = callback;
+  __real_glutPassiveMotionFunc(callback);
+}
+void __wrap_glutMouseWheelFunc(void (*callback)(int, int, int, int)) {
+  callbacks.mouse_wheel = callback;
+  __real_glutMouseWheelFunc(callback);
+}
+void __wrap_glutVisibilityFunc(void (*callback)(int)) {
+  callbacks.visibility = callback;
+  __real_glutVisibilityFunc(callback);
+}
+void __wrap_glutWindowStatusFunc(void (*callback)(int)) {
+  callbacks.window_status = callback;
+  __real_glutWindowStatusFunc(callback);
+}
+void __wrap_glutEntryFunc(void (*callback)(int)) {
+  callbacks.entry = callback;
+  __real_glutEntryFunc(callback);
 }
 
 }  // extern "C"

@@ -1,5 +1,6 @@
 // Each program in examples/gl, built against glint and against Mesa +
-// freeglut from the same source, must write the same frames (to the
+// freeglut from the same source, driven by the same event script where it
+// has one, must write the same frames (to the
 // rendering core's tolerance), and the same text files where it writes any
 // (numbers equal to within text_tolerance, every other word exactly). The
 // Mesa builds run on a private Xvfb server that this test starts
@@ -34,6 +35,7 @@ struct Example {
   std::string name;
   int frames = 1;
   std::string glint_binary, mesa_binary;
+  std::string script;  // GLINT_KEYS for both runs, or empty
 };
 
 std::vector<Example> read_examples() {
@@ -43,7 +45,9 @@ std::vector<Example> read_examples() {
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     Example e;
-    if (fields >> e.name >> e.frames >> e.glint_binary >> e.mesa_binary) examples.push_back(e);
+    if (!(fields >> e.name >> e.frames >> e.glint_binary >> e.mesa_binary)) continue;
+    std::getline(fields >> std::ws, e.script);
+    examples.push_back(e);
   }
   return examples;
 }
@@ -62,9 +66,10 @@ class Xvfb : public testing::Environment {
 };
 
 // Runs `binary` with the frame variables set; its exit status, or -1 on a time-out.
-int run(const std::string& binary, const std::string& output, int frames, bool on_x) {
+int run(const std::string& binary, const std::string& output, int frames, bool on_x, const std::string& script) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (!script.empty()) setenv("GLINT_KEYS", script.c_str(), 1);
     setenv("GLINT_OUTPUT", output.c_str(), 1);
     setenv("GLINT_FRAMES", std::to_string(frames).c_str(), 1);
     if (on_x) {
@@ -125,8 +130,8 @@ void compare_example(const Example& e) {
   fs::remove_all(base);
   fs::create_directories(base / "glint");
   fs::create_directories(base / "mesa");
-  ASSERT_EQ(run(e.glint_binary, (base / "glint").string(), e.frames, false), 0) << e.glint_binary;
-  ASSERT_EQ(run(e.mesa_binary, (base / "mesa").string(), e.frames, true), 0) << e.mesa_binary;
+  ASSERT_EQ(run(e.glint_binary, (base / "glint").string(), e.frames, false, e.script), 0) << e.glint_binary;
+  ASSERT_EQ(run(e.mesa_binary, (base / "mesa").string(), e.frames, true, e.script), 0) << e.mesa_binary;
   for (int k = 0; k < e.frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame-%04d.png", k);
