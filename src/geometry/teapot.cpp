@@ -5,7 +5,9 @@
 // halves, each mirrored across the x-y plane), evaluated on a regular grid.
 #include <glint/geometry/teapot.h>
 
+#include <algorithm>
 #include <array>
+#include <iterator>
 
 #include <glm/geometric.hpp>
 
@@ -79,22 +81,25 @@ int pole_normal_sign(int output_patch) {
 
 }  // namespace
 
-std::vector<BezierPatch<3>> teapot_patches(double size) {
-  const auto scale = float(size);
+std::vector<BezierPatch<3>> teaset_patches(std::span<const std::array<float, 3>> points,
+                                           std::span<const std::array<int, 16>> patch_indices, bool turn_and_mirror,
+                                           float z_offset, float scale) {
   std::vector<BezierPatch<3>> patches;
-  for (int p = 0; p < 10; ++p) {
+  for (std::size_t p = 0; p < patch_indices.size(); ++p) {
     std::vector<glm::dvec3> base(16);
     for (int k = 0; k < 16; ++k) {
-      const float* c = teapot_points[teapot_patch_indices[p][k]];
+      const std::array<float, 3>& c = points[std::size_t(patch_indices[p][std::size_t(k)])];
       // freeglut folds glRotate(270, 1, 0, 0), glScale(size / 2) and
-      // glTranslate(0, 0, -1.575) into the control points, in float.
-      base[k] = glm::dvec3(c[0] * scale / 2.f, (c[2] - 1.575f) * scale / 2.f, -c[1] * scale / 2.f);
+      // glTranslate(0, 0, -z_offset) into the control points, in float.
+      base[std::size_t(k)] =
+          glm::dvec3(c[0] * scale / 2.f, (c[2] - z_offset) * scale / 2.f, -c[1] * scale / 2.f);
     }
     patches.emplace_back(4, 4, base);
-    if (p < rotated_patches) {
+    if (!turn_and_mirror) continue;
+    if (p < std::size_t(rotated_patches)) {
       for (int turn = 1; turn < 4; ++turn) {
         std::vector<glm::dvec3> turned(16);
-        for (int k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < 16; ++k) {
           const glm::dvec3& q = base[k];
           turned[k] = turn == 1   ? glm::dvec3(q.z, q.y, -q.x)
                       : turn == 2 ? glm::dvec3(-q.x, q.y, -q.z)
@@ -105,8 +110,8 @@ std::vector<BezierPatch<3>> teapot_patches(double size) {
     } else {
       // The mirror image across z = 0, its rows reversed to keep the winding.
       std::vector<glm::dvec3> mirrored(16);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < 4; ++j) {
           const glm::dvec3& q = base[(3 - i) * 4 + j];
           mirrored[i * 4 + j] = {q.x, q.y, -q.z};
         }
@@ -116,14 +121,31 @@ std::vector<BezierPatch<3>> teapot_patches(double size) {
   return patches;
 }
 
+std::vector<BezierPatch<3>> teapot_patches(double size) {
+  std::vector<std::array<float, 3>> points;
+  for (const auto& c : teapot_points) points.push_back({c[0], c[1], c[2]});
+  std::vector<std::array<int, 16>> indices;
+  for (const auto& patch : teapot_patch_indices) {
+    std::array<int, 16> row{};
+    std::copy(std::begin(patch), std::end(patch), row.begin());
+    indices.push_back(row);
+  }
+  return teaset_patches(points, indices, true, 1.575f, float(size));
+}
+
 Mesh glut_teapot(double size, GlutStyle style) {
-  const std::vector<BezierPatch<3>> patches = teapot_patches(size);
+  std::vector<int> poles;
+  for (int p = 0; p < 32; ++p) poles.push_back(pole_normal_sign(p));
+  return glut_teaset_mesh(teapot_patches(size), style, poles);
+}
+
+Mesh glut_teaset_mesh(const std::vector<BezierPatch<3>>& patches, GlutStyle style, std::span<const int> pole_signs) {
   const bool wire = style == GlutStyle::wire;
   const int n = wire ? wire_samples : solid_samples;
   Mesh mesh;
   for (std::size_t p = 0; p < patches.size(); ++p) {
     const BezierPatch<3>& patch = patches[p];
-    const int pole = pole_normal_sign(int(p));
+    const int pole = p < pole_signs.size() ? pole_signs[p] : 0;
     for (int r = 0; r < n; ++r) {
       const float u = float(r) / (float(n) - 1.f);
       for (int c = 0; c < n; ++c) {

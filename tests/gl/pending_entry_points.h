@@ -7,6 +7,7 @@
 // to link, so that whoever implements one must move it from here into the
 // header.
 
+#include <array>
 #include <string_view>
 
 namespace glint::test {
@@ -104,13 +105,7 @@ inline constexpr PendingEntryPoint pending_entry_points[] = {
     {"gluUnProject4", not_in_glint_glu},
 };
 
-// freeglut's functions glint's GLUT does not implement yet.
-inline constexpr std::string_view not_in_glint_glut = "not implemented in glint's GLUT yet (freeglut's teaset)";
-inline constexpr PendingEntryPoint pending_glut_functions[] = {
-    {"glutSolidTeacup", not_in_glint_glut},
-    {"glutSolidTeaspoon", not_in_glint_glut},
-    {"glutWireTeacup", not_in_glint_glut},
-    {"glutWireTeaspoon", not_in_glint_glut},
-};
+// freeglut's functions glint's GLUT does not implement yet (none now).
+inline constexpr std::array<PendingEntryPoint, 0> pending_glut_functions{};
 
 }  // namespace glint::test

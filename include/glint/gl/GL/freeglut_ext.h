@@ -1,6 +1,6 @@
 /* glint's freeglut extensions: glutLeaveMainLoop, glutMainLoopEvent,
- * glutSetOption, string drawing and font heights, the Sierpinski
- * sponge, glutGetProcAddress, context and error-function
+ * glutSetOption, string drawing and font heights, the teacup,
+ * teaspoon and Sierpinski sponge, glutGetProcAddress, context and error-function
  * settings, and freeglut's further callbacks (accepted; the multi-pointer
  * ones are never called). */
 #ifndef GLINT_GL_FREEGLUT_EXT_H
@@ -97,6 +97,10 @@ void glutWireRhombicDodecahedron(void);
 void glutSolidRhombicDodecahedron(void);
 void glutWireSierpinskiSponge(int num_levels, double offset[3], double scale);
 void glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale);
+void glutWireTeacup(double size);
+void glutSolidTeacup(double size);
+void glutWireTeaspoon(double size);
+void glutSolidTeaspoon(double size);
 
 /* Full screen: the headless window keeps its size */
 void glutFullScreenToggle(void);
