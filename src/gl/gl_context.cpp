@@ -209,6 +209,8 @@ void Context::flush() {
     select_primitives(draw_state(), pending_);
   } else if (render_mode_ == GL_FEEDBACK) {
     feedback_primitives(draw_state(), pending_);
+  } else if (attributes_.point_attenuation != glm::vec3(1, 0, 0)) {
+    draw_attenuated();
   } else {
     render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices},
                pending_.ranges);
@@ -219,6 +221,31 @@ void Context::flush() {
   pending_.texcoords.clear();
   pending_.indices.clear();
   pending_.ranges.clear();
+}
+
+void Context::draw_attenuated() {
+  const render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors,
+                              pending_.indices};
+  const float size = attributes_.point_size;
+  const glm::vec3 a = attributes_.point_attenuation;
+  for (const geometry::PrimitiveRange& range : pending_.ranges) {
+    if (range.type != geometry::Primitive::points) {
+      render_now(view, {&range, 1});
+      continue;
+    }
+    // GL 1.4's derived size: size * sqrt(1 / (a + b d + c d^2)), clamped to [GL_POINT_SIZE_MIN,
+    // GL_POINT_SIZE_MAX]; each point is drawn at its own size. d is |z| in eye space, not the distance
+    // from the eye GL names: Mesa's fixed-function vertex program takes that shortcut, and so does glint.
+    for (std::uint32_t k = 0; k < range.count; ++k) {
+      const glm::vec3 position = pending_.positions[pending_.indices[range.first + k]];
+      const float d = std::fabs((modelview() * glm::vec4(position, 1.0f)).z);
+      const float derived = size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
+      attributes_.point_size = std::clamp(derived, attributes_.point_size_min, attributes_.point_size_max);
+      const geometry::PrimitiveRange one{geometry::Primitive::points, range.first + k, 1, range.material};
+      render_now(view, {&one, 1});
+    }
+    attributes_.point_size = size;
+  }
 }
 
 void Context::settle_clear() {

@@ -369,6 +369,8 @@ class Context {
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
                      const glm::vec2& texcoord);
   void append_array_vertex(std::size_t index);
+  // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
+  void draw_attenuated();
   // Draws a large glDrawArrays/glDrawElements straight from the client
   // arrays when their layout is the one render::MeshView reads (tightly
   // packed floats); false (nothing drawn) when it is not. `indices` refer to

@@ -82,6 +82,7 @@ glint_gl_example(alpha_test 1)
 glint_gl_example(polygon_offset 1)
 glint_gl_example(feedback 1)
 glint_gl_example(teaset 1)
+glint_gl_example(point_parameters 1)
 # Nine frames: the first, then one per event (a click is a press and a release, a drag three events);
 # sizes where no edge passes through pixel centres, where glint's fill rule differs from Mesa's.
 glint_gl_example(mouse_pick 9 "<click left 78 80><drag right 20 20 80 20><wheel up 120 80><move 190 80><reshape 208 128>")
