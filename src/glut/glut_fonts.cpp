@@ -372,6 +372,22 @@ double stroke_advance(void* font, const StrokeGlyph& g) {
   return font == GLUT_STROKE_MONO_ROMAN ? mono_advance : g.advance;
 }
 
+// The longest line's advance in `string` (0 for an unknown font), for glutStrokeLength and glutStrokeLengthf.
+double stroke_length(void* font, const unsigned char* string, const char* caller) {
+  const auto* glyphs = stroke_font(font, caller);
+  if (glyphs == nullptr || string == nullptr) return 0;
+  double longest = 0, line = 0;
+  for (const unsigned char* c = string; *c != 0; ++c) {
+    if (*c == '\n') {
+      longest = std::max(longest, line);
+      line = 0;
+    } else if (const StrokeGlyph* g = stroke_glyph(*glyphs, *c)) {
+      line += stroke_advance(font, *g);
+    }
+  }
+  return std::max(longest, line);
+}
+
 }  // namespace
 }  // namespace glint::glut
 
@@ -451,33 +467,11 @@ GLfloat glutStrokeWidthf(void* font, int character) {
 }
 
 GLfloat glutStrokeLengthf(void* font, const unsigned char* string) {
-  const auto* glyphs = stroke_font(font, "glutStrokeLengthf");
-  if (glyphs == nullptr || string == nullptr) return 0.0f;
-  double longest = 0, line = 0;
-  for (const unsigned char* c = string; *c != 0; ++c) {
-    if (*c == '\n') {
-      longest = std::max(longest, line);
-      line = 0;
-    } else if (const StrokeGlyph* g = stroke_glyph(*glyphs, *c)) {
-      line += stroke_advance(font, *g);
-    }
-  }
-  return GLfloat(std::max(longest, line));
+  return GLfloat(stroke_length(font, string, "glutStrokeLengthf"));
 }
 
 int glutStrokeLength(void* font, const unsigned char* string) {
-  const auto* glyphs = stroke_font(font, "glutStrokeLength");
-  if (glyphs == nullptr || string == nullptr) return 0;
-  double longest = 0, line = 0;
-  for (const unsigned char* c = string; *c != 0; ++c) {
-    if (*c == '\n') {
-      longest = std::max(longest, line);
-      line = 0;
-    } else if (const StrokeGlyph* g = stroke_glyph(*glyphs, *c)) {
-      line += stroke_advance(font, *g);
-    }
-  }
-  return int(std::max(longest, line) + 0.5);
+  return int(stroke_length(font, string, "glutStrokeLength") + 0.5);
 }
 
 GLfloat glutStrokeHeight(void* font) {
