@@ -224,6 +224,10 @@ void Context::flush() {
   if (pending_.ranges.empty()) return;
   if (render_mode_ == GL_SELECT) {
     select_primitives(draw_state(), pending_);
+  } else if (render_mode_ == GL_FEEDBACK) {
+    feedback_primitives(draw_state(), pending_);
+  } else if (attributes_.point_attenuation != glm::vec3(1, 0, 0)) {
+    draw_attenuated();
   } else {
     render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
                 pending_fog_},
@@ -236,6 +240,31 @@ void Context::flush() {
   pending_.indices.clear();
   pending_.ranges.clear();
   pending_fog_.clear();
+}
+
+void Context::draw_attenuated() {
+  const render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors,
+                              pending_.indices};
+  const float size = attributes_.point_size;
+  const glm::vec3 a = attributes_.point_attenuation;
+  for (const geometry::PrimitiveRange& range : pending_.ranges) {
+    if (range.type != geometry::Primitive::points) {
+      render_now(view, {&range, 1});
+      continue;
+    }
+    // GL 1.4's derived size: size * sqrt(1 / (a + b d + c d^2)), clamped to [GL_POINT_SIZE_MIN,
+    // GL_POINT_SIZE_MAX]; each point is drawn at its own size. d is |z| in eye space, not the distance
+    // from the eye GL names: Mesa's fixed-function vertex program takes that shortcut, and so does glint.
+    for (std::uint32_t k = 0; k < range.count; ++k) {
+      const glm::vec3 position = pending_.positions[pending_.indices[range.first + k]];
+      const float d = std::fabs((modelview() * glm::vec4(position, 1.0f)).z);
+      const float derived = size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
+      attributes_.point_size = std::clamp(derived, attributes_.point_size_min, attributes_.point_size_max);
+      const geometry::PrimitiveRange one{geometry::Primitive::points, range.first + k, 1, range.material};
+      render_now(view, {&one, 1});
+    }
+    attributes_.point_size = size;
+  }
 }
 
 void Context::settle_clear() {
@@ -513,7 +542,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
                                                                              glm::clamp(c.raster_color.a, 0.0f, 1.0f),
                                                                              float(attributes_.color.alpha_reference));
-  if (bits != nullptr && render_mode_ != GL_SELECT && alpha_passes) {  // selection makes no pixels
+  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_BITMAP_TOKEN);
+  if (bits != nullptr && render_mode_ == GL_RENDER && alpha_passes) {  // selection and feedback make no pixels
     for (int j = 0; j < height; ++j) {
       const int y = y0 + j;
       if (y < box.y0 || y >= box.y1) continue;

@@ -506,7 +506,7 @@ void glLineWidth(GLfloat width) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (!(width > 0)) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes().line_width = std::min(width, 64.0f);
+  ctx->attributes().line_width = std::min(width, 255.0f);  // GL_LINE_WIDTH_RANGE's end
 }
 void glPointSize(GLfloat size) {
   GLINT_CONTEXT(ctx);
@@ -514,7 +514,7 @@ void glPointSize(GLfloat size) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (!(size > 0)) return ctx->set_error(GL_INVALID_VALUE);
   ctx->touch();
-  ctx->attributes().point_size = std::min(size, 64.0f);
+  ctx->attributes().point_size = std::min(size, 255.0f);  // GL_POINT_SIZE_RANGE's end
 }
 void glDrawBuffer(GLenum mode) {
   GLINT_CONTEXT(ctx);

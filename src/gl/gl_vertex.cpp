@@ -157,6 +157,9 @@ void glRasterPos3iv(const GLint* v) { raster_position({float(v[0]), float(v[1]),
 void glRasterPos4fv(const GLfloat* v) { raster_position({v[0], v[1], v[2], v[3]}); }
 void glRasterPos4dv(const GLdouble* v) { raster_position({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); }
 void glRasterPos4iv(const GLint* v) { raster_position({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); }
+void glRasterPos2sv(const GLshort* v) { raster_position({float(v[0]), float(v[1]), 0, 1}); }
+void glRasterPos3sv(const GLshort* v) { raster_position({float(v[0]), float(v[1]), float(v[2]), 1}); }
+void glRasterPos4sv(const GLshort* v) { raster_position({float(v[0]), float(v[1]), float(v[2]), float(v[3])}); }
 
 void glBegin(GLenum mode) {
   GLINT_CONTEXT(ctx);

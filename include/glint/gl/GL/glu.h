@@ -1,8 +1,8 @@
 /* glint's GLU 1.3 header: the standard names, types and enumerant values of
  * the OpenGL Utility library, implemented by glint_gl on glint's geometry
  * (GLU's own quadric layout, NURBS) and its own port of SGI's polygon
- * tessellator. Declared functions that glint does not implement fail at
- * link time; see docs/opengl.md. */
+ * tessellator. Every function declared here links;
+ * docs/opengl.md lists the GLU functions glint does not implement. */
 #ifndef GLINT_GL_GLU_H
 #define GLINT_GL_GLU_H
 

@@ -1,0 +1,57 @@
+#pragma once
+// The OpenGL 1.1, GLU 1.3 and freeglut entry points of Mesa's headers that glint does
+// not implement on this branch, each with the reason. glint's headers do not
+// declare them (every declared function links); header_values_test.cpp
+// checks that every other entry point of Mesa's gl.h (up to OpenGL 1.1) and
+// glu.h is declared, and link_test.cpp that each one listed here still fails
+// to link, so that whoever implements one must move it from here into the
+// header.
+
+#include <array>
+#include <string_view>
+
+namespace glint::test {
+
+struct PendingEntryPoint {
+  std::string_view name;
+  std::string_view reason;
+};
+
+inline constexpr std::string_view on_textures_branch =
+    "implemented on another branch (textures: texgen, copy/get tex image, texture queries)";
+inline constexpr std::string_view not_in_glint_glu = "not implemented in glint's GLU yet";
+
+inline constexpr PendingEntryPoint pending_entry_points[] = {
+    {"glAreTexturesResident", on_textures_branch},
+    {"glCopyTexImage1D", on_textures_branch},
+    {"glCopyTexImage2D", on_textures_branch},
+    {"glCopyTexSubImage1D", on_textures_branch},
+    {"glCopyTexSubImage2D", on_textures_branch},
+    {"glGetTexEnvfv", on_textures_branch},
+    {"glGetTexEnviv", on_textures_branch},
+    {"glGetTexGendv", on_textures_branch},
+    {"glGetTexGenfv", on_textures_branch},
+    {"glGetTexGeniv", on_textures_branch},
+    {"glGetTexImage", on_textures_branch},
+    {"glGetTexLevelParameterfv", on_textures_branch},
+    {"glGetTexLevelParameteriv", on_textures_branch},
+    {"glPrioritizeTextures", on_textures_branch},
+    {"glTexGend", on_textures_branch},
+    {"glTexGendv", on_textures_branch},
+    {"glTexGenf", on_textures_branch},
+    {"glTexGenfv", on_textures_branch},
+    {"glTexGeni", on_textures_branch},
+    {"glTexGeniv", on_textures_branch},
+    {"glTexSubImage1D", on_textures_branch},
+    {"gluBuild1DMipmapLevels", not_in_glint_glu},
+    {"gluBuild1DMipmaps", not_in_glint_glu},
+    {"gluBuild2DMipmapLevels", not_in_glint_glu},
+    {"gluBuild3DMipmapLevels", not_in_glint_glu},
+    {"gluBuild3DMipmaps", not_in_glint_glu},
+    {"gluUnProject4", not_in_glint_glu},
+};
+
+// freeglut's functions glint's GLUT does not implement yet (none now).
+inline constexpr std::array<PendingEntryPoint, 0> pending_glut_functions{};
+
+}  // namespace glint::test
