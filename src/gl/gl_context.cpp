@@ -188,6 +188,7 @@ render::DrawState Context::draw_state() const {
   s.texture_env = to_env(a.texture.env_mode);
   s.texture_env_color = a.texture.env_color;
   s.texture_matrix = texture_matrix();
+  s.texgen = a.texture.texgen;
   s.current_color = a.current.color;
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
@@ -575,6 +576,8 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.transform.rescale_normal = from.transform.rescale_normal;
   to.texture.enabled_1d = from.texture.enabled_1d;
   to.texture.enabled_2d = from.texture.enabled_2d;
+  for (std::size_t k = 0; k < 4; ++k)
+    to.texture.texgen.coordinates[k].enabled = from.texture.texgen.coordinates[k].enabled;
   to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
 }
 

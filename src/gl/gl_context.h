@@ -114,6 +114,10 @@ struct TransformState {         // GL_TRANSFORM_BIT
   GLenum matrix_mode = GL_MODELVIEW;
 };
 
+// glTexGen's defaults: every mode GL_EYE_LINEAR; s's planes (1, 0, 0, 0),
+// t's (0, 1, 0, 0), r's and q's zero.
+render::TexGen default_texgen();
+
 struct TextureUnitState {   // GL_TEXTURE_BIT
   bool enabled_1d = false;  // GL_TEXTURE_1D
   bool enabled_2d = false;  // GL_TEXTURE_2D
@@ -121,6 +125,7 @@ struct TextureUnitState {   // GL_TEXTURE_BIT
   GLuint bound_2d = 0;
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
+  render::TexGen texgen = default_texgen();  // the enables GL_TEXTURE_GEN_S .. Q included
 };
 
 struct EvalState {                                      // GL_EVAL_BIT

@@ -38,10 +38,6 @@ constexpr Unsupported unsupported_caps[] = {
     {GL_CLIP_PLANE3, "GL_CLIP_PLANE3"},
     {GL_CLIP_PLANE4, "GL_CLIP_PLANE4"},
     {GL_CLIP_PLANE5, "GL_CLIP_PLANE5"},
-    {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
-    {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
-    {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
-    {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
     {GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
@@ -71,6 +67,8 @@ bool* capability(Context& ctx, GLenum cap) {
         geometry::MapTarget::texture_coord4, geometry::MapTarget::vertex3,        geometry::MapTarget::vertex4};
     return &a.eval.map2[int(order[cap - GL_MAP2_COLOR_4])];
   }
+  if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
+    return &a.texture.texgen.coordinates[cap - GL_TEXTURE_GEN_S].enabled;
   switch (cap) {
     case GL_LIGHTING: return &a.lighting.enabled;
     case GL_DEPTH_TEST: return &a.depth.test;

@@ -70,6 +70,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   plan.per_vertex_colors = !(lit && state.shading == Shading::phong);
   plan.two_sided = lit && state.lighting.model.two_sided;
   plan.texture_matrix = state.texture != nullptr && state.texture_matrix != glm::mat4(1.0f);
+  plan.texgen = state.texture != nullptr && state.texgen.any();
   plan.fill_only = state.polygon_front == PolygonMode::fill && state.polygon_back == PolygonMode::fill;
   bool all_polygonal = true;
   for (const geometry::PrimitiveRange& range : ranges)

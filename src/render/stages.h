@@ -215,6 +215,7 @@ struct DrawPlan {
   bool per_vertex_colors = true;  // colours at the vertices (all but lit Phong shading)
   bool two_sided = false;         // two-sided lighting: a back colour per vertex
   bool texture_matrix = false;    // texture coordinates go through a texture matrix other than the identity
+  bool texgen = false;            // some texture coordinates are generated (glTexGen) for a texture in use
   // Filled Gouraud triangles without texture or two-sided lighting read
   // nothing of a vertex but its ScreenVertex, except where clipping makes
   // new vertices: then the vertex stage keeps only that (64 bytes, not 160

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace glint::render {
@@ -93,6 +94,42 @@ glm::vec4 Texture::sample(glm::vec2 st, float lod) const {
   const float blend = lower == last ? 0.0f : lod - std::floor(lod);
   return (1 - blend) * sample_level(*this, lower, st, linear_within) +
          blend * sample_level(*this, upper, st, linear_within);
+}
+
+// As Mesa's fixed-function vertex program builds them (ffvertex_prog.c:
+// build_sphere_texgen, build_reflect_texgen): u is the unit vector from the
+// eye to the vertex, r = u - 2 (n.u) n its reflection, and the sphere map's
+// m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2).
+glm::vec4 TexGen::generate(const glm::vec4& object, const glm::vec4& eye, const glm::vec3& normal,
+                           const glm::vec4& given) const {
+  glm::vec3 reflected(0);
+  bool reflection_needed = false;
+  for (const TexGenCoordinate& c : coordinates)
+    reflection_needed = reflection_needed || (c.enabled && (c.mode == TexGenMode::sphere_map ||
+                                                            c.mode == TexGenMode::reflection_map));
+  if (reflection_needed) {
+    const glm::vec3 u = glm::normalize(glm::vec3(eye));
+    const float n_dot_u = glm::dot(normal, u);
+    reflected = u - (n_dot_u + n_dot_u) * normal;
+  }
+  glm::vec4 out = given;
+  for (int k = 0; k < 4; ++k) {
+    const TexGenCoordinate& c = coordinates[std::size_t(k)];
+    if (!c.enabled) continue;
+    switch (c.mode) {
+      case TexGenMode::object_linear: out[k] = glm::dot(object, c.object_plane); break;
+      case TexGenMode::eye_linear: out[k] = glm::dot(eye, c.eye_plane); break;
+      case TexGenMode::sphere_map: {
+        const glm::vec3 r = reflected + glm::vec3(0, 0, 1);
+        const float inverse_m = 0.5f / std::sqrt(glm::dot(r, r));
+        out[k] = k < 3 ? reflected[k] * inverse_m + 0.5f : 0.5f;
+        break;
+      }
+      case TexGenMode::reflection_map: out[k] = k < 3 ? reflected[k] : 0.0f; break;
+      case TexGenMode::normal_map: out[k] = k < 3 ? normal[k] : 0.0f; break;
+    }
+  }
+  return out;
 }
 
 glm::vec4 apply_texture_env(TextureEnvMode mode, const glm::vec4& f, const glm::vec4& t, const glm::vec4& env) {

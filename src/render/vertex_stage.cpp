@@ -81,11 +81,14 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
   const MeshView& mesh = mesh_;
   const glm::vec4 object(mesh.positions[i], 1.0f);
   v.clip = mvp_ * object;
-  v.eye = glm::vec3(state.modelview * object);
+  const glm::vec4 eye = state.modelview * object;
+  v.eye = glm::vec3(eye);
   v.normal = safe_normalize(to_eye_normal_ * (mesh.normals.empty() ? state.current_normal : mesh.normals[i]));
   const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[i];
-  if (plan_.texture_matrix) {
-    const glm::vec4 t = state.texture_matrix * glm::vec4(st, 0, 1);
+  if (plan_.texgen || plan_.texture_matrix) {
+    glm::vec4 t(st, 0, 1);
+    if (plan_.texgen) t = state.texgen.generate(object, eye, v.normal, t);
+    if (plan_.texture_matrix) t = state.texture_matrix * t;
     v.tex = glm::vec2(t) / t.w;
   } else {
     v.tex = st;

@@ -183,6 +183,7 @@ struct DrawState {
   TextureEnvMode texture_env = TextureEnvMode::modulate;
   glm::vec4 texture_env_color{0, 0, 0, 0};
   glm::mat4 texture_matrix{1.0f};
+  TexGen texgen;  // applied before the texture matrix
 
   glm::vec4 current_color{1, 1, 1, 1};  // glColor, used unlit when the mesh has no colours
   glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals

@@ -3,9 +3,11 @@
 // clamp wrapping, nearest or linear filtering within and between levels,
 // and the texture environment (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND).
 
+#include <array>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <glint/core/image.h>
@@ -37,6 +39,30 @@ struct Texture {
   // The filtered colour at texture coordinate st, with `lod` the level of
   // detail (log2 of texels per pixel; <= 0 magnifies).
   [[nodiscard]] glm::vec4 sample(glm::vec2 st, float lod) const;
+};
+
+// glTexGen: each of s, t, r and q generated from the vertex, or taken from
+// its texture coordinate. Planes are as GL keeps them: the eye plane already
+// multiplied by the inverse of the modelview matrix in force at glTexGen.
+enum class TexGenMode { object_linear, eye_linear, sphere_map, reflection_map, normal_map };
+
+struct TexGenCoordinate {
+  bool enabled = false;  // GL_TEXTURE_GEN_S ..
+  TexGenMode mode = TexGenMode::eye_linear;
+  glm::vec4 object_plane{0, 0, 0, 0};
+  glm::vec4 eye_plane{0, 0, 0, 0};
+};
+
+struct TexGen {
+  std::array<TexGenCoordinate, 4> coordinates;  // s, t, r, q
+
+  [[nodiscard]] bool any() const {
+    return coordinates[0].enabled || coordinates[1].enabled || coordinates[2].enabled || coordinates[3].enabled;
+  }
+  // (s, t, r, q) for a vertex at `object` (eye space: `eye`) with the eye-space
+  // normal `normal`; coordinates not generated are taken from `given`.
+  [[nodiscard]] glm::vec4 generate(const glm::vec4& object, const glm::vec4& eye, const glm::vec3& normal,
+                                   const glm::vec4& given) const;
 };
 
 // Combines a fragment's colour with a texel as glTexEnv's mode says.
