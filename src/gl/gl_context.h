@@ -38,7 +38,8 @@ inline constexpr int projection_stack_depth = 32;
 inline constexpr int texture_stack_depth = 10;
 inline constexpr int attrib_stack_depth = 16;
 inline constexpr int max_list_nesting = 64;
-inline constexpr int max_texture_size = 8192;
+inline constexpr int max_texture_size = 16384;  // llvmpipe's (LP_MAX_TEXTURE_2D_LEVELS 15)
+inline constexpr int max_texture_levels = 15;
 // Pending vertices above this are drawn at the next glEnd, bounding the batch's memory.
 inline constexpr std::size_t flush_vertex_threshold = std::size_t{1} << 20;
 
@@ -213,6 +214,14 @@ struct TextureObject {
   GLenum target = 0;                    // GL_TEXTURE_1D or GL_TEXTURE_2D once first bound
   GLenum wrap_t = GL_REPEAT;            // as set (a 1D texture's sampler clamps t)
   bool generate_mipmap = false;         // GL_GENERATE_MIPMAP
+  float priority = 1;                   // GL_TEXTURE_PRIORITY (no effect: every texture is resident)
+};
+
+// What glTexImage of GL_PROXY_TEXTURE_1D or _2D leaves of a level: the size
+// and internal format the image would have had, all zero where it would not fit.
+struct ProxyLevel {
+  GLsizei width = 0, height = 0;
+  GLint internal = 0;
 };
 
 using ListCommand = std::function<void()>;
@@ -311,8 +320,16 @@ class Context {
   TextureObject* bound_texture(GLenum target);
   TextureObject& texture_object(GLuint name);
   void delete_texture(GLuint name);
-  [[nodiscard]] bool is_texture(GLuint name) const { return textures_.count(name) != 0; }
+  // A name glGenTextures returned or glBindTexture used, not since deleted.
+  [[nodiscard]] bool texture_exists(GLuint name) const { return name != 0 && textures_.count(name) != 0; }
+  // ... and bound at least once (glIsTexture).
+  [[nodiscard]] bool is_texture(GLuint name) const {
+    const auto it = textures_.find(name);
+    return name != 0 && it != textures_.end() && it->second.target != 0;
+  }
   GLuint gen_texture_name();
+  // The levels of GL_PROXY_TEXTURE_1D or GL_PROXY_TEXTURE_2D.
+  std::vector<ProxyLevel>& proxy_levels(GLenum target) { return proxies_[target == GL_PROXY_TEXTURE_1D ? 0 : 1]; }
 
   // Arrays (gl_arrays.cpp; glDrawArrays, glDrawElements outside display lists: the fast path into the batch).
   void draw_arrays(geometry::Primitive type, GLint first, GLsizei count);
@@ -394,6 +411,7 @@ class Context {
 
   std::map<GLuint, TextureObject> textures_;  // name 0: the default 2D texture
   TextureObject default_1d_;
+  std::array<std::vector<ProxyLevel>, 2> proxies_;
   GLuint next_texture_ = 1;
   geometry::Evaluators evaluators_;
 };
@@ -412,6 +430,16 @@ Result<std::vector<float>> unpack_components(const Context& ctx, GLsizei width, 
 // The same pixels as RGBA8 with the internal format's components.
 Result<Image8> unpack_image(const Context& ctx, GLsizei width, GLsizei height, GLenum format, GLenum type,
                             const GLvoid* pixels, GLint internal);
+
+// Writes width x height RGBA values (rows bottom-up) as client pixels of
+// `format` and `type` by the pack state (alignment, row length): one
+// component per GL_RED .. GL_ALPHA, GL_LUMINANCE taking red; unsigned types
+// round c (2^n - 1) (GL_UNSIGNED_INT replicates the nearest 8-bit value),
+// signed ones c (2^(n-1) - 1). False for a format or type
+// GL 1.1 does not list (nothing written). glGetTexImage's packing, kept
+// apart so that glReadPixels can share it.
+bool pack_image(const PixelStoreState& store, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                std::span<const glm::vec4> rgba, GLvoid* pixels);
 
 // Converts a primitive enum; false for an invalid one.
 bool to_primitive(GLenum mode, geometry::Primitive& out);

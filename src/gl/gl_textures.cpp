@@ -1,16 +1,23 @@
 // Texture objects and images (Mesa's texobj.c, teximage.c, texparam.c,
-// texenv.c): glGenTextures, glBindTexture, glTexImage1D/2D, glTexSubImage2D,
-// glTexParameter, glTexEnv, and the unpacking of client pixels.
+// texenv.c, texgetimage.c): glGenTextures, glBindTexture, glTexImage1D/2D
+// and their proxies, glTexSubImage1D/2D, glCopyTexImage1D/2D,
+// glCopyTexSubImage1D/2D, glGetTexImage, glTexParameter, glTexEnv and their
+// queries, glGetTexLevelParameter, priorities and residence, and the
+// unpacking and packing of client pixels.
 #include <GL/gl.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "entry.h"
 #include "gl_arrays.h"
+#include "gl_texture_formats.h"
 
 namespace glint::gl {
 namespace {
@@ -47,53 +54,25 @@ glm::vec4 to_rgba(GLenum format, const float* v) {
   }
 }
 
-// The internal format's base: which texel components survive (GL 1.1 table 3.15).
-glm::vec4 apply_internal_format(GLint internal, glm::vec4 c) {
-  switch (internal) {
-    case 1:
-    case GL_LUMINANCE:
-    case GL_LUMINANCE8: c = {c.r, c.r, c.r, 1}; break;
-    case 2:
-    case GL_LUMINANCE_ALPHA:
-    case GL_LUMINANCE8_ALPHA8: c = {c.r, c.r, c.r, c.a}; break;
-    case GL_ALPHA:
-    case GL_ALPHA4:
-    case GL_ALPHA8: c = {0, 0, 0, c.a}; break;
-    case GL_INTENSITY:
-    case GL_INTENSITY8: c = {c.r, c.r, c.r, c.r}; break;
-    case 3:
-    case GL_RGB:
-    case GL_RGB5:
-    case GL_RGB8: c.a = 1; break;
-    default: break;
-  }
-  return c;
-}
-
-bool valid_internal_format(GLint internal) {
-  switch (internal) {
-    case 1:
-    case 2:
-    case 3:
-    case 4:
-    case GL_LUMINANCE:
-    case GL_LUMINANCE8:
-    case GL_LUMINANCE_ALPHA:
-    case GL_LUMINANCE8_ALPHA8:
-    case GL_ALPHA:
-    case GL_ALPHA4:
-    case GL_ALPHA8:
-    case GL_INTENSITY:
-    case GL_INTENSITY8:
-    case GL_RGB:
-    case GL_RGB5:
-    case GL_RGB8:
-    case GL_RGBA:
-    case GL_RGBA4:
-    case GL_RGB5_A1:
-    case GL_RGBA8: return true;
+bool valid_type(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return true;
     default: return false;
   }
+}
+
+// An image without its border: `border` texels off each side and `side` off the top and bottom.
+Image8 without_border(const Image8& image, int border, int side) {
+  Image8 inner(image.width - 2 * border, image.height - 2 * side, 4);
+  for (int y = 0; y < inner.height; ++y)
+    std::copy_n(image.pixel(border, y + side), std::size_t(inner.width) * 4, inner.pixel(0, y));
+  return inner;
 }
 
 void rebuild_levels(TextureObject& object) {
@@ -121,40 +100,160 @@ void generate_levels(TextureObject& object) {
   object.internal_formats.resize(object.requested.size(), object.internal_formats.front());
 }
 
-void tex_image(GLenum target, GLint level, GLint internal, std::shared_ptr<Image8> image) {
-  GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, tex_image(target, level, internal, image));
-  GLINT_OUTSIDE_BEGIN(ctx);
-  ctx->touch();
-  TextureObject* object = ctx->bound_texture(target);
+// Where glTexImage and glCopyTexImage store a level (not recorded in display lists: their callers are).
+void store_image(Context& ctx, GLenum target, GLint level, GLint internal, Image8 image) {
+  ctx.touch();
+  TextureObject* object = ctx.bound_texture(target);
   if (object->requested.size() <= std::size_t(level)) {
     object->requested.resize(std::size_t(level) + 1);
-    object->internal_formats.resize(std::size_t(level) + 1, GL_RGBA);
+    object->internal_formats.resize(std::size_t(level) + 1, 0);
   }
-  object->requested[std::size_t(level)] = *image;
+  object->requested[std::size_t(level)] = std::move(image);
   object->internal_formats[std::size_t(level)] = internal;
   if (level == 0) generate_levels(*object);
   rebuild_levels(*object);
 }
 
-void tex_sub_image(GLint level, GLint x, GLint y, std::shared_ptr<Image8> image) {
+void tex_image(GLenum target, GLint level, GLint internal, std::shared_ptr<Image8> image) {
   GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, tex_sub_image(level, x, y, image));
+  GLINT_LIST(ctx, tex_image(target, level, internal, image));
   GLINT_OUTSIDE_BEGIN(ctx);
-  TextureObject* object = ctx->bound_texture(GL_TEXTURE_2D);
-  if (std::size_t(level) >= object->requested.size() || object->requested[std::size_t(level)].width == 0) {
-    return ctx->set_error(GL_INVALID_OPERATION);
+  store_image(*ctx, target, level, internal, *image);
+}
+
+// The level glTexSubImage and glCopyTexSubImage write into; nullptr, with
+// GL_INVALID_OPERATION, where it has no image.
+Image8* defined_level(Context& ctx, GLenum target, GLint level) {
+  TextureObject* object = ctx.bound_texture(target);
+  if (std::size_t(level) >= object->requested.size() || object->internal_formats[std::size_t(level)] == 0) {
+    ctx.set_error(GL_INVALID_OPERATION);
+    return nullptr;
   }
-  Image8& target = object->requested[std::size_t(level)];
-  if (x < 0 || y < 0 || x + image->width > target.width || y + image->height > target.height) {
+  return &object->requested[std::size_t(level)];
+}
+
+// Replaces the texels of `level` from (x, y) with `image`'s (not recorded in display lists).
+void store_sub_image(Context& ctx, GLenum target, GLint level, GLint x, GLint y, const Image8& image) {
+  Image8* destination = defined_level(ctx, target, level);
+  if (destination == nullptr) return;
+  if (x < 0 || y < 0 || x + image.width > destination->width || y + image.height > destination->height) {
+    return ctx.set_error(GL_INVALID_VALUE);
+  }
+  ctx.touch();
+  for (int row = 0; row < image.height; ++row) {
+    std::copy_n(image.pixel(0, row), std::size_t(image.width) * 4, destination->pixel(x, y + row));
+  }
+  TextureObject& object = *ctx.bound_texture(target);
+  if (level == 0) generate_levels(object);
+  rebuild_levels(object);
+}
+
+void tex_sub_image(GLenum target, GLint level, GLint x, GLint y, std::shared_ptr<Image8> image) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, tex_sub_image(target, level, x, y, image));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  store_sub_image(*ctx, target, level, x, y, *image);
+}
+
+// The colour buffer's pixels [x, x + width) x [y, y + height) as texels of
+// `format`, bottom row first; pixels outside the framebuffer read as zero
+// (GL leaves them undefined).
+Image8 read_framebuffer(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, const TextureFormat& format) {
+  ctx.flush();
+  const render::Framebuffer& fb = ctx.framebuffer();
+  Image8 image(width, height, 4);
+  for (int j = 0; j < height; ++j) {
+    const std::int64_t fy = std::int64_t(y) + j;
+    if (fy < 0 || fy >= fb.height()) continue;
+    for (int i = 0; i < width; ++i) {
+      const std::int64_t fx = std::int64_t(x) + i;
+      if (fx < 0 || fx >= fb.width()) continue;
+      const glm::vec4 c = store_texel(format, render::unpack_rgba8(fb.color_at(int(fx), int(fy))));
+      std::uint8_t* p = image.pixel(i, j);
+      for (int k = 0; k < 4; ++k) p[k] = to_unorm8(c[k]);
+    }
+  }
+  return image;
+}
+
+// GL's limits on a level and its size (Mesa's _mesa_legal_teximage_level
+// and _mesa_legal_texture_dimensions, with llvmpipe's maximum size).
+bool legal_level(GLint level) { return level >= 0 && level < max_texture_levels; }
+bool legal_size(GLsizei size, GLint level, GLint border) {
+  return size >= 2 * border && size <= 2 * border + (max_texture_size >> level);
+}
+
+void copy_tex_image(GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei width, GLsizei height,
+                    GLint border) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, copy_tex_image(target, level, internal, x, y, width, height, border));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx->set_error(GL_INVALID_ENUM);
+  const std::optional<TextureFormat> format = texture_format(GLint(internal));
+  if (!format) return ctx->set_error(GL_INVALID_ENUM);  // Mesa's error for a copy (glTexImage's is GL_INVALID_VALUE)
+  if (!legal_level(level) || (border != 0 && border != 1) || !legal_size(width, level, border) ||
+      !legal_size(height, level, target == GL_TEXTURE_1D ? 0 : border))
     return ctx->set_error(GL_INVALID_VALUE);
+  // llvmpipe keeps no border texels: Mesa strips them (StripTextureBorder).
+  const GLint side = target == GL_TEXTURE_1D ? 0 : border;
+  store_image(*ctx, target, level, GLint(internal),
+              read_framebuffer(*ctx, x + border, y + side, width - 2 * border, height - 2 * side, *format));
+}
+
+void copy_tex_sub_image(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width,
+                        GLsizei height) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, copy_tex_sub_image(target, level, xoffset, yoffset, x, y, width, height));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx->set_error(GL_INVALID_ENUM);
+  if (!legal_level(level) || width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
+  if (defined_level(*ctx, target, level) == nullptr) return;
+  const GLint internal = ctx->bound_texture(target)->internal_formats[std::size_t(level)];
+  const TextureFormat format = texture_format(internal).value_or(TextureFormat{GL_RGBA, 8, 8, 8, 8});
+  store_sub_image(*ctx, target, level, xoffset, yoffset, read_framebuffer(*ctx, x, y, width, height, format));
+}
+
+// A proxy's level after glTexImage: its size and format where the image fits, zeros where not.
+void set_proxy(Context& ctx, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, bool fits) {
+  std::vector<ProxyLevel>& levels = ctx.proxy_levels(target);
+  if (levels.size() <= std::size_t(level)) levels.resize(std::size_t(level) + 1);
+  levels[std::size_t(level)] = fits ? ProxyLevel{width, height, internal} : ProxyLevel{};
+}
+
+// glTexImage1D and 2D (height 1 and target GL_TEXTURE_1D or its proxy for 1D).
+void tex_image_entry(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
+                     GLenum format, GLenum type, const GLvoid* pixels) {
+  GLINT_CONTEXT(ctx);
+  const bool one_d = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D;
+  const bool proxy = target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+  if (!one_d && target != GL_TEXTURE_2D && target != GL_PROXY_TEXTURE_2D) return ctx->set_error(GL_INVALID_ENUM);
+  if (!legal_level(level) || width < 0 || height < 0 || (border != 0 && border != 1) || !texture_format(internal))
+    return ctx->set_error(GL_INVALID_VALUE);
+  int components = 0;
+  if (!texel_components(format, components) || !valid_type(type)) return ctx->set_error(GL_INVALID_ENUM);
+  const GLint side = one_d ? 0 : border;
+  const bool fits = legal_size(width, level, border) && legal_size(height, level, side);
+  if (proxy) {
+    if (ctx->refuse_inside_begin()) return;
+    return set_proxy(*ctx, target, level, internal, width, height, fits);
   }
-  ctx->touch();
-  for (int row = 0; row < image->height; ++row) {
-    std::copy_n(image->pixel(0, row), std::size_t(image->width) * 4, target.pixel(x, y + row));
-  }
-  if (level == 0) generate_levels(*object);
-  rebuild_levels(*object);
+  if (!fits) return ctx->set_error(GL_INVALID_VALUE);
+  auto image = unpack_image(*ctx, width, height, format, type, pixels, internal);
+  if (!image) return ctx->set_error(GL_INVALID_ENUM);
+  if (border != 0) *image = without_border(*image, border, side);
+  tex_image(target, level, internal, std::make_shared<Image8>(std::move(*image)));
+}
+
+void tex_sub_image_entry(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height,
+                         GLenum format, GLenum type, const GLvoid* pixels) {
+  GLINT_CONTEXT(ctx);
+  if (!legal_level(level) || width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
+  const TextureObject& object = *ctx->bound_texture(target);
+  const GLint internal =
+      std::size_t(level) < object.internal_formats.size() ? object.internal_formats[std::size_t(level)] : GL_RGBA;
+  auto image = unpack_image(*ctx, width, height, format, type, pixels, internal);
+  if (!image) return ctx->set_error(GL_INVALID_ENUM);
+  tex_sub_image(target, level, xoffset, yoffset, std::make_shared<Image8>(std::move(*image)));
 }
 
 bool texture_target(GLenum target) { return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D; }
@@ -183,7 +282,7 @@ bool texture_parameter(const TextureObject& object, GLenum pname, std::array<flo
     case GL_TEXTURE_MAG_FILTER: out[0] = float(to_gl(t.mag_filter)); return true;
     case GL_TEXTURE_MIN_FILTER: out[0] = float(to_gl(t.min_filter)); return true;
     case GL_TEXTURE_BORDER_COLOR: out = {t.border.r, t.border.g, t.border.b, t.border.a}; return true;
-    case GL_TEXTURE_PRIORITY: out[0] = 1.0f; return true;
+    case GL_TEXTURE_PRIORITY: out[0] = object.priority; return true;
     case GL_TEXTURE_RESIDENT: out[0] = 1.0f; return true;
     case GL_GENERATE_MIPMAP: out[0] = object.generate_mipmap ? 1.0f : 0.0f; return true;
     default: return false;
@@ -247,7 +346,7 @@ void tex_parameter(GLenum target, GLenum pname, std::array<float, 4> p) {
         default: ctx->set_error(GL_INVALID_ENUM); return;
       }
     case GL_TEXTURE_BORDER_COLOR: t.border = glm::clamp(glm::vec4(p[0], p[1], p[2], p[3]), 0.0f, 1.0f); return;
-    case GL_TEXTURE_PRIORITY: return;
+    case GL_TEXTURE_PRIORITY: object.priority = std::clamp(p[0], 0.0f, 1.0f); return;
     case GL_GENERATE_MIPMAP: object.generate_mipmap = p[0] != 0.0f; return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }
@@ -286,6 +385,108 @@ void bind_texture(GLenum target, GLuint name) {
   (target == GL_TEXTURE_1D ? ctx->attributes().texture.bound_1d : ctx->attributes().texture.bound_2d) = name;
 }
 
+// glPrioritizeTextures (recorded in display lists), for the names of existing textures.
+void prioritize(std::vector<GLuint> names, std::vector<GLclampf> priorities) {
+  GLINT_CONTEXT(ctx);
+  GLINT_LIST(ctx, prioritize(names, priorities));
+  GLINT_OUTSIDE_BEGIN(ctx);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (ctx->texture_exists(names[i])) ctx->texture_object(names[i]).priority = std::clamp(priorities[i], 0.0f, 1.0f);
+}
+
+// glGetTexLevelParameter's value; false, with the error set, for a bad target, level or name.
+bool level_parameter(GLenum target, GLint level, GLenum pname, GLint& out) {
+  GLINT_CONTEXT_OR(ctx, false);
+  if (ctx->refuse_inside_begin()) return false;
+  const bool proxy = target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+  if (!proxy && !texture_target(target)) {
+    ctx->set_error(GL_INVALID_ENUM);
+    return false;
+  }
+  if (!legal_level(level)) {
+    ctx->set_error(GL_INVALID_VALUE);
+    return false;
+  }
+  // The level's size and internal format (0: no image there).
+  GLsizei width = 0, height = 0;
+  GLint internal = 0;
+  if (proxy) {
+    const std::vector<ProxyLevel>& levels = ctx->proxy_levels(target);
+    if (std::size_t(level) < levels.size()) {
+      width = levels[std::size_t(level)].width;
+      height = levels[std::size_t(level)].height;
+      internal = levels[std::size_t(level)].internal;
+    }
+  } else {
+    const TextureObject& object = *ctx->bound_texture(target);
+    if (std::size_t(level) < object.requested.size() && object.internal_formats[std::size_t(level)] != 0) {
+      width = object.requested[std::size_t(level)].width;
+      height = object.requested[std::size_t(level)].height;
+      internal = object.internal_formats[std::size_t(level)];
+    }
+  }
+  const TextureFormat format = texture_format(internal).value_or(TextureFormat{0});
+  switch (pname) {
+    case GL_TEXTURE_WIDTH: out = width; return true;
+    case GL_TEXTURE_HEIGHT: out = height; return true;
+    case GL_TEXTURE_BORDER: out = 0; return true;  // borders are stripped, as Mesa on llvmpipe does
+    case GL_TEXTURE_INTERNAL_FORMAT: out = internal != 0 ? internal : GL_RGBA; return true;  // Mesa's default
+    case GL_TEXTURE_RED_SIZE: out = format.red; return true;
+    case GL_TEXTURE_GREEN_SIZE: out = format.green; return true;
+    case GL_TEXTURE_BLUE_SIZE: out = format.blue; return true;
+    case GL_TEXTURE_ALPHA_SIZE: out = format.alpha; return true;
+    case GL_TEXTURE_LUMINANCE_SIZE: out = format.luminance; return true;
+    case GL_TEXTURE_INTENSITY_SIZE: out = format.intensity; return true;
+    default: ctx->set_error(GL_INVALID_ENUM); return false;
+  }
+}
+
+// glGetTexEnv's values; false, with the error set, for a bad target or name.
+bool env_parameter(GLenum target, GLenum pname, std::array<float, 4>& out, int& count) {
+  GLINT_CONTEXT_OR(ctx, false);
+  if (ctx->refuse_inside_begin()) return false;
+  if (target != GL_TEXTURE_ENV) {
+    ctx->set_error(GL_INVALID_ENUM);
+    return false;
+  }
+  const TextureUnitState& unit = ctx->attributes().texture;
+  if (pname == GL_TEXTURE_ENV_MODE) {
+    out[0] = float(unit.env_mode);
+    count = 1;
+    return true;
+  }
+  if (pname == GL_TEXTURE_ENV_COLOR) {
+    out = {unit.env_color.r, unit.env_color.g, unit.env_color.b, unit.env_color.a};
+    count = 4;
+    return true;
+  }
+  ctx->set_error(GL_INVALID_ENUM);
+  return false;
+}
+
+void get_tex_image(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  GLINT_CONTEXT(ctx);
+  GLINT_OUTSIDE_BEGIN(ctx);
+  if (!texture_target(target)) return ctx->set_error(GL_INVALID_ENUM);
+  if (!legal_level(level)) return ctx->set_error(GL_INVALID_VALUE);
+  int components = 0;
+  if (!texel_components(format, components) || !valid_type(type)) return ctx->set_error(GL_INVALID_ENUM);
+  const TextureObject& object = *ctx->bound_texture(target);
+  if (std::size_t(level) >= object.requested.size() || object.internal_formats[std::size_t(level)] == 0)
+    return;  // no image: nothing written, and no error (as Mesa)
+  const Image8& image = object.requested[std::size_t(level)];
+  const GLenum base = texture_format(object.internal_formats[std::size_t(level)]).value_or(TextureFormat{GL_RGBA}).base;
+  std::vector<glm::vec4> texels;
+  texels.reserve(std::size_t(image.width) * std::size_t(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      texels.push_back(texel_for_reading(base, glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f));
+    }
+  }
+  pack_image(ctx->client(), image.width, image.height, format, type, texels, pixels);
+}
+
 }  // namespace
 
 Result<std::vector<float>> unpack_components(const Context& ctx, GLsizei width, GLsizei height, GLenum format,
@@ -319,16 +520,65 @@ Result<Image8> unpack_image(const Context& ctx, GLsizei width, GLsizei height, G
   int components = 0;
   Result<std::vector<float>> values = unpack_components(ctx, width, height, format, type, pixels, components);
   if (!values) return values.error();
+  const TextureFormat stored = texture_format(internal).value_or(TextureFormat{GL_RGBA, 8, 8, 8, 8});
   Image8 image(width, height, 4);
   const float* v = values->data();
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x, v += components) {
-      const glm::vec4 c = apply_internal_format(internal, to_rgba(format, v));
+      const glm::vec4 c = store_texel(stored, to_rgba(format, v));
       std::uint8_t* p = image.pixel(x, y);
       for (int k = 0; k < 4; ++k) p[k] = to_unorm8(c[k]);
     }
   }
   return image;
+}
+
+bool pack_image(const PixelStoreState& store, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                std::span<const glm::vec4> rgba, GLvoid* pixels) {
+  int components = 0;
+  if (!texel_components(format, components) || !valid_type(type)) return false;
+  // Which of r, g, b, a each packed component is.
+  std::array<int, 4> order{};
+  switch (format) {
+    case GL_RED:
+    case GL_LUMINANCE: order = {0}; break;
+    case GL_GREEN: order = {1}; break;
+    case GL_BLUE: order = {2}; break;
+    case GL_ALPHA: order = {3}; break;
+    case GL_LUMINANCE_ALPHA: order = {0, 3}; break;
+    case GL_RGB: order = {0, 1, 2}; break;
+    case GL_BGR: order = {2, 1, 0}; break;
+    case GL_RGBA: order = {0, 1, 2, 3}; break;
+    default: order = {2, 1, 0, 3}; break;  // GL_BGRA
+  }
+  const std::size_t size = type_size(type);
+  const std::size_t row_pixels = store.pack_row_length > 0 ? std::size_t(store.pack_row_length) : std::size_t(width);
+  const auto alignment = std::size_t(store.pack_alignment);
+  const std::size_t row_bytes = (row_pixels * std::size_t(components) * size + alignment - 1) / alignment * alignment;
+  auto* out = static_cast<unsigned char*>(pixels);
+  for (int y = 0; y < height; ++y) {
+    unsigned char* row = out + std::size_t(y) * row_bytes;
+    for (int x = 0; x < width; ++x) {
+      const glm::vec4& c = rgba[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+      for (int k = 0; k < components; ++k) {
+        const double v = std::clamp(double(c[order[std::size_t(k)]]), 0.0, 1.0);
+        unsigned char* at = row + (std::size_t(x) * std::size_t(components) + std::size_t(k)) * size;
+        const auto put = [&](auto value) { std::memcpy(at, &value, sizeof value); };
+        switch (type) {
+          case GL_UNSIGNED_BYTE: put(GLubyte(std::lround(v * 255.0))); break;
+          case GL_BYTE: put(GLbyte(std::lround(v * 127.0))); break;
+          case GL_UNSIGNED_SHORT: put(GLushort(std::lround(v * 65535.0))); break;
+          case GL_SHORT: put(GLshort(std::lround(v * 32767.0))); break;
+          // The values come from 8-bit storage (texels, the colour buffer): Mesa widens
+          // them to 32 bits by replicating the byte (_mesa_unorm_to_unorm), exactly.
+          case GL_UNSIGNED_INT: put(GLuint(std::lround(v * 255.0)) * 0x01010101u); break;
+          case GL_INT: put(GLint(std::llround(v * 2147483647.0))); break;
+          default: put(GLfloat(v)); break;
+        }
+      }
+    }
+  }
+  return true;
 }
 
 TextureObject* Context::bound_texture(GLenum target) {
@@ -363,7 +613,10 @@ void glGenTextures(GLsizei n, GLuint* textures) {
   GLINT_CONTEXT(ctx);
   GLINT_OUTSIDE_BEGIN(ctx);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE);
-  for (GLsizei i = 0; i < n; ++i) textures[i] = ctx->gen_texture_name();
+  for (GLsizei i = 0; i < n; ++i) {
+    textures[i] = ctx->gen_texture_name();
+    ctx->texture_object(textures[i]);  // the object exists, without a target until first bound
+  }
 }
 void glDeleteTextures(GLsizei n, const GLuint* textures) {
   GLINT_CONTEXT(ctx);
@@ -374,49 +627,94 @@ void glDeleteTextures(GLsizei n, const GLuint* textures) {
 void glBindTexture(GLenum target, GLuint texture) { bind_texture(target, texture); }
 GLboolean glIsTexture(GLuint texture) {
   GLINT_CONTEXT_OR(ctx, GL_FALSE);
-  return texture != 0 && ctx->is_texture(texture) ? GL_TRUE : GL_FALSE;
+  return ctx->is_texture(texture) ? GL_TRUE : GL_FALSE;
 }
 void glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
                   GLenum format, GLenum type, const GLvoid* pixels) {
-  GLINT_CONTEXT(ctx);
-  if (target != GL_TEXTURE_2D) {
-    if (target != GL_PROXY_TEXTURE_2D) return ctx->set_error(GL_INVALID_ENUM);
-    diagnostic("glTexImage2D(GL_PROXY_TEXTURE_2D): proxy textures are not implemented");
-    return;
-  }
-  if (level < 0 || level > 14 || width < 0 || height < 0 || width > max_texture_size || height > max_texture_size ||
-      border != 0 || !valid_internal_format(internal))
-    return ctx->set_error(GL_INVALID_VALUE);
-  auto image = unpack_image(*ctx, width, height, format, type, pixels, internal);
-  if (!image) return ctx->set_error(GL_INVALID_ENUM);
-  tex_image(GL_TEXTURE_2D, level, internal, std::make_shared<Image8>(std::move(*image)));
+  if (target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D) target = 0;  // not a 2D target
+  tex_image_entry(target, level, internal, width, height, border, format, type, pixels);
 }
 void glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border, GLenum format, GLenum type,
                   const GLvoid* pixels) {
-  GLINT_CONTEXT(ctx);
-  if (target != GL_TEXTURE_1D) {
-    if (target != GL_PROXY_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM);
-    diagnostic("glTexImage1D(GL_PROXY_TEXTURE_1D): proxy textures are not implemented");
-    return;
-  }
-  if (level < 0 || level > 14 || width < 0 || width > max_texture_size || border != 0 ||
-      !valid_internal_format(internal))
-    return ctx->set_error(GL_INVALID_VALUE);
-  auto image = unpack_image(*ctx, width, 1, format, type, pixels, internal);
-  if (!image) return ctx->set_error(GL_INVALID_ENUM);
-  tex_image(GL_TEXTURE_1D, level, internal, std::make_shared<Image8>(std::move(*image)));
+  if (target != GL_TEXTURE_1D && target != GL_PROXY_TEXTURE_1D) target = 0;
+  tex_image_entry(target, level, internal, width, 1, border, format, type, pixels);
 }
 void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height,
                      GLenum format, GLenum type, const GLvoid* pixels) {
   GLINT_CONTEXT(ctx);
   if (target != GL_TEXTURE_2D) return ctx->set_error(GL_INVALID_ENUM);
-  if (level < 0 || level > 14 || width < 0 || height < 0) return ctx->set_error(GL_INVALID_VALUE);
-  const TextureObject& object = *ctx->bound_texture(GL_TEXTURE_2D);
-  const GLint internal =
-      std::size_t(level) < object.internal_formats.size() ? object.internal_formats[std::size_t(level)] : GL_RGBA;
-  auto image = unpack_image(*ctx, width, height, format, type, pixels, internal);
-  if (!image) return ctx->set_error(GL_INVALID_ENUM);
-  tex_sub_image(level, xoffset, yoffset, std::make_shared<Image8>(std::move(*image)));
+  tex_sub_image_entry(target, level, xoffset, yoffset, width, height, format, type, pixels);
+}
+void glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type,
+                     const GLvoid* pixels) {
+  GLINT_CONTEXT(ctx);
+  if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM);
+  tex_sub_image_entry(target, level, xoffset, 0, width, 1, format, type, pixels);
+}
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width,
+                      GLsizei height, GLint border) {
+  copy_tex_image(target == GL_TEXTURE_2D ? target : 0, level, internalformat, x, y, width, height, border);
+}
+void glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width,
+                      GLint border) {
+  copy_tex_image(target == GL_TEXTURE_1D ? target : 0, level, internalformat, x, y, width, 1, border);
+}
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width,
+                         GLsizei height) {
+  copy_tex_sub_image(target == GL_TEXTURE_2D ? target : 0, level, xoffset, yoffset, x, y, width, height);
+}
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) {
+  copy_tex_sub_image(target == GL_TEXTURE_1D ? target : 0, level, xoffset, 0, x, y, width, 1);
+}
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  get_tex_image(target, level, format, type, pixels);
+}
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+  GLint value = 0;
+  if (level_parameter(target, level, pname, value)) params[0] = value;
+}
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+  GLint value = 0;
+  if (level_parameter(target, level, pname, value)) params[0] = GLfloat(value);
+}
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
+  std::array<float, 4> values{};
+  int count = 0;
+  if (env_parameter(target, pname, values, count)) std::copy_n(values.begin(), count, params);
+}
+void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
+  std::array<float, 4> values{};
+  int count = 0;
+  if (!env_parameter(target, pname, values, count)) return;
+  if (pname == GL_TEXTURE_ENV_COLOR) {  // colours map [0, 1] onto the integers' range, as glGetIntegerv
+    for (int i = 0; i < 4; ++i) params[i] = GLint(std::lround(double(values[std::size_t(i)]) * 2147483647.0));
+  } else {
+    params[0] = GLint(values[0]);
+  }
+}
+// Every texture is resident: as Mesa, only the names are checked, and
+// `residences` is left as it is (as GL 1.1 section 3.8.9 says when all are).
+GLboolean glAreTexturesResident(GLsizei n, const GLuint* textures, GLboolean* /*residences*/) {
+  GLINT_CONTEXT_OR(ctx, GL_FALSE);
+  if (ctx->refuse_inside_begin()) return GL_FALSE;
+  if (n < 0) {
+    ctx->set_error(GL_INVALID_VALUE);
+    return GL_FALSE;
+  }
+  for (GLsizei i = 0; i < n; ++i) {
+    if (!ctx->texture_exists(textures[i])) {
+      ctx->set_error(GL_INVALID_VALUE);
+      return GL_FALSE;
+    }
+  }
+  return GL_TRUE;
+}
+void glPrioritizeTextures(GLsizei n, const GLuint* textures, const GLclampf* priorities) {
+  GLINT_CONTEXT(ctx);
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE);
+  const std::vector<GLuint> names(textures, textures + n);
+  const std::vector<GLclampf> values(priorities, priorities + n);
+  prioritize(names, values);
 }
 void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   std::array<float, 4> values{};

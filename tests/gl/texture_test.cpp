@@ -197,4 +197,298 @@ TEST_F(GlTexture, SphereMapOfAFacingSurfaceIsTheMapsCentre) {
   EXPECT_EQ(pixel(13, 13), (std::array<GLubyte, 4>{255, 255, 255, 255}));
 }
 
+GLint level_parameter(GLenum target, GLint level, GLenum pname) {
+  GLint v = -12345;
+  glGetTexLevelParameteriv(target, level, pname, &v);
+  return v;
+}
+
+TEST_F(GlTexture, CopyTexImageTakesTheFramebuffersPixels) {
+  glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor3f(1, 0, 0);
+  glRectf(-1, -1, 0, 0);  // the lower-left quarter red
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 8, 8, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 8);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT), 8);
+  std::vector<GLubyte> texels(8 * 8 * 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  // Texel (0, 0) is window pixel (4, 4): red; texel (7, 7) is (11, 11): the clear colour.
+  EXPECT_EQ(texels[0], 255);
+  EXPECT_EQ(texels[1], 0);
+  const std::size_t last = (7 * 8 + 7) * 4;
+  EXPECT_EQ(texels[last + 0], 51);
+  EXPECT_EQ(texels[last + 1], 102);
+  EXPECT_EQ(texels[last + 2], 153);
+  EXPECT_EQ(texels[last + 3], 255);
+
+  // A sub-image copy replaces the 2 x 2 texels from (6, 6) with window pixels (0, 0) ..
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 6, 6, 0, 0, 2, 2);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(texels[last + 0], 255);
+  EXPECT_EQ(texels[last + 2], 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(GlTexture, CopiesAreCheckedAsMesaChecksThem) {
+  glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGB, 0, 0, 4, 4, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB + 100, 0, 0, 4, 4, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 4, 4, 2);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glCopyTexImage2D(GL_TEXTURE_2D, 15, GL_RGB, 0, 0, 4, 4, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 1, 0, 0, 0, 0, 1, 1);  // no level 1 yet
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE, 0, 0, 4, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 2, 0, 0, 3);  // 2 + 3 > 4
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glCopyTexSubImage1D(GL_TEXTURE_2D, 0, 0, 0, 0, 1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_1D, 0, GL_TEXTURE_HEIGHT), 1);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_1D, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_LUMINANCE);
+}
+
+TEST_F(GlTexture, CopyTexImageIsRecordedInDisplayListsAndReadsWhenCalled) {
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 2, 2, 0);
+  glEndList();
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCallList(list);
+  std::array<GLubyte, 2 * 2 * 3> texels{};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(texels[0], 0);
+  EXPECT_EQ(texels[1], 255);
+}
+
+TEST_F(GlTexture, TexSubImage1DReplacesTexelsInside) {
+  const GLubyte row[] = {10, 20, 30, 40};
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE, 4, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, row);
+  const GLubyte two[] = {200, 210};
+  glTexSubImage1D(GL_TEXTURE_1D, 0, 1, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, two);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  std::array<GLubyte, 4> out{};
+  glGetTexImage(GL_TEXTURE_1D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, out.data());
+  EXPECT_EQ(out, (std::array<GLubyte, 4>{10, 200, 210, 40}));
+  glTexSubImage1D(GL_TEXTURE_1D, 0, 3, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, two);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glTexSubImage1D(GL_TEXTURE_2D, 0, 0, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, two);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexSubImage1D(GL_TEXTURE_1D, 2, 0, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, two);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+}
+
+TEST_F(GlTexture, GetTexImageReadsBackByTheBaseFormat) {
+  const GLubyte luminance[] = {100, 200};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 2, 1, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, luminance);
+  std::array<GLubyte, 8> rgba{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  // (L, 0, 0, 1), not (L, L, L, 1): Mesa's texgetimage.c.
+  EXPECT_EQ(rgba, (std::array<GLubyte, 8>{100, 0, 0, 255, 200, 0, 0, 255}));
+
+  const GLubyte color[] = {255, 128, 0, 64};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, color);
+  GLubyte l = 0;
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, &l);
+  EXPECT_EQ(l, 255);  // L = R, where glReadPixels gives R + G + B
+  std::array<GLubyte, 3> bgr{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_BGR, GL_UNSIGNED_BYTE, bgr.data());
+  EXPECT_EQ(bgr, (std::array<GLubyte, 3>{0, 128, 255}));
+  std::array<GLushort, 4> us{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_SHORT, us.data());
+  EXPECT_EQ(us, (std::array<GLushort, 4>{65535, 128 * 257, 0, 64 * 257}));
+  std::array<GLbyte, 4> sb{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_BYTE, sb.data());
+  EXPECT_EQ(sb, (std::array<GLbyte, 4>{127, 64, 0, 32}));
+  std::array<GLshort, 4> ss{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_SHORT, ss.data());
+  EXPECT_EQ(ss[0], 32767);
+  std::array<GLuint, 4> ui{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_INT, ui.data());
+  EXPECT_EQ(ui[1], 128u * 16843009u);
+  std::array<GLint, 4> si{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_INT, si.data());
+  EXPECT_EQ(si[0], 2147483647);
+  std::array<GLfloat, 4> f{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, f.data());
+  EXPECT_FLOAT_EQ(f[1], 128.0f / 255.0f);
+  GLubyte alpha = 0;
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_ALPHA, GL_UNSIGNED_BYTE, &alpha);
+  EXPECT_EQ(alpha, 64);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+
+  glGetTexImage(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_BITMAP, rgba.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glGetTexImage(GL_TEXTURE_2D, -1, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  rgba.fill(7);
+  glGetTexImage(GL_TEXTURE_2D, 3, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());  // no image: nothing written
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(rgba[0], 7);
+}
+
+TEST_F(GlTexture, GetTexImagePacksRowsByThePackAlignment) {
+  const GLubyte texels[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};  // 2 x 2 RGB, rows of 6 bytes
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+  std::array<GLubyte, 16> out{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_UNSIGNED_BYTE, out.data());  // rows padded to 8 bytes
+  EXPECT_EQ(out, (std::array<GLubyte, 16>{1, 2, 3, 4, 5, 6, 0, 0, 7, 8, 9, 10, 11, 12, 0, 0}));
+}
+
+TEST_F(GlTexture, SizedFormatsKeepMesasPrecision) {
+  const GLubyte texel[] = {128, 127, 255, 128};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB5_A1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  std::array<GLubyte, 4> out{};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  // 5 bits: 128 -> 16 -> 132 and 127 -> 15 -> 123; one alpha bit: 128 -> 1.
+  EXPECT_EQ(out, (std::array<GLubyte, 4>{132, 123, 255, 255}));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE), 5);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE), 1);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_LUMINANCE_SIZE), 0);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_RGB5_A1);
+
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA4, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  EXPECT_EQ(out, (std::array<GLubyte, 4>{136, 119, 255, 136}));  // 4 bits: 128 -> 8 -> 136, 127 -> 7 -> 119
+
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_INTENSITY_SIZE), 8);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE), 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, 3, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT), 3);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE), 0);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_GREEN_SIZE), 8);
+  for (GLint internal : {GL_ALPHA12, GL_LUMINANCE16_ALPHA16, GL_R3_G3_B2, GL_RGB10_A2, GL_RGBA16, GL_INTENSITY4}) {
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << internal;
+  }
+  glTexImage2D(GL_TEXTURE_2D, 0, 5, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
+TEST_F(GlTexture, LevelParametersOfMissingLevelsAreGLsDefaults) {
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 3, GL_TEXTURE_WIDTH), 0);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 3, GL_TEXTURE_RED_SIZE), 0);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 3, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_1D, 0, GL_TEXTURE_BORDER), 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 15, GL_TEXTURE_WIDTH), -12345);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_ENV, 0, GL_TEXTURE_WIDTH), -12345);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_MIN_FILTER), -12345);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  GLfloat width = -1;
+  glGetTexLevelParameterfv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+  EXPECT_EQ(width, 0.0f);
+}
+
+TEST_F(GlTexture, ProxiesReportWhetherAnImageWouldFit) {
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 16384, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 16384);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA8);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE), 8);
+  // llvmpipe's largest is 16384 at level 0, half that at level 1.
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 1, GL_RGBA8, 16384, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_2D, 1, GL_TEXTURE_WIDTH), 0);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_2D, 1, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA);
+  glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_LUMINANCE, 16385, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH), 0);
+  glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_LUMINANCE, 300, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH), 300);
+  EXPECT_EQ(level_parameter(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_HEIGHT), 1);
+  // The proxy does not touch the real texture; bad arguments are errors still.
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_SHORT + 100, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 16385, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  GLint max = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+  EXPECT_EQ(max, 16384);
+}
+
+TEST_F(GlTexture, BordersAreStrippedAsMesaDoesOnLlvmpipe) {
+  std::array<GLubyte, 4 * 4> texels{};
+  texels[5] = 99;  // texel (1, 1): the first inside the border
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 4, 4, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 2);
+  EXPECT_EQ(level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER), 0);
+  std::array<GLubyte, 4> inner{};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, inner.data());
+  EXPECT_EQ(inner[0], 99);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 1, 4, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));  // narrower than its two borders
+}
+
+TEST_F(GlTexture, TexEnvQueriesReturnWhatWasSet) {
+  GLint mode = 0;
+  glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &mode);
+  EXPECT_EQ(mode, GL_MODULATE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+  const GLfloat color[] = {0.25f, 0.5f, 1.0f, 2.0f};  // clamped to [0, 1]
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, color);
+  GLfloat mode_value = 0;
+  glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &mode_value);
+  EXPECT_EQ(mode_value, float(GL_DECAL));
+  std::array<GLfloat, 4> got{};
+  glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, got.data());
+  EXPECT_EQ(got, (std::array<GLfloat, 4>{0.25f, 0.5f, 1.0f, 1.0f}));
+  std::array<GLint, 4> as_integers{};
+  glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, as_integers.data());
+  EXPECT_EQ(as_integers[3], 2147483647);
+  EXPECT_EQ(as_integers[2], 2147483647);
+  glGetTexEnviv(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, &mode);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_WRAP_S, &mode);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+}
+
+TEST_F(GlTexture, EveryTextureIsResidentAndKeepsItsPriority) {
+  GLuint names[2] = {0, 0};
+  glGenTextures(2, names);
+  EXPECT_EQ(glIsTexture(names[0]), GLboolean(GL_FALSE));  // a name, not yet a texture until bound
+  GLboolean residences[2] = {GL_FALSE, GL_FALSE};
+  EXPECT_EQ(glAreTexturesResident(2, names, residences), GLboolean(GL_TRUE));
+  EXPECT_EQ(residences[0], GLboolean(GL_FALSE));  // left as it was
+  const GLuint with_zero[2] = {names[0], 0};
+  EXPECT_EQ(glAreTexturesResident(2, with_zero, residences), GLboolean(GL_FALSE));
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+
+  const GLclampf priorities[2] = {0.25f, 3.0f};
+  glPrioritizeTextures(2, names, priorities);
+  glBindTexture(GL_TEXTURE_2D, names[1]);
+  GLfloat priority = 0;
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, &priority);
+  EXPECT_EQ(priority, 1.0f);
+  glBindTexture(GL_TEXTURE_2D, names[0]);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, &priority);
+  EXPECT_EQ(priority, 0.25f);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, -1.0f);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, &priority);
+  EXPECT_EQ(priority, 0.0f);
+  GLint resident = 0;
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_RESIDENT, &resident);
+  EXPECT_EQ(resident, GL_TRUE);
+  glPrioritizeTextures(-1, names, priorities);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
 }  // namespace
