@@ -54,15 +54,6 @@ render::PolygonMode to_polygon_mode(GLenum mode) {
                            : render::PolygonMode::fill;
 }
 
-render::TextureEnvMode to_env(GLenum mode) {
-  switch (mode) {
-    case GL_REPLACE: return render::TextureEnvMode::replace;
-    case GL_DECAL: return render::TextureEnvMode::decal;
-    case GL_BLEND: return render::TextureEnvMode::blend;
-    default: return render::TextureEnvMode::modulate;
-  }
-}
-
 // How many vertices one primitive of an independent type takes (0: a connected type).
 std::uint32_t independent_size(geometry::Primitive type) {
   switch (type) {
@@ -185,8 +176,7 @@ render::DrawState Context::draw_state() const {
     object = a.texture.bound_1d == 0 ? &default_1d_ : find(a.texture.bound_1d);
   }
   if (object != nullptr && object->texture.complete()) s.texture = &object->texture;
-  s.texture_env = to_env(a.texture.env_mode);
-  s.texture_env_color = a.texture.env_color;
+  s.texture_env = texture_env(a.texture);
   s.texture_matrix = texture_matrix();
   s.texgen = a.texture.texgen;
   s.current_color = a.current.color;

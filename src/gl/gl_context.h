@@ -119,6 +119,16 @@ struct TransformState {         // GL_TRANSFORM_BIT
 // t's (0, 1, 0, 0), r's and q's zero.
 render::TexGen default_texgen();
 
+// GL_COMBINE's settings as given (glGetTexEnv returns them).
+struct CombineState {
+  GLenum rgb = GL_MODULATE, alpha = GL_MODULATE;
+  std::array<GLenum, 3> source_rgb{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> source_alpha{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgb_scale = 1, alpha_scale = 1;
+};
+
 struct TextureUnitState {   // GL_TEXTURE_BIT
   bool enabled_1d = false;  // GL_TEXTURE_1D
   bool enabled_2d = false;  // GL_TEXTURE_2D
@@ -126,6 +136,7 @@ struct TextureUnitState {   // GL_TEXTURE_BIT
   GLuint bound_2d = 0;
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
+  CombineState combine;
   render::TexGen texgen = default_texgen();  // the enables GL_TEXTURE_GEN_S .. Q included
 };
 
@@ -440,6 +451,9 @@ Result<Image8> unpack_image(const Context& ctx, GLsizei width, GLsizei height, G
 // apart so that glReadPixels can share it.
 bool pack_image(const PixelStoreState& store, GLsizei width, GLsizei height, GLenum format, GLenum type,
                 std::span<const glm::vec4> rgba, GLvoid* pixels);
+
+// The texture environment of `unit` as the render layer takes it.
+render::TextureEnv texture_env(const TextureUnitState& unit);
 
 // Converts a primitive enum; false for an invalid one.
 bool to_primitive(GLenum mode, geometry::Primitive& out);

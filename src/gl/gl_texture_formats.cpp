@@ -98,4 +98,15 @@ glm::vec4 texel_for_reading(GLenum base, const glm::vec4& t) {
   }
 }
 
+render::TextureBase render_base(GLenum base) {
+  switch (base) {
+    case GL_ALPHA: return render::TextureBase::alpha;
+    case GL_LUMINANCE: return render::TextureBase::luminance;
+    case GL_LUMINANCE_ALPHA: return render::TextureBase::luminance_alpha;
+    case GL_INTENSITY: return render::TextureBase::intensity;
+    case GL_RGB: return render::TextureBase::rgb;
+    default: return render::TextureBase::rgba;
+  }
+}
+
 }  // namespace glint::gl

@@ -10,6 +10,8 @@
 
 #include <glm/vec4.hpp>
 
+#include <glint/render/texture.h>
+
 namespace glint::gl {
 
 struct TextureFormat {
@@ -31,5 +33,8 @@ glm::vec4 store_texel(const TextureFormat& format, glm::vec4 c);
 // intensity in red with green and blue 0 (Mesa's texgetimage.c), missing
 // components 0 and alpha 1.
 glm::vec4 texel_for_reading(GLenum base, const glm::vec4& texel);
+
+// A base format as the render layer names it.
+render::TextureBase render_base(GLenum base);
 
 }  // namespace glint::gl

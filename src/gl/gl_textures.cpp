@@ -1,8 +1,8 @@
 // Texture objects and images (Mesa's texobj.c, teximage.c, texparam.c,
-// texenv.c, texgetimage.c): glGenTextures, glBindTexture, glTexImage1D/2D
+// texgetimage.c): glGenTextures, glBindTexture, glTexImage1D/2D
 // and their proxies, glTexSubImage1D/2D, glCopyTexImage1D/2D,
-// glCopyTexSubImage1D/2D, glGetTexImage, glTexParameter, glTexEnv and their
-// queries, glGetTexLevelParameter, priorities and residence, and the
+// glCopyTexSubImage1D/2D, glGetTexImage, glTexParameter and its query,
+// glGetTexLevelParameter, priorities and residence, and the
 // unpacking and packing of client pixels.
 #include <GL/gl.h>
 
@@ -87,6 +87,8 @@ void rebuild_levels(TextureObject& object) {
     }
     t.levels.push_back(level);
   }
+  const GLint internal = object.internal_formats.empty() ? GL_RGBA : object.internal_formats[0];
+  t.base = render_base(texture_format(internal).value_or(TextureFormat{GL_RGBA}).base);
 }
 
 // With GL_GENERATE_MIPMAP, a new level 0 replaces the levels below it by its
@@ -352,24 +354,6 @@ void tex_parameter(GLenum target, GLenum pname, std::array<float, 4> p) {
   }
 }
 
-void tex_env(GLenum target, GLenum pname, std::array<float, 4> p) {
-  GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, tex_env(target, pname, p));
-  GLINT_OUTSIDE_BEGIN(ctx);
-  if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM);
-  ctx->touch();
-  if (pname == GL_TEXTURE_ENV_MODE) {
-    const auto mode = GLenum(p[0]);
-    if (mode != GL_MODULATE && mode != GL_DECAL && mode != GL_BLEND && mode != GL_REPLACE)
-      return ctx->set_error(GL_INVALID_ENUM);
-    ctx->attributes().texture.env_mode = mode;
-  } else if (pname == GL_TEXTURE_ENV_COLOR) {
-    ctx->attributes().texture.env_color = glm::clamp(glm::vec4(p[0], p[1], p[2], p[3]), 0.0f, 1.0f);
-  } else {
-    ctx->set_error(GL_INVALID_ENUM);
-  }
-}
-
 void bind_texture(GLenum target, GLuint name) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, bind_texture(target, name));
@@ -439,29 +423,6 @@ bool level_parameter(GLenum target, GLint level, GLenum pname, GLint& out) {
     case GL_TEXTURE_INTENSITY_SIZE: out = format.intensity; return true;
     default: ctx->set_error(GL_INVALID_ENUM); return false;
   }
-}
-
-// glGetTexEnv's values; false, with the error set, for a bad target or name.
-bool env_parameter(GLenum target, GLenum pname, std::array<float, 4>& out, int& count) {
-  GLINT_CONTEXT_OR(ctx, false);
-  if (ctx->refuse_inside_begin()) return false;
-  if (target != GL_TEXTURE_ENV) {
-    ctx->set_error(GL_INVALID_ENUM);
-    return false;
-  }
-  const TextureUnitState& unit = ctx->attributes().texture;
-  if (pname == GL_TEXTURE_ENV_MODE) {
-    out[0] = float(unit.env_mode);
-    count = 1;
-    return true;
-  }
-  if (pname == GL_TEXTURE_ENV_COLOR) {
-    out = {unit.env_color.r, unit.env_color.g, unit.env_color.b, unit.env_color.a};
-    count = 4;
-    return true;
-  }
-  ctx->set_error(GL_INVALID_ENUM);
-  return false;
 }
 
 void get_tex_image(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
@@ -677,21 +638,6 @@ void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat*
   GLint value = 0;
   if (level_parameter(target, level, pname, value)) params[0] = GLfloat(value);
 }
-void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
-  std::array<float, 4> values{};
-  int count = 0;
-  if (env_parameter(target, pname, values, count)) std::copy_n(values.begin(), count, params);
-}
-void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
-  std::array<float, 4> values{};
-  int count = 0;
-  if (!env_parameter(target, pname, values, count)) return;
-  if (pname == GL_TEXTURE_ENV_COLOR) {  // colours map [0, 1] onto the integers' range, as glGetIntegerv
-    for (int i = 0; i < 4; ++i) params[i] = GLint(std::lround(double(values[std::size_t(i)]) * 2147483647.0));
-  } else {
-    params[0] = GLint(values[0]);
-  }
-}
 // Every texture is resident: as Mesa, only the names are checked, and
 // `residences` is left as it is (as GL 1.1 section 3.8.9 says when all are).
 GLboolean glAreTexturesResident(GLsizei n, const GLuint* textures, GLboolean* /*residences*/) {
@@ -745,18 +691,4 @@ void glTexParameteriv(GLenum target, GLenum pname, const GLint* p) {
                           float(p[3] / 2147483647.0)});
   tex_parameter(target, pname, {float(p[0]), 0, 0, 0});
 }
-void glTexEnvi(GLenum target, GLenum pname, GLint param) { tex_env(target, pname, {float(param), 0, 0, 0}); }
-void glTexEnvf(GLenum target, GLenum pname, GLfloat param) { tex_env(target, pname, {param, 0, 0, 0}); }
-void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* p) {
-  if (pname == GL_TEXTURE_ENV_COLOR) return tex_env(target, pname, {p[0], p[1], p[2], p[3]});
-  tex_env(target, pname, {p[0], 0, 0, 0});
-}
-void glTexEnviv(GLenum target, GLenum pname, const GLint* p) {
-  if (pname == GL_TEXTURE_ENV_COLOR)
-    return tex_env(target, pname,
-                   {float(p[0] / 2147483647.0), float(p[1] / 2147483647.0), float(p[2] / 2147483647.0),
-                    float(p[3] / 2147483647.0)});
-  tex_env(target, pname, {float(p[0]), 0, 0, 0});
-}
-
 }  // extern "C"

@@ -88,7 +88,7 @@ class Rasterizer {
     if (state_.texture == nullptr) return color;
     glm::vec2 st(0);
     for (int i = 0; i < count; ++i) st += weights[i] * p.v[i].tex;
-    return apply_texture_env(state_.texture_env, color, state_.texture->sample(st, 0), state_.texture_env_color);
+    return apply_texture_env(state_.texture_env, state_.texture->base, color, state_.texture->sample(st, 0));
   }
 
   glm::vec4 untextured(const ScreenPrimitive& p, const float* weights, int count) const {
@@ -155,8 +155,8 @@ class Rasterizer {
       // d(S/Q)/dx = (S_x - s Q_x) / Q, and likewise in y.
       const glm::vec2 dx((ps.fx - st.x * t.q.fx) * inv_q, (pt.fx - st.y * t.q.fx) * inv_q);
       const glm::vec2 dy((ps.fy - st.x * t.q.fy) * inv_q, (pt.fy - st.y * t.q.fy) * inv_q);
-      color = apply_texture_env(state_.texture_env, color, state_.texture->sample(st, level_of_detail(dx, dy)),
-                                state_.texture_env_color);
+      color = apply_texture_env(state_.texture_env, state_.texture->base, color,
+                                state_.texture->sample(st, level_of_detail(dx, dy)));
     }
     return color;
   }

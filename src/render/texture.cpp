@@ -132,15 +132,99 @@ glm::vec4 TexGen::generate(const glm::vec4& object, const glm::vec4& eye, const 
   return out;
 }
 
-glm::vec4 apply_texture_env(TextureEnvMode mode, const glm::vec4& f, const glm::vec4& t, const glm::vec4& env) {
-  switch (mode) {
-    case TextureEnvMode::modulate: return f * t;
-    case TextureEnvMode::replace: return t;
-    case TextureEnvMode::decal: return {glm::vec3(f) * (1 - t.a) + glm::vec3(t) * t.a, f.a};
-    case TextureEnvMode::blend:
-      return {glm::vec3(f) * (glm::vec3(1) - glm::vec3(t)) + glm::vec3(env) * glm::vec3(t), f.a * t.a};
+namespace {
+
+glm::vec4 source_value(CombineSource source, const glm::vec4& fragment, const glm::vec4& texel,
+                       const glm::vec4& constant) {
+  switch (source) {
+    case CombineSource::texture: return texel;
+    case CombineSource::constant: return constant;
+    default: return fragment;  // the primary colour, and the previous result of the first unit
   }
-  return f;
+}
+
+glm::vec3 rgb_argument(CombineOperand operand, const glm::vec4& v) {
+  switch (operand) {
+    case CombineOperand::src_color: return glm::vec3(v);
+    case CombineOperand::one_minus_src_color: return glm::vec3(1) - glm::vec3(v);
+    case CombineOperand::src_alpha: return glm::vec3(v.a);
+    case CombineOperand::one_minus_src_alpha: return glm::vec3(1 - v.a);
+  }
+  return glm::vec3(v);
+}
+
+float alpha_argument(CombineOperand operand, const glm::vec4& v) {
+  return operand == CombineOperand::one_minus_src_alpha ? 1 - v.a : v.a;
+}
+
+// GL 1.3 table 3.24's functions, on three components or one.
+template <class T>
+T combine_function(CombineFunction f, const T& a0, const T& a1, const T& a2) {
+  switch (f) {
+    case CombineFunction::replace: return a0;
+    case CombineFunction::modulate: return a0 * a1;
+    case CombineFunction::add: return a0 + a1;
+    case CombineFunction::add_signed: return a0 + a1 - T(0.5f);
+    case CombineFunction::interpolate: return a0 * a2 + a1 * (T(1) - a2);
+    case CombineFunction::subtract: return a0 - a1;
+    default: return a0;  // the dot products are taken by the caller
+  }
+}
+
+glm::vec4 apply_combine(const Combine& c, const glm::vec4& f, const glm::vec4& t, const glm::vec4& constant) {
+  glm::vec3 rgb_args[3];
+  float alpha_args[3];
+  for (std::size_t k = 0; k < 3; ++k) {
+    rgb_args[k] = rgb_argument(c.rgb_operand[k], source_value(c.rgb_source[k], f, t, constant));
+    alpha_args[k] = alpha_argument(c.alpha_operand[k], source_value(c.alpha_source[k], f, t, constant));
+  }
+  glm::vec4 out;
+  const bool dot3 = c.rgb == CombineFunction::dot3_rgb || c.rgb == CombineFunction::dot3_rgba;
+  if (dot3) {
+    const glm::vec3 a = rgb_args[0] - glm::vec3(0.5f), b = rgb_args[1] - glm::vec3(0.5f);
+    out = glm::vec4(4 * glm::dot(a, b));
+  } else {
+    out = glm::vec4(combine_function(c.rgb, rgb_args[0], rgb_args[1], rgb_args[2]), 0);
+  }
+  // GL_DOT3_RGBA puts the dot product in alpha too, whatever GL_COMBINE_ALPHA says.
+  if (c.rgb != CombineFunction::dot3_rgba)
+    out.a = combine_function(c.alpha, alpha_args[0], alpha_args[1], alpha_args[2]);
+  const glm::vec4 scale(c.rgb_scale, c.rgb_scale, c.rgb_scale,
+                        c.rgb == CombineFunction::dot3_rgba ? c.rgb_scale : c.alpha_scale);
+  return glm::clamp(out * scale, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+// GL 1.3 tables 3.22 and 3.23: what each mode does with each base format.
+glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& f, const glm::vec4& t) {
+  if (env.mode == TextureEnvMode::combine) return apply_combine(env.combine, f, t, env.color);
+  const glm::vec3 cf(f), ct(t), cc(env.color);
+  const bool has_color = base != TextureBase::alpha;
+  const bool has_alpha = base == TextureBase::alpha || base == TextureBase::luminance_alpha ||
+                         base == TextureBase::intensity || base == TextureBase::rgba;
+  switch (env.mode) {
+    case TextureEnvMode::replace: return {has_color ? ct : cf, has_alpha ? t.a : f.a};
+    case TextureEnvMode::modulate: return {has_color ? cf * ct : cf, has_alpha ? f.a * t.a : f.a};
+    case TextureEnvMode::decal:  // defined for RGB and RGBA; Mesa leaves the fragment as it is for the others
+      if (base == TextureBase::rgba) return {cf * (1 - t.a) + ct * t.a, f.a};
+      return base == TextureBase::rgb ? glm::vec4(ct, f.a) : f;
+    case TextureEnvMode::blend: {
+      const glm::vec3 color = has_color ? cf * (glm::vec3(1) - ct) + cc * ct : cf;
+      if (base == TextureBase::intensity) return {color, f.a * (1 - t.a) + env.color.a * t.a};
+      return {color, has_alpha ? f.a * t.a : f.a};
+    }
+    case TextureEnvMode::add: {
+      const glm::vec3 color = has_color ? glm::min(cf + ct, glm::vec3(1)) : cf;
+      if (base == TextureBase::intensity) return {color, std::min(f.a + t.a, 1.0f)};
+      return {color, has_alpha ? f.a * t.a : f.a};
+    }
+    default: return f;
+  }
+}
+
+glm::vec4 apply_texture_env(TextureEnvMode mode, const glm::vec4& f, const glm::vec4& t, const glm::vec4& env) {
+  return apply_texture_env(TextureEnv{mode, env, {}}, TextureBase::rgba, f, t);
 }
 
 }  // namespace glint::render

@@ -491,4 +491,119 @@ TEST_F(GlTexture, EveryTextureIsResidentAndKeepsItsPriority) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
 }
 
+GLint env_integer(GLenum pname) {
+  GLint v = -12345;
+  glGetTexEnviv(GL_TEXTURE_ENV, pname, &v);
+  return v;
+}
+
+TEST_F(GlTexture, CombineStartsAsGLSpecifiesAndKeepsWhatIsSet) {
+  EXPECT_EQ(env_integer(GL_COMBINE_RGB), GL_MODULATE);
+  EXPECT_EQ(env_integer(GL_COMBINE_ALPHA), GL_MODULATE);
+  EXPECT_EQ(env_integer(GL_SOURCE0_RGB), GL_TEXTURE);
+  EXPECT_EQ(env_integer(GL_SOURCE1_ALPHA), GL_PREVIOUS);
+  EXPECT_EQ(env_integer(GL_SOURCE2_RGB), GL_CONSTANT);
+  EXPECT_EQ(env_integer(GL_OPERAND1_RGB), GL_SRC_COLOR);
+  EXPECT_EQ(env_integer(GL_OPERAND2_RGB), GL_SRC_ALPHA);
+  EXPECT_EQ(env_integer(GL_OPERAND0_ALPHA), GL_SRC_ALPHA);
+  EXPECT_EQ(env_integer(GL_RGB_SCALE), 1);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_ALPHA, GL_PRIMARY_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_ALPHA);
+  glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 4.0f);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(env_integer(GL_TEXTURE_ENV_MODE), GL_COMBINE);
+  EXPECT_EQ(env_integer(GL_COMBINE_RGB), GL_DOT3_RGBA);
+  EXPECT_EQ(env_integer(GL_SOURCE2_ALPHA), GL_PRIMARY_COLOR);
+  EXPECT_EQ(env_integer(GL_OPERAND1_RGB), GL_ONE_MINUS_SRC_ALPHA);
+  GLfloat scale = 0;
+  glGetTexEnvfv(GL_TEXTURE_ENV, GL_ALPHA_SCALE, &scale);
+  EXPECT_EQ(scale, 4.0f);
+  glPushAttrib(GL_TEXTURE_BIT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_SUBTRACT);
+  glPopAttrib();
+  EXPECT_EQ(env_integer(GL_COMBINE_ALPHA), GL_MODULATE);
+}
+
+TEST_F(GlTexture, CombineValuesAreCheckedAsMesaChecksThem) {
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB);  // the dot products are for RGB only
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DECAL);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0 + 1);  // one texture unit
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR);  // alpha takes alphas only
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 3.0f);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_SUBTRACT);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(env_integer(GL_RGB_SCALE), 1);
+}
+
+// A 1 x 1 texture of `internal` format holding `texel`, drawn over the
+// window with the fragment colour `color`: the pixel it gives.
+std::array<GLubyte, 4> textured_pixel(GLint internal, const std::array<GLubyte, 4>& texel, GLenum mode,
+                                      const std::array<GLfloat, 4>& color) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel.data());
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(mode));
+  glColor4fv(color.data());
+  glRectf(-1, -1, 1, 1);
+  std::array<GLubyte, 4> p{};
+  glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.data());
+  return p;
+}
+
+TEST_F(GlTexture, EnvironmentsUseTheComponentsTheBaseFormatHas) {
+  const std::array<GLubyte, 4> texel{255, 0, 0, 51};
+  const std::array<GLfloat, 4> color{0.2f, 0.4f, 0.6f, 0.8f};
+  // An alpha texture leaves the colour alone (GL 1.1 table 3.18).
+  EXPECT_EQ(textured_pixel(GL_ALPHA, texel, GL_MODULATE, color), (std::array<GLubyte, 4>{51, 102, 153, 41}));
+  EXPECT_EQ(textured_pixel(GL_ALPHA, texel, GL_REPLACE, color), (std::array<GLubyte, 4>{51, 102, 153, 51}));
+  // RGB and luminance keep the fragment's alpha under GL_REPLACE.
+  EXPECT_EQ(textured_pixel(GL_RGB, texel, GL_REPLACE, color), (std::array<GLubyte, 4>{255, 0, 0, 204}));
+  EXPECT_EQ(textured_pixel(GL_LUMINANCE, texel, GL_REPLACE, color), (std::array<GLubyte, 4>{255, 255, 255, 204}));
+  // Intensity blends alpha with the environment colour's too: 0.8 (1 - 1) + 0.5 x 1.
+  const GLfloat env[] = {0, 0, 1, 0.5f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env);
+  EXPECT_EQ(textured_pixel(GL_INTENSITY, texel, GL_BLEND, color), (std::array<GLubyte, 4>{0, 0, 255, 128}));
+  // GL_ADD clamps the colour sum and multiplies alphas.
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_ADD, color), (std::array<GLubyte, 4>{255, 102, 153, 41}));
+}
+
+TEST_F(GlTexture, CombineComputesGLsFunctions) {
+  const std::array<GLubyte, 4> texel{255, 128, 0, 255};
+  const std::array<GLfloat, 4> color{0.5f, 0.5f, 0.5f, 0.5f};
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_ADD_SIGNED);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
+  // (t + f - 0.5) x 2, clamped: (2, 1.004, 0) -> (1, 1, 0); alpha the fragment's.
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, color), (std::array<GLubyte, 4>{255, 255, 0, 128}));
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_SUBTRACT);  // t - f: green 128/255 - 0.5 is half a level
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, color), (std::array<GLubyte, 4>{128, 1, 0, 128}));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA);  // 4 ((0.5)(0) + (0.002)(0) + (-0.5)(0)) = 0
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, color), (std::array<GLubyte, 4>{0, 0, 0, 0}));
+  const std::array<GLfloat, 4> bright{1, 1, 0, 1};
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);  // 4 (0.25 + 0.5 x 0.002 + 0.25) > 1
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, bright), (std::array<GLubyte, 4>{255, 255, 255, 255}));
+  const GLfloat constant[] = {0, 0, 1, 0.25f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);  // t a + f (1 - a) with a the constant's alpha
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, color), (std::array<GLubyte, 4>{159, 128, 96, 128}));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_MODULATE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_ONE_MINUS_SRC_COLOR);  // (1 - t) f: green (127/255) 0.5
+  EXPECT_EQ(textured_pixel(GL_RGBA, texel, GL_COMBINE, color), (std::array<GLubyte, 4>{0, 63, 128, 128}));
+}
+
 }  // namespace

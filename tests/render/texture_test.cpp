@@ -1,3 +1,6 @@
+#include <cmath>
+
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <glint/render/texture.h>
@@ -74,6 +77,68 @@ TEST(TextureEnv, ModesCombineAsGlTexEnvSays) {
   EXPECT_FLOAT_EQ(blend.r, 0.5f * 0.5f + 1 * 0.5f);
   EXPECT_FLOAT_EQ(blend.g, 0.0f);
   EXPECT_FLOAT_EQ(blend.a, 0.2f);
+}
+
+TEST(TextureEnv, BaseFormatsDecideWhichComponentsTheTexelGives) {
+  const glm::vec4 f(0.5f, 0.4f, 0.2f, 0.8f);
+  TextureEnv env;
+  // An alpha texel (0, 0, 0, A) modulates alpha only; a luminance one colour only.
+  EXPECT_EQ(apply_texture_env(env, TextureBase::alpha, f, {0, 0, 0, 0.5f}), glm::vec4(0.5f, 0.4f, 0.2f, 0.4f));
+  EXPECT_EQ(apply_texture_env(env, TextureBase::luminance, f, {0.5f, 0.5f, 0.5f, 1}),
+            glm::vec4(0.25f, 0.2f, 0.1f, 0.8f));
+  env.mode = TextureEnvMode::replace;
+  EXPECT_EQ(apply_texture_env(env, TextureBase::rgb, f, {1, 0, 0, 1}), glm::vec4(1, 0, 0, 0.8f));
+  env.mode = TextureEnvMode::decal;  // undefined for luminance: the fragment, as Mesa
+  EXPECT_EQ(apply_texture_env(env, TextureBase::luminance, f, {1, 1, 1, 1}), f);
+  env.mode = TextureEnvMode::add;
+  EXPECT_EQ(apply_texture_env(env, TextureBase::intensity, f, {0.5f, 0.5f, 0.5f, 0.5f}),
+            glm::vec4(1.0f, 0.9f, 0.7f, 1.0f));
+}
+
+TEST(TextureEnv, CombineAppliesOperandsFunctionAndScale) {
+  TextureEnv env;
+  env.mode = TextureEnvMode::combine;
+  env.color = {0.25f, 0.5f, 0.75f, 0.5f};
+  env.combine.rgb = CombineFunction::interpolate;  // a0 a2 + a1 (1 - a2), a2 = the constant's alpha
+  env.combine.rgb_operand[2] = CombineOperand::src_alpha;
+  const glm::vec4 f(0.2f, 0.4f, 0.6f, 1.0f), t(1.0f, 0.0f, 0.5f, 0.5f);
+  const glm::vec4 c = apply_texture_env(env, TextureBase::rgba, f, t);
+  EXPECT_FLOAT_EQ(c.r, 0.6f);
+  EXPECT_FLOAT_EQ(c.g, 0.2f);
+  EXPECT_FLOAT_EQ(c.a, 0.5f);  // alpha: modulate t.a f.a
+  env.combine.rgb = CombineFunction::dot3_rgba;
+  env.combine.rgb_scale = 2;
+  // 4 ((0.5)(-0.3) + (-0.5)(-0.1) + 0 (0.1)) = -0.4, scaled and clamped to 0, in alpha too.
+  EXPECT_EQ(apply_texture_env(env, TextureBase::rgba, f, t), glm::vec4(0));
+  env.combine.rgb = CombineFunction::subtract;
+  env.combine.rgb_operand[1] = CombineOperand::one_minus_src_color;  // t - (1 - f), x 2
+  env.combine.alpha = CombineFunction::add;
+  env.combine.alpha_scale = 4;
+  const glm::vec4 d = apply_texture_env(env, TextureBase::rgba, f, t);
+  EXPECT_FLOAT_EQ(d.r, 0.4f);
+  EXPECT_FLOAT_EQ(d.g, 0.0f);
+  EXPECT_FLOAT_EQ(d.b, 0.2f);
+  EXPECT_FLOAT_EQ(d.a, 1.0f);
+}
+
+TEST(TexGen, GeneratesPlanesAndReflectionsAsMesa) {
+  TexGen g;
+  g.coordinates[0] = {true, TexGenMode::object_linear, {1, 2, 0, 0.5f}, {}};
+  g.coordinates[1] = {true, TexGenMode::eye_linear, {}, {0, 0, -1, 0}};
+  g.coordinates[2] = {true, TexGenMode::normal_map, {}, {}};
+  const glm::vec4 t = g.generate({1, 1, 0, 1}, {0, 0, -2, 1}, {0, 1, 0}, {9, 9, 9, 7});
+  EXPECT_EQ(t, glm::vec4(3.5f, 2.0f, 0.0f, 7.0f));  // r: the normal's z; q not generated: the given one
+  // A sphere map seen head on: u = (0, 0, -1) reflects to (0, 0, 1), the map's centre.
+  g.coordinates[0].mode = g.coordinates[1].mode = TexGenMode::sphere_map;
+  const glm::vec4 centre = g.generate({0, 0, 0, 1}, {0, 0, -2, 1}, {0, 0, 1}, {});
+  EXPECT_FLOAT_EQ(centre.s, 0.5f);
+  EXPECT_FLOAT_EQ(centre.t, 0.5f);
+  // A normal tilted 45 degrees towards x.
+  const glm::vec3 n = glm::normalize(glm::vec3(1, 0, 1));
+  const glm::vec4 side = g.generate({0, 0, 0, 1}, {0, 0, -2, 1}, n, {});
+  // r = (0, 0, -1) - 2 (n.u) n = (1, 0, 0): m = 2 sqrt(1 + 0 + 1), s = 1 / m + 1/2.
+  EXPECT_NEAR(side.s, 1 / (2 * std::sqrt(2.0f)) + 0.5f, 1e-6f);
+  EXPECT_NEAR(side.t, 0.5f, 1e-6f);
 }
 
 }  // namespace

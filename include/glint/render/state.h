@@ -180,8 +180,7 @@ struct DrawState {
 
   // The bound, enabled 2D texture (nullptr: texturing off) and its environment.
   const Texture* texture = nullptr;
-  TextureEnvMode texture_env = TextureEnvMode::modulate;
-  glm::vec4 texture_env_color{0, 0, 0, 0};
+  TextureEnv texture_env;
   glm::mat4 texture_matrix{1.0f};
   TexGen texgen;  // applied before the texture matrix
 

@@ -23,7 +23,40 @@ enum class Filter {
   nearest_mipmap_linear,
   linear_mipmap_linear,
 };
-enum class TextureEnvMode { modulate, replace, decal, blend };
+enum class TextureEnvMode { modulate, replace, decal, blend, add, combine };
+
+// The components a texture's internal format has (its base format), which
+// decide how each environment mode uses the texel (GL 1.3 tables 3.22-3.23).
+// Texels are kept as GL converts them to RGBA: alpha (0, 0, 0, A),
+// luminance (L, L, L, 1), luminance-alpha (L, L, L, A), intensity (I, I, I, I).
+enum class TextureBase { alpha, luminance, luminance_alpha, intensity, rgb, rgba };
+
+// GL_COMBINE (GL 1.3, ARB_texture_env_combine and _dot3): each of the RGB
+// and alpha results is a function of up to three arguments, each a source
+// (the texel, the constant colour, the primary colour or the previous unit's
+// result, which for the only unit is the primary colour) taken as its
+// colour, alpha, or one minus either; then scaled by 1, 2 or 4 and clamped.
+enum class CombineFunction { replace, modulate, add, add_signed, interpolate, subtract, dot3_rgb, dot3_rgba };
+enum class CombineSource { texture, constant, primary_color, previous };
+enum class CombineOperand { src_color, one_minus_src_color, src_alpha, one_minus_src_alpha };
+
+struct Combine {
+  CombineFunction rgb = CombineFunction::modulate, alpha = CombineFunction::modulate;
+  std::array<CombineSource, 3> rgb_source{CombineSource::texture, CombineSource::previous, CombineSource::constant};
+  std::array<CombineSource, 3> alpha_source{CombineSource::texture, CombineSource::previous, CombineSource::constant};
+  std::array<CombineOperand, 3> rgb_operand{CombineOperand::src_color, CombineOperand::src_color,
+                                            CombineOperand::src_alpha};
+  std::array<CombineOperand, 3> alpha_operand{CombineOperand::src_alpha, CombineOperand::src_alpha,
+                                              CombineOperand::src_alpha};
+  float rgb_scale = 1, alpha_scale = 1;
+};
+
+// glTexEnv's state for the texture unit.
+struct TextureEnv {
+  TextureEnvMode mode = TextureEnvMode::modulate;
+  glm::vec4 color{0, 0, 0, 0};  // GL_TEXTURE_ENV_COLOR, in [0, 1]
+  Combine combine;              // for TextureEnvMode::combine
+};
 
 struct Texture {
   std::vector<Image8> levels;  // RGBA8 images, level 0 first; each level halves the size
@@ -31,6 +64,7 @@ struct Texture {
   Filter min_filter = Filter::nearest_mipmap_linear;  // OpenGL's default
   Filter mag_filter = Filter::linear;
   glm::vec4 border{0, 0, 0, 0};
+  TextureBase base = TextureBase::rgba;  // level 0's
 
   // Whether the levels a filter needs are all present (GL's texture completeness).
   [[nodiscard]] bool complete() const;
@@ -65,7 +99,11 @@ struct TexGen {
                                    const glm::vec4& given) const;
 };
 
-// Combines a fragment's colour with a texel as glTexEnv's mode says.
+// Combines a fragment's colour with a texel of a texture of `base` format as
+// glTexEnv says.
+glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& fragment,
+                            const glm::vec4& texel);
+// The same for an RGBA texture.
 glm::vec4 apply_texture_env(TextureEnvMode mode, const glm::vec4& fragment, const glm::vec4& texel,
                             const glm::vec4& env_color);
 

@@ -556,6 +556,32 @@ typedef double GLclampd;
 /* OpenGL 1.3's texgen modes (GL_ARB_texture_cube_map) */
 #define GL_NORMAL_MAP 0x8511
 #define GL_REFLECTION_MAP 0x8512
+/* OpenGL 1.3's texture environments: GL_ADD and GL_COMBINE (ARB_texture_env_add, _combine, _dot3) */
+#define GL_TEXTURE0 0x84C0
+#define GL_COMBINE 0x8570
+#define GL_COMBINE_RGB 0x8571
+#define GL_COMBINE_ALPHA 0x8572
+#define GL_RGB_SCALE 0x8573
+#define GL_ADD_SIGNED 0x8574
+#define GL_INTERPOLATE 0x8575
+#define GL_CONSTANT 0x8576
+#define GL_PRIMARY_COLOR 0x8577
+#define GL_PREVIOUS 0x8578
+#define GL_SOURCE0_RGB 0x8580
+#define GL_SOURCE1_RGB 0x8581
+#define GL_SOURCE2_RGB 0x8582
+#define GL_SOURCE0_ALPHA 0x8588
+#define GL_SOURCE1_ALPHA 0x8589
+#define GL_SOURCE2_ALPHA 0x858A
+#define GL_OPERAND0_RGB 0x8590
+#define GL_OPERAND1_RGB 0x8591
+#define GL_OPERAND2_RGB 0x8592
+#define GL_OPERAND0_ALPHA 0x8598
+#define GL_OPERAND1_ALPHA 0x8599
+#define GL_OPERAND2_ALPHA 0x859A
+#define GL_SUBTRACT 0x84E7
+#define GL_DOT3_RGB 0x86AE
+#define GL_DOT3_RGBA 0x86AF
 
 /* OpenGL 1.2 and 1.3 enumerants the course's programs use */
 #define GL_RESCALE_NORMAL 0x803A
