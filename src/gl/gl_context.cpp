@@ -56,15 +56,6 @@ render::PolygonMode to_polygon_mode(GLenum mode) {
                            : render::PolygonMode::fill;
 }
 
-render::TextureEnvMode to_env(GLenum mode) {
-  switch (mode) {
-    case GL_REPLACE: return render::TextureEnvMode::replace;
-    case GL_DECAL: return render::TextureEnvMode::decal;
-    case GL_BLEND: return render::TextureEnvMode::blend;
-    default: return render::TextureEnvMode::modulate;
-  }
-}
-
 // How many vertices one primitive of an independent type takes (0: a connected type).
 std::uint32_t independent_size(geometry::Primitive type) {
   switch (type) {
@@ -193,9 +184,9 @@ render::DrawState Context::draw_state() const {
     object = a.texture.bound_1d == 0 ? &default_1d_ : find(a.texture.bound_1d);
   }
   if (object != nullptr && object->texture.complete()) s.texture = &object->texture;
-  s.texture_env = to_env(a.texture.env_mode);
-  s.texture_env_color = a.texture.env_color;
+  s.texture_env = texture_env(a.texture);
   s.texture_matrix = texture_matrix();
+  s.texgen = a.texture.texgen;
   s.current_color = a.current.color;
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
@@ -642,6 +633,8 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.transform.rescale_normal = from.transform.rescale_normal;
   to.texture.enabled_1d = from.texture.enabled_1d;
   to.texture.enabled_2d = from.texture.enabled_2d;
+  for (std::size_t k = 0; k < 4; ++k)
+    to.texture.texgen.coordinates[k].enabled = from.texture.texgen.coordinates[k].enabled;
   to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
 }
 

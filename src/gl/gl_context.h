@@ -39,8 +39,9 @@ inline constexpr int projection_stack_depth = 32;
 inline constexpr int texture_stack_depth = 10;
 inline constexpr int attrib_stack_depth = 16;
 inline constexpr int max_list_nesting = 64;
-inline constexpr int max_texture_size = 8192;
 inline constexpr int max_clip_planes = 8;  // Mesa's GL_MAX_CLIP_PLANES
+inline constexpr int max_texture_size = 16384;  // llvmpipe's (LP_MAX_TEXTURE_2D_LEVELS 15)
+inline constexpr int max_texture_levels = 15;
 // Pending vertices above this are drawn at the next glEnd, bounding the batch's memory.
 inline constexpr std::size_t flush_vertex_threshold = std::size_t{1} << 20;
 
@@ -168,6 +169,20 @@ inline constexpr PolygonStipple solid_stipple = [] {
   return rows;
 }();
 
+// glTexGen's defaults: every mode GL_EYE_LINEAR; s's planes (1, 0, 0, 0),
+// t's (0, 1, 0, 0), r's and q's zero.
+render::TexGen default_texgen();
+
+// GL_COMBINE's settings as given (glGetTexEnv returns them).
+struct CombineState {
+  GLenum rgb = GL_MODULATE, alpha = GL_MODULATE;
+  std::array<GLenum, 3> source_rgb{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> source_alpha{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgb_scale = 1, alpha_scale = 1;
+};
+
 struct TextureUnitState {   // GL_TEXTURE_BIT
   bool enabled_1d = false;  // GL_TEXTURE_1D
   bool enabled_2d = false;  // GL_TEXTURE_2D
@@ -175,6 +190,8 @@ struct TextureUnitState {   // GL_TEXTURE_BIT
   GLuint bound_2d = 0;
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
+  CombineState combine;
+  render::TexGen texgen = default_texgen();  // the enables GL_TEXTURE_GEN_S .. Q included
 };
 
 // GL_PIXEL_MODE_BIT: what glPixelTransfer and glPixelZoom set. The pixel
@@ -325,6 +342,14 @@ struct TextureObject {
   GLenum target = 0;                    // GL_TEXTURE_1D or GL_TEXTURE_2D once first bound
   GLenum wrap_t = GL_REPEAT;            // as set (a 1D texture's sampler clamps t)
   bool generate_mipmap = false;         // GL_GENERATE_MIPMAP
+  float priority = 1;                   // GL_TEXTURE_PRIORITY (no effect: every texture is resident)
+};
+
+// What glTexImage of GL_PROXY_TEXTURE_1D or _2D leaves of a level: the size
+// and internal format the image would have had, all zero where it would not fit.
+struct ProxyLevel {
+  GLsizei width = 0, height = 0;
+  GLint internal = 0;
 };
 
 using ListCommand = std::function<void()>;
@@ -445,8 +470,16 @@ class Context {
   TextureObject* bound_texture(GLenum target);
   TextureObject& texture_object(GLuint name);
   void delete_texture(GLuint name);
-  [[nodiscard]] bool is_texture(GLuint name) const { return textures_.count(name) != 0; }
+  // A name glGenTextures returned or glBindTexture used, not since deleted.
+  [[nodiscard]] bool texture_exists(GLuint name) const { return name != 0 && textures_.count(name) != 0; }
+  // ... and bound at least once (glIsTexture).
+  [[nodiscard]] bool is_texture(GLuint name) const {
+    const auto it = textures_.find(name);
+    return name != 0 && it != textures_.end() && it->second.target != 0;
+  }
   GLuint gen_texture_name();
+  // The levels of GL_PROXY_TEXTURE_1D or GL_PROXY_TEXTURE_2D.
+  std::vector<ProxyLevel>& proxy_levels(GLenum target) { return proxies_[target == GL_PROXY_TEXTURE_1D ? 0 : 1]; }
 
   // Arrays (gl_arrays.cpp; glDrawArrays, glDrawElements outside display lists: the fast path into the batch).
   void draw_arrays(geometry::Primitive type, GLint first, GLsizei count);
@@ -550,6 +583,7 @@ class Context {
 
   std::map<GLuint, TextureObject> textures_;  // name 0: the default 2D texture
   TextureObject default_1d_;
+  std::array<std::vector<ProxyLevel>, 2> proxies_;
   GLuint next_texture_ = 1;
   geometry::Evaluators evaluators_;
 };
@@ -568,6 +602,19 @@ Result<std::vector<float>> unpack_components(const Context& ctx, GLsizei width, 
 // The same pixels as RGBA8 with the internal format's components.
 Result<Image8> unpack_image(const Context& ctx, GLsizei width, GLsizei height, GLenum format, GLenum type,
                             const GLvoid* pixels, GLint internal);
+
+// Writes width x height RGBA values (rows bottom-up) as client pixels of
+// `format` and `type` by the pack state (alignment, row length): one
+// component per GL_RED .. GL_ALPHA, GL_LUMINANCE taking red; unsigned types
+// round c (2^n - 1) (GL_UNSIGNED_INT replicates the nearest 8-bit value),
+// signed ones c (2^(n-1) - 1). False for a format or type
+// GL 1.1 does not list (nothing written). glGetTexImage's packing, kept
+// apart so that glReadPixels can share it.
+bool pack_image(const PixelStoreState& store, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                std::span<const glm::vec4> rgba, GLvoid* pixels);
+
+// The texture environment of `unit` as the render layer takes it.
+render::TextureEnv texture_env(const TextureUnitState& unit);
 
 // Converts a primitive enum; false for an invalid one.
 bool to_primitive(GLenum mode, geometry::Primitive& out);

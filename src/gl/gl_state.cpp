@@ -26,10 +26,6 @@ struct Unsupported {
 constexpr Unsupported unsupported_caps[] = {
     {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
     {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
-    {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
-    {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
-    {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
-    {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
 
@@ -60,6 +56,8 @@ bool* capability(Context& ctx, GLenum cap) {
         geometry::MapTarget::texture_coord4, geometry::MapTarget::vertex3,        geometry::MapTarget::vertex4};
     return &a.eval.map2[int(order[cap - GL_MAP2_COLOR_4])];
   }
+  if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
+    return &a.texture.texgen.coordinates[cap - GL_TEXTURE_GEN_S].enabled;
   switch (cap) {
     case GL_LIGHTING: return &a.lighting.enabled;
     case GL_DEPTH_TEST: return &a.depth.test;

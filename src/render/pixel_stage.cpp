@@ -33,7 +33,7 @@ void write_fragments(Framebuffer& fb, const DrawState& state, const FragmentRow&
     const float depth = row.depths.empty() ? row.depth : row.depths[std::size_t(i)];
     const glm::vec4& color = row.colors[std::size_t(i)];
     const glm::vec4 textured =
-        state.texture != nullptr ? apply_texture_env(state.texture_env, color, texel, state.texture_env_color) : color;
+        state.texture != nullptr ? apply_texture_env(state.texture_env, state.texture->base, color, texel) : color;
     ops.write(fb, row.x + i, row.y, depth, state.fog.enabled ? ops.fog(textured, row.fog_coordinate) : textured);
   }
 }

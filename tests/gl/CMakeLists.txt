@@ -109,6 +109,10 @@ glint_gl_example(point_parameters 1)
 # Nine frames: the first, then one per event (a click is a press and a release, a drag three events);
 # sizes where no edge passes through pixel centres, where glint's fill rule differs from Mesa's.
 glint_gl_example(mouse_pick 9 "<click left 78 80><drag right 20 20 80 20><wheel up 120 80><move 190 80><reshape 208 128>")
+glint_gl_example(texgen_contours 1)
+glint_gl_example(sphere_map 1)
+glint_gl_example(copy_tex_image 1)
+glint_gl_example(texture_env_combine 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE
