@@ -235,7 +235,7 @@ void Context::flush() {
 
 void Context::draw_attenuated() {
   const render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors,
-                              pending_.indices};
+                              pending_.indices, {}};
   const float size = attributes_.point_size;
   const glm::vec3 a = attributes_.point_attenuation;
   for (const geometry::PrimitiveRange& range : pending_.ranges) {
@@ -512,47 +512,6 @@ std::uint32_t Context::color_write_mask() const {
 render::PixelBox Context::drawable_box() const {
   const render::PixelBox whole{0, 0, framebuffer_.width(), framebuffer_.height()};
   return attributes_.scissor.test ? render::pixels_within(attributes_.scissor.box, 1, whole) : whole;
-}
-
-void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
-                     const GLubyte* bits) {
-  if (width < 0 || height < 0) return set_error(GL_INVALID_VALUE);
-  CurrentState& c = attributes_.current;
-  if (!c.raster_valid) return;
-  flush();
-  settle_clear();
-  const int x0 = int(std::floor(c.raster_position.x - xorig));
-  const int y0 = int(std::floor(c.raster_position.y - yorig));
-  const std::size_t alignment = std::size_t(client_.unpack_alignment);
-  const std::size_t row_bytes = ((std::size_t(width) + 7) / 8 + alignment - 1) / alignment * alignment;
-  const std::uint32_t color = render::pack_rgba8(glm::clamp(c.raster_color, glm::vec4(0), glm::vec4(1)));
-  const std::uint32_t write = color_write_mask();
-  const float depth = c.raster_position.z;
-  const bool depth_test = attributes_.depth.test && buffers_.depth;
-  const render::PixelBox box = drawable_box();
-  const bool alpha_passes = !attributes_.color.alpha_test || render::compare(to_compare(attributes_.color.alpha_func),
-                                                                             glm::clamp(c.raster_color.a, 0.0f, 1.0f),
-                                                                             float(attributes_.color.alpha_reference));
-  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_BITMAP_TOKEN);
-  if (bits != nullptr && render_mode_ == GL_RENDER && alpha_passes) {  // selection and feedback make no pixels
-    for (int j = 0; j < height; ++j) {
-      const int y = y0 + j;
-      if (y < box.y0 || y >= box.y1) continue;
-      for (int i = 0; i < width; ++i) {
-        const int x = x0 + i;
-        if (x < box.x0 || x >= box.x1) continue;
-        if ((bits[std::size_t(j) * row_bytes + std::size_t(i) / 8] & (0x80u >> (i % 8))) == 0) continue;
-        float& stored = framebuffer_.depth_row(y)[x];
-        if (depth_test && !(depth < stored)) continue;
-        if (depth_test && attributes_.depth.mask) stored = depth;
-        std::uint32_t& pixel = framebuffer_.color_row(y)[x];
-        pixel = render::write_masked(pixel, color, write);
-      }
-    }
-  }
-  c.raster_position.x += xmove;
-  c.raster_position.y += ymove;
-  damaged_ = true;
 }
 
 std::vector<glm::mat4>& Context::current_stack() {

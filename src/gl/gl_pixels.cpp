@@ -541,7 +541,8 @@ void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum t
   CurrentState& c = attributes_.current;
   if (!c.raster_valid || width == 0 || height == 0) return;
   flush();
-  if (render_mode_ != GL_RENDER) return;  // selection draws no pixels (glRasterPos made the hit)
+  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_DRAW_PIXEL_TOKEN);
+  if (render_mode_ != GL_RENDER) return;  // selection and feedback draw no pixels (glRasterPos made the hit)
   settle_clear();
   damaged_ = true;
   if (pixels == nullptr) return;
@@ -595,6 +596,7 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
   CurrentState& c = attributes_.current;
   if (!c.raster_valid || width == 0 || height == 0) return;
   flush();
+  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_COPY_PIXEL_TOKEN);
   if (render_mode_ != GL_RENDER) return;
   settle_clear();
   damaged_ = true;
@@ -661,7 +663,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   if (!c.raster_valid) return;
   flush();
   settle_clear();
-  if (bits != nullptr && render_mode_ == GL_RENDER && width > 0 && height > 0) {  // selection makes no pixels
+  if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_BITMAP_TOKEN);
+  if (bits != nullptr && render_mode_ == GL_RENDER && width > 0 && height > 0) {  // selection and feedback make no pixels
     // Mesa floors the raster position after adding 1e-4 ("to satisfy
     // conformance tests", drawpix.c): a bitmap at an exact pixel centre
     // minus 1/2, as glutBitmapCharacter's text often is, starts on that pixel.

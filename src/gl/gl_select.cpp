@@ -319,7 +319,7 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
     ClipPolygon p;
     for (const std::uint32_t i : {a, b, c}) p.vertices[p.count++] = vertex(i);
     for (int i = 0; i < 3; ++i) p.vertices[i].edge = (edges & (1u << i)) != 0;
-    const bool inside = std::all_of(p.vertices.begin(), p.vertices.begin() + 3, [](const ClipVertex& cv) {
+    const bool inside = std::all_of(p.vertices.begin(), p.vertices.begin() + 3, [&](const ClipVertex& cv) {
       const glm::vec4& q = cv.position;
       return std::fabs(q.x) <= q.w && std::fabs(q.y) <= q.w && std::fabs(q.z) <= q.w &&
              std::all_of(user_planes.begin(), user_planes.end(),

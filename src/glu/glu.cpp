@@ -203,6 +203,24 @@ GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble* 
   return GL_TRUE;
 }
 
+// GLU 1.3's gluUnProject4: window coordinates with the depth range and a
+// clip w back to object coordinates, the w kept (not divided through).
+GLint gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW, const GLdouble* model,
+                    const GLdouble* proj, const GLint* view, GLdouble nearVal, GLdouble farVal, GLdouble* objX,
+                    GLdouble* objY, GLdouble* objZ, GLdouble* objW) {
+  const glm::dmat4 m = glm::make_mat4(proj) * glm::make_mat4(model);
+  if (glm::determinant(m) == 0 || view[2] == 0 || view[3] == 0 || farVal == nearVal) return GL_FALSE;
+  const glm::dvec4 ndc((winX - view[0]) / view[2] * 2 - 1, (winY - view[1]) / view[3] * 2 - 1,
+                       (winZ - nearVal) / (farVal - nearVal) * 2 - 1, clipW);
+  const glm::dvec4 obj = glm::inverse(m) * ndc;
+  if (obj.w == 0) return GL_FALSE;
+  *objX = obj.x;
+  *objY = obj.y;
+  *objZ = obj.z;
+  *objW = obj.w;
+  return GL_TRUE;
+}
+
 const GLubyte* gluErrorString(GLenum error) {
   const char* text = nullptr;
   switch (error) {
@@ -264,15 +282,55 @@ GLint gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, cons
   return pack_components(out, components, wOut, hOut, typeOut, dataOut) ? 0 : GLU_INVALID_ENUM;
 }
 
-GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                        const void* data) {
+namespace {
+
+// Whether `value` is 2^k, and k.
+int log2_exact(int value) {
+  int k = 0;
+  while (value > 1 && value % 2 == 0) {
+    value /= 2;
+    ++k;
+  }
+  return value == 1 ? k : -1;
+}
+
+// The mipmap chain of an image whose level is `user_level`, its levels from
+// `base_level` to `max_level` given to glTexImage1D or glTexImage2D (a 1D
+// chain has height 1), as GLU's gluBuild*MipmapLevels do. The image is
+// already of power-of-two sides.
+GLint upload_levels(GLenum target, GLint internal_format, Image8 image, GLint user_level, GLint base_level,
+                    GLint max_level) {
+  render::Texture texture;
+  texture.levels.push_back(std::move(image));
+  texture.generate_mipmaps();
+  GLint saved_alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &saved_alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (std::size_t i = 0; i < texture.levels.size(); ++i) {
+    const GLint level = user_level + GLint(i);
+    if (level < base_level || level > max_level) continue;
+    const Image8& l = texture.levels[i];
+    if (target == GL_TEXTURE_1D) {
+      glTexImage1D(target, level, internal_format, l.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, l.samples.data());
+    } else {
+      glTexImage2D(target, level, internal_format, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   l.samples.data());
+    }
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, saved_alignment);
+  return 0;
+}
+
+// gluBuild1DMipmaps and gluBuild2DMipmaps: sides that are not powers of two
+// are first scaled to the nearer powers (within the largest texture), then
+// every level is built.
+GLint build_mipmaps(GLenum target, GLint internal_format, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                    const void* data) {
   if (!gl::has_context()) return GLU_INVALID_OPERATION;
-  if (target != GL_TEXTURE_2D) return GLU_INVALID_ENUM;
   const GLint max_size = max_texture_size();
   if (width < 1 || height < 1 || width > max_size || height > max_size) return GLU_INVALID_VALUE;
-  auto image = gl::unpack_texture_image(width, height, format, type, data, internalFormat);
+  auto image = gl::unpack_texture_image(width, height, format, type, data, internal_format);
   if (!image) return GLU_INVALID_ENUM;
-  // As GLU: sides that are not powers of two are first scaled to the nearer powers.
   const int scaled_width = std::min(nearest_power_of_two(width), max_size);
   const int scaled_height = std::min(nearest_power_of_two(height), max_size);
   if (scaled_width != width || scaled_height != height) {
@@ -282,19 +340,50 @@ GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsi
     for (std::size_t i = 0; i < scaled.size(); ++i) resized.samples[i] = std::uint8_t(scaled[i]);
     *image = std::move(resized);
   }
-  render::Texture texture;
-  texture.levels.push_back(std::move(*image));
-  texture.generate_mipmaps();
-  GLint saved_alignment = 4;
-  glGetIntegerv(GL_UNPACK_ALIGNMENT, &saved_alignment);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  for (std::size_t level = 0; level < texture.levels.size(); ++level) {
-    const Image8& l = texture.levels[level];
-    glTexImage2D(GL_TEXTURE_2D, GLint(level), internalFormat, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 l.samples.data());
-  }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, saved_alignment);
-  return 0;
+  return upload_levels(target, internal_format, std::move(*image), 0, 0, 1000);
+}
+
+// gluBuild1DMipmapLevels and gluBuild2DMipmapLevels: the image must have
+// power-of-two sides, and 0 <= base <= max <= the chain's last level, with
+// user_level <= base (GLU's isLegalLevels).
+GLint build_mipmap_levels(GLenum target, GLint internal_format, GLsizei width, GLsizei height, GLenum format,
+                          GLenum type, GLint user_level, GLint base_level, GLint max_level, const void* data) {
+  if (!gl::has_context()) return GLU_INVALID_OPERATION;
+  if (width < 1 || height < 1 || width > max_texture_size() || height > max_texture_size()) return GLU_INVALID_VALUE;
+  const int levels = std::max(log2_exact(width), log2_exact(height));
+  if (log2_exact(width) < 0 || log2_exact(height) < 0) return GLU_INVALID_VALUE;
+  const int last_level = levels + user_level;
+  if (base_level < 0 || base_level < user_level || max_level < base_level || max_level > last_level)
+    return GLU_INVALID_VALUE;
+  auto image = gl::unpack_texture_image(width, height, format, type, data, internal_format);
+  if (!image) return GLU_INVALID_ENUM;
+  return upload_levels(target, internal_format, std::move(*image), user_level, base_level, max_level);
+}
+
+}  // namespace
+
+GLint gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
+                        const void* data) {
+  if (target != GL_TEXTURE_1D) return GLU_INVALID_ENUM;
+  return build_mipmaps(target, internalFormat, width, 1, format, type, data);
+}
+
+GLint gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                        const void* data) {
+  if (target != GL_TEXTURE_2D) return GLU_INVALID_ENUM;
+  return build_mipmaps(target, internalFormat, width, height, format, type, data);
+}
+
+GLint gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
+                             GLint level, GLint base, GLint max, const void* data) {
+  if (target != GL_TEXTURE_1D) return GLU_INVALID_ENUM;
+  return build_mipmap_levels(target, internalFormat, width, 1, format, type, level, base, max, data);
+}
+
+GLint gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
+                             GLenum type, GLint level, GLint base, GLint max, const void* data) {
+  if (target != GL_TEXTURE_2D) return GLU_INVALID_ENUM;
+  return build_mipmap_levels(target, internalFormat, width, height, format, type, level, base, max, data);
 }
 
 GLUquadric* gluNewQuadric(void) { return new GLUquadric; }

@@ -1,5 +1,6 @@
 // Fog, the stencil and accumulation buffers, the logic op, glDepthFunc and
 // a drawable without a depth buffer: state, glGet, errors and worked pixels.
+#define GL_GLEXT_PROTOTYPES  // glFogCoordfEXT, declared by glext.h as Mesa's
 #include <GL/gl.h>
 
 #include <cmath>

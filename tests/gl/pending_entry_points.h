@@ -17,15 +17,11 @@ struct PendingEntryPoint {
   std::string_view reason;
 };
 
-inline constexpr std::string_view not_in_glint_glu = "not implemented in glint's GLU yet";
+inline constexpr std::string_view no_3d_textures = "glint has no 3D textures yet (glTexImage3D)";
 
 inline constexpr PendingEntryPoint pending_entry_points[] = {
-    {"gluBuild1DMipmapLevels", not_in_glint_glu},
-    {"gluBuild1DMipmaps", not_in_glint_glu},
-    {"gluBuild2DMipmapLevels", not_in_glint_glu},
-    {"gluBuild3DMipmapLevels", not_in_glint_glu},
-    {"gluBuild3DMipmaps", not_in_glint_glu},
-    {"gluUnProject4", not_in_glint_glu},
+    {"gluBuild3DMipmapLevels", no_3d_textures},
+    {"gluBuild3DMipmaps", no_3d_textures},
 };
 
 // freeglut's functions glint's GLUT does not implement yet (none now).

@@ -2,6 +2,7 @@
 // type GL 1.1 and 1.2 list, checked against values worked out by hand from
 // GL's conversion rules (section 2.13 table 2.9, 3.6.4, 4.3.2), the pixel
 // store, transfer and map state, zoom, the raster position and glBitmap.
+#define GL_GLEXT_PROTOTYPES  // glWindowPos (OpenGL 1.4), declared by glext.h as Mesa's
 #include <GL/gl.h>
 
 #include <array>

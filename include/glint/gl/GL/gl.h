@@ -1046,19 +1046,23 @@ GLAPI void GLAPIENTRY glLoadName(GLuint name);
 GLAPI void GLAPIENTRY glPushName(GLuint name);
 GLAPI void GLAPIENTRY glPopName(void);
 
-/* EXT_fog_coord, which Mesa's programs reach through glext.h: declared here
- * under glext.h's own guard, so that either header may come first. */
-#ifndef GL_EXT_fog_coord
-#define GL_EXT_fog_coord 1
-#define GL_FOG_COORDINATE_SOURCE_EXT 0x8450
-#define GL_FOG_COORDINATE_EXT 0x8451
-#define GL_FRAGMENT_DEPTH_EXT 0x8452
-#define GL_CURRENT_FOG_COORDINATE_EXT 0x8453
-GLAPI void GLAPIENTRY glFogCoordfEXT(GLfloat coord);
-GLAPI void GLAPIENTRY glFogCoordfvEXT(const GLfloat* coord);
-GLAPI void GLAPIENTRY glFogCoorddEXT(GLdouble coord);
-GLAPI void GLAPIENTRY glFogCoorddvEXT(const GLdouble* coord);
-#endif
+/* Fog, the stencil and accumulation buffers, logic ops, pixel rectangles, clip planes and line stipple */
+GLAPI void GLAPIENTRY glClearStencil(GLint s);
+GLAPI void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value);
+GLAPI void GLAPIENTRY glLogicOp(GLenum opcode);
+GLAPI void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask);
+GLAPI void GLAPIENTRY glStencilMask(GLuint mask);
+GLAPI void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels);
+GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+GLAPI void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern);
+GLAPI void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation);
+GLAPI void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation);
+GLAPI void GLAPIENTRY glFogf(GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glFogi(GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glFogfv(GLenum pname, const GLfloat* params);
+GLAPI void GLAPIENTRY glFogiv(GLenum pname, const GLint* params);
 
 #ifdef __cplusplus
 }

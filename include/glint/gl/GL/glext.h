@@ -575,6 +575,12 @@ typedef void (APIENTRYP PFNGLFOGCOORDFVEXTPROC) (const GLfloat *coord);
 typedef void (APIENTRYP PFNGLFOGCOORDDEXTPROC) (GLdouble coord);
 typedef void (APIENTRYP PFNGLFOGCOORDDVEXTPROC) (const GLdouble *coord);
 typedef void (APIENTRYP PFNGLFOGCOORDPOINTEREXTPROC) (GLenum type, GLsizei stride, const void *pointer);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glFogCoordfEXT(GLfloat coord);
+GLAPI void APIENTRY glFogCoordfvEXT(const GLfloat *coord);
+GLAPI void APIENTRY glFogCoorddEXT(GLdouble coord);
+GLAPI void APIENTRY glFogCoorddvEXT(const GLdouble *coord);
+#endif
 #endif /* GL_EXT_fog_coord */
 
 #ifndef GL_EXT_multi_draw_arrays

@@ -214,6 +214,10 @@ GLAPI GLint GLAPIENTRY gluProject(GLdouble objX, GLdouble objY, GLdouble objZ, c
 GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble* model,
                                     const GLdouble* proj, const GLint* view, GLdouble* objX, GLdouble* objY,
                                     GLdouble* objZ);
+GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW,
+                                     const GLdouble* model, const GLdouble* proj, const GLint* view, GLdouble nearVal,
+                                     GLdouble farVal, GLdouble* objX, GLdouble* objY, GLdouble* objZ,
+                                     GLdouble* objW);
 
 /* Strings and errors */
 GLAPI const GLubyte* GLAPIENTRY gluErrorString(GLenum error);
@@ -221,8 +225,15 @@ GLAPI const GLubyte* GLAPIENTRY gluGetString(GLenum name);
 GLAPI GLboolean GLAPIENTRY gluCheckExtension(const GLubyte* extName, const GLubyte* extString);
 
 /* Images and mipmaps */
+GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                         GLenum type, const void* data);
 GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
                                          GLenum format, GLenum type, const void* data);
+GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                              GLenum type, GLint level, GLint base, GLint max, const void* data);
+GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                              GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                              const void* data);
 GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn,
                                      GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid* dataOut);
 
