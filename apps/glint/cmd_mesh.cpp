@@ -1,4 +1,5 @@
 // glint mesh TYPE [--PARAM VALUE ...] -o OUT.{obj,ply,stl,svg} [--ascii] [--crease DEGREES] [--weighting W]
+//   [--confine]
 // Builds any scene object type with its parameters given as flags named like
 // the scene keys, and writes the mesh exactly as the renderer would draw it.
 #include <cctype>
@@ -21,6 +22,7 @@ struct MeshArgs {
   bool ascii = false;
   double crease = -1;  // < 0: keep the type's own normals
   std::string weighting = "uniform";
+  bool confine = false;
 };
 
 // "mesh.slices" (a parameter's path) -> "--slices".
@@ -91,6 +93,11 @@ int run_mesh(const MeshArgs& args, const std::vector<std::string>& extras) {
     return report(s.error(), exit_failure);
   scene::BuildContext context;
   context.base_dir = ".";
+  // A model (the mesh type's --file) may read only what lies in its own folder.
+  if (args.confine && args.type == "mesh") {
+    const std::string folder = std::filesystem::path(params->string("file")).parent_path().string();
+    context.confine_to = folder.empty() ? "." : folder;
+  }
   auto mesh = type->build(*params, context);
   if (!mesh) {
     Error error = mesh.error();
@@ -146,6 +153,9 @@ const bool registered = register_command(
            ->check(CLI::Range(0.0, 180.0));
        app.add_option("--weighting", args->weighting, "Recomputed normals: uniform, area or angle weighted")
            ->check(CLI::IsMember({"uniform", "area", "angle"}));
+       app.add_flag("--confine", args->confine,
+                    "With a model (mesh --file): read nothing outside the model's folder; a material library or "
+                    "texture it names there is an error (for models from anyone)");
        app.allow_extras();
        app.footer(types_footer());
        CLI::App* self = &app;

@@ -1,4 +1,5 @@
 // glint render SCENE.json -o OUT.png [--size WxH] [--samples N] [--shading flat|gouraud|phong] [--threads N]
+//   [--confine]
 #include <glint/core/file.h>
 #include <glint/core/png.h>
 #include <glint/render/framebuffer.h>
@@ -19,11 +20,13 @@ struct RenderArgs {
   int samples = 0;
   std::string shading;
   unsigned threads = 0;
+  bool confine = false;
 };
 
 int run_render(const RenderArgs& args) {
   scene::RenderOptions options;
   options.threads = args.threads;
+  options.confine = args.confine;
   if (!args.size.empty()) {
     int width = 0, height = 0;
     if (Status s = parse_image_size(args.size, "--size", width, height); !s) return report(s.error(), exit_bad_input);
@@ -60,6 +63,9 @@ const bool registered = register_command(
        app.add_option("--shading", args->shading, "Shading for every object: " + scene::join_choices(shadings))
            ->check(CLI::IsMember(shadings));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
+       app.add_flag("--confine", args->confine,
+                    "Read nothing outside the scene file's folder: a model or texture the scene names there, or "
+                    "a material library or texture such a model names, is an error (for scenes from anyone)");
        app.footer(
            "Memory: about 9 bytes per pixel and subsample, colour and depth (1920x1080 with --samples 4: "
            "300 MB), plus the scene's meshes and textures");

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <glint/core/text.h>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -59,6 +61,17 @@ bool is_inside_folder(const std::string& path, const std::string& folder) {
   if (ec) return false;
   const fs::path relative = target.lexically_relative(root);
   return !relative.empty() && *relative.begin() != "..";
+}
+
+std::string outside_confinement(const std::string& root, const std::string& own_folder,
+                                const std::string& own_folder_name) {
+  namespace fs = std::filesystem;
+  std::error_code ec, own_ec;
+  const fs::path root_path = fs::weakly_canonical(fs::absolute(root.empty() ? "." : root, ec), ec);
+  const fs::path own_path = fs::weakly_canonical(fs::absolute(own_folder.empty() ? "." : own_folder, own_ec), own_ec);
+  const std::string folder =
+      !ec && !own_ec && root_path == own_path ? own_folder_name : "the folder '" + quoted_excerpt(root, 1000) + "'";
+  return "is outside " + folder + "; refused (reading is confined to it)";
 }
 
 }  // namespace glint

@@ -230,7 +230,7 @@ Result<LoadedModel> import_with_assimp(const std::string& path, const std::strin
       if (map.file.empty() || map.file[0] == '*') continue;  // "*0": embedded in the model file
       const std::string texture = "texture " + quote(map.file) + " (" + key + " of material " + quote(m.name) + ")";
       if (!confine_to.empty() && !is_inside_folder(map.file, confine_to))
-        return make_error(texture + " is outside the model's folder; refused (reading is confined to it)", path);
+        return make_error(texture + " " + outside_confinement(confine_to, folder.string(), "the model's folder"), path);
       if (!std::filesystem::exists(map.file, ec)) {
         stats.warnings.push_back(path + ": " + texture + " not found");
       } else if (Status readable = check_regular_file(map.file); !readable) {
@@ -243,7 +243,12 @@ Result<LoadedModel> import_with_assimp(const std::string& path, const std::strin
 
 Result<LoadedModel> load_model(const std::string& path, const LoadOptions& options) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  const std::string confine_to = options.confine ? (folder.empty() ? "." : folder) : "";
+  const std::string own_folder = folder.empty() ? "." : folder;
+  const std::string confine_to = !options.confine               ? ""
+                                 : options.confine_root.empty() ? own_folder
+                                                                : options.confine_root;
+  if (!confine_to.empty() && !is_inside_folder(path, confine_to))
+    return make_error(outside_confinement(confine_to, own_folder, "the model's folder"), path);
   if (file_extension(path) != ".obj") return import_with_assimp(path, confine_to);
   ObjOptions obj = options.obj;
   obj.confine_to = confine_to;

@@ -274,7 +274,7 @@ Result<std::vector<geometry::MeshMaterial>> read_mtl(const std::string& path, st
       const std::string texture =
           "texture " + quote_path(map.file) + " (" + key + " of material " + quote(material.name) + ")";
       if (!options.confine_to.empty() && !is_inside_folder(map.file, options.confine_to))
-        return make_error(texture + " is outside the model's folder; refused (reading is confined to it)", path);
+        return make_error(texture + " " + outside_confinement(options.confine_to, folder, "the model's folder"), path);
       std::error_code ec;
       if (!std::filesystem::exists(map.file, ec)) {
         warnings.push_back(path + ": " + texture + " not found");

@@ -558,8 +558,8 @@ Status Reader::read_materials(const std::string& base_dir) {
         continue;
       }
       if (!options_.confine_to.empty() && !is_inside_folder(path, options_.confine_to)) {
-        return error_at(mtllib.offset, "material library " + quote_path(file) +
-                                           " is outside the model's folder; refused (reading is confined to it)");
+        return error_at(mtllib.offset, "material library " + quote_path(file) + " " +
+                                           outside_confinement(options_.confine_to, base_dir, "the model's folder"));
       }
       if (Status regular = check_regular_file(path); !regular) {
         warnings_.push_back({mtllib.offset, "material library " + quote_path(file) + ": " + regular.error().what +

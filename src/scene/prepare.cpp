@@ -5,6 +5,7 @@
 #include <string>
 
 #include <glint/core/image_file.h>
+#include <glint/core/input_file.h>
 #include <glint/core/text.h>
 #include <glint/scene/render.h>
 
@@ -68,6 +69,7 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
   BuildContext context;
   context.base_dir = scene.base_dir;
   context.threads = options.threads;
+  if (options.confine) context.confine_to = options.confine_root.empty() ? scene.base_dir : options.confine_root;
   for (const SceneObject& object : scene.objects) {
     PreparedObject& out = prepared.objects.emplace_back();
     const ObjectType* type = types.find(object.type);
@@ -94,7 +96,14 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
     out.mesh = std::move(*mesh);
     out.labels = std::move(context.labels);
     if (!object.texture.empty()) {
-      auto texture = textures.load(resolve(scene.base_dir, object.texture));
+      const std::string file = resolve(scene.base_dir, object.texture);
+      if (!context.confine_to.empty() && !is_inside_folder(file, context.confine_to)) {
+        errors.push_back(make_error(double_quoted_excerpt(object.texture, 1000) + " " +
+                                        outside_confinement(context.confine_to, scene.base_dir, "the scene's folder"),
+                                    object.path + ".material.texture"));
+        continue;
+      }
+      auto texture = textures.load(file);
       if (texture)
         out.texture = *texture;
       else

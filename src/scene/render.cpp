@@ -146,6 +146,8 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
 Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& options, const TypeRegistry& types) {
   PrepareOptions prepare;
   prepare.threads = options.threads;
+  prepare.confine = options.confine;
+  prepare.confine_root = options.confine_root;
   auto prepared = prepare_scene(scene, prepare, types);
   if (!prepared) return prepared.error();
   return render_prepared(*prepared, options);

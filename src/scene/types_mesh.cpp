@@ -5,6 +5,8 @@
 
 #include <glm/common.hpp>
 
+#include <glint/core/input_file.h>
+#include <glint/core/text.h>
 #include <glint/io/model.h>
 
 #include "builtin_types.h"
@@ -28,7 +30,14 @@ void register_mesh_types(TypeRegistry& registry) {
                   const std::filesystem::path file(v.string("file"));
                   const std::filesystem::path path =
                       file.is_absolute() ? file : std::filesystem::path(ctx.base_dir) / file;
-                  auto model = io::load_model(path.string());
+                  if (!ctx.confine_to.empty() && !is_inside_folder(path.string(), ctx.confine_to))
+                    return make_error(double_quoted_excerpt(file.string(), 1000) + " " +
+                                          outside_confinement(ctx.confine_to, ctx.base_dir, "the scene's folder"),
+                                      "file");
+                  io::LoadOptions load;
+                  load.confine = !ctx.confine_to.empty();
+                  load.confine_root = ctx.confine_to;
+                  auto model = io::load_model(path.string(), load);
                   if (!model) return with_location(model.error(), "file");
                   geometry::Mesh mesh = std::move(model->mesh);
                   if (mesh.positions.size() > max_object_vertices)

@@ -31,4 +31,11 @@ Status check_regular_file(const std::string& path);
 // folder that points out of it is outside.
 bool is_inside_folder(const std::string& path, const std::string& folder);
 
+// The end of the message refusing a file outside the folder reading is
+// confined to: "is outside the model's folder; refused (reading is confined
+// to it)" when `root` is `own_folder` (that of the file naming it, called
+// `own_folder_name` here), else "is outside the folder 'ROOT'; refused (...)".
+std::string outside_confinement(const std::string& root, const std::string& own_folder,
+                                const std::string& own_folder_name);
+
 }  // namespace glint

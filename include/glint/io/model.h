@@ -35,10 +35,11 @@ struct LoadedModel {
 
 struct LoadOptions {
   ObjOptions obj;
-  // Refuse (an error) every file the model names outside the model's own
-  // folder: MTL libraries, textures, a glTF's buffers. For input from
-  // anyone, as `glint info --confine` and the server read models.
+  // Refuse (an error) every file the model names outside `confine_root`:
+  // MTL libraries, textures, a glTF's buffers. For input from anyone, as
+  // `glint info --confine`, `glint render --confine` and the server read models.
   bool confine = false;
+  std::string confine_root;  // with `confine`: the folder to stay in; empty: the model's own folder
 };
 
 // Reads MODEL (format chosen by extension; .obj uses glint's reader) and

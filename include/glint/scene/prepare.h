@@ -22,6 +22,14 @@ inline constexpr std::size_t max_scene_vertices = std::size_t{1} << 26;
 struct PrepareOptions {
   unsigned threads = 0;                           // for builders that work in parallel (0: all cores)
   std::size_t max_vertices = max_scene_vertices;  // the whole scene's budget
+  // Reading confined to one folder, for scenes from anyone (`glint render
+  // --confine`, the server): a model or texture the scene names, and the
+  // material libraries and textures a model names in turn, is refused when
+  // it lies outside `confine_root` once "..", "." and symbolic links are
+  // resolved (an absolute path, a "../" escape, a link leading out). The
+  // error names the key's path and the file.
+  bool confine = false;
+  std::string confine_root;  // with `confine`: the folder to stay in; empty: the scene file's folder
 };
 
 // No texture: the value of PreparedObject's texture indices.

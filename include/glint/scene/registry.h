@@ -26,7 +26,9 @@ struct Label {
 struct BuildContext {
   glm::vec3 current_normal{0, 0, 1};  // OpenGL's current normal, carried from object to object
   std::string base_dir;               // for files named relative to the scene
-  std::vector<Label> labels;          // the object's labels; the renderer empties it per object
+  // Not empty: the folder no file may be read outside of (PrepareOptions::confine).
+  std::string confine_to;
+  std::vector<Label> labels;  // the object's labels; the renderer empties it per object
   // The camera's eye in the object's coordinates, set by the renderer before
   // each build (for geometry that faces the viewer: a planet's limb glow);
   // the default camera's eye otherwise.

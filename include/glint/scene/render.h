@@ -22,6 +22,8 @@ struct RenderOptions {
   std::optional<int> samples;
   std::optional<render::Shading> shading;  // replaces the scene's and every object's
   unsigned threads = 0;                    // 0: all cores
+  bool confine = false;                    // PrepareOptions::confine
+  std::string confine_root;                // PrepareOptions::confine_root
   // Not null: gets a line for each model texture that could not be read
   // (its material is drawn untextured), so the caller can warn of it.
   std::vector<std::string>* warnings = nullptr;
