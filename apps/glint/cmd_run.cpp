@@ -8,9 +8,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,25 @@ long count_new_frames(const fs::path& dir, fs::file_time_type start) {
   return count;
 }
 
+bool is_stopping_signal(int signal) { return signal == SIGINT || signal == SIGTERM || signal == SIGHUP; }
+
+// The program writes each frame through a temporary file beside it
+// (frame-NNNN.png.tmpXXXXXXXX, glint/core/file.h), which it cannot remove
+// when a signal or a crash ends it: glint removes the ones it left in DIR,
+// made since `start`. Doing it here, after the child has ended, holds however
+// the child ended (SIGKILL and crashes included) and needs no signal handler
+// in the user's program.
+void remove_frame_temporaries(const fs::path& dir, fs::file_time_type start) {
+  static const std::regex temporary(R"(frame-[0-9]{4,}\.png\.tmp[0-9a-f]{8})");
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code entry_ec;
+    if (std::regex_match(it->path().filename().string(), temporary) && it->is_regular_file(entry_ec) &&
+        fs::last_write_time(it->path(), entry_ec) >= start && !entry_ec)
+      fs::remove(it->path(), entry_ec);
+  }
+}
+
 int run_program(const RunArgs& args) {
   const std::string where = "run: " + args.program;
   struct stat info {};
@@ -85,7 +106,7 @@ int run_program(const RunArgs& args) {
   // File times have the file system's resolution: take the start a little early.
   const auto start = fs::file_time_type::clock::now() - std::chrono::seconds(1);
 
-  const pid_t pid = fork();
+  const pid_t pid = start_child([] { return fork(); });
   if (pid < 0) return report(where + ": cannot start: " + std::strerror(errno), exit_failure);
   if (pid == 0) {
     unblock_signals_for_child();
@@ -101,8 +122,21 @@ int run_program(const RunArgs& args) {
     execv(args.program.c_str(), argv.data());
     _exit(127);
   }
+  // Wait for the end without reaping, so that a signal forwarded meanwhile
+  // cannot reach another process given the same id.
+  siginfo_t ended{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &ended, WEXITED | WNOWAIT) < 0 && errno == EINTR) {}
+  child_ending();
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  remove_frame_temporaries(args.output, start);
+  int stopped_by = forwarded_signal();
+  // Ctrl-C reaches the child straight from the terminal, and may end it before glint's own copy arrives.
+  if (stopped_by == 0 && WIFSIGNALED(status) && is_stopping_signal(WTERMSIG(status))) stopped_by = WTERMSIG(status);
+  if (stopped_by != 0) {
+    report(where + ": stopped by SIG" + sigabbrev_np(stopped_by) + "; unfinished frames removed", exit_ok);
+    return 128 + stopped_by;
+  }
   if (WIFSIGNALED(status))
     return report(where + ": killed by signal " + std::to_string(WTERMSIG(status)), exit_failure);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return report(where + ": cannot be executed", exit_failure);

@@ -5,6 +5,8 @@
 #include <functional>
 #include <string>
 
+#include <sys/types.h>
+
 #include <CLI/CLI.hpp>
 
 #include <glint/core/result.h>
@@ -31,6 +33,18 @@ bool register_command(Command command);
 // every other one; a forked child calls this before exec so that the program
 // it runs gets them as usual.
 void unblock_signals_for_child();
+
+// `glint run`'s child. While one runs, a stopping signal is passed on to it
+// instead of ending glint: the run waits for the child to end, removes what
+// the child left unfinished and ends with 128 + the signal. start_child calls
+// `fork_child` (which returns fork()'s value) so that no signal falls between
+// the fork and the registration; child_ending is called once the child has
+// ended but before it is reaped (so a late signal never reaches a reused
+// process id), after which signals are only recorded. forwarded_signal is
+// the first signal passed on or recorded, or 0.
+pid_t start_child(const std::function<pid_t()>& fork_child);
+void child_ending();
+int forwarded_signal();
 
 // Prints "glint: MESSAGE" on standard error and returns `status`.
 int report(const std::string& message, int status);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -31,22 +32,46 @@ sigset_t stopping_signals() {
   return signals;
 }
 
+// glint run's child: none (0), running (its id), or ended and not yet reaped (-1).
+struct Child {
+  std::mutex lock;
+  pid_t pid = 0;
+  int signal = 0;
+};
+
+Child& child() {
+  static Child state;
+  return state;
+}
+
 // SIGINT, SIGTERM and SIGHUP go to one thread, which removes the temporary
-// output files and ends the program with 128 + the signal. Blocked here,
-// before any other thread starts, so that every thread inherits the mask and
-// no write is cut short by a handler; a thread (not a handler) may take the
-// lock that keeps temporary files from escaping.
+// output files and ends the program with 128 + the signal, or, while glint
+// run's child runs, passes the signal on to it. Blocked here, before any
+// other thread starts, so that every thread inherits the mask and no write is
+// cut short by a handler; a thread (not a handler) may take the lock that
+// keeps temporary files from escaping.
 void stop_cleanly_on_signals() {
   const sigset_t signals = stopping_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   std::thread([signals] {
-    int signal = 0;
-    if (sigwait(&signals, &signal) != 0) return;
-    glint::remove_temporary_files();
-    // A progress bar may hold the line: start a new one.
-    std::fprintf(stderr, "%sglint: stopped by SIG%s; unfinished outputs removed\n",
-                 isatty(STDERR_FILENO) != 0 ? "\n" : "", sigabbrev_np(signal));
-    _exit(128 + signal);
+    for (;;) {
+      int signal = 0;
+      if (sigwait(&signals, &signal) != 0) return;
+      {
+        Child& running = child();
+        const std::lock_guard guard(running.lock);
+        if (running.pid != 0) {
+          if (running.signal == 0) running.signal = signal;
+          if (running.pid > 0) ::kill(running.pid, signal);
+          continue;
+        }
+      }
+      glint::remove_temporary_files();
+      // A progress bar may hold the line: start a new one.
+      std::fprintf(stderr, "%sglint: stopped by SIG%s; unfinished outputs removed\n",
+                   isatty(STDERR_FILENO) != 0 ? "\n" : "", sigabbrev_np(signal));
+      _exit(128 + signal);
+    }
   }).detach();
 }
 
@@ -55,6 +80,26 @@ void stop_cleanly_on_signals() {
 void unblock_signals_for_child() {
   const sigset_t signals = stopping_signals();
   sigprocmask(SIG_UNBLOCK, &signals, nullptr);
+}
+
+pid_t start_child(const std::function<pid_t()>& fork_child) {
+  Child& running = child();
+  const std::lock_guard guard(running.lock);
+  const pid_t pid = fork_child();
+  if (pid > 0) running.pid = pid;
+  return pid;
+}
+
+void child_ending() {
+  Child& running = child();
+  const std::lock_guard guard(running.lock);
+  running.pid = -1;
+}
+
+int forwarded_signal() {
+  Child& running = child();
+  const std::lock_guard guard(running.lock);
+  return running.signal;
 }
 
 bool register_command(Command command) {

@@ -1,7 +1,14 @@
 // `glint run` end to end, on an example program linked against glint_gl
 // (examples/gl/animation_timer.c: a timer animation with keys: space pauses,
 // q quits) and on bad input.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +88,53 @@ TEST(RunCli, ReportsProgramsThatFailOrDrawNothing) {
   expect_refused(run_glint({"run", "/bin/false", "-o", dir}), "exited with status 1", 1);
   expect_refused(run_glint({"run", "/bin/true", "-o", dir}), "wrote no frame", 1);
 }
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Waits until the program is writing a frame: its temporary file exists.
+bool frame_being_written(const fs::path& dir, int pid) {
+  for (int waited_ms = 0; waited_ms < 60000; waited_ms += 2) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().filename().string().find(".png.tmp") != std::string::npos) return true;
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) != 0) return false;
+    usleep(2000);
+  }
+  return false;
+}
+
+class RunOnSignal : public testing::TestWithParam<int> {};
+
+// The signal goes to glint alone (not to its process group, as Ctrl-C
+// would): glint passes it on to the program, waits for it to end, removes the
+// frame it was writing and exits with 128 + the signal.
+TEST_P(RunOnSignal, ForwardsTheSignalAndLeavesNoTemporaryFrame) {
+  const int signal = GetParam();
+  const fs::path dir = fresh_dir("run-signal-" + std::to_string(signal));
+  fs::create_directories(dir);
+  const int pid = start_glint({"run", animation, "--frames", "100000", "--size", "1024x1024", "-o", dir.string()});
+  ASSERT_TRUE(frame_being_written(dir, pid)) << "glint run ended before writing a frame";
+  ::kill(pid, signal);
+  const int status = wait_for_exit(pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " instead of exiting";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+  const std::vector<std::string> names = names_in(dir);
+  for (const std::string& name : names) EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+  // The program ended with glint: no frame is written afterwards.
+  usleep(500000);
+  EXPECT_EQ(names_in(dir), names);
+}
+
+INSTANTIATE_TEST_SUITE_P(StoppingSignals, RunOnSignal, testing::Values(SIGINT, SIGTERM, SIGHUP),
+                         [](const testing::TestParamInfo<int>& param) {
+                           return std::string(sigabbrev_np(param.param));
+                         });
 
 }  // namespace
 }  // namespace glint::test
