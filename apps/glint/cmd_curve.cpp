@@ -1,6 +1,7 @@
 // glint curve KIND: fractal curves generation by generation (Koch family,
 // space-filling curves, L-systems), written as SVG, PNG or CSV.
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -30,6 +31,7 @@ struct CurveOptions {
   std::string draw = "FG";
   double heading = 0;
   std::string output;
+  std::string format;  // empty: by the output's extension
   curves::PlotStyle style;
 };
 
@@ -74,9 +76,13 @@ Result<curves::BuiltCurve> build(const CurveOptions& options, int depth) {
 
 int run_curve(const CurveOptions& options) {
   const int depth = options.depth >= 0 ? options.depth : default_depth(options.kind);
+  if (!options.format.empty() && options.output.empty())
+    return report("curve: --format: applies to -o, which is not given", exit_bad_input);
+  curves::CurveFileFormat format{};
   if (!options.output.empty()) {
-    auto format = curves::curve_file_format(options.output);
-    if (!format) return report(with_location(format.error(), "curve: -o"), exit_bad_input);
+    auto chosen = curve_output_format(options.output, options.format);
+    if (!chosen) return report(with_location(chosen.error(), "curve"), exit_bad_input);
+    format = *chosen;
     const Status style = curves::validate_plot_style(options.style);
     if (!style) return report(with_location(style.error(), "curve"), exit_bad_input);
   }
@@ -85,20 +91,34 @@ int run_curve(const CurveOptions& options) {
     return report(with_location(s.error(), "curve"), exit_failure);
   auto built = build(options, depth);
   if (!built) return report(with_location(built.error(), "curve"), exit_bad_input);
-  std::printf("%s\n", built->description.c_str());
-  std::printf("segments: %llu\n", static_cast<unsigned long long>(built->segments));
-  std::printf("length: %.10g\n", built->exact_length);
+  // Finite input can still reach past the largest double (a 1e308 initiator
+  // grows with each generation): refused as the input it comes from.
+  const double largest = largest_coordinate(built->curve);
+  const bool drawn = !options.output.empty() && format != curves::CurveFileFormat::csv;
+  const char* input = !options.initiator.empty() ? "--initiator" : "--generator";
+  const char* too_large = !std::isfinite(largest)                   ? "coordinates pass the largest double"
+                          : drawn && largest > max_drawn_coordinate ? "coordinates pass 1e300, too large to draw"
+                          : !std::isfinite(built->exact_length)     ? "length passes the largest double"
+                                                                    : nullptr;
+  if (too_large != nullptr)
+    return report(std::string("curve: ") + input + ": the curve's " + too_large + "; give smaller coordinates",
+                  exit_bad_input);
+  std::FILE* summary = summary_stream({options.output});
+  std::fprintf(summary, "%s\n", built->description.c_str());
+  std::fprintf(summary, "segments: %llu\n", static_cast<unsigned long long>(built->segments));
+  std::fprintf(summary, "length: %.10g\n", built->exact_length);
   if (built->dimension) {
-    std::printf("similarity dimension: %.6g (%s)\n", built->dimension->value, built->dimension->formula.c_str());
+    std::fprintf(summary, "similarity dimension: %.6g (%s)\n", built->dimension->value,
+                 built->dimension->formula.c_str());
   } else {
-    std::printf("similarity dimension: not known for this system (measure it: glint dimension FILE)\n");
+    std::fprintf(summary, "similarity dimension: not known for this system (measure it: glint dimension FILE)\n");
   }
   if (!options.output.empty()) {
-    const Status written = curves::write_curve_file(options.output, built->curve, options.style);
+    const Status written = curves::write_curve_file(options.output, built->curve, options.style, format);
     if (!written) return report(with_location(written.error(), "curve"), exit_failure);
     if (Status committed = outputs.commit(); !committed)
       return report(with_location(committed.error(), "curve"), exit_failure);
-    std::printf("wrote %s\n", options.output.c_str());
+    std::fprintf(summary, "wrote %s\n", options.output.c_str());
   }
   return exit_ok;
 }
@@ -128,6 +148,7 @@ const bool registered = register_command({
       app.add_option("--heading", options->heading, "lsystem: the initial heading in degrees (0 = +x)")
           ->check(finite_number());
       app.add_option("-o,--output", options->output, "Write the curve: .svg, .png or .csv");
+      app.add_option("--format", options->format, curve_format_help)->check(CLI::IsMember(curve_format_names));
       app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)")
           ->check(whole_number(1, 1u << 30));
       app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)")

@@ -30,6 +30,7 @@ struct ProfileCommandOptions {
   double jitter = 0;
   std::string probabilities;
   std::string output;
+  std::string format;  // empty: by the output's extension
   curves::PlotStyle style;
 };
 
@@ -90,9 +91,13 @@ int run_profile(const ProfileCommandOptions& command) {
   }
   const Status valid = curves::validate_profile_options(options);
   if (!valid) return report(with_location(valid.error(), "profile"), exit_bad_input);
+  if (!command.format.empty() && command.output.empty())
+    return report("profile: --format: applies to -o, which is not given", exit_bad_input);
+  curves::CurveFileFormat format{};
   if (!command.output.empty()) {
-    auto format = curves::curve_file_format(command.output);
-    if (!format) return report(with_location(format.error(), "profile: -o"), exit_bad_input);
+    auto chosen = curve_output_format(command.output, command.format);
+    if (!chosen) return report(with_location(chosen.error(), "profile"), exit_bad_input);
+    format = *chosen;
     const Status style = curves::validate_plot_style(command.style);
     if (!style) return report(with_location(style.error(), "profile"), exit_bad_input);
   }
@@ -107,18 +112,24 @@ int run_profile(const ProfileCommandOptions& command) {
   if (!finite)
     return report("profile: --amplitude or --control: the heights pass the largest double; give smaller ones",
                   exit_bad_input);
-  std::printf("%s\n", profile->description.c_str());
+  const bool drawn = !command.output.empty() && format != curves::CurveFileFormat::csv;
+  if (drawn && largest_coordinate(curves::profile_curve(*profile)) > max_drawn_coordinate)
+    return report("profile: --amplitude or --control: the profile passes 1e300, too large to draw; give smaller values",
+                  exit_bad_input);
+  std::FILE* summary = summary_stream({command.output});
+  std::fprintf(summary, "%s\n", profile->description.c_str());
   auto measured = curves::profile_dimension(profile->points);
   if (measured) {
-    std::printf("measured: D = %.3f (%s over lags %g to %g, r^2 = %.4f)\n", measured->dimension,
-                measured->method.c_str(), measured->scales.front(), measured->scales.back(), measured->r_squared);
+    std::fprintf(summary, "measured: D = %.3f (%s over lags %g to %g, r^2 = %.4f)\n", measured->dimension,
+                 measured->method.c_str(), measured->scales.front(), measured->scales.back(), measured->r_squared);
   }
   if (!command.output.empty()) {
-    const Status written = curves::write_curve_file(command.output, curves::profile_curve(*profile), command.style);
+    const Status written =
+        curves::write_curve_file(command.output, curves::profile_curve(*profile), command.style, format);
     if (!written) return report(with_location(written.error(), "profile"), exit_failure);
     if (Status committed = outputs.commit(); !committed)
       return report(with_location(committed.error(), "profile"), exit_failure);
-    std::printf("wrote %s\n", command.output.c_str());
+    std::fprintf(summary, "wrote %s\n", command.output.c_str());
   }
   return exit_ok;
 }
@@ -147,6 +158,7 @@ const bool registered = register_command({
       app.add_option("--probabilities", options->probabilities,
                      "brownian: probabilities of the steps NE,E,SE (default 1/3 each)");
       app.add_option("-o,--output", options->output, "Write the profile: .svg, .png or .csv");
+      app.add_option("--format", options->format, curve_format_help)->check(CLI::IsMember(curve_format_names));
       app.add_option("--size", options->style.size, "Picture size in pixels along the longer side (default 1024)")
           ->check(whole_number(1, 1u << 30));
       app.add_option("--stroke-width", options->style.stroke_width, "Line width in pixels (default 1.5)")

@@ -206,8 +206,8 @@ int run_terrain(const TerrainArgs& args) {
   if (args.output.empty() && args.heightmap.empty() && args.mesh.empty() && args.texture.empty())
     return report("nothing to write: give -o VIEW.png, --heightmap, --mesh or --texture", exit_bad_input);
   for (const std::string* png : {&args.output, &args.heightmap, &args.texture})
-    if (!png->empty() && extension_of(*png) != ".png")
-      return report("\"" + *png + "\": pictures are written as .png", exit_bad_input);
+    if (!png->empty() && *png != "-" && extension_of(*png) != ".png")
+      return report("\"" + *png + "\": pictures are written as .png (or - for standard output)", exit_bad_input);
   const std::string mesh_ext = extension_of(args.mesh);
   if (!args.mesh.empty() && mesh_ext != ".obj" && mesh_ext != ".ply")
     return report("--mesh: the mesh must end in .obj or .ply, got \"" + args.mesh + "\"", exit_bad_input);
@@ -269,9 +269,10 @@ int run_terrain(const TerrainArgs& args) {
   const bool needs_mesh = !args.output.empty() || !args.mesh.empty();
   terrain::TerrainModel model =
       needs_mesh ? terrain::terrain_model(*field, look) : levels_and_colors(*field, look, !args.texture.empty());
-  std::printf("terrain: %s, D = %.3f, %d x %d samples, seed %llu; sea level at %.4g, snow line at %.4g\n",
-              args.method.c_str(), args.dimension, field->width, field->height,
-              static_cast<unsigned long long>(args.seed), double(model.sea_height), double(model.snow_height));
+  std::FILE* summary = summary_stream({args.output, args.heightmap, args.texture, args.mesh});
+  std::fprintf(summary, "terrain: %s, D = %.3f, %d x %d samples, seed %llu; sea level at %.4g, snow line at %.4g\n",
+               args.method.c_str(), args.dimension, field->width, field->height,
+               static_cast<unsigned long long>(args.seed), double(model.sea_height), double(model.snow_height));
 
   if (!args.heightmap.empty()) {
     // Normalised heights fill the samples' range; raw ones (tiles among them)
@@ -280,7 +281,8 @@ int run_terrain(const TerrainArgs& args) {
     const auto [lowest, highest] = std::minmax_element(field->heights.begin(), field->heights.end());
     const float low = fixed ? float(-4 * args.amplitude) : *lowest;
     const float high = fixed ? float(4 * args.amplitude) : *highest;
-    if (fixed) std::printf("heightmap: 0 is height %.6g, 65535 is %.6g (clamped)\n", double(low), double(high));
+    if (fixed)
+      std::fprintf(summary, "heightmap: 0 is height %.6g, 65535 is %.6g (clamped)\n", double(low), double(high));
     if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s)
       return report(s.error(), exit_failure);
   }

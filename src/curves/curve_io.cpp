@@ -337,7 +337,11 @@ Result<Curve> read_curve_file(const std::string& path) {
 Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style) {
   auto format = curve_file_format(path);
   if (!format) return format.error();
-  switch (*format) {
+  return write_curve_file(path, curve, style, *format);
+}
+
+Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style, CurveFileFormat format) {
+  switch (format) {
     case CurveFileFormat::csv: return write_text_file(path, curve_to_csv(curve));
     case CurveFileFormat::svg: {
       auto frame = detail::plot_frame(curve, style);

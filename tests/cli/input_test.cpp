@@ -118,6 +118,68 @@ TEST(InputCli, ConfineRefusesFilesOutsideTheModelsFolder) {
   EXPECT_EQ(open.err.find("root"), std::string::npos) << open.err;
 }
 
+// Finite input whose result is not: refused as bad input (exit 2) naming
+// what it came from, before any file is written.
+TEST(InputCli, CoordinatesPastTheLargestDoubleAreRefusedAsInput) {
+  const std::string dir = fresh_folder("input-huge-curve");
+  for (const std::string ext : {".svg", ".png", ".csv"}) {
+    const std::string out = dir + "/c" + ext;
+    expect_refused({"curve", "koch", "--initiator", "0,0 1e308,0", "--depth", "1", "-o", out},
+                   ext == ".csv" ? "curve: --initiator: the curve's length passes the largest double"
+                                 : "curve: --initiator: the curve's coordinates pass 1e300, too large to draw");
+  }
+  expect_refused({"curve", "koch", "--initiator", "0,0 1e308,0", "--depth", "1"},
+                 "curve: --initiator: the curve's length passes the largest double");
+  expect_refused({"curve", "koch", "--initiator", "-1.7e308,0 1.7e308,0", "--depth", "1"},
+                 "curve: --initiator: the curve's coordinates pass the largest double");
+  // Within a double and under 1e300: drawn.
+  const CliRun svg = run_glint({"curve", "koch", "--initiator", "0,0 1e150,0", "--depth", "1", "-o", dir + "/d.svg"});
+  EXPECT_EQ(svg.exit_status, 0) << svg.err;
+  expect_refused({"profile", "--amplitude", "1e300", "-o", dir + "/p.svg"},
+                 "profile: --amplitude or --control: the profile passes 1e300, too large to draw");
+  expect_refused({"profile", "--control", "0,0 1e301,1", "-o", dir + "/p.png"}, "--control");
+  EXPECT_FALSE(fs::exists(dir + "/c.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/p.svg"));
+}
+
+TEST(InputCli, RenderConfineRefusesFilesOutsideTheScenesFolder) {
+  const fs::path folder = fs::path(fresh_folder("input-render-confine"));
+  fs::create_directories(folder / "scene" / "models");
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(folder / "outside.obj") << triangle;
+  std::ofstream(folder / "scene" / "models" / "escape.obj") << "mtllib ../../../../../../../../etc/passwd\n" + triangle;
+  std::ofstream(folder / "scene" / "a.json") << R"({"objects": [{"type": "mesh", "file": "../outside.obj"}]})";
+  std::ofstream(folder / "scene" / "b.json") << R"({"objects": [{"type": "mesh", "file": "models/escape.obj"}]})";
+  const std::string png = (folder / "out.png").string();
+  const std::string a = (folder / "scene" / "a.json").string(), b = (folder / "scene" / "b.json").string();
+  expect_refused({"render", "--confine", a, "-o", png},
+                 a + ": objects[0].file: \"../outside.obj\" is outside the scene's folder; refused (reading is "
+                     "confined to it)");
+  expect_refused({"render", "--confine", b, "-o", png},
+                 b + ": objects[0].file: " + (folder / "scene").string() +
+                     "/models/escape.obj:1:1: material library '../../../../../../../../etc/passwd' is outside the "
+                     "folder '" +
+                     (folder / "scene").string() + "'");
+  EXPECT_FALSE(fs::exists(png));
+  // Without --confine the model outside is read.
+  const CliRun open = run_glint({"render", a, "-o", png});
+  EXPECT_EQ(open.exit_status, 0) << open.err;
+  EXPECT_TRUE(fs::exists(png));
+}
+
+TEST(InputCli, MeshConfineRefusesFilesOutsideTheModelsFolder) {
+  const fs::path folder = fs::path(fresh_folder("input-mesh-confine"));
+  std::ofstream(folder / "escape.obj") << "mtllib ../secret.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(folder.parent_path() / "secret.mtl") << "newmtl s\nKd 1 0 0\n";
+  const std::string out = (folder / "out.ply").string();
+  expect_refused({"mesh", "mesh", "--file", (folder / "escape.obj").string(), "--confine", "-o", out},
+                 "--file: " + (folder / "escape.obj").string() +
+                     ":1:1: material library '../secret.mtl' is outside the model's folder; refused");
+  EXPECT_FALSE(fs::exists(out));
+  const CliRun open = run_glint({"mesh", "mesh", "--file", (folder / "escape.obj").string(), "-o", out});
+  EXPECT_EQ(open.exit_status, 0) << open.err;
+}
+
 TEST(InputCli, InputCannotForgeLinesOrSendEscapes) {
   const std::string obj = write("input-escape.obj", "v 0 0 \x1b[2J\x1b]0;owned\x07\nglint: forged\n");
   const CliRun run = run_glint({"info", obj});

@@ -60,6 +60,73 @@ TEST(Outputs, DashIsStandardOutput) {
   EXPECT_EQ(run.err, "");
 }
 
+// A command whose output can be standard output, and the start of the text
+// summary it prints (empty: it prints none).
+struct StreamCase {
+  const char* name;
+  std::vector<std::string> (*command)(const std::string& output);
+  const char* summary;
+  const char* file = "out.png";  // the file it writes instead
+};
+
+class DashOutput : public testing::TestWithParam<StreamCase> {};
+
+// `-o -` writes the same bytes as a file would, and nothing else: the
+// summary that goes to standard output beside a file goes to standard error.
+TEST_P(DashOutput, IsByteIdenticalToTheFileAndHoldsNoSummary) {
+  const StreamCase& c = GetParam();
+  const std::string dir = fresh_folder(std::string("outputs-dash-") + c.name);
+  const std::string file = dir + "/" + c.file;
+  const CliRun to_file = run_glint(c.command(file));
+  ASSERT_EQ(to_file.exit_status, 0) << to_file.err;
+  const CliRun to_stdout = run_glint(c.command("-"));
+  ASSERT_EQ(to_stdout.exit_status, 0) << to_stdout.err;
+  const std::string expected = contents(file);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_TRUE(to_stdout.out == expected) << "standard output differs from the file: " << to_stdout.out.size()
+                                         << " bytes against " << expected.size();
+  EXPECT_TRUE(starts_with(to_file.out, c.summary)) << to_file.out;
+  EXPECT_TRUE(starts_with(to_stdout.err, c.summary)) << to_stdout.err;
+}
+
+std::vector<std::string> curve_svg(const std::string& output) {
+  return {"curve", "koch", "--depth", "3", "--format", "svg", "-o", output};
+}
+std::vector<std::string> curve_png(const std::string& output) {
+  return {"curve", "dragon", "--depth", "6", "--size", "64", "--format", "png", "-o", output};
+}
+std::vector<std::string> profile_csv(const std::string& output) {
+  return {"profile", "--points", "65", "--format", "csv", "-o", output};
+}
+std::vector<std::string> terrain_heightmap(const std::string& output) {
+  return {"terrain", "--size", "33", "--heightmap", output};
+}
+std::vector<std::string> terrain_view(const std::string& output) {
+  return {"terrain", "--size", "17", "--image-size", "32x24", "-o", output};
+}
+std::vector<std::string> render_png(const std::string& output) {
+  return {"render", source_dir() + "/examples/showcase.json", "--size", "32x24", "-o", output};
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCommand, DashOutput,
+    testing::Values(StreamCase{"curve_svg", curve_svg, "koch: segment initiator", "out.svg"},
+                    StreamCase{"curve_png", curve_png, "koch: segment initiator, dragon generator"},
+                    StreamCase{"profile_csv", profile_csv, "midpoint", "out.csv"},
+                    StreamCase{"terrain_heightmap", terrain_heightmap, "terrain: "},
+                    StreamCase{"terrain_view", terrain_view, "terrain: "},
+                    StreamCase{"mandelbrot", small_mandelbrot, ""}, StreamCase{"render", render_png, ""}),
+    [](const testing::TestParamInfo<StreamCase>& param) { return std::string(param.param.name); });
+
+TEST(Outputs, DashNeedsAFormatWhereTheNameGivesIt) {
+  const CliRun run = run_glint({"curve", "koch", "-o", "-"});
+  EXPECT_EQ(run.exit_status, 2);
+  EXPECT_NE(run.err.find("curve: -o: standard output has no extension: give --format svg, png or csv"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
 TEST(Outputs, SymbolicLinkWritesItsTarget) {
   const std::string dir = fresh_folder("outputs-link");
   ASSERT_TRUE(write_text_file(dir + "/target.png", "old"));

@@ -36,5 +36,7 @@ Result<CurveFileFormat> curve_file_format(const std::string& path);
 Result<Curve> read_curve_file(const std::string& path);
 // Writes .svg, .png or .csv by the extension, atomically.
 Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style = {});
+// The same in the given format, whatever the name ("-": standard output).
+Status write_curve_file(const std::string& path, const Curve& curve, const PlotStyle& style, CurveFileFormat format);
 
 }  // namespace glint::curves
