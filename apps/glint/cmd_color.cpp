@@ -73,7 +73,8 @@ const bool registered = register_command({
       app.add_flag("--all", options->all, "Print the colour in every space");
       app.footer(
           "Output uses the input syntax, so it can be fed back in; numbers have at most 6 decimals.\n"
-          "Notes on standard error say when a value was adjusted (an illegal CMYK, a colour outside sRGB).");
+          "Notes on standard error say when a value was adjusted (an illegal CMYK, a colour outside sRGB).\n"
+          "Memory: constant (about 10 MB).");
       return [options] { return run_color(*options); };
     },
 });

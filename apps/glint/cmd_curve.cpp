@@ -159,6 +159,8 @@ const bool registered = register_command({
           std::to_string(curves::max_curve_segments) + " segments and " +
           std::to_string(curves::max_curve_generations) +
           " generations, checked before any work.\n"
+          "Memory: about 25 bytes per segment, 45 with a .csv and 70 with an .svg (the segment limit: 110, 180 and "
+          "280 MB); a .png adds 4 bytes per pixel (8192 on its longer side: 250 MB in all).\n"
           "Examples:\n"
           "  glint curve koch --initiator square --generator square-bump --depth 4 -o c4.svg\n"
           "  glint curve hilbert --order 6 -o hilbert.png\n"

@@ -215,7 +215,9 @@ const bool registered = register_command({
       app.footer(
           "Examples: glint dimension c4.csv  ->  D = 1.4 (box counting over 10 scales ..., r^2 = 0.999)\n"
           "          glint dimension heightmap.png  ->  D = 2.16 (madogram ...), cross-check: D = 2.15 (power spectrum "
-          "...)");
+          "...)\n"
+          "Memory: about 60 to 70 bytes per point of a curve or profile (4 M points: 240 to 290 MB), 22 per pixel "
+          "of a heightmap (4097 x 4097: 360 MB; the 8192 x 8192 limit: 1.5 GB).");
       return [options] { return run_dimension(*options); };
     },
 });

@@ -99,6 +99,7 @@ const bool registered = register_command({
                    "names there is an error (for models from anyone)");
       app.add_option("--threads", options->threads, "Threads for parsing OBJ (0 = all cores)")
           ->check(whole_number(0, 1024));
+      app.footer("Memory: about the model file's size (a 1.1 GB OBJ of 4.2 M vertices: 1.1 GB).");
       return [options]() {
         io::LoadOptions load;
         load.obj.threads = options->threads;

@@ -157,7 +157,10 @@ const bool registered = register_command(
                     "With a model (mesh --file): read nothing outside the model's folder; a material library or "
                     "texture it names there is an error (for models from anyone)");
        app.allow_extras();
-       app.footer(types_footer());
+       app.footer(
+           "Memory: about 160 bytes per vertex for .ply, .stl and .svg, 450 for .obj (terrain --size 2049, 4.2 M "
+           "vertices: 0.7 and 1.9 GB; the 2^24-vertex limit: 2.7 and 7.5 GB)\n" +
+           types_footer());
        CLI::App* self = &app;
        return [args, self] { return run_mesh(*args, self->remaining()); };
      }});

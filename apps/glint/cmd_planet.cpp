@@ -154,6 +154,10 @@ const bool registered = register_command(
        app.add_option("--samples", args->samples, "N x N supersampling per pixel (default 2)")
            ->check(CLI::Range(1, render::max_samples_per_side));
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
+       app.footer(
+           "Memory: about 8 bytes per pixel and subsample, colour and depth (2000x2000 with --samples 4: 0.5 GB), "
+           "plus about 160 bytes per vertex of the sphere, 10 x 4^L + 2 at --subdivisions L (the default 7: 0.1 GB "
+           "in all at 800x800; 9: 0.5 GB)");
        return [args] { return run_planet(*args); };
      }});
 

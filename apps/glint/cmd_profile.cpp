@@ -165,6 +165,8 @@ const bool registered = register_command({
           ->check(finite_number());
       app.footer(
           "Prints what was generated and its dimension measured by the madogram.\n"
+          "Memory: about 70 bytes per point (the 4194305-point limit: 290 MB with a .csv, 270 MB with an 8192-pixel "
+          ".png).\n"
           "Example: glint profile --method midpoint --dimension 1.15 --points 1025 --seed 7 -o profile.svg");
       return [options] { return run_profile(*options); };
     },

@@ -166,6 +166,9 @@ const bool registered = register_command(
                       "Key presses, one per frame tick: characters, or <left> <right> <up> <down> <f1>.. <esc> "
                       "<space> <enter> <wait> <lt>");
        app.add_option("--threads", args->threads, "Rasterizer threads (0 = all cores)")->check(CLI::Range(0L, 1024L));
+       app.footer(
+           "Memory: glint run itself, constant (about 10 MB); the program, its own plus about 20 bytes per window "
+           "pixel (4096x4096: 0.35 GB)");
        return [args] { return run_program(*args); };
      }});
 
