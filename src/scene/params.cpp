@@ -209,7 +209,9 @@ Status FieldReader::string(const std::string& key, std::string& out) {
 Status FieldReader::vec4(const std::string& key, std::vector<float>& out, std::vector<int> lengths) {
   const Json* value = take(key);
   if (value == nullptr) return {};
-  ParamSpec spec{key, ParamKind::vector, nullptr, -1e300, 1e300, false, {}, std::move(lengths), {}};
+  // Read into floats, and squared in lighting (distances, attenuation): a
+  // bound far inside float's range keeps finite input from giving inf or NaN.
+  ParamSpec spec{key, ParamKind::vector, nullptr, -1e15, 1e15, false, {}, std::move(lengths), {}};
   auto checked = validate_param(spec, *value, path_of(key));
   if (!checked) return checked.error();
   out.clear();

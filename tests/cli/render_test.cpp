@@ -102,6 +102,10 @@ TEST(RenderCli, NonFiniteNumbers) {
                  "number is out of range");
   expect_refused(render_text("nan", scene_with(good_camera, R"({"type": "sphere", "radius": NaN})")),
                  "JSON syntax error");
+  // Finite as a double, infinite as the float lighting computes with (the scene fuzzer's find).
+  const std::string far_light = R"({"lights": [{"position": [3, 4, 5.4e82, 0]}], "camera": )" +
+                                std::string(good_camera) + R"(, "objects": [)" + good_object + "]}";
+  expect_refused(render_text("farlight", far_light), "lights[0].position[2]: expected a number in [");
 }
 
 TEST(RenderCli, DegenerateCamera) {

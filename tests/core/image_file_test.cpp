@@ -1,6 +1,7 @@
 // JPEG reading and writing, and reading a picture by its signature.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -173,6 +174,15 @@ TEST(Jpeg, WriterRefusesWhatJpegCannotHold) {
   EXPECT_FALSE(write_jpeg(scratch("rgba.jpg"), Image8(4, 4, 4)));
   EXPECT_FALSE(write_jpeg(scratch("empty.jpg"), Image8()));
   EXPECT_FALSE(write_jpeg(scratch("quality.jpg"), Image8(4, 4, 3), 0));
+}
+
+// A colour computed from overflowing input (NaN) is defined: black, not undefined behaviour.
+TEST(Unorm, NaNBecomesZero) {
+  EXPECT_EQ(to_unorm8(std::nanf("")), 0);
+  EXPECT_EQ(to_unorm16(std::nanf("")), 0);
+  EXPECT_EQ(to_unorm8(2.0f), 255);
+  EXPECT_EQ(to_unorm8(-1.0f), 0);
+  EXPECT_EQ(to_unorm16(0.5f), 32768);
 }
 
 }  // namespace

@@ -44,12 +44,13 @@ using Image16 = Image<std::uint16_t>;
 
 // Converts a float in [0, 1] (clamped) to an n-bit unsigned normalised
 // integer, rounding to nearest as OpenGL's float-to-unorm conversion does.
+// NaN becomes 0 (a colour computed from overflowing input stays defined).
 inline std::uint8_t to_unorm8(float value) {
-  value = value < 0.0f ? 0.0f : (value > 1.0f ? 1.0f : value);
+  value = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f;
   return static_cast<std::uint8_t>(value * 255.0f + 0.5f);
 }
 inline std::uint16_t to_unorm16(float value) {
-  value = value < 0.0f ? 0.0f : (value > 1.0f ? 1.0f : value);
+  value = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f;
   return static_cast<std::uint16_t>(value * 65535.0f + 0.5f);
 }
 
