@@ -314,7 +314,13 @@ const GLubyte* glGetString(GLenum name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>("glint");
     case GL_RENDERER: return reinterpret_cast<const GLubyte*>("glint software rasterizer");
     case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.1 glint");
-    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>("GL_WIN_phong_shading");
+    case GL_EXTENSIONS:
+      // Only what is implemented whole (GLEW's flags read this, GL/glew.h).
+      return reinterpret_cast<const GLubyte*>(
+          "GL_WIN_phong_shading GL_ARB_point_parameters GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+          "GL_ARB_texture_env_dot3 GL_ARB_window_pos GL_EXT_bgra GL_EXT_draw_range_elements GL_EXT_fog_coord "
+          "GL_EXT_multi_draw_arrays GL_EXT_point_parameters GL_EXT_stencil_wrap GL_EXT_texture_env_add "
+          "GL_EXT_texture_env_combine");
     default: ctx->set_error(GL_INVALID_ENUM); return nullptr;
   }
 }

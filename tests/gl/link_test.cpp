@@ -66,6 +66,31 @@ TEST(GlLink, AnExampleBuildsWithThePkgConfigFileAndRunsHeadless) {
 // The entry points pending_entry_points.h lists (and one of the imaging
 // subset, which glint does not implement), called by a program that declares
 // them itself as Mesa's headers would: the link fails, naming each.
+TEST(GlLink, AProgramThatInitialisesGlewBuildsWithoutLibGlewAndSeesGlintsExtensions) {
+  const fs::path dir = glint::test::scratch_path("gl-link-glew");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string source = (dir / "glew.c").string();
+  ASSERT_TRUE(glint::write_text_file(
+      source,
+      "#include <GL/glew.h>\n#include <GL/glut.h>\n#include <stdio.h>\n"
+      "static void display(void) {\n"
+      "  printf(\"%d %d %d %d %d %d\\n\", GLEW_VERSION_1_1, GLEW_VERSION_1_2, GLEW_ARB_window_pos,\n"
+      "         GLEW_ARB_multitexture, glewIsSupported(\"GL_EXT_fog_coord GL_ARB_window_pos\"),\n"
+      "         glewIsSupported(\"GL_EXT_fog GL_ARB_window_pos\"));\n"
+      "  glWindowPos2i(1, 1);\n  glFlush();\n}\n"
+      "int main(int argc, char** argv) {\n  glutInit(&argc, argv);\n  glutCreateWindow(\"glew\");\n"
+      "  glewExperimental = GL_TRUE;\n  if (glewInit() != GLEW_OK) return 1;\n"
+      "  glutDisplayFunc(display);\n  glutMainLoop();\n  return 0;\n}\n"));
+  const std::string binary = (dir / "glew").string();
+  const Shell built = shell(compile_command(source, binary));
+  ASSERT_EQ(built.status, 0) << built.output;
+  const Shell ran = shell("GLINT_SIZE=8x8 GLINT_OUTPUT=" + dir.string() + " " + binary);
+  ASSERT_EQ(ran.status, 0) << ran.output;
+  // OpenGL 1.1, not 1.2; window positions yes, multitexture not yet; a list is supported only whole.
+  EXPECT_NE(ran.output.find("1 0 1 0 1 0\n"), std::string::npos) << ran.output;
+}
+
 TEST(GlLink, AnUnimplementedFunctionFailsAtLinkTimeByName) {
   const fs::path dir = glint::test::scratch_path("gl-link-missing");
   fs::remove_all(dir);
