@@ -111,8 +111,7 @@ Shell build_against_mesa(const std::string& source, const std::string& binary) {
   return shell(std::string(GLINT_CXX_COMPILER) + " " + GLINT_REDBOOK_FLAGS + " " + object +
                " -Wl,--whole-archive " + GLINT_MESA_CAPTURE_LIBRARY + " -Wl,--no-whole-archive " + GLINT_CORE_LIBRARY + " -o " + binary + " " +
                pkg_config("--libs libpng libjpeg libhwy zlib glew glut glu gl") +
-               " -fopenmp -lm -Wl,--wrap=glutSwapBuffers -Wl,--wrap=glFlush -Wl,--wrap=glutTimerFunc"
-               " -Wl,--wrap=glutPostRedisplay");
+               " -fopenmp -lm " + GLINT_MESA_WRAPS);
 }
 
 // Runs `binary` in `folder` (the programs read their data files from it)
@@ -124,15 +123,22 @@ int run(const std::string& binary, const std::string& folder, const std::string&
   if (pid == 0) {
     if (chdir(folder.c_str()) != 0) _exit(126);
     setenv("GLINT_OUTPUT", output.c_str(), 1);
-    setenv("GLINT_FRAMES", std::to_string(frames).c_str(), 1);
+    // A program that only prints still gets one frame's limit; its output is what is compared.
+    setenv("GLINT_FRAMES", std::to_string(frames > 0 ? frames : 1).c_str(), 1);
+    // The programs exit without freeing what they allocate (tess.c's combine
+    // callback mallocs every vertex), and Mesa, GLX and freeglut leak on
+    // their own: leaks here are not glint's, whose own are checked by its
+    // unit and example tests.
+    setenv("ASAN_OPTIONS", "detect_leaks=0:verify_asan_link_order=0", 1);
     if (!display.empty()) {
       setenv("DISPLAY", display.c_str(), 1);
       setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
-      // Leaks inside Mesa, GLX and freeglut are the reference's, not glint's.
-      setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
     }
     const int printed = open((output + "/stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (printed >= 0) dup2(printed, STDOUT_FILENO);
+    // A program that only prints is stopped, not ended: its output goes out
+    // line by line (stdbuf's preload, which ASan must not refuse) so that none is lost.
+    if (frames == 0) execlp("stdbuf", "stdbuf", "-oL", binary.c_str(), nullptr);
     execl(binary.c_str(), binary.c_str(), nullptr);
     _exit(127);
   }

@@ -25,6 +25,8 @@ gtest_discover_tests(glint_gl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISC
 set(GLINT_GL_EXAMPLE_LIST "")
 set(glint_glut_callbacks glutKeyboardFunc glutKeyboardUpFunc glutSpecialFunc glutSpecialUpFunc glutMouseFunc
     glutMotionFunc glutPassiveMotionFunc glutMouseWheelFunc glutVisibilityFunc glutWindowStatusFunc glutEntryFunc)
+# tests/conformance links mesa_capture.cpp the same way.
+set(GLINT_GLUT_CALLBACKS ${glint_glut_callbacks} PARENT_SCOPE)
 function(glint_gl_example name frames)
   set(source ${PROJECT_SOURCE_DIR}/examples/gl/${name}.c)
   add_executable(gl_example_${name}_glint ${source})
