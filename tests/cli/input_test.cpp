@@ -147,7 +147,9 @@ TEST(InputCli, RenderConfineRefusesFilesOutsideTheScenesFolder) {
   fs::create_directories(folder / "scene" / "models");
   const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   std::ofstream(folder / "outside.obj") << triangle;
-  std::ofstream(folder / "scene" / "models" / "escape.obj") << "mtllib ../../../../../../../../etc/passwd\n" + triangle;
+  // A material library that exists, outside the scene's folder (however deep the checkout is).
+  std::ofstream(folder / "secret.mtl") << "newmtl s\nKd 1 0 0\n";
+  std::ofstream(folder / "scene" / "models" / "escape.obj") << "mtllib ../../secret.mtl\n" + triangle;
   std::ofstream(folder / "scene" / "a.json") << R"({"objects": [{"type": "mesh", "file": "../outside.obj"}]})";
   std::ofstream(folder / "scene" / "b.json") << R"({"objects": [{"type": "mesh", "file": "models/escape.obj"}]})";
   const std::string png = (folder / "out.png").string();
@@ -157,7 +159,7 @@ TEST(InputCli, RenderConfineRefusesFilesOutsideTheScenesFolder) {
                      "confined to it)");
   expect_refused({"render", "--confine", b, "-o", png},
                  b + ": objects[0].file: " + (folder / "scene").string() +
-                     "/models/escape.obj:1:1: material library '../../../../../../../../etc/passwd' is outside the "
+                     "/models/escape.obj:1:1: material library '../../secret.mtl' is outside the "
                      "folder '" +
                      (folder / "scene").string() + "'");
   EXPECT_FALSE(fs::exists(png));
