@@ -90,6 +90,7 @@ inline WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, fl
   r.eye = a.eye + t * (b.eye - a.eye);
   r.normal = a.normal + t * (b.normal - a.normal);
   r.tex = a.tex + t * (b.tex - a.tex);
+  r.fog = a.fog + t * (b.fog - a.fog);
   return r;
 }
 
