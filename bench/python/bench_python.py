@@ -11,7 +11,8 @@ load average before and after, every median and the ratio Python / C++,
 which issue 20 wants at most 1.05; checks that both renders give the same
 bytes; prints the binding's fixed cost per call (a whole glint.mandelbrot
 call around a 1-pixel render), which bounds what Python adds to any render
-however noisy the machine; and measures that the mandelbrot counts come back
+however noisy the machine; prints the CPU time per call of both processes, which says whether both did the
+same work even on a loaded machine; and measures that the mandelbrot counts come back
 without a copy:
 the array is a view of the render's own buffer (NumPy allocates nothing for
 it, by tracemalloc, which sees every NumPy data allocation) and a copy added
@@ -78,26 +79,43 @@ def timed(call):
     return time.perf_counter() - start
 
 
+def timed_with_cpu(call):
+    """(elapsed, this process's CPU time over all its threads), in seconds."""
+    start, cpu_start = time.perf_counter(), time.process_time()
+    call()
+    return time.perf_counter() - start, time.process_time() - cpu_start
+
+
 def alternate(rounds, python_call, cpp_call):
-    """Per round one Python and one C++ time, the order swapped every round."""
+    """Per round one Python and one C++ (wall, CPU) pair, the order swapped every round."""
     python, cpp = [], []
+
+    def peer():
+        return tuple(map(float, cpp_call().split()))
+
     for index in range(rounds):
         if index % 2 == 0:
-            python.append(timed(python_call))
-            cpp.append(float(cpp_call()))
+            python.append(timed_with_cpu(python_call))
+            cpp.append(peer())
         else:
-            cpp.append(float(cpp_call()))
-            python.append(timed(python_call))
+            cpp.append(peer())
+            python.append(timed_with_cpu(python_call))
     return python, cpp
 
 
 def report(name, python, cpp):
-    ratio = statistics.median(python) / statistics.median(cpp)
-    paired = sorted(p / c for p, c in zip(python, cpp))
-    print(f"{name}: Python median {statistics.median(python) * 1e3:.2f} ms (min {min(python) * 1e3:.2f}), "
-          f"C++ API median {statistics.median(cpp) * 1e3:.2f} ms (min {min(cpp) * 1e3:.2f}), "
-          f"{len(python)} rounds")
-    print(f"{name}: ratio Python / C++ {ratio:.3f} (of medians; per round {paired[0]:.3f} .. {paired[-1]:.3f}, "
+    """Prints the wall and CPU medians; returns the ratio of the wall medians."""
+    wall, cpu = ([p[k] for p in python] for k in (0, 1))
+    cpp_wall, cpp_cpu = ([c[k] for c in cpp] for k in (0, 1))
+    ratio = statistics.median(wall) / statistics.median(cpp_wall)
+    paired = sorted(p / c for p, c in zip(wall, cpp_wall))
+    cpu_ratio = statistics.median(cpu) / statistics.median(cpp_cpu)
+    print(f"{name}: Python median {statistics.median(wall) * 1e3:.2f} ms (min {min(wall) * 1e3:.2f}), "
+          f"C++ API median {statistics.median(cpp_wall) * 1e3:.2f} ms (min {min(cpp_wall) * 1e3:.2f}), "
+          f"{len(wall)} rounds")
+    print(f"{name}: CPU time per call (all threads) Python {statistics.median(cpu) * 1e3:.2f} ms, "
+          f"C++ API {statistics.median(cpp_cpu) * 1e3:.2f} ms, ratio {cpu_ratio:.3f}")
+    print(f"{name}: ratio Python / C++ {ratio:.3f} (of wall medians; per round {paired[0]:.3f} .. {paired[-1]:.3f}, "
           f"median {statistics.median(paired):.3f}): {'within' if ratio <= 1.05 else 'OVER'} 1.05")
     return ratio
 
@@ -168,7 +186,7 @@ def main():
         glint.mandelbrot(size=(1, 1), iterations=1, threads=1)
     fixed = (time.perf_counter() - start) / calls
     print(f"binding overhead: {fixed * 1e6:.1f} us per glint.mandelbrot call (1x1 pixel, 1 iteration, the render "
-          f"included), {fixed / statistics.median(python) * 100:.3f}% of the 1024x1024 call's median")
+          f"included), {fixed / statistics.median(p[0] for p in python) * 100:.3f}% of the 1024x1024 call's median")
     peer.close()
     print("after:", load_average())
     ok = same and render_ratio <= 1.05 and mandelbrot_ratio <= 1.05 and no_copy

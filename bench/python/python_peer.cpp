@@ -2,12 +2,16 @@
 // line on standard input and answers one line on standard output, so that
 // bench_python.py can alternate each call through Python with the same call
 // through the C++ API, both warm, in one run:
-//   render SCENE WIDTH HEIGHT THREADS        -> "SECONDS"  scene::load_scene + scene::render_scene
-//   mandelbrot WIDTH HEIGHT ITERATIONS THREADS -> "SECONDS"  escape::render_escape_time (the default view)
+//   render SCENE WIDTH HEIGHT THREADS        -> "WALL CPU"  scene::load_scene + scene::render_scene
+//   mandelbrot WIDTH HEIGHT ITERATIONS THREADS -> "WALL CPU"  escape::render_escape_time (the default view)
+// WALL is the call's elapsed time and CPU the process's CPU time (all its
+// threads) during it, both in seconds: on a loaded machine the CPU times still
+// say whether both sides did the same work.
 //   pixels SCENE WIDTH HEIGHT THREADS PATH   -> "ok"       the render's bytes written to PATH, to compare
 // An error answers "error: MESSAGE".
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -22,6 +26,12 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
 
 glint::Result<glint::Image8> render(const std::string& scene, int width, int height, unsigned threads) {
   auto description = glint::scene::load_scene(scene);
@@ -40,7 +50,11 @@ std::string answer(const std::string& line) {
   unsigned threads = 0;
   words >> command;
   const auto start = Clock::now();
-  auto seconds = [&] { return std::to_string(std::chrono::duration<double>(Clock::now() - start).count()); };
+  const double cpu_start = process_cpu_seconds();
+  auto seconds = [&] {
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    return std::to_string(wall) + " " + std::to_string(process_cpu_seconds() - cpu_start);
+  };
   if (command == "render" && words >> scene >> width >> height >> threads) {
     auto image = render(scene, width, height, threads);
     return image ? seconds() : "error: " + image.error().message();
