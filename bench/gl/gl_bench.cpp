@@ -1,12 +1,15 @@
-// Issue 10's benchmark: one OpenGL 1.x program, built twice from this source,
-// once linked against glint_gl (gl_bench_glint) and once against Mesa's
-// OSMesa (gl_bench_mesa, llvmpipe). Only the context set-up and scene 4's
-// per-pixel lighting differ: glint takes glShadeModel(GL_PHONG_WIN), Mesa an
-// equivalent GLSL 1.20 program.
-//   gl_bench_glint|gl_bench_mesa SCENE FRAMES THREADS [PNG]
-// SCENE: sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain,
+// Issue 10's benchmark: one OpenGL 1.x program, built from this source
+// against glint_gl (gl_bench_glint), against Mesa's OSMesa (gl_bench_mesa,
+// llvmpipe) and, for issue 23, against TinyGL (gl_bench_tinygl, when
+// GLINT_TINYGL_DIR names a built TinyGL tree; bench/gl/tinygl.sh). Only the
+// context set-up and scene 4's per-pixel lighting differ: glint takes
+// glShadeModel(GL_PHONG_WIN), Mesa an equivalent GLSL 1.20 program.
+//   gl_bench_glint|gl_bench_mesa|gl_bench_tinygl SCENE FRAMES THREADS [PNG]
+// SCENE: sphere-immediate, sphere-list (the same strips compiled once into a
+// display list), sphere-arrays, fill, phong-teapot, model, terrain,
 // drawpixels (a 1024 x 1024 RGBA image drawn with glDrawPixels each frame,
-// as course programs draw a Mandelbrot set).
+// as course programs draw a Mandelbrot set). TinyGL draws the two
+// immediate-mode sphere scenes only: it has no glDrawElements.
 // Draws 3 warm-up frames, then times FRAMES frames (each cleared, drawn and
 // finished with glFinish) and prints one line of key=value pairs. THREADS
 // sets glint's rasterizer threads (glint::gl::set_threads) or LP_NUM_THREADS
@@ -22,11 +25,16 @@
 #include <unordered_map>
 #include <vector>
 
-#ifdef GLINT_BENCH_MESA
+#if defined(GLINT_BENCH_MESA)
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#elif defined(GLINT_BENCH_TINYGL)
+#include <GL/gl.h>
+extern "C" {  // TinyGL's zbuffer.h declares C functions without saying so
+#include <zbuffer.h>
+}
 #else
 #include <GL/gl.h>
 #include <glint/gl/context.h>
@@ -52,6 +60,12 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
   std::fprintf(stderr, "gl_bench: %s\n", message.c_str());
   std::exit(1);
 }
+
+#ifdef GLINT_BENCH_TINYGL
+// TinyGL has only the scalar forms of these.
+void glNormal3fv(const GLfloat* v) { glNormal3f(v[0], v[1], v[2]); }
+void glVertex3fv(const GLfloat* v) { glVertex3f(v[0], v[1], v[2]); }
+#endif
 
 // Indexed triangles with per-vertex normals and (optionally) colours, as client arrays.
 struct Model {
@@ -196,6 +210,10 @@ void material(glm::vec4 diffuse, glm::vec4 specular, float shininess) {
 }
 
 void draw_arrays(const Model& m) {
+#ifdef GLINT_BENCH_TINYGL
+  (void)m;
+  fail("TinyGL has no glDrawElements: only the sphere-immediate and sphere-list scenes");
+#else
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
@@ -208,6 +226,7 @@ void draw_arrays(const Model& m) {
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+#endif
 }
 
 // The sphere in immediate mode, one triangle strip per stack, as course programs send it.
@@ -287,6 +306,7 @@ struct Scene {
   int width = 1920, height = 1080;
   Model model;
   bool immediate = false;
+  bool display_list = false;  // immediate-mode strips compiled into list 1 once
   bool phong = false;
   bool color_material = false;
   glm::mat4 projection{1.0f}, view{1.0f};
@@ -324,12 +344,13 @@ Scene make_scene(const std::string& name) {
   Scene s;
   const auto start = Clock::now();
   const float aspect = 1920.0f / 1080.0f;
-  if (name == "sphere-immediate") {
+  if (name == "sphere-immediate" || name == "sphere-list") {
     s.width = s.height = 1024;
     s.model = sphere();
     s.immediate = true;
     s.projection = glm::perspective(glm::radians(40.0f), 1.0f, 1.0f, 10.0f);
     s.view = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3.2f));
+    s.display_list = name == "sphere-list";
   } else if (name == "sphere-arrays") {
     s.model = sphere();
     s.projection = glm::perspective(glm::radians(60.0f), aspect, 0.5f, 10.0f);
@@ -362,7 +383,7 @@ Scene make_scene(const std::string& name) {
     s.image = mandelbrot_image(s.width, s.height);
   } else {
     fail("unknown scene '" + name +
-         "' (sphere-immediate, sphere-arrays, fill, phong-teapot, model, terrain, drawpixels)");
+         "' (sphere-immediate, sphere-list, sphere-arrays, fill, phong-teapot, model, terrain, drawpixels)");
   }
   s.setup_seconds = seconds_since(start);
   return s;
@@ -372,8 +393,12 @@ void setup_state(const Scene& s) {
   glViewport(0, 0, s.width, s.height);
   glClearColor(0.1f, 0.1f, 0.15f, 1);
   if (!s.image.empty()) {  // a picture copied in: no depth test, no lighting, identity matrices
+#ifdef GLINT_BENCH_TINYGL
+    fail("TinyGL has no glPixelStorei: only the sphere-immediate and sphere-list scenes");
+#else
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     return;
+#endif
   }
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
@@ -393,8 +418,15 @@ void setup_state(const Scene& s) {
     glEnable(GL_COLOR_MATERIAL);
   }
   glLoadMatrixf(glm::value_ptr(s.view));
+  if (s.display_list) {
+    glNewList(1, GL_COMPILE);
+    draw_immediate_sphere(s.model);
+    glEndList();
+  }
   if (s.phong) {
-#ifdef GLINT_BENCH_MESA
+#if defined(GLINT_BENCH_TINYGL)
+    fail("TinyGL has no per-pixel lighting");
+#elif defined(GLINT_BENCH_MESA)
     glUseProgram(phong_program());
 #else
     glShadeModel(GL_PHONG_WIN);
@@ -406,8 +438,11 @@ void draw_frame(const Scene& s) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!s.image.empty()) {
     glRasterPos2f(-1, -1);  // the lower-left corner of the window
-    glDrawPixels(s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, s.image.data());
-  } else if (s.immediate)
+    // const_cast: TinyGL's glDrawPixels takes a non-const pointer.
+    glDrawPixels(s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, const_cast<GLubyte*>(s.image.data()));
+  } else if (s.display_list)
+    glCallList(1);
+  else if (s.immediate)
     draw_immediate_sphere(s.model);
   else
     draw_arrays(s.model);
@@ -439,6 +474,13 @@ int main(int argc, char** argv) {
   std::vector<GLubyte> buffer(std::size_t(scene.width) * std::size_t(scene.height) * 4);
   if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, scene.width, scene.height))
     fail("OSMesaMakeCurrent failed");
+#elif defined(GLINT_BENCH_TINYGL)
+  const char* implementation = "tinygl";
+  if (threads != 1) fail("TinyGL rasterises on one thread: THREADS must be 1");
+  ZBuffer* zbuffer = ZB_open(scene.width, scene.height, ZB_MODE_RGBA, 0);
+  if (zbuffer == nullptr) fail("ZB_open failed");
+  glInit(zbuffer);
+  glSetEnableSpecular(GL_TRUE);  // off by default in TinyGL; the other two light specularly
 #else
   const char* implementation = "glint";
   if (auto made = glint::gl::create_context(scene.width, scene.height); !made) fail(made.error().what);
@@ -456,12 +498,23 @@ int main(int argc, char** argv) {
 
   if (argc == 5) {
     glint::Image8 image(scene.width, scene.height, 3);
+#ifdef GLINT_BENCH_TINYGL
+    std::vector<PIXEL> pixels(std::size_t(scene.width) * std::size_t(scene.height));
+    ZB_copyFrameBuffer(zbuffer, pixels.data(), scene.width * GLint(sizeof(PIXEL)));
+    for (int y = 0; y < scene.height; ++y)  // rows top-down, 0x00RRGGBB
+      for (int x = 0; x < scene.width; ++x) {
+        const PIXEL p = pixels[std::size_t(y) * std::size_t(scene.width) + std::size_t(x)];
+        GLubyte* out = image.pixel(x, y);
+        out[0] = GLubyte(p >> 16), out[1] = GLubyte(p >> 8), out[2] = GLubyte(p);
+      }
+#else
     std::vector<GLubyte> rgba(std::size_t(scene.width) * std::size_t(scene.height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, scene.width, scene.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     for (int y = 0; y < scene.height; ++y)
       for (int x = 0; x < scene.width; ++x)
         std::memcpy(image.pixel(x, scene.height - 1 - y), &rgba[(std::size_t(y) * scene.width + x) * 4], 3);
+#endif
     if (auto written = glint::write_png(argv[4], image); !written) fail(written.error().what);
   }
 
