@@ -177,7 +177,7 @@ class Rasterizer {
     return (row >> (31 - x / samples % 32) & 1u) != 0;
   }
 
-  // What the scalar loop of triangle() does with one pixel, the colour computed at set-up.
+  // What the plain span kernels do with one pixel, the colour computed at set-up.
   void fragment(const Fragment& f) {
     if (f.x < x_begin_ || f.x >= x_end_ || f.y < y_begin_ || f.y >= y_end_) return;  // outside the scissor box
     ops_.write_shaded(fb_, f);
@@ -311,9 +311,10 @@ class Rasterizer {
         shade_phong_span(span);
         continue;
       }
-      // Short runs (small triangles) stay scalar: the same arithmetic, without the call.
-      constexpr int shortest_simd_run = 8;
-      if ((simple_flat || simple_smooth) && last - first + 1 >= shortest_simd_run) {
+      // Every run of the plain kernels, however short, takes the vector
+      // kernels: a fine mesh's runs are mostly a few pixels, which one
+      // masked vector still shades in fewer instructions than a scalar loop.
+      if (simple_flat || simple_smooth) {
         Span span;
         span.x_first = px0 + first;
         span.count = last - first + 1;
@@ -346,22 +347,10 @@ class Rasterizer {
           continue;
         }
         if (!ops_.depth_passes(depth, depth_row[px])) continue;
-        if (!simple_flat && !simple_smooth) {  // the alpha test comes before the depth write
-          const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
-          if (!ops_.alpha_passes(color.a)) continue;
-          ops_.write_depth(depth, depth_row[px]);
-          ops_.store(color_row[px], ops_.blend(color, color_row[px]));
-          continue;
-        }
+        const glm::vec4 color = triangle_color(t, planes, fx, fy, t.q.at(fx, fy));
+        if (!ops_.alpha_passes(color.a)) continue;  // the alpha test comes before the depth write
         ops_.write_depth(depth, depth_row[px]);
-        if (simple_flat) {
-          ops_.store(color_row[px], flat_packed);
-        } else if (simple_smooth) {
-          const float inv_q = 1.0f / t.q.at(fx, fy);
-          const Plane* c = planes + layout_.color;
-          ops_.store(color_row[px], pack_rgba8({c[0].at(fx, fy) * inv_q, c[1].at(fx, fy) * inv_q,
-                                                c[2].at(fx, fy) * inv_q, c[3].at(fx, fy) * inv_q}));
-        }
+        ops_.store(color_row[px], ops_.blend(color, color_row[px]));
       }
     }
   }

@@ -136,7 +136,7 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   const float q[3] = {v[0]->pos->w, v[1]->pos->w, v[2]->pos->w};
   t.q = plane(q[0], q[1], q[2]);
   if (small && shade_small && covered_count <= most_small_fragments) {
-    // The arithmetic of Rasterizer::triangle's scalar loop, pixel by pixel.
+    // The arithmetic of the plain span kernels (span_kernels.cpp), pixel by pixel.
     Plane color[4];
     if (layout.color >= 0) {
       for (int k = 0; k < 4; ++k) {
