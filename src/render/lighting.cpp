@@ -7,14 +7,21 @@
 #include <glm/trigonometric.hpp>
 
 namespace glint::render {
+namespace {
 
-glm::vec4 illuminate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
-                     const glm::vec3& normal) {
+// The one evaluation of the illumination equation. `record` sees each
+// light's terms as they are computed; illuminate's records nothing (and
+// compiles to the sum alone), illumination_terms's keeps them, so an
+// explanation shows the numbers the renderer adds up, not a second copy.
+template <class Record>
+glm::vec4 evaluate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
+                   const glm::vec3& normal, Record&& record) {
   const LightModel& model = lighting.model;
   glm::vec3 color = glm::vec3(material.emission) + glm::vec3(material.ambient) * glm::vec3(model.ambient);
   const glm::vec3 to_viewer = model.local_viewer ? glm::normalize(-eye_position) : glm::vec3(0, 0, 1);
 
   for (const Light& light : lighting.lights) {
+    LightTerms terms;
     glm::vec3 to_light;
     float attenuation = 1;
     if (light.position.w == 0) {
@@ -25,6 +32,7 @@ glm::vec4 illuminate(const Lighting& lighting, const Material& material, const g
       to_light = distance > 0 ? offset / distance : glm::vec3(0, 0, 1);
       attenuation = 1.0f / (light.constant_attenuation + light.linear_attenuation * distance +
                             light.quadratic_attenuation * distance * distance);
+      terms.distance = distance;
     }
 
     float spot = 1;
@@ -33,28 +41,67 @@ glm::vec4 illuminate(const Lighting& lighting, const Material& material, const g
       const float cos_cutoff = std::cos(glm::radians(light.spot_cutoff));
       spot = cos_angle < cos_cutoff ? 0.0f : std::pow(std::max(cos_angle, 0.0f), light.spot_exponent);
     }
-    if (attenuation * spot == 0) continue;
+    terms.to_light = to_light;
+    terms.attenuation = attenuation;
+    terms.spot = spot;
+    if (attenuation * spot == 0) {
+      record(terms);
+      continue;
+    }
 
     glm::vec3 contribution = glm::vec3(material.ambient) * glm::vec3(light.ambient);
+    terms.ambient = contribution;
     const float n_dot_l = glm::dot(normal, to_light);
+    terms.n_dot_l = n_dot_l;
     if (n_dot_l > 0) {
-      contribution += n_dot_l * glm::vec3(material.diffuse) * glm::vec3(light.diffuse);
+      terms.diffuse = n_dot_l * glm::vec3(material.diffuse) * glm::vec3(light.diffuse);
+      contribution += terms.diffuse;
       float highlight;
       if (model.specular == SpecularModel::halfway) {
-        highlight = glm::dot(normal, glm::normalize(to_light + to_viewer));
+        terms.halfway = glm::normalize(to_light + to_viewer);
+        highlight = glm::dot(normal, terms.halfway);
       } else {
-        const glm::vec3 reflected = 2 * n_dot_l * normal - to_light;
-        highlight = glm::dot(reflected, to_viewer);
+        terms.reflected = 2 * n_dot_l * normal - to_light;
+        highlight = glm::dot(terms.reflected, to_viewer);
       }
+      terms.highlight = highlight;
       if (highlight > 0) {
-        contribution +=
+        terms.specular =
             std::pow(highlight, material.shininess) * glm::vec3(material.specular) * glm::vec3(light.specular);
+        contribution += terms.specular;
       }
     }
-    color += attenuation * spot * contribution;
+    terms.total = attenuation * spot * contribution;
+    color += terms.total;
+    record(terms);
   }
+  return {color, material.diffuse.a};
+}
+
+glm::vec4 clamped(const glm::vec4& color) {
   return {std::clamp(color.r, 0.0f, 1.0f), std::clamp(color.g, 0.0f, 1.0f), std::clamp(color.b, 0.0f, 1.0f),
-          std::clamp(material.diffuse.a, 0.0f, 1.0f)};
+          std::clamp(color.a, 0.0f, 1.0f)};
+}
+
+}  // namespace
+
+glm::vec4 illuminate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
+                     const glm::vec3& normal) {
+  return clamped(evaluate(lighting, material, eye_position, normal, [](const LightTerms&) {}));
+}
+
+IlluminationTerms illumination_terms(const Lighting& lighting, const Material& material,
+                                     const glm::vec3& eye_position, const glm::vec3& normal) {
+  IlluminationTerms terms;
+  terms.position = eye_position;
+  terms.normal = normal;
+  terms.to_viewer = lighting.model.local_viewer ? glm::normalize(-eye_position) : glm::vec3(0, 0, 1);
+  terms.emission = glm::vec3(material.emission);
+  terms.global_ambient = glm::vec3(material.ambient) * glm::vec3(lighting.model.ambient);
+  terms.unclamped = evaluate(lighting, material, eye_position, normal,
+                             [&](const LightTerms& light) { terms.lights.push_back(light); });
+  terms.color = clamped(terms.unclamped);
+  return terms;
 }
 
 double specular_falloff(double angle_degrees, double exponent) {

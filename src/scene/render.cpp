@@ -11,6 +11,8 @@
 #include <glint/render/pipeline.h>
 #include <glint/scene/loader.h>
 
+#include "draw_calls.h"
+
 namespace glint::scene {
 
 render::Material gl_material(const geometry::MeshMaterial& m) {
@@ -34,17 +36,11 @@ constexpr float max_label_ndc = 1e4f;
 
 }  // namespace
 
-Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOptions& options) {
-  const SceneDescription& scene = prepared.description;
-  if (options.warnings != nullptr)
-    options.warnings->insert(options.warnings->end(), prepared.warnings.begin(), prepared.warnings.end());
-  const int width = options.width.value_or(scene.image.width);
-  const int height = options.height.value_or(scene.image.height);
-  const int samples = options.samples.value_or(scene.image.samples);
-  auto framebuffer = render::Framebuffer::create(width, height, samples);
-  if (!framebuffer) return framebuffer.error();
-  framebuffer->clear(glm::vec4(scene.image.background, 1.0f));
+namespace detail {
 
+Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options, int width, int height,
+                     const std::function<void(const SceneDraw&)>& draw) {
+  const SceneDescription& scene = prepared.description;
   auto view = view_matrix(scene.camera);
   if (!view) return with_location(view.error(), scene.source);
 
@@ -68,27 +64,11 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
   }
 
   auto texture_of = [&](std::size_t index) { return index == no_texture ? nullptr : &prepared.textures[index]; };
-  // Labels in window coordinates (GL's: y up, output pixels), written after the picture is resolved.
-  struct PlacedLabel {
-    glm::vec3 window;
-    Label label;
-  };
-  std::vector<PlacedLabel> placed;
   for (std::size_t i = 0; i < scene.objects.size() && i < prepared.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     const PreparedObject& built = prepared.objects[i];
     const geometry::Mesh& mesh = built.mesh;
     state.modelview = *view * object.transform;
-    for (const Label& label : built.labels) {
-      const glm::vec4 clip = state.projection * state.modelview * glm::vec4(label.position, 1);
-      if (clip.w <= 0) continue;  // behind the eye
-      const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-      // Far outside the view (or not a number): never visible, and its pixel
-      // coordinates would not fit an int.
-      if (!(std::abs(ndc.x) <= max_label_ndc && std::abs(ndc.y) <= max_label_ndc)) continue;
-      placed.push_back(
-          {{(ndc.x + 1) * 0.5f * float(width), (ndc.y + 1) * 0.5f * float(height), (ndc.z + 1) * 0.5f}, label});
-    }
     state.front_material = object.front_material;
     state.back_material = object.back_material;
     state.shading = options.shading.value_or(object.shading.value_or(scene.shading));
@@ -106,7 +86,7 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
     state.depth_write = true;
     state.texture = texture_of(built.texture);
     if (object.has_material || mesh.materials.empty()) {
-      render::draw(*framebuffer, state, mesh, options.threads);
+      draw({i, std::nullopt, state, mesh, mesh.ranges});
       continue;
     }
     // A model with its own materials: each material's ranges in turn, in
@@ -127,7 +107,48 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
       state.blend = {translucent, render::BlendFactor::src_alpha, render::BlendFactor::one_minus_src_alpha};
       state.depth_write = !translucent;
       state.texture = m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
-      render::draw(*framebuffer, state, mesh, options.threads, ranges);
+      draw({i, m, state, mesh, ranges});
+    }
+  }
+  return {};
+}
+
+}  // namespace detail
+
+Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOptions& options) {
+  const SceneDescription& scene = prepared.description;
+  if (options.warnings != nullptr)
+    options.warnings->insert(options.warnings->end(), prepared.warnings.begin(), prepared.warnings.end());
+  const int width = options.width.value_or(scene.image.width);
+  const int height = options.height.value_or(scene.image.height);
+  const int samples = options.samples.value_or(scene.image.samples);
+  auto framebuffer = render::Framebuffer::create(width, height, samples);
+  if (!framebuffer) return framebuffer.error();
+  framebuffer->clear(glm::vec4(scene.image.background, 1.0f));
+  const Status drawn = detail::for_each_draw(prepared, options, width, height, [&](const detail::SceneDraw& draw) {
+    render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges);
+  });
+  if (!drawn) return drawn.error();
+
+  // Labels in window coordinates (GL's: y up, output pixels), written after the picture is resolved.
+  struct PlacedLabel {
+    glm::vec3 window;
+    Label label;
+  };
+  std::vector<PlacedLabel> placed;
+  const glm::mat4 view = *view_matrix(scene.camera);  // for_each_draw has checked it
+  const glm::mat4 projection = projection_matrix(scene.camera, double(width) / double(height));
+  for (std::size_t i = 0; i < scene.objects.size() && i < prepared.objects.size(); ++i) {
+    const glm::mat4 to_clip = projection * (view * scene.objects[i].transform);
+    for (const Label& label : prepared.objects[i].labels) {
+      const glm::vec4 clip = to_clip * glm::vec4(label.position, 1);
+      if (clip.w <= 0) continue;  // behind the eye
+      const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+      // Far outside the view (or not a number): never visible, and its pixel
+      // coordinates would not fit an int.
+      if (!(std::abs(ndc.x) <= max_label_ndc && std::abs(ndc.y) <= max_label_ndc)) continue;
+      placed.push_back(
+          {{(ndc.x + 1) * 0.5f * float(width), (ndc.y + 1) * 0.5f * float(height), (ndc.z + 1) * 0.5f}, label});
     }
   }
   Image8 image = framebuffer->resolve(3);
