@@ -37,7 +37,7 @@ struct EscapeOptions {
   int power = 2, frames = 1, depth = 8;
   double cycle = 0;
   unsigned threads = 0;
-  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false;
+  bool bands = false, smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false;
 };
 
 // A progress bar with the time left, redrawn at most ten times a second.
@@ -101,7 +101,9 @@ int run_escape(EscapeOptions& o) {
   settings.size = o.size;
   settings.formula = o.formula;
   settings.power = o.power;
-  settings.smooth = o.smooth || o.equalize;
+  auto mode = choose_coloring(o.bands, o.smooth, o.equalize, o.cycle);
+  if (!mode) return report(with_location(as_flag_error(mode.error()), cmd), exit_bad_input);
+  settings.smooth = *mode != Coloring::bands;
   settings.distance = o.distance;
   settings.wide_precision = o.wide;
   settings.threads = o.threads;
@@ -115,7 +117,7 @@ int run_escape(EscapeOptions& o) {
   const double log10_zoom = *log10_of_decimal(params.view.zoom, "zoom");
 
   ColorParams color_params;
-  color_params.mode = o.equalize ? Coloring::equalised : o.smooth ? Coloring::smooth : Coloring::bands;
+  color_params.mode = *mode;
   color_params.distance_shading = o.distance;
   color_params.cycle = o.cycle;
   if (Status valid = validate(color_params); !valid)
@@ -189,8 +191,11 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--formula", o->formula, "plus: z^d + c (default); minus: z^d - c, the course's form");
   app.add_option("--power", o->power, "d in z^d + c, 2 to 64 (default 2)")->check(whole_number(0, 1u << 30));
   app.add_option("--palette", o->palette, "Colour table: fire (default), grey, ocean, rainbow, classic");
-  app.add_flag("--smooth", o->smooth, "Smooth (continuous) iteration counts instead of bands");
-  app.add_option("--cycle", o->cycle, "Iterations per trip through the palette (default: its 256 entries)")
+  app.add_flag("--bands", o->bands, "The course's bands, palette[count mod 256], instead of the default colouring");
+  app.add_flag("--smooth", o->smooth, "Smooth counts cycling through the palette every --cycle iterations");
+  app.add_option("--cycle", o->cycle,
+                 "Iterations per trip through the palette, for --bands and --smooth (default: its 256 entries; "
+                 "given alone: --smooth)")
       ->check(finite_number());
   app.add_flag("--equalize", o->equalize, "Histogram-equalised colours");
   app.add_flag("--distance", o->distance, "Shade the exterior by the distance estimate (outlines filaments)");
@@ -210,7 +215,10 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(
-      "Memory: about 20 bytes per pixel, 35 with --smooth, --distance and --depth 16 (the 2^28-pixel limit: "
+      "Colouring (default): smooth counts over the view's own range, log(1 + mu - min) / log(1 + range), one "
+      "pass through the palette (see docs/mandelbrot.md).\n"
+      "Memory: about 20 bytes per pixel with --bands, up to 35 with smooth counts (every other colouring), "
+      "--distance and --depth 16 (the 2^28-pixel limit: "
       "5 to 9 GB), and for a deep view about 120 bytes per iteration of its reference orbit (300 past zoom "
       "1e290)");
   return [o] { return run_escape(*o); };

@@ -99,14 +99,18 @@ def julia(c, re="0", im="0", zoom="1", iterations=256, size=(512, 512), *, formu
                    threads)
 
 
-def colorize(counts, palette="fire", *, smooth=None, distance=None, equalize=False, cycle=0, power=2):
+def colorize(counts, palette="fire", *, smooth=None, distance=None, equalize=False, cycle=0, power=2, bands=False):
     """Colours escape counts as `glint mandelbrot` does -> Image (H, W, 3).
 
-    smooth: the smooth counts (smooth colouring, the CLI's --smooth);
-    distance: the distance estimates (--distance shading); equalize: --equalize.
+    By default, as the CLI's default: the smooth counts (the counts if smooth
+    is None) over the view's own range, palette position
+    log(1 + mu - min) / log(1 + range). smooth: the smooth counts;
+    distance: the distance estimates (--distance shading); equalize:
+    --equalize; cycle: smooth cycling every `cycle` iterations (the CLI's
+    --smooth is cycle=256, the palette's size); bands: --bands.
     """
     return Image(_glint._colorize(counts, palette=palette, smooth=smooth, distance=distance, equalize=equalize,
-                                  cycle=cycle, power=power))
+                                  cycle=cycle, power=power, bands=bands))
 
 
 def read_model(path):

@@ -47,14 +47,16 @@ std::vector<T> field_values(const py::array_t<T, py::array::c_style | py::array:
   return {values.data(), values.data() + values.size()};
 }
 
-// `glint mandelbrot`'s colouring: smooth mode when smooth values are given,
-// equalised with equalize, distance shading when distances are given.
+// `glint mandelbrot`'s colouring, its mode chosen as the CLI chooses it
+// (choose_coloring): the view's range by default (of mu where smooth values
+// are given), bands with bands, smooth cycling with a cycle, equalised with
+// equalize; distance shading when distances are given.
 py::array_t<std::uint8_t> colorize(
     const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& counts,
     const std::string& palette_name,
     const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& smooth,
     const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& distance, bool equalize,
-    double cycle, int power) {
+    double cycle, int power, bool bands) {
   if (counts.ndim() != 2) throw py::value_error("colorize: counts must be a 2-d array (H, W)");
   EscapeField field;
   field.height = static_cast<int>(counts.shape(0));
@@ -65,8 +67,10 @@ py::array_t<std::uint8_t> colorize(
   if (distance) field.distance = field_values(*distance, field, "distance");
   auto palette = color::named_palette(palette_name, 256);
   if (!palette) raise(with_location(palette.error(), "colorize: palette"));
+  auto mode = choose_coloring(bands, false, equalize, cycle);
+  if (!mode) raise(with_location(as_keyword_error(mode.error()), "colorize"));
   ColorParams params;
-  params.mode = equalize ? Coloring::equalised : smooth ? Coloring::smooth : Coloring::bands;
+  params.mode = *mode;
   params.distance_shading = distance.has_value();
   params.cycle = cycle;
   if (Status valid = validate(params); !valid) raise(with_location(as_keyword_error(valid.error()), "colorize"));
@@ -107,7 +111,7 @@ void bind_escape(py::module_& m) {
       py::arg("wide_precision"), py::arg("threads"));
   m.def("_colorize", &colorize, py::arg("counts"), py::kw_only(), py::arg("palette") = "fire",
         py::arg("smooth") = py::none(), py::arg("distance") = py::none(), py::arg("equalize") = false,
-        py::arg("cycle") = 0.0, py::arg("power") = 2,
+        py::arg("cycle") = 0.0, py::arg("power") = 2, py::arg("bands") = false,
         "Colours escape counts as `glint mandelbrot` does -> uint8 (H, W, 3).");
 }
 

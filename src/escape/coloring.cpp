@@ -9,6 +9,20 @@
 namespace glint::escape {
 namespace {
 
+// The value a colouring reads of pixel i: mu where the field has it.
+double field_value(const EscapeField& field, std::size_t i) {
+  return field.smooth.empty() ? static_cast<double>(field.counts[i]) : static_cast<double>(field.smooth[i]);
+}
+
+// range mode's palette position of value v, in [0, 1].
+double range_position(double v, const ValueRange& range) {
+  const double span = range.high - range.low;
+  if (!(span > 0)) return 0;
+  const double above = std::clamp(v - range.low, 0.0, span);
+  if (range.knee == 0) return above / span;
+  return std::log1p(above / range.knee) / std::log1p(span / range.knee);
+}
+
 // Linear RGB colours of every pixel.
 Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const color::Palette& palette,
                                             const ColorParams& params) {
@@ -18,9 +32,9 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
     return make_error("smooth colouring needs a field rendered with smooth values");
   if (params.distance_shading && field.distance.size() != pixels)
     return make_error("distance shading needs a field rendered with distance estimates");
-  auto value = [&](std::size_t i) -> double {
-    return use_smooth ? static_cast<double>(field.smooth[i]) : static_cast<double>(field.counts[i]);
-  };
+  auto value = [&](std::size_t i) { return field_value(field, i); };
+  std::optional<ValueRange> range = params.range;
+  if (params.mode == Coloring::range && !range) range = escaped_range(field);
   std::vector<double> sorted;
   if (params.mode == Coloring::equalised) {
     for (std::size_t i = 0; i < pixels; ++i)
@@ -37,6 +51,7 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
     }
     glm::vec3 rgb;
     switch (params.mode) {
+      case Coloring::range: rgb = palette.sample(range_position(value(i), *range)); break;
       case Coloring::bands: {
         const double position = std::fmod(static_cast<double>(field.counts[i]), cycle) / cycle * size;
         rgb = palette[std::min(palette.size() - 1, static_cast<std::size_t>(position))];
@@ -81,6 +96,47 @@ Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette
 }
 
 }  // namespace
+
+std::optional<ValueRange> escaped_range(const EscapeField& field) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < field.counts.size(); ++i)
+    if (field.counts[i] != never_escaped) values.push_back(std::max(0.0, field_value(field, i)));
+  if (values.empty()) return std::nullopt;
+  // The 99.9th percentile: a handful of pixels beside a minibrot, thousands
+  // of iterations past the rest, would otherwise leave the view dark.
+  auto at_share = [&](double share) {
+    const auto at = values.begin() + static_cast<std::ptrdiff_t>(static_cast<double>(values.size() - 1) * share);
+    std::nth_element(values.begin(), at, values.end());
+    return *at;
+  };
+  ValueRange range;
+  range.high = at_share(0.999);
+  range.low = *std::min_element(values.begin(), values.end());
+  const double span = range.high - range.low;
+  const double median = at_share(0.5) - range.low;
+  if (!(span > 0) || median / span >= range_median_position) return range;  // linear already puts it there
+  // The knee k that puts the median m at the position: ln(1 + m/k) /
+  // ln(1 + span/k) falls from 1 (k -> 0) to m/span (k -> infinity), so
+  // bisection (on log k) finds it.
+  double small = span * 1e-12, large = span * 1e12;
+  for (int step = 0; step < 100; ++step) {
+    const double knee = std::sqrt(small * large);
+    if (std::log1p(median / knee) / std::log1p(span / knee) > range_median_position)
+      small = knee;
+    else
+      large = knee;
+  }
+  range.knee = std::sqrt(small * large);
+  return range;
+}
+
+Result<Coloring> choose_coloring(bool bands, bool smooth, bool equalize, double cycle) {
+  if (bands && (smooth || equalize)) return make_error("cannot be combined with smooth or equalised colouring", "bands");
+  if (equalize) return Coloring::equalised;
+  if (bands) return Coloring::bands;
+  if (smooth || cycle > 0) return Coloring::smooth;
+  return Coloring::range;
+}
 
 Result<Image8> color_field8(const EscapeField& field, const color::Palette& palette, const ColorParams& params) {
   return color_field<std::uint8_t>(field, palette, params);

@@ -167,6 +167,8 @@ TEST(MandelbrotCli, BadInputIsExitTwoWithOneLine) {
       {"mandelbrot", "--depth", "12", "-o", png},
       {"mandelbrot", "--location", scratch_path("no-such-location.txt"), "-o", png},
       {"mandelbrot", "--location", location_file("1e14.txt"), "--zoom", "5", "-o", png},
+      {"mandelbrot", "--bands", "--smooth", "-o", png},
+      {"mandelbrot", "--bands", "--equalize", "-o", png},
       {"julia", "--c", "1;2", "-o", png},
       {"julia", "-o", png},
       {"mandelbrot"},
@@ -243,6 +245,28 @@ TEST(MandelbrotCli, InterruptLeavesNoFile) {
   EXPECT_FALSE(exists(png));
   EXPECT_FALSE(temporary_exists());
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+
+TEST(MandelbrotCli, DefaultColouringIsTheViewsRangeAndBandsStayReachable) {
+  // The default: the smooth counts over the view's range, one pass through
+  // the palette; --bands the course's palette[n mod 256]; --cycle alone
+  // smooth cycling, the same picture as --smooth --cycle.
+  auto render = [](const std::string& name, std::vector<std::string> flags) {
+    const std::string png = scratch_path(name + ".png");
+    std::vector<std::string> args{"mandelbrot", "--location", location_file("1e14.txt"), "--size", "48x32", "-o", png};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const CliRun run = run_glint(args);
+    EXPECT_EQ(run.exit_status, 0) << run.err;
+    return read_bytes(png);
+  };
+  const std::string default_colours = render("colour_default", {});
+  const std::string bands = render("colour_bands", {"--bands"});
+  EXPECT_NE(default_colours, bands);
+  EXPECT_EQ(render("colour_cycle", {"--cycle", "40"}), render("colour_smooth_cycle", {"--smooth", "--cycle", "40"}));
+  EXPECT_NE(render("colour_bands_cycle", {"--bands", "--cycle", "40"}), bands);
+  const CliRun both = run_glint({"mandelbrot", "--bands", "--smooth", "-o", scratch_path("colour_both.png")});
+  EXPECT_EQ(both.err, "glint: mandelbrot: --bands: cannot be combined with smooth or equalised colouring\n");
 }
 
 }  // namespace

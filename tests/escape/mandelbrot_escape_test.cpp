@@ -388,6 +388,7 @@ TEST(MandelbrotColor, BandsSmoothAndEqualised) {
   auto palette = color::named_palette("grey", 256);
   ASSERT_TRUE(palette.ok());
   ColorParams bands;
+  bands.mode = Coloring::bands;
   auto image = color_field8(*field, *palette, bands);
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image->width, 64);

@@ -17,14 +17,25 @@ def cli_escape(cli, tmp_path, command, *args):
 
 
 def test_mandelbrot_counts_and_colors_match_cli(cli, tmp_path):
-    png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "48x32", "--iterations", "100")
+    png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "48x32", "--iterations", "100", "--bands")
     ours = glint.mandelbrot(size=(48, 32), iterations=100)
     assert ours.dtype == np.uint32 and ours.shape == (32, 48)
     assert np.array_equal(ours, counts)
     assert (ours == 0xFFFFFFFF).any() and (ours < 100).any()
-    image = glint.colorize(ours)
+    image = glint.colorize(ours, bands=True)
     image.save(tmp_path / "ours.png")
     assert (tmp_path / "ours.png").read_bytes() == png
+
+
+def test_default_coloring_matches_cli(cli, tmp_path):
+    # The CLI's default colours the smooth counts over the view's range; colorize does the same given them.
+    png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "48x32", "--iterations", "100")
+    ours, smooth = glint.mandelbrot(size=(48, 32), iterations=100, smooth=True)
+    assert np.array_equal(ours, counts)
+    glint.colorize(ours, smooth=smooth).save(tmp_path / "ours.png")
+    assert (tmp_path / "ours.png").read_bytes() == png
+    glint.colorize(ours, bands=True).save(tmp_path / "bands.png")
+    assert (tmp_path / "bands.png").read_bytes() != png
 
 
 def test_counts_are_not_copied():
@@ -42,10 +53,11 @@ def test_deep_view_from_decimal_strings(cli, tmp_path):
 
 
 @pytest.mark.parametrize("flags", [["--smooth"], ["--distance"], ["--smooth", "--distance"], ["--equalize"],
-                                   ["--smooth", "--cycle", "40", "--palette", "ocean"]])
+                                   ["--smooth", "--cycle", "40", "--palette", "ocean"], ["--cycle", "40"],
+                                   ["--bands", "--cycle", "40"], ["--bands", "--distance"], []])
 def test_smooth_distance_and_coloring_match_cli(cli, tmp_path, flags):
     png, counts = cli_escape(cli, tmp_path, "mandelbrot", "--size", "40x30", "--zoom", "2", *flags)
-    smooth = "--smooth" in flags or "--equalize" in flags
+    smooth = "--bands" not in flags
     distance = "--distance" in flags
     result = glint.mandelbrot(zoom="2", size=(40, 30), smooth=smooth, distance=distance)
     parts = list(result) if isinstance(result, tuple) else [result]
@@ -54,19 +66,22 @@ def test_smooth_distance_and_coloring_match_cli(cli, tmp_path, flags):
     for extra in parts[1:]:
         assert extra.dtype == np.float32 and extra.shape == (30, 40)
     cycle = float(flags[flags.index("--cycle") + 1]) if "--cycle" in flags else 0
+    if "--smooth" in flags and "--equalize" not in flags and cycle == 0:
+        cycle = 256  # --smooth alone: one trip through the palette's 256 entries
     palette = flags[flags.index("--palette") + 1] if "--palette" in flags else "fire"
     image = glint.colorize(parts[0], palette, smooth=parts[1] if smooth else None,
-                           distance=parts[-1] if distance else None, equalize="--equalize" in flags, cycle=cycle)
+                           distance=parts[-1] if distance else None, equalize="--equalize" in flags, cycle=cycle,
+                           bands="--bands" in flags)
     image.save(tmp_path / "ours.png")
     assert (tmp_path / "ours.png").read_bytes() == png
 
 
 def test_julia_matches_cli(cli, tmp_path):
     png, counts = cli_escape(cli, tmp_path, "julia", "--c", "-0.8,0.156", "--size", "40x30", "--formula", "minus",
-                             "--power", "3")
+                             "--power", "3", "--bands")
     ours = glint.julia((-0.8, 0.156), size=(40, 30), formula="minus", power=3, threads=2)
     assert np.array_equal(ours, counts)
-    glint.colorize(ours, power=3).save(tmp_path / "ours.png")
+    glint.colorize(ours, power=3, bands=True).save(tmp_path / "ours.png")
     assert (tmp_path / "ours.png").read_bytes() == png
 
 
@@ -132,3 +147,7 @@ def test_colorize_errors():
         glint.colorize(counts, smooth=np.zeros((4, 4), np.float32))
     with pytest.raises(ValueError, match="2-d"):
         glint.colorize(counts.ravel())
+    with pytest.raises(ValueError, match="colorize: bands: cannot be combined"):
+        glint.colorize(counts, bands=True, equalize=True)
+    with pytest.raises(ValueError, match="smooth colouring needs a field rendered with smooth values"):
+        glint.colorize(counts, cycle=40)

@@ -38,7 +38,7 @@ def test_mandelbrot_figure_is_the_clis(figures, cli, tmp_path):
     namespace, _ = figures
     image = namespace["mandelbrot_figure"]
     assert isinstance(image, glint.Image) and image.shape == (320, 480, 3)
-    cli("mandelbrot", "--re", "0.75", "--im", "0", "--formula", "minus", "--size", "480x320", "-q",
+    cli("mandelbrot", "--re", "0.75", "--im", "0", "--formula", "minus", "--size", "480x320", "--bands", "-q",
         "-o", tmp_path / "cli.png")
     assert image._repr_png_() == (tmp_path / "cli.png").read_bytes()
 
