@@ -150,7 +150,9 @@ const bool registered = register_command(
        app.add_flag("--confine", args->confine, "Read nothing outside the scene file's folder (as glint render's)");
        app.footer(
            "The picture is drawn as glint render draws it, without supersampling; the explained colour and the "
-           "pixel written are both printed. See docs/explain.md.");
+           "pixel written are both printed. See docs/explain.md.\n"
+           "Memory: about 9 bytes per pixel, colour and depth of one sample (1920x1080: 19 MB), plus the scene's "
+           "meshes and textures");
        return [args] { return run_explain(*args); };
      }});
 
