@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include <png.h>
@@ -59,40 +60,44 @@ extern "C" void flush_sink(png_structp png) {
   }
 }
 
+// Encodes `image` into `file`; errors are located at `where`.
+template <class Sample>
+Status write_png_stream(std::FILE* file, const Image<Sample>& image, const std::string& where) {
+  PngErrors errors;
+  PngSink sink{file, 0};
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return make_error("out of memory while writing PNG", where);
+  }
+  if (setjmp(errors.jump)) {
+    png_destroy_write_struct(&png, &info);
+    if (sink.error_number != 0) return make_error(errno_text(sink.error_number), where);
+    return make_error(std::string("libpng failed while writing: ") + errors.message, where);
+  }
+  png_set_write_fn(png, &sink, write_to_sink, flush_sink);
+  constexpr int bit_depth = sizeof(Sample) * 8;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
+               png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 6);
+  png_write_info(png, info);
+  if constexpr (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
+  for (int y = 0; y < image.height; ++y) {
+    auto row = const_cast<Sample*>(image.row(y).data());
+    png_write_row(png, reinterpret_cast<png_bytep>(row));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return {};
+}
+
 template <class Sample>
 Status write_png_image(const std::string& path, const Image<Sample>& image) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
     return make_error("cannot write an empty image", path);
-  return write_file_atomically(path, [&](std::FILE* file) -> Status {
-    PngErrors errors;
-    PngSink sink{file, 0};
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (info == nullptr) {
-      png_destroy_write_struct(&png, nullptr);
-      return make_error("out of memory while writing PNG", path);
-    }
-    if (setjmp(errors.jump)) {
-      png_destroy_write_struct(&png, &info);
-      if (sink.error_number != 0) return make_error(errno_text(sink.error_number), path);
-      return make_error(std::string("libpng failed while writing: ") + errors.message, path);
-    }
-    png_set_write_fn(png, &sink, write_to_sink, flush_sink);
-    constexpr int bit_depth = sizeof(Sample) * 8;
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
-                 png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, 6);
-    png_write_info(png, info);
-    if constexpr (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
-    for (int y = 0; y < image.height; ++y) {
-      auto row = const_cast<Sample*>(image.row(y).data());
-      png_write_row(png, reinterpret_cast<png_bytep>(row));
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return {};
-  });
+  return write_file_atomically(path, [&](std::FILE* file) { return write_png_stream(file, image, path); });
 }
 
 // A regular file that starts with PNG's signature, positioned after it.
@@ -117,6 +122,22 @@ void start_reading(png_structp png, std::FILE* file) {
 
 Status write_png(const std::string& path, const Image8& image) { return write_png_image(path, image); }
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
+
+Result<std::string> encode_png(const Image8& image) {
+  if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
+    return make_error("cannot encode an empty image");
+  char* buffer = nullptr;
+  std::size_t size = 0;
+  std::FILE* memory = open_memstream(&buffer, &size);
+  if (memory == nullptr) return make_error("out of memory while encoding PNG");
+  const Status written = write_png_stream(memory, image, "");
+  const bool closed = std::fclose(memory) == 0;
+  std::string bytes = written && closed ? std::string(buffer, size) : std::string();
+  std::free(buffer);
+  if (!written) return written.error();
+  if (!closed) return make_error("out of memory while encoding PNG");
+  return bytes;
+}
 
 Result<PngHeader> read_png_header(const std::string& path) {
   auto opened = open_png(path);

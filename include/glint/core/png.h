@@ -12,6 +12,9 @@ namespace glint {
 Status write_png(const std::string& path, const Image8& image);
 Status write_png(const std::string& path, const Image16& image);
 
+// The PNG file write_png would write, in memory (for a server's responses).
+Result<std::string> encode_png(const Image8& image);
+
 // What a PNG's header says, read without decoding any pixel.
 struct PngHeader {
   int width = 0, height = 0;

@@ -1,0 +1,465 @@
+#include <glint/serve/server.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <glint/core/file.h>
+#include <glint/core/input_file.h>
+#include <glint/core/png.h>
+#include <glint/core/text.h>
+#include <glint/escape/coloring.h>
+#include <glint/escape/decimal.h>
+#include <glint/escape/location.h>
+
+#include "render_control.h"
+#include "web_files.h"
+
+namespace glint::serve {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using escape::SetKind;
+
+// A stream's records: one type byte, the payload's length (4 bytes, big
+// endian), the payload. The page reads them as they arrive.
+enum class Record : char {
+  preview = 'P',   // a PNG at an eighth of the size
+  picture = 'F',   // the full PNG
+  progress = 'p',  // "DONE TOTAL" of the full picture
+  stats = 's',     // JSON: how it was rendered
+  error = 'e',     // the one-line message; nothing follows
+};
+
+std::string record(Record type, const std::string& payload) {
+  std::string out(5, '\0');
+  out[0] = static_cast<char>(type);
+  const auto length = static_cast<std::uint32_t>(payload.size());
+  for (int i = 0; i < 4; ++i) out[1 + i] = static_cast<char>((length >> (24 - 8 * i)) & 0xffu);
+  return out + payload;
+}
+
+std::string content_type(std::string_view name) {
+  const std::string extension = file_extension(name);
+  if (extension == ".html") return "text/html; charset=utf-8";
+  if (extension == ".js") return "text/javascript; charset=utf-8";
+  if (extension == ".css") return "text/css; charset=utf-8";
+  if (extension == ".png") return "image/png";
+  if (extension == ".svg") return "image/svg+xml";
+  return "application/octet-stream";
+}
+
+void answer_error(httplib::Response& response, int status, const std::string& message) {
+  // Messages quote the request's values: escaped and cut, one line always.
+  response.status = status;
+  response.set_content(quoted_excerpt(message, 1000) + "\n", "text/plain; charset=utf-8");
+}
+
+void answer_error(httplib::Response& response, int status, const Error& error) {
+  answer_error(response, status, error.message());
+}
+
+std::string method_name(escape::Method method) {
+  switch (method) {
+    case escape::Method::direct_double: return "direct";
+    case escape::Method::perturbation_double: return "perturbation";
+    case escape::Method::perturbation_vector: return "perturbation (vectorised)";
+    case escape::Method::perturbation_extended: return "perturbation (extended exponent)";
+  }
+  return "";
+}
+
+}  // namespace
+
+struct Server::State {
+  ServerOptions options;
+  std::string root;  // absolute, symbolic links resolved
+  httplib::Server http;
+  std::thread listener;
+  int port = 0;
+  RenderGate gate;
+  Sessions sessions;
+  std::mutex live_lock;
+  std::set<std::shared_ptr<Cancellation>> live;  // every render in progress or waiting
+  std::atomic<std::size_t> cancelled{0};
+  std::atomic<bool> stopping{false};
+  std::atomic<bool> listening{true};
+  std::mutex stop_lock;
+
+  explicit State(const ServerOptions& o)
+      : options(o), gate(std::max(1u, o.concurrent_renders), o.max_waiting_renders) {}
+
+  // A render's cancellation, registered with its session and with the server.
+  std::shared_ptr<Cancellation> begin_render(const std::string& session) {
+    auto cancellation = std::make_shared<Cancellation>();
+    {
+      const std::lock_guard guard(live_lock);
+      live.insert(cancellation);
+    }
+    if (stopping) cancellation->cancel(CancelReason::stopping);
+    sessions.begin(session, cancellation);
+    return cancellation;
+  }
+  void end_render(const std::string& session, const std::shared_ptr<Cancellation>& cancellation) {
+    sessions.end(session, cancellation);
+    if (cancellation->cancelled()) ++cancelled;
+    const std::lock_guard guard(live_lock);
+    live.erase(cancellation);
+  }
+
+  // Renders and colours one picture into a PNG, waiting for a slot first.
+  Result<std::string> render_png(const EscapeRequest& request, const Cancellation& cancellation,
+                                 escape::RenderControl control, escape::RenderStats* stats) {
+    auto slot = gate.acquire(cancellation);
+    if (!slot) return slot.error();
+    control.cancel = cancellation.flag();
+    auto field = escape::render_escape_time(request.params, control);
+    if (!field) return field.error();
+    if (stats != nullptr) *stats = field->stats;
+    auto image = escape::color_field8(*field, request.palette, request.color);
+    if (!image) return image.error();
+    return encode_png(*image);
+  }
+
+  // Why a cancelled render stopped, in the command's words.
+  std::string cancelled_message(const EscapeRequest& request, CancelReason reason) const {
+    switch (reason) {
+      case CancelReason::over_time: {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%g", options.limits.max_seconds);
+        return request.command + ": stopped after " + seconds +
+               " s, this server's time limit for one picture; ask for fewer pixels or iterations";
+      }
+      case CancelReason::superseded: return request.command + ": cancelled: a newer view of this session replaced it";
+      case CancelReason::disconnected: return request.command + ": cancelled: the client went away";
+      case CancelReason::stopping: return request.command + ": cancelled: the server is stopping";
+      case CancelReason::none: break;
+    }
+    return request.command + ": cancelled";
+  }
+
+  // Runs `work` on a thread of its own while the calling thread checks, every
+  // `tick_interval`, the time limit and `still_wanted` (false: the client
+  // is gone); either cancels the work, which then ends soon.
+  template <class Work>
+  auto supervise(Work work, Cancellation& cancellation, Clock::time_point deadline,
+                 const std::function<bool()>& still_wanted) {
+    auto done = std::async(std::launch::async, std::move(work));
+    while (done.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+      if (Clock::now() > deadline) cancellation.cancel(CancelReason::over_time);
+      if (still_wanted && !still_wanted()) cancellation.cancel(CancelReason::disconnected);
+      if (cancellation.cancelled()) gate.wake_all();
+    }
+    return done.get();
+  }
+
+  Clock::time_point deadline_from_now() const {
+    return Clock::now() + std::chrono::milliseconds(static_cast<long long>(options.limits.max_seconds * 1000));
+  }
+
+  Result<EscapeRequest> request_for(SetKind kind, const httplib::Request& http_request) const {
+    auto request = escape_request(kind, http_request.params, options.limits);
+    if (request) request->params.threads = options.threads;
+    return request;
+  }
+
+  void picture(SetKind kind, const httplib::Request& http_request, httplib::Response& response) {
+    auto request = request_for(kind, http_request);
+    if (!request) return answer_error(response, 400, request.error());
+    const std::string session = http_request.get_param_value(session_parameter);
+    const std::shared_ptr<Cancellation> cancellation = begin_render(session);
+    const Result<std::string> png = supervise(
+        [&] { return render_png(*request, *cancellation, {}, nullptr); }, *cancellation, deadline_from_now(), {});
+    end_render(session, cancellation);
+    if (cancellation->cancelled())
+      return answer_error(response, cancellation->reason() == CancelReason::over_time ? 503 : 409,
+                          cancelled_message(*request, cancellation->reason()));
+    if (!png) return answer_error(response, 503, with_location(png.error(), request->command));
+    response.set_content(*png, "image/png");
+  }
+
+  void stream(SetKind kind, const httplib::Request& http_request, httplib::Response& response) {
+    auto checked = request_for(kind, http_request);
+    if (!checked) return answer_error(response, 400, checked.error());
+    auto request = std::make_shared<EscapeRequest>(std::move(*checked));
+    const std::string session = http_request.get_param_value(session_parameter);
+    response.set_header("Cache-Control", "no-store");
+    response.set_chunked_content_provider(
+        "application/octet-stream",
+        [this, request, session](std::size_t, httplib::DataSink& sink) { return stream_records(*request, session, sink); });
+  }
+
+  // The stream's body: the preview, progress records (which also find a
+  // client that has gone: writing to it fails), the picture.
+  bool stream_records(const EscapeRequest& request, const std::string& session, httplib::DataSink& sink) {
+    const std::shared_ptr<Cancellation> cancellation = begin_render(session);
+    const Clock::time_point deadline = deadline_from_now();
+    std::mutex progress_lock;
+    std::size_t done = 0, total = 1;
+    bool writable = true;
+    auto write = [&](Record type, const std::string& payload) {
+      const std::string bytes = record(type, payload);
+      if (writable && !sink.write(bytes.data(), bytes.size())) writable = false;
+      return writable;
+    };
+    auto report_progress = [&] {
+      std::size_t d = 0, t = 1;
+      {
+        const std::lock_guard guard(progress_lock);
+        d = done;
+        t = total;
+      }
+      return write(Record::progress, std::to_string(d) + " " + std::to_string(t));
+    };
+
+    EscapeRequest preview = request;
+    preview.params.width = std::max(1, request.params.width / 8);
+    preview.params.height = std::max(1, request.params.height / 8);
+    const auto started = Clock::now();
+    Result<std::string> preview_png =
+        supervise([&] { return render_png(preview, *cancellation, {}, nullptr); }, *cancellation, deadline,
+                  report_progress);
+    Result<std::string> picture_png = make_error("not rendered");
+    escape::RenderStats stats;
+    if (preview_png && write(Record::preview, *preview_png)) {
+      escape::RenderControl control;
+      control.progress = [&](std::size_t d, std::size_t t) {
+        const std::lock_guard guard(progress_lock);
+        done = d;
+        total = t;
+      };
+      picture_png = supervise([&] { return render_png(request, *cancellation, control, &stats); }, *cancellation,
+                              deadline, report_progress);
+    }
+    end_render(session, cancellation);
+    if (cancellation->cancelled()) {
+      write(Record::error, cancelled_message(request, cancellation->reason()));
+    } else if (!preview_png) {
+      write(Record::error, with_location(preview_png.error(), request.command).message());
+    } else if (!picture_png) {
+      write(Record::error, with_location(picture_png.error(), request.command).message());
+    } else if (writable) {
+      const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+      const nlohmann::json summary = {{"method", method_name(stats.method)},
+                                      {"iterations", stats.iterations},
+                                      {"seconds", seconds},
+                                      {"referenceLength", stats.reference_length}};
+      write(Record::stats, summary.dump());
+      write(Record::picture, *picture_png);
+    }
+    if (writable) sink.done();
+    return writable;
+  }
+
+  // A file under the root, named by a relative path: absolute paths, ".."
+  // escapes and symbolic links leading out are refused.
+  Result<std::string> confined_path(const std::string& relative) const {
+    if (relative.empty()) return make_error("expected a path relative to the server's root", "path");
+    if (relative.front() == '/')
+      return make_error("'" + quoted_excerpt(relative) + "' is an absolute path; refused (give one relative to the "
+                        "server's root)",
+                        "path");
+    const std::string path = (std::filesystem::path(root) / relative).string();
+    if (!is_inside_folder(path, root))
+      return make_error("'" + quoted_excerpt(relative) + "' " + outside_confinement(root, root, "the server's root"),
+                        "path");
+    return path;
+  }
+
+  static nlohmann::json location_json(const escape::Location& location) {
+    return {{"re", location.view.re},
+            {"im", location.view.im},
+            {"zoom", location.view.zoom},
+            {"iterations", location.iterations}};
+  }
+
+  void read_location_file(const httplib::Request& http_request, httplib::Response& response) const {
+    auto path = confined_path(http_request.get_param_value("path"));
+    if (!path) return answer_error(response, 400, path.error());
+    auto text = read_file(*path, options.max_upload_bytes);
+    if (!text) return answer_error(response, 400, make_error(text.error().what, http_request.get_param_value("path")));
+    auto location = escape::parse_location(without_utf8_bom(*text), http_request.get_param_value("path"));
+    if (!location) return answer_error(response, 400, location.error());
+    response.set_content(location_json(*location).dump(), "application/json");
+  }
+
+  // Location files (.kfr, .txt, .location) under the root, at most 1000, by path.
+  void list_files(httplib::Response& response) const {
+    namespace fs = std::filesystem;
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end;
+         it != end && names.size() < 1000; it.increment(ec)) {
+      if (ec) break;
+      if (it.depth() > 4) {
+        it.disable_recursion_pending();
+        continue;
+      }
+      const std::string extension = file_extension(it->path().string());
+      if (!it->is_regular_file(ec) || (extension != ".kfr" && extension != ".txt" && extension != ".location"))
+        continue;
+      const std::string path = it->path().string();
+      if (is_inside_folder(path, root)) names.push_back(fs::path(path).lexically_relative(root).string());
+    }
+    std::sort(names.begin(), names.end());
+    response.set_content(nlohmann::json(names).dump(), "application/json");
+  }
+
+  void routes() {
+    http.Get("/api/mandelbrot.png", [this](const auto& q, auto& r) { picture(SetKind::mandelbrot, q, r); });
+    http.Get("/api/julia.png", [this](const auto& q, auto& r) { picture(SetKind::julia, q, r); });
+    http.Get("/api/mandelbrot.stream", [this](const auto& q, auto& r) { stream(SetKind::mandelbrot, q, r); });
+    http.Get("/api/julia.stream", [this](const auto& q, auto& r) { stream(SetKind::julia, q, r); });
+    http.Get("/api/location", [](const httplib::Request& q, httplib::Response& r) {
+      for (const auto& [key, value] : q.params) {
+        if (key != "re" && key != "im" && key != "zoom" && key != "iterations")
+          return answer_error(r, 400, make_error("unknown parameter '" + quoted_excerpt(key) + "'", "location"));
+      }
+      // Read back through the location reader, so the file it offers is one glint reads.
+      const std::string text = "Re: " + q.get_param_value("re") + "\nIm: " + q.get_param_value("im") +
+                               "\nZoom: " + q.get_param_value("zoom") + "\nIterations: " +
+                               (q.has_param("iterations") ? q.get_param_value("iterations") : "256") + "\n";
+      auto parsed = escape::parse_location(text, "location");
+      if (!parsed) return answer_error(r, 400, parsed.error());
+      r.set_header("Content-Disposition", "attachment; filename=\"location.txt\"");
+      r.set_content(escape::format_location(*parsed), "text/plain; charset=utf-8");
+    });
+    http.Post("/api/location", [](const httplib::Request& q, httplib::Response& r) {
+      auto location = escape::parse_location(without_utf8_bom(q.body), "location");
+      if (!location) return answer_error(r, 400, location.error());
+      r.set_content(location_json(*location).dump(), "application/json");
+    });
+    http.Get("/api/files", [this](const httplib::Request&, httplib::Response& r) { list_files(r); });
+    http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
+    // The app's own files, by name; anything else is 404.
+    http.Get(R"(/([A-Za-z0-9_.-]*))", [](const httplib::Request& q, httplib::Response& r) {
+      const std::string name = q.matches[1].str().empty() ? "index.html" : q.matches[1].str();
+      for (const WebFile& file : web_files())
+        if (file.name == name) return r.set_content(file.content.data(), file.content.size(), content_type(name));
+      answer_error(r, 404, "no such page: " + quoted_excerpt(q.path));
+    });
+
+    http.set_error_handler([](const httplib::Request& q, httplib::Response& r) {
+      if (!r.body.empty()) return;
+      if (r.status == 404) return answer_error(r, 404, "no such page: " + quoted_excerpt(q.path));
+      if (r.status == 413) return answer_error(r, 413, "the request is too large for this server");
+      answer_error(r, r.status, "HTTP error " + std::to_string(r.status));
+    });
+    http.set_exception_handler([](const httplib::Request&, httplib::Response& r, std::exception_ptr failure) {
+      std::string what = "internal error";
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::bad_alloc&) {
+        what = "out of memory";
+      } catch (const std::exception& e) {
+        what = e.what();
+      } catch (...) {
+      }
+      answer_error(r, 500, what);
+    });
+    // A page from another site must not reach a loopback server through a
+    // name that resolves to 127.0.0.1 (DNS rebinding): the Host header must
+    // name the loopback address the server was asked for.
+    if (is_loopback_host(options.host)) {
+      http.set_pre_routing_handler([this](const httplib::Request& q, httplib::Response& r) {
+        const std::string host = q.get_header_value("Host");
+        const std::string port_suffix = ":" + std::to_string(port);
+        for (const char* name : {"127.0.0.1", "localhost", "[::1]"})
+          if (host == name + port_suffix || host == name) return httplib::Server::HandlerResponse::Unhandled;
+        answer_error(r, 403, "the Host header must name this loopback server, not '" + quoted_excerpt(host) + "'");
+        return httplib::Server::HandlerResponse::Handled;
+      });
+    }
+  }
+};
+
+bool is_loopback_host(const std::string& host) {
+  if (host == "localhost" || host == "::1" || host == "[::1]") return true;
+  return host.starts_with("127.") && host.find_first_not_of("0123456789.") == std::string::npos;
+}
+
+Result<std::unique_ptr<Server>> Server::start(const ServerOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::canonical(options.root.empty() ? "." : options.root, ec);
+  if (ec || !fs::is_directory(root, ec))
+    return make_error("'" + quoted_excerpt(options.root) + "' is not a folder", "--root");
+  if (options.port < 0 || options.port > 65535) return make_error("expected a port from 0 to 65535", "--port");
+  // A client that goes away must be a failed write, not the end of the process.
+  std::signal(SIGPIPE, SIG_IGN);
+
+  auto state = std::make_unique<State>(options);
+  state->root = root.string();
+  State& s = *state;
+  const unsigned connections = std::max(2u, options.connection_threads);
+  s.http.new_task_queue = [connections] { return new httplib::ThreadPool(connections); };
+  s.http.set_payload_max_length(options.max_upload_bytes);
+  s.http.set_keep_alive_max_count(100);
+  s.http.set_keep_alive_timeout(5);
+  s.http.set_read_timeout(10);
+  s.http.set_write_timeout(10);
+  s.http.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
+  if (options.port == 0) {
+    s.port = s.http.bind_to_any_port(options.host);
+    if (s.port < 0) return make_error("cannot listen on " + quoted_excerpt(options.host), "--host");
+  } else {
+    if (!s.http.bind_to_port(options.host, options.port))
+      return make_error("cannot listen on " + quoted_excerpt(options.host) + " port " + std::to_string(options.port) +
+                        " (in use, or not an address of this machine)");
+    s.port = options.port;
+  }
+  s.routes();
+  s.listener = std::thread([&s] {
+    s.http.listen_after_bind();
+    s.listening = false;
+  });
+  return std::unique_ptr<Server>(new Server(std::move(state)));
+}
+
+Server::Server(std::unique_ptr<State> state) : state_(std::move(state)) {}
+
+Server::~Server() { stop(); }
+
+int Server::port() const { return state_->port; }
+
+std::string Server::url() const {
+  const std::string& host = state_->options.host;
+  const bool ipv6 = host.find(':') != std::string::npos && host.front() != '[';
+  return "http://" + (ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(state_->port) + "/";
+}
+
+void Server::stop() {
+  State& s = *state_;
+  const std::lock_guard stopping_guard(s.stop_lock);
+  s.stopping = true;
+  {
+    const std::lock_guard guard(s.live_lock);
+    for (const auto& cancellation : s.live) cancellation->cancel(CancelReason::stopping);
+  }
+  s.gate.wake_all();
+  s.http.stop();
+  if (s.listener.joinable()) s.listener.join();
+}
+
+void Server::wait() {
+  while (state_->listening) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+}
+
+std::size_t Server::active_renders() const {
+  const std::lock_guard guard(state_->live_lock);
+  return state_->live.size();
+}
+
+std::size_t Server::cancelled_renders() const { return state_->cancelled; }
+
+}  // namespace glint::serve
