@@ -99,9 +99,10 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
     if (!c) return make_error("--c is required");
     settings.c = *c;
   }
-  if (auto re = p.text("re")) settings.view.re = *re;
-  if (auto im = p.text("im")) settings.view.im = *im;
-  if (auto zoom = p.text("zoom")) settings.view.zoom = *zoom;
+  // As on the command line, an empty centre or zoom is one not given.
+  if (auto re = p.text("re"); re && !re->empty()) settings.view.re = *re;
+  if (auto im = p.text("im"); im && !im->empty()) settings.view.im = *im;
+  if (auto zoom = p.text("zoom"); zoom && !zoom->empty()) settings.view.zoom = *zoom;
   if (auto iterations = p.text("iterations")) {
     GLINT_TRY(whole_number("--iterations", *iterations, 1, escape::max_iteration_limit));
     settings.iterations = std::stoll(*iterations);

@@ -409,6 +409,12 @@ Result<std::unique_ptr<Server>> Server::start(const ServerOptions& options) {
   s.http.set_read_timeout(10);
   s.http.set_write_timeout(10);
   s.http.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
+  // httplib's default adds SO_REUSEPORT, with which a second server on the
+  // same port would share it silently instead of being refused.
+  s.http.set_socket_options([](socket_t socket) {
+    int yes = 1;
+    setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   if (options.port == 0) {
     s.port = s.http.bind_to_any_port(options.host);
     if (s.port < 0) return make_error("cannot listen on " + quoted_excerpt(options.host), "--host");
