@@ -150,6 +150,7 @@ function render() {
           showMessage('');
           $('progress-bar').style.width = '0';
           canvas.dataset.query = pictureQuery(canvas.width, canvas.height).toString();
+          canvas.dataset.pictures = String(Number(canvas.dataset.pictures || 0) + 1);
           document.body.dataset.state = 'ready';
         }
       }));
@@ -266,6 +267,7 @@ function wireMouse() {
   canvas.addEventListener('wheel', (event) => {
     event.preventDefault();
     const [x, y] = canvasPoint(event);
+    canvas.dataset.cursor = `${x},${y}`;
     zoomAt(x, y, Math.min(4, Math.max(0.25, Math.pow(2, -event.deltaY / 100))));
   }, { passive: false });
   canvas.addEventListener('contextmenu', (event) => event.preventDefault());
