@@ -22,6 +22,7 @@
 #include <glint/escape/location.h>
 
 #include "render_control.h"
+#include "scene_view.h"
 #include "web_files.h"
 
 namespace glint::serve {
@@ -92,6 +93,7 @@ struct Server::State {
   std::mutex live_lock;
   std::set<std::shared_ptr<Cancellation>> live;  // every render in progress or waiting
   std::atomic<std::size_t> cancelled{0};
+  std::unique_ptr<SceneCache> scenes;
   std::atomic<bool> stopping{false};
   std::atomic<bool> listening{true};
   std::mutex stop_lock;
@@ -276,6 +278,45 @@ struct Server::State {
     return path;
   }
 
+  // A scene picture: from the body (pasted text) or a file under the root.
+  void scene_picture(const httplib::Request& http_request, httplib::Response& response, bool from_body) {
+    SceneRequest request;
+    if (Status read = read_scene_query(http_request.params, options.limits.max_pixels, request); !read)
+      return answer_error(response, 400, with_location(read.error(), "scene"));
+    if (from_body) {
+      request.text = http_request.body;
+      request.name = "scene.json";
+      request.base_dir = root;
+    } else {
+      const std::string relative = http_request.get_param_value("path");
+      auto path = confined_path(relative);
+      if (!path) return answer_error(response, 400, path.error());
+      auto text = read_file(*path, options.max_upload_bytes);
+      if (!text) return answer_error(response, 400, make_error(text.error().what, relative));
+      request.text = std::move(*text);
+      request.name = relative;
+      request.base_dir = std::filesystem::path(*path).parent_path().string();
+    }
+    Cancellation never;
+    auto slot = gate.acquire(never);
+    if (!slot) return answer_error(response, 503, slot.error());
+    auto image = scenes->render(request, options.threads);
+    if (!image) return answer_error(response, 400, image.error());
+    auto png = encode_png(*image);
+    if (!png) return answer_error(response, 500, png.error());
+    response.set_header("Cache-Control", "no-store");
+    response.set_content(*png, "image/png");
+  }
+
+  void scene_text(const httplib::Request& http_request, httplib::Response& response) const {
+    const std::string relative = http_request.get_param_value("path");
+    auto path = confined_path(relative);
+    if (!path) return answer_error(response, 400, path.error());
+    auto text = read_file(*path, options.max_upload_bytes);
+    if (!text) return answer_error(response, 400, make_error(text.error().what, relative));
+    response.set_content(*text, "application/json");
+  }
+
   static nlohmann::json location_json(const escape::Location& location) {
     return {{"re", location.view.re},
             {"im", location.view.im},
@@ -293,8 +334,8 @@ struct Server::State {
     response.set_content(location_json(*location).dump(), "application/json");
   }
 
-  // Location files (.kfr, .txt, .location) under the root, at most 1000, by path.
-  void list_files(httplib::Response& response) const {
+  // Files under the root with one of `extensions`, at most 1000, by path.
+  void list_files(httplib::Response& response, const std::set<std::string>& extensions) const {
     namespace fs = std::filesystem;
     std::vector<std::string> names;
     std::error_code ec;
@@ -306,8 +347,7 @@ struct Server::State {
         continue;
       }
       const std::string extension = file_extension(it->path().string());
-      if (!it->is_regular_file(ec) || (extension != ".kfr" && extension != ".txt" && extension != ".location"))
-        continue;
+      if (!it->is_regular_file(ec) || !extensions.contains(extension)) continue;
       const std::string path = it->path().string();
       if (is_inside_folder(path, root)) names.push_back(fs::path(path).lexically_relative(root).string());
     }
@@ -339,7 +379,13 @@ struct Server::State {
       if (!location) return answer_error(r, 400, location.error());
       r.set_content(location_json(*location).dump(), "application/json");
     });
-    http.Get("/api/files", [this](const httplib::Request&, httplib::Response& r) { list_files(r); });
+    http.Get("/api/files", [this](const httplib::Request&, httplib::Response& r) {
+      list_files(r, {".kfr", ".txt", ".location"});
+    });
+    http.Get("/api/scenes", [this](const httplib::Request&, httplib::Response& r) { list_files(r, {".json"}); });
+    http.Get("/api/scene-file", [this](const httplib::Request& q, httplib::Response& r) { scene_text(q, r); });
+    http.Get("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, false); });
+    http.Post("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, true); });
     http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
     // The app's own files, by name; anything else is 404.
     http.Get(R"(/([A-Za-z0-9_.-]*))", [](const httplib::Request& q, httplib::Response& r) {
@@ -400,6 +446,7 @@ Result<std::unique_ptr<Server>> Server::start(const ServerOptions& options) {
 
   auto state = std::make_unique<State>(options);
   state->root = root.string();
+  state->scenes = std::make_unique<SceneCache>(state->root);
   State& s = *state;
   const unsigned connections = std::max(2u, options.connection_threads);
   s.http.new_task_queue = [connections] { return new httplib::ThreadPool(connections); };

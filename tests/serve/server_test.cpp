@@ -16,6 +16,7 @@
 #include <glint/core/png.h>
 
 #include "support/cli_runner.h"
+#include "support/image_compare.h"
 
 namespace glint::serve {
 namespace {
@@ -371,6 +372,63 @@ TEST(ServeServer, RefusesABadRootAndABusyPort) {
   EXPECT_TRUE(is_loopback_host("localhost"));
   EXPECT_FALSE(is_loopback_host("0.0.0.0"));
   EXPECT_FALSE(is_loopback_host("127.0.0.1.example.com"));
+}
+
+TEST(ServeScenes, ErrorsCarryTheirLineAndColumnOrKeyPath) {
+  auto server = start_server();
+  ASSERT_TRUE(server);
+  httplib::Client client = client_for(*server);
+  auto syntax = client.Post("/api/scene.png", "{\"objects\": [\n  }", "application/json");
+  ASSERT_TRUE(syntax);
+  EXPECT_EQ(syntax->status, 400);
+  EXPECT_TRUE(syntax->body.starts_with("scene.json:2:3: JSON syntax error")) << syntax->body;
+  auto value = client.Post("/api/scene.png", R"({"objects": [{"type": "sphere", "slices": 1.5}]})", "application/json");
+  ASSERT_TRUE(value);
+  EXPECT_EQ(value->status, 400);
+  EXPECT_EQ(value->body, "scene.json: objects[0].slices: expected an integer >= 2, got 1.5\n");
+  auto shading = client.Post("/api/scene.png?shading=toon", "{}", "application/json");
+  ASSERT_TRUE(shading);
+  EXPECT_EQ(shading->status, 400);
+  EXPECT_EQ(shading->body, "scene: shading: expected one of flat, gouraud, phong, got 'toon'\n");
+  // A model outside the root is refused, as render --confine refuses it.
+  auto model = client.Post("/api/scene.png", R"({"objects": [{"type": "mesh", "file": "../outside.obj"}]})",
+                           "application/json");
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->status, 400);
+  EXPECT_NE(model->body.find("objects[0].file: \"../outside.obj\" is outside"), std::string::npos) << model->body;
+}
+
+TEST(ServeScenes, TheShadingSwitchDrawsWhatRenderShadingDraws) {
+  ServerOptions options;
+  options.root = test::source_dir() + "/examples";
+  auto server = start_server(options);
+  ASSERT_TRUE(server);
+  httplib::Client client = client_for(*server);
+  std::vector<Image8> served;
+  for (const std::string shading : {"flat", "phong"}) {
+    const std::string name = "serve-scene-" + shading;
+    const test::CliRun run = run_glint({"render", test::source_dir() + "/examples/showcase.json", "--size", "160x90",
+                                        "--samples", "1", "--shading", shading, "-o", scratch_path(name + ".cli.png")});
+    ASSERT_EQ(run.exit_status, 0) << run.err;
+    auto expected = read_png(scratch_path(name + ".cli.png"));
+    ASSERT_TRUE(expected);
+    auto response = client.Get("/api/scene.png?path=showcase.json&size=160x90&samples=1&shading=" + shading);
+    ASSERT_TRUE(response);
+    ASSERT_EQ(response->status, 200) << response->body;
+    served.push_back(decode(response->body, name + ".served.png"));
+    EXPECT_TRUE(served.back().samples == std::get<Image8>(*expected).samples) << shading;
+  }
+  EXPECT_FALSE(served[0].samples == served[1].samples);
+  // Side by side: the two shadings in one picture, twice as wide.
+  auto both = client.Get("/api/scene.png?path=showcase.json&size=160x90&samples=1&shading=flat&compare=phong");
+  ASSERT_TRUE(both);
+  const Image8 pair = decode(both->body, "serve-scene-pair.png");
+  ASSERT_EQ(pair.width, 320);
+  EXPECT_TRUE(std::equal(served[1].row(45).begin(), served[1].row(45).end(), pair.row(45).begin() + 160 * 3));
+  // An orbit moves the camera: another picture.
+  auto orbit = client.Get("/api/scene.png?path=showcase.json&size=160x90&samples=1&shading=phong&yaw=40&pitch=20");
+  ASSERT_TRUE(orbit);
+  EXPECT_FALSE(decode(orbit->body, "serve-scene-orbit.png").samples == served[1].samples);
 }
 
 // Waits up to `seconds` for `done`.
