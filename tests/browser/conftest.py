@@ -4,6 +4,7 @@ and a screenshot of the page for every failing test."""
 
 import os
 import re
+import shutil
 import struct
 import subprocess
 import tempfile
@@ -91,6 +92,8 @@ def root_folder():
     with open(os.path.join(folder, "seahorse.kfr"), "w", newline="") as f:
         f.write("Re: -0.7436438870371587\r\nIm: 0.1318259042053119\r\nZoom: 2E5\r\nIterations: 1200\r\n"
                 "IterDiv: 1.000000\r\nSmooth: 1\r\n")
+    source = os.environ.get("GLINT_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+    shutil.copy(os.path.join(source, "examples", "showcase.json"), folder)
     return folder
 
 

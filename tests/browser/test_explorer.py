@@ -134,3 +134,22 @@ def test_view_in_the_address_is_restored(browser, server):
     open_page(browser, server, "?set=julia&c=-0.8,0.156&re=0.1&im=-0.2&zoom=3&palette=ocean&coloring=smooth")
     view = assert_same_as_cli(browser, "browser-julia")
     assert view["c"] == "-0.8,0.156" and view["palette"] == "ocean" and view["smooth"] == "1"
+
+
+def test_scene_viewer_switches_shading_and_shows_errors_at_their_place(browser, server):
+    browser.get(server + "scene.html?scene=showcase.json")
+    wait_for(browser, "return Number(document.getElementById('scene').dataset.frames) >= 1")
+    first = browser.execute_script("return document.getElementById('scene').toDataURL('image/png')")
+    frames = browser.execute_script("return Number(document.getElementById('scene').dataset.frames)")
+    browser.execute_script("const s = document.getElementById('shading'); s.value = 'flat';"
+                           "s.dispatchEvent(new Event('change'))")
+    wait_for(browser, f"return Number(document.getElementById('scene').dataset.frames) > {frames}")
+    flat = browser.execute_script("return document.getElementById('scene').toDataURL('image/png')")
+    assert flat != first
+    browser.execute_script("const t = document.getElementById('text'); t.value = '{\"objects\": [\\n  }';"
+                           "t.dispatchEvent(new Event('input'))")
+    shown = wait_for(browser, "return document.body.dataset.state === 'error' && "
+                              "document.getElementById('message').textContent")
+    assert shown.startswith("scene.json:2:3: JSON syntax error")
+    assert browser.execute_script("return document.getElementById('text').selectionStart") == len('{"objects": [\n  ')
+    browser.save_screenshot(os.path.join(OUTPUT, "serve-scene.png"))
