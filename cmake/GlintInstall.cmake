@@ -57,7 +57,9 @@ function(glint_external_dependency target)
     # pkg_check_modules(PREFIX ... IMPORTED_TARGET module) made it: repeat that call.
     set(prefix ${CMAKE_MATCH_1})
     set(pc ${${prefix}_MODULE_NAME})
-    set(debian_packages "libhwy=libhwy-dev" "mpfr=libmpfr-dev")
+    set(debian_packages "libhwy=libhwy-dev" "mpfr=libmpfr-dev" "OpenEXR=libopenexr-dev"
+        "libavcodec=libavcodec-dev" "libavformat=libavformat-dev" "libswscale=libswscale-dev"
+        "libavutil=libavutil-dev")
     list(FILTER debian_packages INCLUDE REGEX "^${pc}=")
     if(NOT pc OR NOT debian_packages)
       message(FATAL_ERROR "${target}: describe this dependency in glint_external_dependency() "

@@ -18,6 +18,8 @@
 #include <glint/escape/location.h>
 #include <glint/escape/npy.h>
 #include <glint/escape/settings.h>
+#include <glint/media/exr.h>
+#include <glint/media/video.h>
 
 #include "command.h"
 #include "file_names.h"
@@ -33,6 +35,9 @@ struct EscapeOptions {
   std::string name;
   std::string re, im, zoom, location, c, size = "512x512", formula = "plus", palette = "fire";
   std::string output, counts, write_location, wide = "auto";
+  std::string exr, video;  // EXR keyframes; a zoom video from the frames
+  int fps = 30;
+  double length = 0;  // the video's seconds (0: one per keyframe after the first)
   long long iterations = -1;  // not given: the location's, else 256
   int power = 2, frames = 1, depth = 8;
   double cycle = 0;
@@ -77,6 +82,25 @@ class ProgressBar {
   Clock::time_point start_, last_;
 };
 
+// The zoom video from the frames' PNGs, read back from the outermost in.
+int write_video(const EscapeOptions& o, ProgressBar& bar) {
+  std::vector<std::string> keyframes;
+  for (int frame = 0; frame < o.frames; ++frame)
+    keyframes.push_back(frame_path(o.output, o.zoom_in ? frame : o.frames - 1 - frame, o.frames));
+  media::VideoSettings video;
+  video.fps = o.fps;
+  video.seconds = o.length > 0 ? o.length : o.frames - 1;
+  video.threads = o.threads;
+  OutputSet outputs;
+  Status written = reserve_outputs(outputs, {o.video});
+  if (written)
+    written = media::write_zoom_video(o.video, keyframes, video, [&](std::size_t done, std::size_t total) {
+      bar.show(static_cast<double>(done) / static_cast<double>(total), o.name + " video");
+    });
+  if (written) written = outputs.commit();
+  return written ? exit_ok : report(with_location(written.error(), o.name), exit_failure);
+}
+
 int run_escape(EscapeOptions& o) {
   const std::string& cmd = o.name;
   auto bad = [&](const std::string& what) { return report(cmd + ": " + what, exit_bad_input); };
@@ -108,6 +132,9 @@ int run_escape(EscapeOptions& o) {
   auto checked = escape_params(settings);
   if (!checked) return report(with_location(as_flag_error(checked.error()), cmd), exit_bad_input);
   EscapeParams params = std::move(*checked);
+  // The EXR channels NF, T and DEX/DEY: smooth counts, phases, distances.
+  if (!o.exr.empty()) params.smooth = params.distance = params.phase = true;
+  if (!o.video.empty() && o.frames < 2) return bad("--video: needs --frames 2 or more (the keyframes)");
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
   auto palette = color::named_palette(o.palette, 256);
@@ -128,19 +155,24 @@ int run_escape(EscapeOptions& o) {
     auto name = [&](const std::string& path) {
       return path.empty() || o.frames == 1 ? path : frame_path(path, frame, o.frames);
     };
-    return std::vector<std::string>{name(o.output), name(o.counts), name(o.write_location)};
+    return std::vector<std::string>{name(o.output), name(o.counts), name(o.write_location), name(o.exr)};
   };
   for (int frame = 0; frame < o.frames; ++frame)
     for (const std::string& path : frame_outputs(frame))
       if (Status s = path.empty() ? Status{} : check_output_path(path); !s)
         return report(with_location(s.error(), cmd), exit_failure);
+  if (Status s = o.video.empty() ? Status{} : check_output_path(o.video); !s)
+    return report(with_location(s.error(), cmd), exit_failure);
 
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO) != 0);
   for (int frame = 0; frame < o.frames; ++frame) {
     const std::vector<std::string> paths = frame_outputs(frame);
     OutputSet outputs;
     if (Status s = reserve_outputs(outputs, paths); !s) return report(with_location(s.error(), cmd), exit_failure);
-    if (o.frames > 1) params.view.zoom = frame_zoom(log10_zoom, frame, o.frames, o.zoom_in);
+    // A video's keyframes are each twice the zoom of the next, as zoomasm takes them.
+    if (o.frames > 1)
+      params.view.zoom = o.video.empty() ? frame_zoom(log10_zoom, frame, o.frames, o.zoom_in)
+                                         : media::keyframe_zoom(log10_zoom, frame, o.frames, o.zoom_in);
     const std::string label =
         o.frames > 1 ? cmd + " " + std::to_string(frame + 1) + "/" + std::to_string(o.frames) : cmd;
     RenderControl control;
@@ -150,13 +182,19 @@ int run_escape(EscapeOptions& o) {
     auto field = render_escape_time(params, control);
     if (!field) return report(with_location(field.error(), cmd), exit_failure);
     const std::string& out = paths[0];
+    const std::string view_text = format_location(Location{params.view, params.max_iterations});
+    auto write_images = [&](const auto& image) {
+      Status png = write_png(out, image);
+      if (!png || o.exr.empty()) return png;
+      return media::write_escape_exr(paths[3], *field, image, view_text);
+    };
     Status written;
     if (o.depth == 16) {
       auto image = color_field16(*field, *palette, color_params);
-      written = image ? write_png(out, *image) : Status(image.error());
+      written = image ? write_images(*image) : Status(image.error());
     } else {
       auto image = color_field8(*field, *palette, color_params);
-      written = image ? write_png(out, *image) : Status(image.error());
+      written = image ? write_images(*image) : Status(image.error());
     }
     if (!written) return report(with_location(written.error(), cmd), exit_failure);
     if (!o.counts.empty()) {
@@ -171,6 +209,7 @@ int run_escape(EscapeOptions& o) {
     if (Status committed = outputs.commit(); !committed)
       return report(with_location(committed.error(), cmd), exit_failure);
   }
+  if (!o.video.empty()) return write_video(o, bar);
   return exit_ok;
 }
 
@@ -207,6 +246,15 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--frames", o->frames, "Render N frames from the view out to the whole set (OUT-0000.png ...)")
       ->check(whole_number(1, 100000));
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
+  app.add_option("--exr", o->exr,
+                 "Also write an EXR keyframe (OUT-0000.exr ... with --frames) with Kalles Fraktaler's and "
+                 "Fraktaler-3's channels R G B N NF T DEX DEY, for zoomasm and glint colorize");
+  app.add_option("--video", o->video,
+                 "With --frames N: the frames become keyframes each twice the zoom of the next, and are "
+                 "assembled into a zoom video (H.264, yuv420p), e.g. zoom.mp4");
+  app.add_option("--fps", o->fps, "The video's frames per second (default 30)")->check(whole_number(1, 240));
+  app.add_option("--length", o->length, "The video's length in seconds (default: 1 per keyframe after the first)")
+      ->check(finite_number(0, 86400));
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(

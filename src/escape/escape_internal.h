@@ -99,6 +99,9 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).
 double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci, int power);
 
+// arg z in turns, in [0, 1): Kalles Fraktaler's and Fraktaler-3's phase of the escaped z.
+float phase_turns(double zr, double zi);
+
 // Reports tiles as done and answers whether the render was cancelled.
 class TileProgress {
  public:

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 
 #include <mpfr.h>
 
@@ -40,6 +41,12 @@ double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci,
   }
   const double log2_abs = 0.5 * std::log2(zr * zr + zi * zi);
   return n + extra + 1.0 - std::log(log2_abs) / std::log(static_cast<double>(power));
+}
+
+float phase_turns(double zr, double zi) {
+  const double turns = std::atan2(zi, zr) / (2 * std::numbers::pi);
+  const float wrapped = static_cast<float>(turns - std::floor(turns));
+  return wrapped < 1.0f ? wrapped : 0.0f;  // a tiny negative angle rounds up to 1
 }
 
 Result<ViewGeometry> decode_view(const EscapeParams& params) {
@@ -205,6 +212,7 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
       if (counts[k] == never_escaped) continue;
       if (params.smooth)
         field.smooth[i] = static_cast<float>(detail::smooth_count(counts[k], zr[k], zi[k], cr[k], ci[k], params.power));
+      if (params.phase) field.phase[i] = detail::phase_turns(zr[k], zi[k]);
       if (params.distance) {
         double r = zr[k], im = zi[k];
         for (int e = 0; e < 64 && r * r + im * im <= 0x1p32; ++e) {  // continue to a large radius
@@ -284,6 +292,7 @@ Result<EscapeField> render_escape_time(const EscapeParams& params, const RenderC
   field.counts.assign(pixels, never_escaped);
   if (params.smooth) field.smooth.assign(pixels, 0.0f);
   if (params.distance) field.distance.assign(pixels, 0.0f);
+  if (params.phase) field.phase.assign(pixels, 0.0f);
   if (direct) {
     GLINT_TRY(detail::render_direct(params, *geometry, field, control));
   } else {

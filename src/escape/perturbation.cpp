@@ -974,6 +974,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         if (params.smooth)
           field.smooth[i] =
               static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
+        if (params.phase) field.phase[i] = phase_turns(st.z.re, st.z.im);
         if (ctx.want_derivative) {
           const FloatExp dist = distance_estimate(params, st, c_full, s);
           if (params.distance) field.distance[i] = static_cast<float>(std::min(dist.to_double(), 1e30));
@@ -1085,6 +1086,7 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
       field.smooth[i] =
           static_cast<float>(smooth_count(st.count, st.z.re, st.z.im, c_full.re, c_full.im, params.power));
     }
+    if (params.phase) field.phase[i] = st.count == never_escaped ? 0.0f : phase_turns(st.z.re, st.z.im);
   });
   if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return make_error("interrupted");
   for (const std::int64_t a : added)
@@ -1367,6 +1369,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         const double ci = mandelbrot ? sign * geometry.centre_im + dci[k] : sign * params.julia_im;
         field.smooth[i] = static_cast<float>(smooth_count(counts[k], zr[k], zi[k], cr, ci, 2));
       }
+      if (params.phase && counts[k] != never_escaped) field.phase[i] = phase_turns(zr[k], zi[k]);
     }
     tile_counters[t] = counters;
     progress.tile_done();

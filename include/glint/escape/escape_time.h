@@ -82,6 +82,7 @@ struct EscapeParams {
   std::uint32_t max_iterations = 256;
   bool smooth = false;             // also compute continuous iteration counts
   bool distance = false;           // also compute exterior distance estimates
+  bool phase = false;              // also record arg z at the escape (EXR keyframes' T channel)
   bool interior_detection = true;  // find interior points early (cardioid, bulb, exact cycles)
   bool use_bla = true;             // bilinear approximation in perturbation renders
   // Views in doubles where BLA would skip under half the iterations (judged
@@ -120,6 +121,7 @@ struct EscapeField {
   std::vector<std::uint32_t> counts;  // first n with |z_n| > 2, or never_escaped
   std::vector<float> smooth;          // continuous count (if asked): n + 1 - log_d(log2 |z_n|) at |z_n| > 2^16
   std::vector<float> distance;        // exterior distance estimate in pixels (if asked); 0 inside
+  std::vector<float> phase;           // arg z_n at the escape in turns, [0, 1) (if asked); 0 inside
   RenderStats stats;
 };
 
