@@ -124,9 +124,14 @@ Status write_exr(const std::string& path, const EscapeField& field, const Image<
         n[i] = exr_never_escaped;  // NF, T, DEX, DEY stay 0
         continue;
       }
-      n[i] = count + exr_iterations_bias;
-      // Exact: the float's bits lie within a double's reach of the integer count.
-      if (smooth) nf[i] = static_cast<float>(static_cast<double>(field.smooth[i]) - static_cast<double>(count));
+      if (smooth) {
+        // Exact: a float minus its whole part is a float. mu stays far above -bias.
+        const double whole = std::max(std::floor(static_cast<double>(field.smooth[i])), 1.0 - exr_iterations_bias);
+        n[i] = static_cast<std::uint32_t>(whole + exr_iterations_bias);
+        nf[i] = static_cast<float>(static_cast<double>(field.smooth[i]) - whole);
+      } else {
+        n[i] = count + exr_iterations_bias;
+      }
       if (phase) t[i] = field.phase[i];
       if (distance) {
         const auto [px, py] = directional_distance(field.distance[i], outward_direction(field, x, y));
@@ -155,6 +160,7 @@ Status write_exr(const std::string& path, const EscapeField& field, const Image<
     add("G", Imf::HALF, rgb.data() + 1, 3 * sizeof(half));
     add("B", Imf::HALF, rgb.data() + 2, 3 * sizeof(half));
     add("N", Imf::UINT, n.data(), sizeof(std::uint32_t));
+    if (smooth) add("glint.count", Imf::UINT, field.counts.data(), sizeof(std::uint32_t));
     if (smooth) add("NF", Imf::FLOAT, nf.data(), sizeof(float));
     if (phase) add("T", Imf::FLOAT, t.data(), sizeof(float));
     if (distance) {
@@ -237,7 +243,7 @@ Result<ExrKeyframe> read_escape_exr(const std::string& path, std::size_t max_pix
   GLINT_TRY(check_header(path, max_pixels));
   ExrKeyframe keyframe;
   EscapeField& field = keyframe.field;
-  std::vector<std::uint32_t> n0, n1;
+  std::vector<std::uint32_t> n0, n1, glint_counts;
   std::vector<float> nf, dex, dey;
   std::optional<std::int64_t> iterations;
   try {
@@ -266,6 +272,7 @@ Result<ExrKeyframe> read_escape_exr(const std::string& path, std::size_t max_pix
     };
     add(split ? "N0" : "N", Imf::UINT, n0);
     if (split) add("N1", Imf::UINT, n1);
+    if (uint_channel("glint.count")) add("glint.count", Imf::UINT, glint_counts);
     if (float_channel("NF")) add("NF", Imf::FLOAT, nf);
     if (float_channel("T")) add("T", Imf::FLOAT, field.phase);
     if (float_channel("DEX") && float_channel("DEY")) {
@@ -306,10 +313,12 @@ Result<ExrKeyframe> read_escape_exr(const std::string& path, std::size_t max_pix
       return make_error("pixel " + std::to_string(i) + " has count " + std::to_string(count) +
                             ", beyond glint's 32-bit counts",
                         path);
-    field.counts[i] = static_cast<std::uint32_t>(std::max<std::int64_t>(count, 0));
+    field.counts[i] = glint_counts.empty() ? static_cast<std::uint32_t>(std::max<std::int64_t>(count, 0))
+                                           : glint_counts[i];
+    if (field.counts[i] == never_escaped) return make_error("pixel " + std::to_string(i) + ": glint.count says never escaped, N does not", path);
     largest = std::max(largest, field.counts[i]);
     if (!nf.empty())
-      field.smooth[i] = static_cast<float>(static_cast<double>(field.counts[i]) + static_cast<double>(nf[i]));
+      field.smooth[i] = static_cast<float>(static_cast<double>(count) + static_cast<double>(nf[i]));
     if (!dex.empty()) {
       const float length = static_cast<float>(std::hypot(static_cast<double>(dex[i]), static_cast<double>(dey[i])));
       field.distance[i] = std::isfinite(length) ? length : 0.0f;

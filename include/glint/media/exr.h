@@ -14,6 +14,8 @@
 //   DEX, DEY  FLOAT  directional distance estimate in pixels, x right and
 //                    y down, pointing away from the set; its length is the
 //                    distance to the boundary
+//   glint.count UINT glint's own escape count (first n with |z_n| > 2),
+//                    0xFFFFFFFF never escaped: a layer the tools ignore
 //
 // Header attributes: Iterations (int, or string past int's range), the
 // maximum; IterationsBias (int or string), 1024 as both tools write it; and
@@ -38,9 +40,14 @@ inline constexpr std::uint32_t exr_never_escaped = 0xffffffffu;
 // Writes `field` with its colours `image` (8- or 16-bit sRGB, 3 channels, the
 // field's size) through write_file_atomically. NF, T and DEX/DEY are written
 // when the field has smooth values, phases and distances:
-//   NF = smooth - count, so that N + NF - bias is glint's continuous count
-//        exactly (in [0, 1) except near the bailout radius 2, where
-//        mu = n + 1 - log_d(log2 |z|) can fall just below n);
+//   N = floor(smooth) + bias, NF = smooth - floor(smooth), in [0, 1) as
+//        the tools define it, so that N + NF - bias is glint's continuous
+//        count mu exactly. The tools' N is their escape count at their own
+//        (large) bailout radius, where mu - n lies in [0, 1); at glint's
+//        radius 2 it does not (30% of a view of the whole set has
+//        mu - n outside it, from -0.2 to 3.5), so N is mu's whole part and
+//        glint's escape count, which bands colouring needs, goes to
+//        glint.count. Without smooth values N is the escape count + bias.
 //   T = phase;
 //   (DEX, DEY) = distance times the direction in which the smooth count
 //        falls fastest (central differences over the neighbouring pixels,
@@ -53,7 +60,8 @@ Status write_escape_exr(const std::string& path, const escape::EscapeField& fiel
                         const std::string& view_text);
 
 struct ExrKeyframe {
-  // counts from N (or N0, N1), with never-escaped and not-calculated pixels
+  // counts from glint.count when there is one, else N (or N0, N1) - bias,
+  // with never-escaped and not-calculated pixels
   // as escape::never_escaped; smooth = count + NF (with NF); distance =
   // hypot(DEX, DEY), 0 where not finite (with both); phase = T (with T).
   // max_iterations from Iterations, else the largest count + 1.
