@@ -107,6 +107,9 @@ struct Encoder {
       const int e = avcodec_receive_packet(codec, packet);
       if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) return {};
       if (e < 0) return make_error("encoding: " + av_error_text(e), path);
+      // libx264 leaves the duration 0; the MP4 muxer's edit list would then end at the
+      // last frame's start, and players drop that frame.
+      if (packet->duration == 0) packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       if (int w = av_interleaved_write_frame(format, packet); w < 0)
@@ -190,6 +193,7 @@ Status encode(std::FILE* out, const std::string& path, const std::vector<std::st
   if (avcodec_parameters_from_context(enc.stream->codecpar, enc.codec) < 0)
     return make_error("cannot set the stream's parameters", path);
   enc.stream->time_base = enc.codec->time_base;
+  enc.stream->avg_frame_rate = enc.codec->framerate;
   AVDictionary* mux = nullptr;
   if (!seekable) av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov", 0);  // a stream cannot seek back
   const int header = avformat_write_header(enc.format, &mux);
