@@ -78,7 +78,7 @@ std::function<int()> setup_colorize(CLI::App& app) {
   app.add_flag("--equalize", o->equalize, "Histogram-equalised colours");
   app.add_flag("--distance", o->distance, "Shade the exterior by the distance estimate, |(DEX, DEY)|");
   app.add_option("--depth", o->depth, "PNG bits per sample: 8 (default) or 16")->check(whole_number(0, 1u << 30));
-  app.footer("Memory: about 20 bytes per pixel; at most 2^28 pixels, 32768 on a side");
+  app.footer("Memory: about 50 bytes per pixel (at most 2^28 pixels, 32768 on a side: up to 13 GB)");
   return [o] { return run_colorize(*o); };
 }
 

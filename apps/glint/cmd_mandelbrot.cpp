@@ -135,6 +135,8 @@ int run_escape(EscapeOptions& o) {
   // The EXR channels NF, T and DEX/DEY: smooth counts, phases, distances.
   if (!o.exr.empty()) params.smooth = params.distance = params.phase = true;
   if (!o.video.empty() && o.frames < 2) return bad("--video: needs --frames 2 or more (the keyframes)");
+  if (!o.video.empty() && (params.width % 2 != 0 || params.height % 2 != 0))
+    return bad("--video: yuv420p needs an even width and height");
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
   auto palette = color::named_palette(o.palette, 256);
@@ -248,7 +250,7 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
   app.add_option("--exr", o->exr,
                  "Also write an EXR keyframe (OUT-0000.exr ... with --frames) with Kalles Fraktaler's and "
-                 "Fraktaler-3's channels R G B N NF T DEX DEY, for zoomasm and glint colorize");
+                 "Fraktaler-3's channels R G B N NF T DEX DEY, for glint colorize and their tools");
   app.add_option("--video", o->video,
                  "With --frames N: the frames become keyframes each twice the zoom of the next, and are "
                  "assembled into a zoom video (H.264, yuv420p), e.g. zoom.mp4");
@@ -259,8 +261,8 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(
       "Memory: about 20 bytes per pixel, 35 with --smooth, --distance and --depth 16 (the 2^28-pixel limit: "
-      "5 to 9 GB), and for a deep view about 120 bytes per iteration of its reference orbit (300 past zoom "
-      "1e290)");
+      "5 to 9 GB), 60 more with --exr while a frame is written, and for a deep view about 120 bytes per "
+      "iteration of its reference orbit (300 past zoom 1e290)");
   return [o] { return run_escape(*o); };
 }
 

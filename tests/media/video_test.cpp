@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <variant>
 #include <vector>
@@ -199,8 +200,9 @@ TEST(MediaVideo, RefusesWhatCannotMakeAVideo) {
   EXPECT_NE(run.err.find("--video: needs --frames 2 or more"), std::string::npos) << run.err;
   run = run_glint({"mandelbrot", "--size", "33x32", "--frames", "2", "--video", dir + "/v.mp4", "-o", dir + "/a.png",
                    "-q"});
-  EXPECT_EQ(run.exit_status, 1);
+  EXPECT_EQ(run.exit_status, 2);  // before any frame is rendered
   EXPECT_NE(run.err.find("even width and height"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a-0000.png"));
   run = run_glint({"mandelbrot", "--size", "32x32", "--frames", "2", "--video", dir + "/none/v.mp4", "-o",
                    dir + "/a.png", "-q"});
   EXPECT_EQ(run.exit_status, 1);

@@ -1,7 +1,7 @@
 #pragma once
 // EXR keyframes of escape-time renders, in the channels Kalles Fraktaler
-// 2.15 and Fraktaler-3 write and zoomasm reads (KF's manual, "EXR Channels
-// and Metadata"; F3's image_raw::save_exr):
+// 2.15 and Fraktaler-3 write, and zoomasm reads from their sequences (KF's
+// manual, "EXR Channels and Metadata"; F3's image_raw::save_exr):
 //
 //   R, G, B   HALF   the coloured image, linear light
 //   N         UINT   escape count + IterationsBias; 0xFFFFFFFF never escaped,
@@ -77,7 +77,7 @@ struct ExrKeyframe {
 // the header before any pixel memory is taken) or wider or taller than
 // escape::max_image_side, no N (nor N0 and N1) channel of type UINT, counts
 // that glint's 32-bit counts cannot hold, truncated or corrupt pixel data.
-// Memory: about 20 bytes per pixel.
+// Memory: about 36 bytes per pixel (the channels read and the field).
 Result<ExrKeyframe> read_escape_exr(const std::string& path, std::size_t max_pixels = escape::max_image_pixels);
 
 }  // namespace glint::media

@@ -1,5 +1,6 @@
 #pragma once
-// Zoom videos assembled from keyframes, as zoomasm assembles them: each
+// Zoom videos assembled from flat keyframes (zoomasm takes exponential maps;
+// this layers flat ones as mightymandel's zoom interpolator does): each
 // keyframe has twice the zoom of the one before it, about the same centre,
 // and the video's zoom grows exponentially, by one keyframe per
 // (frames - 1) / (keyframes - 1) video frames, from the first keyframe to
