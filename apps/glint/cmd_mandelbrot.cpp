@@ -37,7 +37,7 @@ struct EscapeOptions {
   std::string output, counts, write_location, wide = "auto";
   std::string exr, video;  // EXR keyframes; a zoom video from the frames
   int fps = 30;
-  double length = 0;  // the video's seconds (0: one per keyframe after the first)
+  double length = 0;          // the video's seconds (0: one per keyframe after the first)
   long long iterations = -1;  // not given: the location's, else 256
   int power = 2, frames = 1, depth = 8;
   double cycle = 0;

@@ -56,8 +56,8 @@ class MemoryStream : public Imf::OStream {
 std::pair<double, double> outward_direction(const EscapeField& field, int x, int y) {
   auto mu = [&](int px, int py) -> std::optional<double> {
     if (px < 0 || py < 0 || px >= field.width || py >= field.height) return std::nullopt;
-    const std::size_t i = static_cast<std::size_t>(py) * static_cast<std::size_t>(field.width) +
-                          static_cast<std::size_t>(px);
+    const std::size_t i =
+        static_cast<std::size_t>(py) * static_cast<std::size_t>(field.width) + static_cast<std::size_t>(px);
     if (field.counts[i] == never_escaped) return std::nullopt;
     return static_cast<double>(field.smooth[i]);
   };
@@ -117,8 +117,8 @@ Status write_exr(const std::string& path, const EscapeField& field, const Image<
       dey(distance ? pixels : 0);
   for (int y = 0; y < field.height; ++y) {
     for (int x = 0; x < field.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(field.width) +
-                            static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(field.width) + static_cast<std::size_t>(x);
       const std::uint32_t count = field.counts[i];
       if (count == never_escaped) {
         n[i] = exr_never_escaped;  // NF, T, DEX, DEY stay 0
@@ -221,8 +221,7 @@ std::optional<std::int64_t> integer_attribute(const Imf::Header& header, const c
       std::size_t used = 0;
       const long long parsed = std::stoll(text->value(), &used);
       if (used == text->value().size()) return parsed;
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
   }
   return std::nullopt;
 }
@@ -310,15 +309,15 @@ Result<ExrKeyframe> read_escape_exr(const std::string& path, std::size_t max_pix
     }
     const std::int64_t count = static_cast<std::int64_t>(biased) - keyframe.bias;
     if (count >= static_cast<std::int64_t>(never_escaped) - 1)
-      return make_error("pixel " + std::to_string(i) + " has count " + std::to_string(count) +
-                            ", beyond glint's 32-bit counts",
-                        path);
-    field.counts[i] = glint_counts.empty() ? static_cast<std::uint32_t>(std::max<std::int64_t>(count, 0))
-                                           : glint_counts[i];
-    if (field.counts[i] == never_escaped) return make_error("pixel " + std::to_string(i) + ": glint.count says never escaped, N does not", path);
+      return make_error(
+          "pixel " + std::to_string(i) + " has count " + std::to_string(count) + ", beyond glint's 32-bit counts",
+          path);
+    field.counts[i] =
+        glint_counts.empty() ? static_cast<std::uint32_t>(std::max<std::int64_t>(count, 0)) : glint_counts[i];
+    if (field.counts[i] == never_escaped)
+      return make_error("pixel " + std::to_string(i) + ": glint.count says never escaped, N does not", path);
     largest = std::max(largest, field.counts[i]);
-    if (!nf.empty())
-      field.smooth[i] = static_cast<float>(static_cast<double>(count) + static_cast<double>(nf[i]));
+    if (!nf.empty()) field.smooth[i] = static_cast<float>(static_cast<double>(count) + static_cast<double>(nf[i]));
     if (!dex.empty()) {
       const float length = static_cast<float>(std::hypot(static_cast<double>(dex[i]), static_cast<double>(dey[i])));
       field.distance[i] = std::isfinite(length) ? length : 0.0f;

@@ -143,9 +143,9 @@ Status encode(std::FILE* out, const std::string& path, const std::vector<std::st
   GLINT_TRY(load_through(1));
   const int width = inner.width, height = inner.height;
   if (width % 2 != 0 || height % 2 != 0)
-    return make_error("a video (yuv420p) needs an even width and height, not " + std::to_string(width) + "x" +
-                          std::to_string(height),
-                      keyframes[0]);
+    return make_error(
+        "a video (yuv420p) needs an even width and height, not " + std::to_string(width) + "x" + std::to_string(height),
+        keyframes[0]);
 
   Encoder enc;
   const AVCodec* codec = find_encoder();
@@ -204,8 +204,8 @@ Status encode(std::FILE* out, const std::string& path, const std::vector<std::st
   enc.frame->width = width;
   enc.frame->height = height;
   if (av_frame_get_buffer(enc.frame, 0) < 0) return make_error("out of memory", path);
-  enc.scale = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
-                             nullptr, nullptr, nullptr);
+  enc.scale = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                             nullptr, nullptr);
   if (enc.scale == nullptr) return make_error("cannot convert RGB to yuv420p", path);
 
   for (std::size_t index = 0; index < frames; ++index) {
@@ -222,7 +222,8 @@ Status encode(std::FILE* out, const std::string& path, const std::vector<std::st
     if (progress) progress(index + 1, frames);
   }
   GLINT_TRY(enc.send(nullptr, path));
-  if (int e = av_write_trailer(enc.format); e < 0) return make_error("cannot finish the video: " + av_error_text(e), path);
+  if (int e = av_write_trailer(enc.format); e < 0)
+    return make_error("cannot finish the video: " + av_error_text(e), path);
   avio_flush(enc.io);
   if (enc.io->error < 0) return make_error("writing: " + av_error_text(enc.io->error), path);
   return {};

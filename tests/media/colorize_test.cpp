@@ -39,8 +39,8 @@ void expect_same_bytes(const std::vector<std::string>& render, const std::vector
   EXPECT_TRUE(a == b) << name << ": colorize's PNG differs from the render's";
 }
 
-const std::vector<std::string> view = {"mandelbrot", "--re", "-0.7436", "--im", "0.1318", "--zoom", "300",
-                                       "--size", "80x60", "--iterations", "600"};
+const std::vector<std::string> view = {"mandelbrot", "--re",   "-0.7436", "--im",         "0.1318", "--zoom",
+                                       "300",        "--size", "80x60",   "--iterations", "600"};
 
 TEST(MediaColorize, SameBytesAsTheRenderBands) { expect_same_bytes(view, {}, "bands"); }
 TEST(MediaColorize, SameBytesAsTheRenderSmooth) {

@@ -89,8 +89,8 @@ TEST(MediaExr, ChannelsAndAttributesAsKallesFraktalerAndFraktaler3NameThem) {
   for (auto it = header.channels().begin(); it != header.channels().end(); ++it)
     channels.emplace_back(it.name(), it.channel().type);
   const std::vector<std::pair<std::string, Imf::PixelType>> expected = {
-      {"B", Imf::HALF}, {"DEX", Imf::FLOAT}, {"DEY", Imf::FLOAT}, {"G", Imf::HALF},          {"N", Imf::UINT},
-      {"NF", Imf::FLOAT}, {"R", Imf::HALF}, {"T", Imf::FLOAT}, {"glint.count", Imf::UINT}};
+      {"B", Imf::HALF},   {"DEX", Imf::FLOAT}, {"DEY", Imf::FLOAT}, {"G", Imf::HALF},          {"N", Imf::UINT},
+      {"NF", Imf::FLOAT}, {"R", Imf::HALF},    {"T", Imf::FLOAT},   {"glint.count", Imf::UINT}};
   EXPECT_EQ(channels, expected);  // OpenEXR lists them by name
   const auto* iterations = header.findTypedAttribute<Imf::IntAttribute>("Iterations");
   const auto* bias = header.findTypedAttribute<Imf::IntAttribute>("IterationsBias");
@@ -242,8 +242,7 @@ struct ToolFile {
   std::vector<half> rgb;
 };
 
-void write_tool_file(const std::string& path, int width, int height, ToolFile& f, bool split,
-                     bool iterations_as_text) {
+void write_tool_file(const std::string& path, int width, int height, ToolFile& f, bool split, bool iterations_as_text) {
   Imf::Header header(width, height);
   header.insert("Fraktaler3", Imf::StringAttribute("program = \"fraktaler-3\"\n"));
   header.insert("KallesFraktaler2+", Imf::StringAttribute("Re: -0.75\r\nIm: 0\r\nZoom: 1\r\nIterations: 100\r\n"));
@@ -325,9 +324,7 @@ std::string read_bytes(const std::string& path) {
   return buffer.str();
 }
 
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 std::string refusal(const std::string& path, std::size_t max_pixels = escape::max_image_pixels) {
   auto read = media::read_escape_exr(path, max_pixels);

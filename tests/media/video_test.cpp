@@ -102,9 +102,9 @@ Decoded decode_video(const std::string& path) {
   SwsContext* scale = nullptr;
   auto drain = [&] {
     while (avcodec_receive_frame(context, frame) == 0) {
-      scale = sws_getCachedContext(scale, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
-                                   frame->width, frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr,
-                                   nullptr);
+      scale =
+          sws_getCachedContext(scale, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
+                               frame->width, frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr, nullptr);
       Image8 image(frame->width, frame->height, 3);
       std::uint8_t* planes[1] = {image.samples.data()};
       const int strides[1] = {3 * frame->width};
@@ -133,10 +133,10 @@ Image8 halved(const Image8& image) {
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)
       for (int c = 0; c < 3; ++c)
-        out.pixel(x, y)[c] = static_cast<std::uint8_t>(
-            (image.pixel(2 * x, 2 * y)[c] + image.pixel(2 * x + 1, 2 * y)[c] + image.pixel(2 * x, 2 * y + 1)[c] +
-             image.pixel(2 * x + 1, 2 * y + 1)[c] + 2) /
-            4);
+        out.pixel(x, y)[c] =
+            static_cast<std::uint8_t>((image.pixel(2 * x, 2 * y)[c] + image.pixel(2 * x + 1, 2 * y)[c] +
+                                       image.pixel(2 * x, 2 * y + 1)[c] + image.pixel(2 * x + 1, 2 * y + 1)[c] + 2) /
+                                      4);
   return out;
 }
 
@@ -149,10 +149,31 @@ Image8 read_rgb8(const std::string& path) {
 TEST(MediaVideo, MandelbrotZoomVideoDecodes) {
   const std::string dir = fresh_folder("video");
   const std::string video = dir + "/zoom.mp4";
-  const CliRun run = run_glint({"mandelbrot", "--re", "-0.743643887037151", "--im", "0.131825904205330", "--zoom",
-                                "2000", "--size", "128x96", "--iterations", "400", "--smooth", "--frames", "4", "--video", video,
-                                "--fps", "10", "--length", "1.5", "--write-location", dir + "/k.txt", "-o",
-                                dir + "/k.png", "-q"},
+  const CliRun run = run_glint({"mandelbrot",
+                                "--re",
+                                "-0.743643887037151",
+                                "--im",
+                                "0.131825904205330",
+                                "--zoom",
+                                "2000",
+                                "--size",
+                                "128x96",
+                                "--iterations",
+                                "400",
+                                "--smooth",
+                                "--frames",
+                                "4",
+                                "--video",
+                                video,
+                                "--fps",
+                                "10",
+                                "--length",
+                                "1.5",
+                                "--write-location",
+                                dir + "/k.txt",
+                                "-o",
+                                dir + "/k.png",
+                                "-q"},
                                300);
   ASSERT_EQ(run.exit_status, 0) << run.err;
   // Keyframe k has half the zoom of keyframe k - 1.
@@ -198,13 +219,13 @@ TEST(MediaVideo, RefusesWhatCannotMakeAVideo) {
   CliRun run = run_glint({"mandelbrot", "--size", "32x32", "--video", dir + "/v.mp4", "-o", dir + "/a.png", "-q"});
   EXPECT_EQ(run.exit_status, 2);
   EXPECT_NE(run.err.find("--video: needs --frames 2 or more"), std::string::npos) << run.err;
-  run = run_glint({"mandelbrot", "--size", "33x32", "--frames", "2", "--video", dir + "/v.mp4", "-o", dir + "/a.png",
-                   "-q"});
+  run = run_glint(
+      {"mandelbrot", "--size", "33x32", "--frames", "2", "--video", dir + "/v.mp4", "-o", dir + "/a.png", "-q"});
   EXPECT_EQ(run.exit_status, 2);  // before any frame is rendered
   EXPECT_NE(run.err.find("even width and height"), std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/a-0000.png"));
-  run = run_glint({"mandelbrot", "--size", "32x32", "--frames", "2", "--video", dir + "/none/v.mp4", "-o",
-                   dir + "/a.png", "-q"});
+  run = run_glint(
+      {"mandelbrot", "--size", "32x32", "--frames", "2", "--video", dir + "/none/v.mp4", "-o", dir + "/a.png", "-q"});
   EXPECT_EQ(run.exit_status, 1);
   EXPECT_NE(run.err.find("none/v.mp4"), std::string::npos) << run.err;
 }

@@ -66,9 +66,9 @@ struct ExrKeyframe {
   // hypot(DEX, DEY), 0 where not finite (with both); phase = T (with T).
   // max_iterations from Iterations, else the largest count + 1.
   escape::EscapeField field;
-  std::int64_t bias = 0;          // IterationsBias (KF's and F3's 1024 when absent)
-  std::string view_text;          // the "glint" attribute, else "KallesFraktaler2+", else ""
-  std::size_t not_calculated = 0; // pixels with N = 0 (and NF = 0)
+  std::int64_t bias = 0;           // IterationsBias (KF's and F3's 1024 when absent)
+  std::string view_text;           // the "glint" attribute, else "KallesFraktaler2+", else ""
+  std::size_t not_calculated = 0;  // pixels with N = 0 (and NF = 0)
 };
 
 // Reads a keyframe written by glint, Kalles Fraktaler or Fraktaler-3 (a
