@@ -290,4 +290,21 @@ void fbm_grid_2d(const FbmOptions& options, double x0, double y0, double step, i
   });
 }
 
+void fbm_grid_3d(const FbmOptions& options, double x0, double y0, double z0, double step, int width, int height,
+                 int depth, std::span<float> out, int threads) {
+  if (width <= 0 || height <= 0 || depth <= 0) return;
+  const auto columns = static_cast<std::size_t>(width);
+  const auto rows = static_cast<std::size_t>(height);
+  const auto layers = static_cast<std::size_t>(depth);
+  if (out.size() / columns / rows != layers || out.size() != columns * rows * layers) return;
+  const detail::OctavePlan plan = detail::make_octave_plan_3d(options);
+  std::vector<float> x(columns);
+  for (std::size_t c = 0; c < columns; ++c) x[c] = static_cast<float>(x0 + static_cast<double>(c) * step);
+  parallel_for(rows * layers, static_cast<unsigned>(std::max(threads, 0)), [&](std::size_t line) {
+    const auto y = static_cast<float>(y0 + static_cast<double>(line % rows) * step);
+    const auto z = static_cast<float>(z0 + static_cast<double>(line / rows) * step);
+    detail::fbm_3d_row(plan, x.data(), y, z, out.data() + line * columns, columns);
+  });
+}
+
 }  // namespace glint::terrain

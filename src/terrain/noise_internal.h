@@ -82,6 +82,8 @@ void fbm_3d_batch(const OctavePlan& plan, const float* x, const float* y, const 
                   std::size_t count);
 // One grid row: the points (x[i], y).
 void fbm_2d_row(const OctavePlan& plan, const float* x, float y, float* out, std::size_t count);
+// One row of a 3D grid: the points (x[i], y, z).
+void fbm_3d_row(const OctavePlan& plan, const float* x, float y, float z, float* out, std::size_t count);
 const char* noise_kernel_target();
 
 }  // namespace glint::terrain::detail

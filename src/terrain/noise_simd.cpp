@@ -366,15 +366,21 @@ void Fbm2Row(const OctavePlan& plan, const float* HWY_RESTRICT x, float y, float
   Fbm2Points(plan, x, nullptr, y, out, count);
 }
 
-void Fbm3Batch(const OctavePlan& plan, const float* HWY_RESTRICT x, const float* HWY_RESTRICT y,
-               const float* HWY_RESTRICT z, float* HWY_RESTRICT out, std::size_t count) {
+// Points (x[i], y[i], z[i]), or (x[i], y_row, z_row) where y and z are null
+// (a grid row), as Fbm2Points.
+void Fbm3Points(const OctavePlan& plan, const float* HWY_RESTRICT x, const float* HWY_RESTRICT y,
+                const float* HWY_RESTRICT z, float y_row, float z_row, float* HWY_RESTRICT out, std::size_t count) {
   const DF df;
   const std::size_t lanes = hn::Lanes(df);
+  const VF row_y = hn::Set(df, y_row);
+  const VF row_z = hn::Set(df, z_row);
+  auto load_y = [&](std::size_t i) { return y != nullptr ? hn::LoadU(df, y + i) : row_y; };
+  auto load_z = [&](std::size_t i) { return z != nullptr ? hn::LoadU(df, z + i) : row_z; };
   std::size_t i = 0;
   for (; i + 2 * lanes <= count; i += 2 * lanes) {
     const VF vx[2] = {hn::LoadU(df, x + i), hn::LoadU(df, x + i + lanes)};
-    const VF vy[2] = {hn::LoadU(df, y + i), hn::LoadU(df, y + i + lanes)};
-    const VF vz[2] = {hn::LoadU(df, z + i), hn::LoadU(df, z + i + lanes)};
+    const VF vy[2] = {load_y(i), load_y(i + lanes)};
+    const VF vz[2] = {load_z(i), load_z(i + lanes)};
     VF result[2];
     Fbm3<2>(plan, vx, vy, vz, result);
     hn::StoreU(result[0], df, out + i);
@@ -382,8 +388,8 @@ void Fbm3Batch(const OctavePlan& plan, const float* HWY_RESTRICT x, const float*
   }
   for (; i + lanes <= count; i += lanes) {
     const VF vx[1] = {hn::LoadU(df, x + i)};
-    const VF vy[1] = {hn::LoadU(df, y + i)};
-    const VF vz[1] = {hn::LoadU(df, z + i)};
+    const VF vy[1] = {load_y(i)};
+    const VF vz[1] = {load_z(i)};
     VF result[1];
     Fbm3<1>(plan, vx, vy, vz, result);
     hn::StoreU(result[0], df, out + i);
@@ -394,15 +400,25 @@ void Fbm3Batch(const OctavePlan& plan, const float* HWY_RESTRICT x, const float*
   HWY_ALIGN float pz[max_lanes] = {};
   HWY_ALIGN float pout[max_lanes];
   std::copy(x + i, x + count, px);
-  std::copy(y + i, y + count, py);
-  std::copy(z + i, z + count, pz);
+  if (y != nullptr) std::copy(y + i, y + count, py);
+  if (z != nullptr) std::copy(z + i, z + count, pz);
   const VF vx[1] = {hn::Load(df, px)};
-  const VF vy[1] = {hn::Load(df, py)};
-  const VF vz[1] = {hn::Load(df, pz)};
+  const VF vy[1] = {y != nullptr ? hn::Load(df, py) : row_y};
+  const VF vz[1] = {z != nullptr ? hn::Load(df, pz) : row_z};
   VF result[1];
   Fbm3<1>(plan, vx, vy, vz, result);
   hn::Store(result[0], df, pout);
   std::copy(pout, pout + (count - i), out + i);
+}
+
+void Fbm3Batch(const OctavePlan& plan, const float* HWY_RESTRICT x, const float* HWY_RESTRICT y,
+               const float* HWY_RESTRICT z, float* HWY_RESTRICT out, std::size_t count) {
+  Fbm3Points(plan, x, y, z, 0.0f, 0.0f, out, count);
+}
+
+void Fbm3Row(const OctavePlan& plan, const float* HWY_RESTRICT x, float y, float z, float* HWY_RESTRICT out,
+             std::size_t count) {
+  Fbm3Points(plan, x, nullptr, nullptr, y, z, out, count);
 }
 
 const char* NoiseKernelTarget() { return hwy::TargetName(HWY_TARGET); }
@@ -417,6 +433,7 @@ namespace glint::terrain::detail {
 HWY_EXPORT(Fbm2Batch);
 HWY_EXPORT(Fbm3Batch);
 HWY_EXPORT(Fbm2Row);
+HWY_EXPORT(Fbm3Row);
 HWY_EXPORT(NoiseKernelTarget);
 
 void fbm_2d_batch(const OctavePlan& plan, const float* x, const float* y, float* out, std::size_t count) {
@@ -430,6 +447,10 @@ void fbm_3d_batch(const OctavePlan& plan, const float* x, const float* y, const 
 
 void fbm_2d_row(const OctavePlan& plan, const float* x, float y, float* out, std::size_t count) {
   HWY_DYNAMIC_DISPATCH(Fbm2Row)(plan, x, y, out, count);
+}
+
+void fbm_3d_row(const OctavePlan& plan, const float* x, float y, float z, float* out, std::size_t count) {
+  HWY_DYNAMIC_DISPATCH(Fbm3Row)(plan, x, y, z, out, count);
 }
 
 const char* noise_kernel_target() { return HWY_DYNAMIC_DISPATCH(NoiseKernelTarget)(); }

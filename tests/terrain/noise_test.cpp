@@ -79,18 +79,28 @@ TEST(NoiseTargets, EveryInstructionSetGivesTheScalarBits) {
     for (int column = 0; column < 37; ++column)
       reference_grid[row * 37 + column] =
           fbm_2d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37));
+  std::vector<float> reference_volume(37 * 3 * 2);
+  for (int layer = 0; layer < 2; ++layer)
+    for (int row = 0; row < 3; ++row)
+      for (int column = 0; column < 37; ++column)
+        reference_volume[(layer * 3 + row) * 37 + column] =
+            fbm_3d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37),
+                   static_cast<float>(0.25 + layer * 0.37));
   std::vector<std::string> tested;
   for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
     ASSERT_STREQ(fbm_kernel_target(), hwy::TargetName(target));
     tested.push_back(fbm_kernel_target());
-    std::vector<float> out_2d(count), out_3d(count), grid(reference_grid.size());
+    std::vector<float> out_2d(count), out_3d(count), grid(reference_grid.size()), volume(reference_volume.size());
     fbm_2d(options, x, y, out_2d);
     fbm_3d(options, x, y, z, out_3d);
     fbm_grid_2d(options, 1.5, -2.0, 0.37, 37, 5, grid, 1);
+    fbm_grid_3d(options, 1.5, -2.0, 0.25, 0.37, 37, 3, 2, volume, 1);
     EXPECT_EQ(std::memcmp(out_2d.data(), reference_2d.data(), count * sizeof(float)), 0) << tested.back();
     EXPECT_EQ(std::memcmp(out_3d.data(), reference_3d.data(), count * sizeof(float)), 0) << tested.back();
     EXPECT_EQ(std::memcmp(grid.data(), reference_grid.data(), grid.size() * sizeof(float)), 0) << tested.back();
+    EXPECT_EQ(std::memcmp(volume.data(), reference_volume.data(), volume.size() * sizeof(float)), 0)
+        << tested.back();
   }
   hwy::SetSupportedTargetsForTest(0);
   std::string names;
@@ -152,7 +162,33 @@ TEST(NoiseGrid, TilesJoinTheWholeGridExactly) {
 TEST(NoiseGrid, LeavesTheOutputAloneWhenItsSizeIsWrong) {
   std::vector<float> out(10, 7.0f);
   fbm_grid_2d(FbmOptions{}, 0, 0, 1, 4, 4, out, 1);
+  fbm_grid_3d(FbmOptions{}, 0, 0, 0, 1, 2, 2, 3, out, 1);
+  fbm_grid_3d(FbmOptions{}, 0, 0, 0, 1, 5, 2, 0, out, 1);
   for (float v : out) EXPECT_EQ(v, 7.0f);
+}
+
+TEST(NoiseGrid, ThreeDimensionalGridMatchesTheScalarForAnyThreadCount) {
+  const FbmOptions options{8, 2.0f, 0.5f, 1.0f / 32.0f, 9};
+  const int width = 71, height = 5, depth = 4;  // rows of 2 pairs of vectors, 0 single ones and a tail of 7
+  const double x0 = -10.5, y0 = 3.25, z0 = -1.0, step = 0.625;
+  const std::size_t size = static_cast<std::size_t>(width) * height * depth;
+  std::vector<float> one(size), two(size), three(size);
+  fbm_grid_3d(options, x0, y0, z0, step, width, height, depth, one, 1);
+  fbm_grid_3d(options, x0, y0, z0, step, width, height, depth, two, 2);
+  fbm_grid_3d(options, x0, y0, z0, step, width, height, depth, three, 3);
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), size * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), three.data(), size * sizeof(float)), 0);
+  int mismatches = 0;
+  for (int layer = 0; layer < depth; ++layer)
+    for (int row = 0; row < height; ++row)
+      for (int column = 0; column < width; ++column) {
+        const auto x = static_cast<float>(x0 + column * step);
+        const auto y = static_cast<float>(y0 + row * step);
+        const auto z = static_cast<float>(z0 + layer * step);
+        mismatches += !same_bits(one[(layer * height + row) * width + column], fbm_3d(options, x, y, z));
+      }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(std::fabs(one[size / 2]), 0.0f);
 }
 
 TEST(NoiseOptions, RejectsBadValuesWithAClearMessage) {

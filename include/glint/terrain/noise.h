@@ -87,6 +87,14 @@ void fbm_3d(const FbmOptions& options, std::span<const float> x, std::span<const
 void fbm_grid_2d(const FbmOptions& options, double x0, double y0, double step, int width, int height,
                  std::span<float> out, int threads);
 
+// fBm on a 3D grid, rows (one y and z each) in parallel:
+// out[(layer * height + row) * width + column] =
+// fbm(x0 + column * step, y0 + row * step, z0 + layer * step), the coordinates
+// computed in double and rounded to float. out.size() == width * height * depth
+// (if not, or if a size is not positive, out is left alone). threads 0 = all cores.
+void fbm_grid_3d(const FbmOptions& options, double x0, double y0, double z0, double step, int width, int height,
+                 int depth, std::span<float> out, int threads);
+
 // The instruction set the batch functions run on ("AVX3" is AVX-512, "AVX2",
 // "SSE4", ...), chosen at run time.
 const char* fbm_kernel_target();
