@@ -280,6 +280,8 @@ HWY_INLINE void Fbm2(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N],
     const VF f = hn::Set(df, plan.frequency[octave]);
     const VU seed = hn::Set(du, plan.seed[octave]);
     const VF weight = hn::Set(df, plan.weight[octave]);
+    // Unrolled, so that the blocks' vectors interleave (a loop kept the sums in memory).
+#pragma GCC unroll 4
     for (int k = 0; k < N; ++k)
       sum[k] = hn::Add(sum[k], hn::Mul(weight, Simplex2(hn::Mul(u[k], f), hn::Mul(v[k], f), seed)));
   }
@@ -308,6 +310,8 @@ HWY_INLINE void Fbm3(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N],
     const VF f = hn::Set(df, plan.frequency[octave]);
     const VU seed = hn::Set(du, plan.seed[octave]);
     const VF weight = hn::Set(df, plan.weight[octave]);
+    // Unrolled, so that the blocks' vectors interleave (a loop kept the sums in memory).
+#pragma GCC unroll 4
     for (int k = 0; k < N; ++k)
       sum[k] = hn::Add(sum[k], hn::Mul(weight, Simplex3(hn::Mul(u[k], f), hn::Mul(v[k], f), hn::Mul(w[k], f), seed)));
   }
