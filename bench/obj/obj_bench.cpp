@@ -1,14 +1,22 @@
-// OBJ loading: glint against tinyobjloader and Assimp on the same files in
-// one run, printing throughput (MB/s, best of N loads, warm page cache),
-// peak resident memory and the ratios. Each loader runs in a fresh child
-// process so that its peak memory is its own.
+// OBJ loading: glint against fast_obj, tinyobjloader and Assimp on the same
+// files in one run. Every load runs in a fresh child process, so that its
+// peak memory is its own; the loaders take turns (glint, then each peer,
+// then glint again ...), so a change in the machine's load falls on all of
+// them alike. Each figure is the median of --reps loads (of --long-reps for
+// a loader whose first load took longer than --long-seconds); the ratios
+// printed are the peers' medians over glint's, on one thread and on
+// --threads, and glint's peak memory over the peer's.
 //
-//   glint_bench_obj [--models DIR] [--size-mb 250] [--reps 3] [--threads 2] [--keep]
-//                   [--loaders glint,glint-1t,glint+mesh,tinyobjloader,assimp] [--files NAME,...]
+//   glint_bench_obj [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 1]
+//                   [--threads 2] [--keep] [--files NAME,...]
+//                   [--loaders glint,glint-1t,glint+mesh,fast_obj,tinyobjloader,assimp]
 //
-// The generated models (positions only, and v/vt/vn) are written to /tmp at
-// benchmark time and removed afterwards unless --keep is given (which also
-// reuses the files a previous --keep run left, whatever their size).
+// The generated models (positions only, and v/vt/vn) are written to a new
+// folder under $TMPDIR (or /tmp) at benchmark time and removed afterwards;
+// --keep writes them to $TMPDIR/glint-bench-obj instead, keeps them and
+// reuses the files a previous --keep run left there (whatever their size).
+// fast_obj runs when the build was given GLINT_BENCH_FAST_OBJ_DIR (see
+// CMakeLists.txt).
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -16,11 +24,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,8 +36,14 @@
 #include <assimp/scene.h>
 #include <tiny_obj_loader.h>
 
+#ifdef GLINT_BENCH_HAVE_FAST_OBJ
+#include <fast_obj.h>
+#endif
+
 #include <glint/io/model.h>
 #include <glint/io/obj.h>
+
+#include "obj_generator.h"
 
 namespace {
 
@@ -51,6 +65,19 @@ double load_once(const std::string& loader, const std::string& path, unsigned th
       check += static_cast<double>(glint::io::to_mesh(*model, nullptr, options.threads).indices.size());
     return check;
   }
+#ifdef GLINT_BENCH_HAVE_FAST_OBJ
+  if (loader == "fast_obj") {
+    fastObjMesh* mesh = fast_obj_read(path.c_str());
+    if (mesh == nullptr) {
+      std::fprintf(stderr, "fast_obj: cannot read %s\n", path.c_str());
+      return -1;
+    }
+    // fast_obj's arrays start with a dummy element each.
+    const double check = static_cast<double>(mesh->position_count - 1 + mesh->index_count);
+    fast_obj_destroy(mesh);
+    return check;
+  }
+#endif
   if (loader == "tinyobjloader") {
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -80,16 +107,12 @@ double load_once(const std::string& loader, const std::string& path, unsigned th
   return 0;  // "none": the child's own footprint
 }
 
-int child_main(const std::string& loader, const std::string& path, int reps, unsigned threads) {
-  double best = 1e30, check = 0;
-  for (int r = 0; r < reps; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    check = load_once(loader, path, threads);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (check < 0) return 1;
-    best = std::min(best, seconds);
-  }
-  std::printf("%.9f %.0f\n", best, check);
+int child_main(const std::string& loader, const std::string& path, unsigned threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const double check = load_once(loader, path, threads);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (check < 0) return 1;
+  std::printf("%.9f %.0f\n", seconds, check);
   return 0;
 }
 
@@ -97,11 +120,10 @@ struct Measurement {
   bool ok = false;
   double seconds = 0, check = 0;
   double peak_mb = 0;
-  double cpu_seconds = 0;  // user + system time per load, averaged over the loads
+  double cpu_seconds = 0;  // user + system time of the child
 };
 
-Measurement run_child(const std::string& self, const std::string& loader, const std::string& path, int reps,
-                      unsigned threads) {
+Measurement run_child(const std::string& self, const std::string& loader, const std::string& path, unsigned threads) {
   int pipe_fds[2];
   Measurement m;
   if (pipe(pipe_fds) != 0) return m;
@@ -109,8 +131,8 @@ Measurement run_child(const std::string& self, const std::string& loader, const 
   if (pid == 0) {
     dup2(pipe_fds[1], STDOUT_FILENO);
     close(pipe_fds[0]);
-    const std::string reps_text = std::to_string(reps), threads_text = std::to_string(threads);
-    execl(self.c_str(), self.c_str(), "--child", loader.c_str(), path.c_str(), reps_text.c_str(), threads_text.c_str(),
+    const std::string threads_text = std::to_string(threads);
+    execl(self.c_str(), self.c_str(), "--child", loader.c_str(), path.c_str(), threads_text.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -130,59 +152,39 @@ Measurement run_child(const std::string& self, const std::string& loader, const 
     const auto seconds = [](const timeval& t) {
       return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
     };
-    m.cpu_seconds = (seconds(usage.ru_utime) + seconds(usage.ru_stime)) / reps;
+    m.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   }
   return m;
 }
 
-// A height-field grid written as OBJ: all vertices first, then triangles, as
-// Blender writes them; `full` adds vt and vn and writes f v/vt/vn.
-void generate(const std::string& path, double target_mb, bool full) {
-  const long width = 2000;
-  // Bytes per grid row, measured on one formatted row of each kind.
-  const double row_bytes = full ? 2000.0 * (30 + 22 + 31 + 2 * 50) : 2000.0 * (30 + 2 * 26);
-  const long rows = std::max(2L, static_cast<long>(target_mb * 1e6 / row_bytes));
-  const double width_f = static_cast<double>(width), rows_f = static_cast<double>(rows);
-  std::FILE* out = std::fopen(path.c_str(), "wb");
-  if (out == nullptr) {
-    std::perror(path.c_str());
-    std::exit(1);
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n == 0 ? 0 : (n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+// A loader's loads of one file, summarised.
+struct Summary {
+  bool ok = false;
+  std::size_t runs = 0;
+  double seconds = 0, cpu_seconds = 0;  // medians
+  double peak_mb = 0;                   // the largest of the runs
+};
+
+Summary summarise(const std::vector<Measurement>& runs) {
+  Summary s;
+  std::vector<double> seconds, cpu;
+  for (const Measurement& m : runs) {
+    if (!m.ok) return s;
+    seconds.push_back(m.seconds);
+    cpu.push_back(m.cpu_seconds);
+    s.peak_mb = std::max(s.peak_mb, m.peak_mb);
   }
-  std::vector<char> buffer(1 << 20);
-  std::setvbuf(out, buffer.data(), _IOFBF, buffer.size());
-  std::fprintf(out, "# glint benchmark grid %ld x %ld%s\n", width, rows, full ? " with vt and vn" : "");
-  for (long j = 0; j < rows; ++j) {
-    for (long i = 0; i < width; ++i) {
-      const double x = static_cast<double>(i) / width_f, y = static_cast<double>(j) / rows_f;
-      const double z = 0.05 * std::sin(40 * x) * std::cos(30 * y);
-      std::fprintf(out, "v %.6f %.6f %.6f\n", x, y, z);
-    }
-  }
-  if (full) {
-    for (long j = 0; j < rows; ++j) {
-      for (long i = 0; i < width; ++i) std::fprintf(out, "vt %.6f %.6f\n", double(i) / width_f, double(j) / rows_f);
-    }
-    for (long j = 0; j < rows; ++j) {
-      for (long i = 0; i < width; ++i) {
-        const double x = static_cast<double>(i) / width_f, y = static_cast<double>(j) / rows_f;
-        const double dx = 2.0 * std::cos(40 * x) * std::cos(30 * y), dy = -1.5 * std::sin(40 * x) * std::sin(30 * y);
-        const double length = std::sqrt(dx * dx + dy * dy + 1.0);
-        std::fprintf(out, "vn %.6f %.6f %.6f\n", -dx / length, -dy / length, 1.0 / length);
-      }
-    }
-  }
-  for (long j = 0; j + 1 < rows; ++j) {
-    for (long i = 0; i + 1 < width; ++i) {
-      const long a = j * width + i + 1, b = a + 1, c = a + width, d = c + 1;
-      if (full) {
-        std::fprintf(out, "f %ld/%ld/%ld %ld/%ld/%ld %ld/%ld/%ld\n", a, a, a, b, b, b, d, d, d);
-        std::fprintf(out, "f %ld/%ld/%ld %ld/%ld/%ld %ld/%ld/%ld\n", a, a, a, d, d, d, c, c, c);
-      } else {
-        std::fprintf(out, "f %ld %ld %ld\nf %ld %ld %ld\n", a, b, d, a, d, c);
-      }
-    }
-  }
-  std::fclose(out);
+  s.ok = !runs.empty();
+  s.runs = runs.size();
+  s.seconds = median(seconds);
+  s.cpu_seconds = median(cpu);
+  return s;
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -204,19 +206,29 @@ void warm_cache(const std::string& path) {
   std::fclose(f);
 }
 
+double load_average() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1;
+}
+
+bool is_glint(const std::string& loader) { return loader.rfind("glint", 0) == 0; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 6 && std::strcmp(argv[1], "--child") == 0) {
-    return child_main(argv[2], argv[3], std::atoi(argv[4]), static_cast<unsigned>(std::atoi(argv[5])));
+  if (argc == 5 && std::strcmp(argv[1], "--child") == 0) {
+    return child_main(argv[2], argv[3], static_cast<unsigned>(std::atoi(argv[4])));
   }
   std::string models = std::string(GLINT_SOURCE_DIR) + "/../shared/models";
-  double size_mb = 250;
-  int reps = 3;
+  double size_mb = 250, long_seconds = 1.0;
+  int reps = 5, long_reps = 3;
   unsigned threads = 2;
   bool keep = false;
   std::string loader_list = "glint,glint-1t,glint+mesh,tinyobjloader,assimp";
-  std::string file_filter;  // empty: every file; else a comma-separated list of labels' first words
+#ifdef GLINT_BENCH_HAVE_FAST_OBJ
+  loader_list = "glint,glint-1t,glint+mesh,fast_obj,tinyobjloader,assimp";
+#endif
+  std::string file_filter;  // empty: every file; else a comma-separated list of parts of labels
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--models" && i + 1 < argc)
@@ -224,7 +236,11 @@ int main(int argc, char** argv) {
     else if (arg == "--size-mb" && i + 1 < argc)
       size_mb = std::atof(argv[++i]);
     else if (arg == "--reps" && i + 1 < argc)
-      reps = std::atoi(argv[++i]);
+      reps = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--long-reps" && i + 1 < argc)
+      long_reps = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--long-seconds" && i + 1 < argc)
+      long_seconds = std::atof(argv[++i]);
     else if (arg == "--threads" && i + 1 < argc)
       threads = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (arg == "--keep")
@@ -234,44 +250,60 @@ int main(int argc, char** argv) {
     else if (arg == "--files" && i + 1 < argc)
       file_filter = argv[++i];
     else {
-      std::fprintf(
-          stderr,
-          "usage: %s [--models DIR] [--size-mb 250] [--reps 3] [--threads 2] [--keep]\n"
-          "       [--loaders glint,glint-1t,glint+mesh,tinyobjloader,assimp] [--files positions,v/vt/vn,...]\n",
-          argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 1]\n"
+                   "       [--threads 2] [--keep] [--files positions,v/vt/vn,...]\n"
+                   "       [--loaders %s]\n",
+                   argv[0], loader_list.c_str());
       return 2;
     }
   }
   const std::string self = fs::canonical("/proc/self/exe").string();
+  const char* tmp = std::getenv("TMPDIR");
+  const fs::path tmp_dir = tmp != nullptr && *tmp != '\0' ? tmp : "/tmp";
 
   std::vector<std::pair<std::string, std::string>> files;  // label, path
   for (const char* name :
        {"stanford-bunny/stanford-bunny.obj", "spot/spot.obj", "suzanne/suzanne.obj", "cornell_box/cornell_box.obj"}) {
     if (fs::exists(models + "/" + name)) files.emplace_back(fs::path(name).filename().string(), models + "/" + name);
   }
-  std::vector<std::string> generated;
+  fs::path generated_dir;
   if (size_mb > 0) {
-    for (const bool full : {false, true}) {
-      const std::string path = std::string("/tmp/glint-bench-") + (full ? "full" : "positions") + ".obj";
+    if (keep) {
+      generated_dir = tmp_dir / "glint-bench-obj";
+      fs::create_directories(generated_dir);
+    } else {
+      std::string pattern = (tmp_dir / "glint-bench-obj-XXXXXX").string();
+      if (mkdtemp(pattern.data()) == nullptr) {
+        std::perror(pattern.c_str());
+        return 1;
+      }
+      generated_dir = pattern;
+    }
+    for (const auto kind : {glint::bench::GridKind::positions, glint::bench::GridKind::full}) {
+      const bool full = kind == glint::bench::GridKind::full;
+      const std::string path = (generated_dir / (full ? "full.obj" : "positions.obj")).string();
       if (!(keep && fs::exists(path))) {
         std::fprintf(stderr, "generating %s (%.0f MB)...\n", path.c_str(), size_mb);
-        generate(path, size_mb, full);
+        if (!glint::bench::write_grid_obj(path, size_mb, kind)) {
+          std::perror(path.c_str());
+          return 1;
+        }
       }
       files.emplace_back(full ? "generated v/vt/vn" : "generated positions", path);
-      generated.push_back(path);
     }
   }
-  const Measurement baseline = run_child(self, "none", "", 1, threads);
+  const Measurement baseline = run_child(self, "none", "", threads);
   std::printf(
-      "loaders: glint (%u threads), glint-1t (1 thread), glint+mesh (read + to_mesh, %u threads),\n"
-      "         tinyobjloader (LoadObj, no triangulation), assimp (ReadFile, no post-processing)\n",
+      "loaders: glint (read_obj, %u threads), glint-1t (1 thread), glint+mesh (read_obj + to_mesh, %u threads),\n"
+      "         fast_obj (fast_obj_read), tinyobjloader (LoadObj, no triangulation),\n"
+      "         assimp (ReadFile, no post-processing)\n",
       threads, threads);
   std::printf(
-      "seconds = best of %d loads (wall clock, warm page cache); CPU s = user + system time per load;\n"
-      "peak = the child process's peak RSS (an idle child: %.1f MB)\n\n",
-      reps, baseline.peak_mb);
-  std::printf("%-22s %8s  %-14s %9s %9s %9s %9s  %s\n", "file", "MB", "loader", "seconds", "MB/s", "CPU s", "peak MB",
-              "glint speed-up / memory ratio");
+      "seconds = median of %d loads (%d for a loader whose first load took over %.1f s), each in its own child,\n"
+      "the loaders taking turns; wall clock, warm page cache; CPU s = the child's user + system time;\n"
+      "peak = the largest peak RSS of its children (an idle child: %.1f MB); load = 1-minute load average\n\n",
+      reps, long_reps, long_seconds, baseline.peak_mb);
   const std::vector<std::string> loaders = split_list(loader_list);
   const std::vector<std::string> wanted = split_list(file_filter);
   for (const auto& [label, path] : files) {
@@ -281,24 +313,39 @@ int main(int argc, char** argv) {
     }
     const double mb = static_cast<double>(fs::file_size(path)) / 1e6;
     warm_cache(path);
-    Measurement glint;
+    const double load_before = load_average();
+    std::map<std::string, std::vector<Measurement>> runs;
+    for (int r = 0; r < reps; ++r) {
+      for (const std::string& loader : loaders) {
+        std::vector<Measurement>& done = runs[loader];
+        if (!done.empty() && !done.front().ok) continue;
+        if (r >= long_reps && summarise(done).seconds > long_seconds) continue;
+        done.push_back(run_child(self, loader, path, threads));
+      }
+    }
+    const double load_after = load_average();
+    std::printf("%s, %.2f MB (load %.1f before, %.1f after)\n", label.c_str(), mb, load_before, load_after);
+    std::printf("  %-14s %5s %9s %9s %9s %9s  %s\n", "loader", "runs", "seconds", "MB/s", "CPU s", "peak MB",
+                "its time over glint-1t's / over glint's; glint-1t's peak over its");
+    const Summary glint = summarise(runs["glint"]), glint_1t = summarise(runs["glint-1t"]);
     for (const std::string& loader : loaders) {
-      const Measurement m = run_child(self, loader, path, reps, threads);
-      if (loader == "glint") glint = m;
-      if (!m.ok) {
-        std::printf("%-22s %8.2f  %-14s failed\n", label.c_str(), mb, loader.c_str());
+      const Summary s = summarise(runs[loader]);
+      if (!s.ok) {
+        std::printf("  %-14s failed\n", loader.c_str());
         continue;
       }
-      std::printf("%-22s %8.2f  %-14s %9.4f %9.1f %9.4f %9.1f", label.c_str(), mb, loader.c_str(), m.seconds,
-                  mb / m.seconds, m.cpu_seconds, m.peak_mb);
-      if (glint.ok && loader.rfind("glint", 0) != 0) {
-        std::printf("  %.1fx faster, %.2fx the memory", m.seconds / glint.seconds, glint.peak_mb / m.peak_mb);
+      std::printf("  %-14s %5zu %9.4f %9.1f %9.4f %9.1f", loader.c_str(), s.runs, s.seconds, mb / s.seconds,
+                  s.cpu_seconds, s.peak_mb);
+      if (!is_glint(loader)) {
+        if (glint_1t.ok) std::printf("  %.2fx", s.seconds / glint_1t.seconds);
+        if (glint.ok) std::printf(" / %.2fx", s.seconds / glint.seconds);
+        if (glint_1t.ok) std::printf("; %.2fx the memory", glint_1t.peak_mb / s.peak_mb);
       }
       std::printf("\n");
     }
+    std::printf("\n");
+    std::fflush(stdout);
   }
-  if (!keep) {
-    for (const std::string& path : generated) fs::remove(path);
-  }
+  if (!keep && !generated_dir.empty()) fs::remove_all(generated_dir);
   return 0;
 }
