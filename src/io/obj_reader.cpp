@@ -156,28 +156,43 @@ std::string utf16_to_utf8(std::string_view text, bool big_endian) {
 }
 
 // Chunk boundaries: each chunk starts at a line that does not continue the
-// one before it (a line ending in a backslash is joined to the next).
-std::vector<std::size_t> chunk_starts(const char* data, std::size_t size, std::size_t chunk_bytes) {
+// one before it (a line ending in a backslash is joined to the next). The
+// text around each boundary is read through `read(offset, bytes, out)`, a
+// few KiB per chunk: scanning a mapped file instead would map its page-cache
+// folios into the process (whole large folios at a time), which then count
+// in its resident memory until released. A failed read ends the chunking
+// there; reading that chunk then reports the failure.
+template <class Read>
+std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, const Read& read) {
+  constexpr std::size_t context = 2;  // the bytes before a '\n' that say whether it ends a continued line
+  std::vector<char> window(std::size_t{4} << 10);
   std::vector<std::size_t> starts{0};
   chunk_bytes = std::max<std::size_t>(chunk_bytes, 1);
   std::size_t next = chunk_bytes;
   while (next < size) {
-    std::size_t p = next;
-    while (true) {
-      const void* found = std::memchr(data + p, '\n', size - p);
+    std::size_t p = next, start = size;
+    while (p < size) {
+      const std::size_t from = p - std::min(p, context);
+      const std::size_t bytes = std::min(window.size(), size - from);
+      if (!read(from, bytes, window.data())) break;
+      const char* w = window.data();
+      const void* found = std::memchr(w + (p - from), '\n', bytes - (p - from));
       if (found == nullptr) {
-        p = size;
+        p = from + bytes;
+        continue;
+      }
+      const std::size_t newline = static_cast<std::size_t>(static_cast<const char*>(found) - w);
+      std::size_t before = newline;
+      if (before > 0 && w[before - 1] == '\r') --before;
+      p = from + newline + 1;
+      if (from + before == 0 || w[before - 1] != '\\') {
+        start = p;
         break;
       }
-      const std::size_t newline = static_cast<std::size_t>(static_cast<const char*>(found) - data);
-      std::size_t before = newline;
-      if (before > 0 && data[before - 1] == '\r') --before;
-      p = newline + 1;
-      if (before == 0 || data[before - 1] != '\\') break;
     }
-    if (p >= size) break;
-    starts.push_back(p);
-    next = p + chunk_bytes;
+    if (start >= size) break;
+    starts.push_back(start);
+    next = start + chunk_bytes;
   }
   starts.push_back(size);
   return starts;
@@ -608,7 +623,14 @@ Status Reader::read_materials(const std::string& base_dir) {
 }
 
 Result<ObjModel> Reader::run(const std::string& base_dir) {
-  const std::vector<std::size_t> starts = chunk_starts(data_, size_, options_.chunk_bytes);
+  // Where the text starts in the file (after a byte-order mark).
+  const std::size_t text_offset = mapped_ != nullptr ? static_cast<std::size_t>(data_ - mapped_->data()) : 0;
+  const auto read_text = [&](std::size_t offset, std::size_t bytes, char* out) {
+    if (mapped_ != nullptr) return mapped_->read_at(text_offset + offset, bytes, out);
+    std::memcpy(out, data_ + offset, bytes);
+    return true;
+  };
+  const std::vector<std::size_t> starts = chunk_starts(size_, options_.chunk_bytes, read_text);
   const std::size_t chunk_count = starts.size() - 1;
   // A thread per 4 chunks at most: for fewer, starting threads costs more
   // than they save (the shared models' spot.obj, 2 chunks: 6.5-7.7 ms on 2
@@ -621,15 +643,15 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // before it is joined; whichever thread finds the next chunk in file order
   // ready joins it, and the chunks after it as they become ready, while the
   // other threads go on parsing. Joining in file order keeps the result the
-  // same for any thread count, and the slots bound the memory in flight.
-  const std::size_t slots = std::min(chunk_count, std::size_t{4} * std::max(2u, threads));
+  // same for any thread count, and the slots bound the memory in flight
+  // (one thread parses and joins in turn, so it needs one slot).
+  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{4} * threads);
   std::vector<ChunkResult> results(slots);
   std::vector<std::unique_ptr<ChunkParser>> parsers;
   for (std::size_t i = 0; i < slots; ++i) {
     parsers.push_back(std::make_unique<ChunkParser>(skip_, options_.max_warnings));
   }
-  // Where the text starts in the file (after a byte-order mark), and each slot's copy of its chunk.
-  const std::size_t text_offset = mapped_ != nullptr ? static_cast<std::size_t>(data_ - mapped_->data()) : 0;
+  // Each slot's copy of its chunk.
   std::vector<std::vector<char>> buffers(mapped_ != nullptr ? slots : 0);
   chunks_.resize(chunk_count);
   constexpr std::size_t not_ready = std::numeric_limits<std::size_t>::max();

@@ -370,6 +370,48 @@ TEST(ObjReader, FileReadInChunksEqualsTheTextWithItsMessages) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(ObjReader, ChunkBoundariesReadFromTheFileCrossLongAndContinuedLines) {
+  // read_obj finds each chunk's first line by reading 4 KiB windows of the
+  // file: a line longer than a window, continuation chains (also \\ + CRLF)
+  // whose backslash sits just before a window or chunk edge, must give the
+  // chunks the in-memory text gives, and the same model as one chunk.
+  std::string text = "# " + std::string(9000, 'x') + "\n";
+  for (int i = 0; i < 60; ++i) {
+    text += "v " + std::to_string(i) + " \\\r\n 0.5 \\\n \\\n -1\n";
+    if (i % 20 == 0) text += "g long" + std::string(5000, 'n') + std::to_string(i) + "\n";
+    if (i >= 2) text += "f -1 -2 -3\r\n";
+  }
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "glint-obj-chunk-edges";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "edges.obj").string();
+  std::ofstream(path, std::ios::binary) << text;
+  ObjOptions one;
+  one.threads = 1;
+  one.chunk_bytes = 1 << 30;
+  const ObjModel whole = parse(text, one);
+  ASSERT_EQ(whole.positions.size(), 60u);
+  EXPECT_EQ(whole.positions[7], glm::vec3(7, 0.5f, -1));
+  EXPECT_EQ(whole.faces.count(), 58u);
+  EXPECT_EQ(whole.groups.size(), 3u);
+  for (std::size_t chunk : {1u, 7u, 4094u, 4095u, 4096u, 4097u, 9003u, 9004u}) {
+    ObjOptions split = one;
+    split.threads = 2;
+    split.chunk_bytes = chunk;
+    Result<ObjModel> from_file = read_obj(path, split);
+    ASSERT_TRUE(from_file.ok()) << chunk << ": " << from_file.error().message();
+    const ObjModel in_memory = parse(text, split);
+    for (const ObjModel* m : {static_cast<const ObjModel*>(&*from_file), &in_memory}) {
+      EXPECT_EQ(m->positions, whole.positions) << chunk;
+      EXPECT_EQ(m->faces.position_indices, whole.faces.position_indices) << chunk;
+      EXPECT_EQ(m->groups, whole.groups) << chunk;
+      ASSERT_EQ(m->faces.runs.size(), whole.faces.runs.size()) << chunk;
+      for (std::size_t r = 0; r < whole.faces.runs.size(); ++r)
+        EXPECT_EQ(m->faces.runs[r].group, whole.faces.runs[r].group) << chunk;
+    }
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ObjReader, UnknownAndUnsupportedStatementsWarnOnce) {
   const ObjModel m = parse("v 0 0 0\ncurv 0 1 1\ncurv 0 1 1\nfrobnicate\n");
   const std::vector<std::string> expected{"model.obj:2:1: 'curv' is not supported; 2 statements ignored",

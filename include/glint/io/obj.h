@@ -32,7 +32,7 @@ enum class BadElementPolicy { fail, skip };
 struct ObjOptions {
   BadElementPolicy on_bad_element = BadElementPolicy::fail;
   unsigned threads = 0;                            // at most; 0 = all cores (one thread per 4 chunks at most)
-  std::size_t chunk_bytes = 256u << 10;            // parallel work unit (tests use tiny ones)
+  std::size_t chunk_bytes = 128u << 10;            // parallel work unit (tests use tiny ones)
   bool read_materials = true;                      // read the mtllib files
   std::vector<std::string> material_search_paths;  // folders tried after the OBJ's own
   std::size_t max_warnings = 100;                  // warnings kept in full; the rest are counted
