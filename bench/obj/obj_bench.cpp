@@ -3,11 +3,11 @@
 // peak memory is its own; the loaders take turns (glint, then each peer,
 // then glint again ...), so a change in the machine's load falls on all of
 // them alike. Each figure is the median of --reps loads (of --long-reps for
-// a loader whose first load took longer than --long-seconds); the ratios
-// printed are the peers' medians over glint's, on one thread and on
-// --threads, and glint's peak memory over the peer's.
+// a loader whose first --long-reps loads took over --long-seconds, median);
+// the ratios printed are the peers' medians over glint's, on one thread and
+// on --threads, and glint's peak memory (one thread) over the peer's.
 //
-//   glint_bench_obj [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 1]
+//   glint_bench_obj [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 2]
 //                   [--threads 2] [--keep] [--files NAME,...]
 //                   [--loaders glint,glint-1t,glint+mesh,fast_obj,tinyobjloader,assimp]
 //
@@ -220,7 +220,7 @@ int main(int argc, char** argv) {
     return child_main(argv[2], argv[3], static_cast<unsigned>(std::atoi(argv[4])));
   }
   std::string models = std::string(GLINT_SOURCE_DIR) + "/../shared/models";
-  double size_mb = 250, long_seconds = 1.0;
+  double size_mb = 250, long_seconds = 2.0;
   int reps = 5, long_reps = 3;
   unsigned threads = 2;
   bool keep = false;
@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
       file_filter = argv[++i];
     else {
       std::fprintf(stderr,
-                   "usage: %s [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 1]\n"
+                   "usage: %s [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 2]\n"
                    "       [--threads 2] [--keep] [--files positions,v/vt/vn,...]\n"
                    "       [--loaders %s]\n",
                    argv[0], loader_list.c_str());
@@ -300,7 +300,7 @@ int main(int argc, char** argv) {
       "         assimp (ReadFile, no post-processing)\n",
       threads, threads);
   std::printf(
-      "seconds = median of %d loads (%d for a loader whose first load took over %.1f s), each in its own child,\n"
+      "seconds = median of %d loads (%d for a loader whose first ones took over %.1f s), each in its own child,\n"
       "the loaders taking turns; wall clock, warm page cache; CPU s = the child's user + system time;\n"
       "peak = the largest peak RSS of its children (an idle child: %.1f MB); load = 1-minute load average\n\n",
       reps, long_reps, long_seconds, baseline.peak_mb);

@@ -645,7 +645,7 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // other threads go on parsing. Joining in file order keeps the result the
   // same for any thread count, and the slots bound the memory in flight
   // (one thread parses and joins in turn, so it needs one slot).
-  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{4} * threads);
+  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{2} * threads);
   std::vector<ChunkResult> results(slots);
   std::vector<std::unique_ptr<ChunkParser>> parsers;
   for (std::size_t i = 0; i < slots; ++i) {
