@@ -91,9 +91,32 @@ struct ViewGeometry {
 
 Result<ViewGeometry> decode_view(const EscapeParams& params);
 
-// Renders a perturbation view into `field` (counts, smooth, distance, stats).
+struct Reference;
+
+// Computes the reference orbit at the view's centre with MPFR at
+// geometry.precision_bits, with its FloatExp copy when `extended` and its
+// 106-bit copy when `wide`.
+Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                         const RenderControl& control, Reference& ref);
+
+// Whether a perturbation render of `params` reads the orbit's 106-bit copy
+// (wide precision asked for, or chosen automatically by size and iterations).
+bool wide_reference_wanted(const EscapeParams& params);
+
+// Renders a perturbation view into `field` (counts, smooth, distance, stats),
+// against `given` when not null (it must serve the view: the same centre at
+// least its precision, with the copies the view reads), else against an
+// orbit of its own.
 Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
-                           const RenderControl& control);
+                           const RenderControl& control, const Reference* given = nullptr);
+
+// Views whose pixel spacing is at least 1e-10 iterate directly in doubles;
+// deeper ones by perturbation, in FloatExp below 1e-290.
+bool renders_directly(const ViewGeometry& geometry);
+bool renders_extended(const ViewGeometry& geometry);
+
+// render_escape_time, against `given` when not null (see render_perturbation).
+Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control);
 
 // After escape at count n with z (|z| > 2): continues in doubles to |z| >
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).

@@ -266,12 +266,16 @@ Status validate(const EscapeParams& params) {
   return {};
 }
 
-Result<EscapeField> render_escape_time(const EscapeParams& params, const RenderControl& control) {
+namespace detail {
+
+bool renders_directly(const ViewGeometry& geometry) { return !(geometry.scale < FloatExp(1e-10)); }
+bool renders_extended(const ViewGeometry& geometry) { return geometry.scale < FloatExp(1e-290); }
+
+Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control) {
   GLINT_TRY(validate(params));
-  auto geometry = detail::decode_view(params);
+  auto geometry = decode_view(params);
   if (!geometry) return geometry.error();
-  const bool direct = !(geometry->scale < FloatExp(1e-10));
-  const bool extended = geometry->scale < FloatExp(1e-290);
+  const bool direct = renders_directly(*geometry);
   if (!direct && params.max_iterations > max_deep_iterations)
     return make_error("a deep view (pixel spacing below 1e-10) allows at most " + std::to_string(max_deep_iterations) +
                       " iterations, not " + std::to_string(params.max_iterations));
@@ -285,11 +289,17 @@ Result<EscapeField> render_escape_time(const EscapeParams& params, const RenderC
   if (params.smooth) field.smooth.assign(pixels, 0.0f);
   if (params.distance) field.distance.assign(pixels, 0.0f);
   if (direct) {
-    GLINT_TRY(detail::render_direct(params, *geometry, field, control));
+    GLINT_TRY(render_direct(params, *geometry, field, control));
   } else {
-    GLINT_TRY(detail::render_perturbation(params, *geometry, extended, field, control));
+    GLINT_TRY(render_perturbation(params, *geometry, renders_extended(*geometry), field, control, given));
   }
   return field;
+}
+
+}  // namespace detail
+
+Result<EscapeField> render_escape_time(const EscapeParams& params, const RenderControl& control) {
+  return detail::render_view(params, nullptr, control);
 }
 
 }  // namespace glint::escape

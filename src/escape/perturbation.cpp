@@ -37,6 +37,7 @@
 
 #include "double_double.h"
 #include "escape_internal.h"
+#include "reference.h"
 
 namespace glint::escape::detail {
 namespace {
@@ -52,27 +53,6 @@ constexpr double bla_epsilon = 0x1p-45;
 constexpr std::int64_t to_double_exponent = -880;
 constexpr double smooth_radius2 = 0x1p32;  // |z| > 2^16
 
-template <class T>
-struct Complex {
-  T re{}, im{};
-};
-
-template <class T>
-Complex<T> operator+(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re + b.re, a.im + b.im};
-}
-template <class T>
-Complex<T> operator-(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re - b.re, a.im - b.im};
-}
-template <class T>
-Complex<T> operator*(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
-}
-template <class T>
-T norm(const Complex<T>& a) {
-  return a.re * a.re + a.im * a.im;
-}
 Complex<double> to_double(const Complex<FloatExp>& a) { return {a.re.to_double(), a.im.to_double()}; }
 Complex<double> to_double(const Complex<double>& a) { return a; }
 Complex<FloatExp> to_extended(const Complex<double>& a) { return {FloatExp(a.re), FloatExp(a.im)}; }
@@ -134,12 +114,7 @@ DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
   return DoubleDoubleExp::from_parts(hi, mpfr_get_d(remainder, MPFR_RNDN), exponent);
 }
 
-struct Reference {
-  std::vector<Complex<double>> z;                // Z_0 .. Z_N
-  std::vector<Complex<FloatExp>> z_ext;          // the same, for extended views
-  std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
-  std::size_t length = 0;                        // N: the last stored index
-};
+}  // namespace
 
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
                          const RenderControl& control, Reference& ref) {
@@ -201,6 +176,8 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
   }
   return {};
 }
+
+namespace {
 
 bool too_small_for_double(const Complex<double>& z) {
   return std::max(std::fabs(z.re), std::fabs(z.im)) < tiny_for_double;
@@ -1446,16 +1423,21 @@ bool wide_pass_affordable(const EscapeParams& params, const ViewGeometry& geomet
 
 }  // namespace
 
-Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
-                           const RenderControl& control) {
-  const bool automatic = params.wide_precision == WidePrecision::automatic;
+bool wide_reference_wanted(const EscapeParams& params) {
   const std::uint64_t render_iterations =
       std::uint64_t(params.width) * std::uint64_t(params.height) * std::uint64_t{params.max_iterations};
-  bool wide =
-      params.wide_precision == WidePrecision::sensitive_pixels ||
-      (automatic && params.max_iterations >= wide_precision_iterations && render_iterations <= wide_render_budget);
-  Reference ref;
-  GLINT_TRY(compute_reference(params, geometry, extended, wide, control, ref));
+  return params.wide_precision == WidePrecision::sensitive_pixels ||
+         (params.wide_precision == WidePrecision::automatic && params.max_iterations >= wide_precision_iterations &&
+          render_iterations <= wide_render_budget);
+}
+
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
+                           const RenderControl& control, const Reference* given) {
+  const bool automatic = params.wide_precision == WidePrecision::automatic;
+  bool wide = wide_reference_wanted(params);
+  Reference computed;
+  if (given == nullptr) GLINT_TRY(compute_reference(params, geometry, extended, wide, control, computed));
+  const Reference& ref = given != nullptr ? *given : computed;
   field.stats.reference_length = ref.length;
   field.stats.reference_precision_bits = geometry.precision_bits;
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_double;

@@ -1,0 +1,73 @@
+#pragma once
+// A deep view's reference orbit as a value: computed once, kept, sent to
+// other processes as bytes, and rendered against by every view it serves.
+//
+// The orbit Z_0, Z_1, ... at the view's centre depends on the centre, the
+// set (kind, formula, power, a Julia set's c), the maximum iterations and the
+// working precision, not on the zoom or the image's size: the frames of a
+// zoom sequence share their centre, so the deepest frame's orbit (at its
+// precision, the highest any frame needs) serves every frame. A view
+// rendered against a given orbit gives the same bytes wherever it is
+// rendered, and render_escape_time(params) is
+// render_escape_time(params, compute_reference_orbit(params)).
+//
+// Memory: 16 bytes per iteration, 32 more past zoom 1e290 (the FloatExp
+// copy), 48 more with wide precision (the 106-bit copy); the BLA table is
+// built per view (its radii depend on the pixel spacing), not stored here.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glint/core/result.h>
+#include <glint/escape/escape_time.h>
+
+namespace glint::escape {
+
+namespace detail {
+struct OrbitData;
+}
+
+class ReferenceOrbit {
+ public:
+  ReferenceOrbit() = default;  // empty: a render against it computes its own orbit
+  explicit ReferenceOrbit(std::shared_ptr<const detail::OrbitData> data) : data_(std::move(data)) {}
+
+  [[nodiscard]] bool empty() const { return data_ == nullptr; }
+  [[nodiscard]] std::size_t length() const;  // the last stored index N (0 when empty)
+  [[nodiscard]] long precision_bits() const;
+  [[nodiscard]] const detail::OrbitData* data() const { return data_.get(); }
+
+ private:
+  std::shared_ptr<const detail::OrbitData> data_;  // shared: copies are cheap and read-only
+};
+
+// Whether a render of `params` iterates by perturbation (pixel spacing below
+// 1e-10) and so reads a reference orbit; shallower views iterate directly.
+Result<bool> needs_reference_orbit(const EscapeParams& params);
+
+// The orbit a render of `params` computes, with the copies it reads (empty
+// for a view rendered directly). control.cancel stops it.
+Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const RenderControl& control = {});
+
+// Whether `orbit` serves `params`: the same centre (as written), set and
+// maximum iterations, at least the view's precision, with the copies the view
+// reads. The error says what differs.
+Status check_orbit_serves(const ReferenceOrbit& orbit, const EscapeParams& params);
+
+// The orbit as bytes, for processes running this same build (the values are
+// stored as they lie in memory; the header records the layout and
+// deserialize refuses another). Size: about 100 bytes plus the centre's
+// digits plus (N + 1) times 16, 48 or 96 bytes (see the memory note above).
+std::vector<std::uint8_t> serialize_reference_orbit(const ReferenceOrbit& orbit);
+Result<ReferenceOrbit> deserialize_reference_orbit(std::span<const std::uint8_t> bytes);
+
+// Renders `params` against `orbit` (ignored by views rendered directly; an
+// empty one: the view computes its own). An orbit that does not serve the
+// view is an error, never a silently different image.
+Result<EscapeField> render_escape_time(const EscapeParams& params, const ReferenceOrbit& orbit,
+                                       const RenderControl& control = {});
+
+}  // namespace glint::escape
