@@ -34,7 +34,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Modules in dependency order; each is src/<module> with headers in include/glint/<module>.
-set(GLINT_MODULES core color geometry io render curves terrain escape scene gl glu glut)
+set(GLINT_MODULES core color geometry io render curves terrain escape cluster scene gl glu glut)
 foreach(module ${GLINT_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -17,10 +17,12 @@
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 #include <glint/escape/npy.h>
+#include <glint/escape/reference_orbit.h>
 #include <glint/escape/settings.h>
 
 #include "command.h"
 #include "file_names.h"
+#include "frame_sequence.h"
 #include "option_checks.h"
 
 namespace glint::cli {
@@ -37,7 +39,7 @@ struct EscapeOptions {
   int power = 2, frames = 1, depth = 8;
   double cycle = 0;
   unsigned threads = 0;
-  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false;
+  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false, resume = false;
 };
 
 // A progress bar with the time left, redrawn at most ten times a second.
@@ -79,6 +81,9 @@ class ProgressBar {
 
 int run_escape(EscapeOptions& o) {
   const std::string& cmd = o.name;
+  // Under mpirun every rank runs this command; the root alone prints.
+  const cluster::Session session;
+  if (!session.is_root()) silence_reports();
   auto bad = [&](const std::string& what) { return report(cmd + ": " + what, exit_bad_input); };
 
   EscapeSettings settings;
@@ -135,42 +140,62 @@ int run_escape(EscapeOptions& o) {
       if (Status s = path.empty() ? Status{} : check_output_path(path); !s)
         return report(with_location(s.error(), cmd), exit_failure);
 
-  ProgressBar bar(!o.quiet && isatty(STDERR_FILENO) != 0);
-  for (int frame = 0; frame < o.frames; ++frame) {
+  ProgressBar bar(session.is_root() && !o.quiet && isatty(STDERR_FILENO) != 0);
+  FramePlan plan;
+  plan.frames = o.frames;
+  plan.resume = o.resume;
+  plan.outputs = frame_outputs;
+  plan.params = [&](int frame) {
+    EscapeParams frame_params = params;
+    if (o.frames > 1) frame_params.view.zoom = frame_zoom(log10_zoom, frame, o.frames, o.zoom_in);
+    return frame_params;
+  };
+  const bool one_process = session.size() == 1;
+  std::size_t frames_done = 0;
+  auto render_frame = [&](int frame, const ReferenceOrbit& orbit) -> Status {
     const std::vector<std::string> paths = frame_outputs(frame);
     OutputSet outputs;
-    if (Status s = reserve_outputs(outputs, paths); !s) return report(with_location(s.error(), cmd), exit_failure);
-    if (o.frames > 1) params.view.zoom = frame_zoom(log10_zoom, frame, o.frames, o.zoom_in);
+    GLINT_TRY(reserve_outputs(outputs, paths));
+    const EscapeParams frame_params = plan.params(frame);
     const std::string label =
         o.frames > 1 ? cmd + " " + std::to_string(frame + 1) + "/" + std::to_string(o.frames) : cmd;
     RenderControl control;
-    control.progress = [&](std::size_t done, std::size_t total) {
-      bar.show((frame + static_cast<double>(done) / static_cast<double>(total)) / o.frames, label);
-    };
-    auto field = render_escape_time(params, control);
-    if (!field) return report(with_location(field.error(), cmd), exit_failure);
+    // Several ranks: the bar counts finished frames instead (below).
+    if (one_process)
+      control.progress = [&](std::size_t done, std::size_t total) {
+        bar.show((static_cast<double>(frames_done) + static_cast<double>(done) / static_cast<double>(total)) / o.frames,
+                 label);
+      };
+    auto field = render_escape_time(frame_params, orbit, control);
+    if (!field) return field.error();
     const std::string& out = paths[0];
-    Status written;
     if (o.depth == 16) {
       auto image = color_field16(*field, *palette, color_params);
-      written = image ? write_png(out, *image) : Status(image.error());
+      GLINT_TRY(image ? write_png(out, *image) : Status(image.error()));
     } else {
       auto image = color_field8(*field, *palette, color_params);
-      written = image ? write_png(out, *image) : Status(image.error());
+      GLINT_TRY(image ? write_png(out, *image) : Status(image.error()));
     }
-    if (!written) return report(with_location(written.error(), cmd), exit_failure);
-    if (!o.counts.empty()) {
-      Status saved = write_npy_u32(paths[1], field->counts, static_cast<std::size_t>(field->height),
-                                   static_cast<std::size_t>(field->width));
-      if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
-    }
-    if (!o.write_location.empty()) {
-      Status saved = write_location(paths[2], Location{params.view, params.max_iterations});
-      if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
-    }
-    if (Status committed = outputs.commit(); !committed)
-      return report(with_location(committed.error(), cmd), exit_failure);
-  }
+    if (!o.counts.empty())
+      GLINT_TRY(write_npy_u32(paths[1], field->counts, static_cast<std::size_t>(field->height),
+                              static_cast<std::size_t>(field->width)));
+    if (!o.write_location.empty())
+      GLINT_TRY(write_location(paths[2], Location{frame_params.view, frame_params.max_iterations}));
+    return outputs.commit();
+  };
+  FrameTally tally;
+  Status rendered = render_frames(
+      session, plan, render_frame,
+      [&](const cluster::WorkProgress& done) {
+        frames_done = done.done;
+        if (!one_process)
+          bar.show(static_cast<double>(done.done) / static_cast<double>(done.total), cmd + " frames");
+      },
+      tally);
+  if (!rendered) return report(with_location(rendered.error(), cmd), exit_failure);
+  if (o.resume && !o.quiet && session.is_root())
+    std::fprintf(stderr, "glint: %s: %d frames rendered, %d already written\n", cmd.c_str(), tally.rendered,
+                 tally.skipped);
   return exit_ok;
 }
 
@@ -207,6 +232,9 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--frames", o->frames, "Render N frames from the view out to the whole set (OUT-0000.png ...)")
       ->check(whole_number(1, 100000));
   app.add_flag("--zoom-in", o->zoom_in, "With --frames: from the whole set in to the view");
+  app.add_flag("--resume", o->resume,
+               "Skip the frames whose outputs all exist already (those of a stopped run: outputs appear only "
+               "once complete)");
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(

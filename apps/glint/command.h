@@ -46,7 +46,9 @@ pid_t start_child(const std::function<pid_t()>& fork_child);
 void child_ending();
 int forwarded_signal();
 
-// Prints "glint: MESSAGE" on standard error and returns `status`.
+// Prints "glint: MESSAGE" on standard error and returns `status`; after
+// silence_reports() (the ranks of an MPI run but the first) it only returns.
+void silence_reports();
 int report(const std::string& message, int status);
 inline int report(const Error& error, int status) { return report(error.message(), status); }
 

@@ -1,6 +1,7 @@
 // glint: the command-line tool over the public API.
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <map>
@@ -107,7 +108,14 @@ bool register_command(Command command) {
   return true;
 }
 
+namespace {
+std::atomic<bool> reports_silenced{false};
+}  // namespace
+
+void silence_reports() { reports_silenced = true; }
+
 int report(const std::string& message, int status) {
+  if (reports_silenced) return status;
   // Messages quote input (file names, tokens, option values): escaped and cut
   // here, whatever their source, each stays one line of bounded length.
   std::fprintf(stderr, "glint: %s\n", quoted_excerpt(message, 1000).c_str());

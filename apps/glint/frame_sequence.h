@@ -1,0 +1,47 @@
+#pragma once
+// glint mandelbrot/julia's frames shared out over the ranks of an MPI run
+// (one process without a launcher): which frames are left to render, the
+// deepest frame's reference orbit computed once and broadcast, and the
+// frames handed out costliest first.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glint/cluster/session.h>
+#include <glint/core/result.h>
+#include <glint/escape/escape_time.h>
+#include <glint/escape/reference_orbit.h>
+
+namespace glint::cli {
+
+struct FramePlan {
+  int frames = 1;
+  // With resume, a frame whose every output exists already is skipped.
+  bool resume = false;
+  std::function<std::vector<std::string>(int frame)> outputs;  // "" for an output not asked for
+  std::function<escape::EscapeParams(int frame)> params;
+};
+
+struct FrameTally {
+  int rendered = 0, skipped = 0;
+};
+
+// Renders every frame left through render(frame, orbit), each frame on one
+// rank. The orbit is the deepest frame's (of the whole sequence, rendered
+// or not, so that a resumed run's frames are the bytes of an uninterrupted
+// one): an empty one when no frame left needs an orbit. progress (root
+// only) hears of each frame finished. Every rank returns the same status;
+// the tally is the root's.
+Status render_frames(const cluster::Session& session, const FramePlan& plan,
+                     const std::function<Status(int frame, const escape::ReferenceOrbit& orbit)>& render,
+                     const std::function<void(const cluster::WorkProgress&)>& progress, FrameTally& tally);
+
+// Whether every output of a frame exists under its final name. Outputs are
+// written beside it and renamed into place only once complete and on the
+// disk (core/file.h), a frame's outputs all together after all are written,
+// so a frame whose names all exist is complete; one killed between two of
+// its renames lacks a name and is rendered again.
+bool frame_complete(const std::vector<std::string>& outputs);
+
+}  // namespace glint::cli

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# glint mandelbrot's zoom sequences under mpirun (ctest label mpi):
+#   cluster_cli_test.sh GLINT OUTPUT_FOLDER MPIRUN
+# - the frames of -n 1, 2 and 3 ranks are the bytes of one process without mpirun;
+# - a run killed (SIGKILL to mpirun's whole process group) after some frames
+#   exist, resumed with --resume on another rank count, ends with the same
+#   frames, and the frames it found were not written again (same inode: every
+#   write renames a new file into place) and are the ones it says it skipped;
+# - bad input under mpirun is one message, from rank 0, and a nonzero exit.
+set -uo pipefail
+glint=$1
+out=$2
+mpirun=$3
+rm -rf "$out"
+mkdir -p "$out"
+failures=0
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+# ctest turns leak checks off for Open MPI's sake (CMakeLists.txt); on for glint alone.
+one_process() {
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
+}
+run_mpi() {
+  local ranks=$1
+  shift
+  timeout 600 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
+}
+re=-0.743643887037158704752191506114774
+im=0.131825904205311970493132056385139
+# From zoom 1e12 (pixel spacing 2e-13: perturbation, the reference orbit shared) out to the whole set.
+view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 48x36 --smooth -q)
+
+mkdir -p "$out/one"
+one_process "${view[@]}" --frames 7 --threads 2 -o "$out/one/f.png" --counts "$out/one/f.npy" || fail "one process: exit $?"
+for ranks in 1 2 3; do
+  mkdir -p "$out/n$ranks"
+  run_mpi "$ranks" "$glint" "${view[@]}" --frames 7 --threads 1 -o "$out/n$ranks/f.png" --counts "$out/n$ranks/f.npy" ||
+    fail "-n $ranks: exit $?"
+  for file in "$out"/one/*; do
+    name=$(basename "$file")
+    cmp -s "$file" "$out/n$ranks/$name" || fail "-n $ranks: $name differs from one process's"
+  done
+  [[ $(ls "$out/n$ranks" | wc -l) == 14 ]] || fail "-n $ranks: expected 14 files, found $(ls "$out/n$ranks" | wc -l)"
+done
+
+# Killed and resumed: 16 larger frames, one thread per rank, so that frames appear one by one.
+kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 160x120 --frames 16 --threads 1)
+mkdir -p "$out/whole" "$out/killed"
+one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
+setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_view[@]}" -q -o "$out/killed/f.png" \
+  >"$out/killed.log" 2>&1 &
+leader=$!
+for ((waited = 0; waited < 6000; ++waited)); do
+  (($(ls "$out/killed" | grep -c '^f-[0-9]*\.png$') >= 3)) && break
+  kill -0 "$leader" 2>/dev/null || break
+  sleep 0.1
+done
+kill -KILL -- "-$leader" 2>/dev/null
+wait "$leader" 2>/dev/null
+sleep 1  # ranks orphaned by the kill, if any, end with their group
+existing=$(ls "$out/killed" | grep -c '^f-[0-9]*\.png$')
+if ((existing == 16)); then
+  fail "the run finished before it was killed: nothing to resume (make the frames larger)"
+elif ((existing < 3)); then
+  fail "the run was killed before 3 frames existed ($existing)"
+fi
+declare -A inode_before
+for file in "$out"/killed/f-*.png; do
+  [[ $file == *.png ]] && inode_before[$file]=$(stat -c %i "$file")
+done
+run_mpi 3 "$glint" "${kill_view[@]}" --resume -o "$out/killed/f.png" 2>"$out/resume.err" || fail "resume: exit $?"
+grep -q "mandelbrot: $((16 - existing)) frames rendered, $existing already written" "$out/resume.err" ||
+  fail "resume: expected '$((16 - existing)) frames rendered, $existing already written', got: $(cat "$out/resume.err")"
+for file in "${!inode_before[@]}"; do
+  [[ $(stat -c %i "$file") == "${inode_before[$file]}" ]] || fail "resume wrote $(basename "$file") again"
+done
+for file in "$out"/whole/*; do
+  cmp -s "$file" "$out/killed/$(basename "$file")" || fail "resumed $(basename "$file") differs from an uninterrupted run's"
+done
+leftovers=$(ls "$out/killed" | grep -c '\.tmp' || true)
+((leftovers == 0)) || fail "resume left $leftovers temporary files"
+
+# Bad input: every rank refuses it, rank 0 alone says so.
+run_mpi 3 "$glint" mandelbrot --size 10x0 -o "$out/bad.png" >"$out/bad.out" 2>"$out/bad.err"
+status=$?
+((status != 0)) || fail "bad input under mpirun exited 0"
+[[ $(grep -c '^glint:' "$out/bad.err") == 1 ]] || fail "bad input: expected one message, got: $(cat "$out/bad.err")"
+
+echo "cluster_cli: $failures failures ($existing of 16 frames existed when the run was killed)"
+((failures == 0))
