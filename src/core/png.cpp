@@ -3,7 +3,9 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include <png.h>
 
@@ -59,9 +61,11 @@ extern "C" void flush_sink(png_structp png) {
   }
 }
 
-template <class Sample>
-Status write_png_image(const std::string& path, const Image<Sample>& image) {
-  if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
+// The rows of a PNG come from row(y), top to bottom: a pointer to row y's
+// samples (native order), valid until the next call.
+Status write_png_rows(const std::string& path, int width, int height, int channels, int bit_depth,
+                      const std::function<Result<const void*>(int y)>& row) {
+  if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || (bit_depth != 8 && bit_depth != 16))
     return make_error("cannot write an empty image", path);
   return write_file_atomically(path, [&](std::FILE* file) -> Status {
     PngErrors errors;
@@ -78,21 +82,31 @@ Status write_png_image(const std::string& path, const Image<Sample>& image) {
       return make_error(std::string("libpng failed while writing: ") + errors.message, path);
     }
     png_set_write_fn(png, &sink, write_to_sink, flush_sink);
-    constexpr int bit_depth = sizeof(Sample) * 8;
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
-                 png_color_type(image.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
+                 png_color_type(channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, 6);
     png_write_info(png, info);
-    if constexpr (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
-    for (int y = 0; y < image.height; ++y) {
-      auto row = const_cast<Sample*>(image.row(y).data());
-      png_write_row(png, reinterpret_cast<png_bytep>(row));
+    if (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
+    for (int y = 0; y < height; ++y) {
+      auto samples = row(y);
+      if (!samples) {  // returned, not thrown through libpng's longjmp
+        png_destroy_write_struct(&png, &info);
+        return samples.error();
+      }
+      png_write_row(png, static_cast<png_const_bytep>(*samples));
     }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     return {};
   });
+}
+
+template <class Sample>
+Status write_png_image(const std::string& path, const Image<Sample>& image) {
+  if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
+    return make_error("cannot write an empty image", path);
+  return write_png_rows(path, image.width, image.height, image.channels, sizeof(Sample) * 8,
+                        [&](int y) -> Result<const void*> { return static_cast<const void*>(image.row(y).data()); });
 }
 
 // A regular file that starts with PNG's signature, positioned after it.
@@ -116,6 +130,29 @@ void start_reading(png_structp png, std::FILE* file) {
 }  // namespace
 
 Status write_png(const std::string& path, const Image8& image) { return write_png_image(path, image); }
+
+Status write_png_streamed(const std::string& path, int width, int height, int channels, int bit_depth,
+                          const std::function<Result<std::vector<std::uint8_t>>(int first_row)>& band) {
+  const std::size_t row_bytes =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(channels) * static_cast<std::size_t>(bit_depth / 8);
+  std::vector<std::uint8_t> samples;
+  int band_first = 0, band_rows = 0;
+  return write_png_rows(path, width, height, channels, bit_depth, [&](int y) -> Result<const void*> {
+    if (y >= band_first + band_rows) {
+      auto next = band(y);
+      if (!next) return next.error();
+      if (next->empty() || row_bytes == 0 || next->size() % row_bytes != 0 ||
+          next->size() / row_bytes > static_cast<std::size_t>(height - y))
+        return make_error("a band of " + std::to_string(next->size()) + " bytes is not whole rows of " +
+                              std::to_string(row_bytes) + " within the image",
+                          path);
+      samples = std::move(*next);
+      band_first = y;
+      band_rows = static_cast<int>(samples.size() / row_bytes);
+    }
+    return static_cast<const void*>(samples.data() + static_cast<std::size_t>(y - band_first) * row_bytes);
+  });
+}
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
 
 Result<PngHeader> read_png_header(const std::string& path) {

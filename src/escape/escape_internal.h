@@ -87,6 +87,9 @@ struct ViewGeometry {
   double centre_re = 0, centre_im = 0;  // nearest doubles
   long precision_bits = 64;             // for the reference orbit
   double log10_zoom = 0;
+  // The rows rendered, [first_row, first_row + rows) of the image (a band
+  // of a poster; the whole image by default). Field row 0 is first_row.
+  int first_row = 0, rows = 0;
 };
 
 Result<ViewGeometry> decode_view(const EscapeParams& params);
@@ -115,8 +118,17 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
 bool renders_directly(const ViewGeometry& geometry);
 bool renders_extended(const ViewGeometry& geometry);
 
-// render_escape_time, against `given` when not null (see render_perturbation).
-Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control);
+// validate(), for rows [first_row, first_row + rows) of the image: a band
+// within max_image_pixels of an image of sides up to max_poster_side.
+Status validate_band(const EscapeParams& params, int first_row, int rows);
+
+// render_escape_time, against `given` when not null (see render_perturbation),
+// of rows [first_row, first_row + rows) of the image (rows < 0: all of it).
+// A band is checked against limits of its own (rows of at most
+// max_image_side pixels wide, at most max_image_pixels in the band), the
+// image only for its sides (max_poster_side).
+Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
+                                int first_row = 0, int rows = -1);
 
 // After escape at count n with z (|z| > 2): continues in doubles to |z| >
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).

@@ -11,6 +11,7 @@
 
 #include <glint/core/parallel.h>
 #include <glint/escape/decimal.h>
+#include <glint/escape/reference_orbit.h>
 
 #include "escape_internal.h"
 
@@ -80,6 +81,7 @@ Result<ViewGeometry> decode_view(const EscapeParams& params) {
   // away, and 64 to spare for the reference orbit's rounding.
   const double bits = -g.scale.log2_magnitude() + 20 + 64;
   g.precision_bits = std::max(64L, static_cast<long>(std::ceil(bits)));
+  g.rows = params.height;
   return g;
 }
 
@@ -137,7 +139,7 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
                      const RenderControl& control) {
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
-  const int tiles_y = (params.height + tile - 1) / tile;
+  const int tiles_y = (g.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   TileProgress progress(control, tile_count);
   std::vector<std::uint64_t> tile_iterations(tile_count, 0);
@@ -151,8 +153,8 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
-    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
-    const int x_end = std::min(tx + tile, params.width), y_end = std::min(ty + tile, params.height);
+    const int ty = g.first_row + static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int x_end = std::min(tx + tile, params.width), y_end = std::min(ty + tile, g.first_row + g.rows);
     constexpr std::size_t capacity = tile * tile;
     double z0r[capacity], z0i[capacity], cr[capacity], ci[capacity], zr[capacity], zi[capacity];
     std::uint32_t counts[capacity];
@@ -165,7 +167,7 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
         const double px = g.centre_re + (x + 0.5 - half_w) * s;
         const double py = g.centre_im + (half_h - y - 0.5) * s;
         const std::size_t i =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
+            static_cast<std::size_t>(y - g.first_row) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         double c_re = 0, c_im = 0, start_re = 0, start_im = 0;
         if (mandelbrot) {
           c_re = sign * px;
@@ -271,20 +273,41 @@ namespace detail {
 bool renders_directly(const ViewGeometry& geometry) { return !(geometry.scale < FloatExp(1e-10)); }
 bool renders_extended(const ViewGeometry& geometry) { return geometry.scale < FloatExp(1e-290); }
 
-Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control) {
-  GLINT_TRY(validate(params));
+Status validate_band(const EscapeParams& params, int first_row, int rows) {
+  if (first_row == 0 && rows == params.height) return validate(params);
+  if (params.width < 1 || params.height < 1 || params.height > max_poster_side)
+    return make_error("poster size " + std::to_string(params.width) + "x" + std::to_string(params.height) +
+                      " is outside 1x1 .. " + std::to_string(max_image_side) + "x" + std::to_string(max_poster_side));
+  if (first_row < 0 || rows < 1 || first_row > params.height - rows)
+    return make_error("rows " + std::to_string(first_row) + " + " + std::to_string(rows) + " are outside the image's " +
+                      std::to_string(params.height));
+  EscapeParams band = params;
+  band.height = rows;
+  return validate(band);
+}
+
+Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
+                                int first_row, int rows) {
+  if (rows < 0) rows = params.height;
+  GLINT_TRY(validate_band(params, first_row, rows));
   auto geometry = decode_view(params);
   if (!geometry) return geometry.error();
+  geometry->first_row = first_row;
+  geometry->rows = rows;
   const bool direct = renders_directly(*geometry);
+  // The wide pass's automatic budget is judged on the pixels rendered: a
+  // band would judge it apart from the rest of its image.
+  if (!direct && rows != params.height && wide_reference_wanted(params))
+    return make_error("a band of a view with wide precision (its budget is the whole image's): give wide precision off");
   if (!direct && params.max_iterations > max_deep_iterations)
     return make_error("a deep view (pixel spacing below 1e-10) allows at most " + std::to_string(max_deep_iterations) +
                       " iterations, not " + std::to_string(params.max_iterations));
   EscapeField field;
   field.width = params.width;
-  field.height = params.height;
+  field.height = rows;
   field.max_iterations = params.max_iterations;
   field.power = params.power;
-  const std::size_t pixels = static_cast<std::size_t>(params.width) * static_cast<std::size_t>(params.height);
+  const std::size_t pixels = static_cast<std::size_t>(params.width) * static_cast<std::size_t>(rows);
   field.counts.assign(pixels, never_escaped);
   if (params.smooth) field.smooth.assign(pixels, 0.0f);
   if (params.distance) field.distance.assign(pixels, 0.0f);

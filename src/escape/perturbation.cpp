@@ -922,7 +922,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   ctx.restarts = &restarts;
   constexpr int tile = 16;
   const int tiles_x = (params.width + tile - 1) / tile;
-  const int tiles_y = (params.height + tile - 1) / tile;
+  const int tiles_y = (geometry.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
   if (sensitive != nullptr) sensitive->assign(tile_count, {});
@@ -933,9 +933,9 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
-    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = geometry.first_row + static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
     Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
-    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+    for (int y = ty; y < std::min(ty + tile, geometry.first_row + geometry.rows); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
         PixelState st;
         Complex<FloatExp> dc, dz0;
@@ -943,7 +943,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         begin_at(start, dz0, st, counters);
         iterate_pixel(ctx, st, dc, dz0, counters);
         const std::size_t i =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
+            static_cast<std::size_t>(y - geometry.first_row) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         field.counts[i] = st.count;
         counters.iterations += st.count == never_escaped ? params.max_iterations : st.count;
         if (st.count == never_escaped) continue;
@@ -1044,7 +1044,7 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
     if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
     const std::size_t i = pixels[k];
     const int x = static_cast<int>(i % static_cast<std::size_t>(params.width));
-    const int y = static_cast<int>(i / static_cast<std::size_t>(params.width));
+    const int y = geometry.first_row + static_cast<int>(i / static_cast<std::size_t>(params.width));
     PixelState st;
     Complex<FloatExp> dc_ext, dz0_ext;
     const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc_ext, dz0_ext, st);
@@ -1166,7 +1166,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   extended_ctx.restarts = &extended_restarts;
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
-  const int tiles_y = (params.height + tile - 1) / tile;
+  const int tiles_y = (geometry.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
   TileProgress progress(control, tile_count);
@@ -1181,7 +1181,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
-    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = geometry.first_row + static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
     constexpr std::size_t capacity = tile * tile;
     // The tile's pixels (dz, dc, m, n, result) and the batch for the kernel.
     // BLA steps add b (bcr, bci): dc itself, or for an extended view the
@@ -1196,7 +1196,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     std::size_t batch_pixel[capacity], scalar_pixels[capacity], extended_pixels[capacity];
     std::vector<Complex<FloatExp>> dz_ext(extended ? capacity : 0), dc_ext(extended ? capacity : 0);
     std::size_t count = 0;
-    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+    for (int y = ty; y < std::min(ty + tile, geometry.first_row + geometry.rows); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
         const double px = x + 0.5 - half_w, py = half_h - y - 0.5;
         if (extended) {
@@ -1219,7 +1219,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         }
         m[count] = n[count] = static_cast<std::uint32_t>(start.m);
         index[count] =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
+            static_cast<std::size_t>(y - geometry.first_row) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         ++count;
       }
     }

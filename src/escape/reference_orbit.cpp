@@ -108,7 +108,7 @@ struct ViewNeeds {
 };
 
 Result<ViewNeeds> needs_of(const EscapeParams& params) {
-  GLINT_TRY(validate(params));
+  GLINT_TRY(detail::validate_band(params, 0, 1));  // a poster's too: the orbit does not depend on its size
   auto geometry = detail::decode_view(params);
   if (!geometry) return geometry.error();
   ViewNeeds needs;
@@ -253,9 +253,14 @@ Result<ReferenceOrbit> deserialize_reference_orbit(std::span<const std::uint8_t>
 
 Result<EscapeField> render_escape_time(const EscapeParams& params, const ReferenceOrbit& orbit,
                                        const RenderControl& control) {
-  if (orbit.empty()) return detail::render_view(params, nullptr, control);
+  return render_escape_rows(params, orbit, 0, params.height, control);
+}
+
+Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row,
+                                       int rows, const RenderControl& control) {
+  if (orbit.empty()) return detail::render_view(params, nullptr, control, first_row, rows);
   GLINT_TRY(check_orbit_serves(orbit, params));
-  return detail::render_view(params, &orbit.data()->ref, control);
+  return detail::render_view(params, &orbit.data()->ref, control, first_row, rows);
 }
 
 }  // namespace glint::escape

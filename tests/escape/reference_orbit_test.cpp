@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -140,6 +141,62 @@ TEST(ReferenceOrbit, ShallowViewsNeedNone) {
   ASSERT_TRUE(plain && given);
   EXPECT_EQ(plain->counts, given->counts);
   EXPECT_TRUE(*needs_reference_orbit(deep_view("1e12")));
+}
+
+// A poster's bands, rendered apart (at rows that cut across the renderer's
+// tiles) and stacked, are the whole render: shallow (direct), deep in
+// doubles (the vector kernel, and the scalar loops with distance
+// estimates), and past 1e290 (FloatExp).
+TEST(ReferenceOrbit, BandsOfRowsStackUpToTheWholeRender) {
+  struct Case {
+    const char* zoom;
+    bool distance;
+  };
+  for (const Case& c : {Case{"1e3", false}, Case{"1e12", false}, Case{"1e12", true}, Case{"1e295", false}}) {
+    EscapeParams p = deep_view(c.zoom);
+    p.width = 37;
+    p.height = 45;
+    p.distance = c.distance;
+    auto whole = render_escape_time(p);
+    auto orbit = compute_reference_orbit(p);
+    ASSERT_TRUE(whole && orbit);
+    std::vector<std::uint32_t> counts;
+    std::vector<float> smooth, distance;
+    for (int first = 0; first < p.height; first += 7) {
+      const int rows = std::min(7, p.height - first);
+      auto band = render_escape_rows(p, *orbit, first, rows);
+      ASSERT_TRUE(band) << band.error().message();
+      ASSERT_EQ(band->height, rows);
+      counts.insert(counts.end(), band->counts.begin(), band->counts.end());
+      smooth.insert(smooth.end(), band->smooth.begin(), band->smooth.end());
+      distance.insert(distance.end(), band->distance.begin(), band->distance.end());
+    }
+    EXPECT_EQ(counts, whole->counts) << c.zoom << (c.distance ? " distance" : "");
+    EXPECT_EQ(smooth, whole->smooth) << c.zoom;
+    EXPECT_EQ(distance, whole->distance) << c.zoom;
+  }
+}
+
+TEST(ReferenceOrbit, PostersHaveLimitsOfTheirOwn) {
+  EscapeParams poster = deep_view("1e12");
+  poster.width = 32768;
+  poster.height = 32768;  // 2^30 pixels: past max_image_pixels as one image
+  EXPECT_FALSE(render_escape_time(poster));
+  auto orbit = compute_reference_orbit(poster);
+  ASSERT_TRUE(orbit) << orbit.error().message();
+  auto band = render_escape_rows(poster, *orbit, 16384, 1);
+  ASSERT_TRUE(band) << band.error().message();
+  EXPECT_EQ(band->counts.size(), 32768u);
+  EXPECT_FALSE(render_escape_rows(poster, *orbit, 32768, 1));          // past the last row
+  EXPECT_FALSE(render_escape_rows(poster, *orbit, 0, 16384));          // a band past max_image_pixels
+  poster.height = max_poster_side + 1;
+  EXPECT_FALSE(render_escape_rows(poster, *orbit, 0, 1));
+  EscapeParams wide = deep_view("1e12");
+  wide.wide_precision = WidePrecision::sensitive_pixels;
+  auto wide_orbit = compute_reference_orbit(wide);
+  ASSERT_TRUE(wide_orbit);
+  EXPECT_TRUE(render_escape_rows(wide, *wide_orbit, 0, wide.height));  // the whole image: allowed
+  EXPECT_FALSE(render_escape_rows(wide, *wide_orbit, 0, 5));
 }
 
 }  // namespace

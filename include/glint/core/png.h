@@ -1,8 +1,11 @@
 #pragma once
 // PNG input and output through libpng.
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include <glint/core/image.h>
 #include <glint/core/result.h>
@@ -11,6 +14,15 @@ namespace glint {
 
 Status write_png(const std::string& path, const Image8& image);
 Status write_png(const std::string& path, const Image16& image);
+
+// A PNG written as its rows come, for images larger than memory should
+// hold: band(y) is called with the first row not yet written and returns
+// whole rows from there (at least one; row-major, `channels` samples per
+// pixel of bit_depth 8 or 16, 16-bit samples in native order), or an error,
+// which ends the write and leaves no file. The bytes are write_png's for
+// the same rows. Memory: one band at a time.
+Status write_png_streamed(const std::string& path, int width, int height, int channels, int bit_depth,
+                          const std::function<Result<std::vector<std::uint8_t>>(int first_row)>& band);
 
 // What a PNG's header says, read without decoding any pixel.
 struct PngHeader {

@@ -70,4 +70,16 @@ Result<ReferenceOrbit> deserialize_reference_orbit(std::span<const std::uint8_t>
 Result<EscapeField> render_escape_time(const EscapeParams& params, const ReferenceOrbit& orbit,
                                        const RenderControl& control = {});
 
+// Posters: images past max_image_pixels (sides up to max_poster_side),
+// rendered as bands of rows. Rows [first_row, first_row + rows) of the image
+// `params` describes (the field's row 0 is first_row), the same values as
+// those rows of a whole render of the image (where one fits): every choice
+// a render makes from the whole image (BLA or the vector kernel, judged on
+// a 16 x 16 sample of it) is made from the whole image here too. A band
+// holds at most max_image_pixels; a deep view with wide precision is refused
+// (its budget is the whole image's), give WidePrecision::off.
+inline constexpr int max_poster_side = 1 << 20;
+Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row,
+                                       int rows, const RenderControl& control = {});
+
 }  // namespace glint::escape
