@@ -23,6 +23,7 @@
 #include "command.h"
 #include "file_names.h"
 #include "frame_sequence.h"
+#include "poster.h"
 #include "option_checks.h"
 
 namespace glint::cli {
@@ -36,10 +37,10 @@ struct EscapeOptions {
   std::string re, im, zoom, location, c, size = "512x512", formula = "plus", palette = "fire";
   std::string output, counts, write_location, wide = "auto";
   long long iterations = -1;  // not given: the location's, else 256
-  int power = 2, frames = 1, depth = 8;
+  int power = 2, frames = 1, depth = 8, band_rows = 0;
   double cycle = 0;
   unsigned threads = 0;
-  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false, resume = false;
+  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false, resume = false, poster = false;
 };
 
 // A progress bar with the time left, redrawn at most ten times a second.
@@ -103,7 +104,7 @@ int run_escape(EscapeOptions& o) {
   if (!o.zoom.empty()) settings.view.zoom = o.zoom;
   // --iterations is checked to be 1 .. max_iteration_limit as it is parsed.
   if (o.iterations != -1) settings.iterations = o.iterations;
-  settings.size = o.size;
+  settings.size = o.poster ? "1x1" : o.size;  // a poster's size has limits of its own (set_poster_size)
   settings.formula = o.formula;
   settings.power = o.power;
   settings.smooth = o.smooth || o.equalize;
@@ -113,6 +114,12 @@ int run_escape(EscapeOptions& o) {
   auto checked = escape_params(settings);
   if (!checked) return report(with_location(as_flag_error(checked.error()), cmd), exit_bad_input);
   EscapeParams params = std::move(*checked);
+  if (o.poster) {
+    if (Status sized = set_poster_size(params, o.size); !sized)
+      return report(with_location(as_flag_error(sized.error()), cmd), exit_bad_input);
+    if (o.frames != 1 || o.equalize || !o.counts.empty())
+      return bad("--poster: not with --frames, --equalize (its colours depend on the whole image) or --counts");
+  }
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
   auto palette = color::named_palette(o.palette, 256);
@@ -125,6 +132,14 @@ int run_escape(EscapeOptions& o) {
   color_params.cycle = o.cycle;
   if (Status valid = validate(color_params); !valid)
     return report(with_location(as_flag_error(valid.error()), cmd), exit_bad_input);
+
+  if (o.poster) {
+    PosterJob job{params, &*palette, color_params, o.depth, o.band_rows, o.output, o.write_location,
+                  session.is_root() && !o.quiet && isatty(STDERR_FILENO) != 0};
+    if (Status drawn = render_poster(session, job); !drawn)
+      return report(with_location(drawn.error(), cmd), exit_failure);
+    return exit_ok;
+  }
 
   // Each frame's picture, counts and location, put in place together, so that
   // a zoom sequence stopped part way keeps its finished frames. Every frame's
@@ -235,6 +250,11 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_flag("--resume", o->resume,
                "Skip the frames whose outputs all exist already (those of a stopped run: outputs appear only "
                "once complete)");
+  app.add_flag("--poster", o->poster,
+               "One image larger than memory should hold (up to 32768 x 1048576): rendered in bands of rows "
+               "(over the ranks under mpirun) and written as a streamed PNG; not with --equalize");
+  app.add_option("--band-rows", o->band_rows, "With --poster: rows per band (default: about 2 million pixels)")
+      ->check(whole_number(1, 1u << 20));
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(

@@ -15,17 +15,29 @@ namespace {
 constexpr int tag_report = 1;   // rank -> root: {outcome, item}
 constexpr int tag_assign = 2;   // root -> rank: the next item, or no_item
 constexpr int tag_message = 3;  // rank -> root: a failure's message
+constexpr int tag_item = 4;     // rank -> root: {kind, item, size}, then the item's bytes (kind item_made)
+constexpr int tag_bytes = 5;
+constexpr int tag_stop = 6;  // root -> rank: make no more
+constexpr std::int64_t item_made = 0, item_failed = 1, items_ended = 2;
 constexpr std::int64_t no_item = -1;
 constexpr std::int64_t outcome_ready = 0, outcome_failed = 1;
 constexpr std::size_t broadcast_piece = std::size_t{1} << 30;
 
 // Waits for `request` by polling: MPI's blocking calls spin on a core.
+// Each test also moves the transfer on, so for its first 100 ms a wait
+// tests back to back, yielding the core to any thread ready to run (a
+// transfer whose peer is ready runs at full speed), and then every
+// millisecond (a peer still computing costs nothing).
 void wait_politely(MPI_Request& request) {
+  const auto start = std::chrono::steady_clock::now();
   for (;;) {
     int done = 0;
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
     if (done != 0) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(100))
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
@@ -138,6 +150,65 @@ void work_for_root(const std::function<Status(std::size_t)>& work) {
   }
 }
 
+void receive_politely(void* data, int count, MPI_Datatype type, int from, int tag) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Irecv(data, count, type, from, tag, MPI_COMM_WORLD, &request);
+  wait_politely(request);
+}
+
+// A rank's part of stream_in_order: its items in turn until the root says stop.
+void make_for_root(const Session& session, std::size_t count,
+                   const std::function<Result<std::vector<std::uint8_t>>(std::size_t)>& make) {
+  bool stopped = false;
+  for (std::size_t item = static_cast<std::size_t>(session.rank()); item < count && !stopped;
+       item += static_cast<std::size_t>(session.size())) {
+    int stop = 0;
+    MPI_Iprobe(0, tag_stop, MPI_COMM_WORLD, &stop, MPI_STATUS_IGNORE);
+    if (stop != 0) break;
+    auto made = make(item);
+    std::int64_t header[3] = {made ? item_made : item_failed, static_cast<std::int64_t>(item), 0};
+    if (!made) {
+      MPI_Send(header, 3, MPI_INT64_T, 0, tag_item, MPI_COMM_WORLD);
+      send_text(bounded(made.error().message()), 0, tag_message);
+      break;
+    }
+    header[2] = static_cast<std::int64_t>(made->size());
+    MPI_Request request = MPI_REQUEST_NULL;  // synchronous: returns once the root takes it
+    MPI_Issend(header, 3, MPI_INT64_T, 0, tag_item, MPI_COMM_WORLD, &request);
+    wait_politely(request);
+    MPI_Isend(made->data(), static_cast<int>(made->size()), MPI_BYTE, 0, tag_bytes, MPI_COMM_WORLD, &request);
+    wait_politely(request);
+  }
+  std::int64_t stop = 0;
+  receive_politely(&stop, 1, MPI_INT64_T, 0, tag_stop);
+  const std::int64_t ended[3] = {items_ended, 0, 0};
+  MPI_Send(ended, 3, MPI_INT64_T, 0, tag_item, MPI_COMM_WORLD);
+}
+
+// The root's receipt of one message from a rank making items: the header,
+// and the bytes or the failure's message after it.
+struct Received {
+  std::int64_t kind = items_ended;
+  std::size_t item = 0;
+  std::vector<std::uint8_t> bytes;
+  std::string failure;
+};
+
+Received receive_item(int from) {
+  std::int64_t header[3] = {0, 0, 0};
+  receive_politely(header, 3, MPI_INT64_T, from, tag_item);
+  Received r;
+  r.kind = header[0];
+  r.item = static_cast<std::size_t>(header[1]);
+  if (r.kind == item_made) {
+    r.bytes.resize(static_cast<std::size_t>(header[2]));
+    receive_politely(r.bytes.data(), static_cast<int>(r.bytes.size()), MPI_BYTE, from, tag_bytes);
+  } else if (r.kind == item_failed) {
+    r.failure = receive_text(from, tag_message);
+  }
+  return r;
+}
+
 }  // namespace
 
 bool launched_by_mpi() {
@@ -162,15 +233,15 @@ Session::~Session() {
 
 void Session::broadcast(std::vector<std::uint8_t>& bytes) const {
   if (!mpi_ || size_ == 1) return;
+  // Waiting for the root (which may be computing what it sends) politely;
+  // then the transfer in MPI's own blocking broadcast, at full speed.
+  barrier_politely();
   std::uint64_t size = bytes.size();
-  MPI_Request request = MPI_REQUEST_NULL;
-  MPI_Ibcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &request);
-  wait_politely(request);
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
   bytes.resize(static_cast<std::size_t>(size));
   for (std::size_t at = 0; at < bytes.size(); at += broadcast_piece) {
     const int piece = static_cast<int>(std::min(broadcast_piece, bytes.size() - at));
-    MPI_Ibcast(bytes.data() + at, piece, MPI_BYTE, 0, MPI_COMM_WORLD, &request);
-    wait_politely(request);
+    MPI_Bcast(bytes.data() + at, piece, MPI_BYTE, 0, MPI_COMM_WORLD);
   }
 }
 
@@ -235,6 +306,52 @@ Status share_work(const Session& session, std::span<const std::size_t> order,
   }
   barrier_politely();
   return session.broadcast(session.is_root() ? dispenser.failure() : Status{});
+}
+
+}  // namespace glint::cluster
+
+namespace glint::cluster {
+
+Status stream_in_order(const Session& session, std::size_t count,
+                       const std::function<Result<std::vector<std::uint8_t>>(std::size_t item)>& make,
+                       const std::function<Status(const NextItem& next)>& consume) {
+  const int ranks = session.uses_mpi() ? session.size() : 1;
+  if (!session.is_root()) {
+    make_for_root(session, count, make);
+    return session.broadcast(Status{});
+  }
+  std::size_t item = 0;
+  Status failure;
+  const NextItem next = [&]() -> Result<std::vector<std::uint8_t>> {
+    if (!failure) return failure.error();
+    if (item >= count) return make_error("asked for item " + std::to_string(item) + " of " + std::to_string(count));
+    const int owner = static_cast<int>(item % static_cast<std::size_t>(ranks));
+    ++item;
+    if (owner == 0) {
+      auto made = make(item - 1);
+      if (!made) failure = made.error();
+      return made;
+    }
+    Received r = receive_item(owner);
+    if (r.kind != item_made) {
+      failure = make_error(r.kind == item_failed ? r.failure : "stopped early", "rank " + std::to_string(owner));
+      return failure.error();
+    }
+    return std::move(r.bytes);
+  };
+  const Status consumed = consume(next);
+  Status outcome = failure ? consumed : failure;
+  // Every rank is told to stop and its items in flight are taken (and
+  // dropped), until it says it has ended.
+  for (int rank = 1; rank < ranks; ++rank) {
+    const std::int64_t stop = 1;
+    MPI_Request request = MPI_REQUEST_NULL;
+    MPI_Isend(&stop, 1, MPI_INT64_T, rank, tag_stop, MPI_COMM_WORLD, &request);
+    for (Received r = receive_item(rank); r.kind != items_ended; r = receive_item(rank))
+      if (r.kind == item_failed && outcome) outcome = make_error(r.failure, "rank " + std::to_string(rank));
+    wait_politely(request);
+  }
+  return session.broadcast(outcome);
 }
 
 }  // namespace glint::cluster

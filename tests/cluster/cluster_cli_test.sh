@@ -82,6 +82,33 @@ done
 leftovers=$(ls "$out/killed" | grep -c '\.tmp' || true)
 ((leftovers == 0)) || fail "resume left $leftovers temporary files"
 
+# Posters: bands of rows over the ranks, streamed, the bytes of one process's whole image.
+mkdir -p "$out/poster"
+poster_views=(
+  "--zoom 1e12 --size 150x100 --smooth"
+  "--zoom 1e12 --size 150x100 --distance --depth 16"
+  "--zoom 30 --size 150x100"
+)
+for k in "${!poster_views[@]}"; do
+  # shellcheck disable=SC2206
+  v=(mandelbrot --re "$re" --im "$im" --iterations 3000 ${poster_views[$k]} -q)
+  one_process "${v[@]}" -o "$out/poster/whole$k.png" || fail "poster $k: the whole image: exit $?"
+  one_process "${v[@]}" --poster --band-rows 8 -o "$out/poster/one$k.png" || fail "poster $k: one process: exit $?"
+  cmp -s "$out/poster/whole$k.png" "$out/poster/one$k.png" || fail "poster $k: one process's bands differ"
+  for ranks in 2 3; do
+    run_mpi "$ranks" "$glint" "${v[@]}" --poster --band-rows 9 --threads 1 -o "$out/poster/n$ranks-$k.png" ||
+      fail "poster $k -n $ranks: exit $?"
+    cmp -s "$out/poster/whole$k.png" "$out/poster/n$ranks-$k.png" || fail "poster $k -n $ranks: differs"
+  done
+done
+# A poster past the single-image limits (a side of at most 32768) is refused as one image and drawn as a poster.
+run_mpi 2 "$glint" mandelbrot --size 4x100000 -o "$out/poster/tall.png" -q 2>"$out/poster/tall.err" &&
+  fail "a 4x100000 image was not refused"
+run_mpi 2 "$glint" mandelbrot --size 4x100000 --poster --zoom 1e-5 --threads 1 -q -o "$out/poster/tall.png" ||
+  fail "a 4x100000 poster: exit $?"
+[[ $(head -c 24 "$out/poster/tall.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a0000000d49484452*00000004000186a0 ]] ||
+  fail "the tall poster's PNG header does not say 4 x 100000"
+
 # Bad input: every rank refuses it, rank 0 alone says so.
 run_mpi 3 "$glint" mandelbrot --size 10x0 -o "$out/bad.png" >"$out/bad.out" 2>"$out/bad.err"
 status=$?

@@ -60,5 +60,40 @@ TEST(ClusterSession, TheFirstFailureEndsTheWork) {
   EXPECT_EQ(seen, (std::vector<std::size_t>{0, 1}));
 }
 
+TEST(ClusterSession, OneProcessStreamsItsItemsInOrder) {
+  const Session session;
+  std::vector<std::size_t> made;
+  std::vector<std::uint8_t> taken;
+  const Status status = stream_in_order(
+      session, 4,
+      [&](std::size_t item) -> Result<std::vector<std::uint8_t>> {
+        made.push_back(item);
+        return std::vector<std::uint8_t>{static_cast<std::uint8_t>(10 + item)};
+      },
+      [&](const NextItem& next) -> Status {
+        for (int k = 0; k < 4; ++k) {
+          auto item = next();
+          if (!item) return item.error();
+          taken.push_back(item->at(0));
+        }
+        return {};
+      });
+  EXPECT_TRUE(status);
+  EXPECT_EQ(made, (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(taken, (std::vector<std::uint8_t>{10, 11, 12, 13}));
+  const Status failed = stream_in_order(
+      session, 4,
+      [&](std::size_t item) -> Result<std::vector<std::uint8_t>> {
+        if (item == 2) return make_error("out of memory", "band 2");
+        return std::vector<std::uint8_t>{1};
+      },
+      [&](const NextItem& next) -> Status {
+        for (int k = 0; k < 4; ++k) GLINT_TRY(next().ok() ? Status{} : Status(make_error("stopped")));
+        return {};
+      });
+  ASSERT_FALSE(failed);
+  EXPECT_EQ(failed.error().message(), "band 2: out of memory");  // the make's failure, not the consumer's
+}
+
 }  // namespace
 }  // namespace glint::cluster

@@ -83,4 +83,17 @@ Status share_work(const Session& session, std::span<const std::size_t> order,
                   const std::function<Status(std::size_t item)>& work,
                   const std::function<void(const WorkProgress&)>& progress = {});
 
+// Items 0 .. count-1 made on the ranks in turn (item i on rank i mod R)
+// and taken on the root in order: the rows of a poster, rendered apart and
+// written top to bottom. The root calls consume(next) once, and next()
+// gives the next item's bytes (made there or received) each time it is
+// called. Each rank holds one item at a time (its send waits for the root
+// to take it), so memory stays bounded on every rank however many items
+// there are. The first failure, of a make or of consume, stops every rank
+// and is returned on every rank. Every rank must call it with the same count.
+using NextItem = std::function<Result<std::vector<std::uint8_t>>()>;
+Status stream_in_order(const Session& session, std::size_t count,
+                       const std::function<Result<std::vector<std::uint8_t>>(std::size_t item)>& make,
+                       const std::function<Status(const NextItem& next)>& consume);
+
 }  // namespace glint::cluster

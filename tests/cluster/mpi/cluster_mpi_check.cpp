@@ -95,6 +95,46 @@ int main() {
   const Status first = session.first_failure(session.rank() == 1 ? Status(glint::make_error("one")) : Status{});
   check(!first && first.error().message() == "one", session, "first_failure did not carry rank 1's message");
 
+  // Items made round the ranks arrive on the root in order; a make failing
+  // on the last rank stops the stream on every rank.
+  std::vector<std::uint8_t> arrived;
+  status = glint::cluster::stream_in_order(
+      session, 23,
+      [&](std::size_t item) -> glint::Result<std::vector<std::uint8_t>> {
+        return std::vector<std::uint8_t>(item + 1, static_cast<std::uint8_t>(item));
+      },
+      [&](const glint::cluster::NextItem& next) -> Status {
+        for (std::size_t k = 0; k < 23; ++k) {
+          auto item = next();
+          if (!item) return item.error();
+          if (item->size() != k + 1) return glint::make_error("item " + std::to_string(k) + " has the wrong size");
+          arrived.push_back(item->front());
+        }
+        return {};
+      });
+  check(static_cast<bool>(status), session, "stream_in_order failed: " + (status ? "" : status.error().message()));
+  if (session.is_root()) {
+    bool in_order = arrived.size() == 23;
+    for (std::size_t k = 0; in_order && k < arrived.size(); ++k) in_order = arrived[k] == k;
+    check(in_order, session, "stream_in_order's items arrived out of order");
+  }
+  status = glint::cluster::stream_in_order(
+      session, 23,
+      [&](std::size_t item) -> glint::Result<std::vector<std::uint8_t>> {
+        if (session.rank() == failing && item >= 10) return glint::make_error("no memory", "band " + std::to_string(item));
+        return std::vector<std::uint8_t>(1000, 1);
+      },
+      [&](const glint::cluster::NextItem& next) -> Status {
+        for (std::size_t k = 0; k < 23; ++k) {
+          auto item = next();
+          if (!item) return item.error();
+        }
+        return {};
+      });
+  check(!status && status.error().message().find("no memory") != std::string::npos &&
+            status.error().message().rfind("rank " + std::to_string(failing) + ": band ", 0) == 0,
+        session, "a failing make did not stop the stream with its message: " + (status ? "" : status.error().message()));
+
   int all_failures = 0;
   MPI_Allreduce(&failures, &all_failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
   if (session.is_root() && all_failures == 0) std::printf("cluster_mpi_check: %d ranks: all checks hold\n", session.size());
