@@ -23,8 +23,8 @@
 #include "command.h"
 #include "file_names.h"
 #include "frame_sequence.h"
-#include "poster.h"
 #include "option_checks.h"
+#include "poster.h"
 
 namespace glint::cli {
 namespace {
@@ -40,7 +40,8 @@ struct EscapeOptions {
   int power = 2, frames = 1, depth = 8, band_rows = 0;
   double cycle = 0;
   unsigned threads = 0;
-  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false, resume = false, poster = false;
+  bool smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false;
+  bool resume = false, poster = false;
 };
 
 // A progress bar with the time left, redrawn at most ten times a second.

@@ -65,8 +65,8 @@ Status render_poster(const cluster::Session& session, const PosterJob& job) {
   GLINT_TRY(session.first_failure(orbit ? Status{} : Status(orbit.error())));
   const long long default_rows =
       std::clamp(poster_band_pixels / params.width, 1LL, static_cast<long long>(escape::max_image_side));
-  const int band_rows = static_cast<int>(std::min<long long>(job.band_rows > 0 ? job.band_rows : default_rows,
-                                                             params.height));
+  const int band_rows =
+      static_cast<int>(std::min<long long>(job.band_rows > 0 ? job.band_rows : default_rows, params.height));
   const std::size_t bands = static_cast<std::size_t>((params.height + band_rows - 1) / band_rows);
   auto make_band = [&](std::size_t band) -> Result<std::vector<std::uint8_t>> {
     const int first = static_cast<int>(band) * band_rows;

@@ -115,10 +115,11 @@ int main(int argc, char** argv) {
   double deserialise_max = 0;
   MPI_Reduce(&deserialise_s, &deserialise_max, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
   if (session.is_root())
-    std::printf("orbit: %zu iterations at %ld bits: compute %.2f s, %zu bytes, serialise %.3f s, broadcast %.3f s "
-                "(%d ranks), deserialise %.3f s\n",
-                orbit.length(), orbit.precision_bits(), compute_s, bytes.size(), serialise_s, broadcast_s,
-                session.size(), deserialise_max);
+    std::printf(
+        "orbit: %zu iterations at %ld bits: compute %.2f s, %zu bytes, serialise %.3f s, broadcast %.3f s "
+        "(%d ranks), deserialise %.3f s\n",
+        orbit.length(), orbit.precision_bits(), compute_s, bytes.size(), serialise_s, broadcast_s, session.size(),
+        deserialise_max);
 
   std::vector<std::size_t> order;
   for (int k = 0; k < sample; ++k)

@@ -165,8 +165,7 @@ Status check_orbit_serves(const ReferenceOrbit& orbit, const EscapeParams& param
     return make_error("the reference orbit is of another set (kind, formula or power)");
   if (params.kind == SetKind::julia && (d.julia_re != params.julia_re || d.julia_im != params.julia_im))
     return make_error("the reference orbit is of another Julia set");
-  if (d.re != params.view.re || d.im != params.view.im)
-    return make_error("the reference orbit is at another centre");
+  if (d.re != params.view.re || d.im != params.view.im) return make_error("the reference orbit is at another centre");
   if (d.max_iterations != params.max_iterations)
     return make_error("the reference orbit runs to " + std::to_string(d.max_iterations) + " iterations, the view to " +
                       std::to_string(params.max_iterations));
@@ -256,8 +255,8 @@ Result<EscapeField> render_escape_time(const EscapeParams& params, const Referen
   return render_escape_rows(params, orbit, 0, params.height, control);
 }
 
-Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row,
-                                       int rows, const RenderControl& control) {
+Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row, int rows,
+                                       const RenderControl& control) {
   if (orbit.empty()) return detail::render_view(params, nullptr, control, first_row, rows);
   GLINT_TRY(check_orbit_serves(orbit, params));
   return detail::render_view(params, &orbit.data()->ref, control, first_row, rows);

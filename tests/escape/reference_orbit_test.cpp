@@ -187,8 +187,8 @@ TEST(ReferenceOrbit, PostersHaveLimitsOfTheirOwn) {
   auto band = render_escape_rows(poster, *orbit, 16384, 1);
   ASSERT_TRUE(band) << band.error().message();
   EXPECT_EQ(band->counts.size(), 32768u);
-  EXPECT_FALSE(render_escape_rows(poster, *orbit, 32768, 1));          // past the last row
-  EXPECT_FALSE(render_escape_rows(poster, *orbit, 0, 16384));          // a band past max_image_pixels
+  EXPECT_FALSE(render_escape_rows(poster, *orbit, 32768, 1));  // past the last row
+  EXPECT_FALSE(render_escape_rows(poster, *orbit, 0, 16384));  // a band past max_image_pixels
   poster.height = max_poster_side + 1;
   EXPECT_FALSE(render_escape_rows(poster, *orbit, 0, 1));
   EscapeParams wide = deep_view("1e12");

@@ -79,7 +79,7 @@ Result<EscapeField> render_escape_time(const EscapeParams& params, const Referen
 // holds at most max_image_pixels; a deep view with wide precision is refused
 // (its budget is the whole image's), give WidePrecision::off.
 inline constexpr int max_poster_side = 1 << 20;
-Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row,
-                                       int rows, const RenderControl& control = {});
+Result<EscapeField> render_escape_rows(const EscapeParams& params, const ReferenceOrbit& orbit, int first_row, int rows,
+                                       const RenderControl& control = {});
 
 }  // namespace glint::escape

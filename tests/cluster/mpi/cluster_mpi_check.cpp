@@ -58,8 +58,7 @@ int main() {
         ++done[item];
         ++by_rank[static_cast<std::size_t>(session.rank())];
         const double until = MPI_Wtime() + 0.002 * static_cast<double>(item % 5);
-        while (MPI_Wtime() < until) {
-        }
+        while (MPI_Wtime() < until) {}
         return Status{};
       },
       [&](const glint::cluster::WorkProgress& p) { reported = p.done; });
@@ -79,8 +78,7 @@ int main() {
   status = share_work(session, order, [&](std::size_t item) -> Status {
     if (session.rank() == failing) return glint::make_error("disk full", "frame " + std::to_string(item));
     const double until = MPI_Wtime() + 0.005;
-    while (MPI_Wtime() < until) {
-    }
+    while (MPI_Wtime() < until) {}
     return {};
   });
   if (status) {
@@ -121,7 +119,8 @@ int main() {
   status = glint::cluster::stream_in_order(
       session, 23,
       [&](std::size_t item) -> glint::Result<std::vector<std::uint8_t>> {
-        if (session.rank() == failing && item >= 10) return glint::make_error("no memory", "band " + std::to_string(item));
+        if (session.rank() == failing && item >= 10)
+          return glint::make_error("no memory", "band " + std::to_string(item));
         return std::vector<std::uint8_t>(1000, 1);
       },
       [&](const glint::cluster::NextItem& next) -> Status {
@@ -133,10 +132,12 @@ int main() {
       });
   check(!status && status.error().message().find("no memory") != std::string::npos &&
             status.error().message().rfind("rank " + std::to_string(failing) + ": band ", 0) == 0,
-        session, "a failing make did not stop the stream with its message: " + (status ? "" : status.error().message()));
+        session,
+        "a failing make did not stop the stream with its message: " + (status ? "" : status.error().message()));
 
   int all_failures = 0;
   MPI_Allreduce(&failures, &all_failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (session.is_root() && all_failures == 0) std::printf("cluster_mpi_check: %d ranks: all checks hold\n", session.size());
+  if (session.is_root() && all_failures == 0)
+    std::printf("cluster_mpi_check: %d ranks: all checks hold\n", session.size());
   return all_failures == 0 ? 0 : 1;
 }
