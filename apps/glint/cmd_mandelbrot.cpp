@@ -17,13 +17,16 @@
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
 #include <glint/escape/npy.h>
+#include <glint/escape/reference_orbit.h>
 #include <glint/escape/settings.h>
 #include <glint/media/exr.h>
 #include <glint/media/video.h>
 
 #include "command.h"
 #include "file_names.h"
+#include "frame_sequence.h"
 #include "option_checks.h"
+#include "poster.h"
 
 namespace glint::cli {
 namespace {
@@ -39,10 +42,11 @@ struct EscapeOptions {
   int fps = 30;
   double length = 0;          // the video's seconds (0: one per keyframe after the first)
   long long iterations = -1;  // not given: the location's, else 256
-  int power = 2, frames = 1, depth = 8;
+  int power = 2, frames = 1, depth = 8, band_rows = 0;
   double cycle = 0;
   unsigned threads = 0;
   bool bands = false, smooth = false, equalize = false, distance = false, zoom_in = false, quiet = false;
+  bool resume = false, poster = false;
 };
 
 // A progress bar with the time left, redrawn at most ten times a second.
@@ -103,6 +107,9 @@ int write_video(const EscapeOptions& o, ProgressBar& bar) {
 
 int run_escape(EscapeOptions& o) {
   const std::string& cmd = o.name;
+  // Under mpirun every rank runs this command; the root alone prints.
+  const cluster::Session session;
+  if (!session.is_root()) silence_reports();
   auto bad = [&](const std::string& what) { return report(cmd + ": " + what, exit_bad_input); };
 
   EscapeSettings settings;
@@ -122,7 +129,7 @@ int run_escape(EscapeOptions& o) {
   if (!o.zoom.empty()) settings.view.zoom = o.zoom;
   // --iterations is checked to be 1 .. max_iteration_limit as it is parsed.
   if (o.iterations != -1) settings.iterations = o.iterations;
-  settings.size = o.size;
+  settings.size = o.poster ? "1x1" : o.size;  // a poster's size has limits of its own (set_poster_size)
   settings.formula = o.formula;
   settings.power = o.power;
   auto mode = choose_coloring(o.bands, o.smooth, o.equalize, o.cycle);
@@ -139,6 +146,14 @@ int run_escape(EscapeOptions& o) {
   if (!o.video.empty() && o.frames < 2) return bad("--video: needs --frames 2 or more (the keyframes)");
   if (!o.video.empty() && (params.width % 2 != 0 || params.height % 2 != 0))
     return bad("--video: yuv420p needs an even width and height");
+  if (o.poster) {
+    if (Status sized = set_poster_size(params, o.size); !sized)
+      return report(with_location(as_flag_error(sized.error()), cmd), exit_bad_input);
+    if (o.frames != 1 || o.equalize || !o.counts.empty() || !o.exr.empty() || !o.video.empty())
+      return bad(
+          "--poster: not with --frames, --equalize (its colours depend on the whole image), --counts, --exr or "
+          "--video");
+  }
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
   auto palette = color::named_palette(o.palette, 256);
@@ -151,6 +166,14 @@ int run_escape(EscapeOptions& o) {
   color_params.cycle = o.cycle;
   if (Status valid = validate(color_params); !valid)
     return report(with_location(as_flag_error(valid.error()), cmd), exit_bad_input);
+
+  if (o.poster) {
+    PosterJob job{params, &*palette, color_params, o.depth, o.band_rows, o.output, o.write_location,
+                  session.is_root() && !o.quiet && isatty(STDERR_FILENO) != 0};
+    if (Status drawn = render_poster(session, job); !drawn)
+      return report(with_location(drawn.error(), cmd), exit_failure);
+    return exit_ok;
+  }
 
   // Each frame's picture, counts and location, put in place together, so that
   // a zoom sequence stopped part way keeps its finished frames. Every frame's
@@ -168,52 +191,73 @@ int run_escape(EscapeOptions& o) {
   if (Status s = o.video.empty() ? Status{} : check_output_path(o.video); !s)
     return report(with_location(s.error(), cmd), exit_failure);
 
-  ProgressBar bar(!o.quiet && isatty(STDERR_FILENO) != 0);
-  for (int frame = 0; frame < o.frames; ++frame) {
-    const std::vector<std::string> paths = frame_outputs(frame);
-    OutputSet outputs;
-    if (Status s = reserve_outputs(outputs, paths); !s) return report(with_location(s.error(), cmd), exit_failure);
+  ProgressBar bar(session.is_root() && !o.quiet && isatty(STDERR_FILENO) != 0);
+  FramePlan plan;
+  plan.frames = o.frames;
+  plan.resume = o.resume;
+  plan.outputs = frame_outputs;
+  plan.params = [&](int frame) {
+    EscapeParams frame_params = params;
     // A video's keyframes are each twice the zoom of the next, as zoomasm takes them.
     if (o.frames > 1)
-      params.view.zoom = o.video.empty() ? frame_zoom(log10_zoom, frame, o.frames, o.zoom_in)
-                                         : media::keyframe_zoom(log10_zoom, frame, o.frames, o.zoom_in);
+      frame_params.view.zoom = o.video.empty() ? frame_zoom(log10_zoom, frame, o.frames, o.zoom_in)
+                                               : media::keyframe_zoom(log10_zoom, frame, o.frames, o.zoom_in);
+    return frame_params;
+  };
+  const bool one_process = session.size() == 1;
+  std::size_t frames_done = 0;
+  auto render_frame = [&](int frame, const ReferenceOrbit& orbit) -> Status {
+    const std::vector<std::string> paths = frame_outputs(frame);
+    OutputSet outputs;
+    GLINT_TRY(reserve_outputs(outputs, paths));
+    const EscapeParams frame_params = plan.params(frame);
     const std::string label =
         o.frames > 1 ? cmd + " " + std::to_string(frame + 1) + "/" + std::to_string(o.frames) : cmd;
     RenderControl control;
-    control.progress = [&](std::size_t done, std::size_t total) {
-      bar.show((frame + static_cast<double>(done) / static_cast<double>(total)) / o.frames, label);
-    };
-    auto field = render_escape_time(params, control);
-    if (!field) return report(with_location(field.error(), cmd), exit_failure);
+    // Several ranks: the bar counts finished frames instead (below).
+    if (one_process)
+      control.progress = [&](std::size_t done, std::size_t total) {
+        bar.show((static_cast<double>(frames_done) + static_cast<double>(done) / static_cast<double>(total)) / o.frames,
+                 label);
+      };
+    auto field = render_escape_time(frame_params, orbit, control);
+    if (!field) return field.error();
     const std::string& out = paths[0];
-    const std::string view_text = format_location(Location{params.view, params.max_iterations});
+    const std::string view_text = format_location(Location{frame_params.view, frame_params.max_iterations});
     auto write_images = [&](const auto& image) {
       Status png = write_png(out, image);
       if (!png || o.exr.empty()) return png;
       return media::write_escape_exr(paths[3], *field, image, view_text);
     };
-    Status written;
     if (o.depth == 16) {
       auto image = color_field16(*field, *palette, color_params);
-      written = image ? write_images(*image) : Status(image.error());
+      GLINT_TRY(image ? write_images(*image) : Status(image.error()));
     } else {
       auto image = color_field8(*field, *palette, color_params);
-      written = image ? write_images(*image) : Status(image.error());
+      GLINT_TRY(image ? write_images(*image) : Status(image.error()));
     }
-    if (!written) return report(with_location(written.error(), cmd), exit_failure);
-    if (!o.counts.empty()) {
-      Status saved = write_npy_u32(paths[1], field->counts, static_cast<std::size_t>(field->height),
-                                   static_cast<std::size_t>(field->width));
-      if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
-    }
-    if (!o.write_location.empty()) {
-      Status saved = write_location(paths[2], Location{params.view, params.max_iterations});
-      if (!saved) return report(with_location(saved.error(), cmd), exit_failure);
-    }
-    if (Status committed = outputs.commit(); !committed)
-      return report(with_location(committed.error(), cmd), exit_failure);
-  }
-  if (!o.video.empty()) return write_video(o, bar);
+    if (!o.counts.empty())
+      GLINT_TRY(write_npy_u32(paths[1], field->counts, static_cast<std::size_t>(field->height),
+                              static_cast<std::size_t>(field->width)));
+    if (!o.write_location.empty())
+      GLINT_TRY(write_location(paths[2], Location{frame_params.view, frame_params.max_iterations}));
+    return outputs.commit();
+  };
+  FrameTally tally;
+  Status rendered = render_frames(
+      session, plan, render_frame,
+      [&](const cluster::WorkProgress& done) {
+        frames_done = done.done;
+        if (!one_process)
+          bar.show(static_cast<double>(done.done) / static_cast<double>(done.total), cmd + " frames");
+      },
+      tally);
+  if (!rendered) return report(with_location(rendered.error(), cmd), exit_failure);
+  if (o.resume && !o.quiet && session.is_root())
+    std::fprintf(stderr, "glint: %s: %d frames rendered, %d already written\n", cmd.c_str(), tally.rendered,
+                 tally.skipped);
+  // The root assembles the video once every rank's keyframes are in place.
+  if (!o.video.empty() && session.is_root()) return write_video(o, bar);
   return exit_ok;
 }
 
@@ -262,6 +306,14 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
   app.add_option("--fps", o->fps, "The video's frames per second (default 30)")->check(whole_number(1, 240));
   app.add_option("--length", o->length, "The video's length in seconds (default: 1 per keyframe after the first)")
       ->check(finite_number(0, 86400));
+  app.add_flag("--resume", o->resume,
+               "Skip the frames whose outputs all exist already (those of a stopped run: outputs appear only "
+               "once complete)");
+  app.add_flag("--poster", o->poster,
+               "One image larger than memory should hold (up to 32768 x 1048576): rendered in bands of rows "
+               "(over the ranks under mpirun) and written as a streamed PNG; not with --equalize");
+  app.add_option("--band-rows", o->band_rows, "With --poster: rows per band (default: about 2 million pixels)")
+      ->check(whole_number(1, 1u << 20));
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));
   app.add_flag("-q,--quiet", o->quiet, "No progress bar");
   app.footer(

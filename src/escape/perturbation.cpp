@@ -37,6 +37,7 @@
 
 #include "double_double.h"
 #include "escape_internal.h"
+#include "reference.h"
 
 namespace glint::escape::detail {
 namespace {
@@ -52,27 +53,6 @@ constexpr double bla_epsilon = 0x1p-45;
 constexpr std::int64_t to_double_exponent = -880;
 constexpr double smooth_radius2 = 0x1p32;  // |z| > 2^16
 
-template <class T>
-struct Complex {
-  T re{}, im{};
-};
-
-template <class T>
-Complex<T> operator+(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re + b.re, a.im + b.im};
-}
-template <class T>
-Complex<T> operator-(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re - b.re, a.im - b.im};
-}
-template <class T>
-Complex<T> operator*(const Complex<T>& a, const Complex<T>& b) {
-  return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
-}
-template <class T>
-T norm(const Complex<T>& a) {
-  return a.re * a.re + a.im * a.im;
-}
 Complex<double> to_double(const Complex<FloatExp>& a) { return {a.re.to_double(), a.im.to_double()}; }
 Complex<double> to_double(const Complex<double>& a) { return a; }
 Complex<FloatExp> to_extended(const Complex<double>& a) { return {FloatExp(a.re), FloatExp(a.im)}; }
@@ -134,12 +114,7 @@ DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
   return DoubleDoubleExp::from_parts(hi, mpfr_get_d(remainder, MPFR_RNDN), exponent);
 }
 
-struct Reference {
-  std::vector<Complex<double>> z;                // Z_0 .. Z_N
-  std::vector<Complex<FloatExp>> z_ext;          // the same, for extended views
-  std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
-  std::size_t length = 0;                        // N: the last stored index
-};
+}  // namespace
 
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
                          const RenderControl& control, Reference& ref) {
@@ -201,6 +176,8 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
   }
   return {};
 }
+
+namespace {
 
 bool too_small_for_double(const Complex<double>& z) {
   return std::max(std::fabs(z.re), std::fabs(z.im)) < tiny_for_double;
@@ -945,7 +922,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   ctx.restarts = &restarts;
   constexpr int tile = 16;
   const int tiles_x = (params.width + tile - 1) / tile;
-  const int tiles_y = (params.height + tile - 1) / tile;
+  const int tiles_y = (geometry.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
   if (sensitive != nullptr) sensitive->assign(tile_count, {});
@@ -956,9 +933,9 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
-    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = geometry.first_row + static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
     Counters counters;  // local: neighbouring tiles' counters share cache lines across threads
-    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+    for (int y = ty; y < std::min(ty + tile, geometry.first_row + geometry.rows); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
         PixelState st;
         Complex<FloatExp> dc, dz0;
@@ -966,7 +943,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
         begin_at(start, dz0, st, counters);
         iterate_pixel(ctx, st, dc, dz0, counters);
         const std::size_t i =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
+            static_cast<std::size_t>(y - geometry.first_row) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         field.counts[i] = st.count;
         counters.iterations += st.count == never_escaped ? params.max_iterations : st.count;
         if (st.count == never_escaped) continue;
@@ -1068,7 +1045,7 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
     if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
     const std::size_t i = pixels[k];
     const int x = static_cast<int>(i % static_cast<std::size_t>(params.width));
-    const int y = static_cast<int>(i / static_cast<std::size_t>(params.width));
+    const int y = geometry.first_row + static_cast<int>(i / static_cast<std::size_t>(params.width));
     PixelState st;
     Complex<FloatExp> dc_ext, dz0_ext;
     const Complex<FloatExp> offset = start_pixel(params, geometry, x, y, dc_ext, dz0_ext, st);
@@ -1191,7 +1168,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   extended_ctx.restarts = &extended_restarts;
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
-  const int tiles_y = (params.height + tile - 1) / tile;
+  const int tiles_y = (geometry.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
   TileProgress progress(control, tile_count);
@@ -1206,7 +1183,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   parallel_for(tile_count, params.threads, [&](std::size_t t) {
     if (progress.cancelled()) return;
     const int tx = static_cast<int>(t % static_cast<std::size_t>(tiles_x)) * tile;
-    const int ty = static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
+    const int ty = geometry.first_row + static_cast<int>(t / static_cast<std::size_t>(tiles_x)) * tile;
     constexpr std::size_t capacity = tile * tile;
     // The tile's pixels (dz, dc, m, n, result) and the batch for the kernel.
     // BLA steps add b (bcr, bci): dc itself, or for an extended view the
@@ -1221,7 +1198,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     std::size_t batch_pixel[capacity], scalar_pixels[capacity], extended_pixels[capacity];
     std::vector<Complex<FloatExp>> dz_ext(extended ? capacity : 0), dc_ext(extended ? capacity : 0);
     std::size_t count = 0;
-    for (int y = ty; y < std::min(ty + tile, params.height); ++y) {
+    for (int y = ty; y < std::min(ty + tile, geometry.first_row + geometry.rows); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
         const double px = x + 0.5 - half_w, py = half_h - y - 0.5;
         if (extended) {
@@ -1244,7 +1221,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
         }
         m[count] = n[count] = static_cast<std::uint32_t>(start.m);
         index[count] =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
+            static_cast<std::size_t>(y - geometry.first_row) * static_cast<std::size_t>(params.width) + static_cast<std::size_t>(x);
         ++count;
       }
     }
@@ -1449,16 +1426,21 @@ bool wide_pass_affordable(const EscapeParams& params, const ViewGeometry& geomet
 
 }  // namespace
 
-Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
-                           const RenderControl& control) {
-  const bool automatic = params.wide_precision == WidePrecision::automatic;
+bool wide_reference_wanted(const EscapeParams& params) {
   const std::uint64_t render_iterations =
       std::uint64_t(params.width) * std::uint64_t(params.height) * std::uint64_t{params.max_iterations};
-  bool wide =
-      params.wide_precision == WidePrecision::sensitive_pixels ||
-      (automatic && params.max_iterations >= wide_precision_iterations && render_iterations <= wide_render_budget);
-  Reference ref;
-  GLINT_TRY(compute_reference(params, geometry, extended, wide, control, ref));
+  return params.wide_precision == WidePrecision::sensitive_pixels ||
+         (params.wide_precision == WidePrecision::automatic && params.max_iterations >= wide_precision_iterations &&
+          render_iterations <= wide_render_budget);
+}
+
+Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
+                           const RenderControl& control, const Reference* given) {
+  const bool automatic = params.wide_precision == WidePrecision::automatic;
+  bool wide = wide_reference_wanted(params);
+  Reference computed;
+  if (given == nullptr) GLINT_TRY(compute_reference(params, geometry, extended, wide, control, computed));
+  const Reference& ref = given != nullptr ? *given : computed;
   field.stats.reference_length = ref.length;
   field.stats.reference_precision_bits = geometry.precision_bits;
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_double;
