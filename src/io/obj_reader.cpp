@@ -108,7 +108,8 @@ class MappedFile {
     }
     return true;
   }
-  // Drops the resident pages of [0, upto): the boundary scan touched a few.
+  // Drops the resident pages of [0, upto): placing messages reads lines
+  // through the mapping.
   void release(std::size_t upto) const {
     const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
     const std::size_t bytes = upto / page * page;
@@ -158,10 +159,11 @@ std::string utf16_to_utf8(std::string_view text, bool big_endian) {
 // Chunk boundaries: each chunk starts at a line that does not continue the
 // one before it (a line ending in a backslash is joined to the next). The
 // text around each boundary is read through `read(offset, bytes, out)`, a
-// few KiB per chunk: scanning a mapped file instead would map its page-cache
-// folios into the process (whole large folios at a time), which then count
-// in its resident memory until released. A failed read ends the chunking
-// there; reading that chunk then reports the failure.
+// few KiB per chunk: a scan through the file's mapping made the pages it
+// touched resident in the process (about half of a 293 MB file for one
+// touch per 256 KiB: the kernel maps more than the page touched), and they
+// counted in its peak memory. A failed read ends the chunking there;
+// reading that chunk then reports the failure.
 template <class Read>
 std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, const Read& read) {
   constexpr std::size_t context = 2;  // the bytes before a '\n' that say whether it ends a continued line
@@ -655,13 +657,10 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   std::vector<std::vector<char>> buffers(mapped_ != nullptr ? slots : 0);
   chunks_.resize(chunk_count);
   constexpr std::size_t not_ready = std::numeric_limits<std::size_t>::max();
-  // Parsed text is released in steps of this many bytes (each release is a
-  // TLB flush on every core the process runs on).
-  constexpr std::size_t release_step = std::size_t{8} << 20;
   std::mutex mutex;
   std::condition_variable slot_freed;
   std::vector<std::size_t> ready(slots, not_ready);  // the chunk each slot holds, parsed
-  std::size_t joined = 0, released = 0;
+  std::size_t joined = 0;
   bool joining = false, stop = false;
   Status status;
 
@@ -684,10 +683,6 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
       parsed_bytes_ = bases.end;
       Status joined_status =
           result.failed ? Status(error_at(result.error.offset, result.error.what)) : merge(result, bases);
-      if (mapped_ != nullptr && bases.end - released >= release_step) {
-        mapped_->release(text_offset + bases.end);
-        released = bases.end;
-      }
       {
         const std::lock_guard lock(mutex);
         ready[chunk % slots] = not_ready;
