@@ -35,6 +35,8 @@ namespace glint::gl {
 void set_color(const glm::vec4& c);
 void set_normal(const glm::vec3& n);
 void set_texcoord(const glm::vec4& t);
+// glMultiTexCoord: unit `unit`'s current texture coordinates (recorded in display lists).
+void set_unit_texcoord(int unit, const glm::vec4& t);
 void send_vertex(const glm::vec4& p);
 
 // The values of a glGet of fog, stencil, accumulation, logic-op or depth

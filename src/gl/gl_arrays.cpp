@@ -95,13 +95,15 @@ void Context::append_array_vertex(std::size_t i) {
   const glm::vec3 position = p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w;
   const glm::vec3 normal = client_.normal.enabled ? glm::vec3(fetch4(client_.normal, i, true, glm::vec4(0))) : c.normal;
   const glm::vec4 color = client_.color.enabled ? fetch4(client_.color, i, true, {0, 0, 0, 1}) : c.color;
-  const glm::vec2 tex =
-      client_.texcoord.enabled ? glm::vec2(fetch4(client_.texcoord, i, false, {0, 0, 0, 1})) : glm::vec2(c.texcoord);
+  std::array<glm::vec4, max_texture_units> coords = c.texcoord;
+  for (std::size_t u = 0; u < coords.size(); ++u)
+    if (client_.texcoord[u].enabled) coords[u] = fetch4(client_.texcoord[u], i, false, {0, 0, 0, 1});
   pending_.positions.push_back(position);
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
-  pending_.texcoords.push_back(tex);
+  pending_.texcoords.push_back(glm::vec2(coords[0]));
   if (fog_coords_wanted()) pending_fog_.push_back(c.fog_coord);
+  if (unit_coords_wanted()) append_unit_coords(coords);
 }
 
 namespace {
@@ -133,11 +135,9 @@ bool Context::draw_in_place(geometry::Primitive type, std::size_t lowest, std::s
   if (!float_span(client_.vertex, 3, lowest, count, view.positions)) return false;
   if (client_.normal.enabled && !float_span(client_.normal, 3, lowest, count, view.normals)) return false;
   if (client_.color.enabled && !float_span(client_.color, 4, lowest, count, view.colors)) return false;
-  if (client_.texcoord.enabled) {
-    if (!float_span(client_.texcoord, 2, lowest, count, view.texcoords)) return false;
-  } else if ((attributes_.texture.enabled_1d || attributes_.texture.enabled_2d) &&
-             glm::vec2(attributes_.current.texcoord) != glm::vec2(0)) {
-    return false;  // the view's missing texture coordinates are (0, 0), not the current ones
+  if (unit_coords_wanted()) return false;  // the view carries only the first unit's s and t
+  if (client_.texcoord[0].enabled) {
+    if (!float_span(client_.texcoord[0], 2, lowest, count, view.texcoords)) return false;
   }
   flush();  // what was sent before draws first
   const geometry::PrimitiveRange range{type, 0, std::uint32_t(indices.size()), 0};
@@ -252,7 +252,7 @@ void glEnableClientState(GLenum cap) {
     case GL_VERTEX_ARRAY: c.vertex.enabled = true; return;
     case GL_NORMAL_ARRAY: c.normal.enabled = true; return;
     case GL_COLOR_ARRAY: c.color.enabled = true; return;
-    case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = true; return;
+    case GL_TEXTURE_COORD_ARRAY: c.texcoord[std::size_t(c.client_active_texture)].enabled = true; return;
     case GL_INDEX_ARRAY: c.index.enabled = true; return;
     case GL_EDGE_FLAG_ARRAY: c.edge_flag.enabled = true; return;
     default: ctx->set_error(GL_INVALID_ENUM);
@@ -265,7 +265,7 @@ void glDisableClientState(GLenum cap) {
     case GL_VERTEX_ARRAY: c.vertex.enabled = false; return;
     case GL_NORMAL_ARRAY: c.normal.enabled = false; return;
     case GL_COLOR_ARRAY: c.color.enabled = false; return;
-    case GL_TEXTURE_COORD_ARRAY: c.texcoord.enabled = false; return;
+    case GL_TEXTURE_COORD_ARRAY: c.texcoord[std::size_t(c.client_active_texture)].enabled = false; return;
     case GL_INDEX_ARRAY: c.index.enabled = false; return;
     case GL_EDGE_FLAG_ARRAY: c.edge_flag.enabled = false; return;
     default: ctx->set_error(GL_INVALID_ENUM);
@@ -296,7 +296,8 @@ void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pt
   if (size < 1 || size > 4 || stride < 0) return ctx->set_error(GL_INVALID_VALUE);
   if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
     return ctx->set_error(GL_INVALID_ENUM);
-  set_pointer(ctx->client().texcoord, size, type, stride, ptr);
+  ClientState& c = ctx->client();
+  set_pointer(c.texcoord[std::size_t(c.client_active_texture)], size, type, stride, ptr);
 }
 void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
   GLINT_CONTEXT(ctx);
@@ -325,7 +326,9 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_VERTEX_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.vertex.pointer); return;
     case GL_NORMAL_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.normal.pointer); return;
     case GL_COLOR_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.color.pointer); return;
-    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.texcoord.pointer); return;
+    case GL_TEXTURE_COORD_ARRAY_POINTER:
+      *params = const_cast<GLvoid*>(c.texcoord[std::size_t(c.client_active_texture)].pointer);
+      return;
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.index.pointer); return;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<GLvoid*>(c.edge_flag.pointer); return;
     case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->feedback().buffer; return;
@@ -372,8 +375,9 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   const GLsizei step = stride == 0 ? packed : stride;
   const auto* base = static_cast<const unsigned char*>(pointer);
   ClientState& c = ctx->client();
-  c.texcoord.enabled = layout->texcoords > 0;
-  if (c.texcoord.enabled) set_pointer(c.texcoord, layout->texcoords, GL_FLOAT, step, base);
+  ClientArray& texcoord = c.texcoord[std::size_t(c.client_active_texture)];  // GL: the client-active unit's
+  texcoord.enabled = layout->texcoords > 0;
+  if (texcoord.enabled) set_pointer(texcoord, layout->texcoords, GL_FLOAT, step, base);
   c.color.enabled = layout->colors > 0;
   if (c.color.enabled) set_pointer(c.color, layout->colors, layout->color_type, step, base + texcoord_bytes);
   c.normal.enabled = layout->normals > 0;
@@ -387,7 +391,8 @@ void glArrayElement(GLint i) {
   // As GL specifies: the enabled arrays set the current values, then the vertex is sent.
   if (c.normal.enabled) set_normal(glm::vec3(fetch4(c.normal, std::size_t(i), true, glm::vec4(0))));
   if (c.color.enabled) set_color(fetch4(c.color, std::size_t(i), true, {0, 0, 0, 1}));
-  if (c.texcoord.enabled) set_texcoord(fetch4(c.texcoord, std::size_t(i), false, {0, 0, 0, 1}));
+  for (std::size_t u = 0; u < c.texcoord.size(); ++u)
+    if (c.texcoord[u].enabled) set_unit_texcoord(int(u), fetch4(c.texcoord[u], std::size_t(i), false, {0, 0, 0, 1}));
   if (c.vertex.enabled) send_vertex(fetch4(c.vertex, std::size_t(i), false, {0, 0, 0, 1}));
 }
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {

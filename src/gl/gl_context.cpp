@@ -98,8 +98,8 @@ Context::Context(int width, int height, const DrawableBuffers& buffers)
     : framebuffer_(std::move(render::Framebuffer::create(width, height, 1).value())),
       buffers_(buffers),
       modelview_{glm::mat4(1.0f)},
-      projection_{glm::mat4(1.0f)},
-      texture_{glm::mat4(1.0f)} {
+      projection_{glm::mat4(1.0f)} {
+  for (std::vector<glm::mat4>& stack : texture_) stack = {glm::mat4(1.0f)};
   framebuffer_.clear(glm::vec4(0), 1.0f);
   if (buffers_.stencil) framebuffer_.add_stencil();
   if (buffers_.accum) framebuffer_.add_accum();
@@ -114,6 +114,30 @@ Context::Context(int width, int height, const DrawableBuffers& buffers)
   textures_[0].target = GL_TEXTURE_2D;  // the default texture objects
   default_1d_.target = GL_TEXTURE_1D;
   default_1d_.texture.wrap_t = render::Wrap::clamp_to_edge;
+  default_3d_.target = GL_TEXTURE_3D;
+  default_3d_.texture.target = render::TextureTarget::three_d;
+  default_cube_.target = GL_TEXTURE_CUBE_MAP;
+  default_cube_.texture.target = render::TextureTarget::cube_map;
+}
+
+std::optional<TextureTargetIndex> texture_target_index(GLenum target) {
+  switch (target) {
+    case GL_TEXTURE_1D: return TextureTargetIndex::one_d;
+    case GL_TEXTURE_2D: return TextureTargetIndex::two_d;
+    case GL_TEXTURE_3D: return TextureTargetIndex::three_d;
+    case GL_TEXTURE_CUBE_MAP: return TextureTargetIndex::cube_map;
+    default: return std::nullopt;
+  }
+}
+
+bool Context::unit_coords_wanted() const {
+  const TextureState& t = attributes_.texture;
+  const TextureUnitState& first = t.units[0];
+  if (first.enabled[std::size_t(TextureTargetIndex::three_d)] || first.enabled[std::size_t(TextureTargetIndex::cube_map)])
+    return true;
+  for (std::size_t u = 1; u < t.units.size(); ++u)
+    if (t.units[u].any_enabled()) return true;
+  return false;
 }
 
 Status Context::resize(int width, int height) {
@@ -172,21 +196,28 @@ render::DrawState Context::draw_state() const {
   s.color_material_mode = to_color_material(a.lighting.color_material_mode);
   s.polygon_front = to_polygon_mode(a.polygon.mode_front);
   s.polygon_back = to_polygon_mode(a.polygon.mode_back);
-  // GL_TEXTURE_2D takes precedence over GL_TEXTURE_1D; an incomplete texture is as none.
+  // Each unit's enabled target of highest precedence (cube map, 3D, 2D,
+  // 1D); an incomplete texture is as none.
   const auto find = [&](GLuint name) -> const TextureObject* {
     const auto it = textures_.find(name);
     return it == textures_.end() ? nullptr : &it->second;
   };
-  const TextureObject* object = nullptr;
-  if (a.texture.enabled_2d) {
-    object = find(a.texture.bound_2d);
-  } else if (a.texture.enabled_1d) {
-    object = a.texture.bound_1d == 0 ? &default_1d_ : find(a.texture.bound_1d);
+  const TextureObject* defaults[texture_target_count] = {&default_1d_, nullptr, &default_3d_, &default_cube_};
+  for (int u = 0; u < max_texture_units; ++u) {
+    const TextureUnitState& unit = a.texture.units[std::size_t(u)];
+    render::TextureUnit& out = s.texture_units[std::size_t(u)];
+    const TextureObject* object = nullptr;
+    for (int target = texture_target_count - 1; target >= 0 && object == nullptr; --target) {
+      if (!unit.enabled[std::size_t(target)]) continue;
+      const GLuint name = unit.bound[std::size_t(target)];
+      object = name == 0 && defaults[target] != nullptr ? defaults[target] : find(name);
+    }
+    if (object != nullptr && object->texture.complete()) out.texture = &object->texture;
+    out.env = texture_env(unit);
+    out.matrix = texture_matrix(u);
+    out.texgen = unit.texgen;
+    out.current = a.current.texcoord[std::size_t(u)];
   }
-  if (object != nullptr && object->texture.complete()) s.texture = &object->texture;
-  s.texture_env = texture_env(a.texture);
-  s.texture_matrix = texture_matrix();
-  s.texgen = a.texture.texgen;
   s.current_color = a.current.color;
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
@@ -220,9 +251,7 @@ void Context::flush() {
   } else if (attributes_.point_attenuation != glm::vec3(1, 0, 0)) {
     draw_attenuated();
   } else {
-    render_now({pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
-                pending_fog_},
-               pending_.ranges);
+    render_now(pending_view(), pending_.ranges);
   }
   pending_.positions.clear();
   pending_.normals.clear();
@@ -231,11 +260,20 @@ void Context::flush() {
   pending_.indices.clear();
   pending_.ranges.clear();
   pending_fog_.clear();
+  for (std::vector<glm::vec4>& coords : pending_units_) coords.clear();
+}
+
+render::MeshView Context::pending_view() const {
+  render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
+                        pending_fog_, {}};
+  for (std::size_t u = 0; u < pending_units_.size(); ++u)
+    if (pending_units_[u].size() == pending_.positions.size()) view.unit_texcoords[u] = pending_units_[u];
+  return view;
 }
 
 void Context::draw_attenuated() {
-  const render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors,
-                              pending_.indices, {}};
+  render::MeshView view = pending_view();
+  view.fog_coords = {};
   const float size = attributes_.point_size;
   const glm::vec3 a = attributes_.point_attenuation;
   for (const geometry::PrimitiveRange& range : pending_.ranges) {
@@ -316,6 +354,8 @@ void Context::end() {
     pending_.colors.resize(keep);
     pending_.texcoords.resize(keep);
     if (fog_coords_wanted()) pending_fog_.resize(keep);
+    if (unit_coords_wanted())
+      for (std::vector<glm::vec4>& coords : pending_units_) coords.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) pending_.ranges.pop_back();
@@ -323,21 +363,30 @@ void Context::end() {
 }
 
 void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
-                            const glm::vec2& texcoord) {
+                            const glm::vec4& texcoord) {
   pending_.indices.push_back(static_cast<std::uint32_t>(pending_.positions.size()));
   pending_.positions.push_back(position);
   pending_.normals.push_back(normal);
   pending_.colors.push_back(color);
-  pending_.texcoords.push_back(texcoord);
+  pending_.texcoords.push_back(glm::vec2(texcoord));
   if (fog_coords_wanted()) pending_fog_.push_back(attributes_.current.fog_coord);
+  if (unit_coords_wanted()) {
+    std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
+    coords[0] = texcoord;
+    append_unit_coords(coords);
+  }
   pending_.ranges.back().count += 1;
+}
+
+void Context::append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords) {
+  for (std::size_t u = 0; u < coords.size(); ++u) pending_units_[u].push_back(coords[u]);
 }
 
 void Context::vertex(const glm::vec4& p) {
   if (!inside_begin_) return;  // a vertex outside glBegin/glEnd has no effect
   const CurrentState& c = attributes_.current;
   const glm::vec3 position = p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w;
-  append_vertex(position, c.normal, c.color, glm::vec2(c.texcoord));
+  append_vertex(position, c.normal, c.color, c.texcoord[0]);
 }
 
 void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
@@ -366,9 +415,14 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
   if (mesh.texcoords.size() == n) {
     pending_.texcoords.insert(pending_.texcoords.end(), mesh.texcoords.begin(), mesh.texcoords.end());
   } else {
-    pending_.texcoords.resize(base + n, glm::vec2(c.texcoord));
+    pending_.texcoords.resize(base + n, glm::vec2(c.texcoord[0]));
   }
   if (fog_coords_wanted()) pending_fog_.resize(base + n, c.fog_coord);
+  if (unit_coords_wanted()) {
+    for (std::size_t u = 0; u < pending_units_.size(); ++u) pending_units_[u].resize(base + n, c.texcoord[u]);
+    if (mesh.texcoords.size() == n)
+      for (std::size_t i = 0; i < n; ++i) pending_units_[0][base + i] = glm::vec4(mesh.texcoords[i], 0, 1);
+  }
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);
@@ -434,7 +488,7 @@ void Context::set_raster_position(const glm::vec4& object) {
                        float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
   c.raster_distance = glm::length(glm::vec3(eye));
   c.raster_color = raster_color_at(glm::vec3(object), render::normal_matrix(modelview()) * c.normal);
-  c.raster_texcoord = texture_matrix() * c.texcoord;
+  c.raster_texcoord = texture_matrix(0) * c.texcoord[0];
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
 }
 
@@ -447,7 +501,7 @@ void Context::set_window_position(const glm::vec3& window) {
   c.raster_valid = true;
   c.raster_distance = 0;
   c.raster_color = glm::clamp(c.color, glm::vec4(0), glm::vec4(1));
-  c.raster_texcoord = c.texcoord;
+  c.raster_texcoord = c.texcoord[0];
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);
 }
 
@@ -517,7 +571,7 @@ render::PixelBox Context::drawable_box() const {
 std::vector<glm::mat4>& Context::current_stack() {
   switch (attributes_.transform.matrix_mode) {
     case GL_PROJECTION: return projection_;
-    case GL_TEXTURE: return texture_;
+    case GL_TEXTURE: return texture_[std::size_t(attributes_.texture.active)];
     default: return modelview_;
   }
 }
@@ -590,10 +644,11 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.scissor.test = from.scissor.test;
   to.transform.normalize = from.transform.normalize;
   to.transform.rescale_normal = from.transform.rescale_normal;
-  to.texture.enabled_1d = from.texture.enabled_1d;
-  to.texture.enabled_2d = from.texture.enabled_2d;
-  for (std::size_t k = 0; k < 4; ++k)
-    to.texture.texgen.coordinates[k].enabled = from.texture.texgen.coordinates[k].enabled;
+  for (std::size_t u = 0; u < to.texture.units.size(); ++u) {
+    to.texture.units[u].enabled = from.texture.units[u].enabled;
+    for (std::size_t k = 0; k < 4; ++k)
+      to.texture.units[u].texgen.coordinates[k].enabled = from.texture.units[u].texgen.coordinates[k].enabled;
+  }
   to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
 }
 

@@ -42,6 +42,9 @@ inline constexpr int max_list_nesting = 64;
 inline constexpr int max_clip_planes = 8;  // Mesa's GL_MAX_CLIP_PLANES
 inline constexpr int max_texture_size = 16384;  // llvmpipe's (LP_MAX_TEXTURE_2D_LEVELS 15)
 inline constexpr int max_texture_levels = 15;
+inline constexpr int max_3d_texture_size = 2048;  // llvmpipe's (LP_MAX_TEXTURE_3D_LEVELS 12)
+inline constexpr int max_3d_texture_levels = 12;
+inline constexpr int max_texture_units = render::max_texture_units;
 // Pending vertices above this are drawn at the next glEnd, bounding the batch's memory.
 inline constexpr std::size_t flush_vertex_threshold = std::size_t{1} << 20;
 
@@ -52,10 +55,14 @@ render::ColorMaterialMode to_color_material(GLenum mode);
 struct CurrentState {  // GL_CURRENT_BIT
   glm::vec4 color{1, 1, 1, 1};
   glm::vec3 normal{0, 0, 1};
-  glm::vec4 texcoord{0, 0, 0, 1};
+  std::array<glm::vec4, max_texture_units> texcoord = [] {  // each unit's (glMultiTexCoord)
+    std::array<glm::vec4, max_texture_units> units;
+    units.fill(glm::vec4(0, 0, 0, 1));
+    return units;
+  }();
   // The current raster state (glRasterPos, glWindowPos): window x, y, z
   // and the clip w; the colour lit as a vertex would be; the texture
-  // coordinates through the texture matrix; the eye distance, for fog.
+  // coordinates (the first unit's) through the texture matrix; the eye distance, for fog.
   glm::vec4 raster_position{0, 0, 0, 1};
   glm::vec4 raster_color{1, 1, 1, 1};
   glm::vec4 raster_texcoord{0, 0, 0, 1};
@@ -183,15 +190,29 @@ struct CombineState {
   float rgb_scale = 1, alpha_scale = 1;
 };
 
-struct TextureUnitState {   // GL_TEXTURE_BIT
-  bool enabled_1d = false;  // GL_TEXTURE_1D
-  bool enabled_2d = false;  // GL_TEXTURE_2D
-  GLuint bound_1d = 0;
-  GLuint bound_2d = 0;
+// The texture targets, in the order GL prefers an enabled one (cube map,
+// 3D, 2D, 1D: Mesa's _mesa_update_texture_state).
+enum class TextureTargetIndex { one_d, two_d, three_d, cube_map };
+inline constexpr int texture_target_count = 4;
+// The index of GL_TEXTURE_1D .. GL_TEXTURE_CUBE_MAP, or nothing for another enum.
+std::optional<TextureTargetIndex> texture_target_index(GLenum target);
+
+struct TextureUnitState {  // one unit of GL_TEXTURE_BIT
+  std::array<bool, texture_target_count> enabled{};  // GL_TEXTURE_1D .. GL_TEXTURE_CUBE_MAP
+  std::array<GLuint, texture_target_count> bound{};  // glBindTexture's names
   GLenum env_mode = GL_MODULATE;
   glm::vec4 env_color{0, 0, 0, 0};
   CombineState combine;
   render::TexGen texgen = default_texgen();  // the enables GL_TEXTURE_GEN_S .. Q included
+
+  [[nodiscard]] bool any_enabled() const { return enabled[0] || enabled[1] || enabled[2] || enabled[3]; }
+};
+
+struct TextureState {  // GL_TEXTURE_BIT
+  std::array<TextureUnitState, max_texture_units> units;
+  int active = 0;  // glActiveTexture's unit, which the other texture calls set
+  TextureUnitState& unit() { return units[std::size_t(active)]; }
+  [[nodiscard]] const TextureUnitState& unit() const { return units[std::size_t(active)]; }
 };
 
 // GL_PIXEL_MODE_BIT: what glPixelTransfer and glPixelZoom set. The pixel
@@ -229,7 +250,7 @@ struct Attributes {
   ViewportState viewport;
   ScissorState scissor;
   TransformState transform;
-  TextureUnitState texture;
+  TextureState texture;
   EvalState eval;
   PixelModeState pixel;
   FogState fog;
@@ -264,7 +285,9 @@ struct ClientArray {
 };
 
 struct VertexArrayState {  // GL_CLIENT_VERTEX_ARRAY_BIT
-  ClientArray vertex, normal, color, texcoord;
+  ClientArray vertex, normal, color;
+  std::array<ClientArray, max_texture_units> texcoord;  // each unit's (glClientActiveTexture chooses)
+  int client_active_texture = 0;
   ClientArray index, edge_flag;  // accepted; glint's batch carries neither
 };
 
@@ -333,22 +356,34 @@ struct SavedClientState {
   ClientState state;
 };
 
+// The images of one level as given (one face of a cube map), before
+// completeness is checked: a 3D level's slices one above the other, and a
+// depth texture's depths beside its texels.
+struct RequestedLevel {
+  Image8 image;
+  int depth = 1;              // a 3D level's slices
+  std::vector<float> depths;  // a depth texture's, rows as `image`'s
+  GLint internal = 0;         // 0: no image
+};
+
 // A 1D texture is kept as a 2D one of height 1 whose t wraps to its edge,
 // so that every t samples its single row (GL ignores t for 1D textures).
 struct TextureObject {
   render::Texture texture;
-  std::vector<Image8> requested;        // levels as given, before completeness is checked
-  std::vector<GLint> internal_formats;  // each requested level's, for glTexSubImage2D
-  GLenum target = 0;                    // GL_TEXTURE_1D or GL_TEXTURE_2D once first bound
-  GLenum wrap_t = GL_REPEAT;            // as set (a 1D texture's sampler clamps t)
-  bool generate_mipmap = false;         // GL_GENERATE_MIPMAP
-  float priority = 1;                   // GL_TEXTURE_PRIORITY (no effect: every texture is resident)
+  // The levels as given: one list, or a cube map's six (GL's face order).
+  std::array<std::vector<RequestedLevel>, render::cube_faces> requested;
+  GLenum target = 0;          // GL_TEXTURE_1D .. GL_TEXTURE_CUBE_MAP once first bound
+  GLenum wrap_t = GL_REPEAT;  // as set (a 1D texture's sampler clamps t)
+  bool generate_mipmap = false;  // GL_GENERATE_MIPMAP
+  float priority = 1;            // GL_TEXTURE_PRIORITY (no effect: every texture is resident)
+  GLenum compare_mode = GL_NONE, compare_func = GL_LEQUAL;  // ARB_shadow
+  GLenum depth_mode = GL_LUMINANCE;                         // GL_DEPTH_TEXTURE_MODE
 };
 
-// What glTexImage of GL_PROXY_TEXTURE_1D or _2D leaves of a level: the size
+// What glTexImage of GL_PROXY_TEXTURE_1D, _2D or _3D leaves of a level: the size
 // and internal format the image would have had, all zero where it would not fit.
 struct ProxyLevel {
-  GLsizei width = 0, height = 0;
+  GLsizei width = 0, height = 0, depth = 0;
   GLint internal = 0;
 };
 
@@ -410,6 +445,9 @@ class Context {
   void emit_mesh(const geometry::Mesh& mesh, bool record_it = true);
   // Draws everything pending (before a state change, or a read).
   void flush();
+  // Whether a draw reads more of the texture coordinates than the first
+  // unit's s and t: another unit is enabled, or the first has a 3D texture or a cube map.
+  [[nodiscard]] bool unit_coords_wanted() const;
   // Draws pending geometry only if there is some; call before any change of drawing state.
   void touch() {
     if (!pending_.ranges.empty()) flush();
@@ -437,10 +475,12 @@ class Context {
   std::vector<glm::mat4>& current_stack();
   [[nodiscard]] const glm::mat4& modelview() const { return modelview_.back(); }
   [[nodiscard]] const glm::mat4& projection() const { return projection_.back(); }
-  [[nodiscard]] const glm::mat4& texture_matrix() const { return texture_.back(); }
+  // The active unit's texture matrix, and unit u's.
+  [[nodiscard]] const glm::mat4& texture_matrix() const { return texture_matrix(attributes_.texture.active); }
+  [[nodiscard]] const glm::mat4& texture_matrix(int u) const { return texture_[std::size_t(u)].back(); }
   [[nodiscard]] std::size_t modelview_depth() const { return modelview_.size(); }
   [[nodiscard]] std::size_t projection_depth() const { return projection_.size(); }
-  [[nodiscard]] std::size_t texture_depth() const { return texture_.size(); }
+  [[nodiscard]] std::size_t texture_depth() const { return texture_[std::size_t(attributes_.texture.active)].size(); }
   void multiply(const glm::mat4& m);
 
   // Attribute stack.
@@ -466,7 +506,8 @@ class Context {
   void feedback_raster_token(GLenum token);
 
   // Texture objects (gl_textures.cpp).
-  // The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D (each has its own default object, name 0).
+  // The object the active unit has bound to GL_TEXTURE_1D .. GL_TEXTURE_CUBE_MAP (each target
+  // has its own default object, name 0), or to a cube map face's target.
   TextureObject* bound_texture(GLenum target);
   TextureObject& texture_object(GLuint name);
   void delete_texture(GLuint name);
@@ -478,8 +519,10 @@ class Context {
     return name != 0 && it != textures_.end() && it->second.target != 0;
   }
   GLuint gen_texture_name();
-  // The levels of GL_PROXY_TEXTURE_1D or GL_PROXY_TEXTURE_2D.
-  std::vector<ProxyLevel>& proxy_levels(GLenum target) { return proxies_[target == GL_PROXY_TEXTURE_1D ? 0 : 1]; }
+  // The levels of GL_PROXY_TEXTURE_1D, _2D or _3D.
+  std::vector<ProxyLevel>& proxy_levels(GLenum target) {
+    return proxies_[target == GL_PROXY_TEXTURE_1D ? 0 : target == GL_PROXY_TEXTURE_2D ? 1 : 2];
+  }
 
   // Arrays (gl_arrays.cpp; glDrawArrays, glDrawElements outside display lists: the fast path into the batch).
   void draw_arrays(geometry::Primitive type, GLint first, GLsizei count);
@@ -510,12 +553,17 @@ class Context {
   // The one way into the renderer: draws `ranges` of `mesh` with the state
   // in force (the pending batch, or client arrays in place).
   void render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges);
+  // The pending batch as the renderer reads it.
+  [[nodiscard]] render::MeshView pending_view() const;
   // Notes the window depths of the pending primitives' parts inside the view volume.
   void select_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
   // Writes the pending primitives, clipped and in window coordinates, to the feedback buffer.
   void feedback_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
+  // `texcoord` is the first unit's (s, t, r, q); the other units take their current coordinates.
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
-                     const glm::vec2& texcoord);
+                     const glm::vec4& texcoord);
+  // Each unit's coordinates of the vertex just appended (while unit_coords_wanted()).
+  void append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords);
   void append_array_vertex(std::size_t index);
   // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
   void draw_attenuated();
@@ -564,12 +612,17 @@ class Context {
   [[nodiscard]] bool fog_coords_wanted() const {
     return attributes_.fog.enabled && attributes_.fog.coordinate_source == GL_FOG_COORDINATE_EXT;
   }
+  // Each pending vertex's (s, t, r, q) of every unit, kept only while a
+  // draw reads more than the first unit's s and t (unit_coords_wanted;
+  // the enables it depends on draw the batch first): empty, or as long as the positions.
+  std::array<std::vector<glm::vec4>, max_texture_units> pending_units_;
   bool clear_pending_ = false;
   glm::vec4 pending_clear_color_{0};
   float pending_clear_depth_ = 1;
   std::vector<std::uint32_t> in_place_indices_;  // rebased or widened indices of the last in-place draw
 
-  std::vector<glm::mat4> modelview_, projection_, texture_;
+  std::vector<glm::mat4> modelview_, projection_;
+  std::array<std::vector<glm::mat4>, max_texture_units> texture_;
   std::vector<SavedAttributes> attrib_stack_;
   std::vector<SavedClientState> client_stack_;
 
@@ -582,8 +635,8 @@ class Context {
   int replay_depth_ = 0;
 
   std::map<GLuint, TextureObject> textures_;  // name 0: the default 2D texture
-  TextureObject default_1d_;
-  std::array<std::vector<ProxyLevel>, 2> proxies_;
+  TextureObject default_1d_, default_3d_, default_cube_;
+  std::array<std::vector<ProxyLevel>, 3> proxies_;  // GL_PROXY_TEXTURE_1D, _2D, _3D
   GLuint next_texture_ = 1;
   geometry::Evaluators evaluators_;
 };

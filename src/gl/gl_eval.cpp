@@ -147,7 +147,7 @@ geometry::Evaluators& Context::evaluators() {
   const CurrentState& c = attributes_.current;
   evaluators_.set_current_normal(glm::dvec3(c.normal));
   evaluators_.set_current_color(glm::dvec4(c.color));
-  evaluators_.set_current_texcoord(glm::dvec4(c.texcoord));
+  evaluators_.set_current_texcoord(glm::dvec4(c.texcoord[0]));
   return evaluators_;
 }
 
@@ -156,7 +156,7 @@ void Context::emit_evaluated(const geometry::EvaluatedVertex& v) {
   const CurrentState& c = attributes_.current;
   const glm::dvec3 position = glm::dvec3(v.position) / v.position.w;
   append_vertex(glm::vec3(position), glm::vec3(v.normal), v.has_color ? glm::vec4(v.color) : c.color,
-                v.has_texcoord ? glm::vec2(v.texcoord) : glm::vec2(c.texcoord));
+                v.has_texcoord ? glm::vec4(v.texcoord) : c.texcoord[0]);
 }
 
 }  // namespace glint::gl

@@ -533,7 +533,7 @@ glm::vec4 Context::pixel_texcoord() const {
   // state tracker reads gl_MultiTexCoord0 there (nir_lower_drawpixels), the
   // current texture coordinates as they are now, without the texture matrix.
   // glint follows Mesa on purpose, the picture users compare with.
-  return attributes_.current.texcoord;
+  return attributes_.current.texcoord[0];
 }
 
 void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const PixelStorage& storage,

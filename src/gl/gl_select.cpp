@@ -254,7 +254,7 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
     const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[index];
     // Mesa applies the texture matrix only while a texture is enabled (its fixed-function vertex program's key).
     v.texcoord = glm::vec4(st, 0, 1);
-    if (state.texture != nullptr) v.texcoord = state.texture_matrix * v.texcoord;
+    if (state.texture_units[0].texture != nullptr) v.texcoord = state.texture_units[0].matrix * v.texcoord;
     return v;
   };
   const auto put_vertex = [&](const ClipVertex& v) {
@@ -420,7 +420,7 @@ void Context::feedback_raster_token(GLenum token) {
   if (layout.color)
     for (int i = 0; i < 4; ++i) f.put(c.raster_color[i]);
   // glRasterPos transforms the texture coordinates whether or not a texture is enabled (Mesa's rastpos.c).
-  const glm::vec4 texcoord = texture_matrix() * c.texcoord;
+  const glm::vec4 texcoord = texture_matrix(0) * c.texcoord[0];
   if (layout.texcoord)
     for (int i = 0; i < 4; ++i) f.put(texcoord[i]);
 }

@@ -57,7 +57,8 @@ bool* capability(Context& ctx, GLenum cap) {
     return &a.eval.map2[int(order[cap - GL_MAP2_COLOR_4])];
   }
   if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
-    return &a.texture.texgen.coordinates[cap - GL_TEXTURE_GEN_S].enabled;
+    return &a.texture.unit().texgen.coordinates[cap - GL_TEXTURE_GEN_S].enabled;
+  if (const auto target = texture_target_index(cap)) return &a.texture.unit().enabled[std::size_t(*target)];
   switch (cap) {
     case GL_LIGHTING: return &a.lighting.enabled;
     case GL_DEPTH_TEST: return &a.depth.test;
@@ -66,8 +67,6 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_RESCALE_NORMAL: return &a.transform.rescale_normal;
     case GL_COLOR_MATERIAL: return &a.lighting.color_material;
     case GL_AUTO_NORMAL: return &a.eval.auto_normal;
-    case GL_TEXTURE_1D: return &a.texture.enabled_1d;
-    case GL_TEXTURE_2D: return &a.texture.enabled_2d;
     case GL_BLEND: return &a.color.blend;
     case GL_DITHER: return &a.color.dither;
     case GL_SCISSOR_TEST: return &a.scissor.test;
@@ -173,7 +172,12 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     }
     case GL_CURRENT_COLOR: push_vec(a.current.color, out); return true;
     case GL_CURRENT_NORMAL: out = {a.current.normal.x, a.current.normal.y, a.current.normal.z}; return true;
-    case GL_CURRENT_TEXTURE_COORDS: push_vec(a.current.texcoord, out); return true;
+    case GL_CURRENT_TEXTURE_COORDS: push_vec(a.current.texcoord[std::size_t(a.texture.active)], out); return true;
+    case GL_ACTIVE_TEXTURE: out.push_back(GL_TEXTURE0 + a.texture.active); return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: out.push_back(GL_TEXTURE0 + ctx.client().client_active_texture); return true;
+    case GL_MAX_TEXTURE_UNITS: out.push_back(max_texture_units); return true;
+    case GL_MAX_3D_TEXTURE_SIZE: out.push_back(max_3d_texture_size); return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out.push_back(max_texture_size); return true;
     case GL_CURRENT_RASTER_POSITION: push_vec(a.current.raster_position, out); return true;
     case GL_CURRENT_RASTER_POSITION_VALID: out.push_back(a.current.raster_valid ? 1 : 0); return true;
     case GL_CURRENT_RASTER_COLOR: push_vec(a.current.raster_color, out); return true;
@@ -213,8 +217,10 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_LIST_BASE: out.push_back(a.list_base); return true;
     case GL_LIST_INDEX: out.push_back(ctx.list_index()); return true;
     case GL_LIST_MODE: out.push_back(ctx.list_mode()); return true;
-    case GL_TEXTURE_BINDING_1D: out.push_back(a.texture.bound_1d); return true;
-    case GL_TEXTURE_BINDING_2D: out.push_back(a.texture.bound_2d); return true;
+    case GL_TEXTURE_BINDING_1D: out.push_back(a.texture.unit().bound[0]); return true;
+    case GL_TEXTURE_BINDING_2D: out.push_back(a.texture.unit().bound[1]); return true;
+    case GL_TEXTURE_BINDING_3D: out.push_back(a.texture.unit().bound[2]); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: out.push_back(a.texture.unit().bound[3]); return true;
     case GL_RED_BITS:
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
@@ -232,7 +238,9 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_VERTEX_ARRAY: out.push_back(ctx.client().vertex.enabled); return true;
     case GL_NORMAL_ARRAY: out.push_back(ctx.client().normal.enabled); return true;
     case GL_COLOR_ARRAY: out.push_back(ctx.client().color.enabled); return true;
-    case GL_TEXTURE_COORD_ARRAY: out.push_back(ctx.client().texcoord.enabled); return true;
+    case GL_TEXTURE_COORD_ARRAY:
+      out.push_back(ctx.client().texcoord[std::size_t(ctx.client().client_active_texture)].enabled);
+      return true;
     default: break;
   }
   if (query_pixel_state(ctx, pname, out)) return true;
@@ -275,7 +283,7 @@ GLboolean glIsEnabled(GLenum cap) {
     case GL_VERTEX_ARRAY: return c.vertex.enabled ? GL_TRUE : GL_FALSE;
     case GL_NORMAL_ARRAY: return c.normal.enabled ? GL_TRUE : GL_FALSE;
     case GL_COLOR_ARRAY: return c.color.enabled ? GL_TRUE : GL_FALSE;
-    case GL_TEXTURE_COORD_ARRAY: return c.texcoord.enabled ? GL_TRUE : GL_FALSE;
+    case GL_TEXTURE_COORD_ARRAY: return c.texcoord[std::size_t(c.client_active_texture)].enabled ? GL_TRUE : GL_FALSE;
     case GL_MULTISAMPLE: return GL_TRUE;
     default: break;
   }
@@ -317,10 +325,11 @@ const GLubyte* glGetString(GLenum name) {
     case GL_EXTENSIONS:
       // Only what is implemented whole (GLEW's flags read this, GL/glew.h).
       return reinterpret_cast<const GLubyte*>(
-          "GL_WIN_phong_shading GL_ARB_point_parameters GL_ARB_texture_env_add GL_ARB_texture_env_combine "
-          "GL_ARB_texture_env_dot3 GL_ARB_window_pos GL_EXT_bgra GL_EXT_draw_range_elements GL_EXT_fog_coord "
-          "GL_EXT_multi_draw_arrays GL_EXT_point_parameters GL_EXT_stencil_wrap GL_EXT_texture_env_add "
-          "GL_EXT_texture_env_combine");
+          "GL_WIN_phong_shading GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_point_parameters GL_ARB_shadow "
+          "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 "
+          "GL_ARB_window_pos GL_EXT_bgra GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays "
+          "GL_EXT_point_parameters GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_cube_map "
+          "GL_EXT_texture_env_add GL_EXT_texture_env_combine");
     default: ctx->set_error(GL_INVALID_ENUM); return nullptr;
   }
 }

@@ -29,7 +29,7 @@ render::CombineSource to_source(GLenum source) {
     case GL_CONSTANT: return render::CombineSource::constant;
     case GL_PRIMARY_COLOR: return render::CombineSource::primary_color;
     case GL_PREVIOUS: return render::CombineSource::previous;
-    default: return render::CombineSource::texture;  // GL_TEXTURE, GL_TEXTURE0
+    default: return render::CombineSource::texture;  // GL_TEXTURE, or the unit's own GL_TEXTUREi
   }
 }
 
@@ -48,6 +48,7 @@ int argument(GLenum pname, GLenum first) { return pname >= first && pname < firs
 // Sets one combiner value, as Mesa's set_combiner_mode, _source, _operand
 // and _scale check it; false (with the error set) for a bad name or value.
 bool set_combine(Context& ctx, CombineState& c, GLenum pname, float value) {
+  const auto own_texture = GLenum(GL_TEXTURE0 + ctx.attributes().texture.active);
   const auto e = GLenum(GLint(value));
   int k = -1;
   switch (pname) {
@@ -71,8 +72,9 @@ bool set_combine(Context& ctx, CombineState& c, GLenum pname, float value) {
     default: break;
   }
   if ((k = argument(pname, GL_SOURCE0_RGB)) >= 0 || (k = argument(pname, GL_SOURCE0_ALPHA)) >= 0) {
-    // Only GL_TEXTURE0 of GL_TEXTUREi (ARB_texture_env_crossbar): glint has one texture unit.
-    if (e == GL_TEXTURE || e == GL_TEXTURE0 || e == GL_CONSTANT || e == GL_PRIMARY_COLOR || e == GL_PREVIOUS) {
+    // Of GL_TEXTUREi (ARB_texture_env_crossbar) only the unit's own: glint
+    // does not offer the crossbar, and the unit's own texel is GL_TEXTURE's.
+    if (e == GL_TEXTURE || e == own_texture || e == GL_CONSTANT || e == GL_PRIMARY_COLOR || e == GL_PREVIOUS) {
       (pname < GL_SOURCE0_ALPHA ? c.source_rgb : c.source_alpha)[std::size_t(k)] = e;
       return true;
     }
@@ -97,7 +99,7 @@ void tex_env(GLenum target, GLenum pname, std::array<float, 4> p) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM);
   ctx->touch();
-  TextureUnitState& unit = ctx->attributes().texture;
+  TextureUnitState& unit = ctx->attributes().texture.unit();
   if (pname == GL_TEXTURE_ENV_MODE) {
     const auto mode = GLenum(p[0]);
     if (mode != GL_MODULATE && mode != GL_DECAL && mode != GL_BLEND && mode != GL_REPLACE && mode != GL_ADD &&
@@ -119,7 +121,7 @@ bool env_parameter(GLenum target, GLenum pname, std::array<float, 4>& out, int& 
     ctx->set_error(GL_INVALID_ENUM);
     return false;
   }
-  const TextureUnitState& unit = ctx->attributes().texture;
+  const TextureUnitState& unit = ctx->attributes().texture.unit();
   const CombineState& c = unit.combine;
   count = 1;
   int k = -1;

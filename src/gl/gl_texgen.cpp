@@ -22,7 +22,7 @@ namespace {
 
 render::TexGenCoordinate* coordinate(Context& ctx, GLenum coord) {
   if (coord < GL_S || coord > GL_Q) return nullptr;
-  return &ctx.attributes().texture.texgen.coordinates[coord - GL_S];
+  return &ctx.attributes().texture.unit().texgen.coordinates[coord - GL_S];
 }
 
 // GL_TEXTURE_GEN_MODE's values; the sphere map only for s and t, the

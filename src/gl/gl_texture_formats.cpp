@@ -48,6 +48,11 @@ std::optional<TextureFormat> texture_format(GLint internal) {
     case GL_RGB10_A2: return TextureFormat{GL_RGBA, 10, 10, 10, 2};
     case GL_RGBA12:
     case GL_RGBA16: return TextureFormat{GL_RGBA, 16, 16, 16, 16};
+    // ARB_depth_texture: llvmpipe keeps GL_DEPTH_COMPONENT as Z24 (st_format.c's default depth formats).
+    case GL_DEPTH_COMPONENT:
+    case GL_DEPTH_COMPONENT24: return TextureFormat{GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 24};
+    case GL_DEPTH_COMPONENT16: return TextureFormat{GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 16};
+    case GL_DEPTH_COMPONENT32: return TextureFormat{GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 32};
     default: return std::nullopt;
   }
 }
@@ -82,6 +87,7 @@ glm::vec4 store_texel(const TextureFormat& f, glm::vec4 c) {
       return {i, i, i, i};
     }
     case GL_RGB: return {keep_bits(c.r, f.red), keep_bits(c.g, f.green), keep_bits(c.b, f.blue), 1};
+    case GL_DEPTH_COMPONENT: return {c.r, c.r, c.r, 1};
     default:
       return {keep_bits(c.r, f.red), keep_bits(c.g, f.green), keep_bits(c.b, f.blue), keep_bits(c.a, f.alpha)};
   }
@@ -91,7 +97,8 @@ glm::vec4 texel_for_reading(GLenum base, const glm::vec4& t) {
   switch (base) {
     case GL_ALPHA: return {0, 0, 0, t.a};
     case GL_LUMINANCE:
-    case GL_INTENSITY: return {t.r, 0, 0, 1};
+    case GL_INTENSITY:
+    case GL_DEPTH_COMPONENT: return {t.r, 0, 0, 1};
     case GL_LUMINANCE_ALPHA: return {t.r, 0, 0, t.a};
     case GL_RGB: return {t.r, t.g, t.b, 1};
     default: return t;

@@ -15,12 +15,13 @@
 namespace glint::gl {
 
 struct TextureFormat {
-  GLenum base;  // GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB or GL_RGBA
-  int red = 0, green = 0, blue = 0, alpha = 0, luminance = 0, intensity = 0;  // bits stored
+  // GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA or GL_DEPTH_COMPONENT
+  GLenum base;
+  int red = 0, green = 0, blue = 0, alpha = 0, luminance = 0, intensity = 0, depth = 0;  // bits stored
 };
 
-// The format an internal format names (1 to 4 and every GL 1.1 base and
-// sized name), or none for an invalid one.
+// The format an internal format names (1 to 4, every GL 1.1 base and
+// sized name, and ARB_depth_texture's), or none for an invalid one.
 std::optional<TextureFormat> texture_format(GLint internal);
 
 // An RGBA colour as a texel of `format` holds it: the base format's

@@ -46,10 +46,11 @@ void set_normal(const glm::vec3& n) {
   GLINT_LIST(ctx, set_normal(n));
   ctx->attributes().current.normal = n;
 }
-void set_texcoord(const glm::vec4& t) {
+void set_texcoord(const glm::vec4& t) { set_unit_texcoord(0, t); }
+void set_unit_texcoord(int unit, const glm::vec4& t) {
   GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, set_texcoord(t));
-  ctx->attributes().current.texcoord = t;
+  GLINT_LIST(ctx, set_unit_texcoord(unit, t));
+  ctx->attributes().current.texcoord[std::size_t(unit)] = t;
 }
 void send_vertex(const glm::vec4& p) {
   GLINT_CONTEXT(ctx);

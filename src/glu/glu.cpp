@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 #include <string_view>
@@ -360,7 +361,103 @@ GLint build_mipmap_levels(GLenum target, GLint internal_format, GLsizei width, G
   return upload_levels(target, internal_format, std::move(*image), user_level, base_level, max_level);
 }
 
+// A 3D image (`depth` slices of width x height, one above the other) and
+// its mipmap chain down to 1 x 1 x 1, each texel the mean of the 2 x 2 x 2
+// (fewer along a side already 1) below it, as GLU's halveImage3D.
+struct Volume {
+  Image8 image;
+  int depth;
+};
+
+std::vector<Volume> volume_chain(Volume level) {
+  std::vector<Volume> chain;
+  chain.push_back(std::move(level));
+  for (;;) {
+    const Volume& v = chain.back();
+    const int w = v.image.width, h = v.image.height / v.depth, d = v.depth;
+    if (w == 1 && h == 1 && d == 1) break;
+    const int nw = std::max(1, w / 2), nh = std::max(1, h / 2), nd = std::max(1, d / 2);
+    const int sx = w > 1 ? 2 : 1, sy = h > 1 ? 2 : 1, sz = d > 1 ? 2 : 1;
+    Volume next{Image8(nw, nh * nd, 4), nd};
+    for (int z = 0; z < nd; ++z)
+      for (int y = 0; y < nh; ++y)
+        for (int x = 0; x < nw; ++x)
+          for (int c = 0; c < 4; ++c) {
+            unsigned sum = 0;
+            for (int dz = 0; dz < sz; ++dz)
+              for (int dy = 0; dy < sy; ++dy)
+                for (int dx = 0; dx < sx; ++dx) sum += v.image.pixel(x * sx + dx, (z * sz + dz) * h + y * sy + dy)[c];
+            const unsigned n = unsigned(sx * sy * sz);
+            next.image.pixel(x, z * nh + y)[c] = std::uint8_t((sum + n / 2) / n);
+          }
+    chain.push_back(std::move(next));
+  }
+  return chain;
+}
+
+GLint upload_volume_levels(GLint internal_format, Volume volume, GLint user_level, GLint base_level, GLint max_level) {
+  const std::vector<Volume> chain = volume_chain(std::move(volume));
+  GLint saved_alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &saved_alignment);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const GLint level = user_level + GLint(i);
+    if (level < base_level || level > max_level) continue;
+    const Volume& v = chain[i];
+    glTexImage3D(GL_TEXTURE_3D, level, internal_format, v.image.width, v.image.height / v.depth, v.depth, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, v.image.samples.data());
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, saved_alignment);
+  return 0;
+}
+
+// The client's 3D image as RGBA8 slices; sides that are not powers of two
+// (gluBuild3DMipmaps only) scaled to the nearer powers: each slice by
+// gluScaleImage's box filter, the slices by the nearest one.
+std::optional<Volume> unpack_volume(GLint internal_format, GLsizei width, GLsizei height, GLsizei depth,
+                                    GLenum format, GLenum type, const void* data, bool scale) {
+  auto image = gl::unpack_texture_image(width, height * depth, format, type, data, internal_format);
+  if (!image) return std::nullopt;
+  Volume volume{std::move(*image), depth};
+  if (!scale) return volume;
+  const int sw = nearest_power_of_two(width), sh = nearest_power_of_two(height), sd = nearest_power_of_two(depth);
+  if (sw == width && sh == height && sd == depth) return volume;
+  Volume scaled{Image8(sw, sh * sd, 4), sd};
+  for (int z = 0; z < sd; ++z) {
+    const int source = std::min(depth - 1, int((double(z) + 0.5) * double(depth) / double(sd)));
+    const auto first = volume.image.samples.begin() + std::ptrdiff_t(source) * height * width * 4;
+    const std::vector<double> values(first, first + std::ptrdiff_t(height) * width * 4);
+    const std::vector<double> slice = scale_box(values, 4, width, height, sw, sh, true);
+    for (std::size_t i = 0; i < slice.size(); ++i)
+      scaled.image.samples[std::size_t(z) * std::size_t(sh * sw * 4) + i] = std::uint8_t(slice[i]);
+  }
+  return scaled;
+}
+
 }  // namespace
+
+GLint gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                        GLenum format, GLenum type, const void* data) {
+  if (target != GL_TEXTURE_3D) return GLU_INVALID_ENUM;
+  if (!gl::has_context()) return GLU_INVALID_OPERATION;
+  if (width < 1 || height < 1 || depth < 1) return GLU_INVALID_VALUE;
+  auto volume = unpack_volume(internalFormat, width, height, depth, format, type, data, true);
+  if (!volume) return GLU_INVALID_ENUM;
+  return upload_volume_levels(internalFormat, std::move(*volume), 0, 0, 1000);
+}
+
+GLint gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                             GLenum format, GLenum type, GLint level, GLint base, GLint max, const void* data) {
+  if (target != GL_TEXTURE_3D) return GLU_INVALID_ENUM;
+  if (!gl::has_context()) return GLU_INVALID_OPERATION;
+  if (width < 1 || height < 1 || depth < 1) return GLU_INVALID_VALUE;
+  if (log2_exact(width) < 0 || log2_exact(height) < 0 || log2_exact(depth) < 0) return GLU_INVALID_VALUE;
+  const int last_level = std::max({log2_exact(width), log2_exact(height), log2_exact(depth)}) + level;
+  if (base < 0 || base < level || max < base || max > last_level) return GLU_INVALID_VALUE;
+  auto volume = unpack_volume(internalFormat, width, height, depth, format, type, data, false);
+  if (!volume) return GLU_INVALID_ENUM;
+  return upload_volume_levels(internalFormat, std::move(*volume), level, base, max);
+}
 
 GLint gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
                         const void* data) {

@@ -74,7 +74,7 @@ inline ShadedVertex lerp_vertex(const ShadedVertex& a, const ShadedVertex& b, fl
   r.front = a.front + t * (b.front - a.front);
   r.back = a.back + t * (b.back - a.back);
   r.color = a.color + t * (b.color - a.color);
-  r.tex = a.tex + t * (b.tex - a.tex);
+  for (std::size_t u = 0; u < r.tex.size(); ++u) r.tex[u] = a.tex[u] + t * (b.tex[u] - a.tex[u]);
   r.fog = a.fog + t * (b.fog - a.fog);
   return r;
 }
@@ -89,7 +89,7 @@ inline WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, fl
   r.color = a.color + t * (b.color - a.color);
   r.eye = a.eye + t * (b.eye - a.eye);
   r.normal = a.normal + t * (b.normal - a.normal);
-  r.tex = a.tex + t * (b.tex - a.tex);
+  for (std::size_t u = 0; u < r.tex.size(); ++u) r.tex[u] = a.tex[u] + t * (b.tex[u] - a.tex[u]);
   r.fog = a.fog + t * (b.fog - a.fog);
   return r;
 }

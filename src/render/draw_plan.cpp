@@ -40,7 +40,7 @@ PhongSide phong_side(const Lighting& lighting, const Material& m) {
 
 PhongTerms phong_terms(const DrawState& state, const AttributeLayout& layout) {
   PhongTerms terms;
-  if (layout.eye < 0 || layout.vertex_color >= 0 || state.texture != nullptr || state.blend.enabled ||
+  if (layout.eye < 0 || layout.vertex_color >= 0 || layout.texture_count > 0 || state.blend.enabled ||
       state.polygon_stipple)
     return terms;
   for (const Light& light : state.lighting.lights)
@@ -56,8 +56,10 @@ PhongTerms phong_terms(const DrawState& state, const AttributeLayout& layout) {
 
 }  // namespace
 
-DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t vertex_count,
+DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView& mesh,
                    std::span<const geometry::PrimitiveRange> ranges) {
+  const std::size_t vertex_count = mesh.positions.size();
+  const auto& mesh_units = mesh.unit_texcoords;
   DrawPlan plan;
   const int samples = fb.samples_per_side();
   plan.view = {float(state.viewport.x * samples),         float(state.viewport.y * samples),
@@ -83,14 +85,12 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   plan.lit = lit;
   plan.per_vertex_colors = !(lit && state.shading == Shading::phong);
   plan.two_sided = lit && state.lighting.model.two_sided;
-  plan.texture_matrix = state.texture != nullptr && state.texture_matrix != glm::mat4(1.0f);
-  plan.texgen = state.texture != nullptr && state.texgen.any();
   plan.fill_only = state.polygon_front == PolygonMode::fill && state.polygon_back == PolygonMode::fill;
   bool all_polygonal = true;
   for (const geometry::PrimitiveRange& range : ranges)
     all_polygonal = all_polygonal && geometry::is_polygonal(range.type);
   plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided &&
-                     state.texture == nullptr && plan.fill_only && !state.fog.enabled;
+                     !state.textured() && plan.fill_only && !state.fog.enabled;
   plan.directional = lit && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
@@ -117,13 +117,26 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
       layout.count += 4;
     }
   }
-  if (state.texture != nullptr) {
-    layout.tex = layout.count;
-    layout.count += 2;
-  }
   if (state.fog.enabled) {
     layout.fog = layout.count;
     layout.count += 1;
+  }
+  for (int u = 0; u < max_texture_units; ++u) {
+    const TextureUnit& unit = state.texture_units[std::size_t(u)];
+    if (unit.texture == nullptr) continue;
+    TextureStage& stage = layout.textures[std::size_t(layout.texture_count++)];
+    stage.unit = u;
+    stage.texture = unit.texture;
+    stage.env = &unit.env;
+    stage.generated = unit.texgen.any();
+    stage.matrix = unit.matrix != glm::mat4(1.0f);
+    // q is 1 everywhere unless it is generated, given, or made by the matrix's last row.
+    const glm::vec4 last_row(unit.matrix[0][3], unit.matrix[1][3], unit.matrix[2][3], unit.matrix[3][3]);
+    stage.projective = unit.texgen.coordinates[3].enabled || !mesh_units[std::size_t(u)].empty() ||
+                       last_row != glm::vec4(0, 0, 0, 1);
+    stage.coordinates = unit.texture->coordinates();
+    stage.plane = layout.count;
+    layout.count += stage.coordinates + (stage.projective ? 1 : 0);
   }
   // No texture, blending, alpha test or stipple, and of the fragment operations only
   // GL_LESS depth testing: a pixel needs nothing but its depth and colour.
@@ -131,7 +144,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t ve
   // takes the general kernel, so that a disabled one costs them nothing.
   const bool plain_fragment_ops = !state.fog.enabled && !state.stencil.enabled &&
                                   state.depth_func == CompareFunc::less && !state.logic_op_enabled;
-  const bool plain = state.texture == nullptr && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple &&
+  const bool plain = layout.texture_count == 0 && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple &&
                      plain_fragment_ops;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 

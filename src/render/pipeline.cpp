@@ -23,12 +23,12 @@ void draw(Framebuffer& fb, const DrawState& state, const geometry::Mesh& mesh, u
 
 void draw(Framebuffer& fb, const DrawState& state, const geometry::Mesh& mesh, unsigned threads,
           std::span<const geometry::PrimitiveRange> ranges) {
-  draw(fb, state, MeshView{mesh.positions, mesh.normals, mesh.texcoords, mesh.colors, mesh.indices, {}}, threads, ranges);
+  draw(fb, state, MeshView{mesh.positions, mesh.normals, mesh.texcoords, mesh.colors, mesh.indices, {}, {}}, threads, ranges);
 }
 
 void draw(Framebuffer& fb, const DrawState& state, const MeshView& mesh, unsigned threads,
           std::span<const geometry::PrimitiveRange> ranges) {
-  const detail::DrawPlan plan = detail::plan_draw(fb, state, mesh.positions.size(), ranges);
+  const detail::DrawPlan plan = detail::plan_draw(fb, state, mesh, ranges);
   const detail::VertexShader shader(plan, state, mesh);
   const detail::VertexRecords vertices = detail::run_vertex_stage(plan, state, mesh, shader, threads);
   const std::span<const detail::ScreenWork> work =

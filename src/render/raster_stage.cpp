@@ -85,10 +85,13 @@ class Rasterizer {
   // Colour of a line or point fragment from perspective-correct weights of its vertices.
   glm::vec4 shade(const ScreenPrimitive& p, const float* weights, int count) const {
     glm::vec4 color = untextured(p, weights, count);
-    if (state_.texture != nullptr) {
-      glm::vec2 st(0);
-      for (int i = 0; i < count; ++i) st += weights[i] * p.v[i].tex;
-      color = apply_texture_env(state_.texture_env, state_.texture->base, color, state_.texture->sample(st, 0));
+    const glm::vec4 primary = color;
+    for (int k = 0; k < layout_.texture_count; ++k) {
+      const TextureStage& stage = layout_.textures[std::size_t(k)];
+      glm::vec4 strq(0);
+      for (int i = 0; i < count; ++i) strq += weights[i] * p.v[i].tex[std::size_t(stage.unit)];
+      const glm::vec3 str = stage.projective ? glm::vec3(strq) / strq.w : glm::vec3(strq);
+      color = apply_texture_env(*stage.env, stage.texture->base, color, stage.texture->sample(str, 0), primary);
     }
     if (state_.fog.enabled) {
       float z = 0;
@@ -124,12 +127,50 @@ class Rasterizer {
     return illuminate(state_.lighting, material, eye, back ? -normal : normal);
   }
 
-  // log2 of the texels a pixel step covers (GL's lambda, from the scale factor rho).
-  float level_of_detail(glm::vec2 dx, glm::vec2 dy) const {
-    const Image8& base = state_.texture->levels[0];
-    const glm::vec2 size(float(base.width), float(base.height));
+  // log2 of the texels a pixel step covers (GL's lambda, from the scale
+  // factor rho), for the coordinates str and their steps dx and dy in x and y.
+  float level_of_detail(const Texture& texture, const glm::vec3& str, glm::vec3 dx, glm::vec3 dy) const {
+    const Image8& base = texture.levels[0];
+    glm::vec3 size(float(base.width), float(base.height), 0);
+    if (texture.target == TextureTarget::three_d) {
+      size.y = float(base.height / texture.depths[0]);
+      size.z = float(texture.depths[0]);
+    } else if (texture.target == TextureTarget::cube_map) {
+      // A face's coordinates are the direction's over twice its major axis.
+      const float major = std::max({std::fabs(str.x), std::fabs(str.y), std::fabs(str.z)});
+      size = glm::vec3(major > 0 ? float(base.width) / (2 * major) : 0.0f);
+    }
     const float rho = std::max(glm::length(dx * size), glm::length(dy * size)) / float(fb_.samples_per_side());
     return rho > 0 ? std::log2(rho) : -1.0f;
+  }
+
+  // The colour of a triangle's fragment at (x, y) through every texture unit in use.
+  glm::vec4 textured(const TriangleSetup& t, const Plane* planes, float x, float y, float inv_q,
+                     glm::vec4 color) const {
+    const glm::vec4 primary = color;
+    for (int k = 0; k < layout_.texture_count; ++k) {
+      const TextureStage& stage = layout_.textures[std::size_t(k)];
+      const Plane* p = planes + stage.plane;
+      const int n = stage.coordinates;
+      // The coordinates are plane / Q where Q is the plane of 1/w or, projective, of q/w.
+      Plane q_plane = t.q;
+      float inv = inv_q;
+      if (stage.projective) {
+        q_plane = p[n];
+        inv = 1.0f / q_plane.at(x, y);
+      }
+      glm::vec3 str(0), dx(0), dy(0);
+      for (int c = 0; c < n; ++c) {
+        str[c] = p[c].at(x, y) * inv;
+        // d(S/Q)/dx = (S_x - s Q_x) / Q, and likewise in y.
+        dx[c] = (p[c].fx - str[c] * q_plane.fx) * inv;
+        dy[c] = (p[c].fy - str[c] * q_plane.fy) * inv;
+      }
+      const Texture& texture = *stage.texture;
+      color = apply_texture_env(*stage.env, texture.base, color,
+                                texture.sample(str, level_of_detail(texture, str, dx, dy)), primary);
+    }
+    return color;
   }
 
   glm::vec4 flat_color(const Plane* planes) const {
@@ -155,16 +196,7 @@ class Rasterizer {
     } else {
       color = flat_color(planes);
     }
-    if (state_.texture != nullptr) {
-      const Plane& ps = planes[layout_.tex];
-      const Plane& pt = planes[layout_.tex + 1];
-      const glm::vec2 st(ps.at(x, y) * inv_q, pt.at(x, y) * inv_q);
-      // d(S/Q)/dx = (S_x - s Q_x) / Q, and likewise in y.
-      const glm::vec2 dx((ps.fx - st.x * t.q.fx) * inv_q, (pt.fx - st.y * t.q.fx) * inv_q);
-      const glm::vec2 dy((ps.fy - st.x * t.q.fy) * inv_q, (pt.fy - st.y * t.q.fy) * inv_q);
-      color = apply_texture_env(state_.texture_env, state_.texture->base, color,
-                                state_.texture->sample(st, level_of_detail(dx, dy)));
-    }
+    if (layout_.texture_count > 0) color = textured(t, planes, x, y, inv_q, color);
     if (layout_.fog >= 0) color = ops_.fog(color, value(layout_.fog));
     return color;
   }

@@ -178,8 +178,13 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   if (layout.eye >= 0) add_planes([](const ShadedVertex& w, int k) { return w.eye[k]; }, 3);
   if (layout.normal >= 0) add_planes([](const ShadedVertex& w, int k) { return w.normal[k]; }, 3);
   if (layout.vertex_color >= 0) add_planes([](const ShadedVertex& w, int k) { return w.color[k]; }, 4);
-  if (layout.tex >= 0) add_planes([](const ShadedVertex& w, int k) { return w.tex[k]; }, 2);
   if (layout.fog >= 0) add_planes([](const ShadedVertex& w, int) { return w.fog; }, 1);
+  for (int i = 0; i < layout.texture_count; ++i) {
+    const TextureStage& stage = layout.textures[std::size_t(i)];
+    const auto unit = std::size_t(stage.unit);
+    add_planes([unit](const ShadedVertex& w, int k) { return w.tex[unit][k]; }, stage.coordinates);
+    if (stage.projective) add_planes([unit](const ShadedVertex& w, int) { return w.tex[unit].w; }, 1);
+  }
 
   const auto index = std::uint32_t(work.triangles.size());
   work.triangles.push_back(t);

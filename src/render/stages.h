@@ -50,8 +50,10 @@ struct ShadedVertex {
   glm::vec4 front;  // colour for front faces (lit, or the unlit colour)
   glm::vec4 back;   // colour for back faces under two-sided lighting
   glm::vec4 color;  // the vertex's own (unlit) colour, for per-pixel colour material
-  glm::vec2 tex;
-  float fog = 0;  // the fog coordinate (only where the draw has fog)
+  float fog = 0;    // the fog coordinate (only where the draw has fog)
+  // Each texture unit's (s, t, r, q) after generation and the texture
+  // matrix (only the units in use are set; q is divided at each fragment).
+  std::array<glm::vec4, max_texture_units> tex;
 };
 
 // A vertex after clipping, in window coordinates: pos = (x, y, z, 1 / w_clip).
@@ -59,8 +61,8 @@ struct WindowVertex {
   glm::vec4 pos;
   glm::vec4 front, back, color;
   glm::vec3 eye, normal;
-  glm::vec2 tex;
   float fog = 0;
+  std::array<glm::vec4, max_texture_units> tex;
 };
 
 enum class Kind : std::uint8_t { point, line };  // triangles have their own TriangleSetup
@@ -128,6 +130,19 @@ struct TriangleSetup {
 };
 static_assert(sizeof(TriangleSetup) == 96);
 
+// A texture unit in use, as the stages read it: the units in use are
+// combined in unit order, each with the previous one's result.
+struct TextureStage {
+  int unit = 0;
+  const Texture* texture = nullptr;
+  const TextureEnv* env = nullptr;
+  int plane = 0;            // the first of its planes in the layout: s, t, then r (coordinates 3), then q
+  int coordinates = 2;      // s and t, or s, t and r (3D textures, cube maps, depth comparisons)
+  bool projective = false;  // q is not 1 everywhere: s, t and r are divided by it at each fragment
+  bool generated = false;   // glTexGen makes some coordinate
+  bool matrix = false;      // a texture matrix other than the identity
+};
+
 // What each triangle interpolates, fixed for a whole draw call.
 struct AttributeLayout {
   int flat = -1;          // 2 planes: the flat colour's RGBA in their first 4 floats
@@ -135,8 +150,10 @@ struct AttributeLayout {
   int eye = -1;           // 3 planes: eye-space position (Phong)
   int normal = -1;        // 3 planes: eye-space normal (Phong)
   int vertex_color = -1;  // 4 planes: vertex colour for per-pixel colour material
-  int tex = -1;           // 2 planes: texture coordinates
   int fog = -1;           // 1 plane: the fog coordinate
+  // The texture units in use, in unit order, each with its planes.
+  std::array<TextureStage, max_texture_units> textures{};
+  int texture_count = 0;
   int count = 0;
 };
 
@@ -230,8 +247,6 @@ struct DrawPlan {
   bool lit = false;
   bool per_vertex_colors = true;  // colours at the vertices (all but lit Phong shading)
   bool two_sided = false;         // two-sided lighting: a back colour per vertex
-  bool texture_matrix = false;    // texture coordinates go through a texture matrix other than the identity
-  bool texgen = false;            // some texture coordinates are generated (glTexGen) for a texture in use
   // Filled Gouraud triangles without texture or two-sided lighting read
   // nothing of a vertex but its ScreenVertex, except where clipping makes
   // new vertices: then the vertex stage keeps only that (64 bytes, not 160
@@ -278,7 +293,7 @@ struct DrawPlan {
   bool ordered_fragments = false;
 };
 
-DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, std::size_t vertex_count,
+DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView& mesh,
                    std::span<const geometry::PrimitiveRange> ranges);
 
 // 1. What the vertex stage keeps of every vertex: the full record (none

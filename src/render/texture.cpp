@@ -1,5 +1,7 @@
 #include <glint/render/texture.h>
 
+#include <glint/render/state.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,50 +21,140 @@ int wrap_index(int i, int size, Wrap wrap) {
   return std::clamp(i, wrap == Wrap::clamp ? -1 : 0, wrap == Wrap::clamp ? size : size - 1);
 }
 
-glm::vec4 texel(const Texture& t, const Image8& level, int i, int j) {
-  i = wrap_index(i, level.width, t.wrap_s);
-  j = wrap_index(j, level.height, t.wrap_t);
-  if (i < 0 || j < 0 || i >= level.width || j >= level.height) return t.border;  // GL_CLAMP's border
-  const std::uint8_t* p = level.pixel(i, j);
-  return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
+// One level of one face: its texels (and a depth texture's depths), its
+// size, and the wrap modes and border that apply to it.
+struct LevelView {
+  const Texture& t;
+  const Image8& image;
+  const float* depths;  // nullptr but for depth textures
+  int width, height, depth;
+  float reference;  // r, for a depth comparison: clamped to [0, 1] as for llvmpipe's unorm depth formats
+
+  // The texel (i, j) of slice k after wrapping, or the border colour GL_CLAMP reaches.
+  [[nodiscard]] glm::vec4 texel(int i, int j, int k) const {
+    i = wrap_index(i, width, t.wrap_s);
+    j = wrap_index(j, height, t.wrap_t);
+    k = depth == 1 ? 0 : wrap_index(k, depth, t.wrap_r);
+    if (i < 0 || j < 0 || k < 0 || i >= width || j >= height || k >= depth) return t.border;  // GL_CLAMP's border
+    if (depths != nullptr) {
+      const float d = depths[(std::size_t(k) * std::size_t(height) + std::size_t(j)) * std::size_t(width) + std::size_t(i)];
+      const float v = !t.compare ? d : compare(t.compare_func, reference, d) ? 1.0f : 0.0f;
+      switch (t.base) {
+        case TextureBase::intensity: return glm::vec4(v);
+        case TextureBase::alpha: return {0, 0, 0, v};
+        default: return {v, v, v, 1};
+      }
+    }
+    const std::uint8_t* p = image.pixel(i, k * height + j);
+    return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
+  }
+};
+
+LevelView level_view(const Texture& t, int face, int level, float r) {
+  const std::size_t l = std::size_t(level);
+  const Image8& image = face == 0 ? t.levels[l] : t.faces[std::size_t(face - 1)][l];
+  const int depth = t.target == TextureTarget::three_d ? t.depths[l] : 1;
+  const float* depths = t.depth_levels.size() > l ? t.depth_levels[l].data() : nullptr;
+  return {t, image, depths, image.width, image.height / depth, depth, std::clamp(r, 0.0f, 1.0f)};
 }
 
 // For GL_CLAMP, coordinates are clamped to [0, 1] before filtering (so that
 // linear filtering at the edge blends with the border colour).
 float wrap_coordinate(float s, Wrap wrap) { return wrap == Wrap::repeat ? s : std::clamp(s, 0.0f, 1.0f); }
 
-glm::vec4 sample_level(const Texture& t, int level_index, glm::vec2 st, bool linear) {
-  const Image8& level = t.levels[std::size_t(level_index)];
-  const float u = wrap_coordinate(st.x, t.wrap_s) * float(level.width);
-  const float v = wrap_coordinate(st.y, t.wrap_t) * float(level.height);
+// Nearest filtering never reaches GL_CLAMP's border: s >= 1 gives the
+// last texel, as GL's rule (and Mesa) clamp the index to [0, size - 1].
+int nearest_index(float coordinate, int size, Wrap wrap) {
+  const int i = int(std::floor(coordinate));
+  return wrap == Wrap::repeat ? i : std::clamp(i, 0, size - 1);
+}
+
+glm::vec4 sample_level(const LevelView& level, const glm::vec3& str, bool linear) {
+  const Texture& t = level.t;
+  const float u = wrap_coordinate(str.x, t.wrap_s) * float(level.width);
+  const float v = wrap_coordinate(str.y, t.wrap_t) * float(level.height);
+  const bool volume = level.depth > 1 || t.target == TextureTarget::three_d;
+  const float w = volume ? wrap_coordinate(str.z, t.wrap_r) * float(level.depth) : 0.5f;
   if (!linear) {
-    // Nearest filtering never reaches GL_CLAMP's border: s >= 1 gives the
-    // last texel, as GL's rule (and Mesa) clamp the index to [0, size - 1].
-    auto nearest = [](float coordinate, int size, Wrap wrap) {
-      const int i = int(std::floor(coordinate));
-      return wrap == Wrap::repeat ? i : std::clamp(i, 0, size - 1);
-    };
-    return texel(t, level, nearest(u, level.width, t.wrap_s), nearest(v, level.height, t.wrap_t));
+    return level.texel(nearest_index(u, level.width, t.wrap_s), nearest_index(v, level.height, t.wrap_t),
+                       volume ? nearest_index(w, level.depth, t.wrap_r) : 0);
   }
   const float x = u - 0.5f, y = v - 0.5f;
   const int i0 = int(std::floor(x)), j0 = int(std::floor(y));
   const float a = x - float(i0), b = y - float(j0);
-  return (1 - a) * (1 - b) * texel(t, level, i0, j0) + a * (1 - b) * texel(t, level, i0 + 1, j0) +
-         (1 - a) * b * texel(t, level, i0, j0 + 1) + a * b * texel(t, level, i0 + 1, j0 + 1);
+  auto bilinear = [&](int k) {
+    return (1 - a) * (1 - b) * level.texel(i0, j0, k) + a * (1 - b) * level.texel(i0 + 1, j0, k) +
+           (1 - a) * b * level.texel(i0, j0 + 1, k) + a * b * level.texel(i0 + 1, j0 + 1, k);
+  };
+  if (!volume) return bilinear(0);
+  const float z = w - 0.5f;
+  const int k0 = int(std::floor(z));
+  const float c = z - float(k0);
+  return (1 - c) * bilinear(k0) + c * bilinear(k0 + 1);
+}
+
+bool level_sizes_halve(const std::vector<Image8>& levels, int w, int h, std::size_t& count) {
+  for (std::size_t i = 0;; ++i) {
+    if (i >= levels.size() || levels[i].width != w || levels[i].height != h) return false;
+    if (w == 1 && h == 1) {
+      count = i + 1;
+      return true;
+    }
+    w = std::max(1, w / 2);
+    h = std::max(1, h / 2);
+  }
 }
 
 }  // namespace
 
+CubeCoordinates cube_coordinates(const glm::vec3& str) {
+  const float ax = std::fabs(str.x), ay = std::fabs(str.y), az = std::fabs(str.z);
+  int face;
+  float sc, tc, ma;
+  if (az >= std::max(ax, ay)) {
+    face = str.z >= 0 ? 4 : 5;
+    sc = str.z >= 0 ? str.x : -str.x;
+    tc = -str.y;
+    ma = az;
+  } else if (ax > ay) {
+    face = str.x >= 0 ? 0 : 1;
+    sc = str.x >= 0 ? -str.z : str.z;
+    tc = -str.y;
+    ma = ax;
+  } else {
+    face = str.y >= 0 ? 2 : 3;
+    sc = str.x;
+    tc = str.y >= 0 ? str.z : -str.z;
+    ma = ay;
+  }
+  if (ma == 0) return {face, glm::vec2(0.5f)};
+  return {face, glm::vec2((sc / ma + 1) * 0.5f, (tc / ma + 1) * 0.5f)};
+}
+
 bool Texture::complete() const {
   if (levels.empty() || levels[0].width < 1 || levels[0].height < 1) return false;
-  if (!uses_mipmaps(min_filter)) return true;
-  int w = levels[0].width, h = levels[0].height;
-  for (std::size_t i = 0;; ++i) {
-    if (i >= levels.size() || levels[i].width != w || levels[i].height != h) return false;
-    if (w == 1 && h == 1) return true;
-    w = std::max(1, w / 2);
-    h = std::max(1, h / 2);
+  if (target == TextureTarget::three_d) {
+    if (depths.size() < levels.size()) return false;
+    if (!uses_mipmaps(min_filter)) return true;
+    int w = levels[0].width, h = levels[0].height / depths[0], d = depths[0];
+    for (std::size_t i = 0;; ++i) {
+      if (i >= levels.size() || levels[i].width != w || levels[i].height != h * d || depths[i] != d) return false;
+      if (w == 1 && h == 1 && d == 1) return true;
+      w = std::max(1, w / 2);
+      h = std::max(1, h / 2);
+      d = std::max(1, d / 2);
+    }
   }
+  std::size_t count = 1;
+  if (uses_mipmaps(min_filter) && !level_sizes_halve(levels, levels[0].width, levels[0].height, count)) return false;
+  if (target != TextureTarget::cube_map) return true;
+  if (levels[0].width != levels[0].height) return false;
+  for (const std::vector<Image8>& face : faces) {
+    if (face.size() < count) return false;
+    for (std::size_t i = 0; i < count; ++i)
+      if (face[i].width != levels[i].width || face[i].height != levels[i].height) return false;
+  }
+  return true;
 }
 
 void Texture::generate_mipmaps() {
@@ -85,23 +177,31 @@ void Texture::generate_mipmaps() {
   }
 }
 
-glm::vec4 Texture::sample(glm::vec2 st, float lod) const {
+glm::vec4 Texture::sample(const glm::vec3& str_in, float lod) const {
   if (!complete()) return {1, 1, 1, 1};  // an incomplete texture disables texturing, as in GL
+  int face = 0;
+  glm::vec3 str = str_in;
+  if (target == TextureTarget::cube_map) {
+    const CubeCoordinates c = cube_coordinates(str_in);
+    face = c.face;
+    str = glm::vec3(c.st, 0);
+  }
+  const float r = str_in.z;
   if (lod <= 0 || !uses_mipmaps(min_filter)) {
     const Filter f = lod <= 0 ? mag_filter : min_filter;
-    return sample_level(*this, 0, st, f == Filter::linear);
+    return sample_level(level_view(*this, face, 0, r), str, f == Filter::linear);
   }
   const int last = int(levels.size()) - 1;
   const bool linear_within = min_filter == Filter::linear_mipmap_nearest || min_filter == Filter::linear_mipmap_linear;
   if (min_filter == Filter::nearest_mipmap_nearest || min_filter == Filter::linear_mipmap_nearest) {
     const int level = std::min(last, int(std::ceil(lod + 0.5f)) - 1);
-    return sample_level(*this, std::max(level, 0), st, linear_within);
+    return sample_level(level_view(*this, face, std::max(level, 0), r), str, linear_within);
   }
   const int lower = std::min(last, int(std::floor(lod)));
   const int upper = std::min(last, lower + 1);
   const float blend = lower == last ? 0.0f : lod - std::floor(lod);
-  return (1 - blend) * sample_level(*this, lower, st, linear_within) +
-         blend * sample_level(*this, upper, st, linear_within);
+  return (1 - blend) * sample_level(level_view(*this, face, lower, r), str, linear_within) +
+         blend * sample_level(level_view(*this, face, upper, r), str, linear_within);
 }
 
 // As Mesa's fixed-function vertex program builds them (ffvertex_prog.c:
@@ -142,12 +242,19 @@ glm::vec4 TexGen::generate(const glm::vec4& object, const glm::vec4& eye, const 
 
 namespace {
 
-glm::vec4 source_value(CombineSource source, const glm::vec4& fragment, const glm::vec4& texel,
-                       const glm::vec4& constant) {
+struct CombineInputs {
+  const glm::vec4& previous;
+  const glm::vec4& texel;
+  const glm::vec4& constant;
+  const glm::vec4& primary;
+};
+
+glm::vec4 source_value(CombineSource source, const CombineInputs& in) {
   switch (source) {
-    case CombineSource::texture: return texel;
-    case CombineSource::constant: return constant;
-    default: return fragment;  // the primary colour, and the previous result of the first unit
+    case CombineSource::texture: return in.texel;
+    case CombineSource::constant: return in.constant;
+    case CombineSource::primary_color: return in.primary;
+    default: return in.previous;
   }
 }
 
@@ -179,12 +286,12 @@ T combine_function(CombineFunction f, const T& a0, const T& a1, const T& a2) {
   }
 }
 
-glm::vec4 apply_combine(const Combine& c, const glm::vec4& f, const glm::vec4& t, const glm::vec4& constant) {
+glm::vec4 apply_combine(const Combine& c, const CombineInputs& in) {
   glm::vec3 rgb_args[3];
   float alpha_args[3];
   for (std::size_t k = 0; k < 3; ++k) {
-    rgb_args[k] = rgb_argument(c.rgb_operand[k], source_value(c.rgb_source[k], f, t, constant));
-    alpha_args[k] = alpha_argument(c.alpha_operand[k], source_value(c.alpha_source[k], f, t, constant));
+    rgb_args[k] = rgb_argument(c.rgb_operand[k], source_value(c.rgb_source[k], in));
+    alpha_args[k] = alpha_argument(c.alpha_operand[k], source_value(c.alpha_source[k], in));
   }
   glm::vec4 out;
   const bool dot3 = c.rgb == CombineFunction::dot3_rgb || c.rgb == CombineFunction::dot3_rgba;
@@ -205,8 +312,9 @@ glm::vec4 apply_combine(const Combine& c, const glm::vec4& f, const glm::vec4& t
 }  // namespace
 
 // GL 1.3 tables 3.22 and 3.23: what each mode does with each base format.
-glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& f, const glm::vec4& t) {
-  if (env.mode == TextureEnvMode::combine) return apply_combine(env.combine, f, t, env.color);
+glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& f, const glm::vec4& t,
+                            const glm::vec4& primary) {
+  if (env.mode == TextureEnvMode::combine) return apply_combine(env.combine, {f, t, env.color, primary});
   const glm::vec3 cf(f), ct(t), cc(env.color);
   const bool has_color = base != TextureBase::alpha;
   const bool has_alpha = base == TextureBase::alpha || base == TextureBase::luminance_alpha ||

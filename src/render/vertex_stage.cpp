@@ -85,14 +85,17 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
   const glm::vec4 eye = state.modelview * object;
   v.eye = glm::vec3(eye);
   v.normal = safe_normalize(to_eye_normal_ * (mesh.normals.empty() ? state.current_normal : mesh.normals[i]));
-  const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[i];
-  if (plan_.texgen || plan_.texture_matrix) {
-    glm::vec4 t(st, 0, 1);
-    if (plan_.texgen) t = state.texgen.generate(object, eye, v.normal, t);
-    if (plan_.texture_matrix) t = state.texture_matrix * t;
-    v.tex = glm::vec2(t) / t.w;
-  } else {
-    v.tex = st;
+  const AttributeLayout& layout = plan_.layout;
+  for (int k = 0; k < layout.texture_count; ++k) {
+    const TextureStage& stage = layout.textures[std::size_t(k)];
+    const auto u = std::size_t(stage.unit);
+    const TextureUnit& unit = state.texture_units[u];
+    glm::vec4 t = !mesh.unit_texcoords[u].empty()     ? mesh.unit_texcoords[u][i]
+                  : u == 0 && !mesh.texcoords.empty() ? glm::vec4(mesh.texcoords[i], 0, 1)
+                                                      : unit.current;
+    if (stage.generated) t = unit.texgen.generate(object, eye, v.normal, t);
+    if (stage.matrix) t = unit.matrix * t;
+    v.tex[u] = t;
   }
   v.color = mesh.colors.empty() ? state.current_color : mesh.colors[i];
   if (plan_.layout.fog >= 0) {

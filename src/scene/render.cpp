@@ -104,7 +104,7 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
     state.color_material_mode = render::ColorMaterialMode::ambient_and_diffuse;
     state.blend = {};
     state.depth_write = true;
-    state.texture = texture_of(built.texture);
+    state.texture_units[0].texture = texture_of(built.texture);
     if (object.has_material || mesh.materials.empty()) {
       render::draw(*framebuffer, state, mesh, options.threads);
       continue;
@@ -126,7 +126,8 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
       const bool translucent = material.opacity < 1.0f;
       state.blend = {translucent, render::BlendFactor::src_alpha, render::BlendFactor::one_minus_src_alpha};
       state.depth_write = !translucent;
-      state.texture = m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
+      state.texture_units[0].texture =
+          m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
       render::draw(*framebuffer, state, mesh, options.threads, ranges);
     }
   }

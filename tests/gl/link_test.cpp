@@ -87,8 +87,8 @@ TEST(GlLink, AProgramThatInitialisesGlewBuildsWithoutLibGlewAndSeesGlintsExtensi
   ASSERT_EQ(built.status, 0) << built.output;
   const Shell ran = shell("GLINT_SIZE=8x8 GLINT_OUTPUT=" + dir.string() + " " + binary);
   ASSERT_EQ(ran.status, 0) << ran.output;
-  // OpenGL 1.1, not 1.2; window positions yes, multitexture not yet; a list is supported only whole.
-  EXPECT_NE(ran.output.find("1 0 1 0 1 0\n"), std::string::npos) << ran.output;
+  // OpenGL 1.1, not 1.2; window positions and multitexture yes; a list is supported only whole.
+  EXPECT_NE(ran.output.find("1 0 1 1 1 0\n"), std::string::npos) << ran.output;
 }
 
 TEST(GlLink, AnUnimplementedFunctionFailsAtLinkTimeByName) {

@@ -17,12 +17,8 @@ struct PendingEntryPoint {
   std::string_view reason;
 };
 
-inline constexpr std::string_view no_3d_textures = "glint has no 3D textures yet (glTexImage3D)";
-
-inline constexpr PendingEntryPoint pending_entry_points[] = {
-    {"gluBuild3DMipmapLevels", no_3d_textures},
-    {"gluBuild3DMipmaps", no_3d_textures},
-};
+// None now: every OpenGL 1.1 and GLU 1.3 entry point is declared and links.
+inline constexpr std::array<PendingEntryPoint, 0> pending_entry_points{};
 
 // freeglut's functions glint's GLUT does not implement yet (none now).
 inline constexpr std::array<PendingEntryPoint, 0> pending_glut_functions{};

@@ -6,6 +6,7 @@
 // bottom-left fill rule (Mesa's) on 1/256-pixel fixed-point vertices, perspective-correct
 // attributes, GL_LESS depth test, diamond-exit lines).
 
+#include <array>
 #include <span>
 
 #include <glint/geometry/mesh.h>
@@ -28,15 +29,18 @@ void draw(Framebuffer& framebuffer, const DrawState& state, const geometry::Mesh
 
 // Vertex data drawn in place (an OpenGL program's client arrays), without
 // copying it into a Mesh. Attribute spans are empty (the state's current
-// normal or colour, texture coordinates (0, 0)) or as long as `positions`;
+// normal, colour or texture coordinates) or as long as `positions`;
 // every index is below positions.size().
 struct MeshView {
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;
-  std::span<const glm::vec2> texcoords;
+  std::span<const glm::vec2> texcoords;  // the first unit's s and t (r 0, q 1)
   std::span<const glm::vec4> colors;
   std::span<const std::uint32_t> indices;
   std::span<const float> fog_coords;  // glFogCoord per vertex, for fog from GL_FOG_COORDINATE
+  // Each unit's (s, t, r, q) where a draw has them (multitexture, or r and
+  // q); a unit's span, where not empty, takes the place of `texcoords`.
+  std::array<std::span<const glm::vec4>, max_texture_units> unit_texcoords{};
 };
 
 // The same as the Mesh overloads, for vertex data viewed in place.

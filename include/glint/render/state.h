@@ -184,6 +184,17 @@ inline PixelBox pixels_within(const Viewport& box, int samples, const PixelBox& 
           within((std::int64_t(box.y) + box.height) * samples, limits.y0, limits.y1)};
 }
 
+// One texture unit: its bound, enabled texture (nullptr: the unit is off),
+// environment, coordinate generation and texture matrix.
+struct TextureUnit {
+  const Texture* texture = nullptr;
+  TextureEnv env;
+  glm::mat4 matrix{1.0f};
+  TexGen texgen;  // applied before the matrix
+  // The coordinates of vertices for which the mesh has none (glMultiTexCoord's current ones).
+  glm::vec4 current{0, 0, 0, 1};
+};
+
 // Everything a draw call reads. Matrices map object -> eye -> clip space.
 struct DrawState {
   glm::mat4 modelview{1.0f};
@@ -235,11 +246,14 @@ struct DrawState {
   PolygonMode polygon_front = PolygonMode::fill;
   PolygonMode polygon_back = PolygonMode::fill;
 
-  // The bound, enabled 2D texture (nullptr: texturing off) and its environment.
-  const Texture* texture = nullptr;
-  TextureEnv texture_env;
-  glm::mat4 texture_matrix{1.0f};
-  TexGen texgen;  // applied before the texture matrix
+  // The texture units, combined in order (GL_TEXTURE0 first) with the
+  // fragment's colour; the first unit alone is drawn without multitexture.
+  std::array<TextureUnit, max_texture_units> texture_units;
+  [[nodiscard]] bool textured() const {
+    for (const TextureUnit& unit : texture_units)
+      if (unit.texture != nullptr) return true;
+    return false;
+  }
 
   glm::vec4 current_color{1, 1, 1, 1};  // glColor, used unlit when the mesh has no colours
   glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals

@@ -234,6 +234,11 @@ GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalForma
 GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
                                               GLenum format, GLenum type, GLint level, GLint base, GLint max,
                                               const void* data);
+GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                         GLsizei depth, GLenum format, GLenum type, const void* data);
+GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                              GLsizei depth, GLenum format, GLenum type, GLint level, GLint base,
+                                              GLint max, const void* data);
 GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn,
                                      GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid* dataOut);
 
