@@ -103,7 +103,7 @@ void Context::append_array_vertex(std::size_t i) {
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(glm::vec2(coords[0]));
   if (fog_coords_wanted()) pending_fog_.push_back(c.fog_coord);
-  if (unit_coords_wanted()) append_unit_coords(coords);
+  append_unit_coords(coords);
 }
 
 namespace {
@@ -135,7 +135,9 @@ bool Context::draw_in_place(geometry::Primitive type, std::size_t lowest, std::s
   if (!float_span(client_.vertex, 3, lowest, count, view.positions)) return false;
   if (client_.normal.enabled && !float_span(client_.normal, 3, lowest, count, view.normals)) return false;
   if (client_.color.enabled && !float_span(client_.color, 4, lowest, count, view.colors)) return false;
-  if (unit_coords_wanted()) return false;  // the view carries only the first unit's s and t
+  // The view carries only the first unit's s and t.
+  const glm::vec4& current = attributes_.current.texcoord[0];
+  if (unit_coords_wanted() || (!client_.texcoord[0].enabled && (current.z != 0 || current.w != 1))) return false;
   if (client_.texcoord[0].enabled) {
     if (!float_span(client_.texcoord[0], 2, lowest, count, view.texcoords)) return false;
   }

@@ -261,13 +261,14 @@ void Context::flush() {
   pending_.ranges.clear();
   pending_fog_.clear();
   for (std::vector<glm::vec4>& coords : pending_units_) coords.clear();
+  units_pending_ = false;
 }
 
 render::MeshView Context::pending_view() const {
   render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
                         pending_fog_, {}};
-  for (std::size_t u = 0; u < pending_units_.size(); ++u)
-    if (pending_units_[u].size() == pending_.positions.size()) view.unit_texcoords[u] = pending_units_[u];
+  if (units_pending_)
+    for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
   return view;
 }
 
@@ -330,9 +331,11 @@ void Context::begin(GLenum mode) {
   if (inside_begin_) return set_error(GL_INVALID_OPERATION);
   inside_begin_ = true;
   begin_type_ = type;
-  // Consecutive independent primitives of one type continue the same range.
+  // Consecutive independent primitives of one type continue the same range
+  // (but a display list's quads, which end() turns into triangles, start their own).
   const std::uint32_t size = independent_size(type);
-  if (size != 0 && !pending_.ranges.empty()) {
+  const bool list_quads = replay_depth_ > 0 && type == geometry::Primitive::quads;
+  if (size != 0 && !list_quads && !pending_.ranges.empty()) {
     const geometry::PrimitiveRange& last = pending_.ranges.back();
     if (last.type == type && last.count % size == 0 && last.first + last.count == pending_.indices.size()) return;
   }
@@ -354,11 +357,25 @@ void Context::end() {
     pending_.colors.resize(keep);
     pending_.texcoords.resize(keep);
     if (fog_coords_wanted()) pending_fog_.resize(keep);
-    if (unit_coords_wanted())
+    if (units_pending_)
       for (std::vector<glm::vec4>& coords : pending_units_) coords.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
-  if (range.count == 0) pending_.ranges.pop_back();
+  if (range.count == 0) {
+    pending_.ranges.pop_back();
+  } else if (replay_depth_ > 0 && range.type == geometry::Primitive::quads && render_mode_ == GL_RENDER) {
+    // Mesa compiles a display list's quads into triangles (vbo_save_api.c,
+    // with u_indices' last-provoking-vertex order): (0, 1, 3) and (1, 2, 3),
+    // split along the other diagonal from the draw module's immediate quads.
+    // glint draws them as Mesa does, on purpose.
+    const std::vector<std::uint32_t> quads(pending_.indices.end() - range.count, pending_.indices.end());
+    pending_.indices.resize(pending_.indices.size() - range.count);
+    for (std::size_t q = 0; q + 3 < quads.size(); q += 4)
+      pending_.indices.insert(pending_.indices.end(),
+                              {quads[q], quads[q + 1], quads[q + 3], quads[q + 1], quads[q + 2], quads[q + 3]});
+    range.type = geometry::Primitive::triangles;
+    range.count = std::uint32_t(quads.size() / 4 * 6);
+  }
   if (pending_.positions.size() >= flush_vertex_threshold) flush();
 }
 
@@ -370,16 +387,24 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(glm::vec2(texcoord));
   if (fog_coords_wanted()) pending_fog_.push_back(attributes_.current.fog_coord);
-  if (unit_coords_wanted()) {
-    std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
-    coords[0] = texcoord;
-    append_unit_coords(coords);
-  }
+  std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
+  coords[0] = texcoord;
+  append_unit_coords(coords);
   pending_.ranges.back().count += 1;
 }
 
 void Context::append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords) {
+  if (!units_pending_) {
+    if (coords[0].z == 0 && coords[0].w == 1 && !unit_coords_wanted()) return;
+    start_unit_coords(pending_.positions.size() - 1);
+  }
   for (std::size_t u = 0; u < coords.size(); ++u) pending_units_[u].push_back(coords[u]);
+}
+
+void Context::start_unit_coords(std::size_t count) {
+  units_pending_ = true;
+  for (std::size_t u = 0; u < pending_units_.size(); ++u) pending_units_[u].assign(count, attributes_.current.texcoord[u]);
+  for (std::size_t i = 0; i < count; ++i) pending_units_[0][i] = glm::vec4(pending_.texcoords[i], 0, 1);
 }
 
 void Context::vertex(const glm::vec4& p) {
@@ -418,7 +443,9 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
     pending_.texcoords.resize(base + n, glm::vec2(c.texcoord[0]));
   }
   if (fog_coords_wanted()) pending_fog_.resize(base + n, c.fog_coord);
-  if (unit_coords_wanted()) {
+  if (!units_pending_ && (unit_coords_wanted() || c.texcoord[0].z != 0 || c.texcoord[0].w != 1))
+    start_unit_coords(base);
+  if (units_pending_) {
     for (std::size_t u = 0; u < pending_units_.size(); ++u) pending_units_[u].resize(base + n, c.texcoord[u]);
     if (mesh.texcoords.size() == n)
       for (std::size_t i = 0; i < n; ++i) pending_units_[0][base + i] = glm::vec4(mesh.texcoords[i], 0, 1);

@@ -562,8 +562,12 @@ class Context {
   // `texcoord` is the first unit's (s, t, r, q); the other units take their current coordinates.
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
                      const glm::vec4& texcoord);
-  // Each unit's coordinates of the vertex just appended (while unit_coords_wanted()).
+  // Each unit's coordinates of the vertex just appended, kept where the
+  // draw needs more than the first unit's s and t (see units_pending_).
   void append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords);
+  // Starts keeping every unit's coordinates for the pending batch: its first
+  // `count` vertices had the first unit's r 0 and q 1 and the other units' current ones.
+  void start_unit_coords(std::size_t count);
   void append_array_vertex(std::size_t index);
   // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
   void draw_attenuated();
@@ -612,10 +616,11 @@ class Context {
   [[nodiscard]] bool fog_coords_wanted() const {
     return attributes_.fog.enabled && attributes_.fog.coordinate_source == GL_FOG_COORDINATE_EXT;
   }
-  // Each pending vertex's (s, t, r, q) of every unit, kept only while a
-  // draw reads more than the first unit's s and t (unit_coords_wanted;
-  // the enables it depends on draw the batch first): empty, or as long as the positions.
+  // Each pending vertex's (s, t, r, q) of every unit, kept from the first
+  // vertex that needs them (unit_coords_wanted(), or a first unit's r or q
+  // other than 0 and 1) to the end of the batch: while units_pending_, as long as the positions.
   std::array<std::vector<glm::vec4>, max_texture_units> pending_units_;
+  bool units_pending_ = false;
   bool clear_pending_ = false;
   glm::vec4 pending_clear_color_{0};
   float pending_clear_depth_ = 1;
