@@ -133,7 +133,8 @@ std::optional<TextureTargetIndex> texture_target_index(GLenum target) {
 bool Context::unit_coords_wanted() const {
   const TextureState& t = attributes_.texture;
   const TextureUnitState& first = t.units[0];
-  if (first.enabled[std::size_t(TextureTargetIndex::three_d)] || first.enabled[std::size_t(TextureTargetIndex::cube_map)])
+  if (first.enabled[std::size_t(TextureTargetIndex::three_d)] ||
+      first.enabled[std::size_t(TextureTargetIndex::cube_map)])
     return true;
   for (std::size_t u = 1; u < t.units.size(); ++u)
     if (t.units[u].any_enabled()) return true;
@@ -265,8 +266,8 @@ void Context::flush() {
 }
 
 render::MeshView Context::pending_view() const {
-  render::MeshView view{pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices,
-                        pending_fog_, {}};
+  render::MeshView view{
+      pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices, pending_fog_, {}};
   if (units_pending_)
     for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
   return view;
@@ -403,7 +404,8 @@ void Context::append_unit_coords(const std::array<glm::vec4, max_texture_units>&
 
 void Context::start_unit_coords(std::size_t count) {
   units_pending_ = true;
-  for (std::size_t u = 0; u < pending_units_.size(); ++u) pending_units_[u].assign(count, attributes_.current.texcoord[u]);
+  for (std::size_t u = 0; u < pending_units_.size(); ++u)
+    pending_units_[u].assign(count, attributes_.current.texcoord[u]);
   for (std::size_t i = 0; i < count; ++i) pending_units_[0][i] = glm::vec4(pending_.texcoords[i], 0, 1);
 }
 

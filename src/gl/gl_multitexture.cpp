@@ -12,8 +12,7 @@ namespace {
 
 // The unit GL_TEXTUREi names, or -1 (GL_INVALID_ENUM) for one past GL_MAX_TEXTURE_UNITS.
 int unit_of(GLenum texture) {
-  return texture >= GL_TEXTURE0 && texture < GLenum(GL_TEXTURE0 + max_texture_units) ? int(texture - GL_TEXTURE0)
-                                                                                      : -1;
+  return texture >= GL_TEXTURE0 && texture < GLenum(GL_TEXTURE0 + max_texture_units) ? int(texture - GL_TEXTURE0) : -1;
 }
 
 void active_texture(GLenum texture) {
@@ -54,28 +53,28 @@ void glActiveTextureARB(GLenum texture) { active_texture(texture); }
 void glClientActiveTexture(GLenum texture) { client_active_texture(texture); }
 void glClientActiveTextureARB(GLenum texture) { client_active_texture(texture); }
 
-#define GLINT_MULTI_TEXCOORD(suffix, T)                                                                             \
-  void glMultiTexCoord1##suffix(GLenum u, T s) { multi_texcoord(u, {float(s), 0, 0, 1}); }                           \
-  void glMultiTexCoord2##suffix(GLenum u, T s, T t) { multi_texcoord(u, {float(s), float(t), 0, 1}); }               \
-  void glMultiTexCoord3##suffix(GLenum u, T s, T t, T r) { multi_texcoord(u, {float(s), float(t), float(r), 1}); }   \
-  void glMultiTexCoord4##suffix(GLenum u, T s, T t, T r, T q) {                                                      \
-    multi_texcoord(u, {float(s), float(t), float(r), float(q)});                                                     \
-  }                                                                                                                  \
-  void glMultiTexCoord1##suffix##v(GLenum u, const T* v) { multi_texcoord(u, {float(v[0]), 0, 0, 1}); }              \
-  void glMultiTexCoord2##suffix##v(GLenum u, const T* v) { multi_texcoord(u, {float(v[0]), float(v[1]), 0, 1}); }    \
-  void glMultiTexCoord3##suffix##v(GLenum u, const T* v) {                                                           \
-    multi_texcoord(u, {float(v[0]), float(v[1]), float(v[2]), 1});                                                   \
-  }                                                                                                                  \
-  void glMultiTexCoord4##suffix##v(GLenum u, const T* v) {                                                           \
-    multi_texcoord(u, {float(v[0]), float(v[1]), float(v[2]), float(v[3])});                                         \
-  }                                                                                                                  \
-  void glMultiTexCoord1##suffix##ARB(GLenum u, T s) { glMultiTexCoord1##suffix(u, s); }                              \
-  void glMultiTexCoord2##suffix##ARB(GLenum u, T s, T t) { glMultiTexCoord2##suffix(u, s, t); }                      \
-  void glMultiTexCoord3##suffix##ARB(GLenum u, T s, T t, T r) { glMultiTexCoord3##suffix(u, s, t, r); }              \
-  void glMultiTexCoord4##suffix##ARB(GLenum u, T s, T t, T r, T q) { glMultiTexCoord4##suffix(u, s, t, r, q); }      \
-  void glMultiTexCoord1##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord1##suffix##v(u, v); }                   \
-  void glMultiTexCoord2##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord2##suffix##v(u, v); }                   \
-  void glMultiTexCoord3##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord3##suffix##v(u, v); }                   \
+#define GLINT_MULTI_TEXCOORD(suffix, T)                                                                            \
+  void glMultiTexCoord1##suffix(GLenum u, T s) { multi_texcoord(u, {float(s), 0, 0, 1}); }                         \
+  void glMultiTexCoord2##suffix(GLenum u, T s, T t) { multi_texcoord(u, {float(s), float(t), 0, 1}); }             \
+  void glMultiTexCoord3##suffix(GLenum u, T s, T t, T r) { multi_texcoord(u, {float(s), float(t), float(r), 1}); } \
+  void glMultiTexCoord4##suffix(GLenum u, T s, T t, T r, T q) {                                                    \
+    multi_texcoord(u, {float(s), float(t), float(r), float(q)});                                                   \
+  }                                                                                                                \
+  void glMultiTexCoord1##suffix##v(GLenum u, const T* v) { multi_texcoord(u, {float(v[0]), 0, 0, 1}); }            \
+  void glMultiTexCoord2##suffix##v(GLenum u, const T* v) { multi_texcoord(u, {float(v[0]), float(v[1]), 0, 1}); }  \
+  void glMultiTexCoord3##suffix##v(GLenum u, const T* v) {                                                         \
+    multi_texcoord(u, {float(v[0]), float(v[1]), float(v[2]), 1});                                                 \
+  }                                                                                                                \
+  void glMultiTexCoord4##suffix##v(GLenum u, const T* v) {                                                         \
+    multi_texcoord(u, {float(v[0]), float(v[1]), float(v[2]), float(v[3])});                                       \
+  }                                                                                                                \
+  void glMultiTexCoord1##suffix##ARB(GLenum u, T s) { glMultiTexCoord1##suffix(u, s); }                            \
+  void glMultiTexCoord2##suffix##ARB(GLenum u, T s, T t) { glMultiTexCoord2##suffix(u, s, t); }                    \
+  void glMultiTexCoord3##suffix##ARB(GLenum u, T s, T t, T r) { glMultiTexCoord3##suffix(u, s, t, r); }            \
+  void glMultiTexCoord4##suffix##ARB(GLenum u, T s, T t, T r, T q) { glMultiTexCoord4##suffix(u, s, t, r, q); }    \
+  void glMultiTexCoord1##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord1##suffix##v(u, v); }                 \
+  void glMultiTexCoord2##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord2##suffix##v(u, v); }                 \
+  void glMultiTexCoord3##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord3##suffix##v(u, v); }                 \
   void glMultiTexCoord4##suffix##vARB(GLenum u, const T* v) { glMultiTexCoord4##suffix##v(u, v); }
 GLINT_MULTI_TEXCOORD(s, GLshort)
 GLINT_MULTI_TEXCOORD(i, GLint)

@@ -121,8 +121,7 @@ void rebuild_levels(TextureObject& object) {
       if (i > 0) {
         const RequestedLevel& previous = levels[i - 1];
         const int height = level.image.height / level.depth, previous_height = previous.image.height / previous.depth;
-        if (level.image.width != std::max(1, previous.image.width / 2) ||
-            height != std::max(1, previous_height / 2) ||
+        if (level.image.width != std::max(1, previous.image.width / 2) || height != std::max(1, previous_height / 2) ||
             (volume && level.depth != std::max(1, previous.depth / 2)))
           break;
       }
@@ -276,9 +275,9 @@ void copy_tex_image(GLenum target, GLint level, GLenum internal, GLint x, GLint 
     return ctx->set_error(GL_INVALID_VALUE);
   // llvmpipe keeps no border texels: Mesa strips them (StripTextureBorder).
   const GLint side = target == GL_TEXTURE_1D ? 0 : border;
-  store_image(*ctx, target, level,
-              read_framebuffer(*ctx, x + border, y + side, width - 2 * border, height - 2 * side, *format,
-                               GLint(internal)));
+  store_image(
+      *ctx, target, level,
+      read_framebuffer(*ctx, x + border, y + side, width - 2 * border, height - 2 * side, *format, GLint(internal)));
 }
 
 void copy_tex_sub_image(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y,

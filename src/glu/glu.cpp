@@ -414,8 +414,8 @@ GLint upload_volume_levels(GLint internal_format, Volume volume, GLint user_leve
 // The client's 3D image as RGBA8 slices; sides that are not powers of two
 // (gluBuild3DMipmaps only) scaled to the nearer powers: each slice by
 // gluScaleImage's box filter, the slices by the nearest one.
-std::optional<Volume> unpack_volume(GLint internal_format, GLsizei width, GLsizei height, GLsizei depth,
-                                    GLenum format, GLenum type, const void* data, bool scale) {
+std::optional<Volume> unpack_volume(GLint internal_format, GLsizei width, GLsizei height, GLsizei depth, GLenum format,
+                                    GLenum type, const void* data, bool scale) {
   auto image = gl::unpack_texture_image(width, height * depth, format, type, data, internal_format);
   if (!image) return std::nullopt;
   Volume volume{std::move(*image), depth};

@@ -89,8 +89,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   bool all_polygonal = true;
   for (const geometry::PrimitiveRange& range : ranges)
     all_polygonal = all_polygonal && geometry::is_polygonal(range.type);
-  plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided &&
-                     !state.textured() && plan.fill_only && !state.fog.enabled;
+  plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided && !state.textured() &&
+                     plan.fill_only && !state.fog.enabled;
   plan.directional = lit && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
@@ -132,8 +132,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
     stage.matrix = unit.matrix != glm::mat4(1.0f);
     // q is 1 everywhere unless it is generated, given, or made by the matrix's last row.
     const glm::vec4 last_row(unit.matrix[0][3], unit.matrix[1][3], unit.matrix[2][3], unit.matrix[3][3]);
-    stage.projective = unit.texgen.coordinates[3].enabled || !mesh_units[std::size_t(u)].empty() ||
-                       last_row != glm::vec4(0, 0, 0, 1);
+    stage.projective =
+        unit.texgen.coordinates[3].enabled || !mesh_units[std::size_t(u)].empty() || last_row != glm::vec4(0, 0, 0, 1);
     stage.coordinates = unit.texture->coordinates();
     stage.plane = layout.count;
     layout.count += stage.coordinates + (stage.projective ? 1 : 0);

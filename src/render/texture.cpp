@@ -37,7 +37,8 @@ struct LevelView {
     k = depth == 1 ? 0 : wrap_index(k, depth, t.wrap_r);
     if (i < 0 || j < 0 || k < 0 || i >= width || j >= height || k >= depth) return t.border;  // GL_CLAMP's border
     if (depths != nullptr) {
-      const float d = depths[(std::size_t(k) * std::size_t(height) + std::size_t(j)) * std::size_t(width) + std::size_t(i)];
+      const float d =
+          depths[(std::size_t(k) * std::size_t(height) + std::size_t(j)) * std::size_t(width) + std::size_t(i)];
       const float v = !t.compare ? d : compare(t.compare_func, reference, d) ? 1.0f : 0.0f;
       switch (t.base) {
         case TextureBase::intensity: return glm::vec4(v);

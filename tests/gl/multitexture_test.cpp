@@ -257,8 +257,7 @@ TEST_F(GlMultitexture, Build3DMipmapsMakesTheWholeChain) {
   glGetTexLevelParameteriv(GL_TEXTURE_3D, 2, GL_TEXTURE_DEPTH, &depth);
   EXPECT_EQ(width, 1);
   EXPECT_EQ(depth, 1);
-  EXPECT_EQ(gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 3, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 2,
-                                   texels.data()),
+  EXPECT_EQ(gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 3, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 2, texels.data()),
             GLU_INVALID_VALUE);  // not a power of two
 }
 

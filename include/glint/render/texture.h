@@ -81,7 +81,7 @@ struct Texture {
   // levels[i].height / depths[i] rows each.
   std::vector<Image8> levels;
   TextureTarget target = TextureTarget::two_d;
-  std::vector<int> depths;                               // 3D textures: each level's slices
+  std::vector<int> depths;                                // 3D textures: each level's slices
   std::array<std::vector<Image8>, cube_faces - 1> faces;  // cube maps: -X, +Y, -Y, +Z, -Z, each as `levels`
   Wrap wrap_s = Wrap::repeat, wrap_t = Wrap::repeat, wrap_r = Wrap::repeat;
   Filter min_filter = Filter::nearest_mipmap_linear;  // OpenGL's default
@@ -146,8 +146,8 @@ struct TexGen {
 // Combines the previous unit's result (for the first unit, the fragment's
 // colour) with a texel of a texture of `base` format as glTexEnv says;
 // GL_COMBINE's GL_PRIMARY_COLOR is `primary`, the fragment's own colour.
-glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& previous,
-                            const glm::vec4& texel, const glm::vec4& primary);
+glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& previous, const glm::vec4& texel,
+                            const glm::vec4& primary);
 // The same for the first unit, whose previous result is the primary colour.
 inline glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& fragment,
                                    const glm::vec4& texel) {
