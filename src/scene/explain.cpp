@@ -43,7 +43,7 @@ Result<PixelExplanation> explain_pixel(const PreparedScene& prepared, int x, int
     if (draw.material) e.material_name = draw.mesh.materials[*draw.material].name;
     e.shade = render::shade_at_pixel(draw.state, view, *hit);
     e.triangle = std::move(*hit);
-    e.textured = draw.state.texture != nullptr;
+    e.textured = draw.state.textured();
     e.blended = draw.state.blend.enabled;
     found = std::move(e);
   });

@@ -84,7 +84,7 @@ Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options
     state.color_material_mode = render::ColorMaterialMode::ambient_and_diffuse;
     state.blend = {};
     state.depth_write = true;
-    state.texture = texture_of(built.texture);
+    state.texture_units[0].texture = texture_of(built.texture);
     if (object.has_material || mesh.materials.empty()) {
       draw({i, std::nullopt, state, mesh, mesh.ranges});
       continue;
@@ -106,7 +106,8 @@ Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options
       const bool translucent = material.opacity < 1.0f;
       state.blend = {translucent, render::BlendFactor::src_alpha, render::BlendFactor::one_minus_src_alpha};
       state.depth_write = !translucent;
-      state.texture = m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
+      state.texture_units[0].texture =
+          m < built.material_textures.size() ? texture_of(built.material_textures[m]) : nullptr;
       draw({i, m, state, mesh, ranges});
     }
   }
