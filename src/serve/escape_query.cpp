@@ -31,13 +31,13 @@ Status whole_number(const std::string& flag, const std::string& text, std::uint6
   return {};
 }
 
-Status finite_number(const std::string& flag, const std::string& text) {
+Result<double> finite_number(const std::string& flag, const std::string& text) {
   double value = 0;
   const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
   const auto [stop, error] = std::from_chars(begin, text.data() + text.size(), value);
   if (text.empty() || stop != text.data() + text.size() || error != std::errc{} || !std::isfinite(value))
     return make_error("expected a finite number, got " + shown(text), flag);
-  return {};
+  return value;
 }
 
 // A library error's key (widePrecision) as the command's flag (--wide-precision).
@@ -119,8 +119,12 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   const std::string palette_name = p.text("palette").value_or("fire");
   auto smooth = p.flag("smooth");
   if (!smooth) return smooth.error();
-  std::optional<std::string> cycle = p.text("cycle");
-  if (cycle) GLINT_TRY(finite_number("--cycle", *cycle));
+  std::optional<double> cycle;
+  if (auto text = p.text("cycle")) {
+    auto value = finite_number("--cycle", *text);
+    if (!value) return value.error();
+    cycle = *value;
+  }
   auto equalize = p.flag("equalize");
   if (!equalize) return equalize.error();
   auto distance = p.flag("distance");
@@ -134,7 +138,7 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   else if (smooth->has_value())
     request.color.mode = **smooth ? escape::Coloring::smooth : escape::Coloring::bands;
   request.color.distance_shading = distance->value_or(request.color.distance_shading);
-  if (cycle) request.color.cycle = std::stod(*cycle);
+  if (cycle) request.color.cycle = *cycle;
   settings.smooth = settings.smooth || request.color.mode != escape::Coloring::bands;
   settings.distance = request.color.distance_shading;
 

@@ -151,8 +151,8 @@ struct Server::State {
   }
 
   // Runs `work` on a thread of its own while the calling thread checks, every
-  // `tick_interval`, the time limit and `still_wanted` (false: the client
-  // is gone); either cancels the work, which then ends soon.
+  // 100 ms, the time limit and `still_wanted` (false: the client is gone);
+  // either cancels the work, which then ends soon.
   template <class Work>
   auto supervise(Work work, Cancellation& cancellation, Clock::time_point deadline,
                  const std::function<bool()>& still_wanted) {

@@ -152,6 +152,7 @@ TEST(ServeEndpoints, PicturesAreTheCommandsPixelForPixel) {
        {"mandelbrot", "--zoom", "4", "--re", "-0.1", "--im", "0.9", "--size", "64x64", "--equalize", "--distance"}},
       {"mandelbrot", "size=64x48&cycle=40&smooth=1&palette=classic",
        {"mandelbrot", "--size", "64x48", "--cycle", "40", "--smooth", "--palette", "classic"}},
+      {"mandelbrot", "size=32x24&cycle=1e-310", {"mandelbrot", "--size", "32x24", "--cycle", "1e-310"}},
       {"julia", "c=-0.8,0.156&size=72x72&iterations=500", {"julia", "--c", "-0.8,0.156", "--size", "72x72",
                                                            "--iterations", "500"}},
   };
