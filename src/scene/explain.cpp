@@ -24,13 +24,16 @@ Result<PixelExplanation> explain_pixel(const PreparedScene& prepared, int x, int
   const float window_x = float(x) + 0.5f;
   const float window_y = float(height - 1 - y) + 0.5f;
   std::optional<PixelExplanation> found;
+  float depth_written = 1.0f;  // the depth buffer at the pixel, as the draws so far leave it
   const Status probed = detail::for_each_draw(prepared, single, width, height, [&](const detail::SceneDraw& draw) {
     const render::MeshView view{draw.mesh.positions, draw.mesh.normals, draw.mesh.texcoords,
                                 draw.mesh.colors,    draw.mesh.indices, {}};
-    const float nearest = found ? found->triangle.depth : 1.0f;
-    auto hit = render::triangle_at_pixel(draw.state, view, draw.ranges, window_x, window_y, nearest);
+    auto hit = render::triangle_at_pixel(draw.state, view, draw.ranges, window_x, window_y, depth_written);
     if (!hit) return;
-    // A translucent draw leaves the depth as it was: what it covers stays the object seen.
+    // A translucent draw blends over the pixel and leaves its depth as it
+    // was: what it covers stays the object seen (and a later opaque draw
+    // nearer than that covers both).
+    if (draw.state.depth_write) depth_written = hit->depth;
     if (!draw.state.depth_write && found) {
       found->blended = true;
       return;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include <glint/geometry/mesh.h>
 #include <glint/render/lighting.h>
