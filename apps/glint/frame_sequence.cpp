@@ -64,23 +64,13 @@ std::vector<std::size_t> frames_left(const cluster::Session& session, const Fram
   return frames;
 }
 
-// The deepest frame's orbit on every rank: computed on the root, sent as bytes.
-Result<ReferenceOrbit> shared_orbit(const cluster::Session& session, const FramePlan& plan,
-                                    const std::vector<std::size_t>& frames) {
-  bool needed = false;
-  for (std::size_t frame : frames) {
-    auto needs = escape::needs_reference_orbit(plan.params(static_cast<int>(frame)));
-    if (!needs) return needs.error();
-    needed = needed || *needs;
-  }
-  if (!needed) return ReferenceOrbit{};
-  int deepest = 0;
-  for (int frame = 1; frame < plan.frames; ++frame)
-    if (depth_of(plan.params(frame)) > depth_of(plan.params(deepest))) deepest = frame;
+}  // namespace
+
+Result<ReferenceOrbit> broadcast_reference_orbit(const cluster::Session& session, const escape::EscapeParams& params) {
   ReferenceOrbit orbit;
   Status computed;
   if (session.is_root()) {
-    auto result = escape::compute_reference_orbit(plan.params(deepest));
+    auto result = escape::compute_reference_orbit(params);
     if (result)
       orbit = std::move(*result);
     else
@@ -93,6 +83,24 @@ Result<ReferenceOrbit> shared_orbit(const cluster::Session& session, const Frame
   session.broadcast(bytes);
   if (session.is_root()) return orbit;
   return escape::deserialize_reference_orbit(bytes);
+}
+
+namespace {
+
+// The deepest frame's orbit on every rank.
+Result<ReferenceOrbit> shared_orbit(const cluster::Session& session, const FramePlan& plan,
+                                    const std::vector<std::size_t>& frames) {
+  bool needed = false;
+  for (std::size_t frame : frames) {
+    auto needs = escape::needs_reference_orbit(plan.params(static_cast<int>(frame)));
+    if (!needs) return needs.error();
+    needed = needed || *needs;
+  }
+  if (!needed) return ReferenceOrbit{};
+  int deepest = 0;
+  for (int frame = 1; frame < plan.frames; ++frame)
+    if (depth_of(plan.params(frame)) > depth_of(plan.params(deepest))) deepest = frame;
+  return broadcast_reference_orbit(session, plan.params(deepest));
 }
 
 }  // namespace

@@ -23,6 +23,12 @@ struct FramePlan {
   std::function<escape::EscapeParams(int frame)> params;
 };
 
+// The reference orbit of params on every rank (empty for a view rendered
+// directly): computed on the root alone and sent to the others as bytes; an
+// error on the root reaches every rank.
+Result<escape::ReferenceOrbit> broadcast_reference_orbit(const cluster::Session& session,
+                                                         const escape::EscapeParams& params);
+
 struct FrameTally {
   int rendered = 0, skipped = 0;
 };

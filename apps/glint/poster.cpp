@@ -12,31 +12,10 @@
 #include <glint/escape/reference_orbit.h>
 
 #include "file_names.h"
+#include "frame_sequence.h"
 
 namespace glint::cli {
 namespace {
-
-using escape::ReferenceOrbit;
-
-// The root's orbit on every rank (empty for a shallow view).
-Result<ReferenceOrbit> poster_orbit(const cluster::Session& session, const escape::EscapeParams& params) {
-  ReferenceOrbit orbit;
-  Status computed;
-  if (session.is_root()) {
-    auto result = escape::compute_reference_orbit(params);
-    if (result)
-      orbit = std::move(*result);
-    else
-      computed = result.error();
-  }
-  GLINT_TRY(session.broadcast(computed));
-  if (session.size() == 1) return orbit;
-  std::vector<std::uint8_t> bytes;
-  if (session.is_root()) bytes = escape::serialize_reference_orbit(orbit);
-  session.broadcast(bytes);
-  if (session.is_root()) return orbit;
-  return escape::deserialize_reference_orbit(bytes);
-}
 
 template <class Sample>
 std::vector<std::uint8_t> bytes_of(const std::vector<Sample>& samples) {
@@ -61,7 +40,7 @@ Status set_poster_size(escape::EscapeParams& params, const std::string& size) {
 
 Status render_poster(const cluster::Session& session, const PosterJob& job) {
   const escape::EscapeParams& params = job.params;
-  auto orbit = poster_orbit(session, params);
+  auto orbit = broadcast_reference_orbit(session, params);
   GLINT_TRY(session.first_failure(orbit ? Status{} : Status(orbit.error())));
   const long long default_rows =
       std::clamp(poster_band_pixels / params.width, 1LL, static_cast<long long>(escape::max_image_side));
