@@ -80,7 +80,7 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   request.command = kind == SetKind::julia ? "julia" : "mandelbrot";
   const std::string& cmd = request.command;
   const std::set<std::string> known = {"re",    "im",       "zoom",  "c",        "iterations",     "size",
-                                       "formula", "power",  "palette", "smooth", "equalize",       "distance",
+                                       "formula", "power",  "palette", "bands", "smooth", "equalize", "distance",
                                        "cycle", "wide-precision", session_parameter};
   for (auto it = query.begin(); it != query.end(); it = query.upper_bound(it->first)) {
     if (!known.contains(it->first) || (kind == SetKind::mandelbrot && it->first == "c"))
@@ -117,6 +117,8 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
     settings.power = std::stoi(*power);
   }
   const std::string palette_name = p.text("palette").value_or("fire");
+  auto bands = p.flag("bands");
+  if (!bands) return bands.error();
   auto smooth = p.flag("smooth");
   if (!smooth) return smooth.error();
   std::optional<double> cycle;
@@ -131,15 +133,14 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   if (!distance) return distance.error();
   if (auto wide = p.text("wide-precision")) settings.wide_precision = *wide;
 
-  // The colouring as `glint mandelbrot` builds it: a flag not given keeps
-  // ColorParams' default, as the command keeps it when the flag is absent.
-  if (equalize->value_or(false))
-    request.color.mode = escape::Coloring::equalised;
-  else if (smooth->has_value())
-    request.color.mode = **smooth ? escape::Coloring::smooth : escape::Coloring::bands;
+  // The colouring as `glint mandelbrot` chooses it from the same flags.
+  auto mode =
+      escape::choose_coloring(bands->value_or(false), smooth->value_or(false), equalize->value_or(false), cycle.value_or(0));
+  if (!mode) return with_location(as_flag_error(mode.error()), cmd);
+  request.color.mode = *mode;
   request.color.distance_shading = distance->value_or(request.color.distance_shading);
   if (cycle) request.color.cycle = *cycle;
-  settings.smooth = settings.smooth || request.color.mode != escape::Coloring::bands;
+  settings.smooth = *mode != escape::Coloring::bands;
   settings.distance = request.color.distance_shading;
 
   auto checked = escape::escape_params(settings);

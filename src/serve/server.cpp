@@ -476,6 +476,9 @@ Result<std::unique_ptr<Server>> Server::start(const ServerOptions& options) {
     s.http.listen_after_bind();
     s.listening = false;
   });
+  // httplib forgets a stop() that comes before its loop runs, and would then
+  // listen for ever: a server is returned only once it runs (or has ended).
+  while (!s.http.is_running() && s.listening) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return std::unique_ptr<Server>(new Server(std::move(state)));
 }
 

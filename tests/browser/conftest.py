@@ -62,7 +62,7 @@ def cli_arguments(query):
     """`glint mandelbrot` / `julia` options for a picture query (the page's names)."""
     args = []
     for key, value in query:
-        if key in ("smooth", "equalize", "distance"):
+        if key in ("bands", "smooth", "equalize", "distance"):
             if value == "1":
                 args.append("--" + key)
         else:

@@ -153,6 +153,7 @@ TEST(ServeEndpoints, PicturesAreTheCommandsPixelForPixel) {
       {"mandelbrot", "size=64x48&cycle=40&smooth=1&palette=classic",
        {"mandelbrot", "--size", "64x48", "--cycle", "40", "--smooth", "--palette", "classic"}},
       {"mandelbrot", "size=32x24&cycle=1e-310", {"mandelbrot", "--size", "32x24", "--cycle", "1e-310"}},
+      {"mandelbrot", "size=64x48&bands=1&cycle=20", {"mandelbrot", "--size", "64x48", "--bands", "--cycle", "20"}},
       {"julia", "c=-0.8,0.156&size=72x72&iterations=500", {"julia", "--c", "-0.8,0.156", "--size", "72x72",
                                                            "--iterations", "500"}},
   };

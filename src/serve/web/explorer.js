@@ -46,7 +46,7 @@ function pictureQuery(width, height) {
   q.set('iterations', iterations());
   q.set('size', `${width}x${height}`);
   q.set('palette', state.palette);
-  if (state.coloring === 'bands') q.set('smooth', '0');
+  if (state.coloring === 'bands') q.set('bands', '1');
   if (state.coloring === 'smooth') q.set('smooth', '1');
   if (state.coloring === 'equalize') q.set('equalize', '1');
   if (state.distance) q.set('distance', '1');
