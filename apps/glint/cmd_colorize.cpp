@@ -23,7 +23,7 @@ struct ColorizeOptions {
   std::string input, output, palette = "fire";
   double cycle = 0;
   int depth = 8;
-  bool smooth = false, equalize = false, distance = false;
+  bool bands = false, smooth = false, equalize = false, distance = false;
 };
 
 int run_colorize(const ColorizeOptions& o) {
@@ -31,10 +31,11 @@ int run_colorize(const ColorizeOptions& o) {
   if (o.depth != 8 && o.depth != 16) return report(cmd + ": --depth: expected 8 or 16", exit_bad_input);
   auto palette = color::named_palette(o.palette, 256);
   if (!palette) return report(with_location(palette.error(), cmd + ": --palette"), exit_bad_input);
+  // The flags mean what they mean to glint mandelbrot, whose colouring this repeats.
+  auto mode = escape::choose_coloring(o.bands, o.smooth, o.equalize, o.cycle);
+  if (!mode) return report(with_location(as_flag_error(mode.error()), cmd), exit_bad_input);
   escape::ColorParams color_params;
-  color_params.mode = o.equalize ? escape::Coloring::equalised
-                      : o.smooth ? escape::Coloring::smooth
-                                 : escape::Coloring::bands;
+  color_params.mode = *mode;
   color_params.distance_shading = o.distance;
   color_params.cycle = o.cycle;
   if (Status valid = escape::validate(color_params); !valid)
@@ -72,13 +73,18 @@ std::function<int()> setup_colorize(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", o->output, "Output PNG")->required();
   app.add_option("--palette", o->palette, "Colour table: fire (default), grey, ocean, rainbow, classic");
-  app.add_flag("--smooth", o->smooth, "Smooth (continuous) iteration counts, N + NF, instead of bands");
-  app.add_option("--cycle", o->cycle, "Iterations per trip through the palette (default: its 256 entries)")
+  app.add_flag("--bands", o->bands, "The course's bands, palette[count mod 256], instead of the default colouring");
+  app.add_flag("--smooth", o->smooth, "Smooth counts, N + NF, cycling through the palette every --cycle iterations");
+  app.add_option("--cycle", o->cycle,
+                 "Iterations per trip through the palette, for --bands and --smooth (default: its 256 entries; "
+                 "given alone: --smooth)")
       ->check(finite_number());
   app.add_flag("--equalize", o->equalize, "Histogram-equalised colours");
   app.add_flag("--distance", o->distance, "Shade the exterior by the distance estimate, |(DEX, DEY)|");
   app.add_option("--depth", o->depth, "PNG bits per sample: 8 (default) or 16")->check(whole_number(0, 1u << 30));
-  app.footer("Memory: about 50 bytes per pixel (at most 2^28 pixels, 32768 on a side: up to 13 GB)");
+  app.footer(
+      "Colouring (default): as glint mandelbrot's, smooth counts over the view's own range (docs/mandelbrot.md).\n"
+      "Memory: about 50 bytes per pixel (at most 2^28 pixels, 32768 on a side: up to 13 GB)");
   return [o] { return run_colorize(*o); };
 }
 

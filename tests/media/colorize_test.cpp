@@ -42,7 +42,8 @@ void expect_same_bytes(const std::vector<std::string>& render, const std::vector
 const std::vector<std::string> view = {"mandelbrot", "--re",   "-0.7436", "--im",         "0.1318", "--zoom",
                                        "300",        "--size", "80x60",   "--iterations", "600"};
 
-TEST(MediaColorize, SameBytesAsTheRenderBands) { expect_same_bytes(view, {}, "bands"); }
+TEST(MediaColorize, SameBytesAsTheRenderDefault) { expect_same_bytes(view, {}, "default"); }
+TEST(MediaColorize, SameBytesAsTheRenderBands) { expect_same_bytes(view, {"--bands"}, "bands"); }
 TEST(MediaColorize, SameBytesAsTheRenderSmooth) {
   expect_same_bytes(view, {"--smooth", "--palette", "ocean", "--cycle", "37.5"}, "smooth");
 }
