@@ -153,6 +153,9 @@ int run_escape(EscapeOptions& o) {
       return bad(
           "--poster: not with --frames, --equalize (its colours depend on the whole image), --counts, --exr or "
           "--video");
+    // Its bands are coloured as they come, so nothing may depend on the whole image.
+    if (*mode == Coloring::range)
+      return bad("--poster: the default colouring scales to the whole image's range; give --smooth, --bands or --cycle");
   }
   if (o.frames < 1 || o.frames > 100000) return bad("--frames: expected 1 to 100000");
   if (o.depth != 8 && o.depth != 16) return bad("--depth: expected 8 or 16");
@@ -311,7 +314,7 @@ std::function<int()> setup_escape(CLI::App& app, bool julia) {
                "once complete)");
   app.add_flag("--poster", o->poster,
                "One image larger than memory should hold (up to 32768 x 1048576): rendered in bands of rows "
-               "(over the ranks under mpirun) and written as a streamed PNG; not with --equalize");
+               "(over the ranks under mpirun) and written as a streamed PNG; with --smooth, --bands or --cycle");
   app.add_option("--band-rows", o->band_rows, "With --poster: rows per band (default: about 2 million pixels)")
       ->check(whole_number(1, 1u << 20));
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(whole_number(0, 1024));

@@ -86,8 +86,8 @@ leftovers=$(ls "$out/killed" | grep -c '\.tmp' || true)
 mkdir -p "$out/poster"
 poster_views=(
   "--zoom 1e12 --size 150x100 --smooth"
-  "--zoom 1e12 --size 150x100 --distance --depth 16"
-  "--zoom 30 --size 150x100"
+  "--zoom 1e12 --size 150x100 --smooth --distance --depth 16"
+  "--zoom 30 --size 150x100 --bands"
 )
 for k in "${!poster_views[@]}"; do
   # shellcheck disable=SC2206
@@ -104,7 +104,7 @@ done
 # A poster past the single-image limits (a side of at most 32768) is refused as one image and drawn as a poster.
 run_mpi 2 "$glint" mandelbrot --size 4x100000 -o "$out/poster/tall.png" -q 2>"$out/poster/tall.err" &&
   fail "a 4x100000 image was not refused"
-run_mpi 2 "$glint" mandelbrot --size 4x100000 --poster --zoom 1e-5 --threads 1 -q -o "$out/poster/tall.png" ||
+run_mpi 2 "$glint" mandelbrot --size 4x100000 --poster --bands --zoom 1e-5 --threads 1 -q -o "$out/poster/tall.png" ||
   fail "a 4x100000 poster: exit $?"
 [[ $(head -c 24 "$out/poster/tall.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a0000000d49484452*00000004000186a0 ]] ||
   fail "the tall poster's PNG header does not say 4 x 100000"
