@@ -52,19 +52,24 @@ one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted ru
 setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_view[@]}" -q -o "$out/killed/f.png" \
   >"$out/killed.log" 2>&1 &
 leader=$!
-for ((waited = 0; waited < 6000; ++waited)); do
-  (($(ls "$out/killed" | grep -c '^f-[0-9]*\.png$') >= 3)) && break
+# Frames are handed out deepest first, and the deep ones take the longest: the
+# run is stopped (SIGSTOP at once, then SIGKILL) once the first two exist,
+# while the next deep frames still render, so that a fast machine cannot
+# finish the run between two looks.
+for ((waited = 0; waited < 60000; ++waited)); do
+  (($(ls "$out/killed" | grep -c '^f-[0-9]*\.png$') >= 2)) && break
   kill -0 "$leader" 2>/dev/null || break
-  sleep 0.1
+  sleep 0.01
 done
+kill -STOP -- "-$leader" 2>/dev/null
 kill -KILL -- "-$leader" 2>/dev/null
 wait "$leader" 2>/dev/null
 sleep 1  # ranks orphaned by the kill, if any, end with their group
 existing=$(ls "$out/killed" | grep -c '^f-[0-9]*\.png$')
 if ((existing == 16)); then
   fail "the run finished before it was killed: nothing to resume (make the frames larger)"
-elif ((existing < 3)); then
-  fail "the run was killed before 3 frames existed ($existing)"
+elif ((existing < 2)); then
+  fail "the run was killed before 2 frames existed ($existing)"
 fi
 declare -A inode_before
 for file in "$out"/killed/f-*.png; do

@@ -475,10 +475,17 @@ TEST(ServeCancellation, AClientThatGoesAwayHasItsRenderCancelled) {
   ASSERT_TRUE(server);
   {
     httplib::Client client = client_for(*server);
-    // Stops reading after the first records: the client closes the connection.
-    int seen = 0;
+    // Stops reading once the preview has come, while the full picture
+    // renders: the client closes the connection. (Gone before the preview,
+    // it would leave no full render to cancel.)
+    std::string body;
     auto response = client.Get("/api/mandelbrot.stream?session=gone&" + slow_view, httplib::Headers{},
-                               [&](const char*, std::size_t) { return ++seen < 3; });
+                               [&](const char* data, std::size_t size) {
+                                 body.append(data, size);
+                                 for (const auto& [type, payload] : records(body))
+                                   if (type == 'P') return false;
+                                 return true;
+                               });
     EXPECT_FALSE(response);
   }
   EXPECT_TRUE(eventually([&] { return server->active_renders() == 0; }, 10)) << "the abandoned render ran on";
