@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <system_error>
+#include <utility>
 
 #include <glint/core/text.h>
 
@@ -69,14 +70,6 @@ CLI::Validator non_empty() {
                         "TEXT");
 }
 
-Error as_flag_error(Error error) {
-  std::string flag;
-  for (char c : error.where) {
-    if (c >= 'A' && c <= 'Z') flag += '-', c = char(c - 'A' + 'a');
-    flag += c;
-  }
-  if (!flag.empty()) error.where = "--" + flag;
-  return error;
-}
+Error as_flag_error(Error error) { return with_flag_place(std::move(error)); }
 
 }  // namespace glint::cli

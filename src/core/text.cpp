@@ -162,4 +162,14 @@ void draw_text(Image8& image, int x, int y, std::string_view text, const TextSty
   }
 }
 
+Error with_flag_place(Error error) {
+  std::string flag;
+  for (char c : error.where) {
+    if (c >= 'A' && c <= 'Z') flag += '-', c = static_cast<char>(c - 'A' + 'a');
+    flag += c;
+  }
+  if (!flag.empty()) error.where = "--" + flag;
+  return error;
+}
+
 }  // namespace glint

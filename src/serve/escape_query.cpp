@@ -40,17 +40,6 @@ Result<double> finite_number(const std::string& flag, const std::string& text) {
   return value;
 }
 
-// A library error's key (widePrecision) as the command's flag (--wide-precision).
-Error as_flag_error(Error error) {
-  std::string flag;
-  for (char c : error.where) {
-    if (c >= 'A' && c <= 'Z') flag += '-', c = static_cast<char>(c - 'A' + 'a');
-    flag += c;
-  }
-  if (!flag.empty()) error.where = "--" + flag;
-  return error;
-}
-
 // Each parameter once; a flag is 1 or 0.
 class Parameters {
  public:
@@ -136,7 +125,7 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   // The colouring as `glint mandelbrot` chooses it from the same flags.
   auto mode =
       escape::choose_coloring(bands->value_or(false), smooth->value_or(false), equalize->value_or(false), cycle.value_or(0));
-  if (!mode) return with_location(as_flag_error(mode.error()), cmd);
+  if (!mode) return with_location(with_flag_place(mode.error()), cmd);
   request.color.mode = *mode;
   request.color.distance_shading = distance->value_or(request.color.distance_shading);
   if (cycle) request.color.cycle = *cycle;
@@ -144,12 +133,12 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
   settings.distance = request.color.distance_shading;
 
   auto checked = escape::escape_params(settings);
-  if (!checked) return with_location(as_flag_error(checked.error()), cmd);
+  if (!checked) return with_location(with_flag_place(checked.error()), cmd);
   request.params = std::move(*checked);
   auto palette = color::named_palette(palette_name, 256);
   if (!palette) return with_location(palette.error(), cmd + ": --palette");
   request.palette = std::move(*palette);
-  if (Status valid = escape::validate(request.color); !valid) return with_location(as_flag_error(valid.error()), cmd);
+  if (Status valid = escape::validate(request.color); !valid) return with_location(with_flag_place(valid.error()), cmd);
 
   const std::size_t pixels =
       static_cast<std::size_t>(request.params.width) * static_cast<std::size_t>(request.params.height);

@@ -48,6 +48,11 @@ std::string_view without_utf8_bom(std::string_view text);
 // dot (".obj"), or "" when it has none ("model", ".hidden").
 std::string file_extension(std::string_view path);
 
+// An error whose place is an option's camel-case key ("widePrecision") placed
+// at the command-line flag instead ("--wide-precision"), as the CLI and the
+// server name options; an error without a place keeps none.
+Error with_flag_place(Error error);
+
 struct ImageSize {
   int width = 0, height = 0;
 };
