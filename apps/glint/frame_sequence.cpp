@@ -43,28 +43,29 @@ void remove_leftovers(const std::vector<std::string>& outputs) {
   }
 }
 
-// The frames left, as the root sees the disk, on every rank.
-std::vector<std::size_t> frames_left(const cluster::Session& session, const FramePlan& plan, FrameTally& tally) {
-  std::vector<std::uint8_t> left(static_cast<std::size_t>(plan.frames), 1);
-  if (session.is_root() && plan.resume) {
-    for (int frame = 0; frame < plan.frames; ++frame) {
-      const std::vector<std::string> outputs = plan.outputs(frame);
-      if (frame_complete(outputs)) {
-        left[static_cast<std::size_t>(frame)] = 0;
-        ++tally.skipped;
+}  // namespace
+
+std::vector<std::size_t> items_left(const cluster::Session& session, std::size_t count, bool resume,
+                                    const std::function<std::vector<std::string>(std::size_t item)>& outputs,
+                                    int& skipped) {
+  std::vector<std::uint8_t> left(count, 1);
+  if (session.is_root() && resume) {
+    for (std::size_t item = 0; item < count; ++item) {
+      const std::vector<std::string> paths = outputs(item);
+      if (frame_complete(paths)) {
+        left[item] = 0;
+        ++skipped;
       } else {
-        remove_leftovers(outputs);
+        remove_leftovers(paths);
       }
     }
   }
   session.broadcast(left);
-  std::vector<std::size_t> frames;
-  for (std::size_t frame = 0; frame < left.size(); ++frame)
-    if (left[frame] != 0) frames.push_back(frame);
-  return frames;
+  std::vector<std::size_t> items;
+  for (std::size_t item = 0; item < left.size(); ++item)
+    if (left[item] != 0) items.push_back(item);
+  return items;
 }
-
-}  // namespace
 
 Result<ReferenceOrbit> broadcast_reference_orbit(const cluster::Session& session, const escape::EscapeParams& params) {
   ReferenceOrbit orbit;
@@ -117,7 +118,9 @@ bool frame_complete(const std::vector<std::string>& outputs) {
 Status render_frames(const cluster::Session& session, const FramePlan& plan,
                      const std::function<Status(int frame, const ReferenceOrbit& orbit)>& render,
                      const std::function<void(const cluster::WorkProgress&)>& progress, FrameTally& tally) {
-  std::vector<std::size_t> frames = frames_left(session, plan, tally);
+  std::vector<std::size_t> frames =
+      items_left(session, static_cast<std::size_t>(plan.frames), plan.resume,
+                 [&](std::size_t frame) { return plan.outputs(static_cast<int>(frame)); }, tally.skipped);
   auto orbit = shared_orbit(session, plan, frames);
   // Every rank reads the same bytes: a failure to read them on one rank is everyone's.
   GLINT_TRY(session.first_failure(orbit ? Status{} : Status(orbit.error())));

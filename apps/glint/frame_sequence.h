@@ -50,4 +50,14 @@ Status render_frames(const cluster::Session& session, const FramePlan& plan,
 // its renames lacks a name and is rendered again.
 bool frame_complete(const std::vector<std::string>& outputs);
 
+// The items of 0 .. count-1 left to make, as the root sees the disk, on
+// every rank, in order: with resume, an item whose outputs are all complete
+// (frame_complete) is left out and counted in `skipped` (on the root), and
+// the temporary files a killed run left beside the others' outputs are
+// removed. The frames of a sequence and the tiles of a terrain both resume
+// this way. Every rank must call it.
+std::vector<std::size_t> items_left(const cluster::Session& session, std::size_t count, bool resume,
+                                    const std::function<std::vector<std::string>(std::size_t item)>& outputs,
+                                    int& skipped);
+
 }  // namespace glint::cli
