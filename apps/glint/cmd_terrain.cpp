@@ -1,5 +1,6 @@
 // glint terrain --method M --dimension D --size N --seed S -o view.png
 //   [--heightmap h.png] [--mesh t.obj|t.ply] [--texture colour.png]
+// glint terrain --size N --tiles CxR -o DIR [--no-mesh] [--resume] (terrain_tiles.h)
 // Generates a fractal heightfield once and writes any of: a lit, coloured
 // view (through the scene renderer), a 16-bit heightmap, a mesh, a colour map.
 #include <algorithm>
@@ -7,7 +8,11 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
+#include <glint/cluster/session.h>
 #include <glint/core/png.h>
+#include <glint/core/text.h>
 #include <glint/geometry/export.h>
 #include <glint/scene/render.h>
 #include <glint/terrain/terrain.h>
@@ -17,6 +22,7 @@
 #include "file_names.h"
 #include "image_size.h"
 #include "option_checks.h"
+#include "terrain_tiles.h"
 
 namespace glint::cli {
 namespace {
@@ -29,6 +35,8 @@ struct TerrainArgs {
   std::string shape = "none";
   double shape_height = 0.5;
   std::string tile;
+  std::string tiles;  // CxR: a grid of tiles into the folder -o names
+  bool no_mesh = false, resume = false;
   bool raw = false;
   double sea_level = 0.3;
   double snow_line = 0.9;
@@ -158,15 +166,6 @@ Result<Image8> render_view(const TerrainArgs& args, const terrain::TerrainLook& 
   return scene::render_scene(view_scene(look, width, height, args.samples), options, types);
 }
 
-// Heights as 16-bit samples, from `low` (0) to `high` (65535), clamped.
-Image16 heightmap_image(const terrain::Heightfield& field, float low, float high) {
-  Image16 image(field.width, field.height, 1);
-  const float range = high > low ? high - low : 1.0f;
-  for (std::size_t i = 0; i < field.heights.size(); ++i)
-    image.samples[i] = to_unorm16((field.heights[i] - low) / range);
-  return image;
-}
-
 Image8 color_map(const terrain::Heightfield& field, const std::vector<glm::vec4>& colors) {
   Image8 image(field.width, field.height, 3);
   for (std::size_t i = 0; i < colors.size(); ++i)
@@ -187,16 +186,55 @@ terrain::TerrainModel levels_and_colors(const terrain::Heightfield& field, const
   return model;
 }
 
+// --tiles CxR -o DIR, over the ranks of an MPI run (terrain_tiles.h).
+int run_terrain_tiles(const cluster::Session& session, const TerrainArgs& args, const terrain::TerrainOptions& options) {
+  TerrainTileJob job;
+  job.options = options;
+  auto grid = glint::parse_image_size(args.tiles, max_tile_grid_side);
+  if (!grid) return report(with_location(grid.error(), "--tiles"), exit_bad_input);
+  job.columns = grid->width;
+  job.rows = grid->height;
+  job.folder = args.output;
+  job.mesh = !args.no_mesh;
+  job.height_scale = args.height_scale;
+  job.resume = args.resume;
+  job.threads = args.threads;
+  job.progress = session.is_root() && isatty(STDERR_FILENO) != 0;
+  TileTally tally;
+  if (Status written = write_terrain_tiles(session, job, tally); !written) return report(written.error(), exit_failure);
+  if (session.is_root())
+    std::printf("terrain: %s, D = %.3f, %d x %d tiles of %d x %d samples, seed %llu; heightmaps: 0 is height %.6g, "
+                "65535 is %.6g (clamped)\n",
+                args.method.c_str(), options.dimension, job.columns, job.rows, options.size, options.size,
+                static_cast<unsigned long long>(options.seed), double(tile_height_low(options)),
+                double(tile_height_high(options)));
+  if (args.resume && session.is_root())
+    std::fprintf(stderr, "glint: terrain: %d tiles made, %d already written\n", tally.made, tally.skipped);
+  return exit_ok;
+}
+
 int run_terrain(const TerrainArgs& args) {
-  if (args.output.empty() && args.heightmap.empty() && args.mesh.empty() && args.texture.empty())
+  // Under mpirun every rank runs this command (--tiles shares the work out);
+  // the root alone prints.
+  const cluster::Session session;
+  if (!session.is_root()) silence_reports();
+  const bool tiles = !args.tiles.empty();
+  if (tiles && (!args.tile.empty() || !args.heightmap.empty() || !args.mesh.empty() || !args.texture.empty()))
+    return report("--tiles: writes heightmaps and meshes into the folder -o names; not with --tile, --heightmap, "
+                  "--mesh or --texture",
+                  exit_bad_input);
+  if (tiles && args.output.empty()) return report("--tiles: give -o FOLDER for the tiles", exit_bad_input);
+  if (!tiles && (args.no_mesh || args.resume)) return report("--no-mesh and --resume go with --tiles", exit_bad_input);
+  if (!tiles && args.output.empty() && args.heightmap.empty() && args.mesh.empty() && args.texture.empty())
     return report("nothing to write: give -o VIEW.png, --heightmap, --mesh or --texture", exit_bad_input);
-  for (const std::string* png : {&args.output, &args.heightmap, &args.texture})
+  const std::string view = tiles ? "" : args.output;  // with --tiles, -o names a folder
+  for (const std::string* png : {&view, &args.heightmap, &args.texture})
     if (!png->empty() && *png != "-" && extension_of(*png) != ".png")
       return report("\"" + *png + "\": pictures are written as .png (or - for standard output)", exit_bad_input);
   const std::string mesh_ext = extension_of(args.mesh);
   if (!args.mesh.empty() && mesh_ext != ".obj" && mesh_ext != ".ply")
     return report("--mesh: the mesh must end in .obj or .ply, got \"" + args.mesh + "\"", exit_bad_input);
-  if (!args.output.empty()) {
+  if (!args.output.empty() && !tiles) {
     int width = 0, height = 0;
     if (Status s = parse_image_size(args.image_size, "--image-size", width, height); !s)
       return report(s.error(), exit_bad_input);
@@ -220,11 +258,16 @@ int run_terrain(const TerrainArgs& args) {
   }
   if (!args.tile.empty())
     if (Status s = parse_tile(args.tile, options); !s) return report(s.error(), exit_bad_input);
-  if (Status s = terrain::validate_terrain_options(options); !s)
-    return report(as_flag_error(s.error()), exit_bad_input);
+  options.tiled = options.tiled || tiles;
+  if (Status s = terrain::validate_terrain_options(options); !s) {
+    Error error = s.error();
+    if (tiles && error.where == "tile") error.where = "tiles";
+    return report(as_flag_error(error), exit_bad_input);
+  }
   // A mesh (for the view or the file) holds every sample as a vertex.
   constexpr int max_mesh_size = 4097;
-  if ((!args.output.empty() || !args.mesh.empty()) && options.size > max_mesh_size)
+  const bool meshes = tiles ? !args.no_mesh : !args.output.empty() || !args.mesh.empty();
+  if (meshes && options.size > max_mesh_size)
     return report("--size: a view or mesh of " + std::to_string(options.size) + "^2 vertices is over the limit of " +
                       std::to_string(max_mesh_size) + "^2 (heightmaps and colour maps alone go to " +
                       std::to_string(terrain::max_terrain_size) + ")",
@@ -234,6 +277,8 @@ int run_terrain(const TerrainArgs& args) {
   look.sea_level = args.sea_level;
   look.snow_line = args.snow_line;
   if (Status s = terrain::validate_terrain_look(look); !s) return report(as_flag_error(s.error()), exit_bad_input);
+
+  if (tiles) return run_terrain_tiles(session, args, options);
 
   OutputSet outputs;
   if (Status s = reserve_outputs(outputs, {args.output, args.heightmap, args.texture, args.mesh,
@@ -322,6 +367,11 @@ const bool registered = register_command({
       app.add_option("--shape-height", a->shape_height, "The shape's peak, in the fractal's units (default 0.5)")
           ->check(finite_number());
       app.add_option("--tile", a->tile, "X,Y: tile (X, Y) of a larger terrain, joining its neighbours (fbm, midpoint)");
+      app.add_option("--tiles", a->tiles,
+                     "CxR: a grid of C x R tiles (fbm, midpoint) of --size samples each, written into the folder "
+                     "-o names (height-X-Y.png, mesh-X-Y.obj, tiles.json); shared out over the ranks under mpirun");
+      app.add_flag("--no-mesh", a->no_mesh, "With --tiles: heightmaps only");
+      app.add_flag("--resume", a->resume, "With --tiles: skip the tiles whose files all exist (those of a stopped run)");
       app.add_flag("--raw", a->raw, "Keep the generator's heights instead of mapping them onto [0, 1]");
       app.add_option("--sea-level", a->sea_level, "The fraction of the terrain under water (default 0.3)")
           ->check(finite_number());
@@ -330,7 +380,7 @@ const bool registered = register_command({
       app.add_option("--height-scale", a->height_scale,
                      "The view's and mesh's height of the highest point (default 0.2)")
           ->check(finite_number());
-      app.add_option("-o,--output", a->output, "The rendered view (.png)");
+      app.add_option("-o,--output", a->output, "The rendered view (.png); with --tiles, the tiles' folder");
       app.add_option("--heightmap", a->heightmap,
                      "A 16-bit greyscale heightmap (.png): lowest 0, highest 65535 (--raw, tiles: +-4 amplitude)");
       app.add_option("--mesh", a->mesh, "The landscape mesh (.obj with .mtl, or binary .ply), water flat at sea level");
@@ -344,7 +394,8 @@ const bool registered = register_command({
           "200 with a view or a .ply mesh and 500 with an .obj, which hold every sample as a vertex "
           "(4097^2: 3.4 and 8.4 GB)\n"
           "Example: glint terrain --method fbm --dimension 2.15 --size 1025 --seed 7 -o terrain.png "
-          "--heightmap h.png --mesh t.obj --texture colour.png");
+          "--heightmap h.png --mesh t.obj --texture colour.png\n"
+          "Tiles: mpirun -n 4 glint terrain --size 1025 --tiles 8x8 --threads 2 -o tiles");
       return [a] { return run_terrain(*a); };
     },
 });

@@ -101,6 +101,33 @@ TEST(TerrainCli, TilesHeightmapsJoinAtTheirEdges) {
   for (int y = 0; y < 65; ++y) EXPECT_EQ(a.pixel(64, y)[0], b.pixel(0, y)[0]) << "row " << y;
 }
 
+// The grid in one process (tests/cluster runs it over MPI ranks): every
+// tile's heightmap, the index, and the edges shared between the tiles.
+TEST(TerrainCli, TileGridWritesEveryTileAndItsIndex) {
+  const std::string folder = scratch_path("terrain_grid");
+  std::filesystem::remove_all(folder);
+  const CliRun run = run_glint({"terrain", "--method", "midpoint", "--size", "33", "--tiles", "2x3", "--no-mesh", "-o",
+                                folder});
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  EXPECT_NE(run.out.find("2 x 3 tiles of 33 x 33 samples"), std::string::npos) << run.out;
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 7);
+  auto index = read_file(folder + "/tiles.json");
+  ASSERT_TRUE(index);
+  EXPECT_NE(index->find("\"columns\": 2,\n  \"rows\": 3,"), std::string::npos) << *index;
+  EXPECT_EQ(index->find("\"mesh\""), std::string::npos) << *index;
+  for (int y = 0; y < 3; ++y) {
+    const Image16 west = read_heightmap(folder + "/height-0-" + std::to_string(y) + ".png");
+    const Image16 east = read_heightmap(folder + "/height-1-" + std::to_string(y) + ".png");
+    ASSERT_EQ(west.width, 33);
+    ASSERT_EQ(east.width, 33);
+    for (int row = 0; row < 33; ++row) EXPECT_EQ(west.pixel(32, row)[0], east.pixel(0, row)[0]) << y << " " << row;
+    EXPECT_NE(west.pixel(31, 16)[0], east.pixel(1, 16)[0]);
+    if (y == 0) continue;
+    const Image16 north = read_heightmap(folder + "/height-0-" + std::to_string(y - 1) + ".png");
+    for (int x = 0; x < 33; ++x) EXPECT_EQ(north.pixel(x, 32)[0], west.pixel(x, 0)[0]) << y << " " << x;
+  }
+}
+
 TEST(TerrainCli, SameBytesForAnyThreadCount) {
   const std::string one = scratch_path("terrain_t1.png"), two = scratch_path("terrain_t2.png");
   for (const auto& [threads, path] : {std::pair{"1", one}, std::pair{"2", two}})
@@ -130,6 +157,11 @@ TEST(TerrainCli, BadParametersAreOneClearLineAndNoFile) {
        "--size: midpoint refines a square shape"},
       {{"--mesh", scratch_path("terrain_bad.stl")}, "--mesh: the mesh must end in .obj or .ply"},
       {{"--image-size", "0x10"}, "--image-size"},
+      {{"--tiles", "3y2"}, "--tiles"},
+      {{"--tiles", "2x2", "--method", "spectral"}, "--tiles: tiles that join need the fbm or midpoint method"},
+      {{"--tiles", "2x2", "--tile", "1,0"}, "--tiles: writes heightmaps and meshes into the folder -o names"},
+      {{"--tiles", "2x2", "--size", "5000"}, "--size: a view or mesh of 5000^2 vertices"},
+      {{"--resume"}, "--no-mesh and --resume go with --tiles"},
   };
   for (const auto& [extra, message] : cases) {
     std::filesystem::remove(out);
