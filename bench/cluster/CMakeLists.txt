@@ -5,3 +5,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(glint_bench_cluster cluster_bench.cpp)
 target_link_libraries(glint_bench_cluster PRIVATE glint::escape glint::cluster MPI::MPI_CXX)
 glint_apply_defaults(glint_bench_cluster)
+# A poster's bands: what each band builds again from the orbit (the BLA table) against its bytes.
+add_executable(glint_bench_poster poster_bench.cpp)
+target_link_libraries(glint_bench_poster PRIVATE glint::escape)
+glint_apply_defaults(glint_bench_poster)
