@@ -110,11 +110,14 @@ geometry::Mesh tile_mesh(const terrain::Heightfield& field, int tile_x, int tile
 }
 
 Status write_terrain_tiles(const cluster::Session& session, const TerrainTileJob& job, TileTally& tally) {
+  const std::string index = (std::filesystem::path(job.folder) / "tiles.json").string();
   Status folder;
   if (session.is_root()) {
+    // An earlier run's index goes first: while tiles are being written, none says the grid is complete.
     std::error_code error;
     std::filesystem::create_directories(job.folder, error);
-    if (error) folder = make_error("cannot create the folder: " + error.message(), job.folder);
+    if (!error) std::filesystem::remove(index, error);
+    if (error) folder = make_error("cannot create the folder or remove its old index: " + error.message(), job.folder);
   }
   GLINT_TRY(session.broadcast(folder));
   const std::size_t count = std::size_t(job.columns) * std::size_t(job.rows);
@@ -140,7 +143,6 @@ Status write_terrain_tiles(const cluster::Session& session, const TerrainTileJob
         if (job.progress) std::fprintf(stderr, "\rterrain tiles %zu/%zu ", done.done, done.total);
       }));
   if (job.progress && !tiles.empty()) std::fputc('\n', stderr);
-  const std::string index = (std::filesystem::path(job.folder) / "tiles.json").string();
   return session.broadcast(session.is_root() ? write_text_file(index, index_text(job)) : Status{});
 }
 
