@@ -166,14 +166,16 @@ Status write_png_streamed(const std::string& path, int width, int height, int ch
 }
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
 
-Result<std::string> encode_png(const Image8& image) {
+template <class Sample>
+Result<std::string> encode_png_image(const Image<Sample>& image) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
     return make_error("cannot encode an empty image");
   char* buffer = nullptr;
   std::size_t size = 0;
   std::FILE* memory = open_memstream(&buffer, &size);
   if (memory == nullptr) return make_error("out of memory while encoding PNG");
-  const Status written = write_png_rows(memory, image.width, image.height, image.channels, 8, image_rows(image), "");
+  const Status written = write_png_rows(memory, image.width, image.height, image.channels, int(sizeof(Sample)) * 8,
+                                        image_rows(image), "");
   const bool closed = std::fclose(memory) == 0;
   std::string bytes = written && closed ? std::string(buffer, size) : std::string();
   std::free(buffer);
@@ -181,6 +183,9 @@ Result<std::string> encode_png(const Image8& image) {
   if (!closed) return make_error("out of memory while encoding PNG");
   return bytes;
 }
+
+Result<std::string> encode_png(const Image8& image) { return encode_png_image(image); }
+Result<std::string> encode_png(const Image16& image) { return encode_png_image(image); }
 
 Result<PngHeader> read_png_header(const std::string& path) {
   auto opened = open_png(path);

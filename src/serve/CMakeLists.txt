@@ -8,6 +8,6 @@ add_custom_command(OUTPUT ${web_source}
                            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
                    DEPENDS ${web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
                    COMMENT "Embedding the web app's files")
-glint_module(serve DEPS glint::core glint::color glint::escape glint::scene
+glint_module(serve DEPS glint::core glint::color glint::curves glint::escape glint::scene glint::terrain
              PRIVATE_DEPS PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 target_sources(glint_serve PRIVATE ${web_source})

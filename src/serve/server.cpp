@@ -24,6 +24,7 @@
 #include "render_control.h"
 #include "scene_view.h"
 #include "web_files.h"
+#include "workbench_routes.h"
 
 namespace glint::serve {
 
@@ -387,6 +388,7 @@ struct Server::State {
     http.Get("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, false); });
     http.Post("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, true); });
     http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
+    add_workbench_routes(http, options, gate);
     // The app's own files, by name; anything else is 404.
     http.Get(R"(/([A-Za-z0-9_.-]*))", [](const httplib::Request& q, httplib::Response& r) {
       const std::string name = q.matches[1].str().empty() ? "index.html" : q.matches[1].str();

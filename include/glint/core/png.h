@@ -17,6 +17,7 @@ Status write_png(const std::string& path, const Image16& image);
 
 // The PNG file write_png would write, in memory (for a server's responses).
 Result<std::string> encode_png(const Image8& image);
+Result<std::string> encode_png(const Image16& image);
 // A PNG written as its rows come, for images larger than memory should
 // hold: band(y) is called with the first row not yet written and returns
 // whole rows from there (at least one; row-major, `channels` samples per
