@@ -223,6 +223,9 @@ render::DrawState Context::draw_state() const {
   s.current_normal = a.current.normal;
   s.line_width = a.line_width;
   s.point_size = a.point_size;
+  s.line_smooth = a.line.smooth;
+  s.point_smooth = a.point_smooth;
+  s.point_size_per_vertex = a.point_attenuation != glm::vec3(1, 0, 0);
   for (int i = 0; i < max_clip_planes; ++i)
     if (a.transform.clip_enabled[std::size_t(i)])
       s.clip_planes.push_back(glm::vec4(a.transform.clip_planes[std::size_t(i)]));
@@ -321,9 +324,6 @@ void Context::warn_about(const render::DrawState& state) const {
         "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
         "as if GL_NORMALIZE were enabled");
   }
-  // llvmpipe antialiases points and lines (and ignores GL_POLYGON_SMOOTH, as glint does).
-  if (attributes_.line.smooth) diagnostic("GL_LINE_SMOOTH: not implemented; lines are drawn aliased");
-  if (attributes_.point_smooth) diagnostic("GL_POINT_SMOOTH: not implemented; points are drawn aliased");
 }
 
 void Context::begin(GLenum mode) {

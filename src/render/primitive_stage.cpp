@@ -76,7 +76,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
   const AttributeLayout& layout = plan.layout;
   const Viewing& view = plan.view;
   const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
-  const float line_width = plan.line_width, point_size = plan.point_size;
+  // Smooth lines and points reach further, their quads' ramps outside the width (smooth_primitives.h).
+  const float line_width = plan.line_width + (state.line_smooth ? 2.0f : 0.0f);
+  const float point_size = plan.point_size + (state.point_smooth ? 2.0f : 0.0f);
 
   // Buffers kept per calling thread between draw calls (their capacity, not
   // their contents). References, so that worker threads use the caller's.
@@ -155,7 +157,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     auto add_stippled = [&](const ScreenPrimitive& line) {
       const WindowVertex& a = line.v[0];
       const WindowVertex& b = line.v[1];
-      const float length = std::max(std::fabs(b.pos.x - a.pos.x), std::fabs(b.pos.y - a.pos.y));
+      // Smooth lines count along their length (Mesa's line_rectangular), others along the major axis.
+      const float dx = b.pos.x - a.pos.x, dy = b.pos.y - a.pos.y;
+      const float length = state.line_smooth ? std::sqrt(dx * dx + dy * dy) : std::max(std::fabs(dx), std::fabs(dy));
       const std::uint32_t steps = std::isfinite(length) ? std::uint32_t(std::ceil(length)) : 0;
       const auto factor = std::uint32_t(state.line_stipple_factor);
       auto piece = [&](float t0, float t1) {

@@ -16,6 +16,7 @@
 #include <glint/render/lighting.h>
 
 #include "fragment_ops.h"
+#include "smooth_primitives.h"
 #include "span_kernels.h"
 #include "stages.h"
 
@@ -69,9 +70,9 @@ class Rasterizer {
         if (entry & linear_flag) {
           const ScreenPrimitive& p = work.linear[entry & ~linear_flag];
           if (p.kind == Kind::line)
-            line(p);
+            state_.line_smooth ? smooth_line(p) : line(p);
           else
-            point(p);
+            state_.point_smooth ? smooth_point(p) : point(p);
         } else if (entry & fragment_flag) {
           fragment(work.fragments[entry & ~fragment_flag]);
         } else {
@@ -580,6 +581,30 @@ class Rasterizer {
     const glm::vec4 color = shade(p, weights, 1);
     for (int y = std::max(y0, y_begin_); y < std::min(y0 + size, y_end_); ++y)
       for (int x = std::max(x0, x_begin_); x < std::min(x0 + size, x_end_); ++x) ops_.write(fb_, x, y, v.pos.z, color);
+  }
+
+  // GL_LINE_SMOOTH and GL_POINT_SMOOTH (smooth_primitives.h): the fragments'
+  // alpha times their coverage, clamped as llvmpipe clamps the colour.
+  void smooth_line(const ScreenPrimitive& p) {
+    const PixelBox box{x_begin_, y_begin_, x_end_, y_end_};
+    smooth_line_fragments(p.v[0].pos, p.v[1].pos, line_width_, box, [&](const SmoothFragment& f) {
+      glm::vec4 color = shade(p, f.weights, 2);
+      color.a = std::clamp(color.a * f.coverage, 0.0f, 1.0f);
+      ops_.write(fb_, f.x, f.y, f.depth, color);
+    });
+  }
+
+  void smooth_point(const ScreenPrimitive& p) {
+    const WindowVertex& v = p.v[0];
+    float weights[3] = {1, 0, 0};
+    const glm::vec4 color = shade(p, weights, 1);
+    const PixelBox box{x_begin_, y_begin_, x_end_, y_end_};
+    smooth_point_fragments({v.pos.x, v.pos.y}, v.pos.z, point_size_, state_.point_size_per_vertex, box,
+                           [&](const SmoothFragment& f) {
+                             glm::vec4 covered = color;
+                             covered.a = std::clamp(color.a * f.coverage, 0.0f, 1.0f);
+                             ops_.write(fb_, f.x, f.y, f.depth, covered);
+                           });
   }
 
   Framebuffer& fb_;

@@ -260,6 +260,12 @@ struct DrawState {
   float current_fog_coord = 0;          // glFogCoord, used when the mesh has no fog coordinates
   float line_width = 1;
   float point_size = 1;
+  // GL_LINE_SMOOTH and GL_POINT_SMOOTH: antialiased as Mesa's llvmpipe draws
+  // them; a point's size given per vertex (point attenuation) sets its
+  // smooth radius to half the size even below 2, as in Mesa.
+  bool line_smooth = false;
+  bool point_smooth = false;
+  bool point_size_per_vertex = false;
 
   // User clip planes (glClipPlane with GL_CLIP_PLANEi enabled), in eye
   // coordinates: a point is kept where dot(plane, eye position) >= 0.
