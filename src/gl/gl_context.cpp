@@ -192,7 +192,7 @@ render::DrawState Context::draw_state() const {
   s.blend.enabled = a.color.blend;
   s.blend.source = to_blend(a.color.blend_source);
   s.blend.destination = to_blend(a.color.blend_destination);
-  s.color_material = a.lighting.color_material;
+  s.color_material = a.lighting.color_material && (a.lighting.material_holds_color || client_.color.enabled);
   s.color_material_face = to_face(a.lighting.color_material_face);
   s.color_material_mode = to_color_material(a.lighting.color_material_mode);
   s.polygon_front = to_polygon_mode(a.polygon.mode_front);

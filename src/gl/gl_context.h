@@ -87,6 +87,11 @@ struct LightingState {                           // GL_LIGHTING_BIT
   render::Material front, back;
   GLenum color_material_face = GL_FRONT_AND_BACK;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  // Whether the tracked material properties hold the current colour. A Mesa
+  // quirk reproduced on purpose: glEnable(GL_COLOR_MATERIAL) leaves the
+  // material as glMaterial set it, and only the next glColor (or a colour
+  // array) reaches it; until then draws are lit with the material's own values.
+  bool material_holds_color = true;
 };
 
 struct PolygonState {        // GL_POLYGON_BIT

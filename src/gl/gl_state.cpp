@@ -90,6 +90,8 @@ void set_capability(GLenum cap, bool on) {
   GLINT_OUTSIDE_BEGIN(ctx);
   if (bool* flag = capability(*ctx, cap)) {
     if (*flag != on) ctx->touch();
+    // Mesa does not apply the current colour when colour material is enabled (LightingState).
+    if (cap == GL_COLOR_MATERIAL && on && !*flag) ctx->attributes().lighting.material_holds_color = false;
     *flag = on;
     return;
   }

@@ -39,7 +39,10 @@ void set_color(const glm::vec4& c) {
   GLINT_CONTEXT(ctx);
   GLINT_LIST(ctx, set_color(c));
   ctx->attributes().current.color = c;
-  if (ctx->attributes().lighting.color_material) apply_color_material(*ctx, c);
+  if (ctx->attributes().lighting.color_material) {
+    apply_color_material(*ctx, c);
+    ctx->attributes().lighting.material_holds_color = true;
+  }
 }
 void set_normal(const glm::vec3& n) {
   GLINT_CONTEXT(ctx);
