@@ -255,6 +255,7 @@ void Context::flush() {
   } else if (attributes_.point_attenuation != glm::vec3(1, 0, 0)) {
     draw_attenuated();
   } else {
+    split_quads_if_clipped();
     render_now(pending_view(), pending_.ranges);
   }
   pending_.positions.clear();
@@ -274,6 +275,49 @@ render::MeshView Context::pending_view() const {
   if (units_pending_)
     for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
   return view;
+}
+
+// A Mesa quirk reproduced on purpose: its draw module splits every GL_QUADS
+// quad of a draw along the second and fourth vertices, as the triangles
+// (0 1 3) (1 2 3) with the last vertex provoking, when any vertex of the
+// draw needs clipping (the clipped path goes through gallium's index
+// translation), and along the first and third otherwise. A draw there is
+// the immediate-mode buffer between flushes, as the pending batch is here.
+// Filled quads only, as for glDrawElements' quads.
+void Context::split_quads_if_clipped() {
+  const PolygonState& polygon = attributes_.polygon;
+  if (polygon.mode_front != GL_FILL || polygon.mode_back != GL_FILL) return;
+  const auto is_quads = [](const geometry::PrimitiveRange& r) { return r.type == geometry::Primitive::quads; };
+  if (std::none_of(pending_.ranges.begin(), pending_.ranges.end(), is_quads)) return;
+  const glm::mat4 eye_to_clip = projection();
+  const glm::mat4& object_to_eye = modelview();
+  std::vector<glm::vec4> planes;
+  for (int i = 0; i < max_clip_planes; ++i)
+    if (attributes_.transform.clip_enabled[std::size_t(i)])
+      planes.push_back(glm::vec4(attributes_.transform.clip_planes[std::size_t(i)]));
+  const bool clipped = std::any_of(pending_.positions.begin(), pending_.positions.end(), [&](const glm::vec3& p) {
+    const glm::vec4 eye = object_to_eye * glm::vec4(p, 1.0f);
+    const glm::vec4 c = eye_to_clip * eye;
+    if (c.x < -c.w || c.x > c.w || c.y < -c.w || c.y > c.w || c.z < -c.w || c.z > c.w) return true;
+    return std::any_of(planes.begin(), planes.end(), [&](const glm::vec4& plane) { return glm::dot(plane, eye) < 0; });
+  });
+  if (!clipped) return;
+  std::vector<std::uint32_t> indices;
+  indices.reserve(pending_.indices.size() * 3 / 2);
+  for (geometry::PrimitiveRange& range : pending_.ranges) {
+    const auto first = pending_.indices.begin() + range.first;
+    const auto new_first = std::uint32_t(indices.size());
+    if (range.type == geometry::Primitive::quads) {
+      for (std::uint32_t q = 0; q + 3 < range.count; q += 4)
+        indices.insert(indices.end(), {first[q], first[q + 1], first[q + 3], first[q + 1], first[q + 2], first[q + 3]});
+      range.type = geometry::Primitive::triangles;
+    } else {
+      indices.insert(indices.end(), first, first + range.count);
+    }
+    range.first = new_first;
+    range.count = std::uint32_t(indices.size()) - new_first;
+  }
+  pending_.indices = std::move(indices);
 }
 
 void Context::draw_attenuated() {

@@ -576,6 +576,7 @@ class Context {
   void append_array_vertex(std::size_t index);
   // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
   void draw_attenuated();
+  void split_quads_if_clipped();
   // Draws a large glDrawArrays/glDrawElements straight from the client
   // arrays when their layout is the one render::MeshView reads (tightly
   // packed floats); false (nothing drawn) when it is not. `indices` refer to

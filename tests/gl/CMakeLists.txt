@@ -162,3 +162,4 @@ add_dependencies(glint_gl_tests glint_tess_driver_glint glint_tess_driver_mesa)
 target_compile_definitions(glint_gl_tests PRIVATE
   GLINT_TESS_DRIVER_GLINT="$<TARGET_FILE:glint_tess_driver_glint>"
   GLINT_TESS_DRIVER_MESA="$<TARGET_FILE:glint_tess_driver_mesa>")
+glint_gl_example(quads_clipped 1)
