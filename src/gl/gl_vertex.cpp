@@ -110,8 +110,9 @@ using namespace glint::gl;
   void glRasterPos2##suffix(T x, T y) { raster_position({float(x), float(y), 0, 1}); }                            \
   void glRasterPos3##suffix(T x, T y, T z) { raster_position({float(x), float(y), float(z), 1}); }                \
   void glRasterPos4##suffix(T x, T y, T z, T w) { raster_position({float(x), float(y), float(z), float(w)}); }    \
+  /* A quad, as Mesa draws it (vbo's Rectf), so that it splits as Mesa's quads do. */                             \
   void glRect##suffix(T x1, T y1, T x2, T y2) {                                                                   \
-    glBegin(GL_POLYGON);                                                                                          \
+    glBegin(GL_QUADS);                                                                                            \
     glVertex2##suffix(x1, y1);                                                                                    \
     glVertex2##suffix(x2, y1);                                                                                    \
     glVertex2##suffix(x2, y2);                                                                                    \
