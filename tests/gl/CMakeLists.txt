@@ -95,6 +95,7 @@ glint_gl_example(bitmap_placement 1)
 glint_gl_example(point_grid 1)
 glint_gl_example(smooth_points_lines 1)
 glint_gl_example(color_material_enable 1)
+glint_gl_example(quads_clipped 1)
 glint_gl_example(clamp_nearest 1)
 glint_gl_example(quads_split 1)
 glint_gl_example(clip_planes 1)
@@ -162,4 +163,3 @@ add_dependencies(glint_gl_tests glint_tess_driver_glint glint_tess_driver_mesa)
 target_compile_definitions(glint_gl_tests PRIVATE
   GLINT_TESS_DRIVER_GLINT="$<TARGET_FILE:glint_tess_driver_glint>"
   GLINT_TESS_DRIVER_MESA="$<TARGET_FILE:glint_tess_driver_mesa>")
-glint_gl_example(quads_clipped 1)
