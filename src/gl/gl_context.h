@@ -87,6 +87,11 @@ struct LightingState {                           // GL_LIGHTING_BIT
   render::Material front, back;
   GLenum color_material_face = GL_FRONT_AND_BACK;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  // Whether the tracked material properties hold the current colour. A Mesa
+  // quirk reproduced on purpose: glEnable(GL_COLOR_MATERIAL) leaves the
+  // material as glMaterial set it, and only the next glColor (or a colour
+  // array) reaches it; until then draws are lit with the material's own values.
+  bool material_holds_color = true;
 };
 
 struct PolygonState {        // GL_POLYGON_BIT
@@ -571,6 +576,7 @@ class Context {
   void append_array_vertex(std::size_t index);
   // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
   void draw_attenuated();
+  void split_quads_if_clipped();
   // Draws a large glDrawArrays/glDrawElements straight from the client
   // arrays when their layout is the one render::MeshView reads (tightly
   // packed floats); false (nothing drawn) when it is not. `indices` refer to
