@@ -1,4 +1,5 @@
 // glint_bench_mandelbrot [--size N] [--only NAME] [--threads T]
+// glint_bench_mandelbrot --fraktaler3 BINARY [--wisdom TUNED] [--glint CLI] [--rounds R] [--peer-timeout S] [--only NAME]
 //
 // Renders every location in ../shared/mandelbrot at 1024 x 1024 with its own
 // maximum iterations and prints wall time, iterations per second (skipped
@@ -8,7 +9,11 @@
 // in iterations per second against a plain double loop on one core (the
 // peer, run here on the same pixels), with interior detection off so that
 // every counted iteration was computed.
+//
+// With --fraktaler3, the deep locations instead, each rendered alternately by
+// glint and by Fraktaler-3 (fraktaler3.cpp), with the ratio of their times.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +25,8 @@
 #include <glint/escape/decimal.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
+
+#include "fraktaler3.h"
 
 namespace {
 
@@ -72,9 +79,20 @@ int main(int argc, char** argv) {
   unsigned threads = 0;
   std::string only;
   WidePrecision wide = WidePrecision::automatic;
+  glint::bench::Fraktaler3Options peer;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--size") == 0)
       size = std::atoi(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--fraktaler3") == 0)
+      peer.binary = argv[i + 1];
+    else if (std::strcmp(argv[i], "--glint") == 0)
+      peer.glint_cli = argv[i + 1];
+    else if (std::strcmp(argv[i], "--wisdom") == 0)
+      peer.tuned_wisdom = argv[i + 1];
+    else if (std::strcmp(argv[i], "--rounds") == 0)
+      peer.rounds = std::max(1, std::atoi(argv[i + 1]));
+    else if (std::strcmp(argv[i], "--peer-timeout") == 0)
+      peer.timeout_seconds = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--only") == 0)
       only = argv[i + 1];
     else if (std::strcmp(argv[i], "--threads") == 0)
@@ -83,6 +101,12 @@ int main(int argc, char** argv) {
       wide = std::strcmp(argv[i + 1], "off") == 0         ? WidePrecision::off
              : std::strcmp(argv[i + 1], "sensitive") == 0 ? WidePrecision::sensitive_pixels
                                                           : WidePrecision::automatic;
+  }
+  if (!peer.binary.empty()) {
+    peer.locations = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
+    peer.only = only;
+    peer.size = size;
+    return glint::bench::compare_with_fraktaler3(peer);
   }
   std::printf("glint escape-time benchmark, %dx%d, threads %u (0 = all)\n\n", size, size, threads);
   std::printf("%-11s %9s %8s %8s %12s %8s %9s %9s %9s\n", "location", "zoom", "iters", "time s", "iter/s", "skipped",
