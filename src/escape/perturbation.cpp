@@ -27,8 +27,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include <mpfr.h>
@@ -114,10 +118,59 @@ DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
   return DoubleDoubleExp::from_parts(hi, mpfr_get_d(remainder, MPFR_RNDN), exponent);
 }
 
-}  // namespace
+// The orbit's doubles handed from the thread that computes them to one that
+// reads them in order as they come (the restart series), a block at a time.
+class OrbitFeed {
+ public:
+  // By the orbit's thread.
+  void push(const Complex<double>& z) {
+    pending_.push_back(z);
+    if (pending_.size() == block) publish();
+  }
+  void close() {
+    publish();
+    const std::lock_guard lock(mutex_);
+    closed_ = true;
+    ready_.notify_one();
+  }
+  // By the reader: Z_n, waiting for it, or false where the orbit ends
+  // before n. No call's n is more than 2 below an earlier call's.
+  bool at(std::size_t n, Complex<double>& z) {
+    while (n >= first_ + seen_.size()) {
+      std::unique_lock lock(mutex_);
+      ready_.wait(lock, [&] { return !shared_.empty() || closed_; });
+      if (shared_.empty()) return false;
+      const std::size_t keep_from = std::clamp<std::size_t>(n < 2 ? 0 : n - 2, first_, first_ + seen_.size());
+      seen_.erase(seen_.begin(), seen_.begin() + static_cast<std::ptrdiff_t>(keep_from - first_));
+      first_ = keep_from;
+      seen_.insert(seen_.end(), shared_.begin(), shared_.end());
+      shared_.clear();
+    }
+    assert(n >= first_);
+    z = seen_[n - first_];
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t block = 4096;
+  void publish() {
+    if (pending_.empty()) return;
+    const std::lock_guard lock(mutex_);
+    shared_.insert(shared_.end(), pending_.begin(), pending_.end());
+    pending_.clear();
+    ready_.notify_one();
+  }
+  std::vector<Complex<double>> pending_;  // the orbit's thread's
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<Complex<double>> shared_;  // guarded by mutex_
+  bool closed_ = false;                  // guarded by mutex_
+  std::vector<Complex<double>> seen_;    // the reader's: Z_first_ ..
+  std::size_t first_ = 0;
+};
 
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
-                         const RenderControl& control, Reference& ref) {
+                         const RenderControl& control, Reference& ref, OrbitFeed* feed) {
   const long precision = geometry.precision_bits;
   Mpfr zr(precision), zi(precision), cr(precision), ci(precision), t1(precision), t2(precision), t3(precision),
       pr(precision), pi(precision), remainder(precision);
@@ -143,6 +196,7 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
   for (std::size_t n = 0;; ++n) {
     const Complex<double> value{mpfr_get_d(zr.v, MPFR_RNDN), mpfr_get_d(zi.v, MPFR_RNDN)};
     ref.z.push_back(value);
+    if (feed != nullptr) feed->push(value);
     if (extended) ref.z_ext.push_back({extended_of(zr.v), extended_of(zi.v)});
     if (wide) ref.z_wide.push_back({wide_of(zr.v, remainder.v), wide_of(zi.v, remainder.v)});
     if (n == max || norm(value) > 4.0) {
@@ -175,6 +229,13 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
     }
   }
   return {};
+}
+
+}  // namespace
+
+Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                         const RenderControl& control, Reference& ref) {
+  return compute_reference(params, geometry, extended, wide, control, ref, nullptr);
 }
 
 namespace {
@@ -487,9 +548,14 @@ RestartTable<T> build_restarts(const EscapeParams& params, const Reference& ref,
   return table;
 }
 
-// Gives the restart table's entries (all but the last, which serves every
-// smaller |dz|) a series where it runs further than their linear step. The
-// series' coefficients follow the orbit from index 1 (P_1(w) = w):
+// The restart series for every |w| <= r = 2^(top - i), i < series_entries,
+// from the orbit's doubles in order: orbit_at(n, z) sets z to Z_n, or returns
+// false where the orbit ends before n. Each run depends only on its r (not
+// on which others are computed), so they can be computed before the restart
+// table, while the orbit itself is. add_restart_series gives them to the
+// table's entries (all but the last, which serves every smaller |dz|) where
+// they run further than their linear step. The series' coefficients follow
+// the orbit from index 1 (P_1(w) = w):
 //   P_{n+1} = 2 Z_n P_n + [P_n^2] up to order N,  b_{n+1} = 2 Z_n b_n + 1,
 // and for each entry's |w| <= r (r = 2^j) and |dc| <= dc_max a bound e_n on
 // what they leave out, E_n = dz_n - P_n(w) - b_n dc:
@@ -501,14 +567,20 @@ RestartTable<T> build_restarts(const EscapeParams& params, const Reference& ref,
 // twice |A_n| r (the evaluation's rounding then grows beyond that), or
 // where |Z_n| + p_n + beta_n + e_n exceeds 2 (no escape hides inside).
 // The bounds are kept relative to |A_n| r, which stays in double's range.
-void add_restart_series(const EscapeParams& params, const Reference& ref, double dc_max, RestartTable<double>& table) {
+template <class OrbitAt>
+std::vector<RestartSeries> restart_series_runs(const EscapeParams& params, OrbitAt&& orbit_at, double dc_max) {
   constexpr std::size_t order = series_order;
-  if (params.power != 2 || !params.use_bla || table.entries.size() < 2 || ref.length < 3) return;
+  std::vector<RestartSeries> runs;
+  Complex<double> z_last;
+  // At least Z_0 .. Z_3: the orbit's last index is 3 or more.
+  if (params.power != 2 || !params.use_bla || !orbit_at(3, z_last)) return runs;
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
-  const std::size_t last = std::min<std::size_t>(ref.length - 1, params.max_iterations);
-  // The open entries, structure of arrays so that the bounds of all of them
-  // are updated together: entry index, r and e_n / (|A_n| r).
-  const std::size_t bins = std::min(table.entries.size() - 1, series_entries);
+  // Whether n is below the last index the runs may reach: min(N - 1, the maximum), N the orbit's last index.
+  auto before_last = [&](std::size_t n) { return n < params.max_iterations && orbit_at(n + 2, z_last); };
+  // The open runs, structure of arrays so that the bounds of all of them
+  // are updated together: run index, r and e_n / (|A_n| r).
+  const std::size_t bins = series_entries;
+  runs.resize(bins);
   std::vector<std::size_t> entry_of(bins);
   std::vector<double> r(bins), eta(bins, 0.0), p(bins), tail(bins);
   for (std::size_t i = 0; i < bins; ++i) {
@@ -524,11 +596,10 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
   std::array<Complex<double>, 2 * order + 1> square{};
   std::array<double, order + 1> c_abs{};
   std::array<double, 2 * order + 1> square_abs{};
-  // Ends open entry q's run at index n - 1 (the previous step's state).
+  // Ends open run q at index n - 1 (the previous step's state).
   auto close = [&](std::size_t q, std::size_t n) {
-    auto& entry = table.entries[entry_of[q]];
-    if (n > 2 && n - 2 > entry.skip) {
-      RestartSeries& series = entry.series;
+    if (n > 2) {
+      RestartSeries& series = runs[entry_of[q]];
       series.skip = n - 2;
       series.a = previous_a;
       series.b = previous_b;
@@ -541,7 +612,9 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
     eta[q] = eta[open];
   };
   for (std::size_t n = 1; open > 0; ++n) {
-    const Complex<double> zn = ref.z[n];
+    Complex<double> zn;
+    orbit_at(n, zn);  // n is at most the last index (runs end before it)
+    const bool below_last = before_last(n);
     const double z_abs = std::sqrt(norm(zn));
     const double a_abs = std::sqrt(norm(a));
     const double beta = std::sqrt(norm(b)) * dc_max;
@@ -571,7 +644,7 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
     for (std::size_t q = open; q-- > 0;) {
       const double linear = a_abs * r[q];
       const bool valid = eta[q] <= bla_epsilon / 2 && p[q] <= 2.0 && z_abs + linear * (p[q] + eta[q]) + beta <= 2.0 &&
-                         z_abs > 0.0 && linear > 0.0 && n < last;
+                         z_abs > 0.0 && linear > 0.0 && below_last;
       if (!valid) {
         close(q, n);
         continue;
@@ -611,6 +684,25 @@ void add_restart_series(const EscapeParams& params, const Reference& ref, double
       }
     }
   }
+  return runs;
+}
+
+// The runs from the orbit as a whole.
+std::vector<RestartSeries> restart_series_runs(const EscapeParams& params, const Reference& ref, double dc_max) {
+  return restart_series_runs(
+      params,
+      [&](std::size_t n, Complex<double>& z) {
+        if (n > ref.length) return false;
+        z = ref.z[n];
+        return true;
+      },
+      dc_max);
+}
+
+void add_restart_series(const std::vector<RestartSeries>& runs, RestartTable<double>& table) {
+  if (table.entries.size() < 2) return;
+  for (std::size_t i = 0; i < std::min(table.entries.size() - 1, runs.size()); ++i)
+    if (runs[i].skip > table.entries[i].skip) table.entries[i].series = runs[i];
 }
 
 struct Counters {
@@ -917,7 +1009,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   const FloatExp radius = start_radius(params, geometry);
   RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
   if constexpr (std::is_same_v<Table, double>) {
-    if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
+    if (!extended) add_restart_series(restart_series_runs(params, ref, radius.to_double()), restarts);
   }
   ctx.restarts = &restarts;
   constexpr int tile = 16;
@@ -1148,7 +1240,7 @@ RestartTable<double> scaled_for_doubles(const RestartTable<FloatExp>& table, con
 // and to which it returns whenever dz falls below double's range.
 Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
                            const BlaTable<double>* bla, const BlaTable<FloatExp>* extended_bla, EscapeField& field,
-                           const RenderControl& control) {
+                           const RenderControl& control, const std::vector<RestartSeries>* series_runs = nullptr) {
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   const bool extended = extended_bla != nullptr;
   const std::vector<double> reference = kernel_reference(ref, bla);
@@ -1163,7 +1255,9 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
   RestartTable<double> restarts =
       extended ? scaled_for_doubles(extended_restarts, geometry.scale) : build_restarts(params, ref, ctx.bla, radius);
-  if (!extended) add_restart_series(params, ref, radius.to_double(), restarts);
+  if (!extended)
+    add_restart_series(series_runs != nullptr ? *series_runs : restart_series_runs(params, ref, radius.to_double()),
+                       restarts);
   ctx.restarts = &restarts;
   extended_ctx.restarts = &extended_restarts;
   constexpr int tile = 32;
@@ -1424,6 +1518,40 @@ bool wide_pass_affordable(const EscapeParams& params, const ViewGeometry& geomet
   return share * pixels * params.max_iterations <= static_cast<double>(wide_iteration_budget);
 }
 
+// The restart series computed from the orbit's doubles on a thread of
+// their own while the orbit is (both serial: at 5e227 each took about a
+// tenth of the render), read back by finish().
+class SeriesAlongside {
+ public:
+  SeriesAlongside(const EscapeParams& params, double dc_max)
+      : thread_([this, &params, dc_max] {
+          runs_ = restart_series_runs(
+              params, [this](std::size_t n, Complex<double>& z) { return feed_.at(n, z); }, dc_max);
+        }) {}
+  SeriesAlongside(const SeriesAlongside&) = delete;
+  SeriesAlongside& operator=(const SeriesAlongside&) = delete;
+  ~SeriesAlongside() { finish(); }
+  OrbitFeed& feed() { return feed_; }
+  // The orbit is complete (or abandoned).
+  void orbit_done() { feed_.close(); }
+  const std::vector<RestartSeries>& finish() {
+    if (thread_.joinable()) {
+      feed_.close();
+      thread_.join();
+    }
+    return runs_;
+  }
+
+ private:
+  OrbitFeed feed_;
+  std::vector<RestartSeries> runs_;
+  std::thread thread_;  // last: it starts once the others exist
+};
+
+unsigned thread_count(const EscapeParams& params) {
+  return params.threads != 0 ? params.threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
 }  // namespace
 
 bool wide_reference_wanted(const EscapeParams& params) {
@@ -1438,14 +1566,24 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
                            const RenderControl& control, const Reference* given) {
   const bool automatic = params.wide_precision == WidePrecision::automatic;
   bool wide = wide_reference_wanted(params);
+  const FloatExp dc_max = start_radius(params, geometry);
+  const bool vector_possible = params.vector_perturbation && params.power == 2 && !params.distance;
+  // Where the vectorised kernel will take the restart series, with a
+  // thread to spare, they follow the orbit as it is computed.
+  std::unique_ptr<SeriesAlongside> series;
+  if (given == nullptr && !extended && !wide && vector_possible && params.use_bla && thread_count(params) >= 2)
+    series = std::make_unique<SeriesAlongside>(params, dc_max.to_double());
   Reference computed;
-  if (given == nullptr) GLINT_TRY(compute_reference(params, geometry, extended, wide, control, computed));
+  if (given == nullptr) {
+    const Status orbit = compute_reference(params, geometry, extended, wide, control, computed,
+                                           series != nullptr ? &series->feed() : nullptr);
+    if (series != nullptr) series->orbit_done();
+    GLINT_TRY(orbit);
+  }
   const Reference& ref = given != nullptr ? *given : computed;
   field.stats.reference_length = ref.length;
   field.stats.reference_precision_bits = geometry.precision_bits;
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_double;
-  const FloatExp dc_max = start_radius(params, geometry);
-  const bool vector_possible = params.vector_perturbation && params.power == 2 && !params.distance;
   // The wide pass: the scalar loops, which carry dz/dc for the distance
   // estimates, then the sensitive pixels again.
   std::vector<std::vector<std::size_t>> sensitive;
@@ -1468,7 +1606,8 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
   }
   if (!vector_possible) return render_tiles(params, geometry, ref, bla, false, field, control);
   const bool bla_helps = params.use_bla && sampled_bla_share(params, geometry, ref, bla) >= 0.5;
-  return render_tiles_vector(params, geometry, ref, bla_helps ? &bla : nullptr, nullptr, field, control);
+  return render_tiles_vector(params, geometry, ref, bla_helps ? &bla : nullptr, nullptr, field, control,
+                             series != nullptr ? &series->finish() : nullptr);
 }
 
 }  // namespace glint::escape::detail

@@ -14,6 +14,7 @@
 #include <glint/escape/coloring.h>
 #include <glint/escape/escape_time.h>
 #include <glint/escape/location.h>
+#include <glint/escape/reference_orbit.h>
 
 #include "support/image_compare.h"
 
@@ -245,6 +246,37 @@ TEST(MandelbrotEscape, BlaHandOffAgreesWithPlainPerturbation) {
   EXPECT_EQ(hybrid->counts, plain->counts);
   EXPECT_EQ(scalar_bla->counts, plain->counts);
   EXPECT_EQ(hybrid->stats.iterations, plain->stats.iterations);
+}
+
+TEST(MandelbrotEscape, RestartSeriesAlongsideTheOrbitAreTheSeriesAfterIt) {
+  // With two threads the restart series follow the reference orbit as it
+  // is computed; with one, or against an orbit given whole, they are
+  // computed after it. The same series, so the same counts and steps.
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/5e113.txt");
+  ASSERT_TRUE(location.ok());
+  EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 40, 40, location->iterations);
+  p.wide_precision = WidePrecision::off;  // the path a full-size render takes
+  p.threads = 2;
+  auto alongside = render_escape_time(p);
+  auto orbit = compute_reference_orbit(p);
+  ASSERT_TRUE(orbit.ok());
+  auto given = render_escape_time(p, *orbit);
+  p.threads = 1;
+  auto after = render_escape_time(p);
+  ASSERT_TRUE(alongside.ok() && given.ok() && after.ok());
+  EXPECT_GT(alongside->stats.series_steps, 0u);
+  EXPECT_EQ(alongside->stats.series_steps, after->stats.series_steps);
+  EXPECT_EQ(alongside->stats.series_steps, given->stats.series_steps);
+  EXPECT_EQ(alongside->stats.perturbation_steps, after->stats.perturbation_steps);
+  EXPECT_EQ(alongside->counts, after->counts);
+  EXPECT_EQ(alongside->counts, given->counts);
+  // An orbit that escapes at once leaves the series nothing to follow.
+  EscapeParams outside = view("2", "0", "1e20", 16, 16, 1000);
+  outside.wide_precision = WidePrecision::off;
+  outside.threads = 2;
+  auto escaped = render_escape_time(outside);
+  ASSERT_TRUE(escaped.ok());
+  EXPECT_EQ(escaped->stats.series_steps, 0u);
 }
 
 TEST(MandelbrotEscape, QuadraticBlaAndRestartSeriesAgreeWithPlainPerturbation) {
