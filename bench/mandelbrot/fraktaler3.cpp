@@ -224,6 +224,9 @@ int compare_with_fraktaler3(const Fraktaler3Options& options) {
     std::printf("%-11s %8.2f %8.2f %8s %10s %10s %10s %9s %9s %9s\n", file, median(glint.wall), median(glint.user),
                 seconds_text(cli).c_str(), seconds_text(by_default).c_str(), seconds_text(tuned).c_str(), peer_user,
                 ratio, user_ratio, cli_ratio);
+    // The images (the peer's EXR of all channels is tens of megabytes) are not kept.
+    std::remove((work + "/" + file + ".exr").c_str());
+    std::remove((work + "/" + file + ".png").c_str());
     std::fflush(stdout);
   }
   return 0;
