@@ -137,17 +137,18 @@ double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci,
 // arg z in turns, in [0, 1): Kalles Fraktaler's and Fraktaler-3's phase of the escaped z.
 float phase_turns(double zr, double zi);
 
-// Reports tiles as done and answers whether the render was cancelled.
+// Reports tiles of `field` as done and answers whether the render was cancelled.
 class TileProgress {
  public:
-  TileProgress(const RenderControl& control, std::size_t total);
-  void tile_done();
+  TileProgress(const RenderControl& control, const EscapeField& field, std::size_t total);
+  void tile_done(const FieldRect& rect);
   [[nodiscard]] bool cancelled() const {
     return control_.cancel != nullptr && control_.cancel->load(std::memory_order_relaxed);
   }
 
  private:
   const RenderControl& control_;
+  const EscapeField& field_;
   std::size_t total_;
   std::atomic<std::size_t> done_{0};
   std::mutex mutex_;

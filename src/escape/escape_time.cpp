@@ -19,12 +19,15 @@
 namespace glint::escape {
 namespace detail {
 
-TileProgress::TileProgress(const RenderControl& control, std::size_t total) : control_(control), total_(total) {}
+TileProgress::TileProgress(const RenderControl& control, const EscapeField& field, std::size_t total)
+    : control_(control), field_(field), total_(total) {}
 
-void TileProgress::tile_done() {
-  if (!control_.progress) return;
+void TileProgress::tile_done(const FieldRect& rect) {
+  if (!control_.progress && !control_.tile) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  control_.progress(++done_, total_);
+  const std::size_t done = ++done_;
+  if (control_.progress) control_.progress(done, total_);
+  if (control_.tile) control_.tile(field_, rect);
 }
 
 double smooth_count(std::uint32_t n, double zr, double zi, double cr, double ci, int power) {
@@ -148,7 +151,7 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
   const int tiles_x = (params.width + tile - 1) / tile;
   const int tiles_y = (g.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
-  TileProgress progress(control, tile_count);
+  TileProgress progress(control, field, tile_count);
   std::vector<std::uint64_t> tile_iterations(tile_count, 0);
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
@@ -237,7 +240,7 @@ Status render_direct(const EscapeParams& params, const ViewGeometry& g, EscapeFi
       }
     }
     tile_iterations[t] = iterations;
-    progress.tile_done();
+    progress.tile_done({tx, ty - g.first_row, x_end - tx, y_end - ty});
   });
   if (progress.cancelled()) return make_error("interrupted");
   for (std::uint64_t n : tile_iterations) field.stats.iterations += n;

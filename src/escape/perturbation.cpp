@@ -926,7 +926,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
   if (sensitive != nullptr) sensitive->assign(tile_count, {});
-  TileProgress progress(control, tile_count);
+  TileProgress progress(control, field, tile_count);
   const FloatExp s = geometry.scale;
   const SharedStart start = shared_start(params, ref, bla, radius);
 
@@ -960,7 +960,8 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
       }
     }
     tile_counters[t] = counters;
-    progress.tile_done();
+    progress.tile_done({tx, ty - geometry.first_row, std::min(tile, params.width - tx),
+                        std::min(tile, geometry.first_row + geometry.rows - ty)});
   });
   if (progress.cancelled()) return make_error("interrupted");
   for (const Counters& c : tile_counters) {
@@ -1171,7 +1172,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const int tiles_y = (geometry.rows + tile - 1) / tile;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<Counters> tile_counters(tile_count);
-  TileProgress progress(control, tile_count);
+  TileProgress progress(control, field, tile_count);
   const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
   const FloatExp scale = geometry.scale;
   const double s = scale.to_double();
@@ -1349,7 +1350,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       if (params.phase && counts[k] != never_escaped) field.phase[i] = phase_turns(zr[k], zi[k]);
     }
     tile_counters[t] = counters;
-    progress.tile_done();
+    progress.tile_done({tx, ty - geometry.first_row, std::min(tile, params.width - tx),
+                        std::min(tile, geometry.first_row + geometry.rows - ty)});
   });
   if (progress.cancelled()) return make_error("interrupted");
   for (const Counters& c : tile_counters) {

@@ -357,6 +357,52 @@ TEST(MandelbrotEscape, ProgressReachesTheEnd) {
   EXPECT_EQ(total, 4u * 3u);  // 32-pixel tiles
 }
 
+// Each tile is reported once, its pixels already holding their final values:
+// together the tiles cover the image exactly once, on the direct path and on
+// both perturbation loops (vectorised, and scalar with distance estimates).
+TEST(MandelbrotEscape, TilesAreReportedOnceWithTheirFinalValues) {
+  EscapeParams deep = view("-1.7490096", "0.0000003", "1e12", 90, 70, 3000);
+  EscapeParams scalar = deep;
+  scalar.distance = true;
+  const std::vector<std::pair<EscapeParams, Method>> cases = {
+      {view("-0.75", "0", "1", 100, 70, 200), Method::direct_double},
+      {deep, Method::perturbation_vector},
+      {scalar, Method::perturbation_double}};
+  for (auto [p, method] : cases) {
+    p.smooth = true;
+    p.wide_precision = WidePrecision::off;
+    std::vector<int> covered(static_cast<std::size_t>(p.width * p.height), 0);
+    std::vector<std::uint32_t> counts(covered.size(), 0);
+    std::vector<float> smooth(covered.size(), 0.0f);
+    std::size_t tiles = 0, progress_calls = 0;
+    RenderControl control;
+    control.progress = [&](std::size_t, std::size_t) { ++progress_calls; };
+    control.tile = [&](const EscapeField& field, const FieldRect& rect) {
+      ++tiles;
+      EXPECT_EQ(field.width, p.width);
+      ASSERT_GE(rect.x, 0);
+      ASSERT_GE(rect.y, 0);
+      ASSERT_LE(rect.x + rect.width, p.width);
+      ASSERT_LE(rect.y + rect.height, p.height);
+      for (int y = rect.y; y < rect.y + rect.height; ++y) {
+        for (int x = rect.x; x < rect.x + rect.width; ++x) {
+          const std::size_t i = static_cast<std::size_t>(y * p.width + x);
+          ++covered[i];
+          counts[i] = field.counts[i];
+          smooth[i] = field.smooth[i];
+        }
+      }
+    };
+    auto field = render_escape_time(p, control);
+    ASSERT_TRUE(field.ok()) << field.error().message();
+    EXPECT_EQ(field->stats.method, method) << p.view.zoom;
+    EXPECT_EQ(tiles, progress_calls);
+    EXPECT_TRUE(std::all_of(covered.begin(), covered.end(), [](int n) { return n == 1; })) << p.view.zoom;
+    EXPECT_EQ(counts, field->counts) << p.view.zoom;
+    EXPECT_EQ(smooth, field->smooth) << p.view.zoom;
+  }
+}
+
 TEST(MandelbrotEscape, BadInputIsRefused) {
   auto expect_error = [](EscapeParams p, const std::string& fragment) {
     const Status status = validate(p);

@@ -125,11 +125,24 @@ struct EscapeField {
   RenderStats stats;
 };
 
+// A rectangle of a field's pixels: columns [x, x + width), rows [y, y + height).
+struct FieldRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
 // Progress and cancellation for long renders. progress(done, total) may be
 // called from any worker thread (calls are serialised); a render whose cancel
 // flag becomes true stops soon after and returns an error.
+// tile(field, rect), when set, is called as each tile the workers share out
+// is done, after its progress call and serialised with it: `field` is the
+// field being rendered (sized as the one returned) and its values inside
+// `rect` are written. A later pass may still change a few of them (the wide
+// precision pass re-iterates sensitive pixels); the field returned is final.
+// Neither callback is called for the reference orbit or the sampling that
+// chooses a method, only for the pixels' own pass.
 struct RenderControl {
   std::function<void(std::size_t done, std::size_t total)> progress;
+  std::function<void(const EscapeField& field, const FieldRect& rect)> tile;
   const std::atomic<bool>* cancel = nullptr;
 };
 
