@@ -35,12 +35,9 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
   auto value = [&](std::size_t i) { return field_value(field, i); };
   std::optional<ValueRange> range = params.range;
   if (params.mode == Coloring::range && !range) range = escaped_range(field);
-  std::vector<double> sorted;
-  if (params.mode == Coloring::equalised) {
-    for (std::size_t i = 0; i < pixels; ++i)
-      if (field.counts[i] != never_escaped) sorted.push_back(value(i));
-    std::sort(sorted.begin(), sorted.end());
-  }
+  std::vector<double> own;
+  if (params.mode == Coloring::equalised && !params.equalised_values) own = escaped_values(field);
+  const std::vector<double>& sorted = params.equalised_values ? *params.equalised_values : own;
   const double size = static_cast<double>(palette.size());
   const double cycle = params.cycle > 0 ? params.cycle : size;
   std::vector<glm::vec3> out(pixels);
@@ -64,7 +61,8 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
       }
       case Coloring::equalised: {
         const auto rank = std::upper_bound(sorted.begin(), sorted.end(), value(i)) - sorted.begin();
-        rgb = palette.sample(static_cast<double>(rank) / static_cast<double>(sorted.size()));
+        // A given list may be empty (a preview with nothing escaped): position 0.
+        rgb = palette.sample(sorted.empty() ? 0.0 : static_cast<double>(rank) / static_cast<double>(sorted.size()));
         break;
       }
     }
@@ -96,6 +94,14 @@ Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette
 }
 
 }  // namespace
+
+std::vector<double> escaped_values(const EscapeField& field) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < field.counts.size(); ++i)
+    if (field.counts[i] != never_escaped) values.push_back(field_value(field, i));
+  std::sort(values.begin(), values.end());
+  return values;
+}
 
 std::optional<ValueRange> escaped_range(const EscapeField& field) {
   std::vector<double> values;

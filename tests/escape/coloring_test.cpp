@@ -86,6 +86,30 @@ TEST(RangeColoring, MonotoneOnePassThroughThePalette) {
   EXPECT_EQ(linear->pixel(500, 0)[0], expected[0]);
 }
 
+TEST(RangeColoring, EqualisationRanksAgainstGivenValues) {
+  const EscapeField field = field_of({10, 20, 30, 40, never_escaped});
+  EXPECT_EQ(escaped_values(field), (std::vector<double>{10, 20, 30, 40}));
+  auto palette = color::named_palette("grey", 256);
+  ASSERT_TRUE(palette);
+  ColorParams own;
+  own.mode = Coloring::equalised;
+  ColorParams given = own;
+  given.equalised_values = escaped_values(field);
+  auto a = color_field8(field, *palette, own);
+  auto b = color_field8(field, *palette, given);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->samples, b->samples);  // the field's own values: the same picture
+  // Against other values: 20 ranks above 3 of {5, 15, 18, 100}.
+  given.equalised_values = std::vector<double>{5, 15, 18, 100};
+  auto c = color_field8(field, *palette, given);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->pixel(1, 0)[0], color::linear_to_srgb8(palette->sample(0.75))[0]);
+  given.equalised_values = std::vector<double>{};
+  auto empty = color_field8(field, *palette, given);
+  ASSERT_TRUE(empty);
+  EXPECT_EQ(empty->pixel(3, 0)[0], color::linear_to_srgb8(palette->sample(0))[0]);
+}
+
 TEST(RangeColoring, EachFrontEndsChoicesSelectOneMode) {
   EXPECT_EQ(*choose_coloring(false, false, false, 0), Coloring::range);
   EXPECT_EQ(*choose_coloring(true, false, false, 0), Coloring::bands);

@@ -54,12 +54,20 @@ inline constexpr double range_median_position = 0.35;
 // The view's range of `field`: none when no pixel escaped.
 std::optional<ValueRange> escaped_range(const EscapeField& field);
 
+// The escaped values (mu, or counts without smooth values) of `field`,
+// sorted: what equalised mode ranks each pixel's value against.
+std::vector<double> escaped_values(const EscapeField& field);
+
 struct ColorParams {
   Coloring mode = Coloring::range;
   // range mode: the range to place values on; unset, the field's own
   // (escaped_range). Tiles of one view coloured apart, or the frames of a
   // zoom meant to match, take one range set here.
   std::optional<ValueRange> range;
+  // equalised mode: the sorted escaped values to rank against; unset, the
+  // field's own (escaped_values). Tiles coloured before the whole view is
+  // known take a preview's.
+  std::optional<std::vector<double>> equalised_values;
   double cycle = 0;               // bands and smooth: iterations per trip through the palette (0: its size)
   bool distance_shading = false;  // needs the field's distance values
   glm::vec3 interior{0.0f};       // linear RGB
