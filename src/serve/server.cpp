@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <filesystem>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 #include <vector>
@@ -20,9 +22,11 @@
 #include <glint/escape/coloring.h>
 #include <glint/escape/decimal.h>
 #include <glint/escape/location.h>
+#include <glint/escape/reference_orbit.h>
 
 #include "render_control.h"
 #include "scene_view.h"
+#include "stream_tiles.h"
 #include "web_files.h"
 
 namespace glint::serve {
@@ -36,6 +40,7 @@ using escape::SetKind;
 // endian), the payload. The page reads them as they arrive.
 enum class Record : char {
   preview = 'P',   // a PNG at an eighth of the size
+  tile = 'T',      // a tile of the full picture as it finishes: x, y, w, h, its PNG (stream_tiles.h)
   picture = 'F',   // the full PNG
   progress = 'p',  // "DONE TOTAL" of the full picture
   stats = 's',     // JSON: how it was rendered
@@ -79,6 +84,55 @@ std::string method_name(escape::Method method) {
   }
   return "";
 }
+
+// What a stream's render hands over, as it goes, to the connection's thread,
+// which writes it: the preview's record and the colouring of the tiles it
+// gives, the full picture's finished tiles (coloured there, off the
+// render's workers), and, at the end, that the render is over.
+class StreamOutbox {
+ public:
+  struct Batch {
+    std::vector<std::string> records;
+    std::optional<escape::ColorParams> tile_coloring;  // with the preview
+    std::vector<FinishedTile> tiles;
+    bool finished = false;
+  };
+
+  void send_preview(std::string record, escape::ColorParams tile_coloring) {
+    const std::lock_guard guard(lock_);
+    records_.push_back(std::move(record));
+    tile_coloring_ = std::move(tile_coloring);
+    changed_.notify_one();
+  }
+  void send_tiles(std::vector<FinishedTile> tiles) {
+    const std::lock_guard guard(lock_);
+    for (FinishedTile& tile : tiles) tiles_.push_back(std::move(tile));
+    changed_.notify_one();
+  }
+  void finish() {
+    const std::lock_guard guard(lock_);
+    finished_ = true;
+    changed_.notify_one();
+  }
+  // Everything handed over so far, waiting until `until` for something.
+  Batch take(Clock::time_point until) {
+    std::unique_lock guard(lock_);
+    changed_.wait_until(guard, until, [&] { return finished_ || !records_.empty() || !tiles_.empty(); });
+    Batch batch{std::move(records_), std::move(tile_coloring_), std::move(tiles_), finished_};
+    records_.clear();
+    tile_coloring_.reset();
+    tiles_.clear();
+    return batch;
+  }
+
+ private:
+  std::mutex lock_;
+  std::condition_variable changed_;
+  std::vector<std::string> records_;
+  std::optional<escape::ColorParams> tile_coloring_;
+  std::vector<FinishedTile> tiles_;
+  bool finished_ = false;
+};
 
 }  // namespace
 
@@ -201,53 +255,106 @@ struct Server::State {
         [this, request, session](std::size_t, httplib::DataSink& sink) { return stream_records(*request, session, sink); });
   }
 
-  // The stream's body: the preview, progress records (which also find a
-  // client that has gone: writing to it fails), the picture.
+  // A stream's renders, on a thread of their own: one reference orbit for
+  // both pictures (a deep view's orbit is most of a preview's time), the
+  // preview, handed over as its record at once, then the full picture, its
+  // tiles handed over as they finish. Returns the full PNG.
+  Result<std::string> render_stream(const EscapeRequest& request, const Cancellation& cancellation,
+                                    std::function<void(std::size_t, std::size_t)> progress, StreamOutbox& outbox,
+                                    escape::RenderStats& stats) {
+    auto slot = gate.acquire(cancellation);
+    if (!slot) return slot.error();
+    escape::RenderControl control;
+    control.cancel = cancellation.flag();
+    auto orbit = escape::compute_reference_orbit(request.params, control);
+    if (!orbit) return orbit.error();
+    EscapeRequest preview = request;
+    preview.params.width = std::max(1, request.params.width / 8);
+    preview.params.height = std::max(1, request.params.height / 8);
+    // The full picture's orbit has the copies its view reads; a preview of
+    // a few thousand pixels gains nothing from the 106-bit pass.
+    preview.params.wide_precision = escape::WidePrecision::off;
+    auto preview_field = escape::render_escape_time(preview.params, *orbit, control);
+    if (!preview_field) return preview_field.error();
+    auto preview_image = escape::color_field8(*preview_field, preview.palette, preview.color);
+    if (!preview_image) return preview_image.error();
+    auto preview_png = encode_png(*preview_image);
+    if (!preview_png) return preview_png.error();
+    outbox.send_preview(record(Record::preview, *preview_png), tile_coloring(request.color, *preview_field));
+
+    TileGatherer tiles(request.params.width, request.params.height);
+    control.progress = std::move(progress);
+    control.tile = [&](const escape::EscapeField& field, const escape::FieldRect& rect) {
+      std::vector<FinishedTile> finished = tiles.add(field, rect);
+      if (!finished.empty()) outbox.send_tiles(std::move(finished));
+    };
+    auto field = escape::render_escape_time(request.params, *orbit, control);
+    if (!field) return field.error();
+    stats = field->stats;
+    auto image = escape::color_field8(*field, request.palette, request.color);
+    if (!image) return image.error();
+    return encode_png(*image);
+  }
+
+  // The stream's body. The connection's thread writes what the render hands
+  // over as it comes, tiles coloured with the preview's range, and progress
+  // every 100 ms (a write that fails finds a client gone), and watches the
+  // time limit; tiles still waiting when the render ends are dropped, the
+  // whole picture follows at once.
   bool stream_records(const EscapeRequest& request, const std::string& session, httplib::DataSink& sink) {
     const std::shared_ptr<Cancellation> cancellation = begin_render(session);
     const Clock::time_point deadline = deadline_from_now();
     std::mutex progress_lock;
     std::size_t done = 0, total = 1;
     bool writable = true;
-    auto write = [&](Record type, const std::string& payload) {
-      const std::string bytes = record(type, payload);
+    auto write_record = [&](const std::string& bytes) {
       if (writable && !sink.write(bytes.data(), bytes.size())) writable = false;
-      return writable;
     };
-    auto report_progress = [&] {
-      std::size_t d = 0, t = 1;
-      {
-        const std::lock_guard guard(progress_lock);
-        d = done;
-        t = total;
-      }
-      return write(Record::progress, std::to_string(d) + " " + std::to_string(t));
-    };
+    auto write = [&](Record type, const std::string& payload) { write_record(record(type, payload)); };
 
-    EscapeRequest preview = request;
-    preview.params.width = std::max(1, request.params.width / 8);
-    preview.params.height = std::max(1, request.params.height / 8);
     const auto started = Clock::now();
-    Result<std::string> preview_png =
-        supervise([&] { return render_png(preview, *cancellation, {}, nullptr); }, *cancellation, deadline,
-                  report_progress);
-    Result<std::string> picture_png = make_error("not rendered");
+    StreamOutbox outbox;
     escape::RenderStats stats;
-    if (preview_png && write(Record::preview, *preview_png)) {
-      escape::RenderControl control;
-      control.progress = [&](std::size_t d, std::size_t t) {
-        const std::lock_guard guard(progress_lock);
-        done = d;
-        total = t;
-      };
-      picture_png = supervise([&] { return render_png(request, *cancellation, control, &stats); }, *cancellation,
-                              deadline, report_progress);
+    auto progress = [&](std::size_t d, std::size_t t) {
+      const std::lock_guard guard(progress_lock);
+      done = d;
+      total = t;
+    };
+    auto rendering = std::async(std::launch::async, [&] {
+      Result<std::string> png = render_stream(request, *cancellation, progress, outbox, stats);
+      outbox.finish();
+      return png;
+    });
+    std::optional<escape::ColorParams> tile_color;
+    auto next_progress = started + std::chrono::milliseconds(100);
+    for (;;) {
+      StreamOutbox::Batch batch = outbox.take(next_progress);
+      for (const std::string& bytes : batch.records) write_record(bytes);
+      if (batch.tile_coloring) tile_color = std::move(batch.tile_coloring);
+      if (batch.finished) break;
+      for (const FinishedTile& tile : batch.tiles) {
+        if (!tile_color) break;  // tiles come after the preview, which brings their colouring
+        auto payload = tile_payload(tile, request.palette, *tile_color);
+        if (payload) write(Record::tile, *payload);
+      }
+      if (Clock::now() >= next_progress) {
+        next_progress = Clock::now() + std::chrono::milliseconds(100);
+        std::size_t d = 0, t = 1;
+        {
+          const std::lock_guard guard(progress_lock);
+          d = done;
+          t = total;
+        }
+        write(Record::progress, std::to_string(d) + " " + std::to_string(t));
+      }
+      if (Clock::now() > deadline) cancellation->cancel(CancelReason::over_time);
+      if (!writable) cancellation->cancel(CancelReason::disconnected);
+      if (cancellation->cancelled()) gate.wake_all();
     }
+    const Result<std::string> picture_png = rendering.get();
     end_render(session, cancellation);
     if (cancellation->cancelled()) {
       write(Record::error, cancelled_message(request, cancellation->reason()));
-    } else if (!preview_png) {
-      write(Record::error, with_location(preview_png.error(), request.command).message());
     } else if (!picture_png) {
       write(Record::error, with_location(picture_png.error(), request.command).message());
     } else if (writable) {

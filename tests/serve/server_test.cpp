@@ -4,10 +4,13 @@
 
 #include <glint/serve/server.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -214,6 +217,71 @@ TEST(ServeEndpoints, StreamSendsAPreviewThenTheCommandsPicture) {
   auto direct = client.Get("/api/mandelbrot.png?size=96x64&iterations=300");
   ASSERT_TRUE(direct);
   EXPECT_TRUE(decode(picture, "serve-stream-full.png").samples == decode(direct->body, "serve-direct.png").samples);
+}
+
+// The full picture's tiles come before it, as they finish, each a block of
+// 64 x 64 pixels (less at the right and bottom edges) at most once. Band
+// colouring colours each pixel on its own: its tiles are the picture's own
+// pixels. The default range colouring takes the whole view's range, which
+// tiles take from the preview instead: near the picture's colours.
+TEST(ServeEndpoints, StreamSendsTilesAsTheyFinishThenThePicture) {
+  auto server = start_server();
+  ASSERT_TRUE(server);
+  httplib::Client client = client_for(*server);
+  const int width = 200, height = 136;
+  for (const std::string coloring : {"&bands=1", ""}) {
+    const std::string view = "re=-0.7436438870371587&im=0.1318259042053119&zoom=1e12&iterations=3000&size=" +
+                             std::to_string(width) + "x" + std::to_string(height) + coloring;
+    auto response = client.Get("/api/mandelbrot.stream?" + view);
+    ASSERT_TRUE(response);
+    ASSERT_EQ(response->status, 200);
+    std::vector<std::string> tiles;
+    std::string picture;
+    for (const auto& [type, payload] : records(response->body)) {
+      EXPECT_NE(type, 'e') << payload;
+      if (type == 'T') {
+        EXPECT_TRUE(picture.empty()) << "a tile after the picture";
+        tiles.push_back(payload);
+      }
+      if (type == 'F') picture = payload;
+    }
+    ASSERT_FALSE(picture.empty());
+    ASSERT_FALSE(tiles.empty()) << "no tile came before the picture" << coloring;
+    auto direct = client.Get("/api/mandelbrot.png?" + view);
+    ASSERT_TRUE(direct);
+    const Image8 whole = decode(picture, "serve-tiles-picture.png");
+    EXPECT_TRUE(whole.samples == decode(direct->body, "serve-tiles-direct.png").samples) << coloring;
+    std::set<std::pair<int, int>> places;
+    double difference = 0;
+    std::size_t samples = 0;
+    for (const std::string& payload : tiles) {
+      ASSERT_GT(payload.size(), 16u);
+      int place[4] = {};
+      for (int k = 0; k < 4; ++k)
+        for (int b = 0; b < 4; ++b) place[k] = place[k] << 8 | static_cast<unsigned char>(payload[4 * k + b]);
+      const auto [x, y, w, h] = place;
+      EXPECT_TRUE(places.insert({x, y}).second) << "tile " << x << "," << y << " came twice";
+      EXPECT_EQ(x % 64, 0);
+      EXPECT_EQ(y % 64, 0);
+      EXPECT_EQ(w, std::min(64, width - x));
+      EXPECT_EQ(h, std::min(64, height - y));
+      const Image8 tile = decode(payload.substr(16), "serve-tile.png");
+      ASSERT_EQ(tile.width, w);
+      ASSERT_EQ(tile.height, h);
+      for (int row = 0; row < h; ++row) {
+        for (int column = 0; column < 3 * w; ++column) {
+          const int got = tile.samples[static_cast<std::size_t>(row * 3 * w + column)];
+          const int want = whole.samples[static_cast<std::size_t>((y + row) * 3 * width + 3 * x + column)];
+          if (coloring == "&bands=1") {
+            ASSERT_EQ(got, want) << "tile " << x << "," << y;
+          }
+          difference += std::abs(got - want);
+          ++samples;
+        }
+      }
+    }
+    EXPECT_LT(difference / static_cast<double>(samples), 6.0) << "tiles far from the picture" << coloring;
+  }
 }
 
 TEST(ServeEndpoints, ServerLimitsAreRefusedWithAClearMessage) {

@@ -1,0 +1,61 @@
+#pragma once
+// A stream's full picture in tiles, sent as they finish. The renderer
+// reports its own work tiles (16 or 32 pixels a side, handed out to the
+// threads in row order); they are gathered here into blocks of
+// stream_tile_side pixels, and a block whose pixels are all done is copied
+// out of the field being rendered, to be coloured and encoded on the
+// connection's thread, off the render's workers.
+//
+// Colouring: bands, smooth cycling and distance shading colour each pixel
+// on its own, so their tiles are the final picture's pixels. The default
+// range colouring and equalisation read the whole view (its range of
+// values, its histogram), unknown until the last tile: their tiles are
+// coloured with the preview's range or values instead, close to the final
+// colours but not the same bytes, and the picture that ends the stream,
+// coloured whole, replaces them.
+
+#include <string>
+#include <vector>
+
+#include <glint/color/palette.h>
+#include <glint/core/result.h>
+#include <glint/escape/coloring.h>
+#include <glint/escape/escape_time.h>
+
+namespace glint::serve {
+
+inline constexpr int stream_tile_side = 64;
+
+// One finished block: its place in the picture and its pixels' values
+// (a field of rect.width x rect.height, with the smooth and distance values
+// the picture's field has).
+struct FinishedTile {
+  escape::FieldRect rect;
+  escape::EscapeField values;
+};
+
+// Gathers a width x height render's work tiles into finished blocks. Not
+// thread-safe: the renderer's tile callback calls it serialised.
+class TileGatherer {
+ public:
+  TileGatherer(int width, int height);
+
+  // Counts `rect` of `field` as done; returns the blocks it completes.
+  std::vector<FinishedTile> add(const escape::EscapeField& field, const escape::FieldRect& rect);
+
+ private:
+  int width_, height_, blocks_x_;
+  std::vector<int> remaining_;  // pixels still to come, per block, row-major
+};
+
+// The colouring of tiles coloured before the whole field is known: the
+// picture's, with range mode's range or equalisation's values taken from
+// the preview (the view's range to within its eighth-size sampling).
+escape::ColorParams tile_coloring(const escape::ColorParams& picture, const escape::EscapeField& preview);
+
+// A tile record's payload: x, y, width and height (4 bytes each, big
+// endian), then the tile's PNG.
+Result<std::string> tile_payload(const FinishedTile& tile, const color::Palette& palette,
+                                 const escape::ColorParams& coloring);
+
+}  // namespace glint::serve
