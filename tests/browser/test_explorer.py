@@ -97,6 +97,18 @@ def test_click_zoom_at_a_pixel_matches_the_command(browser, server):
     assert Decimal(after["zoom"]) == 16 and after["iterations"] == "400"
 
 
+def test_tiles_arrive_before_the_picture_which_is_the_commands(browser, server):
+    # A perturbation view (pixel spacing below 1e-10) of 3000 iterations:
+    # it renders long enough for tiles to come before the picture.
+    open_page(browser, server, "?re=-0.7436438870371587&im=0.1318259042053119&zoom=1e12&iterations=3000")
+    timings = browser.execute_script("return {...window.glintExplorer.timings}")
+    assert timings["tiles"] > 0, f"no tile was drawn before the picture: {timings}"
+    assert timings["preview"] <= timings["firstTile"] <= timings["picture"], timings
+    assert browser.execute_script("return document.getElementById('picture').dataset.tiles") == str(timings["tiles"])
+    # The tiles, coloured with the preview's range, are replaced by the command's picture.
+    assert_same_as_cli(browser, "browser-tiles")
+
+
 def test_bad_value_shows_the_commands_message(browser, server):
     open_page(browser, server)
     field = browser.find_element(By.ID, "iterations")

@@ -1,8 +1,8 @@
 // The Mandelbrot and Julia explorer: the view lives in decimal strings (any
-// depth), each change asks the server for a stream (a coarse preview, then
-// the full picture) and cancels the one before; the picture drawn is the
-// server's PNG pixel for pixel, the one `glint mandelbrot` writes for the
-// same options.
+// depth), each change asks the server for a stream (a coarse preview, the
+// full picture's tiles as they finish, then the full picture) and cancels
+// the one before; the picture drawn last is the server's PNG pixel for
+// pixel, the one `glint mandelbrot` writes for the same options.
 
 import { addScaled, digitsFor, formatZoom, log10Decimal, scaleZoom } from './decimal.js';
 import { readStream, text } from './stream.js';
@@ -119,6 +119,23 @@ async function decode(bytes) {
 let generation = 0;
 let controller = null;
 
+// The last stream's milestones in milliseconds after the view changed, each
+// once drawn (performance.now()): preview, firstTile, picture; and the
+// tiles drawn before the picture. Read by the browser test and bench/serve.
+const timings = { preview: null, firstTile: null, picture: null, tiles: 0 };
+
+// A canvas the picture in progress is put together in: the preview scaled
+// up, each tile drawn over it as it comes.
+function compositeOf(bitmap) {
+  const composite = document.createElement('canvas');
+  composite.width = canvas.width;
+  composite.height = canvas.height;
+  const c = composite.getContext('2d');
+  c.imageSmoothingEnabled = false;
+  c.drawImage(bitmap, 0, 0, canvas.width, canvas.height);
+  return composite;
+}
+
 function render() {
   showControls();
   writeAddress();
@@ -129,7 +146,11 @@ function render() {
   query.set('session', session);
   document.body.dataset.state = 'rendering';
   $('progress-bar').style.width = '0';
-  const pending = [];
+  const started = performance.now();
+  Object.assign(timings, { preview: null, firstTile: null, picture: null, tiles: 0 });
+  // Pictures are decoded and drawn in the order they came.
+  let drawn = Promise.resolve();
+  let composite = null;
   const onRecord = (type, payload) => {
     if (mine !== generation) return;
     if (type === 'p') {
@@ -141,23 +162,42 @@ function render() {
     } else if (type === 'e') {
       showMessage(text(payload));
       document.body.dataset.state = 'error';
+    } else if (type === 'T') {
+      // x, y, width, height (big-endian 32 bits each), then the tile's PNG.
+      const place = new DataView(payload.buffer, payload.byteOffset, 16);
+      const x = place.getUint32(0), y = place.getUint32(4);
+      const png = payload.subarray(16);
+      drawn = drawn.then(() => decode(png)).then((bitmap) => {
+        if (mine !== generation || !composite) return;
+        composite.getContext('2d').drawImage(bitmap, x, y);
+        timings.tiles += 1;
+        timings.firstTile ??= performance.now() - started;
+        if (shown?.bitmap === composite) drawShown();
+      });
     } else if (type === 'P' || type === 'F') {
-      pending.push(decode(payload).then((bitmap) => {
+      drawn = drawn.then(() => decode(payload)).then((bitmap) => {
         if (mine !== generation) return;
+        if (type === 'P') {
+          composite = compositeOf(bitmap);
+          shown = { bitmap: composite, scale: 1, x: 0, y: 0 };
+          drawShown();
+          timings.preview = performance.now() - started;
+          return;
+        }
         shown = { bitmap, scale: 1, x: 0, y: 0 };
         drawShown();
-        if (type === 'F') {
-          showMessage('');
-          $('progress-bar').style.width = '0';
-          canvas.dataset.query = pictureQuery(canvas.width, canvas.height).toString();
-          canvas.dataset.pictures = String(Number(canvas.dataset.pictures || 0) + 1);
-          document.body.dataset.state = 'ready';
-        }
-      }));
+        timings.picture = performance.now() - started;
+        showMessage('');
+        $('progress-bar').style.width = '0';
+        canvas.dataset.query = pictureQuery(canvas.width, canvas.height).toString();
+        canvas.dataset.tiles = String(timings.tiles);
+        canvas.dataset.pictures = String(Number(canvas.dataset.pictures || 0) + 1);
+        document.body.dataset.state = 'ready';
+      });
     }
   };
   readStream(`/api/${state.set}.stream?${query}`, controller.signal, onRecord)
-    .then(() => Promise.all(pending))
+    .then(() => drawn)
     .catch((error) => {
       if (error.name === 'AbortError' || mine !== generation) return;
       showMessage(error.message);
@@ -431,4 +471,4 @@ wireMouse();
 wireKeys();
 wireControls();
 render();
-window.glintExplorer = { state, pictureQuery, zoomAt, pan, boxZoom, showJulia, loadLocationText };
+window.glintExplorer = { state, timings, pictureQuery, zoomAt, pan, boxZoom, showJulia, loadLocationText };
