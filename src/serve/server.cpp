@@ -88,13 +88,16 @@ std::string method_name(escape::Method method) {
 // What a stream's render hands over, as it goes, to the connection's thread,
 // which writes it: the preview's record and the colouring of the tiles it
 // gives, the full picture's finished tiles (coloured there, off the
-// render's workers), and, at the end, that the render is over.
+// render's workers), that all its pixels are done (tiles still to send
+// are not worth it then: the whole picture is being coloured), and, at the
+// end, that the render is over.
 class StreamOutbox {
  public:
   struct Batch {
     std::vector<std::string> records;
     std::optional<escape::ColorParams> tile_coloring;  // with the preview
     std::vector<FinishedTile> tiles;
+    bool pixels_done = false;
     bool finished = false;
   };
 
@@ -109,6 +112,11 @@ class StreamOutbox {
     for (FinishedTile& tile : tiles) tiles_.push_back(std::move(tile));
     changed_.notify_one();
   }
+  void pixels_done() {
+    const std::lock_guard guard(lock_);
+    pixels_done_ = true;
+    changed_.notify_one();
+  }
   void finish() {
     const std::lock_guard guard(lock_);
     finished_ = true;
@@ -117,11 +125,13 @@ class StreamOutbox {
   // Everything handed over so far, waiting until `until` for something.
   Batch take(Clock::time_point until) {
     std::unique_lock guard(lock_);
-    changed_.wait_until(guard, until, [&] { return finished_ || !records_.empty() || !tiles_.empty(); });
-    Batch batch{std::move(records_), std::move(tile_coloring_), std::move(tiles_), finished_};
+    changed_.wait_until(guard, until,
+                        [&] { return finished_ || pixels_done_ || !records_.empty() || !tiles_.empty(); });
+    Batch batch{std::move(records_), std::move(tile_coloring_), std::move(tiles_), pixels_done_, finished_};
     records_.clear();
     tile_coloring_.reset();
     tiles_.clear();
+    pixels_done_ = false;  // told once
     return batch;
   }
 
@@ -131,6 +141,7 @@ class StreamOutbox {
   std::vector<std::string> records_;
   std::optional<escape::ColorParams> tile_coloring_;
   std::vector<FinishedTile> tiles_;
+  bool pixels_done_ = false;
   bool finished_ = false;
 };
 
@@ -290,6 +301,7 @@ struct Server::State {
     };
     auto field = escape::render_escape_time(request.params, *orbit, control);
     if (!field) return field.error();
+    outbox.pixels_done();
     stats = field->stats;
     auto image = escape::color_field8(*field, request.palette, request.color);
     if (!image) return image.error();
@@ -297,10 +309,11 @@ struct Server::State {
   }
 
   // The stream's body. The connection's thread writes what the render hands
-  // over as it comes, tiles coloured with the preview's range, and progress
-  // every 100 ms (a write that fails finds a client gone), and watches the
-  // time limit; tiles still waiting when the render ends are dropped, the
-  // whole picture follows at once.
+  // over as it comes (tiles coloured with the preview's range, from
+  // stream_tile_delay after the preview on), and progress every 100 ms (a
+  // write that fails finds a client gone), and watches the time limit;
+  // tiles still waiting when the pixels are all done are dropped, the whole
+  // picture follows at once.
   bool stream_records(const EscapeRequest& request, const std::string& session, httplib::DataSink& sink) {
     const std::shared_ptr<Cancellation> cancellation = begin_render(session);
     const Clock::time_point deadline = deadline_from_now();
@@ -326,16 +339,29 @@ struct Server::State {
       return png;
     });
     std::optional<escape::ColorParams> tile_color;
+    std::vector<FinishedTile> waiting_tiles;
+    auto tiles_from = Clock::time_point::max();  // set once the preview has come
     auto next_progress = started + std::chrono::milliseconds(100);
     for (;;) {
-      StreamOutbox::Batch batch = outbox.take(next_progress);
+      const auto until = waiting_tiles.empty() ? next_progress : std::min(next_progress, tiles_from);
+      StreamOutbox::Batch batch = outbox.take(until);
       for (const std::string& bytes : batch.records) write_record(bytes);
-      if (batch.tile_coloring) tile_color = std::move(batch.tile_coloring);
+      if (batch.tile_coloring) {
+        tile_color = std::move(batch.tile_coloring);
+        tiles_from = Clock::now() + stream_tile_delay;
+      }
       if (batch.finished) break;
-      for (const FinishedTile& tile : batch.tiles) {
-        if (!tile_color) break;  // tiles come after the preview, which brings their colouring
-        auto payload = tile_payload(tile, request.palette, *tile_color);
-        if (payload) write(Record::tile, *payload);
+      for (FinishedTile& tile : batch.tiles) waiting_tiles.push_back(std::move(tile));
+      if (batch.pixels_done) {
+        waiting_tiles.clear();
+        tile_color.reset();
+      }
+      if (tile_color && Clock::now() >= tiles_from) {
+        for (const FinishedTile& tile : waiting_tiles) {
+          auto payload = tile_payload(tile, request.palette, *tile_color);
+          if (payload) write(Record::tile, *payload);
+        }
+        waiting_tiles.clear();
       }
       if (Clock::now() >= next_progress) {
         next_progress = Clock::now() + std::chrono::milliseconds(100);

@@ -14,6 +14,7 @@
 // colours but not the same bytes, and the picture that ends the stream,
 // coloured whole, replaces them.
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@
 namespace glint::serve {
 
 inline constexpr int stream_tile_side = 64;
+
+// Tiles are coloured and sent from this long after the preview on (those
+// finished sooner wait until then): a picture done within it comes whole,
+// with no colouring and PNG work spent on tiles nobody would see, which on
+// 2 cores would slow the render they compete with (a shallow view's
+// colouring and PNG cost about twice its render).
+inline constexpr std::chrono::milliseconds stream_tile_delay{100};
 
 // One finished block: its place in the picture and its pixels' values
 // (a field of rect.width x rect.height, with the smooth and distance values
