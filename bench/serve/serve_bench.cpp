@@ -1,20 +1,34 @@
 // glint serve's speed through its endpoints on loopback, each against the
 // same work called directly in the library (the peer), printing the ratio:
-//   preview latency and time to the full picture of a Mandelbrot stream;
+//   a Mandelbrot stream's preview latency, time to its first tile and time
+//   to the full picture, for the whole set and for the deep locations in
+//   ../shared/mandelbrot (skipped, with a line, where the folder is absent),
+//   against the same render, colouring and PNG called directly;
 //   the scene viewer's orbit frame rate for examples/showcase.json at
 //   640x480 (the issue asks for at least 20 frames per second on 2 cores).
-//   glint_bench_serve [FRAMES=60] [THREADS=0]
+//   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384]
+// bench/serve/browser_bench.py measures the same milestones in the page.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <future>
 #include <string>
+#include <vector>
 
 #include <httplib.h>
 
+#include <glint/core/png.h>
+#include <glint/escape/coloring.h>
+#include <glint/escape/decimal.h>
+#include <glint/escape/location.h>
 #include <glint/escape/settings.h>
 #include <glint/scene/loader.h>
 #include <glint/scene/render.h>
+#include <glint/serve/escape_query.h>
 #include <glint/serve/server.h>
 
 namespace {
@@ -23,47 +37,142 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// When each kind of record of a stream first arrived complete (seconds
+// after the request), read record by record as the body comes.
+struct StreamTimes {
+  double preview = -1, first_tile = -1, picture = -1;
+  int tiles = 0;
+  bool failed = false;
+};
+
+StreamTimes time_stream(httplib::Client& client, const std::string& query) {
+  StreamTimes times;
+  std::string body;
+  std::size_t at = 0;
+  const auto start = Clock::now();
+  auto response = client.Get("/api/mandelbrot.stream?" + query, httplib::Headers{},
+                             [&](const char* data, std::size_t size) {
+                               body.append(data, size);
+                               while (at + 5 <= body.size()) {
+                                 std::size_t length = 0;
+                                 for (int i = 1; i <= 4; ++i)
+                                   length = length << 8 | static_cast<unsigned char>(body[at + i]);
+                                 if (at + 5 + length > body.size()) break;
+                                 const char type = body[at];
+                                 const double now = seconds_since(start);
+                                 if (type == 'P' && times.preview < 0) times.preview = now;
+                                 if (type == 'T' && times.tiles++ == 0) times.first_tile = now;
+                                 if (type == 'F') times.picture = now;
+                                 if (type == 'e') times.failed = true;
+                                 at += 5 + length;
+                               }
+                               return true;
+                             });
+  times.failed = times.failed || !response || response->status != 200 || times.picture < 0;
+  return times;
+}
+
+// The same picture called directly: the render, its colouring, its PNG
+// (seconds of each; negative when it failed).
+struct DirectTimes {
+  double render = -1, color = -1, png = -1;
+};
+
+DirectTimes direct_times(const glint::serve::EscapeRequest& request) {
+  DirectTimes times;
+  const auto start = Clock::now();
+  auto field = glint::escape::render_escape_time(request.params);
+  if (!field) return times;
+  times.render = seconds_since(start);
+  const auto color_start = Clock::now();
+  auto image = glint::escape::color_field8(*field, request.palette, request.color);
+  if (!image) return times;
+  times.color = seconds_since(color_start);
+  const auto png_start = Clock::now();
+  if (glint::encode_png(*image)) times.png = seconds_since(png_start);
+  return times;
+}
+
+void bench_view(httplib::Client& client, const std::string& name, const glint::serve::Query& query, unsigned threads,
+                int runs) {
+  using namespace glint;
+  serve::RequestLimits limits;
+  limits.max_iterations = escape::max_deep_iterations;
+  auto request = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
+  if (!request) {
+    std::printf("%s: %s\n", name.c_str(), request.error().message().c_str());
+    return;
+  }
+  request->params.threads = threads;
+  std::string text;
+  for (const auto& [key, value] : query) text += (text.empty() ? "" : "&") + key + "=" + value;
+  for (int run = 0; run < runs; ++run) {
+    const StreamTimes times = time_stream(client, text);
+    const DirectTimes direct = direct_times(*request);
+    // The server renders each stream on a thread of its own, whose memory
+    // is touched for the first time: the same call on a new thread.
+    const DirectTimes fresh = std::async(std::launch::async, [&] { return direct_times(*request); }).get();
+    const double alone = direct.render + direct.color + direct.png;
+    const double alone_fresh = fresh.render + fresh.color + fresh.png;
+    std::printf("mandelbrot %s %dx%d, %u iterations: preview %.0f ms, first tile %.0f ms (%d tiles), full picture "
+                "%.0f ms through the stream; alone %.0f ms (render %.0f, colouring %.0f, PNG %.0f) (ratio %.2f), "
+                "alone on a new thread %.0f ms (ratio %.2f)%s\n",
+                name.c_str(), request->params.width, request->params.height, request->params.max_iterations,
+                times.preview * 1e3, times.first_tile * 1e3, times.tiles, times.picture * 1e3, alone * 1e3,
+                direct.render * 1e3, direct.color * 1e3, direct.png * 1e3, times.picture / alone, alone_fresh * 1e3,
+                times.picture / alone_fresh, times.failed || direct.png < 0 || fresh.png < 0 ? " FAILED" : "");
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace glint;
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
   const unsigned threads = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 0;
+  const std::string deep_size = argc > 3 ? argv[3] : "512x384";
   serve::ServerOptions options;
   options.port = 0;
   options.root = std::string(GLINT_SOURCE_DIR) + "/examples";
   options.threads = threads;
+  options.limits.max_iterations = escape::max_deep_iterations;
+  options.limits.max_seconds = 3600;
   auto server = serve::Server::start(options);
   if (!server) {
     std::fprintf(stderr, "%s\n", server.error().message().c_str());
     return 1;
   }
   httplib::Client client("127.0.0.1", (*server)->port());
-  client.set_read_timeout(300);
+  client.set_read_timeout(3600);
 
-  // Mandelbrot: the whole set at 1024x768, 1000 iterations, smooth.
-  const std::string view = "size=1024x768&iterations=1000&smooth=1";
-  for (int run = 0; run < 3; ++run) {
-    double preview = -1;
-    const auto start = Clock::now();
-    auto response = client.Get("/api/mandelbrot.stream?" + view, httplib::Headers{},
-                               [&](const char* data, std::size_t) {
-                                 if (preview < 0 && data[0] == 'P') preview = seconds_since(start);
-                                 return true;
-                               });
-    const double full = seconds_since(start);
-    escape::EscapeSettings settings;
-    settings.iterations = 1000;
-    settings.size = "1024x768";
-    settings.smooth = true;
-    settings.threads = threads;
-    auto params = escape::escape_params(settings);
-    const auto direct_start = Clock::now();
-    auto field = escape::render_escape_time(*params);
-    const double direct = seconds_since(direct_start);
-    std::printf("mandelbrot 1024x768: preview %.1f ms, full picture %.1f ms through the stream; "
-                "render alone %.1f ms (ratio %.2f)%s\n",
-                preview * 1e3, full * 1e3, direct * 1e3, full / direct, response && field ? "" : " FAILED");
+  // Mandelbrot: the whole set at 1024x768, 1000 iterations, smooth; then
+  // the shared deep locations with their own iterations.
+  bench_view(client, "whole set", {{"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}}, threads, 3);
+  const std::string shared = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
+  if (!std::filesystem::is_directory(shared)) std::printf("deep locations skipped: no folder %s\n", shared.c_str());
+  for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
+    if (!std::filesystem::is_directory(shared)) break;
+    auto location = escape::read_location(shared + "/" + name + ".txt");
+    if (!location) {
+      std::printf("%s: %s\n", name, location.error().message().c_str());
+      continue;
+    }
+    // The location's own iterations, then the explorer's automatic count for
+    // its zoom (explorer.js: 256 (1 + log10(zoom) / 2)^1.25), what a zoom
+    // in the page asks for.
+    const auto log10_zoom = escape::log10_of_decimal(location->view.zoom, "zoom");
+    const double depth = log10_zoom ? std::max(0.0, *log10_zoom) : 0.0;
+    const auto automatic = static_cast<long>(std::lround(256 * std::pow(1 + depth / 2, 1.25)));
+    for (const long iterations : {static_cast<long>(location->iterations), automatic}) {
+      bench_view(client, name,
+                 {{"re", location->view.re},
+                  {"im", location->view.im},
+                  {"zoom", location->view.zoom},
+                  {"iterations", std::to_string(iterations)},
+                  {"size", deep_size}},
+                 threads, 1);
+    }
   }
 
   // Scene viewer: orbiting the showcase, one frame after another.
