@@ -3,7 +3,8 @@
 chromium, chromium-driver and python3-selenium) loads `glint serve`'s page at
 a view, zooms in with the wheel, and reads the times the page records with
 performance.now() after each view change (window.glintExplorer.timings):
-the preview drawn, the first tile drawn, the full picture drawn.
+the preview drawn, the first tile drawn, the full picture drawn (and when
+its record had come in).
 
     /usr/bin/python3 bench/serve/browser_bench.py GLINT [RUNS=3] [LOCATION...]
 
@@ -53,7 +54,8 @@ def show(name, what, t):
     def ms(value):
         return "-" if value is None else f"{value:.0f} ms"
     print(f"{name} ({what}): preview {ms(t['preview'])}, first tile {ms(t['firstTile'])} "
-          f"({t['tiles']} tiles), full picture {ms(t['picture'])}", flush=True)
+          f"({t['tiles']} tiles), full picture {ms(t['picture'])} (its record in at {ms(t['pictureArrived'])})",
+          flush=True)
 
 
 def location_query(path):

@@ -111,6 +111,17 @@ function drawShown() {
   context.setTransform(1, 0, 0, 1, 0, 0);
 }
 
+// Tiles come faster than frames: the canvas is redrawn once a frame for them.
+let redrawPending = false;
+function redrawSoon() {
+  if (redrawPending) return;
+  redrawPending = true;
+  requestAnimationFrame(() => {
+    redrawPending = false;
+    drawShown();
+  });
+}
+
 async function decode(bytes) {
   return createImageBitmap(new Blob([bytes], { type: 'image/png' }),
                            { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
@@ -120,9 +131,11 @@ let generation = 0;
 let controller = null;
 
 // The last stream's milestones in milliseconds after the view changed, each
-// once drawn (performance.now()): preview, firstTile, picture; and the
-// tiles drawn before the picture. Read by the browser test and bench/serve.
-const timings = { preview: null, firstTile: null, picture: null, tiles: 0 };
+// once drawn (performance.now()): preview, firstTile, picture; the tiles
+// drawn before the picture; and when the picture's record had arrived
+// (pictureArrived: the rest is its decoding). Read by the browser test and
+// bench/serve.
+const timings = { preview: null, firstTile: null, picture: null, pictureArrived: null, tiles: 0 };
 
 // A canvas the picture in progress is put together in: the preview scaled
 // up, each tile drawn over it as it comes.
@@ -147,7 +160,7 @@ function render() {
   document.body.dataset.state = 'rendering';
   $('progress-bar').style.width = '0';
   const started = performance.now();
-  Object.assign(timings, { preview: null, firstTile: null, picture: null, tiles: 0 });
+  Object.assign(timings, { preview: null, firstTile: null, picture: null, pictureArrived: null, tiles: 0 });
   // Pictures are decoded and drawn in the order they came.
   let drawn = Promise.resolve();
   let composite = null;
@@ -172,9 +185,10 @@ function render() {
         composite.getContext('2d').drawImage(bitmap, x, y);
         timings.tiles += 1;
         timings.firstTile ??= performance.now() - started;
-        if (shown?.bitmap === composite) drawShown();
+        if (shown?.bitmap === composite) redrawSoon();
       });
     } else if (type === 'P' || type === 'F') {
+      if (type === 'F') timings.pictureArrived = performance.now() - started;
       drawn = drawn.then(() => decode(payload)).then((bitmap) => {
         if (mine !== generation) return;
         if (type === 'P') {
