@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 #include <span>
 
@@ -65,6 +66,21 @@ class Rasterizer {
           const Fragment& next = work.fragments[bin[i + ahead] & ~fragment_flag];
           __builtin_prefetch(fb_.depth_row(next.y) + next.x);
           __builtin_prefetch(fb_.color_row(next.y) + next.x);
+        }
+        // Likewise a triangle's set-up, and a few entries later (its set-up
+        // arrived by then) its planes: set-up wrote them long before, and a
+        // fine mesh's no longer fit the caches.
+        if (i + ahead < bin.size() && (bin[i + ahead] & (linear_flag | fragment_flag)) == 0) {
+          const char* next = reinterpret_cast<const char*>(&work.triangles[bin[i + ahead]]);
+          __builtin_prefetch(next);
+          __builtin_prefetch(next + sizeof(TriangleSetup) - 1);
+        }
+        constexpr std::size_t planes_ahead = ahead / 2;
+        if (i + planes_ahead < bin.size() && (bin[i + planes_ahead] & (linear_flag | fragment_flag)) == 0 &&
+            layout_.count > 0) {
+          const Plane* next = planes_ + work.triangles[bin[i + planes_ahead]].first_attribute;
+          __builtin_prefetch(next);
+          __builtin_prefetch(next + layout_.count - 1);
         }
         if (entry & linear_flag) {
           const ScreenPrimitive& p = work.linear[entry & ~linear_flag];
@@ -226,6 +242,10 @@ class Rasterizer {
     const bool stippled = plan_.polygon_stipple;  // then the kernel is the general one
     const std::uint32_t flat_packed = simple_flat ? pack_rgba8(flat_color(planes)) : 0;
     const std::int64_t cx0 = std::int64_t(px0) * subpixel_one + subpixel_one / 2;
+    if ((simple_flat || simple_smooth) && short_edges(t)) {
+      small_triangle(t, planes, simple_smooth, flat_packed, px0, px1, py0, py1);
+      return;
+    }
     const std::int64_t step[3] = {t.ea[0] * subpixel_one, t.ea[1] * subpixel_one, t.ea[2] * subpixel_one};
     // Edges that every pixel of this tile's part of the box is inside (E is
     // linear, so its least value is at a corner) need no test: in a tile
@@ -385,6 +405,49 @@ class Rasterizer {
         ops_.store(color_row[px], ops_.blend(color, color_row[px]));
       }
     }
+  }
+
+  // Whether every edge of t spans at most 16 pixels in x and in y. Then
+  // its edge functions stay below 2^27 over its box and the vector's lanes
+  // past it (edges of 2^12 in 1/256 pixels, times distances of at most 32
+  // pixels, twice), so the block kernel's 32-bit lanes hold them.
+  static bool short_edges(const TriangleSetup& t) {
+    constexpr std::int32_t most = 16 * std::int32_t(subpixel_one);
+    std::int32_t longest = 0;
+    for (int k = 0; k < 3; ++k) longest = std::max({longest, std::abs(t.ea[k]), std::abs(t.eb[k])});
+    return longest <= most;
+  }
+
+  // A triangle with short edges: its part of the tile in one call of the block kernel.
+  void small_triangle(const TriangleSetup& t, const Plane* planes, bool smooth, std::uint32_t flat_packed, int px0,
+                      int px1, int py0, int py1) {
+    TriangleBlock block;
+    block.x_first = px0;
+    block.y_first = py0;
+    block.width = px1 - px0 + 1;
+    block.height = py1 - py0 + 1;
+    const std::int64_t cx0 = std::int64_t(px0) * subpixel_one + subpixel_one / 2;
+    const std::int64_t cy0 = std::int64_t(py0) * subpixel_one + subpixel_one / 2;
+    for (int k = 0; k < 3; ++k) {
+      block.edge[k] = std::int32_t(t.ea[k] * cx0 + t.eb[k] * cy0 + t.ec[k]);
+      block.edge_dx[k] = std::int32_t(t.ea[k] * subpixel_one);
+      block.edge_dy[k] = std::int32_t(t.eb[k] * subpixel_one);
+    }
+    block.z = t.z;
+    block.q = t.q;
+    block.constant_q = t.q.fx == 0;
+    block.smooth = smooth;
+    if (smooth) {
+      for (int c = 0; c < 4; ++c) block.color[c] = planes[layout_.color + c];
+    }
+    block.flat_color = flat_packed;
+    block.depth_test = state_.depth_test;
+    block.depth_write = state_.depth_write;
+    block.color_write_mask = state_.color_write_mask;
+    block.depth_pixels = fb_.depth_row(0);
+    block.color_pixels = fb_.color_row(0);
+    block.stride = fb_.width();
+    shade_triangle_block(block);
   }
 
   // llvmpipe's lines (lp_setup_line.c), reproduced on purpose: the diamond-exit rule

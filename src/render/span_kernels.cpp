@@ -2,7 +2,6 @@
 #define HWY_TARGET_INCLUDE "span_kernels.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
-#include <algorithm>
 
 #include <hwy/highway.h>
 
@@ -22,6 +21,24 @@ HWY_INLINE V Evaluate(DF d, const SpanPlane& p, V x) {
   return hn::Add(hn::Set(d, p.base), hn::Mul(hn::Set(d, p.fx), x));
 }
 
+// The lanes of `mask` loaded from p, the others zero; nothing outside them is read.
+template <class D, typename T>
+HWY_INLINE hn::Vec<D> LoadLanes(D d, hn::Mask<D> mask, const T* p) {
+#if HWY_TARGET <= HWY_AVX2
+  return hn::MaskedLoad(mask, d, p);
+#else
+  // Not MaskedLoad: Highway 1.0 loads the whole vector from an aligned
+  // address there on SSE4 and older, and a run starts anywhere.
+  HWY_ALIGN T lanes[HWY_MAX_BYTES / sizeof(T)] = {};
+  HWY_ALIGN T inside[HWY_MAX_BYTES / sizeof(T)];
+  hn::Store(hn::VecFromMask(d, mask), d, inside);
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
+    if (inside[i] != 0) lanes[i] = p[i];
+  }
+  return hn::Load(d, lanes);
+#endif
+}
+
 // Stores the packed pixels of the lanes in mask; bits glColorMask protects
 // keep the framebuffer's (read only then, and only in those lanes).
 template <class S>
@@ -30,7 +47,7 @@ HWY_INLINE void StoreColor(const S& s, hn::Vec<DU> packed, hn::Mask<DF> mask, in
   const auto lanes = hn::RebindMask(du, mask);
   if (s.color_write_mask != 0xffffffffu) {
     const auto write = hn::Set(du, s.color_write_mask);
-    packed = hn::Or(hn::And(packed, write), hn::AndNot(write, hn::MaskedLoad(lanes, du, s.color_row + px)));
+    packed = hn::Or(hn::And(packed, write), hn::AndNot(write, LoadLanes(du, lanes, s.color_row + px)));
   }
   hn::BlendedStore(packed, lanes, du, s.color_row + px);
 }
@@ -43,6 +60,20 @@ HWY_INLINE hn::Vec<DU> ToUnorm8(DF d, V v) {
   return hn::BitCast(DU(), hn::ConvertTo(DI(), scaled));
 }
 
+// The lanes of `mask` (within the first `remaining` of the run at
+// depth_row) whose depth z passes the depth test; writes their depth.
+template <class S>
+HWY_INLINE hn::Mask<DF> DepthPasses(const S& s, hn::Vec<DF> z, hn::Mask<DF> mask, float* depth_row,
+                                    std::size_t remaining) {
+  const DF d;
+  if (!s.depth_test) return mask;
+  // A whole vector where the run fills it (the lanes past the mask are the run's).
+  const auto stored = remaining >= hn::Lanes(d) ? hn::LoadU(d, depth_row) : LoadLanes(d, mask, depth_row);
+  mask = hn::And(mask, hn::Lt(z, stored));
+  if (s.depth_write) hn::BlendedStore(z, mask, d, depth_row);
+  return mask;
+}
+
 // Runs `body(x, mask, offset)` over the span a vector at a time; `mask`
 // marks the lanes inside the span that pass the depth test.
 template <class S, class Body>
@@ -52,47 +83,32 @@ HWY_INLINE void ForEachVisible(const S& s, Body&& body) {
   const auto iota = hn::Iota(d, 0.0f);
   for (int offset = 0; offset < s.count; offset += int(lanes)) {
     const std::size_t remaining = std::size_t(s.count - offset);
-    const auto inside = hn::FirstN(d, remaining);
     const int px = s.x_first + offset;
     const auto x = hn::Add(hn::Set(d, float(px)), iota);
-    auto mask = inside;
-    if (s.depth_test) {
-      const auto z = Evaluate(d, s.z, x);
-#if HWY_TARGET <= HWY_AVX2
-      const auto stored = hn::MaskedLoad(inside, d, s.depth_row + px);
-#else
-      // Not MaskedLoad: Highway 1.0 loads the whole vector from an aligned
-      // address there on SSE4 and older, and a run starts anywhere.
-      hn::Vec<DF> stored;
-      if (remaining >= lanes) {
-        stored = hn::LoadU(d, s.depth_row + px);
-      } else {
-        HWY_ALIGN float tail[HWY_MAX_BYTES / sizeof(float)] = {};
-        std::copy_n(s.depth_row + px, remaining, tail);
-        stored = hn::Load(d, tail);
-      }
-#endif
-      mask = hn::And(inside, hn::Lt(z, stored));
-      if (s.depth_write) hn::BlendedStore(z, mask, d, s.depth_row + px);
-    }
+    const auto mask = DepthPasses(s, s.depth_test ? Evaluate(d, s.z, x) : x, hn::FirstN(d, remaining),
+                                  s.depth_row + px, remaining);
     if (hn::AllFalse(d, mask)) continue;
     body(x, mask, px);
   }
 }
 
-void ShadeSmoothSpan(const Span& s) {
+// The packed colour of the smooth planes at x, each channel plane / q.
+HWY_INLINE hn::Vec<DU> SmoothColor(const SpanPlane (&color)[4], const SpanPlane& q, bool constant_q,
+                                   hn::Vec<DF> x) {
   const DF d;
   const DU du;
-  // With a constant q, 1 / q is the same value at every pixel: compute it once.
-  const auto constant_inv_q = hn::Set(d, 1.0f / s.q.base);
+  const auto inv_q = constant_q ? hn::Set(d, 1.0f / q.base) : hn::Div(hn::Set(d, 1.0f), Evaluate(d, q, x));
+  hn::Vec<DU> packed = hn::Zero(du);
+  for (int c = 0; c < 4; ++c) {
+    const auto channel = ToUnorm8(d, hn::Mul(Evaluate(d, color[c], x), inv_q));
+    packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
+  }
+  return packed;
+}
+
+void ShadeSmoothSpan(const Span& s) {
   ForEachVisible(s, [&](hn::Vec<DF> x, hn::Mask<DF> mask, int px) {
-    const auto inv_q = s.constant_q ? constant_inv_q : hn::Div(hn::Set(d, 1.0f), Evaluate(d, s.q, x));
-    hn::Vec<DU> packed = hn::Zero(du);
-    for (int c = 0; c < 4; ++c) {
-      const auto channel = ToUnorm8(d, hn::Mul(Evaluate(d, s.color[c], x), inv_q));
-      packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
-    }
-    StoreColor(s, packed, mask, px);
+    StoreColor(s, SmoothColor(s.color, s.q, s.constant_q, x), mask, px);
   });
 }
 
@@ -100,6 +116,139 @@ void ShadeFlatSpan(const Span& s) {
   const DU du;
   const auto color = hn::Set(du, s.flat_color);
   ForEachVisible(s, [&](hn::Vec<DF>, hn::Mask<DF> mask, int px) { StoreColor(s, color, mask, px); });
+}
+
+// The covered lanes are those where no edge function is negative: their
+// bitwise or keeps the sign bit clear.
+template <class D>
+HWY_INLINE hn::Mask<D> Covered(D d, const hn::Vec<hn::RebindToSigned<D>> (&edges)[3]) {
+  const hn::RebindToSigned<D> di;
+  return hn::RebindMask(d, hn::Gt(hn::Or(hn::Or(edges[0], edges[1]), edges[2]), hn::Set(di, -1)));
+}
+
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+// Sixteen lanes as 8 x 2 pixels, two rows a vector, for boxes at most 8
+// wide: the lanes of each row are the pixels of a plain span's vector, each
+// with the same arithmetic ((f0 + fy y) + fx x, as Plane::at).
+void ShadeTriangleRowPairs(const TriangleBlock& b) {
+  const DF d;
+  const DI di;
+  const DU du;
+  const hn::Half<DF> dh;
+  const hn::Half<DU> duh;
+  const auto lane = hn::Iota(di, 0);
+  const auto column = hn::And(lane, hn::Set(di, 7)), row_of_lane = hn::ShiftRight<3>(lane);
+  const auto x = hn::Add(hn::Set(d, float(b.x_first)), hn::ConvertTo(d, column));
+  const auto row_offset = hn::ConvertTo(d, row_of_lane);
+  const auto in_box = hn::Lt(column, hn::Set(di, b.width));
+  hn::Vec<DI> edge_lanes[3];
+  for (int k = 0; k < 3; ++k)
+    edge_lanes[k] =
+        hn::Add(hn::Mul(column, hn::Set(di, b.edge_dx[k])), hn::Mul(row_of_lane, hn::Set(di, b.edge_dy[k])));
+  auto at = [&](const Plane& p, hn::Vec<DF> y) {
+    return hn::Add(hn::Add(hn::Set(d, p.f0), hn::Mul(hn::Set(d, p.fy), y)), hn::Mul(hn::Set(d, p.fx), x));
+  };
+  // A mask's halves, for the two rows' loads and stores.
+  auto lower = [&](hn::Mask<DF> m) { return hn::MaskFromVec(hn::LowerHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m)))); };
+  auto upper = [&](hn::Mask<DF> m) { return hn::MaskFromVec(hn::UpperHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m)))); };
+  std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
+  for (int j = 0; j < b.height; j += 2) {
+    const int py = b.y_first + j;
+    hn::Vec<DI> edges[3];
+    for (int k = 0; k < 3; ++k) {
+      edges[k] = hn::Add(hn::Set(di, edge_row[k]), edge_lanes[k]);
+      edge_row[k] += 2 * b.edge_dy[k];
+    }
+    const auto rows = hn::RebindMask(d, hn::And(in_box, hn::Lt(row_of_lane, hn::Set(di, b.height - j))));
+    auto mask = hn::And(rows, Covered(d, edges));
+    if (hn::AllFalse(d, mask)) continue;
+    const auto y = hn::Add(hn::Set(d, float(py)), row_offset);
+    const std::ptrdiff_t first = std::ptrdiff_t(py) * b.stride + b.x_first;
+    const std::ptrdiff_t second = j + 1 < b.height ? first + b.stride : first;  // no row past the box
+    if (b.depth_test) {
+      const auto z = at(b.z, y);
+      float* depth = b.depth_pixels;
+      const auto lower_mask = hn::RebindMask(dh, lower(mask)), upper_mask = hn::RebindMask(dh, upper(mask));
+      const auto stored = hn::Combine(d, hn::MaskedLoad(upper_mask, dh, depth + second),
+                                      hn::MaskedLoad(lower_mask, dh, depth + first));
+      mask = hn::And(mask, hn::Lt(z, stored));
+      if (hn::AllFalse(d, mask)) continue;
+      if (b.depth_write) {
+        hn::BlendedStore(hn::LowerHalf(dh, z), hn::RebindMask(dh, lower(mask)), dh, depth + first);
+        hn::BlendedStore(hn::UpperHalf(dh, z), hn::RebindMask(dh, upper(mask)), dh, depth + second);
+      }
+    }
+    hn::Vec<DU> packed = hn::Set(du, b.flat_color);
+    if (b.smooth) {
+      const auto q = at(b.q, y);
+      const auto inv_q = b.constant_q ? hn::Div(hn::Set(d, 1.0f), hn::Add(hn::Set(d, b.q.f0), hn::Mul(hn::Set(d, b.q.fy), y)))
+                                      : hn::Div(hn::Set(d, 1.0f), q);
+      packed = hn::Zero(du);
+      for (int c = 0; c < 4; ++c) {
+        const auto channel = ToUnorm8(d, hn::Mul(at(b.color[c], y), inv_q));
+        packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
+      }
+    }
+    const auto lower_mask = lower(mask), upper_mask = upper(mask);
+    std::uint32_t* color = b.color_pixels;
+    auto low = hn::LowerHalf(duh, packed), high = hn::UpperHalf(duh, packed);
+    if (b.color_write_mask != 0xffffffffu) {
+      const auto write = hn::Set(duh, b.color_write_mask);
+      low = hn::Or(hn::And(low, write), hn::AndNot(write, hn::MaskedLoad(lower_mask, duh, color + first)));
+      high = hn::Or(hn::And(high, write), hn::AndNot(write, hn::MaskedLoad(upper_mask, duh, color + second)));
+    }
+    hn::BlendedStore(low, lower_mask, duh, color + first);
+    hn::BlendedStore(high, upper_mask, duh, color + second);
+  }
+}
+#endif
+
+// Row by row, a vector at a time (on 16 lanes two rows a vector when the box is narrow).
+void ShadeTriangleBlock(const TriangleBlock& b) {
+  const DF d;
+  const DI di;
+  const DU du;
+  const int lanes = int(hn::Lanes(d));
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  if (lanes == 16 && b.width <= 8) {
+    ShadeTriangleRowPairs(b);
+    return;
+  }
+#endif
+  const auto iota = hn::Iota(d, 0.0f);
+  hn::Vec<DI> edge_lanes[3];
+  for (int k = 0; k < 3; ++k) edge_lanes[k] = hn::Mul(hn::Iota(di, 0), hn::Set(di, b.edge_dx[k]));
+  const auto flat = hn::Set(du, b.flat_color);
+  struct RowTarget {  // what StoreColor and DepthPasses read of a span
+    bool depth_test, depth_write;
+    std::uint32_t color_write_mask;
+    std::uint32_t* color_row;
+  } row{b.depth_test, b.depth_write, b.color_write_mask, nullptr};
+  std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
+  for (int j = 0; j < b.height; ++j) {
+    const int py = b.y_first + j;
+    const float fy = float(py);
+    const SpanPlane z{b.z.row_base(fy), b.z.fx}, q{b.q.row_base(fy), b.q.fx};
+    SpanPlane color[4] = {};
+    if (b.smooth) {
+      for (int c = 0; c < 4; ++c) color[c] = {b.color[c].row_base(fy), b.color[c].fx};
+    }
+    float* depth_row = b.depth_pixels + std::ptrdiff_t(py) * b.stride;
+    row.color_row = b.color_pixels + std::ptrdiff_t(py) * b.stride;
+    for (int offset = 0; offset < b.width; offset += lanes) {
+      hn::Vec<DI> edges[3];
+      for (int k = 0; k < 3; ++k) edges[k] = hn::Add(hn::Set(di, edge_row[k] + offset * b.edge_dx[k]), edge_lanes[k]);
+      const std::size_t remaining = std::size_t(b.width - offset);
+      auto mask = hn::And(hn::FirstN(d, remaining), Covered(d, edges));
+      if (hn::AllFalse(d, mask)) continue;
+      const int px = b.x_first + offset;
+      const auto x = hn::Add(hn::Set(d, float(px)), iota);
+      mask = DepthPasses(row, Evaluate(d, z, x), mask, depth_row + px, remaining);
+      if (hn::AllFalse(d, mask)) continue;
+      StoreColor(row, b.smooth ? SmoothColor(color, q, b.constant_q, x) : flat, mask, px);
+    }
+    for (int k = 0; k < 3; ++k) edge_row[k] += b.edge_dy[k];
+  }
 }
 
 // log2 of x > 0: x = m 2^e with m in [sqrt(1/2), sqrt(2)), and
@@ -242,12 +391,14 @@ namespace glint::render::detail {
 
 HWY_EXPORT(ShadeSmoothSpan);
 HWY_EXPORT(ShadeFlatSpan);
+HWY_EXPORT(ShadeTriangleBlock);
 HWY_EXPORT(KernelTarget);
 HWY_EXPORT(ShadePhongSpan);
 HWY_EXPORT(PhongPower);
 
 void shade_smooth_span(const Span& span) { HWY_DYNAMIC_DISPATCH(ShadeSmoothSpan)(span); }
 void shade_flat_span(const Span& span) { HWY_DYNAMIC_DISPATCH(ShadeFlatSpan)(span); }
+void shade_triangle_block(const TriangleBlock& block) { HWY_DYNAMIC_DISPATCH(ShadeTriangleBlock)(block); }
 void shade_phong_span(const PhongSpan& span) { HWY_DYNAMIC_DISPATCH(ShadePhongSpan)(span); }
 float phong_power(float x, float y) { return HWY_DYNAMIC_DISPATCH(PhongPower)(x, y); }
 const char* span_kernel_target() { return HWY_DYNAMIC_DISPATCH(KernelTarget)(); }

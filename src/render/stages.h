@@ -99,16 +99,9 @@ struct ClipPlanes {
 constexpr int max_clipped_corners = 3 + frustum_planes + max_user_clip_planes;
 
 // A triangle ready to rasterize: fixed-point edge functions, and planes
-// f(px, py) = f0 + fx px + fy py giving window z, q = 1/w and each attribute
-// times q at the centre of pixel (px, py), so that attributes interpolate
+// (Plane, span_kernels.h) giving window z, q = 1/w and each attribute times
+// q at the centre of each pixel, so that attributes interpolate
 // perspective-correctly as plane / q.
-struct Plane {
-  float f0 = 0, fx = 0, fy = 0;
-  // The row's part first, so that a run of pixels on one row evaluates
-  // row_base + fx x with the very same arithmetic (see span_kernels.h).
-  [[nodiscard]] float at(float x, float y) const { return (f0 + fy * y) + fx * x; }
-  [[nodiscard]] float row_base(float y) const { return f0 + fy * y; }
-};
 
 constexpr int subpixel_bits = 8;
 constexpr std::int64_t subpixel_one = std::int64_t{1} << subpixel_bits;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
+#include <glm/ext/matrix_projection.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <hwy/targets.h>
 
@@ -155,6 +156,92 @@ TEST(SmallTriangles, ShadedAtSetUpEqualTheGeneralPath) {
         EXPECT_EQ(0,
                   std::memcmp(fb->depth_row(y), reference_depth.data() + std::size_t(y) * side, side * sizeof(float)))
             << "depth row " << y << ", " << threads << " threads";
+    }
+  }
+}
+
+// Triangles of every size from under a pixel to about 24 pixels a side, so
+// that edges of up to 16 pixels (the block kernel's) and longer ones (the
+// edge walks') both occur, over a view of three tiles by two with margins
+// beyond its edges, given in window coordinates and unprojected through
+// `projection` (a perspective one makes q vary over each triangle).
+Mesh triangles_of_every_size(int count, int width, int height, const glm::mat4& projection) {
+  Mesh mesh;
+  std::uint32_t seed = 11;
+  mesh.begin(Primitive::triangles);
+  const glm::vec4 viewport(0, 0, width, height);
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 centre(uniform(seed) * float(width + 20) - 10, uniform(seed) * float(height + 20) - 10,
+                           0.2f + uniform(seed) * 0.75f);
+    const float extent = i % 4 == 0 ? 16 + uniform(seed) * 8 : 0.5f + uniform(seed) * 16;
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 window = centre + glm::vec3((uniform(seed) - 0.5f) * extent, (uniform(seed) - 0.5f) * extent,
+                                            (uniform(seed) - 0.5f) * 0.05f);
+      // A third on the half-pixel grid, so that edges run through pixel centres (the fill rule decides those).
+      if (i % 3 == 1) window = glm::vec3(glm::round(glm::vec2(window) * 2.0f) / 2.0f, window.z);
+      mesh.positions.push_back(glm::unProject(window, glm::mat4(1.0f), projection, viewport));
+      mesh.colors.push_back({uniform(seed), uniform(seed), uniform(seed), uniform(seed)});
+      mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+      mesh.ranges.back().count += 1;
+    }
+  }
+  return mesh;
+}
+
+// Flat and Gouraud triangles with short edges are drawn whole by the block
+// kernel (coverage per lane, span_kernels.h); blending with GL_ONE, GL_ZERO
+// sends them through the general per-pixel path, which must give the same
+// colour and depth bytes: orthographic and perspective, with the depth
+// write or colour channels masked, within a scissor box, on every thread
+// count and every instruction set.
+TEST(SmallTriangles, DrawnWholeEqualTheGeneralPath) {
+  constexpr int width = 300, height = 200;  // tiles of 128 pixels: three by two
+  const glm::mat4 projections[] = {glm::ortho(0.0f, float(width), 0.0f, float(height), -1.0f, 1.0f),
+                                   glm::perspective(0.9f, float(width) / float(height), 1.0f, 6.0f)};
+  for (const glm::mat4& projection : projections) {
+    const Mesh mesh = triangles_of_every_size(6000, width, height, projection);
+    for (int variant = 0; variant < 6; ++variant) {
+      DrawState state;
+      state.projection = projection;
+      state.viewport = {0, 0, width, height};
+      state.depth_test = true;
+      state.shading = variant % 2 == 0 ? Shading::gouraud : Shading::flat;
+      if (variant / 2 == 1) {
+        state.depth_write = false;
+        state.color_write_mask = 0xff00ff00u;
+      } else if (variant / 2 == 2) {
+        state.scissor_test = true;
+        state.scissor = {37, 21, 201, 150};
+      }
+      DrawState general = state;
+      general.blend.enabled = true;
+      general.blend.source = BlendFactor::one;
+      general.blend.destination = BlendFactor::zero;
+      auto render = [&](const DrawState& s, unsigned threads) {
+        auto fb = Framebuffer::create(width, height);
+        EXPECT_TRUE(fb);
+        fb->clear({0.1f, 0.2f, 0.3f, 1});
+        draw(*fb, s, mesh, threads);
+        std::vector<std::uint8_t> bytes = fb->resolve(4).samples;
+        for (int y = 0; y < height; ++y) {
+          const auto* depth = reinterpret_cast<const std::uint8_t*>(fb->depth_row(y));
+          bytes.insert(bytes.end(), depth, depth + width * sizeof(float));
+        }
+        return bytes;
+      };
+      const std::vector<std::uint8_t> expected = render(general, 1);
+      if (variant == 0) {
+        int background = 0;
+        for (std::size_t i = 0; i < std::size_t(width) * height * 4; i += 4) background += expected[i] == 26;
+        EXPECT_LT(background, width * height / 2) << "the triangles should cover most of the view";
+      }
+      const std::string where = "variant " + std::to_string(variant) + (projection[3][3] == 0 ? ", perspective" : "");
+      for (const unsigned threads : {1u, 2u}) EXPECT_TRUE(render(state, threads) == expected) << where;
+      for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        EXPECT_TRUE(render(state, 1) == expected) << where << ", " << hwy::TargetName(target);
+      }
+      hwy::SetSupportedTargetsForTest(0);
     }
   }
 }
