@@ -2,7 +2,6 @@
 #define HWY_TARGET_INCLUDE "span_kernels.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
-
 #include <hwy/highway.h>
 
 #include "span_kernels.h"
@@ -85,16 +84,15 @@ HWY_INLINE void ForEachVisible(const S& s, Body&& body) {
     const std::size_t remaining = std::size_t(s.count - offset);
     const int px = s.x_first + offset;
     const auto x = hn::Add(hn::Set(d, float(px)), iota);
-    const auto mask = DepthPasses(s, s.depth_test ? Evaluate(d, s.z, x) : x, hn::FirstN(d, remaining),
-                                  s.depth_row + px, remaining);
+    const auto mask =
+        DepthPasses(s, s.depth_test ? Evaluate(d, s.z, x) : x, hn::FirstN(d, remaining), s.depth_row + px, remaining);
     if (hn::AllFalse(d, mask)) continue;
     body(x, mask, px);
   }
 }
 
 // The packed colour of the smooth planes at x, each channel plane / q.
-HWY_INLINE hn::Vec<DU> SmoothColor(const SpanPlane (&color)[4], const SpanPlane& q, bool constant_q,
-                                   hn::Vec<DF> x) {
+HWY_INLINE hn::Vec<DU> SmoothColor(const SpanPlane (&color)[4], const SpanPlane& q, bool constant_q, hn::Vec<DF> x) {
   const DF d;
   const DU du;
   const auto inv_q = constant_q ? hn::Set(d, 1.0f / q.base) : hn::Div(hn::Set(d, 1.0f), Evaluate(d, q, x));
@@ -149,8 +147,12 @@ void ShadeTriangleRowPairs(const TriangleBlock& b) {
     return hn::Add(hn::Add(hn::Set(d, p.f0), hn::Mul(hn::Set(d, p.fy), y)), hn::Mul(hn::Set(d, p.fx), x));
   };
   // A mask's halves, for the two rows' loads and stores.
-  auto lower = [&](hn::Mask<DF> m) { return hn::MaskFromVec(hn::LowerHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m)))); };
-  auto upper = [&](hn::Mask<DF> m) { return hn::MaskFromVec(hn::UpperHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m)))); };
+  auto lower = [&](hn::Mask<DF> m) {
+    return hn::MaskFromVec(hn::LowerHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m))));
+  };
+  auto upper = [&](hn::Mask<DF> m) {
+    return hn::MaskFromVec(hn::UpperHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m))));
+  };
   std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
   for (int j = 0; j < b.height; j += 2) {
     const int py = b.y_first + j;
@@ -169,8 +171,8 @@ void ShadeTriangleRowPairs(const TriangleBlock& b) {
       const auto z = at(b.z, y);
       float* depth = b.depth_pixels;
       const auto lower_mask = hn::RebindMask(dh, lower(mask)), upper_mask = hn::RebindMask(dh, upper(mask));
-      const auto stored = hn::Combine(d, hn::MaskedLoad(upper_mask, dh, depth + second),
-                                      hn::MaskedLoad(lower_mask, dh, depth + first));
+      const auto stored =
+          hn::Combine(d, hn::MaskedLoad(upper_mask, dh, depth + second), hn::MaskedLoad(lower_mask, dh, depth + first));
       mask = hn::And(mask, hn::Lt(z, stored));
       if (hn::AllFalse(d, mask)) continue;
       if (b.depth_write) {
@@ -181,8 +183,9 @@ void ShadeTriangleRowPairs(const TriangleBlock& b) {
     hn::Vec<DU> packed = hn::Set(du, b.flat_color);
     if (b.smooth) {
       const auto q = at(b.q, y);
-      const auto inv_q = b.constant_q ? hn::Div(hn::Set(d, 1.0f), hn::Add(hn::Set(d, b.q.f0), hn::Mul(hn::Set(d, b.q.fy), y)))
-                                      : hn::Div(hn::Set(d, 1.0f), q);
+      const auto inv_q = b.constant_q
+                             ? hn::Div(hn::Set(d, 1.0f), hn::Add(hn::Set(d, b.q.f0), hn::Mul(hn::Set(d, b.q.fy), y)))
+                             : hn::Div(hn::Set(d, 1.0f), q);
       packed = hn::Zero(du);
       for (int c = 0; c < 4; ++c) {
         const auto channel = ToUnorm8(d, hn::Mul(at(b.color[c], y), inv_q));

@@ -50,7 +50,7 @@ struct TriangleBlock {
   std::int32_t edge[3], edge_dx[3], edge_dy[3];
   Plane z, q;
   bool constant_q = false;
-  bool smooth = true;        // colour planes (times q), or flat_color
+  bool smooth = true;  // colour planes (times q), or flat_color
   Plane color[4];
   std::uint32_t flat_color = 0;
   bool depth_test = true, depth_write = true;
