@@ -64,9 +64,10 @@ extern "C" void flush_sink(png_structp png) {
 
 // Encodes the PNG whose rows come from row(y), top to bottom (a pointer to
 // row y's samples, native order, valid until the next call), into `file`;
-// errors are located at `where`.
+// errors are located at `where`; `level` is zlib's compression level.
 Status write_png_rows(std::FILE* file, int width, int height, int channels, int bit_depth,
-                      const std::function<Result<const void*>(int y)>& row, const std::string& where) {
+                      const std::function<Result<const void*>(int y)>& row, const std::string& where,
+                      int level = 6) {
   PngErrors errors;
   PngSink sink{file, 0};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, keep_error, ignore_warning);
@@ -83,7 +84,7 @@ Status write_png_rows(std::FILE* file, int width, int height, int channels, int 
   png_set_write_fn(png, &sink, write_to_sink, flush_sink);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
                png_color_type(channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, level);
   png_write_info(png, info);
   if (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
   for (int y = 0; y < height; ++y) {
@@ -166,14 +167,15 @@ Status write_png_streamed(const std::string& path, int width, int height, int ch
 }
 Status write_png(const std::string& path, const Image16& image) { return write_png_image(path, image); }
 
-Result<std::string> encode_png(const Image8& image) {
+Result<std::string> encode_png(const Image8& image, int level) {
   if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
     return make_error("cannot encode an empty image");
+  if (level < 0 || level > 9) return make_error("expected a compression level from 0 to 9");
   char* buffer = nullptr;
   std::size_t size = 0;
   std::FILE* memory = open_memstream(&buffer, &size);
   if (memory == nullptr) return make_error("out of memory while encoding PNG");
-  const Status written = write_png_rows(memory, image.width, image.height, image.channels, 8, image_rows(image), "");
+  const Status written = write_png_rows(memory, image.width, image.height, image.channels, 8, image_rows(image), "", level);
   const bool closed = std::fclose(memory) == 0;
   std::string bytes = written && closed ? std::string(buffer, size) : std::string();
   std::free(buffer);

@@ -64,7 +64,10 @@ void assemble_triangles(Primitive type, std::uint32_t n, std::uint32_t begin, st
       break;
     case Primitive::quad_strip:
       for (std::uint32_t i = begin; i < end && i + 3 < n; i += 2) {
-        emit({i + 2, i, i + 3, i + 3, i, 4, 0b100});
+        // Each quad's four edges, as Mesa's render_quad_strip draws an
+        // unfilled quad strip (every edge flag set): i+2 -> i, i -> i+1,
+        // i+1 -> i+3, i+3 -> i+2.
+        emit({i + 2, i, i + 3, i + 3, i, 4, 0b101});
         emit({i, i + 1, i + 3, i + 3, i, 4, 0b011});
       }
       break;

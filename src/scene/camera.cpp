@@ -1,4 +1,5 @@
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <glint/render/transforms.h>
 #include <glint/scene/description.h>
@@ -24,6 +25,28 @@ glm::mat4 perspective(double fovy_degrees, double aspect, double near, double fa
 
 glm::mat4 ortho(double left, double right, double bottom, double top, double near, double far) {
   return glm::mat4(render::ortho(left, right, bottom, top, near, far));
+}
+
+Camera moved_camera(const Camera& camera, const CameraMove& move) {
+  if (move == CameraMove{}) return camera;
+  Camera out = camera;
+  const glm::vec3 view = camera.eye - camera.center;
+  const float distance = glm::length(view);
+  if (distance == 0) return out;
+  const glm::vec3 up = glm::normalize(camera.up);
+  glm::vec3 right = glm::cross(-view, up);
+  right = glm::length(right) > 0 ? glm::normalize(right) : glm::vec3(1, 0, 0);
+  glm::mat4 turn = glm::rotate(glm::mat4(1), static_cast<float>(glm::radians(move.yaw)), up);
+  turn = turn * glm::rotate(glm::mat4(1), static_cast<float>(glm::radians(-move.pitch)), right);
+  const glm::vec3 turned = glm::vec3(turn * glm::vec4(view, 0)) * static_cast<float>(move.dolly);
+  const glm::vec3 new_right = glm::vec3(turn * glm::vec4(right, 0));
+  const glm::vec3 new_up = glm::vec3(turn * glm::vec4(up, 0));
+  const glm::vec3 shift =
+      (new_right * static_cast<float>(move.pan_x) + new_up * static_cast<float>(move.pan_y)) * distance;
+  out.center = camera.center + shift;
+  out.eye = out.center + turned;
+  out.up = new_up;
+  return out;
 }
 
 Result<glm::mat4> view_matrix(const Camera& camera) { return look_at(camera.eye, camera.center, camera.up); }

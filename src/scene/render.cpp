@@ -41,11 +41,12 @@ namespace detail {
 Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options, int width, int height,
                      const std::function<void(const SceneDraw&)>& draw) {
   const SceneDescription& scene = prepared.description;
-  auto view = view_matrix(scene.camera);
+  const Camera camera = moved_camera(scene.camera, options.camera);
+  auto view = view_matrix(camera);
   if (!view) return with_location(view.error(), scene.source);
 
   render::DrawState state;
-  state.projection = projection_matrix(scene.camera, double(width) / double(height));
+  state.projection = projection_matrix(camera, double(width) / double(height));
   state.viewport = {0, 0, width, height};
   state.cull = scene.cull;
   state.cull_face = scene.cull_face;
@@ -56,7 +57,23 @@ Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options
   // A scene gives light positions in world coordinates: as glLight calls made
   // right after gluLookAt, they are stored transformed by the view matrix.
   const glm::mat3 view_rotation(*view);
-  for (const SceneLight& scene_light : scene.lights) {
+  std::vector<SceneLight> lights = scene.lights;
+  for (const LightPlacement& placement : options.lights) {
+    if (placement.light >= lights.size())
+      return make_error(lights.empty() ? "the scene has no lights to move, got light " + std::to_string(placement.light)
+                                       : "expected a light of the scene, 0 to " + std::to_string(lights.size() - 1) +
+                                             ", got " + std::to_string(placement.light),
+                        "light");
+    if (!std::isfinite(placement.position.x) || !std::isfinite(placement.position.y) ||
+        !std::isfinite(placement.position.z))
+      return make_error("expected three finite numbers", "light-position");
+    glm::vec4& position = lights[placement.light].light.position;
+    position = glm::vec4(placement.position, position.w);
+  }
+  if (options.shininess && !(*options.shininess >= 0 && *options.shininess <= 128))
+    return make_error("expected a number from 0 to 128, got " + std::to_string(*options.shininess), "shininess");
+  if (options.wireframe) state.polygon_front = state.polygon_back = render::PolygonMode::line;
+  for (const SceneLight& scene_light : lights) {
     render::Light light = scene_light.light;
     light.position = *view * light.position;
     light.spot_direction = view_rotation * light.spot_direction;
@@ -71,6 +88,7 @@ Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options
     state.modelview = *view * object.transform;
     state.front_material = object.front_material;
     state.back_material = object.back_material;
+    if (options.shininess) state.front_material.shininess = state.back_material.shininess = *options.shininess;
     state.shading = options.shading.value_or(object.shading.value_or(scene.shading));
     state.current_color = object.front_material.diffuse;
     state.lighting.enabled = scene.lighting.enabled && !built.unlit;
@@ -101,6 +119,7 @@ Status for_each_draw(const PreparedScene& prepared, const RenderOptions& options
       if (ranges.empty()) continue;
       const geometry::MeshMaterial& material = mesh.materials[m];
       state.front_material = state.back_material = gl_material(material);
+      if (options.shininess) state.front_material.shininess = state.back_material.shininess = *options.shininess;
       state.current_color = state.front_material.diffuse;
       state.lighting.enabled = scene.lighting.enabled && !built.unlit && material.illum != 0;
       const bool translucent = material.opacity < 1.0f;
@@ -137,8 +156,9 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
     Label label;
   };
   std::vector<PlacedLabel> placed;
-  const glm::mat4 view = *view_matrix(scene.camera);  // for_each_draw has checked it
-  const glm::mat4 projection = projection_matrix(scene.camera, double(width) / double(height));
+  const Camera camera = moved_camera(scene.camera, options.camera);
+  const glm::mat4 view = *view_matrix(camera);  // for_each_draw has checked it
+  const glm::mat4 projection = projection_matrix(camera, double(width) / double(height));
   for (std::size_t i = 0; i < scene.objects.size() && i < prepared.objects.size(); ++i) {
     const glm::mat4 to_clip = projection * (view * scene.objects[i].transform);
     for (const Label& label : prepared.objects[i].labels) {

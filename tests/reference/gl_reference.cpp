@@ -184,9 +184,7 @@ Status draw_built_mesh(const scene::SceneDescription& scene, const scene::SceneO
   return {};
 }
 
-}  // namespace
-
-Result<Image8> render_with_mesa(const scene::SceneDescription& scene) {
+Result<Image8> draw_with_mesa(const scene::SceneDescription& scene, bool wireframe) {
   GLINT_TRY(check_fixed_function(scene));
 
   const int width = scene.image.width, height = scene.image.height;
@@ -197,6 +195,7 @@ Result<Image8> render_with_mesa(const scene::SceneDescription& scene) {
     return make_error("OSMesaMakeCurrent failed");
 
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   std::map<std::string, GLuint> textures;
   scene::BuildContext build_context;
   build_context.base_dir = scene.base_dir;
@@ -213,5 +212,11 @@ Result<Image8> render_with_mesa(const scene::SceneDescription& scene) {
   }));
   return image_from_gl_rows(buffer, width, height);
 }
+
+}  // namespace
+
+Result<Image8> render_with_mesa(const scene::SceneDescription& scene) { return draw_with_mesa(scene, false); }
+
+Result<Image8> render_with_mesa_wireframe(const scene::SceneDescription& scene) { return draw_with_mesa(scene, true); }
 
 }  // namespace glint::test

@@ -14,4 +14,8 @@ namespace glint::test {
 // for object types it has no GL calls for.
 Result<Image8> render_with_mesa(const scene::SceneDescription& scene);
 
+// The same with glPolygonMode(GL_FRONT_AND_BACK, GL_LINE) set first: the
+// reference for `glint render --wireframe` (scene::RenderOptions::wireframe).
+Result<Image8> render_with_mesa_wireframe(const scene::SceneDescription& scene);
+
 }  // namespace glint::test

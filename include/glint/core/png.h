@@ -15,8 +15,10 @@ namespace glint {
 Status write_png(const std::string& path, const Image8& image);
 Status write_png(const std::string& path, const Image16& image);
 
-// The PNG file write_png would write, in memory (for a server's responses).
-Result<std::string> encode_png(const Image8& image);
+// The PNG file write_png would write, in memory (for a server's responses);
+// `level` is zlib's compression level, 0 to 9 (write_png's is 6; 1 is several
+// times faster, for interactive frames).
+Result<std::string> encode_png(const Image8& image, int level = 6);
 // A PNG written as its rows come, for images larger than memory should
 // hold: band(y) is called with the first row not yet written and returns
 // whole rows from there (at least one; row-major, `channels` samples per

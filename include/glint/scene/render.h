@@ -16,11 +16,34 @@
 
 namespace glint::scene {
 
+// A light moved (`glint render --light N --light-position X,Y,Z`, the
+// scene viewer's dragged light): its position in world coordinates, or a
+// directional light's direction (the scene's w is kept).
+struct LightPlacement {
+  std::size_t light = 0;  // index into the scene's lights
+  glm::vec3 position{0};
+};
+
+// The camera moved about its centre of view (the scene viewer's mouse,
+// `glint render --orbit --dolly --pan`). Unmoved, it is the scene's to the bit.
+struct CameraMove {
+  double yaw = 0, pitch = 0;    // degrees: yaw about the up vector, then pitch about the right one
+  double dolly = 1;             // the eye's distance from the centre, times this
+  double pan_x = 0, pan_y = 0;  // eye and centre moved along right and up, in units of that distance
+  bool operator==(const CameraMove&) const = default;
+};
+
 // Command-line overrides of the scene file's settings.
 struct RenderOptions {
   std::optional<int> width, height;
   std::optional<int> samples;
   std::optional<render::Shading> shading;  // replaces the scene's and every object's
+  // Every object's polygons drawn as their edges, front and back
+  // (glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)); lines and points as they are.
+  bool wireframe = false;
+  CameraMove camera;
+  std::optional<float> shininess;       // replaces every material's, 0 to 128 (GL_SHININESS's range)
+  std::vector<LightPlacement> lights;   // lights moved, applied in order
   unsigned threads = 0;                    // 0: all cores
   bool confine = false;                    // PrepareOptions::confine
   std::string confine_root;                // PrepareOptions::confine_root
@@ -50,6 +73,9 @@ render::Material gl_material(const geometry::MeshMaterial& material);
 // The camera's eye in an object's coordinates (the inverse of its transform
 // applied to the eye), as object types read it from BuildContext::eye.
 glm::vec3 eye_in_object(const Camera& camera, const glm::mat4& transform);
+
+// `camera` moved by `move`.
+Camera moved_camera(const Camera& camera, const CameraMove& move);
 
 // The camera's view (gluLookAt) and projection matrices for an image of the given aspect.
 Result<glm::mat4> view_matrix(const Camera& camera);
