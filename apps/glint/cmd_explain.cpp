@@ -1,4 +1,5 @@
 // glint explain SCENE.json --pixel X,Y [--size WxH] [--shading flat|gouraud|phong] [--json] [--confine]
+//   [--orbit YAW,PITCH] [--dolly F] [--pan X,Y] [--shininess N] [--light N --light-position X,Y,Z]
 //   The illumination equation's terms at one pixel of the scene's picture.
 #include <array>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "command.h"
 #include "image_size.h"
 #include "option_checks.h"
+#include "view_options.h"
 
 namespace glint::cli {
 namespace {
@@ -21,6 +23,7 @@ struct ExplainArgs {
   std::string shading;
   bool json = false;
   bool confine = false;
+  ViewOptions view;
 };
 
 // "X,Y": two whole numbers; the picture's bounds are checked by explain_pixel.
@@ -120,6 +123,7 @@ int run_explain(const ExplainArgs& args) {
   }
   for (const auto& [name, shading] : scene::shading_choices())
     if (name == args.shading) options.shading = shading;
+  if (Status s = apply_view_options(args.view, options); !s) return report(s.error(), exit_bad_input);
   auto scene = scene::load_scene(args.scene);
   if (!scene) return report(scene.error(), exit_bad_input);
   scene::PrepareOptions prepare;
@@ -146,6 +150,7 @@ const bool registered = register_command(
        for (const auto& choice : scene::shading_choices()) shadings.push_back(choice.first);
        app.add_option("--shading", args->shading, "Shading for every object: " + scene::join_choices(shadings))
            ->check(CLI::IsMember(shadings));
+       add_view_options(app, args->view);
        app.add_flag("--json", args->json, "Print one JSON object instead of text");
        app.add_flag("--confine", args->confine, "Read nothing outside the scene file's folder (as glint render's)");
        app.footer(

@@ -1,5 +1,6 @@
 // glint render SCENE.json -o OUT.png [--size WxH] [--samples N] [--shading flat|gouraud|phong] [--threads N]
-//   [--confine]
+//   [--confine] [--orbit YAW,PITCH] [--dolly F] [--pan X,Y] [--wireframe] [--shininess N]
+//   [--light N --light-position X,Y,Z]
 #include <glint/core/file.h>
 #include <glint/core/png.h>
 #include <glint/render/framebuffer.h>
@@ -9,6 +10,7 @@
 #include "command.h"
 #include "image_size.h"
 #include "option_checks.h"
+#include "view_options.h"
 
 namespace glint::cli {
 namespace {
@@ -21,6 +23,7 @@ struct RenderArgs {
   std::string shading;
   unsigned threads = 0;
   bool confine = false;
+  ViewOptions view;
 };
 
 int run_render(const RenderArgs& args) {
@@ -36,6 +39,7 @@ int run_render(const RenderArgs& args) {
   if (args.samples != 0) options.samples = args.samples;
   for (const auto& [name, shading] : scene::shading_choices())
     if (name == args.shading) options.shading = shading;
+  if (Status s = apply_view_options(args.view, options); !s) return report(s.error(), exit_bad_input);
   auto scene = scene::load_scene(args.scene);
   if (!scene) return report(scene.error(), exit_bad_input);
   OutputSet outputs;
@@ -62,6 +66,7 @@ const bool registered = register_command(
        for (const auto& choice : scene::shading_choices()) shadings.push_back(choice.first);
        app.add_option("--shading", args->shading, "Shading for every object: " + scene::join_choices(shadings))
            ->check(CLI::IsMember(shadings));
+       add_view_options(app, args->view);
        app.add_option("--threads", args->threads, "Threads to use (0 = all cores)")->check(CLI::Range(0, 1024));
        app.add_flag("--confine", args->confine,
                     "Read nothing outside the scene file's folder: a model or texture the scene names there, or "
