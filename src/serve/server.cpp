@@ -22,7 +22,7 @@
 #include <glint/escape/location.h>
 
 #include "render_control.h"
-#include "scene_view.h"
+#include "scene_routes.h"
 #include "web_files.h"
 
 namespace glint::serve {
@@ -278,45 +278,6 @@ struct Server::State {
     return path;
   }
 
-  // A scene picture: from the body (pasted text) or a file under the root.
-  void scene_picture(const httplib::Request& http_request, httplib::Response& response, bool from_body) {
-    SceneRequest request;
-    if (Status read = read_scene_query(http_request.params, options.limits.max_pixels, request); !read)
-      return answer_error(response, 400, with_location(read.error(), "scene"));
-    if (from_body) {
-      request.text = http_request.body;
-      request.name = "scene.json";
-      request.base_dir = root;
-    } else {
-      const std::string relative = http_request.get_param_value("path");
-      auto path = confined_path(relative);
-      if (!path) return answer_error(response, 400, path.error());
-      auto text = read_file(*path, options.max_upload_bytes);
-      if (!text) return answer_error(response, 400, make_error(text.error().what, relative));
-      request.text = std::move(*text);
-      request.name = relative;
-      request.base_dir = std::filesystem::path(*path).parent_path().string();
-    }
-    Cancellation never;
-    auto slot = gate.acquire(never);
-    if (!slot) return answer_error(response, 503, slot.error());
-    auto image = scenes->render(request, options.threads);
-    if (!image) return answer_error(response, 400, image.error());
-    auto png = encode_png(*image);
-    if (!png) return answer_error(response, 500, png.error());
-    response.set_header("Cache-Control", "no-store");
-    response.set_content(*png, "image/png");
-  }
-
-  void scene_text(const httplib::Request& http_request, httplib::Response& response) const {
-    const std::string relative = http_request.get_param_value("path");
-    auto path = confined_path(relative);
-    if (!path) return answer_error(response, 400, path.error());
-    auto text = read_file(*path, options.max_upload_bytes);
-    if (!text) return answer_error(response, 400, make_error(text.error().what, relative));
-    response.set_content(*text, "application/json");
-  }
-
   static nlohmann::json location_json(const escape::Location& location) {
     return {{"re", location.view.re},
             {"im", location.view.im},
@@ -382,10 +343,8 @@ struct Server::State {
     http.Get("/api/files", [this](const httplib::Request&, httplib::Response& r) {
       list_files(r, {".kfr", ".txt", ".location"});
     });
-    http.Get("/api/scenes", [this](const httplib::Request&, httplib::Response& r) { list_files(r, {".json"}); });
-    http.Get("/api/scene-file", [this](const httplib::Request& q, httplib::Response& r) { scene_text(q, r); });
-    http.Get("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, false); });
-    http.Post("/api/scene.png", [this](const httplib::Request& q, httplib::Response& r) { scene_picture(q, r, true); });
+    add_scene_routes(http, {root, options.limits.max_pixels, options.max_upload_bytes, options.threads, &gate,
+                            scenes.get(), [this](const std::string& relative) { return confined_path(relative); }});
     http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
     // The app's own files, by name; anything else is 404.
     http.Get(R"(/([A-Za-z0-9_.-]*))", [](const httplib::Request& q, httplib::Response& r) {
