@@ -2,7 +2,8 @@
 // same work called directly in the library (the peer), printing the ratio:
 //   preview latency and time to the full picture of a Mandelbrot stream;
 //   the scene viewer's orbit frame rate for examples/showcase.json at
-//   640x480 (the issue asks for at least 20 frames per second on 2 cores).
+//   640x480 (the issue asks for at least 20 frames per second on 2 cores),
+//   the frames while the mouse moves and once it stops.
 //   glint_bench_serve [FRAMES=60] [THREADS=0]
 
 #include <chrono>
@@ -12,6 +13,7 @@
 
 #include <httplib.h>
 
+#include <glint/core/png.h>
 #include <glint/escape/settings.h>
 #include <glint/scene/loader.h>
 #include <glint/scene/render.h>
@@ -66,15 +68,23 @@ int main(int argc, char** argv) {
                 preview * 1e3, full * 1e3, direct * 1e3, full / direct, response && field ? "" : " FAILED");
   }
 
-  // Scene viewer: orbiting the showcase, one frame after another.
+  // Scene viewer: orbiting the showcase, one frame after another, as the
+  // page asks while the mouse moves (one sample, zlib level 1) and once it
+  // stops (the scene's 3x3 samples, level 6); directly, the same orbit drawn
+  // and encoded in the library, with the draw and the encoding timed apart.
   auto description = scene::load_scene(options.root + "/showcase.json");
   auto prepared = scene::prepare_scene(std::move(*description));
-  for (const int samples : {1, 3}) {
+  if (!prepared) {
+    std::fprintf(stderr, "%s\n", prepared.error().message().c_str());
+    return 1;
+  }
+  for (const auto& [samples, level] : {std::pair{1, 1}, std::pair{1, 6}, std::pair{3, 6}}) {
     int ok = 0;
     const auto start = Clock::now();
     for (int frame = 0; frame < frames; ++frame) {
       const std::string query = "path=showcase.json&size=640x480&samples=" + std::to_string(samples) +
-                                "&yaw=" + std::to_string(frame * 3) + "&pitch=10";
+                                "&compression=" + std::to_string(level) + "&yaw=" + std::to_string(frame * 3) +
+                                "&pitch=10";
       auto response = client.Get("/api/scene.png?" + query);
       ok += response && response->status == 200 ? 1 : 0;
     }
@@ -84,12 +94,23 @@ int main(int argc, char** argv) {
     render.height = 480;
     render.samples = samples;
     render.threads = threads;
-    const auto direct_start = Clock::now();
-    for (int frame = 0; frame < frames; ++frame) (void)scene::render_prepared(*prepared, render);
-    const double direct_fps = frames / seconds_since(direct_start);
-    std::printf("showcase 640x480, %dx%d samples: %.1f frames/s through /api/scene.png (PNG included), "
-                "%.1f drawn directly (ratio %.2f), %d/%d frames answered\n",
-                samples, samples, endpoint_fps, direct_fps, endpoint_fps / direct_fps, ok, frames);
+    render.camera.pitch = 10;
+    double draw_seconds = 0, encode_seconds = 0;
+    for (int frame = 0; frame < frames; ++frame) {
+      render.camera.yaw = frame * 3;
+      const auto draw_start = Clock::now();
+      auto image = scene::render_prepared(*prepared, render);
+      draw_seconds += seconds_since(draw_start);
+      const auto encode_start = Clock::now();
+      if (image) (void)encode_png(*image, level);
+      encode_seconds += seconds_since(encode_start);
+    }
+    const double direct_fps = frames / (draw_seconds + encode_seconds);
+    std::printf("showcase 640x480 orbit, %dx%d samples, PNG level %d: %.1f frames/s through /api/scene.png, "
+                "%.1f drawn and encoded directly (draw %.1f ms, PNG %.1f ms a frame; ratio %.2f), "
+                "%d/%d frames answered\n",
+                samples, samples, level, endpoint_fps, direct_fps, draw_seconds * 1e3 / frames,
+                encode_seconds * 1e3 / frames, endpoint_fps / direct_fps, ok, frames);
   }
   return 0;
 }

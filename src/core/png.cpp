@@ -85,6 +85,9 @@ Status write_png_rows(std::FILE* file, int width, int height, int channels, int 
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
                png_color_type(channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, level);
+  // Quick levels try one row filter (Sub) instead of all five: libpng's
+  // adaptive choice costs more than zlib's level 1 itself.
+  if (level <= 2) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_write_info(png, info);
   if (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our samples are native
   for (int y = 0; y < height; ++y) {
