@@ -1,7 +1,8 @@
 """The scene viewer in headless Chromium: the wireframe toggle, the
 shininess slider and a dragged light change the picture as `glint render`'s
 --wireframe, --shininess and --light-position do, byte for byte; clicking a
-pixel shows the numbers `glint explain` prints for the same view."""
+pixel shows the numbers `glint explain` prints for the same view (and
+leaves serve-scene-explain.png, the screenshot in docs/serve.md)."""
 
 import base64
 import json
@@ -99,13 +100,16 @@ def test_clicking_a_pixel_explains_it_with_the_commands_numbers(browser, server,
                     "s.dispatchEvent(new Event('change'))")
     canvas = browser.find_element(By.ID, "scene")
     size = canvas.size
-    # The Phong sphere's highlight, at (458, 242) of the 640 x 480 picture.
-    ActionChains(browser).move_to_element_with_offset(canvas, 458 - size["width"] // 2,
-                                                      242 - size["height"] // 2).click().perform()
+    # The Phong sphere, at (496, 230) of the 640 x 480 picture: three lights' terms, light 1's highlight.
+    ActionChains(browser).move_to_element_with_offset(canvas, 496 - size["width"] // 2,
+                                                      230 - size["height"] // 2).click().perform()
     wait_for(browser, "return Number(document.getElementById('explain').dataset.done) >= 1")
     shown = json.loads(browser.execute_script("return document.getElementById('explain').dataset.json"))
     command = json.loads(browser.execute_script("return document.getElementById('explain').dataset.command"))
-    assert command[:5] == ["glint", "explain", "showcase.json", "--pixel", "458,242"]
+    assert command[:4] == ["glint", "explain", "showcase.json", "--pixel"]
+    # Where the click lands, within a pixel (Selenium rounds the element's centre).
+    x, y = map(int, command[4].split(","))
+    assert abs(x - 496) <= 1 and abs(y - 230) <= 1 and shown["pixel"] == [x, y]
     run = subprocess.run([CLI, "explain", os.path.join(root_folder, "showcase.json"), *command[3:], "--json"],
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr

@@ -103,10 +103,10 @@ TEST(ServeSceneViewer, ExplainAnswersWhatExplainPrintsForTheSameView) {
     std::string pixel, query;
     std::vector<std::string> cli;
   };
-  // The Phong sphere's highlight, the flat one, and the Gouraud one under a
-  // moved light, an orbit and a shininess override.
+  // The Phong sphere (light 1's highlight), the flat one with a shininess
+  // override, and the Gouraud one under an orbit and a moved light.
   const std::vector<Case> cases = {
-      {"458,242", "", {}},
+      {"496,230", "", {}},
       {"170,250", "shading=flat&shininess=90", {"--shading", "flat", "--shininess", "90"}},
       {"330,250", "yaw=10&pitch=15&dolly=0.9&light=0&light-position=-4,6,6",
        {"--orbit", "10,15", "--dolly", "0.9", "--light", "0", "--light-position", "-4,6,6"}},
@@ -128,10 +128,10 @@ TEST(ServeSceneViewer, ExplainAnswersWhatExplainPrintsForTheSameView) {
   // The pasted text is explained as the file is.
   std::ifstream file(viewer.showcase);
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  auto pasted = client.Post("/api/scene.explain?size=640x480&pixel=458,242", text, "application/json");
+  auto pasted = client.Post("/api/scene.explain?size=640x480&pixel=496,230", text, "application/json");
   ASSERT_TRUE(pasted);
   ASSERT_EQ(pasted->status, 200) << pasted->body;
-  auto by_path = client.Get("/api/scene.explain?path=showcase.json&size=640x480&pixel=458,242");
+  auto by_path = client.Get("/api/scene.explain?path=showcase.json&size=640x480&pixel=496,230");
   ASSERT_TRUE(by_path);
   EXPECT_EQ(nlohmann::json::parse(pasted->body)["terms"], nlohmann::json::parse(by_path->body)["terms"]);
   // The background, and a pixel off the picture, are the command's errors.
