@@ -5,7 +5,8 @@
 //   ../shared/mandelbrot (skipped, with a line, where the folder is absent),
 //   against the same render, colouring and PNG called directly;
 //   the scene viewer's orbit frame rate for examples/showcase.json at
-//   640x480 (the issue asks for at least 20 frames per second on 2 cores).
+//   640x480 (the issue asks for at least 20 frames per second on 2 cores),
+//   the frames while the mouse moves and once it stops.
 //   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384]
 // bench/serve/browser_bench.py measures the same milestones in the page.
 
@@ -175,15 +176,23 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Scene viewer: orbiting the showcase, one frame after another.
+  // Scene viewer: orbiting the showcase, one frame after another, as the
+  // page asks while the mouse moves (one sample, zlib level 1) and once it
+  // stops (the scene's 3x3 samples, level 6); directly, the same orbit drawn
+  // and encoded in the library, with the draw and the encoding timed apart.
   auto description = scene::load_scene(options.root + "/showcase.json");
   auto prepared = scene::prepare_scene(std::move(*description));
-  for (const int samples : {1, 3}) {
+  if (!prepared) {
+    std::fprintf(stderr, "%s\n", prepared.error().message().c_str());
+    return 1;
+  }
+  for (const auto& [samples, level] : {std::pair{1, 1}, std::pair{1, 6}, std::pair{3, 6}}) {
     int ok = 0;
     const auto start = Clock::now();
     for (int frame = 0; frame < frames; ++frame) {
       const std::string query = "path=showcase.json&size=640x480&samples=" + std::to_string(samples) +
-                                "&yaw=" + std::to_string(frame * 3) + "&pitch=10";
+                                "&compression=" + std::to_string(level) + "&yaw=" + std::to_string(frame * 3) +
+                                "&pitch=10";
       auto response = client.Get("/api/scene.png?" + query);
       ok += response && response->status == 200 ? 1 : 0;
     }
@@ -193,12 +202,23 @@ int main(int argc, char** argv) {
     render.height = 480;
     render.samples = samples;
     render.threads = threads;
-    const auto direct_start = Clock::now();
-    for (int frame = 0; frame < frames; ++frame) (void)scene::render_prepared(*prepared, render);
-    const double direct_fps = frames / seconds_since(direct_start);
-    std::printf("showcase 640x480, %dx%d samples: %.1f frames/s through /api/scene.png (PNG included), "
-                "%.1f drawn directly (ratio %.2f), %d/%d frames answered\n",
-                samples, samples, endpoint_fps, direct_fps, endpoint_fps / direct_fps, ok, frames);
+    render.camera.pitch = 10;
+    double draw_seconds = 0, encode_seconds = 0;
+    for (int frame = 0; frame < frames; ++frame) {
+      render.camera.yaw = frame * 3;
+      const auto draw_start = Clock::now();
+      auto image = scene::render_prepared(*prepared, render);
+      draw_seconds += seconds_since(draw_start);
+      const auto encode_start = Clock::now();
+      if (image) (void)encode_png(*image, level);
+      encode_seconds += seconds_since(encode_start);
+    }
+    const double direct_fps = frames / (draw_seconds + encode_seconds);
+    std::printf("showcase 640x480 orbit, %dx%d samples, PNG level %d: %.1f frames/s through /api/scene.png, "
+                "%.1f drawn and encoded directly (draw %.1f ms, PNG %.1f ms a frame; ratio %.2f), "
+                "%d/%d frames answered\n",
+                samples, samples, level, endpoint_fps, direct_fps, draw_seconds * 1e3 / frames,
+                encode_seconds * 1e3 / frames, endpoint_fps / direct_fps, ok, frames);
   }
   return 0;
 }
