@@ -11,6 +11,7 @@
 #include <glint/core/text.h>
 #include <glint/geometry/export.h>
 #include <glint/render/framebuffer.h>
+#include <glint/scene/generated_views.h>
 #include <glint/scene/render.h>
 #include <glint/terrain/planet.h>
 
@@ -47,39 +48,6 @@ std::string flag_of(const std::string& field) {
   return flag;
 }
 
-// The scene the command draws: what examples/planets/planet.json spells out.
-scene::SceneDescription planet_scene(const terrain::PlanetOptions& o, int width, int height, int samples) {
-  scene::SceneDescription s;
-  s.source = "glint planet";
-  s.image.width = width;
-  s.image.height = height;
-  s.image.samples = samples;
-  s.camera.eye = glm::vec3(0, float(o.radius * 1.1), float(o.radius * 3.6));
-  s.camera.fovy = 36;
-  s.camera.near = o.radius * 0.5;
-  s.camera.far = o.radius * 10;
-  s.lighting.model.ambient = glm::vec4(0.04f, 0.04f, 0.05f, 1);
-  scene::SceneLight sun;
-  sun.light.position = glm::vec4(-1.0f, 0.35f, 0.55f, 0.0f);
-  sun.light.diffuse = glm::vec4(1.0f, 0.97f, 0.92f, 1);
-  s.lights.push_back(sun);
-  scene::SceneObject planet;
-  planet.type = "planet";
-  planet.path = "planet";
-  scene::ParamValues& p = planet.params;
-  p.set("radius", o.radius);
-  p.set("dimension", o.dimension);
-  p.set("seed", std::int64_t(o.seed));
-  p.set("ocean", o.ocean);
-  p.set("snowLine", o.snow_line);
-  p.set("relief", o.relief);
-  p.set("subdivisions", std::int64_t(o.subdivisions));
-  p.set("clouds", o.clouds);
-  p.set("atmosphere", o.atmosphere);
-  s.objects.push_back(planet);
-  return s;
-}
-
 int run_planet(PlanetArgs args) {
   terrain::PlanetOptions& options = args.planet;
   if (args.seed < 0 || args.seed > 4294967295)
@@ -105,7 +73,7 @@ int run_planet(PlanetArgs args) {
     return report(s.error(), exit_failure);
   scene::RenderOptions render_options;
   render_options.threads = args.threads;
-  auto image = scene::render_scene(planet_scene(options, width, height, args.samples), render_options);
+  auto image = scene::render_scene(scene::planet_scene(options, width, height, args.samples), render_options);
   if (!image) return report(image.error(), exit_bad_input);
   // Everything is computed before anything is written.
   std::optional<geometry::Mesh> surface;

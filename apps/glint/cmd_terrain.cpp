@@ -14,7 +14,7 @@
 #include <glint/core/png.h>
 #include <glint/core/text.h>
 #include <glint/geometry/export.h>
-#include <glint/scene/render.h>
+#include <glint/scene/generated_views.h>
 #include <glint/terrain/terrain.h>
 #include <glint/terrain/terrain_mesh.h>
 
@@ -124,46 +124,10 @@ Status parse_tile(const std::string& text, terrain::TerrainOptions& options) {
   return {};
 }
 
-// The view: the terrain seen from the south, above its edge, lit by a low sun from the north-west.
-scene::SceneDescription view_scene(const terrain::TerrainLook& look, int width, int height, int samples) {
-  scene::SceneDescription s;
-  s.source = "terrain view";
-  s.base_dir = ".";
-  s.image.width = width;
-  s.image.height = height;
-  s.image.background = glm::vec3(0.58f, 0.72f, 0.9f);
-  s.image.samples = samples;
-  const double e = look.extent, top = look.height_scale;
-  s.camera.eye = glm::vec3(0, float(-1.15 * e), float(0.6 * e + top));
-  s.camera.center = glm::vec3(0, float(0.05 * e), float(0.1 * top));
-  s.camera.up = glm::vec3(0, 0, 1);
-  s.camera.fovy = 45;
-  s.camera.near = 0.02 * e;
-  s.camera.far = 10 * e;
-  s.shading = render::Shading::gouraud;
-  s.lighting.model.ambient = glm::vec4(0.3f, 0.3f, 0.33f, 1);
-  scene::SceneLight sun;
-  sun.light.position = glm::vec4(-0.6f, 0.35f, 0.7f, 0);
-  sun.light.diffuse = glm::vec4(1.0f, 0.96f, 0.88f, 1);
-  s.lights.push_back(sun);
-  scene::SceneObject terrain;
-  terrain.type = "terrain";
-  terrain.path = "terrain";
-  s.objects.push_back(terrain);
-  return s;
-}
-
 Result<Image8> render_view(const TerrainArgs& args, const terrain::TerrainLook& look, geometry::Mesh mesh) {
   int width = 0, height = 0;
   GLINT_TRY(parse_image_size(args.image_size, "--image-size", width, height));
-  // The mesh is already built: the scene's one object hands it over.
-  scene::TypeRegistry types;
-  types.add({"terrain", "the generated terrain", {}, [&mesh](const scene::ParamValues&, scene::BuildContext&) {
-               return Result<geometry::Mesh>(std::move(mesh));
-             }});
-  scene::RenderOptions options;
-  options.threads = args.threads;
-  return scene::render_scene(view_scene(look, width, height, args.samples), options, types);
+  return scene::render_terrain_view(std::move(mesh), look, width, height, args.samples, args.threads);
 }
 
 Image8 color_map(const terrain::Heightfield& field, const std::vector<glm::vec4>& colors) {
@@ -187,7 +151,8 @@ terrain::TerrainModel levels_and_colors(const terrain::Heightfield& field, const
 }
 
 // --tiles CxR -o DIR, over the ranks of an MPI run (terrain_tiles.h).
-int run_terrain_tiles(const cluster::Session& session, const TerrainArgs& args, const terrain::TerrainOptions& options) {
+int run_terrain_tiles(const cluster::Session& session, const TerrainArgs& args,
+                      const terrain::TerrainOptions& options) {
   TerrainTileJob job;
   job.options = options;
   auto grid = glint::parse_image_size(args.tiles, max_tile_grid_side);
@@ -203,11 +168,12 @@ int run_terrain_tiles(const cluster::Session& session, const TerrainArgs& args, 
   TileTally tally;
   if (Status written = write_terrain_tiles(session, job, tally); !written) return report(written.error(), exit_failure);
   if (session.is_root())
-    std::printf("terrain: %s, D = %.3f, %d x %d tiles of %d x %d samples, seed %llu; heightmaps: 0 is height %.6g, "
-                "65535 is %.6g (clamped)\n",
-                args.method.c_str(), options.dimension, job.columns, job.rows, options.size, options.size,
-                static_cast<unsigned long long>(options.seed), double(tile_height_low(options)),
-                double(tile_height_high(options)));
+    std::printf(
+        "terrain: %s, D = %.3f, %d x %d tiles of %d x %d samples, seed %llu; heightmaps: 0 is height %.6g, "
+        "65535 is %.6g (clamped)\n",
+        args.method.c_str(), options.dimension, job.columns, job.rows, options.size, options.size,
+        static_cast<unsigned long long>(options.seed), double(tile_height_low(options)),
+        double(tile_height_high(options)));
   if (args.resume && session.is_root())
     std::fprintf(stderr, "glint: terrain: %d tiles made, %d already written\n", tally.made, tally.skipped);
   return exit_ok;
@@ -220,9 +186,10 @@ int run_terrain(const TerrainArgs& args) {
   if (!session.is_root()) silence_reports();
   const bool tiles = !args.tiles.empty();
   if (tiles && (!args.tile.empty() || !args.heightmap.empty() || !args.mesh.empty() || !args.texture.empty()))
-    return report("--tiles: writes heightmaps and meshes into the folder -o names; not with --tile, --heightmap, "
-                  "--mesh or --texture",
-                  exit_bad_input);
+    return report(
+        "--tiles: writes heightmaps and meshes into the folder -o names; not with --tile, --heightmap, "
+        "--mesh or --texture",
+        exit_bad_input);
   if (tiles && args.output.empty()) return report("--tiles: give -o FOLDER for the tiles", exit_bad_input);
   if (!tiles && (args.no_mesh || args.resume)) return report("--no-mesh and --resume go with --tiles", exit_bad_input);
   if (!tiles && args.output.empty() && args.heightmap.empty() && args.mesh.empty() && args.texture.empty())
@@ -304,7 +271,7 @@ int run_terrain(const TerrainArgs& args) {
     const float high = fixed ? float(4 * options.amplitude) : *highest;
     if (fixed)
       std::fprintf(summary, "heightmap: 0 is height %.6g, 65535 is %.6g (clamped)\n", double(low), double(high));
-    if (Status s = write_png(args.heightmap, heightmap_image(*field, low, high)); !s)
+    if (Status s = write_png(args.heightmap, terrain::heightmap_image(*field, low, high)); !s)
       return report(s.error(), exit_failure);
   }
   if (!args.texture.empty())
@@ -371,7 +338,8 @@ const bool registered = register_command({
                      "CxR: a grid of C x R tiles (fbm, midpoint) of --size samples each, written into the folder "
                      "-o names (height-X-Y.png, mesh-X-Y.obj, tiles.json); shared out over the ranks under mpirun");
       app.add_flag("--no-mesh", a->no_mesh, "With --tiles: heightmaps only");
-      app.add_flag("--resume", a->resume, "With --tiles: skip the tiles whose files all exist (those of a stopped run)");
+      app.add_flag("--resume", a->resume,
+                   "With --tiles: skip the tiles whose files all exist (those of a stopped run)");
       app.add_flag("--raw", a->raw, "Keep the generator's heights instead of mapping them onto [0, 1]");
       app.add_option("--sea-level", a->sea_level, "The fraction of the terrain under water (default 0.3)")
           ->check(finite_number());

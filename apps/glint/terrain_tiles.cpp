@@ -18,8 +18,8 @@ namespace glint::cli {
 namespace {
 
 std::string tile_file(const std::string& folder, const char* kind, int x, int y, const char* extension) {
-  return (std::filesystem::path(folder) / (std::string(kind) + "-" + std::to_string(x) + "-" + std::to_string(y) +
-                                           extension))
+  return (std::filesystem::path(folder) /
+          (std::string(kind) + "-" + std::to_string(x) + "-" + std::to_string(y) + extension))
       .string();
 }
 
@@ -43,7 +43,7 @@ Status write_tile(const TerrainTileJob& job, int x, int y) {
   options.tile_y = y;
   auto field = terrain::generate_terrain(options, static_cast<int>(job.threads));
   if (!field) return field.error();
-  GLINT_TRY(write_png(files[0], heightmap_image(*field, tile_height_low(options), tile_height_high(options))));
+  GLINT_TRY(write_png(files[0], terrain::heightmap_image(*field, tile_height_low(options), tile_height_high(options))));
   if (job.mesh) {
     geometry::MeshMaterial material;
     material.name = "terrain";
@@ -85,14 +85,6 @@ std::string index_text(const TerrainTileJob& job) {
 }
 
 }  // namespace
-
-Image16 heightmap_image(const terrain::Heightfield& field, float low, float high) {
-  Image16 image(field.width, field.height, 1);
-  const float range = high > low ? high - low : 1.0f;
-  for (std::size_t i = 0; i < field.heights.size(); ++i)
-    image.samples[i] = to_unorm16((field.heights[i] - low) / range);
-  return image;
-}
 
 geometry::Mesh tile_mesh(const terrain::Heightfield& field, int tile_x, int tile_y, int rows, double height_scale) {
   geometry::Mesh mesh = terrain::heightfield_mesh(field, 1.0, height_scale);

@@ -22,9 +22,6 @@
 
 namespace glint::cli {
 
-// Heights as 16-bit samples, from `low` (0) to `high` (65535), clamped.
-Image16 heightmap_image(const terrain::Heightfield& field, float low, float high);
-
 // The heights of tiles' heightmaps, which must join: 0 is -4 amplitude,
 // 65535 is +4 amplitude.
 inline float tile_height_low(const terrain::TerrainOptions& options) { return float(-4 * options.amplitude); }

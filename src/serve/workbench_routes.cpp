@@ -26,7 +26,7 @@
 #include <glint/curves/space_filling.h>
 #include <glint/curves/surface_dimension.h>
 #include <glint/render/framebuffer.h>
-#include <glint/scene/registry.h>
+#include <glint/scene/generated_views.h>
 #include <glint/scene/render.h>
 #include <glint/terrain/planet.h>
 #include <glint/terrain/terrain.h>
@@ -112,8 +112,7 @@ class Parameters {
   const Query& query_;
 };
 
-Status size_within(const Parameters& p, const std::string& fallback, std::size_t max_pixels, int& width,
-                   int& height) {
+Status size_within(const Parameters& p, const std::string& fallback, std::size_t max_pixels, int& width, int& height) {
   const std::string text = p.text("size").value_or(fallback);
   auto size = parse_image_size(text, render::max_image_side);
   if (!size) return with_location(size.error(), "--size");
@@ -128,8 +127,8 @@ Status size_within(const Parameters& p, const std::string& fallback, std::size_t
 Status samples_within(int width, int height, int samples, std::size_t max_pixels) {
   const std::size_t subsamples = std::size_t(width) * std::size_t(height) * std::size_t(samples * samples);
   if (subsamples > 4 * max_pixels)
-    return make_error("width x height x samples^2 is " + std::to_string(subsamples) +
-                          ", over this server's limit of " + std::to_string(4 * max_pixels),
+    return make_error("width x height x samples^2 is " + std::to_string(subsamples) + ", over this server's limit of " +
+                          std::to_string(4 * max_pixels),
                       "--samples");
   return {};
 }
@@ -167,8 +166,7 @@ Result<curves::BuiltCurve> build_curve(const Parameters& p, const std::string& k
   const std::optional<std::string> generator_given = p.text("generator");
   if ((kind == "dragon" || kind == "levy") && generator_given)
     return make_error("--generator: '" + kind + "' has its own generator; use 'glint curve koch --generator ...'");
-  const std::string generator_text =
-      generator_given.value_or(kind == "koch" || kind == "snowflake" ? "koch" : kind);
+  const std::string generator_text = generator_given.value_or(kind == "koch" || kind == "snowflake" ? "koch" : kind);
   auto initiator = curves::parse_initiator(initiator_text);
   if (!initiator) return with_location(initiator.error(), "--initiator");
   auto generator = curves::parse_generator(generator_text);
@@ -183,8 +181,11 @@ Result<curves::BuiltCurve> build_curve(const Parameters& p, const std::string& k
 }
 
 json fit_json(const curves::DimensionFit& fit) {
-  return {{"dimension", fit.dimension}, {"method", fit.method}, {"rSquared", fit.r_squared},
-          {"scales", fit.scales},       {"values", fit.values}};
+  return {{"dimension", fit.dimension},
+          {"method", fit.method},
+          {"rSquared", fit.r_squared},
+          {"scales", fit.scales},
+          {"values", fit.values}};
 }
 
 Result<json> curve_answer(const Query& query) {
@@ -200,13 +201,11 @@ Result<json> curve_answer(const Query& query) {
     for (const glm::dvec2& point : polyline.points) largest = std::max({largest, std::abs(point.x), std::abs(point.y)});
   const char* input = p->text("initiator") ? "--initiator" : "--generator";
   if (!std::isfinite(largest) || !std::isfinite(built->exact_length))
-    return make_error(std::string(input) + ": the curve's " +
-                          (std::isfinite(largest) ? "length" : "coordinates") +
+    return make_error(std::string(input) + ": the curve's " + (std::isfinite(largest) ? "length" : "coordinates") +
                           " passes the largest double; give smaller coordinates",
                       "curve");
 
-  json answer = {{"description", built->description}, {"segments", built->segments},
-                 {"length", built->exact_length}};
+  json answer = {{"description", built->description}, {"segments", built->segments}, {"length", built->exact_length}};
   answer["dimension"] = built->dimension
                             ? json{{"value", built->dimension->value}, {"formula", built->dimension->formula}}
                             : json(nullptr);
@@ -237,10 +236,9 @@ struct TerrainRequest {
 };
 
 Result<TerrainRequest> terrain_request(const Query& query, const ServerOptions& server) {
-  auto p = Parameters::read(query,
-                            {"method", "dimension", "size", "seed", "sea-level", "snow-line", "height-scale",
-                             "image-size", "samples"},
-                            "terrain");
+  auto p = Parameters::read(
+      query, {"method", "dimension", "size", "seed", "sea-level", "snow-line", "height-scale", "image-size", "samples"},
+      "terrain");
   if (!p) return p.error();
   TerrainRequest request;
   terrain::TerrainOptions& options = request.options;
@@ -302,58 +300,10 @@ class TerrainCache {
   std::deque<std::pair<std::string, std::shared_ptr<const terrain::Heightfield>>> entries_;
 };
 
-// `glint terrain --heightmap`'s samples: normalised heights over the whole 16-bit range.
-Image16 heightmap_image(const terrain::Heightfield& field) {
-  const auto [lowest, highest] = std::minmax_element(field.heights.begin(), field.heights.end());
-  const float low = *lowest, range = *highest > *lowest ? *highest - *lowest : 1.0f;
-  Image16 image(field.width, field.height, 1);
-  for (std::size_t i = 0; i < field.heights.size(); ++i)
-    image.samples[i] = to_unorm16((field.heights[i] - low) / range);
-  return image;
-}
-
-// The view `glint terrain -o` draws (apps/glint/cmd_terrain.cpp's
-// view_scene): seen from the south, above its edge, lit by a low sun from the
-// north-west. The endpoint tests compare the two pictures pixel for pixel.
-scene::SceneDescription terrain_view_scene(const terrain::TerrainLook& look, int width, int height, int samples) {
-  scene::SceneDescription s;
-  s.source = "terrain view";
-  s.base_dir = ".";
-  s.image.width = width;
-  s.image.height = height;
-  s.image.background = glm::vec3(0.58f, 0.72f, 0.9f);
-  s.image.samples = samples;
-  const double e = look.extent, top = look.height_scale;
-  s.camera.eye = glm::vec3(0, float(-1.15 * e), float(0.6 * e + top));
-  s.camera.center = glm::vec3(0, float(0.05 * e), float(0.1 * top));
-  s.camera.up = glm::vec3(0, 0, 1);
-  s.camera.fovy = 45;
-  s.camera.near = 0.02 * e;
-  s.camera.far = 10 * e;
-  s.shading = render::Shading::gouraud;
-  s.lighting.model.ambient = glm::vec4(0.3f, 0.3f, 0.33f, 1);
-  scene::SceneLight sun;
-  sun.light.position = glm::vec4(-0.6f, 0.35f, 0.7f, 0);
-  sun.light.diffuse = glm::vec4(1.0f, 0.96f, 0.88f, 1);
-  s.lights.push_back(sun);
-  scene::SceneObject object;
-  object.type = "terrain";
-  object.path = "terrain";
-  s.objects.push_back(object);
-  return s;
-}
-
 Result<Image8> terrain_view(const TerrainRequest& request, const terrain::Heightfield& field, unsigned threads) {
   terrain::TerrainModel model = terrain::terrain_model(field, request.look);
-  scene::TypeRegistry types;
-  types.add({"terrain", "the generated terrain", {},
-             [mesh = std::move(model.mesh)](const scene::ParamValues&, scene::BuildContext&) mutable {
-               return Result<geometry::Mesh>(std::move(mesh));
-             }});
-  scene::RenderOptions options;
-  options.threads = threads;
-  return scene::render_scene(terrain_view_scene(request.look, request.width, request.height, request.samples),
-                             options, types);
+  return scene::render_terrain_view(std::move(model.mesh), request.look, request.width, request.height, request.samples,
+                                    threads);
 }
 
 // What `glint terrain` prints and `glint dimension` measures on its heightmap.
@@ -362,10 +312,10 @@ json terrain_summary(const TerrainRequest& request, const terrain::Heightfield& 
   const float sea = look.sea_level > 0 ? terrain::height_quantile(field, look.sea_level)
                                        : *std::min_element(field.heights.begin(), field.heights.end());
   const float snow = std::max(terrain::height_quantile(field, look.snow_line), sea);
-  json answer = {{"method", request.method},       {"dimension", request.options.dimension},
-                 {"size", request.options.size},   {"seed", request.options.seed},
-                 {"seaHeight", double(sea)},       {"snowHeight", double(snow)}};
-  const Image16 map = heightmap_image(field);
+  json answer = {{"method", request.method},     {"dimension", request.options.dimension},
+                 {"size", request.options.size}, {"seed", request.options.seed},
+                 {"seaHeight", double(sea)},     {"snowHeight", double(snow)}};
+  const Image16 map = terrain::heightmap_image(field);
   const std::vector<float> heights(map.samples.begin(), map.samples.end());
   auto measured = curves::surface_dimension(heights, map.width, map.height);
   answer["measured"] = measured ? fit_json(*measured) : json{{"error", measured.error().message()}};
@@ -383,10 +333,10 @@ struct PlanetRequest {
 };
 
 Result<PlanetRequest> planet_request(const Query& query, const ServerOptions& server) {
-  auto p = Parameters::read(query,
-                            {"seed", "ocean", "dimension", "clouds", "atmosphere", "relief", "snow-line",
-                             "subdivisions", "size", "samples"},
-                            "planet");
+  auto p = Parameters::read(
+      query,
+      {"seed", "ocean", "dimension", "clouds", "atmosphere", "relief", "snow-line", "subdivisions", "size", "samples"},
+      "planet");
   if (!p) return p.error();
   PlanetRequest request;
   terrain::PlanetOptions& o = request.planet;
@@ -406,47 +356,12 @@ Result<PlanetRequest> planet_request(const Query& query, const ServerOptions& se
   GLINT_TRY(p->in_range("samples", 1, render::max_samples_per_side, request.samples));
   if (Status valid = terrain::validate_planet_options(o); !valid) return with_flag_place(valid.error());
   if (o.subdivisions > max_served_planet_subdivisions)
-    return make_error("an icosphere level above " + std::to_string(max_served_planet_subdivisions) +
-                          " is over this server's limit",
-                      "--subdivisions");
+    return make_error(
+        "an icosphere level above " + std::to_string(max_served_planet_subdivisions) + " is over this server's limit",
+        "--subdivisions");
   GLINT_TRY(size_within(*p, "800x800", server.limits.max_pixels, request.width, request.height));
   GLINT_TRY(samples_within(request.width, request.height, request.samples, server.limits.max_pixels));
   return request;
-}
-
-// The scene `glint planet` draws (apps/glint/cmd_planet.cpp's planet_scene,
-// which examples/planets/planet.json spells out).
-scene::SceneDescription planet_scene(const PlanetRequest& request) {
-  const terrain::PlanetOptions& o = request.planet;
-  scene::SceneDescription s;
-  s.source = "glint planet";
-  s.image.width = request.width;
-  s.image.height = request.height;
-  s.image.samples = request.samples;
-  s.camera.eye = glm::vec3(0, float(o.radius * 1.1), float(o.radius * 3.6));
-  s.camera.fovy = 36;
-  s.camera.near = o.radius * 0.5;
-  s.camera.far = o.radius * 10;
-  s.lighting.model.ambient = glm::vec4(0.04f, 0.04f, 0.05f, 1);
-  scene::SceneLight sun;
-  sun.light.position = glm::vec4(-1.0f, 0.35f, 0.55f, 0.0f);
-  sun.light.diffuse = glm::vec4(1.0f, 0.97f, 0.92f, 1);
-  s.lights.push_back(sun);
-  scene::SceneObject planet;
-  planet.type = "planet";
-  planet.path = "planet";
-  scene::ParamValues& params = planet.params;
-  params.set("radius", o.radius);
-  params.set("dimension", o.dimension);
-  params.set("seed", std::int64_t(o.seed));
-  params.set("ocean", o.ocean);
-  params.set("snowLine", o.snow_line);
-  params.set("relief", o.relief);
-  params.set("subdivisions", std::int64_t(o.subdivisions));
-  params.set("clouds", o.clouds);
-  params.set("atmosphere", o.atmosphere);
-  s.objects.push_back(planet);
-  return s;
 }
 
 // ---- Colour -------------------------------------------------------------
@@ -550,7 +465,8 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
     return gate.acquire(never);
   };
 
-  http.Get("/api/curve", [](const httplib::Request& q, httplib::Response& r) { answer_json(r, curve_answer(q.params)); });
+  http.Get("/api/curve",
+           [](const httplib::Request& q, httplib::Response& r) { answer_json(r, curve_answer(q.params)); });
   http.Get("/api/colour",
            [](const httplib::Request& q, httplib::Response& r) { answer_json(r, colour_answer(q.params)); });
 
@@ -571,7 +487,7 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
              if (!held) return answer_error(r, 503, held.error().message());
              auto field = terrains->field(request->options, threads);
              if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
-             auto png = encode_png(heightmap_image(**field));
+             auto png = encode_png(terrain::heightmap_image(**field));
              if (!png) return answer_error(r, 500, png.error().message());
              r.set_header("Cache-Control", "no-store");
              r.set_content(*png, "image/png");
@@ -592,7 +508,11 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
     if (!held) return answer_error(r, 503, held.error().message());
     scene::RenderOptions render_options;
     render_options.threads = threads;
-    answer_png(r, scene::render_scene(planet_scene(*request), render_options), "planet");
+    answer_png(
+        r,
+        scene::render_scene(scene::planet_scene(request->planet, request->width, request->height, request->samples),
+                            render_options),
+        "planet");
   });
 }
 

@@ -506,4 +506,18 @@ Heightfield flooded(const Heightfield& field, float sea_level) {
   return out;
 }
 
+Image16 heightmap_image(const Heightfield& field, float low, float high) {
+  Image16 image(field.width, field.height, 1);
+  const float range = high > low ? high - low : 1.0f;
+  for (std::size_t i = 0; i < field.heights.size(); ++i)
+    image.samples[i] = to_unorm16((field.heights[i] - low) / range);
+  return image;
+}
+
+Image16 heightmap_image(const Heightfield& field) {
+  if (field.heights.empty()) return Image16(field.width, field.height, 1);
+  const auto [lowest, highest] = std::minmax_element(field.heights.begin(), field.heights.end());
+  return heightmap_image(field, *lowest, *highest);
+}
+
 }  // namespace glint::terrain

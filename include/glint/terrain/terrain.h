@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glint/core/image.h>
 #include <glint/core/result.h>
 
 namespace glint::terrain {
@@ -106,5 +107,11 @@ float height_quantile(const Heightfield& field, double fraction);
 
 // The heights with everything below `sea_level` raised to it (flat water).
 Heightfield flooded(const Heightfield& field, float sea_level);
+
+// The heights as 16-bit grey samples, `low` at 0 and `high` at 65535,
+// clamped (a heightmap file); low >= high maps every height as if the range were 1.
+Image16 heightmap_image(const Heightfield& field, float low, float high);
+// The same over the field's own range, lowest height to highest.
+Image16 heightmap_image(const Heightfield& field);
 
 }  // namespace glint::terrain
