@@ -581,17 +581,7 @@ class Rasterizer {
       y[0] = y[3] = sy1;
       y[1] = y[2] = sy2;
     }
-    // Edge k from corner k to k + 1: inside where c + dcdy Y - dcdx X > 0 at
-    // the pixel (X, Y) in 1/256 pixels, the fill rule (left and bottom edges
-    // in) folded into c.
-    std::int64_t c[4], dcdx[4], dcdy[4];
-    for (int k = 0; k < 4; ++k) {
-      const int next = (k + 1) % 4;
-      dcdy[k] = x[k] - x[next];
-      dcdx[k] = y[k] - y[next];
-      c[k] = dcdx[k] * x[k] - dcdy[k] * y[k];
-      if (dcdx[k] < 0 || (dcdx[k] == 0 && dcdy[k] > 0)) ++c[k];
-    }
+    const auto [c, dcdx, dcdy] = quad_edges(x, y);
     const int x0 = int((std::min({x[0], x[1], x[2], x[3]}) + subpixel_one - 1) >> subpixel_bits);
     const int x1 = int((std::max({x[0], x[1], x[2], x[3]}) + subpixel_one - 1) >> subpixel_bits) - 1;
     const int y0 = int((std::min({y[0], y[1], y[2], y[3]}) + subpixel_one - 1) >> subpixel_bits);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/vec2.hpp>
@@ -32,6 +33,26 @@ struct SmoothFragment {
   float weights[2] = {1, 0};
 };
 
+// The edge functions of a quad whose fixed-point corners go clockwise (y up):
+// edge k, from corner k to k + 1, holds pixel (X, Y) (its centre, in 1/256
+// pixels) where c + dcdy Y - dcdx X > 0, the fill rule (left and bottom edges
+// in) folded into c.
+struct QuadEdges {
+  std::array<std::int64_t, 4> c, dcdx, dcdy;
+};
+
+inline QuadEdges quad_edges(const std::int64_t (&x)[4], const std::int64_t (&y)[4]) {
+  QuadEdges e;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t next = (k + 1) % 4;
+    e.dcdy[k] = x[k] - x[next];
+    e.dcdx[k] = y[k] - y[next];
+    e.c[k] = e.dcdx[k] * x[k] - e.dcdy[k] * y[k];
+    if (e.dcdx[k] < 0 || (e.dcdx[k] == 0 && e.dcdy[k] > 0)) ++e.c[k];
+  }
+  return e;
+}
+
 // Calls visit(x, y) for each pixel of `box` whose centre the convex quad
 // `corners` (in order around it, either way) covers, with the triangles' fill rule.
 template <class Visit>
@@ -48,16 +69,7 @@ void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox
     std::swap(x[1], x[3]);
     std::swap(y[1], y[3]);
   }
-  // Edge k from corner k to k + 1: inside where c + dcdy Y - dcdx X > 0 at
-  // pixel (X, Y) (its centre, in 1/256 pixels), left and bottom edges in.
-  std::int64_t c[4], dcdx[4], dcdy[4];
-  for (int k = 0; k < 4; ++k) {
-    const int next = (k + 1) % 4;
-    dcdy[k] = x[k] - x[next];
-    dcdx[k] = y[k] - y[next];
-    c[k] = dcdx[k] * x[k] - dcdy[k] * y[k];
-    if (dcdx[k] < 0 || (dcdx[k] == 0 && dcdy[k] > 0)) ++c[k];
-  }
+  const auto [c, dcdx, dcdy] = quad_edges(x, y);
   auto first = [](std::int64_t v) { return int((v + subpixel_one - 1) >> subpixel_bits); };
   const int x0 = std::max(first(std::min({x[0], x[1], x[2], x[3]})), box.x0);
   const int x1 = std::min(first(std::max({x[0], x[1], x[2], x[3]})) - 1, box.x1 - 1);
@@ -67,7 +79,8 @@ void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox
     for (int px = x0; px <= x1; ++px) {
       bool inside = true;
       for (int k = 0; k < 4 && inside; ++k)
-        inside = c[k] + dcdy[k] * (std::int64_t(py) << subpixel_bits) - dcdx[k] * (std::int64_t(px) << subpixel_bits) > 0;
+        inside =
+            c[k] + dcdy[k] * (std::int64_t(py) << subpixel_bits) - dcdx[k] * (std::int64_t(px) << subpixel_bits) > 0;
       if (inside) visit(px, py);
     }
   }
