@@ -470,37 +470,34 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
   http.Get("/api/colour",
            [](const httplib::Request& q, httplib::Response& r) { answer_json(r, colour_answer(q.params)); });
 
-  http.Get("/api/terrain", [options, terrains, threads, slot](const httplib::Request& q, httplib::Response& r) {
-    auto request = terrain_request(q.params, options);
-    if (!request) return answer_error(r, 400, request.error().message());
-    auto held = slot();
-    if (!held) return answer_error(r, 503, held.error().message());
-    auto field = terrains->field(request->options, threads);
-    if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
-    answer_json(r, terrain_summary(*request, **field));
-  });
+  // A terrain endpoint: the request checked, a slot held, the heightfield
+  // generated (or found in the cache), then `answer` writes the response.
+  auto terrain_route = [options, terrains, threads, slot](auto answer) {
+    return [options, terrains, threads, slot, answer](const httplib::Request& q, httplib::Response& r) {
+      auto request = terrain_request(q.params, options);
+      if (!request) return answer_error(r, 400, request.error().message());
+      auto held = slot();
+      if (!held) return answer_error(r, 503, held.error().message());
+      auto field = terrains->field(request->options, threads);
+      if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
+      answer(r, *request, **field);
+    };
+  };
+  http.Get("/api/terrain",
+           terrain_route([](httplib::Response& r, const TerrainRequest& request, const terrain::Heightfield& field) {
+             answer_json(r, terrain_summary(request, field));
+           }));
   http.Get("/api/terrain-heightmap.png",
-           [options, terrains, threads, slot](const httplib::Request& q, httplib::Response& r) {
-             auto request = terrain_request(q.params, options);
-             if (!request) return answer_error(r, 400, request.error().message());
-             auto held = slot();
-             if (!held) return answer_error(r, 503, held.error().message());
-             auto field = terrains->field(request->options, threads);
-             if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
-             auto png = encode_png(terrain::heightmap_image(**field));
+           terrain_route([](httplib::Response& r, const TerrainRequest&, const terrain::Heightfield& field) {
+             auto png = encode_png(terrain::heightmap_image(field));
              if (!png) return answer_error(r, 500, png.error().message());
              r.set_header("Cache-Control", "no-store");
              r.set_content(*png, "image/png");
-           });
-  http.Get("/api/terrain.png", [options, terrains, threads, slot](const httplib::Request& q, httplib::Response& r) {
-    auto request = terrain_request(q.params, options);
-    if (!request) return answer_error(r, 400, request.error().message());
-    auto held = slot();
-    if (!held) return answer_error(r, 503, held.error().message());
-    auto field = terrains->field(request->options, threads);
-    if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
-    answer_png(r, terrain_view(*request, **field, threads), "terrain");
-  });
+           }));
+  http.Get("/api/terrain.png", terrain_route([threads](httplib::Response& r, const TerrainRequest& request,
+                                                       const terrain::Heightfield& field) {
+             answer_png(r, terrain_view(request, field, threads), "terrain");
+           }));
   http.Get("/api/planet.png", [options, threads, slot](const httplib::Request& q, httplib::Response& r) {
     auto request = planet_request(q.params, options);
     if (!request) return answer_error(r, 400, request.error().message());
