@@ -87,6 +87,19 @@ inline std::uint32_t triangles_per_step(Primitive type) {
   return type == Primitive::quads || type == Primitive::quad_strip ? 2 : 1;
 }
 
+// How many triangles assemble_triangles emits for a whole range of n vertices.
+inline std::uint32_t triangle_count(Primitive type, std::uint32_t n) {
+  switch (type) {
+    case Primitive::triangles: return n / 3;
+    case Primitive::triangle_strip:
+    case Primitive::triangle_fan:
+    case Primitive::polygon: return n < 3 ? 0 : n - 2;
+    case Primitive::quads: return n / 4 * 2;
+    case Primitive::quad_strip: return n < 4 ? 0 : (n - 2) / 2 * 2;
+    default: return 0;
+  }
+}
+
 // A run of one range's assembly loop positions [begin, end) (see
 // assemble_triangles); chunks of consecutive pieces are set up in parallel.
 struct Piece {

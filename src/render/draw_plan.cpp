@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "assembly.h"
 #include "stages.h"
 #include "vertex_stage.h"
 
@@ -94,8 +95,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   plan.directional = lit && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
-  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes &&
-                       !DirectionalLighting::has_specular(state.front_material);
+  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes;
 
   // 3. What set-up interpolates (planned before assembly, which reads it).
   plan.flat = state.shading == Shading::flat;
@@ -150,8 +150,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
 
   // 2. Primitive assembly: the triangle filter.
   std::size_t listed_triangles = 0;
-  for (const geometry::PrimitiveRange& range : ranges)
-    if (range.type == geometry::Primitive::triangles) listed_triangles += range.count / 3;
+  for (const geometry::PrimitiveRange& range : ranges) listed_triangles += triangle_count(range.type, range.count);
   plan.filter_triangles = plan.fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
                           listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
   plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull;

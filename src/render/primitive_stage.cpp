@@ -304,32 +304,61 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
             first_edge = false;
           }
         };
+        // The triangles of a filtered block that may draw: those the filter
+        // shaded are binned as their fragments, the others assembled
+        // (triangle(t) is the block's triangle t).
+        auto take_filtered = [&](auto&& triangle) {
+          for (std::uint64_t keep = filtered.may_draw; keep != 0; keep &= keep - 1) {
+            const int t = __builtin_ctzll(keep);
+            if ((filtered.shaded >> t & 1) == 0) {
+              assemble(triangle(t));
+              continue;
+            }
+            // Shaded by the filter, as add_triangle would have: its fragments, row by row.
+            const int slot = filtered.slot[t];
+            for (unsigned cover = filtered.coverage[slot]; cover != 0; cover &= cover - 1) {
+              const int at = __builtin_ctz(cover);
+              bin_fragment(work, {filtered.x0[slot] + at % 4, filtered.y0[slot] + at / 4, filtered.depth[at][slot],
+                                  filtered.color[at][slot]});
+            }
+          }
+        };
+        constexpr std::uint32_t block = 64;
         if (range.type == Primitive::triangles && plan.filter_triangles) {
           // Filled triangles that surely draw nothing are passed over a vector at a time.
           const std::uint32_t end = std::min(pieces[piece].end, n - n % 3);
-          constexpr std::uint32_t block = 64;
           for (std::uint32_t i = pieces[piece].begin; i < end; i += 3 * block) {
             const int count = int(std::min(block, (end - i) / 3));
             // The vertex records of the next block, fetched while this one is filtered.
             const std::uint32_t next = i + 3 * block, next_end = std::min(end, next + 3 * block);
             for (std::uint32_t k = next; k < next_end; ++k) __builtin_prefetch(&screen[idx[k]]);
             filter_triangles(idx + i, count, filter_vertices, fb.width(), fb.height(), filtered);
-            for (std::uint64_t keep = filtered.may_draw; keep != 0; keep &= keep - 1) {
-              const int t = __builtin_ctzll(keep);
-              if ((filtered.shaded >> t & 1) == 0) {
-                const std::uint32_t first = i + 3 * std::uint32_t(t);
-                assemble({first, first + 1, first + 2, first + 2, 0, 0});
-                continue;
-              }
-              // Shaded by the filter, as add_triangle would have: its fragments, row by row.
-              const int slot = filtered.slot[t];
-              for (unsigned cover = filtered.coverage[slot]; cover != 0; cover &= cover - 1) {
-                const int at = __builtin_ctz(cover);
-                bin_fragment(work, {filtered.x0[slot] + at % 4, filtered.y0[slot] + at / 4, filtered.depth[at][slot],
-                                    filtered.color[at][slot]});
-              }
-            }
+            take_filtered([i](int t) {
+              const std::uint32_t first = i + 3 * std::uint32_t(t);
+              return AssembledTriangle{first, first + 1, first + 2, first + 2, 0, 0};
+            });
           }
+        } else if (plan.filter_triangles) {
+          // The other types (strips, fans, quads: most of immediate mode)
+          // are assembled a block at a time, their corners in the order
+          // set-up receives them, and filtered as GL_TRIANGLES are.
+          AssembledTriangle assembled[block];
+          std::uint32_t block_corners[3 * block];
+          std::uint32_t count = 0;
+          auto filter_block = [&] {
+            filter_triangles(block_corners, int(count), filter_vertices, fb.width(), fb.height(), filtered);
+            take_filtered([&](int t) { return assembled[t]; });
+            count = 0;
+          };
+          assemble_triangles(range.type, n, pieces[piece].begin, pieces[piece].end, [&](const AssembledTriangle& t) {
+            if (t.c + block < n) __builtin_prefetch(&screen[idx[t.c + block]]);  // the next block's
+            assembled[count] = t;
+            block_corners[3 * count] = idx[t.a];
+            block_corners[3 * count + 1] = idx[t.b];
+            block_corners[3 * count + 2] = idx[t.c];
+            if (++count == block) filter_block();
+          });
+          if (count > 0) filter_block();
         } else {
           assemble_triangles(range.type, n, pieces[piece].begin, pieces[piece].end, assemble);
         }

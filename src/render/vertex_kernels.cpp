@@ -2,6 +2,7 @@
 #define HWY_TARGET_INCLUDE "vertex_kernels.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <cmath>
 #include <cstring>
 
 #include <hwy/highway.h>
@@ -78,7 +79,8 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
     VF vertex_color[4];
     for (int k = 0; k < 4; ++k) vertex_color[k] = attribute(b.colors, b.color_per_vertex, 4, k);
     auto material = [&](bool tracks, const float* value, int k) { return tracks ? vertex_color[k] : set(value[k]); };
-    // DirectionalLighting::illuminate without the specular term.
+    // DirectionalLighting::illuminate; powf lane by lane, so that each
+    // specular term is the scalar stage's bits.
     VF color[3];
     for (int k = 0; k < 3; ++k)
       color[k] = hn::Add(material(b.tracks_emission, b.emission, k),
@@ -89,10 +91,28 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
           hn::Add(hn::Add(hn::Mul(normal[0], set(light.to_light[0])), hn::Mul(normal[1], set(light.to_light[1]))),
                   hn::Mul(normal[2], set(light.to_light[2])));
       const auto lit = hn::Gt(n_dot_l, zero);
+      auto highlighted = hn::FirstN(d, 0);
+      VF power = zero;
+      if (b.specular) {
+        const VF highlight =
+            hn::Add(hn::Add(hn::Mul(normal[0], set(light.halfway[0])), hn::Mul(normal[1], set(light.halfway[1]))),
+                    hn::Mul(normal[2], set(light.halfway[2])));
+        highlighted = hn::And(lit, hn::Gt(highlight, zero));
+        if (!hn::AllFalse(d, highlighted)) {
+          HWY_ALIGN float lane_power[HWY_MAX_BYTES / sizeof(float)];
+          hn::Store(highlight, d, lane_power);
+          for (std::size_t i = 0; i < lanes; ++i)
+            lane_power[i] = lane_power[i] > 0 ? std::pow(lane_power[i], b.shininess) : 0.0f;
+          power = hn::Load(d, lane_power);
+        }
+      }
       for (int k = 0; k < 3; ++k) {
         const VF contribution = hn::Mul(material(b.tracks_ambient, b.ambient, k), set(light.ambient[k]));
         const VF diffuse = hn::Mul(hn::Mul(n_dot_l, material(b.tracks_diffuse, b.diffuse, k)), set(light.diffuse[k]));
-        color[k] = hn::Add(color[k], hn::IfThenElse(lit, hn::Add(contribution, diffuse), contribution));
+        VF lit_contribution = hn::Add(contribution, diffuse);
+        const VF specular = hn::Mul(hn::Mul(power, set(b.specular_color[k])), set(light.specular[k]));
+        lit_contribution = hn::IfThenElse(highlighted, hn::Add(lit_contribution, specular), lit_contribution);
+        color[k] = hn::Add(color[k], hn::IfThenElse(lit, lit_contribution, contribution));
       }
     }
     for (int k = 0; k < 3; ++k) hn::Store(Clamp01(d, color[k]), d, out[6 + k]);

@@ -1,11 +1,12 @@
 #pragma once
 // The vertex stage of lit Gouraud draws in SIMD, a vector of vertices at a
 // time, for the common case: directional lights without spotlights, an
-// infinite viewer, no specular term, one-sided lighting. Each lane does the
-// scalar stage's arithmetic in the same order (glm's matrix products, GL's
-// lighting equation as DirectionalLighting evaluates it, the viewport
-// mapping), without fused multiply-adds, so the records are the same bits
-// on every instruction set and the same as the scalar stage's.
+// infinite viewer, the halfway vector's specular term, one-sided lighting.
+// Each lane does the scalar stage's arithmetic in the same order (glm's
+// matrix products, GL's lighting equation as DirectionalLighting evaluates
+// it, powf itself, the viewport mapping), without fused multiply-adds, so
+// the records are the same bits on every instruction set and the same as
+// the scalar stage's.
 
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +21,8 @@ inline std::int64_t to_fixed(float v) {
 
 struct VertexLight {
   float to_light[3];  // unit direction
-  float ambient[3], diffuse[3];
+  float halfway[3];   // normalize(to_light + (0, 0, 1)), for the specular term
+  float ambient[3], diffuse[3], specular[3];
 };
 
 struct VertexBatch {
@@ -34,6 +36,9 @@ struct VertexBatch {
   // The front material; the members GL_COLOR_MATERIAL tracks take the vertex colour.
   float emission[4], ambient[4], diffuse[4];
   bool tracks_emission = false, tracks_ambient = false, tracks_diffuse = false;
+  // The specular term, where the material has one (its colour is never tracked here).
+  bool specular = false;
+  float specular_color[3], shininess = 0;
   float model_ambient[3];
   const VertexLight* lights = nullptr;
   int light_count = 0;

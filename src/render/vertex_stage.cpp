@@ -40,14 +40,19 @@ VertexBatch vertex_batch(const DrawState& state, const MeshView& mesh, const glm
     b.tracks_ambient = mode == ColorMaterialMode::ambient || mode == ColorMaterialMode::ambient_and_diffuse;
     b.tracks_diffuse = mode == ColorMaterialMode::diffuse || mode == ColorMaterialMode::ambient_and_diffuse;
   }
+  b.specular = DirectionalLighting::has_specular(m);
+  for (int k = 0; k < 3; ++k) b.specular_color[k] = m.specular[k];
+  b.shininess = m.shininess;
   for (int k = 0; k < 3; ++k) b.model_ambient[k] = state.lighting.model.ambient[k];
   for (std::size_t i = 0; i < state.lighting.lights.size(); ++i) {
     const Light& light = state.lighting.lights[i];
     VertexLight& l = lights.emplace_back();
     for (int k = 0; k < 3; ++k) {
       l.to_light[k] = lighting.to_light(i)[k];
+      l.halfway[k] = lighting.halfway(i)[k];
       l.ambient[k] = light.ambient[k];
       l.diffuse[k] = light.diffuse[k];
+      l.specular[k] = light.specular[k];
     }
   }
   b.lights = lights.data();
@@ -149,8 +154,7 @@ VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, con
   reserve_fresh(screen, vertex_count);
   screen.resize(vertex_count);
   // The SIMD vertex stage (vertex_kernels.h) where it applies: only the
-  // window-space records are kept, the lights are directional and the
-  // lit colour has no specular term.
+  // window-space records are kept and the lights are directional.
   std::optional<VertexBatch> batch;
   std::vector<VertexLight> batch_lights;
   if (plan.simd_vertices)

@@ -43,8 +43,9 @@ class DirectionalLighting {
     return material.specular.r != 0 || material.specular.g != 0 || material.specular.b != 0;
   }
 
-  // Light i's direction in eye space, normalised.
+  // Light i's direction in eye space, normalised, and its halfway vector.
   [[nodiscard]] const glm::vec3& to_light(std::size_t i) const { return to_light_[i]; }
+  [[nodiscard]] const glm::vec3& halfway(std::size_t i) const { return halfway_[i]; }
 
   [[nodiscard]] glm::vec4 illuminate(const Material& material, const glm::vec3& normal) const {
     glm::vec3 color = glm::vec3(material.emission) + glm::vec3(material.ambient) * glm::vec3(lighting_.model.ambient);

@@ -2,6 +2,8 @@
 // parallel chunks equals the same primitives drawn call by call, per-pixel
 // Phong shading by the SIMD kernel equals GL's lighting equation evaluated
 // at each pixel's normal, and every instruction set gives the same bytes.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -246,15 +248,25 @@ TEST(SmallTriangles, DrawnWholeEqualTheGeneralPath) {
   }
 }
 
-// Filled Gouraud triangles keep only window-space records per vertex and
-// shade the corners of clipped triangles again; a draw that also holds a
-// point (which keeps every vertex's shading) must give the same bytes.
-TEST(SmallTriangles, ClippedCornersShadedAgainEqualTheKeptShading) {
+// A framebuffer's colour, then its depth (which shows a vertex moved by 1/256 pixel more often).
+std::vector<std::uint8_t> color_and_depth_bytes(Framebuffer& fb) {
+  std::vector<std::uint8_t> bytes = fb.resolve(4).samples;
+  for (int y = 0; y < side; ++y) {
+    const auto* depth = reinterpret_cast<const std::uint8_t*>(fb.depth_row(y));
+    bytes.insert(bytes.end(), depth, depth + side * sizeof(float));
+  }
+  return bytes;
+}
+
+// Small lit triangles around the view's edges and across the near plane
+// (z = -1 in eye space) of clipped_view_state's perspective view, with
+// random normals and colours, then one point behind the viewer (it draws
+// nothing, but a draw holding it keeps every vertex's full shading).
+Mesh triangles_and_a_point() {
   Mesh mesh;
   std::uint32_t seed = 11;
   mesh.begin(Primitive::triangles);
   for (int i = 0; i < 3000; ++i) {
-    // Triangles around the view's edges and across the near plane (z = -1 in eye space).
     const glm::vec3 centre(uniform(seed) * 3 - 1.5f, uniform(seed) * 3 - 1.5f, -0.5f - uniform(seed) * 3);
     for (int k = 0; k < 3; ++k) {
       mesh.positions.push_back(centre + glm::vec3(uniform(seed) - 0.5f, uniform(seed) - 0.5f, uniform(seed) - 0.5f));
@@ -264,12 +276,14 @@ TEST(SmallTriangles, ClippedCornersShadedAgainEqualTheKeptShading) {
       mesh.ranges.back().count += 1;
     }
   }
-  mesh.positions.push_back({0, 0, 5});  // behind the viewer: the point draws nothing
+  mesh.positions.push_back({0, 0, 5});
   mesh.normals.push_back({0, 0, 1});
   mesh.colors.push_back({1, 1, 1, 1});
   mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
-  const geometry::PrimitiveRange triangles = mesh.ranges[0];
-  const geometry::PrimitiveRange point{Primitive::points, triangles.count, 1, 0};
+  return mesh;
+}
+
+DrawState clipped_view_state() {
   DrawState state;
   state.projection = glm::perspective(glm::radians(60.0f), 1.0f, 1.0f, 3.0f);
   state.viewport = {0, 0, side, side};
@@ -278,18 +292,29 @@ TEST(SmallTriangles, ClippedCornersShadedAgainEqualTheKeptShading) {
   Light light;
   light.position = {0.3f, 0.5f, 1, 0};
   state.lighting.lights = {light};
+  return state;
+}
+
+// Colour and depth bytes of `ranges` of `mesh` drawn in one call.
+std::vector<std::uint8_t> color_and_depth(const DrawState& state, const Mesh& mesh,
+                                          const std::vector<geometry::PrimitiveRange>& ranges, unsigned threads) {
+  auto fb = Framebuffer::create(side, side);
+  EXPECT_TRUE(fb);
+  fb->clear({0, 0, 0, 1});
+  draw(*fb, state, mesh, threads, ranges);
+  return color_and_depth_bytes(*fb);
+}
+
+// Filled Gouraud triangles keep only window-space records per vertex and
+// shade the corners of clipped triangles again; a draw that also holds a
+// point (which keeps every vertex's shading) must give the same bytes.
+TEST(SmallTriangles, ClippedCornersShadedAgainEqualTheKeptShading) {
+  const Mesh mesh = triangles_and_a_point();
+  const geometry::PrimitiveRange triangles = mesh.ranges[0];
+  const geometry::PrimitiveRange point{Primitive::points, triangles.count, 1, 0};
+  DrawState state = clipped_view_state();
   auto render = [&](std::vector<geometry::PrimitiveRange> ranges, unsigned threads) {
-    auto fb = Framebuffer::create(side, side);
-    EXPECT_TRUE(fb);
-    fb->clear({0, 0, 0, 1});
-    draw(*fb, state, mesh, threads, ranges);
-    // Colour, then depth (which shows a vertex moved by 1/256 pixel more often).
-    std::vector<std::uint8_t> bytes = fb->resolve(4).samples;
-    for (int y = 0; y < side; ++y) {
-      const auto* depth = reinterpret_cast<const std::uint8_t*>(fb->depth_row(y));
-      bytes.insert(bytes.end(), depth, depth + side * sizeof(float));
-    }
-    return bytes;
+    return color_and_depth(state, mesh, ranges, threads);
   };
   const auto expected = render({triangles, point}, 1);
   int lit = 0;
@@ -316,12 +341,68 @@ TEST(SmallTriangles, ClippedCornersShadedAgainEqualTheKeptShading) {
   EXPECT_GE(tested, 2);
 }
 
+// The SIMD vertex stage lights with the specular term too (powf lane by
+// lane): under two directional lights with a shiny material, every
+// instruction set gives the scalar stage's bytes (the draw holding the point).
+TEST(VertexKernels, SpecularTermEqualsTheScalarStage) {
+  const Mesh mesh = triangles_and_a_point();
+  const geometry::PrimitiveRange triangles = mesh.ranges[0];
+  const geometry::PrimitiveRange point{Primitive::points, triangles.count, 1, 0};
+  DrawState state = clipped_view_state();
+  Light second;
+  // Low in the view's plane: many normals face away from it but towards its halfway vector.
+  second.position = {-1, 0.1f, 0.25f, 0};
+  second.diffuse = {0.3f, 0.4f, 0.8f, 1};
+  second.specular = {0.9f, 0.6f, 0.3f, 1};
+  state.lighting.lights.push_back(second);
+  state.front_material.specular = {0.7f, 0.5f, 0.6f, 1};
+  state.front_material.shininess = 3;
+  const auto expected = color_and_depth(state, mesh, {triangles, point}, 1);
+  // The highlight must show: some pixels far brighter than the lights' diffuse part alone gives.
+  int white = 0;
+  for (std::size_t i = 0; i < std::size_t(side) * side * 4; i += 4)
+    white += expected[i] > 240 && expected[i + 1] > 200 && expected[i + 2] > 200;
+  EXPECT_GT(white, 20) << "the specular highlight should show";
+  int tested = 0;
+  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    EXPECT_EQ(color_and_depth(state, mesh, {triangles}, 1), expected) << hwy::TargetName(target);
+    EXPECT_EQ(color_and_depth(state, mesh, {triangles}, 2), expected) << hwy::TargetName(target) << ", 2 threads";
+    ++tested;
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(tested, 2);
+}
+
+// Colour and depth bytes of `ranges` of `mesh` drawn in one call, or
+// (`unfiltered`) in calls of fewer triangles than the SIMD triangle filter
+// takes (one per 8 pixels of the view), so that none of them is filtered.
+std::vector<std::uint8_t> filter_render(const DrawState& state, const Mesh& mesh,
+                                        const std::vector<geometry::PrimitiveRange>& ranges, bool unfiltered,
+                                        unsigned threads = 1) {
+  auto fb = Framebuffer::create(side, side);
+  EXPECT_TRUE(fb);
+  fb->clear({0.1f, 0.2f, 0.3f, 1});
+  if (!unfiltered) {
+    draw(*fb, state, mesh, threads, ranges);
+  } else {
+    const std::size_t per_call = side * side / 8 - 1;  // ranges of one triangle each
+    for (std::size_t first = 0; first < ranges.size(); first += per_call) {
+      const std::size_t end = std::min(ranges.size(), first + per_call);
+      draw(*fb, state, mesh, threads,
+           std::vector<geometry::PrimitiveRange>(ranges.begin() + long(first), ranges.begin() + long(end)));
+    }
+  }
+  return color_and_depth_bytes(*fb);
+}
+
 // GL_TRIANGLES are filtered in SIMD before set-up, and the small Gouraud
 // ones shaded there (triangle_filter.h); the same triangles as one-triangle
-// fans (assembled in the same vertex order, neither filtered nor shaded by
-// the filter) must give the same colour and depth bytes on every
-// instruction set: small ones covering a few pixel centres or none,
-// degenerate ones, large ones and ones across the view's edges.
+// fans (assembled in the same vertex order), drawn a few at a time so that
+// they are neither filtered nor shaded by the filter, must give the same
+// colour and depth bytes on every instruction set: small ones covering a
+// few pixel centres or none, degenerate ones, large ones and ones across
+// the view's edges.
 TEST(TriangleFilter, DropsOnlyTrianglesThatDrawNothing) {
   Mesh mesh = small_triangles(30000);
   std::uint32_t seed = 5;
@@ -343,23 +424,101 @@ TEST(TriangleFilter, DropsOnlyTrianglesThatDrawNothing) {
     fans.push_back({Primitive::triangle_fan, first, 3, 0});
   DrawState state = window_space_state();
   state.depth_test = true;
-  auto render = [&](const std::vector<geometry::PrimitiveRange>& ranges) {
-    auto fb = Framebuffer::create(side, side);
-    EXPECT_TRUE(fb);
-    fb->clear({0.1f, 0.2f, 0.3f, 1});
-    draw(*fb, state, mesh, 1, ranges);
-    std::vector<std::uint8_t> bytes = fb->resolve(4).samples;
-    for (int y = 0; y < side; ++y) {
-      const auto* depth = reinterpret_cast<const std::uint8_t*>(fb->depth_row(y));
-      bytes.insert(bytes.end(), depth, depth + side * sizeof(float));
-    }
-    return bytes;
-  };
-  const std::vector<std::uint8_t> expected = render(fans);
+  const std::vector<std::uint8_t> expected = filter_render(state, mesh, fans, true);
   int tested = 0;
   for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
-    EXPECT_TRUE(render(mesh.ranges) == expected) << hwy::TargetName(target);
+    EXPECT_TRUE(filter_render(state, mesh, mesh.ranges, false) == expected) << hwy::TargetName(target);
+    ++tested;
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_GE(tested, 2);
+}
+
+// The corners of each triangle GL's decomposition of `range` makes, in the
+// order primitive assembly hands them to set-up (Mesa's draw module's, with
+// the last-vertex convention), as positions in mesh.indices.
+void decompose(const geometry::PrimitiveRange& range, std::vector<std::uint32_t>& corners) {
+  const std::uint32_t f = range.first, n = range.count;
+  auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    corners.insert(corners.end(), {f + a, f + b, f + c});
+  };
+  switch (range.type) {
+    case Primitive::triangle_strip:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) i % 2 == 0 ? add(i, i + 1, i + 2) : add(i + 1, i, i + 2);
+      break;
+    case Primitive::triangle_fan:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) add(0, i + 1, i + 2);
+      break;
+    case Primitive::quads:
+      for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+        add(i, i + 1, i + 2);
+        add(i, i + 2, i + 3);
+      }
+      break;
+    case Primitive::quad_strip:
+      for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+        add(i + 2, i, i + 3);
+        add(i, i + 1, i + 3);
+      }
+      break;
+    case Primitive::polygon:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) add(i + 1, i + 2, 0);
+      break;
+    default: break;
+  }
+}
+
+// Strips, fans, quads, quad strips and polygons (most of what immediate
+// mode sends) are assembled a block at a time and filtered as GL_TRIANGLES
+// are: drawn in one call, they must give the bytes of their triangles as
+// one-triangle fans in assembly's corner order, drawn unfiltered, on every
+// instruction set and thread count, with the view's border clipping some.
+TEST(TriangleFilter, AssembledBlocksEqualTheirTrianglesUnfiltered) {
+  const Mesh walk = walk_ranges(6000);
+  Mesh mesh = walk;
+  mesh.ranges.clear();
+  mesh.indices.clear();
+  // Random depths, so that each triangle's depth plane shows which corner set-up started from.
+  std::uint32_t seed = 3;
+  for (glm::vec3& p : mesh.positions) p.z = uniform(seed) * 1.8f - 0.9f;
+  for (const geometry::PrimitiveRange& range : walk.ranges) {
+    if (range.type == Primitive::triangles || range.type == Primitive::lines) continue;
+    mesh.ranges.push_back({range.type, std::uint32_t(mesh.indices.size()), range.count, 0});
+    mesh.indices.insert(mesh.indices.end(), walk.indices.begin() + range.first,
+                        walk.indices.begin() + range.first + range.count);
+  }
+  // A polygon of many small sides, and one of a single triangle.
+  for (const std::uint32_t count : {200u, 3u}) {
+    mesh.ranges.push_back({Primitive::polygon, std::uint32_t(mesh.indices.size()), count, 0});
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const float angle = 6.2831853f * float(k) / float(count);
+      mesh.positions.push_back({side / 2.0f + 30 * std::cos(angle), side / 2.0f + 30 * std::sin(angle), 0.3f});
+      mesh.colors.push_back({float(k % 7) / 7, float(k % 5) / 5, 0.5f, 1});
+      mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+    }
+  }
+  std::vector<std::uint32_t> corners;
+  for (const geometry::PrimitiveRange& range : mesh.ranges) decompose(range, corners);
+  Mesh fans_mesh = mesh;
+  fans_mesh.indices.clear();
+  for (const std::uint32_t at : corners) fans_mesh.indices.push_back(mesh.indices[at]);
+  std::vector<geometry::PrimitiveRange> fans;
+  for (std::uint32_t first = 0; first < corners.size(); first += 3)
+    fans.push_back({Primitive::triangle_fan, first, 3, 0});
+  ASSERT_GT(fans.size(), std::size_t(side * side / 8));
+
+  DrawState state = window_space_state();
+  state.depth_test = true;
+  // The walk reaches the view's edges: a margin of 3 pixels puts them outside it.
+  state.projection = glm::ortho(3.0f, float(side) - 3, 3.0f, float(side) - 3, -1.0f, 1.0f);
+  const std::vector<std::uint8_t> expected = filter_render(state, fans_mesh, fans, true);
+  int tested = 0;
+  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (const unsigned threads : {1u, 2u})
+      EXPECT_TRUE(filter_render(state, mesh, mesh.ranges, false, threads) == expected)
+          << hwy::TargetName(target) << ", " << threads << " threads";
     ++tested;
   }
   hwy::SetSupportedTargetsForTest(0);
