@@ -148,12 +148,18 @@ int main(int argc, char** argv) {
                 skipped, kf, vs_kf, vs_target);
     const double pixels = static_cast<double>(size) * size;
     std::printf(
-        "            per pixel: %.0f steps, %.0f BLA steps (%.0f quadratic, %.1f series), %.1f rebases; "
+        "            per pixel: %.0f iterations, %.0f steps, %.0f BLA steps (%.0f quadratic, %.0f cubic, %.1f series; "
+        "%.0f iterations each), %.1f rebases, %.1f exits from the kernel; "
         "reference %zu iterations; %llu of %llu sensitive pixels again at 106 bits\n",
+        static_cast<double>(field->stats.iterations) / pixels,
         static_cast<double>(field->stats.perturbation_steps) / pixels,
         static_cast<double>(field->stats.bla_steps) / pixels,
         static_cast<double>(field->stats.quadratic_steps) / pixels,
-        static_cast<double>(field->stats.series_steps) / pixels, static_cast<double>(field->stats.rebases) / pixels,
+        static_cast<double>(field->stats.cubic_steps) / pixels,
+        static_cast<double>(field->stats.series_steps) / pixels,
+        static_cast<double>(field->stats.skipped) /
+            static_cast<double>(std::max<std::uint64_t>(1, field->stats.bla_steps)),
+        static_cast<double>(field->stats.rebases) / pixels, static_cast<double>(field->stats.kernel_exits) / pixels,
         field->stats.reference_length, static_cast<unsigned long long>(field->stats.wide_pixels),
         static_cast<unsigned long long>(field->stats.sensitive_pixels));
     std::fflush(stdout);

@@ -245,18 +245,31 @@ bool too_small_for_double(const Complex<double>& z) {
 }
 
 // One BLA step: from m to m + 2^(level+1) (or one step),
-//   dz <- a dz + b dc            while |dz| <= radius (linear), and
-//   dz <- a dz + b dc + c dz^2   while |dz| <= quadratic_radius;
-// radius2 is the larger of the two squared, where the skip with c serves
-// (within the linear radius c dz^2 is a true term too small to matter).
-// For powers above 2, c is 0 and quadratic_radius 0.
+//   dz <- a dz + b dc                         while |dz| <= radius (linear),
+//   dz <- a dz + b dc + c dz^2                while |dz| <= quadratic_radius, and
+//   dz <- a dz + b dc + c dz^2 + e dz^3       while |dz| <= cubic.radius (doubles);
+// radius2 is the largest of them squared, where the skip with c (and e)
+// serves (within the linear radius c dz^2 is a true term too small to
+// matter). The quadratic and cubic radii come from their own chains of
+// merges (neither contains the other). For powers above 2, c and e are 0
+// and the radii beyond the linear one 0.
+struct CubicTerm {
+  Complex<double> e;
+  double radius = 0.0;
+};
+struct NoCubicTerm {};
+
 template <class T>
 struct BlaEntry {
   Complex<T> a, b, c;
   T radius{}, quadratic_radius{}, radius2{};
+  // Only double tables keep the cubic step: FloatExp tables (views past
+  // 1e290, whose entries are twice the size) would grow by half.
+  [[no_unique_address]] std::conditional_t<std::is_same_v<T, double>, CubicTerm, NoCubicTerm> cubic;
 
   void set_radius2() {
-    const T largest = std::max(radius, quadratic_radius);
+    T largest = std::max(radius, quadratic_radius);
+    if constexpr (std::is_same_v<T, double>) largest = std::max(largest, cubic.radius);
     radius2 = largest * largest;
   }
 };
@@ -306,6 +319,50 @@ T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const BlaEn
   return radius;
 }
 
+// The cubic radius of x then y (doubles; out: their merged a, b, c, e):
+// out keeps every term of y(x(dz)) up to dz^3 but those with dc beyond
+// b dc. With t = |dz|, V = |a_x| t the linear part of x's dz and
+// W = |b_x| dc_max + |c_x| t^2 + |e_x| t^3 the rest (U = V + W bounds it),
+// what the merge drops is at most, every monomial bounded by its
+// coefficients' magnitudes,
+//   D(t) = |c_y| (2 V (|b_x| dc_max + |e_x| t^3) + W^2) + |e_y| W (U^2 + U V + V^2)
+// (y's dz^2 and dz^3 terms of x's dz less those kept). The radius is the
+// largest t (within 2% below it) where D(t) is at most
+// epsilon |a| t + epsilon / 2 |b| dc_max, the quadratic radius's budget,
+// U stays within y's cubic radius, and out's nonlinear terms stay within
+// nonlinear_share of its linear one: a skip through an index where the
+// pixel's z passes near 0 (where a plain step would rebase) sums large
+// terms that cancel, and rounding then moved counts (the flake at
+// 1024 x 1024: 230 pixels, every one that was checked wrong). D is convex
+// with non-negative coefficients and the budget linear in t, so the valid
+// t are one interval from 0, whose end a bisection on log t finds.
+constexpr double nonlinear_share = 0.5;
+double cubic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
+                          double dc_max) {
+  const double ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), ex = magnitude(x.cubic.e);
+  const double cy = magnitude(y.c), ey = magnitude(y.cubic.e);
+  const double a = magnitude(out.a), c = magnitude(out.c), e = magnitude(out.cubic.e);
+  const double budget_dz = bla_epsilon * a, budget_dc = bla_epsilon / 2.0 * magnitude(out.b) * dc_max;
+  const double bdc = bx * dc_max;
+  auto valid = [&](double t) {
+    const double t2 = t * t, t3 = t2 * t;
+    const double v = ax * t, w = bdc + cx * t2 + ex * t3, u = v + w;
+    if (!(u <= y.cubic.radius) || !(c * t2 + e * t3 <= nonlinear_share * a * t)) return false;
+    const double dropped = cy * (2.0 * v * (bdc + ex * t3) + w * w) + ey * w * (u * u + u * v + v * v);
+    return dropped <= budget_dz * t + budget_dc;
+  };
+  const double top = x.cubic.radius;
+  if (!(top > 0.0) || !valid(0.0)) return 0.0;
+  if (valid(top)) return top;
+  double low = std::ldexp(top, -64), high = top;
+  if (!valid(low)) return 0.0;
+  for (int i = 0; i < 12; ++i) {  // high / low from 2^64 down to 2^(64 / 4096)
+    const double middle = std::sqrt(low * high);
+    (valid(middle) ? low : high) = middle;
+  }
+  return low;
+}
+
 template <class T>
 BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   // x first, then y: dz after x is at most |a_x| |dz| + |b_x| |dc|, which
@@ -320,6 +377,10 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   out.radius = std::min(x.radius, radius_y_limit);
   out.c = y.a * x.c + y.c * (x.a * x.a);
   out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
+  if constexpr (std::is_same_v<T, double>) {
+    out.cubic.e = y.a * x.cubic.e + Complex<double>{2.0, 0.0} * (y.c * (x.a * x.c)) + y.cubic.e * (x.a * x.a * x.a);
+    out.cubic.radius = cubic_merge_radius(x, y, out, dc_max);
+  }
   out.set_radius2();
   return out;
 }
@@ -346,6 +407,7 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   if (d == 2) {  // dz <- 2 Z dz + dz^2 + dc exactly
     e.c = {T(1.0), T(0.0)};
     e.quadratic_radius = T(std::max(0.0, escape_room));
+    if constexpr (std::is_same_v<T, double>) e.cubic.radius = e.quadratic_radius;
   }
   e.set_radius2();
   return e;
@@ -707,7 +769,7 @@ void add_restart_series(const std::vector<RestartSeries>& runs, RestartTable<dou
 
 struct Counters {
   std::uint64_t iterations = 0, skipped = 0, perturbation_steps = 0, bla_steps = 0, rebases = 0;
-  std::uint64_t quadratic_steps = 0, series_steps = 0;
+  std::uint64_t quadratic_steps = 0, cubic_steps = 0, series_steps = 0, kernel_exits = 0;
 };
 
 // A pixel's state between phases.
@@ -794,7 +856,8 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     // The longest valid skip from m: levels nest, so stop at the first that fails.
     const BlaEntry<Table>* best = nullptr;
     const RestartSeries* series = nullptr;
-    bool beyond_linear = false;  // best is valid only with its dz^2 term (else that is dropped)
+    bool beyond_linear = false;     // best is valid only with its dz^2 term (else that is dropped)
+    bool beyond_quadratic = false;  // and only with its dz^3 term too (double tables)
     std::size_t skip = 1;
     if (ctx.params.use_bla && st.m > 0 && (st.m & 1) == 0 && !bla.first.empty()) {
       const std::uint32_t begin = bla.first[st.m], end = bla.first[st.m + 1];
@@ -806,6 +869,8 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         skip = level_skip;
       }
       beyond_linear = best != nullptr && !(dz_norm < convert_real<T>(best->radius * best->radius));
+      if constexpr (std::is_same_v<Table, double>)
+        beyond_quadratic = beyond_linear && !(dz_norm < best->quadratic_radius * best->quadratic_radius);
     } else if (st.m == 1 && ctx.restarts != nullptr) {
       const auto* restart = ctx.restarts->find(binary_exponent(dz_norm));
       if (restart != nullptr) {
@@ -827,7 +892,15 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     } else if (best != nullptr) {
       if constexpr (std::is_same_v<T, Table>) {
         next = best->a * dz + best->b * dc_bla;
-        if (beyond_linear) next = next + (best->c * dz) * dz;  // c dz first: dz^2 may underflow
+        if constexpr (std::is_same_v<T, double>) {
+          if (beyond_quadratic) {
+            next = next + ((best->c + best->cubic.e * dz) * dz) * dz;
+          } else if (beyond_linear) {
+            next = next + (best->c * dz) * dz;
+          }
+        } else if (beyond_linear) {
+          next = next + (best->c * dz) * dz;  // c dz first: dz^2 may underflow
+        }
       } else {  // doubles over an extended table: b dc and c dz^2 may be out of double's range
         Complex<FloatExp> rest = best->b * dc_ext;
         if (beyond_linear) {
@@ -863,10 +936,16 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
     dz = next;
     if (ctx.want_derivative && series == nullptr) {
       if (best != nullptr) {
-        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2) / d dz = a + 2 c dz
+        Complex<FloatExp> slope = to_extended(best->a);  // d(a dz + c dz^2 + e dz^3) / d dz = a + 2 c dz + 3 e dz^2
         if (beyond_linear) {
-          const Complex<FloatExp> c = to_extended(best->c);
-          slope = slope + (c + c) * to_extended(previous_dz);
+          const Complex<FloatExp> c = to_extended(best->c), dz_ext = to_extended(previous_dz);
+          Complex<FloatExp> nonlinear = c + c;  // + 3 e dz beyond the quadratic radius
+          if constexpr (std::is_same_v<Table, double>) {
+            if (beyond_quadratic)
+              nonlinear =
+                  nonlinear + Complex<FloatExp>{FloatExp(3.0), FloatExp(0.0)} * to_extended(best->cubic.e) * dz_ext;
+          }
+          slope = slope + nonlinear * dz_ext;
         }
         st.derivative = slope * st.derivative + to_extended(best->b);
       } else {
@@ -895,6 +974,7 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         ++counters.series_steps;
       } else if (beyond_linear) {
         ++counters.quadratic_steps;
+        if (beyond_quadratic) ++counters.cubic_steps;
       }
       plain_run = 0;
     } else {
@@ -1063,6 +1143,7 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
     field.stats.bla_steps += c.bla_steps;
     field.stats.rebases += c.rebases;
     field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.cubic_steps += c.cubic_steps;
     field.stats.series_steps += c.series_steps;
   }
   return {};
@@ -1419,6 +1500,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
           m[k] = batch_m[j];
           n[k] = batch_n[j];
           if (batch_counts[j] == left_for_bla) {
+            ++counters.kernel_exits;
             scalar_pixels[scalar_count++] = k;
           } else {
             dz_ext[k] = to_extended(Complex<double>{dzr[k], dzi[k]});
@@ -1455,13 +1537,19 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     field.stats.bla_steps += c.bla_steps;
     field.stats.rebases += c.rebases;
     field.stats.quadratic_steps += c.quadratic_steps;
+    field.stats.cubic_steps += c.cubic_steps;
     field.stats.series_steps += c.series_steps;
+    field.stats.kernel_exits += c.kernel_exits;
   }
   field.stats.method = extended ? Method::perturbation_extended : Method::perturbation_vector;
   return {};
 }
 
-// The share of iterations BLA skips on a grid of up to 16 x 16 pixels.
+// The share of iterations BLA saves (those it skips less the steps that
+// skip them) on a grid of up to 16 x 16 pixels: where dz is small beside
+// Z for most of each orbit, the cubic skips of 2 are valid at most even
+// indices and skip half the iterations while saving none (1e14: 52% of
+// them skipped, in 2s; 26% saved).
 double sampled_bla_share(const EscapeParams& params, const ViewGeometry& geometry, const Reference& ref,
                          const BlaTable<double>& bla) {
   const Context<double> ctx{params, ref, bla, params.kind == SetKind::mandelbrot, false, false};
@@ -1483,12 +1571,12 @@ double sampled_bla_share(const EscapeParams& params, const ViewGeometry& geometr
     iterate_pixel(ctx, st, dc, dz0, counters[k]);
     counters[k].iterations = st.count == never_escaped ? params.max_iterations : st.count;
   });
-  std::uint64_t iterations = 0, skipped = 0;
+  std::uint64_t iterations = 0, saved = 0;
   for (const Counters& c : counters) {
     iterations += c.iterations;
-    skipped += c.skipped;
+    saved += c.skipped - c.bla_steps;
   }
-  return iterations == 0 ? 0.0 : static_cast<double>(skipped) / static_cast<double>(iterations);
+  return iterations == 0 ? 0.0 : static_cast<double>(saved) / static_cast<double>(iterations);
 }
 
 // Whether the automatic choice can afford the wide pass: the share of

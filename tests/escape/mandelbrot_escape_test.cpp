@@ -238,10 +238,13 @@ TEST(MandelbrotEscape, BlaHandOffAgreesWithPlainPerturbation) {
   EXPECT_GT(hybrid->stats.skipped, hybrid->stats.iterations / 2);
   EXPECT_GT(hybrid->stats.bla_steps, 0u);
   EXPECT_EQ(plain->stats.skipped, 0u);
-  // Both BLA paths take skips valid only with their dz^2 term and restart series.
+  // Both BLA paths take skips valid only with their dz^2 term, skips valid
+  // only with their dz^3 term too, and restart series.
   EXPECT_GT(hybrid->stats.quadratic_steps, 0u);
+  EXPECT_GT(hybrid->stats.cubic_steps, 0u);
   EXPECT_GT(hybrid->stats.series_steps, 0u);
   EXPECT_GT(scalar_bla->stats.quadratic_steps, 0u);
+  EXPECT_GT(scalar_bla->stats.cubic_steps, 0u);
   EXPECT_GT(scalar_bla->stats.series_steps, 0u);
   EXPECT_EQ(hybrid->counts, plain->counts);
   EXPECT_EQ(scalar_bla->counts, plain->counts);

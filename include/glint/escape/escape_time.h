@@ -104,9 +104,11 @@ struct RenderStats {
   std::uint64_t skipped = 0;     // iterations skipped by bilinear approximation
   std::uint64_t perturbation_steps = 0;
   std::uint64_t bla_steps = 0;
-  std::uint64_t quadratic_steps = 0;  // BLA steps valid only with their dz^2 term
+  std::uint64_t quadratic_steps = 0;  // BLA steps valid only with their dz^2 (and dz^3) terms
+  std::uint64_t cubic_steps = 0;      // of those, the steps valid only with their dz^3 term
   std::uint64_t series_steps = 0;     // BLA steps by a restart series
   std::uint64_t rebases = 0;
+  std::uint64_t kernel_exits = 0;      // times a pixel left the vectorised kernel for the scalar BLA loop
   std::uint64_t sensitive_pixels = 0;  // distance estimate below sensitive_distance_pixels (when looked for)
   std::uint64_t wide_pixels = 0;       // pixels re-iterated with a 106-bit mantissa
   std::size_t reference_length = 0;
