@@ -342,6 +342,7 @@ double cubic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, 
   const double ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), ex = magnitude(x.cubic.e);
   const double cy = magnitude(y.c), ey = magnitude(y.cubic.e);
   const double a = magnitude(out.a), c = magnitude(out.c), e = magnitude(out.cubic.e);
+  if (!std::isfinite(a) || !std::isfinite(c) || !std::isfinite(e)) return 0.0;  // a run past double's range
   const double budget_dz = bla_epsilon * a, budget_dc = bla_epsilon / 2.0 * magnitude(out.b) * dc_max;
   const double bdc = bx * dc_max;
   auto valid = [&](double t) {
