@@ -6,6 +6,7 @@
 #include <glint/io/obj.h>
 
 #include <algorithm>
+#include <array>
 #include <condition_variable>
 #include <cstring>
 #include <filesystem>
@@ -226,6 +227,83 @@ void append(std::vector<T>& to, const std::vector<T>& from, std::size_t remainin
   to.insert(to.end(), from.begin(), from.end());
 }
 
+// The output arrays a chunk's join appends to, in this order: positions,
+// texcoords, normals, then each element kind's position, texcoord and
+// normal indices and sizes. (Weights and colours, rare, are left out.)
+constexpr std::size_t output_arrays = 3 + 3 * 4;
+
+// Where one output array's storage lies, as the joining thread last left it.
+struct OutputArea {
+  char* data = nullptr;
+  std::size_t used = 0, bytes = 0;  // its size and capacity, in bytes
+};
+
+std::array<OutputArea, output_arrays> output_areas(ObjModel& m) {
+  std::array<OutputArea, output_arrays> areas;
+  const auto area = [](auto& v) {
+    return OutputArea{reinterpret_cast<char*>(v.data()), v.size() * sizeof(v[0]), v.capacity() * sizeof(v[0])};
+  };
+  areas[0] = area(m.positions);
+  areas[1] = area(m.texcoords);
+  areas[2] = area(m.normals);
+  ObjElements* lists[3] = {&m.faces, &m.lines, &m.points};
+  for (std::size_t kind = 0; kind < 3; ++kind) {
+    areas[3 + 4 * kind] = area(lists[kind]->position_indices);
+    areas[4 + 4 * kind] = area(lists[kind]->texcoord_indices);
+    areas[5 + 4 * kind] = area(lists[kind]->normal_indices);
+    areas[6 + 4 * kind] = area(lists[kind]->sizes);
+  }
+  return areas;
+}
+
+// The items a chunk's join appends to each output array, and their sizes.
+std::array<std::size_t, output_arrays> appended_items(const ChunkResult& chunk) {
+  std::array<std::size_t, output_arrays> items{chunk.positions.size(), chunk.texcoords.size(), chunk.normals.size()};
+  for (std::size_t kind = 0; kind < 3; ++kind) {
+    const std::size_t corners = chunk.elements[kind].indices[position_attribute].size();
+    items[3 + 4 * kind] = items[4 + 4 * kind] = items[5 + 4 * kind] = corners;
+    items[6 + 4 * kind] = chunk.elements[kind].sizes.size();
+  }
+  return items;
+}
+constexpr std::array<std::size_t, output_arrays> output_item_bytes{
+    sizeof(glm::vec3), sizeof(glm::vec2), sizeof(glm::vec3), 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4};
+
+// A byte range of an output array that a chunk's join will write.
+struct OutputRange {
+  OutputArea area;
+  std::size_t from = 0, to = 0;
+};
+
+// Faults in the pages of a range before the join writes it, so that the
+// kernel clears them in the thread that parsed the chunk: the join runs on
+// one thread at a time, and its first touch of fresh pages was most of its
+// work. MADV_POPULATE_WRITE changes no byte, so a range of storage that the
+// join has since moved (a reallocation) is harmless; a kernel without it
+// (before Linux 5.14) refuses, and the join faults the pages as before.
+void prefault(const OutputRange& range) {
+  if (range.area.data == nullptr || range.to > range.area.bytes || range.to <= range.from) return;
+  static const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto begin = reinterpret_cast<std::uintptr_t>(range.area.data + range.from) & ~(page - 1);
+  const auto end = reinterpret_cast<std::uintptr_t>(range.area.data + range.to);
+  madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+}
+
+// Returns the untouched pages past an output array's last item, up to its
+// huge page's end, to the kernel: a huge page is cleared and counted whole
+// once touched, so an array that has stopped growing would keep up to 2 MiB
+// it never uses. Past its size an array holds no items, so nothing is lost;
+// were it to grow again, those pages are faulted in again, 4 KiB at a time.
+void release_huge_page_tail(const OutputArea& area) {
+  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
+  static const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto data = reinterpret_cast<std::uintptr_t>(area.data);
+  const std::uintptr_t from = (data + area.used + page - 1) & ~(page - 1);
+  const std::uintptr_t to = std::min((data + area.used + huge_page - 1) & ~(huge_page - 1),
+                                     (data + area.bytes) & ~(page - 1));
+  if (area.data != nullptr && to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+}
+
 struct ChunkBases {
   std::size_t begin = 0, end = 0;
   std::size_t vertex_base[3] = {0, 0, 0};  // by Attribute
@@ -289,6 +367,15 @@ class Reader {
   std::unordered_map<std::string, std::uint32_t> object_ids_, group_ids_, material_ids_;
   ObjRun state_;  // the state where the chunks so far end
   std::size_t parsed_bytes_ = 0;
+  // For prefaulting (guarded by run's mutex): the output arrays' storage
+  // after the last join, and the items of the chunks counted so far, the
+  // leading chunks that have all been parsed.
+  std::array<OutputArea, output_arrays> areas_{};
+  std::array<std::size_t, output_arrays> counted_items_{};
+  std::size_t counted_ = 0;
+  // Whether each output array has grown, and whether its tail was released
+  // (once: the first chunk that adds nothing to an array that has grown).
+  std::array<bool, output_arrays> grown_{}, released_{};
 };
 
 std::uint32_t resolve_name(std::uint32_t local, std::uint32_t current, const std::vector<std::string>& names,
@@ -398,6 +485,19 @@ Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
   state_.material =
       resolve_name(end_state.material, material_start, chunk.material_names, material_ids_, material_names_);
   state_.smoothing = end_state.smoothing == inherit ? smoothing_start : end_state.smoothing;
+
+  // Files written as all vertices, then all faces (Blender's way) stop
+  // growing the vertex arrays for good at the first chunk of faces.
+  const std::array<std::size_t, output_arrays> items = appended_items(chunk);
+  const std::array<OutputArea, output_arrays> areas = output_areas(m);
+  for (std::size_t a = 0; a < output_arrays; ++a) {
+    if (items[a] > 0) {
+      grown_[a] = true;
+    } else if (grown_[a] && !released_[a]) {
+      released_[a] = true;
+      release_huge_page_tail(areas[a]);
+    }
+  }
 
   warnings_.insert(warnings_.end(), chunk.warnings.begin(), chunk.warnings.end());
   dropped_warnings_ += chunk.dropped_warnings;
@@ -646,8 +746,10 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // ready joins it, and the chunks after it as they become ready, while the
   // other threads go on parsing. Joining in file order keeps the result the
   // same for any thread count, and the slots bound the memory in flight
-  // (one thread parses and joins in turn, so it needs one slot).
-  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{2} * threads);
+  // (one thread parses and joins in turn, so it needs one slot; with more,
+  // one slot beyond a chunk per thread lets a thread parse on while the
+  // chunk before is joined: two per thread were no faster, and used more).
+  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{1} + threads);
   std::vector<ChunkResult> results(slots);
   std::vector<std::unique_ptr<ChunkParser>> parsers;
   for (std::size_t i = 0; i < slots; ++i) {
@@ -659,7 +761,11 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   constexpr std::size_t not_ready = std::numeric_limits<std::size_t>::max();
   std::mutex mutex;
   std::condition_variable slot_freed;
-  std::vector<std::size_t> ready(slots, not_ready);  // the chunk each slot holds, parsed
+  std::vector<std::size_t> ready(slots, not_ready);   // the chunk each slot holds, parsed and prefaulted
+  std::vector<std::size_t> parsed(slots, not_ready);  // the chunk each slot holds, parsed
+  // With one thread the join follows each parse anyway; with more, each
+  // thread faults in its chunks' output pages and the join only copies.
+  const bool prefaulting = threads > 1;
   std::size_t joined = 0;
   bool joining = false, stop = false;
   Status status;
@@ -687,6 +793,7 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
         const std::lock_guard lock(mutex);
         ready[chunk % slots] = not_ready;
         joined = chunk + 1;
+        if (prefaulting) areas_ = output_areas(model_);
         if (!joined_status) {
           status = std::move(joined_status);
           stop = true;
@@ -715,6 +822,24 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
       }
     } else {
       parsers[slot]->parse(data_ + starts[i], data_ + starts[i + 1], starts[i], results[slot]);
+    }
+    if (prefaulting) {
+      // A chunk's output ranges are known once every chunk before it is
+      // parsed: count the leading parsed chunks, then fault their ranges in.
+      std::vector<OutputRange> ranges;
+      {
+        const std::lock_guard lock(mutex);
+        parsed[slot] = i;
+        for (; counted_ < chunk_count && parsed[counted_ % slots] == counted_; ++counted_) {
+          const std::array<std::size_t, output_arrays> items = appended_items(results[counted_ % slots]);
+          for (std::size_t a = 0; a < output_arrays; ++a) {
+            const std::size_t from = counted_items_[a] * output_item_bytes[a];
+            counted_items_[a] += items[a];
+            if (items[a] > 0) ranges.push_back({areas_[a], from, counted_items_[a] * output_item_bytes[a]});
+          }
+        }
+      }
+      for (const OutputRange& range : ranges) prefault(range);
     }
     {
       const std::lock_guard lock(mutex);

@@ -334,6 +334,43 @@ TEST(ObjReader, ChunkedParallelParseEqualsOneChunk) {
   EXPECT_EQ(whole.objects.size(), 6u);
 }
 
+TEST(ObjReader, LargeArraysJoinedOnTwoThreadsEqualOneChunk) {
+  // Outputs past a 2 MiB huge page: on two threads each chunk's output
+  // pages are faulted in ahead of its join, and an array that stops
+  // growing (the vertices, once the faces start) gives back its last huge
+  // page's unused tail; more vertices after the faces grow it again.
+  std::string text;
+  const auto add_block = [&](int first, int count) {
+    for (int i = first; i < first + count; ++i) {
+      text += "v " + std::to_string(i % 1000) + ".25 " + std::to_string(i / 1000) + " -0.5\nvt 0.5 0." +
+              std::to_string(i % 97) + "\n";
+    }
+    for (int i = first + 2; i < first + count; ++i) {
+      text += "f " + std::to_string(i - 1) + "/" + std::to_string(i - 1) + " " + std::to_string(i) + "/" +
+              std::to_string(i) + " " + std::to_string(i + 1) + "/" + std::to_string(i + 1) + "\n";
+    }
+  };
+  add_block(0, 200000);
+  add_block(200000, 30000);
+  ObjOptions one;
+  one.read_materials = false;
+  one.threads = 1;
+  one.chunk_bytes = 1 << 30;
+  const ObjModel whole = parse(text, one);
+  ASSERT_EQ(whole.positions.size(), 230000u);
+  EXPECT_EQ(whole.positions[229999], glm::vec3(999.25f, 229.0f, -0.5f));
+  EXPECT_EQ(whole.faces.count(), 229996u);
+  ObjOptions split = one;
+  split.threads = 2;
+  split.chunk_bytes = 64 << 10;
+  const ObjModel parts = parse(text, split);
+  EXPECT_EQ(parts.positions, whole.positions);
+  EXPECT_EQ(parts.texcoords, whole.texcoords);
+  EXPECT_EQ(parts.faces.position_indices, whole.faces.position_indices);
+  EXPECT_EQ(parts.faces.texcoord_indices, whole.faces.texcoord_indices);
+  EXPECT_EQ(parts.faces.sizes, whole.faces.sizes);
+}
+
 TEST(ObjReader, FileReadInChunksEqualsTheTextWithItsMessages) {
   // read_obj copies each chunk out of the file; the result and the messages'
   // line:column must be those of the same text parsed in memory, also after
