@@ -304,6 +304,33 @@ void release_huge_page_tail(const OutputArea& area) {
   if (area.data != nullptr && to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
 }
 
+// Keeps an output array's last huge page from being cleared and counted
+// whole when its end will fall early in it: when a chunk's range first
+// reaches into a 2 MiB page where, at that chunk's density of items, the
+// array will end (`estimated_end`, bytes), that page is given 4 KiB pages.
+// A guess, only for memory: if the array grows past that page after all,
+// the page was faulted in 4 KiB at a time, and nothing else differs.
+void avoid_partial_last_huge_page(const OutputArea& area, std::size_t from, std::size_t to,
+                                  std::size_t estimated_end) {
+  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
+  if (area.data == nullptr || to > area.bytes || to <= from) return;
+  const auto data = reinterpret_cast<std::uintptr_t>(area.data);
+  const std::uintptr_t last = (data + to - 1) & ~(huge_page - 1);
+  const bool fresh = from == 0 || last > ((data + from - 1) & ~(huge_page - 1));
+  // Only whole 2 MiB pages of the array are given huge pages (advise_huge_pages).
+  if (!fresh || last < data || last + huge_page > data + area.bytes) return;
+  if (data + estimated_end < last || data + estimated_end >= last + huge_page) return;
+  madvise(reinterpret_cast<void*>(last), huge_page, MADV_NOHUGEPAGE);
+}
+
+// Where an array that holds `items` after a chunk of `chunk_bytes` that
+// added `added` will end, if the `remaining` bytes hold items as densely.
+std::size_t estimated_end(std::size_t items, std::size_t added, std::size_t chunk_bytes, std::size_t remaining,
+                          std::size_t item_bytes) {
+  const double density = chunk_bytes > 0 ? static_cast<double>(added) / static_cast<double>(chunk_bytes) : 0.0;
+  return (items + static_cast<std::size_t>(density * static_cast<double>(remaining))) * item_bytes;
+}
+
 struct ChunkBases {
   std::size_t begin = 0, end = 0;
   std::size_t vertex_base[3] = {0, 0, 0};  // by Attribute
@@ -376,6 +403,7 @@ class Reader {
   // Whether each output array has grown, and whether its tail was released
   // (once: the first chunk that adds nothing to an array that has grown).
   std::array<bool, output_arrays> grown_{}, released_{};
+  bool prefaulting_ = false;  // set by run: more than one thread
 };
 
 std::uint32_t resolve_name(std::uint32_t local, std::uint32_t current, const std::vector<std::string>& names,
@@ -398,6 +426,17 @@ Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
   const bool has_colors = !m.colors.empty() || !chunk.colors.empty();
   if (has_weights && m.weights.empty()) m.weights.assign(m.positions.size(), 1.0f);
   if (has_colors && m.colors.empty()) m.colors.assign(m.positions.size(), glm::vec3(1.0f));
+  if (!prefaulting_) {
+    // On one thread the join is the first to touch the outputs' pages.
+    const std::array<std::size_t, output_arrays> adding = appended_items(chunk);
+    const std::array<OutputArea, output_arrays> before = output_areas(m);
+    for (std::size_t a = 0; a < output_arrays; ++a) {
+      const std::size_t to = before[a].used + adding[a] * output_item_bytes[a];
+      avoid_partial_last_huge_page(before[a], before[a].used, to,
+                                   estimated_end(to / output_item_bytes[a], adding[a], bases.end - bases.begin,
+                                                 remaining, output_item_bytes[a]));
+    }
+  }
   // Minimum bytes per item bound the reservations: "v 1 2 3\n", "vt 1\n", "vn 1 2 3\n", "f 1 2 3\n".
   append(m.positions, chunk.positions, remaining, 8);
   if (has_weights) {
@@ -766,6 +805,7 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // With one thread the join follows each parse anyway; with more, each
   // thread faults in its chunks' output pages and the join only copies.
   const bool prefaulting = threads > 1;
+  prefaulting_ = prefaulting;
   std::size_t joined = 0;
   bool joining = false, stop = false;
   Status status;
@@ -832,10 +872,17 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
         parsed[slot] = i;
         for (; counted_ < chunk_count && parsed[counted_ % slots] == counted_; ++counted_) {
           const std::array<std::size_t, output_arrays> items = appended_items(results[counted_ % slots]);
+          const std::size_t chunk_bytes = starts[counted_ + 1] - starts[counted_];
+          const std::size_t remaining = size_ - starts[counted_ + 1];
           for (std::size_t a = 0; a < output_arrays; ++a) {
             const std::size_t from = counted_items_[a] * output_item_bytes[a];
             counted_items_[a] += items[a];
-            if (items[a] > 0) ranges.push_back({areas_[a], from, counted_items_[a] * output_item_bytes[a]});
+            if (items[a] == 0) continue;
+            const std::size_t to = counted_items_[a] * output_item_bytes[a];
+            avoid_partial_last_huge_page(
+                areas_[a], from, to,
+                estimated_end(counted_items_[a], items[a], chunk_bytes, remaining, output_item_bytes[a]));
+            ranges.push_back({areas_[a], from, to});
           }
         }
       }
