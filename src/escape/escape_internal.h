@@ -95,6 +95,7 @@ struct ViewGeometry {
 Result<ViewGeometry> decode_view(const EscapeParams& params);
 
 struct Reference;
+struct BlaCache;
 
 // Computes the reference orbit at the view's centre with MPFR at
 // geometry.precision_bits, with its FloatExp copy when `extended` and its
@@ -110,8 +111,10 @@ bool wide_reference_wanted(const EscapeParams& params);
 // against `given` when not null (it must serve the view: the same centre at
 // least its precision, with the copies the view reads), else against an
 // orbit of its own.
+// With `bla` (not null), the BLA table comes from it when it holds the one
+// for this view's spacing, and is kept there when built.
 Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
-                           const RenderControl& control, const Reference* given = nullptr);
+                           const RenderControl& control, const Reference* given = nullptr, BlaCache* bla = nullptr);
 
 // Views whose pixel spacing is at least 1e-10 iterate directly in doubles;
 // deeper ones by perturbation, in FloatExp below 1e-290.
@@ -127,8 +130,9 @@ Status validate_band(const EscapeParams& params, int first_row, int rows);
 // A band is checked against limits of its own (rows of at most
 // max_image_side pixels wide, at most max_image_pixels in the band), the
 // image only for its sides (max_poster_side).
+// `bla`: the given orbit's kept BLA table (see render_perturbation).
 Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
-                                int first_row = 0, int rows = -1);
+                                int first_row = 0, int rows = -1, BlaCache* bla = nullptr);
 
 // After escape at count n with z (|z| > 2): continues in doubles to |z| >
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).

@@ -298,7 +298,7 @@ Status validate_band(const EscapeParams& params, int first_row, int rows) {
 }
 
 Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
-                                int first_row, int rows) {
+                                int first_row, int rows, BlaCache* bla) {
   if (rows < 0) rows = params.height;
   GLINT_TRY(validate_band(params, first_row, rows));
   auto geometry = decode_view(params);
@@ -326,7 +326,7 @@ Result<EscapeField> render_view(const EscapeParams& params, const Reference* giv
   if (direct) {
     GLINT_TRY(render_direct(params, *geometry, field, control));
   } else {
-    GLINT_TRY(render_perturbation(params, *geometry, renders_extended(*geometry), field, control, given));
+    GLINT_TRY(render_perturbation(params, *geometry, renders_extended(*geometry), field, control, given, bla));
   }
   return field;
 }

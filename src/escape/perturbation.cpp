@@ -1550,6 +1550,30 @@ class SeriesAlongside {
   std::thread thread_;  // last: it starts once the others exist
 };
 
+// The view's BLA table: the one kept in `cache` when it was built for this
+// number type and dc_max (the orbit and the set are the cache's own), else
+// built, and kept there when there is a cache.
+template <class T>
+std::shared_ptr<const BlaTable<T>> bla_for(const EscapeParams& params, const Reference& ref, const FloatExp& dc_max,
+                                           BlaCache* cache) {
+  auto build = [&] {
+    if constexpr (std::is_same_v<T, double>)
+      return std::make_shared<const BlaTable<T>>(build_bla<double>(params, ref, dc_max.to_double()));
+    else
+      return std::make_shared<const BlaTable<T>>(build_bla<FloatExp>(params, ref, dc_max));
+  };
+  if (cache == nullptr) return build();
+  constexpr bool extended = std::is_same_v<T, FloatExp>;
+  const std::lock_guard guard(cache->lock);
+  if (cache->table == nullptr || cache->extended != extended || cache->dc_max.mantissa() != dc_max.mantissa() ||
+      cache->dc_max.exponent() != dc_max.exponent()) {
+    cache->table = build();
+    cache->extended = extended;
+    cache->dc_max = dc_max;
+  }
+  return std::static_pointer_cast<const BlaTable<T>>(cache->table);
+}
+
 unsigned thread_count(const EscapeParams& params) {
   return params.threads != 0 ? params.threads : std::max(1u, std::thread::hardware_concurrency());
 }
@@ -1565,7 +1589,7 @@ bool wide_reference_wanted(const EscapeParams& params) {
 }
 
 Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
-                           const RenderControl& control, const Reference* given) {
+                           const RenderControl& control, const Reference* given, BlaCache* cache) {
   const bool automatic = params.wide_precision == WidePrecision::automatic;
   bool wide = wide_reference_wanted(params);
   const FloatExp dc_max = start_radius(params, geometry);
@@ -1590,7 +1614,9 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
   // estimates, then the sensitive pixels again.
   std::vector<std::vector<std::size_t>> sensitive;
   if (extended) {
-    const BlaTable<FloatExp> bla = params.use_bla ? build_bla<FloatExp>(params, ref, dc_max) : BlaTable<FloatExp>{};
+    const auto table = params.use_bla ? bla_for<FloatExp>(params, ref, dc_max, cache)
+                                      : std::make_shared<const BlaTable<FloatExp>>();
+    const BlaTable<FloatExp>& bla = *table;
     if (wide && automatic) wide = wide_pass_affordable(params, geometry, ref, bla, true);
     if (wide) {
       GLINT_TRY(render_tiles(params, geometry, ref, bla, true, field, control, &sensitive));
@@ -1600,7 +1626,9 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
     const BlaTable<double> scaled = scaled_for_doubles(bla, geometry.scale);
     return render_tiles_vector(params, geometry, ref, &scaled, &bla, field, control);
   }
-  const BlaTable<double> bla = params.use_bla ? build_bla<double>(params, ref, dc_max.to_double()) : BlaTable<double>{};
+  const auto table =
+      params.use_bla ? bla_for<double>(params, ref, dc_max, cache) : std::make_shared<const BlaTable<double>>();
+  const BlaTable<double>& bla = *table;
   if (wide && automatic) wide = wide_pass_affordable(params, geometry, ref, bla, false);
   if (wide) {
     GLINT_TRY(render_tiles(params, geometry, ref, bla, false, field, control, &sensitive));

@@ -4,6 +4,8 @@
 // reference_orbit.cpp, which serialises it for reuse across frames and ranks.
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include <glint/escape/extended_float.h>
@@ -39,6 +41,21 @@ struct Reference {
   std::vector<Complex<FloatExp>> z_ext;          // the same, for extended views
   std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
   std::size_t length = 0;                        // N: the last stored index
+};
+
+// The BLA table last built against one orbit, kept beside it (in the
+// ReferenceOrbit value) so that views of the same pixel spacing, the bands
+// of a poster, build it once: the table depends on the orbit, the set (which
+// the orbit fixes) and the largest start |dz| (half the whole image's
+// diagonal in pixel spacings), never on the band. One table at a time: a
+// view of another spacing builds its own and keeps it in place of this one
+// (frames of a zoom sequence, each of its own spacing, so hold one table at
+// a time as they did). Opaque here: perturbation.cpp builds and reads it.
+struct BlaCache {
+  std::mutex lock;  // held while a table is built: views waiting for it take it built
+  bool extended = false;
+  FloatExp dc_max;
+  std::shared_ptr<const void> table;  // a BlaTable<FloatExp> when extended, else a BlaTable<double>
 };
 
 }  // namespace glint::escape::detail

@@ -24,6 +24,9 @@ struct OrbitData {
   long precision_bits = 0;
   bool extended = false, wide = false;
   Reference ref;
+  // Built on first use by a view that renders against the orbit (so mutable
+  // in a shared, otherwise read-only value), guarded by its own lock.
+  mutable BlaCache bla;
 };
 
 }  // namespace detail
@@ -259,7 +262,7 @@ Result<EscapeField> render_escape_rows(const EscapeParams& params, const Referen
                                        const RenderControl& control) {
   if (orbit.empty()) return detail::render_view(params, nullptr, control, first_row, rows);
   GLINT_TRY(check_orbit_serves(orbit, params));
-  return detail::render_view(params, &orbit.data()->ref, control, first_row, rows);
+  return detail::render_view(params, &orbit.data()->ref, control, first_row, rows, &orbit.data()->bla);
 }
 
 }  // namespace glint::escape
