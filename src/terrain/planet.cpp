@@ -61,111 +61,6 @@ Status check_range(double value, double low, double high, const char* field, con
   return {};
 }
 
-// Weighted percentiles of `values`: for each share, a value with that share
-// of the total weight strictly below it. The k lowest values are put below,
-// for the k whose weight comes nearest the share, and the level is set
-// between the k-th and the next. Ties are ordered by index, so the result is
-// deterministic. One sort serves every share.
-std::vector<float> weighted_percentiles(std::span<const float> values, std::span<const double> weights,
-                                        std::span<const double> shares) {
-  std::vector<std::uint32_t> order(values.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return values[a] < values[b] || (values[a] == values[b] && a < b);
-  });
-  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-  std::vector<float> out;
-  for (double share : shares) {
-    const double target = share * total;
-    double below = 0;
-    std::size_t count = 0;
-    while (count < order.size() && std::abs(below + weights[order[count]] - target) < std::abs(below - target))
-      below += weights[order[count++]];
-    if (count == 0)
-      out.push_back(values[order.front()]);
-    else if (count == order.size())
-      out.push_back(std::nextafter(values[order.back()], std::numeric_limits<float>::infinity()));
-    else
-      out.push_back(float(0.5 * (double(values[order[count - 1]]) + double(values[order[count]]))));
-  }
-  return out;
-}
-
-// A third of the area of every triangle of `sphere` goes to each of its corners.
-std::vector<double> vertex_areas(const Icosphere& sphere) {
-  std::vector<double> area(sphere.vertices.size(), 0.0);
-  for (std::size_t t = 0; t < sphere.triangles.size(); t += 3) {
-    const glm::dvec3 a(sphere.vertices[sphere.triangles[t]]), b(sphere.vertices[sphere.triangles[t + 1]]),
-        c(sphere.vertices[sphere.triangles[t + 2]]);
-    const double third = glm::length(glm::cross(b - a, c - a)) / 6.0;
-    for (int k = 0; k < 3; ++k) area[sphere.triangles[t + std::size_t(k)]] += third;
-  }
-  return area;
-}
-
-// The share of the icosphere's area under water when the shoreline cuts its
-// triangles where the elevation, linear along each edge, equals `sea`: a
-// triangle with one corner on the other side loses (or keeps) the corner's
-// sub-triangle, t1 * t2 of its area. Summed per fixed chunk, then in order,
-// so the result is the same for any thread count.
-double flooded_share(const Icosphere& sphere, std::span<const double> triangle_area, std::span<const float> elevation,
-                     double sea, unsigned threads) {
-  constexpr std::size_t chunk = 16384;
-  const std::size_t triangles = triangle_area.size();
-  std::vector<double> sums((triangles + chunk - 1) / chunk, 0.0);
-  parallel_for(sums.size(), threads, [&](std::size_t c) {
-    double sum = 0;
-    for (std::size_t t = c * chunk; t < std::min(triangles, (c + 1) * chunk); ++t) {
-      const std::uint32_t* v = &sphere.triangles[3 * t];
-      const double e[3] = {elevation[v[0]], elevation[v[1]], elevation[v[2]]};
-      const int wet = int(e[0] < sea) + int(e[1] < sea) + int(e[2] < sea);
-      if (wet == 0) continue;
-      if (wet == 3) {
-        sum += triangle_area[t];
-        continue;
-      }
-      // The corner alone on its side, and the parameters where its edges cross.
-      int k = 0;
-      while ((e[k] < sea) == (e[(k + 1) % 3] < sea) || (e[k] < sea) == (e[(k + 2) % 3] < sea)) ++k;
-      const double t1 = (sea - e[k]) / (e[(k + 1) % 3] - e[k]), t2 = (sea - e[k]) / (e[(k + 2) % 3] - e[k]);
-      const double corner = t1 * t2 * triangle_area[t];
-      sum += e[k] < sea ? corner : triangle_area[t] - corner;
-    }
-    sums[c] = sum;
-  });
-  return std::accumulate(sums.begin(), sums.end(), 0.0) /
-         std::accumulate(triangle_area.begin(), triangle_area.end(), 0.0);
-}
-
-// The sea level: the area-weighted percentile of the vertices' elevations,
-// refined by bisection until the cut triangles hold `ocean` of the area to
-// within 1e-6 (the percentile alone is off by up to 1.4% on a level-4 mesh).
-float sea_level(const Icosphere& sphere, std::span<const float> elevation, double ocean, unsigned threads) {
-  const std::vector<double> area = vertex_areas(sphere);
-  const double shares[] = {ocean, std::max(0.0, ocean - 0.05), std::min(1.0, ocean + 0.05)};
-  const std::vector<float> percentile = weighted_percentiles(elevation, area, shares);
-  if (ocean <= 0 || ocean >= 1) return percentile[0];
-  std::vector<double> triangle_area(sphere.triangles.size() / 3);
-  for (std::size_t t = 0; t < triangle_area.size(); ++t) {
-    const glm::dvec3 a(sphere.vertices[sphere.triangles[3 * t]]), b(sphere.vertices[sphere.triangles[3 * t + 1]]),
-        c(sphere.vertices[sphere.triangles[3 * t + 2]]);
-    triangle_area[t] = glm::length(glm::cross(b - a, c - a)) / 2;
-  }
-  double low = percentile[1], high = percentile[2];
-  double best = percentile[0];
-  double best_error = std::abs(flooded_share(sphere, triangle_area, elevation, best, threads) - ocean);
-  for (int step = 0; step < 60 && best_error > 1e-6; ++step) {
-    const double middle = 0.5 * (low + high);
-    const double share = flooded_share(sphere, triangle_area, elevation, middle, threads);
-    if (std::abs(share - ocean) < best_error) {
-      best = middle;
-      best_error = std::abs(share - ocean);
-    }
-    (share < ocean ? low : high) = middle;
-  }
-  return float(best);
-}
-
 // Cloud density: fBm of 3D noise at the unit point, its domain warped by a
 // coarser fBm (for swirls) and squashed along y (so that clouds stretch
 // east-west in bands, as winds draw them).
@@ -239,6 +134,28 @@ geometry::MeshMaterial material(const char* name, const glm::vec3& diffuse, int 
   return m;
 }
 
+// Appends `indices` as a range of triangles of `material` and a group `name` (none when empty).
+void add_range(geometry::Mesh& mesh, const char* name, const std::vector<std::uint32_t>& indices,
+               std::uint32_t material) {
+  if (indices.empty()) return;
+  mesh.groups.push_back({name, std::uint32_t(mesh.ranges.size()), 1});
+  mesh.ranges.push_back(
+      {geometry::Primitive::triangles, std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), material});
+  mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
+}
+
+// A third of the area of every triangle of `sphere` goes to each of its corners.
+std::vector<double> vertex_areas(const Icosphere& sphere) {
+  std::vector<double> area(sphere.vertices.size(), 0.0);
+  for (std::size_t t = 0; t < sphere.triangles.size(); t += 3) {
+    const glm::dvec3 a(sphere.vertices[sphere.triangles[t]]), b(sphere.vertices[sphere.triangles[t + 1]]),
+        c(sphere.vertices[sphere.triangles[t + 2]]);
+    const double third = glm::length(glm::cross(b - a, c - a)) / 6.0;
+    for (int k = 0; k < 3; ++k) area[sphere.triangles[t + std::size_t(k)]] += third;
+  }
+  return area;
+}
+
 }  // namespace
 
 Status validate_planet_options(const PlanetOptions& o) {
@@ -304,6 +221,45 @@ void planet_elevations(const PlanetOptions& options, std::span<const glm::vec3> 
   });
 }
 
+namespace {
+
+// One level finer: each edge split at its midpoint, pushed out to the
+// sphere, each triangle replaced by its four (corners first, then the
+// middle one). A midpoint depends on its edge's two ends alone (their sum,
+// normalised), so a patch subdivided apart from the rest has the same ones.
+void subdivide(Icosphere& sphere) {
+  // Each edge's midpoint, found from the edge's lower-numbered end: no
+  // icosphere vertex has more than 6 neighbours.
+  constexpr std::size_t max_valence = 6;
+  const std::size_t coarse = sphere.vertices.size();
+  std::vector<std::uint32_t> neighbour(coarse * max_valence), middle(coarse * max_valence);
+  std::vector<std::uint8_t> known(coarse, 0);
+  sphere.vertices.reserve(coarse * 4);
+  auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
+    const std::uint32_t low = std::min(i, j), high = std::max(i, j);
+    const std::size_t slots = std::size_t(low) * max_valence;
+    for (std::size_t k = 0; k < known[low]; ++k)
+      if (neighbour[slots + k] == high) return middle[slots + k];
+    const auto index = std::uint32_t(sphere.vertices.size());
+    neighbour[slots + known[low]] = high;
+    middle[slots + known[low]] = index;
+    ++known[low];
+    const glm::dvec3 m = glm::dvec3(sphere.vertices[i]) + glm::dvec3(sphere.vertices[j]);
+    sphere.vertices.push_back(glm::vec3(m / std::sqrt(glm::dot(m, m))));
+    return index;
+  };
+  std::vector<std::uint32_t> finer;
+  finer.reserve(sphere.triangles.size() * 4);
+  for (std::size_t t = 0; t < sphere.triangles.size(); t += 3) {
+    const std::uint32_t v0 = sphere.triangles[t], v1 = sphere.triangles[t + 1], v2 = sphere.triangles[t + 2];
+    const std::uint32_t m01 = midpoint(v0, v1), m12 = midpoint(v1, v2), m20 = midpoint(v2, v0);
+    finer.insert(finer.end(), {v0, m01, m20, v1, m12, m01, v2, m20, m12, m01, m12, m20});
+  }
+  sphere.triangles = std::move(finer);
+}
+
+}  // namespace
+
 Icosphere make_icosphere(int level) {
   Icosphere sphere;
   // The icosahedron with vertices (0, ±1, ±φ) and their cyclic permutations, normalised.
@@ -315,36 +271,33 @@ Icosphere make_icosphere(int level) {
   sphere.triangles = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
                       4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
                       6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
-  for (int l = 0; l < level; ++l) {
-    // Each edge's midpoint, found from the edge's lower-numbered end: no
-    // icosphere vertex has more than 6 neighbours.
-    constexpr std::size_t max_valence = 6;
-    const std::size_t coarse = sphere.vertices.size();
-    std::vector<std::uint32_t> neighbour(coarse * max_valence), middle(coarse * max_valence);
-    std::vector<std::uint8_t> known(coarse, 0);
-    sphere.vertices.reserve(coarse * 4);
-    auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
-      const std::uint32_t low = std::min(i, j), high = std::max(i, j);
-      const std::size_t slots = std::size_t(low) * max_valence;
-      for (std::size_t k = 0; k < known[low]; ++k)
-        if (neighbour[slots + k] == high) return middle[slots + k];
-      const auto index = std::uint32_t(sphere.vertices.size());
-      neighbour[slots + known[low]] = high;
-      middle[slots + known[low]] = index;
-      ++known[low];
-      const glm::dvec3 m = glm::dvec3(sphere.vertices[i]) + glm::dvec3(sphere.vertices[j]);
-      sphere.vertices.push_back(glm::vec3(m / std::sqrt(glm::dot(m, m))));
-      return index;
-    };
-    std::vector<std::uint32_t> finer;
-    finer.reserve(sphere.triangles.size() * 4);
-    for (std::size_t t = 0; t < sphere.triangles.size(); t += 3) {
-      const std::uint32_t v0 = sphere.triangles[t], v1 = sphere.triangles[t + 1], v2 = sphere.triangles[t + 2];
-      const std::uint32_t m01 = midpoint(v0, v1), m12 = midpoint(v1, v2), m20 = midpoint(v2, v0);
-      finer.insert(finer.end(), {v0, m01, m20, v1, m12, m01, v2, m20, m12, m01, m12, m20});
-    }
-    sphere.triangles = std::move(finer);
+  for (int l = 0; l < level; ++l) subdivide(sphere);
+  return sphere;
+}
+
+Icosphere make_icosphere_patch(int level, int patch_level, std::size_t patch) {
+  const Icosphere base = make_icosphere(0);
+  // The patch's ancestors, a base triangle and then the child of each level
+  // (the order subdivide gives them), down to the patch itself.
+  const std::size_t face = patch >> (2 * patch_level);
+  glm::vec3 corner[3] = {base.vertices[base.triangles[3 * face]], base.vertices[base.triangles[3 * face + 1]],
+                         base.vertices[base.triangles[3 * face + 2]]};
+  auto midpoint = [](const glm::vec3& i, const glm::vec3& j) {
+    const glm::dvec3 m = glm::dvec3(i) + glm::dvec3(j);
+    return glm::vec3(m / std::sqrt(glm::dot(m, m)));
+  };
+  for (int l = patch_level - 1; l >= 0; --l) {
+    const glm::vec3 m01 = midpoint(corner[0], corner[1]), m12 = midpoint(corner[1], corner[2]),
+                    m20 = midpoint(corner[2], corner[0]);
+    const glm::vec3 children[4][3] = {
+        {corner[0], m01, m20}, {corner[1], m12, m01}, {corner[2], m20, m12}, {m01, m12, m20}};
+    const std::size_t child = (patch >> (2 * l)) & 3;
+    for (int k = 0; k < 3; ++k) corner[k] = children[child][k];
   }
+  Icosphere sphere;
+  sphere.vertices.assign(corner, corner + 3);
+  sphere.triangles = {0, 1, 2};
+  for (int l = patch_level; l < level; ++l) subdivide(sphere);
   return sphere;
 }
 
@@ -369,25 +322,16 @@ glm::vec3 water_color(double d, double sin_latitude, double snow_line) {
   return mix(c, ice, smoothstep(0.03, -0.03, line));
 }
 
-Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, unsigned threads,
-                            const PlanetParts& parts) {
-  GLINT_TRY(validate_planet_options(options));
-  const Icosphere sphere = make_icosphere(options.subdivisions);
+geometry::Mesh planet_surface(const PlanetOptions& options, const Icosphere& sphere, std::span<const float> elevation,
+                              const PlanetLevels& levels) {
+  const double sea = levels.sea_level;
+  const double land_span = std::max(double(levels.highest) - sea, 1e-30);
+  const double sea_span = std::max(sea - double(levels.lowest), 1e-30);
   const std::size_t n = sphere.vertices.size();
-  std::vector<float> elevation(n);
-  planet_elevations(options, sphere.vertices, elevation, threads);
-
-  Planet planet;
-  planet.lowest = *std::min_element(elevation.begin(), elevation.end());
-  planet.highest = *std::max_element(elevation.begin(), elevation.end());
-  planet.sea_level = sea_level(sphere, elevation, options.ocean, threads);
-  const double sea = planet.sea_level;
-  const double land_span = std::max(double(planet.highest) - sea, 1e-30);
-  const double sea_span = std::max(sea - double(planet.lowest), 1e-30);
   const auto R = float(options.radius);
   auto is_water = [&](std::uint32_t i) { return double(elevation[i]) < sea; };
 
-  geometry::Mesh& mesh = planet.mesh;
+  geometry::Mesh mesh;
   // One vertex per icosphere vertex, at its height (water at the sea surface).
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec3 dir = sphere.vertices[i];
@@ -467,20 +411,35 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
     if (on_land[i] && length > 0) mesh.normals[i] = glm::vec3(land_normal[i] / length);
   }
 
-  auto add_range = [&](const char* name, std::vector<std::uint32_t>& indices, std::uint32_t material) {
-    if (indices.empty()) return;
-    mesh.groups.push_back({name, std::uint32_t(mesh.ranges.size()), 1});
-    mesh.ranges.push_back(
-        {geometry::Primitive::triangles, std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), material});
-    mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
-  };
   mesh.materials.push_back(material("land", glm::vec3(0.8f), 1, 1.0f));
   geometry::MeshMaterial ocean = material("ocean", glm::vec3(0.1f, 0.3f, 0.6f), 2, 1.0f);
   ocean.specular = glm::vec3(0.35f);
   ocean.shininess = 40;
   mesh.materials.push_back(ocean);
-  add_range("land", land, 0);
-  add_range("ocean", water, 1);
+  add_range(mesh, "land", land, 0);
+  add_range(mesh, "ocean", water, 1);
+  return mesh;
+}
+
+Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, unsigned threads,
+                            const PlanetParts& parts) {
+  GLINT_TRY(validate_planet_options(options));
+  const Icosphere sphere = make_icosphere(options.subdivisions);
+  const std::size_t n = sphere.vertices.size();
+  std::vector<float> elevation(n);
+  planet_elevations(options, sphere.vertices, elevation, threads);
+
+  const PlanetLevels levels = [&] {
+    SurfaceSample sample;
+    append_surface_sample(sample, sphere, elevation);
+    return planet_levels(sample, options.ocean, {}, threads);
+  }();
+  Planet planet;
+  planet.lowest = levels.lowest;
+  planet.highest = levels.highest;
+  planet.sea_level = levels.sea_level;
+  planet.mesh = planet_surface(options, sphere, elevation, levels);
+  geometry::Mesh& mesh = planet.mesh;
 
   // The cloud layer: a third of the way up the mountains (the highest peaks
   // stand out of it), white, with alpha rising smoothly from 0 at the density
@@ -493,8 +452,9 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
     const Icosphere sky = make_icosphere(sky_level);
     const std::vector<float> density = cloud_density(options, sky_level, sky.vertices, threads);
     const std::vector<double> sky_area = vertex_areas(sky);
-    const double clear_share[] = {1.0 - options.clouds};
-    const double threshold = weighted_percentiles(density, sky_area, clear_share)[0];
+    SurfaceSample sky_sample;
+    append_surface_sample(sky_sample, sky, density);
+    const double threshold = surface_percentile(sky_sample, 1.0 - options.clouds);
     double mean = 0, square = 0, total = 0;
     for (std::size_t i = 0; i < density.size(); ++i) {
       mean += sky_area[i] * density[i];
@@ -524,7 +484,7 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
       }
     }
     mesh.materials.push_back(material("clouds", glm::vec3(1.0f), 1, cloud_opacity));
-    add_range("clouds", cloud, std::uint32_t(mesh.materials.size() - 1));
+    add_range(mesh, "clouds", cloud, std::uint32_t(mesh.materials.size() - 1));
   }
 
   // The limb glow: a ring facing the eye around the silhouette of the top of
@@ -569,7 +529,7 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
       }
     }
     mesh.materials.push_back(material("glow", glow_color, 0, 0.5f));
-    add_range("glow", glow, std::uint32_t(mesh.materials.size() - 1));
+    add_range(mesh, "glow", glow, std::uint32_t(mesh.materials.size() - 1));
   }
   return planet;
 }

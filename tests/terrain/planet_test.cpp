@@ -1,11 +1,16 @@
 // Planets: the sea covers the asked share of the surface, the elevation has
 // no seam and no pole, the colours follow the rules, bad options are refused
-// before any work, and the mesh is the same for any thread count.
+// before any work, and the mesh is the same for any thread count; patches
+// of the icosphere are its triangles, and the levels over parts its bits.
 #include <glint/terrain/planet.h>
 
+#include <barrier>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
+#include <thread>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -358,6 +363,99 @@ TEST(Planet, GlowRingsTheSilhouetteSeenFromTheEye) {
   auto inside = build_planet(o, {0, 0, 1.001f}, 1);
   ASSERT_TRUE(inside);
   EXPECT_EQ(range_of(inside->mesh, "glow"), nullptr);
+}
+
+}  // namespace
+}  // namespace glint::terrain
+
+namespace glint::terrain {
+namespace {
+
+// Each patch's triangles are the whole icosphere's, in order, corner for corner.
+TEST(PlanetPatches, PatchesAreTheIcospheresTrianglesInOrder) {
+  const int level = 4;
+  const Icosphere whole = make_icosphere(level);
+  for (int patch_level : {0, 1, 2, 4}) {
+    const std::size_t patches = 20u << (2 * patch_level), per_patch = std::size_t{1} << (2 * (level - patch_level));
+    for (std::size_t p = 0; p < patches; ++p) {
+      const Icosphere patch = make_icosphere_patch(level, patch_level, p);
+      ASSERT_EQ(patch.triangles.size(), 3 * per_patch);
+      for (std::size_t t = 0; t < per_patch; ++t)
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec3 mine = patch.vertices[patch.triangles[3 * t + std::size_t(k)]];
+          const glm::vec3 global = whole.vertices[whole.triangles[3 * (p * per_patch + t) + std::size_t(k)]];
+          ASSERT_EQ(std::memcmp(&mine, &global, sizeof mine), 0)
+              << "patch level " << patch_level << ", patch " << p << ", triangle " << t << ", corner " << k;
+        }
+    }
+  }
+}
+
+// Three "processes" (threads) each holding a third of the patches, reducing
+// through shared memory: the levels are the bits of the whole sphere's.
+class ThreadRanks {
+ public:
+  explicit ThreadRanks(int ranks) : sync_(ranks) {}
+  template <class T>
+  void reduce(std::span<T> values, std::vector<T>& shared, bool sum) {
+    {
+      const std::lock_guard guard(lock_);
+      if (shared.size() != values.size() || !started_) {
+        shared.assign(values.begin(), values.end());
+        started_ = true;
+      } else {
+        for (std::size_t i = 0; i < values.size(); ++i)
+          shared[i] = sum ? shared[i] + values[i] : std::min(shared[i], values[i]);
+      }
+    }
+    sync_.arrive_and_wait();
+    std::copy(shared.begin(), shared.end(), values.begin());
+    sync_.arrive_and_wait();
+    started_ = false;
+    sync_.arrive_and_wait();
+  }
+  SurfaceReduce reducer() {
+    return {[this](std::span<std::uint64_t> v) { reduce(v, sums_, true); },
+            [this](std::span<std::uint32_t> v) { reduce(v, mins_, false); }};
+  }
+
+ private:
+  std::mutex lock_;
+  std::barrier<> sync_;
+  bool started_ = false;
+  std::vector<std::uint64_t> sums_;
+  std::vector<std::uint32_t> mins_;
+};
+
+TEST(PlanetPatches, LevelsOverPartsAreTheWholeSpheresBits) {
+  for (double ocean : {0.0, 0.3, 0.7, 1.0}) {
+    PlanetOptions options = surface_only(ocean, 11);
+    options.subdivisions = 5;
+    auto whole = build_planet(options, {0, 0, 5}, 1);
+    ASSERT_TRUE(whole);
+    constexpr int ranks = 3, patch_level = 1;
+    std::vector<PlanetLevels> got(ranks);
+    ThreadRanks shared(ranks);
+    std::vector<std::thread> threads;
+    for (int r = 0; r < ranks; ++r)
+      threads.emplace_back([&, r] {
+        SurfaceSample part;
+        for (std::size_t p = std::size_t(r); p < (20u << (2 * patch_level)); p += ranks) {
+          const Icosphere patch = make_icosphere_patch(options.subdivisions, patch_level, p);
+          std::vector<float> elevation(patch.vertices.size());
+          planet_elevations(options, patch.vertices, elevation, 1);
+          append_surface_sample(part, patch, elevation);
+        }
+        got[std::size_t(r)] = planet_levels(part, ocean, shared.reducer(), 1);
+      });
+    for (std::thread& t : threads) t.join();
+    for (const PlanetLevels& levels : got) {
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(levels.sea_level), std::bit_cast<std::uint32_t>(whole->sea_level))
+          << "ocean " << ocean << ": " << levels.sea_level << " against " << whole->sea_level;
+      EXPECT_EQ(levels.lowest, whole->lowest);
+      EXPECT_EQ(levels.highest, whole->highest);
+    }
+  }
 }
 
 }  // namespace

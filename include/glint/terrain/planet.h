@@ -15,13 +15,17 @@
 // the area-weighted percentile of the vertices' elevations (each vertex
 // weighs a third of the area of its triangles on the unit icosphere) and is
 // refined by bisection until the cut triangles hold `ocean` of the area to
-// within 1e-6.
+// within 1e-6. Areas are summed as integers (units of 2^-56), so the sums
+// do not depend on their order and the level is the same bits when the
+// surface is split over processes (planet_levels).
 //
 // Heights: with e the fBm value, s the sea level and e_max the highest vertex,
 // a land vertex stands at radius * (1 + relief * (e - s) / (e_max - s)): the
 // highest peak is relief * radius above the sea.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -81,6 +85,59 @@ struct Icosphere {
   std::vector<std::uint32_t> triangles;  // counter-clockwise seen from outside
 };
 Icosphere make_icosphere(int level);
+
+// Patch `patch` of the 20 * 4^patch_level triangles of make_icosphere(
+// patch_level) (0 <= patch_level <= level), subdivided to `level`: its
+// vertices are the same floats as those of make_icosphere(level) (an edge
+// shared by two patches has the same vertices in both), and its triangles
+// are make_icosphere(level)'s triangles [patch * 4^(level - patch_level),
+// (patch + 1) * 4^(level - patch_level)), in order, with the same corners in
+// the same order (numbered as the patch's vertices).
+Icosphere make_icosphere_patch(int level, int patch_level, std::size_t patch);
+
+// What the sea level is chosen from: the triangles of (part of) the
+// icosphere, each its corners' elevations and its area (on the unit
+// icosphere) in units of planet_area_unit, an integer so that sums over any
+// split of the surface are exact.
+inline constexpr double planet_area_unit = 0x1p-56;
+struct SurfaceSample {
+  std::vector<float> elevations;      // 3 per triangle: its corners', in order
+  std::vector<std::uint64_t> areas;   // 1 per triangle
+};
+void append_surface_sample(SurfaceSample& sample, const Icosphere& sphere, std::span<const float> elevation);
+
+// Reductions over every process that holds part of the surface, in place:
+// the element-wise sum (exact: integers) and minimum. Left empty, one
+// process holds all of it.
+struct SurfaceReduce {
+  std::function<void(std::span<std::uint64_t>)> sum;
+  std::function<void(std::span<std::uint32_t>)> min;
+};
+
+// The elevations the colours and heights are measured from.
+struct PlanetLevels {
+  float sea_level = 0;            // `ocean` of the area below it (see above)
+  float lowest = 0, highest = 0;  // the lowest and highest vertices'
+};
+
+// The levels of the surface whose parts the processes hold, on every
+// process (each calls it with its part, the same options and the same
+// reduce): the same bits however the surface is split. Memory: the
+// samples; communication: about 30 reductions of up to 32 KB.
+PlanetLevels planet_levels(const SurfaceSample& part, double ocean, const SurfaceReduce& reduce = {},
+                           unsigned threads = 0);
+
+// The elevation of which `share` of the sample's area (each triangle's
+// third on each corner) lies below: the area-weighted percentile the sea
+// level starts from.
+float surface_percentile(const SurfaceSample& part, double share, const SurfaceReduce& reduce = {});
+
+// The land and water of `sphere` (the whole icosphere or a patch of it) as
+// build_planet makes them: per vertex its height and colour, the shoreline
+// cut, land normals averaging the sphere's (patch's) own triangles,
+// materials [land, ocean] and groups "land" and "ocean".
+geometry::Mesh planet_surface(const PlanetOptions& options, const Icosphere& sphere, std::span<const float> elevation,
+                              const PlanetLevels& levels);
 
 // What build_planet returns besides the mesh.
 struct Planet {
