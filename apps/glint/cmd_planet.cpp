@@ -1,11 +1,14 @@
 // glint planet [--seed N] [--ocean F] [--dimension D] [--clouds F] [--no-atmosphere] -o planet.png
 //              [--mesh planet.ply|planet.obj] [--size WxH] [--samples N] [--threads N]
+// glint planet ... --tiles N -o DIR [--resume]   (the surface as tiles, over MPI ranks: planet_tiles.h)
 // Renders a fractal planet (docs/planets.md) through the scene renderer: the
 // planet at the origin, seen from a little above its equator, lit by a sun
 // from the left, on black. --mesh writes its surface (land and water).
 #include <cctype>
 #include <filesystem>
 #include <memory>
+
+#include <unistd.h>
 
 #include <glint/core/png.h>
 #include <glint/core/text.h>
@@ -19,6 +22,7 @@
 #include "file_names.h"
 #include "image_size.h"
 #include "option_checks.h"
+#include "planet_tiles.h"
 
 namespace glint::cli {
 namespace {
@@ -32,6 +36,8 @@ struct PlanetArgs {
   std::string size = "800x800";
   int samples = 2;
   unsigned threads = 0;
+  int tiles = 0;  // N: the surface as 20 N^2 tiles into the folder -o names
+  bool resume = false;
 };
 
 // The option fields' names as flags: "snowLine" -> "--snow-line".
@@ -48,6 +54,32 @@ std::string flag_of(const std::string& field) {
   return flag;
 }
 
+// --tiles N -o DIR, over the ranks of an MPI run (planet_tiles.h); the options are checked.
+int run_planet_tiles(const PlanetArgs& args) {
+  // Under mpirun every rank runs this command; the root alone prints.
+  const cluster::Session session;
+  if (!session.is_root()) silence_reports();
+  if (!args.mesh.empty()) return report("--tiles: writes the tiles' meshes into the folder -o names; not with --mesh",
+                                        exit_bad_input);
+  if (Status s = check_planet_tiles(args.planet, args.tiles); !s) return report(s.error(), exit_bad_input);
+  PlanetTileJob job;
+  job.options = args.planet;
+  job.tiles_per_edge = args.tiles;
+  job.folder = args.output;
+  job.resume = args.resume;
+  job.threads = args.threads;
+  job.progress = session.is_root() && isatty(STDERR_FILENO) != 0;
+  TileTally tally;
+  if (Status written = write_planet_tiles(session, job, tally); !written) return report(written.error(), exit_failure);
+  if (session.is_root())
+    std::printf("planet: seed %u, %d tiles (%d per face edge) at subdivision level %d into %s\n", job.options.seed,
+                20 * job.tiles_per_edge * job.tiles_per_edge, job.tiles_per_edge, job.options.subdivisions,
+                job.folder.c_str());
+  if (args.resume && session.is_root())
+    std::fprintf(stderr, "glint: planet: %d tiles made, %d already written\n", tally.made, tally.skipped);
+  return exit_ok;
+}
+
 int run_planet(PlanetArgs args) {
   terrain::PlanetOptions& options = args.planet;
   if (args.seed < 0 || args.seed > 4294967295)
@@ -59,6 +91,8 @@ int run_planet(PlanetArgs args) {
     error.where = flag_of(error.where);
     return report(error, exit_bad_input);
   }
+  if (args.tiles > 0) return run_planet_tiles(args);
+  if (args.resume) return report("--resume goes with --tiles", exit_bad_input);
   int width = 0, height = 0;
   if (Status s = parse_image_size(args.size, "--size", width, height); !s) return report(s.error(), exit_bad_input);
   if (file_extension(args.output) != ".png")
@@ -99,7 +133,13 @@ const bool registered = register_command(
      [](CLI::App& app) -> std::function<int()> {
        auto args = std::make_shared<PlanetArgs>();
        terrain::PlanetOptions& o = args->planet;
-       app.add_option("-o,--output", args->output, "Output PNG file")->required();
+       app.add_option("-o,--output", args->output, "Output PNG file; with --tiles, the tiles' folder")->required();
+       app.add_option("--tiles", args->tiles,
+                      "N: the surface (land and water) as 20 N^2 tiles, N a power of two up to 2^subdivisions, "
+                      "written into the folder -o names (tile-F-S.obj, planet.json); shared out over the ranks "
+                      "under mpirun")
+           ->check(CLI::Range(1, 1 << 30));
+       app.add_flag("--resume", args->resume, "With --tiles: skip the tiles whose files all exist (a stopped run's)");
        app.add_option("--mesh", args->mesh, "Also write the surface (land and water) as .ply or .obj");
        app.add_option("--seed", args->seed, "Random seed, 0 .. 4294967295 (default 1)")
            ->check(whole_number(0, 4294967295u));
@@ -125,7 +165,7 @@ const bool registered = register_command(
        app.footer(
            "Memory: about 8 bytes per pixel and subsample, colour and depth (2000x2000 with --samples 4: 0.5 GB), "
            "plus about 160 bytes per vertex of the sphere, 10 x 4^L + 2 at --subdivisions L (the default 7: 0.1 GB "
-           "in all at 800x800; 9: 0.5 GB)");
+           "in all at 800x800; 9: 0.5 GB). Tiles: mpirun -n 4 glint planet --subdivisions 9 --tiles 4 -o tiles");
        return [args] { return run_planet(*args); };
      }});
 

@@ -13,7 +13,10 @@
 //   rest. Prints those, the BLA table's bytes (its entries counted as
 //   escape/perturbation.cpp's build_bla lays them out), and the fixed parts
 //   paid over a whole poster of bands of BAND_ROWS rows (default: about 2
-//   million pixels a band, as --poster).
+//   million pixels a band, as --poster). The orbit keeps the BLA table the
+//   first band builds, so those fits measure bands after the first; an A/B
+//   in user CPU time then renders 8 bands against the one orbit and each
+//   against a copy of its own (the table built for every band, as before).
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +25,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <sys/resource.h>
 
 #include <glint/escape/decimal.h>
 #include <glint/escape/extended_float.h>
@@ -32,6 +38,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double user_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec) + double(usage.ru_utime.tv_usec) * 1e-6;
+}
 
 std::string load_average() {
   std::ifstream in("/proc/loadavg");
@@ -117,6 +129,40 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", (with_bla ? without_bla.error() : with_bla.error()).message().c_str());
     return 1;
   }
+  // A/B, user CPU time: 8 bands of 1 row rendered against the one orbit
+  // (its BLA table built by the first band that needs it and kept: what each
+  // rank of --poster does now) and each against a copy of its own, made
+  // beforehand (the table built again for every band, as before the table
+  // was kept), alternately 3 times, the best of each.
+  auto band_cpu = [&](bool kept) -> glint::Result<double> {
+    constexpr int band_count = 8;
+    std::vector<glint::escape::ReferenceOrbit> copies;
+    for (int b = 0; b < band_count; ++b) {
+      auto copy = glint::escape::deserialize_reference_orbit(glint::escape::serialize_reference_orbit(*orbit));
+      if (!copy) return copy.error();
+      copies.push_back(kept ? *orbit : *copy);
+    }
+    const double start = user_seconds();
+    for (int b = 0; b < band_count; ++b) {
+      auto band = glint::escape::render_escape_rows(params, copies[std::size_t(b)], params.height / 4 + b, 1);
+      if (!band) return band.error();
+    }
+    return user_seconds() - start;
+  };
+  double kept_best = 1e300, rebuilt_best = 1e300;
+  for (int rep = 0; rep < 3; ++rep) {
+    auto kept = band_cpu(true);
+    auto rebuilt = band_cpu(false);
+    if (!kept || !rebuilt) {
+      std::fprintf(stderr, "%s\n", (kept ? rebuilt.error() : kept.error()).message().c_str());
+      return 1;
+    }
+    kept_best = std::min(kept_best, *kept);
+    rebuilt_best = std::min(rebuilt_best, *rebuilt);
+  }
+  std::printf("8 bands of 1 row, user CPU: table kept %.3f s, table built per band %.3f s: %.3f s a band saved\n",
+              kept_best, rebuilt_best, (rebuilt_best - kept_best) / 8);
+
   const double fixed = with_bla->fixed, per_row = with_bla->per_row;
   const double bla_fixed = std::max(0.0, with_bla->fixed - without_bla->fixed);
   // Past zoom 1e290 the table is kept in FloatExp (and a copy in doubles,

@@ -255,6 +255,22 @@ Status Session::broadcast(const Status& status) const {
   return make_error(std::string(bytes.begin() + 1, bytes.end()));
 }
 
+void Session::sum(std::span<std::uint64_t> values) const {
+  if (!mpi_ || size_ == 1 || values.empty()) return;
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD,
+                 &request);
+  wait_politely(request);
+}
+
+void Session::min(std::span<std::uint32_t> values) const {
+  if (!mpi_ || size_ == 1 || values.empty()) return;
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT32_T, MPI_MIN, MPI_COMM_WORLD,
+                 &request);
+  wait_politely(request);
+}
+
 Status Session::first_failure(const Status& mine) const {
   if (!mpi_ || size_ == 1) return mine;
   const int candidate = mine ? std::numeric_limits<int>::max() : rank_;

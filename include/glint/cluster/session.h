@@ -53,6 +53,12 @@ class Session {
   // The root's status on every rank (its error message, or success).
   Status broadcast(const Status& status) const;
 
+  // The element-wise sums (of integers: exact, whatever the order) and
+  // minima of every rank's `values`, on every rank, in place. Every rank
+  // must call it with as many values.
+  void sum(std::span<std::uint64_t> values) const;
+  void min(std::span<std::uint32_t> values) const;
+
   // The first failure of any rank, on every rank: ranks that failed give
   // their error, the others success; all of them get the failure of the
   // lowest-numbered failing rank, or success. Every rank must call it.
