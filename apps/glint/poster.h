@@ -2,8 +2,10 @@
 // glint mandelbrot/julia --poster: one image larger than memory should hold,
 // rendered in bands of rows over the ranks of an MPI run (or in one
 // process), against one reference orbit computed on the root and
-// broadcast, and written top to bottom as a streamed PNG. Memory on every
-// rank: one band (about 35 bytes a pixel) and the orbit.
+// broadcast, and written top to bottom as a streamed PNG. Each rank builds
+// the BLA table once, with its first band, and keeps it with the orbit for
+// the others. Memory on every rank: one band (about 35 bytes a pixel), the
+// orbit and its BLA table (3 to 5 times the orbit's bytes).
 
 #include <string>
 

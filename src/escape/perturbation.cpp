@@ -1570,8 +1570,26 @@ std::shared_ptr<const BlaTable<T>> bla_for(const EscapeParams& params, const Ref
     cache->table = build();
     cache->extended = extended;
     cache->dc_max = dc_max;
+    cache->scaled = nullptr;
   }
   return std::static_pointer_cast<const BlaTable<T>>(cache->table);
+}
+
+// The extended table's copy in doubles for `scale`: the one kept in `cache`
+// when it holds `table` and was made for this scale, else made (and kept
+// when `table` is the cache's).
+std::shared_ptr<const BlaTable<double>> scaled_bla_for(const std::shared_ptr<const BlaTable<FloatExp>>& table,
+                                                       const FloatExp& scale, BlaCache* cache) {
+  auto make = [&] { return std::make_shared<const BlaTable<double>>(scaled_for_doubles(*table, scale)); };
+  if (cache == nullptr) return make();
+  const std::lock_guard guard(cache->lock);
+  if (cache->table != table) return make();
+  if (cache->scaled == nullptr || cache->scale.mantissa() != scale.mantissa() ||
+      cache->scale.exponent() != scale.exponent()) {
+    cache->scaled = make();
+    cache->scale = scale;
+  }
+  return std::static_pointer_cast<const BlaTable<double>>(cache->scaled);
 }
 
 unsigned thread_count(const EscapeParams& params) {
@@ -1623,8 +1641,8 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
       return rerender_wide(params, geometry, ref, sensitive, field, control);
     }
     if (!vector_possible || !params.use_bla) return render_tiles(params, geometry, ref, bla, true, field, control);
-    const BlaTable<double> scaled = scaled_for_doubles(bla, geometry.scale);
-    return render_tiles_vector(params, geometry, ref, &scaled, &bla, field, control);
+    const auto scaled = scaled_bla_for(table, geometry.scale, cache);
+    return render_tiles_vector(params, geometry, ref, scaled.get(), &bla, field, control);
   }
   const auto table =
       params.use_bla ? bla_for<double>(params, ref, dc_max, cache) : std::make_shared<const BlaTable<double>>();

@@ -50,12 +50,17 @@ struct Reference {
 // diagonal in pixel spacings), never on the band. One table at a time: a
 // view of another spacing builds its own and keeps it in place of this one
 // (frames of a zoom sequence, each of its own spacing, so hold one table at
-// a time as they did). Opaque here: perturbation.cpp builds and reads it.
+// a time as they did), and so is the table's scaled copy. Opaque here:
+// perturbation.cpp builds and reads them.
 struct BlaCache {
   std::mutex lock;  // held while a table is built: views waiting for it take it built
   bool extended = false;
   FloatExp dc_max;
   std::shared_ptr<const void> table;  // a BlaTable<FloatExp> when extended, else a BlaTable<double>
+  // With an extended table: its copy in doubles scaled by the pixel spacing
+  // (which the vectorised kernel reads), made on first use.
+  FloatExp scale;
+  std::shared_ptr<const void> scaled;
 };
 
 }  // namespace glint::escape::detail

@@ -12,8 +12,14 @@
 // render_escape_time(params, compute_reference_orbit(params)).
 //
 // Memory: 16 bytes per iteration, 32 more past zoom 1e290 (the FloatExp
-// copy), 48 more with wide precision (the 106-bit copy); the BLA table is
-// built per view (its radii depend on the pixel spacing), not stored here.
+// copy), 48 more with wide precision (the 106-bit copy). The BLA table (its
+// radii depend on the whole image's pixel spacing) is built by the first
+// view rendered against the orbit and kept with it (shared by its copies,
+// thread-safe), so views of the same spacing and size, the bands of a
+// poster, build it once; a view of another spacing builds its own in its
+// place: one table at a time, about 3 times the orbit's bytes past zoom
+// 1e290 (4.7 times with its copy in doubles), 4.7 times above. It is never
+// serialised.
 
 #include <cstddef>
 #include <cstdint>
