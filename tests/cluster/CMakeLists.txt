@@ -1,7 +1,7 @@
 # The cluster module: in one process (glint_cluster_tests), and under mpirun
 # with 2 and 3 ranks (label mpi): the module's own check and the command
-# line's zoom sequences, posters and terrain tiles against one process, byte for
-# byte, and a killed run resumed.
+# line's zoom sequences, posters, terrain tiles and planet tiles against one
+# process, byte for byte, and a killed run resumed.
 find_package(MPI REQUIRED COMPONENTS CXX)
 glint_test(cluster)
 
@@ -30,3 +30,6 @@ set_tests_properties(cluster_cli PROPERTIES LABELS mpi TIMEOUT 900 ENVIRONMENT "
 add_test(NAME cluster_terrain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_terrain_test.sh $<TARGET_FILE:glint_cli>
          ${CMAKE_BINARY_DIR}/test-output/cluster_terrain "${MPIEXEC_EXECUTABLE}")
 set_tests_properties(cluster_terrain PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT "${GLINT_MPI_ENV}")
+add_test(NAME cluster_planet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_planet_test.sh $<TARGET_FILE:glint_cli>
+         ${CMAKE_BINARY_DIR}/test-output/cluster_planet "${MPIEXEC_EXECUTABLE}")
+set_tests_properties(cluster_planet PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${GLINT_MPI_ENV}")

@@ -1,9 +1,11 @@
 // The cluster module under mpirun (run by ctest with -n 2 and -n 3, label
 // mpi): every item is worked exactly once over all ranks, the root's bytes
-// reach every rank whole (with a piece boundary crossed when asked), and a
-// failure on one rank reaches every rank as one message. Exits 0 when all
-// hold on every rank; the root prints what failed.
+// reach every rank whole (with a piece boundary crossed when asked), sums
+// and minima reach every rank, and a failure on one rank reaches every rank
+// as one message. Exits 0 when all hold on every rank; the root prints what
+// failed.
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,6 +48,20 @@ int main() {
   bool whole = bytes.size() == 100003;
   for (std::size_t i = 0; whole && i < bytes.size(); ++i) whole = bytes[i] == static_cast<std::uint8_t>(i * 7);
   check(whole, session, "broadcast bytes differ from the root's");
+
+  // Sums past 32 bits and minima, element by element, on every rank.
+  {
+    const auto r = static_cast<std::uint64_t>(session.rank());
+    std::vector<std::uint64_t> sums{r, (std::uint64_t{1} << 40) + r};
+    std::vector<std::uint32_t> mins{100 - static_cast<std::uint32_t>(r), 7 + static_cast<std::uint32_t>(r)};
+    session.sum(sums);
+    session.min(mins);
+    const auto ranks = static_cast<std::uint64_t>(session.size());
+    const std::uint64_t rank_sum = ranks * (ranks - 1) / 2;
+    check(sums[0] == rank_sum && sums[1] == ranks * (std::uint64_t{1} << 40) + rank_sum, session,
+          "sums differ from the ranks' totals");
+    check(mins[0] == 100 - (ranks - 1) && mins[1] == 7, session, "minima differ from the ranks' least");
+  }
 
   // 40 items of unequal cost: each done once, by more than one rank.
   std::vector<std::size_t> order;
