@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include <glint/escape/escape_time.h>
@@ -174,6 +176,45 @@ TEST(ReferenceOrbit, BandsOfRowsStackUpToTheWholeRender) {
     EXPECT_EQ(counts, whole->counts) << c.zoom << (c.distance ? " distance" : "");
     EXPECT_EQ(smooth, whole->smooth) << c.zoom;
     EXPECT_EQ(distance, whole->distance) << c.zoom;
+  }
+}
+
+// The orbit keeps the BLA table of the last pixel spacing rendered against
+// it: bands of two views of different spacings, rendered in turn (the kept
+// table replaced at every band) and then from two threads at once, each
+// stack up to their own whole render.
+TEST(ReferenceOrbit, BandsOfTwoSpacingsInTurnAgainstOneOrbit) {
+  for (const auto& zooms : {std::array<const char*, 2>{"3e12", "1e12"}, std::array<const char*, 2>{"4e295", "1e295"}}) {
+    std::array<EscapeParams, 2> views{deep_view(zooms[0]), deep_view(zooms[1])};
+    views[1].width = 37;
+    auto orbit = compute_reference_orbit(views[0]);  // the deeper view's serves both
+    ASSERT_TRUE(orbit) << orbit.error().message();
+    auto bands = [&](int v, int first) {
+      auto band = render_escape_rows(views[std::size_t(v)], *orbit, first, std::min(6, views[std::size_t(v)].height - first));
+      EXPECT_TRUE(band) << band.error().message();
+      return band ? band->counts : std::vector<std::uint32_t>{};
+    };
+    std::array<std::vector<std::uint32_t>, 2> in_turn, threaded;
+    for (int first = 0; first < views[0].height; first += 6)
+      for (int v : {0, 1}) {
+        const auto counts = bands(v, first);
+        in_turn[std::size_t(v)].insert(in_turn[std::size_t(v)].end(), counts.begin(), counts.end());
+      }
+    std::array<std::thread, 2> threads;
+    for (int v : {0, 1})
+      threads[std::size_t(v)] = std::thread([&, v] {
+        for (int first = 0; first < views[std::size_t(v)].height; first += 6) {
+          const auto counts = bands(v, first);
+          threaded[std::size_t(v)].insert(threaded[std::size_t(v)].end(), counts.begin(), counts.end());
+        }
+      });
+    for (std::thread& t : threads) t.join();
+    for (int v : {0, 1}) {
+      auto whole = render_escape_time(views[std::size_t(v)]);
+      ASSERT_TRUE(whole);
+      EXPECT_EQ(in_turn[std::size_t(v)], whole->counts) << zooms[std::size_t(v)] << " in turn";
+      EXPECT_EQ(threaded[std::size_t(v)], whole->counts) << zooms[std::size_t(v)] << " from two threads";
+    }
   }
 }
 
