@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
+#include <string>
 
 #include <glint/escape/escape_time.h>
 #include <glint/escape/extended_float.h>
@@ -90,9 +91,27 @@ struct ViewGeometry {
   // The rows rendered, [first_row, first_row + rows) of the image (a band
   // of a poster; the whole image by default). Field row 0 is first_row.
   int first_row = 0, rows = 0;
+  // The view's centre seen from the reference orbit's c, in pixels (x to
+  // the right, y up), added to every pixel's offset: 0 for the view's own
+  // orbit; for an orbit of a nearby view (place_reference), centre_re and
+  // centre_im are that orbit's centre.
+  double reference_x = 0, reference_y = 0;
 };
 
 Result<ViewGeometry> decode_view(const EscapeParams& params);
+
+// The centre of an orbit computed for another view, as written, and its precision.
+struct OrbitCentre {
+  const std::string& re;
+  const std::string& im;
+  long precision_bits = 0;
+};
+
+// Sets geometry's reference_x, reference_y and centre to render against an
+// orbit at `centre`: the difference of the two centres is taken exactly in
+// MPFR (each rounded as its own orbit rounds it), then divided by the pixel
+// spacing. An orbit whose c lies outside the view is refused.
+Status place_reference(const EscapeParams& params, const OrbitCentre& centre, ViewGeometry& geometry);
 
 struct Reference;
 
@@ -127,8 +146,10 @@ Status validate_band(const EscapeParams& params, int first_row, int rows);
 // A band is checked against limits of its own (rows of at most
 // max_image_side pixels wide, at most max_image_pixels in the band), the
 // image only for its sides (max_poster_side).
+// With `nearby`, `given` is an orbit computed at that other centre (see
+// place_reference) instead of the view's own.
 Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
-                                int first_row = 0, int rows = -1);
+                                int first_row = 0, int rows = -1, const OrbitCentre* nearby = nullptr);
 
 // After escape at count n with z (|z| > 2): continues in doubles to |z| >
 // 2^16 and returns the continuous count n' + 1 - log_d(log2 |z_n'|).

@@ -95,6 +95,38 @@ Result<ViewGeometry> decode_view(const EscapeParams& params) {
   return g;
 }
 
+Status place_reference(const EscapeParams& params, const OrbitCentre& centre, ViewGeometry& geometry) {
+  // Each centre rounded as its orbit's computation rounds it; their
+  // difference at two bits more than the wider of the two loses nothing
+  // that the double it ends in could hold.
+  const long bits = std::max(geometry.precision_bits, centre.precision_bits) + 2;
+  const std::string* view_parts[2] = {&params.view.re, &params.view.im};
+  const std::string* orbit_parts[2] = {&centre.re, &centre.im};
+  double pixels[2] = {};
+  mpfr_t view, orbit, difference;
+  mpfr_init2(view, geometry.precision_bits);
+  mpfr_init2(orbit, centre.precision_bits);
+  mpfr_init2(difference, bits);
+  for (int k = 0; k < 2; ++k) {
+    mpfr_set_str(view, view_parts[k]->c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(orbit, orbit_parts[k]->c_str(), 10, MPFR_RNDN);
+    mpfr_sub(difference, view, orbit, MPFR_RNDN);
+    long exponent = 0;
+    const double mantissa = mpfr_get_d_2exp(&exponent, difference, MPFR_RNDN);
+    pixels[k] = (FloatExp::from_parts(mantissa, exponent) / geometry.scale).to_double();
+  }
+  mpfr_clear(view);
+  mpfr_clear(orbit);
+  mpfr_clear(difference);
+  if (!(std::fabs(pixels[0]) <= params.width / 2.0 && std::fabs(pixels[1]) <= params.height / 2.0))
+    return make_error("the reference orbit's centre lies outside the view");
+  geometry.reference_x = pixels[0];
+  geometry.reference_y = pixels[1];
+  geometry.centre_re = std::strtod(centre.re.c_str(), nullptr);
+  geometry.centre_im = std::strtod(centre.im.c_str(), nullptr);
+  return {};
+}
+
 namespace {
 
 bool in_main_cardioid_or_bulb(double x, double y) {
@@ -298,7 +330,7 @@ Status validate_band(const EscapeParams& params, int first_row, int rows) {
 }
 
 Result<EscapeField> render_view(const EscapeParams& params, const Reference* given, const RenderControl& control,
-                                int first_row, int rows) {
+                                int first_row, int rows, const OrbitCentre* nearby) {
   if (rows < 0) rows = params.height;
   GLINT_TRY(validate_band(params, first_row, rows));
   auto geometry = decode_view(params);
@@ -306,6 +338,7 @@ Result<EscapeField> render_view(const EscapeParams& params, const Reference* giv
   geometry->first_row = first_row;
   geometry->rows = rows;
   const bool direct = renders_directly(*geometry);
+  if (!direct && nearby != nullptr) GLINT_TRY(place_reference(params, *nearby, *geometry));
   // The wide pass's automatic budget is judged on the pixels rendered: a
   // band would judge it apart from the rest of its image.
   if (!direct && rows != params.height && wide_reference_wanted(params))

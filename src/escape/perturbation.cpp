@@ -934,19 +934,22 @@ void iterate_pixel(const Context<Table>& ctx, PixelState& st, const Complex<Floa
   }
 }
 
-// The largest |dz| at a pixel's start: half the image's diagonal.
+// The largest |dz| at a pixel's start: half the image's diagonal, from the
+// reference's c (the view's centre, or a nearby orbit's inside the view).
 FloatExp start_radius(const EscapeParams& params, const ViewGeometry& geometry) {
-  const double w = params.width, h = params.height;
-  return geometry.scale * FloatExp(std::sqrt(w * w / 4.0 + h * h / 4.0));
+  const double w = params.width / 2.0 + std::fabs(geometry.reference_x);
+  const double h = params.height / 2.0 + std::fabs(geometry.reference_y);
+  return geometry.scale * FloatExp(std::sqrt(w * w + h * h));
 }
 
-// Pixel (x, y)'s offset from the centre and its start: dc, dz and the
-// state at z_1 = c (dz_1 = dc) for the Mandelbrot set, at z_0 for a Julia set.
+// Pixel (x, y)'s offset from the reference's c and its start: dc, dz and
+// the state at z_1 = c (dz_1 = dc) for the Mandelbrot set, at z_0 for a
+// Julia set.
 Complex<FloatExp> start_pixel(const EscapeParams& params, const ViewGeometry& geometry, int x, int y,
                               Complex<FloatExp>& dc, Complex<FloatExp>& dz0, PixelState& st) {
   const FloatExp& s = geometry.scale;
-  const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0) * s,
-                                 FloatExp(params.height / 2.0 - y - 0.5) * s};
+  const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0 + geometry.reference_x) * s,
+                                 FloatExp(params.height / 2.0 - y - 0.5 + geometry.reference_y) * s};
   const double sign = params.formula == Formula::minus ? -1.0 : 1.0;
   if (params.kind == SetKind::mandelbrot) {
     dc = {offset.re * FloatExp(sign), offset.im * FloatExp(sign)};
@@ -1009,7 +1012,8 @@ Status render_tiles(const EscapeParams& params, const ViewGeometry& geometry, co
   const FloatExp radius = start_radius(params, geometry);
   RestartTable<Table> restarts = build_restarts(params, ref, bla, radius);
   if constexpr (std::is_same_v<Table, double>) {
-    if (!extended) add_restart_series(restart_series_runs(params, ref, radius.to_double()), restarts);
+    if (!extended && params.restart_series)
+      add_restart_series(restart_series_runs(params, ref, radius.to_double()), restarts);
   }
   ctx.restarts = &restarts;
   constexpr int tile = 16;
@@ -1146,7 +1150,8 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
     // c moves by s 2^-53 (2^-48 pixel at 5e227).
     using W = DoubleDoubleExp;
     const W s = W(geometry.scale) + W(geometry.scale_low);
-    const Complex<W> wide_offset{W(x + 0.5 - params.width / 2.0) * s, W(params.height / 2.0 - y - 0.5) * s};
+    const Complex<W> wide_offset{W(x + 0.5 - params.width / 2.0 + geometry.reference_x) * s,
+                                 W(params.height / 2.0 - y - 0.5 + geometry.reference_y) * s};
     const Complex<W> dc = mandelbrot ? Complex<W>{wide_offset.re * W(sign), wide_offset.im * W(sign)} : Complex<W>{};
     iterate_pixel_wide(params, ref, dc, mandelbrot ? dc : wide_offset, st);
     added[k] = iterations(st.count) - iterations(field.counts[i]);
@@ -1256,7 +1261,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
   RestartTable<double> restarts =
       extended ? scaled_for_doubles(extended_restarts, geometry.scale) : build_restarts(params, ref, ctx.bla, radius);
-  if (!extended)
+  if (!extended && params.restart_series)
     add_restart_series(series_runs != nullptr ? *series_runs : restart_series_runs(params, ref, radius.to_double()),
                        restarts);
   ctx.restarts = &restarts;
@@ -1295,7 +1300,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
     std::size_t count = 0;
     for (int y = ty; y < std::min(ty + tile, geometry.first_row + geometry.rows); ++y) {
       for (int x = tx; x < std::min(tx + tile, params.width); ++x) {
-        const double px = x + 0.5 - half_w, py = half_h - y - 0.5;
+        const double px = x + 0.5 - half_w + geometry.reference_x, py = half_h - y - 0.5 + geometry.reference_y;
         if (extended) {
           const Complex<FloatExp> offset{FloatExp(px) * scale, FloatExp(py) * scale};
           dc_ext[count] = mandelbrot ? Complex<FloatExp>{offset.re * FloatExp(sign), offset.im * FloatExp(sign)}
@@ -1471,8 +1476,8 @@ double sampled_bla_share(const EscapeParams& params, const ViewGeometry& geometr
   parallel_for(counters.size(), params.threads, [&](std::size_t k) {
     const int x = static_cast<int>(k % static_cast<std::size_t>(nx)) * params.width / nx;
     const int y = static_cast<int>(k / static_cast<std::size_t>(nx)) * params.height / ny;
-    const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0) * geometry.scale,
-                                   FloatExp(params.height / 2.0 - y - 0.5) * geometry.scale};
+    const Complex<FloatExp> offset{FloatExp(x + 0.5 - params.width / 2.0 + geometry.reference_x) * geometry.scale,
+                                   FloatExp(params.height / 2.0 - y - 0.5 + geometry.reference_y) * geometry.scale};
     PixelState st;
     Complex<FloatExp> dc, dz0 = offset;
     if (ctx.mandelbrot) {
@@ -1573,7 +1578,8 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
   // Where the vectorised kernel will take the restart series, with a
   // thread to spare, they follow the orbit as it is computed.
   std::unique_ptr<SeriesAlongside> series;
-  if (given == nullptr && !extended && !wide && vector_possible && params.use_bla && thread_count(params) >= 2)
+  if (given == nullptr && !extended && !wide && vector_possible && params.use_bla && params.restart_series &&
+      thread_count(params) >= 2)
     series = std::make_unique<SeriesAlongside>(params, dc_max.to_double());
   Reference computed;
   if (given == nullptr) {

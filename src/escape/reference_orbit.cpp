@@ -177,6 +177,46 @@ Status check_orbit_serves(const ReferenceOrbit& orbit, const EscapeParams& param
   return {};
 }
 
+Status check_orbit_nearby(const ReferenceOrbit& orbit, const EscapeParams& params) {
+  auto needs = needs_of(params);
+  if (!needs) return needs.error();
+  if (needs->direct) return {};
+  if (orbit.empty()) return make_error("the view needs a reference orbit and the one given is empty");
+  const OrbitData& d = *orbit.data();
+  if (d.kind != params.kind || d.formula != params.formula || d.power != params.power)
+    return make_error("the reference orbit is of another set (kind, formula or power)");
+  if (params.kind == SetKind::julia && (d.julia_re != params.julia_re || d.julia_im != params.julia_im))
+    return make_error("the reference orbit is of another Julia set");
+  if (d.precision_bits + nearby_precision_slack < needs->precision_bits)
+    return make_error("the reference orbit has " + std::to_string(d.precision_bits) + " bits, a view nearby needs " +
+                      std::to_string(needs->precision_bits - nearby_precision_slack));
+  if (needs->extended && !d.extended) return make_error("the reference orbit lacks the extended copy the view reads");
+  // Rebasing at the end of an orbit that escaped restarts a pixel near 0;
+  // past the end of one merely stopped, a pixel restarted from z would
+  // keep none of its offset's digits.
+  if (d.ref.length == d.max_iterations && d.max_iterations < params.max_iterations)
+    return make_error("the reference orbit stops at " + std::to_string(d.max_iterations) +
+                      " iterations without escaping, before the view's " + std::to_string(params.max_iterations));
+  if (needs->wide)
+    return make_error("a view rendered against a nearby orbit takes no 106-bit pass: give wide precision off");
+  if (params.max_iterations > max_deep_iterations)
+    return make_error("a deep view (pixel spacing below 1e-10) allows at most " + std::to_string(max_deep_iterations) +
+                      " iterations, not " + std::to_string(params.max_iterations));
+  // Whether its centre lies inside the view.
+  auto geometry = detail::decode_view(params);
+  if (!geometry) return geometry.error();
+  return detail::place_reference(params, {d.re, d.im, d.precision_bits}, *geometry);
+}
+
+Result<EscapeField> render_escape_time_nearby(const EscapeParams& params, const ReferenceOrbit& orbit,
+                                              const RenderControl& control) {
+  GLINT_TRY(check_orbit_nearby(orbit, params));
+  if (orbit.empty()) return detail::render_view(params, nullptr, control);
+  const OrbitData& d = *orbit.data();
+  const detail::OrbitCentre centre{d.re, d.im, d.precision_bits};
+  return detail::render_view(params, &d.ref, control, 0, params.height, &centre);
+}
+
 std::vector<std::uint8_t> serialize_reference_orbit(const ReferenceOrbit& orbit) {
   std::vector<std::uint8_t> out;
   Writer w(out);

@@ -85,6 +85,12 @@ struct EscapeParams {
   bool phase = false;              // also record arg z at the escape (EXR keyframes' T channel)
   bool interior_detection = true;  // find interior points early (cardioid, bulb, exact cycles)
   bool use_bla = true;             // bilinear approximation in perturbation renders
+  // After a rebase, in double views of z^2 + c, a Taylor series of the orbit
+  // from index 1 skips thousands of iterations; its set-up is serial and
+  // grows with the orbit (about 50 ms at 1e50's 193,000 iterations), so a
+  // preview of a few thousand pixels goes faster without it (same counts
+  // up to rounding: the pixels take BLA steps instead).
+  bool restart_series = true;
   // Views in doubles where BLA would skip under half the iterations (judged
   // on a sample of pixels) use the vectorised perturbation kernel instead.
   bool vector_perturbation = true;

@@ -70,6 +70,26 @@ Result<ReferenceOrbit> deserialize_reference_orbit(std::span<const std::uint8_t>
 Result<EscapeField> render_escape_time(const EscapeParams& params, const ReferenceOrbit& orbit,
                                        const RenderControl& control = {});
 
+// Previews of a zoom or a pan (the explorer's, as Kalles Fraktaler draws
+// them): `params` rendered against the orbit of another view whose centre
+// lies inside this one, before the view's own orbit is known. Each pixel's
+// delta from the orbit's c is the view's centre minus that c (taken exactly
+// from the two decimal centres in MPFR) plus its offset from the centre.
+// The orbit must have escaped or run to at least the view's maximum
+// iterations (rebasing carries a pixel past the end of an orbit that
+// escaped, not past one merely stopped), be of the same set (kind,
+// formula, power, a Julia set's c), have the extended copy an extended
+// view reads, and at most nearby_precision_slack bits fewer than the
+// view's own orbit would have (that one keeps 64 bits to spare); the view
+// takes no 106-bit pass (give WidePrecision::off). The counts are those of
+// the view's own render up to rounding (rendered against another orbit, a
+// pixel's doubles round differently: tests/escape measures how few differ);
+// the full picture is rendered against the view's own orbit.
+inline constexpr long nearby_precision_slack = 32;
+Status check_orbit_nearby(const ReferenceOrbit& orbit, const EscapeParams& params);
+Result<EscapeField> render_escape_time_nearby(const EscapeParams& params, const ReferenceOrbit& orbit,
+                                              const RenderControl& control = {});
+
 // Posters: images past max_image_pixels (sides up to max_poster_side),
 // rendered as bands of rows. Rows [first_row, first_row + rows) of the image
 // `params` describes (the field's row 0 is first_row), the same values as
