@@ -4,6 +4,11 @@
 //   to the full picture, for the whole set and for the deep locations in
 //   ../shared/mandelbrot (skipped, with a line, where the folder is absent),
 //   against the same render, colouring and PNG called directly;
+//   the same views' reference orbit and preview called directly (where a
+//   first view's preview time goes);
+//   zooms by 2 at a point of the previous view (the whole set, 1e50 and
+//   4e533 at their files' iterations): the preview latency the explorer
+//   sees while zooming, its preview drawn against the previous view's orbit;
 //   the scene viewer's orbit frame rate for examples/showcase.json at
 //   640x480 (the issue asks for at least 20 frames per second on 2 cores),
 //   the frames while the mouse moves and once it stops.
@@ -21,11 +26,13 @@
 #include <vector>
 
 #include <httplib.h>
+#include <mpfr.h>
 
 #include <glint/core/png.h>
 #include <glint/escape/coloring.h>
 #include <glint/escape/decimal.h>
 #include <glint/escape/location.h>
+#include <glint/escape/reference_orbit.h>
 #include <glint/escape/settings.h>
 #include <glint/scene/loader.h>
 #include <glint/scene/render.h>
@@ -44,6 +51,7 @@ struct StreamTimes {
   double preview = -1, first_tile = -1, picture = -1;
   int tiles = 0;
   bool failed = false;
+  bool preview_nearby = false;  // drawn against another view's orbit (the stats record says)
 };
 
 StreamTimes time_stream(httplib::Client& client, const std::string& query) {
@@ -51,24 +59,25 @@ StreamTimes time_stream(httplib::Client& client, const std::string& query) {
   std::string body;
   std::size_t at = 0;
   const auto start = Clock::now();
-  auto response = client.Get("/api/mandelbrot.stream?" + query, httplib::Headers{},
-                             [&](const char* data, std::size_t size) {
-                               body.append(data, size);
-                               while (at + 5 <= body.size()) {
-                                 std::size_t length = 0;
-                                 for (int i = 1; i <= 4; ++i)
-                                   length = length << 8 | static_cast<unsigned char>(body[at + i]);
-                                 if (at + 5 + length > body.size()) break;
-                                 const char type = body[at];
-                                 const double now = seconds_since(start);
-                                 if (type == 'P' && times.preview < 0) times.preview = now;
-                                 if (type == 'T' && times.tiles++ == 0) times.first_tile = now;
-                                 if (type == 'F') times.picture = now;
-                                 if (type == 'e') times.failed = true;
-                                 at += 5 + length;
-                               }
-                               return true;
-                             });
+  auto response =
+      client.Get("/api/mandelbrot.stream?" + query, httplib::Headers{}, [&](const char* data, std::size_t size) {
+        body.append(data, size);
+        while (at + 5 <= body.size()) {
+          std::size_t length = 0;
+          for (int i = 1; i <= 4; ++i) length = length << 8 | static_cast<unsigned char>(body[at + i]);
+          if (at + 5 + length > body.size()) break;
+          const char type = body[at];
+          const double now = seconds_since(start);
+          if (type == 'P' && times.preview < 0) times.preview = now;
+          if (type == 'T' && times.tiles++ == 0) times.first_tile = now;
+          if (type == 'F') times.picture = now;
+          if (type == 'e') times.failed = true;
+          if (type == 's')
+            times.preview_nearby = body.substr(at + 5, length).find("\"previewOrbit\":\"nearby\"") != std::string::npos;
+          at += 5 + length;
+        }
+        return true;
+      });
   times.failed = times.failed || !response || response->status != 200 || times.picture < 0;
   return times;
 }
@@ -94,6 +103,33 @@ DirectTimes direct_times(const glint::serve::EscapeRequest& request) {
   return times;
 }
 
+// A deep view's first preview called directly: its reference orbit, then
+// the preview (an eighth of the size) against it, as the stream renders it.
+void print_first_preview_split(const glint::serve::EscapeRequest& request) {
+  using namespace glint;
+  const auto orbit_start = Clock::now();
+  auto orbit = escape::compute_reference_orbit(request.params);
+  const double orbit_seconds = seconds_since(orbit_start);
+  if (!orbit || orbit->empty()) return;
+  escape::EscapeParams preview = request.params;
+  preview.width = std::max(1, preview.width / 8);
+  preview.height = std::max(1, preview.height / 8);
+  preview.wide_precision = escape::WidePrecision::off;
+  const auto series_start = Clock::now();
+  auto with_series = escape::render_escape_time(preview, *orbit);
+  const double series_seconds = seconds_since(series_start);
+  preview.restart_series = false;
+  const auto preview_start = Clock::now();
+  auto field = escape::render_escape_time(preview, *orbit);
+  const double preview_seconds = seconds_since(preview_start);
+  if (!field || !with_series) return;
+  std::printf(
+      "  directly: reference orbit %.0f ms (%zu iterations, %ld bits), preview %dx%d against it %.1f ms "
+      "(%.1f ms with the restart series)\n",
+      orbit_seconds * 1e3, orbit->length(), orbit->precision_bits(), preview.width, preview.height,
+      preview_seconds * 1e3, series_seconds * 1e3);
+}
+
 void bench_view(httplib::Client& client, const std::string& name, const glint::serve::Query& query, unsigned threads,
                 int runs) {
   using namespace glint;
@@ -115,15 +151,92 @@ void bench_view(httplib::Client& client, const std::string& name, const glint::s
     const DirectTimes fresh = std::async(std::launch::async, [&] { return direct_times(*request); }).get();
     const double alone = direct.render + direct.color + direct.png;
     const double alone_fresh = fresh.render + fresh.color + fresh.png;
-    std::printf("mandelbrot %s %dx%d, %u iterations: preview %.0f ms, first tile %.0f ms (%d tiles), full picture "
-                "%.0f ms through the stream; alone %.0f ms (render %.0f, colouring %.0f, PNG %.0f) (ratio %.2f), "
-                "alone on a new thread %.0f ms (ratio %.2f)%s\n",
-                name.c_str(), request->params.width, request->params.height, request->params.max_iterations,
-                times.preview * 1e3, times.first_tile * 1e3, times.tiles, times.picture * 1e3, alone * 1e3,
-                direct.render * 1e3, direct.color * 1e3, direct.png * 1e3, times.picture / alone, alone_fresh * 1e3,
-                times.picture / alone_fresh, times.failed || direct.png < 0 || fresh.png < 0 ? " FAILED" : "");
+    std::printf(
+        "mandelbrot %s %dx%d, %u iterations: preview %.0f ms, first tile %.0f ms (%d tiles), full picture "
+        "%.0f ms through the stream; alone %.0f ms (render %.0f, colouring %.0f, PNG %.0f) (ratio %.2f), "
+        "alone on a new thread %.0f ms (ratio %.2f)%s\n",
+        name.c_str(), request->params.width, request->params.height, request->params.max_iterations,
+        times.preview * 1e3, times.first_tile * 1e3, times.tiles, times.picture * 1e3, alone * 1e3, direct.render * 1e3,
+        direct.color * 1e3, direct.png * 1e3, times.picture / alone, alone_fresh * 1e3, times.picture / alone_fresh,
+        times.failed || direct.png < 0 || fresh.png < 0 ? " FAILED" : "");
     std::fflush(stdout);
   }
+  print_first_preview_split(*request);
+}
+
+// The query's view zoomed by 2 at pixel (x, y) of a width x height picture:
+// the new centre halfway between the old one and that point's c.
+glint::serve::Query zoomed_at(glint::serve::Query query, int width, int height, double x, double y) {
+  const auto log10_zoom = glint::escape::log10_of_decimal(query.find("zoom")->second, "zoom");
+  const long bits = static_cast<long>((log10_zoom ? std::max(0.0, *log10_zoom) : 0.0) * 3.33) + 96;
+  mpfr_t zoom, s, value;
+  mpfr_inits2(bits, zoom, s, value, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_str(zoom, query.find("zoom")->second.c_str(), 10, MPFR_RNDN);
+  mpfr_mul_si(s, zoom, height, MPFR_RNDN);
+  mpfr_si_div(s, 4, s, MPFR_RNDN);
+  const double offsets[2] = {(x + 0.5 - width / 2.0) / 2, (height / 2.0 - y - 0.5) / 2};
+  const char* keys[2] = {"re", "im"};
+  const int digits = static_cast<int>(static_cast<double>(bits) / 3.32) + 2;
+  for (int k = 0; k < 2; ++k) {
+    auto entry = query.find(keys[k]);
+    mpfr_set_str(value, entry == query.end() ? "0" : entry->second.c_str(), 10, MPFR_RNDN);
+    mpfr_t step;
+    mpfr_init2(step, bits);
+    mpfr_mul_d(step, s, offsets[k], MPFR_RNDN);
+    mpfr_add(value, value, step, MPFR_RNDN);
+    mpfr_clear(step);
+    char* text = nullptr;
+    mpfr_asprintf(&text, "%.*Re", digits, value);
+    query.erase(keys[k]);
+    query.emplace(keys[k], text);
+    mpfr_free_str(text);
+  }
+  mpfr_mul_2ui(zoom, zoom, 1, MPFR_RNDN);
+  char* text = nullptr;
+  mpfr_asprintf(&text, "%.17Re", zoom);
+  query.erase("zoom");
+  query.emplace("zoom", text);
+  mpfr_free_str(text);
+  mpfr_clears(zoom, s, value, static_cast<mpfr_ptr>(nullptr));
+  return query;
+}
+
+std::string query_text(const glint::serve::Query& query) {
+  std::string text;
+  for (const auto& [key, value] : query) text += (text.empty() ? "" : "&") + key + "=" + value;
+  return text;
+}
+
+// Zooms by 2 at a point of the previous view, one after another in one
+// session, as the wheel does in the page: each stream's preview can be
+// drawn against the previous view's orbit, while its own is computed.
+void bench_zooms(httplib::Client& client, const std::string& name, glint::serve::Query query, int steps) {
+  int width = 0, height = 0;
+  if (std::sscanf(query.find("size")->second.c_str(), "%dx%d", &width, &height) != 2) return;
+  query.emplace("session", "zoom-bench");
+  const StreamTimes first = time_stream(client, query_text(query));
+  std::string previews, pictures;
+  bool failed = first.failed;
+  int nearby = 0;
+  for (int step = 0; step < steps; ++step) {
+    // Points about the view, never its centre: a third across and a quarter down, and so on.
+    const double x = width * (step % 2 == 0 ? 0.3 : 0.65), y = height * (step % 3 == 0 ? 0.25 : 0.7);
+    query = zoomed_at(query, width, height, x, y);
+    const StreamTimes times = time_stream(client, query_text(query));
+    failed = failed || times.failed;
+    nearby += times.preview_nearby ? 1 : 0;
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "%s%.0f", previews.empty() ? "" : ", ", times.preview * 1e3);
+    previews += ms;
+    std::snprintf(ms, sizeof ms, "%s%.0f", pictures.empty() ? "" : ", ", times.picture * 1e3);
+    pictures += ms;
+  }
+  std::printf(
+      "mandelbrot %s, %d zooms by 2 at a point of the previous view: previews %s ms (%d drawn against the "
+      "previous view's orbit), full pictures %s ms (the first view: preview %.0f ms, picture %.0f ms)%s\n",
+      name.c_str(), steps, previews.c_str(), nearby, pictures.c_str(), first.preview * 1e3, first.picture * 1e3,
+      failed ? " FAILED" : "");
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -176,6 +289,22 @@ int main(int argc, char** argv) {
     }
   }
 
+  bench_zooms(client, "whole set",
+              {{"re", "0"}, {"im", "0"}, {"zoom", "1"}, {"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}},
+              6);
+  for (const char* name : {"1e50", "4e533"}) {
+    if (!std::filesystem::is_directory(shared)) break;
+    auto location = escape::read_location(shared + "/" + name + ".txt");
+    if (!location) continue;
+    bench_zooms(client, name,
+                {{"re", location->view.re},
+                 {"im", location->view.im},
+                 {"zoom", location->view.zoom},
+                 {"iterations", std::to_string(location->iterations)},
+                 {"size", deep_size}},
+                6);
+  }
+
   // Scene viewer: orbiting the showcase, one frame after another, as the
   // page asks while the mouse moves (one sample, zlib level 1) and once it
   // stops (the scene's 3x3 samples, level 6); directly, the same orbit drawn
@@ -214,11 +343,12 @@ int main(int argc, char** argv) {
       encode_seconds += seconds_since(encode_start);
     }
     const double direct_fps = frames / (draw_seconds + encode_seconds);
-    std::printf("showcase 640x480 orbit, %dx%d samples, PNG level %d: %.1f frames/s through /api/scene.png, "
-                "%.1f drawn and encoded directly (draw %.1f ms, PNG %.1f ms a frame; ratio %.2f), "
-                "%d/%d frames answered\n",
-                samples, samples, level, endpoint_fps, direct_fps, draw_seconds * 1e3 / frames,
-                encode_seconds * 1e3 / frames, endpoint_fps / direct_fps, ok, frames);
+    std::printf(
+        "showcase 640x480 orbit, %dx%d samples, PNG level %d: %.1f frames/s through /api/scene.png, "
+        "%.1f drawn and encoded directly (draw %.1f ms, PNG %.1f ms a frame; ratio %.2f), "
+        "%d/%d frames answered\n",
+        samples, samples, level, endpoint_fps, direct_fps, draw_seconds * 1e3 / frames, encode_seconds * 1e3 / frames,
+        endpoint_fps / direct_fps, ok, frames);
   }
   return 0;
 }

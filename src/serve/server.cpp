@@ -17,6 +17,7 @@
 
 #include <glint/core/file.h>
 #include <glint/core/input_file.h>
+#include <glint/core/parallel.h>
 #include <glint/core/png.h>
 #include <glint/core/text.h>
 #include <glint/escape/coloring.h>
@@ -24,6 +25,7 @@
 #include <glint/escape/location.h>
 #include <glint/escape/reference_orbit.h>
 
+#include "orbit_cache.h"
 #include "render_control.h"
 #include "scene_routes.h"
 #include "stream_tiles.h"
@@ -160,6 +162,7 @@ struct Server::State {
   std::set<std::shared_ptr<Cancellation>> live;  // every render in progress or waiting
   std::atomic<std::size_t> cancelled{0};
   std::unique_ptr<SceneCache> scenes;
+  OrbitCache orbits{4, std::size_t{256} << 20};
   std::atomic<bool> stopping{false};
   std::atomic<bool> listening{true};
   std::mutex stop_lock;
@@ -246,8 +249,8 @@ struct Server::State {
     if (!request) return answer_error(response, 400, request.error());
     const std::string session = http_request.get_param_value(session_parameter);
     const std::shared_ptr<Cancellation> cancellation = begin_render(session);
-    const Result<std::string> png = supervise(
-        [&] { return render_png(*request, *cancellation, {}, nullptr); }, *cancellation, deadline_from_now(), {});
+    const Result<std::string> png = supervise([&] { return render_png(*request, *cancellation, {}, nullptr); },
+                                              *cancellation, deadline_from_now(), {});
     end_render(session, cancellation);
     if (cancellation->cancelled())
       return answer_error(response, cancellation->reason() == CancelReason::over_time ? 503 : 409,
@@ -262,37 +265,68 @@ struct Server::State {
     auto request = std::make_shared<EscapeRequest>(std::move(*checked));
     const std::string session = http_request.get_param_value(session_parameter);
     response.set_header("Cache-Control", "no-store");
-    response.set_chunked_content_provider(
-        "application/octet-stream",
-        [this, request, session](std::size_t, httplib::DataSink& sink) { return stream_records(*request, session, sink); });
+    response.set_chunked_content_provider("application/octet-stream",
+                                          [this, request, session](std::size_t, httplib::DataSink& sink) {
+                                            return stream_records(*request, session, sink);
+                                          });
   }
 
-  // A stream's renders, on a thread of their own: one reference orbit for
-  // both pictures (a deep view's orbit is most of a preview's time), the
-  // preview, handed over as its record at once, then the full picture, its
-  // tiles handed over as they finish. Returns the full PNG.
+  // A stream's renders, on a thread of their own: the preview, handed over
+  // as its record at once, then the full picture, its tiles handed over as
+  // they finish. A deep view's reference orbit serves both, computed once
+  // (or kept from the same view asked before); where the last few views
+  // left an orbit whose centre lies inside this view (a zoom or a pan), the
+  // preview is drawn against that one instead, while this view's own orbit
+  // is computed beside it. Returns the full PNG.
   Result<std::string> render_stream(const EscapeRequest& request, const Cancellation& cancellation,
                                     std::function<void(std::size_t, std::size_t)> progress, StreamOutbox& outbox,
-                                    escape::RenderStats& stats) {
+                                    escape::RenderStats& stats, std::string& preview_orbit) {
     auto slot = gate.acquire(cancellation);
     if (!slot) return slot.error();
     escape::RenderControl control;
     control.cancel = cancellation.flag();
-    auto orbit = escape::compute_reference_orbit(request.params, control);
-    if (!orbit) return orbit.error();
     EscapeRequest preview = request;
     preview.params.width = std::max(1, request.params.width / 8);
     preview.params.height = std::max(1, request.params.height / 8);
     // The full picture's orbit has the copies its view reads; a preview of
     // a few thousand pixels gains nothing from the 106-bit pass.
     preview.params.wide_precision = escape::WidePrecision::off;
-    auto preview_field = escape::render_escape_time(preview.params, *orbit, control);
+    // Nor from the restart series, whose serial set-up is most of a deep
+    // preview's time (escape_time.h).
+    preview.params.restart_series = false;
+
+    escape::ReferenceOrbit own = orbits.own(request.params);
+    const escape::ReferenceOrbit nearby = own.empty() ? orbits.nearby(preview.params) : escape::ReferenceOrbit{};
+    std::future<Result<escape::ReferenceOrbit>> computing;
+    if (own.empty())
+      computing = std::async(nearby.empty() ? std::launch::deferred : std::launch::async,
+                             [&] { return escape::compute_reference_orbit(request.params, control); });
+    auto take_orbit = [&]() -> Status {
+      if (!computing.valid()) return {};
+      auto orbit = computing.get();
+      if (!orbit) return orbit.error();
+      own = std::move(*orbit);
+      orbits.add(request.params, own);
+      return {};
+    };
+    Result<escape::EscapeField> preview_field = make_error("no preview");
+    preview_orbit = !nearby.empty() ? "nearby" : !own.empty() ? "kept" : "computed";
+    if (!nearby.empty()) {
+      // One core computes the orbit meanwhile.
+      preview.params.threads =
+          std::max(1u, (request.params.threads != 0 ? request.params.threads : hardware_threads()) - 1);
+      preview_field = escape::render_escape_time_nearby(preview.params, nearby, control);
+    } else {
+      GLINT_TRY(take_orbit());
+      preview_field = escape::render_escape_time(preview.params, own, control);
+    }
     if (!preview_field) return preview_field.error();
     auto preview_image = escape::color_field8(*preview_field, preview.palette, preview.color);
     if (!preview_image) return preview_image.error();
     auto preview_png = encode_png(*preview_image);
     if (!preview_png) return preview_png.error();
     outbox.send_preview(record(Record::preview, *preview_png), tile_coloring(request.color, *preview_field));
+    GLINT_TRY(take_orbit());
 
     TileGatherer tiles(request.params.width, request.params.height);
     control.progress = std::move(progress);
@@ -300,7 +334,7 @@ struct Server::State {
       std::vector<FinishedTile> finished = tiles.add(field, rect);
       if (!finished.empty()) outbox.send_tiles(std::move(finished));
     };
-    auto field = escape::render_escape_time(request.params, *orbit, control);
+    auto field = escape::render_escape_time(request.params, own, control);
     if (!field) return field.error();
     outbox.pixels_done();
     stats = field->stats;
@@ -329,13 +363,14 @@ struct Server::State {
     const auto started = Clock::now();
     StreamOutbox outbox;
     escape::RenderStats stats;
+    std::string preview_orbit;  // the orbit the preview was drawn against, for the stats record
     auto progress = [&](std::size_t d, std::size_t t) {
       const std::lock_guard guard(progress_lock);
       done = d;
       total = t;
     };
     auto rendering = std::async(std::launch::async, [&] {
-      Result<std::string> png = render_stream(request, *cancellation, progress, outbox, stats);
+      Result<std::string> png = render_stream(request, *cancellation, progress, outbox, stats, preview_orbit);
       outbox.finish();
       return png;
     });
@@ -389,7 +424,8 @@ struct Server::State {
       const nlohmann::json summary = {{"method", method_name(stats.method)},
                                       {"iterations", stats.iterations},
                                       {"seconds", seconds},
-                                      {"referenceLength", stats.reference_length}};
+                                      {"referenceLength", stats.reference_length},
+                                      {"previewOrbit", stats.method == escape::Method::direct_double ? "none" : preview_orbit}};
       write(Record::stats, summary.dump());
       write(Record::picture, *picture_png);
     }
@@ -402,8 +438,9 @@ struct Server::State {
   Result<std::string> confined_path(const std::string& relative) const {
     if (relative.empty()) return make_error("expected a path relative to the server's root", "path");
     if (relative.front() == '/')
-      return make_error("'" + quoted_excerpt(relative) + "' is an absolute path; refused (give one relative to the "
-                        "server's root)",
+      return make_error("'" + quoted_excerpt(relative) +
+                            "' is an absolute path; refused (give one relative to the "
+                            "server's root)",
                         "path");
     const std::string path = (std::filesystem::path(root) / relative).string();
     if (!is_inside_folder(path, root))
@@ -503,8 +540,7 @@ struct Server::State {
         what = "out of memory";
       } catch (const std::exception& e) {
         what = e.what();
-      } catch (...) {
-      }
+      } catch (...) {}
       answer_error(r, 500, what);
     });
     // A page from another site must not reach a loopback server through a
