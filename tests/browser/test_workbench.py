@@ -151,3 +151,25 @@ def test_colour_fields_stay_in_sync_with_the_librarys_conversions(browser, serve
     type_into(browser, "rgb", 1, "0.6")
     assert shown(browser, "message") == ""
     browser.save_screenshot(os.path.join(OUTPUT, "serve-colour.png"))
+
+
+def test_dragging_the_rgb_cube_turns_it_and_keeps_the_colour(browser, server):
+    browser.get(server + "colour.html")
+    wait_for(browser, "return document.body.dataset.state === 'ready' && Number(document.body.dataset.answers) >= 1")
+    type_into(browser, "hex", 0, "#ff8000")
+    before = fields(browser)
+    cube = browser.find_element(By.ID, "cube")
+    picture = "return document.getElementById('cube').toDataURL()"
+    angles = "return [document.getElementById('cube').dataset.yaw, document.getElementById('cube').dataset.pitch]"
+    first_picture, first_angles = browser.execute_script(picture), browser.execute_script(angles)
+    ActionChains(browser).move_to_element_with_offset(cube, 20, 10).click_and_hold() \
+        .move_by_offset(40, 0).move_by_offset(40, 25).release().perform()
+    turned_angles = browser.execute_script(angles)
+    assert turned_angles[0] != first_angles[0] and turned_angles[1] != first_angles[1], (first_angles, turned_angles)
+    assert browser.execute_script(picture) != first_picture, "the drag left the cube as it was"
+    # The colour is the same one: every field, and the swatch.
+    assert fields(browser) == before
+    assert_in_sync(browser, "hex:#ff8000", None)
+    assert browser.execute_script("return getComputedStyle(document.getElementById('swatch')).backgroundColor") \
+        == "rgb(255, 128, 0)"
+    browser.save_screenshot(os.path.join(OUTPUT, "serve-colour-turned.png"))
