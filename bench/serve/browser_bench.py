@@ -10,13 +10,20 @@ its record had come in).
 
 GLINT is the glint binary; each LOCATION is a location file (default: the
 whole set, and 1e14.txt and 1e50.txt of ../shared/mandelbrot where present).
-The canvas is 740 x 710 pixels (a 1100 x 800 window)."""
+The canvas is 740 x 710 pixels (a 1100 x 800 window).
+
+Then the scene viewer's orbit: the mouse drags across the showcase scene
+(examples/showcase.json at 640x480) for ORBIT_SECONDS (default 5), and the
+frames the page decoded and drew in that time (its canvas's frame count)
+are its frame rate; beside it, the same frames asked of /api/scene.png one
+after another for as long, without a browser (the endpoint's rate)."""
 
 import os
 import re
 import subprocess
 import sys
 import time
+import urllib.request
 
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
@@ -26,6 +33,8 @@ from selenium.webdriver.common.by import By
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.join(HERE, "..", "..", "..", "shared", "mandelbrot")
+EXAMPLES = os.path.join(HERE, "..", "..", "examples")
+ORBIT_SECONDS = float(os.environ.get("ORBIT_SECONDS", "5"))
 
 
 def wait_for(browser, condition, seconds=3600):
@@ -67,14 +76,53 @@ def location_query(path):
     return f"?re={keys['re']}&im={keys['im']}&zoom={keys['zoom']}&iterations={keys['iterations']}"
 
 
+def frames_drawn(browser):
+    return browser.execute_script("return Number(document.getElementById('scene').dataset.frames || 0)")
+
+
+def orbit_in_browser(browser, address):
+    """Drags across the scene for ORBIT_SECONDS, 6 pixels every 16 ms (3
+    degrees of yaw), back and forth; returns the frames drawn per second and
+    the query of the last one."""
+    browser.get(address + "scene.html")
+    wait_for(browser, "return document.body.dataset.state === 'ready' && "
+                      "Number(document.getElementById('scene').dataset.frames || 0) > 0", 120)
+    canvas = browser.find_element(By.ID, "scene")
+    before = frames_drawn(browser)
+    start = time.time()
+    step = 0
+    while time.time() - start < ORBIT_SECONDS:
+        chain = ActionChains(browser, duration=16).move_to_element(canvas).click_and_hold()
+        for _ in range(30):
+            chain.move_by_offset(6 if step % 60 < 30 else -6, 0)
+            step += 1
+        chain.release().perform()
+    seconds = time.time() - start
+    drawn = frames_drawn(browser) - before
+    return drawn / seconds, browser.execute_script("return document.getElementById('scene').dataset.query")
+
+
+def orbit_through_endpoint(address, query):
+    """The same frames (the page's query for a frame while the mouse moves,
+    3 degrees of yaw apart) asked one after another."""
+    fields = dict(part.split("=", 1) for part in query.split("&"))
+    frames, start = 0, time.time()
+    while time.time() - start < ORBIT_SECONDS:
+        fields["yaw"] = str(3 * frames % 360)
+        with urllib.request.urlopen(address + "api/scene.png?" + "&".join(f"{k}={v}" for k, v in fields.items())) as r:
+            r.read()
+        frames += 1
+    return frames / (time.time() - start)
+
+
 def main():
     glint = sys.argv[1]
     runs = int(sys.argv[2]) if len(sys.argv) > 2 else 3
     locations = sys.argv[3:] or [p for p in (os.path.join(SHARED, n) for n in ("1e14.txt", "1e50.txt"))
                                  if os.path.exists(p)]
     views = [("whole set", "")] + [(os.path.basename(p), location_query(p)) for p in locations]
-    server = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600"], stdout=subprocess.PIPE,
-                              text=True)
+    server = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600", "--root", EXAMPLES],
+                              stdout=subprocess.PIPE, text=True)
     address = re.search(r"http://\S+", server.stdout.readline()).group(0)
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"
@@ -91,6 +139,10 @@ def main():
                 canvas = browser.find_element(By.ID, "picture")
                 ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(canvas, 40, -30), 0, -100).perform()
                 show(name, "wheel zoom x2", next_timings(browser, count))
+        page_rate, query = orbit_in_browser(browser, address)
+        endpoint_rate = orbit_through_endpoint(address, query)
+        print(f"showcase 640x480 orbit, dragged for {ORBIT_SECONDS:g} s: {page_rate:.1f} frames/s decoded and drawn "
+              f"in the page; {endpoint_rate:.1f} frames/s through /api/scene.png alone ({query})", flush=True)
     finally:
         browser.quit()
         server.terminate()
