@@ -276,7 +276,7 @@ void fbm_3d(const FbmOptions& options, std::span<const float> x, std::span<const
 const char* fbm_kernel_target() { return detail::noise_kernel_target(); }
 
 void fbm_grid_2d(const FbmOptions& options, double x0, double y0, double step, int width, int height,
-                 std::span<float> out, int threads) {
+                 std::span<float> out, int threads, const std::atomic<bool>* cancel) {
   if (width <= 0 || height <= 0) return;
   const auto columns = static_cast<std::size_t>(width);
   const auto rows = static_cast<std::size_t>(height);
@@ -285,6 +285,7 @@ void fbm_grid_2d(const FbmOptions& options, double x0, double y0, double step, i
   std::vector<float> x(columns);
   for (std::size_t c = 0; c < columns; ++c) x[c] = static_cast<float>(x0 + static_cast<double>(c) * step);
   parallel_for(rows, static_cast<unsigned>(std::max(threads, 0)), [&](std::size_t row) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
     const auto y = static_cast<float>(y0 + static_cast<double>(row) * step);
     detail::fbm_2d_row(plan, x.data(), y, out.data() + row * columns, columns);
   });

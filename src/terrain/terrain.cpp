@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <complex>
@@ -18,6 +19,8 @@ namespace {
 
 // The course's triangle method stops once it has this many triangles.
 constexpr std::size_t max_course_triangles = std::size_t{1} << 23;
+
+bool stopped(const std::atomic<bool>* cancel) { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
 
 // Six significant digits for messages, the same text on every machine (std::to_chars).
 std::string number(double value) {
@@ -84,7 +87,7 @@ int fbm_octaves(const TerrainOptions& options) {
   return octaves;
 }
 
-Heightfield fbm_terrain(const TerrainOptions& options, int threads) {
+Heightfield fbm_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   Heightfield field = flat_field(options.size);
   FbmOptions fbm;
   fbm.octaves = fbm_octaves(options);
@@ -94,7 +97,7 @@ Heightfield fbm_terrain(const TerrainOptions& options, int threads) {
   fbm.seed = std::uint32_t(mix64(options.seed));
   const double step = options.frequency / (options.size - 1);
   fbm_grid_2d(fbm, options.tile_x * options.frequency, options.tile_y * options.frequency, step, options.size,
-              options.size, field.heights, threads);
+              options.size, field.heights, threads, cancel);
   double energy = 0, amplitude = 1;
   for (int i = 0; i < fbm.octaves; ++i, amplitude *= fbm.gain) energy += amplitude * amplitude;
   const float scale = float(options.amplitude / std::sqrt(energy));
@@ -105,7 +108,7 @@ Heightfield fbm_terrain(const TerrainOptions& options, int threads) {
 // Spectral synthesis on an M x M periodic grid (M the power of two at least
 // size - 1), cropped to size x size: where size = M + 1 the last row and
 // column repeat the first, so the terrain tiles with itself.
-Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads) {
+Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   std::size_t m = 2;
   while (m < std::size_t(options.size - 1)) m *= 2;
   const double hurst = hurst_of(options);
@@ -118,6 +121,7 @@ Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads)
   const std::size_t quadrant = m / 2 + 1;
   std::vector<double> amplitudes(quadrant * quadrant);
   parallel_for(quadrant, unsigned(threads), [&](std::size_t ky) {
+    if (stopped(cancel)) return;
     for (std::size_t kx = 0; kx < quadrant; ++kx) {
       double power = 0;
       for (std::int64_t ay = -1; ay <= 1; ++ay)
@@ -130,7 +134,9 @@ Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads)
       amplitudes[ky * quadrant + kx] = std::sqrt(power);
     }
   });
+  if (stopped(cancel)) return make_error("cancelled");
   parallel_for(m, unsigned(threads), [&](std::size_t row) {
+    if (stopped(cancel)) return;
     const std::int64_t ky = std::int64_t(row) < half ? std::int64_t(row) : std::int64_t(row) - std::int64_t(m);
     for (std::size_t column = 0; column < m; ++column) {
       const std::int64_t kx =
@@ -141,15 +147,20 @@ Result<Heightfield> spectral_terrain(const TerrainOptions& options, int threads)
                                 amplitude * hashed_gaussian(options.seed, kx, ky * 2 + 1)};
     }
   });
+  if (stopped(cancel)) return make_error("cancelled");
   std::vector<Status> row_status(m);
-  parallel_for(m, unsigned(threads),
-               [&](std::size_t row) { row_status[row] = fft(std::span(grid).subspan(row * m, m), true); });
+  parallel_for(m, unsigned(threads), [&](std::size_t row) {
+    if (!stopped(cancel)) row_status[row] = fft(std::span(grid).subspan(row * m, m), true);
+  });
+  if (stopped(cancel)) return make_error("cancelled");
   std::vector<std::complex<double>> columns(m * m);
   parallel_for(m, unsigned(threads), [&](std::size_t column) {
+    if (stopped(cancel)) return;
     std::span<std::complex<double>> line(columns.data() + column * m, m);
     for (std::size_t row = 0; row < m; ++row) line[row] = grid[row * m + column];
     row_status[column] = fft(line, true);
   });
+  if (stopped(cancel)) return make_error("cancelled");
   for (const Status& status : row_status)
     if (!status) return status.error();
   Heightfield field = flat_field(options.size);
@@ -191,7 +202,7 @@ int place_coarse_grid(Heightfield& field, const TerrainOptions& options, const N
 // Fournier, Fussell and Carpenter's edge midpoints on the grid's triangles
 // (each square split along its (+1, +1) diagonal; the split triangles keep
 // that diagonal, so every level is the same grid at half the step).
-Heightfield midpoint_terrain(const TerrainOptions& options, int threads) {
+Heightfield midpoint_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   Heightfield field = flat_field(options.size);
   const int size = options.size;
   const double hurst = hurst_of(options);
@@ -202,7 +213,7 @@ Heightfield midpoint_terrain(const TerrainOptions& options, int threads) {
   auto noise = [&](int x, int y) { return hashed_gaussian(options.seed, origin_x + x, origin_y + y); };
   const int coarse = place_coarse_grid(field, options, noise);
   const double factor = std::sqrt(portable_pow(2.0, -2 * hurst) - 0.25);
-  for (int step = coarse; step >= 2; step /= 2) {
+  for (int step = coarse; step >= 2 && !stopped(cancel); step /= 2) {
     const int half = step / 2;
     const double straight = options.amplitude * portable_pow(step * spacing, hurst) * factor;
     const double diagonal = options.amplitude * portable_pow(std::sqrt(2.0) * step * spacing, hurst) * factor;
@@ -228,7 +239,7 @@ Heightfield midpoint_terrain(const TerrainOptions& options, int threads) {
 // Diamond-square: the centre of each square from its four corners, then each
 // edge midpoint from its two corners and the two centres beside it (three
 // at the border). The displacement shrinks by 2^(-H/2) per half step.
-Heightfield diamond_square_terrain(const TerrainOptions& options, int threads) {
+Heightfield diamond_square_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   Heightfield field = flat_field(options.size);
   const int size = options.size;
   const double hurst = hurst_of(options);
@@ -237,7 +248,7 @@ Heightfield diamond_square_terrain(const TerrainOptions& options, int threads) {
   auto noise = [&](int x, int y) { return hashed_gaussian(options.seed, x, y); };
   const int coarse = place_coarse_grid(field, options, noise);
   const double factor = std::sqrt(portable_pow(2.0, -2 * hurst) - 0.25);
-  for (int step = coarse; step >= 2; step /= 2) {
+  for (int step = coarse; step >= 2 && !stopped(cancel); step /= 2) {
     const int half = step / 2;
     const double diamond = options.amplitude * portable_pow(std::sqrt(0.5) * step * spacing, hurst) * factor;
     const double square = options.amplitude * portable_pow(0.5 * step * spacing, hurst) * factor;
@@ -268,7 +279,7 @@ Heightfield diamond_square_terrain(const TerrainOptions& options, int threads) {
 // The course's method: a point near each triangle's centre, displaced and
 // joined to the corners, three new triangles, recursively; then the
 // triangles are sampled onto the grid by linear interpolation.
-Heightfield course_triangle_terrain(const TerrainOptions& options, int threads) {
+Heightfield course_triangle_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   struct Vertex {
     double x, y, z;
   };
@@ -285,7 +296,7 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads) 
   double length = 1;
   const double factor = std::sqrt(portable_pow(3.0, -hurst) - 1.0 / 3.0);
   const std::size_t wanted = std::size_t(options.size - 1) * std::size_t(options.size - 1) * 2;
-  while (triangles.size() * 3 <= std::min(wanted, max_course_triangles)) {
+  while (triangles.size() * 3 <= std::min(wanted, max_course_triangles) && !stopped(cancel)) {
     const double deviation = options.amplitude * portable_pow(length, hurst) * factor;
     length /= std::sqrt(3.0);
     std::vector<std::array<std::uint32_t, 3>> next;
@@ -318,6 +329,7 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads) 
       if (y >= 0) by_row[std::size_t(y)].push_back(i);
   }
   parallel_for(std::size_t(options.size), unsigned(threads), [&](std::size_t row) {
+    if (stopped(cancel)) return;
     const double y = double(row) / last;
     float* out = field.heights.data() + row * std::size_t(options.size);
     for (std::uint32_t i : by_row[row]) {
@@ -465,28 +477,30 @@ Status validate_terrain_options(const TerrainOptions& o) {
   return {};
 }
 
-Result<Heightfield> generate_terrain(const TerrainOptions& options, int threads) {
+Result<Heightfield> generate_terrain(const TerrainOptions& options, int threads, const std::atomic<bool>* cancel) {
   GLINT_TRY(validate_terrain_options(options));
+  if (stopped(cancel)) return make_error("cancelled");
   Heightfield field;
   switch (options.method) {
     case TerrainMethod::fbm:
-      field = fbm_terrain(options, threads);
+      field = fbm_terrain(options, threads, cancel);
       add_shape(field, options.shape, threads);
       break;
     case TerrainMethod::spectral: {
-      auto spectral = spectral_terrain(options, threads);
+      auto spectral = spectral_terrain(options, threads, cancel);
       if (!spectral) return spectral.error();
       field = std::move(*spectral);
       add_shape(field, options.shape, threads);
       break;
     }
-    case TerrainMethod::midpoint: field = midpoint_terrain(options, threads); break;
-    case TerrainMethod::diamond_square: field = diamond_square_terrain(options, threads); break;
+    case TerrainMethod::midpoint: field = midpoint_terrain(options, threads, cancel); break;
+    case TerrainMethod::diamond_square: field = diamond_square_terrain(options, threads, cancel); break;
     case TerrainMethod::triangles:
-      field = course_triangle_terrain(options, threads);
+      field = course_triangle_terrain(options, threads, cancel);
       add_shape(field, options.shape, threads);
       break;
   }
+  if (stopped(cancel)) return make_error("cancelled");
   if (options.normalize && !options.tiled) normalize_heights(field);
   return field;
 }

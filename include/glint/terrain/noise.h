@@ -41,6 +41,7 @@
 // options that validate_fbm_options accepts (others give meaningless but
 // harmless values; octaves are clamped to [0, max_fbm_octaves]).
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 
@@ -84,8 +85,9 @@ void fbm_3d(const FbmOptions& options, std::span<const float> x, std::span<const
 // fbm(x0 + column * step, y0 + row * step), the coordinates computed in
 // double and rounded to float. out.size() == width * height (if not, or if
 // width or height is not positive, out is left alone). threads 0 = all cores.
+// Once *cancel is set, the rows not yet started are left alone.
 void fbm_grid_2d(const FbmOptions& options, double x0, double y0, double step, int width, int height,
-                 std::span<float> out, int threads);
+                 std::span<float> out, int threads, const std::atomic<bool>* cancel = nullptr);
 
 // fBm on a 3D grid, rows (one y and z each) in parallel:
 // out[(layer * height + row) * width + column] =

@@ -18,6 +18,7 @@
 // Random numbers come from hashes of the seed and the sample's position, so
 // the result is the same on every machine and for any thread count.
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -100,7 +101,11 @@ struct TerrainOptions {
 // Checks every option before any work; errors name the option.
 Status validate_terrain_options(const TerrainOptions& options);
 
-Result<Heightfield> generate_terrain(const TerrainOptions& options, int threads = 0);
+// Once *cancel is set (from any thread) the generator leaves its remaining
+// rows and levels undone and returns the error "cancelled"; a cancel that
+// is never set changes nothing in the result.
+Result<Heightfield> generate_terrain(const TerrainOptions& options, int threads = 0,
+                                     const std::atomic<bool>* cancel = nullptr);
 
 // The height below which `fraction` of the samples lie (0 <= fraction <= 1).
 float height_quantile(const Heightfield& field, double fraction);
