@@ -37,7 +37,7 @@ SceneDescription terrain_view_scene(const terrain::TerrainLook& look, int width,
 }
 
 Result<Image8> render_terrain_view(geometry::Mesh mesh, const terrain::TerrainLook& look, int width, int height,
-                                   int samples, unsigned threads) {
+                                   int samples, unsigned threads, const std::atomic<bool>* cancel) {
   // The mesh is already built: the scene's one object hands it over.
   TypeRegistry types;
   types.add({"terrain", "the generated terrain", {}, [&mesh](const ParamValues&, BuildContext&) {
@@ -45,6 +45,7 @@ Result<Image8> render_terrain_view(geometry::Mesh mesh, const terrain::TerrainLo
              }});
   RenderOptions options;
   options.threads = threads;
+  options.cancel = cancel;
   return render_scene(terrain_view_scene(look, width, height, samples), options, types);
 }
 

@@ -145,10 +145,12 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
   auto framebuffer = render::Framebuffer::create(width, height, samples);
   if (!framebuffer) return framebuffer.error();
   framebuffer->clear(glm::vec4(scene.image.background, 1.0f));
+  const auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
   const Status drawn = detail::for_each_draw(prepared, options, width, height, [&](const detail::SceneDraw& draw) {
-    render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges);
+    if (!cancelled()) render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges);
   });
   if (!drawn) return drawn.error();
+  if (cancelled()) return make_error("cancelled");
 
   // Labels in window coordinates (GL's: y up, output pixels), written after the picture is resolved.
   struct PlacedLabel {
@@ -194,6 +196,7 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
   prepare.confine_root = options.confine_root;
   auto prepared = prepare_scene(scene, prepare, types);
   if (!prepared) return prepared.error();
+  if (options.cancel != nullptr && options.cancel->load()) return make_error("cancelled");
   return render_prepared(*prepared, options);
 }
 

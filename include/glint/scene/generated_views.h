@@ -3,6 +3,8 @@
 // worlds in, shared by the commands and the server's workbench so that both
 // draw the same pictures.
 
+#include <atomic>
+
 #include <glint/core/image.h>
 #include <glint/core/result.h>
 #include <glint/geometry/mesh.h>
@@ -17,8 +19,9 @@ namespace glint::scene {
 SceneDescription terrain_view_scene(const terrain::TerrainLook& look, int width, int height, int samples);
 
 // terrain_view_scene drawn with `mesh` (a terrain_model's mesh) as its terrain.
+// cancel: as RenderOptions::cancel.
 Result<Image8> render_terrain_view(geometry::Mesh mesh, const terrain::TerrainLook& look, int width, int height,
-                                   int samples, unsigned threads);
+                                   int samples, unsigned threads, const std::atomic<bool>* cancel = nullptr);
 
 // The planet as examples/planets/planet.json spells it out: one "planet"
 // object with the options as its parameters, a sun from the upper left.

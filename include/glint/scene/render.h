@@ -3,6 +3,7 @@
 // -> draw: glint's pipeline issuing the same state and draw calls as the
 // equivalent OpenGL 1.x program.
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,10 @@ struct RenderOptions {
   // Not null: gets a line for each model texture that could not be read
   // (its material is drawn untextured), so the caller can warn of it.
   std::vector<std::string>* warnings = nullptr;
+  // Not null: once set (from any thread), the objects not yet drawn are left
+  // out and the render returns the error "cancelled"; checked after the scene
+  // is prepared and before each object's draw.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Draws a prepared scene (prepare.h): no file is read and nothing is built here.
