@@ -27,6 +27,7 @@
 #include <glint/curves/surface_dimension.h>
 #include <glint/render/framebuffer.h>
 #include <glint/scene/generated_views.h>
+#include <glint/serve/escape_query.h>
 #include <glint/scene/render.h>
 #include <glint/terrain/planet.h>
 #include <glint/terrain/terrain.h>
@@ -237,7 +238,9 @@ struct TerrainRequest {
 
 Result<TerrainRequest> terrain_request(const Query& query, const ServerOptions& server) {
   auto p = Parameters::read(
-      query, {"method", "dimension", "size", "seed", "sea-level", "snow-line", "height-scale", "image-size", "samples"},
+      query,
+      {"method", "dimension", "size", "seed", "sea-level", "snow-line", "height-scale", "image-size", "samples",
+       session_parameter},
       "terrain");
   if (!p) return p.error();
   TerrainRequest request;
@@ -277,7 +280,9 @@ Result<TerrainRequest> terrain_request(const Query& query, const ServerOptions& 
 // measurement of one terrain generate it once.
 class TerrainCache {
  public:
-  Result<std::shared_ptr<const terrain::Heightfield>> field(const terrain::TerrainOptions& options, unsigned threads) {
+  // A cancelled generation is not kept.
+  Result<std::shared_ptr<const terrain::Heightfield>> field(const terrain::TerrainOptions& options, unsigned threads,
+                                                            const Cancellation& cancellation) {
     char key[160];
     std::snprintf(key, sizeof key, "%d %.17g %d %llu", static_cast<int>(options.method), options.dimension,
                   options.size, static_cast<unsigned long long>(options.seed));
@@ -286,7 +291,7 @@ class TerrainCache {
       for (const auto& [k, f] : entries_)
         if (k == key) return f;
     }
-    auto generated = terrain::generate_terrain(options, int(threads));
+    auto generated = terrain::generate_terrain(options, int(threads), cancellation.flag());
     if (!generated) return generated.error();
     auto shared = std::make_shared<const terrain::Heightfield>(std::move(*generated));
     const std::lock_guard guard(lock_);
@@ -300,10 +305,11 @@ class TerrainCache {
   std::deque<std::pair<std::string, std::shared_ptr<const terrain::Heightfield>>> entries_;
 };
 
-Result<Image8> terrain_view(const TerrainRequest& request, const terrain::Heightfield& field, unsigned threads) {
+Result<Image8> terrain_view(const TerrainRequest& request, const terrain::Heightfield& field, unsigned threads,
+                            const Cancellation& cancellation) {
   terrain::TerrainModel model = terrain::terrain_model(field, request.look);
   return scene::render_terrain_view(std::move(model.mesh), request.look, request.width, request.height, request.samples,
-                                    threads);
+                                    threads, cancellation.flag());
 }
 
 // What `glint terrain` prints and `glint dimension` measures on its heightmap.
@@ -335,7 +341,8 @@ struct PlanetRequest {
 Result<PlanetRequest> planet_request(const Query& query, const ServerOptions& server) {
   auto p = Parameters::read(
       query,
-      {"seed", "ocean", "dimension", "clouds", "atmosphere", "relief", "snow-line", "subdivisions", "size", "samples"},
+      {"seed", "ocean", "dimension", "clouds", "atmosphere", "relief", "snow-line", "subdivisions", "size", "samples",
+       session_parameter},
       "planet");
   if (!p) return p.error();
   PlanetRequest request;
@@ -439,13 +446,45 @@ Result<json> colour_answer(const Query& query) {
 
 // ---- Routes -------------------------------------------------------------
 
+// A terrain or planet request, registered under its session and kind: the
+// page's next request of that kind cancels it (Sessions), as the explorer's
+// next view cancels its render. Without a session it is nobody's to cancel.
+class SessionWork {
+ public:
+  SessionWork(Sessions& sessions, const httplib::Request& request, const std::string& kind)
+      : sessions_(sessions), cancellation_(std::make_shared<Cancellation>()) {
+    const std::string session = request.get_param_value(session_parameter);
+    if (!session.empty()) key_ = session + " " + kind;
+    sessions_.begin(key_, cancellation_);
+  }
+  SessionWork(const SessionWork&) = delete;
+  SessionWork& operator=(const SessionWork&) = delete;
+  ~SessionWork() { sessions_.end(key_, cancellation_); }
+
+  const Cancellation& cancellation() const { return *cancellation_; }
+  bool cancelled() const { return cancellation_->cancelled(); }
+
+ private:
+  Sessions& sessions_;
+  std::string key_;
+  std::shared_ptr<Cancellation> cancellation_;
+};
+
+// 409 Conflict: the answer was replaced by the session's newer request, so
+// the page, which ignores it, knows it was not an error in the parameters.
+void answer_superseded(httplib::Response& response, const std::string& command) {
+  answer_error(response, 409, command + ": cancelled: a newer request of this session replaced it");
+}
+
 void answer_json(httplib::Response& response, const Result<json>& answer) {
   if (!answer) return answer_error(response, 400, answer.error().message());
   response.set_header("Cache-Control", "no-store");
   response.set_content(answer->dump(), "application/json");
 }
 
-void answer_png(httplib::Response& response, const Result<Image8>& image, const std::string& command) {
+void answer_png(httplib::Response& response, const Result<Image8>& image, const std::string& command,
+                const SessionWork& work) {
+  if (work.cancelled()) return answer_superseded(response, command);
   if (!image) return answer_error(response, 503, with_location(image.error(), command).message());
   auto png = encode_png(*image);
   if (!png) return answer_error(response, 500, png.error().message());
@@ -457,13 +496,10 @@ void answer_png(httplib::Response& response, const Result<Image8>& image, const 
 
 void add_workbench_routes(httplib::Server& http, const ServerOptions& options, RenderGate& gate) {
   auto terrains = std::make_shared<TerrainCache>();
+  auto sessions = std::make_shared<Sessions>();
   const unsigned threads = options.threads;
-  // Waits for one of the gate's slots; never cancelled: every piece of work
-  // here is bounded in size, and so in time.
-  auto slot = [&gate] {
-    static const Cancellation never;
-    return gate.acquire(never);
-  };
+  // Waits for one of the gate's slots, or until the work is superseded.
+  auto slot = [&gate](const SessionWork& work) { return gate.acquire(work.cancellation()); };
 
   http.Get("/api/curve",
            [](const httplib::Request& q, httplib::Response& r) { answer_json(r, curve_answer(q.params)); });
@@ -472,44 +508,54 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
 
   // A terrain endpoint: the request checked, a slot held, the heightfield
   // generated (or found in the cache), then `answer` writes the response.
-  auto terrain_route = [options, terrains, threads, slot](auto answer) {
-    return [options, terrains, threads, slot, answer](const httplib::Request& q, httplib::Response& r) {
+  // The three endpoints are one kind: the page asks them one after the
+  // other for one terrain, and its next terrain cancels whichever is running.
+  auto terrain_route = [options, terrains, threads, slot, sessions](auto answer) {
+    return [options, terrains, threads, slot, sessions, answer](const httplib::Request& q, httplib::Response& r) {
       auto request = terrain_request(q.params, options);
       if (!request) return answer_error(r, 400, request.error().message());
-      auto held = slot();
+      const SessionWork work(*sessions, q, "terrain");
+      auto held = slot(work);
+      if (work.cancelled()) return answer_superseded(r, "terrain");
       if (!held) return answer_error(r, 503, held.error().message());
-      auto field = terrains->field(request->options, threads);
+      auto field = terrains->field(request->options, threads, work.cancellation());
+      if (work.cancelled()) return answer_superseded(r, "terrain");
       if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
-      answer(r, *request, **field);
+      answer(r, *request, **field, work);
     };
   };
-  http.Get("/api/terrain",
-           terrain_route([](httplib::Response& r, const TerrainRequest& request, const terrain::Heightfield& field) {
-             answer_json(r, terrain_summary(request, field));
+  http.Get("/api/terrain", terrain_route([](httplib::Response& r, const TerrainRequest& request,
+                                            const terrain::Heightfield& field, const SessionWork& work) {
+             json summary = terrain_summary(request, field);
+             if (work.cancelled()) return answer_superseded(r, "terrain");
+             answer_json(r, summary);
            }));
-  http.Get("/api/terrain-heightmap.png",
-           terrain_route([](httplib::Response& r, const TerrainRequest&, const terrain::Heightfield& field) {
+  http.Get("/api/terrain-heightmap.png", terrain_route([](httplib::Response& r, const TerrainRequest&,
+                                                          const terrain::Heightfield& field, const SessionWork&) {
              auto png = encode_png(terrain::heightmap_image(field));
              if (!png) return answer_error(r, 500, png.error().message());
              r.set_header("Cache-Control", "no-store");
              r.set_content(*png, "image/png");
            }));
   http.Get("/api/terrain.png", terrain_route([threads](httplib::Response& r, const TerrainRequest& request,
-                                                       const terrain::Heightfield& field) {
-             answer_png(r, terrain_view(request, field, threads), "terrain");
+                                                       const terrain::Heightfield& field, const SessionWork& work) {
+             answer_png(r, terrain_view(request, field, threads, work.cancellation()), "terrain", work);
            }));
-  http.Get("/api/planet.png", [options, threads, slot](const httplib::Request& q, httplib::Response& r) {
+  http.Get("/api/planet.png", [options, threads, slot, sessions](const httplib::Request& q, httplib::Response& r) {
     auto request = planet_request(q.params, options);
     if (!request) return answer_error(r, 400, request.error().message());
-    auto held = slot();
+    const SessionWork work(*sessions, q, "planet");
+    auto held = slot(work);
+    if (work.cancelled()) return answer_superseded(r, "planet");
     if (!held) return answer_error(r, 503, held.error().message());
     scene::RenderOptions render_options;
     render_options.threads = threads;
+    render_options.cancel = work.cancellation().flag();
     answer_png(
         r,
         scene::render_scene(scene::planet_scene(request->planet, request->width, request->height, request->samples),
                             render_options),
-        "planet");
+        "planet", work);
   });
 }
 

@@ -239,51 +239,68 @@ for (const id of ['depth', 'initiator', 'bump']) $(id).addEventListener('change'
 
 // ---- Terrain and planets -----------------------------------------------------
 
-// A PNG endpoint's picture into an <img>, or its message.
-async function showPicture(image, messageId, url) {
+// The server cancels this page's terrain (or planet) request in progress
+// when the next one comes (its session and kind); the superseded answer
+// (409) and any answer to a request that is no longer the latest are ignored.
+const session = Math.random().toString(36).slice(2, 12);
+const latest = { terrain: 0, planet: 0 };
+
+// A PNG endpoint's picture into an <img>, or its message; false when the
+// request was superseded or failed.
+async function showPicture(image, messageId, url, isLatest) {
   const response = await fetch(url);
+  if (!isLatest()) return false;
   if (!response.ok) {
     $(messageId).textContent = (await response.text()).trim();
     return false;
   }
+  const blob = await response.blob();
+  if (!isLatest()) return false;
   URL.revokeObjectURL(image.src);
-  image.src = URL.createObjectURL(await response.blob());
+  image.src = URL.createObjectURL(blob);
   await image.decode();
   $(messageId).textContent = '';
-  return true;
+  return isLatest();
 }
 
 async function requestTerrain() {
+  const request = ++latest.terrain;
+  const isLatest = () => request === latest.terrain;
   document.body.dataset.terrain = 'busy';
   const q = new URLSearchParams({ method: $('terrain-method').value, dimension: $('terrain-dimension').value,
                                   seed: $('terrain-seed').value, size: $('terrain-size').value,
-                                  'image-size': '720x405', samples: '1' });
+                                  'image-size': '720x405', samples: '1', session });
   const response = await fetch('/api/terrain?' + q);
+  if (!isLatest()) return;
   if (!response.ok) {
     $('terrain-message').textContent = (await response.text()).trim();
     document.body.dataset.terrain = 'ready';
     return;
   }
   const answer = await response.json();
+  if (!isLatest()) return;
   const measured = answer.measured, spectrum = answer.spectrum;
   $('terrain-measured').textContent = measured.error ? measured.error
     : `D = ${measured.dimension.toFixed(3)} (${measured.method}, r² = ${measured.rSquared.toFixed(4)})`;
   $('terrain-spectrum').textContent = spectrum.error ? '' : `power spectrum: D = ${spectrum.dimension.toFixed(3)}`;
-  await showPicture($('terrain-heightmap'), 'terrain-message', '/api/terrain-heightmap.png?' + q);
-  await showPicture($('terrain-view'), 'terrain-message', '/api/terrain.png?' + q);
-  document.body.dataset.terrain = 'ready';
+  await showPicture($('terrain-heightmap'), 'terrain-message', '/api/terrain-heightmap.png?' + q, isLatest);
+  if (!isLatest()) return;
+  await showPicture($('terrain-view'), 'terrain-message', '/api/terrain.png?' + q, isLatest);
+  if (isLatest()) document.body.dataset.terrain = 'ready';
 }
 for (const id of ['terrain-method', 'terrain-dimension', 'terrain-seed', 'terrain-size'])
   $(id).addEventListener('change', requestTerrain);
 
 async function requestPlanet() {
+  const request = ++latest.planet;
+  const isLatest = () => request === latest.planet;
   document.body.dataset.planet = 'busy';
   const q = new URLSearchParams({ seed: $('planet-seed').value, dimension: $('planet-dimension').value,
                                   ocean: $('planet-ocean').value, clouds: $('planet-clouds').value,
                                   atmosphere: $('planet-atmosphere').checked ? '1' : '0',
-                                  size: '360x360', subdivisions: '6' });
-  await showPicture($('planet'), 'planet-message', '/api/planet.png?' + q);
-  document.body.dataset.planet = 'ready';
+                                  size: '360x360', subdivisions: '6', session });
+  await showPicture($('planet'), 'planet-message', '/api/planet.png?' + q, isLatest);
+  if (isLatest()) document.body.dataset.planet = 'ready';
 }
 for (const id of ['planet-seed', 'planet-dimension', 'planet-ocean', 'planet-clouds', 'planet-atmosphere'])
   $(id).addEventListener('change', requestPlanet);
