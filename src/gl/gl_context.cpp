@@ -624,7 +624,10 @@ glm::vec4 Context::raster_color_at(const glm::vec3& object, const glm::vec3& nor
     const float n_dot_h = glm::dot(normal, h);
     if (n_dot_h > 0.0f) {
       const float coefficient = std::pow(n_dot_h, m.shininess);
-      if (coefficient > 1e-10f) contribution += coefficient * glm::vec3(light.specular) * glm::vec3(m.specular);
+      // With GL_SEPARATE_SPECULAR_COLOR Mesa keeps this term as the raster
+      // secondary colour, which pixel rectangles never use.
+      if (coefficient > 1e-10f && !l.model.separate_specular)
+        contribution += coefficient * glm::vec3(light.specular) * glm::vec3(m.specular);
     }
     color += attenuation * contribution;
   }

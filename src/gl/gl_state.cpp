@@ -212,6 +212,9 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_LIGHT_MODEL_AMBIENT: push_vec(a.lighting.model.ambient, out); return true;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: out.push_back(a.lighting.model.local_viewer ? 1 : 0); return true;
     case GL_LIGHT_MODEL_TWO_SIDE: out.push_back(a.lighting.model.two_sided ? 1 : 0); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL:
+      out.push_back(a.lighting.model.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+      return true;
     case GL_COLOR_MATERIAL_FACE: out.push_back(a.lighting.color_material_face); return true;
     case GL_COLOR_MATERIAL_PARAMETER: out.push_back(a.lighting.color_material_mode); return true;
     case GL_BLEND_SRC: out.push_back(a.color.blend_source); return true;

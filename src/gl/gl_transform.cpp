@@ -125,10 +125,10 @@ void light_model(GLenum pname, std::array<float, 4> p) {
       m.two_sided = p[0] != 0;
       return;
     case GL_LIGHT_MODEL_COLOR_CONTROL:
-      if (p[0] == float(GL_SEPARATE_SPECULAR_COLOR))
-        diagnostic("glLightModel(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR): not implemented");
-      else if (p[0] != float(GL_SINGLE_COLOR))
-        ctx->set_error(GL_INVALID_ENUM);
+      if (p[0] != float(GL_SEPARATE_SPECULAR_COLOR) && p[0] != float(GL_SINGLE_COLOR))
+        return ctx->set_error(GL_INVALID_ENUM);
+      ctx->touch();
+      m.separate_specular = p[0] == float(GL_SEPARATE_SPECULAR_COLOR);
       return;
     default: ctx->set_error(GL_INVALID_ENUM);
   }

@@ -60,6 +60,8 @@ inline WindowVertex to_window(const ShadedVertex& v, const Viewing& view) {
   w.color = v.color;
   w.eye = v.eye;
   w.normal = v.normal;
+  w.front_secondary = v.front_secondary;
+  w.back_secondary = v.back_secondary;
   w.tex = v.tex;
   w.fog = v.fog;
   return w;
@@ -74,6 +76,8 @@ inline ShadedVertex lerp_vertex(const ShadedVertex& a, const ShadedVertex& b, fl
   r.front = a.front + t * (b.front - a.front);
   r.back = a.back + t * (b.back - a.back);
   r.color = a.color + t * (b.color - a.color);
+  r.front_secondary = a.front_secondary + t * (b.front_secondary - a.front_secondary);
+  r.back_secondary = a.back_secondary + t * (b.back_secondary - a.back_secondary);
   for (std::size_t u = 0; u < r.tex.size(); ++u) r.tex[u] = a.tex[u] + t * (b.tex[u] - a.tex[u]);
   r.fog = a.fog + t * (b.fog - a.fog);
   return r;
@@ -89,6 +93,8 @@ inline WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, fl
   r.color = a.color + t * (b.color - a.color);
   r.eye = a.eye + t * (b.eye - a.eye);
   r.normal = a.normal + t * (b.normal - a.normal);
+  r.front_secondary = a.front_secondary + t * (b.front_secondary - a.front_secondary);
+  r.back_secondary = a.back_secondary + t * (b.back_secondary - a.back_secondary);
   for (std::size_t u = 0; u < r.tex.size(); ++u) r.tex[u] = a.tex[u] + t * (b.tex[u] - a.tex[u]);
   r.fog = a.fog + t * (b.fog - a.fog);
   return r;

@@ -85,13 +85,14 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   plan.lit = lit;
   plan.per_vertex_colors = !(lit && state.shading == Shading::phong);
   plan.two_sided = lit && state.lighting.model.two_sided;
+  plan.secondary = lit && state.lighting.model.separate_specular && plan.per_vertex_colors;
   plan.fill_only = state.polygon_front == PolygonMode::fill && state.polygon_back == PolygonMode::fill;
   bool all_polygonal = true;
   for (const geometry::PrimitiveRange& range : ranges)
     all_polygonal = all_polygonal && geometry::is_polygonal(range.type);
   plan.screen_only = all_polygonal && state.shading == Shading::gouraud && !plan.two_sided && !state.textured() &&
-                     plan.fill_only && !state.fog.enabled;
-  plan.directional = lit && DirectionalLighting::applies(state.lighting);
+                     plan.fill_only && !state.fog.enabled && !plan.secondary;
+  plan.directional = lit && !plan.secondary && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
   plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes &&
@@ -121,6 +122,10 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
     layout.fog = layout.count;
     layout.count += 1;
   }
+  if (plan.secondary) {
+    layout.secondary = layout.count;
+    layout.count += 3;
+  }
   for (int u = 0; u < max_texture_units; ++u) {
     const TextureUnit& unit = state.texture_units[std::size_t(u)];
     if (unit.texture == nullptr) continue;
@@ -144,7 +149,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   // takes the general kernel, so that a disabled one costs them nothing.
   const bool plain_fragment_ops = !state.fog.enabled && !state.stencil.enabled &&
                                   state.depth_func == CompareFunc::less && !state.logic_op_enabled;
-  const bool plain = layout.texture_count == 0 && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple &&
+  const bool plain = layout.texture_count == 0 && !plan.secondary && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple &&
                      plain_fragment_ops;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -13,9 +14,10 @@ namespace {
 // light's terms as they are computed; illuminate's records nothing (and
 // compiles to the sum alone), illumination_terms's keeps them, so an
 // explanation shows the numbers the renderer adds up, not a second copy.
+// With `specular_sum` the specular terms go there instead of into the colour.
 template <class Record>
 glm::vec4 evaluate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
-                   const glm::vec3& normal, Record&& record) {
+                   const glm::vec3& normal, Record&& record, glm::vec3* specular_sum = nullptr) {
   const LightModel& model = lighting.model;
   glm::vec3 color = glm::vec3(material.emission) + glm::vec3(material.ambient) * glm::vec3(model.ambient);
   const glm::vec3 to_viewer = model.local_viewer ? glm::normalize(-eye_position) : glm::vec3(0, 0, 1);
@@ -68,9 +70,10 @@ glm::vec4 evaluate(const Lighting& lighting, const Material& material, const glm
       if (highlight > 0) {
         terms.specular =
             std::pow(highlight, material.shininess) * glm::vec3(material.specular) * glm::vec3(light.specular);
-        contribution += terms.specular;
+        if (specular_sum == nullptr) contribution += terms.specular;
       }
     }
+    if (specular_sum != nullptr) *specular_sum += attenuation * spot * terms.specular;
     terms.total = attenuation * spot * contribution;
     color += terms.total;
     record(terms);
@@ -88,6 +91,13 @@ glm::vec4 clamped(const glm::vec4& color) {
 glm::vec4 illuminate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
                      const glm::vec3& normal) {
   return clamped(evaluate(lighting, material, eye_position, normal, [](const LightTerms&) {}));
+}
+
+SeparateColors illuminate_separate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
+                                   const glm::vec3& normal) {
+  glm::vec3 specular(0.0f);
+  const glm::vec4 primary = evaluate(lighting, material, eye_position, normal, [](const LightTerms&) {}, &specular);
+  return {clamped(primary), glm::clamp(specular, glm::vec3(0.0f), glm::vec3(1.0f))};
 }
 
 IlluminationTerms illumination_terms(const Lighting& lighting, const Material& material,

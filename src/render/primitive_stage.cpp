@@ -117,24 +117,38 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     // The one colour of a flat-shaded polygon whose vertices are `corners`
     // (mesh vertex indices), the provoking vertex's being `provoking`.
     std::vector<std::uint32_t> corners;
+    // The secondary colours (GL_SEPARATE_SPECULAR_COLOR) are set only where plan.secondary.
     auto light_both_sides = [&](const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color, glm::vec4& front,
-                                glm::vec4& back) {
+                                glm::vec4& back, glm::vec3& front_secondary, glm::vec3& back_secondary) {
       Material front_material = state.front_material, back_material = state.back_material;
       if (state.color_material) {
         apply_color_material(state.color_material_face, state.color_material_mode, false, color, front_material);
         apply_color_material(state.color_material_face, state.color_material_mode, true, color, back_material);
       }
+      if (plan.secondary) {
+        const SeparateColors lit_front = illuminate_separate(state.lighting, front_material, eye, normal);
+        const SeparateColors lit_back =
+            two_sided ? illuminate_separate(state.lighting, back_material, eye, -normal) : lit_front;
+        front = lit_front.primary;
+        back = lit_back.primary;
+        front_secondary = lit_front.secondary;
+        back_secondary = lit_back.secondary;
+        return;
+      }
       front = illuminate(state.lighting, front_material, eye, normal);
       back = two_sided ? illuminate(state.lighting, back_material, eye, -normal) : front;
     };
-    auto polygon_flat_colors = [&](std::uint32_t provoking, glm::vec4& front, glm::vec4& back) {
+    auto polygon_flat_colors = [&](std::uint32_t provoking, glm::vec4& front, glm::vec4& back,
+                                   glm::vec3& front_secondary, glm::vec3& back_secondary) {
       if (state.flat_point == FlatPoint::provoking || !lit) {
         const ShadedVertex& v = shaded[provoking];
         if (per_vertex_colors) {
           front = v.front;
           back = v.back;
+          front_secondary = v.front_secondary;
+          back_secondary = v.back_secondary;
         } else {
-          light_both_sides(v.eye, v.normal, v.color, front, back);
+          light_both_sides(v.eye, v.normal, v.color, front, back, front_secondary, back_secondary);
         }
         return;
       }
@@ -147,7 +161,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       }
       centre /= float(corners.size());
       color /= float(corners.size());
-      light_both_sides(centre, safe_normalize(normal), color, front, back);
+      light_both_sides(centre, safe_normalize(normal), color, front, back, front_secondary, back_secondary);
     };
     // glLineStipple as Mesa's draw module applies it, after clipping, in
     // window coordinates (draw_pipe_stipple.c): a segment counts
@@ -270,20 +284,22 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
             if ((state.cull_face == Face::back) != front_facing) return;
           }
           glm::vec4 flat_front(0), flat_back(0);
+          glm::vec3 flat_front_secondary(0), flat_back_secondary(0);
           if (flat) {
             if (t.polygon_count == 0) {
               corners.assign(corner, corner + 3);
             } else {
               corners.assign(idx + t.polygon_first, idx + t.polygon_first + t.polygon_count);
             }
-            polygon_flat_colors(idx[t.provoking], flat_front, flat_back);
+            polygon_flat_colors(idx[t.provoking], flat_front, flat_back, flat_front_secondary, flat_back_secondary);
           }
           const PolygonMode mode = front_facing ? state.polygon_front : state.polygon_back;
           if (mode == PolygonMode::fill) {
             const glm::vec4& flat_color = front_facing ? flat_front : flat_back;
+            const glm::vec3& flat_secondary = front_facing ? flat_front_secondary : flat_back_secondary;
             for (std::size_t k = 1; k + 1 < count; ++k)
               add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1], !front_facing,
-                           flat_color);
+                           flat_color, flat_secondary);
             return;
           }
           // Only lines and points carry their vertices (a ScreenPrimitive is 320 bytes).
@@ -292,6 +308,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.back_facing = !front_facing;
           p.flat_front = flat_front;
           p.flat_back = flat_back;
+          p.flat_front_secondary = flat_front_secondary;
+          p.flat_back_secondary = flat_back_secondary;
           // glPolygonMode: the polygon's own edges (not the diagonals that split
           // it into triangles) or its vertices, with the face's colours.
           bool first_edge = true;
@@ -339,7 +357,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat = flat;
           if (flat) {
             corners = {idx[i]};
-            polygon_flat_colors(idx[i], p.flat_front, p.flat_back);
+            polygon_flat_colors(idx[i], p.flat_front, p.flat_back, p.flat_front_secondary, p.flat_back_secondary);
           }
           add_point(shaded[idx[i]], p);
         }
@@ -350,7 +368,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat = flat;
           if (flat) {
             corners = {idx[i], idx[j]};
-            polygon_flat_colors(idx[j], p.flat_front, p.flat_back);
+            polygon_flat_colors(idx[j], p.flat_front, p.flat_back, p.flat_front_secondary, p.flat_back_secondary);
           }
           add_segment(shaded[idx[i]], shaded[idx[j]], p, restart);
         };

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <glint/core/parallel.h>
@@ -110,13 +111,31 @@ class Rasterizer {
       const glm::vec3 str = stage.projective ? glm::vec3(strq) / strq.w : glm::vec3(strq);
       color = apply_texture_env(*stage.env, stage.texture->base, color, stage.texture->sample(str, 0), primary);
     }
+    if (layout_.secondary >= 0) {
+      glm::vec3 secondary(0);
+      if (p.flat) {
+        secondary = p.back_facing ? p.flat_back_secondary : p.flat_front_secondary;
+      } else {
+        for (int i = 0; i < count; ++i)
+          secondary += weights[i] * (p.back_facing ? p.v[i].back_secondary : p.v[i].front_secondary);
+      }
+      color = with_secondary(color, secondary);
+    }
     if (state_.fog.enabled) {
       float z = 0;
       for (int i = 0; i < count; ++i) z += weights[i] * p.v[i].fog;
       color = ops_.fog(color, z);
     }
-    return color;
+    return layout_.secondary >= 0 ? clamped_color(color) : color;
   }
+
+  // GL_SEPARATE_SPECULAR_COLOR's colour sum, after texturing and before fog,
+  // as Mesa's fixed-function fragment shader adds it (unclamped: the sum is
+  // clamped as the shader's output, after fog).
+  static glm::vec4 with_secondary(const glm::vec4& color, const glm::vec3& secondary) {
+    return {color.r + secondary.r, color.g + secondary.g, color.b + secondary.b, color.a};
+  }
+  static glm::vec4 clamped_color(const glm::vec4& color) { return glm::clamp(color, glm::vec4(0.0f), glm::vec4(1.0f)); }
 
   glm::vec4 untextured(const ScreenPrimitive& p, const float* weights, int count) const {
     if (p.flat) return p.back_facing ? p.flat_back : p.flat_front;
@@ -214,8 +233,16 @@ class Rasterizer {
       color = flat_color(planes);
     }
     if (layout_.texture_count > 0) color = textured(t, planes, x, y, inv_q, color);
+    if (layout_.secondary >= 0) {
+      const Plane* s = planes + layout_.secondary;
+      // Flat shaded, the planes hold the provoking vertex's colour as it is.
+      const glm::vec3 secondary =
+          layout_.flat >= 0 ? glm::vec3(s[0].f0, s[1].f0, s[2].f0)
+                            : glm::vec3(value(layout_.secondary), value(layout_.secondary + 1), value(layout_.secondary + 2));
+      color = with_secondary(color, secondary);
+    }
     if (layout_.fog >= 0) color = ops_.fog(color, value(layout_.fog));
-    return color;
+    return layout_.secondary >= 0 ? clamped_color(color) : color;
   }
 
   // glPolygonStipple's bit for framebuffer pixel (x, y): the pattern is

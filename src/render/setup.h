@@ -38,9 +38,10 @@ inline void bin_fragment(ScreenWork& work, const Fragment& f) {
 
 // Sets up one window-space triangle (any winding) and bins it, or its
 // fragments when it is small (shade_small); nothing if it covers no pixel centre.
+// `flat_secondary`: the flat-shaded secondary colour (where the layout has one).
 inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const AttributeLayout& layout, bool shade_small,
                          const DrawState& state, Corner a, Corner b, Corner c, bool back_facing,
-                         const glm::vec4& flat_color) {
+                         const glm::vec4& flat_color, const glm::vec3& flat_secondary) {
   const Corner* v[3] = {&a, &b, &c};
   std::int64_t fx[3], fy[3];
   for (int i = 0; i < 3; ++i) {
@@ -179,6 +180,12 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   if (layout.normal >= 0) add_planes([](const ShadedVertex& w, int k) { return w.normal[k]; }, 3);
   if (layout.vertex_color >= 0) add_planes([](const ShadedVertex& w, int k) { return w.color[k]; }, 4);
   if (layout.fog >= 0) add_planes([](const ShadedVertex& w, int) { return w.fog; }, 1);
+  if (layout.secondary >= 0 && layout.flat >= 0) {
+    for (int k = 0; k < 3; ++k) work.planes.insert(work.planes.end(), {flat_secondary[k], 0, 0});
+  } else if (layout.secondary >= 0) {
+    add_planes([back_facing](const ShadedVertex& w, int k) { return (back_facing ? w.back_secondary : w.front_secondary)[k]; },
+               3);
+  }
   for (int i = 0; i < layout.texture_count; ++i) {
     const TextureStage& stage = layout.textures[std::size_t(i)];
     const auto unit = std::size_t(stage.unit);

@@ -50,6 +50,8 @@ struct ShadedVertex {
   glm::vec4 front;  // colour for front faces (lit, or the unlit colour)
   glm::vec4 back;   // colour for back faces under two-sided lighting
   glm::vec4 color;  // the vertex's own (unlit) colour, for per-pixel colour material
+  // GL_SEPARATE_SPECULAR_COLOR's secondary colours, front and back (only where plan.secondary).
+  glm::vec3 front_secondary{0.0f}, back_secondary{0.0f};
   float fog = 0;    // the fog coordinate (only where the draw has fog)
   // Each texture unit's (s, t, r, q) after generation and the texture
   // matrix (only the units in use are set; q is divided at each fragment).
@@ -61,6 +63,7 @@ struct WindowVertex {
   glm::vec4 pos;
   glm::vec4 front, back, color;
   glm::vec3 eye, normal;
+  glm::vec3 front_secondary{0.0f}, back_secondary{0.0f};
   float fog = 0;
   std::array<glm::vec4, max_texture_units> tex;
 };
@@ -72,6 +75,7 @@ struct ScreenPrimitive {
   bool back_facing = false;
   bool flat = false;
   glm::vec4 flat_front{0}, flat_back{0};
+  glm::vec3 flat_front_secondary{0}, flat_back_secondary{0};
   std::array<WindowVertex, 3> v;
 };
 
@@ -144,6 +148,9 @@ struct AttributeLayout {
   int normal = -1;        // 3 planes: eye-space normal (Phong)
   int vertex_color = -1;  // 4 planes: vertex colour for per-pixel colour material
   int fog = -1;           // 1 plane: the fog coordinate
+  // 3 planes: the secondary colour's RGB (GL_SEPARATE_SPECULAR_COLOR); flat
+  // shaded, the provoking vertex's in their f0, not divided by q.
+  int secondary = -1;
   // The texture units in use, in unit order, each with its planes.
   std::array<TextureStage, max_texture_units> textures{};
   int texture_count = 0;
@@ -246,6 +253,10 @@ struct DrawPlan {
   // per vertex) and clipping shades its corners again.
   bool screen_only = false;
   bool directional = false;    // DirectionalLighting lights the vertices
+  // GL_SEPARATE_SPECULAR_COLOR with per-vertex lighting: each vertex has a
+  // secondary colour, which only the general paths carry (the fast ones are
+  // planned out, so that it costs them nothing when off).
+  bool secondary = false;
   bool simd_vertices = false;  // the SIMD vertex stage (vertex_kernels.h) does it all
 
   // 2. Primitive assembly and clipping.

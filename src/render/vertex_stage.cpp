@@ -116,6 +116,10 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
       apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, tracked);
       front = &tracked;
     }
+    if (plan_.secondary) {
+      shade_separate(*front, v);
+      return;
+    }
     v.front =
         directional_ ? directional_->illuminate(*front, v.normal) : illuminate(state.lighting, *front, v.eye, v.normal);
     if (plan_.two_sided) {
@@ -128,6 +132,24 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
       v.back = v.front;
     }
   }
+}
+
+void VertexShader::shade_separate(const Material& front, ShadedVertex& v) const {
+  const DrawState& state = state_;
+  const SeparateColors lit_front = illuminate_separate(state.lighting, front, v.eye, v.normal);
+  v.front = lit_front.primary;
+  v.front_secondary = lit_front.secondary;
+  if (!plan_.two_sided) {
+    v.back = v.front;
+    v.back_secondary = v.front_secondary;
+    return;
+  }
+  Material back = state.back_material;
+  if (state.color_material)
+    apply_color_material(state.color_material_face, state.color_material_mode, true, v.color, back);
+  const SeparateColors lit_back = illuminate_separate(state.lighting, back, v.eye, -v.normal);
+  v.back = lit_back.primary;
+  v.back_secondary = lit_back.secondary;
 }
 
 VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,

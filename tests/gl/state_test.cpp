@@ -197,6 +197,21 @@ TEST_F(GlState, InitialStateIsOpenGLs) {
   EXPECT_STREQ(reinterpret_cast<const char*>(glGetString(GL_VENDOR)), "glint");
 }
 
+TEST_F(GlState, LightModelColorControlIsKeptInTheLightingGroup) {
+  EXPECT_EQ(integer(GL_LIGHT_MODEL_COLOR_CONTROL), GL_SINGLE_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  EXPECT_EQ(integer(GL_LIGHT_MODEL_COLOR_CONTROL), GL_SEPARATE_SPECULAR_COLOR);
+  EXPECT_TRUE(messages.empty()) << messages.front();  // drawn as Mesa draws it: no diagnostic
+  glPushAttrib(GL_LIGHTING_BIT);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  EXPECT_EQ(integer(GL_LIGHT_MODEL_COLOR_CONTROL), GL_SINGLE_COLOR);
+  glPopAttrib();
+  EXPECT_EQ(integer(GL_LIGHT_MODEL_COLOR_CONTROL), GL_SEPARATE_SPECULAR_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_LINE);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  EXPECT_EQ(integer(GL_LIGHT_MODEL_COLOR_CONTROL), GL_SEPARATE_SPECULAR_COLOR);
+}
+
 TEST_F(GlState, LightPositionIsStoredInEyeCoordinates) {
   glTranslatef(0, 0, -5);
   glRotatef(90, 0, 1, 0);

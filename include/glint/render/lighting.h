@@ -19,6 +19,16 @@ namespace glint::render {
 glm::vec4 illuminate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
                      const glm::vec3& normal);
 
+// GL_SEPARATE_SPECULAR_COLOR (OpenGL 1.2): illuminate's sum split in two,
+// each clamped to [0, 1]: the primary colour without the specular terms
+// (alpha the diffuse alpha) and the secondary, their sum.
+struct SeparateColors {
+  glm::vec4 primary{0.0f};
+  glm::vec3 secondary{0.0f};
+};
+SeparateColors illuminate_separate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
+                                   const glm::vec3& normal);
+
 // One light's share of the equation at a point, as illuminate adds it up:
 // total = attenuation x spot x (ambient + diffuse + specular).
 struct LightTerms {

@@ -49,6 +49,9 @@ struct LightModel {
   glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1};
   bool local_viewer = false;
   bool two_sided = false;
+  // GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR: the specular
+  // terms are a secondary colour, added after texturing (render::illuminate_separate).
+  bool separate_specular = false;
   SpecularModel specular = SpecularModel::halfway;
 };
 
