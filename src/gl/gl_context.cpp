@@ -185,6 +185,8 @@ render::DrawState Context::draw_state() const {
   s.color_write_mask = color_write_mask();
   s.alpha_test = a.color.alpha_test;
   s.polygon_offset_fill = a.polygon.offset_fill;
+  s.polygon_offset_line = a.polygon.offset_line;
+  s.polygon_offset_point = a.polygon.offset_point;
   s.offset_factor = float(a.polygon.offset_factor);
   s.offset_units = float(a.polygon.offset_units);
   s.alpha_func = to_compare(a.color.alpha_func);
@@ -704,6 +706,8 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.lighting.color_material = from.lighting.color_material;
   to.polygon.cull = from.polygon.cull;
   to.polygon.offset_fill = from.polygon.offset_fill;
+  to.polygon.offset_line = from.polygon.offset_line;
+  to.polygon.offset_point = from.polygon.offset_point;
   to.polygon.stipple = from.polygon.stipple;
   to.polygon.smooth = from.polygon.smooth;
   to.line.stipple = from.line.stipple;

@@ -97,6 +97,8 @@ struct LightingState {                           // GL_LIGHTING_BIT
 struct PolygonState {        // GL_POLYGON_BIT
   bool cull = false;         // GL_CULL_FACE
   bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
+  bool offset_line = false;  // GL_POLYGON_OFFSET_LINE
+  bool offset_point = false;  // GL_POLYGON_OFFSET_POINT
   bool stipple = false;      // GL_POLYGON_STIPPLE
   bool smooth = false;       // GL_POLYGON_SMOOTH
   GLenum cull_face = GL_BACK;

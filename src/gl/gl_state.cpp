@@ -24,8 +24,6 @@ struct Unsupported {
   const char* name;
 };
 constexpr Unsupported unsupported_caps[] = {
-    {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
-    {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
 
@@ -72,6 +70,8 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_SCISSOR_TEST: return &a.scissor.test;
     case GL_ALPHA_TEST: return &a.color.alpha_test;
     case GL_POLYGON_OFFSET_FILL: return &a.polygon.offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &a.polygon.offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &a.polygon.offset_point;
     case GL_LINE_STIPPLE: return &a.line.stipple;
     case GL_POLYGON_STIPPLE: return &a.polygon.stipple;
     case GL_LINE_SMOOTH: return &a.line.smooth;

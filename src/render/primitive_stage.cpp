@@ -62,6 +62,24 @@ void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, std::ve
   if (chunk_first.back() != pieces.size()) chunk_first.push_back(pieces.size());
 }
 
+// glPolygonOffset for a polygon drawn as lines or points, as Mesa's draw
+// module offsets it (draw_pipe_offset.c, before its unfilled stage): factor
+// times the larger of the window depth's slopes in x and y, from three of
+// its window-space vertices, plus units times the depth resolution (the
+// constant of filled polygons' offset, setup.h).
+float polygon_depth_offset(const glm::vec4& v0, const glm::vec4& v1, const glm::vec4& v2, const DrawState& state) {
+  const float ex = v0.x - v2.x, ey = v0.y - v2.y, ez = v0.z - v2.z;
+  const float fx = v1.x - v2.x, fy = v1.y - v2.y, fz = v1.z - v2.z;
+  const float det = ex * fy - ey * fx;
+  if (det == 0) return 0;
+  const float dzdx = std::fabs((ey * fz - ez * fy) / det), dzdy = std::fabs((ez * fx - ex * fz) / det);
+  constexpr float depth_resolution = 0x1p-24f;
+  return state.offset_units * depth_resolution + std::max(dzdx, dzdy) * state.offset_factor;
+}
+
+// A vertex's window depth moved by an offset, clamped to the depth range's [0, 1] as the draw module clamps it.
+float offset_depth(float z, float offset) { return std::clamp(z + offset, 0.0f, 1.0f); }
+
 }  // namespace
 
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
@@ -198,21 +216,27 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     };
     // `restart`: the segment starts a stipple over (each of GL_LINES, the
     // first of a strip or loop); a segment clipped away leaves the counter.
-    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart) {
+    // `depth_offset`: glPolygonOffset's for a polygon's edges or vertices (0: none).
+    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart,
+                           float depth_offset = 0) {
       if (!clip_segment(a, b, plan.clip)) return;
       ScreenPrimitive p = style;
       p.kind = Kind::line;
       p.v[0] = to_window(a, view);
       p.v[1] = to_window(b, view);
+      if (depth_offset != 0) {
+        for (int k = 0; k < 2; ++k) p.v[std::size_t(k)].pos.z = offset_depth(p.v[std::size_t(k)].pos.z, depth_offset);
+      }
       if (!plan.line_stipple) return add_linear(work, fb, p, line_width);
       if (restart) stipple_counter = 0;
       add_stippled(p);
     };
-    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style) {
+    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style, float depth_offset = 0) {
       if (outcode(plan.clip, v.clip) != 0) return;
       ScreenPrimitive p = style;
       p.kind = Kind::point;
       p.v[0] = to_window(v, view);
+      if (depth_offset != 0) p.v[0].pos.z = offset_depth(p.v[0].pos.z, depth_offset);
       add_linear(work, fb, p, point_size);
     };
 
@@ -312,13 +336,17 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat_back_secondary = flat_back_secondary;
           // glPolygonMode: the polygon's own edges (not the diagonals that split
           // it into triangles) or its vertices, with the face's colours.
+          const bool offset =
+              mode == PolygonMode::line ? state.polygon_offset_line : state.polygon_offset_point;
+          const float depth_offset =
+              offset ? polygon_depth_offset(*window[0].pos, *window[1].pos, *window[2].pos, state) : 0.0f;
           bool first_edge = true;
           for (int k = 0; k < 3; ++k) {
             if ((t.boundary >> k & 1) == 0) continue;
             if (mode == PolygonMode::line)
-              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge);
+              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge, depth_offset);
             else
-              add_point(shaded[corner[k]], p);
+              add_point(shaded[corner[k]], p, depth_offset);
             first_edge = false;
           }
         };

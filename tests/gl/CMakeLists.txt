@@ -123,6 +123,7 @@ glint_gl_example(cube_map 1)
 glint_gl_example(texture_3d 1)
 glint_gl_example(shadow_compare 1)
 glint_gl_example(separate_specular 1)
+glint_gl_example(polygon_offset_modes 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE

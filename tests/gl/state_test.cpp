@@ -671,6 +671,40 @@ TEST_F(GlState, PolygonOffsetMovesFilledPolygonsAndIsSavedWithThePolygonBits) {
   EXPECT_TRUE(messages.empty());
 }
 
+// A point-mode quad's vertex at window (16, 16), coplanar with a filled one:
+// only GL_POLYGON_OFFSET_POINT (not _LINE) pulls it in front.
+TEST_F(GlState, PolygonOffsetOfLinesAndPointsFollowsThePolygonMode) {
+  auto red_at = [](int x, int y) {
+    GLubyte rgb[3];
+    glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return rgb[0] > 128 && rgb[1] < 128;
+  };
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glRectf(0.0f, 0.0f, 1.0f, 1.0f);
+  glPushAttrib(GL_ENABLE_BIT | GL_POLYGON_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  glPolygonOffset(0.0f, -4.0f);
+  glColor3f(1.0f, 0.0f, 0.0f);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glRectf(0.0f, 0.0f, 1.0f, 1.0f);  // points: the line offset does not apply, GL_LESS keeps the green
+  EXPECT_FALSE(red_at(16, 16));
+  glEnable(GL_POLYGON_OFFSET_POINT);
+  EXPECT_EQ(glIsEnabled(GL_POLYGON_OFFSET_POINT), GLboolean(GL_TRUE));
+  glRectf(0.0f, 0.0f, 1.0f, 1.0f);
+  EXPECT_TRUE(red_at(16, 16));
+  GLfloat depth = -1;
+  glReadPixels(16, 16, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  EXPECT_FLOAT_EQ(depth, 0.5f - 4.0f * 0x1p-24f);
+  glPopAttrib();
+  EXPECT_EQ(glIsEnabled(GL_POLYGON_OFFSET_LINE), GLboolean(GL_FALSE));
+  EXPECT_EQ(glIsEnabled(GL_POLYGON_OFFSET_POINT), GLboolean(GL_FALSE));
+  glDisable(GL_DEPTH_TEST);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_TRUE(messages.empty());  // implemented: no "not implemented" line
+}
+
 TEST_F(GlState, ReadPixelsHonoursFormatAndPackAlignment) {
   glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

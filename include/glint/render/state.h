@@ -233,8 +233,11 @@ struct DrawState {
   float alpha_reference = 0;
   // glPolygonOffset for filled polygons (GL_POLYGON_OFFSET_FILL): their
   // window depth moves by factor times its largest slope plus units times
-  // the depth buffer's resolution (2^-24, a 24-bit buffer's).
+  // the depth buffer's resolution (2^-24, a 24-bit buffer's). With
+  // GL_POLYGON_OFFSET_LINE and _POINT the same offset moves the edges and
+  // vertices of polygons drawn in those modes (glPolygonMode).
   bool polygon_offset_fill = false;
+  bool polygon_offset_line = false, polygon_offset_point = false;
   float offset_factor = 0, offset_units = 0;
   Blend blend;
   // glScissor with GL_SCISSOR_TEST: only pixels inside the box are drawn
