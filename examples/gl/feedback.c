@@ -1,11 +1,12 @@
 /* Feedback mode: the same scene drawn with glRenderMode(GL_FEEDBACK) in each
- * feedback type (GL_2D .. GL_4D_COLOR_TEXTURE), then lit, in GL_LINE polygon
- * mode, with back faces culled, and into a buffer too small for it. Every
- * buffer is written to $GLINT_OUTPUT/feedback.txt (one value a line, each
- * pass headed by its type and the count glRenderMode returned), and the
- * scene is drawn once for the frame. The scene has every primitive type,
- * vertices outside the view volume (points dropped, lines and triangles
- * clipped), glPassThrough markers and a bitmap. */
+ * feedback type (GL_2D .. GL_4D_COLOR_TEXTURE), then lit (with a highlight,
+ * under both light model colour controls: feedback reports the primary
+ * colour), in GL_LINE polygon mode, with back faces culled, and into a buffer
+ * too small for it. Every buffer is written to $GLINT_OUTPUT/feedback.txt (one
+ * value a line, each pass headed by its type and the count glRenderMode
+ * returned), and the scene is drawn once for the frame. The scene has every
+ * primitive type, vertices outside the view volume (points dropped, lines and
+ * triangles clipped), glPassThrough markers and a bitmap. */
 #include <GL/glut.h>
 
 #include <stdio.h>
@@ -127,6 +128,7 @@ static void pass(const char* name, GLsizei size, GLenum type) {
 static void display(void) {
   static const GLfloat light_position[] = {1.0f, 1.0f, 1.0f, 0.0f};
   static const GLfloat diffuse[] = {0.8f, 0.6f, 0.2f, 1.0f};
+  static const GLfloat specular[] = {0.6f, 0.6f, 0.9f, 1.0f};
   char path[4096];
   const char* dir = getenv("GLINT_OUTPUT");
   snprintf(path, sizeof path, "%s/feedback.txt", dir != NULL ? dir : ".");
@@ -147,6 +149,13 @@ static void display(void) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
   glNormal3f(0.0f, 0.0f, 1.0f);
   pass("lit", 4096, GL_3D_COLOR);
+  /* With a highlight: GL_SEPARATE_SPECULAR_COLOR reports the primary colour alone. */
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 4.0f);
+  pass("lit_specular", 4096, GL_3D_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  pass("lit_separate", 4096, GL_3D_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
   glDisable(GL_LIGHTING);
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   pass("line_mode", 4096, GL_3D);

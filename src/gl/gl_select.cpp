@@ -249,7 +249,11 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
         render::apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, material);
       const glm::vec3 normal = mesh.normals.empty() ? state.current_normal : mesh.normals[index];
       const glm::vec3 eye_normal = glm::normalize(to_eye_normal * normal);
-      v.color = render::illuminate(state.lighting, material, glm::vec3(state.modelview * object), eye_normal);
+      const glm::vec3 eye(state.modelview * object);
+      // Mesa's feedback stage reports the primary colour: with GL_SEPARATE_SPECULAR_COLOR, without the specular terms.
+      v.color = state.lighting.model.separate_specular
+                    ? render::illuminate_separate(state.lighting, material, eye, eye_normal).primary
+                    : render::illuminate(state.lighting, material, eye, eye_normal);
     }
     const glm::vec2 st = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[index];
     // Mesa applies the texture matrix only while a texture is enabled (its fixed-function vertex program's key).
