@@ -94,13 +94,13 @@ struct LightingState {                           // GL_LIGHTING_BIT
   bool material_holds_color = true;
 };
 
-struct PolygonState {        // GL_POLYGON_BIT
-  bool cull = false;         // GL_CULL_FACE
-  bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
-  bool offset_line = false;  // GL_POLYGON_OFFSET_LINE
+struct PolygonState {         // GL_POLYGON_BIT
+  bool cull = false;          // GL_CULL_FACE
+  bool offset_fill = false;   // GL_POLYGON_OFFSET_FILL
+  bool offset_line = false;   // GL_POLYGON_OFFSET_LINE
   bool offset_point = false;  // GL_POLYGON_OFFSET_POINT
-  bool stipple = false;      // GL_POLYGON_STIPPLE
-  bool smooth = false;       // GL_POLYGON_SMOOTH
+  bool stipple = false;       // GL_POLYGON_STIPPLE
+  bool smooth = false;        // GL_POLYGON_SMOOTH
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
   GLenum mode_front = GL_FILL, mode_back = GL_FILL;

@@ -149,8 +149,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   // takes the general kernel, so that a disabled one costs them nothing.
   const bool plain_fragment_ops = !state.fog.enabled && !state.stencil.enabled &&
                                   state.depth_func == CompareFunc::less && !state.logic_op_enabled;
-  const bool plain = layout.texture_count == 0 && !plan.secondary && !state.blend.enabled && !state.alpha_test && !state.polygon_stipple &&
-                     plain_fragment_ops;
+  const bool plain = layout.texture_count == 0 && !plan.secondary && !state.blend.enabled && !state.alpha_test &&
+                     !state.polygon_stipple && plain_fragment_ops;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;
 
   // 2. Primitive assembly: the triangle filter.

@@ -96,7 +96,8 @@ glm::vec4 illuminate(const Lighting& lighting, const Material& material, const g
 SeparateColors illuminate_separate(const Lighting& lighting, const Material& material, const glm::vec3& eye_position,
                                    const glm::vec3& normal) {
   glm::vec3 specular(0.0f);
-  const glm::vec4 primary = evaluate(lighting, material, eye_position, normal, [](const LightTerms&) {}, &specular);
+  auto record_nothing = [](const LightTerms&) {};
+  const glm::vec4 primary = evaluate(lighting, material, eye_position, normal, record_nothing, &specular);
   return {clamped(primary), glm::clamp(specular, glm::vec3(0.0f), glm::vec3(1.0f))};
 }
 

@@ -336,8 +336,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat_back_secondary = flat_back_secondary;
           // glPolygonMode: the polygon's own edges (not the diagonals that split
           // it into triangles) or its vertices, with the face's colours.
-          const bool offset =
-              mode == PolygonMode::line ? state.polygon_offset_line : state.polygon_offset_point;
+          const bool offset = mode == PolygonMode::line ? state.polygon_offset_line : state.polygon_offset_point;
           const float depth_offset =
               offset ? polygon_depth_offset(*window[0].pos, *window[1].pos, *window[2].pos, state) : 0.0f;
           bool first_edge = true;

@@ -236,9 +236,9 @@ class Rasterizer {
     if (layout_.secondary >= 0) {
       const Plane* s = planes + layout_.secondary;
       // Flat shaded, the planes hold the provoking vertex's colour as it is.
-      const glm::vec3 secondary =
-          layout_.flat >= 0 ? glm::vec3(s[0].f0, s[1].f0, s[2].f0)
-                            : glm::vec3(value(layout_.secondary), value(layout_.secondary + 1), value(layout_.secondary + 2));
+      const glm::vec3 secondary = layout_.flat >= 0 ? glm::vec3(s[0].f0, s[1].f0, s[2].f0)
+                                                    : glm::vec3(value(layout_.secondary), value(layout_.secondary + 1),
+                                                                value(layout_.secondary + 2));
       color = with_secondary(color, secondary);
     }
     if (layout_.fog >= 0) color = ops_.fog(color, value(layout_.fog));

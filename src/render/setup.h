@@ -183,8 +183,9 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   if (layout.secondary >= 0 && layout.flat >= 0) {
     for (int k = 0; k < 3; ++k) work.planes.insert(work.planes.end(), {flat_secondary[k], 0, 0});
   } else if (layout.secondary >= 0) {
-    add_planes([back_facing](const ShadedVertex& w, int k) { return (back_facing ? w.back_secondary : w.front_secondary)[k]; },
-               3);
+    add_planes(
+        [back_facing](const ShadedVertex& w, int k) { return (back_facing ? w.back_secondary : w.front_secondary)[k]; },
+        3);
   }
   for (int i = 0; i < layout.texture_count; ++i) {
     const TextureStage& stage = layout.textures[std::size_t(i)];

@@ -52,7 +52,7 @@ struct ShadedVertex {
   glm::vec4 color;  // the vertex's own (unlit) colour, for per-pixel colour material
   // GL_SEPARATE_SPECULAR_COLOR's secondary colours, front and back (only where plan.secondary).
   glm::vec3 front_secondary{0.0f}, back_secondary{0.0f};
-  float fog = 0;    // the fog coordinate (only where the draw has fog)
+  float fog = 0;  // the fog coordinate (only where the draw has fog)
   // Each texture unit's (s, t, r, q) after generation and the texture
   // matrix (only the units in use are set; q is divided at each fragment).
   std::array<glm::vec4, max_texture_units> tex;
@@ -252,7 +252,7 @@ struct DrawPlan {
   // new vertices: then the vertex stage keeps only that (64 bytes, not 160
   // per vertex) and clipping shades its corners again.
   bool screen_only = false;
-  bool directional = false;    // DirectionalLighting lights the vertices
+  bool directional = false;  // DirectionalLighting lights the vertices
   // GL_SEPARATE_SPECULAR_COLOR with per-vertex lighting: each vertex has a
   // secondary colour, which only the general paths carry (the fast ones are
   // planned out, so that it costs them nothing when off).
