@@ -185,6 +185,8 @@ render::DrawState Context::draw_state() const {
   s.color_write_mask = color_write_mask();
   s.alpha_test = a.color.alpha_test;
   s.polygon_offset_fill = a.polygon.offset_fill;
+  s.polygon_offset_line = a.polygon.offset_line;
+  s.polygon_offset_point = a.polygon.offset_point;
   s.offset_factor = float(a.polygon.offset_factor);
   s.offset_units = float(a.polygon.offset_units);
   s.alpha_func = to_compare(a.color.alpha_func);
@@ -624,7 +626,10 @@ glm::vec4 Context::raster_color_at(const glm::vec3& object, const glm::vec3& nor
     const float n_dot_h = glm::dot(normal, h);
     if (n_dot_h > 0.0f) {
       const float coefficient = std::pow(n_dot_h, m.shininess);
-      if (coefficient > 1e-10f) contribution += coefficient * glm::vec3(light.specular) * glm::vec3(m.specular);
+      // With GL_SEPARATE_SPECULAR_COLOR Mesa keeps this term as the raster
+      // secondary colour, which pixel rectangles never use.
+      if (coefficient > 1e-10f && !l.model.separate_specular)
+        contribution += coefficient * glm::vec3(light.specular) * glm::vec3(m.specular);
     }
     color += attenuation * contribution;
   }
@@ -701,6 +706,8 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   to.lighting.color_material = from.lighting.color_material;
   to.polygon.cull = from.polygon.cull;
   to.polygon.offset_fill = from.polygon.offset_fill;
+  to.polygon.offset_line = from.polygon.offset_line;
+  to.polygon.offset_point = from.polygon.offset_point;
   to.polygon.stipple = from.polygon.stipple;
   to.polygon.smooth = from.polygon.smooth;
   to.line.stipple = from.line.stipple;

@@ -24,8 +24,6 @@ struct Unsupported {
   const char* name;
 };
 constexpr Unsupported unsupported_caps[] = {
-    {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
-    {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
     {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
 };
 
@@ -72,6 +70,8 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_SCISSOR_TEST: return &a.scissor.test;
     case GL_ALPHA_TEST: return &a.color.alpha_test;
     case GL_POLYGON_OFFSET_FILL: return &a.polygon.offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &a.polygon.offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &a.polygon.offset_point;
     case GL_LINE_STIPPLE: return &a.line.stipple;
     case GL_POLYGON_STIPPLE: return &a.polygon.stipple;
     case GL_LINE_SMOOTH: return &a.line.smooth;
@@ -212,6 +212,9 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     case GL_LIGHT_MODEL_AMBIENT: push_vec(a.lighting.model.ambient, out); return true;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: out.push_back(a.lighting.model.local_viewer ? 1 : 0); return true;
     case GL_LIGHT_MODEL_TWO_SIDE: out.push_back(a.lighting.model.two_sided ? 1 : 0); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL:
+      out.push_back(a.lighting.model.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+      return true;
     case GL_COLOR_MATERIAL_FACE: out.push_back(a.lighting.color_material_face); return true;
     case GL_COLOR_MATERIAL_PARAMETER: out.push_back(a.lighting.color_material_mode); return true;
     case GL_BLEND_SRC: out.push_back(a.color.blend_source); return true;

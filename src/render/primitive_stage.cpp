@@ -62,6 +62,24 @@ void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, std::ve
   if (chunk_first.back() != pieces.size()) chunk_first.push_back(pieces.size());
 }
 
+// glPolygonOffset for a polygon drawn as lines or points, as Mesa's draw
+// module offsets it (draw_pipe_offset.c, before its unfilled stage): factor
+// times the larger of the window depth's slopes in x and y, from three of
+// its window-space vertices, plus units times the depth resolution (the
+// constant of filled polygons' offset, setup.h).
+float polygon_depth_offset(const glm::vec4& v0, const glm::vec4& v1, const glm::vec4& v2, const DrawState& state) {
+  const float ex = v0.x - v2.x, ey = v0.y - v2.y, ez = v0.z - v2.z;
+  const float fx = v1.x - v2.x, fy = v1.y - v2.y, fz = v1.z - v2.z;
+  const float det = ex * fy - ey * fx;
+  if (det == 0) return 0;
+  const float dzdx = std::fabs((ey * fz - ez * fy) / det), dzdy = std::fabs((ez * fx - ex * fz) / det);
+  constexpr float depth_resolution = 0x1p-24f;
+  return state.offset_units * depth_resolution + std::max(dzdx, dzdy) * state.offset_factor;
+}
+
+// A vertex's window depth moved by an offset, clamped to the depth range's [0, 1] as the draw module clamps it.
+float offset_depth(float z, float offset) { return std::clamp(z + offset, 0.0f, 1.0f); }
+
 }  // namespace
 
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
@@ -117,24 +135,38 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     // The one colour of a flat-shaded polygon whose vertices are `corners`
     // (mesh vertex indices), the provoking vertex's being `provoking`.
     std::vector<std::uint32_t> corners;
+    // The secondary colours (GL_SEPARATE_SPECULAR_COLOR) are set only where plan.secondary.
     auto light_both_sides = [&](const glm::vec3& eye, const glm::vec3& normal, const glm::vec4& color, glm::vec4& front,
-                                glm::vec4& back) {
+                                glm::vec4& back, glm::vec3& front_secondary, glm::vec3& back_secondary) {
       Material front_material = state.front_material, back_material = state.back_material;
       if (state.color_material) {
         apply_color_material(state.color_material_face, state.color_material_mode, false, color, front_material);
         apply_color_material(state.color_material_face, state.color_material_mode, true, color, back_material);
       }
+      if (plan.secondary) {
+        const SeparateColors lit_front = illuminate_separate(state.lighting, front_material, eye, normal);
+        const SeparateColors lit_back =
+            two_sided ? illuminate_separate(state.lighting, back_material, eye, -normal) : lit_front;
+        front = lit_front.primary;
+        back = lit_back.primary;
+        front_secondary = lit_front.secondary;
+        back_secondary = lit_back.secondary;
+        return;
+      }
       front = illuminate(state.lighting, front_material, eye, normal);
       back = two_sided ? illuminate(state.lighting, back_material, eye, -normal) : front;
     };
-    auto polygon_flat_colors = [&](std::uint32_t provoking, glm::vec4& front, glm::vec4& back) {
+    auto polygon_flat_colors = [&](std::uint32_t provoking, glm::vec4& front, glm::vec4& back,
+                                   glm::vec3& front_secondary, glm::vec3& back_secondary) {
       if (state.flat_point == FlatPoint::provoking || !lit) {
         const ShadedVertex& v = shaded[provoking];
         if (per_vertex_colors) {
           front = v.front;
           back = v.back;
+          front_secondary = v.front_secondary;
+          back_secondary = v.back_secondary;
         } else {
-          light_both_sides(v.eye, v.normal, v.color, front, back);
+          light_both_sides(v.eye, v.normal, v.color, front, back, front_secondary, back_secondary);
         }
         return;
       }
@@ -147,7 +179,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       }
       centre /= float(corners.size());
       color /= float(corners.size());
-      light_both_sides(centre, safe_normalize(normal), color, front, back);
+      light_both_sides(centre, safe_normalize(normal), color, front, back, front_secondary, back_secondary);
     };
     // glLineStipple as Mesa's draw module applies it, after clipping, in
     // window coordinates (draw_pipe_stipple.c): a segment counts
@@ -184,21 +216,27 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     };
     // `restart`: the segment starts a stipple over (each of GL_LINES, the
     // first of a strip or loop); a segment clipped away leaves the counter.
-    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart) {
+    // `depth_offset`: glPolygonOffset's for a polygon's edges or vertices (0: none).
+    auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart,
+                           float depth_offset = 0) {
       if (!clip_segment(a, b, plan.clip)) return;
       ScreenPrimitive p = style;
       p.kind = Kind::line;
       p.v[0] = to_window(a, view);
       p.v[1] = to_window(b, view);
+      if (depth_offset != 0) {
+        for (int k = 0; k < 2; ++k) p.v[std::size_t(k)].pos.z = offset_depth(p.v[std::size_t(k)].pos.z, depth_offset);
+      }
       if (!plan.line_stipple) return add_linear(work, fb, p, line_width);
       if (restart) stipple_counter = 0;
       add_stippled(p);
     };
-    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style) {
+    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style, float depth_offset = 0) {
       if (outcode(plan.clip, v.clip) != 0) return;
       ScreenPrimitive p = style;
       p.kind = Kind::point;
       p.v[0] = to_window(v, view);
+      if (depth_offset != 0) p.v[0].pos.z = offset_depth(p.v[0].pos.z, depth_offset);
       add_linear(work, fb, p, point_size);
     };
 
@@ -270,20 +308,22 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
             if ((state.cull_face == Face::back) != front_facing) return;
           }
           glm::vec4 flat_front(0), flat_back(0);
+          glm::vec3 flat_front_secondary(0), flat_back_secondary(0);
           if (flat) {
             if (t.polygon_count == 0) {
               corners.assign(corner, corner + 3);
             } else {
               corners.assign(idx + t.polygon_first, idx + t.polygon_first + t.polygon_count);
             }
-            polygon_flat_colors(idx[t.provoking], flat_front, flat_back);
+            polygon_flat_colors(idx[t.provoking], flat_front, flat_back, flat_front_secondary, flat_back_secondary);
           }
           const PolygonMode mode = front_facing ? state.polygon_front : state.polygon_back;
           if (mode == PolygonMode::fill) {
             const glm::vec4& flat_color = front_facing ? flat_front : flat_back;
+            const glm::vec3& flat_secondary = front_facing ? flat_front_secondary : flat_back_secondary;
             for (std::size_t k = 1; k + 1 < count; ++k)
               add_triangle(work, fb, layout, shade_small, state, window[0], window[k], window[k + 1], !front_facing,
-                           flat_color);
+                           flat_color, flat_secondary);
             return;
           }
           // Only lines and points carry their vertices (a ScreenPrimitive is 320 bytes).
@@ -292,15 +332,20 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.back_facing = !front_facing;
           p.flat_front = flat_front;
           p.flat_back = flat_back;
+          p.flat_front_secondary = flat_front_secondary;
+          p.flat_back_secondary = flat_back_secondary;
           // glPolygonMode: the polygon's own edges (not the diagonals that split
           // it into triangles) or its vertices, with the face's colours.
+          const bool offset = mode == PolygonMode::line ? state.polygon_offset_line : state.polygon_offset_point;
+          const float depth_offset =
+              offset ? polygon_depth_offset(*window[0].pos, *window[1].pos, *window[2].pos, state) : 0.0f;
           bool first_edge = true;
           for (int k = 0; k < 3; ++k) {
             if ((t.boundary >> k & 1) == 0) continue;
             if (mode == PolygonMode::line)
-              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge);
+              add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge, depth_offset);
             else
-              add_point(shaded[corner[k]], p);
+              add_point(shaded[corner[k]], p, depth_offset);
             first_edge = false;
           }
         };
@@ -368,7 +413,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat = flat;
           if (flat) {
             corners = {idx[i]};
-            polygon_flat_colors(idx[i], p.flat_front, p.flat_back);
+            polygon_flat_colors(idx[i], p.flat_front, p.flat_back, p.flat_front_secondary, p.flat_back_secondary);
           }
           add_point(shaded[idx[i]], p);
         }
@@ -379,7 +424,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           p.flat = flat;
           if (flat) {
             corners = {idx[i], idx[j]};
-            polygon_flat_colors(idx[j], p.flat_front, p.flat_back);
+            polygon_flat_colors(idx[j], p.flat_front, p.flat_back, p.flat_front_secondary, p.flat_back_secondary);
           }
           add_segment(shaded[idx[i]], shaded[idx[j]], p, restart);
         };
