@@ -122,6 +122,15 @@ Result<ViewNeeds> needs_of(const EscapeParams& params) {
   return needs;
 }
 
+// Whether a non-empty orbit is of the set `params` draws.
+Status check_same_set(const OrbitData& d, const EscapeParams& params) {
+  if (d.kind != params.kind || d.formula != params.formula || d.power != params.power)
+    return make_error("the reference orbit is of another set (kind, formula or power)");
+  if (params.kind == SetKind::julia && (d.julia_re != params.julia_re || d.julia_im != params.julia_im))
+    return make_error("the reference orbit is of another Julia set");
+  return {};
+}
+
 }  // namespace
 
 std::size_t ReferenceOrbit::length() const { return data_ == nullptr ? 0 : data_->ref.length; }
@@ -164,10 +173,7 @@ Status check_orbit_serves(const ReferenceOrbit& orbit, const EscapeParams& param
   if (needs->direct) return {};
   if (orbit.empty()) return make_error("the view needs a reference orbit and the one given is empty");
   const OrbitData& d = *orbit.data();
-  if (d.kind != params.kind || d.formula != params.formula || d.power != params.power)
-    return make_error("the reference orbit is of another set (kind, formula or power)");
-  if (params.kind == SetKind::julia && (d.julia_re != params.julia_re || d.julia_im != params.julia_im))
-    return make_error("the reference orbit is of another Julia set");
+  GLINT_TRY(check_same_set(d, params));
   if (d.re != params.view.re || d.im != params.view.im) return make_error("the reference orbit is at another centre");
   if (d.max_iterations != params.max_iterations)
     return make_error("the reference orbit runs to " + std::to_string(d.max_iterations) + " iterations, the view to " +
@@ -186,10 +192,7 @@ Status check_orbit_nearby(const ReferenceOrbit& orbit, const EscapeParams& param
   if (needs->direct) return {};
   if (orbit.empty()) return make_error("the view needs a reference orbit and the one given is empty");
   const OrbitData& d = *orbit.data();
-  if (d.kind != params.kind || d.formula != params.formula || d.power != params.power)
-    return make_error("the reference orbit is of another set (kind, formula or power)");
-  if (params.kind == SetKind::julia && (d.julia_re != params.julia_re || d.julia_im != params.julia_im))
-    return make_error("the reference orbit is of another Julia set");
+  GLINT_TRY(check_same_set(d, params));
   if (d.precision_bits + nearby_precision_slack < needs->precision_bits)
     return make_error("the reference orbit has " + std::to_string(d.precision_bits) + " bits, a view nearby needs " +
                       std::to_string(needs->precision_bits - nearby_precision_slack));

@@ -16,21 +16,8 @@ set -uo pipefail
 glint=$1
 out=$2
 mpirun=$3
-rm -rf "$out"
-mkdir -p "$out"
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-one_process() {
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
-}
-run_mpi() {
-  local ranks=$1
-  shift
-  timeout 300 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
-}
+# shellcheck source=tile_run_checks.sh
+source "$(dirname "$0")/tile_run_checks.sh"
 
 planet=(planet --seed 4 --subdivisions 4 --ocean 0.6 --dimension 2.3)
 one_process "${planet[@]}" --tiles 2 --threads 2 -o "$out/one" >"$out/one.out" || fail "one process: exit $?"
@@ -68,44 +55,7 @@ grep -q -- "--tiles: expected a power of two" "$out/three.err" || fail "--tiles 
 # Killed and resumed: 80 tiles of a larger planet, one thread per rank, so that they appear one by one.
 kill_planet=(planet --seed 9 --subdivisions 8 --tiles 2 --threads 1)
 one_process "${kill_planet[@]}" -o "$out/uninterrupted" >/dev/null || fail "uninterrupted run: exit $?"
-setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_planet[@]}" -o "$out/killed" \
-  >"$out/killed.log" 2>&1 &
-leader=$!
-# The tiles are counted without starting a process, so that a loaded machine
-# looks as often as an idle one.
-shopt -s nullglob
-for ((waited = 0; waited < 30000; ++waited)); do
-  made=("$out"/killed/tile-*.mtl)
-  ((${#made[@]} >= 2)) && break
-  kill -0 "$leader" 2>/dev/null || break
-  sleep 0.01
-done
-kill -STOP -- "-$leader" 2>/dev/null
-kill -KILL -- "-$leader" 2>/dev/null
-wait "$leader" 2>/dev/null
-sleep 1  # ranks orphaned by the kill, if any, end with their group
-existing=$(ls "$out/killed" | grep -c '^tile-.*\.mtl$')
-if [[ -e $out/killed/planet.json ]]; then
-  fail "the run finished before it was killed: nothing to resume (make the planet larger)"
-elif ((existing < 1)); then
-  fail "the run was killed before a tile existed"
-fi
-declare -A inode_before
-for file in "$out"/killed/tile-*.mtl; do
-  [[ -e $file ]] && inode_before[$file]=$(stat -c %i "$file")
-done
-run_mpi 3 "$glint" "${kill_planet[@]}" --resume -o "$out/killed" >/dev/null 2>"$out/resume.err" || fail "resume: exit $?"
-grep -q "planet: $((80 - existing)) tiles made, $existing already written" "$out/resume.err" ||
-  fail "resume: expected '$((80 - existing)) tiles made, $existing already written', got: $(cat "$out/resume.err")"
-for file in "${!inode_before[@]}"; do
-  [[ $(stat -c %i "$file") == "${inode_before[$file]}" ]] || fail "resume wrote $(basename "$file") again"
-done
-for file in "$out"/uninterrupted/*; do
-  cmp -s "$file" "$out/killed/$(basename "$file")" ||
-    fail "resumed $(basename "$file") differs from an uninterrupted run's"
-done
-[[ $(ls "$out/killed" | wc -l) == $(ls "$out/uninterrupted" | wc -l) ]] ||
-  fail "resume left files an uninterrupted run has not"
+check_kill_and_resume planet tile- planet.json 80 1 "$out/uninterrupted" -- "${kill_planet[@]}"
 
 echo "cluster_planet: $failures failures ($existing of 80 tiles existed when the run was killed)"
 ((failures == 0))

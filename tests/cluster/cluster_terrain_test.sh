@@ -13,21 +13,8 @@ set -uo pipefail
 glint=$1
 out=$2
 mpirun=$3
-rm -rf "$out"
-mkdir -p "$out"
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-one_process() {
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
-}
-run_mpi() {
-  local ranks=$1
-  shift
-  timeout 300 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
-}
+# shellcheck source=tile_run_checks.sh
+source "$(dirname "$0")/tile_run_checks.sh"
 
 size=17
 grid=(terrain --size "$size" --tiles 3x2 --seed 5 --dimension 2.3)
@@ -67,42 +54,7 @@ done
 # Killed and resumed: 12 larger tiles, one thread per rank, so that they appear one by one.
 kill_grid=(terrain --size 129 --tiles 4x3 --seed 9 --threads 1)
 one_process "${kill_grid[@]}" -o "$out/whole" >/dev/null || fail "uninterrupted run: exit $?"
-setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_grid[@]}" -o "$out/killed" \
-  >"$out/killed.log" 2>&1 &
-leader=$!
-# The tiles are counted without starting a process, so that a loaded machine
-# looks as often as an idle one.
-shopt -s nullglob
-for ((waited = 0; waited < 30000; ++waited)); do
-  made=("$out"/killed/mesh-*.mtl)
-  ((${#made[@]} >= 2)) && break
-  kill -0 "$leader" 2>/dev/null || break
-  sleep 0.01
-done
-kill -STOP -- "-$leader" 2>/dev/null
-kill -KILL -- "-$leader" 2>/dev/null
-wait "$leader" 2>/dev/null
-sleep 1  # ranks orphaned by the kill, if any, end with their group
-existing=$(ls "$out/killed" | grep -c '^mesh-.*\.mtl$')
-if [[ -e $out/killed/tiles.json ]]; then
-  fail "the run finished before it was killed: nothing to resume (make the tiles larger)"
-elif ((existing < 2)); then
-  fail "the run was killed before 2 tiles existed ($existing)"
-fi
-declare -A inode_before
-for file in "$out"/killed/mesh-*.mtl; do
-  [[ -e $file ]] && inode_before[$file]=$(stat -c %i "$file")
-done
-run_mpi 3 "$glint" "${kill_grid[@]}" --resume -o "$out/killed" >/dev/null 2>"$out/resume.err" || fail "resume: exit $?"
-grep -q "terrain: $((12 - existing)) tiles made, $existing already written" "$out/resume.err" ||
-  fail "resume: expected '$((12 - existing)) tiles made, $existing already written', got: $(cat "$out/resume.err")"
-for file in "${!inode_before[@]}"; do
-  [[ $(stat -c %i "$file") == "${inode_before[$file]}" ]] || fail "resume wrote $(basename "$file") again"
-done
-for file in "$out"/whole/*; do
-  cmp -s "$file" "$out/killed/$(basename "$file")" || fail "resumed $(basename "$file") differs from an uninterrupted run's"
-done
-[[ $(ls "$out/killed" | wc -l) == $(ls "$out/whole" | wc -l) ]] || fail "resume left files an uninterrupted run has not"
+check_kill_and_resume terrain mesh- tiles.json 12 2 "$out/whole" -- "${kill_grid[@]}"
 
 echo "cluster_terrain: $failures failures ($existing of 12 tiles existed when the run was killed)"
 ((failures == 0))

@@ -1,0 +1,68 @@
+# Shared by the tiled-output tests (sourced): the set-up every test needs and
+# the kill-and-resume check. The sourcing script sets glint, out and mpirun.
+rm -rf "$out"
+mkdir -p "$out"
+failures=0
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+one_process() {
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
+}
+run_mpi() {
+  local ranks=$1
+  shift
+  timeout 300 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
+}
+
+# check_kill_and_resume COMMAND TILE_PREFIX MANIFEST TILES AT_LEAST REFERENCE -- ARGS...
+# Runs `glint ARGS -o $out/killed` on 2 ranks, kills the whole run once
+# AT_LEAST of its TILE_PREFIX*.mtl files exist, resumes it with --resume on
+# 3 ranks, and checks that the tiles found were not written again (same
+# inode), that COMMAND says how many it made and skipped, and that the
+# folder then holds REFERENCE's files, byte for byte. Sets `existing`.
+check_kill_and_resume() {
+  local command=$1 prefix=$2 manifest=$3 tiles=$4 at_least=$5 reference=$6
+  shift 7
+  setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "$@" -o "$out/killed" \
+    >"$out/killed.log" 2>&1 &
+  local leader=$!
+  # The tiles are counted without starting a process, so that a loaded
+  # machine looks as often as an idle one.
+  shopt -s nullglob
+  local waited made
+  for ((waited = 0; waited < 30000; ++waited)); do
+    made=("$out/killed/$prefix"*.mtl)
+    ((${#made[@]} >= 2)) && break
+    kill -0 "$leader" 2>/dev/null || break
+    sleep 0.01
+  done
+  kill -STOP -- "-$leader" 2>/dev/null
+  kill -KILL -- "-$leader" 2>/dev/null
+  wait "$leader" 2>/dev/null
+  sleep 1  # ranks orphaned by the kill, if any, end with their group
+  existing=$(ls "$out/killed" | grep -c "^$prefix.*\.mtl$")
+  if [[ -e $out/killed/$manifest ]]; then
+    fail "the run finished before it was killed: nothing to resume (make the tiles larger)"
+  elif ((existing < at_least)); then
+    fail "the run was killed before $at_least tiles existed ($existing)"
+  fi
+  local -A inode_before
+  local file
+  for file in "$out/killed/$prefix"*.mtl; do
+    [[ -e $file ]] && inode_before[$file]=$(stat -c %i "$file")
+  done
+  run_mpi 3 "$glint" "$@" --resume -o "$out/killed" >/dev/null 2>"$out/resume.err" || fail "resume: exit $?"
+  grep -q "$command: $((tiles - existing)) tiles made, $existing already written" "$out/resume.err" ||
+    fail "resume: expected '$((tiles - existing)) tiles made, $existing already written', got: $(cat "$out/resume.err")"
+  for file in "${!inode_before[@]}"; do
+    [[ $(stat -c %i "$file") == "${inode_before[$file]}" ]] || fail "resume wrote $(basename "$file") again"
+  done
+  for file in "$reference"/*; do
+    cmp -s "$file" "$out/killed/$(basename "$file")" ||
+      fail "resumed $(basename "$file") differs from an uninterrupted run's"
+  done
+  [[ $(ls "$out/killed" | wc -l) == $(ls "$reference" | wc -l) ]] ||
+    fail "resume left files an uninterrupted run has not"
+}
