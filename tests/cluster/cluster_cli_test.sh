@@ -11,22 +11,9 @@ set -uo pipefail
 glint=$1
 out=$2
 mpirun=$3
-rm -rf "$out"
-mkdir -p "$out"
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-# ctest turns leak checks off for Open MPI's sake (CMakeLists.txt); on for glint alone.
-one_process() {
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
-}
-run_mpi() {
-  local ranks=$1
-  shift
-  timeout 600 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
-}
+mpi_timeout=600
+# shellcheck source=cluster_checks.sh
+source "$(dirname "$0")/cluster_checks.sh"
 re=-0.743643887037158704752191506114774
 im=0.131825904205311970493132056385139
 # From zoom 1e12 (pixel spacing 2e-13: perturbation, the reference orbit shared) out to the whole set.

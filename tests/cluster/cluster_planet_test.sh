@@ -16,8 +16,8 @@ set -uo pipefail
 glint=$1
 out=$2
 mpirun=$3
-# shellcheck source=tile_run_checks.sh
-source "$(dirname "$0")/tile_run_checks.sh"
+# shellcheck source=cluster_checks.sh
+source "$(dirname "$0")/cluster_checks.sh"
 
 planet=(planet --seed 4 --subdivisions 4 --ocean 0.6 --dimension 2.3)
 one_process "${planet[@]}" --tiles 2 --threads 2 -o "$out/one" >"$out/one.out" || fail "one process: exit $?"

@@ -13,8 +13,8 @@ set -uo pipefail
 glint=$1
 out=$2
 mpirun=$3
-# shellcheck source=tile_run_checks.sh
-source "$(dirname "$0")/tile_run_checks.sh"
+# shellcheck source=cluster_checks.sh
+source "$(dirname "$0")/cluster_checks.sh"
 
 size=17
 grid=(terrain --size "$size" --tiles 3x2 --seed 5 --dimension 2.3)

@@ -1,5 +1,7 @@
-# Shared by the tiled-output tests (sourced): the set-up every test needs and
-# the kill-and-resume check. The sourcing script sets glint, out and mpirun.
+# Shared by the mpi tests' scripts (sourced): the set-up every one needs and
+# the tiled outputs' kill-and-resume check. The sourcing script sets glint,
+# out and mpirun, and may set mpi_timeout (seconds a run under mpirun may
+# take; 300 unless set).
 rm -rf "$out"
 mkdir -p "$out"
 failures=0
@@ -7,19 +9,20 @@ fail() {
   echo "FAIL: $*" >&2
   failures=$((failures + 1))
 }
+# ctest turns leak checks off for Open MPI's sake (CMakeLists.txt); on for glint alone.
 one_process() {
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$glint" "$@"
 }
 run_mpi() {
   local ranks=$1
   shift
-  timeout 300 "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
+  timeout "${mpi_timeout:-300}" "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
 }
 
 # check_kill_and_resume COMMAND TILE_PREFIX MANIFEST TILES AT_LEAST REFERENCE -- ARGS...
-# Runs `glint ARGS -o $out/killed` on 2 ranks, kills the whole run once
-# AT_LEAST of its TILE_PREFIX*.mtl files exist, resumes it with --resume on
-# 3 ranks, and checks that the tiles found were not written again (same
+# Runs `glint ARGS -o $out/killed` on 2 ranks, kills the whole run once 2
+# of its TILE_PREFIX*.mtl files exist, fails unless AT_LEAST of them were
+# there, resumes it with --resume on 3 ranks, and checks that the tiles found were not written again (same
 # inode), that COMMAND says how many it made and skipped, and that the
 # folder then holds REFERENCE's files, byte for byte. Sets `existing`.
 check_kill_and_resume() {
