@@ -1659,6 +1659,8 @@ std::shared_ptr<const BlaTable<T>> bla_for(const EscapeParams& params, const Ref
   if (cache == nullptr) return build();
   constexpr bool extended = std::is_same_v<T, FloatExp>;
   const std::lock_guard guard(cache->lock);
+  if (cache->serves_narrower && cache->table != nullptr && cache->extended == extended && dc_max <= cache->dc_max)
+    return std::static_pointer_cast<const BlaTable<T>>(cache->table);
   if (cache->table == nullptr || cache->extended != extended || cache->dc_max.mantissa() != dc_max.mantissa() ||
       cache->dc_max.exponent() != dc_max.exponent()) {
     cache->table = build();

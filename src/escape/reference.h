@@ -57,6 +57,11 @@ struct BlaCache {
   bool extended = false;
   FloatExp dc_max;
   std::shared_ptr<const void> table;  // a BlaTable<FloatExp> when extended, else a BlaTable<double>
+  // A preview's borrowed copy of another orbit's cache (nearby previews):
+  // its table also serves a view of a smaller dc_max, whose radii would be
+  // wider (a table built for a wider view is the more conservative), so a
+  // zoom's preview reads the table the previous view built.
+  bool serves_narrower = false;
   // With an extended table: its copy in doubles scaled by the pixel spacing
   // (which the vectorised kernel reads), made on first use.
   FloatExp scale;

@@ -220,7 +220,18 @@ Result<EscapeField> render_escape_time_nearby(const EscapeParams& params, const 
   if (orbit.empty()) return detail::render_view(params, nullptr, control);
   const OrbitData& d = *orbit.data();
   const detail::OrbitCentre centre{d.re, d.im, d.precision_bits};
-  return detail::render_view(params, &d.ref, control, 0, params.height, nullptr, &centre);
+  // The table the orbit's own view built is wider than this one needs (a
+  // zoom's preview lies within the previous view's picture): read it, and
+  // leave the orbit's cache as it was, whatever this view builds instead.
+  detail::BlaCache borrowed;
+  {
+    const std::lock_guard guard(d.bla.lock);
+    borrowed.extended = d.bla.extended;
+    borrowed.dc_max = d.bla.dc_max;
+    borrowed.table = d.bla.table;
+  }
+  borrowed.serves_narrower = true;
+  return detail::render_view(params, &d.ref, control, 0, params.height, &borrowed, &centre);
 }
 
 std::vector<std::uint8_t> serialize_reference_orbit(const ReferenceOrbit& orbit) {

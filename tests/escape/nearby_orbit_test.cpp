@@ -100,6 +100,43 @@ TEST(NearbyOrbit, AZoomRenderedAgainstThePreviousViewsOrbitHasItsOwnCounts) {
   }
 }
 
+// The explorer draws a zoom's preview against the previous view's orbit
+// after that view's own render built its BLA table: the zoom reads that
+// table (built for a wider view, so valid for the narrower one, its radii
+// the smaller) instead of building one (at 1e50, 32 ms instead of 283:
+// bench/serve), its counts still the view's own but for rounding, and the
+// orbit's own view still finds its table. The table here is a hundred
+// times wider than the zoom's.
+TEST(NearbyOrbit, AZoomReadsTheTableAWiderViewBuilt) {
+  const EscapeParams deep = view_at(centre_re, centre_im, "1e12"), wider = view_at(centre_re, centre_im, "1e10");
+  EscapeParams after =
+      view_at("-0.743643887036558704752191506114774", "0.131825904204911970493132056385139", "2e12");
+  after.vector_perturbation = false;  // every pixel in the BLA loop, where the skips show
+  auto orbit = compute_reference_orbit(deep);
+  ASSERT_TRUE(orbit) << orbit.error().message();
+  auto wider_kept = render_escape_time(wider, *orbit);  // builds the table, kept with the orbit
+  // The same orbit from its bytes, which carry no table: the zoom builds its own.
+  auto bare = deserialize_reference_orbit(serialize_reference_orbit(*orbit));
+  ASSERT_TRUE(wider_kept && bare);
+  auto with_kept = render_escape_time_nearby(after, *orbit);
+  auto with_own_table = render_escape_time_nearby(after, *bare);
+  auto own = render_escape_time(after);
+  ASSERT_TRUE(with_kept && with_own_table && own);
+  for (const EscapeField* field : {&*with_kept, &*with_own_table}) {
+    const Agreement agreement = compare(*own, *field);
+    EXPECT_GT(agreement.escaped, own->counts.size() / 4);
+    EXPECT_LE(agreement.differ * 100, own->counts.size());
+  }
+  EXPECT_GT(with_kept->stats.skipped, 0u);
+  // The table stays the wider view's: its render against the orbit again,
+  // and against the bare copy (its own table), give the same counts.
+  auto wider_again = render_escape_time(wider, *orbit);
+  auto wider_bare = render_escape_time(wider, *bare);
+  ASSERT_TRUE(wider_again && wider_bare);
+  EXPECT_EQ(wider_again->counts, wider_kept->counts);
+  EXPECT_EQ(wider_again->counts, wider_bare->counts);
+}
+
 // The restart series left out (the explorer's previews): the same counts but
 // for rounding, the pixels taking BLA steps where the series would skip.
 TEST(NearbyOrbit, ARenderWithoutTheRestartSeriesHasTheSameCounts) {
