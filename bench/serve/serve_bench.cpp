@@ -12,7 +12,7 @@
 //   the scene viewer's orbit frame rate for examples/showcase.json at
 //   640x480 (the issue asks for at least 20 frames per second on 2 cores),
 //   the frames while the mouse moves and once it stops.
-//   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384]
+//   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384] [zooms: the zoom series only]
 // bench/serve/browser_bench.py measures the same milestones in the page.
 
 #include <algorithm>
@@ -27,6 +27,7 @@
 
 #include <httplib.h>
 #include <mpfr.h>
+#include <nlohmann/json.hpp>
 
 #include <glint/core/png.h>
 #include <glint/escape/coloring.h>
@@ -52,6 +53,7 @@ struct StreamTimes {
   int tiles = 0;
   bool failed = false;
   bool preview_nearby = false;  // drawn against another view's orbit (the stats record says)
+  nlohmann::json phases;        // the server's own times for each phase (the stats record's)
 };
 
 StreamTimes time_stream(httplib::Client& client, const std::string& query) {
@@ -72,8 +74,11 @@ StreamTimes time_stream(httplib::Client& client, const std::string& query) {
           if (type == 'T' && times.tiles++ == 0) times.first_tile = now;
           if (type == 'F') times.picture = now;
           if (type == 'e') times.failed = true;
-          if (type == 's')
-            times.preview_nearby = body.substr(at + 5, length).find("\"previewOrbit\":\"nearby\"") != std::string::npos;
+          if (type == 's') {
+            const auto stats = nlohmann::json::parse(body.substr(at + 5, length), nullptr, false);
+            times.preview_nearby = stats.value("previewOrbit", "") == "nearby";
+            if (stats.contains("phases")) times.phases = stats["phases"];
+          }
           at += 5 + length;
         }
         return true;
@@ -207,6 +212,58 @@ std::string query_text(const glint::serve::Query& query) {
   return text;
 }
 
+// One stream's phases as the server timed them (ms from its handler's
+// start), beside when its preview arrived here.
+std::string phase_text(const StreamTimes& times) {
+  auto at = [&](const char* key) { return times.phases.is_object() ? times.phases.value(key, -1.0) : -1.0; };
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "preview in %.1f ms; server: slot %.1f, orbit looked up %.1f, own orbit %.1f, preview pixels %.1f, "
+                "PNG %.1f, sent %.1f, picture pixels %.1f, PNG %.1f",
+                times.preview * 1e3, at("slot"), at("orbitLookup"), at("orbit"), at("previewPixels"), at("previewPng"),
+                at("previewSent"), at("picturePixels"), at("picturePng"));
+  return text;
+}
+
+// A zoom's preview called directly: a view zoomed by 2 at a point of the
+// query's, its preview drawn against the first view's orbit, with the BLA
+// table the first view's preview built (kept with the orbit) and with one
+// it builds for itself (the same orbit read back from its bytes, which
+// keep no table).
+void print_zoom_preview_split(const glint::serve::Query& query, int width, int height) {
+  using namespace glint;
+  serve::RequestLimits limits;
+  limits.max_iterations = escape::max_deep_iterations;
+  auto first = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
+  auto zoomed = serve::escape_request(escape::SetKind::mandelbrot, zoomed_at(query, width, height, width * 0.3,
+                                                                              height * 0.25), limits);
+  if (!first || !zoomed) return;
+  auto needs = escape::needs_reference_orbit(first->params);
+  if (!needs || !*needs) return;
+  auto orbit = escape::compute_reference_orbit(first->params);
+  if (!orbit) return;
+  auto preview_of = [](escape::EscapeParams params) {
+    params.width = std::max(1, params.width / 8);
+    params.height = std::max(1, params.height / 8);
+    params.wide_precision = escape::WidePrecision::off;
+    params.restart_series = false;
+    return params;
+  };
+  if (!escape::render_escape_time(preview_of(first->params), *orbit)) return;
+  const auto kept_start = Clock::now();
+  auto with_kept = escape::render_escape_time_nearby(preview_of(zoomed->params), *orbit);
+  const double kept_seconds = seconds_since(kept_start);
+  auto fresh = escape::deserialize_reference_orbit(escape::serialize_reference_orbit(*orbit));
+  if (!fresh || !with_kept) return;
+  const auto own_start = Clock::now();
+  auto with_own = escape::render_escape_time_nearby(preview_of(zoomed->params), *fresh);
+  const double own_seconds = seconds_since(own_start);
+  if (!with_own) return;
+  std::printf("    directly: a zoom's preview against the first view's orbit %.1f ms with its kept BLA table, %.1f ms "
+              "building its own\n",
+              kept_seconds * 1e3, own_seconds * 1e3);
+}
+
 // Zooms by 2 at a point of the previous view, one after another in one
 // session, as the wheel does in the page: each stream's preview can be
 // drawn against the previous view's orbit, while its own is computed.
@@ -215,7 +272,7 @@ void bench_zooms(httplib::Client& client, const std::string& name, glint::serve:
   if (std::sscanf(query.find("size")->second.c_str(), "%dx%d", &width, &height) != 2) return;
   query.emplace("session", "zoom-bench");
   const StreamTimes first = time_stream(client, query_text(query));
-  std::string previews, pictures;
+  std::string previews, pictures, phases = "    first view: " + phase_text(first) + "\n";
   bool failed = first.failed;
   int nearby = 0;
   for (int step = 0; step < steps; ++step) {
@@ -225,6 +282,7 @@ void bench_zooms(httplib::Client& client, const std::string& name, glint::serve:
     const StreamTimes times = time_stream(client, query_text(query));
     failed = failed || times.failed;
     nearby += times.preview_nearby ? 1 : 0;
+    phases += "    zoom " + std::to_string(step + 1) + ": " + phase_text(times) + "\n";
     char ms[32];
     std::snprintf(ms, sizeof ms, "%s%.0f", previews.empty() ? "" : ", ", times.preview * 1e3);
     previews += ms;
@@ -236,6 +294,9 @@ void bench_zooms(httplib::Client& client, const std::string& name, glint::serve:
       "previous view's orbit), full pictures %s ms (the first view: preview %.0f ms, picture %.0f ms)%s\n",
       name.c_str(), steps, previews.c_str(), nearby, pictures.c_str(), first.preview * 1e3, first.picture * 1e3,
       failed ? " FAILED" : "");
+  std::printf("%s", phases.c_str());
+  query.erase("session");
+  print_zoom_preview_split(query, width, height);
   std::fflush(stdout);
 }
 
@@ -246,6 +307,8 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
   const unsigned threads = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 0;
   const std::string deep_size = argc > 3 ? argv[3] : "512x384";
+  // "zooms": only the zoom series (the first view of each location, then its zooms).
+  const bool zooms_only = argc > 4 && std::string(argv[4]) == "zooms";
   serve::ServerOptions options;
   options.port = 0;
   options.root = std::string(GLINT_SOURCE_DIR) + "/examples";
@@ -262,11 +325,12 @@ int main(int argc, char** argv) {
 
   // Mandelbrot: the whole set at 1024x768, 1000 iterations, smooth; then
   // the shared deep locations with their own iterations.
-  bench_view(client, "whole set", {{"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}}, threads, 3);
   const std::string shared = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
   if (!std::filesystem::is_directory(shared)) std::printf("deep locations skipped: no folder %s\n", shared.c_str());
+  if (!zooms_only)
+    bench_view(client, "whole set", {{"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}}, threads, 3);
   for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
-    if (!std::filesystem::is_directory(shared)) break;
+    if (zooms_only || !std::filesystem::is_directory(shared)) break;
     auto location = escape::read_location(shared + "/" + name + ".txt");
     if (!location) {
       std::printf("%s: %s\n", name, location.error().message().c_str());
@@ -292,7 +356,7 @@ int main(int argc, char** argv) {
   bench_zooms(client, "whole set",
               {{"re", "0"}, {"im", "0"}, {"zoom", "1"}, {"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}},
               6);
-  for (const char* name : {"1e50", "4e533"}) {
+  for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
     if (!std::filesystem::is_directory(shared)) break;
     auto location = escape::read_location(shared + "/" + name + ".txt");
     if (!location) continue;
@@ -305,6 +369,7 @@ int main(int argc, char** argv) {
                 6);
   }
 
+  if (zooms_only) return 0;
   // Scene viewer: orbiting the showcase, one frame after another, as the
   // page asks while the mouse moves (one sample, zlib level 1) and once it
   // stops (the scene's 3x3 samples, level 6); directly, the same orbit drawn

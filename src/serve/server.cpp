@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <csignal>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include <glint/escape/location.h>
 #include <glint/escape/reference_orbit.h>
 
+#include "client_connection.h"
 #include "orbit_cache.h"
 #include "render_control.h"
 #include "scene_routes.h"
@@ -148,6 +150,25 @@ class StreamOutbox {
   bool finished_ = false;
 };
 
+// When each phase of a stream ended, in seconds from the moment its handler
+// began (the request read and routed), for the stats record: where a
+// preview's time goes (the benchmark prints them). -1: not reached.
+struct StreamPhases {
+  Clock::time_point start;
+  double checked = -1, slot = -1, orbit_lookup = -1, orbit = -1, preview_pixels = -1, preview_png = -1,
+         preview_sent = -1, picture_pixels = -1, picture_png = -1;
+
+  void mark(double& phase) const { phase = std::chrono::duration<double>(Clock::now() - start).count(); }
+  nlohmann::json json() const {
+    auto ms = [](double seconds) { return seconds < 0 ? -1.0 : std::round(seconds * 1e4) / 10; };
+    return {{"checked", ms(checked)},          {"slot", ms(slot)},
+            {"orbitLookup", ms(orbit_lookup)}, {"orbit", ms(orbit)},
+            {"previewPixels", ms(preview_pixels)}, {"previewPng", ms(preview_png)},
+            {"previewSent", ms(preview_sent)}, {"picturePixels", ms(picture_pixels)},
+            {"picturePng", ms(picture_png)}};
+  }
+};
+
 }  // namespace
 
 struct Server::State {
@@ -249,8 +270,10 @@ struct Server::State {
     if (!request) return answer_error(response, 400, request.error());
     const std::string session = http_request.get_param_value(session_parameter);
     const std::shared_ptr<Cancellation> cancellation = begin_render(session);
+    const ClientConnection connection(http_request);
     const Result<std::string> png = supervise([&] { return render_png(*request, *cancellation, {}, nullptr); },
-                                              *cancellation, deadline_from_now(), {});
+                                              *cancellation, deadline_from_now(),
+                                              [&] { return connection.still_open(); });
     end_render(session, cancellation);
     if (cancellation->cancelled())
       return answer_error(response, cancellation->reason() == CancelReason::over_time ? 503 : 409,
@@ -260,15 +283,21 @@ struct Server::State {
   }
 
   void stream(SetKind kind, const httplib::Request& http_request, httplib::Response& response) {
+    StreamPhases phases{Clock::now()};
     auto checked = request_for(kind, http_request);
     if (!checked) return answer_error(response, 400, checked.error());
+    phases.mark(phases.checked);
     auto request = std::make_shared<EscapeRequest>(std::move(*checked));
     const std::string session = http_request.get_param_value(session_parameter);
+    // The provider runs on this request's connection, whose socket stays
+    // open while it does: a client gone is seen within 100 ms, not only
+    // once a write fails (the first write after its close succeeds).
+    const ClientConnection connection(http_request);
     response.set_header("Cache-Control", "no-store");
-    response.set_chunked_content_provider("application/octet-stream",
-                                          [this, request, session](std::size_t, httplib::DataSink& sink) {
-                                            return stream_records(*request, session, sink);
-                                          });
+    response.set_chunked_content_provider(
+        "application/octet-stream", [this, request, session, phases, connection](std::size_t, httplib::DataSink& sink) {
+          return stream_records(*request, session, phases, connection, sink);
+        });
   }
 
   // A stream's renders, on a thread of their own: the preview, handed over
@@ -276,13 +305,16 @@ struct Server::State {
   // they finish. A deep view's reference orbit serves both, computed once
   // (or kept from the same view asked before); where the last few views
   // left an orbit whose centre lies inside this view (a zoom or a pan), the
-  // preview is drawn against that one instead, while this view's own orbit
-  // is computed beside it. Returns the full PNG.
+  // preview is drawn against that one instead, with the table of BLA steps
+  // that view built, on every thread, and this view's own orbit is started
+  // once the preview's pixels are done (on 2 cores, computed beside the
+  // preview it made the preview wait). Returns the full PNG.
   Result<std::string> render_stream(const EscapeRequest& request, const Cancellation& cancellation,
                                     std::function<void(std::size_t, std::size_t)> progress, StreamOutbox& outbox,
-                                    escape::RenderStats& stats, std::string& preview_orbit) {
+                                    escape::RenderStats& stats, std::string& preview_orbit, StreamPhases& phases) {
     auto slot = gate.acquire(cancellation);
     if (!slot) return slot.error();
+    phases.mark(phases.slot);
     escape::RenderControl control;
     control.cancel = cancellation.flag();
     EscapeRequest preview = request;
@@ -297,36 +329,35 @@ struct Server::State {
 
     escape::ReferenceOrbit own = orbits.own(request.params);
     const escape::ReferenceOrbit nearby = own.empty() ? orbits.nearby(preview.params) : escape::ReferenceOrbit{};
-    std::future<Result<escape::ReferenceOrbit>> computing;
-    if (own.empty())
-      computing = std::async(nearby.empty() ? std::launch::deferred : std::launch::async,
-                             [&] { return escape::compute_reference_orbit(request.params, control); });
-    auto take_orbit = [&]() -> Status {
-      if (!computing.valid()) return {};
-      auto orbit = computing.get();
+    phases.mark(phases.orbit_lookup);
+    auto compute_own = [&]() -> Status {
+      if (!own.empty()) return {};
+      auto orbit = escape::compute_reference_orbit(request.params, control);
       if (!orbit) return orbit.error();
       own = std::move(*orbit);
       orbits.add(request.params, own);
+      phases.mark(phases.orbit);
       return {};
     };
     Result<escape::EscapeField> preview_field = make_error("no preview");
     preview_orbit = !nearby.empty() ? "nearby" : !own.empty() ? "kept" : "computed";
+    std::future<Status> computing;
     if (!nearby.empty()) {
-      // One core computes the orbit meanwhile.
-      preview.params.threads =
-          std::max(1u, (request.params.threads != 0 ? request.params.threads : hardware_threads()) - 1);
       preview_field = escape::render_escape_time_nearby(preview.params, nearby, control);
+      if (preview_field) computing = std::async(std::launch::async, compute_own);
     } else {
-      GLINT_TRY(take_orbit());
+      GLINT_TRY(compute_own());
       preview_field = escape::render_escape_time(preview.params, own, control);
     }
     if (!preview_field) return preview_field.error();
+    phases.mark(phases.preview_pixels);
     auto preview_image = escape::color_field8(*preview_field, preview.palette, preview.color);
     if (!preview_image) return preview_image.error();
     auto preview_png = encode_png(*preview_image);
     if (!preview_png) return preview_png.error();
+    phases.mark(phases.preview_png);
     outbox.send_preview(record(Record::preview, *preview_png), tile_coloring(request.color, *preview_field));
-    GLINT_TRY(take_orbit());
+    if (computing.valid()) GLINT_TRY(computing.get());
 
     TileGatherer tiles(request.params.width, request.params.height);
     control.progress = std::move(progress);
@@ -336,11 +367,14 @@ struct Server::State {
     };
     auto field = escape::render_escape_time(request.params, own, control);
     if (!field) return field.error();
+    phases.mark(phases.picture_pixels);
     outbox.pixels_done();
     stats = field->stats;
     auto image = escape::color_field8(*field, request.palette, request.color);
     if (!image) return image.error();
-    return encode_png(*image);
+    auto png = encode_png(*image);
+    phases.mark(phases.picture_png);
+    return png;
   }
 
   // The stream's body. The connection's thread writes what the render hands
@@ -349,7 +383,8 @@ struct Server::State {
   // write that fails finds a client gone), and watches the time limit;
   // tiles still waiting when the pixels are all done are dropped, the whole
   // picture follows at once.
-  bool stream_records(const EscapeRequest& request, const std::string& session, httplib::DataSink& sink) {
+  bool stream_records(const EscapeRequest& request, const std::string& session, StreamPhases phases,
+                      const ClientConnection& connection, httplib::DataSink& sink) {
     const std::shared_ptr<Cancellation> cancellation = begin_render(session);
     const Clock::time_point deadline = deadline_from_now();
     std::mutex progress_lock;
@@ -370,7 +405,7 @@ struct Server::State {
       total = t;
     };
     auto rendering = std::async(std::launch::async, [&] {
-      Result<std::string> png = render_stream(request, *cancellation, progress, outbox, stats, preview_orbit);
+      Result<std::string> png = render_stream(request, *cancellation, progress, outbox, stats, preview_orbit, phases);
       outbox.finish();
       return png;
     });
@@ -383,6 +418,7 @@ struct Server::State {
       StreamOutbox::Batch batch = outbox.take(until);
       for (const std::string& bytes : batch.records) write_record(bytes);
       if (batch.tile_coloring) {
+        phases.mark(phases.preview_sent);
         tile_color = std::move(batch.tile_coloring);
         tiles_from = Clock::now() + stream_tile_delay;
       }
@@ -410,7 +446,7 @@ struct Server::State {
         write(Record::progress, std::to_string(d) + " " + std::to_string(t));
       }
       if (Clock::now() > deadline) cancellation->cancel(CancelReason::over_time);
-      if (!writable) cancellation->cancel(CancelReason::disconnected);
+      if (!writable || !connection.still_open()) cancellation->cancel(CancelReason::disconnected);
       if (cancellation->cancelled()) gate.wake_all();
     }
     const Result<std::string> picture_png = rendering.get();
@@ -425,7 +461,8 @@ struct Server::State {
                                       {"iterations", stats.iterations},
                                       {"seconds", seconds},
                                       {"referenceLength", stats.reference_length},
-                                      {"previewOrbit", stats.method == escape::Method::direct_double ? "none" : preview_orbit}};
+                                      {"previewOrbit", stats.method == escape::Method::direct_double ? "none" : preview_orbit},
+                                      {"phases", phases.json()}};
       write(Record::stats, summary.dump());
       write(Record::picture, *picture_png);
     }

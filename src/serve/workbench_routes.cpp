@@ -33,6 +33,7 @@
 #include <glint/terrain/terrain.h>
 #include <glint/terrain/terrain_mesh.h>
 
+#include "client_connection.h"
 #include "render_control.h"
 
 namespace glint::serve {
@@ -448,11 +449,15 @@ Result<json> colour_answer(const Query& query) {
 
 // A terrain or planet request, registered under its session and kind: the
 // page's next request of that kind cancels it (Sessions), as the explorer's
-// next view cancels its render. Without a session it is nobody's to cancel.
+// next view cancels its render, and so does its client's leaving (the
+// connection is watched while the work runs). Without a session only the
+// latter can.
 class SessionWork {
  public:
   SessionWork(Sessions& sessions, const httplib::Request& request, const std::string& kind)
-      : sessions_(sessions), cancellation_(std::make_shared<Cancellation>()) {
+      : sessions_(sessions),
+        cancellation_(std::make_shared<Cancellation>()),
+        watch_(ClientConnection(request), [c = cancellation_] { c->cancel(CancelReason::disconnected); }) {
     const std::string session = request.get_param_value(session_parameter);
     if (!session.empty()) key_ = session + " " + kind;
     sessions_.begin(key_, cancellation_);
@@ -468,12 +473,17 @@ class SessionWork {
   Sessions& sessions_;
   std::string key_;
   std::shared_ptr<Cancellation> cancellation_;
+  DisconnectWatch watch_;
 };
 
 // 409 Conflict: the answer was replaced by the session's newer request, so
 // the page, which ignores it, knows it was not an error in the parameters.
-void answer_superseded(httplib::Response& response, const std::string& command) {
-  answer_error(response, 409, command + ": cancelled: a newer request of this session replaced it");
+// (One whose client left is answered alike, to nobody.)
+void answer_cancelled(httplib::Response& response, const std::string& command, const SessionWork& work) {
+  const bool gone = work.cancellation().reason() == CancelReason::disconnected;
+  answer_error(response, 409,
+               gone ? command + ": cancelled: the client went away"
+                    : command + ": cancelled: a newer request of this session replaced it");
 }
 
 void answer_json(httplib::Response& response, const Result<json>& answer) {
@@ -484,7 +494,7 @@ void answer_json(httplib::Response& response, const Result<json>& answer) {
 
 void answer_png(httplib::Response& response, const Result<Image8>& image, const std::string& command,
                 const SessionWork& work) {
-  if (work.cancelled()) return answer_superseded(response, command);
+  if (work.cancelled()) return answer_cancelled(response, command, work);
   if (!image) return answer_error(response, 503, with_location(image.error(), command).message());
   auto png = encode_png(*image);
   if (!png) return answer_error(response, 500, png.error().message());
@@ -516,10 +526,10 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
       if (!request) return answer_error(r, 400, request.error().message());
       const SessionWork work(*sessions, q, "terrain");
       auto held = slot(work);
-      if (work.cancelled()) return answer_superseded(r, "terrain");
+      if (work.cancelled()) return answer_cancelled(r, "terrain", work);
       if (!held) return answer_error(r, 503, held.error().message());
       auto field = terrains->field(request->options, threads, work.cancellation());
-      if (work.cancelled()) return answer_superseded(r, "terrain");
+      if (work.cancelled()) return answer_cancelled(r, "terrain", work);
       if (!field) return answer_error(r, 503, with_location(field.error(), "terrain").message());
       answer(r, *request, **field, work);
     };
@@ -527,7 +537,7 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
   http.Get("/api/terrain", terrain_route([](httplib::Response& r, const TerrainRequest& request,
                                             const terrain::Heightfield& field, const SessionWork& work) {
              json summary = terrain_summary(request, field);
-             if (work.cancelled()) return answer_superseded(r, "terrain");
+             if (work.cancelled()) return answer_cancelled(r, "terrain", work);
              answer_json(r, summary);
            }));
   http.Get("/api/terrain-heightmap.png", terrain_route([](httplib::Response& r, const TerrainRequest&,
@@ -546,7 +556,7 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
     if (!request) return answer_error(r, 400, request.error().message());
     const SessionWork work(*sessions, q, "planet");
     auto held = slot(work);
-    if (work.cancelled()) return answer_superseded(r, "planet");
+    if (work.cancelled()) return answer_cancelled(r, "planet", work);
     if (!held) return answer_error(r, 503, held.error().message());
     scene::RenderOptions render_options;
     render_options.threads = threads;

@@ -560,5 +560,21 @@ TEST(ServeCancellation, AClientThatGoesAwayHasItsRenderCancelled) {
   EXPECT_EQ(server->cancelled_renders(), 1u);
 }
 
+// A plain picture request has no writes to fail while it renders: the
+// server polls its connection (ClientConnection), and a client that gives
+// up (here: its read timeout) has the render cancelled.
+TEST(ServeCancellation, APictureWhoseClientGoesAwayIsCancelled) {
+  auto server = start_server();
+  ASSERT_TRUE(server);
+  {
+    httplib::Client client = client_for(*server);
+    client.set_read_timeout(0, 300'000);
+    auto response = client.Get("/api/mandelbrot.png?" + slow_view);
+    EXPECT_FALSE(response) << "the picture came within 0.3 s; the test needs a slower view";
+  }
+  EXPECT_TRUE(eventually([&] { return server->active_renders() == 0; }, 10)) << "the abandoned render ran on";
+  EXPECT_EQ(server->cancelled_renders(), 1u);
+}
+
 }  // namespace
 }  // namespace glint::serve

@@ -146,5 +146,31 @@ TEST(WorkbenchCancel, ANewerPlanetCancelsTheOlderAndTerrainsAreAnotherKind) {
   EXPECT_EQ(newer_planet.get().status, 200);
 }
 
+// A terrain of no session, abandoned by its client while it is generated,
+// stops too (its connection is watched: ClientConnection): the one slot
+// comes free for the next request long before the whole would have ended.
+TEST(WorkbenchCancel, ATerrainWhoseClientLeavesIsCancelled) {
+  auto server = start_server(1);
+  ASSERT_TRUE(server);
+  const int port = server->port();
+  const Served whole = get(port, "/api/terrain.png", big_terrain("6", ""));
+  ASSERT_EQ(whole.status, 200) << whole.body;
+
+  const Clock::time_point start = Clock::now();
+  {
+    httplib::Client client("127.0.0.1", port);
+    const auto patience = std::chrono::duration<double>(std::min(0.3, whole.seconds / 8));
+    client.set_read_timeout(std::chrono::duration_cast<std::chrono::microseconds>(patience));
+    EXPECT_FALSE(client.Get("/api/terrain.png", big_terrain("7", ""), httplib::Headers{}))
+        << "the terrain came before its client gave up";
+  }
+  const Served next = get(port, "/api/terrain.png", small_terrain);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  ASSERT_EQ(next.status, 200) << next.body;
+  EXPECT_LT(seconds, 0.6 * whole.seconds) << "the whole took " << whole.seconds << " s";
+  EXPECT_EQ(pixels(next.body, "workbench-cancel-after-leaving.png"),
+            pixels(command_view(), "workbench-cancel-command-3.png"));
+}
+
 }  // namespace
 }  // namespace glint::serve
