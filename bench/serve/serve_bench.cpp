@@ -124,6 +124,7 @@ void print_first_preview_split(const glint::serve::EscapeRequest& request) {
   auto with_series = escape::render_escape_time(preview, *orbit);
   const double series_seconds = seconds_since(series_start);
   preview.restart_series = false;
+  preview.vector_perturbation = false;
   const auto preview_start = Clock::now();
   auto field = escape::render_escape_time(preview, *orbit);
   const double preview_seconds = seconds_since(preview_start);
@@ -247,6 +248,7 @@ void print_zoom_preview_split(const glint::serve::Query& query, int width, int h
     params.height = std::max(1, params.height / 8);
     params.wide_precision = escape::WidePrecision::off;
     params.restart_series = false;
+    params.vector_perturbation = false;
     return params;
   };
   if (!escape::render_escape_time(preview_of(first->params), *orbit)) return;

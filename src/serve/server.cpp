@@ -324,8 +324,13 @@ struct Server::State {
     // a few thousand pixels gains nothing from the 106-bit pass.
     preview.params.wide_precision = escape::WidePrecision::off;
     // Nor from the restart series, whose serial set-up is most of a deep
-    // preview's time (escape_time.h).
+    // preview's time (escape_time.h), nor from the vectorised kernel: past
+    // 1e290 it reads a copy of the BLA table in doubles made for its pixel
+    // spacing (tens of MB at 4e533, made for each preview), and a few
+    // thousand pixels take the scalar BLA loop in about 0.6 of its time
+    // (4e533 and 1e50 against a kept table, measured).
     preview.params.restart_series = false;
+    preview.params.vector_perturbation = false;
 
     escape::ReferenceOrbit own = orbits.own(request.params);
     const escape::ReferenceOrbit nearby = own.empty() ? orbits.nearby(preview.params) : escape::ReferenceOrbit{};
