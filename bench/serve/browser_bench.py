@@ -9,8 +9,11 @@ its record had come in).
     /usr/bin/python3 bench/serve/browser_bench.py GLINT [RUNS=3] [LOCATION...]
 
 GLINT is the glint binary; each LOCATION is a location file (default: the
-whole set, and 1e14.txt and 1e50.txt of ../shared/mandelbrot where present).
-The canvas is 740 x 710 pixels (a 1100 x 800 window).
+whole set, and 1e14.txt, 1e50.txt, 5e113.txt and 4e533.txt of
+../shared/mandelbrot where present). Each run loads the view, then zooms by
+the wheel ZOOMS times in a row (default 1), each at another point, waiting
+for each picture: every zoom's preview can be drawn against the previous
+view's orbit. The canvas is 740 x 710 pixels (a 1100 x 800 window).
 
 Then the scene viewer's orbit: the mouse drags across the showcase scene
 (examples/showcase.json at 640x480) for ORBIT_SECONDS (default 5), and the
@@ -35,6 +38,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.join(HERE, "..", "..", "..", "shared", "mandelbrot")
 EXAMPLES = os.path.join(HERE, "..", "..", "examples")
 ORBIT_SECONDS = float(os.environ.get("ORBIT_SECONDS", "5"))
+ZOOMS = int(os.environ.get("ZOOMS", "1"))
 
 
 def wait_for(browser, condition, seconds=3600):
@@ -118,8 +122,8 @@ def orbit_through_endpoint(address, query):
 def main():
     glint = sys.argv[1]
     runs = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    locations = sys.argv[3:] or [p for p in (os.path.join(SHARED, n) for n in ("1e14.txt", "1e50.txt"))
-                                 if os.path.exists(p)]
+    names = ("1e14.txt", "1e50.txt", "5e113.txt", "4e533.txt")
+    locations = sys.argv[3:] or [p for p in (os.path.join(SHARED, n) for n in names) if os.path.exists(p)]
     views = [("whole set", "")] + [(os.path.basename(p), location_query(p)) for p in locations]
     server = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600", "--root", EXAMPLES],
                               stdout=subprocess.PIPE, text=True)
@@ -135,10 +139,13 @@ def main():
             for _ in range(runs):
                 browser.get(address + query)
                 show(name, "page load", next_timings(browser, 0))
-                count = pictures(browser)
                 canvas = browser.find_element(By.ID, "picture")
-                ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(canvas, 40, -30), 0, -100).perform()
-                show(name, "wheel zoom x2", next_timings(browser, count))
+                for zoom in range(ZOOMS):
+                    count = pictures(browser)
+                    # Points about the view, never its centre, as glint_bench_serve's zoom series.
+                    x, y = (40, -30) if zoom % 2 == 0 else (-60, 45)
+                    ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(canvas, x, y), 0, -100).perform()
+                    show(name, "wheel zoom x2" + (f" #{zoom + 1}" if ZOOMS > 1 else ""), next_timings(browser, count))
         page_rate, query = orbit_in_browser(browser, address)
         endpoint_rate = orbit_through_endpoint(address, query)
         print(f"showcase 640x480 orbit, dragged for {ORBIT_SECONDS:g} s: {page_rate:.1f} frames/s decoded and drawn "
