@@ -2,9 +2,10 @@
 // The reference orbits of the last few deep views a stream rendered, kept so
 // that the next view's preview need not wait for its own orbit: a zoom or a
 // pan from one of them is drawn against that orbit (its centre inside the
-// new view: escape::render_escape_time_nearby), as Kalles Fraktaler draws
-// its previews, while the new view's own orbit is computed; a view asked
-// again (another palette or colouring) finds its own orbit here.
+// new view: escape::render_escape_time_nearby, which also reads the BLA
+// table the orbit's own view built and keeps with it), as Kalles Fraktaler
+// draws its previews, before the new view's own orbit is computed; a view
+// asked again (another palette or colouring) finds its own orbit here.
 
 #include <cstddef>
 #include <deque>
