@@ -90,7 +90,10 @@ Result<EscapeField> render_escape_time(const EscapeParams& params, const Referen
 // takes no 106-bit pass (give WidePrecision::off). The counts are those of
 // the view's own render up to rounding (rendered against another orbit, a
 // pixel's doubles round differently: tests/escape measures how few differ);
-// the full picture is rendered against the view's own orbit.
+// the full picture is rendered against the view's own orbit. The orbit's
+// kept BLA table serves when it was built for a view at least as wide (a
+// zoom's preview inside the previous picture: its radii are the more
+// conservative); the preview leaves it in place, whatever it builds instead.
 inline constexpr long nearby_precision_slack = 32;
 Status check_orbit_nearby(const ReferenceOrbit& orbit, const EscapeParams& params);
 Result<EscapeField> render_escape_time_nearby(const EscapeParams& params, const ReferenceOrbit& orbit,
