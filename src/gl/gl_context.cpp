@@ -103,6 +103,7 @@ Context::Context(int width, int height, const DrawableBuffers& buffers)
   framebuffer_.clear(glm::vec4(0), 1.0f);
   if (buffers_.stencil) framebuffer_.add_stencil();
   if (buffers_.accum) framebuffer_.add_accum();
+  if (buffers_.multisample) samples_ = std::move(SampleBuffers::create(width, height, buffers_.stencil).value());
   attributes_.viewport.viewport = {0, 0, width, height};
   attributes_.scissor.box = {0, 0, width, height};
   // GL_LIGHT0 is white; the other lights start black (render::Light defaults to white).
@@ -144,12 +145,19 @@ bool Context::unit_coords_wanted() const {
 Status Context::resize(int width, int height) {
   auto fb = render::Framebuffer::create(width, height, 1);
   if (!fb) return fb.error();
+  std::optional<SampleBuffers> samples;
+  if (buffers_.multisample) {
+    auto created = SampleBuffers::create(width, height, buffers_.stencil);
+    if (!created) return created.error();
+    samples = std::move(*created);
+  }
   flush();
   clear_pending_ = false;  // the new framebuffer is cleared below
   framebuffer_ = std::move(*fb);
   framebuffer_.clear(glm::vec4(0), 1.0f);
   if (buffers_.stencil) framebuffer_.add_stencil();
   if (buffers_.accum) framebuffer_.add_accum();
+  samples_ = std::move(samples);
   return {};
 }
 
@@ -243,8 +251,12 @@ render::DrawState Context::draw_state() const {
 void Context::render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges) {
   render::DrawState state = draw_state();
   warn_about(state);
-  hand_clear_to(state);
-  render::draw(framebuffer_, state, mesh, threads_, ranges);
+  if (samples_) {
+    render_samples(state, mesh, ranges);
+  } else {
+    hand_clear_to(state);
+    render::draw(framebuffer_, state, mesh, threads_, ranges);
+  }
   damaged_ = true;
 }
 
@@ -348,6 +360,7 @@ void Context::draw_attenuated() {
 }
 
 void Context::settle_clear() {
+  if (samples_) samples_->resolve_into(framebuffer_);
   if (!clear_pending_) return;
   clear_pending_ = false;
   framebuffer_.clear(pending_clear_color_, pending_clear_depth_);
@@ -520,25 +533,32 @@ void Context::clear(GLbitfield mask) {
   const float clear_depth = float(std::clamp(attributes_.depth.clear, 0.0, 1.0));
   const render::PixelBox box = drawable_box();
   const bool whole = box.x0 == 0 && box.y0 == 0 && box.x1 == framebuffer_.width() && box.y1 == framebuffer_.height();
-  if (color && depth && whole && write == 0xffffffffu) {
+  const auto stencil_write = std::uint8_t(attributes_.stencil.write_mask & 0xffu);
+  const bool stencil = (mask & GL_STENCIL_BUFFER_BIT) != 0 && buffers_.stencil && stencil_write != 0;
+  const std::uint32_t packed = render::pack_rgba8(clear_color);
+  const auto clear_planes = [&](render::Framebuffer& fb, bool color_and_depth) {
+    for (int y = box.y0; y < box.y1 && box.x0 < box.x1 && color_and_depth; ++y) {
+      if (color) {
+        std::uint32_t* row = fb.color_row(y);
+        for (int x = box.x0; x < box.x1; ++x) row[x] = render::write_masked(row[x], packed, write);
+      }
+      if (depth) std::fill_n(fb.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
+    }
+    if (stencil)
+      fb.clear_stencil(box.x0, box.y0, box.x1, box.y1, std::uint8_t(attributes_.stencil.clear & 0xff), stencil_write);
+  };
+  if (samples_) {
+    samples_->begin_writing(framebuffer_);
+    for (int s = 0; s < multisample_samples; ++s) clear_planes(samples_->sample(s), color || depth);
+  } else if (color && depth && whole && write == 0xffffffffu) {
     clear_pending_ = true;
     pending_clear_color_ = clear_color;
     pending_clear_depth_ = clear_depth;
-  } else if (color || depth) {
-    settle_clear();
-    const std::uint32_t packed = render::pack_rgba8(clear_color);
-    for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
-      if (color) {
-        std::uint32_t* row = framebuffer_.color_row(y);
-        for (int x = box.x0; x < box.x1; ++x) row[x] = render::write_masked(row[x], packed, write);
-      }
-      if (depth) std::fill_n(framebuffer_.depth_row(y) + box.x0, box.x1 - box.x0, clear_depth);
-    }
+    clear_planes(framebuffer_, false);
+  } else {
+    if (color || depth) settle_clear();
+    clear_planes(framebuffer_, color || depth);
   }
-  const auto stencil_write = std::uint8_t(attributes_.stencil.write_mask & 0xffu);
-  if ((mask & GL_STENCIL_BUFFER_BIT) != 0 && buffers_.stencil && stencil_write != 0)
-    framebuffer_.clear_stencil(box.x0, box.y0, box.x1, box.y1, std::uint8_t(attributes_.stencil.clear & 0xff),
-                               stencil_write);
   if ((mask & GL_ACCUM_BUFFER_BIT) != 0 && buffers_.accum)
     framebuffer_.clear_accum(box.x0, box.y0, box.x1, box.y1, attributes_.accum.clear);
   damaged_ = true;
@@ -693,6 +713,7 @@ void Context::pop_attrib() {
   }
   if (m & GL_POLYGON_STIPPLE_BIT) a.polygon_stipple = s.polygon_stipple;
   if (m & GL_LIST_BIT) a.list_base = s.list_base;
+  if (m & GL_MULTISAMPLE_BIT) a.multisample = s.multisample;
   if (m & GL_PIXEL_MODE_BIT) a.pixel = s.pixel;
   if (m & GL_FOG_BIT) a.fog = s.fog;
   if (m & GL_STENCIL_BUFFER_BIT) a.stencil = s.stencil;
@@ -730,6 +751,7 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
       to.texture.units[u].texgen.coordinates[k].enabled = from.texture.units[u].texgen.coordinates[k].enabled;
   }
   to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
+  to.multisample.enabled = from.multisample.enabled;
 }
 
 }  // namespace glint::gl

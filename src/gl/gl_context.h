@@ -31,6 +31,8 @@
 #include <glint/render/state.h>
 #include <glint/render/texture.h>
 
+#include "gl_multisample.h"
+
 namespace glint::gl {
 
 inline constexpr int max_lights = 8;
@@ -167,6 +169,10 @@ struct TransformState {         // GL_TRANSFORM_BIT
   std::array<glm::dvec4, max_clip_planes> clip_planes{};  // glClipPlane, in eye coordinates
 };
 
+struct MultisampleState {  // GL_MULTISAMPLE_BIT
+  bool enabled = true;     // GL_MULTISAMPLE (no effect without multisample buffers)
+};
+
 struct LineState {       // GL_LINE_BIT, with Attributes::line_width
   bool smooth = false;   // GL_LINE_SMOOTH
   bool stipple = false;  // GL_LINE_STIPPLE
@@ -273,6 +279,7 @@ struct Attributes {
   glm::vec3 point_attenuation{1, 0, 0};
   PolygonStipple polygon_stipple = solid_stipple;
   GLuint list_base = 0;  // GL_LIST_BIT
+  MultisampleState multisample;
 };
 
 // GL_ENABLE_BIT: copies every enable flag of `from`, whichever group holds it, into `to`.
@@ -560,6 +567,9 @@ class Context {
   // The one way into the renderer: draws `ranges` of `mesh` with the state
   // in force (the pending batch, or client arrays in place).
   void render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges);
+  // render_now on a multisample drawable: the draw once into each sample (gl_multisample.cpp).
+  void render_samples(render::DrawState& state, const render::MeshView& mesh,
+                      std::span<const geometry::PrimitiveRange> ranges);
   // The pending batch as the renderer reads it.
   [[nodiscard]] render::MeshView pending_view() const;
   // Notes the window depths of the pending primitives' parts inside the view volume.
@@ -589,7 +599,7 @@ class Context {
   void warn_about(const render::DrawState& state) const;
   // A glClear of colour and depth waits for the next draw, which clears each
   // tile as it reaches it; anything else that reads or writes the
-  // framebuffer settles it first.
+  // framebuffer settles it first (and on a multisample drawable, resolves the samples into it).
   void settle_clear();
   // The pixels glClear and glBitmap may write: the framebuffer, or with
   // GL_SCISSOR_TEST the scissor box within it.
@@ -611,6 +621,8 @@ class Context {
   FeedbackState feedback_;
 
   render::Framebuffer framebuffer_;
+  // A multisample drawable's samples; framebuffer_ then holds their resolved picture.
+  std::optional<SampleBuffers> samples_;
   DrawableBuffers buffers_;
   GLenum error_ = GL_NO_ERROR;
   bool inside_begin_ = false;

@@ -32,8 +32,7 @@ std::set<GLenum>& unsupported_enabled() {
   return caps;
 }
 
-// The flag of a capability, in the attribute group GL assigns it. GL_MULTISAMPLE,
-// which has no effect on a single-sample drawable, is accepted silently.
+// The flag of a capability, in the attribute group GL assigns it.
 bool* capability(Context& ctx, GLenum cap) {
   Attributes& a = ctx.attributes();
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + max_lights) return &a.lighting.light_enabled[cap - GL_LIGHT0];
@@ -80,6 +79,7 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_FOG: return &a.fog.enabled;
     case GL_STENCIL_TEST: return &a.stencil.test;
     case GL_COLOR_LOGIC_OP: return &a.color.logic_op;
+    case GL_MULTISAMPLE: return &a.multisample.enabled;
     default: return nullptr;
   }
 }
@@ -95,7 +95,6 @@ void set_capability(GLenum cap, bool on) {
     *flag = on;
     return;
   }
-  if (cap == GL_MULTISAMPLE) return;
   for (const Unsupported& u : unsupported_caps) {
     if (u.cap != cap) continue;
     if (on) {
@@ -138,6 +137,7 @@ bool query(Context& ctx, GLenum pname, std::vector<double>& out) {
     return true;
   }
   if (query_fragment_state(ctx, pname, out)) return true;
+  if (query_multisample_state(ctx, pname, out)) return true;
   switch (pname) {
     case GL_MATRIX_MODE: out.push_back(a.transform.matrix_mode); return true;
     case GL_MODELVIEW_MATRIX: push_matrix_values(ctx.modelview(), out); return true;
@@ -289,7 +289,6 @@ GLboolean glIsEnabled(GLenum cap) {
     case GL_NORMAL_ARRAY: return c.normal.enabled ? GL_TRUE : GL_FALSE;
     case GL_COLOR_ARRAY: return c.color.enabled ? GL_TRUE : GL_FALSE;
     case GL_TEXTURE_COORD_ARRAY: return c.texcoord[std::size_t(c.client_active_texture)].enabled ? GL_TRUE : GL_FALSE;
-    case GL_MULTISAMPLE: return GL_TRUE;
     default: break;
   }
   for (const Unsupported& u : unsupported_caps)

@@ -352,7 +352,7 @@ int glutCreateWindow(const char* /*title*/) {
   // prefers visuals without the depth, stencil and accumulation buffers a
   // program did not ask for.
   const gl::DrawableBuffers buffers{(g.display_mode & GLUT_DEPTH) != 0, (g.display_mode & GLUT_STENCIL) != 0,
-                                    (g.display_mode & GLUT_ACCUM) != 0};
+                                    (g.display_mode & GLUT_ACCUM) != 0, (g.display_mode & GLUT_MULTISAMPLE) != 0};
   if (Status created = gl::create_context(g.width, g.height, buffers); !created)
     fatal("glutCreateWindow: " + created.error().message());
   g.window = true;
@@ -500,7 +500,7 @@ int glutGet(GLenum query) {
     case GLUT_WINDOW_ACCUM_GREEN_SIZE:
     case GLUT_WINDOW_ACCUM_BLUE_SIZE:
     case GLUT_WINDOW_ACCUM_ALPHA_SIZE: return accum ? 16 : 0;
-    case GLUT_WINDOW_NUM_SAMPLES:
+    case GLUT_WINDOW_NUM_SAMPLES: return (g.display_mode & GLUT_MULTISAMPLE) != 0 ? gl::multisample_samples : 0;
     case GLUT_WINDOW_STEREO:
     case GLUT_WINDOW_PARENT:
     case GLUT_WINDOW_NUM_CHILDREN:

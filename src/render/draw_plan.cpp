@@ -63,7 +63,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   const auto& mesh_units = mesh.unit_texcoords;
   DrawPlan plan;
   const int samples = fb.samples_per_side();
-  plan.view = {float(state.viewport.x * samples),         float(state.viewport.y * samples),
+  plan.view = {float(state.viewport.x * samples) + state.sample_offset.x,
+               float(state.viewport.y * samples) + state.sample_offset.y,
                float(state.viewport.width * samples) / 2, float(state.viewport.height * samples) / 2,
                (state.depth_far - state.depth_near) / 2,  (state.depth_near + state.depth_far) / 2};
   plan.line_width = state.line_width * float(samples);
@@ -158,7 +159,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   for (const geometry::PrimitiveRange& range : ranges) listed_triangles += triangle_count(range.type, range.count);
   plan.filter_triangles = plan.fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
                           listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
-  plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull;
+  plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull &&
+                      state.sample_offset == glm::vec2(0);  // it shades at the (moved) pixel centres
 
   // 4. Rasterization: the triangle kernel.
   if (plain_fragment_ops) plan.phong = phong_terms(state, layout);

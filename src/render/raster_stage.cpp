@@ -87,7 +87,7 @@ class Rasterizer {
         if (entry & linear_flag) {
           const ScreenPrimitive& p = work.linear[entry & ~linear_flag];
           if (p.kind == Kind::line)
-            state_.line_smooth ? smooth_line(p) : line(p);
+            state_.line_smooth ? smooth_line(p) : state_.rectangular_lines ? rectangular_line(p) : line(p);
           else
             state_.point_smooth ? smooth_point(p) : point(p);
         } else if (entry & fragment_flag) {
@@ -671,6 +671,14 @@ class Rasterizer {
       glm::vec4 color = shade(p, f.weights, 2);
       color.a = std::clamp(color.a * f.coverage, 0.0f, 1.0f);
       ops_.write(fb_, f.x, f.y, f.depth, color);
+    });
+  }
+
+  void rectangular_line(const ScreenPrimitive& p) {
+    const PixelBox box{x_begin_, y_begin_, x_end_, y_end_};
+    const glm::vec2 attribute_centre = glm::vec2(0.5f) + state_.sample_offset;
+    rectangular_line_fragments(p.v[0].pos, p.v[1].pos, line_width_, attribute_centre, box, [&](const SmoothFragment& f) {
+      ops_.write(fb_, f.x, f.y, f.depth, shade(p, f.weights, 2));
     });
   }
 

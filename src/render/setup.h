@@ -121,14 +121,19 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   const float Y[3] = {float(fy[0]) / subpixel_one, float(fy[1]) / subpixel_one, float(fy[2]) / subpixel_one};
   const float inv_det = float(double(subpixel_one * subpixel_one) / double(area));
   const float x10 = X[1] - X[0], x20 = X[2] - X[0], y10 = Y[1] - Y[0], y20 = Y[2] - Y[0];
+  // Where a pixel's planes are evaluated: its centre. Depth is evaluated
+  // there too, which for one sample of a multisample draw (DrawState::sample_offset)
+  // is the sample; the attributes, as llvmpipe's, stay at the pixel's own centre.
+  glm::vec2 centre(0.5f);
   auto plane = [&](float v0, float v1, float v2) {
     Plane p;
     p.fx = ((v1 - v0) * y20 - (v2 - v0) * y10) * inv_det;
     p.fy = ((v2 - v0) * x10 - (v1 - v0) * x20) * inv_det;
-    p.f0 = v0 - p.fx * (X[0] - 0.5f) - p.fy * (Y[0] - 0.5f);
+    p.f0 = v0 - p.fx * (X[0] - centre.x) - p.fy * (Y[0] - centre.y);
     return p;
   };
   t.z = plane(v[0]->pos->z, v[1]->pos->z, v[2]->pos->z);
+  centre += state.sample_offset;
   if (state.polygon_offset_fill) {
     constexpr float depth_resolution = 0x1p-24f;
     t.z.f0 +=

@@ -54,14 +54,10 @@ inline QuadEdges quad_edges(const std::int64_t (&x)[4], const std::int64_t (&y)[
 }
 
 // Calls visit(x, y) for each pixel of `box` whose centre the convex quad
-// `corners` (in order around it, either way) covers, with the triangles' fill rule.
+// with fixed-point corners (x, y) (in 1/256 pixels from the centre of pixel
+// (0, 0), in order around it, either way) covers, with the triangles' fill rule.
 template <class Visit>
-void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox& box, Visit&& visit) {
-  std::int64_t x[4], y[4];
-  for (int k = 0; k < 4; ++k) {
-    x[k] = to_fixed(corners[std::size_t(k)].x - 0.5f);
-    y[k] = to_fixed(corners[std::size_t(k)].y - 0.5f);
-  }
+void for_each_fixed_quad_pixel(std::int64_t (&x)[4], std::int64_t (&y)[4], const PixelBox& box, Visit&& visit) {
   std::int64_t twice_area = 0;
   for (int k = 0; k < 4; ++k) twice_area += x[k] * y[(k + 1) % 4] - x[(k + 1) % 4] * y[k];
   if (twice_area == 0) return;
@@ -84,6 +80,53 @@ void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox
       if (inside) visit(px, py);
     }
   }
+}
+
+// The same for a quad with corners in window coordinates, each snapped to 1/256 pixel.
+template <class Visit>
+void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox& box, Visit&& visit) {
+  std::int64_t x[4], y[4];
+  for (int k = 0; k < 4; ++k) {
+    x[k] = to_fixed(corners[std::size_t(k)].x - 0.5f);
+    y[k] = to_fixed(corners[std::size_t(k)].y - 0.5f);
+  }
+  for_each_fixed_quad_pixel(x, y, box, visit);
+}
+
+// A line of a multisample draw, as llvmpipe draws lines with multisampling
+// on (lp_setup_line.c, line_rectangular): the rectangle of the line's length
+// and `width` around it, its end points and its half-width offset
+// (perpendicular to the line) each snapped to 1/256 pixel. A fragment's
+// depth and its weights run along the line (the part of the way from a to b
+// that a point projects to, not clamped), the weights perspective-correct:
+// the depth at the pixel's centre, the weights at `attribute_centre` within
+// the pixel (its own centre where the window was moved to a sample).
+template <class Emit>
+void rectangular_line_fragments(glm::vec4 a, glm::vec4 b, float width, glm::vec2 attribute_centre,
+                                const PixelBox& box, Emit&& emit) {
+  const float dx = b.x - a.x, dy = b.y - a.y;
+  const float length_squared = dx * dx + dy * dy;
+  if (length_squared == 0) return;
+  const float scale = 0.5f * width / std::sqrt(length_squared);
+  const std::int64_t tx = to_fixed(-dy * scale), ty = to_fixed(dx * scale);
+  const std::int64_t ax = to_fixed(a.x - 0.5f), ay = to_fixed(a.y - 0.5f);
+  const std::int64_t bx = to_fixed(b.x - 0.5f), by = to_fixed(b.y - 0.5f);
+  std::int64_t x[4] = {ax - tx, bx - tx, bx + tx, ax + tx};
+  std::int64_t y[4] = {ay - ty, by - ty, by + ty, ay + ty};
+  for_each_fixed_quad_pixel(x, y, box, [&](int px, int py) {
+    auto along = [&](glm::vec2 centre) {
+      return ((float(px) + centre.x - a.x) * dx + (float(py) + centre.y - a.y) * dy) / length_squared;
+    };
+    SmoothFragment f;
+    f.x = px;
+    f.y = py;
+    f.depth = a.z + along(glm::vec2(0.5f)) * (b.z - a.z);
+    const float t = along(attribute_centre);
+    const float wa = (1 - t) * a.w, wb = t * b.w;
+    f.weights[1] = wa + wb != 0 ? wb / (wa + wb) : t;
+    f.weights[0] = 1 - f.weights[1];
+    emit(f);
+  });
 }
 
 // A smooth point of diameter `size` at window position `centre`: a square of

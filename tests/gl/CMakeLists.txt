@@ -124,6 +124,9 @@ glint_gl_example(texture_3d 1)
 glint_gl_example(shadow_compare 1)
 glint_gl_example(separate_specular 1)
 glint_gl_example(polygon_offset_modes 1)
+glint_gl_example(multisample_pinwheel 1)
+glint_gl_example(multisample_lines 1)
+glint_gl_example(multisample_edges 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE

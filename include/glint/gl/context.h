@@ -21,10 +21,14 @@ namespace glint::gl {
 // a 16-bit signed accumulation buffer. Without a depth buffer the depth test
 // never runs (nor writes depth), and without a stencil buffer neither does
 // the stencil test, as GL specifies; glAccum needs the accumulation buffer.
+// The samples a pixel of a multisample drawable has (GL_SAMPLES), as llvmpipe's.
+inline constexpr int multisample_samples = 4;
+
 struct DrawableBuffers {
   bool depth = true;
   bool stencil = false;
   bool accum = false;
+  bool multisample = false;  // four samples a pixel, as llvmpipe's GLUT_MULTISAMPLE visual
 };
 
 // Makes a fresh context with an RGBA8 drawable of width x height

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -272,6 +273,12 @@ struct DrawState {
   bool line_smooth = false;
   bool point_smooth = false;
   bool point_size_per_vertex = false;
+  // Drawing one sample of a multisample drawable (the GL layer draws each
+  // sample in turn): window positions move by sample_offset, so that pixel
+  // centres fall where the sample lies, and lines are rectangles of the
+  // line's width and length (llvmpipe's line_rectangular) instead of diamond-exit lines.
+  glm::vec2 sample_offset{0, 0};
+  bool rectangular_lines = false;
 
   // User clip planes (glClipPlane with GL_CLIP_PLANEi enabled), in eye
   // coordinates: a point is kept where dot(plane, eye position) >= 0.
