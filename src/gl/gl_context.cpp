@@ -583,7 +583,8 @@ void Context::set_raster_position(const glm::vec4& object) {
                        float((ndc.z * (f - n) + (n + f)) / 2), clip.w};
   c.raster_distance = glm::length(glm::vec3(eye));
   c.raster_color = raster_color_at(glm::vec3(object), render::normal_matrix(modelview()) * c.normal);
-  c.raster_texcoord = texture_matrix(0) * c.texcoord[0];
+  for (int u = 0; u < max_texture_units; ++u)
+    c.raster_texcoords[std::size_t(u)] = texture_matrix(u) * c.texcoord[std::size_t(u)];
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);  // as a point would be
 }
 
@@ -596,7 +597,7 @@ void Context::set_window_position(const glm::vec3& window) {
   c.raster_valid = true;
   c.raster_distance = 0;
   c.raster_color = glm::clamp(c.color, glm::vec4(0), glm::vec4(1));
-  c.raster_texcoord = c.texcoord[0];
+  c.raster_texcoords = c.texcoord;
   if (render_mode_ == GL_SELECT) selection_.note_hit(c.raster_position.z);
 }
 

@@ -63,11 +63,16 @@ struct CurrentState {  // GL_CURRENT_BIT
     return units;
   }();
   // The current raster state (glRasterPos, glWindowPos): window x, y, z
-  // and the clip w; the colour lit as a vertex would be; the texture
-  // coordinates (the first unit's) through the texture matrix; the eye distance, for fog.
+  // and the clip w; the colour lit as a vertex would be; each unit's texture
+  // coordinates through its texture matrix (GL_CURRENT_RASTER_TEXTURE_COORDS
+  // reads the active unit's); the eye distance, for fog.
   glm::vec4 raster_position{0, 0, 0, 1};
   glm::vec4 raster_color{1, 1, 1, 1};
-  glm::vec4 raster_texcoord{0, 0, 0, 1};
+  std::array<glm::vec4, max_texture_units> raster_texcoords = [] {
+    std::array<glm::vec4, max_texture_units> units;
+    units.fill(glm::vec4(0, 0, 0, 1));
+    return units;
+  }();
   float raster_distance = 0;
   bool raster_valid = true;
   float fog_coord = 0;  // glFogCoordEXT
