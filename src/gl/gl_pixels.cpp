@@ -422,8 +422,7 @@ bool query_pixel_state(const Context& ctx, GLenum pname, std::vector<double>& ou
     case GL_MAX_PIXEL_MAP_TABLE: out.push_back(max_pixel_map_table); return true;
     case GL_CURRENT_RASTER_DISTANCE: out.push_back(c.raster_distance); return true;
     case GL_CURRENT_RASTER_TEXTURE_COORDS:
-      for (int i = 0; i < 4; ++i)
-        out.push_back(c.raster_texcoords[std::size_t(ctx.attributes().texture.active)][i]);
+      for (int i = 0; i < 4; ++i) out.push_back(c.raster_texcoords[std::size_t(ctx.attributes().texture.active)][i]);
       return true;
     case GL_CURRENT_RASTER_INDEX: out.push_back(1); return true;  // GL's initial index; RGBA drawables keep it
     case GL_INDEX_BITS: out.push_back(0); return true;
@@ -683,8 +682,9 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
         const unsigned byte = row[bit / 8];
         coverage[std::size_t(i)] = std::uint8_t((storage.lsb_first ? byte >> (bit % 8) : byte >> (7 - bit % 8)) & 1u);
       }
-      render::write_fragments(framebuffer_, state,
-                              {x0, y0 + j, colors, {}, c.raster_position.z, coverage, c.raster_texcoords[0], c.raster_distance});
+      render::write_fragments(
+          framebuffer_, state,
+          {x0, y0 + j, colors, {}, c.raster_position.z, coverage, c.raster_texcoords[0], c.raster_distance});
     }
     damaged_ = true;
   }

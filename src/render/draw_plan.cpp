@@ -65,8 +65,10 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   const int samples = fb.samples_per_side();
   plan.view = {float(state.viewport.x * samples) + state.sample_offset.x,
                float(state.viewport.y * samples) + state.sample_offset.y,
-               float(state.viewport.width * samples) / 2, float(state.viewport.height * samples) / 2,
-               (state.depth_far - state.depth_near) / 2,  (state.depth_near + state.depth_far) / 2};
+               float(state.viewport.width * samples) / 2,
+               float(state.viewport.height * samples) / 2,
+               (state.depth_far - state.depth_near) / 2,
+               (state.depth_near + state.depth_far) / 2};
   plan.line_width = state.line_width * float(samples);
   plan.point_size = state.point_size * float(samples);
   plan.tiles_x = (fb.width() + tile_size - 1) / tile_size;
@@ -160,7 +162,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   plan.filter_triangles = plan.fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
                           listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
   plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull &&
-                      state.sample_offset == glm::vec2(0);  // it shades at the (moved) pixel centres
+                       state.sample_offset == glm::vec2(0);  // it shades at the (moved) pixel centres
 
   // 4. Rasterization: the triangle kernel.
   if (plain_fragment_ops) plan.phong = phong_terms(state, layout);

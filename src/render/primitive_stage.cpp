@@ -191,7 +191,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       const WindowVertex& b = line.v[1];
       // Smooth and multisample lines count along their length (Mesa's line_rectangular), others along the major axis.
       const float dx = b.pos.x - a.pos.x, dy = b.pos.y - a.pos.y;
-      const float length = state.line_smooth || state.rectangular_lines ? std::sqrt(dx * dx + dy * dy) : std::max(std::fabs(dx), std::fabs(dy));
+      const float length = state.line_smooth || state.rectangular_lines ? std::sqrt(dx * dx + dy * dy)
+                                                                        : std::max(std::fabs(dx), std::fabs(dy));
       const std::uint32_t steps = std::isfinite(length) ? std::uint32_t(std::ceil(length)) : 0;
       const auto factor = std::uint32_t(state.line_stipple_factor);
       auto piece = [&](float t0, float t1) {

@@ -677,9 +677,9 @@ class Rasterizer {
   void rectangular_line(const ScreenPrimitive& p) {
     const PixelBox box{x_begin_, y_begin_, x_end_, y_end_};
     const glm::vec2 attribute_centre = glm::vec2(0.5f) + state_.sample_offset;
-    rectangular_line_fragments(p.v[0].pos, p.v[1].pos, line_width_, attribute_centre, box, [&](const SmoothFragment& f) {
-      ops_.write(fb_, f.x, f.y, f.depth, shade(p, f.weights, 2));
-    });
+    rectangular_line_fragments(
+        p.v[0].pos, p.v[1].pos, line_width_, attribute_centre, box,
+        [&](const SmoothFragment& f) { ops_.write(fb_, f.x, f.y, f.depth, shade(p, f.weights, 2)); });
   }
 
   void smooth_point(const ScreenPrimitive& p) {

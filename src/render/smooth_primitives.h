@@ -102,8 +102,8 @@ void for_each_quad_pixel(const std::array<glm::vec2, 4>& corners, const PixelBox
 // the depth at the pixel's centre, the weights at `attribute_centre` within
 // the pixel (its own centre where the window was moved to a sample).
 template <class Emit>
-void rectangular_line_fragments(glm::vec4 a, glm::vec4 b, float width, glm::vec2 attribute_centre,
-                                const PixelBox& box, Emit&& emit) {
+void rectangular_line_fragments(glm::vec4 a, glm::vec4 b, float width, glm::vec2 attribute_centre, const PixelBox& box,
+                                Emit&& emit) {
   const float dx = b.x - a.x, dy = b.y - a.y;
   const float length_squared = dx * dx + dy * dy;
   if (length_squared == 0) return;
