@@ -331,6 +331,39 @@ std::size_t estimated_end(std::size_t items, std::size_t added, std::size_t chun
   return (items + static_cast<std::size_t>(density * static_cast<double>(remaining))) * item_bytes;
 }
 
+// The largest index of each element kind and attribute, kept so that the
+// check after the join scans the index arrays only when one is out of
+// range: positions hold their largest index, texture coordinates and
+// normals their largest index + 1 (wrapping, so that an absent one,
+// no_index, counts as 0), as Reader::bad_index compares them.
+struct IndexBounds {
+  std::uint32_t bound[3][3] = {};  // by ElementKind, then Attribute
+
+  void include(ElementKind kind, Attribute attribute, std::uint32_t index) {
+    std::uint32_t& b = bound[kind][attribute];
+    b = std::max(b, attribute == position_attribute ? index : static_cast<std::uint32_t>(index + 1u));
+  }
+};
+
+// A chunk's bounds, taken by the thread that parsed it, while the chunk is
+// in its cache (the check's scan of the joined arrays ran on one thread).
+// Relative indices are 0 here until the join sets them, and it includes them.
+IndexBounds index_bounds(const ChunkResult& chunk) {
+  IndexBounds bounds;
+  for (std::size_t kind = 0; kind < 3; ++kind) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      std::uint32_t b = 0;
+      if (a == position_attribute) {
+        for (const std::uint32_t index : chunk.elements[kind].indices[a]) b = std::max(b, index);  // vectorised
+      } else {
+        for (const std::uint32_t index : chunk.elements[kind].indices[a]) b = std::max(b, index + 1u);
+      }
+      bounds.bound[kind][a] = b;
+    }
+  }
+  return bounds;
+}
+
 struct ChunkBases {
   std::size_t begin = 0, end = 0;
   std::size_t vertex_base[3] = {0, 0, 0};  // by Attribute
@@ -362,7 +395,7 @@ class Reader {
   Result<ObjModel> run(const std::string& base_dir);
 
  private:
-  Status merge(const ChunkResult& chunk, ChunkBases& bases);
+  Status merge(const ChunkResult& chunk, const IndexBounds& chunk_bounds, ChunkBases& bases);
   Status check_indices();
   bool bad_index(Attribute attribute, std::uint32_t index) const;
   // Checks one element kind's indices: the first bad one (fail policy), or
@@ -394,6 +427,7 @@ class Reader {
   std::unordered_map<std::string, std::uint32_t> object_ids_, group_ids_, material_ids_;
   ObjRun state_;  // the state where the chunks so far end
   std::size_t parsed_bytes_ = 0;
+  IndexBounds bounds_;  // of all the joined indices
   // For prefaulting (guarded by run's mutex): the output arrays' storage
   // after the last join, and the items of the chunks counted so far, the
   // leading chunks that have all been parsed.
@@ -415,7 +449,7 @@ std::uint32_t resolve_name(std::uint32_t local, std::uint32_t current, const std
   return it->second;
 }
 
-Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
+Status Reader::merge(const ChunkResult& chunk, const IndexBounds& chunk_bounds, ChunkBases& bases) {
   ObjModel& m = model_;
   const std::size_t remaining = size_ - std::min(size_, parsed_bytes_);
   bases.vertex_base[position_attribute] = m.positions.size();
@@ -499,6 +533,11 @@ Status Reader::merge(const ChunkResult& chunk, ChunkBases& bases) {
                                          : r.attribute == texcoord_attribute ? to.texcoord_indices
                                                                              : to.normal_indices;
       list[slot] = target < 0 ? before_first : static_cast<std::uint32_t>(target);
+      bounds_.include(static_cast<ElementKind>(kind), r.attribute, list[slot]);
+    }
+    for (int a = 0; a < 3; ++a) {
+      bounds_.include(static_cast<ElementKind>(kind), static_cast<Attribute>(a),
+                      a == position_attribute ? chunk_bounds.bound[kind][a] : chunk_bounds.bound[kind][a] - 1u);
     }
     for (const ChunkRun& run : from.runs) {
       ObjRun resolved;
@@ -624,9 +663,9 @@ std::optional<LocatedMessage> Reader::check_kind(ElementKind kind) {
   std::vector<std::uint32_t>* arrays[3] = {&e.position_indices, &e.texcoord_indices, &e.normal_indices};
   bool any_bad = false;
   for (int a = 0; a < 3; ++a) {
-    bool bad = false;
-    for (const std::uint32_t index : *arrays[a]) bad |= bad_index(static_cast<Attribute>(a), index);  // vectorised
-    any_bad |= bad;
+    const std::uint32_t bound = bounds_.bound[kind][a];
+    any_bad |= a == position_attribute ? bad_index(position_attribute, bound)
+                                       : bad_index(static_cast<Attribute>(a), bound - 1u);
   }
   if (!any_bad) return std::nullopt;
   // Corners of one kind are stored in file order, so the first bad slot is
@@ -784,18 +823,33 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // before it is joined; whichever thread finds the next chunk in file order
   // ready joins it, and the chunks after it as they become ready, while the
   // other threads go on parsing. Joining in file order keeps the result the
-  // same for any thread count, and the slots bound the memory in flight
-  // (one thread parses and joins in turn, so it needs one slot; with more,
-  // one slot beyond a chunk per thread lets a thread parse on while the
-  // chunk before is joined: two per thread were no faster, and used more).
-  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : std::size_t{1} + threads);
+  // same for any thread count, and the slots bound the memory in flight.
+  // One thread parses and joins in turn, so it needs one slot. With more,
+  // a thread that finds no free slot waits until the oldest chunk, which
+  // another thread may still be parsing, is joined: with one slot beyond a
+  // chunk per thread, a thread that the kernel put aside for a moment (for
+  // another process on a shared machine) soon stopped the other one too,
+  // and two threads ran no faster than one. About 1 MiB of text in parsed
+  // chunks beyond one per thread absorbs that, for about 2 MiB of memory.
+  constexpr std::size_t slack_bytes = std::size_t{1} << 20;
+  const std::size_t slack_slots =
+      std::max<std::size_t>(1, slack_bytes / std::max<std::size_t>(options_.chunk_bytes, 1));
+  const std::size_t slots = std::min(chunk_count, threads == 1 ? std::size_t{1} : threads + slack_slots);
   std::vector<ChunkResult> results(slots);
-  std::vector<std::unique_ptr<ChunkParser>> parsers;
-  for (std::size_t i = 0; i < slots; ++i) {
-    parsers.push_back(std::make_unique<ChunkParser>(skip_, options_.max_warnings));
+  // Each parsing thread's parser and copy of its chunk, taken from this pool
+  // (a chunk's text is needed only while it is parsed).
+  struct Worker {
+    ChunkParser parser;
+    std::vector<char> buffer;
+  };
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (unsigned t = 0; t < threads; ++t) {
+    workers.push_back(std::make_unique<Worker>(Worker{ChunkParser(skip_, options_.max_warnings), {}}));
   }
-  // Each slot's copy of its chunk.
-  std::vector<std::vector<char>> buffers(mapped_ != nullptr ? slots : 0);
+  std::vector<Worker*> idle_workers;
+  for (const auto& worker : workers) idle_workers.push_back(worker.get());
+  // Per slot, the bounds of its chunk's indices (see IndexBounds).
+  std::vector<IndexBounds> slot_bounds(slots);
   chunks_.resize(chunk_count);
   constexpr std::size_t not_ready = std::numeric_limits<std::size_t>::max();
   std::mutex mutex;
@@ -827,8 +881,8 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
       bases.begin = starts[chunk];
       bases.end = starts[chunk + 1];
       parsed_bytes_ = bases.end;
-      Status joined_status =
-          result.failed ? Status(error_at(result.error.offset, result.error.what)) : merge(result, bases);
+      Status joined_status = result.failed ? Status(error_at(result.error.offset, result.error.what))
+                                           : merge(result, slot_bounds[chunk % slots], bases);
       {
         const std::lock_guard lock(mutex);
         ready[chunk % slots] = not_ready;
@@ -850,19 +904,30 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
       if (stop) return;
     }
     const std::size_t bytes = starts[i + 1] - starts[i];
+    Worker* worker = nullptr;
+    {
+      const std::lock_guard lock(mutex);
+      worker = idle_workers.back();
+      idle_workers.pop_back();
+    }
     if (mapped_ != nullptr) {
-      std::vector<char>& buffer = buffers[slot];
+      std::vector<char>& buffer = worker->buffer;
       buffer.resize(bytes);
       if (mapped_->read_at(text_offset + starts[i], bytes, buffer.data())) {
-        parsers[slot]->parse(buffer.data(), buffer.data() + bytes, starts[i], results[slot]);
+        worker->parser.parse(buffer.data(), buffer.data() + bytes, starts[i], results[slot]);
       } else {
         results[slot].clear();
         results[slot].failed = true;
         results[slot].error = {starts[i], "cannot read this part of the file (it shrank, or an I/O error)"};
       }
     } else {
-      parsers[slot]->parse(data_ + starts[i], data_ + starts[i + 1], starts[i], results[slot]);
+      worker->parser.parse(data_ + starts[i], data_ + starts[i + 1], starts[i], results[slot]);
     }
+    {
+      const std::lock_guard lock(mutex);
+      idle_workers.push_back(worker);
+    }
+    slot_bounds[slot] = index_bounds(results[slot]);
     if (prefaulting) {
       // A chunk's output ranges are known once every chunk before it is
       // parsed: count the leading parsed chunks, then fault their ranges in.
@@ -898,7 +963,7 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   });
   GLINT_TRY(status);
   results.clear();
-  parsers.clear();
+  workers.clear();
   // Text with no OBJ statement in it is some other file: its lines are not
   // repeated in messages, which would show what it holds.
   const ObjModel& m = model_;

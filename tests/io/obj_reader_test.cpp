@@ -449,6 +449,128 @@ TEST(ObjReader, ChunkBoundariesReadFromTheFileCrossLongAndContinuedLines) {
   std::filesystem::remove_all(folder);
 }
 
+void expect_same_elements(const ObjElements& a, const ObjElements& b, const std::string& where) {
+  EXPECT_EQ(a.position_indices, b.position_indices) << where;
+  EXPECT_EQ(a.texcoord_indices, b.texcoord_indices) << where;
+  EXPECT_EQ(a.normal_indices, b.normal_indices) << where;
+  EXPECT_EQ(a.sizes, b.sizes) << where;
+  ASSERT_EQ(a.runs.size(), b.runs.size()) << where;
+  for (std::size_t r = 0; r < a.runs.size(); ++r) {
+    EXPECT_EQ(a.runs[r].first_element, b.runs[r].first_element) << where;
+    EXPECT_EQ(a.runs[r].object, b.runs[r].object) << where;
+    EXPECT_EQ(a.runs[r].group, b.runs[r].group) << where;
+    EXPECT_EQ(a.runs[r].material, b.runs[r].material) << where;
+    EXPECT_EQ(a.runs[r].smoothing, b.runs[r].smoothing) << where;
+  }
+}
+
+TEST(ObjReader, RandomFilesGiveOneResultForAnyThreadsAndChunks) {
+  // Texts of every corner form, relative and out-of-range indices, names and
+  // continuations, read from a file and from memory on 1, 2, 3 and 7 threads
+  // in chunks of odd sizes: the model, the warnings and the error (its
+  // line:column included) are those of one chunk on one thread, with both
+  // bad-element policies. Bad indices are found from bounds the parsing
+  // threads take per chunk, and each thread parses out of its own buffer.
+  std::mt19937 random(23);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "glint-obj-random-threads";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "random.obj").string();
+  for (int file = 0; file < 24; ++file) {
+    // Indices past the end reach past every vertex the file defines, also
+    // those defined below them.
+    std::string text = "v 0 0 0\nvt 0 0\nvn 0 0 1\n";
+    int positions = 1, texcoords = 1, normals = 1;
+    const auto pick = [&](int below) { return static_cast<int>(random() % static_cast<unsigned>(below)); };
+    // A third of the files have no bad index, a third some past the end,
+    // a third some before the first.
+    const int bad_kind = file % 3;
+    bool wrote_bad_index = false;
+    const auto index = [&](int count) {
+      const bool bad = bad_kind != 0 && pick(400) == 0;
+      wrote_bad_index |= bad;
+      if (bad && bad_kind == 1) return std::to_string(100000 + pick(5));
+      if (bad) return "-" + std::to_string(count + 1 + pick(3));
+      return pick(4) == 0 ? "-" + std::to_string(1 + pick(count)) : std::to_string(1 + pick(count));
+    };
+    const int statements = 200 + pick(3000);
+    for (int s = 0; s < statements; ++s) {
+      const int kind = pick(100);
+      if (kind < 30) {
+        text += "v " + std::to_string(pick(2000) - 1000) + "." + std::to_string(pick(100)) + " " +
+                std::to_string(pick(9)) + (pick(10) == 0 ? " \\\n " : " ") + std::to_string(-pick(50)) + "e-1\n";
+        ++positions;
+      } else if (kind < 40) {
+        text += "vt 0." + std::to_string(pick(1000)) + " " + std::to_string(pick(2)) + "\n";
+        ++texcoords;
+      } else if (kind < 50) {
+        text += "vn 0 " + std::to_string(pick(3) - 1) + " 1\n";
+        ++normals;
+      } else if (kind < 88) {
+        const int form = pick(4), corners = 3 + pick(3);
+        text += "f";
+        for (int c = 0; c < corners; ++c) {
+          text += " " + index(positions);
+          if (form == 1) text += "/" + index(texcoords);
+          if (form == 2) text += "//" + index(normals);
+          if (form == 3) text += "/" + index(texcoords) + "/" + index(normals);
+        }
+        text += pick(2) == 0 ? "\n" : "\r\n";
+      } else if (kind < 92) {
+        text += "l " + index(positions) + " " + index(positions) + "\n";
+      } else if (kind < 94) {
+        text += "p " + index(positions) + "\n";
+      } else if (kind < 96) {
+        text += "g part" + std::to_string(pick(6)) + "\n";
+      } else if (kind < 97) {
+        text += "o thing" + std::to_string(pick(4)) + "\n";
+      } else if (kind < 98) {
+        text += "usemtl m" + std::to_string(pick(3)) + "\n";
+      } else if (kind < 99) {
+        text += "s " + std::to_string(pick(3)) + "\n";
+      } else {
+        text += "# " + std::string(static_cast<std::size_t>(pick(300)), 'c') + "\n";
+      }
+    }
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+    for (const BadElementPolicy policy : {BadElementPolicy::fail, BadElementPolicy::skip}) {
+      ObjOptions one;
+      one.read_materials = false;
+      one.on_bad_element = policy;
+      one.threads = 1;
+      one.chunk_bytes = 1 << 30;
+      Result<ObjModel> whole = parse_obj(text, path, one);
+      ASSERT_EQ(whole.ok(), policy == BadElementPolicy::skip || !wrote_bad_index) << file;
+      if (whole.ok()) {
+        EXPECT_EQ(whole->warnings.empty(), !wrote_bad_index) << file;
+      }
+      for (const unsigned threads : {1u, 2u, 3u, 7u}) {
+        ObjOptions split = one;
+        split.threads = threads;
+        split.chunk_bytes = 1 + static_cast<std::size_t>(pick(3000)) * 2;
+        const std::string where = "file " + std::to_string(file) + ", " + std::to_string(threads) +
+                                  " threads, chunks of " + std::to_string(split.chunk_bytes);
+        for (const Result<ObjModel>& parts : {read_obj(path, split), parse_obj(text, path, split)}) {
+          ASSERT_EQ(parts.ok(), whole.ok()) << where;
+          if (!whole.ok()) {
+            EXPECT_EQ(parts.error().message(), whole.error().message()) << where;
+            continue;
+          }
+          EXPECT_EQ(parts->positions, whole->positions) << where;
+          EXPECT_EQ(parts->texcoords, whole->texcoords) << where;
+          EXPECT_EQ(parts->normals, whole->normals) << where;
+          expect_same_elements(parts->faces, whole->faces, where);
+          expect_same_elements(parts->lines, whole->lines, where);
+          expect_same_elements(parts->points, whole->points, where);
+          EXPECT_EQ(parts->objects, whole->objects) << where;
+          EXPECT_EQ(parts->groups, whole->groups) << where;
+          EXPECT_EQ(parts->warnings, whole->warnings) << where;
+        }
+      }
+    }
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ObjReader, UnknownAndUnsupportedStatementsWarnOnce) {
   const ObjModel m = parse("v 0 0 0\ncurv 0 1 1\ncurv 0 1 1\nfrobnicate\n");
   const std::vector<std::string> expected{"model.obj:2:1: 'curv' is not supported; 2 statements ignored",
