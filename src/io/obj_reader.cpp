@@ -163,21 +163,28 @@ std::string utf16_to_utf8(std::string_view text, bool big_endian) {
 // few KiB per chunk: a scan through the file's mapping made the pages it
 // touched resident in the process (about half of a 293 MB file for one
 // touch per 256 KiB: the kernel maps more than the page touched), and they
-// counted in its peak memory. A failed read ends the chunking there;
-// reading that chunk then reports the failure.
+// counted in its peak memory.
+//
+// The first such line after each multiple of chunk_bytes starts a chunk
+// (whether a newline ends a line that continues is seen from the bytes
+// before it alone, so each boundary is found on its own). The multiples are
+// shared out in runs, a run per thread (finding them took 2 to 4% of a
+// two-thread load on one thread); within a run, a multiple that lies
+// before the boundary found last is passed over, so a line of any length
+// is read at most once per thread. A failed read leaves that boundary out;
+// reading the chunk holding that part then reports the failure.
 template <class Read>
-std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, const Read& read) {
+std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, unsigned threads,
+                                      const Read& read) {
   constexpr std::size_t context = 2;  // the bytes before a '\n' that say whether it ends a continued line
-  std::vector<char> window(std::size_t{4} << 10);
-  std::vector<std::size_t> starts{0};
   chunk_bytes = std::max<std::size_t>(chunk_bytes, 1);
-  std::size_t next = chunk_bytes;
-  while (next < size) {
-    std::size_t p = next, start = size;
+  // The first line start after `from` (size when none, or the read failed).
+  const auto line_start_after = [&](std::size_t from_offset, std::vector<char>& window) {
+    std::size_t p = from_offset;
     while (p < size) {
       const std::size_t from = p - std::min(p, context);
       const std::size_t bytes = std::min(window.size(), size - from);
-      if (!read(from, bytes, window.data())) break;
+      if (!read(from, bytes, window.data())) return size;
       const char* w = window.data();
       const void* found = std::memchr(w + (p - from), '\n', bytes - (p - from));
       if (found == nullptr) {
@@ -188,14 +195,25 @@ std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes,
       std::size_t before = newline;
       if (before > 0 && w[before - 1] == '\r') --before;
       p = from + newline + 1;
-      if (from + before == 0 || w[before - 1] != '\\') {
-        start = p;
-        break;
-      }
+      if (from + before == 0 || w[before - 1] != '\\') return p;
     }
-    if (start >= size) break;
-    starts.push_back(start);
-    next = start + chunk_bytes;
+    return size;
+  };
+  const std::size_t multiples = (size - std::min(size, std::size_t{1})) / chunk_bytes;  // those below size
+  std::vector<std::size_t> found(multiples, size);
+  const std::size_t runs = std::clamp<std::size_t>(multiples / 64, 1, threads);
+  parallel_for(runs, static_cast<unsigned>(runs), [&](std::size_t run) {
+    std::vector<char> window(std::size_t{4} << 10);
+    std::size_t last = 0;
+    for (std::size_t k = multiples * run / runs; k < multiples * (run + 1) / runs; ++k) {
+      const std::size_t at = (k + 1) * chunk_bytes;
+      found[k] = last > at ? last : line_start_after(at, window);
+      last = found[k];
+    }
+  });
+  std::vector<std::size_t> starts{0};
+  for (const std::size_t start : found) {
+    if (start < size && start > starts.back()) starts.push_back(start);
   }
   starts.push_back(size);
   return starts;
@@ -810,13 +828,14 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
     std::memcpy(out, data_ + offset, bytes);
     return true;
   };
-  const std::vector<std::size_t> starts = chunk_starts(size_, options_.chunk_bytes, read_text);
+  const unsigned requested_threads = options_.threads == 0 ? hardware_threads() : options_.threads;
+  const std::vector<std::size_t> starts = chunk_starts(size_, options_.chunk_bytes, requested_threads, read_text);
   const std::size_t chunk_count = starts.size() - 1;
   // A thread per 4 chunks at most: for fewer, starting threads costs more
   // than they save (the shared models' spot.obj, 2 chunks: 6.5-7.7 ms on 2
   // threads, 2.1-2.6 ms on one).
   const unsigned threads = static_cast<unsigned>(
-      std::clamp<std::size_t>(chunk_count / 4, 1, options_.threads == 0 ? hardware_threads() : options_.threads));
+      std::clamp<std::size_t>(chunk_count / 4, 1, requested_threads));
   // One parallel loop over all the chunks (a loop per batch left the other
   // thread spinning in OpenMP's barrier while one thread joined the batch).
   // Chunk i is parsed into slot i % slots once the chunk that held the slot
