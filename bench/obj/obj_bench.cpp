@@ -7,8 +7,17 @@
 // the ratios printed are the peers' medians over glint's, on one thread and
 // on --threads, and glint's peak memory (one thread) over the peer's.
 //
+// Before each load the parent touches and frees --warm-mb of memory (1536
+// MB, 0 = none), so that every loader starts from the same memory: in a VM
+// whose balloon reports free pages to the host (virtio-balloon free page
+// reporting), memory that stayed free for a few seconds is given back, and
+// the next process to touch it waits for the host to fault it in again (the
+// kernel's page clearing then took 0.05 to 0.33 s of system time in loads of
+// the same 156 MB, by what ran before); a loader that followed one which
+// had just freed a lot of memory came out faster than one that did not.
+//
 //   glint_bench_obj [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 2]
-//                   [--threads 2] [--keep] [--files NAME,...]
+//                   [--threads 2] [--keep] [--files NAME,...] [--warm-mb 1536]
 //                   [--loaders glint,glint-1t,glint+mesh,fast_obj,tinyobjloader,assimp]
 //
 // The generated models (positions only, and v/vt/vn) are written to a new
@@ -18,6 +27,7 @@
 // fast_obj runs when the build was given GLINT_BENCH_FAST_OBJ_DIR (see
 // CMakeLists.txt).
 
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -206,6 +216,18 @@ void warm_cache(const std::string& path) {
   std::fclose(f);
 }
 
+// Touches `bytes` of fresh memory and frees it: the pages a following
+// process is given first are then ones the host has backed (see the top).
+void warm_memory(std::size_t bytes) {
+  if (bytes == 0) return;
+  void* mapped = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (mapped == MAP_FAILED) return;
+  madvise(mapped, bytes, MADV_HUGEPAGE);
+  auto* bytes_of = static_cast<volatile char*>(mapped);
+  for (std::size_t i = 0; i < bytes; i += 4096) bytes_of[i] = 1;
+  munmap(mapped, bytes);
+}
+
 double load_average() {
   double load[1] = {0};
   return getloadavg(load, 1) == 1 ? load[0] : -1;
@@ -220,7 +242,7 @@ int main(int argc, char** argv) {
     return child_main(argv[2], argv[3], static_cast<unsigned>(std::atoi(argv[4])));
   }
   std::string models = std::string(GLINT_SOURCE_DIR) + "/../shared/models";
-  double size_mb = 250, long_seconds = 2.0;
+  double size_mb = 250, long_seconds = 2.0, warm_mb = 1536;
   int reps = 5, long_reps = 3;
   unsigned threads = 2;
   bool keep = false;
@@ -243,6 +265,8 @@ int main(int argc, char** argv) {
       long_seconds = std::atof(argv[++i]);
     else if (arg == "--threads" && i + 1 < argc)
       threads = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (arg == "--warm-mb" && i + 1 < argc)
+      warm_mb = std::max(0.0, std::atof(argv[++i]));
     else if (arg == "--keep")
       keep = true;
     else if (arg == "--loaders" && i + 1 < argc)
@@ -252,7 +276,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: %s [--models DIR] [--size-mb 250] [--reps 5] [--long-reps 3] [--long-seconds 2]\n"
-                   "       [--threads 2] [--keep] [--files positions,v/vt/vn,...]\n"
+                   "       [--threads 2] [--keep] [--files positions,v/vt/vn,...] [--warm-mb 1536]\n"
                    "       [--loaders %s]\n",
                    argv[0], loader_list.c_str());
       return 2;
@@ -302,8 +326,9 @@ int main(int argc, char** argv) {
   std::printf(
       "seconds = median of %d loads (%d for a loader whose first ones took over %.1f s), each in its own child,\n"
       "the loaders taking turns; wall clock, warm page cache; CPU s = the child's user + system time;\n"
-      "peak = the largest peak RSS of its children (an idle child: %.1f MB); load = 1-minute load average\n\n",
-      reps, long_reps, long_seconds, baseline.peak_mb);
+      "peak = the largest peak RSS of its children (an idle child: %.1f MB); load = 1-minute load average;\n"
+      "%.0f MB of memory touched and freed before each load\n\n",
+      reps, long_reps, long_seconds, baseline.peak_mb, warm_mb);
   const std::vector<std::string> loaders = split_list(loader_list);
   const std::vector<std::string> wanted = split_list(file_filter);
   for (const auto& [label, path] : files) {
@@ -320,6 +345,7 @@ int main(int argc, char** argv) {
         std::vector<Measurement>& done = runs[loader];
         if (!done.empty() && !done.front().ok) continue;
         if (r >= long_reps && summarise(done).seconds > long_seconds) continue;
+        warm_memory(static_cast<std::size_t>(warm_mb * 1e6));
         done.push_back(run_child(self, loader, path, threads));
       }
     }
