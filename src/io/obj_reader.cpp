@@ -171,8 +171,8 @@ std::string utf16_to_utf8(std::string_view text, bool big_endian) {
 // shared out in runs, a run per thread (finding them took 2 to 4% of a
 // two-thread load on one thread); within a run, a multiple that lies
 // before the boundary found last is passed over, so a line of any length
-// is read at most once per thread. A failed read leaves that boundary out;
-// reading the chunk holding that part then reports the failure.
+// is read at most once per thread. A failed read ends its run's boundaries
+// there; reading the chunk that holds that part then reports the failure.
 template <class Read>
 std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, unsigned threads,
                                       const Read& read) {
