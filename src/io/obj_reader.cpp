@@ -174,8 +174,7 @@ std::string utf16_to_utf8(std::string_view text, bool big_endian) {
 // is read at most once per thread. A failed read ends its run's boundaries
 // there; reading the chunk that holds that part then reports the failure.
 template <class Read>
-std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, unsigned threads,
-                                      const Read& read) {
+std::vector<std::size_t> chunk_starts(std::size_t size, std::size_t chunk_bytes, unsigned threads, const Read& read) {
   constexpr std::size_t context = 2;  // the bytes before a '\n' that say whether it ends a continued line
   chunk_bytes = std::max<std::size_t>(chunk_bytes, 1);
   // The first line start after `from` (size when none, or the read failed).
@@ -834,8 +833,7 @@ Result<ObjModel> Reader::run(const std::string& base_dir) {
   // A thread per 4 chunks at most: for fewer, starting threads costs more
   // than they save (the shared models' spot.obj, 2 chunks: 6.5-7.7 ms on 2
   // threads, 2.1-2.6 ms on one).
-  const unsigned threads = static_cast<unsigned>(
-      std::clamp<std::size_t>(chunk_count / 4, 1, requested_threads));
+  const unsigned threads = static_cast<unsigned>(std::clamp<std::size_t>(chunk_count / 4, 1, requested_threads));
   // One parallel loop over all the chunks (a loop per batch left the other
   // thread spinning in OpenMP's barrier while one thread joined the batch).
   // Chunk i is parsed into slot i % slots once the chunk that held the slot
