@@ -77,7 +77,7 @@ double plain_loop_rate(const EscapeParams& p, std::uint64_t& iterations) {
 int main(int argc, char** argv) {
   int size = 1024;
   unsigned threads = 0;
-  std::string only;
+  std::string only, counts_file;
   WidePrecision wide = WidePrecision::automatic;
   glint::bench::Fraktaler3Options peer;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -95,6 +95,8 @@ int main(int argc, char** argv) {
       peer.timeout_seconds = std::atof(argv[i + 1]);
     else if (std::strcmp(argv[i], "--only") == 0)
       only = argv[i + 1];
+    else if (std::strcmp(argv[i], "--counts") == 0)  // each location's counts, uint32 row by row, to FILE.LOCATION
+      counts_file = argv[i + 1];
     else if (std::strcmp(argv[i], "--threads") == 0)
       threads = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (std::strcmp(argv[i], "--wide-precision") == 0)  // auto (default), off or sensitive
@@ -163,6 +165,13 @@ int main(int argc, char** argv) {
         field->stats.reference_length, static_cast<unsigned long long>(field->stats.wide_pixels),
         static_cast<unsigned long long>(field->stats.sensitive_pixels));
     std::fflush(stdout);
+    if (!counts_file.empty()) {
+      std::FILE* out = std::fopen((counts_file + "." + loc.file).c_str(), "wb");
+      if (out == nullptr ||
+          std::fwrite(field->counts.data(), sizeof field->counts[0], field->counts.size(), out) != field->counts.size())
+        std::printf("%s: cannot write the counts\n", counts_file.c_str());
+      if (out != nullptr) std::fclose(out);
+    }
   }
   if (!only.empty() && only != "shallow") return 0;
 

@@ -41,6 +41,7 @@
 
 #include "double_double.h"
 #include "escape_internal.h"
+#include "large_table.h"
 #include "reference.h"
 
 namespace glint::escape::detail {
@@ -278,11 +279,12 @@ struct BlaEntry {
 // index m, of skips 2, 4, 8, ... (levels 0, 1, 2, ...), are
 // entries[first[m]] .. entries[first[m + 1] - 1], so that one pixel's search
 // for its longest skip reads one contiguous run instead of one line of memory
-// per level.
+// per level. Both are large tables (large_table.h: huge pages, filled
+// without zeroing first).
 template <class T>
 struct BlaTable {
-  std::vector<std::uint32_t> first;
-  std::vector<BlaEntry<T>> entries;
+  LargeTable<std::uint32_t> first;
+  LargeTable<BlaEntry<T>> entries;
 };
 
 template <class T>
@@ -424,7 +426,7 @@ BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T&
   // level is merged from the one below, read back from the table itself.
   std::vector<std::size_t> size{n / 2};
   while (size.back() >= 2) size.push_back(size.back() / 2);
-  table.first.assign(n + 2, 0);
+  table.first.resize(n + 2);  // every element set below
   std::size_t total = 0;
   for (std::size_t m = 0; m <= n; ++m) {
     table.first[m] = static_cast<std::uint32_t>(total);
@@ -1264,11 +1266,14 @@ constexpr std::uint32_t scalar_plain_run = 1;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
 // vector_exit_level starting at m (0 where none starts there) for every m.
-std::vector<double> kernel_reference(const Reference& ref, const BlaTable<double>* bla) {
-  std::vector<double> out(4 * (ref.length + 1), 0.0);
+LargeTable<double> kernel_reference(const Reference& ref, const BlaTable<double>* bla) {
+  LargeTable<double> out;
+  out.resize(4 * (ref.length + 1));
   for (std::size_t m = 0; m <= ref.length; ++m) {
     out[4 * m] = ref.z[m].re;
     out[4 * m + 1] = ref.z[m].im;
+    out[4 * m + 2] = 0.0;
+    out[4 * m + 3] = 0.0;
     if (bla != nullptr && m > 0 && !bla->first.empty() && bla->first[m + 1] - bla->first[m] > vector_exit_level)
       out[4 * m + 2] = bla->entries[bla->first[m] + vector_exit_level].radius2;
   }
@@ -1331,7 +1336,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
                            const RenderControl& control, const std::vector<RestartSeries>* series_runs = nullptr) {
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   const bool extended = extended_bla != nullptr;
-  const std::vector<double> reference = kernel_reference(ref, bla);
+  const LargeTable<double> reference = kernel_reference(ref, bla);
   double max_exit_radius2 = 0;
   for (std::size_t m = 0; m <= ref.length; ++m) max_exit_radius2 = std::max(max_exit_radius2, reference[4 * m + 2]);
   const BlaTable<double> no_bla;
