@@ -13,6 +13,7 @@
 
 #include <hwy/highway.h>
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -66,7 +67,7 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
 
   HWY_ALIGN double dzr[streams][max_lanes], dzi[streams][max_lanes], dcr[streams][max_lanes], dci[streams][max_lanes],
       n[streams][max_lanes], zr[streams][max_lanes], zi[streams][max_lanes], escaped_flag[streams][max_lanes],
-      done_flag[streams][max_lanes], tiny_flag[streams][max_lanes];
+      tiny_flag[streams][max_lanes];
   HWY_ALIGN std::int64_t m[streams][max_lanes];
   std::int64_t pixel[streams][max_lanes];
   std::size_t next = 0, active = 0;
@@ -106,7 +107,14 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   const auto tiny_magnitude = hn::Set(d, tiny_for_double);
   hn::Mask<D> tiny[streams];
   for (int s = 0; s < streams; ++s) tiny[s] = hn::FirstN(d, 0);
-  hn::Vec<D> vdzr[streams], vdzi[streams], vdcr[streams], vdci[streams], vn[streams];
+  // Z_1, where every lane that rebases steps to.
+  const auto z1r = hn::Set(d, batch.ref_length >= 1 ? batch.reference[4] : 0.0);
+  const auto z1i = hn::Set(d, batch.ref_length >= 1 ? batch.reference[5] : 0.0);
+  // zm is Z_m of each lane's m, carried from one step to the next: a step
+  // loads Z_(m+1) while it computes (the lane's next value unless it
+  // rebases, when it is Z_1), so that the loads are not in the chain of
+  // dependent operations from one dz to the next.
+  hn::Vec<D> vdzr[streams], vdzi[streams], vdcr[streams], vdci[streams], vn[streams], zmr[streams], zmi[streams];
   hn::Vec<DI> vm[streams];
   auto load_all = [&]() {
     for (int s = 0; s < streams; ++s) {
@@ -116,17 +124,20 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
       vdci[s] = hn::Load(d, dci[s]);
       vn[s] = hn::Load(d, n[s]);
       vm[s] = hn::Load(di, m[s]);
+      ReferenceAt(d, batch.reference, vm[s], zmr[s], zmi[s]);
     }
   };
   load_all();
 
   while (active > 0) {
-    hn::Vec<D> zmr[streams], zmi[streams], fr[streams], fi[streams];
+    hn::Vec<D> fr[streams], fi[streams], next_zmr[streams], next_zmi[streams];
     hn::Mask<D> rebase[streams];
     bool any_retire = false;
+    std::size_t refilled = 0;
     hn::Mask<D> escaped[streams], retire[streams];
     for (int s = 0; s < streams; ++s) {
-      ReferenceAt(d, batch.reference, vm[s], zmr[s], zmi[s]);
+      // At the reference's end the lane rebases, so Z_(m+1) is not needed there.
+      ReferenceAt(d, batch.reference, hn::Min(hn::Add(vm[s], one_index), end_index), next_zmr[s], next_zmi[s]);
       const auto vzr = hn::Add(zmr[s], vdzr[s]), vzi = hn::Add(zmi[s], vdzi[s]);
       const auto r2 = hn::MulAdd(vzr, vzr, hn::Mul(vzi, vzi));
       escaped[s] = hn::Gt(r2, four);
@@ -172,61 +183,93 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
         hn::Store(vn[s], d, n[s]);
         hn::Store(vm[s], di, m[s]);
         hn::Store(hn::IfThenElseZero(escaped[s], one), d, escaped_flag[s]);
-        hn::Store(hn::IfThenElseZero(retire[s], one), d, done_flag[s]);
         hn::Store(hn::IfThenElseZero(tiny[s], one), d, tiny_flag[s]);
         tiny[s] = hn::FirstN(d, 0);
-        for (std::size_t lane = 0; lane < lanes; ++lane) {
-          if (pixel[s][lane] < 0 || done_flag[s][lane] == 0.0) continue;
-          const auto i = static_cast<std::size_t>(pixel[s][lane]);
-          const auto steps = static_cast<std::uint32_t>(n[s][lane]);
-          if (escaped_flag[s][lane] != 0.0) {
-            counts[i] = steps;
-          } else if (steps >= batch.max_iterations) {
-            counts[i] = never_escaped;
-          } else {  // leaves for BLA or for FloatExp with its state
-            counts[i] = tiny_flag[s][lane] != 0.0 ? left_for_extended : left_for_bla;
-            batch.dzr[i] = dzr[s][lane];
-            batch.dzi[i] = dzi[s][lane];
-            batch.m[i] = static_cast<std::uint32_t>(m[s][lane]);
-            batch.n[i] = steps;
+        // Only the retiring lanes, by their bits (usually one of the eight:
+        // a test of every lane mispredicted there).
+        std::uint8_t done_bits[(max_lanes + 7) / 8] = {};
+        hn::StoreMaskBits(d, retire[s], done_bits);
+        for (std::size_t byte = 0; byte * 8 < lanes; ++byte)
+          for (unsigned bits = done_bits[byte]; bits != 0; bits &= bits - 1) {
+            const std::size_t lane = byte * 8 + static_cast<std::size_t>(std::countr_zero(bits));
+            if (pixel[s][lane] < 0) continue;
+            const auto i = static_cast<std::size_t>(pixel[s][lane]);
+            const auto steps = static_cast<std::uint32_t>(n[s][lane]);
+            if (escaped_flag[s][lane] != 0.0) {
+              counts[i] = steps;
+            } else if (steps >= batch.max_iterations) {
+              counts[i] = never_escaped;
+            } else {  // leaves for BLA or for FloatExp with its state
+              counts[i] = tiny_flag[s][lane] != 0.0 ? left_for_extended : left_for_bla;
+              batch.dzr[i] = dzr[s][lane];
+              batch.dzi[i] = dzi[s][lane];
+              batch.m[i] = static_cast<std::uint32_t>(m[s][lane]);
+              batch.n[i] = steps;
+            }
+            zr_out[i] = zr[s][lane];
+            zi_out[i] = zi[s][lane];
+            --active;
+            load_lane(s, lane);
+            if (pixel[s][lane] >= 0) ++refilled;
           }
-          zr_out[i] = zr[s][lane];
-          zi_out[i] = zi[s][lane];
-          --active;
-          load_lane(s, lane);
-        }
       }
       load_all();
-      continue;  // the new lanes' first values must be checked before stepping
+      // The new lanes' first values must be checked before they step: they
+      // (and lanes left idle) are held this time, while the others, whose
+      // checks above stand, step on.
+      for (int s = 0; s < streams; ++s) rebase[s] = hn::AndNot(retire[s], rebase[s]);
     }
     for (int s = 0; s < streams; ++s) {
+      // dz' = dz (2 Z_m + dz) + dc, and for the lanes that rebase the same
+      // from Z_0 with dz = z - Z_0, both computed and one chosen (the same
+      // operations as rebasing first, without the wait for the choice).
+      const auto step = [&](hn::Vec<D> zr0, hn::Vec<D> zi0, hn::Vec<D> dzr0, hn::Vec<D> dzi0, hn::Vec<D>& out_r,
+                            hn::Vec<D>& out_i) {
+        const auto tr = hn::Add(hn::Add(zr0, zr0), dzr0), ti = hn::Add(hn::Add(zi0, zi0), dzi0);
+        out_r = hn::Add(hn::MulSub(dzr0, tr, hn::Mul(dzi0, ti)), vdcr[s]);
+        out_i = hn::Add(hn::MulAdd(dzr0, ti, hn::Mul(dzi0, tr)), vdci[s]);
+      };
+      hn::Vec<D> ndzr, ndzi;
+      step(zmr[s], zmi[s], vdzr[s], vdzi[s], ndzr, ndzi);
+      auto stepped_zmr = next_zmr[s], stepped_zmi = next_zmi[s];
       if (!hn::AllFalse(d, rebase[s])) {
         work.rebases += hn::CountTrue(d, rebase[s]);
+        hn::Vec<D> rebased_r, rebased_i;
+        step(z0r, z0i, fr[s], fi[s], rebased_r, rebased_i);
+        ndzr = hn::IfThenElse(rebase[s], rebased_r, ndzr);
+        ndzi = hn::IfThenElse(rebase[s], rebased_i, ndzi);
         vdzr[s] = hn::IfThenElse(rebase[s], fr[s], vdzr[s]);
         vdzi[s] = hn::IfThenElse(rebase[s], fi[s], vdzi[s]);
         zmr[s] = hn::IfThenElse(rebase[s], z0r, zmr[s]);
         zmi[s] = hn::IfThenElse(rebase[s], z0i, zmi[s]);
         vm[s] = hn::IfThenElse(hn::RebindMask(di, rebase[s]), zero_index, vm[s]);
+        stepped_zmr = hn::IfThenElse(rebase[s], z1r, stepped_zmr);
+        stepped_zmi = hn::IfThenElse(rebase[s], z1i, stepped_zmi);
       }
-      // dz' = dz (2 Z_m + dz) + dc
-      const auto tr = hn::Add(hn::Add(zmr[s], zmr[s]), vdzr[s]), ti = hn::Add(hn::Add(zmi[s], zmi[s]), vdzi[s]);
-      const auto ndzr = hn::Add(hn::MulSub(vdzr[s], tr, hn::Mul(vdzi[s], ti)), vdcr[s]);
-      const auto ndzi = hn::Add(hn::MulAdd(vdzr[s], ti, hn::Mul(vdzi[s], tr)), vdci[s]);
-      if constexpr (kTinyExit) {
-        // Lanes whose step would underflow keep their state and leave next time round.
-        tiny[s] = hn::Lt(hn::Max(hn::Abs(ndzr), hn::Abs(ndzi)), tiny_magnitude);
-        vdzr[s] = hn::IfThenElse(tiny[s], vdzr[s], ndzr);
-        vdzi[s] = hn::IfThenElse(tiny[s], vdzi[s], ndzi);
-        vm[s] = hn::IfThenElse(hn::RebindMask(di, tiny[s]), vm[s], hn::Add(vm[s], one_index));
-        vn[s] = hn::IfThenElse(tiny[s], vn[s], hn::Add(vn[s], one));
+      if (kTinyExit || any_retire) {
+        // Lanes whose step would underflow keep their state and leave next
+        // time round; held lanes keep theirs.
+        auto keep = any_retire ? retire[s] : hn::FirstN(d, 0);
+        if constexpr (kTinyExit) {
+          tiny[s] = hn::AndNot(keep, hn::Lt(hn::Max(hn::Abs(ndzr), hn::Abs(ndzi)), tiny_magnitude));
+          keep = hn::Or(keep, tiny[s]);
+        }
+        vdzr[s] = hn::IfThenElse(keep, vdzr[s], ndzr);
+        vdzi[s] = hn::IfThenElse(keep, vdzi[s], ndzi);
+        zmr[s] = hn::IfThenElse(keep, zmr[s], stepped_zmr);
+        zmi[s] = hn::IfThenElse(keep, zmi[s], stepped_zmi);
+        vm[s] = hn::IfThenElse(hn::RebindMask(di, keep), vm[s], hn::Add(vm[s], one_index));
+        vn[s] = hn::IfThenElse(keep, vn[s], hn::Add(vn[s], one));
       } else {
         vdzr[s] = ndzr;
         vdzi[s] = ndzi;
+        zmr[s] = stepped_zmr;
+        zmi[s] = stepped_zmi;
         vm[s] = hn::Add(vm[s], one_index);
         vn[s] = hn::Add(vn[s], one);
       }
     }
-    work.steps += active;
+    work.steps += active - refilled;
   }
   return work;
 }
