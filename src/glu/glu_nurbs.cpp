@@ -14,6 +14,8 @@
 #include <glint/geometry/nurbs.h>
 #include <glint/gl/context.h>
 
+#include "glu_nurbs_rect.h"
+
 class GLUnurbs {
  public:
   std::map<GLenum, float> properties{{GLU_SAMPLING_TOLERANCE, 50.0f},
@@ -384,8 +386,14 @@ void gluEndSurface(GLUnurbs* nurb) {
     return fail(nurb, "trimming loops: " + valid.error().message());
   }
   const auto mode = GLenum(nurb->properties.at(GLU_DISPLAY_MODE));
-  auto mesh = geometry::tessellate(*nurb->surface, sampling_of(nurb), nurb->trims,
-                                   mode == GLU_FILL ? geometry::SurfaceStyle::fill : geometry::SurfaceStyle::outline);
+  const geometry::Sampling sampling = sampling_of(nurb);
+  // The trimmed patches whose libnurbs tessellation glint reproduces take it; the rest glint's own clipping.
+  std::optional<geometry::Mesh> libnurbs;
+  if (mode == GLU_FILL) libnurbs = tessellate_rectangle_trim(*nurb->surface, sampling, nurb->trims);
+  Result<geometry::Mesh> mesh =
+      libnurbs ? Result<geometry::Mesh>(std::move(*libnurbs))
+               : geometry::tessellate(*nurb->surface, sampling, nurb->trims,
+                                      mode == GLU_FILL ? geometry::SurfaceStyle::fill : geometry::SurfaceStyle::outline);
   nurb->surface.reset();
   nurb->trims.clear();
   if (!mesh) return fail(nurb, mesh.error().message());

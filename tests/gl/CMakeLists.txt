@@ -165,3 +165,18 @@ add_dependencies(glint_gl_tests glint_tess_driver_glint glint_tess_driver_mesa)
 target_compile_definitions(glint_gl_tests PRIVATE
   GLINT_TESS_DRIVER_GLINT="$<TARGET_FILE:glint_tess_driver_glint>"
   GLINT_TESS_DRIVER_MESA="$<TARGET_FILE:glint_tess_driver_mesa>")
+
+# The NURBS tessellator comparison (nurbs_compare_test.cpp): nurbs/nurbs_driver.c
+# built against glint's GLU and against Mesa's libGLU, their callback streams compared.
+add_executable(glint_nurbs_driver_glint ${CMAKE_CURRENT_SOURCE_DIR}/nurbs/nurbs_driver.c)
+target_link_libraries(glint_nurbs_driver_glint PRIVATE glint::gl m)
+add_executable(glint_nurbs_driver_mesa ${CMAKE_CURRENT_SOURCE_DIR}/nurbs/nurbs_driver.c)
+target_link_libraries(glint_nurbs_driver_mesa PRIVATE PkgConfig::GL_MESA_GLUT m)
+if(GLINT_SANITIZE)
+  target_compile_options(glint_nurbs_driver_glint PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(glint_nurbs_driver_glint PRIVATE -fsanitize=address,undefined)
+endif()
+add_dependencies(glint_gl_tests glint_nurbs_driver_glint glint_nurbs_driver_mesa)
+target_compile_definitions(glint_gl_tests PRIVATE
+  GLINT_NURBS_DRIVER_GLINT="$<TARGET_FILE:glint_nurbs_driver_glint>"
+  GLINT_NURBS_DRIVER_MESA="$<TARGET_FILE:glint_nurbs_driver_mesa>")

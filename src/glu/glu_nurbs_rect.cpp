@@ -1,0 +1,298 @@
+// libnurbs' rectangle path (slicer.cc's triangulateRectGen and the surface
+// evaluator's evalUStrip / evalVStrip), written from its behaviour: the
+// streams it produces are checked against Mesa's libGLU at test time
+// (tests/gl/nurbs_compare_test.cpp).
+#include "glu_nurbs_rect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+namespace glint::glu {
+namespace {
+
+// A single Bézier patch: libnurbs splits anything else at its knots first.
+bool single_bezier_patch(const geometry::NurbsSurface& surface) {
+  return surface.count_u == surface.order_u && surface.count_v == surface.order_v;
+}
+
+// The largest magnitude of the projected patch's (s_partial, t_partial)
+// partial derivative, as libnurbs bounds it from the control net
+// (Mapdesc::calcPartialVelocity): the largest forward difference of that
+// order times (n - 1) (n - 2) ... / range^k per direction; nothing where the
+// net crosses infinity. libnurbs computes in float (REAL), and so does this.
+std::optional<float> partial_bound(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling,
+                                   int s_partial, int t_partial) {
+  const int rows = surface.count_u, columns = surface.count_v;
+  std::vector<glm::vec3> net(std::size_t(rows) * std::size_t(columns));
+  const double first_w = (sampling.to_screen * surface.at(0, 0)).w;
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < columns; ++j) {
+      const glm::dvec4 q = sampling.to_screen * surface.at(i, j);
+      if (q.w == 0 || (q.w > 0) != (first_w > 0)) return std::nullopt;
+      net[std::size_t(i) * columns + j] = glm::vec3(glm::dvec3(q) / q.w);
+    }
+  }
+  auto at = [&](int i, int j) -> glm::vec3& { return net[std::size_t(i) * columns + j]; };
+  for (int pass = 0; pass < s_partial; ++pass)
+    for (int i = 0; i + pass + 1 < rows; ++i)
+      for (int j = 0; j < columns; ++j) at(i, j) = at(i + 1, j) - at(i, j);
+  for (int pass = 0; pass < t_partial; ++pass)
+    for (int j = 0; j + pass + 1 < columns; ++j)
+      for (int i = 0; i + s_partial < rows; ++i) at(i, j) = at(i, j + 1) - at(i, j);
+  float largest = 0;
+  for (int i = 0; i + s_partial < rows; ++i)
+    for (int j = 0; j + t_partial < columns; ++j) largest = std::max(largest, glm::dot(at(i, j), at(i, j)));
+  const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
+  const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
+  float factor = 1;
+  for (int k = 0; k < s_partial; ++k) factor *= float(rows - 1 - k) / s_range;
+  for (int k = 0; k < t_partial; ++k) factor *= float(columns - 1 - k) / t_range;
+  return factor * std::sqrt(largest);
+}
+
+struct Steps {
+  float du, dv;
+};
+
+// The interior steps libnurbs' Patch::getstepsize chooses for each sampling
+// method, each capped at its range.
+std::optional<Steps> interior_steps(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling) {
+  const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
+  const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
+  const auto tolerance = float(sampling.tolerance);
+  switch (sampling.method) {
+    case geometry::SamplingMethod::domain_distance: {
+      // GLU_U_STEP / GLU_V_STEP samples per unit of parameter.
+      const float s_samples = float(sampling.u_step) * s_range, t_samples = float(sampling.v_step) * t_range;
+      return Steps{s_samples >= 1 ? s_range / s_samples : s_range, t_samples >= 1 ? t_range / t_samples : t_range};
+    }
+    case geometry::SamplingMethod::path_length: {
+      const std::optional<float> ms = partial_bound(surface, sampling, 1, 0);
+      const std::optional<float> mt = partial_bound(surface, sampling, 0, 1);
+      if (!ms || !mt) return std::nullopt;
+      Steps steps{s_range, t_range};
+      if (*ms != 0 && *mt != 0) {
+        steps.du = std::min(tolerance / (2 * *ms), s_range);
+        steps.dv = std::min(tolerance / (2 * *mt), t_range);
+      } else if (*ms != 0) {
+        steps.du = tolerance < *ms * s_range ? tolerance / *ms : s_range;
+      } else if (*mt != 0) {
+        steps.dv = tolerance < *mt * t_range ? tolerance / *mt : t_range;
+      }
+      return steps;
+    }
+    case geometry::SamplingMethod::parametric_error: {
+      const std::optional<float> ss = partial_bound(surface, sampling, 2, 0);
+      const std::optional<float> st = partial_bound(surface, sampling, 1, 1);
+      const std::optional<float> tt = partial_bound(surface, sampling, 0, 2);
+      if (!ss || !st || !tt) return std::nullopt;
+      Steps steps{s_range, t_range};
+      if (*ss != 0 && *tt != 0) {
+        const float ss_root = std::sqrt(*ss), tt_root = std::sqrt(*tt);
+        steps.du = std::min(std::sqrt(4 * tolerance * ss_root / (*ss * ss_root + *st * tt_root)), s_range);
+        steps.dv = std::min(std::sqrt(4 * tolerance * tt_root / (*tt * tt_root + *st * ss_root)), t_range);
+      } else if (*ss != 0) {
+        const float x = t_range * *st;
+        steps.du = std::min((std::sqrt(x * x + 8 * tolerance * *ss) - x) / *ss, s_range);
+      } else if (*tt != 0) {
+        const float x = s_range * *st;
+        steps.dv = std::min((std::sqrt(x * x + 8 * tolerance * *tt) - x) / *tt, t_range);
+      } else if (4 * tolerance <= *st * s_range * t_range) {
+        const float area = 4 * tolerance / *st;
+        steps.du = std::min(std::sqrt(area * s_range / t_range), s_range);
+        steps.dv = std::min(std::sqrt(area * t_range / s_range), t_range);
+      }
+      return steps;
+    }
+  }
+  return std::nullopt;
+}
+
+struct Rectangle {
+  float u_min, u_max, v_min, v_max;
+};
+
+// The loop as an axis-aligned counter-clockwise rectangle of four corners.
+std::optional<Rectangle> rectangle_of(const geometry::TrimLoop& loop) {
+  if (loop.points.size() != 5 || loop.points.front() != loop.points.back()) return std::nullopt;
+  if (!(geometry::signed_area(loop) > 0)) return std::nullopt;
+  Rectangle r{float(loop.points[0].x), float(loop.points[0].x), float(loop.points[0].y), float(loop.points[0].y)};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const glm::dvec2 a = loop.points[k], b = loop.points[k + 1];
+    if (a.x != b.x && a.y != b.y) return std::nullopt;
+    if (a == b) return std::nullopt;
+    r.u_min = std::min(r.u_min, float(a.x));
+    r.u_max = std::max(r.u_max, float(a.x));
+    r.v_min = std::min(r.v_min, float(a.y));
+    r.v_max = std::max(r.v_max, float(a.y));
+  }
+  return r;
+}
+
+// Interior grid lines: libnurbs counts them as 1 + int(extent / step) along u
+// but int(extent / step) along v (slice_new's 3 + and 2 +), and places them
+// by repeated float addition.
+std::vector<float> grid_lines(float low, float high, int count) {
+  std::vector<float> lines;
+  const float step = (high - low) / float(count + 1);
+  float value = low + step;
+  for (int i = 0; i < count; ++i, value += step) lines.push_back(value);
+  return lines;
+}
+
+struct Sample {
+  float along;  // the coordinate the merge scans
+  glm::dvec2 uv;
+};
+
+class MeshBuilder {
+ public:
+  explicit MeshBuilder(const geometry::NurbsSurface& surface) : surface_(surface) {}
+
+  void begin(geometry::Primitive type) {
+    mesh_.ranges.push_back({type, std::uint32_t(mesh_.indices.size()), 0});
+  }
+  void vertex(const glm::dvec2& uv) {
+    mesh_.positions.push_back(glm::vec3(geometry::evaluate(surface_, uv.x, uv.y)));
+    mesh_.normals.push_back(glm::vec3(geometry::normal(surface_, uv.x, uv.y)));
+    mesh_.indices.push_back(std::uint32_t(mesh_.positions.size() - 1));
+    ++mesh_.ranges.back().count;
+  }
+  geometry::Mesh take() { return std::move(mesh_); }
+
+ private:
+  const geometry::NurbsSurface& surface_;
+  geometry::Mesh mesh_;
+};
+
+// Joins two rows of samples, each sorted by `along`, with triangle fans,
+// scanning from the low end: evalUStrip's merge (first = the upper row) and
+// evalVStrip's (first = the left row), which are the same walk. The fans and
+// their vertex order are libnurbs'; it lists the first row's vertices in
+// reverse "for two-sided lighting".
+void join_rows(MeshBuilder& out, std::span<const Sample> first, std::span<const Sample> second) {
+  std::size_t i = 0, j = 0;
+  glm::dvec2 lead;
+  if (first[0].along <= second[0].along) {
+    lead = first[0].uv;
+    i = 1;
+  } else {
+    lead = second[0].uv;
+    j = 1;
+  }
+  for (;;) {
+    if (i >= first.size()) {
+      if (j + 1 < second.size()) {
+        out.begin(geometry::Primitive::triangle_fan);
+        out.vertex(lead);
+        for (; j < second.size(); ++j) out.vertex(second[j].uv);
+      }
+      return;
+    }
+    if (j >= second.size()) {
+      if (i + 1 < first.size()) {
+        out.begin(geometry::Primitive::triangle_fan);
+        out.vertex(lead);
+        for (std::size_t k = first.size(); k-- > i;) out.vertex(first[k].uv);
+      }
+      return;
+    }
+    out.begin(geometry::Primitive::triangle_fan);
+    if (first[i].along <= second[j].along) {
+      std::size_t last = i;
+      while (last + 1 < first.size() && first[last + 1].along <= second[j].along) ++last;
+      out.vertex(second[j].uv);
+      for (std::size_t k = last + 1; k-- > i;) out.vertex(first[k].uv);
+      out.vertex(lead);
+      lead = first[last].uv;
+      i = last + 1;
+    } else {
+      out.vertex(first[i].uv);
+      out.vertex(lead);
+      for (; j < second.size() && second[j].along < first[i].along; ++j) out.vertex(second[j].uv);
+      lead = second[j - 1].uv;
+    }
+  }
+}
+
+std::vector<Sample> row_at_v(float v, std::span<const float> us) {
+  std::vector<Sample> row;
+  for (float u : us) row.push_back({u, glm::dvec2(u, v)});
+  return row;
+}
+
+std::vector<Sample> column_at_u(float u, std::span<const float> vs) {
+  std::vector<Sample> column;
+  for (float v : vs) column.push_back({v, glm::dvec2(u, v)});
+  return column;
+}
+
+// The grid between the innermost lines as quad strips, as the surface
+// evaluator's mapmesh2f reports a surfgrid(us.front(), us.back(), vs.back(),
+// vs.front()) mesh: the grid's points recomputed as first + i x step in
+// float, its far end exact; one strip per column (u pair, v ascending) when
+// there are at least as many columns as rows, else one per row from the top
+// (v pair, u descending).
+void emit_grid(MeshBuilder& out, std::span<const float> us, std::span<const float> vs) {
+  const int nu = int(us.size()) - 1, nv = int(vs.size()) - 1;
+  if (nu < 1 || nv < 1) return;
+  const float u0 = us.front(), u1 = us.back(), v0 = vs.back(), v1 = vs.front();
+  const float du = (u1 - u0) / float(nu), dv = (v1 - v0) / float(nv);
+  auto u_at = [&](int i) { return i == nu ? u1 : u0 + float(i) * du; };
+  auto v_at = [&](int j) { return j == nv ? v1 : v0 + float(j) * dv; };
+  if (nu >= nv) {
+    for (int i = 0; i < nu; ++i) {
+      out.begin(geometry::Primitive::quad_strip);
+      for (int j = nv; j >= 0; --j) {
+        out.vertex(glm::dvec2(u_at(i), v_at(j)));
+        out.vertex(glm::dvec2(u_at(i + 1), v_at(j)));
+      }
+    }
+  } else {
+    for (int i = 0; i < nv; ++i) {
+      out.begin(geometry::Primitive::quad_strip);
+      for (int j = nu; j >= 0; --j) {
+        out.vertex(glm::dvec2(u_at(j), v_at(i + 1)));
+        out.vertex(glm::dvec2(u_at(j), v_at(i)));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<geometry::Mesh> tessellate_rectangle_trim(const geometry::NurbsSurface& surface,
+                                                        const geometry::Sampling& sampling,
+                                                        std::span<const geometry::TrimLoop> loops) {
+  if (loops.size() != 1 || !single_bezier_patch(surface)) return std::nullopt;
+  const std::optional<Rectangle> rect = rectangle_of(loops[0]);
+  if (!rect) return std::nullopt;
+
+  const std::optional<Steps> steps = interior_steps(surface, sampling);
+  if (!steps) return std::nullopt;
+  const float du = steps->du, dv = steps->dv;
+
+  const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
+  const int u_lines = du > width ? 0 : 1 + int(width / du);
+  const int v_lines = dv >= height ? 0 : int(height / dv);
+  if (u_lines < 1 || v_lines < 1) return std::nullopt;  // libnurbs' triangulateRect, not done here
+  const std::vector<float> us = grid_lines(rect->u_min, rect->u_max, u_lines);
+  const std::vector<float> vs = grid_lines(rect->v_min, rect->v_max, v_lines);
+
+  MeshBuilder out(surface);
+  const std::vector<Sample> top = row_at_v(rect->v_max, std::vector<float>{rect->u_min, rect->u_max});
+  const std::vector<Sample> bottom = row_at_v(rect->v_min, std::vector<float>{rect->u_min, rect->u_max});
+  const std::vector<Sample> left = column_at_u(rect->u_min, std::vector<float>{rect->v_min, rect->v_max});
+  const std::vector<Sample> right = column_at_u(rect->u_max, std::vector<float>{rect->v_min, rect->v_max});
+  join_rows(out, top, row_at_v(vs.back(), us));
+  join_rows(out, row_at_v(vs.front(), us), bottom);
+  join_rows(out, left, column_at_u(us.front(), vs));
+  join_rows(out, column_at_u(us.back(), vs), right);
+  emit_grid(out, us, vs);
+  return out.take();
+}
+
+}  // namespace glint::glu

@@ -1,0 +1,141 @@
+/* Drives GLU's NURBS tessellator (GLU_NURBS_TESSELLATOR mode) through a set
+ * of trimmed bicubic patches and prints every callback, one per line:
+ * "begin TYPE", "n X Y Z", "v X Y Z", "end", "error CODE". The sampling
+ * matrices are loaded by hand (the Programming Guide's trim.c view), so no
+ * GL context is needed. Built twice from this source, against glint's GLU
+ * and against Mesa's libGLU, so that nurbs_compare_test.cpp can compare the
+ * two streams.
+ *   nurbs_driver NAME */
+#include <GL/glu.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static void GLAPIENTRY on_begin(GLenum type) { printf("begin %u\n", type); }
+static void GLAPIENTRY on_vertex(GLfloat* v) { printf("v %.5f %.5f %.5f\n", v[0], v[1], v[2]); }
+static void GLAPIENTRY on_normal(GLfloat* n) { printf("n %.4f %.4f %.4f\n", n[0], n[1], n[2]); }
+static void GLAPIENTRY on_end(void) { printf("end\n"); }
+static void GLAPIENTRY on_error(GLenum code) { printf("error %u\n", code); }
+
+/* Column-major a = a * b. */
+static void multiply(GLfloat a[16], const GLfloat b[16]) {
+  GLfloat out[16];
+  int row, column, k;
+  for (column = 0; column < 4; ++column)
+    for (row = 0; row < 4; ++row) {
+      GLfloat sum = 0;
+      for (k = 0; k < 4; ++k) sum += a[k * 4 + row] * b[column * 4 + k];
+      out[column * 4 + row] = sum;
+    }
+  memcpy(a, out, sizeof out);
+}
+
+/* trim.c's view: gluPerspective(45, 1, 3, 8) in a 500 x 500 viewport, the
+ * patch at z = -5, turned 330 degrees about x and halved. */
+static void load_trim_view(GLUnurbs* nurb) {
+  const double f = 1 / tan(M_PI / 8), angle = 330 * M_PI / 180;
+  GLfloat projection[16] = {0};
+  GLfloat modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5, 1};
+  const GLfloat rotation[16] = {1, 0, 0, 0, 0, (GLfloat)cos(angle), (GLfloat)sin(angle), 0,
+                                0, (GLfloat)-sin(angle), (GLfloat)cos(angle), 0, 0, 0, 0, 1};
+  const GLfloat scale[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 1};
+  const GLint viewport[4] = {0, 0, 500, 500};
+  projection[0] = projection[5] = (GLfloat)f;
+  projection[10] = (8 + 3) / (3.0f - 8);
+  projection[11] = -1;
+  projection[14] = 2 * 8 * 3 / (3.0f - 8);
+  multiply(modelview, rotation);
+  multiply(modelview, scale);
+  gluLoadSamplingMatrices(nurb, modelview, projection, viewport);
+}
+
+/* trim.c's hill: 4 x 4 control points from -3 to 3 in x and y. */
+static GLfloat hill[4][4][3];
+static void make_hill(void) {
+  int u, v;
+  for (u = 0; u < 4; ++u)
+    for (v = 0; v < 4; ++v) {
+      hill[u][v][0] = 2.0f * ((GLfloat)u - 1.5f);
+      hill[u][v][1] = 2.0f * ((GLfloat)v - 1.5f);
+      hill[u][v][2] = (u == 1 || u == 2) && (v == 1 || v == 2) ? 3.0f : -3.0f;
+    }
+}
+
+static void pwl(GLUnurbs* nurb, GLfloat* points, int count) {
+  gluBeginTrim(nurb);
+  gluPwlCurve(nurb, count, points, 2, GLU_MAP1_TRIM_2);
+  gluEndTrim(nurb);
+}
+
+static GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+
+static void outer_boundary(GLUnurbs* nurb) {
+  GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  pwl(nurb, &edge[0][0], 5);
+}
+
+int main(int argc, char** argv) {
+  const char* name = argc > 1 ? argv[1] : "";
+  GLUnurbs* nurb = gluNewNurbsRenderer();
+  make_hill();
+  gluNurbsProperty(nurb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+  gluNurbsProperty(nurb, GLU_AUTO_LOAD_MATRIX, GL_FALSE);
+  load_trim_view(nurb);
+  gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 25.0f);
+  gluNurbsCallback(nurb, GLU_NURBS_BEGIN, (_GLUfuncptr)on_begin);
+  gluNurbsCallback(nurb, GLU_NURBS_VERTEX, (_GLUfuncptr)on_vertex);
+  gluNurbsCallback(nurb, GLU_NURBS_NORMAL, (_GLUfuncptr)on_normal);
+  gluNurbsCallback(nurb, GLU_NURBS_END, (_GLUfuncptr)on_end);
+  gluNurbsCallback(nurb, GLU_NURBS_ERROR, (_GLUfuncptr)on_error);
+
+  if (strcmp(name, "outer_domain_distance") == 0) {
+    gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nurb, GLU_U_STEP, 20);
+    gluNurbsProperty(nurb, GLU_V_STEP, 30);
+  } else if (strcmp(name, "outer_parametric_error") == 0) {
+    gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    gluNurbsProperty(nurb, GLU_PARAMETRIC_TOLERANCE, 0.5f);
+  }
+
+  gluBeginSurface(nurb);
+  gluNurbsSurface(nurb, 8, knots, 8, knots, 4 * 3, 3, &hill[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  if (strcmp(name, "outer") == 0) {
+    outer_boundary(nurb);
+  } else if (strcmp(name, "outer_domain_distance") == 0 || strcmp(name, "outer_parametric_error") == 0) {
+    outer_boundary(nurb);
+  } else if (strcmp(name, "inner_rectangle") == 0) {
+    GLfloat rectangle[5][2] = {{0.2f, 0.3f}, {0.7f, 0.3f}, {0.7f, 0.8f}, {0.2f, 0.8f}, {0.2f, 0.3f}};
+    pwl(nurb, &rectangle[0][0], 5);
+  } else if (strcmp(name, "hole") == 0) {
+    GLfloat hole[5][2] = {{0.3f, 0.3f}, {0.3f, 0.6f}, {0.6f, 0.6f}, {0.6f, 0.3f}, {0.3f, 0.3f}};
+    outer_boundary(nurb);
+    pwl(nurb, &hole[0][0], 5);
+  } else if (strcmp(name, "triangle_hole") == 0) {
+    GLfloat triangle[4][2] = {{0.3f, 0.3f}, {0.5f, 0.7f}, {0.7f, 0.35f}, {0.3f, 0.3f}};
+    outer_boundary(nurb);
+    pwl(nurb, &triangle[0][0], 4);
+  } else if (strcmp(name, "curve_hole") == 0) {
+    GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
+    GLfloat back[2][2] = {{0.75f, 0.5f}, {0.25f, 0.5f}};
+    outer_boundary(nurb);
+    gluBeginTrim(nurb);
+    gluNurbsCurve(nurb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
+    gluPwlCurve(nurb, 2, &back[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nurb);
+  } else if (strcmp(name, "trim") == 0) {
+    GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
+    GLfloat back[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
+    outer_boundary(nurb);
+    gluBeginTrim(nurb);
+    gluNurbsCurve(nurb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
+    gluPwlCurve(nurb, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nurb);
+  } else if (strcmp(name, "untrimmed") != 0) {
+    fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
+    return 2;
+  }
+  gluEndSurface(nurb);
+  gluDeleteNurbsRenderer(nurb);
+  return 0;
+}
