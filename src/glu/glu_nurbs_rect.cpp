@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <vector>
+
+#include <GL/glu.h>
 
 #include <glm/geometric.hpp>
 
@@ -262,15 +265,143 @@ void emit_grid(MeshBuilder& out, std::span<const float> us, std::span<const floa
   }
 }
 
+// Whether the segment a-b meets the open cell [u0, u1] x [v0, v1]
+// (Liang-Barsky clipping against the cell).
+bool segment_meets_cell(glm::dvec2 a, glm::dvec2 b, double u0, double u1, double v0, double v1) {
+  double enter = 0, leave = 1;
+  const glm::dvec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - u0, u1 - a.x, a.y - v0, v1 - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] <= 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) enter = std::max(enter, t);
+    else leave = std::min(leave, t);
+  }
+  return enter < leave;
+}
+
+// Whether p is inside the closed polyline (crossings of a ray towards +u).
+bool inside_loop(const geometry::TrimLoop& loop, glm::dvec2 p) {
+  bool inside = false;
+  for (std::size_t k = 0; k + 1 < loop.points.size(); ++k) {
+    const glm::dvec2 a = loop.points[k], b = loop.points[k + 1];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x)) inside = !inside;
+  }
+  return inside;
+}
+
+bool loop_meets_cell(const geometry::TrimLoop& loop, double u0, double u1, double v0, double v1) {
+  for (std::size_t k = 0; k + 1 < loop.points.size(); ++k)
+    if (segment_meets_cell(loop.points[k], loop.points[k + 1], u0, u1, v0, v1)) return true;
+  return false;
+}
+
+// One grid cell less the holes that cross it, through GLU's polygon
+// tessellator (the cell counter-clockwise, the holes clockwise, the
+// positive winding rule), as triangles.
+class CellCutter {
+ public:
+  CellCutter() : tess_(gluNewTess()) {
+    gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+    gluTessNormal(tess_, 0, 0, 1);
+    gluTessCallback(tess_, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+    gluTessCallback(tess_, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
+    gluTessCallback(tess_, GLU_TESS_EDGE_FLAG_DATA, reinterpret_cast<_GLUfuncptr>(&on_edge_flag));
+  }
+  ~CellCutter() { gluDeleteTess(tess_); }
+  CellCutter(const CellCutter&) = delete;
+  CellCutter& operator=(const CellCutter&) = delete;
+
+  // The kept triangles' corners, three per triangle, counter-clockwise in (u, v).
+  std::vector<glm::dvec2> cut(double u0, double u1, double v0, double v1,
+                              std::span<const geometry::TrimLoop* const> holes) {
+    corners_.clear();
+    points_.clear();
+    gluTessBeginPolygon(tess_, this);
+    const glm::dvec2 cell[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+    contour(cell);
+    for (const geometry::TrimLoop* hole : holes)
+      contour(std::span<const glm::dvec2>(hole->points.data(), hole->points.size() - 1));
+    gluTessEndPolygon(tess_);
+    return corners_;
+  }
+
+ private:
+  void contour(std::span<const glm::dvec2> points) {
+    gluTessBeginContour(tess_);
+    for (const glm::dvec2& p : points) {
+      points_.push_back(glm::dvec3(p, 0));
+      gluTessVertex(tess_, &points_.back().x, &points_.back());
+    }
+    gluTessEndContour(tess_);
+  }
+  static void GLAPIENTRY on_vertex(void* vertex, void* self) {
+    const auto* p = static_cast<const glm::dvec3*>(vertex);
+    static_cast<CellCutter*>(self)->corners_.push_back(glm::dvec2(*p));
+  }
+  static void GLAPIENTRY on_combine(GLdouble coords[3], void*[4], GLfloat[4], void** out, void* self) {
+    auto* cutter = static_cast<CellCutter*>(self);
+    cutter->points_.push_back(glm::dvec3(coords[0], coords[1], coords[2]));
+    *out = &cutter->points_.back();
+  }
+  // Its presence makes the tessellator report separate triangles.
+  static void GLAPIENTRY on_edge_flag(GLboolean, void*) {}
+
+  GLUtesselator* tess_;
+  std::deque<glm::dvec3> points_;  // stable addresses for the tessellator
+  std::vector<glm::dvec2> corners_;
+};
+
+// The grid between the innermost lines with holes in it. Not libnurbs'
+// triangulation (its slicer cuts the loops at the grid lines and
+// triangulates the pieces as monotone polygons): the cells no hole touches
+// are kept whole, split along the diagonal libnurbs' strips use (low u low v
+// to high u high v), those a hole crosses are cut by GLU's polygon
+// tessellator, and those inside a hole are dropped.
+void emit_grid_with_holes(MeshBuilder& out, std::span<const float> us, std::span<const float> vs,
+                          std::span<const geometry::TrimLoop* const> holes) {
+  CellCutter cutter;
+  out.begin(geometry::Primitive::triangles);
+  std::vector<const geometry::TrimLoop*> crossing;
+  for (std::size_t row = 0; row + 1 < vs.size(); ++row) {
+    for (std::size_t column = 0; column + 1 < us.size(); ++column) {
+      const double u0 = us[column], u1 = us[column + 1], v0 = vs[row], v1 = vs[row + 1];
+      crossing.clear();
+      bool inside_hole = false;
+      for (const geometry::TrimLoop* hole : holes) {
+        if (loop_meets_cell(*hole, u0, u1, v0, v1)) crossing.push_back(hole);
+        else if (inside_loop(*hole, glm::dvec2((u0 + u1) / 2, (v0 + v1) / 2)))
+          inside_hole = true;
+      }
+      if (!crossing.empty()) {
+        for (const glm::dvec2& corner : cutter.cut(u0, u1, v0, v1, crossing)) out.vertex(corner);
+      } else if (!inside_hole) {
+        for (const glm::dvec2& corner : {glm::dvec2(u0, v0), glm::dvec2(u1, v1), glm::dvec2(u0, v1),
+                                         glm::dvec2(u0, v0), glm::dvec2(u1, v0), glm::dvec2(u1, v1)})
+          out.vertex(corner);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<geometry::Mesh> tessellate_rectangle_trim(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
-  if (loops.size() != 1 || !single_bezier_patch(surface)) return std::nullopt;
+  if (loops.empty() || !single_bezier_patch(surface)) return std::nullopt;
+  // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside its grid.
   const std::optional<Rectangle> rect = rectangle_of(loops[0]);
   if (!rect) return std::nullopt;
-
+  std::vector<const geometry::TrimLoop*> holes;
+  for (const geometry::TrimLoop& loop : loops.subspan(1)) {
+    if (!(geometry::signed_area(loop) < 0)) return std::nullopt;
+    holes.push_back(&loop);
+  }
   const std::optional<Steps> steps = interior_steps(surface, sampling);
   if (!steps) return std::nullopt;
   const float du = steps->du, dv = steps->dv;
@@ -282,6 +413,10 @@ std::optional<geometry::Mesh> tessellate_rectangle_trim(const geometry::NurbsSur
   const std::vector<float> us = grid_lines(rect->u_min, rect->u_max, u_lines);
   const std::vector<float> vs = grid_lines(rect->v_min, rect->v_max, v_lines);
 
+  for (const geometry::TrimLoop* hole : holes)
+    for (const glm::dvec2& p : hole->points)
+      if (!(p.x > us.front() && p.x < us.back() && p.y > vs.front() && p.y < vs.back())) return std::nullopt;
+
   MeshBuilder out(surface);
   const std::vector<Sample> top = row_at_v(rect->v_max, std::vector<float>{rect->u_min, rect->u_max});
   const std::vector<Sample> bottom = row_at_v(rect->v_min, std::vector<float>{rect->u_min, rect->u_max});
@@ -291,7 +426,8 @@ std::optional<geometry::Mesh> tessellate_rectangle_trim(const geometry::NurbsSur
   join_rows(out, row_at_v(vs.front(), us), bottom);
   join_rows(out, left, column_at_u(us.front(), vs));
   join_rows(out, column_at_u(us.back(), vs), right);
-  emit_grid(out, us, vs);
+  if (holes.empty()) emit_grid(out, us, vs);
+  else emit_grid_with_holes(out, us, vs, holes);
   return out.take();
 }
 
