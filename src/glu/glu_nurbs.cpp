@@ -14,7 +14,7 @@
 #include <glint/geometry/nurbs.h>
 #include <glint/gl/context.h>
 
-#include "glu_nurbs_rect.h"
+#include "glu_nurbs_trim.h"
 
 class GLUnurbs {
  public:
@@ -389,7 +389,7 @@ void gluEndSurface(GLUnurbs* nurb) {
   const geometry::Sampling sampling = sampling_of(nurb);
   // The trimmed patches whose libnurbs tessellation glint reproduces take it; the rest glint's own clipping.
   std::optional<geometry::Mesh> libnurbs;
-  if (mode == GLU_FILL) libnurbs = tessellate_rectangle_trim(*nurb->surface, sampling, nurb->trims);
+  if (mode == GLU_FILL) libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
   Result<geometry::Mesh> mesh =
       libnurbs ? Result<geometry::Mesh>(std::move(*libnurbs))
                : geometry::tessellate(*nurb->surface, sampling, nurb->trims,

@@ -1,8 +1,7 @@
-// libnurbs' rectangle path (slicer.cc's triangulateRectGen and the surface
-// evaluator's evalUStrip / evalVStrip), written from its behaviour: the
-// streams it produces are checked against Mesa's libGLU at test time
-// (tests/gl/nurbs_compare_test.cpp).
-#include "glu_nurbs_rect.h"
+// libnurbs' rectangle path (slicer.cc's triangulateRectGen, the surface
+// evaluator's evalUStrip / evalVStrip and mapmesh2f), written from its
+// behaviour, and glint's cutting of the grid cells that holes cross.
+#include "glu_nurbs_trim.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +15,15 @@
 namespace glint::glu {
 namespace {
 
-// A single Bézier patch: libnurbs splits anything else at its knots first.
+// A single Bézier patch with clamped knots, whose control net is libnurbs'
+// as given: it splits anything else at the knots first.
 bool single_bezier_patch(const geometry::NurbsSurface& surface) {
-  return surface.count_u == surface.order_u && surface.count_v == surface.order_v;
+  auto clamped = [](const std::vector<double>& knots, int order) {
+    return std::all_of(knots.begin(), knots.begin() + order, [&](double k) { return k == knots.front(); }) &&
+           std::all_of(knots.end() - order, knots.end(), [&](double k) { return k == knots.back(); });
+  };
+  return surface.count_u == surface.order_u && surface.count_v == surface.order_v &&
+         clamped(surface.knots_u, surface.order_u) && clamped(surface.knots_v, surface.order_v);
 }
 
 // The largest magnitude of the projected patch's (s_partial, t_partial)
@@ -390,7 +395,7 @@ void emit_grid_with_holes(MeshBuilder& out, std::span<const float> us, std::span
 
 }  // namespace
 
-std::optional<geometry::Mesh> tessellate_rectangle_trim(const geometry::NurbsSurface& surface,
+std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
   if (loops.empty() || !single_bezier_patch(surface)) return std::nullopt;
