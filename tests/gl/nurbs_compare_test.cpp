@@ -152,10 +152,10 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsHoles,
                                          std::pair{"curve_hole", 1 - 0.075},
                                          std::pair{"trim", 1 - 0.075 - 0.0625}));
 
-// The rectangle path: the domain's boundary as the only loop under each sampling method, and a
-// smaller rectangle inside the domain.
+// The rectangle path: the domain's boundary as the only loop under each sampling method and on a
+// rational patch, and a smaller rectangle inside the domain.
 INSTANTIATE_TEST_SUITE_P(Rectangles, NurbsCompare,
                          testing::Values("outer", "inner_rectangle", "outer_domain_distance",
-                                         "outer_parametric_error"));
+                                         "outer_parametric_error", "rational_outer"));
 
 }  // namespace

@@ -99,8 +99,21 @@ int main(int argc, char** argv) {
   }
 
   gluBeginSurface(nurb);
-  gluNurbsSurface(nurb, 8, knots, 8, knots, 4 * 3, 3, &hill[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-  if (strcmp(name, "outer") == 0) {
+  if (strcmp(name, "rational_outer") == 0) {
+    /* The hill with its four raised points weighted 2 (homogeneous: w x, w y, w z, w). */
+    GLfloat weighted[4][4][4];
+    int u, v, k;
+    for (u = 0; u < 4; ++u)
+      for (v = 0; v < 4; ++v) {
+        const GLfloat w = (u == 1 || u == 2) && (v == 1 || v == 2) ? 2.0f : 1.0f;
+        for (k = 0; k < 3; ++k) weighted[u][v][k] = w * hill[u][v][k];
+        weighted[u][v][3] = w;
+      }
+    gluNurbsSurface(nurb, 8, knots, 8, knots, 4 * 4, 4, &weighted[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+  } else {
+    gluNurbsSurface(nurb, 8, knots, 8, knots, 4 * 3, 3, &hill[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  }
+  if (strcmp(name, "outer") == 0 || strcmp(name, "rational_outer") == 0) {
     outer_boundary(nurb);
   } else if (strcmp(name, "outer_domain_distance") == 0 || strcmp(name, "outer_parametric_error") == 0) {
     outer_boundary(nurb);
