@@ -17,7 +17,9 @@ set(GLINT_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 # time, so their frames cannot be named in tests/lsan.supp) leak by design:
 # leak checks are off for processes started by mpirun; the same glint code
 # in one process is leak-checked by the other tests and by cluster_cli_test.sh.
-set(GLINT_MPI_ENV OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+# HWLOC_COMPONENTS=-gl: hwloc's GL plugin opens every X display it can find (:0, :1, ...), so an
+# Xvfb of a GL test running beside these would kill the ranks when it exits (XIO error 11).
+set(GLINT_MPI_ENV HWLOC_COMPONENTS=-gl OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
     OMPI_MCA_plm_rsh_agent=false OMPI_MCA_rmaps_base_oversubscribe=1
     ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
 foreach(ranks 2 3)
