@@ -80,6 +80,28 @@ float polygon_depth_offset(const glm::vec4& v0, const glm::vec4& v1, const glm::
 // A vertex's window depth moved by an offset, clamped to the depth range's [0, 1] as the draw module clamps it.
 float offset_depth(float z, float offset) { return std::clamp(z + offset, 0.0f, 1.0f); }
 
+// Stores and bins the triangle the filter set up at `slot` (FilterBlock::set_up).
+void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot, bool back_facing) {
+  const auto s = std::size_t(slot);
+  std::int64_t fx[3], fy[3];
+  for (int k = 0; k < 3; ++k) {
+    fx[k] = block.corner_x[k][s];
+    fy[k] = block.corner_y[k][s];
+  }
+  TriangleSetup t;
+  set_edges(t, fx, fy);
+  t.x0 = block.box_x0[s];
+  t.y0 = block.box_y0[s];
+  t.x1 = block.box_x1[s];
+  t.y1 = block.box_y1[s];
+  t.z = {block.planes[0][s], block.planes[1][s], block.planes[2][s]};
+  t.q = {block.planes[3][s], block.planes[4][s], block.planes[5][s]};
+  t.back_facing = back_facing;
+  t.first_attribute = std::uint32_t(work.planes.size() / 3);
+  for (int p = 6; p < 18; ++p) work.planes.push_back(block.planes[p][s]);
+  bin_triangle(work, t);
+}
+
 }  // namespace
 
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
@@ -355,6 +377,13 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
         auto take_filtered = [&](auto&& triangle) {
           for (std::uint64_t keep = filtered.may_draw; keep != 0; keep &= keep - 1) {
             const int t = __builtin_ctzll(keep);
+            if ((filtered.set_up >> t & 1) != 0) {
+              // Set up by the filter, as add_triangle would have (a Gouraud
+              // colour, no culling, both faces filled): what is left is the facing.
+              const bool front_facing = (state.front_face == Winding::ccw) == ((filtered.counter_clockwise >> t & 1) != 0);
+              add_filtered_triangle(work, filtered, filtered.set_up_slot[t], !front_facing);
+              continue;
+            }
             if ((filtered.shaded >> t & 1) == 0) {
               assemble(triangle(t));
               continue;

@@ -36,6 +36,33 @@ inline void bin_fragment(ScreenWork& work, const Fragment& f) {
   work.bins[std::size_t((f.y / tile_size) * work.tiles_x + f.x / tile_size)].push_back(index);
 }
 
+// The edge functions of the counter-clockwise triangle with fixed-point
+// corners (fx[k], fy[k]): edge k is opposite corner k, E_k > 0 inside.
+inline void set_edges(TriangleSetup& t, const std::int64_t fx[3], const std::int64_t fy[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const std::int64_t dx = fx[j] - fx[i], dy = fy[j] - fy[i];
+    t.ea[k] = std::int32_t(-dy);
+    t.eb[k] = std::int32_t(dx);
+    // In GL's y-up window space a counter-clockwise triangle's left edges run
+    // downwards and its bottom edge runs left to right: those own their
+    // pixels (E >= 0); the others need E >= 1. Mesa's llvmpipe keeps the
+    // bottom edge and drops the top one (its top-left rule applies to the
+    // y-down surface GL's window is flipped onto).
+    const std::int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : 1;
+    t.ec[k] = -(-dy * fx[i] + dx * fy[i]) - bias;
+  }
+}
+
+// Stores a set-up triangle (its planes already stored) and lists it in the bins of the tiles its box meets.
+inline void bin_triangle(ScreenWork& work, const TriangleSetup& t) {
+  const auto index = std::uint32_t(work.triangles.size());
+  work.triangles.push_back(t);
+  for (int ty = t.y0 / tile_size; ty <= t.y1 / tile_size; ++ty)
+    for (int tx = t.x0 / tile_size; tx <= t.x1 / tile_size; ++tx)
+      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+}
+
 // Sets up one window-space triangle (any winding) and bins it, or its
 // fragments when it is small (shade_small); nothing if it covers no pixel centre.
 // `flat_secondary`: the flat-shaded secondary colour (where the layout has one).
@@ -71,20 +98,7 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   t.y1 = std::min(fb.height() - 1, last_pixel(max_y));
   if (t.x0 > t.x1 || t.y0 > t.y1) return;
 
-  // Edge k is opposite vertex k; E_k > 0 inside the counter-clockwise triangle.
-  for (int k = 0; k < 3; ++k) {
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
-    const std::int64_t dx = fx[j] - fx[i], dy = fy[j] - fy[i];
-    t.ea[k] = std::int32_t(-dy);
-    t.eb[k] = std::int32_t(dx);
-    // In GL's y-up window space a counter-clockwise triangle's left edges run
-    // downwards and its bottom edge runs left to right: those own their
-    // pixels (E >= 0); the others need E >= 1. Mesa's llvmpipe keeps the
-    // bottom edge and drops the top one (its top-left rule applies to the
-    // y-down surface GL's window is flipped onto).
-    const std::int64_t bias = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : 1;
-    t.ec[k] = -(-dy * fx[i] + dx * fy[i]) - bias;
-  }
+  set_edges(t, fx, fy);
   // A small triangle's box may hold pixel centres that the triangle misses
   // (most of a fine mesh's triangles cover none): test them here, with the
   // rasterizer's own edge functions, rather than store and bin it for nothing.
@@ -194,11 +208,7 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
     if (stage.projective) add_planes([unit](const ShadedVertex& w, int) { return w.tex[unit].w; }, 1);
   }
 
-  const auto index = std::uint32_t(work.triangles.size());
-  work.triangles.push_back(t);
-  for (int ty = t.y0 / tile_size; ty <= t.y1 / tile_size; ++ty)
-    for (int tx = t.x0 / tile_size; tx <= t.x1 / tile_size; ++tx)
-      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+  bin_triangle(work, t);
 }
 
 // Bins a line or point by its bounding box (widened by its width or size).

@@ -75,7 +75,7 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
   const auto* index_words = reinterpret_cast<const std::int32_t*>(indices);
   const auto* float_words = reinterpret_cast<const float*>(vertices.words);
   const VI zero = hn::Zero(d);
-  block.may_draw = block.shaded = 0;
+  block.may_draw = block.shaded = block.set_up = block.counter_clockwise = 0;
   // The small triangles to shade, packed (CompressStore may write a whole
   // vector past the last one).
   constexpr int size = 64 + HWY_MAX_BYTES / 4;
@@ -85,6 +85,13 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
   };
   Dense dense;
   int dense_count = 0;
+  // The triangles to set up, packed likewise.
+  struct DenseSetUp {
+    std::int32_t triangle[size], record[3][size], x[3][size], y[3][size];
+    std::int32_t x0[size], y0[size], x1[size], y1[size];
+  };
+  DenseSetUp set_up;
+  int set_up_count = 0;
   auto mask_bits = [&](MI m) {
     std::uint8_t bits[8] = {};
     hn::StoreMaskBits(d, m, bits);
@@ -126,6 +133,27 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     const VI y0 = hn::Max(zero, hn::ShiftRight<8>(hn::Add(min_y, hn::Set(d, 127))));
     const VI y1 = hn::Min(hn::Set(d, height - 1), hn::ShiftRight<8>(hn::Sub(max_y, hn::Set(d, 128))));
     const MI box_empty = hn::Or(hn::Gt(x0, x1), hn::Gt(y0, y1));
+    if (vertices.shade) {
+      // Boxes of up to 16 centres are add_triangle's small ones: those are left to it.
+      const VI short_extent = hn::Set(d, 16 << 8);
+      const MI short_edges = hn::And(hn::Lt(hn::Sub(max_x, min_x), short_extent),
+                                     hn::Lt(hn::Sub(max_y, min_y), short_extent));
+      const VI one = hn::Set(d, 1);
+      const VI box_area = hn::Mul(hn::Add(hn::Sub(x1, x0), one), hn::Add(hn::Sub(y1, y0), one));
+      const MI to_set_up = hn::And(hn::AndNot(box_empty, hn::And(valid, unclipped)),
+                                   hn::And(short_edges, hn::Gt(box_area, hn::Set(d, 16))));
+      const std::size_t n = hn::CompressStore(hn::Iota(d, first), to_set_up, d, set_up.triangle + set_up_count);
+      for (int k = 0; k < 3; ++k) {
+        hn::CompressStore(record[k], to_set_up, d, set_up.record[k] + set_up_count);
+        hn::CompressStore(x[k], to_set_up, d, set_up.x[k] + set_up_count);
+        hn::CompressStore(y[k], to_set_up, d, set_up.y[k] + set_up_count);
+      }
+      hn::CompressStore(x0, to_set_up, d, set_up.x0 + set_up_count);
+      hn::CompressStore(y0, to_set_up, d, set_up.y0 + set_up_count);
+      hn::CompressStore(x1, to_set_up, d, set_up.x1 + set_up_count);
+      hn::CompressStore(y1, to_set_up, d, set_up.y1 + set_up_count);
+      set_up_count += int(n);
+    }
     // Under 8 pixels each way, every product below stays under 2^24 (so
     // that the area converts to float exactly).
     const VI extent_limit = hn::Set(d, 8 << 8);
@@ -276,6 +304,94 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
       block.shaded |= std::uint64_t{1} << triangle;
       block.slot[triangle] = std::uint8_t(slot);
       block.coverage[slot] = std::uint16_t(dense.coverage[slot]);
+    }
+  }
+
+  // add_triangle's general path for the Gouraud triangles packed above.
+  for (int first = 0; first < set_up_count; first += lanes) {
+    const MI valid = hn::FirstN(d, std::size_t(set_up_count - first));
+    auto load = [&](const std::int32_t* p) { return hn::IfThenElseZero(valid, hn::LoadU(d, p + first)); };
+    VI record[3], x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+      record[k] = load(set_up.record[k]);
+      x[k] = load(set_up.x[k]);
+      y[k] = load(set_up.y[k]);
+    }
+    // Under 16 pixels each way, each product is below 2^24, and so is the
+    // area (twice the triangle's, at most its box's), exact in float.
+    const VI area =
+        hn::Sub(hn::Mul(hn::Sub(x[1], x[0]), hn::Sub(y[2], y[0])), hn::Mul(hn::Sub(x[2], x[0]), hn::Sub(y[1], y[0])));
+    VF pos[3][4], color[3][4];
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 4; ++c) {
+        pos[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.pos + c)));
+        color[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.color + c)));
+      }
+    }
+    // Primitive assembly's float area, in its corner order: its sign is the facing.
+    VF float_area = hn::Zero(df);
+    for (int k = 0; k < 3; ++k) {
+      const int next = k == 2 ? 0 : k + 1;
+      float_area = hn::Add(float_area, hn::Sub(hn::Mul(pos[k][0], pos[next][1]), hn::Mul(pos[next][0], pos[k][1])));
+    }
+    const MI kept = hn::AndNot(hn::Or(hn::Eq(area, zero), hn::RebindMask(d, hn::Eq(float_area, hn::Zero(df)))), valid);
+    // add_triangle turns clockwise triangles counter-clockwise by swapping corners 1 and 2.
+    const MI clockwise = hn::Lt(area, zero);
+    const auto swap = hn::RebindMask(df, clockwise);
+    const VI x1 = x[1], y1 = y[1];
+    x[1] = hn::IfThenElse(clockwise, x[2], x1);
+    x[2] = hn::IfThenElse(clockwise, x1, x[2]);
+    y[1] = hn::IfThenElse(clockwise, y[2], y1);
+    y[2] = hn::IfThenElse(clockwise, y1, y[2]);
+    for (int c = 0; c < 4; ++c) {
+      const VF p1 = pos[1][c], c1 = color[1][c];
+      pos[1][c] = hn::IfThenElse(swap, pos[2][c], p1);
+      pos[2][c] = hn::IfThenElse(swap, p1, pos[2][c]);
+      color[1][c] = hn::IfThenElse(swap, color[2][c], c1);
+      color[2][c] = hn::IfThenElse(swap, c1, color[2][c]);
+    }
+    const VF sub = hn::Set(df, 256.0f);
+    VF X[3], Y[3];
+    for (int k = 0; k < 3; ++k) {
+      X[k] = hn::Div(hn::ConvertTo(df, x[k]), sub);
+      Y[k] = hn::Div(hn::ConvertTo(df, y[k]), sub);
+    }
+    // As above, float(double(2^16) / double(area)); lanes not kept divide by 1.
+    const VF area_f = hn::ConvertTo(df, hn::IfThenElse(kept, hn::Abs(area), hn::Set(d, 1)));
+    const Geometry g{X[0],
+                     Y[0],
+                     hn::Sub(X[1], X[0]),
+                     hn::Sub(X[2], X[0]),
+                     hn::Sub(Y[1], Y[0]),
+                     hn::Sub(Y[2], Y[0]),
+                     hn::Div(hn::Set(df, 65536.0f), area_f)};
+    const VF q[3] = {pos[0][3], pos[1][3], pos[2][3]};
+    PlaneV planes[6];
+    planes[0] = MakePlane(g, pos[0][2], pos[1][2], pos[2][2]);
+    planes[1] = MakePlane(g, q[0], q[1], q[2]);
+    for (int c = 0; c < 4; ++c)
+      planes[2 + c] = MakePlane(g, hn::Mul(color[0][c], q[0]), hn::Mul(color[1][c], q[1]), hn::Mul(color[2][c], q[2]));
+    for (int p = 0; p < 6; ++p) {
+      hn::StoreU(planes[p].f0, df, block.planes[3 * p] + first);
+      hn::StoreU(planes[p].fx, df, block.planes[3 * p + 1] + first);
+      hn::StoreU(planes[p].fy, df, block.planes[3 * p + 2] + first);
+    }
+    for (int k = 0; k < 3; ++k) {
+      hn::StoreU(x[k], d, block.corner_x[k] + first);
+      hn::StoreU(y[k], d, block.corner_y[k] + first);
+    }
+    hn::StoreU(load(set_up.x0), d, block.box_x0 + first);
+    hn::StoreU(load(set_up.y0), d, block.box_y0 + first);
+    hn::StoreU(load(set_up.x1), d, block.box_x1 + first);
+    hn::StoreU(load(set_up.y1), d, block.box_y1 + first);
+    const std::uint64_t kept_bits = mask_bits(kept);
+    const std::uint64_t positive_bits = mask_bits(hn::RebindMask(d, hn::Gt(float_area, hn::Zero(df))));
+    for (int i = 0; i < lanes && first + i < set_up_count; ++i) {
+      if ((kept_bits >> i & 1) == 0) continue;
+      const int slot = first + i, triangle = set_up.triangle[slot];
+      block.set_up |= std::uint64_t{1} << triangle;
+      block.counter_clockwise |= (positive_bits >> i & 1) << triangle;
+      block.set_up_slot[triangle] = std::uint8_t(slot);
     }
   }
 }

@@ -38,13 +38,30 @@ struct FilterVertices {
 // covered when bit 4 j + i of coverage[s] is set, its depth depth[4 j + i][s]
 // and packed colour color[4 j + i][s]. Meant for draws without face culling
 // whose one colour per vertex serves both faces.
+//
+// Also with shade, set_up (a subset of may_draw, none of them shaded) marks
+// the triangles inside the clip volume whose box holds more than 16 pixel
+// centres and whose extent is under 16 pixels each way, with a non-zero
+// fixed-point and float area: their set-up (add_triangle's general path for
+// a Gouraud colour, its arithmetic) is done here, 8 or 16 at a time.
+// Triangle t's results are at s = set_up_slot[t]: its corners in
+// add_triangle's counter-clockwise order, corner_x[k][s] and corner_y[k][s]
+// (fixed point); its box box_x0[s] to box_x1[s], box_y0[s] to box_y1[s];
+// its planes planes[3 p][s], planes[3 p + 1][s], planes[3 p + 2][s]
+// (f0, fx, fy) for p = 0 (window z), 1 (q) and 2 to 5 (the colour's
+// channels times q); bit t of counter_clockwise is set when its float area
+// (as primitive assembly computes it) is positive.
 struct FilterBlock {
-  std::uint64_t may_draw = 0, shaded = 0;
+  std::uint64_t may_draw = 0, shaded = 0, set_up = 0, counter_clockwise = 0;
   std::uint8_t slot[64];
   std::uint16_t coverage[64];
   std::int32_t x0[64], y0[64];
   float depth[16][64];
   std::uint32_t color[16][64];
+  std::uint8_t set_up_slot[64];
+  std::int32_t corner_x[3][64], corner_y[3][64];
+  std::int32_t box_x0[64], box_y0[64], box_x1[64], box_y1[64];
+  float planes[18][64];
 };
 
 // Filters `count` (at most 64) triangles, corners indices[3 t],

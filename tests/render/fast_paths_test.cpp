@@ -525,6 +525,83 @@ TEST(TriangleFilter, AssembledBlocksEqualTheirTrianglesUnfiltered) {
   EXPECT_GE(tested, 2);
 }
 
+// Triangles of 1 to 20 pixels a side (so that boxes fall either side of the
+// filter's set-up limits: more than 16 pixel centres, under 16 pixels each
+// way) at window positions (x, y) and eye depths d: with `perspective`,
+// placed in eye space so that frustum_state's view puts them at (x, y) with
+// q = 1/d varying over each triangle; otherwise at window z, a third of
+// them on the half-pixel grid so that edges run through pixel centres.
+Mesh set_up_triangles(int count, bool perspective) {
+  Mesh mesh;
+  std::uint32_t seed = 11;
+  mesh.begin(Primitive::triangles);
+  for (int i = 0; i < count; ++i) {
+    const float cx = uniform(seed) * 1.2f * side - 0.1f * side, cy = uniform(seed) * 1.2f * side - 0.1f * side;
+    const float extent = 1.0f + uniform(seed) * 19.0f;
+    for (int k = 0; k < 3; ++k) {
+      float x = cx + (uniform(seed) - 0.5f) * extent, y = cy + (uniform(seed) - 0.5f) * extent;
+      if (!perspective && i % 3 == 0) {
+        x = std::round(x * 2) / 2;
+        y = std::round(y * 2) / 2;
+      }
+      const float d = 1.5f + uniform(seed) * 2.5f;
+      mesh.positions.push_back(perspective ? glm::vec3((x / side * 2 - 1) * d, (y / side * 2 - 1) * d, -d)
+                                           : glm::vec3(x, y, d / 2 - 1.4f));
+      mesh.colors.push_back({uniform(seed), uniform(seed), uniform(seed), uniform(seed)});
+      mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+      mesh.ranges.back().count += 1;
+    }
+  }
+  return mesh;
+}
+
+// The triangle filter sets up the mid-sized Gouraud triangles 8 or 16 at a
+// time (triangle_filter.h): drawn in one call, as GL_TRIANGLES and as a
+// strip of the same corners, they must give the bytes of the same triangles
+// as one-triangle fans drawn unfiltered (add_triangle), on every instruction
+// set and thread count, in perspective and orthographic views and with
+// either winding counted as front-facing.
+TEST(TriangleFilter, SetUpInBlocksEqualsTheScalarSetUp) {
+  for (const bool perspective : {true, false}) {
+    const Mesh mesh = set_up_triangles(3000, perspective);
+    std::vector<geometry::PrimitiveRange> fans;
+    for (std::uint32_t first = 0; first + 3 <= mesh.ranges[0].count; first += 3)
+      fans.push_back({Primitive::triangle_fan, first, 3, 0});
+    Mesh strip = mesh;
+    strip.ranges = {{Primitive::triangle_strip, 0, mesh.ranges[0].count, 0}};
+    std::vector<std::uint32_t> corners;
+    decompose(strip.ranges[0], corners);
+    Mesh strip_fans = mesh;
+    strip_fans.indices.clear();
+    for (const std::uint32_t at : corners) strip_fans.indices.push_back(mesh.indices[at]);
+    std::vector<geometry::PrimitiveRange> strip_fan_ranges;
+    for (std::uint32_t first = 0; first < corners.size(); first += 3)
+      strip_fan_ranges.push_back({Primitive::triangle_fan, first, 3, 0});
+
+    DrawState state = window_space_state();
+    state.depth_test = true;
+    if (perspective) state.projection = glm::frustum(-1.0f, 1.0f, -1.0f, 1.0f, 1.0f, 10.0f);
+    for (const Winding front : {Winding::ccw, Winding::cw}) {
+      state.front_face = front;
+      const std::vector<std::uint8_t> expected = filter_render(state, mesh, fans, true);
+      const std::vector<std::uint8_t> expected_strip = filter_render(state, strip_fans, strip_fan_ranges, true);
+      int tested = 0;
+      for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        for (const unsigned threads : {1u, 2u}) {
+          EXPECT_TRUE(filter_render(state, mesh, mesh.ranges, false, threads) == expected)
+              << hwy::TargetName(target) << ", " << threads << " threads, perspective " << perspective;
+          EXPECT_TRUE(filter_render(state, strip, strip.ranges, false, threads) == expected_strip)
+              << "strip, " << hwy::TargetName(target) << ", " << threads << " threads, perspective " << perspective;
+        }
+        ++tested;
+      }
+      hwy::SetSupportedTargetsForTest(0);
+      EXPECT_GE(tested, 2);
+    }
+  }
+}
+
 // A quad over the view whose corner normals lean outwards (a cap), so that
 // normals vary over every pixel, under three coloured directional lights.
 Mesh cap_quad(bool back_facing) {
