@@ -97,8 +97,11 @@ void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot,
   t.z = {block.planes[0][s], block.planes[1][s], block.planes[2][s]};
   t.q = {block.planes[3][s], block.planes[4][s], block.planes[5][s]};
   t.back_facing = back_facing;
-  t.first_attribute = std::uint32_t(work.planes.size() / 3);
-  for (int p = 6; p < 18; ++p) work.planes.push_back(block.planes[p][s]);
+  const std::size_t first = work.planes.size();
+  t.first_attribute = std::uint32_t(first / 3);
+  work.planes.resize(first + 12);
+  float* colour_planes = work.planes.data() + first;
+  for (int p = 0; p < 12; ++p) colour_planes[p] = block.planes[6 + p][s];
   bin_triangle(work, t);
 }
 

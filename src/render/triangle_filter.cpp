@@ -133,27 +133,6 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     const VI y0 = hn::Max(zero, hn::ShiftRight<8>(hn::Add(min_y, hn::Set(d, 127))));
     const VI y1 = hn::Min(hn::Set(d, height - 1), hn::ShiftRight<8>(hn::Sub(max_y, hn::Set(d, 128))));
     const MI box_empty = hn::Or(hn::Gt(x0, x1), hn::Gt(y0, y1));
-    if (vertices.shade) {
-      // Boxes of up to 16 centres are add_triangle's small ones: those are left to it.
-      const VI short_extent = hn::Set(d, 16 << 8);
-      const MI short_edges = hn::And(hn::Lt(hn::Sub(max_x, min_x), short_extent),
-                                     hn::Lt(hn::Sub(max_y, min_y), short_extent));
-      const VI one = hn::Set(d, 1);
-      const VI box_area = hn::Mul(hn::Add(hn::Sub(x1, x0), one), hn::Add(hn::Sub(y1, y0), one));
-      const MI to_set_up = hn::And(hn::AndNot(box_empty, hn::And(valid, unclipped)),
-                                   hn::And(short_edges, hn::Gt(box_area, hn::Set(d, 16))));
-      const std::size_t n = hn::CompressStore(hn::Iota(d, first), to_set_up, d, set_up.triangle + set_up_count);
-      for (int k = 0; k < 3; ++k) {
-        hn::CompressStore(record[k], to_set_up, d, set_up.record[k] + set_up_count);
-        hn::CompressStore(x[k], to_set_up, d, set_up.x[k] + set_up_count);
-        hn::CompressStore(y[k], to_set_up, d, set_up.y[k] + set_up_count);
-      }
-      hn::CompressStore(x0, to_set_up, d, set_up.x0 + set_up_count);
-      hn::CompressStore(y0, to_set_up, d, set_up.y0 + set_up_count);
-      hn::CompressStore(x1, to_set_up, d, set_up.x1 + set_up_count);
-      hn::CompressStore(y1, to_set_up, d, set_up.y1 + set_up_count);
-      set_up_count += int(n);
-    }
     // Under 8 pixels each way, every product below stays under 2^24 (so
     // that the area converts to float exactly).
     const VI extent_limit = hn::Set(d, 8 << 8);
@@ -162,6 +141,15 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     // The rest needs only small triangles with a pixel centre in their box;
     // the others' positions are zeroed, so that no lane leaves 32 bits.
     const MI testable = hn::AndNot(box_empty, small);
+    // The positions of those under 16 pixels each way, for set-up below.
+    const VI short_extent = hn::Set(d, 16 << 8);
+    const MI short_edges = hn::And(
+        unclipped, hn::And(hn::Lt(hn::Sub(max_x, min_x), short_extent), hn::Lt(hn::Sub(max_y, min_y), short_extent)));
+    VI set_up_x[3], set_up_y[3];
+    for (int k = 0; k < 3; ++k) {
+      set_up_x[k] = hn::IfThenElseZero(short_edges, x[k]);
+      set_up_y[k] = hn::IfThenElseZero(short_edges, y[k]);
+    }
     for (int k = 0; k < 3; ++k) {
       x[k] = hn::IfThenElseZero(testable, x[k]);
       y[k] = hn::IfThenElseZero(testable, y[k]);
@@ -212,6 +200,19 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     // gathered into dense vectors first (a quarter of a fine mesh's
     // triangles or so), and shaded below.
     const MI shaded = hn::And(may_draw, hn::And(live, hn::Lt(covered_count, hn::Set(d, 9))));
+    // The others under 16 pixels each way that may draw are set up below.
+    const MI to_set_up = hn::AndNot(shaded, hn::And(may_draw, short_edges));
+    const std::size_t set_up_n = hn::CompressStore(hn::Iota(d, first), to_set_up, d, set_up.triangle + set_up_count);
+    for (int k = 0; k < 3; ++k) {
+      hn::CompressStore(record[k], to_set_up, d, set_up.record[k] + set_up_count);
+      hn::CompressStore(set_up_x[k], to_set_up, d, set_up.x[k] + set_up_count);
+      hn::CompressStore(set_up_y[k], to_set_up, d, set_up.y[k] + set_up_count);
+    }
+    hn::CompressStore(x0, to_set_up, d, set_up.x0 + set_up_count);
+    hn::CompressStore(y0, to_set_up, d, set_up.y0 + set_up_count);
+    hn::CompressStore(x1, to_set_up, d, set_up.x1 + set_up_count);
+    hn::CompressStore(y1, to_set_up, d, set_up.y1 + set_up_count);
+    set_up_count += int(set_up_n);
     const std::size_t n = hn::CompressStore(hn::Iota(d, first), shaded, d, dense.triangle + dense_count);
     for (int k = 0; k < 3; ++k) hn::CompressStore(record[k], shaded, d, dense.record[k] + dense_count);
     hn::CompressStore(x[0], shaded, d, dense.x[0] + dense_count);

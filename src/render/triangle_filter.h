@@ -40,10 +40,12 @@ struct FilterVertices {
 // whose one colour per vertex serves both faces.
 //
 // Also with shade, set_up (a subset of may_draw, none of them shaded) marks
-// the triangles inside the clip volume whose box holds more than 16 pixel
-// centres and whose extent is under 16 pixels each way, with a non-zero
-// fixed-point and float area: their set-up (add_triangle's general path for
-// a Gouraud colour, its arithmetic) is done here, 8 or 16 at a time.
+// the other triangles inside the clip volume whose extent is under 16 pixels
+// each way, with a non-zero fixed-point and float area: their set-up
+// (add_triangle's general path for a Gouraud colour, its arithmetic) is done
+// here, 8 or 16 at a time. Those of them that add_triangle would shade into
+// fragments (boxes of up to 16 pixel centres) are rasterized instead, which
+// gives the same pixels.
 // Triangle t's results are at s = set_up_slot[t]: its corners in
 // add_triangle's counter-clockwise order, corner_x[k][s] and corner_y[k][s]
 // (fixed point); its box box_x0[s] to box_x1[s], box_y0[s] to box_y1[s];
