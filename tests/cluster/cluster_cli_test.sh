@@ -32,8 +32,11 @@ for ranks in 1 2 3; do
   [[ $(ls "$out/n$ranks" | wc -l) == 14 ]] || fail "-n $ranks: expected 14 files, found $(ls "$out/n$ranks" | wc -l)"
 done
 
-# Killed and resumed: 16 larger frames, one thread per rank, so that frames appear one by one.
-kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 160x120 --frames 16 --threads 1)
+# Killed and resumed: larger frames, one thread per rank, so that frames appear
+# one by one; enough of them that a fast build on a loaded machine, whose look
+# below may wait for a core, cannot finish the run between two looks.
+kill_frames=32
+kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 160x120 --frames $kill_frames --threads 1)
 mkdir -p "$out/whole" "$out/killed"
 one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
 setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_view[@]}" -q -o "$out/killed/f.png" \
@@ -53,7 +56,7 @@ kill -KILL -- "-$leader" 2>/dev/null
 wait "$leader" 2>/dev/null
 sleep 1  # ranks orphaned by the kill, if any, end with their group
 existing=$(ls "$out/killed" | grep -c '^f-[0-9]*\.png$')
-if ((existing == 16)); then
+if ((existing == kill_frames)); then
   fail "the run finished before it was killed: nothing to resume (make the frames larger)"
 elif ((existing < 2)); then
   fail "the run was killed before 2 frames existed ($existing)"
@@ -63,8 +66,8 @@ for file in "$out"/killed/f-*.png; do
   [[ $file == *.png ]] && inode_before[$file]=$(stat -c %i "$file")
 done
 run_mpi 3 "$glint" "${kill_view[@]}" --resume -o "$out/killed/f.png" 2>"$out/resume.err" || fail "resume: exit $?"
-grep -q "mandelbrot: $((16 - existing)) frames rendered, $existing already written" "$out/resume.err" ||
-  fail "resume: expected '$((16 - existing)) frames rendered, $existing already written', got: $(cat "$out/resume.err")"
+grep -q "mandelbrot: $((kill_frames - existing)) frames rendered, $existing already written" "$out/resume.err" ||
+  fail "resume: expected '$((kill_frames - existing)) frames rendered, $existing already written', got: $(cat "$out/resume.err")"
 for file in "${!inode_before[@]}"; do
   [[ $(stat -c %i "$file") == "${inode_before[$file]}" ]] || fail "resume wrote $(basename "$file") again"
 done
@@ -107,5 +110,5 @@ status=$?
 ((status != 0)) || fail "bad input under mpirun exited 0"
 [[ $(grep -c '^glint:' "$out/bad.err") == 1 ]] || fail "bad input: expected one message, got: $(cat "$out/bad.err")"
 
-echo "cluster_cli: $failures failures ($existing of 16 frames existed when the run was killed)"
+echo "cluster_cli: $failures failures ($existing of $kill_frames frames existed when the run was killed)"
 ((failures == 0))
