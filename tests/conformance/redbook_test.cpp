@@ -28,6 +28,7 @@
 #include <glint/core/png.h>
 
 #include "support/image_compare.h"
+#include "support/shell.h"
 #include "support/xvfb.h"
 
 namespace {
@@ -73,22 +74,9 @@ std::string redbook_dir() {
       GTEST_SKIP() << "needs the Programming Guide's programs in $GLINT_REDBOOK_DIR or ../shared/redbook"; \
   } while (false)
 
-struct Shell {
-  int status = -1;
-  std::string output;
-};
+using Shell = glint::test::ShellRun;
 
-Shell shell(const std::string& command) {
-  Shell result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+Shell shell(const std::string& command) { return glint::test::run_shell(command + " 2>&1"); }
 
 std::string pkg_config(const std::string& arguments) {
   return std::string("$(PKG_CONFIG_PATH=") + GLINT_GL_PC_DIR + " pkg-config " + arguments + ")";

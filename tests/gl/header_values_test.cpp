@@ -6,9 +6,7 @@
 // pending_entry_points.h lists; every prototype has Mesa's signature, checked
 // by the compiler against Mesa's own headers; and GL_GLEXT_PROTOTYPES
 // decides which prototypes are visible as it does with Mesa's headers.
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -22,6 +20,7 @@
 #include "pending_entry_points.h"
 #include "support/cli_runner.h"
 #include "support/image_compare.h"
+#include "support/shell.h"
 
 namespace {
 
@@ -145,14 +144,8 @@ TEST(GlHeaders, EveryPrototypeHasMesasSignature) {
   const std::string path = dir + "/signatures.cpp";
   ASSERT_TRUE(glint::write_text_file(path, source));
   const std::string command = std::string(GLINT_CXX_COMPILER) + " -std=c++17 -fsyntax-only " + path + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const glint::test::ShellRun compiled = glint::test::run_shell(command);
+  EXPECT_EQ(compiled.status, 0) << compiled.output;
 }
 
 // With Mesa's headers, OpenGL 1.0 to 1.3 and GL_ARB_multitexture are always

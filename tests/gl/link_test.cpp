@@ -3,9 +3,6 @@
 // headers declare links (and glutGetProcAddress finds it by name), and a
 // program that calls an OpenGL/GLU function glint does not implement fails
 // to link, naming the function.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <iterator>
 #include <set>
@@ -21,27 +18,15 @@
 #include "pending_entry_points.h"
 #include "support/cli_runner.h"
 #include "support/image_compare.h"
+#include "support/shell.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Shell {
-  int status;
-  std::string output;
-};
+using Shell = glint::test::ShellRun;
 
-Shell shell(const std::string& command) {
-  Shell result{-1, {}};
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+Shell shell(const std::string& command) { return glint::test::run_shell(command + " 2>&1"); }
 
 std::string compile_command(const std::string& source, const std::string& binary) {
   return std::string("PKG_CONFIG_PATH=") + GLINT_GL_PC_DIR + " " + GLINT_C_COMPILER + " " + GLINT_EXTRA_FLAGS + " " +

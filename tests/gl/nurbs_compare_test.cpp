@@ -4,11 +4,9 @@
 // streams must agree primitive for primitive: the same types in the same
 // order, the same vertices in the same order, positions to within the
 // printed precision (1e-5, plus float rounding) and normals to 2e-4.
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -17,23 +15,14 @@
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
+#include "support/shell.h"
+
 namespace {
 
-struct DriverRun {
-  int status = -1;
-  std::string output;
-};
+using DriverRun = glint::test::ShellRun;
 
-DriverRun run_driver(const std::string& binary, const std::string& nurbs_case) {
-  DriverRun result;
-  FILE* pipe = popen((binary + " " + nurbs_case).c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+DriverRun run_driver(const std::string& binary, const std::string& driver_case) {
+  return glint::test::run_shell(binary + " " + driver_case);
 }
 
 struct Line {

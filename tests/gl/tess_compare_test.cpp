@@ -3,32 +3,21 @@
 // agree line for line: primitive types, vertex order, edge flags, every
 // combine call with its coordinates (to 17 digits), weights and sources, and
 // every error.
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "support/shell.h"
+
 namespace {
 
-struct DriverRun {
-  int status = -1;
-  std::string output;
-};
+using DriverRun = glint::test::ShellRun;
 
-DriverRun run_driver(const std::string& binary, const std::string& tess_case) {
-  DriverRun result;
-  FILE* pipe = popen((binary + " " + tess_case).c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+DriverRun run_driver(const std::string& binary, const std::string& driver_case) {
+  return glint::test::run_shell(binary + " " + driver_case);
 }
 
 std::vector<std::string> lines(const std::string& text) {
