@@ -67,6 +67,76 @@ HWY_INLINE VI Unorm8(VF v) {
   return hn::ConvertTo(DI(), hn::Add(hn::Mul(clamped, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
 }
 
+// The window positions and colours of the corners of one triangle per lane,
+// gathered from their vertex records.
+struct Corners {
+  VF pos[3][4], color[3][4];
+};
+
+HWY_INLINE Corners GatherCorners(const float* words, const FilterVertices& vertices, const VI record[3]) {
+  const DI d;
+  const DF df;
+  Corners corners;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 4; ++c) {
+      corners.pos[k][c] = hn::GatherIndex(df, words, hn::Add(record[k], hn::Set(d, vertices.pos + c)));
+      corners.color[k][c] = hn::GatherIndex(df, words, hn::Add(record[k], hn::Set(d, vertices.color + c)));
+    }
+  }
+  return corners;
+}
+
+// Primitive assembly's float area of the corners, in their order: its sign is the facing.
+HWY_INLINE VF FloatArea(const Corners& corners) {
+  VF area = hn::Zero(DF());
+  for (int k = 0; k < 3; ++k) {
+    const int next = k == 2 ? 0 : k + 1;
+    area = hn::Add(area, hn::Sub(hn::Mul(corners.pos[k][0], corners.pos[next][1]),
+                                 hn::Mul(corners.pos[next][0], corners.pos[k][1])));
+  }
+  return area;
+}
+
+// add_triangle turns clockwise triangles counter-clockwise by swapping corners 1 and 2.
+HWY_INLINE void SwapCorners12(Corners& corners, hn::Mask<DF> swap) {
+  for (int c = 0; c < 4; ++c) {
+    const VF p1 = corners.pos[1][c], c1 = corners.color[1][c];
+    corners.pos[1][c] = hn::IfThenElse(swap, corners.pos[2][c], p1);
+    corners.pos[2][c] = hn::IfThenElse(swap, p1, corners.pos[2][c]);
+    corners.color[1][c] = hn::IfThenElse(swap, corners.color[2][c], c1);
+    corners.color[2][c] = hn::IfThenElse(swap, c1, corners.color[2][c]);
+  }
+}
+
+// add_triangle's planes of a counter-clockwise triangle with fixed-point
+// corners (x, y) and twice its area in fixed point squared, `area` (under
+// 2^24, so exact in float): depth, q, and the four colour channels times q.
+HWY_INLINE void MakePlanes(const Corners& corners, const VI x[3], const VI y[3], VF area, PlaneV planes[6]) {
+  const DF df;
+  const VF sub = hn::Set(df, 256.0f);
+  VF X[3], Y[3];
+  for (int k = 0; k < 3; ++k) {
+    X[k] = hn::Div(hn::ConvertTo(df, x[k]), sub);
+    Y[k] = hn::Div(hn::ConvertTo(df, y[k]), sub);
+  }
+  // float(double(2^16) / double(area)): a quotient rounded to double and
+  // then to float is the quotient rounded to float.
+  const Geometry g{X[0],
+                   Y[0],
+                   hn::Sub(X[1], X[0]),
+                   hn::Sub(X[2], X[0]),
+                   hn::Sub(Y[1], Y[0]),
+                   hn::Sub(Y[2], Y[0]),
+                   hn::Div(hn::Set(df, 65536.0f), area)};
+  const auto& pos = corners.pos;
+  const VF q[3] = {pos[0][3], pos[1][3], pos[2][3]};
+  planes[0] = MakePlane(g, pos[0][2], pos[1][2], pos[2][2]);
+  planes[1] = MakePlane(g, q[0], q[1], q[2]);
+  for (int c = 0; c < 4; ++c)
+    planes[2 + c] = MakePlane(g, hn::Mul(corners.color[0][c], q[0]), hn::Mul(corners.color[1][c], q[1]),
+                              hn::Mul(corners.color[2][c], q[2]));
+}
+
 void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
                      FilterBlock& block) {
   const DI d;
@@ -233,55 +303,21 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
   for (int first = 0; first < dense_count; first += lanes) {
     const MI valid = hn::FirstN(d, std::size_t(dense_count - first));
     auto load = [&](const std::int32_t* p) { return hn::IfThenElseZero(valid, hn::LoadU(d, p + first)); };
-    VI record[3];
-    for (int k = 0; k < 3; ++k) record[k] = load(dense.record[k]);
-    VF pos[3][4], color[3][4];
+    VI record[3], x[3], y[3];
     for (int k = 0; k < 3; ++k) {
-      for (int c = 0; c < 4; ++c) {
-        pos[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.pos + c)));
-        color[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.color + c)));
-      }
+      record[k] = load(dense.record[k]);
+      x[k] = load(dense.x[k]);
+      y[k] = load(dense.y[k]);
     }
+    Corners corners = GatherCorners(float_words, vertices, record);
     // Primitive assembly drops a triangle whose float area is zero (those
     // are left to it).
-    VF float_area = hn::Zero(df);
-    for (int k = 0; k < 3; ++k) {
-      const int next = k == 2 ? 0 : k + 1;
-      float_area = hn::Add(float_area, hn::Sub(hn::Mul(pos[k][0], pos[next][1]), hn::Mul(pos[next][0], pos[k][1])));
-    }
-    const MI shaded = hn::AndNot(hn::RebindMask(d, hn::Eq(float_area, hn::Zero(df))), valid);
-    // add_triangle turns clockwise triangles counter-clockwise by swapping corners 1 and 2.
-    const auto swap = hn::RebindMask(df, hn::Ne(load(dense.clockwise), zero));
-    for (int c = 0; c < 4; ++c) {
-      const VF p1 = pos[1][c], c1 = color[1][c];
-      pos[1][c] = hn::IfThenElse(swap, pos[2][c], p1);
-      pos[2][c] = hn::IfThenElse(swap, p1, pos[2][c]);
-      color[1][c] = hn::IfThenElse(swap, color[2][c], c1);
-      color[2][c] = hn::IfThenElse(swap, c1, color[2][c]);
-    }
-    const VF sub = hn::Set(df, 256.0f);
-    VF X[3], Y[3];
-    for (int k = 0; k < 3; ++k) {
-      X[k] = hn::Div(hn::ConvertTo(df, load(dense.x[k])), sub);
-      Y[k] = hn::Div(hn::ConvertTo(df, load(dense.y[k])), sub);
-    }
-    // float(double(2^16) / double(area)): the area (under 2^24) is exact in
-    // float, and a quotient rounded to double and then to float is the
-    // quotient rounded to float. Lanes past the end divide by 1.
-    const VF area = hn::ConvertTo(df, hn::IfThenElse(valid, load(dense.area), hn::Set(d, 1)));
-    const Geometry g{X[0],
-                     Y[0],
-                     hn::Sub(X[1], X[0]),
-                     hn::Sub(X[2], X[0]),
-                     hn::Sub(Y[1], Y[0]),
-                     hn::Sub(Y[2], Y[0]),
-                     hn::Div(hn::Set(df, 65536.0f), area)};
-    const PlaneV z = MakePlane(g, pos[0][2], pos[1][2], pos[2][2]);
-    const VF q[3] = {pos[0][3], pos[1][3], pos[2][3]};
-    const PlaneV qp = MakePlane(g, q[0], q[1], q[2]);
-    PlaneV channel[4];
-    for (int c = 0; c < 4; ++c)
-      channel[c] = MakePlane(g, hn::Mul(color[0][c], q[0]), hn::Mul(color[1][c], q[1]), hn::Mul(color[2][c], q[2]));
+    const MI shaded = hn::AndNot(hn::RebindMask(d, hn::Eq(FloatArea(corners), hn::Zero(df))), valid);
+    SwapCorners12(corners, hn::RebindMask(df, hn::Ne(load(dense.clockwise), zero)));
+    // Lanes past the end divide by 1.
+    PlaneV planes[6];
+    MakePlanes(corners, x, y, hn::ConvertTo(df, hn::IfThenElse(valid, load(dense.area), hn::Set(d, 1))), planes);
+    const PlaneV &z = planes[0], &qp = planes[1], *channel = planes + 2;
     const VI x0 = load(dense.x0), y0 = load(dense.y0), coverage = load(dense.coverage);
     const VF fx0 = hn::ConvertTo(df, x0), fy0 = hn::ConvertTo(df, y0);
     for (int p = 0; p < 16; ++p) {
@@ -322,56 +358,19 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     // area (twice the triangle's, at most its box's), exact in float.
     const VI area =
         hn::Sub(hn::Mul(hn::Sub(x[1], x[0]), hn::Sub(y[2], y[0])), hn::Mul(hn::Sub(x[2], x[0]), hn::Sub(y[1], y[0])));
-    VF pos[3][4], color[3][4];
-    for (int k = 0; k < 3; ++k) {
-      for (int c = 0; c < 4; ++c) {
-        pos[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.pos + c)));
-        color[k][c] = hn::GatherIndex(df, float_words, hn::Add(record[k], hn::Set(d, vertices.color + c)));
-      }
-    }
-    // Primitive assembly's float area, in its corner order: its sign is the facing.
-    VF float_area = hn::Zero(df);
-    for (int k = 0; k < 3; ++k) {
-      const int next = k == 2 ? 0 : k + 1;
-      float_area = hn::Add(float_area, hn::Sub(hn::Mul(pos[k][0], pos[next][1]), hn::Mul(pos[next][0], pos[k][1])));
-    }
+    Corners corners = GatherCorners(float_words, vertices, record);
+    const VF float_area = FloatArea(corners);
     const MI kept = hn::AndNot(hn::Or(hn::Eq(area, zero), hn::RebindMask(d, hn::Eq(float_area, hn::Zero(df)))), valid);
-    // add_triangle turns clockwise triangles counter-clockwise by swapping corners 1 and 2.
     const MI clockwise = hn::Lt(area, zero);
-    const auto swap = hn::RebindMask(df, clockwise);
     const VI x1 = x[1], y1 = y[1];
     x[1] = hn::IfThenElse(clockwise, x[2], x1);
     x[2] = hn::IfThenElse(clockwise, x1, x[2]);
     y[1] = hn::IfThenElse(clockwise, y[2], y1);
     y[2] = hn::IfThenElse(clockwise, y1, y[2]);
-    for (int c = 0; c < 4; ++c) {
-      const VF p1 = pos[1][c], c1 = color[1][c];
-      pos[1][c] = hn::IfThenElse(swap, pos[2][c], p1);
-      pos[2][c] = hn::IfThenElse(swap, p1, pos[2][c]);
-      color[1][c] = hn::IfThenElse(swap, color[2][c], c1);
-      color[2][c] = hn::IfThenElse(swap, c1, color[2][c]);
-    }
-    const VF sub = hn::Set(df, 256.0f);
-    VF X[3], Y[3];
-    for (int k = 0; k < 3; ++k) {
-      X[k] = hn::Div(hn::ConvertTo(df, x[k]), sub);
-      Y[k] = hn::Div(hn::ConvertTo(df, y[k]), sub);
-    }
-    // As above, float(double(2^16) / double(area)); lanes not kept divide by 1.
-    const VF area_f = hn::ConvertTo(df, hn::IfThenElse(kept, hn::Abs(area), hn::Set(d, 1)));
-    const Geometry g{X[0],
-                     Y[0],
-                     hn::Sub(X[1], X[0]),
-                     hn::Sub(X[2], X[0]),
-                     hn::Sub(Y[1], Y[0]),
-                     hn::Sub(Y[2], Y[0]),
-                     hn::Div(hn::Set(df, 65536.0f), area_f)};
-    const VF q[3] = {pos[0][3], pos[1][3], pos[2][3]};
+    SwapCorners12(corners, hn::RebindMask(df, clockwise));
+    // Lanes not kept divide by 1.
     PlaneV planes[6];
-    planes[0] = MakePlane(g, pos[0][2], pos[1][2], pos[2][2]);
-    planes[1] = MakePlane(g, q[0], q[1], q[2]);
-    for (int c = 0; c < 4; ++c)
-      planes[2 + c] = MakePlane(g, hn::Mul(color[0][c], q[0]), hn::Mul(color[1][c], q[1]), hn::Mul(color[2][c], q[2]));
+    MakePlanes(corners, x, y, hn::ConvertTo(df, hn::IfThenElse(kept, hn::Abs(area), hn::Set(d, 1))), planes);
     for (int p = 0; p < 6; ++p) {
       hn::StoreU(planes[p].f0, df, block.planes[3 * p] + first);
       hn::StoreU(planes[p].fx, df, block.planes[3 * p + 1] + first);
