@@ -19,6 +19,32 @@ run_mpi() {
   timeout "${mpi_timeout:-300}" "$mpirun" --allow-run-as-root --oversubscribe -n "$ranks" "$@"
 }
 
+# run_and_kill PATTERN ARGS...
+# Runs `glint ARGS` on 2 ranks in a process group of its own and, once 2
+# files under $out/killed match the glob PATTERN, stops and kills the whole
+# group. The files are counted without starting a process, so that a
+# loaded machine looks as often as an idle one.
+run_and_kill() {
+  local pattern=$1
+  shift
+  setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "$@" >"$out/killed.log" 2>&1 &
+  local leader=$! waited made restore_nullglob
+  restore_nullglob=$(shopt -p nullglob)
+  shopt -s nullglob
+  for ((waited = 0; waited < 60000; ++waited)); do
+    # shellcheck disable=SC2206 # the pattern is meant to glob
+    made=("$out/killed/"$pattern)
+    ((${#made[@]} >= 2)) && break
+    kill -0 "$leader" 2>/dev/null || break
+    sleep 0.01
+  done
+  eval "$restore_nullglob"
+  kill -STOP -- "-$leader" 2>/dev/null
+  kill -KILL -- "-$leader" 2>/dev/null
+  wait "$leader" 2>/dev/null
+  sleep 1  # ranks orphaned by the kill, if any, end with their group
+}
+
 # check_kill_and_resume COMMAND TILE_PREFIX MANIFEST TILES AT_LEAST REFERENCE -- ARGS...
 # Runs `glint ARGS -o $out/killed` on 2 ranks, kills the whole run once 2
 # of its TILE_PREFIX*.mtl files exist, fails unless AT_LEAST of them were
@@ -28,23 +54,7 @@ run_mpi() {
 check_kill_and_resume() {
   local command=$1 prefix=$2 manifest=$3 tiles=$4 at_least=$5 reference=$6
   shift 7
-  setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "$@" -o "$out/killed" \
-    >"$out/killed.log" 2>&1 &
-  local leader=$!
-  # The tiles are counted without starting a process, so that a loaded
-  # machine looks as often as an idle one.
-  shopt -s nullglob
-  local waited made
-  for ((waited = 0; waited < 30000; ++waited)); do
-    made=("$out/killed/$prefix"*.mtl)
-    ((${#made[@]} >= 2)) && break
-    kill -0 "$leader" 2>/dev/null || break
-    sleep 0.01
-  done
-  kill -STOP -- "-$leader" 2>/dev/null
-  kill -KILL -- "-$leader" 2>/dev/null
-  wait "$leader" 2>/dev/null
-  sleep 1  # ranks orphaned by the kill, if any, end with their group
+  run_and_kill "$prefix*.mtl" "$@" -o "$out/killed"
   existing=$(ls "$out/killed" | grep -c "^$prefix.*\.mtl$")
   if [[ -e $out/killed/$manifest ]]; then
     fail "the run finished before it was killed: nothing to resume (make the tiles larger)"

@@ -39,22 +39,10 @@ kill_frames=32
 kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 160x120 --frames $kill_frames --threads 1)
 mkdir -p "$out/whole" "$out/killed"
 one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
-setsid "$mpirun" --allow-run-as-root --oversubscribe -n 2 "$glint" "${kill_view[@]}" -q -o "$out/killed/f.png" \
-  >"$out/killed.log" 2>&1 &
-leader=$!
 # Frames are handed out deepest first, and the deep ones take the longest: the
-# run is stopped (SIGSTOP at once, then SIGKILL) once the first two exist,
-# while the next deep frames still render, so that a fast machine cannot
-# finish the run between two looks.
-for ((waited = 0; waited < 60000; ++waited)); do
-  (($(ls "$out/killed" | grep -c '^f-[0-9]*\.png$') >= 2)) && break
-  kill -0 "$leader" 2>/dev/null || break
-  sleep 0.01
-done
-kill -STOP -- "-$leader" 2>/dev/null
-kill -KILL -- "-$leader" 2>/dev/null
-wait "$leader" 2>/dev/null
-sleep 1  # ranks orphaned by the kill, if any, end with their group
+# run is stopped once the first two exist, while the next deep frames still
+# render, so that a fast machine cannot finish the run between two looks.
+run_and_kill 'f-[0-9]*.png' "${kill_view[@]}" -q -o "$out/killed/f.png"
 existing=$(ls "$out/killed" | grep -c '^f-[0-9]*\.png$')
 if ((existing == kill_frames)); then
   fail "the run finished before it was killed: nothing to resume (make the frames larger)"
