@@ -45,6 +45,9 @@ Child& child() {
   return state;
 }
 
+// Set by silence_reports(): the ranks of an MPI run but the first print nothing.
+std::atomic<bool> reports_silenced{false};
+
 // SIGINT, SIGTERM and SIGHUP go to one thread, which removes the temporary
 // output files and ends the program with 128 + the signal, or, while glint
 // run's child runs, passes the signal on to it. Blocked here, before any
@@ -68,9 +71,11 @@ void stop_cleanly_on_signals() {
         }
       }
       glint::remove_temporary_files();
-      // A progress bar may hold the line: start a new one.
-      std::fprintf(stderr, "%sglint: stopped by SIG%s; unfinished outputs removed\n",
-                   isatty(STDERR_FILENO) != 0 ? "\n" : "", sigabbrev_np(signal));
+      // A progress bar may hold the line: start a new one. Under mpirun,
+      // which stops the other ranks when one fails, the root alone says so.
+      if (!reports_silenced)
+        std::fprintf(stderr, "%sglint: stopped by SIG%s; unfinished outputs removed\n",
+                     isatty(STDERR_FILENO) != 0 ? "\n" : "", sigabbrev_np(signal));
       _exit(128 + signal);
     }
   }).detach();
@@ -107,10 +112,6 @@ bool register_command(Command command) {
   registry().push_back(std::move(command));
   return true;
 }
-
-namespace {
-std::atomic<bool> reports_silenced{false};
-}  // namespace
 
 void silence_reports() { reports_silenced = true; }
 
