@@ -13,6 +13,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include <glint/cluster/session.h>
 #include <glint/core/file.h>
 #include <glint/core/text.h>
 
@@ -127,6 +128,9 @@ int report(const std::string& message, int status) {
 
 int main(int argc, char** argv) {
   using namespace glint::cli;
+  // Under mpirun the root alone reports, from the start: a rank that mpirun
+  // stops (after another failed) may not have reached its MPI session yet.
+  if (glint::cluster::launcher_rank() > 0) silence_reports();
   stop_cleanly_on_signals();
   CLI::App app{"glint: the classic graphics course's OpenGL 1.x pipeline, geometry, colour and fractals, headless"};
   app.set_version_flag("--version", std::string("glint ") + GLINT_VERSION);

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +24,20 @@ TEST(Cli, UnknownCommandIsBadUsage) {
   CliRun run = run_glint({"no-such-command"});
   EXPECT_EQ(run.exit_status, 2);
   EXPECT_EQ(run.err.rfind("glint: ", 0), 0u) << run.err;
+}
+
+// Under mpirun every rank runs the command; the root alone reports, even
+// before the command starts its MPI session.
+TEST(Cli, OnlyTheLaunchersFirstRankReportsBadInput) {
+  setenv("OMPI_COMM_WORLD_RANK", "1", 1);
+  const CliRun other = run_glint({"no-such-command"});
+  setenv("OMPI_COMM_WORLD_RANK", "0", 1);
+  const CliRun root = run_glint({"no-such-command"});
+  unsetenv("OMPI_COMM_WORLD_RANK");
+  EXPECT_EQ(other.exit_status, 2);
+  EXPECT_EQ(other.err, "");
+  EXPECT_EQ(root.exit_status, 2);
+  EXPECT_EQ(root.err.rfind("glint: unknown command", 0), 0u) << root.err;
 }
 
 TEST(Cli, HelpForUnknownTopic) {

@@ -5,8 +5,11 @@
 // nodes are private ones made with mknod in the test's own folder, never
 // the real /dev; without the privilege those tests skip.
 #include <algorithm>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include <fcntl.h>
@@ -282,6 +285,30 @@ std::vector<std::string> long_mandelbrot(const std::string& dir) {
 }
 std::vector<std::string> long_terrain(const std::string& dir) {
   return {"terrain", "--size", "4097", "--method", "spectral", "--heightmap", dir + "/h.png", "-o", dir + "/v.png"};
+}
+
+// Under mpirun, which stops the other ranks when one fails, the root alone
+// says so: a rank the launcher numbered above 0 (known from its environment
+// before MPI starts) stops without a word, the root with its line.
+TEST(OutputsOnSignal, OnlyTheLaunchersFirstRankSaysItWasStopped) {
+  for (const char* rank : {"0", "1"}) {
+    const std::string dir = fresh_folder(std::string("outputs-signal-rank-") + rank);
+    const std::string error_path = scratch_path(std::string("outputs-signal-rank-") + rank + ".err");
+    setenv("OMPI_COMM_WORLD_RANK", rank, 1);
+    const int pid = start_glint(long_mandelbrot(dir), error_path);
+    unsetenv("OMPI_COMM_WORLD_RANK");
+    ASSERT_TRUE(temporary_file_appears(dir, pid)) << "glint ended before reserving its outputs";
+    ::kill(pid, SIGTERM);
+    const int status = wait_for_exit(pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " instead of exiting";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+    std::ifstream error_file(error_path);
+    const std::string said((std::istreambuf_iterator<char>(error_file)), std::istreambuf_iterator<char>());
+    if (std::string(rank) == "0")
+      EXPECT_NE(said.find("glint: stopped by SIGTERM"), std::string::npos) << said;
+    else
+      EXPECT_EQ(said, "") << "rank " << rank;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryKind, OutputsOnSignal,

@@ -23,7 +23,7 @@ std::string fresh_folder(const std::string& name) {
   return folder;
 }
 
-int start_glint(const std::vector<std::string>& args) {
+int start_glint(const std::vector<std::string>& args, const std::string& error_path) {
   const char* binary = std::getenv("GLINT_CLI");
   if (binary == nullptr || *binary == '\0') binary = GLINT_DEFAULT_CLI;
   std::vector<char*> argv;
@@ -35,7 +35,8 @@ int start_glint(const std::vector<std::string>& args) {
     const int devnull = open("/dev/null", O_RDWR);
     dup2(devnull, 0);
     dup2(devnull, 1);
-    dup2(devnull, 2);
+    const int error = error_path.empty() ? devnull : open(error_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(error, 2);
     execv(binary, argv.data());
     _exit(127);
   }

@@ -22,10 +22,11 @@ std::string scratch_path(const std::string& name);
 // An empty folder of the test's own, NAME under output_dir(), emptied first.
 std::string fresh_folder(const std::string& name);
 
-// Starts `glint ARGS...` with its output to /dev/null and returns its process
-// id, for a test that signals it; wait_for_exit gives its wait status (for
-// WIFEXITED, WEXITSTATUS), killing it after `timeout_seconds`.
-int start_glint(const std::vector<std::string>& args);
+// Starts `glint ARGS...` with its output to /dev/null (its standard error to
+// the file `error_path` where one is named) and returns its process id, for a
+// test that signals it; wait_for_exit gives its wait status (for WIFEXITED,
+// WEXITSTATUS), killing it after `timeout_seconds`.
+int start_glint(const std::vector<std::string>& args, const std::string& error_path = "");
 int wait_for_exit(int pid, int timeout_seconds = 60);
 
 }  // namespace glint::test

@@ -28,6 +28,11 @@ namespace glint::cluster {
 // PMIX_RANK, PMI_RANK or PMI_SIZE in the environment).
 bool launched_by_mpi();
 
+// This process's rank as its launcher set it in the environment
+// (OMPI_COMM_WORLD_RANK, PMIX_RANK or PMI_RANK), known before MPI starts;
+// -1 when none is set or it is not a number.
+int launcher_rank();
+
 // This process's part in the job. One per process: MPI is initialised (with
 // threads, serialised: the root calls MPI from a thread of its own while it
 // renders) when launched_by_mpi(), and finalised when the session ends.
