@@ -1,6 +1,8 @@
 // libnurbs' rectangle path (slicer.cc's triangulateRectGen, the surface
-// evaluator's evalUStrip / evalVStrip and mapmesh2f), written from its
-// behaviour, and glint's cutting of the grid cells that holes cross.
+// evaluator's evalUStrip / evalVStrip and mapmesh2f) and its subdivider's
+// cuts through rectangular holes (monosplitInS, the pwl splitter), written
+// from their behaviour, and glint's cutting of the grid cells that other
+// holes cross.
 #include "glu_nurbs_trim.h"
 
 #include <algorithm>
@@ -393,24 +395,211 @@ void emit_grid_with_holes(MeshBuilder& out, std::span<const float> us, std::span
   }
 }
 
+// A loop's corners as an axis-aligned rectangle, whichever way it turns.
+std::optional<Rectangle> axis_aligned_bounds(const geometry::TrimLoop& loop) {
+  if (loop.points.size() != 5 || loop.points.front() != loop.points.back()) return std::nullopt;
+  Rectangle r{float(loop.points[0].x), float(loop.points[0].x), float(loop.points[0].y), float(loop.points[0].y)};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const glm::dvec2 a = loop.points[k], b = loop.points[k + 1];
+    if ((a.x != b.x && a.y != b.y) || a == b) return std::nullopt;
+    r.u_min = std::min(r.u_min, float(b.x));
+    r.u_max = std::max(r.u_max, float(b.x));
+    r.v_min = std::min(r.v_min, float(b.y));
+    r.v_max = std::max(r.v_max, float(b.y));
+  }
+  return r;
+}
+
+// The points of an isoparametric split line from low to high, as libnurbs'
+// arc tessellator places them along the arcs a split adds (pwl_left /
+// pwl_right): max(1, 1 + int(length / step)) equal steps added up in float
+// from the low end, the high end exact.
+std::vector<float> split_line_points(float low, float high, float step) {
+  const int steps = std::max(1, 1 + int((high - low) / step));
+  const float spacing = (high - low) / float(steps);
+  std::vector<float> points;
+  float value = low;
+  for (int i = 0; i < steps; ++i, value += spacing) points.push_back(value);
+  points.push_back(high);
+  return points;
+}
+
+// A piece's side along u = at from low to high: where it runs along a hole's
+// edge or the outer loop only the corners are there; elsewhere it is a split
+// line, sampled as above.
+std::vector<Sample> side_points(float at, float low, float high, float dv, bool outer_edge,
+                                std::span<const Rectangle> holes) {
+  std::vector<float> vs;
+  if (outer_edge) {
+    vs = {low, high};
+  } else {
+    // The hole edges lying on this line, as v intervals inside (low, high).
+    std::vector<std::pair<float, float>> edges;
+    for (const Rectangle& hole : holes)
+      if ((hole.u_min == at || hole.u_max == at) && hole.v_min >= low && hole.v_max <= high)
+        edges.push_back({hole.v_min, hole.v_max});
+    std::sort(edges.begin(), edges.end());
+    float from = low;
+    auto add_split = [&](float to) {
+      if (to <= from) return;
+      const std::vector<float> points = split_line_points(from, to, dv);
+      vs.insert(vs.end(), points.begin() + (vs.empty() ? 0 : 1), points.end());
+    };
+    for (const auto& [edge_low, edge_high] : edges) {
+      add_split(edge_low);
+      if (vs.empty()) vs.push_back(edge_low);
+      vs.push_back(edge_high);
+      from = edge_high;
+    }
+    add_split(high);
+  }
+  return column_at_u(at, vs);
+}
+
+// One rectangle of the domain as libnurbs tessellates it: a grid over the
+// rectangle at the interior steps, fans from each side to the nearest grid
+// line, quad strips between; false where the grid has no interior line one
+// way (libnurbs' triangulateRect, not done here).
+bool tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, std::span<const Sample> left,
+                          std::span<const Sample> right) {
+  const float width = rect.u_max - rect.u_min, height = rect.v_max - rect.v_min;
+  const int u_lines = steps.du > width ? 0 : 1 + int(width / steps.du);
+  const int v_lines = steps.dv >= height ? 0 : int(height / steps.dv);
+  if (u_lines < 1 || v_lines < 1) return false;
+  const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, u_lines);
+  const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, v_lines);
+  const std::vector<Sample> top = row_at_v(rect.v_max, std::vector<float>{rect.u_min, rect.u_max});
+  const std::vector<Sample> bottom = row_at_v(rect.v_min, std::vector<float>{rect.u_min, rect.u_max});
+  join_rows(out, top, row_at_v(vs.back(), us));
+  join_rows(out, row_at_v(vs.front(), us), bottom);
+  join_rows(out, left, column_at_u(us.front(), vs));
+  join_rows(out, column_at_u(us.back(), vs), right);
+  emit_grid(out, us, vs);
+  return true;
+}
+
+// A horizontal edge of a loop at v, running from u = from to u = to.
+struct HorizontalEdge {
+  float v, from, to;
+};
+
+// A rectangle with axis-aligned rectangular holes, cut as libnurbs'
+// subdivider cuts it before slicing: along u = const through each hole's
+// turning points (findIrregularS: for a rectangle its two u extents), so
+// that between two cuts the kept region is rectangles stacked in v, each
+// tessellated on a grid of its own.
+class RectanglePieces {
+ public:
+  RectanglePieces(const geometry::NurbsSurface& surface, const Steps& steps, const Rectangle& outer,
+                  std::span<const Rectangle> holes)
+      : out_(surface), steps_(steps), outer_(outer), holes_(holes) {
+    // The outer loop runs counter-clockwise, the holes clockwise: bottom edges towards +u
+    // on the outer loop and towards -u on a hole, top edges the other way.
+    edges_.push_back({outer.v_min, outer.u_min, outer.u_max});
+    edges_.push_back({outer.v_max, outer.u_max, outer.u_min});
+    for (const Rectangle& hole : holes) {
+      edges_.push_back({hole.v_min, hole.u_max, hole.u_min});
+      edges_.push_back({hole.v_max, hole.u_min, hole.u_max});
+    }
+    for (const Rectangle& hole : holes) {
+      cuts_.push_back(hole.u_min);
+      cuts_.push_back(hole.u_max);
+    }
+    std::sort(cuts_.begin(), cuts_.end());
+    cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
+  }
+
+  // Nothing where two holes overlap within a slab or a piece's grid has no interior line.
+  std::optional<geometry::Mesh> tessellate() {
+    if (!split(0, cuts_.size(), outer_.u_min, outer_.u_max)) return std::nullopt;
+    return out_.take();
+  }
+
+ private:
+  // monosplitInS's recursion: the middle cut of those left, then the part
+  // below it, then the part above, each cut at its own turn.
+  bool split(std::size_t first, std::size_t last, float low, float high) {
+    if (first == last) return slab(low, high);
+    const std::size_t middle = first + (last - first) / 2;
+    const float cut = cuts_[middle];
+    cut_edges(cut, low, high);
+    return split(first, middle, low, cut) && split(middle + 1, last, cut, high);
+  }
+
+  // Where a cut crosses an edge between its ends libnurbs' pwl splitter
+  // reports the triangle from the edge's far end through the new vertex to
+  // its near end, flat in (u, v) but not on the surface, where it fills the
+  // gap between the chord and the two shorter ones that replace it.
+  void cut_edges(float cut, float low, float high) {
+    for (const HorizontalEdge& edge : edges_) {
+      const float from = std::clamp(edge.from, low, high), to = std::clamp(edge.to, low, high);
+      if (!(std::min(from, to) < cut && cut < std::max(from, to))) continue;
+      out_.begin(geometry::Primitive::triangle_fan);
+      out_.vertex(glm::dvec2(to, edge.v));
+      out_.vertex(glm::dvec2(cut, edge.v));
+      out_.vertex(glm::dvec2(from, edge.v));
+    }
+  }
+
+  // The pieces between two cuts, low to high in v.
+  bool slab(float u0, float u1) {
+    std::vector<Rectangle> spanning;
+    for (const Rectangle& hole : holes_)
+      if (hole.u_min <= u0 && hole.u_max >= u1) spanning.push_back(hole);
+    std::sort(spanning.begin(), spanning.end(),
+              [](const Rectangle& a, const Rectangle& b) { return a.v_min < b.v_min; });
+    float floor = outer_.v_min;
+    for (std::size_t k = 0; k <= spanning.size(); ++k) {
+      const float ceiling = k < spanning.size() ? spanning[k].v_min : outer_.v_max;
+      if (ceiling < floor) return false;
+      if (ceiling > floor) {
+        const Rectangle piece{u0, u1, floor, ceiling};
+        const std::vector<Sample> left = side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_);
+        const std::vector<Sample> right = side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_);
+        if (!tessellate_rectangle(out_, piece, steps_, left, right)) return false;
+      }
+      if (k < spanning.size()) floor = spanning[k].v_max;
+    }
+    return true;
+  }
+
+  MeshBuilder out_;
+  Steps steps_;
+  Rectangle outer_;
+  std::span<const Rectangle> holes_;
+  std::vector<HorizontalEdge> edges_;
+  std::vector<float> cuts_;  // interior u cuts, ascending
+};
+
 }  // namespace
 
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
   if (loops.empty() || !single_bezier_patch(surface)) return std::nullopt;
-  // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside its grid.
+  // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside it.
+  // Rectangular holes (or none) take libnurbs' cuts; others the cell cutting.
   const std::optional<Rectangle> rect = rectangle_of(loops[0]);
   if (!rect) return std::nullopt;
   std::vector<const geometry::TrimLoop*> holes;
+  std::vector<Rectangle> rectangular_holes;
   for (const geometry::TrimLoop& loop : loops.subspan(1)) {
     if (!(geometry::signed_area(loop) < 0)) return std::nullopt;
     holes.push_back(&loop);
+    if (const std::optional<Rectangle> bounds = axis_aligned_bounds(loop)) rectangular_holes.push_back(*bounds);
   }
   const std::optional<Steps> steps = interior_steps(surface, sampling);
   if (!steps) return std::nullopt;
-  const float du = steps->du, dv = steps->dv;
 
+  const auto strictly_inside = [&](const Rectangle& hole) {
+    return hole.u_min > rect->u_min && hole.u_max < rect->u_max && hole.v_min > rect->v_min && hole.v_max < rect->v_max;
+  };
+  if (rectangular_holes.size() == holes.size()) {
+    if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
+    return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
+  }
+
+  const float du = steps->du, dv = steps->dv;
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
   const int u_lines = du > width ? 0 : 1 + int(width / du);
   const int v_lines = dv >= height ? 0 : int(height / dv);
@@ -431,8 +620,7 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   join_rows(out, row_at_v(vs.front(), us), bottom);
   join_rows(out, left, column_at_u(us.front(), vs));
   join_rows(out, column_at_u(us.back(), vs), right);
-  if (holes.empty()) emit_grid(out, us, vs);
-  else emit_grid_with_holes(out, us, vs, holes);
+  emit_grid_with_holes(out, us, vs, holes);
   return out.take();
 }
 

@@ -1,15 +1,20 @@
 #pragma once
 // SGI's libnurbs (Mesa's libGLU) tessellation of a trimmed Bézier patch,
 // for the loops it covers: an axis-aligned counter-clockwise rectangle,
-// alone or with holes inside its grid. libnurbs samples the rectangle with
-// a grid at the steps its sampling method gives, joins each side of the
-// rectangle to the nearest grid line with triangle fans, and covers the grid
-// between with quad strips; this reproduces those primitives in the order
-// and vertex order the GLU_NURBS_TESSELLATOR callbacks report them (checked
+// alone or with holes inside it. libnurbs samples the rectangle with a grid
+// at the steps its sampling method gives, joins each side of the rectangle
+// to the nearest grid line with triangle fans, and covers the grid between
+// with quad strips; this reproduces those primitives in the order and
+// vertex order the GLU_NURBS_TESSELLATOR callbacks report them (checked
 // against Mesa's libGLU at test time, tests/gl/nurbs_compare_test.cpp).
-// Holes are not libnurbs' way: its slicer splits the patch at the loops'
-// turning points and triangulates the pieces as monotone polygons; here the
-// grid cells a hole crosses are cut by GLU's polygon tessellator instead.
+// Rectangular holes: libnurbs first cuts the domain along u = const through
+// the holes' sides, and each rectangle between the cuts gets its own grid,
+// its cut sides sampled at the v step, and each cut through an edge adds
+// the flat triangle libnurbs reports there; this draws the same triangles
+// but for some pieces' corner fans, in another order. Other holes are not
+// libnurbs' way: its slicer triangulates the pieces as monotone polygons;
+// here one grid is kept over the rectangle and the cells the holes cross
+// are cut by GLU's polygon tessellator.
 
 #include <optional>
 #include <span>
@@ -21,8 +26,9 @@ namespace glint::glu {
 
 // The patch tessellated as above, or nothing where the case is not covered
 // (several knot spans, loops of another shape, a hole reaching the fans
-// along the sides, a grid of no interior line one way, a control net that
-// crosses infinity): those keep glint's own trimming (geometry::tessellate).
+// along the sides, rectangular holes that overlap, a grid of no interior
+// line one way, a control net that crosses infinity): those keep glint's
+// own trimming (geometry::tessellate).
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);

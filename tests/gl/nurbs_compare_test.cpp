@@ -5,8 +5,10 @@
 // order, the same vertices in the same order, positions to within the
 // printed precision (1e-5, plus float rounding) and normals to 2e-4.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -140,6 +142,117 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"triangle_hole", 1 - 0.075},
                                          std::pair{"curve_hole", 1 - 0.075},
                                          std::pair{"trim", 1 - 0.075 - 0.0625}));
+
+using Point = std::array<double, 3>;
+
+// The triangles a stream draws, each as its three corners (strips, fans and
+// quad strips split as GL splits them), flat ones included.
+std::vector<std::array<Point, 3>> triangles(const std::vector<Line>& stream) {
+  std::vector<std::array<Point, 3>> out;
+  std::vector<Point> points;
+  GLenum type = 0;
+  for (const Line& line : stream) {
+    if (line.kind == "begin") {
+      type = GLenum(line.values.at(0));
+      points.clear();
+    } else if (line.kind == "v") {
+      points.push_back({line.values.at(0), line.values.at(1), line.values.at(2)});
+    } else if (line.kind == "end") {
+      const std::size_t n = points.size();
+      if (type == GL_TRIANGLES)
+        for (std::size_t k = 0; k + 2 < n; k += 3) out.push_back({points[k], points[k + 1], points[k + 2]});
+      if (type == GL_TRIANGLE_FAN)
+        for (std::size_t k = 1; k + 1 < n; ++k) out.push_back({points[0], points[k], points[k + 1]});
+      if (type == GL_QUAD_STRIP)
+        for (std::size_t k = 0; k + 3 < n; k += 2) {
+          out.push_back({points[k], points[k + 1], points[k + 3]});
+          out.push_back({points[k], points[k + 3], points[k + 2]});
+        }
+    }
+  }
+  return out;
+}
+
+// Numbers the distinct vertices: points within the printed precision of one
+// already seen take its number (a grid of cells twice the tolerance wide, so
+// that the neighbouring cells hold every candidate).
+class VertexIds {
+ public:
+  int id(const Point& p) {
+    const std::array<long, 3> cell = cell_of(p);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto found = cells_.equal_range({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          for (auto it = found.first; it != found.second; ++it) {
+            const Point& q = points_[std::size_t(it->second)];
+            if (std::fabs(p[0] - q[0]) <= tolerance && std::fabs(p[1] - q[1]) <= tolerance &&
+                std::fabs(p[2] - q[2]) <= tolerance)
+              return it->second;
+          }
+        }
+    points_.push_back(p);
+    cells_.insert({cell, int(points_.size() - 1)});
+    return int(points_.size() - 1);
+  }
+
+ private:
+  static constexpr double tolerance = 2e-5;
+  static std::array<long, 3> cell_of(const Point& p) {
+    return {std::lround(p[0] / (2 * tolerance)), std::lround(p[1] / (2 * tolerance)),
+            std::lround(p[2] / (2 * tolerance))};
+  }
+  std::vector<Point> points_;
+  std::multimap<std::array<long, 3>, int> cells_;
+};
+
+// Rectangular holes: glint cuts the domain through the holes' sides as
+// libnurbs does and gives each piece its own grid and sampled cut lines, so
+// the two draw the same triangles (flat ones in (u, v) where a cut crosses
+// an edge included) but for the fans at some pieces' corners, which
+// libnurbs' monotone triangulation starts from the other corner; the order
+// of the primitives differs too.
+class NurbsRectangleHoles : public testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
+  const auto [name, expected_area] = GetParam();
+  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, name);
+  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, name);
+  ASSERT_EQ(glint.status, 0);
+  ASSERT_EQ(mesa.status, 0);
+  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
+  ASSERT_GT(primitive_count(theirs), 10) << "the Mesa driver printed too little to compare";
+  for (const Line& line : ours) EXPECT_NE(line.kind, "error");
+  EXPECT_NEAR(covered_area(theirs), expected_area, 2e-3);
+  EXPECT_NEAR(covered_area(ours), covered_area(theirs), 1e-4);
+
+  VertexIds ids;
+  auto keys = [&](const std::vector<Line>& stream) {
+    std::map<std::array<int, 3>, int> count;
+    for (const auto& t : triangles(stream)) {
+      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+    return count;
+  };
+  const auto mesa_triangles = keys(theirs), glint_triangles = keys(ours);
+  int total = 0, unmatched = 0;
+  for (const auto& [key, count] : mesa_triangles) {
+    total += count;
+    const auto found = glint_triangles.find(key);
+    unmatched += std::max(0, count - (found == glint_triangles.end() ? 0 : found->second));
+  }
+  int glint_total = 0;
+  for (const auto& [key, count] : glint_triangles) glint_total += count;
+  EXPECT_EQ(glint_total, total) << "triangle counts differ";
+  EXPECT_LE(unmatched, total / 100) << unmatched << " of Mesa's " << total << " triangles are not glint's";
+}
+
+// Expected areas: the domain (or trim.c's smaller rectangle) less the holes.
+INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
+                         testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"two_squares", 0.72 - 0.04 - 0.09},
+                                         std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.

@@ -144,6 +144,28 @@ int main(int argc, char** argv) {
     gluNurbsCurve(nurb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
     gluPwlCurve(nurb, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
     gluEndTrim(nurb);
+  } else if (strcmp(name, "two_squares") == 0) {
+    /* The nurbs_holes example's loops: a smaller outer rectangle, square holes in different grid rows. */
+    GLfloat outer[5][2] = {{0.05f, 0.1f}, {0.95f, 0.1f}, {0.95f, 0.9f}, {0.05f, 0.9f}, {0.05f, 0.1f}};
+    GLfloat first[5][2] = {{0.2f, 0.25f}, {0.2f, 0.45f}, {0.4f, 0.45f}, {0.4f, 0.25f}, {0.2f, 0.25f}};
+    GLfloat second[5][2] = {{0.55f, 0.5f}, {0.55f, 0.8f}, {0.85f, 0.8f}, {0.85f, 0.5f}, {0.55f, 0.5f}};
+    pwl(nurb, &outer[0][0], 5);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "one_row") == 0) {
+    /* Two square holes side by side, in the same grid rows. */
+    GLfloat first[5][2] = {{0.2f, 0.4f}, {0.2f, 0.6f}, {0.4f, 0.6f}, {0.4f, 0.4f}, {0.2f, 0.4f}};
+    GLfloat second[5][2] = {{0.6f, 0.4f}, {0.6f, 0.6f}, {0.8f, 0.6f}, {0.8f, 0.4f}, {0.6f, 0.4f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "shared_cut") == 0) {
+    /* Two holes with a side each on u = 0.4, in different rows: one cut runs along both. */
+    GLfloat first[5][2] = {{0.2f, 0.2f}, {0.2f, 0.5f}, {0.4f, 0.5f}, {0.4f, 0.2f}, {0.2f, 0.2f}};
+    GLfloat second[5][2] = {{0.4f, 0.6f}, {0.4f, 0.8f}, {0.7f, 0.8f}, {0.7f, 0.6f}, {0.4f, 0.6f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
   } else if (strcmp(name, "untrimmed") != 0) {
     fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
     return 2;
