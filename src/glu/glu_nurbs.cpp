@@ -48,6 +48,9 @@ class GLUnurbs {
   std::optional<glint::geometry::NurbsSurface> surface;
   std::vector<glint::geometry::TrimLoop> trims;
   glint::geometry::TrimLoop loop;
+  // The same loops as the trim curves that made them, for GLU_OUTLINE_PATCH.
+  std::vector<glint::glu::TrimCurves> trim_curves;
+  glint::glu::TrimCurves loop_curves;
   glm::dmat4 loaded_sampling{1.0};  // gluLoadSamplingMatrices, used when GLU_AUTO_LOAD_MATRIX is off
 };
 
@@ -111,6 +114,7 @@ std::vector<double> to_doubles(const GLfloat* values, GLint count) {
 
 // Appends a trimming curve's samples (in parameter space) to the open loop.
 void add_trim_points(GLUnurbs* nurb, const std::vector<glm::dvec2>& points) {
+  nurb->loop_curves.push_back(points);
   auto& loop = nurb->loop.points;
   for (const glm::dvec2& p : points) {
     if (!loop.empty() && loop.back() == p) continue;  // pieces share their end points
@@ -206,7 +210,6 @@ void gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value) {
       const auto m = GLenum(value);
       if (m != GLU_FILL && m != GLU_OUTLINE_POLYGON && m != GLU_OUTLINE_PATCH)
         return fail(nurb, "gluNurbsProperty: unknown GLU_DISPLAY_MODE");
-      if (m == GLU_OUTLINE_PATCH) gl::diagnostic("GLU_OUTLINE_PATCH is drawn as GLU_OUTLINE_POLYGON");
       break;
     }
     case GLU_CULLING:
@@ -323,6 +326,7 @@ void gluBeginSurface(GLUnurbs* nurb) {
   nurb->in_surface = true;
   nurb->surface.reset();
   nurb->trims.clear();
+  nurb->trim_curves.clear();
 }
 
 void gluNurbsSurface(GLUnurbs* nurb, GLint sKnotCount, GLfloat* sKnots, GLint tKnotCount, GLfloat* tKnots,
@@ -355,6 +359,7 @@ void gluBeginTrim(GLUnurbs* nurb) {
   if (!nurb->in_surface) return fail(nurb, "gluBeginTrim outside gluBeginSurface");
   nurb->in_trim = true;
   nurb->loop.points.clear();
+  nurb->loop_curves.clear();
 }
 
 void gluPwlCurve(GLUnurbs* nurb, GLint count, GLfloat* data, GLint stride, GLenum type) {
@@ -376,6 +381,8 @@ void gluEndTrim(GLUnurbs* nurb) {
   if (points.size() >= 2 && points.front() != points.back()) points.push_back(points.front());
   nurb->trims.push_back(nurb->loop);
   nurb->loop.points.clear();
+  nurb->trim_curves.push_back(std::move(nurb->loop_curves));
+  nurb->loop_curves.clear();
 }
 
 void gluEndSurface(GLUnurbs* nurb) {
@@ -390,12 +397,17 @@ void gluEndSurface(GLUnurbs* nurb) {
   // The trimmed patches whose libnurbs tessellation glint reproduces take it; the rest glint's own clipping.
   std::optional<geometry::Mesh> libnurbs;
   if (mode == GLU_FILL) libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
+  if (mode == GLU_OUTLINE_PATCH && !nurb->trims.empty())
+    libnurbs = outline_like_libnurbs(*nurb->surface, nurb->trim_curves);
+  if (mode == GLU_OUTLINE_PATCH && nurb->trims.empty())
+    gl::diagnostic("GLU_OUTLINE_PATCH of an untrimmed surface is drawn as GLU_OUTLINE_POLYGON");
   Result<geometry::Mesh> mesh =
       libnurbs ? Result<geometry::Mesh>(std::move(*libnurbs))
                : geometry::tessellate(*nurb->surface, sampling, nurb->trims,
                                       mode == GLU_FILL ? geometry::SurfaceStyle::fill : geometry::SurfaceStyle::outline);
   nurb->surface.reset();
   nurb->trims.clear();
+  nurb->trim_curves.clear();
   if (!mesh) return fail(nurb, mesh.error().message());
   // In tessellator mode the surface's normals always go to the normal callback.
   if (tessellator_mode(nurb)) return emit(nurb, *mesh);

@@ -624,4 +624,32 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   return out.take();
 }
 
+std::optional<geometry::Mesh> outline_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                    std::span<const TrimCurves> loops) {
+  MeshBuilder out(surface);
+  auto direction = [](double from, double to) { return from < to ? 1 : from > to ? -1 : 0; };
+  for (const TrimCurves& curves : loops) {
+    if (curves.empty()) return std::nullopt;
+    for (const std::vector<glm::dvec2>& points : curves) {
+      // Each piece as its first and last index; a piece of no length is dropped, as libnurbs drops it.
+      std::vector<std::pair<std::size_t, std::size_t>> pieces;
+      std::size_t first = 0;
+      for (std::size_t k = 1; k < points.size(); ++k) {
+        const bool turns = k + 1 < points.size() &&
+                           (direction(points[k - 1].x, points[k].x) != direction(points[k].x, points[k + 1].x) ||
+                            direction(points[k - 1].y, points[k].y) != direction(points[k].y, points[k + 1].y));
+        if (turns || k + 1 == points.size()) {
+          if (points[first] != points[k]) pieces.push_back({first, k});
+          first = k;
+        }
+      }
+      for (auto piece = pieces.rbegin(); piece != pieces.rend(); ++piece) {
+        out.begin(geometry::Primitive::line_strip);
+        for (std::size_t k = piece->second + 1; k-- > piece->first;) out.vertex(points[k]);
+      }
+    }
+  }
+  return out.take();
+}
+
 }  // namespace glint::glu

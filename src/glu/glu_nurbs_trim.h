@@ -18,6 +18,9 @@
 
 #include <optional>
 #include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include <glint/geometry/mesh.h>
 #include <glint/geometry/nurbs.h>
@@ -32,5 +35,18 @@ namespace glint::glu {
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);
+
+// One trimming loop as the trim curves (gluPwlCurve, gluNurbsCurve) that
+// made it, each as its points in (u, v).
+using TrimCurves = std::vector<std::vector<glm::dvec2>>;
+
+// GLU_OUTLINE_PATCH as libnurbs draws a trimmed patch: the trim curves
+// only, each cut where it turns in u or in v (its monotonizer: a change of
+// direction, to or from none included, starts a new piece), and every
+// piece a line strip from its last point to its first, the pieces of a
+// curve from its last to its first, loops and curves in the order given.
+// Nothing where a loop has no curves.
+std::optional<geometry::Mesh> outline_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                    std::span<const TrimCurves> loops);
 
 }  // namespace glint::glu

@@ -51,15 +51,8 @@ int primitive_count(const std::vector<Line>& stream) {
   return count;
 }
 
-class NurbsCompare : public testing::TestWithParam<const char*> {};
-
-TEST_P(NurbsCompare, CallbackStreamMatchesMesa) {
-  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, GetParam());
-  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, GetParam());
-  ASSERT_EQ(glint.status, 0);
-  ASSERT_EQ(mesa.status, 0);
-  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
-  ASSERT_GT(primitive_count(theirs), 10) << "the Mesa driver printed too little to compare";
+// The two callback streams agree primitive for primitive, vertex for vertex.
+void expect_same_stream(const std::vector<Line>& ours, const std::vector<Line>& theirs) {
   EXPECT_EQ(primitive_count(ours), primitive_count(theirs));
   ASSERT_EQ(ours.size(), theirs.size()) << "callback counts differ";
   for (std::size_t i = 0; i < ours.size(); ++i) {
@@ -73,6 +66,41 @@ TEST_P(NurbsCompare, CallbackStreamMatchesMesa) {
           << b.values[k];
   }
 }
+
+class NurbsCompare : public testing::TestWithParam<const char*> {};
+
+TEST_P(NurbsCompare, CallbackStreamMatchesMesa) {
+  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, GetParam());
+  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, GetParam());
+  ASSERT_EQ(glint.status, 0);
+  ASSERT_EQ(mesa.status, 0);
+  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
+  ASSERT_GT(primitive_count(theirs), 10) << "the Mesa driver printed too little to compare";
+  expect_same_stream(ours, theirs);
+}
+
+// GLU_OUTLINE_PATCH: libnurbs draws the trim curves, a line strip for each
+// piece its monotonizer cuts them into; the pwl loops' streams must be Mesa's.
+class NurbsOutlinePatch : public testing::TestWithParam<const char*> {};
+
+TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
+  const std::string driver_case = std::string(GetParam()) + " outline";
+  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, driver_case);
+  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, driver_case);
+  ASSERT_EQ(glint.status, 0);
+  ASSERT_EQ(mesa.status, 0);
+  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
+  ASSERT_GE(primitive_count(theirs), 4) << "the Mesa driver printed too little to compare";
+  for (const Line& line : theirs) {
+    if (line.kind != "begin") continue;
+    ASSERT_EQ(GLenum(line.values.at(0)), GLenum(GL_LINE_STRIP));
+  }
+  expect_same_stream(ours, theirs);
+}
+
+INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
+                         testing::Values("outer", "inner_rectangle", "hole", "triangle_hole", "two_squares", "one_row",
+                                         "shared_cut"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and

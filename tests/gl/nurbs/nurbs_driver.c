@@ -5,7 +5,7 @@
  * GL context is needed. Built twice from this source, against glint's GLU
  * and against Mesa's libGLU, so that nurbs_compare_test.cpp can compare the
  * two streams.
- *   nurbs_driver NAME */
+ *   nurbs_driver NAME [outline]   (outline: GLU_DISPLAY_MODE GLU_OUTLINE_PATCH) */
 #include <GL/glu.h>
 
 #include <math.h>
@@ -97,6 +97,8 @@ int main(int argc, char** argv) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
     gluNurbsProperty(nurb, GLU_PARAMETRIC_TOLERANCE, 0.5f);
   }
+
+  if (argc > 2 && strcmp(argv[2], "outline") == 0) gluNurbsProperty(nurb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
 
   gluBeginSurface(nurb);
   if (strcmp(name, "rational_outer") == 0) {
