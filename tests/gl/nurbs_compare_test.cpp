@@ -100,7 +100,7 @@ TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
 
 INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
                          testing::Values("outer", "inner_rectangle", "hole", "triangle_hole", "two_squares", "one_row",
-                                         "shared_cut"));
+                                         "shared_cut", "cut_through"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and
@@ -165,11 +165,13 @@ TEST_P(NurbsHoles, KeepTheRegionMesaKeeps) {
 // Expected areas: the unit square less a 0.3 square; less the triangle
 // (0.3, 0.3) (0.5, 0.7) (0.7, 0.35); less the cubic Bézier arch over
 // (0.25, 0.5) (0.25, 0.75) (0.75, 0.75) (0.75, 0.5), 0.5 x 0.25 x 3/5 above its
-// chord, and for trim.c's loop also the triangle below the chord to (0.5, 0.25).
+// chord, and for trim.c's loop also the triangle below the chord to (0.5, 0.25); less the
+// triangle (0.3, 0.5) (0.7, 0.5) (0.5, 0.2) lying on grid lines.
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"triangle_hole", 1 - 0.075},
                                          std::pair{"curve_hole", 1 - 0.075},
-                                         std::pair{"trim", 1 - 0.075 - 0.0625}));
+                                         std::pair{"trim", 1 - 0.075 - 0.0625},
+                                         std::pair{"grid_touching", 1 - 0.06}));
 
 using Point = std::array<double, 3>;
 
@@ -280,7 +282,8 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
 // Expected areas: the domain (or trim.c's smaller rectangle) less the holes.
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"two_squares", 0.72 - 0.04 - 0.09},
-                                         std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12}));
+                                         std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12},
+                                         std::pair{"cut_through", 1 - 0.06 - 0.08}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.

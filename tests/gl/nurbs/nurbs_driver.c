@@ -168,6 +168,18 @@ int main(int argc, char** argv) {
     outer_boundary(nurb);
     pwl(nurb, &first[0][0], 5);
     pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "cut_through") == 0) {
+    /* Holes overlapping in u: the cuts through each one's sides cross the other's top and bottom. */
+    GLfloat first[5][2] = {{0.2f, 0.2f}, {0.2f, 0.4f}, {0.5f, 0.4f}, {0.5f, 0.2f}, {0.2f, 0.2f}};
+    GLfloat second[5][2] = {{0.3f, 0.6f}, {0.3f, 0.8f}, {0.7f, 0.8f}, {0.7f, 0.6f}, {0.3f, 0.6f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "grid_touching") == 0) {
+    /* A triangle whose top edge lies on the grid line v = 34/68 and whose apex is on u = 27/54. */
+    GLfloat triangle[4][2] = {{0.3f, 0.5f}, {0.7f, 0.5f}, {0.5f, 0.2f}, {0.3f, 0.5f}};
+    outer_boundary(nurb);
+    pwl(nurb, &triangle[0][0], 4);
   } else if (strcmp(name, "untrimmed") != 0) {
     fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
     return 2;
