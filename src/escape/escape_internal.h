@@ -122,6 +122,17 @@ struct BlaCache;
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
                          const RenderControl& control, Reference& ref);
 
+// compute_reference, with the BLA table a perturbation render of
+// `table_params` (the same view at another size: the explorer's preview)
+// reads against this orbit built on another thread as the orbit's values
+// come, and kept in `cache` as that render would keep the table it builds
+// (the same entries). Where that render takes no table, with one thread,
+// or for an orbit of under 2^14 or over 2^22 iterations, only the orbit is
+// computed.
+Status compute_reference_with_table(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                                    const EscapeParams& table_params, const RenderControl& control, Reference& ref,
+                                    BlaCache& cache);
+
 // Whether a perturbation render of `params` reads the orbit's 106-bit copy
 // (wide precision asked for, or chosen automatically by size and iterations).
 bool wide_reference_wanted(const EscapeParams& params);

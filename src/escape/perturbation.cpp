@@ -27,11 +27,15 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -170,8 +174,37 @@ class OrbitFeed {
   std::size_t first_ = 0;
 };
 
+// How far the orbit has come, for a thread that reads its values while it
+// is computed (the BLA table alongside): the count of indices stored in
+// every copy, published every progress_step iterations, with ended_bit set
+// once the orbit is complete or abandoned. The copies' storage is reserved
+// in full first, so that what is published stays where it is.
+class OrbitProgress {
+ public:
+  static constexpr std::uint64_t ended_bit = std::uint64_t{1} << 63;
+  static constexpr std::size_t progress_step = 1024;
+  void publish(std::size_t stored) {
+    state_.store(stored, std::memory_order_release);
+    state_.notify_one();
+  }
+  void end() {
+    state_.fetch_or(ended_bit, std::memory_order_acq_rel);
+    state_.notify_one();
+  }
+  // By the reader: the state once it differs from `seen`.
+  std::uint64_t wait_past(std::uint64_t seen) const {
+    state_.wait(seen, std::memory_order_acquire);
+    return state_.load(std::memory_order_acquire);
+  }
+  [[nodiscard]] bool ended() const { return (state_.load(std::memory_order_acquire) & ended_bit) != 0; }
+
+ private:
+  std::atomic<std::uint64_t> state_{0};
+};
+
 Status compute_reference(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
-                         const RenderControl& control, Reference& ref, OrbitFeed* feed) {
+                         const RenderControl& control, Reference& ref, OrbitFeed* feed,
+                         OrbitProgress* progress = nullptr) {
   const long precision = geometry.precision_bits;
   Mpfr zr(precision), zi(precision), cr(precision), ci(precision), t1(precision), t2(precision), t3(precision),
       pr(precision), pi(precision), remainder(precision);
@@ -193,17 +226,30 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
     mpfr_set_str(zi.v, params.view.im.c_str(), 10, MPFR_RNDN);
   }
   const std::size_t max = params.max_iterations;
-  ref.z.reserve(std::min<std::size_t>(max + 1, std::size_t{1} << 22));
-  for (std::size_t n = 0;; ++n) {
-    const Complex<double> value{mpfr_get_d(zr.v, MPFR_RNDN), mpfr_get_d(zi.v, MPFR_RNDN)};
+  if (progress != nullptr) {
+    ref.z.reserve(max + 1);
+    if (extended) ref.z_ext.reserve(max + 1);
+    if (wide) ref.z_wide.reserve(max + 1);
+  } else {
+    ref.z.reserve(std::min<std::size_t>(max + 1, std::size_t{1} << 22));
+  }
+  // Stores Z_n in every copy; true where the orbit ends at n.
+  auto store = [&](std::size_t n, mpfr_srcptr re, mpfr_srcptr im) {
+    const Complex<double> value{mpfr_get_d(re, MPFR_RNDN), mpfr_get_d(im, MPFR_RNDN)};
     ref.z.push_back(value);
     if (feed != nullptr) feed->push(value);
-    if (extended) ref.z_ext.push_back({extended_of(zr.v), extended_of(zi.v)});
-    if (wide) ref.z_wide.push_back({wide_of(zr.v, remainder.v), wide_of(zi.v, remainder.v)});
+    if (extended) ref.z_ext.push_back({extended_of(re), extended_of(im)});
+    if (wide) ref.z_wide.push_back({wide_of(re, remainder.v), wide_of(im, remainder.v)});
     if (n == max || norm(value) > 4.0) {
       ref.length = n;
-      break;
+      if (progress != nullptr) progress->publish(n + 1);
+      return true;
     }
+    if (progress != nullptr && (n + 1) % OrbitProgress::progress_step == 0) progress->publish(n + 1);
+    return false;
+  };
+  for (std::size_t n = 0;; ++n) {
+    if (store(n, zr.v, zi.v)) break;
     if ((n & 4095) == 0 && control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed))
       return make_error("interrupted");
     if (params.power == 2) {  // two products, not three: x^2 - y^2 = (x + y)(x - y)
@@ -416,41 +462,104 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   return e;
 }
 
-template <class T>
-BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
-  BlaTable<T> table;
-  const std::size_t n = ref.length;
-  if (n < 2) return table;
-  auto single = [&](std::size_t m) { return single_step<T>(params, ref, m); };
-  // Level k has size[k] entries, the skips of 2^(k+1) from j 2^(k+1); each
-  // level is merged from the one below, read back from the table itself.
-  std::vector<std::size_t> size{n / 2};
+// Entry j of level k of a BLA table (the skip of 2^(k+1) from j 2^(k+1)):
+// level 0's merges the orbit's plain steps 2 j and 2 j + 1, level k's the
+// entries 2 j and 2 j + 1 of level k - 1, which below(i) reads.
+template <class T, class Below>
+BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j,
+                        const T& dc_max, Below&& below) {
+  return k == 0 ? merge(single_step<T>(params, ref, 2 * j), single_step<T>(params, ref, 2 * j + 1), dc_max)
+                : merge(below(2 * j), below(2 * j + 1), dc_max);
+}
+
+// The entries of a table of an orbit of length n per level: level k's
+// count, floor(n / 2^(k+1)), for as long as the level below has two.
+std::vector<std::size_t> bla_level_sizes(std::size_t n) {
+  std::vector<std::size_t> size;
+  if (n < 2) return size;
+  size.push_back(n / 2);
   while (size.back() >= 2) size.push_back(size.back() / 2);
-  table.first.resize(n + 2);  // every element set below
-  std::size_t total = 0;
-  for (std::size_t m = 0; m <= n; ++m) {
-    table.first[m] = static_cast<std::uint32_t>(total);
-    for (std::size_t k = 0; k < size.size(); ++k) {
-      const std::size_t skip = std::size_t{2} << k;
-      if (m % skip != 0 || m / skip >= size[k]) break;
-      ++total;
+  return size;
+}
+
+// A table of BLA steps being built for an orbit of length n: the layout
+// is fixed by n alone, and each entry by the orbit's values it spans and
+// those below it, so the entries may be filled in any order that has
+// level k - 1's pair (or the orbit's two values) before level k's entry:
+// all at once after the orbit (build_bla), or as the orbit comes
+// (TableAlongside).
+template <class T>
+class BlaBuilder {
+ public:
+  // Level k has size(k) entries, the skips of 2^(k+1) from j 2^(k+1).
+  BlaBuilder(const EscapeParams& params, const Reference& ref, std::size_t n, const T& dc_max)
+      : params_(params), ref_(ref), dc_max_(dc_max), size_(bla_level_sizes(n)) {
+    if (n < 2) return;
+    table_.first.resize(n + 2);  // every element set below
+    std::size_t total = 0;
+    for (std::size_t m = 0; m <= n; ++m) {
+      table_.first[m] = static_cast<std::uint32_t>(total);
+      for (std::size_t k = 0; k < size_.size(); ++k) {
+        const std::size_t skip = std::size_t{2} << k;
+        if (m % skip != 0 || m / skip >= size_[k]) break;
+        ++total;
+      }
     }
+    table_.first[n + 1] = static_cast<std::uint32_t>(total);
+    table_.entries.resize(total);
   }
-  table.first[n + 1] = static_cast<std::uint32_t>(total);
-  table.entries.resize(total);
-  auto at = [&](std::size_t k, std::size_t j) -> BlaEntry<T>& {
-    return table.entries[table.first[j * (std::size_t{2} << k)] + k];
-  };
-  // A level's merges are independent of each other: chunks of them run in parallel.
-  constexpr std::size_t chunk = 4096;
-  for (std::size_t k = 0; k < size.size(); ++k) {
-    parallel_for((size[k] + chunk - 1) / chunk, params.threads, [&](std::size_t c) {
-      for (std::size_t j = c * chunk; j < std::min(size[k], (c + 1) * chunk); ++j)
-        at(k, j) = k == 0 ? merge(single(2 * j), single(2 * j + 1), dc_max)
-                          : merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+  [[nodiscard]] std::size_t levels() const { return size_.size(); }
+  [[nodiscard]] std::size_t size(std::size_t k) const { return size_[k]; }
+  // Entries [from, to) of level k: level 0's read Z up to index 2 to - 1,
+  // level k's the entries [2 from, 2 to) of level k - 1.
+  void fill(std::size_t k, std::size_t from, std::size_t to) {
+    for (std::size_t j = from; j < to; ++j)
+      at(k, j) = level_entry(params_, ref_, k, j, dc_max_, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
+  }
+  // Sets every entry from `levels`, where level k's entry j is levels[k][j]
+  // (entries made apart from the table's layout), in parallel.
+  template <class Levels>
+  void gather(const Levels& levels, unsigned threads) {
+    const std::size_t n = table_.first.size() < 2 ? 0 : table_.first.size() - 2;
+    constexpr std::size_t chunk = std::size_t{1} << 14;
+    parallel_for((n + chunk - 1) / chunk, threads, [&](std::size_t c) {
+      for (std::size_t m = c * chunk; m < std::min(n, (c + 1) * chunk); ++m)
+        for (std::size_t k = 0; k < size_.size(); ++k) {
+          const std::size_t skip = std::size_t{2} << k;
+          if (m % skip != 0 || m / skip >= size_[k]) break;
+          table_.entries[table_.first[m] + k] = levels[k][m / skip];
+        }
     });
   }
-  return table;
+  // Fills every level from its entry done[k] on (from 0 past done's end),
+  // level by level, a level's chunks of merges in parallel (they are
+  // independent of each other).
+  void fill_rest(std::span<const std::size_t> done, unsigned threads) {
+    constexpr std::size_t chunk = 4096;
+    for (std::size_t k = 0; k < size_.size(); ++k) {
+      const std::size_t from = k < done.size() ? done[k] : 0;
+      if (from >= size_[k]) continue;
+      parallel_for((size_[k] - from + chunk - 1) / chunk, threads, [&](std::size_t c) {
+        fill(k, from + c * chunk, std::min(size_[k], from + (c + 1) * chunk));
+      });
+    }
+  }
+  BlaTable<T> take() { return std::move(table_); }
+
+ private:
+  BlaEntry<T>& at(std::size_t k, std::size_t j) { return table_.entries[table_.first[j * (std::size_t{2} << k)] + k]; }
+  const EscapeParams& params_;
+  const Reference& ref_;
+  T dc_max_;
+  std::vector<std::size_t> size_;
+  BlaTable<T> table_;
+};
+
+template <class T>
+BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
+  BlaBuilder<T> builder(params, ref, ref.length, dc_max);
+  builder.fill_rest({}, params.threads);
+  return builder.take();
 }
 
 // The longest skip from m that is valid for every |dz| <= bound: the
@@ -1697,7 +1806,147 @@ unsigned thread_count(const EscapeParams& params) {
   return params.threads != 0 ? params.threads : std::max(1u, std::thread::hardware_concurrency());
 }
 
+// The BLA table of one view built on a thread of its own while the orbit
+// is computed: each level's entries, kept level by level (the table's
+// layout depends on the orbit's length, unknown until it ends), as soon as
+// the orbit's values or the level below's entries they merge exist. Once
+// the orbit ends, finish() makes the rest on every thread and gathers them
+// into the table's layout. The entries are build_bla's merges of the same
+// values, made in another order, so the table is the same bit for bit.
+template <class T>
+class TableAlongside {
+ public:
+  TableAlongside(const EscapeParams& params, const Reference& ref, const T& dc_max)
+      : params_(params), ref_(ref), dc_max_(dc_max), thread_([this] { follow(); }) {}
+  TableAlongside(const TableAlongside&) = delete;
+  TableAlongside& operator=(const TableAlongside&) = delete;
+  ~TableAlongside() { stop(); }
+  OrbitProgress& progress() { return progress_; }
+  // Once the orbit is complete: its table.
+  std::shared_ptr<const BlaTable<T>> finish(unsigned threads) {
+    stop();
+    BlaBuilder<T> builder(params_, ref_, ref_.length, dc_max_);
+    constexpr std::size_t parallel_chunk = 4096;
+    for (std::size_t k = 0; k < builder.levels(); ++k) {
+      const std::size_t from = std::min(done_[k], builder.size(k)), to = builder.size(k);
+      parallel_for((to - from + parallel_chunk - 1) / parallel_chunk, threads, [&](std::size_t c) {
+        for (std::size_t j = from + c * parallel_chunk; j < std::min(to, from + (c + 1) * parallel_chunk); ++j)
+          levels_[k][j] = level_entry(params_, ref_, k, j, dc_max_,
+                                      [&](std::size_t i) -> const BlaEntry<T>& { return levels_[k - 1][i]; });
+      });
+    }
+    builder.gather(levels_, threads);
+    return std::make_shared<const BlaTable<T>>(builder.take());
+  }
+
+ private:
+  static constexpr std::size_t follow_chunk = 1024;  // entries between looks at whether the orbit has ended
+  void stop() {
+    progress_.end();
+    if (thread_.joinable()) thread_.join();
+  }
+  void follow() {
+    // Room for the longest orbit: every level of one of the view's iterations.
+    const std::vector<std::size_t> most = bla_level_sizes(params_.max_iterations);
+    levels_.resize(most.size());
+    for (std::size_t k = 0; k < most.size(); ++k) levels_[k].resize(most[k]);
+    done_.assign(most.size(), 0);
+    std::uint64_t seen = 0;
+    for (;;) {
+      seen = progress_.wait_past(seen);
+      if ((seen & OrbitProgress::ended_bit) != 0 || !catch_up(static_cast<std::size_t>(seen))) return;
+    }
+  }
+  // Makes every entry the first `stored` orbit values allow, a chunk at a
+  // time; false once the orbit has ended (finish() takes over).
+  bool catch_up(std::size_t stored) {
+    for (std::size_t k = 0; k < levels_.size(); ++k) {
+      const std::size_t ready = std::min(levels_[k].size(), k == 0 ? stored / 2 : done_[k - 1] / 2);
+      while (done_[k] < ready) {
+        const std::size_t to = std::min(ready, done_[k] + follow_chunk);
+        for (std::size_t j = done_[k]; j < to; ++j)
+          levels_[k][j] = level_entry(params_, ref_, k, j, dc_max_,
+                                      [&](std::size_t i) -> const BlaEntry<T>& { return levels_[k - 1][i]; });
+        done_[k] = to;
+        if (progress_.ended()) return false;
+      }
+    }
+    return true;
+  }
+  const EscapeParams& params_;
+  const Reference& ref_;
+  T dc_max_;
+  OrbitProgress progress_;
+  std::vector<LargeTable<BlaEntry<T>>> levels_;  // level k's entry j at levels_[k][j]; the follower's until joined
+  std::vector<std::size_t> done_;                // entries made, per level
+  std::thread thread_;                           // last: it starts once the others exist
+};
+
+// Past this many iterations the table is not built alongside: room for
+// each level of the longest orbit is set aside first (about 100 bytes an
+// iteration, touched only as the entries come). Below the least, the orbit
+// and its table take a few ms and a thread started for them could wait
+// longer than that for a core.
+constexpr std::uint32_t max_iterations_alongside = std::uint32_t{1} << 22;
+constexpr std::uint32_t min_iterations_alongside = std::uint32_t{1} << 14;
+
+template <class T>
+Status orbit_with_table(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                        const EscapeParams& table_params, const T& dc_max, const FloatExp& cache_dc_max,
+                        const RenderControl& control, Reference& ref, BlaCache& cache) {
+  TableAlongside<T> alongside(table_params, ref, dc_max);
+  const Status orbit = compute_reference(params, geometry, extended, wide, control, ref, nullptr, &alongside.progress());
+  GLINT_TRY(orbit);
+  const auto table = alongside.finish(thread_count(table_params));
+  const std::lock_guard guard(cache.lock);
+  cache.table = table;
+  cache.extended = std::is_same_v<T, FloatExp>;
+  cache.dc_max = cache_dc_max;
+  cache.serves_narrower = false;
+  cache.scaled = nullptr;
+  return {};
+}
+
 }  // namespace
+
+Status compute_reference_with_table(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
+                                    const EscapeParams& table_params, const RenderControl& control, Reference& ref,
+                                    BlaCache& cache) {
+  auto alone = [&] { return compute_reference(params, geometry, extended, wide, control, ref, nullptr); };
+  if (!table_params.use_bla || table_params.max_iterations != params.max_iterations ||
+      params.max_iterations > max_iterations_alongside || params.max_iterations < min_iterations_alongside ||
+      thread_count(table_params) < 2)
+    return alone();
+  auto table_geometry = decode_view(table_params);
+  if (!table_geometry || renders_directly(*table_geometry)) return alone();
+  const bool table_extended = renders_extended(*table_geometry);
+  if (table_extended && !extended) return alone();
+  const FloatExp dc_max = start_radius(table_params, *table_geometry);
+  if (table_extended)
+    return orbit_with_table<FloatExp>(params, geometry, extended, wide, table_params, dc_max, dc_max, control, ref,
+                                      cache);
+  return orbit_with_table<double>(params, geometry, extended, wide, table_params, dc_max.to_double(), dc_max, control,
+                                  ref, cache);
+}
+
+bool same_bla_table(const BlaCache& a, const BlaCache& b) {
+  if (a.table == nullptr || b.table == nullptr || a.extended != b.extended ||
+      a.dc_max.mantissa() != b.dc_max.mantissa() || a.dc_max.exponent() != b.dc_max.exponent())
+    return false;
+  auto same = [](const auto& x, const auto& y) {
+    using Entry = typename std::remove_reference_t<decltype(x.entries)>::value_type;
+    static_assert(sizeof(Entry) % sizeof(double) == 0 && alignof(Entry) == alignof(double),
+                  "entries are doubles and 64-bit exponents, without padding");
+    return x.first.size() == y.first.size() && x.entries.size() == y.entries.size() &&
+           std::equal(x.first.begin(), x.first.end(), y.first.begin()) &&
+           (x.entries.empty() || std::memcmp(x.entries.data(), y.entries.data(), x.entries.size() * sizeof(Entry)) == 0);
+  };
+  if (a.extended)
+    return same(*std::static_pointer_cast<const BlaTable<FloatExp>>(a.table),
+                *std::static_pointer_cast<const BlaTable<FloatExp>>(b.table));
+  return same(*std::static_pointer_cast<const BlaTable<double>>(a.table),
+              *std::static_pointer_cast<const BlaTable<double>>(b.table));
+}
 
 bool wide_reference_wanted(const EscapeParams& params) {
   const std::uint64_t render_iterations =

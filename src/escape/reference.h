@@ -68,4 +68,8 @@ struct BlaCache {
   std::shared_ptr<const void> scaled;
 };
 
+// Whether two caches hold the same table, for the same spacing, entry for
+// entry and bit for bit (the tests of tables built in another order).
+bool same_bla_table(const BlaCache& a, const BlaCache& b);
+
 }  // namespace glint::escape::detail

@@ -142,7 +142,12 @@ Result<bool> needs_reference_orbit(const EscapeParams& params) {
   return !needs->direct;
 }
 
-Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const RenderControl& control) {
+namespace {
+
+// The orbit of `params` (see compute_reference_orbit), with the table of
+// `table_view` alongside when it is given.
+Result<ReferenceOrbit> compute_orbit(const EscapeParams& params, const EscapeParams* table_view,
+                                     const RenderControl& control) {
   auto needs = needs_of(params);
   if (!needs) return needs.error();
   if (needs->direct) return ReferenceOrbit{};
@@ -163,8 +168,30 @@ Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const
   data->precision_bits = geometry->precision_bits;
   data->extended = needs->extended;
   data->wide = needs->wide;
-  GLINT_TRY(detail::compute_reference(params, *geometry, data->extended, data->wide, control, data->ref));
+  if (table_view != nullptr)
+    GLINT_TRY(detail::compute_reference_with_table(params, *geometry, data->extended, data->wide, *table_view, control,
+                                                   data->ref, data->bla));
+  else
+    GLINT_TRY(detail::compute_reference(params, *geometry, data->extended, data->wide, control, data->ref));
   return ReferenceOrbit(std::move(data));
+}
+
+}  // namespace
+
+Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const RenderControl& control) {
+  return compute_orbit(params, nullptr, control);
+}
+
+Result<ReferenceOrbit> compute_reference_orbit_with_table(const EscapeParams& params, const EscapeParams& table_view,
+                                                          const RenderControl& control) {
+  // The kept table is looked up by its spacing alone: it must be of this orbit's set and centre.
+  if (table_view.kind != params.kind || table_view.formula != params.formula || table_view.power != params.power ||
+      table_view.julia_re != params.julia_re || table_view.julia_im != params.julia_im ||
+      table_view.view.re != params.view.re || table_view.view.im != params.view.im ||
+      table_view.max_iterations != params.max_iterations)
+    return make_error("the table's view is not of the orbit's set, centre and iterations");
+  GLINT_TRY(needs_of(table_view));
+  return compute_orbit(params, &table_view, control);
 }
 
 Status check_orbit_serves(const ReferenceOrbit& orbit, const EscapeParams& params) {

@@ -58,6 +58,18 @@ Result<bool> needs_reference_orbit(const EscapeParams& params);
 // for a view rendered directly). control.cancel stops it.
 Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const RenderControl& control = {});
 
+// The same orbit, with the BLA table that a render of `table_view` against
+// it reads built alongside, on another thread, as the orbit's values come,
+// and kept with the orbit as that render would keep it (the same entries:
+// its pixels are the same). For the explorer's first view of a location,
+// whose preview (the same view at an eighth of the size) can then start a
+// few ms after its orbit instead of building its table after it.
+// table_view must be a view the orbit serves but for its size (the same
+// set, centre and iterations). Without a second thread, or for a view of
+// under 2^14 or over 2^22 iterations, the table is left to the render.
+Result<ReferenceOrbit> compute_reference_orbit_with_table(const EscapeParams& params, const EscapeParams& table_view,
+                                                          const RenderControl& control = {});
+
 // Whether `orbit` serves `params`: the same centre (as written), set and
 // maximum iterations, at least the view's precision, with the copies the view
 // reads. The error says what differs.
