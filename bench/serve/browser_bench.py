@@ -15,6 +15,10 @@ the wheel ZOOMS times in a row (default 1), each at another point, waiting
 for each picture: every zoom's preview can be drawn against the previous
 view's orbit. The canvas is 740 x 710 pixels (a 1100 x 800 window).
 
+With FRESH_SERVER=1, each page load is on a `glint serve` of its own, so
+that it is a first view (no orbit kept from the run before: the time a
+shared link or a loaded location file takes to preview).
+
 Then the scene viewer's orbit: the mouse drags across the showcase scene
 (examples/showcase.json at 640x480) for ORBIT_SECONDS (default 5), and the
 frames the page decoded and drew in that time (its canvas's frame count)
@@ -39,6 +43,7 @@ SHARED = os.path.join(HERE, "..", "..", "..", "shared", "mandelbrot")
 EXAMPLES = os.path.join(HERE, "..", "..", "examples")
 ORBIT_SECONDS = float(os.environ.get("ORBIT_SECONDS", "5"))
 ZOOMS = int(os.environ.get("ZOOMS", "1"))
+FRESH_SERVER = os.environ.get("FRESH_SERVER", "0") == "1"
 
 
 def wait_for(browser, condition, seconds=3600):
@@ -125,9 +130,16 @@ def main():
     names = ("1e14.txt", "1e50.txt", "5e113.txt", "4e533.txt")
     locations = sys.argv[3:] or [p for p in (os.path.join(SHARED, n) for n in names) if os.path.exists(p)]
     views = [("whole set", "")] + [(os.path.basename(p), location_query(p)) for p in locations]
-    server = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600", "--root", EXAMPLES],
-                              stdout=subprocess.PIPE, text=True)
-    address = re.search(r"http://\S+", server.stdout.readline()).group(0)
+    def start_server():
+        started = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600", "--root", EXAMPLES],
+                                   stdout=subprocess.PIPE, text=True)
+        return started, re.search(r"http://\S+", started.stdout.readline()).group(0)
+
+    def stop_server(running):
+        running.terminate()
+        running.wait(timeout=30)
+
+    server, address = start_server()
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"
     for argument in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -137,8 +149,11 @@ def main():
     try:
         for name, query in views:
             for _ in range(runs):
+                if FRESH_SERVER:
+                    stop_server(server)
+                    server, address = start_server()
                 browser.get(address + query)
-                show(name, "page load", next_timings(browser, 0))
+                show(name, "first view on a fresh server" if FRESH_SERVER else "page load", next_timings(browser, 0))
                 canvas = browser.find_element(By.ID, "picture")
                 for zoom in range(ZOOMS):
                     count = pictures(browser)
@@ -152,8 +167,7 @@ def main():
               f"in the page; {endpoint_rate:.1f} frames/s through /api/scene.png alone ({query})", flush=True)
     finally:
         browser.quit()
-        server.terminate()
-        server.wait(timeout=30)
+        stop_server(server)
 
 
 if __name__ == "__main__":

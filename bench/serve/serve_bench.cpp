@@ -13,6 +13,7 @@
 //   640x480 (the issue asks for at least 20 frames per second on 2 cores),
 //   the frames while the mouse moves and once it stops.
 //   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384] [zooms: the zoom series only]
+//   glint_bench_serve RUNS THREADS DEEP_SIZE firstviews: the deep locations' first views, RUNS each
 // bench/serve/browser_bench.py measures the same milestones in the page.
 
 #include <algorithm>
@@ -302,6 +303,63 @@ void bench_zooms(httplib::Client& client, const std::string& name, glint::serve:
   std::fflush(stdout);
 }
 
+glint::escape::EscapeParams preview_params(glint::escape::EscapeParams params) {
+  params.width = std::max(1, params.width / 8);
+  params.height = std::max(1, params.height / 8);
+  params.wide_precision = glint::escape::WidePrecision::off;
+  params.restart_series = false;
+  params.vector_perturbation = false;
+  return params;
+}
+
+// The first view of a location, `runs` times, each on a server of its own
+// (so no orbit is kept from before): the server's phases; then called
+// directly, the orbit and the preview building its BLA table after it,
+// against the orbit with the preview's table built alongside and the
+// preview reading it.
+void bench_first_views(const glint::serve::ServerOptions& options, const std::string& name,
+                       const glint::serve::Query& query, int runs) {
+  using namespace glint;
+  std::printf("mandelbrot %s, first views on a fresh server each:\n", name.c_str());
+  for (int run = 0; run < runs; ++run) {
+    auto server = serve::Server::start(options);
+    if (!server) return;
+    httplib::Client client("127.0.0.1", (*server)->port());
+    client.set_read_timeout(3600);
+    const StreamTimes times = time_stream(client, query_text(query));
+    std::printf("    run %d: %s%s\n", run + 1, phase_text(times).c_str(), times.failed ? " FAILED" : "");
+    std::fflush(stdout);
+  }
+  serve::RequestLimits limits;
+  limits.max_iterations = escape::max_deep_iterations;
+  auto request = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
+  if (!request) return;
+  request->params.threads = options.threads;
+  const escape::EscapeParams preview = preview_params(request->params);
+  for (int run = 0; run < runs; ++run) {
+    const auto alone_start = Clock::now();
+    auto alone = escape::compute_reference_orbit(request->params);
+    const double alone_seconds = seconds_since(alone_start);
+    if (!alone || alone->empty()) return;
+    const auto after_start = Clock::now();
+    auto after = escape::render_escape_time(preview, *alone);
+    const double after_seconds = seconds_since(after_start);
+    const auto with_start = Clock::now();
+    auto with_table = escape::compute_reference_orbit_with_table(request->params, preview);
+    const double with_seconds = seconds_since(with_start);
+    if (!with_table) return;
+    const auto reading_start = Clock::now();
+    auto reading = escape::render_escape_time(preview, *with_table);
+    const double reading_seconds = seconds_since(reading_start);
+    std::printf("    directly: orbit %.1f ms then preview %.1f ms (%.1f in all); orbit with the preview's table "
+                "alongside %.1f ms then preview %.1f ms (%.1f in all)%s\n",
+                alone_seconds * 1e3, after_seconds * 1e3, (alone_seconds + after_seconds) * 1e3, with_seconds * 1e3,
+                reading_seconds * 1e3, (with_seconds + reading_seconds) * 1e3,
+                !after || !reading || after->counts != reading->counts ? " DIFFERENT" : "");
+  }
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -311,6 +369,8 @@ int main(int argc, char** argv) {
   const std::string deep_size = argc > 3 ? argv[3] : "512x384";
   // "zooms": only the zoom series (the first view of each location, then its zooms).
   const bool zooms_only = argc > 4 && std::string(argv[4]) == "zooms";
+  // "firstviews": only the first views of the deep locations, FRAMES times each, each on a fresh server.
+  const bool first_views_only = argc > 4 && std::string(argv[4]) == "firstviews";
   serve::ServerOptions options;
   options.port = 0;
   options.root = std::string(GLINT_SOURCE_DIR) + "/examples";
@@ -324,10 +384,27 @@ int main(int argc, char** argv) {
   }
   httplib::Client client("127.0.0.1", (*server)->port());
   client.set_read_timeout(3600);
+  const std::string shared = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
+  if (first_views_only) {
+    for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
+      auto location = escape::read_location(shared + "/" + name + ".txt");
+      if (!location) {
+        std::printf("%s: %s\n", name, location.error().message().c_str());
+        continue;
+      }
+      bench_first_views(options, name,
+                        {{"re", location->view.re},
+                         {"im", location->view.im},
+                         {"zoom", location->view.zoom},
+                         {"iterations", std::to_string(location->iterations)},
+                         {"size", deep_size}},
+                        frames);
+    }
+    return 0;
+  }
 
   // Mandelbrot: the whole set at 1024x768, 1000 iterations, smooth; then
   // the shared deep locations with their own iterations.
-  const std::string shared = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
   if (!std::filesystem::is_directory(shared)) std::printf("deep locations skipped: no folder %s\n", shared.c_str());
   if (!zooms_only)
     bench_view(client, "whole set", {{"size", "1024x768"}, {"iterations", "1000"}, {"smooth", "1"}}, threads, 3);
