@@ -335,9 +335,13 @@ struct Server::State {
     escape::ReferenceOrbit own = orbits.own(request.params);
     const escape::ReferenceOrbit nearby = own.empty() ? orbits.nearby(preview.params) : escape::ReferenceOrbit{};
     phases.mark(phases.orbit_lookup);
-    auto compute_own = [&]() -> Status {
+    // A first view's preview reads a BLA table of its own spacing: built
+    // alongside the orbit, on the other core, it is ready soon after.
+    auto compute_own = [&](const escape::EscapeParams* table_view) -> Status {
       if (!own.empty()) return {};
-      auto orbit = escape::compute_reference_orbit(request.params, control);
+      auto orbit = table_view != nullptr
+                       ? escape::compute_reference_orbit_with_table(request.params, *table_view, control)
+                       : escape::compute_reference_orbit(request.params, control);
       if (!orbit) return orbit.error();
       own = std::move(*orbit);
       orbits.add(request.params, own);
@@ -349,9 +353,9 @@ struct Server::State {
     std::future<Status> computing;
     if (!nearby.empty()) {
       preview_field = escape::render_escape_time_nearby(preview.params, nearby, control);
-      if (preview_field) computing = std::async(std::launch::async, compute_own);
+      if (preview_field) computing = std::async(std::launch::async, compute_own, nullptr);
     } else {
-      GLINT_TRY(compute_own());
+      GLINT_TRY(compute_own(&preview.params));
       preview_field = escape::render_escape_time(preview.params, own, control);
     }
     if (!preview_field) return preview_field.error();

@@ -15,6 +15,9 @@
 #include <httplib.h>
 
 #include <glint/core/png.h>
+#include <glint/escape/coloring.h>
+#include <glint/escape/reference_orbit.h>
+#include <glint/serve/escape_query.h>
 
 #include "support/cli_runner.h"
 
@@ -123,6 +126,52 @@ TEST(ServeStreamOrbit, AZoomsPreviewIsDrawnAgainstThePreviousViewsOrbit) {
   // Far away (another part of the set): no orbit lies inside it.
   const Stream elsewhere = stream(client, "re=-1.2501&im=0.3801&zoom=1e12" + size);
   EXPECT_NE(elsewhere.stats.find("\"previewOrbit\":\"computed\""), std::string::npos) << elsewhere.stats;
+}
+
+// A first view's preview reads the BLA table built alongside its orbit:
+// its PNG is byte for byte the preview drawn after a plain orbit (the
+// server's preview parameters, coloured as the server colours it), and the
+// full picture is the command's.
+TEST(ServeStreamOrbit, AFirstViewsPreviewIsThePreviewDrawnAfterAPlainOrbit) {
+  ServerOptions options;
+  options.port = 0;
+  options.root = test::fresh_folder("serve-orbit-first-root");
+  auto server = Server::start(options);
+  ASSERT_TRUE(server) << server.error().message();
+  httplib::Client client("127.0.0.1", (*server)->port());
+  client.set_read_timeout(120);
+  // 20,000 iterations: tables are built alongside orbits of 2^14 and more.
+  const std::string re = "-0.7436438870371587", im = "0.1318259042053119";
+  const Stream first = stream(client, "re=" + re + "&im=" + im + "&zoom=1e12&iterations=20000&size=160x120");
+  ASSERT_TRUE(first.error.empty()) << first.error;
+  EXPECT_NE(first.stats.find("\"previewOrbit\":\"computed\""), std::string::npos) << first.stats;
+  const std::string path = test::scratch_path("serve-orbit-first-cli.png");
+  const test::CliRun run = test::run_glint({"mandelbrot", "--re", re, "--im", im, "--zoom", "1e12", "--iterations",
+                                            "20000", "--size", "160x120", "-o", path, "-q"});
+  ASSERT_EQ(run.exit_status, 0) << run.err;
+  auto command = read_png(path);
+  ASSERT_TRUE(command);
+  EXPECT_TRUE(decode(first.picture, "serve-orbit-first.png").samples == std::get<Image8>(*command).samples)
+      << "the full picture is not the command's";
+
+  const Query query = {{"re", re}, {"im", im}, {"zoom", "1e12"}, {"iterations", "20000"}, {"size", "160x120"}};
+  auto request = escape_request(escape::SetKind::mandelbrot, query, RequestLimits{});
+  ASSERT_TRUE(request) << request.error().message();
+  escape::EscapeParams preview = request->params;
+  preview.width = 20;
+  preview.height = 15;
+  preview.wide_precision = escape::WidePrecision::off;
+  preview.restart_series = false;
+  preview.vector_perturbation = false;
+  auto orbit = escape::compute_reference_orbit(request->params);
+  ASSERT_TRUE(orbit);
+  auto field = escape::render_escape_time(preview, *orbit);
+  ASSERT_TRUE(field);
+  auto image = escape::color_field8(*field, request->palette, request->color);
+  ASSERT_TRUE(image);
+  auto png = encode_png(*image);
+  ASSERT_TRUE(png);
+  EXPECT_TRUE(first.preview == *png) << "the preview is not the one drawn after a plain orbit";
 }
 
 }  // namespace
