@@ -466,8 +466,8 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
 // level 0's merges the orbit's plain steps 2 j and 2 j + 1, level k's the
 // entries 2 j and 2 j + 1 of level k - 1, which below(i) reads.
 template <class T, class Below>
-BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j,
-                        const T& dc_max, Below&& below) {
+BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j, const T& dc_max,
+                        Below&& below) {
   return k == 0 ? merge(single_step<T>(params, ref, 2 * j), single_step<T>(params, ref, 2 * j + 1), dc_max)
                 : merge(below(2 * j), below(2 * j + 1), dc_max);
 }
@@ -514,7 +514,8 @@ class BlaBuilder {
   // level k's the entries [2 from, 2 to) of level k - 1.
   void fill(std::size_t k, std::size_t from, std::size_t to) {
     for (std::size_t j = from; j < to; ++j)
-      at(k, j) = level_entry(params_, ref_, k, j, dc_max_, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
+      at(k, j) =
+          level_entry(params_, ref_, k, j, dc_max_, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
   }
   // Sets every entry from `levels`, where level k's entry j is levels[k][j]
   // (entries made apart from the table's layout), in parallel.
@@ -539,9 +540,8 @@ class BlaBuilder {
     for (std::size_t k = 0; k < size_.size(); ++k) {
       const std::size_t from = k < done.size() ? done[k] : 0;
       if (from >= size_[k]) continue;
-      parallel_for((size_[k] - from + chunk - 1) / chunk, threads, [&](std::size_t c) {
-        fill(k, from + c * chunk, std::min(size_[k], from + (c + 1) * chunk));
-      });
+      parallel_for((size_[k] - from + chunk - 1) / chunk, threads,
+                   [&](std::size_t c) { fill(k, from + c * chunk, std::min(size_[k], from + (c + 1) * chunk)); });
     }
   }
   BlaTable<T> take() { return std::move(table_); }
@@ -1895,7 +1895,8 @@ Status orbit_with_table(const EscapeParams& params, const ViewGeometry& geometry
                         const EscapeParams& table_params, const T& dc_max, const FloatExp& cache_dc_max,
                         const RenderControl& control, Reference& ref, BlaCache& cache) {
   TableAlongside<T> alongside(table_params, ref, dc_max);
-  const Status orbit = compute_reference(params, geometry, extended, wide, control, ref, nullptr, &alongside.progress());
+  const Status orbit =
+      compute_reference(params, geometry, extended, wide, control, ref, nullptr, &alongside.progress());
   GLINT_TRY(orbit);
   const auto table = alongside.finish(thread_count(table_params));
   const std::lock_guard guard(cache.lock);
@@ -1939,7 +1940,8 @@ bool same_bla_table(const BlaCache& a, const BlaCache& b) {
                   "entries are doubles and 64-bit exponents, without padding");
     return x.first.size() == y.first.size() && x.entries.size() == y.entries.size() &&
            std::equal(x.first.begin(), x.first.end(), y.first.begin()) &&
-           (x.entries.empty() || std::memcmp(x.entries.data(), y.entries.data(), x.entries.size() * sizeof(Entry)) == 0);
+           (x.entries.empty() ||
+            std::memcmp(x.entries.data(), y.entries.data(), x.entries.size() * sizeof(Entry)) == 0);
   };
   if (a.extended)
     return same(*std::static_pointer_cast<const BlaTable<FloatExp>>(a.table),

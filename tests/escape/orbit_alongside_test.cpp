@@ -87,8 +87,8 @@ void expect_same_orbit_and_table(const ViewAndPreview& views, bool extended) {
   field.power = views.preview.power;
   field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
   field.smooth.assign(field.counts.size(), 0.0f);
-  ASSERT_TRUE(detail::render_perturbation(views.preview, *preview_geometry, extended, field, {}, &plain, &built_after)
-                  .ok());
+  ASSERT_TRUE(
+      detail::render_perturbation(views.preview, *preview_geometry, extended, field, {}, &plain, &built_after).ok());
   EXPECT_TRUE(detail::same_bla_table(built_alongside, built_after));
 }
 
@@ -122,8 +122,9 @@ TEST(OrbitAlongside, PreviewAndOrbitBytesAreThePlainOnes) {
 // set, has the table of the longest layout.
 TEST(OrbitAlongside, TableIsTheRendersForAnOrbitRunningToItsIterations) {
   ViewAndPreview views;
-  views.view.view = View{"-1.7548776662466927600495088963585286918946066177727931439892839706460806551280810907382270928422503036",
-                         "0", "1e60"};
+  views.view.view =
+      View{"-1.7548776662466927600495088963585286918946066177727931439892839706460806551280810907382270928422503036",
+           "0", "1e60"};
   views.view.max_iterations = 20000;  // tables are built alongside orbits of 2^14 iterations and more
   views.view.width = 80;
   views.view.height = 60;
