@@ -42,7 +42,7 @@ void send_vertex(const glm::vec4& p);
 // The values of a glGet of fog, stencil, accumulation, logic-op or depth
 // buffer state (gl_fragment.cpp); false for any other name.
 bool query_fragment_state(const Context& ctx, GLenum pname, std::vector<double>& out);
-// glGet of GL_SAMPLE_BUFFERS and GL_SAMPLES (gl_multisample.cpp).
+// glGet of GL_SAMPLE_BUFFERS, GL_SAMPLES and glSampleCoverage's values (gl_multisample.cpp).
 bool query_multisample_state(const Context& ctx, GLenum pname, std::vector<double>& out);
 
 // Copies `count` values from a caller's array (for recording pointer arguments).

@@ -224,7 +224,7 @@ render::DrawState Context::draw_state() const {
       object = name == 0 && defaults[target] != nullptr ? defaults[target] : find(name);
     }
     if (object != nullptr && object->texture.complete()) out.texture = &object->texture;
-    out.env = texture_env(unit);
+    out.env = texture_env(unit, u);
     out.matrix = texture_matrix(u);
     out.texgen = unit.texgen;
     out.current = a.current.texcoord[std::size_t(u)];
@@ -245,6 +245,7 @@ render::DrawState Context::draw_state() const {
   s.polygon_stipple = a.polygon.stipple;
   s.polygon_stipple_rows = a.polygon_stipple;
   apply_fragment_state(a, buffers_, s);
+  apply_multisample_state(a, buffers_, s);
   return s;
 }
 
@@ -753,6 +754,9 @@ void copy_enable_flags(const Attributes& from, Attributes& to) {
   }
   to.eval = from.eval;  // GL_EVAL_BIT holds nothing but enable flags
   to.multisample.enabled = from.multisample.enabled;
+  to.multisample.alpha_to_coverage = from.multisample.alpha_to_coverage;
+  to.multisample.alpha_to_one = from.multisample.alpha_to_one;
+  to.multisample.coverage = from.multisample.coverage;
 }
 
 }  // namespace glint::gl

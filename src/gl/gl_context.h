@@ -174,8 +174,14 @@ struct TransformState {         // GL_TRANSFORM_BIT
   std::array<glm::dvec4, max_clip_planes> clip_planes{};  // glClipPlane, in eye coordinates
 };
 
-struct MultisampleState {  // GL_MULTISAMPLE_BIT
-  bool enabled = true;     // GL_MULTISAMPLE (no effect without multisample buffers)
+struct MultisampleState {  // GL_MULTISAMPLE_BIT; the enables also in GL_ENABLE_BIT
+  // Each has no effect without multisample buffers, and the last three none with GL_MULTISAMPLE off.
+  bool enabled = true;             // GL_MULTISAMPLE
+  bool alpha_to_coverage = false;  // GL_SAMPLE_ALPHA_TO_COVERAGE
+  bool alpha_to_one = false;       // GL_SAMPLE_ALPHA_TO_ONE
+  bool coverage = false;           // GL_SAMPLE_COVERAGE
+  double coverage_value = 1;       // glSampleCoverage, clamped to [0, 1]
+  bool coverage_invert = false;
 };
 
 struct LineState {       // GL_LINE_BIT, with Attributes::line_width
@@ -411,6 +417,8 @@ using ListCommand = std::function<void()>;
 // The fragment-operation state (fog, stencil, logic op, depth function) of
 // `a` in the render layer's terms, for a drawable with `buffers` (gl_fragment.cpp).
 void apply_fragment_state(const Attributes& a, const DrawableBuffers& buffers, render::DrawState& s);
+// GL_SAMPLE_ALPHA_TO_COVERAGE and _TO_ONE as a draw reads them (gl_multisample.cpp).
+void apply_multisample_state(const Attributes& a, const DrawableBuffers& buffers, render::DrawState& s);
 
 class Context {
  public:
@@ -572,6 +580,9 @@ class Context {
   // The one way into the renderer: draws `ranges` of `mesh` with the state
   // in force (the pending batch, or client arrays in place).
   void render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges);
+  // The samples a draw may write (glSampleCoverage's mask; all without
+  // GL_SAMPLE_COVERAGE, GL_MULTISAMPLE or multisample buffers), bit s for sample s.
+  [[nodiscard]] std::uint32_t sample_mask() const;
   // render_now on a multisample drawable: the draw once into each sample (gl_multisample.cpp).
   void render_samples(render::DrawState& state, const render::MeshView& mesh,
                       std::span<const geometry::PrimitiveRange> ranges);
@@ -696,8 +707,8 @@ Result<Image8> unpack_image(const Context& ctx, GLsizei width, GLsizei height, G
 bool pack_image(const PixelStoreState& store, GLsizei width, GLsizei height, GLenum format, GLenum type,
                 std::span<const glm::vec4> rgba, GLvoid* pixels);
 
-// The texture environment of `unit` as the render layer takes it.
-render::TextureEnv texture_env(const TextureUnitState& unit);
+// The texture environment of `unit`, texture unit `index`, as the render layer takes it.
+render::TextureEnv texture_env(const TextureUnitState& unit, int index);
 
 // Converts a primitive enum; false for an invalid one.
 bool to_primitive(GLenum mode, geometry::Primitive& out);

@@ -9,6 +9,12 @@
 // With GL_MULTISAMPLE disabled every sample is drawn at the pixel centre,
 // GL's aliased drawing into all samples.
 //
+// The multisample fragment operations (GL_MULTISAMPLE on): glSampleCoverage's
+// mask leaves samples out of a draw (Context::sample_mask), and alpha to
+// coverage and to one act on each sample's fragments as llvmpipe's
+// (DrawState::alpha_to_coverage); pixel rectangles, drawn into the resolved
+// picture, take sample 0's share of both.
+//
 // The context's single-sample framebuffer holds the resolved picture
 // (glReadPixels, glutSwapBuffers): every operation on pixel rectangles keeps
 // working on it, and the pixels it changed are written back into all their

@@ -545,7 +545,8 @@ void Context::draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum t
   if (render_mode_ != GL_RENDER) return;  // selection and feedback draw no pixels (glRasterPos made the hit)
   settle_clear();
   damaged_ = true;
-  if (pixels == nullptr) return;
+  // Pixel rectangles write the resolved picture, sample 0's: glSampleCoverage may leave it out.
+  if (pixels == nullptr || (sample_mask() & 1u) == 0) return;
   const PixelModeState& mode = attributes_.pixel;
   const render::DrawState state = draw_state();
   const render::PixelBox box = drawable_box();
@@ -604,6 +605,7 @@ void Context::copy_pixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
     diagnostic("glCopyPixels(GL_STENCIL): the drawable has no stencil buffer; nothing is copied");
     return;
   }
+  if ((sample_mask() & 1u) == 0) return;  // as glDrawPixels
   // Source pixels outside the framebuffer are not copied: the rectangle is
   // cut to the framebuffer and the destination moves with its corner.
   const int sx0 = std::max(x, 0), sy0 = std::max(y, 0);
@@ -664,7 +666,8 @@ void Context::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, fl
   flush();
   settle_clear();
   if (render_mode_ == GL_FEEDBACK) feedback_raster_token(GL_BITMAP_TOKEN);
-  if (bits != nullptr && render_mode_ == GL_RENDER && width > 0 && height > 0) {  // selection and feedback make no pixels
+  // Selection and feedback make no pixels, nor a sample mask without sample 0 (as glDrawPixels).
+  if (bits != nullptr && render_mode_ == GL_RENDER && width > 0 && height > 0 && (sample_mask() & 1u) != 0) {
     // Mesa floors the raster position after adding 1e-4 ("to satisfy
     // conformance tests", drawpix.c): a bitmap at an exact pixel centre
     // minus 1/2, as glutBitmapCharacter's text often is, starts on that pixel.

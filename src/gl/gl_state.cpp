@@ -80,6 +80,9 @@ bool* capability(Context& ctx, GLenum cap) {
     case GL_STENCIL_TEST: return &a.stencil.test;
     case GL_COLOR_LOGIC_OP: return &a.color.logic_op;
     case GL_MULTISAMPLE: return &a.multisample.enabled;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &a.multisample.alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE: return &a.multisample.alpha_to_one;
+    case GL_SAMPLE_COVERAGE: return &a.multisample.coverage;
     default: return nullptr;
   }
 }
@@ -329,8 +332,9 @@ const GLubyte* glGetString(GLenum name) {
     case GL_EXTENSIONS:
       // Only what is implemented whole (GLEW's flags read this, GL/glew.h).
       return reinterpret_cast<const GLubyte*>(
-          "GL_WIN_phong_shading GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_point_parameters GL_ARB_shadow "
-          "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 "
+          "GL_WIN_phong_shading GL_ARB_depth_texture GL_ARB_multisample GL_ARB_multitexture GL_ARB_point_parameters "
+          "GL_ARB_shadow GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+          "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
           "GL_ARB_window_pos GL_EXT_bgra GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays "
           "GL_EXT_point_parameters GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_cube_map "
           "GL_EXT_texture_env_add GL_EXT_texture_env_combine");

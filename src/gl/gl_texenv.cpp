@@ -24,12 +24,17 @@ render::CombineFunction to_function(GLenum f) {
   }
 }
 
-render::CombineSource to_source(GLenum source) {
+// A source of unit `own`'s combiner: GL_TEXTUREi of another unit is the crossbar's.
+render::CombineSource to_source(GLenum source, int own) {
   switch (source) {
     case GL_CONSTANT: return render::CombineSource::constant;
     case GL_PRIMARY_COLOR: return render::CombineSource::primary_color;
     case GL_PREVIOUS: return render::CombineSource::previous;
-    default: return render::CombineSource::texture;  // GL_TEXTURE, or the unit's own GL_TEXTUREi
+    case GL_TEXTURE: return render::CombineSource::texture;
+    default: {
+      const int unit = int(source - GL_TEXTURE0);
+      return unit == own ? render::CombineSource::texture : render::unit_texture_source(unit);
+    }
   }
 }
 
@@ -48,7 +53,6 @@ int argument(GLenum pname, GLenum first) { return pname >= first && pname < firs
 // Sets one combiner value, as Mesa's set_combiner_mode, _source, _operand
 // and _scale check it; false (with the error set) for a bad name or value.
 bool set_combine(Context& ctx, CombineState& c, GLenum pname, float value) {
-  const auto own_texture = GLenum(GL_TEXTURE0 + ctx.attributes().texture.active);
   const auto e = GLenum(GLint(value));
   int k = -1;
   switch (pname) {
@@ -72,9 +76,9 @@ bool set_combine(Context& ctx, CombineState& c, GLenum pname, float value) {
     default: break;
   }
   if ((k = argument(pname, GL_SOURCE0_RGB)) >= 0 || (k = argument(pname, GL_SOURCE0_ALPHA)) >= 0) {
-    // Of GL_TEXTUREi (ARB_texture_env_crossbar) only the unit's own: glint
-    // does not offer the crossbar, and the unit's own texel is GL_TEXTURE's.
-    if (e == GL_TEXTURE || e == own_texture || e == GL_CONSTANT || e == GL_PRIMARY_COLOR || e == GL_PREVIOUS) {
+    // GL_TEXTUREi of any unit (GL 1.4, ARB_texture_env_crossbar), as Mesa accepts it.
+    const bool unit_texture = e >= GL_TEXTURE0 && e < GLenum(GL_TEXTURE0 + max_texture_units);
+    if (e == GL_TEXTURE || unit_texture || e == GL_CONSTANT || e == GL_PRIMARY_COLOR || e == GL_PREVIOUS) {
       (pname < GL_SOURCE0_ALPHA ? c.source_rgb : c.source_alpha)[std::size_t(k)] = e;
       return true;
     }
@@ -154,7 +158,7 @@ bool env_parameter(GLenum target, GLenum pname, std::array<float, 4>& out, int& 
 
 }  // namespace
 
-render::TextureEnv texture_env(const TextureUnitState& unit) {
+render::TextureEnv texture_env(const TextureUnitState& unit, int index) {
   render::TextureEnv env;
   switch (unit.env_mode) {
     case GL_REPLACE: env.mode = render::TextureEnvMode::replace; break;
@@ -169,8 +173,8 @@ render::TextureEnv texture_env(const TextureUnitState& unit) {
   env.combine.rgb = to_function(c.rgb);
   env.combine.alpha = to_function(c.alpha);
   for (std::size_t k = 0; k < 3; ++k) {
-    env.combine.rgb_source[k] = to_source(c.source_rgb[k]);
-    env.combine.alpha_source[k] = to_source(c.source_alpha[k]);
+    env.combine.rgb_source[k] = to_source(c.source_rgb[k], index);
+    env.combine.alpha_source[k] = to_source(c.source_alpha[k], index);
     env.combine.rgb_operand[k] = to_operand(c.operand_rgb[k]);
     env.combine.alpha_operand[k] = to_operand(c.operand_alpha[k]);
   }

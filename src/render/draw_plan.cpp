@@ -143,6 +143,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
     stage.projective =
         unit.texgen.coordinates[3].enabled || !mesh_units[std::size_t(u)].empty() || last_row != glm::vec4(0, 0, 0, 1);
     stage.coordinates = unit.texture->coordinates();
+    if (unit.env.mode == TextureEnvMode::combine && unit.env.combine.reads_other_units()) layout.crossbar = true;
     stage.plane = layout.count;
     layout.count += stage.coordinates + (stage.projective ? 1 : 0);
   }
@@ -151,7 +152,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   // The fast kernels below are for such draws; any other stage enabled
   // takes the general kernel, so that a disabled one costs them nothing.
   const bool plain_fragment_ops = !state.fog.enabled && !state.stencil.enabled &&
-                                  state.depth_func == CompareFunc::less && !state.logic_op_enabled;
+                                  state.depth_func == CompareFunc::less && !state.logic_op_enabled &&
+                                  !state.alpha_to_coverage && !state.alpha_to_one;
   const bool plain = layout.texture_count == 0 && !plan.secondary && !state.blend.enabled && !state.alpha_test &&
                      !state.polygon_stipple && plain_fragment_ops;
   plan.shade_small = plain && (layout.flat >= 0 || layout.color >= 0) && layout.eye < 0;

@@ -3,8 +3,9 @@
 // specification's chapters 3.10 and 4.1: fog (applied to the fragment's
 // colour by the rasterizer, before any test), the pixel ownership and
 // scissor tests (the tile's writable box, raster_stage.cpp), the alpha test,
-// the stencil test, the depth test, blending or the logic op, and the
-// colour mask. The accumulation buffer works on whole planes beside them
+// a multisample draw's alpha to coverage and alpha to one, the stencil
+// test, the depth test, blending or the logic op, and the colour mask. The
+// accumulation buffer works on whole planes beside them
 // (Framebuffer::accumulate). Each switch is a field of DrawState whose plan
 // (DrawPlan) sends the draws that use it to the general kernel, so that the
 // fast kernels of plain draws never test it.
@@ -55,9 +56,10 @@ class FragmentOps {
     return {color.r * f + c.r * (1 - f), color.g * f + c.g * (1 - f), color.b * f + c.b * (1 - f), color.a};
   }
 
-  // The alpha test; a fragment that fails it changes neither buffer.
+  // The alpha test, then alpha to coverage; a fragment that fails either changes neither buffer.
   [[nodiscard]] bool alpha_passes(float alpha) const {
-    return !state_.alpha_test || compare(state_.alpha_func, alpha, state_.alpha_reference);
+    return (!state_.alpha_test || compare(state_.alpha_func, alpha, state_.alpha_reference)) &&
+           (!state_.alpha_to_coverage || alpha > state_.coverage_alpha_above);
   }
 
   // The depth test (glDepthFunc); `stored` is read only with the test enabled.
@@ -97,7 +99,9 @@ class FragmentOps {
   // The colour to store over `pixel`: with GL_COLOR_LOGIC_OP the logic op of
   // the packed values (which replaces blending in RGBA mode), else `color`
   // blended with it where blending is enabled.
-  [[nodiscard]] std::uint32_t blend(const glm::vec4& color, std::uint32_t pixel) const {
+  // GL_SAMPLE_ALPHA_TO_ONE gives the fragment an alpha of 1 first.
+  [[nodiscard]] std::uint32_t blend(const glm::vec4& fragment, std::uint32_t pixel) const {
+    const glm::vec4 color = state_.alpha_to_one ? glm::vec4(fragment.r, fragment.g, fragment.b, 1) : fragment;
     if (state_.logic_op_enabled) return logic_op(pack_rgba8(color), pixel);
     return pack_rgba8(state_.blend.enabled ? blend_colors(color, unpack_rgba8(pixel)) : color);
   }

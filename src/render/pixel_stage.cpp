@@ -44,7 +44,7 @@ bool stores_fragments_unchanged(const DrawState& state) {
   // Every switch FragmentOps reads: a new operation there joins this list.
   return state.texture_units[0].texture == nullptr && !state.alpha_test && !state.depth_test && !state.blend.enabled &&
          state.color_write_mask == 0xffffffffu && !state.fog.enabled && !state.stencil.enabled &&
-         !state.logic_op_enabled;
+         !state.logic_op_enabled && !state.alpha_to_coverage && !state.alpha_to_one;
 }
 
 }  // namespace glint::render

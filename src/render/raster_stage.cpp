@@ -104,12 +104,19 @@ class Rasterizer {
   glm::vec4 shade(const ScreenPrimitive& p, const float* weights, int count) const {
     glm::vec4 color = untextured(p, weights, count);
     const glm::vec4 primary = color;
-    for (int k = 0; k < layout_.texture_count; ++k) {
-      const TextureStage& stage = layout_.textures[std::size_t(k)];
+    auto texel = [&](const TextureStage& stage) {
       glm::vec4 strq(0);
       for (int i = 0; i < count; ++i) strq += weights[i] * p.v[i].tex[std::size_t(stage.unit)];
       const glm::vec3 str = stage.projective ? glm::vec3(strq) / strq.w : glm::vec3(strq);
-      color = apply_texture_env(*stage.env, stage.texture->base, color, stage.texture->sample(str, 0), primary);
+      return stage.texture->sample(str, 0);
+    };
+    if (layout_.crossbar) {
+      color = combine_units(texel, color);
+    } else {
+      for (int k = 0; k < layout_.texture_count; ++k) {
+        const TextureStage& stage = layout_.textures[std::size_t(k)];
+        color = apply_texture_env(*stage.env, stage.texture->base, color, texel(stage), primary);
+      }
     }
     if (layout_.secondary >= 0) {
       glm::vec3 secondary(0);
@@ -180,12 +187,29 @@ class Rasterizer {
     return rho > 0 ? std::log2(rho) : -1.0f;
   }
 
+  // The texture units in use on a fragment of colour `color` whose units
+  // sample as texel(stage) says, through the crossbar: every unit samples
+  // first, so that each combine can read any unit's texel.
+  template <class Sample>
+  glm::vec4 combine_units(const Sample& texel, glm::vec4 color) const {
+    const glm::vec4 primary = color;
+    UnitTexels texels{};
+    for (int k = 0; k < layout_.texture_count; ++k) {
+      const TextureStage& stage = layout_.textures[std::size_t(k)];
+      texels[std::size_t(stage.unit)] = texel(stage);
+    }
+    for (int k = 0; k < layout_.texture_count; ++k) {
+      const TextureStage& stage = layout_.textures[std::size_t(k)];
+      color =
+          apply_texture_env(*stage.env, stage.texture->base, color, texels[std::size_t(stage.unit)], primary, &texels);
+    }
+    return color;
+  }
+
   // The colour of a triangle's fragment at (x, y) through every texture unit in use.
   glm::vec4 textured(const TriangleSetup& t, const Plane* planes, float x, float y, float inv_q,
                      glm::vec4 color) const {
-    const glm::vec4 primary = color;
-    for (int k = 0; k < layout_.texture_count; ++k) {
-      const TextureStage& stage = layout_.textures[std::size_t(k)];
+    auto texel = [&](const TextureStage& stage) {
       const Plane* p = planes + stage.plane;
       const int n = stage.coordinates;
       // The coordinates are plane / Q where Q is the plane of 1/w or, projective, of q/w.
@@ -203,8 +227,13 @@ class Rasterizer {
         dy[c] = (p[c].fy - str[c] * q_plane.fy) * inv;
       }
       const Texture& texture = *stage.texture;
-      color = apply_texture_env(*stage.env, texture.base, color,
-                                texture.sample(str, level_of_detail(texture, str, dx, dy)), primary);
+      return texture.sample(str, level_of_detail(texture, str, dx, dy));
+    };
+    if (layout_.crossbar) return combine_units(texel, color);
+    const glm::vec4 primary = color;
+    for (int k = 0; k < layout_.texture_count; ++k) {
+      const TextureStage& stage = layout_.textures[std::size_t(k)];
+      color = apply_texture_env(*stage.env, stage.texture->base, color, texel(stage), primary);
     }
     return color;
   }

@@ -154,6 +154,9 @@ struct AttributeLayout {
   // The texture units in use, in unit order, each with its planes.
   std::array<TextureStage, max_texture_units> textures{};
   int texture_count = 0;
+  // Some unit's GL_COMBINE reads another unit's texel (the crossbar): every
+  // unit in use samples before the first combines.
+  bool crossbar = false;
   int count = 0;
 };
 

@@ -248,6 +248,7 @@ struct CombineInputs {
   const glm::vec4& texel;
   const glm::vec4& constant;
   const glm::vec4& primary;
+  const UnitTexels* units;  // nullptr: no unit's texel but this one's (a pixel rectangle's)
 };
 
 glm::vec4 source_value(CombineSource source, const CombineInputs& in) {
@@ -255,7 +256,11 @@ glm::vec4 source_value(CombineSource source, const CombineInputs& in) {
     case CombineSource::texture: return in.texel;
     case CombineSource::constant: return in.constant;
     case CombineSource::primary_color: return in.primary;
-    default: return in.previous;
+    case CombineSource::previous: return in.previous;
+    default: {
+      const auto unit = std::size_t(int(source) - int(CombineSource::unit_texture));
+      return in.units != nullptr ? (*in.units)[unit] : glm::vec4(0);
+    }
   }
 }
 
@@ -314,8 +319,8 @@ glm::vec4 apply_combine(const Combine& c, const CombineInputs& in) {
 
 // GL 1.3 tables 3.22 and 3.23: what each mode does with each base format.
 glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& f, const glm::vec4& t,
-                            const glm::vec4& primary) {
-  if (env.mode == TextureEnvMode::combine) return apply_combine(env.combine, {f, t, env.color, primary});
+                            const glm::vec4& primary, const UnitTexels* units) {
+  if (env.mode == TextureEnvMode::combine) return apply_combine(env.combine, {f, t, env.color, primary, units});
   const glm::vec3 cf(f), ct(t), cc(env.color);
   const bool has_color = base != TextureBase::alpha;
   const bool has_alpha = base == TextureBase::alpha || base == TextureBase::luminance_alpha ||

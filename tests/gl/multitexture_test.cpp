@@ -143,10 +143,17 @@ TEST_F(GlMultitexture, UnitsCombineInOrderWithThePreviousResult) {
   glColor3f(1, 1, 1);
   glRectf(-1, -1, 1, 1);
   EXPECT_EQ(pixel(8, 8), (std::array<GLubyte, 4>{200, 100, 50, 255}));
-  // The unit's own GL_TEXTUREi is its texel; another unit's (the crossbar) is refused.
+  // The unit's own GL_TEXTUREi is its texel; another unit's is that unit's
+  // texel (the crossbar, GL 1.4); a unit past the last is refused.
   glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE1);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glRectf(-1, -1, 1, 1);
+  EXPECT_EQ(pixel(8, 8), (std::array<GLubyte, 4>{20, 40, 60, 255}));
   glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glRectf(-1, -1, 1, 1);
+  EXPECT_EQ(pixel(8, 8), (std::array<GLubyte, 4>{200, 100, 50, 255}));
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0 + glint::render::max_texture_units);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
 }
 

@@ -135,6 +135,27 @@ TEST(TextureEnv, CombineAppliesOperandsFunctionAndScale) {
   EXPECT_FLOAT_EQ(d.a, 1.0f);
 }
 
+TEST(TextureEnv, TheCrossbarReadsAnotherUnitsTexel) {
+  TextureEnv env;
+  env.mode = TextureEnvMode::combine;
+  env.combine.rgb = CombineFunction::subtract;  // unit 2's texel - unit 0's
+  env.combine.rgb_source = {unit_texture_source(2), unit_texture_source(0), CombineSource::constant};
+  env.combine.alpha = CombineFunction::replace;
+  env.combine.alpha_source[0] = unit_texture_source(1);
+  EXPECT_TRUE(env.combine.reads_other_units());
+  UnitTexels units{};
+  units[0] = {0.25f, 0.5f, 0.0f, 1.0f};
+  units[1] = {0.0f, 0.0f, 0.0f, 0.375f};
+  units[2] = {1.0f, 0.75f, 0.5f, 0.0f};
+  const glm::vec4 f(0.5f), own(0.125f);
+  EXPECT_EQ(apply_texture_env(env, TextureBase::rgba, f, own, f, &units), glm::vec4(0.75f, 0.25f, 0.5f, 0.375f));
+  // Without the other units' texels (a pixel rectangle's), they read as Mesa's unused unit: 0.
+  EXPECT_EQ(apply_texture_env(env, TextureBase::rgba, f, own, f), glm::vec4(0));
+  env.combine.rgb_source = {CombineSource::texture, CombineSource::previous, CombineSource::constant};
+  env.combine.alpha_source[0] = CombineSource::primary_color;
+  EXPECT_FALSE(env.combine.reads_other_units());
+}
+
 TEST(TexGen, GeneratesPlanesAndReflectionsAsMesa) {
   TexGen g;
   g.coordinates[0] = {true, TexGenMode::object_linear, {1, 2, 0, 0.5f}, {}};

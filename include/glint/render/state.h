@@ -279,6 +279,14 @@ struct DrawState {
   // line's width and length (llvmpipe's line_rectangular) instead of diamond-exit lines.
   glm::vec2 sample_offset{0, 0};
   bool rectangular_lines = false;
+  // The multisample fragment operations on that sample, after the alpha
+  // test as llvmpipe orders them: GL_SAMPLE_ALPHA_TO_COVERAGE keeps a
+  // fragment only where its alpha exceeds coverage_alpha_above (llvmpipe's
+  // undithered mask: sample s of n needs alpha > s / n), and
+  // GL_SAMPLE_ALPHA_TO_ONE then makes its alpha 1 before blending.
+  bool alpha_to_coverage = false;
+  float coverage_alpha_above = 0;
+  bool alpha_to_one = false;
 
   // User clip planes (glClipPlane with GL_CLIP_PLANEi enabled), in eye
   // coordinates: a point is kept where dot(plane, eye position) >= 0.

@@ -6,6 +6,7 @@
 // (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE).
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -43,12 +44,18 @@ enum class TextureBase { alpha, luminance, luminance_alpha, intensity, rgb, rgba
 
 // GL_COMBINE (GL 1.3, ARB_texture_env_combine and _dot3): each of the RGB
 // and alpha results is a function of up to three arguments, each a source
-// (the texel, the constant colour, the primary colour or the previous unit's
-// result, which for the first unit is the primary colour) taken as its
-// colour, alpha, or one minus either; then scaled by 1, 2 or 4 and clamped.
+// (the texel, the constant colour, the primary colour, the previous unit's
+// result, which for the first unit is the primary colour, or another unit's
+// texel: GL 1.4's crossbar) taken as its colour, alpha, or one minus either;
+// then scaled by 1, 2 or 4 and clamped.
 enum class CombineFunction { replace, modulate, add, add_signed, interpolate, subtract, dot3_rgb, dot3_rgba };
-enum class CombineSource { texture, constant, primary_color, previous };
+// unit_texture + n: unit n's texel (GL_TEXTUREn of ARB_texture_env_crossbar), n < max_texture_units.
+enum class CombineSource { texture, constant, primary_color, previous, unit_texture };
 enum class CombineOperand { src_color, one_minus_src_color, src_alpha, one_minus_src_alpha };
+
+inline constexpr CombineSource unit_texture_source(int unit) {
+  return static_cast<CombineSource>(int(CombineSource::unit_texture) + unit);
+}
 
 struct Combine {
   CombineFunction rgb = CombineFunction::modulate, alpha = CombineFunction::modulate;
@@ -59,7 +66,17 @@ struct Combine {
   std::array<CombineOperand, 3> alpha_operand{CombineOperand::src_alpha, CombineOperand::src_alpha,
                                               CombineOperand::src_alpha};
   float rgb_scale = 1, alpha_scale = 1;
+  // Whether a source is another unit's texel.
+  [[nodiscard]] bool reads_other_units() const {
+    for (std::size_t k = 0; k < 3; ++k)
+      if (rgb_source[k] >= CombineSource::unit_texture || alpha_source[k] >= CombineSource::unit_texture) return true;
+    return false;
+  }
 };
+
+// Each unit's texel at one fragment, for the crossbar; (0, 0, 0, 0) for a
+// unit not in use, as Mesa's fixed-function shader reads one (its dummy_tex).
+using UnitTexels = std::array<glm::vec4, max_texture_units>;
 
 // glTexEnv's state for the texture unit.
 struct TextureEnv {
@@ -145,9 +162,10 @@ struct TexGen {
 
 // Combines the previous unit's result (for the first unit, the fragment's
 // colour) with a texel of a texture of `base` format as glTexEnv says;
-// GL_COMBINE's GL_PRIMARY_COLOR is `primary`, the fragment's own colour.
+// GL_COMBINE's GL_PRIMARY_COLOR is `primary`, the fragment's own colour, and
+// its other units' texels are `units` (needed where env.combine.reads_other_units()).
 glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& previous, const glm::vec4& texel,
-                            const glm::vec4& primary);
+                            const glm::vec4& primary, const UnitTexels* units = nullptr);
 // The same for the first unit, whose previous result is the primary colour.
 inline glm::vec4 apply_texture_env(const TextureEnv& env, TextureBase base, const glm::vec4& fragment,
                                    const glm::vec4& texel) {

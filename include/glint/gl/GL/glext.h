@@ -217,6 +217,7 @@ typedef void (APIENTRYP PFNGLMULTTRANSPOSEMATRIXFPROC) (const GLfloat *m);
 typedef void (APIENTRYP PFNGLMULTTRANSPOSEMATRIXDPROC) (const GLdouble *m);
 GLAPI void APIENTRY glActiveTexture(GLenum texture);
 GLAPI void APIENTRY glClientActiveTexture(GLenum texture);
+GLAPI void APIENTRY glSampleCoverage(GLfloat value, GLboolean invert);
 GLAPI void APIENTRY glMultiTexCoord1d(GLenum target, GLdouble s);
 GLAPI void APIENTRY glMultiTexCoord1dv(GLenum target, const GLdouble *v);
 GLAPI void APIENTRY glMultiTexCoord1f(GLenum target, GLfloat s);
@@ -397,6 +398,9 @@ GLAPI void APIENTRY glWindowPos3sv(const GLshort* v);
 #define GL_SAMPLE_COVERAGE_INVERT_ARB 0x80AB
 #define GL_MULTISAMPLE_BIT_ARB 0x20000000
 typedef void (APIENTRYP PFNGLSAMPLECOVERAGEARBPROC) (GLfloat value, GLboolean invert);
+#ifdef GL_GLEXT_PROTOTYPES
+GLAPI void APIENTRY glSampleCoverageARB(GLfloat value, GLboolean invert);
+#endif
 #endif /* GL_ARB_multisample */
 
 #ifndef GL_ARB_multitexture
