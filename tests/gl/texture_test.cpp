@@ -531,8 +531,12 @@ TEST_F(GlTexture, CombineValuesAreCheckedAsMesaChecksThem) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DECAL);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
-  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0 + 1);  // one texture unit
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GLenum(GL_TEXTURE0 + units));  // past the last unit
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GLenum(GL_TEXTURE0 + units - 1));  // another unit: the crossbar
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR);  // alpha takes alphas only
