@@ -40,8 +40,10 @@ struct PerturbationBatch {
   // 0 except where m & exit_index_mask is 0 (where the entries start).
   double max_exit_radius2 = 0;
   std::uint32_t exit_index_mask = 0;
-  // With leave_for_bla: a pixel at index 1 (after a rebase) leaves too.
-  bool leave_at_restart = false;
+  // With leave_for_bla: a pixel at index 1 (after a rebase) whose |dz|^2
+  // is below restart_radius2 leaves too (the restart table's runs from
+  // there are long enough to be worth the hand-off).
+  double restart_radius2 = 0;
   double* dzr = nullptr;
   double* dzi = nullptr;
   const double* dcr = nullptr;

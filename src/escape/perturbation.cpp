@@ -416,38 +416,45 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   return e;
 }
 
+// Skips longer than this start at every multiple of it, not only at
+// multiples of their own length: a pixel at such an index (where the
+// vectorised kernel hands it over, at multiples of 2 << vector_exit_level)
+// takes the longest skip valid for its dz at once instead of climbing to it
+// through indices of ever more trailing zeros, one skip per level.
+constexpr std::size_t bla_start_stride = 32;
+
 template <class T>
 BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
   BlaTable<T> table;
   const std::size_t n = ref.length;
   if (n < 2) return table;
   auto single = [&](std::size_t m) { return single_step<T>(params, ref, m); };
-  // Level k has size[k] entries, the skips of 2^(k+1) from j 2^(k+1); each
-  // level is merged from the one below, read back from the table itself.
-  std::vector<std::size_t> size{n / 2};
-  while (size.back() >= 2) size.push_back(size.back() / 2);
+  // Level k holds the skips of 2^(k+1) that end by n, from every multiple
+  // of the smaller of 2^(k+1) and bla_start_stride; each level is merged
+  // from the one below, read back from the table itself.
+  std::size_t levels = 1;
+  while (n >> (levels + 1) >= 1) ++levels;
+  auto skip_of = [](std::size_t k) { return std::size_t{2} << k; };
+  auto spacing = [&](std::size_t k) { return std::min(skip_of(k), bla_start_stride); };
   table.first.resize(n + 2);  // every element set below
   std::size_t total = 0;
   for (std::size_t m = 0; m <= n; ++m) {
     table.first[m] = static_cast<std::uint32_t>(total);
-    for (std::size_t k = 0; k < size.size(); ++k) {
-      const std::size_t skip = std::size_t{2} << k;
-      if (m % skip != 0 || m / skip >= size[k]) break;
-      ++total;
-    }
+    for (std::size_t k = 0; k < levels && m % spacing(k) == 0 && m + skip_of(k) <= n; ++k) ++total;
   }
   table.first[n + 1] = static_cast<std::uint32_t>(total);
   table.entries.resize(total);
-  auto at = [&](std::size_t k, std::size_t j) -> BlaEntry<T>& {
-    return table.entries[table.first[j * (std::size_t{2} << k)] + k];
-  };
+  auto at = [&](std::size_t k, std::size_t m) -> BlaEntry<T>& { return table.entries[table.first[m] + k]; };
   // A level's merges are independent of each other: chunks of them run in parallel.
   constexpr std::size_t chunk = 4096;
-  for (std::size_t k = 0; k < size.size(); ++k) {
-    parallel_for((size[k] + chunk - 1) / chunk, params.threads, [&](std::size_t c) {
-      for (std::size_t j = c * chunk; j < std::min(size[k], (c + 1) * chunk); ++j)
-        at(k, j) = k == 0 ? merge(single(2 * j), single(2 * j + 1), dc_max)
-                          : merge(at(k - 1, 2 * j), at(k - 1, 2 * j + 1), dc_max);
+  for (std::size_t k = 0; k < levels; ++k) {
+    const std::size_t skip = skip_of(k), step = spacing(k), count = (n - skip) / step + 1;
+    parallel_for((count + chunk - 1) / chunk, params.threads, [&](std::size_t c) {
+      for (std::size_t j = c * chunk; j < std::min(count, (c + 1) * chunk); ++j) {
+        const std::size_t m = j * step;
+        at(k, m) =
+            k == 0 ? merge(single(m), single(m + 1), dc_max) : merge(at(k - 1, m), at(k - 1, m + skip / 2), dc_max);
+      }
     });
   }
   return table;
@@ -568,6 +575,16 @@ struct RestartTable {
     if (entries.empty() || j > top) return nullptr;
     const auto i = static_cast<std::size_t>(std::min<std::int64_t>(top - j, std::int64_t(entries.size()) - 1));
     return entries[i].skip > 0 || entries[i].series.skip > 0 ? &entries[i] : nullptr;
+  }
+
+  // The |dz|^2 below which every entry find() returns runs at least
+  // `shortest` iterations (by its step or its series), or 0 if the last
+  // one (which serves every smaller |dz|) does not.
+  [[nodiscard]] double long_run_radius2(std::size_t shortest) const {
+    std::size_t i = entries.size();
+    while (i > 0 && std::max(entries[i - 1].skip, entries[i - 1].series.skip) >= shortest) --i;
+    if (i == entries.size()) return 0.0;
+    return std::ldexp(1.0, static_cast<int>(2 * (top - static_cast<std::int64_t>(i))));
   }
 };
 
@@ -798,6 +815,10 @@ struct Context {
   std::uint32_t plain_run_limit = 0;
   // Runs of skips from index 1, taken at once after a rebase.
   const RestartTable<Table>* restarts = nullptr;
+  // Table skips shorter than this are not taken (a plain step instead):
+  // where the vectorised kernel takes the plain steps, a short skip in the
+  // scalar loop costs more than the steps it saves.
+  std::size_t shortest_skip = 2;
 };
 
 enum class PhaseEnd {
@@ -870,6 +891,10 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         if (!(dz_norm < convert_real<T>(entry.radius2))) break;
         best = &entry;
         skip = level_skip;
+      }
+      if (skip < ctx.shortest_skip) {
+        best = nullptr;
+        skip = 1;
       }
       beyond_linear = best != nullptr && !(dz_norm < convert_real<T>(best->radius * best->radius));
       if constexpr (std::is_same_v<Table, double>)
@@ -1261,8 +1286,14 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
 // the plain steps, between the last skip and the escape), the kernel steps
 // several pixels at once. One plain step: a scalar plain step costs several
 // times a kernel one (at 5e113 runs of 16 took 3.5 s of CPU, runs of 1 2.9).
-constexpr std::size_t vector_exit_level = 4;  // skips of 32
+// And the shortest skip the scalar loop takes, from the table or after a
+// rebase: a scalar BLA step and its hand-off cost about what 20 to 30 of
+// the kernel's lane steps do (at 5e227, skips of 2 to 16 were 58 of a
+// pixel's 152 BLA steps, and half its restart series ran 1 iteration).
+constexpr std::size_t vector_exit_level = 4;  // skips of 32, at multiples of 32
+static_assert((std::size_t{2} << vector_exit_level) % bla_start_stride == 0, "exits where every level starts");
 constexpr std::uint32_t scalar_plain_run = 1;
+constexpr std::size_t shortest_scalar_skip = 32;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
 // vector_exit_level starting at m (0 where none starts there) for every m.
@@ -1343,6 +1374,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const BlaTable<FloatExp> no_extended_bla;
   Context<double> ctx{params, ref, bla != nullptr ? *bla : no_bla, mandelbrot, extended, false};
   ctx.plain_run_limit = scalar_plain_run;
+  ctx.shortest_skip = shortest_scalar_skip;
   Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
   const FloatExp radius = start_radius(params, geometry);
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
@@ -1353,6 +1385,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
                        restarts);
   ctx.restarts = &restarts;
   extended_ctx.restarts = &extended_restarts;
+  const double restart_radius2 = restarts.long_run_radius2(shortest_scalar_skip);
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
   const int tiles_y = (geometry.rows + tile - 1) / tile;
@@ -1490,7 +1523,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       batch.leave_when_tiny = extended;
       batch.max_exit_radius2 = max_exit_radius2;
       batch.exit_index_mask = (std::uint32_t{2} << vector_exit_level) - 1;
-      batch.leave_at_restart = !restarts.entries.empty();
+      batch.restart_radius2 = restart_radius2;
       batch.dzr = batch_dzr;
       batch.dzi = batch_dzi;
       batch.dcr = batch_dcr;

@@ -104,6 +104,7 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
   const auto zero_index = hn::Zero(di), one_index = hn::Set(di, 1);
   const auto exit_index_mask = hn::Set(di, static_cast<std::int64_t>(batch.exit_index_mask));
   const auto max_exit_radius2 = hn::Set(d, batch.max_exit_radius2);
+  const auto restart_radius2 = hn::Set(d, batch.restart_radius2);
   const auto tiny_magnitude = hn::Set(d, tiny_for_double);
   hn::Mask<D> tiny[streams];
   for (int s = 0; s < streams; ++s) tiny[s] = hn::FirstN(d, 0);
@@ -155,10 +156,13 @@ PerturbationWork PerturbLanes(const PerturbationBatch& batch, std::uint32_t* HWY
       }
       rebase[s] = hn::Or(hn::Lt(f2, dz2), hn::RebindMask(d, hn::Eq(vm[s], end_index)));
       if constexpr (kLeaveForBla) {
-        // Index 1 (after a rebase): the scalar loop's restart table.
-        // (Idle lanes, whose n is -infinity, pass through index 1 too.)
-        if (batch.leave_at_restart)
-          retire[s] = hn::Or(retire[s], hn::And(hn::RebindMask(d, hn::Eq(vm[s], one_index)), hn::Ge(vn[s], one)));
+        // Index 1 (after a rebase): the scalar loop's restart table, where
+        // its run for this |dz| is long. (Idle lanes, whose n is -infinity,
+        // pass through index 1 too.)
+        if (batch.restart_radius2 > 0.0)
+          retire[s] =
+              hn::Or(retire[s], hn::And(hn::And(hn::RebindMask(d, hn::Eq(vm[s], one_index)), hn::Ge(vn[s], one)),
+                                        hn::Lt(dz2, restart_radius2)));
         // r2_m is read only where some lane could leave: its |dz| is small
         // enough and an entry starts at its index.
         const auto exit_index = hn::RebindMask(d, hn::Eq(hn::And(vm[s], exit_index_mask), zero_index));
