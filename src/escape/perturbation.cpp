@@ -462,23 +462,45 @@ BlaEntry<T> single_step(const EscapeParams& params, const Reference& ref, std::s
   return e;
 }
 
-// Entry j of level k of a BLA table (the skip of 2^(k+1) from j 2^(k+1)):
-// level 0's merges the orbit's plain steps 2 j and 2 j + 1, level k's the
-// entries 2 j and 2 j + 1 of level k - 1, which below(i) reads.
+// Skips longer than this start at every multiple of it, not only at
+// multiples of their own length: a pixel at such an index (where the
+// vectorised kernel hands it over, at multiples of 2 << vector_exit_level)
+// takes the longest skip valid for its dz at once instead of climbing to it
+// through indices of ever more trailing zeros, one skip per level.
+constexpr std::size_t bla_start_stride = 32;
+
+// Level k of a BLA table holds the skips of 2^(k+1) that end by the orbit's
+// length, from every multiple of the smaller of 2^(k+1) and
+// bla_start_stride: its entry j starts at j spacing(k).
+constexpr std::size_t bla_skip(std::size_t k) { return std::size_t{2} << k; }
+constexpr std::size_t bla_spacing(std::size_t k) { return std::min(bla_skip(k), bla_start_stride); }
+
+// Entry j of level k: level 0's merges the orbit's plain steps m and m + 1
+// (m its start), level k's the entries of level k - 1 that start at m and
+// at m + 2^k, which below(i) reads by their index in that level.
 template <class T, class Below>
 BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j, const T& dc_max,
                         Below&& below) {
-  return k == 0 ? merge(single_step<T>(params, ref, 2 * j), single_step<T>(params, ref, 2 * j + 1), dc_max)
-                : merge(below(2 * j), below(2 * j + 1), dc_max);
+  const std::size_t m = j * bla_spacing(k);
+  if (k == 0) return merge(single_step<T>(params, ref, m), single_step<T>(params, ref, m + 1), dc_max);
+  const std::size_t below_spacing = bla_spacing(k - 1);
+  return merge(below(m / below_spacing), below((m + bla_skip(k) / 2) / below_spacing), dc_max);
+}
+
+// How many entries of level k can be made once the level below has its
+// first `below_done` (for level 0: once the orbit's first `below_done`
+// values are stored).
+std::size_t bla_entries_ready(std::size_t k, std::size_t below_done) {
+  const std::size_t below_spacing = k == 0 ? 1 : bla_spacing(k - 1), half = bla_skip(k) / 2;
+  if (below_done == 0 || (below_done - 1) * below_spacing < half) return 0;
+  return ((below_done - 1) * below_spacing - half) / bla_spacing(k) + 1;
 }
 
 // The entries of a table of an orbit of length n per level: level k's
-// count, floor(n / 2^(k+1)), for as long as the level below has two.
+// count, for every k whose skip fits in n.
 std::vector<std::size_t> bla_level_sizes(std::size_t n) {
   std::vector<std::size_t> size;
-  if (n < 2) return size;
-  size.push_back(n / 2);
-  while (size.back() >= 2) size.push_back(size.back() / 2);
+  for (std::size_t k = 0; bla_skip(k) <= n; ++k) size.push_back((n - bla_skip(k)) / bla_spacing(k) + 1);
   return size;
 }
 
@@ -491,7 +513,6 @@ std::vector<std::size_t> bla_level_sizes(std::size_t n) {
 template <class T>
 class BlaBuilder {
  public:
-  // Level k has size(k) entries, the skips of 2^(k+1) from j 2^(k+1).
   BlaBuilder(const EscapeParams& params, const Reference& ref, std::size_t n, const T& dc_max)
       : params_(params), ref_(ref), dc_max_(dc_max), size_(bla_level_sizes(n)) {
     if (n < 2) return;
@@ -499,19 +520,14 @@ class BlaBuilder {
     std::size_t total = 0;
     for (std::size_t m = 0; m <= n; ++m) {
       table_.first[m] = static_cast<std::uint32_t>(total);
-      for (std::size_t k = 0; k < size_.size(); ++k) {
-        const std::size_t skip = std::size_t{2} << k;
-        if (m % skip != 0 || m / skip >= size_[k]) break;
-        ++total;
-      }
+      total += levels_at(m);
     }
     table_.first[n + 1] = static_cast<std::uint32_t>(total);
     table_.entries.resize(total);
   }
   [[nodiscard]] std::size_t levels() const { return size_.size(); }
   [[nodiscard]] std::size_t size(std::size_t k) const { return size_[k]; }
-  // Entries [from, to) of level k: level 0's read Z up to index 2 to - 1,
-  // level k's the entries [2 from, 2 to) of level k - 1.
+  // Entries [from, to) of level k, from the orbit (level 0) or level k - 1.
   void fill(std::size_t k, std::size_t from, std::size_t to) {
     for (std::size_t j = from; j < to; ++j)
       at(k, j) =
@@ -525,11 +541,8 @@ class BlaBuilder {
     constexpr std::size_t chunk = std::size_t{1} << 14;
     parallel_for((n + chunk - 1) / chunk, threads, [&](std::size_t c) {
       for (std::size_t m = c * chunk; m < std::min(n, (c + 1) * chunk); ++m)
-        for (std::size_t k = 0; k < size_.size(); ++k) {
-          const std::size_t skip = std::size_t{2} << k;
-          if (m % skip != 0 || m / skip >= size_[k]) break;
-          table_.entries[table_.first[m] + k] = levels[k][m / skip];
-        }
+        for (std::size_t k = 0, count = levels_at(m); k < count; ++k)
+          table_.entries[table_.first[m] + k] = levels[k][m / bla_spacing(k)];
     });
   }
   // Fills every level from its entry done[k] on (from 0 past done's end),
@@ -547,7 +560,15 @@ class BlaBuilder {
   BlaTable<T> take() { return std::move(table_); }
 
  private:
-  BlaEntry<T>& at(std::size_t k, std::size_t j) { return table_.entries[table_.first[j * (std::size_t{2} << k)] + k]; }
+  // The levels whose entries start at m: a prefix of them, as their
+  // spacings grow and their skips must end by n.
+  [[nodiscard]] std::size_t levels_at(std::size_t m) const {
+    const std::size_t n = table_.first.size() - 2;
+    std::size_t k = 0;
+    while (k < size_.size() && m % bla_spacing(k) == 0 && m + bla_skip(k) <= n) ++k;
+    return k;
+  }
+  BlaEntry<T>& at(std::size_t k, std::size_t j) { return table_.entries[table_.first[j * bla_spacing(k)] + k]; }
   const EscapeParams& params_;
   const Reference& ref_;
   T dc_max_;
@@ -677,6 +698,16 @@ struct RestartTable {
     if (entries.empty() || j > top) return nullptr;
     const auto i = static_cast<std::size_t>(std::min<std::int64_t>(top - j, std::int64_t(entries.size()) - 1));
     return entries[i].skip > 0 || entries[i].series.skip > 0 ? &entries[i] : nullptr;
+  }
+
+  // The |dz|^2 below which every entry find() returns runs at least
+  // `shortest` iterations (by its step or its series), or 0 if the last
+  // one (which serves every smaller |dz|) does not.
+  [[nodiscard]] double long_run_radius2(std::size_t shortest) const {
+    std::size_t i = entries.size();
+    while (i > 0 && std::max(entries[i - 1].skip, entries[i - 1].series.skip) >= shortest) --i;
+    if (i == entries.size()) return 0.0;
+    return std::ldexp(1.0, static_cast<int>(2 * (top - static_cast<std::int64_t>(i))));
   }
 };
 
@@ -907,6 +938,10 @@ struct Context {
   std::uint32_t plain_run_limit = 0;
   // Runs of skips from index 1, taken at once after a rebase.
   const RestartTable<Table>* restarts = nullptr;
+  // Table skips shorter than this are not taken (a plain step instead):
+  // where the vectorised kernel takes the plain steps, a short skip in the
+  // scalar loop costs more than the steps it saves.
+  std::size_t shortest_skip = 2;
 };
 
 enum class PhaseEnd {
@@ -979,6 +1014,10 @@ PhaseEnd run_phase(const Context<Table>& ctx, PixelState& st, Complex<T>& dz, co
         if (!(dz_norm < convert_real<T>(entry.radius2))) break;
         best = &entry;
         skip = level_skip;
+      }
+      if (skip < ctx.shortest_skip) {
+        best = nullptr;
+        skip = 1;
       }
       beyond_linear = best != nullptr && !(dz_norm < convert_real<T>(best->radius * best->radius));
       if constexpr (std::is_same_v<Table, double>)
@@ -1370,8 +1409,14 @@ Status rerender_wide(const EscapeParams& params, const ViewGeometry& geometry, c
 // the plain steps, between the last skip and the escape), the kernel steps
 // several pixels at once. One plain step: a scalar plain step costs several
 // times a kernel one (at 5e113 runs of 16 took 3.5 s of CPU, runs of 1 2.9).
-constexpr std::size_t vector_exit_level = 4;  // skips of 32
+// And the shortest skip the scalar loop takes, from the table or after a
+// rebase: a scalar BLA step and its hand-off cost about what 20 to 30 of
+// the kernel's lane steps do (at 5e227, skips of 2 to 16 were 58 of a
+// pixel's 152 BLA steps, and half its restart series ran 1 iteration).
+constexpr std::size_t vector_exit_level = 4;  // skips of 32, at multiples of 32
+static_assert((std::size_t{2} << vector_exit_level) % bla_start_stride == 0, "exits where every level starts");
 constexpr std::uint32_t scalar_plain_run = 1;
+constexpr std::size_t shortest_scalar_skip = 32;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
 // vector_exit_level starting at m (0 where none starts there) for every m.
@@ -1452,6 +1497,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
   const BlaTable<FloatExp> no_extended_bla;
   Context<double> ctx{params, ref, bla != nullptr ? *bla : no_bla, mandelbrot, extended, false};
   ctx.plain_run_limit = scalar_plain_run;
+  ctx.shortest_skip = shortest_scalar_skip;
   Context<FloatExp> extended_ctx{params, ref, extended ? *extended_bla : no_extended_bla, mandelbrot, true, false};
   const FloatExp radius = start_radius(params, geometry);
   const RestartTable<FloatExp> extended_restarts = build_restarts(params, ref, extended_ctx.bla, radius);
@@ -1462,6 +1508,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
                        restarts);
   ctx.restarts = &restarts;
   extended_ctx.restarts = &extended_restarts;
+  const double restart_radius2 = restarts.long_run_radius2(shortest_scalar_skip);
   constexpr int tile = 32;
   const int tiles_x = (params.width + tile - 1) / tile;
   const int tiles_y = (geometry.rows + tile - 1) / tile;
@@ -1599,7 +1646,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       batch.leave_when_tiny = extended;
       batch.max_exit_radius2 = max_exit_radius2;
       batch.exit_index_mask = (std::uint32_t{2} << vector_exit_level) - 1;
-      batch.leave_at_restart = !restarts.entries.empty();
+      batch.restart_radius2 = restart_radius2;
       batch.dzr = batch_dzr;
       batch.dzi = batch_dzi;
       batch.dcr = batch_dcr;
@@ -1861,7 +1908,7 @@ class TableAlongside {
   // time; false once the orbit has ended (finish() takes over).
   bool catch_up(std::size_t stored) {
     for (std::size_t k = 0; k < levels_.size(); ++k) {
-      const std::size_t ready = std::min(levels_[k].size(), k == 0 ? stored / 2 : done_[k - 1] / 2);
+      const std::size_t ready = std::min(levels_[k].size(), bla_entries_ready(k, k == 0 ? stored : done_[k - 1]));
       while (done_[k] < ready) {
         const std::size_t to = std::min(ready, done_[k] + follow_chunk);
         for (std::size_t j = done_[k]; j < to; ++j)
