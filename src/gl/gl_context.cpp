@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <glint/gl/context.h>
 #include <glint/render/pipeline.h>
@@ -67,12 +68,13 @@ std::uint32_t independent_size(geometry::Primitive type) {
   }
 }
 
-// Whether a matrix's upper 3x3 keeps lengths (so GL_NORMALIZE off makes no difference).
-bool preserves_lengths(const glm::mat4& m) {
-  const glm::mat3 n = glm::mat3(m);
-  for (int i = 0; i < 3; ++i)
-    if (std::fabs(glm::length(n[i]) - 1.0f) > 1e-3f) return false;
-  return true;
+// GL_RESCALE_NORMAL's factor, as Mesa computes it (update_modelview_scale):
+// 1 / |the inverse modelview's third row|, 1 where that row is near zero.
+float rescale_factor(const glm::mat4& modelview) {
+  const glm::mat4 inverse = glm::inverse(modelview);
+  float f = inverse[0][2] * inverse[0][2] + inverse[1][2] * inverse[1][2] + inverse[2][2] * inverse[2][2];
+  if (f < 1e-12f) f = 1.0f;
+  return 1.0f / std::sqrt(f);
 }
 
 }  // namespace
@@ -166,6 +168,8 @@ render::DrawState Context::draw_state() const {
   render::DrawState s;
   s.modelview = modelview();
   s.projection = projection();
+  s.normalize_normals = a.transform.normalize;
+  if (!a.transform.normalize && a.transform.rescale_normal) s.normal_scale = rescale_factor(s.modelview);
   s.viewport = a.viewport.viewport;
   s.depth_near = float(a.viewport.depth_near);
   s.depth_far = float(a.viewport.depth_far);
@@ -250,7 +254,6 @@ render::DrawState Context::draw_state() const {
 
 void Context::render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges) {
   render::DrawState state = draw_state();
-  warn_about(state);
   if (samples_) {
     render_samples(state, mesh, ranges);
   } else {
@@ -374,15 +377,6 @@ void Context::hand_clear_to(render::DrawState& state) {
   state.clear_first = true;
   state.clear_color = pending_clear_color_;
   state.clear_depth = pending_clear_depth_;
-}
-
-void Context::warn_about(const render::DrawState& state) const {
-  if (state.lighting.enabled && !attributes_.transform.normalize && !attributes_.transform.rescale_normal &&
-      !preserves_lengths(state.modelview)) {
-    diagnostic(
-        "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
-        "as if GL_NORMALIZE were enabled");
-  }
 }
 
 void Context::begin(GLenum mode) {

@@ -600,8 +600,6 @@ class Context {
   // array elements from `lowest`, as many as the range's count.
   bool draw_in_place(geometry::Primitive type, std::size_t lowest, std::size_t highest,
                      std::span<const std::uint32_t> indices);
-  // What a draw tells about a draw state glint draws differently from GL.
-  void warn_about(const render::DrawState& state) const;
   // A glClear of colour and depth waits for the next draw, which clears each
   // tile as it reaches it; anything else that reads or writes the
   // framebuffer settles it first (and on a multisample drawable, resolves the samples into it).

@@ -84,6 +84,12 @@ inline glm::vec3 safe_normalize(const glm::vec3& n) {
   return length > 0 ? n / length : n;
 }
 
+// The eye-space normal lighting and texture generation use: `transformed`
+// (the normal matrix times the normal) renormalised or scaled as the draw says.
+inline glm::vec3 eye_normal(const DrawState& state, const glm::vec3& transformed) {
+  return state.normalize_normals ? safe_normalize(transformed) : transformed * state.normal_scale;
+}
+
 // The viewport mapping: window x = (ndc x + 1) half_width + x, likewise y;
 // window z = ndc z depth_scale + depth_offset (glDepthRange).
 struct Viewing {

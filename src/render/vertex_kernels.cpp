@@ -63,7 +63,7 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
       const VF c = hn::Add(hn::Mul(set(b.mvp[8 + r]), pz), hn::Mul(set(b.mvp[12 + r]), one));
       clip[r] = hn::Add(a, c);
     }
-    // glm's mat3 x vec3, left to right; then safe_normalize.
+    // glm's mat3 x vec3, left to right; then eye_normal (stages.h).
     const VF nx0 = attribute(b.normals, b.normal_per_vertex, 3, 0),
              ny0 = attribute(b.normals, b.normal_per_vertex, 3, 1),
              nz0 = attribute(b.normals, b.normal_per_vertex, 3, 2);
@@ -72,10 +72,14 @@ void ShadeVertices(const VertexBatch& b, std::size_t first, std::size_t count) {
       normal[r] = hn::Add(hn::Add(hn::Mul(set(b.normal_matrix[r]), nx0), hn::Mul(set(b.normal_matrix[3 + r]), ny0)),
                           hn::Mul(set(b.normal_matrix[6 + r]), nz0));
     }
-    const VF length = hn::Sqrt(
-        hn::Add(hn::Add(hn::Mul(normal[0], normal[0]), hn::Mul(normal[1], normal[1])), hn::Mul(normal[2], normal[2])));
-    const auto positive = hn::Gt(length, zero);
-    for (VF& c : normal) c = hn::IfThenElse(positive, hn::Div(c, length), c);
+    if (b.normalize_normals) {
+      const VF length = hn::Sqrt(hn::Add(hn::Add(hn::Mul(normal[0], normal[0]), hn::Mul(normal[1], normal[1])),
+                                         hn::Mul(normal[2], normal[2])));
+      const auto positive = hn::Gt(length, zero);
+      for (VF& c : normal) c = hn::IfThenElse(positive, hn::Div(c, length), c);
+    } else {
+      for (VF& c : normal) c = hn::Mul(c, set(b.normal_scale));
+    }
     VF vertex_color[4];
     for (int k = 0; k < 4; ++k) vertex_color[k] = attribute(b.colors, b.color_per_vertex, 4, k);
     auto material = [&](bool tracks, const float* value, int k) { return tracks ? vertex_color[k] : set(value[k]); };

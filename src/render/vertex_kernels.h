@@ -33,6 +33,9 @@ struct VertexBatch {
   bool color_per_vertex = true;
   float mvp[16];           // column-major, as glm stores it
   float normal_matrix[9];  // column-major
+  // The transformed normal renormalised, or multiplied by normal_scale (DrawState's fields).
+  bool normalize_normals = true;
+  float normal_scale = 1;
   // The front material; the members GL_COLOR_MATERIAL tracks take the vertex colour.
   float emission[4], ambient[4], diffuse[4];
   bool tracks_emission = false, tracks_ambient = false, tracks_diffuse = false;

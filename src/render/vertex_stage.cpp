@@ -28,6 +28,8 @@ VertexBatch vertex_batch(const DrawState& state, const MeshView& mesh, const glm
   b.colors = b.color_per_vertex ? &mesh.colors.data()->x : &state.current_color.x;
   std::copy_n(&mvp[0][0], 16, b.mvp);
   std::copy_n(&to_eye_normal[0][0], 9, b.normal_matrix);
+  b.normalize_normals = state.normalize_normals;
+  b.normal_scale = state.normal_scale;
   const Material& m = state.front_material;
   for (int k = 0; k < 4; ++k) {
     b.emission[k] = m.emission[k];
@@ -89,7 +91,7 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
   v.clip = mvp_ * object;
   const glm::vec4 eye = state.modelview * object;
   v.eye = glm::vec3(eye);
-  v.normal = safe_normalize(to_eye_normal_ * (mesh.normals.empty() ? state.current_normal : mesh.normals[i]));
+  v.normal = eye_normal(state, to_eye_normal_ * (mesh.normals.empty() ? state.current_normal : mesh.normals[i]));
   const AttributeLayout& layout = plan_.layout;
   for (int k = 0; k < layout.texture_count; ++k) {
     const TextureStage& stage = layout.textures[std::size_t(k)];

@@ -264,6 +264,13 @@ struct DrawState {
 
   glm::vec4 current_color{1, 1, 1, 1};  // glColor, used unlit when the mesh has no colours
   glm::vec3 current_normal{0, 0, 1};    // glNormal, used when the mesh has no normals
+  // The eye-space normal (the normal times the inverse transpose of the
+  // modelview's upper 3x3) is renormalised before lighting and texture
+  // generation, or, without it, multiplied by normal_scale and used at the
+  // length it has: GL's GL_NORMALIZE off (scale 1, so a scaling modelview
+  // brightens or darkens the lighting) or GL_RESCALE_NORMAL (GL's factor).
+  bool normalize_normals = true;
+  float normal_scale = 1;
   float current_fog_coord = 0;          // glFogCoord, used when the mesh has no fog coordinates
   float line_width = 1;
   float point_size = 1;
