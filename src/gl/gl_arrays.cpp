@@ -79,6 +79,11 @@ std::size_t index_at(GLenum type, const GLvoid* indices, std::size_t k) {
 
 namespace {
 
+GLboolean edge_flag_at(const ClientArray& a, std::size_t i) {
+  const std::size_t stride = a.stride != 0 ? std::size_t(a.stride) : sizeof(GLboolean);
+  return static_cast<const GLboolean*>(a.pointer)[i * stride];
+}
+
 void set_pointer(ClientArray& a, GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
   a.size = size;
   a.type = type;
@@ -104,6 +109,8 @@ void Context::append_array_vertex(std::size_t i) {
   pending_.texcoords.push_back(glm::vec2(coords[0]));
   if (fog_coords_wanted()) pending_fog_.push_back(c.fog_coord);
   append_unit_coords(coords);
+  const ClientArray& flags = client_.edge_flag;
+  append_edge_flag(flags.enabled ? edge_flag_at(flags, i) != GL_FALSE : c.edge_flag);
 }
 
 namespace {
@@ -127,8 +134,9 @@ bool float_span(const ClientArray& a, GLint size, std::size_t lowest, std::size_
 
 bool Context::draw_in_place(geometry::Primitive type, std::size_t lowest, std::size_t highest,
                             std::span<const std::uint32_t> indices) {
-  // Selection, feedback and attenuated points read the batch.
+  // Selection, feedback, attenuated points and edge flags read the batch.
   if (render_mode_ != GL_RENDER || attributes_.point_attenuation != glm::vec3(1, 0, 0)) return false;
+  if (client_.edge_flag.enabled || !attributes_.current.edge_flag) return false;
   const std::size_t count = highest - lowest + 1;
   render::MeshView view;
   view.indices = indices;
@@ -395,6 +403,7 @@ void glArrayElement(GLint i) {
   if (c.color.enabled) set_color(fetch4(c.color, std::size_t(i), true, {0, 0, 0, 1}));
   for (std::size_t u = 0; u < c.texcoord.size(); ++u)
     if (c.texcoord[u].enabled) set_unit_texcoord(int(u), fetch4(c.texcoord[u], std::size_t(i), false, {0, 0, 0, 1}));
+  if (c.edge_flag.enabled) glEdgeFlag(edge_flag_at(c.edge_flag, std::size_t(i)));
   if (c.vertex.enabled) send_vertex(fetch4(c.vertex, std::size_t(i), false, {0, 0, 0, 1}));
 }
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {

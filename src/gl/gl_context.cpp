@@ -284,6 +284,8 @@ void Context::flush() {
   pending_fog_.clear();
   for (std::vector<glm::vec4>& coords : pending_units_) coords.clear();
   units_pending_ = false;
+  pending_edge_flags_.clear();
+  edge_flags_pending_ = false;
 }
 
 render::MeshView Context::pending_view() const {
@@ -291,6 +293,7 @@ render::MeshView Context::pending_view() const {
       pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices, pending_fog_, {}};
   if (units_pending_)
     for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
+  if (edge_flags_pending_) view.edge_flags = pending_edge_flags_;
   return view;
 }
 
@@ -413,15 +416,18 @@ void Context::end() {
     if (fog_coords_wanted()) pending_fog_.resize(keep);
     if (units_pending_)
       for (std::vector<glm::vec4>& coords : pending_units_) coords.resize(keep);
+    if (edge_flags_pending_) pending_edge_flags_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) {
     pending_.ranges.pop_back();
-  } else if (replay_depth_ > 0 && range.type == geometry::Primitive::quads && render_mode_ == GL_RENDER) {
+  } else if (replay_depth_ > 0 && range.type == geometry::Primitive::quads && render_mode_ == GL_RENDER &&
+             attributes_.polygon.mode_front == GL_FILL && attributes_.polygon.mode_back == GL_FILL) {
     // Mesa compiles a display list's quads into triangles (vbo_save_api.c,
     // with u_indices' last-provoking-vertex order): (0, 1, 3) and (1, 2, 3),
     // split along the other diagonal from the draw module's immediate quads.
-    // glint draws them as Mesa does, on purpose.
+    // glint draws them as Mesa does, on purpose. Drawn as lines or points,
+    // Mesa draws them as quads (no diagonal), and so does glint.
     const std::vector<std::uint32_t> quads(pending_.indices.end() - range.count, pending_.indices.end());
     pending_.indices.resize(pending_.indices.size() - range.count);
     for (std::size_t q = 0; q + 3 < quads.size(); q += 4)
@@ -444,7 +450,17 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
   coords[0] = texcoord;
   append_unit_coords(coords);
+  append_edge_flag(attributes_.current.edge_flag);
   pending_.ranges.back().count += 1;
+}
+
+void Context::append_edge_flag(bool flag) {
+  if (!edge_flags_pending_) {
+    if (flag) return;
+    edge_flags_pending_ = true;
+    pending_edge_flags_.assign(pending_.positions.size() - 1, 1);
+  }
+  pending_edge_flags_.push_back(flag ? 1 : 0);
 }
 
 void Context::append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords) {
@@ -505,6 +521,8 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
     if (mesh.texcoords.size() == n)
       for (std::size_t i = 0; i < n; ++i) pending_units_[0][base + i] = glm::vec4(mesh.texcoords[i], 0, 1);
   }
+  // GLU's and GLUT's shapes draw every edge, whatever the current edge flag.
+  if (edge_flags_pending_) pending_edge_flags_.resize(base + n, 1);
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);

@@ -307,7 +307,8 @@ struct VertexArrayState {  // GL_CLIENT_VERTEX_ARRAY_BIT
   ClientArray vertex, normal, color;
   std::array<ClientArray, max_texture_units> texcoord;  // each unit's (glClientActiveTexture chooses)
   int client_active_texture = 0;
-  ClientArray index, edge_flag;  // accepted; glint's batch carries neither
+  ClientArray index;      // accepted; glint's batch carries no colour indices
+  ClientArray edge_flag;  // GLboolean per vertex
 };
 
 // How client memory holds an image, one direction of glPixelStore.
@@ -590,6 +591,8 @@ class Context {
   // Starts keeping every unit's coordinates for the pending batch: its first
   // `count` vertices had the first unit's r 0 and q 1 and the other units' current ones.
   void start_unit_coords(std::size_t count);
+  // The edge flag of the vertex just appended, kept from the first false one (see edge_flags_pending_).
+  void append_edge_flag(bool flag);
   void append_array_vertex(std::size_t index);
   // Draws the pending batch with glPointParameter's distance attenuation: each point at its derived size.
   void draw_attenuated();
@@ -644,6 +647,10 @@ class Context {
   // other than 0 and 1) to the end of the batch: while units_pending_, as long as the positions.
   std::array<std::vector<glm::vec4>, max_texture_units> pending_units_;
   bool units_pending_ = false;
+  // Each pending vertex's edge flag (0 or 1), kept from the first vertex
+  // flagged false to the end of the batch: while edge_flags_pending_, as long as the positions.
+  std::vector<std::uint8_t> pending_edge_flags_;
+  bool edge_flags_pending_ = false;
   bool clear_pending_ = false;
   glm::vec4 pending_clear_color_{0};
   float pending_clear_depth_ = 1;

@@ -352,6 +352,13 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
       put_vertex(third);
     }
   };
+  // The boundary edges of a triangle that glEdgeFlag leaves in (edge k starts
+  // at corner k), for every polygonal type as Mesa's draw module (see render::MeshView).
+  const auto flagged = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, unsigned edges) {
+    if (!edge_flags_pending_) return edges;
+    const std::vector<std::uint8_t>& flags = pending_edge_flags_;
+    return edges & ((flags[a] != 0 ? 1u : 0u) | (flags[b] != 0 ? 2u : 0u) | (flags[c] != 0 ? 4u : 0u));
+  };
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     const std::uint32_t* v = mesh.indices.data() + range.first;
     const std::uint32_t n = range.count;
@@ -370,41 +377,41 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
       case Primitive::triangles:
         for (std::uint32_t i = 0; i + 2 < n; i += 3) {
           reset = true;
-          triangle(v[i], v[i + 1], v[i + 2]);
+          triangle(v[i], v[i + 1], v[i + 2], flagged(v[i], v[i + 1], v[i + 2], 7u));
         }
         break;
       case Primitive::triangle_strip:
         for (std::uint32_t i = 0; i + 2 < n; ++i) {
           reset = true;
           if (i % 2 == 0)
-            triangle(v[i], v[i + 1], v[i + 2]);
+            triangle(v[i], v[i + 1], v[i + 2], flagged(v[i], v[i + 1], v[i + 2], 7u));
           else
-            triangle(v[i + 1], v[i], v[i + 2]);
+            triangle(v[i + 1], v[i], v[i + 2], flagged(v[i + 1], v[i], v[i + 2], 7u));
         }
         break;
       case Primitive::triangle_fan:
         for (std::uint32_t i = 1; i + 1 < n; ++i) {
           reset = true;
-          triangle(v[0], v[i], v[i + 1]);
+          triangle(v[0], v[i], v[i + 1], flagged(v[0], v[i], v[i + 1], 7u));
         }
         break;
       case Primitive::polygon:  // Mesa's draw module: the last vertex provokes, so the centre comes last
         reset = true;
         for (std::uint32_t i = 1; i + 1 < n; ++i)
-          triangle(v[i], v[i + 1], v[0], 1u | (i + 2 == n ? 2u : 0u) | (i == 1 ? 4u : 0u));
+          triangle(v[i], v[i + 1], v[0], flagged(v[i], v[i + 1], v[0], 1u | (i + 2 == n ? 2u : 0u) | (i == 1 ? 4u : 0u)));
         break;
       case Primitive::quads:
         for (std::uint32_t i = 0; i + 3 < n; i += 4) {
           reset = true;
-          triangle(v[i], v[i + 1], v[i + 3], 1u | 4u);
-          triangle(v[i + 1], v[i + 2], v[i + 3], 1u | 2u);
+          triangle(v[i], v[i + 1], v[i + 3], flagged(v[i], v[i + 1], v[i + 3], 1u | 4u));
+          triangle(v[i + 1], v[i + 2], v[i + 3], flagged(v[i + 1], v[i + 2], v[i + 3], 1u | 2u));
         }
         break;
       case Primitive::quad_strip:
         for (std::uint32_t i = 0; i + 3 < n; i += 2) {
           reset = true;
-          triangle(v[i + 2], v[i], v[i + 3], 1u | 4u);
-          triangle(v[i], v[i + 1], v[i + 3], 1u | 2u);
+          triangle(v[i + 2], v[i], v[i + 3], flagged(v[i + 2], v[i], v[i + 3], 1u | 4u));
+          triangle(v[i], v[i + 1], v[i + 3], flagged(v[i], v[i + 1], v[i + 3], 1u | 2u));
         }
         break;
     }

@@ -243,9 +243,10 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     // `restart`: the segment starts a stipple over (each of GL_LINES, the
     // first of a strip or loop); a segment clipped away leaves the counter.
     // `depth_offset`: glPolygonOffset's for a polygon's edges or vertices (0: none).
+    // `planes`: those to clip by, where not all of plan.clip.
     auto add_segment = [&](ShadedVertex a, ShadedVertex b, const ScreenPrimitive& style, bool restart,
-                           float depth_offset = 0) {
-      if (!clip_segment(a, b, plan.clip)) return;
+                           float depth_offset = 0, const ClipPlanes* planes = nullptr) {
+      if (!clip_segment(a, b, planes != nullptr ? *planes : plan.clip)) return;
       ScreenPrimitive p = style;
       p.kind = Kind::line;
       p.v[0] = to_window(a, view);
@@ -257,8 +258,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       if (restart) stipple_counter = 0;
       add_stippled(p);
     };
-    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style, float depth_offset = 0) {
-      if (outcode(plan.clip, v.clip) != 0) return;
+    auto add_point = [&](const ShadedVertex& v, const ScreenPrimitive& style, float depth_offset = 0,
+                         const ClipPlanes* planes = nullptr) {
+      if (outcode(planes != nullptr ? *planes : plan.clip, v.clip) != 0) return;
       ScreenPrimitive p = style;
       p.kind = Kind::point;
       p.v[0] = to_window(v, view);
@@ -275,6 +277,10 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
       const std::uint32_t* idx = mesh.indices.data() + range.first;
       const std::uint32_t n = range.count;
       if (geometry::is_polygonal(range.type)) {
+        // GL applies edge flags to independent triangles, quads and polygons
+        // only; Mesa's draw module (its unfilled stage tests each vertex's
+        // flag) to strips and fans too, and glint does as Mesa, on purpose.
+        const bool edge_flagged = !mesh.edge_flags.empty();
         // Vertices a dozen triangles on are fetched while these are set up
         // (a fine mesh reaches its vertices in scattered order).
         const std::uint32_t ahead = range.type == Primitive::triangles ? 36 : 12;
@@ -368,11 +374,52 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           bool first_edge = true;
           for (int k = 0; k < 3; ++k) {
             if ((t.boundary >> k & 1) == 0) continue;
+            // Edge k starts at corner k (assemble_triangles' order).
+            if (edge_flagged && mesh.edge_flags[corner[k]] == 0) continue;
             if (mode == PolygonMode::line)
               add_segment(shaded[corner[k]], shaded[corner[(k + 1) % 3]], p, first_edge, depth_offset);
             else
               add_point(shaded[corner[k]], p, depth_offset);
             first_edge = false;
+          }
+          // Mesa's clipper (draw_pipe_clip.c) gives a triangle an edge along
+          // each user clip plane that cuts it, drawn whatever the edge flags
+          // (along the view volume's planes it adds none): from where the
+          // triangle leaves the plane's inside to where it comes back. As
+          // points, the leaving point, and the coming-back point where the
+          // edge it lies on is drawn.
+          const std::uint32_t user_cuts = (codes[0] | codes[1] | codes[2]) >> frustum_planes;
+          for (int u = 0; (user_cuts >> u) != 0; ++u) {
+            if ((user_cuts >> u & 1) == 0) continue;
+            const int plane = frustum_planes + u;
+            ClipPlanes others = plan.clip;  // the cut lies on `plane`: clipped by the others only
+            std::copy(others.user.begin() + u + 1, others.user.begin() + (others.count - frustum_planes),
+                      others.user.begin() + u);
+            --others.count;
+            ShadedVertex leaving, entering;
+            bool left = false, entered = false, entering_drawn = false;
+            for (int k = 0; k < 3; ++k) {
+              const ShadedVertex& a = shaded[corner[k]];
+              const ShadedVertex& b = shaded[corner[(k + 1) % 3]];
+              const float da = clip_distance(plan.clip, a.clip, plane), db = clip_distance(plan.clip, b.clip, plane);
+              if ((da >= 0) == (db >= 0)) continue;
+              if (da >= 0) {
+                leaving = lerp_vertex(a, b, da / (da - db));
+                left = true;
+              } else {
+                entering = lerp_vertex(a, b, da / (da - db));
+                entered = true;
+                entering_drawn = (t.boundary >> k & 1) != 0 && (!edge_flagged || mesh.edge_flags[corner[k]] != 0);
+              }
+            }
+            if (!left || !entered) continue;
+            if (mode == PolygonMode::line) {
+              add_segment(leaving, entering, p, first_edge, depth_offset, &others);
+              first_edge = false;
+            } else {
+              add_point(leaving, p, depth_offset, &others);
+              if (entering_drawn) add_point(entering, p, depth_offset, &others);
+            }
           }
         };
         // The triangles of a filtered block that may draw: those the filter

@@ -7,6 +7,7 @@
 // attributes, GL_LESS depth test, diamond-exit lines).
 
 #include <array>
+#include <cstdint>
 #include <span>
 
 #include <glint/geometry/mesh.h>
@@ -41,6 +42,11 @@ struct MeshView {
   // Each unit's (s, t, r, q) where a draw has them (multitexture, or r and
   // q); a unit's span, where not empty, takes the place of `texcoords`.
   std::array<std::span<const glm::vec4>, max_texture_units> unit_texcoords{};
+  // glEdgeFlag per vertex (0: false), where a draw has any false: drawn as
+  // lines or points (glPolygonMode), a polygonal primitive leaves out each
+  // edge, and each vertex, whose edge starts at a vertex flagged false
+  // (strips and fans too, as Mesa's draw module). Empty: every edge is drawn.
+  std::span<const std::uint8_t> edge_flags{};
 };
 
 // The same as the Mesh overloads, for vertex data viewed in place.
