@@ -131,6 +131,7 @@ glint_gl_example(multisample_edges 1)
 glint_gl_example(raster_texcoords 1)
 glint_gl_example(normal_scaling 1)
 glint_gl_example(edge_flags 1)
+glint_gl_example(projective_texture 1)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/examples.txt CONTENT "${GLINT_GL_EXAMPLE_LIST}")
 target_compile_definitions(glint_gl_example_tests PRIVATE
