@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <glint/gl/context.h>
 #include <glint/render/pipeline.h>
@@ -67,12 +68,13 @@ std::uint32_t independent_size(geometry::Primitive type) {
   }
 }
 
-// Whether a matrix's upper 3x3 keeps lengths (so GL_NORMALIZE off makes no difference).
-bool preserves_lengths(const glm::mat4& m) {
-  const glm::mat3 n = glm::mat3(m);
-  for (int i = 0; i < 3; ++i)
-    if (std::fabs(glm::length(n[i]) - 1.0f) > 1e-3f) return false;
-  return true;
+// GL_RESCALE_NORMAL's factor, as Mesa computes it (update_modelview_scale):
+// 1 / |the inverse modelview's third row|, 1 where that row is near zero.
+float rescale_factor(const glm::mat4& modelview) {
+  const glm::mat4 inverse = glm::inverse(modelview);
+  float f = inverse[0][2] * inverse[0][2] + inverse[1][2] * inverse[1][2] + inverse[2][2] * inverse[2][2];
+  if (f < 1e-12f) f = 1.0f;
+  return 1.0f / std::sqrt(f);
 }
 
 }  // namespace
@@ -166,6 +168,8 @@ render::DrawState Context::draw_state() const {
   render::DrawState s;
   s.modelview = modelview();
   s.projection = projection();
+  s.normalize_normals = a.transform.normalize;
+  if (!a.transform.normalize && a.transform.rescale_normal) s.normal_scale = rescale_factor(s.modelview);
   s.viewport = a.viewport.viewport;
   s.depth_near = float(a.viewport.depth_near);
   s.depth_far = float(a.viewport.depth_far);
@@ -251,7 +255,6 @@ render::DrawState Context::draw_state() const {
 
 void Context::render_now(const render::MeshView& mesh, std::span<const geometry::PrimitiveRange> ranges) {
   render::DrawState state = draw_state();
-  warn_about(state);
   if (samples_) {
     render_samples(state, mesh, ranges);
   } else {
@@ -282,6 +285,8 @@ void Context::flush() {
   pending_fog_.clear();
   for (std::vector<glm::vec4>& coords : pending_units_) coords.clear();
   units_pending_ = false;
+  pending_edge_flags_.clear();
+  edge_flags_pending_ = false;
 }
 
 render::MeshView Context::pending_view() const {
@@ -289,6 +294,7 @@ render::MeshView Context::pending_view() const {
       pending_.positions, pending_.normals, pending_.texcoords, pending_.colors, pending_.indices, pending_fog_, {}};
   if (units_pending_)
     for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
+  if (edge_flags_pending_) view.edge_flags = pending_edge_flags_;
   return view;
 }
 
@@ -377,15 +383,6 @@ void Context::hand_clear_to(render::DrawState& state) {
   state.clear_depth = pending_clear_depth_;
 }
 
-void Context::warn_about(const render::DrawState& state) const {
-  if (state.lighting.enabled && !attributes_.transform.normalize && !attributes_.transform.rescale_normal &&
-      !preserves_lengths(state.modelview)) {
-    diagnostic(
-        "lighting under a scaling modelview without GL_NORMALIZE: glint renormalises normals, "
-        "as if GL_NORMALIZE were enabled");
-  }
-}
-
 void Context::begin(GLenum mode) {
   geometry::Primitive type;
   if (!to_primitive(mode, type)) return set_error(GL_INVALID_ENUM);
@@ -420,15 +417,18 @@ void Context::end() {
     if (fog_coords_wanted()) pending_fog_.resize(keep);
     if (units_pending_)
       for (std::vector<glm::vec4>& coords : pending_units_) coords.resize(keep);
+    if (edge_flags_pending_) pending_edge_flags_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) {
     pending_.ranges.pop_back();
-  } else if (replay_depth_ > 0 && range.type == geometry::Primitive::quads && render_mode_ == GL_RENDER) {
+  } else if (replay_depth_ > 0 && range.type == geometry::Primitive::quads && render_mode_ == GL_RENDER &&
+             attributes_.polygon.mode_front == GL_FILL && attributes_.polygon.mode_back == GL_FILL) {
     // Mesa compiles a display list's quads into triangles (vbo_save_api.c,
     // with u_indices' last-provoking-vertex order): (0, 1, 3) and (1, 2, 3),
     // split along the other diagonal from the draw module's immediate quads.
-    // glint draws them as Mesa does, on purpose.
+    // glint draws them as Mesa does, on purpose. Drawn as lines or points,
+    // Mesa draws them as quads (no diagonal), and so does glint.
     const std::vector<std::uint32_t> quads(pending_.indices.end() - range.count, pending_.indices.end());
     pending_.indices.resize(pending_.indices.size() - range.count);
     for (std::size_t q = 0; q + 3 < quads.size(); q += 4)
@@ -451,7 +451,17 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
   coords[0] = texcoord;
   append_unit_coords(coords);
+  append_edge_flag(attributes_.current.edge_flag);
   pending_.ranges.back().count += 1;
+}
+
+void Context::append_edge_flag(bool flag) {
+  if (!edge_flags_pending_) {
+    if (flag) return;
+    edge_flags_pending_ = true;
+    pending_edge_flags_.assign(pending_.positions.size() - 1, 1);
+  }
+  pending_edge_flags_.push_back(flag ? 1 : 0);
 }
 
 void Context::append_unit_coords(const std::array<glm::vec4, max_texture_units>& coords) {
@@ -512,6 +522,8 @@ void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {
     if (mesh.texcoords.size() == n)
       for (std::size_t i = 0; i < n; ++i) pending_units_[0][base + i] = glm::vec4(mesh.texcoords[i], 0, 1);
   }
+  // GLU's and GLUT's shapes draw every edge, whatever the current edge flag.
+  if (edge_flags_pending_) pending_edge_flags_.resize(base + n, 1);
   for (const geometry::PrimitiveRange& range : mesh.ranges) {
     pending_.begin(range.type);
     for (std::uint32_t k = 0; k < range.count; ++k) pending_.indices.push_back(base + mesh.indices[range.first + k]);
