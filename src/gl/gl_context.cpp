@@ -447,9 +447,12 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
   pending_.colors.push_back(color);
   pending_.texcoords.push_back(glm::vec2(texcoord));
   if (fog_coords_wanted()) pending_fog_.push_back(attributes_.current.fog_coord);
-  std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
-  coords[0] = texcoord;
-  append_unit_coords(coords);
+  // The common case, a batch without unit coordinates staying so, copies none (append_unit_coords' own test).
+  if (units_pending_ || texcoord.z != 0 || texcoord.w != 1 || unit_coords_wanted()) {
+    std::array<glm::vec4, max_texture_units> coords = attributes_.current.texcoord;
+    coords[0] = texcoord;
+    append_unit_coords(coords);
+  }
   pending_.ranges.back().count += 1;
 }
 

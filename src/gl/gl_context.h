@@ -408,6 +408,17 @@ struct ProxyLevel {
 
 using ListCommand = std::function<void()>;
 
+// Consecutive glNormal and glVertex calls compiled into a display list, kept
+// as one command that replays them in order (gl_lists.cpp): a mesh's strips
+// are two calls a vertex, each otherwise a closure and a context lookup.
+struct VertexRun {
+  struct Call {
+    glm::vec4 value;  // the vertex, or the normal in xyz
+    bool vertex;
+  };
+  std::vector<Call> calls;
+};
+
 // The fragment-operation state (fog, stencil, logic op, depth function) of
 // `a` in the render layer's terms, for a drawable with `buffers` (gl_fragment.cpp).
 void apply_fragment_state(const Attributes& a, const DrawableBuffers& buffers, render::DrawState& s);
@@ -444,7 +455,14 @@ class Context {
   [[nodiscard]] bool recording() const { return compiling_ != 0 && replay_depth_ == 0; }
   // Whether a recorded call also runs now (GL_COMPILE_AND_EXECUTE, or not compiling).
   [[nodiscard]] bool executing() const { return !recording() || compile_mode_ == GL_COMPILE_AND_EXECUTE; }
-  void record(ListCommand command) { compiled_.push_back(std::move(command)); }
+  void record(ListCommand command) {
+    open_run_.reset();
+    compiled_.push_back(std::move(command));
+  }
+  // Records glNormal or glVertex into the list's open VertexRun (a new one after any other command).
+  void record_normal(const glm::vec3& normal) { open_run().calls.push_back({glm::vec4(normal, 0), false}); }
+  void record_vertex(const glm::vec4& position) { open_run().calls.push_back({position, true}); }
+  void replay(const VertexRun& run);
   void new_list(GLuint list, GLenum mode);
   void end_list();
   void call_list(GLuint list);
@@ -662,6 +680,8 @@ class Context {
   GLuint compiling_ = 0;
   GLenum compile_mode_ = GL_COMPILE;
   std::vector<ListCommand> compiled_;
+  std::shared_ptr<VertexRun> open_run_;  // the last command compiled, while it is a VertexRun
+  VertexRun& open_run();
   int replay_depth_ = 0;
 
   std::map<GLuint, TextureObject> textures_;  // name 0: the default 2D texture

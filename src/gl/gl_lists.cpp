@@ -17,10 +17,12 @@ void Context::new_list(GLuint list, GLenum mode) {
   compiling_ = list;
   compile_mode_ = mode;
   compiled_.clear();
+  open_run_.reset();
 }
 
 void Context::end_list() {
   if (compiling_ == 0 || inside_begin_) return set_error(GL_INVALID_OPERATION);
+  open_run_.reset();
   lists_[compiling_] = std::make_shared<const std::vector<ListCommand>>(std::move(compiled_));
   compiled_.clear();
   compiling_ = 0;
@@ -40,6 +42,27 @@ void Context::call_list(GLuint list) {
   ++replay_depth_;
   for (const ListCommand& command : *commands) command();
   --replay_depth_;
+}
+
+VertexRun& Context::open_run() {
+  if (!open_run_) {
+    auto run = std::make_shared<VertexRun>();
+    record([run] {
+      if (Context* ctx = current()) ctx->replay(*run);
+    });
+    open_run_ = std::move(run);
+  }
+  return *open_run_;
+}
+
+// What set_normal and send_vertex do with each call when no list is compiling.
+void Context::replay(const VertexRun& run) {
+  for (const VertexRun::Call& call : run.calls) {
+    if (call.vertex)
+      vertex(call.value);
+    else
+      attributes_.current.normal = glm::vec3(call.value);
+  }
 }
 
 GLuint Context::gen_lists(GLsizei range) {

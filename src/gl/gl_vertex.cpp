@@ -46,7 +46,10 @@ void set_color(const glm::vec4& c) {
 }
 void set_normal(const glm::vec3& n) {
   GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, set_normal(n));
+  if (ctx->recording()) {
+    ctx->record_normal(n);
+    if (!ctx->executing()) return;
+  }
   ctx->attributes().current.normal = n;
 }
 void set_texcoord(const glm::vec4& t) { set_unit_texcoord(0, t); }
@@ -57,7 +60,10 @@ void set_unit_texcoord(int unit, const glm::vec4& t) {
 }
 void send_vertex(const glm::vec4& p) {
   GLINT_CONTEXT(ctx);
-  GLINT_LIST(ctx, send_vertex(p));
+  if (ctx->recording()) {
+    ctx->record_vertex(p);
+    if (!ctx->executing()) return;
+  }
   ctx->vertex(p);
 }
 void raster_position(const glm::vec4& p) {
