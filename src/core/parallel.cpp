@@ -19,9 +19,10 @@ namespace glint {
 namespace {
 
 // How long a waiting thread spins before it blocks: long enough to catch the
-// next loop of a draw (its stages follow one another within microseconds),
-// short next to a frame.
-constexpr auto spin_limit = std::chrono::microseconds(30);
+// next loop of a draw (its stages follow one another within microseconds,
+// and idle, a worker asleep after 30 us cost the lit sphere on two threads a
+// third of its frame rate), short next to a frame.
+constexpr auto spin_limit = std::chrono::microseconds(300);
 
 void relax() {
 #if defined(__x86_64__) || defined(__i386__)
