@@ -504,6 +504,24 @@ std::vector<std::size_t> bla_level_sizes(std::size_t n) {
   return size;
 }
 
+// Makes every level's entries from done[k] on (from 0 past done's end) up to
+// size[k], level by level, a level's chunks of merges in parallel (they are
+// independent of each other); at(k, j) is level k's entry j, wherever the
+// caller keeps it.
+template <class T, class At>
+void fill_levels(const EscapeParams& params, const Reference& ref, const T& dc_max, std::span<const std::size_t> size,
+                 std::span<const std::size_t> done, unsigned threads, At&& at) {
+  constexpr std::size_t chunk = 4096;
+  for (std::size_t k = 0; k < size.size(); ++k) {
+    const std::size_t from = k < done.size() ? std::min(done[k], size[k]) : 0;
+    parallel_for((size[k] - from + chunk - 1) / chunk, threads, [&](std::size_t c) {
+      for (std::size_t j = from + c * chunk; j < std::min(size[k], from + (c + 1) * chunk); ++j)
+        at(k, j) =
+            level_entry(params, ref, k, j, dc_max, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
+    });
+  }
+}
+
 // A table of BLA steps being built for an orbit of length n: the layout
 // is fixed by n alone, and each entry by the orbit's values it spans and
 // those below it, so the entries may be filled in any order that has
@@ -525,14 +543,8 @@ class BlaBuilder {
     table_.first[n + 1] = static_cast<std::uint32_t>(total);
     table_.entries.resize(total);
   }
-  [[nodiscard]] std::size_t levels() const { return size_.size(); }
-  [[nodiscard]] std::size_t size(std::size_t k) const { return size_[k]; }
-  // Entries [from, to) of level k, from the orbit (level 0) or level k - 1.
-  void fill(std::size_t k, std::size_t from, std::size_t to) {
-    for (std::size_t j = from; j < to; ++j)
-      at(k, j) =
-          level_entry(params_, ref_, k, j, dc_max_, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
-  }
+  // The entries per level.
+  [[nodiscard]] std::span<const std::size_t> sizes() const { return size_; }
   // Sets every entry from `levels`, where level k's entry j is levels[k][j]
   // (entries made apart from the table's layout), in parallel.
   template <class Levels>
@@ -545,17 +557,10 @@ class BlaBuilder {
           table_.entries[table_.first[m] + k] = levels[k][m / bla_spacing(k)];
     });
   }
-  // Fills every level from its entry done[k] on (from 0 past done's end),
-  // level by level, a level's chunks of merges in parallel (they are
-  // independent of each other).
-  void fill_rest(std::span<const std::size_t> done, unsigned threads) {
-    constexpr std::size_t chunk = 4096;
-    for (std::size_t k = 0; k < size_.size(); ++k) {
-      const std::size_t from = k < done.size() ? done[k] : 0;
-      if (from >= size_[k]) continue;
-      parallel_for((size_[k] - from + chunk - 1) / chunk, threads,
-                   [&](std::size_t c) { fill(k, from + c * chunk, std::min(size_[k], from + (c + 1) * chunk)); });
-    }
+  // Makes every entry in the table's own layout.
+  void fill(unsigned threads) {
+    fill_levels(params_, ref_, dc_max_, size_, {}, threads,
+                [this](std::size_t k, std::size_t j) -> BlaEntry<T>& { return at(k, j); });
   }
   BlaTable<T> take() { return std::move(table_); }
 
@@ -579,7 +584,7 @@ class BlaBuilder {
 template <class T>
 BlaTable<T> build_bla(const EscapeParams& params, const Reference& ref, const T& dc_max) {
   BlaBuilder<T> builder(params, ref, ref.length, dc_max);
-  builder.fill_rest({}, params.threads);
+  builder.fill(params.threads);
   return builder.take();
 }
 
@@ -1873,15 +1878,8 @@ class TableAlongside {
   std::shared_ptr<const BlaTable<T>> finish(unsigned threads) {
     stop();
     BlaBuilder<T> builder(params_, ref_, ref_.length, dc_max_);
-    constexpr std::size_t parallel_chunk = 4096;
-    for (std::size_t k = 0; k < builder.levels(); ++k) {
-      const std::size_t from = std::min(done_[k], builder.size(k)), to = builder.size(k);
-      parallel_for((to - from + parallel_chunk - 1) / parallel_chunk, threads, [&](std::size_t c) {
-        for (std::size_t j = from + c * parallel_chunk; j < std::min(to, from + (c + 1) * parallel_chunk); ++j)
-          levels_[k][j] = level_entry(params_, ref_, k, j, dc_max_,
-                                      [&](std::size_t i) -> const BlaEntry<T>& { return levels_[k - 1][i]; });
-      });
-    }
+    fill_levels(params_, ref_, dc_max_, builder.sizes(), done_, threads,
+                [this](std::size_t k, std::size_t j) -> BlaEntry<T>& { return levels_[k][j]; });
     builder.gather(levels_, threads);
     return std::make_shared<const BlaTable<T>>(builder.take());
   }
