@@ -454,7 +454,7 @@ void Context::append_vertex(const glm::vec3& position, const glm::vec3& normal, 
     coords[0] = texcoord;
     append_unit_coords(coords);
   }
-  append_edge_flag(attributes_.current.edge_flag);
+  if (edge_flags_pending_ || !attributes_.current.edge_flag) append_edge_flag(attributes_.current.edge_flag);
   pending_.ranges.back().count += 1;
 }
 
@@ -485,8 +485,7 @@ void Context::start_unit_coords(std::size_t count) {
 void Context::vertex(const glm::vec4& p) {
   if (!inside_begin_) return;  // a vertex outside glBegin/glEnd has no effect
   const CurrentState& c = attributes_.current;
-  const glm::vec3 position = p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w;
-  append_vertex(position, c.normal, c.color, c.texcoord[0]);
+  append_vertex(divided_by_w(p), c.normal, c.color, c.texcoord[0]);
 }
 
 void Context::emit_mesh(const geometry::Mesh& mesh, bool record_it) {

@@ -415,15 +415,22 @@ struct ProxyLevel {
 
 using ListCommand = std::function<void()>;
 
+// A vertex's object position as the pending batch keeps it.
+inline glm::vec3 divided_by_w(const glm::vec4& p) { return p.w == 1.0f ? glm::vec3(p) : glm::vec3(p) / p.w; }
+
 // Consecutive glNormal and glVertex calls compiled into a display list, kept
 // as one command that replays them in order (gl_lists.cpp): a mesh's strips
 // are two calls a vertex, each otherwise a closure and a context lookup.
+// Kept as the pending batch keeps them (a vertex's position divided by its
+// w, and the normal in effect at it), so that replay copies whole arrays.
 struct VertexRun {
-  struct Call {
-    glm::vec4 value;  // the vertex, or the normal in xyz
-    bool vertex;
-  };
-  std::vector<Call> calls;
+  std::vector<glm::vec3> positions;
+  // The normal of each vertex after the first glNormal of the run; the
+  // `inherited` vertices before it take the current normal.
+  std::vector<glm::vec3> normals;
+  std::size_t inherited = 0;
+  bool sets_normal = false;  // some glNormal in the run: the last one is the current normal after it
+  glm::vec3 last_normal{0};
 };
 
 // The fragment-operation state (fog, stencil, logic op, depth function) of
@@ -469,8 +476,19 @@ class Context {
     compiled_.push_back(std::move(command));
   }
   // Records glNormal or glVertex into the list's open VertexRun (a new one after any other command).
-  void record_normal(const glm::vec3& normal) { open_run().calls.push_back({glm::vec4(normal, 0), false}); }
-  void record_vertex(const glm::vec4& position) { open_run().calls.push_back({position, true}); }
+  void record_normal(const glm::vec3& normal) {
+    VertexRun& run = open_run();
+    run.sets_normal = true;
+    run.last_normal = normal;
+  }
+  void record_vertex(const glm::vec4& position) {
+    VertexRun& run = open_run();
+    run.positions.push_back(divided_by_w(position));
+    if (run.sets_normal)
+      run.normals.push_back(run.last_normal);
+    else
+      ++run.inherited;
+  }
   void replay(const VertexRun& run);
   void new_list(GLuint list, GLenum mode);
   void end_list();
@@ -611,6 +629,15 @@ class Context {
   void select_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
   // Writes the pending primitives, clipped and in window coordinates, to the feedback buffer.
   void feedback_primitives(const render::DrawState& state, const geometry::Mesh& mesh);
+  // Whether append_vertex would store nothing but each vertex's position,
+  // normal, colour and first texture coordinate (s, t), as most batches do.
+  [[nodiscard]] bool appends_plain_vertices() const {
+    const CurrentState& c = attributes_.current;
+    return !units_pending_ && !edge_flags_pending_ && c.edge_flag && c.texcoord[0].z == 0 && c.texcoord[0].w == 1 &&
+           !fog_coords_wanted() && !unit_coords_wanted();
+  }
+  // replay's vertices appended where appends_plain_vertices (inside glBegin/glEnd), as whole arrays.
+  void append_run(const VertexRun& run);
   // `texcoord` is the first unit's (s, t, r, q); the other units take their current coordinates.
   void append_vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec4& color,
                      const glm::vec4& texcoord);

@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include <memory>
+#include <numeric>
 #include <vector>
 
 #include "entry.h"
@@ -57,12 +58,31 @@ VertexRun& Context::open_run() {
 
 // What set_normal and send_vertex do with each call when no list is compiling.
 void Context::replay(const VertexRun& run) {
-  for (const VertexRun::Call& call : run.calls) {
-    if (call.vertex)
-      vertex(call.value);
-    else
-      attributes_.current.normal = glm::vec3(call.value);
+  if (inside_begin_ && appends_plain_vertices()) {
+    append_run(run);
+  } else {
+    for (std::size_t i = 0; i < run.positions.size(); ++i) {
+      if (i >= run.inherited) attributes_.current.normal = run.normals[i - run.inherited];
+      vertex(glm::vec4(run.positions[i], 1.0f));
+    }
   }
+  if (run.sets_normal) attributes_.current.normal = run.last_normal;
+}
+
+// Inside glBegin/glEnd a run holds only normals and vertices, so the colour,
+// texture coordinate and everything appends_plain_vertices reads stay as
+// they are for the whole run: what append_vertex stores, array by array.
+void Context::append_run(const VertexRun& run) {
+  const std::size_t first = pending_.positions.size(), count = run.positions.size();
+  pending_.positions.insert(pending_.positions.end(), run.positions.begin(), run.positions.end());
+  pending_.normals.resize(first + run.inherited, attributes_.current.normal);
+  pending_.normals.insert(pending_.normals.end(), run.normals.begin(), run.normals.end());
+  pending_.colors.resize(first + count, attributes_.current.color);
+  pending_.texcoords.resize(first + count, glm::vec2(attributes_.current.texcoord[0]));
+  const std::size_t first_index = pending_.indices.size();
+  pending_.indices.resize(first_index + count);
+  std::iota(pending_.indices.begin() + std::ptrdiff_t(first_index), pending_.indices.end(), std::uint32_t(first));
+  pending_.ranges.back().count += std::uint32_t(count);
 }
 
 GLuint Context::gen_lists(GLsizei range) {

@@ -66,6 +66,32 @@ void send_strips(const Strips& s) {
   glNormal3f(0.25f, -0.5f, 0.75f);
 }
 
+// The same strips with what the batch's plain path (Context::append_run)
+// leaves to the general one: the first strip's vertices with w = 2 (plain,
+// positions divided by w; its first ten take the normal given before
+// glBegin), the second's edge flags off and the third's on
+// again (the batch keeps every vertex's flag from then on), the last with a
+// first-unit q of 2 (the batch keeps every unit's coordinates); drawn filled
+// or as lines, where the edge flags show.
+void send_general_strips(const Strips& s) {
+  for (int strip = 0; strip < 4; ++strip) {
+    glNormal3f(0.3f, 0.4f, 0.5f + 0.1f * float(strip));  // GL_LIGHT0 shines along z: z shows
+    if (strip == 1) glEdgeFlag(GL_FALSE);
+    if (strip == 2) glEdgeFlag(GL_TRUE);
+    if (strip == 3) glTexCoord4f(0.5f, 0.25f, 0, 2);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int v = strip * 40; v < strip * 40 + 40; ++v) {
+      if (v % 3 != 0 && v >= 10) glNormal3fv(&s.normal[std::size_t(v) * 3]);
+      const GLfloat* p = &s.position[std::size_t(v) * 3];
+      if (strip == 0)
+        glVertex4f(2 * p[0], 2 * p[1], 2 * p[2], 2);
+      else
+        glVertex3fv(p);
+    }
+    glEnd();
+  }
+}
+
 std::vector<GLfloat> current_normal() {
   std::vector<GLfloat> n(3);
   glGetFloatv(GL_CURRENT_NORMAL, n.data());
@@ -126,6 +152,30 @@ TEST_F(ListVertexRuns, ReplayDrawsWhatTheCallsDrew) {
   glCallList(list + 2);
   EXPECT_EQ(pixels(), nested);
   EXPECT_EQ(current_normal(), (std::vector<GLfloat>{0, 0, 1}));
+}
+
+TEST_F(ListVertexRuns, ReplayTakesTheGeneralPathWhereTheBatchNeedsIt) {
+  const Strips strips = random_strips(29);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  send_general_strips(strips);
+  glEndList();
+  for (const GLenum mode : {GL_FILL, GL_LINE}) {
+    glPolygonMode(GL_FRONT_AND_BACK, mode);
+    glEdgeFlag(GL_TRUE);
+    glTexCoord4f(0, 0, 0, 1);
+    clear_lit();
+    send_general_strips(strips);
+    const std::vector<GLubyte> expected = pixels();
+    const std::vector<GLfloat> expected_normal = current_normal();
+    ASSERT_NE(expected, std::vector<GLubyte>(expected.size(), 0));
+    glEdgeFlag(GL_TRUE);
+    glTexCoord4f(0, 0, 0, 1);
+    clear_lit();
+    glCallList(list);
+    EXPECT_EQ(pixels(), expected) << (mode == GL_FILL ? "filled" : "as lines");
+    EXPECT_EQ(current_normal(), expected_normal);
+  }
 }
 
 }  // namespace
