@@ -105,6 +105,40 @@ void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot,
   bin_triangle(work, t);
 }
 
+// Stores the triangle the filter set up at `slot` as a SmallSetup (for draws
+// whose triangles take the smooth kernel) and bins it.
+void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
+  const auto s = std::size_t(slot);
+  std::int64_t fx[3], fy[3];
+  for (int k = 0; k < 3; ++k) {
+    fx[k] = block.corner_x[k][s];
+    fy[k] = block.corner_y[k][s];
+  }
+  TriangleSetup edges;
+  set_edges(edges, fx, fy);
+  const int x0 = block.box_x0[s], y0 = block.box_y0[s], x1 = block.box_x1[s], y1 = block.box_y1[s];
+  const auto index = std::uint32_t(work.small.size()) | small_flag;
+  SmallSetup& t = work.small.emplace_back();
+  const std::int64_t cx0 = std::int64_t(x0) * subpixel_one + subpixel_one / 2;
+  const std::int64_t cy0 = std::int64_t(y0) * subpixel_one + subpixel_one / 2;
+  for (int k = 0; k < 3; ++k) {
+    t.edge[k] = std::int32_t(edges.ea[k] * cx0 + edges.eb[k] * cy0 + edges.ec[k]);
+    t.ea[k] = std::int16_t(edges.ea[k]);
+    t.eb[k] = std::int16_t(edges.eb[k]);
+  }
+  t.x0 = x0;
+  t.y0 = y0;
+  t.width = std::uint8_t(x1 - x0 + 1);
+  t.height = std::uint8_t(y1 - y0 + 1);
+  t.z = {block.planes[0][s], block.planes[1][s], block.planes[2][s]};
+  t.q = {block.planes[3][s], block.planes[4][s], block.planes[5][s]};
+  for (int c = 0; c < 4; ++c)
+    t.color[c] = {block.planes[6 + 3 * c][s], block.planes[7 + 3 * c][s], block.planes[8 + 3 * c][s]};
+  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty)
+    for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
+      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+}
+
 }  // namespace
 
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
@@ -116,6 +150,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
   const bool lit = plan.lit, two_sided = plan.two_sided, per_vertex_colors = plan.per_vertex_colors;
   const bool screen_only = plan.screen_only, flat = plan.flat, fill_only = plan.fill_only;
   const bool shade_small = plan.shade_small;
+  // The filter's set-up triangles all take the block kernel where the draw's take the smooth one.
+  const bool small_setups = plan.filter_shades && plan.triangle_kernel == DrawPlan::TriangleKernel::smooth;
   const AttributeLayout& layout = plan.layout;
   const Viewing& view = plan.view;
   const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
@@ -157,6 +193,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     }
     reserve_fresh(work.triangles, expected);
     reserve_fresh(work.planes, expected * std::size_t(layout.count) * 3);
+    if (small_setups) reserve_fresh(work.small, expected);
     // The one colour of a flat-shaded polygon whose vertices are `corners`
     // (mesh vertex indices), the provoking vertex's being `provoking`.
     std::vector<std::uint32_t> corners;
@@ -431,6 +468,10 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
             if ((filtered.set_up >> t & 1) != 0) {
               // Set up by the filter, as add_triangle would have (a Gouraud
               // colour, no culling, both faces filled): what is left is the facing.
+              if (small_setups) {
+                add_small_setup(work, filtered, filtered.set_up_slot[t]);  // the smooth kernel reads no facing
+                continue;
+              }
               const bool front_facing = (state.front_face == Winding::ccw) == ((filtered.counter_clockwise >> t & 1) != 0);
               add_filtered_triangle(work, filtered, filtered.set_up_slot[t], !front_facing);
               continue;

@@ -72,13 +72,18 @@ class Rasterizer {
         // Likewise a triangle's set-up, and a few entries later (its set-up
         // arrived by then) its planes: set-up wrote them long before, and a
         // fine mesh's no longer fit the caches.
-        if (i + ahead < bin.size() && (bin[i + ahead] & (linear_flag | fragment_flag)) == 0) {
+        if (i + ahead < bin.size() && (bin[i + ahead] & (linear_flag | fragment_flag | small_flag)) == small_flag) {
+          const char* next = reinterpret_cast<const char*>(&work.small[bin[i + ahead] & ~small_flag]);
+          __builtin_prefetch(next);
+          __builtin_prefetch(next + sizeof(SmallSetup) - 1);
+        }
+        if (i + ahead < bin.size() && (bin[i + ahead] & (linear_flag | fragment_flag | small_flag)) == 0) {
           const char* next = reinterpret_cast<const char*>(&work.triangles[bin[i + ahead]]);
           __builtin_prefetch(next);
           __builtin_prefetch(next + sizeof(TriangleSetup) - 1);
         }
         constexpr std::size_t planes_ahead = ahead / 2;
-        if (i + planes_ahead < bin.size() && (bin[i + planes_ahead] & (linear_flag | fragment_flag)) == 0 &&
+        if (i + planes_ahead < bin.size() && (bin[i + planes_ahead] & (linear_flag | fragment_flag | small_flag)) == 0 &&
             layout_.count > 0) {
           const Plane* next = planes_ + work.triangles[bin[i + planes_ahead]].first_attribute;
           __builtin_prefetch(next);
@@ -92,6 +97,8 @@ class Rasterizer {
             state_.point_smooth ? smooth_point(p) : point(p);
         } else if (entry & fragment_flag) {
           fragment(work.fragments[entry & ~fragment_flag]);
+        } else if (entry & small_flag) {
+          small_setup(work.small[entry & ~small_flag]);
         } else {
           triangle(work.triangles[entry]);
         }
@@ -473,6 +480,38 @@ class Rasterizer {
     std::int32_t longest = 0;
     for (int k = 0; k < 3; ++k) longest = std::max({longest, std::abs(t.ea[k]), std::abs(t.eb[k])});
     return longest <= most;
+  }
+
+  // What triangle() does with a SmallSetup (the smooth kernel, short edges):
+  // the same block, its edge functions moved from the box's first pixel to
+  // the first of its part of the tile.
+  void small_setup(const SmallSetup& t) {
+    const int px0 = std::max(t.x0, x_begin_), px1 = std::min(t.x0 + t.width - 1, x_end_ - 1);
+    const int py0 = std::max(t.y0, y_begin_), py1 = std::min(t.y0 + t.height - 1, y_end_ - 1);
+    if (px0 > px1 || py0 > py1) return;
+    TriangleBlock block;
+    block.x_first = px0;
+    block.y_first = py0;
+    block.width = px1 - px0 + 1;
+    block.height = py1 - py0 + 1;
+    const auto dx = std::int32_t(px0 - t.x0), dy = std::int32_t(py0 - t.y0);
+    for (int k = 0; k < 3; ++k) {
+      block.edge_dx[k] = std::int32_t(t.ea[k]) * std::int32_t(subpixel_one);
+      block.edge_dy[k] = std::int32_t(t.eb[k]) * std::int32_t(subpixel_one);
+      block.edge[k] = t.edge[k] + block.edge_dx[k] * dx + block.edge_dy[k] * dy;
+    }
+    block.z = t.z;
+    block.q = t.q;
+    block.constant_q = t.q.fx == 0;
+    block.smooth = true;
+    for (int c = 0; c < 4; ++c) block.color[c] = t.color[c];
+    block.depth_test = state_.depth_test;
+    block.depth_write = state_.depth_write;
+    block.color_write_mask = state_.color_write_mask;
+    block.depth_pixels = fb_.depth_row(0);
+    block.color_pixels = fb_.color_row(0);
+    block.stride = fb_.width();
+    shade_triangle_block(block);
   }
 
   // A triangle with short edges: its part of the tile in one call of the block kernel.

@@ -241,6 +241,7 @@ inline void add_linear(ScreenWork& work, const Framebuffer& fb, const ScreenPrim
 inline void reset_work(ScreenWork& work, int tiles_x, int tiles_y) {
   work.triangles.clear();
   work.fragments.clear();
+  work.small.clear();
   work.planes.clear();
   work.linear.clear();
   work.tiles_x = tiles_x;

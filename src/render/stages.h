@@ -192,6 +192,23 @@ struct Fragment {
   std::uint32_t color;
 };
 
+// A triangle the filter set up (edges under 16 pixels each way) for a draw
+// whose triangles take the smooth kernel, which draws every such triangle
+// with the block kernel (raster_stage.cpp): all it needs in one record of
+// 108 bytes, where a TriangleSetup and its colour planes are 144 in two
+// arrays. Its edge functions are kept at the centre of its box's first pixel
+// in 32 bits (within the box they stay below 2^27), their steps per pixel
+// in 1/256 pixels (at most 16 pixels: 16 bits).
+struct SmallSetup {
+  std::int32_t edge[3];      // E_k at the centre of pixel (x0, y0)
+  std::int16_t ea[3], eb[3];  // E_k's change per 1/256 pixel right and up
+  std::int32_t x0, y0;
+  std::uint8_t width, height;  // the box (inside the framebuffer), in pixels
+  Plane z, q;
+  Plane color[4];  // the colour's channels times q
+};
+static_assert(sizeof(SmallSetup) == 108);
+
 // The primitives of one chunk of a draw call, in submission order, and
 // which tiles each touches. Chunks are set up in parallel; a tile draws the
 // chunks in order, so the result is the same as one chunk of everything.
@@ -200,6 +217,7 @@ struct Fragment {
 struct alignas(64) ScreenWork {
   std::vector<TriangleSetup> triangles;
   std::vector<Fragment> fragments;      // pixels of small triangles shaded at set-up
+  std::vector<SmallSetup> small;        // triangles the filter set up, for the smooth kernel
   std::vector<float> planes;            // AttributeLayout::count Plane triples per triangle
   std::vector<ScreenPrimitive> linear;  // lines and points
   std::vector<std::vector<std::uint32_t>> bins;
@@ -209,6 +227,7 @@ struct alignas(64) ScreenWork {
 constexpr int tile_size = 128;
 constexpr std::uint32_t linear_flag = 0x80000000u;
 constexpr std::uint32_t fragment_flag = 0x40000000u;
+constexpr std::uint32_t small_flag = 0x20000000u;
 
 // The first and last pixels whose centres (i + 1/2) lie in [p, ...] and [..., p].
 inline int first_pixel(std::int64_t p) { return int((p - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits); }

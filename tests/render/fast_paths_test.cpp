@@ -602,6 +602,88 @@ TEST(TriangleFilter, SetUpInBlocksEqualsTheScalarSetUp) {
   }
 }
 
+// The filter's set-up triangles of a smooth-shaded draw are kept in their
+// own small record (SmallSetup), whose edge functions start at the box's
+// first pixel and are moved to the first pixel of each tile's part of it:
+// on a view of 3 x 2 tiles, in perspective and orthographic views, with the
+// depth write and colour channels masked or within a scissor box (which
+// moves the first pixel too), they must give the bytes of the same triangles
+// as one-triangle fans drawn unfiltered, on every instruction set and 1 and 2
+// threads.
+TEST(TriangleFilter, SetUpAcrossTilesEqualsTheScalarSetUp) {
+  constexpr int width = 300, height = 200;
+  constexpr int count = width * height / 8 + 500;  // enough for the filter in one call
+  const glm::mat4 projections[] = {glm::ortho(0.0f, float(width), 0.0f, float(height), -1.0f, 1.0f),
+                                   glm::frustum(-1.0f, 1.0f, -1.0f, 1.0f, 1.0f, 10.0f)};
+  for (const glm::mat4& projection : projections) {
+    const bool perspective = projection[3][3] == 0;
+    Mesh mesh;
+    std::uint32_t seed = 17;
+    mesh.begin(Primitive::triangles);
+    for (int i = 0; i < count; ++i) {
+      // Boxes of 2 to 15 pixels, so that most take the filter's set-up, many across tile borders.
+      const float cx = uniform(seed) * width, cy = uniform(seed) * height;
+      const float extent = 2.0f + uniform(seed) * 13.0f;
+      for (int k = 0; k < 3; ++k) {
+        const float x = cx + (uniform(seed) - 0.5f) * extent, y = cy + (uniform(seed) - 0.5f) * extent;
+        const float d = 1.5f + uniform(seed) * 2.5f;
+        mesh.positions.push_back(perspective
+                                     ? glm::vec3((x / width * 2 - 1) * d, (y / height * 2 - 1) * d, -d)
+                                     : glm::vec3(x, y, d / 2 - 1.4f));
+        mesh.colors.push_back({uniform(seed), uniform(seed), uniform(seed), uniform(seed)});
+        mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+        mesh.ranges.back().count += 1;
+      }
+    }
+    std::vector<geometry::PrimitiveRange> fans;
+    for (std::uint32_t first = 0; first + 3 <= mesh.ranges[0].count; first += 3)
+      fans.push_back({Primitive::triangle_fan, first, 3, 0});
+    for (int variant = 0; variant < 3; ++variant) {
+      DrawState state;
+      state.projection = projection;
+      state.viewport = {0, 0, width, height};
+      state.depth_test = true;
+      if (variant == 1) {
+        state.depth_write = false;
+        state.color_write_mask = 0xff00ff00u;
+      } else if (variant == 2) {
+        state.scissor_test = true;
+        state.scissor = {37, 21, 201, 150};
+      }
+      auto render = [&](const std::vector<geometry::PrimitiveRange>& ranges, bool unfiltered, unsigned threads) {
+        auto fb = Framebuffer::create(width, height);
+        EXPECT_TRUE(fb);
+        fb->clear({0.1f, 0.2f, 0.3f, 1});
+        // Unfiltered: calls of fewer triangles than the filter takes.
+        const std::size_t per_call = unfiltered ? std::size_t(width) * height / 8 - 1 : ranges.size();
+        for (std::size_t first = 0; first < ranges.size(); first += per_call) {
+          const std::size_t end = std::min(ranges.size(), first + per_call);
+          draw(*fb, state, mesh, threads,
+               std::vector<geometry::PrimitiveRange>(ranges.begin() + long(first), ranges.begin() + long(end)));
+        }
+        std::vector<std::uint8_t> bytes = fb->resolve(4).samples;
+        for (int y = 0; y < height; ++y) {
+          const auto* depth = reinterpret_cast<const std::uint8_t*>(fb->depth_row(y));
+          bytes.insert(bytes.end(), depth, depth + width * sizeof(float));
+        }
+        return bytes;
+      };
+      const std::vector<std::uint8_t> expected = render(fans, true, 1);
+      int tested = 0;
+      for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        for (const unsigned threads : {1u, 2u})
+          EXPECT_TRUE(render(mesh.ranges, false, threads) == expected)
+              << hwy::TargetName(target) << ", " << threads << " threads, variant " << variant << ", perspective "
+              << perspective;
+        ++tested;
+      }
+      hwy::SetSupportedTargetsForTest(0);
+      EXPECT_GE(tested, 2);
+    }
+  }
+}
+
 // A quad over the view whose corner normals lean outwards (a cap), so that
 // normals vary over every pixel, under three coloured directional lights.
 Mesh cap_quad(bool back_facing) {
