@@ -197,8 +197,8 @@ struct Fragment {
 // with the block kernel (raster_stage.cpp): all it needs in one record of
 // 108 bytes, where a TriangleSetup and its colour planes are 144 in two
 // arrays. Its edge functions are kept at the centre of its box's first pixel
-// in 32 bits (within the box they stay below 2^27), their steps per pixel
-// in 1/256 pixels (at most 16 pixels: 16 bits).
+// in 32 bits (within the box they stay below 2^27), their coefficients (the
+// edges' extents in 1/256 pixels, under 16 pixels) in 16.
 struct SmallSetup {
   std::int32_t edge[3];      // E_k at the centre of pixel (x0, y0)
   std::int16_t ea[3], eb[3];  // E_k's change per 1/256 pixel right and up
