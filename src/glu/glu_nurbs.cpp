@@ -395,16 +395,17 @@ void gluEndSurface(GLUnurbs* nurb) {
   const auto mode = GLenum(nurb->properties.at(GLU_DISPLAY_MODE));
   const geometry::Sampling sampling = sampling_of(nurb);
   // The trimmed patches whose libnurbs tessellation glint reproduces take it; the rest glint's own clipping.
+  // GLU_OUTLINE_POLYGON is libnurbs' GLU_FILL tessellation: in tessellator mode the same primitives
+  // (Mesa's stream is GLU_FILL's, line for line), in renderer mode drawn with GL_LINE polygons.
+  const bool outline_patch = mode == GLU_OUTLINE_PATCH && !nurb->trims.empty();
   std::optional<geometry::Mesh> libnurbs;
-  if (mode == GLU_FILL) libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
-  if (mode == GLU_OUTLINE_PATCH && !nurb->trims.empty())
-    libnurbs = outline_like_libnurbs(*nurb->surface, nurb->trim_curves);
+  if (outline_patch) libnurbs = outline_like_libnurbs(*nurb->surface, nurb->trim_curves);
+  else libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
   if (mode == GLU_OUTLINE_PATCH && nurb->trims.empty())
     gl::diagnostic("GLU_OUTLINE_PATCH of an untrimmed surface is drawn as GLU_OUTLINE_POLYGON");
   Result<geometry::Mesh> mesh =
       libnurbs ? Result<geometry::Mesh>(std::move(*libnurbs))
-               : geometry::tessellate(*nurb->surface, sampling, nurb->trims,
-                                      mode == GLU_FILL ? geometry::SurfaceStyle::fill : geometry::SurfaceStyle::outline);
+               : geometry::tessellate(*nurb->surface, sampling, nurb->trims, geometry::SurfaceStyle::fill);
   nurb->surface.reset();
   nurb->trims.clear();
   nurb->trim_curves.clear();
@@ -414,7 +415,14 @@ void gluEndSurface(GLUnurbs* nurb) {
   if (!gl::has_context()) return;
   // GLU draws surfaces through GL's evaluators: normals exist only with GL_AUTO_NORMAL.
   if (glIsEnabled(GL_AUTO_NORMAL) == GL_FALSE) mesh->normals.clear();
+  // libnurbs sets both faces' polygon mode for the surface, GL_FILL for GLU_FILL and GL_LINE for the
+  // outlines, whatever the program set, and puts the program's modes back after it.
+  GLint program_modes[2] = {GL_FILL, GL_FILL};
+  glGetIntegerv(GL_POLYGON_MODE, program_modes);
+  glPolygonMode(GL_FRONT_AND_BACK, mode == GLU_FILL ? GL_FILL : GL_LINE);
   gl::draw_mesh(*mesh);
+  glPolygonMode(GL_FRONT, GLenum(program_modes[0]));
+  glPolygonMode(GL_BACK, GLenum(program_modes[1]));
 }
 
 }  // extern "C"

@@ -424,6 +424,16 @@ std::vector<float> split_line_points(float low, float high, float step) {
   return points;
 }
 
+// The hole edges lying on the line u = at between low and high, as v intervals.
+std::vector<std::pair<float, float>> hole_edges_on(float at, float low, float high, std::span<const Rectangle> holes) {
+  std::vector<std::pair<float, float>> edges;
+  for (const Rectangle& hole : holes)
+    if ((hole.u_min == at || hole.u_max == at) && hole.v_min >= low && hole.v_max <= high)
+      edges.push_back({hole.v_min, hole.v_max});
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
 // A piece's side along u = at from low to high: where it runs along a hole's
 // edge or the outer loop only the corners are there; elsewhere it is a split
 // line, sampled as above.
@@ -433,12 +443,7 @@ std::vector<Sample> side_points(float at, float low, float high, float dv, bool 
   if (outer_edge) {
     vs = {low, high};
   } else {
-    // The hole edges lying on this line, as v intervals inside (low, high).
-    std::vector<std::pair<float, float>> edges;
-    for (const Rectangle& hole : holes)
-      if ((hole.u_min == at || hole.u_max == at) && hole.v_min >= low && hole.v_max <= high)
-        edges.push_back({hole.v_min, hole.v_max});
-    std::sort(edges.begin(), edges.end());
+    const std::vector<std::pair<float, float>> edges = hole_edges_on(at, low, high, holes);
     float from = low;
     auto add_split = [&](float to) {
       if (to <= from) return;
@@ -456,18 +461,109 @@ std::vector<Sample> side_points(float at, float low, float high, float dv, bool 
   return column_at_u(at, vs);
 }
 
+// A rectangle's four sides as its loop runs them counter-clockwise, each
+// from its first corner to its last: the top towards -u, the left towards
+// -v, the bottom towards +u, the right towards +v.
+struct Sides {
+  std::vector<glm::dvec2> top, left, bottom, right;
+};
+
+// libnurbs' triangulateRect for a rectangle thinner than one grid step one
+// way, where there is no interior grid: fans and a quad strip between the
+// sides' own points alone. `across` runs from `along`'s end to `opposite`'s
+// start and `back` from `opposite`'s end to `along`'s start; libnurbs takes
+// the top and bottom as `along` and `opposite` unless the left and right
+// have more points, then the left and right.
+void triangulate_sides(MeshBuilder& out, std::span<const glm::dvec2> along, std::span<const glm::dvec2> opposite,
+                       std::span<const glm::dvec2> across, std::span<const glm::dvec2> back) {
+  auto fan = [&](const glm::dvec2& centre, std::span<const glm::dvec2> rim) {
+    out.begin(geometry::Primitive::triangle_fan);
+    out.vertex(centre);
+    for (const glm::dvec2& p : rim) out.vertex(p);
+  };
+  const std::size_t n_along = along.size(), n_opposite = opposite.size();
+  if (n_along == 2 || n_opposite == 2) {
+    // One side only its corners: a fan from its first corner over the side after it and the
+    // opposite side but its last point, and a fan from there over the remaining side.
+    const auto short_side = n_along == 2 ? along : opposite, long_side = n_along == 2 ? opposite : along;
+    const auto next = n_along == 2 ? across : back, last = n_along == 2 ? back : across;
+    out.begin(geometry::Primitive::triangle_fan);
+    out.vertex(short_side[0]);
+    for (const glm::dvec2& p : next) out.vertex(p);
+    for (std::size_t i = 1; i + 1 < long_side.size(); ++i) out.vertex(long_side[i]);
+    fan(long_side[long_side.size() - 2], last);
+    return;
+  }
+  // Both long sides have inner points: each short side is split at its middle point between the
+  // two long sides' inner ends, the long sides' surplus points fanned from the other's end, and a
+  // quad strip joins the rest pairwise.
+  std::size_t d = across.size() / 2;
+  fan(along[n_along - 2], across.first(d + 1));
+  out.begin(geometry::Primitive::triangle_fan);
+  out.vertex(opposite[1]);
+  out.vertex(along[n_along - 2]);
+  for (std::size_t i = d; i < across.size(); ++i) out.vertex(across[i]);
+  d = back.size() / 2;
+  if (d + 1 < back.size()) fan(along[1], back.subspan(d));
+  out.begin(geometry::Primitive::triangle_fan);
+  out.vertex(opposite[n_opposite - 2]);
+  for (std::size_t i = 0; i <= d; ++i) out.vertex(back[i]);
+  out.vertex(along[1]);
+
+  std::size_t along_high = n_along - 2, along_low = 1, opposite_low = 1, opposite_high = n_opposite - 2;
+  if (n_along < n_opposite) {
+    const std::size_t surplus = n_opposite - n_along, half = surplus / 2;
+    opposite_low = 1 + half;
+    opposite_high = n_opposite - 2 - (surplus - half);
+    if (opposite_low > 1) fan(along[n_along - 2], opposite.subspan(1, opposite_low));
+    if (opposite_high < n_opposite - 2) fan(along[1], opposite.subspan(opposite_high, n_opposite - 1 - opposite_high));
+  } else if (n_along > n_opposite) {
+    const std::size_t surplus = n_along - n_opposite, half = surplus / 2;
+    along_high = n_along - 2 - half;
+    along_low = 1 + surplus - half;
+    if (along_high < n_along - 2) fan(opposite[1], along.subspan(along_high, n_along - 1 - along_high));
+    if (along_low > 1) fan(opposite[n_opposite - 2], along.subspan(1, along_low));
+  }
+  if (along_high <= along_low) return;
+  out.begin(geometry::Primitive::quad_strip);
+  for (std::size_t i = along_high, j = opposite_low; i + 1 > along_low; --i, ++j) {
+    out.vertex(along[i]);
+    out.vertex(opposite[j]);
+  }
+}
+
+void triangulate_thin_rectangle(MeshBuilder& out, const Sides& sides) {
+  if (sides.top.size() + sides.bottom.size() < sides.left.size() + sides.right.size())
+    triangulate_sides(out, sides.left, sides.right, sides.bottom, sides.top);
+  else
+    triangulate_sides(out, sides.top, sides.bottom, sides.left, sides.right);
+}
+
+// Whether libnurbs' grid over the rectangle has an interior line each way
+// (slice_new: a u step above the width, or a v step of the height or more,
+// leaves none).
+bool has_interior_grid(const Rectangle& rect, const Steps& steps) {
+  return steps.du <= rect.u_max - rect.u_min && steps.dv < rect.v_max - rect.v_min;
+}
+
 // One rectangle of the domain as libnurbs tessellates it: a grid over the
 // rectangle at the interior steps, fans from each side to the nearest grid
-// line, quad strips between; false where the grid has no interior line one
-// way (libnurbs' triangulateRect, not done here).
-bool tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, std::span<const Sample> left,
+// line, quad strips between; where the grid has no interior line one way,
+// libnurbs' triangulateRect above. `left` and `right` run up in v.
+void tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, std::span<const Sample> left,
                           std::span<const Sample> right) {
   const float width = rect.u_max - rect.u_min, height = rect.v_max - rect.v_min;
-  const int u_lines = steps.du > width ? 0 : 1 + int(width / steps.du);
-  const int v_lines = steps.dv >= height ? 0 : int(height / steps.dv);
-  if (u_lines < 1 || v_lines < 1) return false;
-  const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, u_lines);
-  const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, v_lines);
+  if (!has_interior_grid(rect, steps)) {
+    Sides sides{{glm::dvec2(rect.u_max, rect.v_max), glm::dvec2(rect.u_min, rect.v_max)},
+                {},
+                {glm::dvec2(rect.u_min, rect.v_min), glm::dvec2(rect.u_max, rect.v_min)},
+                {}};
+    for (std::size_t k = left.size(); k-- > 0;) sides.left.push_back(left[k].uv);
+    for (const Sample& sample : right) sides.right.push_back(sample.uv);
+    return triangulate_thin_rectangle(out, sides);
+  }
+  const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, 1 + int(width / steps.du));
+  const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, int(height / steps.dv));
   const std::vector<Sample> top = row_at_v(rect.v_max, std::vector<float>{rect.u_min, rect.u_max});
   const std::vector<Sample> bottom = row_at_v(rect.v_min, std::vector<float>{rect.u_min, rect.u_max});
   join_rows(out, top, row_at_v(vs.back(), us));
@@ -475,7 +571,6 @@ bool tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& 
   join_rows(out, left, column_at_u(us.front(), vs));
   join_rows(out, column_at_u(us.back(), vs), right);
   emit_grid(out, us, vs);
-  return true;
 }
 
 // A horizontal edge of a loop at v, running from u = from to u = to.
@@ -509,7 +604,8 @@ class RectanglePieces {
     cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   }
 
-  // Nothing where two holes overlap within a slab or a piece's grid has no interior line.
+  // Nothing where two holes overlap within a slab, or where a piece without an interior grid
+  // has a hole's edge on a side (libnurbs' monotone triangulation, not done here).
   std::optional<geometry::Mesh> tessellate() {
     if (!split(0, cuts_.size(), outer_.u_min, outer_.u_max)) return std::nullopt;
     return out_.take();
@@ -554,9 +650,12 @@ class RectanglePieces {
       if (ceiling < floor) return false;
       if (ceiling > floor) {
         const Rectangle piece{u0, u1, floor, ceiling};
+        if (!has_interior_grid(piece, steps_) &&
+            !(hole_edges_on(u0, floor, ceiling, holes_).empty() && hole_edges_on(u1, floor, ceiling, holes_).empty()))
+          return false;
         const std::vector<Sample> left = side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_);
         const std::vector<Sample> right = side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_);
-        if (!tessellate_rectangle(out_, piece, steps_, left, right)) return false;
+        tessellate_rectangle(out_, piece, steps_, left, right);
       }
       if (k < spanning.size()) floor = spanning[k].v_max;
     }
@@ -603,7 +702,7 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
   const int u_lines = du > width ? 0 : 1 + int(width / du);
   const int v_lines = dv >= height ? 0 : int(height / dv);
-  if (u_lines < 1 || v_lines < 1) return std::nullopt;  // libnurbs' triangulateRect, not done here
+  if (u_lines < 1 || v_lines < 1) return std::nullopt;  // libnurbs' monotone triangulation, not done here
   const std::vector<float> us = grid_lines(rect->u_min, rect->u_max, u_lines);
   const std::vector<float> vs = grid_lines(rect->v_min, rect->v_max, v_lines);
 

@@ -29,9 +29,11 @@ namespace glint::glu {
 
 // The patch tessellated as above, or nothing where the case is not covered
 // (several knot spans, loops of another shape, a hole reaching the fans
-// along the sides, rectangular holes that overlap, a grid of no interior
-// line one way, a control net that crosses infinity): those keep glint's
-// own trimming (geometry::tessellate).
+// along the sides, rectangular holes that overlap, a piece without an
+// interior grid line one way whose side runs along a hole's edge, other
+// holes over a grid of no interior line one way, a control net that crosses
+// infinity): those keep glint's own trimming (geometry::tessellate). A
+// rectangle thinner than one grid step takes libnurbs' triangulateRect.
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);

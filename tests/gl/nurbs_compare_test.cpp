@@ -279,16 +279,25 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
   EXPECT_LE(unmatched, total / 100) << unmatched << " of Mesa's " << total << " triangles are not glint's";
 }
 
-// Expected areas: the domain (or trim.c's smaller rectangle) less the holes.
+// Expected areas: the domain (or trim.c's smaller rectangle) less the holes. thin_row's and
+// thin_slab's pieces between the holes are thinner than a grid step, libnurbs' triangulateRect.
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"two_squares", 0.72 - 0.04 - 0.09},
                                          std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12},
-                                         std::pair{"cut_through", 1 - 0.06 - 0.08}));
+                                         std::pair{"cut_through", 1 - 0.06 - 0.08},
+                                         std::pair{"thin_row", 1 - 0.12 - 0.116},
+                                         std::pair{"thin_slab", 1 - 0.04 - 0.042}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.
 INSTANTIATE_TEST_SUITE_P(Rectangles, NurbsCompare,
                          testing::Values("outer", "inner_rectangle", "outer_domain_distance",
                                          "outer_parametric_error", "rational_outer"));
+
+// GLU_OUTLINE_POLYGON: libnurbs tessellates as for GLU_FILL and in tessellator mode reports the same
+// primitives (renderer mode only draws them as GL_LINE polygons), so the streams must be Mesa's.
+INSTANTIATE_TEST_SUITE_P(OutlinePolygon, NurbsCompare,
+                         testing::Values("outer outline_polygon", "inner_rectangle outline_polygon",
+                                         "outer_parametric_error outline_polygon", "rational_outer outline_polygon"));
 
 }  // namespace

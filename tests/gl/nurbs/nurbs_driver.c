@@ -5,7 +5,8 @@
  * GL context is needed. Built twice from this source, against glint's GLU
  * and against Mesa's libGLU, so that nurbs_compare_test.cpp can compare the
  * two streams.
- *   nurbs_driver NAME [outline]   (outline: GLU_DISPLAY_MODE GLU_OUTLINE_PATCH) */
+ *   nurbs_driver NAME [outline | outline_polygon]
+ *   (GLU_DISPLAY_MODE GLU_OUTLINE_PATCH or GLU_OUTLINE_POLYGON) */
 #include <GL/glu.h>
 
 #include <math.h>
@@ -99,6 +100,8 @@ int main(int argc, char** argv) {
   }
 
   if (argc > 2 && strcmp(argv[2], "outline") == 0) gluNurbsProperty(nurb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+  if (argc > 2 && strcmp(argv[2], "outline_polygon") == 0)
+    gluNurbsProperty(nurb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
 
   gluBeginSurface(nurb);
   if (strcmp(name, "rational_outer") == 0) {
@@ -172,6 +175,20 @@ int main(int argc, char** argv) {
     /* Holes overlapping in u: the cuts through each one's sides cross the other's top and bottom. */
     GLfloat first[5][2] = {{0.2f, 0.2f}, {0.2f, 0.4f}, {0.5f, 0.4f}, {0.5f, 0.2f}, {0.2f, 0.2f}};
     GLfloat second[5][2] = {{0.3f, 0.6f}, {0.3f, 0.8f}, {0.7f, 0.8f}, {0.7f, 0.6f}, {0.3f, 0.6f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "thin_row") == 0) {
+    /* Holes stacked 0.01 apart: the piece between them is thinner than a v step. */
+    GLfloat first[5][2] = {{0.2f, 0.2f}, {0.2f, 0.5f}, {0.6f, 0.5f}, {0.6f, 0.2f}, {0.2f, 0.2f}};
+    GLfloat second[5][2] = {{0.2f, 0.51f}, {0.2f, 0.8f}, {0.6f, 0.8f}, {0.6f, 0.51f}, {0.2f, 0.51f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 5);
+    pwl(nurb, &second[0][0], 5);
+  } else if (strcmp(name, "thin_slab") == 0) {
+    /* Holes whose cuts at u = 0.4 and 0.41 make a slab thinner than a u step, both spanning it. */
+    GLfloat first[5][2] = {{0.4f, 0.3f}, {0.4f, 0.5f}, {0.6f, 0.5f}, {0.6f, 0.3f}, {0.4f, 0.3f}};
+    GLfloat second[5][2] = {{0.2f, 0.6f}, {0.2f, 0.8f}, {0.41f, 0.8f}, {0.41f, 0.6f}, {0.2f, 0.6f}};
     outer_boundary(nurb);
     pwl(nurb, &first[0][0], 5);
     pwl(nurb, &second[0][0], 5);
