@@ -33,8 +33,15 @@ bool single_bezier_patch(const geometry::NurbsSurface& surface) {
 // (Mapdesc::calcPartialVelocity): the largest forward difference of that
 // order times (n - 1) (n - 2) ... / range^k per direction; nothing where the
 // net crosses infinity. libnurbs computes in float (REAL), and so does this.
-std::optional<float> partial_bound(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling,
-                                   int s_partial, int t_partial) {
+// `low` and `high` are the same bound over the net's first and last columns
+// (v low and high) for a partial in s, over its first and last rows (u low
+// and high) for one in t: libnurbs' bounds along the patch's sides.
+struct PartialBound {
+  float largest, low, high;
+};
+
+std::optional<PartialBound> partial_bound(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling,
+                                          int s_partial, int t_partial) {
   const int rows = surface.count_u, columns = surface.count_v;
   std::vector<glm::vec3> net(std::size_t(rows) * std::size_t(columns));
   const double first_w = (sampling.to_screen * surface.at(0, 0)).w;
@@ -52,73 +59,115 @@ std::optional<float> partial_bound(const geometry::NurbsSurface& surface, const 
   for (int pass = 0; pass < t_partial; ++pass)
     for (int j = 0; j + pass + 1 < columns; ++j)
       for (int i = 0; i + s_partial < rows; ++i) at(i, j) = at(i, j + 1) - at(i, j);
-  float largest = 0;
-  for (int i = 0; i + s_partial < rows; ++i)
-    for (int j = 0; j + t_partial < columns; ++j) largest = std::max(largest, glm::dot(at(i, j), at(i, j)));
+  const int last_row = rows - 1 - s_partial, last_column = columns - 1 - t_partial;
+  float largest = 0, low = 0, high = 0;
+  for (int i = 0; i <= last_row; ++i)
+    for (int j = 0; j <= last_column; ++j) {
+      const float magnitude = glm::dot(at(i, j), at(i, j));
+      largest = std::max(largest, magnitude);
+      const bool on_low = s_partial > 0 ? j == 0 : i == 0;
+      const bool on_high = s_partial > 0 ? j == last_column : i == last_row;
+      if (on_low) low = std::max(low, magnitude);
+      if (on_high) high = std::max(high, magnitude);
+    }
   const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
   const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
   float factor = 1;
   for (int k = 0; k < s_partial; ++k) factor *= float(rows - 1 - k) / s_range;
   for (int k = 0; k < t_partial; ++k) factor *= float(columns - 1 - k) / t_range;
-  return factor * std::sqrt(largest);
+  return PartialBound{factor * std::sqrt(largest), factor * std::sqrt(low), factor * std::sqrt(high)};
 }
+
+// libnurbs' steps for one direction of a patch: the interior step, and the
+// steps along its two sides across that direction (for u: the bottom and
+// top sides, for v: the left and right), with which it samples sides it
+// made itself (the domain's boundary of an untrimmed surface).
+struct DirectionSteps {
+  float step, low_side, high_side;
+};
 
 struct Steps {
   float du, dv;
+  DirectionSteps u, v;
 };
 
-// The interior steps libnurbs' Patch::getstepsize chooses for each sampling
-// method, each capped at its range.
+// Patch::getstepsize for each sampling method, each step capped at its
+// range; nothing where libnurbs would subdivide the patch further (a step
+// under range / GLU_U_STEP or GLU_V_STEP) or the net crosses infinity.
 std::optional<Steps> interior_steps(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling) {
   const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
   const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
   const auto tolerance = float(sampling.tolerance);
+  DirectionSteps u{s_range, s_range, s_range}, v{t_range, t_range, t_range};
+  // A side step from the bound along the side, under the method's own rule.
+  auto path_side = [&](float bound, float range) { return bound * range > tolerance ? tolerance / bound : range; };
+  auto error_side = [&](float bound, float range) {
+    return double(bound) > 2.0 * tolerance / double(range * range) ? float(std::sqrt(2.0 * tolerance / bound)) : range;
+  };
   switch (sampling.method) {
     case geometry::SamplingMethod::domain_distance: {
-      // GLU_U_STEP / GLU_V_STEP samples per unit of parameter.
+      // GLU_U_STEP / GLU_V_STEP samples per unit of parameter; the sides take the same step.
       const float s_samples = float(sampling.u_step) * s_range, t_samples = float(sampling.v_step) * t_range;
-      return Steps{s_samples >= 1 ? s_range / s_samples : s_range, t_samples >= 1 ? t_range / t_samples : t_range};
+      const float du = s_samples >= 1 ? s_range / s_samples : s_range;
+      const float dv = t_samples >= 1 ? t_range / t_samples : t_range;
+      return Steps{du, dv, {du, du, du}, {dv, dv, dv}};
     }
     case geometry::SamplingMethod::path_length: {
-      const std::optional<float> ms = partial_bound(surface, sampling, 1, 0);
-      const std::optional<float> mt = partial_bound(surface, sampling, 0, 1);
+      const std::optional<PartialBound> ms = partial_bound(surface, sampling, 1, 0);
+      const std::optional<PartialBound> mt = partial_bound(surface, sampling, 0, 1);
       if (!ms || !mt) return std::nullopt;
-      Steps steps{s_range, t_range};
-      if (*ms != 0 && *mt != 0) {
-        steps.du = std::min(tolerance / (2 * *ms), s_range);
-        steps.dv = std::min(tolerance / (2 * *mt), t_range);
-      } else if (*ms != 0) {
-        steps.du = tolerance < *ms * s_range ? tolerance / *ms : s_range;
-      } else if (*mt != 0) {
-        steps.dv = tolerance < *mt * t_range ? tolerance / *mt : t_range;
+      if (ms->largest != 0) {
+        u.step = mt->largest != 0 ? std::min(tolerance / (2 * ms->largest), s_range)
+                 : tolerance < ms->largest * s_range ? tolerance / ms->largest
+                                                     : s_range;
+        u.low_side = path_side(ms->low, s_range);
+        u.high_side = path_side(ms->high, s_range);
       }
-      return steps;
+      if (mt->largest != 0) {
+        v.step = ms->largest != 0 ? std::min(tolerance / (2 * mt->largest), t_range)
+                 : tolerance < mt->largest * t_range ? tolerance / mt->largest
+                                                     : t_range;
+        v.low_side = path_side(mt->low, t_range);
+        v.high_side = path_side(mt->high, t_range);
+      }
+      break;
     }
     case geometry::SamplingMethod::parametric_error: {
-      const std::optional<float> ss = partial_bound(surface, sampling, 2, 0);
-      const std::optional<float> st = partial_bound(surface, sampling, 1, 1);
-      const std::optional<float> tt = partial_bound(surface, sampling, 0, 2);
-      if (!ss || !st || !tt) return std::nullopt;
-      Steps steps{s_range, t_range};
-      if (*ss != 0 && *tt != 0) {
-        const float ss_root = std::sqrt(*ss), tt_root = std::sqrt(*tt);
-        steps.du = std::min(std::sqrt(4 * tolerance * ss_root / (*ss * ss_root + *st * tt_root)), s_range);
-        steps.dv = std::min(std::sqrt(4 * tolerance * tt_root / (*tt * tt_root + *st * ss_root)), t_range);
-      } else if (*ss != 0) {
-        const float x = t_range * *st;
-        steps.du = std::min((std::sqrt(x * x + 8 * tolerance * *ss) - x) / *ss, s_range);
-      } else if (*tt != 0) {
-        const float x = s_range * *st;
-        steps.dv = std::min((std::sqrt(x * x + 8 * tolerance * *tt) - x) / *tt, t_range);
-      } else if (4 * tolerance <= *st * s_range * t_range) {
-        const float area = 4 * tolerance / *st;
-        steps.du = std::min(std::sqrt(area * s_range / t_range), s_range);
-        steps.dv = std::min(std::sqrt(area * t_range / s_range), t_range);
+      const std::optional<PartialBound> ss_bound = partial_bound(surface, sampling, 2, 0);
+      const std::optional<PartialBound> st_bound = partial_bound(surface, sampling, 1, 1);
+      const std::optional<PartialBound> tt_bound = partial_bound(surface, sampling, 0, 2);
+      if (!ss_bound || !st_bound || !tt_bound) return std::nullopt;
+      const float ss = ss_bound->largest, st = st_bound->largest, tt = tt_bound->largest;
+      if (ss != 0) {
+        u.low_side = error_side(ss_bound->low, s_range);
+        u.high_side = error_side(ss_bound->high, s_range);
       }
-      return steps;
+      if (tt != 0) {
+        v.low_side = error_side(tt_bound->low, t_range);
+        v.high_side = error_side(tt_bound->high, t_range);
+      }
+      if (ss != 0 && tt != 0) {
+        const float ss_root = std::sqrt(ss), tt_root = std::sqrt(tt);
+        u.step = std::min(std::sqrt(4 * tolerance * ss_root / (ss * ss_root + st * tt_root)), s_range);
+        v.step = std::min(std::sqrt(4 * tolerance * tt_root / (tt * tt_root + st * ss_root)), t_range);
+      } else if (ss != 0) {
+        const float x = t_range * st;
+        u.step = std::min((std::sqrt(x * x + 8 * tolerance * ss) - x) / ss, s_range);
+      } else if (tt != 0) {
+        const float x = s_range * st;
+        v.step = std::min((std::sqrt(x * x + 8 * tolerance * tt) - x) / tt, t_range);
+      } else if (4 * tolerance <= st * s_range * t_range) {
+        const float area = 4 * tolerance / st;
+        u.step = std::min(std::sqrt(area * s_range / t_range), s_range);
+        v.step = std::min(std::sqrt(area * t_range / s_range), t_range);
+      }
+      break;
     }
   }
-  return std::nullopt;
+  // Patch::getstepsize's minimum steps: below them libnurbs splits the patch in halves.
+  if (sampling.u_step > 0 && u.step < s_range / float(sampling.u_step)) return std::nullopt;
+  if (sampling.v_step > 0 && v.step < t_range / float(sampling.v_step)) return std::nullopt;
+  return Steps{u.step, v.step, u, v};
 }
 
 struct Rectangle {
@@ -549,23 +598,29 @@ bool has_interior_grid(const Rectangle& rect, const Steps& steps) {
 // One rectangle of the domain as libnurbs tessellates it: a grid over the
 // rectangle at the interior steps, fans from each side to the nearest grid
 // line, quad strips between; where the grid has no interior line one way,
-// libnurbs' triangulateRect above. `left` and `right` run up in v.
-void tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, std::span<const Sample> left,
-                          std::span<const Sample> right) {
+// libnurbs' triangulateRect above. The sides' points: `left` and `right`
+// run up in v, `bottom` and `top` up in u.
+struct SidePoints {
+  std::vector<Sample> left, right, bottom, top;
+};
+
+void tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, const SidePoints& sides) {
   const float width = rect.u_max - rect.u_min, height = rect.v_max - rect.v_min;
   if (!has_interior_grid(rect, steps)) {
-    Sides sides{{glm::dvec2(rect.u_max, rect.v_max), glm::dvec2(rect.u_min, rect.v_max)},
-                {},
-                {glm::dvec2(rect.u_min, rect.v_min), glm::dvec2(rect.u_max, rect.v_min)},
-                {}};
-    for (std::size_t k = left.size(); k-- > 0;) sides.left.push_back(left[k].uv);
-    for (const Sample& sample : right) sides.right.push_back(sample.uv);
-    return triangulate_thin_rectangle(out, sides);
+    // The loop's own directions: the top towards -u, the left towards -v.
+    Sides loop;
+    for (std::size_t k = sides.top.size(); k-- > 0;) loop.top.push_back(sides.top[k].uv);
+    for (std::size_t k = sides.left.size(); k-- > 0;) loop.left.push_back(sides.left[k].uv);
+    for (const Sample& sample : sides.bottom) loop.bottom.push_back(sample.uv);
+    for (const Sample& sample : sides.right) loop.right.push_back(sample.uv);
+    return triangulate_thin_rectangle(out, loop);
   }
   const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, 1 + int(width / steps.du));
   const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, int(height / steps.dv));
-  const std::vector<Sample> top = row_at_v(rect.v_max, std::vector<float>{rect.u_min, rect.u_max});
-  const std::vector<Sample> bottom = row_at_v(rect.v_min, std::vector<float>{rect.u_min, rect.u_max});
+  const std::vector<Sample>& left = sides.left;
+  const std::vector<Sample>& right = sides.right;
+  const std::vector<Sample>& top = sides.top;
+  const std::vector<Sample>& bottom = sides.bottom;
   join_rows(out, top, row_at_v(vs.back(), us));
   join_rows(out, row_at_v(vs.front(), us), bottom);
   join_rows(out, left, column_at_u(us.front(), vs));
@@ -653,9 +708,10 @@ class RectanglePieces {
         if (!has_interior_grid(piece, steps_) &&
             !(hole_edges_on(u0, floor, ceiling, holes_).empty() && hole_edges_on(u1, floor, ceiling, holes_).empty()))
           return false;
-        const std::vector<Sample> left = side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_);
-        const std::vector<Sample> right = side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_);
-        tessellate_rectangle(out_, piece, steps_, left, right);
+        const SidePoints sides{side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_),
+                               side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_),
+                               row_at_v(floor, std::vector<float>{u0, u1}), row_at_v(ceiling, std::vector<float>{u0, u1})};
+        tessellate_rectangle(out_, piece, steps_, sides);
       }
       if (k < spanning.size()) floor = spanning[k].v_max;
     }
@@ -670,12 +726,35 @@ class RectanglePieces {
   std::vector<float> cuts_;  // interior u cuts, ascending
 };
 
+// An untrimmed patch: libnurbs trims it to its domain with a loop of its
+// own, whose sides it samples at the side steps (Subdivider::makeBorderTrim,
+// then its arc tessellator), and tessellates that rectangle. Under
+// GLU_DOMAIN_DISTANCE it draws untrimmed patches another way (a mesh of the
+// whole patch), not reproduced here.
+std::optional<geometry::Mesh> untrimmed_patch(const geometry::NurbsSurface& surface,
+                                              const geometry::Sampling& sampling) {
+  if (sampling.method == geometry::SamplingMethod::domain_distance) return std::nullopt;
+  const std::optional<Steps> steps = interior_steps(surface, sampling);
+  if (!steps) return std::nullopt;
+  const Rectangle domain{float(surface.knots_u.front()), float(surface.knots_u.back()),
+                         float(surface.knots_v.front()), float(surface.knots_v.back())};
+  const SidePoints sides{
+      column_at_u(domain.u_min, split_line_points(domain.v_min, domain.v_max, steps->v.low_side)),
+      column_at_u(domain.u_max, split_line_points(domain.v_min, domain.v_max, steps->v.high_side)),
+      row_at_v(domain.v_min, split_line_points(domain.u_min, domain.u_max, steps->u.low_side)),
+      row_at_v(domain.v_max, split_line_points(domain.u_min, domain.u_max, steps->u.high_side))};
+  MeshBuilder out(surface);
+  tessellate_rectangle(out, domain, *steps, sides);
+  return out.take();
+}
+
 }  // namespace
 
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
-  if (loops.empty() || !single_bezier_patch(surface)) return std::nullopt;
+  if (!single_bezier_patch(surface)) return std::nullopt;
+  if (loops.empty()) return untrimmed_patch(surface, sampling);
   // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside it.
   // Rectangular holes (or none) take libnurbs' cuts; others the cell cutting.
   const std::optional<Rectangle> rect = rectangle_of(loops[0]);

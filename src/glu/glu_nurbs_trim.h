@@ -32,8 +32,12 @@ namespace glint::glu {
 // along the sides, rectangular holes that overlap, a piece without an
 // interior grid line one way whose side runs along a hole's edge, other
 // holes over a grid of no interior line one way, a control net that crosses
-// infinity): those keep glint's own trimming (geometry::tessellate). A
-// rectangle thinner than one grid step takes libnurbs' triangulateRect.
+// infinity, a step under the minimum below which libnurbs halves the
+// patch): those keep glint's own tessellation (geometry::tessellate). A
+// rectangle thinner than one grid step takes libnurbs' triangulateRect. An
+// untrimmed patch (no loops) is libnurbs' too: it trims it to the domain by
+// a loop whose sides it samples at its side steps; not under
+// GLU_DOMAIN_DISTANCE, where libnurbs meshes the whole patch instead.
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);

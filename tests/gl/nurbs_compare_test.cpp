@@ -294,6 +294,10 @@ INSTANTIATE_TEST_SUITE_P(Rectangles, NurbsCompare,
                          testing::Values("outer", "inner_rectangle", "outer_domain_distance",
                                          "outer_parametric_error", "rational_outer"));
 
+// Untrimmed patches: libnurbs trims them to the domain itself, its sides sampled at the side steps.
+INSTANTIATE_TEST_SUITE_P(Untrimmed, NurbsCompare,
+                         testing::Values("untrimmed", "untrimmed_parametric_error", "untrimmed outline_polygon"));
+
 // GLU_OUTLINE_POLYGON: libnurbs tessellates as for GLU_FILL and in tessellator mode reports the same
 // primitives (renderer mode only draws them as GL_LINE polygons), so the streams must be Mesa's.
 INSTANTIATE_TEST_SUITE_P(OutlinePolygon, NurbsCompare,

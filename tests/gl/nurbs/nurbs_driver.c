@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     gluNurbsProperty(nurb, GLU_U_STEP, 20);
     gluNurbsProperty(nurb, GLU_V_STEP, 30);
-  } else if (strcmp(name, "outer_parametric_error") == 0) {
+  } else if (strcmp(name, "outer_parametric_error") == 0 || strcmp(name, "untrimmed_parametric_error") == 0) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
     gluNurbsProperty(nurb, GLU_PARAMETRIC_TOLERANCE, 0.5f);
   }
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     GLfloat triangle[4][2] = {{0.3f, 0.5f}, {0.7f, 0.5f}, {0.5f, 0.2f}, {0.3f, 0.5f}};
     outer_boundary(nurb);
     pwl(nurb, &triangle[0][0], 4);
-  } else if (strcmp(name, "untrimmed") != 0) {
+  } else if (strcmp(name, "untrimmed") != 0 && strcmp(name, "untrimmed_parametric_error") != 0) {
     fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
     return 2;
   }
