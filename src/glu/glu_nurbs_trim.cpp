@@ -211,6 +211,23 @@ class MeshBuilder {
  public:
   explicit MeshBuilder(const geometry::NurbsSurface& surface) : surface_(surface) {}
 
+  // Starts the next Bézier patch's primitives.
+  void begin_patch() { patch_starts_.push_back(mesh_.ranges.size()); }
+  // The primitives with the patches in reverse order: in tessellator mode
+  // libnurbs' surface evaluator keeps each patch's primitives on a list it
+  // adds to at the front, and reports the list when the surface ends.
+  geometry::Mesh take_patches_reversed() {
+    std::vector<geometry::PrimitiveRange> reordered;
+    std::size_t end = mesh_.ranges.size();
+    for (std::size_t k = patch_starts_.size(); k-- > 0;) {
+      reordered.insert(reordered.end(), mesh_.ranges.begin() + std::ptrdiff_t(patch_starts_[k]),
+                       mesh_.ranges.begin() + std::ptrdiff_t(end));
+      end = patch_starts_[k];
+    }
+    mesh_.ranges = std::move(reordered);
+    return take();
+  }
+
   void begin(geometry::Primitive type) {
     mesh_.ranges.push_back({type, std::uint32_t(mesh_.indices.size()), 0});
   }
@@ -225,6 +242,7 @@ class MeshBuilder {
  private:
   const geometry::NurbsSurface& surface_;
   geometry::Mesh mesh_;
+  std::vector<std::size_t> patch_starts_;
 };
 
 // Joins two rows of samples, each sorted by `along`, with triangle fans,
@@ -748,12 +766,110 @@ std::optional<geometry::Mesh> untrimmed_patch(const geometry::NurbsSurface& surf
   return out.take();
 }
 
+// One Bézier patch of a surface of several knot spans, over its span.
+struct SpanPatch {
+  geometry::NurbsSurface net;  // order x order points, clamped knots over the span
+  Rectangle span;
+};
+
+// The surface split at its knots into Bézier patches, as libnurbs' quilts
+// hold it: [u span][v span], each way in ascending order.
+std::vector<std::vector<SpanPatch>> bezier_patches(const geometry::NurbsSurface& surface) {
+  // Each row of the net (fixed u index) in Bézier form along v ...
+  std::vector<std::vector<geometry::BezierCurve<4>>> rows;
+  std::vector<glm::dvec2> v_spans, u_spans;
+  for (int i = 0; i < surface.count_u; ++i) {
+    geometry::NurbsCurve row{surface.order_v, surface.knots_v, {}};
+    for (int j = 0; j < surface.count_v; ++j) row.points.push_back(surface.at(i, j));
+    rows.push_back(geometry::to_bezier(row, &v_spans));
+  }
+  // ... then each column of those pieces in Bézier form along u.
+  std::vector<std::vector<SpanPatch>> patches;
+  for (std::size_t b = 0; b < v_spans.size(); ++b) {
+    std::vector<std::vector<geometry::BezierCurve<4>>> columns;
+    for (int j = 0; j < surface.order_v; ++j) {
+      geometry::NurbsCurve column{surface.order_u, surface.knots_u, {}};
+      for (int i = 0; i < surface.count_u; ++i) column.points.push_back(rows[std::size_t(i)][b].points()[std::size_t(j)]);
+      columns.push_back(geometry::to_bezier(column, &u_spans));
+    }
+    patches.resize(u_spans.size());
+    for (std::size_t a = 0; a < u_spans.size(); ++a) {
+      SpanPatch patch;
+      patch.net.order_u = patch.net.count_u = surface.order_u;
+      patch.net.order_v = patch.net.count_v = surface.order_v;
+      patch.net.knots_u.assign(std::size_t(surface.order_u), u_spans[a].x);
+      patch.net.knots_u.resize(2 * std::size_t(surface.order_u), u_spans[a].y);
+      patch.net.knots_v.assign(std::size_t(surface.order_v), v_spans[b].x);
+      patch.net.knots_v.resize(2 * std::size_t(surface.order_v), v_spans[b].y);
+      for (int i = 0; i < surface.order_u; ++i)
+        for (int j = 0; j < surface.order_v; ++j)
+          patch.net.points.push_back(columns[std::size_t(j)][a].points()[std::size_t(i)]);
+      patch.span = {float(u_spans[a].x), float(u_spans[a].y), float(v_spans[b].x), float(v_spans[b].y)};
+      patches[a].push_back(std::move(patch));
+    }
+  }
+  return patches;
+}
+
+// A surface of several knot spans inside one rectangle (the domain when
+// untrimmed): libnurbs splits it at the knots (Subdivider::splitInS, then
+// splitInT) and tessellates each patch's share of the rectangle with that
+// patch's own steps, u spans ascending and within each the v spans (and
+// reports the patches in the reverse order). The
+// sides along knot lines are arcs the split made, sampled at the patch's
+// side steps, as are the domain's sides when untrimmed; a trimming loop's
+// own sides keep their corners only. These splits report no flat
+// triangles where they cross an edge (libnurbs shows degenerate triangles
+// only after its sampling split).
+std::optional<geometry::Mesh> spans_in_rectangle(const geometry::NurbsSurface& surface,
+                                                 const geometry::Sampling& sampling, const Rectangle& outer,
+                                                 bool untrimmed) {
+  MeshBuilder out(surface);
+  for (const std::vector<SpanPatch>& column : bezier_patches(surface)) {
+    for (const SpanPatch& patch : column) {
+      const Rectangle piece{std::max(outer.u_min, patch.span.u_min), std::min(outer.u_max, patch.span.u_max),
+                            std::max(outer.v_min, patch.span.v_min), std::min(outer.v_max, patch.span.v_max)};
+      if (!(piece.u_min < piece.u_max && piece.v_min < piece.v_max)) continue;
+      const std::optional<Steps> steps = interior_steps(patch.net, sampling);
+      if (!steps) return std::nullopt;
+      auto sampled = [&](bool loop_side) { return untrimmed || !loop_side; };
+      const float v_low = piece.v_min, v_high = piece.v_max, u_low = piece.u_min, u_high = piece.u_max;
+      auto vs = [&](bool loop_side, float step) {
+        return sampled(loop_side) ? split_line_points(v_low, v_high, step) : std::vector<float>{v_low, v_high};
+      };
+      auto us = [&](bool loop_side, float step) {
+        return sampled(loop_side) ? split_line_points(u_low, u_high, step) : std::vector<float>{u_low, u_high};
+      };
+      const SidePoints sides{column_at_u(u_low, vs(u_low == outer.u_min, steps->v.low_side)),
+                             column_at_u(u_high, vs(u_high == outer.u_max, steps->v.high_side)),
+                             row_at_v(v_low, us(v_low == outer.v_min, steps->u.low_side)),
+                             row_at_v(v_high, us(v_high == outer.v_max, steps->u.high_side))};
+      out.begin_patch();
+      tessellate_rectangle(out, piece, *steps, sides);
+    }
+  }
+  return out.take_patches_reversed();
+}
+
 }  // namespace
 
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
-  if (!single_bezier_patch(surface)) return std::nullopt;
+  if (!single_bezier_patch(surface)) {
+    // Several knot spans: untrimmed, or inside one rectangle without holes.
+    if (loops.empty()) {
+      if (sampling.method == geometry::SamplingMethod::domain_distance) return std::nullopt;
+      const Rectangle domain{float(surface.knots_u[std::size_t(surface.order_u - 1)]),
+                             float(surface.knots_u[std::size_t(surface.count_u)]),
+                             float(surface.knots_v[std::size_t(surface.order_v - 1)]),
+                             float(surface.knots_v[std::size_t(surface.count_v)])};
+      return spans_in_rectangle(surface, sampling, domain, true);
+    }
+    const std::optional<Rectangle> outer = loops.size() == 1 ? rectangle_of(loops[0]) : std::nullopt;
+    if (!outer) return std::nullopt;
+    return spans_in_rectangle(surface, sampling, *outer, false);
+  }
   if (loops.empty()) return untrimmed_patch(surface, sampling);
   // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside it.
   // Rectangular holes (or none) take libnurbs' cuts; others the cell cutting.

@@ -298,6 +298,13 @@ INSTANTIATE_TEST_SUITE_P(Rectangles, NurbsCompare,
 INSTANTIATE_TEST_SUITE_P(Untrimmed, NurbsCompare,
                          testing::Values("untrimmed", "untrimmed_parametric_error", "untrimmed outline_polygon"));
 
+// Several knot spans (a 6 x 6 bicubic net, knots at thirds): libnurbs splits the surface at its knots
+// and tessellates each Bézier patch with its own steps, untrimmed, inside the domain's boundary and
+// inside a rectangle across the knot lines.
+INSTANTIATE_TEST_SUITE_P(Spans, NurbsCompare,
+                         testing::Values("spans", "spans_parametric_error", "spans_outer", "spans_inner",
+                                         "spans_inner outline_polygon"));
+
 // GLU_OUTLINE_POLYGON: libnurbs tessellates as for GLU_FILL and in tessellator mode reports the same
 // primitives (renderer mode only draws them as GL_LINE polygons), so the streams must be Mesa's.
 INSTANTIATE_TEST_SUITE_P(OutlinePolygon, NurbsCompare,

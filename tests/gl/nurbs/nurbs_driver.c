@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     gluNurbsProperty(nurb, GLU_U_STEP, 20);
     gluNurbsProperty(nurb, GLU_V_STEP, 30);
-  } else if (strcmp(name, "outer_parametric_error") == 0 || strcmp(name, "untrimmed_parametric_error") == 0) {
+  } else if (strcmp(name, "outer_parametric_error") == 0 || strcmp(name, "untrimmed_parametric_error") == 0 ||
+             strcmp(name, "spans_parametric_error") == 0) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
     gluNurbsProperty(nurb, GLU_PARAMETRIC_TOLERANCE, 0.5f);
   }
@@ -104,7 +105,19 @@ int main(int argc, char** argv) {
     gluNurbsProperty(nurb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
 
   gluBeginSurface(nurb);
-  if (strcmp(name, "rational_outer") == 0) {
+  if (strncmp(name, "spans", 5) == 0) {
+    /* A bicubic 6 x 6 net with knots at thirds: three Bézier spans each way. */
+    static GLfloat span_knots[10] = {0, 0, 0, 0, 1.0f / 3, 2.0f / 3, 1, 1, 1, 1};
+    GLfloat net[6][6][3];
+    int u, v;
+    for (u = 0; u < 6; ++u)
+      for (v = 0; v < 6; ++v) {
+        net[u][v][0] = 1.2f * ((GLfloat)u - 2.5f);
+        net[u][v][1] = 1.2f * ((GLfloat)v - 2.5f);
+        net[u][v][2] = (GLfloat)(1.5 * sin(1.3 * u) * cos(1.1 * v));
+      }
+    gluNurbsSurface(nurb, 10, span_knots, 10, span_knots, 6 * 3, 3, &net[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  } else if (strcmp(name, "rational_outer") == 0) {
     /* The hill with its four raised points weighted 2 (homogeneous: w x, w y, w z, w). */
     GLfloat weighted[4][4][4];
     int u, v, k;
@@ -197,7 +210,14 @@ int main(int argc, char** argv) {
     GLfloat triangle[4][2] = {{0.3f, 0.5f}, {0.7f, 0.5f}, {0.5f, 0.2f}, {0.3f, 0.5f}};
     outer_boundary(nurb);
     pwl(nurb, &triangle[0][0], 4);
-  } else if (strcmp(name, "untrimmed") != 0 && strcmp(name, "untrimmed_parametric_error") != 0) {
+  } else if (strcmp(name, "spans_outer") == 0) {
+    outer_boundary(nurb);
+  } else if (strcmp(name, "spans_inner") == 0) {
+    /* A rectangle across knot lines both ways, its sides off them. */
+    GLfloat rectangle[5][2] = {{0.2f, 0.1f}, {0.8f, 0.1f}, {0.8f, 0.9f}, {0.2f, 0.9f}, {0.2f, 0.1f}};
+    pwl(nurb, &rectangle[0][0], 5);
+  } else if (strcmp(name, "untrimmed") != 0 && strcmp(name, "untrimmed_parametric_error") != 0 &&
+             strcmp(name, "spans") != 0 && strcmp(name, "spans_parametric_error") != 0) {
     fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
     return 2;
   }
