@@ -1,8 +1,9 @@
-// libnurbs' rectangle path (slicer.cc's triangulateRectGen, the surface
-// evaluator's evalUStrip / evalVStrip and mapmesh2f) and its subdivider's
-// cuts through rectangular holes (monosplitInS, the pwl splitter), written
-// from their behaviour, and glint's cutting of the grid cells that other
-// holes cross.
+// libnurbs' rectangle path (slicer.cc's triangulateRectGen and
+// triangulateRect, the surface evaluator's evalUStrip / evalVStrip and
+// mapmesh2f), its subdivider's splits at the knots and cuts through
+// rectangular holes (splitInS / splitInT, monosplitInS, the pwl splitter)
+// and its border loop for untrimmed patches, written from their behaviour,
+// and glint's cutting of the grid cells that other holes cross.
 #include "glu_nurbs_trim.h"
 
 #include <algorithm>

@@ -14,7 +14,9 @@
 // but for some pieces' corner fans, in another order. Other holes are not
 // libnurbs' way: its slicer triangulates the pieces as monotone polygons;
 // here one grid is kept over the rectangle and the cells the holes cross
-// are cut by GLU's polygon tessellator.
+// are cut by GLU's polygon tessellator. An untrimmed patch is trimmed to its
+// domain by libnurbs' own loop, and a surface of several knot spans is split
+// at its knots into Bézier patches, each tessellated with its own steps.
 
 #include <optional>
 #include <span>
