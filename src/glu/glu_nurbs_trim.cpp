@@ -90,6 +90,7 @@ struct DirectionSteps {
 struct Steps {
   float du, dv;
   DirectionSteps u, v;
+  bool u_linear, v_linear;  // order 2 that way, which changes libnurbs' triangulateRect
 };
 
 // Patch::getstepsize for each sampling method, each step capped at its
@@ -111,7 +112,7 @@ std::optional<Steps> interior_steps(const geometry::NurbsSurface& surface, const
       const float s_samples = float(sampling.u_step) * s_range, t_samples = float(sampling.v_step) * t_range;
       const float du = s_samples >= 1 ? s_range / s_samples : s_range;
       const float dv = t_samples >= 1 ? t_range / t_samples : t_range;
-      return Steps{du, dv, {du, du, du}, {dv, dv, dv}};
+      return Steps{du, dv, {du, du, du}, {dv, dv, dv}, surface.order_u == 2, surface.order_v == 2};
     }
     case geometry::SamplingMethod::path_length: {
       const std::optional<PartialBound> ms = partial_bound(surface, sampling, 1, 0);
@@ -168,7 +169,7 @@ std::optional<Steps> interior_steps(const geometry::NurbsSurface& surface, const
   // Patch::getstepsize's minimum steps: below them libnurbs splits the patch in halves.
   if (sampling.u_step > 0 && u.step < s_range / float(sampling.u_step)) return std::nullopt;
   if (sampling.v_step > 0 && v.step < t_range / float(sampling.v_step)) return std::nullopt;
-  return Steps{u.step, v.step, u, v};
+  return Steps{u.step, v.step, u, v, surface.order_u == 2, surface.order_v == 2};
 }
 
 struct Rectangle {
@@ -539,9 +540,8 @@ struct Sides {
 // libnurbs' triangulateRect for a rectangle thinner than one grid step one
 // way, where there is no interior grid: fans and a quad strip between the
 // sides' own points alone. `across` runs from `along`'s end to `opposite`'s
-// start and `back` from `opposite`'s end to `along`'s start; libnurbs takes
-// the top and bottom as `along` and `opposite` unless the left and right
-// have more points, then the left and right.
+// start and `back` from `opposite`'s end to `along`'s start (which pair of
+// sides is `along` and `opposite`: triangulate_thin_rectangle below).
 void triangulate_sides(MeshBuilder& out, std::span<const glm::dvec2> along, std::span<const glm::dvec2> opposite,
                        std::span<const glm::dvec2> across, std::span<const glm::dvec2> back) {
   auto fan = [&](const glm::dvec2& centre, std::span<const glm::dvec2> rim) {
@@ -600,8 +600,13 @@ void triangulate_sides(MeshBuilder& out, std::span<const glm::dvec2> along, std:
   }
 }
 
-void triangulate_thin_rectangle(MeshBuilder& out, const Sides& sides) {
-  if (sides.top.size() + sides.bottom.size() < sides.left.size() + sides.right.size())
+void triangulate_thin_rectangle(MeshBuilder& out, const Sides& sides, const Steps& steps) {
+  // slice_new's choice: the top and bottom as the long sides on a surface linear in v, the left
+  // and right on one linear in u (and not in v), else the pair with more points.
+  const bool left_and_right =
+      !steps.v_linear && (steps.u_linear || sides.top.size() + sides.bottom.size() <
+                                                sides.left.size() + sides.right.size());
+  if (left_and_right)
     triangulate_sides(out, sides.left, sides.right, sides.bottom, sides.top);
   else
     triangulate_sides(out, sides.top, sides.bottom, sides.left, sides.right);
@@ -632,7 +637,7 @@ void tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& 
     for (std::size_t k = sides.left.size(); k-- > 0;) loop.left.push_back(sides.left[k].uv);
     for (const Sample& sample : sides.bottom) loop.bottom.push_back(sample.uv);
     for (const Sample& sample : sides.right) loop.right.push_back(sample.uv);
-    return triangulate_thin_rectangle(out, loop);
+    return triangulate_thin_rectangle(out, loop, steps);
   }
   const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, 1 + int(width / steps.du));
   const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, int(height / steps.dv));

@@ -280,13 +280,16 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
 }
 
 // Expected areas: the domain (or trim.c's smaller rectangle) less the holes. thin_row's and
-// thin_slab's pieces between the holes are thinner than a grid step, libnurbs' triangulateRect.
+// thin_slab's pieces between the holes are thinner than a grid step, libnurbs' triangulateRect, which
+// on a bilinear patch always takes the top and bottom as the long sides.
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"two_squares", 0.72 - 0.04 - 0.09},
                                          std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12},
                                          std::pair{"cut_through", 1 - 0.06 - 0.08},
                                          std::pair{"thin_row", 1 - 0.12 - 0.116},
-                                         std::pair{"thin_slab", 1 - 0.04 - 0.042}));
+                                         std::pair{"thin_slab", 1 - 0.04 - 0.042},
+                                         std::pair{"bilinear_thin_row", 1 - 0.12 - 0.116},
+                                         std::pair{"bilinear_thin_slab", 1 - 0.04 - 0.042}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.

@@ -117,6 +117,11 @@ int main(int argc, char** argv) {
         net[u][v][2] = (GLfloat)(1.5 * sin(1.3 * u) * cos(1.1 * v));
       }
     gluNurbsSurface(nurb, 10, span_knots, 10, span_knots, 6 * 3, 3, &net[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  } else if (strncmp(name, "bilinear", 8) == 0) {
+    /* A bilinear patch (order 2 both ways), its corners at different heights. */
+    static GLfloat linear_knots[4] = {0, 0, 1, 1};
+    GLfloat corners[2][2][3] = {{{-3, -3, -1}, {-3, 3, 1}}, {{3, -3, 2}, {3, 3, -2}}};
+    gluNurbsSurface(nurb, 4, linear_knots, 4, linear_knots, 2 * 3, 3, &corners[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
   } else if (strcmp(name, "rational_outer") == 0) {
     /* The hill with its four raised points weighted 2 (homogeneous: w x, w y, w z, w). */
     GLfloat weighted[4][4][4];
@@ -191,14 +196,14 @@ int main(int argc, char** argv) {
     outer_boundary(nurb);
     pwl(nurb, &first[0][0], 5);
     pwl(nurb, &second[0][0], 5);
-  } else if (strcmp(name, "thin_row") == 0) {
+  } else if (strcmp(name, "thin_row") == 0 || strcmp(name, "bilinear_thin_row") == 0) {
     /* Holes stacked 0.01 apart: the piece between them is thinner than a v step. */
     GLfloat first[5][2] = {{0.2f, 0.2f}, {0.2f, 0.5f}, {0.6f, 0.5f}, {0.6f, 0.2f}, {0.2f, 0.2f}};
     GLfloat second[5][2] = {{0.2f, 0.51f}, {0.2f, 0.8f}, {0.6f, 0.8f}, {0.6f, 0.51f}, {0.2f, 0.51f}};
     outer_boundary(nurb);
     pwl(nurb, &first[0][0], 5);
     pwl(nurb, &second[0][0], 5);
-  } else if (strcmp(name, "thin_slab") == 0) {
+  } else if (strcmp(name, "thin_slab") == 0 || strcmp(name, "bilinear_thin_slab") == 0) {
     /* Holes whose cuts at u = 0.4 and 0.41 make a slab thinner than a u step, both spanning it. */
     GLfloat first[5][2] = {{0.4f, 0.3f}, {0.4f, 0.5f}, {0.6f, 0.5f}, {0.6f, 0.3f}, {0.4f, 0.3f}};
     GLfloat second[5][2] = {{0.2f, 0.6f}, {0.2f, 0.8f}, {0.41f, 0.8f}, {0.41f, 0.6f}, {0.2f, 0.6f}};
