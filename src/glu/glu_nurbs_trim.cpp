@@ -1,8 +1,9 @@
-// libnurbs' rectangle path (slicer.cc's triangulateRectGen, the surface
-// evaluator's evalUStrip / evalVStrip and mapmesh2f) and its subdivider's
-// cuts through rectangular holes (monosplitInS, the pwl splitter), written
-// from their behaviour, and glint's cutting of the grid cells that other
-// holes cross.
+// libnurbs' rectangle path (slicer.cc's triangulateRectGen and
+// triangulateRect, the surface evaluator's evalUStrip / evalVStrip and
+// mapmesh2f), its subdivider's splits at the knots and cuts through
+// rectangular holes (splitInS / splitInT, monosplitInS, the pwl splitter)
+// and its border loop for untrimmed patches, written from their behaviour,
+// and glint's cutting of the grid cells that other holes cross.
 #include "glu_nurbs_trim.h"
 
 #include <algorithm>
@@ -33,8 +34,15 @@ bool single_bezier_patch(const geometry::NurbsSurface& surface) {
 // (Mapdesc::calcPartialVelocity): the largest forward difference of that
 // order times (n - 1) (n - 2) ... / range^k per direction; nothing where the
 // net crosses infinity. libnurbs computes in float (REAL), and so does this.
-std::optional<float> partial_bound(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling,
-                                   int s_partial, int t_partial) {
+// `low` and `high` are the same bound over the net's first and last columns
+// (v low and high) for a partial in s, over its first and last rows (u low
+// and high) for one in t: libnurbs' bounds along the patch's sides.
+struct PartialBound {
+  float largest, low, high;
+};
+
+std::optional<PartialBound> partial_bound(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling,
+                                          int s_partial, int t_partial) {
   const int rows = surface.count_u, columns = surface.count_v;
   std::vector<glm::vec3> net(std::size_t(rows) * std::size_t(columns));
   const double first_w = (sampling.to_screen * surface.at(0, 0)).w;
@@ -52,73 +60,116 @@ std::optional<float> partial_bound(const geometry::NurbsSurface& surface, const 
   for (int pass = 0; pass < t_partial; ++pass)
     for (int j = 0; j + pass + 1 < columns; ++j)
       for (int i = 0; i + s_partial < rows; ++i) at(i, j) = at(i, j + 1) - at(i, j);
-  float largest = 0;
-  for (int i = 0; i + s_partial < rows; ++i)
-    for (int j = 0; j + t_partial < columns; ++j) largest = std::max(largest, glm::dot(at(i, j), at(i, j)));
+  const int last_row = rows - 1 - s_partial, last_column = columns - 1 - t_partial;
+  float largest = 0, low = 0, high = 0;
+  for (int i = 0; i <= last_row; ++i)
+    for (int j = 0; j <= last_column; ++j) {
+      const float magnitude = glm::dot(at(i, j), at(i, j));
+      largest = std::max(largest, magnitude);
+      const bool on_low = s_partial > 0 ? j == 0 : i == 0;
+      const bool on_high = s_partial > 0 ? j == last_column : i == last_row;
+      if (on_low) low = std::max(low, magnitude);
+      if (on_high) high = std::max(high, magnitude);
+    }
   const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
   const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
   float factor = 1;
   for (int k = 0; k < s_partial; ++k) factor *= float(rows - 1 - k) / s_range;
   for (int k = 0; k < t_partial; ++k) factor *= float(columns - 1 - k) / t_range;
-  return factor * std::sqrt(largest);
+  return PartialBound{factor * std::sqrt(largest), factor * std::sqrt(low), factor * std::sqrt(high)};
 }
+
+// libnurbs' steps for one direction of a patch: the interior step, and the
+// steps along its two sides across that direction (for u: the bottom and
+// top sides, for v: the left and right), with which it samples sides it
+// made itself (the domain's boundary of an untrimmed surface).
+struct DirectionSteps {
+  float step, low_side, high_side;
+};
 
 struct Steps {
   float du, dv;
+  DirectionSteps u, v;
+  bool u_linear, v_linear;  // order 2 that way, which changes libnurbs' triangulateRect
 };
 
-// The interior steps libnurbs' Patch::getstepsize chooses for each sampling
-// method, each capped at its range.
+// Patch::getstepsize for each sampling method, each step capped at its
+// range; nothing where libnurbs would subdivide the patch further (a step
+// under range / GLU_U_STEP or GLU_V_STEP) or the net crosses infinity.
 std::optional<Steps> interior_steps(const geometry::NurbsSurface& surface, const geometry::Sampling& sampling) {
   const float s_range = float(surface.knots_u.back() - surface.knots_u.front());
   const float t_range = float(surface.knots_v.back() - surface.knots_v.front());
   const auto tolerance = float(sampling.tolerance);
+  DirectionSteps u{s_range, s_range, s_range}, v{t_range, t_range, t_range};
+  // A side step from the bound along the side, under the method's own rule.
+  auto path_side = [&](float bound, float range) { return bound * range > tolerance ? tolerance / bound : range; };
+  auto error_side = [&](float bound, float range) {
+    return double(bound) > 2.0 * tolerance / double(range * range) ? float(std::sqrt(2.0 * tolerance / bound)) : range;
+  };
   switch (sampling.method) {
     case geometry::SamplingMethod::domain_distance: {
-      // GLU_U_STEP / GLU_V_STEP samples per unit of parameter.
+      // GLU_U_STEP / GLU_V_STEP samples per unit of parameter; the sides take the same step.
       const float s_samples = float(sampling.u_step) * s_range, t_samples = float(sampling.v_step) * t_range;
-      return Steps{s_samples >= 1 ? s_range / s_samples : s_range, t_samples >= 1 ? t_range / t_samples : t_range};
+      const float du = s_samples >= 1 ? s_range / s_samples : s_range;
+      const float dv = t_samples >= 1 ? t_range / t_samples : t_range;
+      return Steps{du, dv, {du, du, du}, {dv, dv, dv}, surface.order_u == 2, surface.order_v == 2};
     }
     case geometry::SamplingMethod::path_length: {
-      const std::optional<float> ms = partial_bound(surface, sampling, 1, 0);
-      const std::optional<float> mt = partial_bound(surface, sampling, 0, 1);
+      const std::optional<PartialBound> ms = partial_bound(surface, sampling, 1, 0);
+      const std::optional<PartialBound> mt = partial_bound(surface, sampling, 0, 1);
       if (!ms || !mt) return std::nullopt;
-      Steps steps{s_range, t_range};
-      if (*ms != 0 && *mt != 0) {
-        steps.du = std::min(tolerance / (2 * *ms), s_range);
-        steps.dv = std::min(tolerance / (2 * *mt), t_range);
-      } else if (*ms != 0) {
-        steps.du = tolerance < *ms * s_range ? tolerance / *ms : s_range;
-      } else if (*mt != 0) {
-        steps.dv = tolerance < *mt * t_range ? tolerance / *mt : t_range;
+      if (ms->largest != 0) {
+        u.step = mt->largest != 0 ? std::min(tolerance / (2 * ms->largest), s_range)
+                 : tolerance < ms->largest * s_range ? tolerance / ms->largest
+                                                     : s_range;
+        u.low_side = path_side(ms->low, s_range);
+        u.high_side = path_side(ms->high, s_range);
       }
-      return steps;
+      if (mt->largest != 0) {
+        v.step = ms->largest != 0 ? std::min(tolerance / (2 * mt->largest), t_range)
+                 : tolerance < mt->largest * t_range ? tolerance / mt->largest
+                                                     : t_range;
+        v.low_side = path_side(mt->low, t_range);
+        v.high_side = path_side(mt->high, t_range);
+      }
+      break;
     }
     case geometry::SamplingMethod::parametric_error: {
-      const std::optional<float> ss = partial_bound(surface, sampling, 2, 0);
-      const std::optional<float> st = partial_bound(surface, sampling, 1, 1);
-      const std::optional<float> tt = partial_bound(surface, sampling, 0, 2);
-      if (!ss || !st || !tt) return std::nullopt;
-      Steps steps{s_range, t_range};
-      if (*ss != 0 && *tt != 0) {
-        const float ss_root = std::sqrt(*ss), tt_root = std::sqrt(*tt);
-        steps.du = std::min(std::sqrt(4 * tolerance * ss_root / (*ss * ss_root + *st * tt_root)), s_range);
-        steps.dv = std::min(std::sqrt(4 * tolerance * tt_root / (*tt * tt_root + *st * ss_root)), t_range);
-      } else if (*ss != 0) {
-        const float x = t_range * *st;
-        steps.du = std::min((std::sqrt(x * x + 8 * tolerance * *ss) - x) / *ss, s_range);
-      } else if (*tt != 0) {
-        const float x = s_range * *st;
-        steps.dv = std::min((std::sqrt(x * x + 8 * tolerance * *tt) - x) / *tt, t_range);
-      } else if (4 * tolerance <= *st * s_range * t_range) {
-        const float area = 4 * tolerance / *st;
-        steps.du = std::min(std::sqrt(area * s_range / t_range), s_range);
-        steps.dv = std::min(std::sqrt(area * t_range / s_range), t_range);
+      const std::optional<PartialBound> ss_bound = partial_bound(surface, sampling, 2, 0);
+      const std::optional<PartialBound> st_bound = partial_bound(surface, sampling, 1, 1);
+      const std::optional<PartialBound> tt_bound = partial_bound(surface, sampling, 0, 2);
+      if (!ss_bound || !st_bound || !tt_bound) return std::nullopt;
+      const float ss = ss_bound->largest, st = st_bound->largest, tt = tt_bound->largest;
+      if (ss != 0) {
+        u.low_side = error_side(ss_bound->low, s_range);
+        u.high_side = error_side(ss_bound->high, s_range);
       }
-      return steps;
+      if (tt != 0) {
+        v.low_side = error_side(tt_bound->low, t_range);
+        v.high_side = error_side(tt_bound->high, t_range);
+      }
+      if (ss != 0 && tt != 0) {
+        const float ss_root = std::sqrt(ss), tt_root = std::sqrt(tt);
+        u.step = std::min(std::sqrt(4 * tolerance * ss_root / (ss * ss_root + st * tt_root)), s_range);
+        v.step = std::min(std::sqrt(4 * tolerance * tt_root / (tt * tt_root + st * ss_root)), t_range);
+      } else if (ss != 0) {
+        const float x = t_range * st;
+        u.step = std::min((std::sqrt(x * x + 8 * tolerance * ss) - x) / ss, s_range);
+      } else if (tt != 0) {
+        const float x = s_range * st;
+        v.step = std::min((std::sqrt(x * x + 8 * tolerance * tt) - x) / tt, t_range);
+      } else if (4 * tolerance <= st * s_range * t_range) {
+        const float area = 4 * tolerance / st;
+        u.step = std::min(std::sqrt(area * s_range / t_range), s_range);
+        v.step = std::min(std::sqrt(area * t_range / s_range), t_range);
+      }
+      break;
     }
   }
-  return std::nullopt;
+  // Patch::getstepsize's minimum steps: below them libnurbs splits the patch in halves.
+  if (sampling.u_step > 0 && u.step < s_range / float(sampling.u_step)) return std::nullopt;
+  if (sampling.v_step > 0 && v.step < t_range / float(sampling.v_step)) return std::nullopt;
+  return Steps{u.step, v.step, u, v, surface.order_u == 2, surface.order_v == 2};
 }
 
 struct Rectangle {
@@ -162,6 +213,23 @@ class MeshBuilder {
  public:
   explicit MeshBuilder(const geometry::NurbsSurface& surface) : surface_(surface) {}
 
+  // Starts the next Bézier patch's primitives.
+  void begin_patch() { patch_starts_.push_back(mesh_.ranges.size()); }
+  // The primitives with the patches in reverse order: in tessellator mode
+  // libnurbs' surface evaluator keeps each patch's primitives on a list it
+  // adds to at the front, and reports the list when the surface ends.
+  geometry::Mesh take_patches_reversed() {
+    std::vector<geometry::PrimitiveRange> reordered;
+    std::size_t end = mesh_.ranges.size();
+    for (std::size_t k = patch_starts_.size(); k-- > 0;) {
+      reordered.insert(reordered.end(), mesh_.ranges.begin() + std::ptrdiff_t(patch_starts_[k]),
+                       mesh_.ranges.begin() + std::ptrdiff_t(end));
+      end = patch_starts_[k];
+    }
+    mesh_.ranges = std::move(reordered);
+    return take();
+  }
+
   void begin(geometry::Primitive type) {
     mesh_.ranges.push_back({type, std::uint32_t(mesh_.indices.size()), 0});
   }
@@ -176,6 +244,7 @@ class MeshBuilder {
  private:
   const geometry::NurbsSurface& surface_;
   geometry::Mesh mesh_;
+  std::vector<std::size_t> patch_starts_;
 };
 
 // Joins two rows of samples, each sorted by `along`, with triangle fans,
@@ -424,6 +493,16 @@ std::vector<float> split_line_points(float low, float high, float step) {
   return points;
 }
 
+// The hole edges lying on the line u = at between low and high, as v intervals.
+std::vector<std::pair<float, float>> hole_edges_on(float at, float low, float high, std::span<const Rectangle> holes) {
+  std::vector<std::pair<float, float>> edges;
+  for (const Rectangle& hole : holes)
+    if ((hole.u_min == at || hole.u_max == at) && hole.v_min >= low && hole.v_max <= high)
+      edges.push_back({hole.v_min, hole.v_max});
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
 // A piece's side along u = at from low to high: where it runs along a hole's
 // edge or the outer loop only the corners are there; elsewhere it is a split
 // line, sampled as above.
@@ -433,12 +512,7 @@ std::vector<Sample> side_points(float at, float low, float high, float dv, bool 
   if (outer_edge) {
     vs = {low, high};
   } else {
-    // The hole edges lying on this line, as v intervals inside (low, high).
-    std::vector<std::pair<float, float>> edges;
-    for (const Rectangle& hole : holes)
-      if ((hole.u_min == at || hole.u_max == at) && hole.v_min >= low && hole.v_max <= high)
-        edges.push_back({hole.v_min, hole.v_max});
-    std::sort(edges.begin(), edges.end());
+    const std::vector<std::pair<float, float>> edges = hole_edges_on(at, low, high, holes);
     float from = low;
     auto add_split = [&](float to) {
       if (to <= from) return;
@@ -456,26 +530,126 @@ std::vector<Sample> side_points(float at, float low, float high, float dv, bool 
   return column_at_u(at, vs);
 }
 
+// A rectangle's four sides as its loop runs them counter-clockwise, each
+// from its first corner to its last: the top towards -u, the left towards
+// -v, the bottom towards +u, the right towards +v.
+struct Sides {
+  std::vector<glm::dvec2> top, left, bottom, right;
+};
+
+// libnurbs' triangulateRect for a rectangle thinner than one grid step one
+// way, where there is no interior grid: fans and a quad strip between the
+// sides' own points alone. `across` runs from `along`'s end to `opposite`'s
+// start and `back` from `opposite`'s end to `along`'s start (which pair of
+// sides is `along` and `opposite`: triangulate_thin_rectangle below).
+void triangulate_sides(MeshBuilder& out, std::span<const glm::dvec2> along, std::span<const glm::dvec2> opposite,
+                       std::span<const glm::dvec2> across, std::span<const glm::dvec2> back) {
+  auto fan = [&](const glm::dvec2& centre, std::span<const glm::dvec2> rim) {
+    out.begin(geometry::Primitive::triangle_fan);
+    out.vertex(centre);
+    for (const glm::dvec2& p : rim) out.vertex(p);
+  };
+  const std::size_t n_along = along.size(), n_opposite = opposite.size();
+  if (n_along == 2 || n_opposite == 2) {
+    // One side only its corners: a fan from its first corner over the side after it and the
+    // opposite side but its last point, and a fan from there over the remaining side.
+    const auto short_side = n_along == 2 ? along : opposite, long_side = n_along == 2 ? opposite : along;
+    const auto next = n_along == 2 ? across : back, last = n_along == 2 ? back : across;
+    out.begin(geometry::Primitive::triangle_fan);
+    out.vertex(short_side[0]);
+    for (const glm::dvec2& p : next) out.vertex(p);
+    for (std::size_t i = 1; i + 1 < long_side.size(); ++i) out.vertex(long_side[i]);
+    fan(long_side[long_side.size() - 2], last);
+    return;
+  }
+  // Both long sides have inner points: each short side is split at its middle point between the
+  // two long sides' inner ends, the long sides' surplus points fanned from the other's end, and a
+  // quad strip joins the rest pairwise.
+  std::size_t d = across.size() / 2;
+  fan(along[n_along - 2], across.first(d + 1));
+  out.begin(geometry::Primitive::triangle_fan);
+  out.vertex(opposite[1]);
+  out.vertex(along[n_along - 2]);
+  for (std::size_t i = d; i < across.size(); ++i) out.vertex(across[i]);
+  d = back.size() / 2;
+  if (d + 1 < back.size()) fan(along[1], back.subspan(d));
+  out.begin(geometry::Primitive::triangle_fan);
+  out.vertex(opposite[n_opposite - 2]);
+  for (std::size_t i = 0; i <= d; ++i) out.vertex(back[i]);
+  out.vertex(along[1]);
+
+  std::size_t along_high = n_along - 2, along_low = 1, opposite_low = 1, opposite_high = n_opposite - 2;
+  if (n_along < n_opposite) {
+    const std::size_t surplus = n_opposite - n_along, half = surplus / 2;
+    opposite_low = 1 + half;
+    opposite_high = n_opposite - 2 - (surplus - half);
+    if (opposite_low > 1) fan(along[n_along - 2], opposite.subspan(1, opposite_low));
+    if (opposite_high < n_opposite - 2) fan(along[1], opposite.subspan(opposite_high, n_opposite - 1 - opposite_high));
+  } else if (n_along > n_opposite) {
+    const std::size_t surplus = n_along - n_opposite, half = surplus / 2;
+    along_high = n_along - 2 - half;
+    along_low = 1 + surplus - half;
+    if (along_high < n_along - 2) fan(opposite[1], along.subspan(along_high, n_along - 1 - along_high));
+    if (along_low > 1) fan(opposite[n_opposite - 2], along.subspan(1, along_low));
+  }
+  if (along_high <= along_low) return;
+  out.begin(geometry::Primitive::quad_strip);
+  for (std::size_t i = along_high, j = opposite_low; i + 1 > along_low; --i, ++j) {
+    out.vertex(along[i]);
+    out.vertex(opposite[j]);
+  }
+}
+
+void triangulate_thin_rectangle(MeshBuilder& out, const Sides& sides, const Steps& steps) {
+  // slice_new's choice: the top and bottom as the long sides on a surface linear in v, the left
+  // and right on one linear in u (and not in v), else the pair with more points.
+  const bool left_and_right =
+      !steps.v_linear && (steps.u_linear || sides.top.size() + sides.bottom.size() <
+                                                sides.left.size() + sides.right.size());
+  if (left_and_right)
+    triangulate_sides(out, sides.left, sides.right, sides.bottom, sides.top);
+  else
+    triangulate_sides(out, sides.top, sides.bottom, sides.left, sides.right);
+}
+
+// Whether libnurbs' grid over the rectangle has an interior line each way
+// (slice_new: a u step above the width, or a v step of the height or more,
+// leaves none).
+bool has_interior_grid(const Rectangle& rect, const Steps& steps) {
+  return steps.du <= rect.u_max - rect.u_min && steps.dv < rect.v_max - rect.v_min;
+}
+
 // One rectangle of the domain as libnurbs tessellates it: a grid over the
 // rectangle at the interior steps, fans from each side to the nearest grid
-// line, quad strips between; false where the grid has no interior line one
-// way (libnurbs' triangulateRect, not done here).
-bool tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, std::span<const Sample> left,
-                          std::span<const Sample> right) {
+// line, quad strips between; where the grid has no interior line one way,
+// libnurbs' triangulateRect above. The sides' points: `left` and `right`
+// run up in v, `bottom` and `top` up in u.
+struct SidePoints {
+  std::vector<Sample> left, right, bottom, top;
+};
+
+void tessellate_rectangle(MeshBuilder& out, const Rectangle& rect, const Steps& steps, const SidePoints& sides) {
   const float width = rect.u_max - rect.u_min, height = rect.v_max - rect.v_min;
-  const int u_lines = steps.du > width ? 0 : 1 + int(width / steps.du);
-  const int v_lines = steps.dv >= height ? 0 : int(height / steps.dv);
-  if (u_lines < 1 || v_lines < 1) return false;
-  const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, u_lines);
-  const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, v_lines);
-  const std::vector<Sample> top = row_at_v(rect.v_max, std::vector<float>{rect.u_min, rect.u_max});
-  const std::vector<Sample> bottom = row_at_v(rect.v_min, std::vector<float>{rect.u_min, rect.u_max});
+  if (!has_interior_grid(rect, steps)) {
+    // The loop's own directions: the top towards -u, the left towards -v.
+    Sides loop;
+    for (std::size_t k = sides.top.size(); k-- > 0;) loop.top.push_back(sides.top[k].uv);
+    for (std::size_t k = sides.left.size(); k-- > 0;) loop.left.push_back(sides.left[k].uv);
+    for (const Sample& sample : sides.bottom) loop.bottom.push_back(sample.uv);
+    for (const Sample& sample : sides.right) loop.right.push_back(sample.uv);
+    return triangulate_thin_rectangle(out, loop, steps);
+  }
+  const std::vector<float> us = grid_lines(rect.u_min, rect.u_max, 1 + int(width / steps.du));
+  const std::vector<float> vs = grid_lines(rect.v_min, rect.v_max, int(height / steps.dv));
+  const std::vector<Sample>& left = sides.left;
+  const std::vector<Sample>& right = sides.right;
+  const std::vector<Sample>& top = sides.top;
+  const std::vector<Sample>& bottom = sides.bottom;
   join_rows(out, top, row_at_v(vs.back(), us));
   join_rows(out, row_at_v(vs.front(), us), bottom);
   join_rows(out, left, column_at_u(us.front(), vs));
   join_rows(out, column_at_u(us.back(), vs), right);
   emit_grid(out, us, vs);
-  return true;
 }
 
 // A horizontal edge of a loop at v, running from u = from to u = to.
@@ -509,7 +683,8 @@ class RectanglePieces {
     cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   }
 
-  // Nothing where two holes overlap within a slab or a piece's grid has no interior line.
+  // Nothing where two holes overlap within a slab, or where a piece without an interior grid
+  // has a hole's edge on a side (libnurbs' monotone triangulation, not done here).
   std::optional<geometry::Mesh> tessellate() {
     if (!split(0, cuts_.size(), outer_.u_min, outer_.u_max)) return std::nullopt;
     return out_.take();
@@ -554,9 +729,13 @@ class RectanglePieces {
       if (ceiling < floor) return false;
       if (ceiling > floor) {
         const Rectangle piece{u0, u1, floor, ceiling};
-        const std::vector<Sample> left = side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_);
-        const std::vector<Sample> right = side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_);
-        if (!tessellate_rectangle(out_, piece, steps_, left, right)) return false;
+        if (!has_interior_grid(piece, steps_) &&
+            !(hole_edges_on(u0, floor, ceiling, holes_).empty() && hole_edges_on(u1, floor, ceiling, holes_).empty()))
+          return false;
+        const SidePoints sides{side_points(u0, floor, ceiling, steps_.dv, u0 == outer_.u_min, holes_),
+                               side_points(u1, floor, ceiling, steps_.dv, u1 == outer_.u_max, holes_),
+                               row_at_v(floor, std::vector<float>{u0, u1}), row_at_v(ceiling, std::vector<float>{u0, u1})};
+        tessellate_rectangle(out_, piece, steps_, sides);
       }
       if (k < spanning.size()) floor = spanning[k].v_max;
     }
@@ -571,12 +750,133 @@ class RectanglePieces {
   std::vector<float> cuts_;  // interior u cuts, ascending
 };
 
+// An untrimmed patch: libnurbs trims it to its domain with a loop of its
+// own, whose sides it samples at the side steps (Subdivider::makeBorderTrim,
+// then its arc tessellator), and tessellates that rectangle. Under
+// GLU_DOMAIN_DISTANCE it draws untrimmed patches another way (a mesh of the
+// whole patch), not reproduced here.
+std::optional<geometry::Mesh> untrimmed_patch(const geometry::NurbsSurface& surface,
+                                              const geometry::Sampling& sampling) {
+  if (sampling.method == geometry::SamplingMethod::domain_distance) return std::nullopt;
+  const std::optional<Steps> steps = interior_steps(surface, sampling);
+  if (!steps) return std::nullopt;
+  const Rectangle domain{float(surface.knots_u.front()), float(surface.knots_u.back()),
+                         float(surface.knots_v.front()), float(surface.knots_v.back())};
+  const SidePoints sides{
+      column_at_u(domain.u_min, split_line_points(domain.v_min, domain.v_max, steps->v.low_side)),
+      column_at_u(domain.u_max, split_line_points(domain.v_min, domain.v_max, steps->v.high_side)),
+      row_at_v(domain.v_min, split_line_points(domain.u_min, domain.u_max, steps->u.low_side)),
+      row_at_v(domain.v_max, split_line_points(domain.u_min, domain.u_max, steps->u.high_side))};
+  MeshBuilder out(surface);
+  tessellate_rectangle(out, domain, *steps, sides);
+  return out.take();
+}
+
+// One Bézier patch of a surface of several knot spans, over its span.
+struct SpanPatch {
+  geometry::NurbsSurface net;  // order x order points, clamped knots over the span
+  Rectangle span;
+};
+
+// The surface split at its knots into Bézier patches, as libnurbs' quilts
+// hold it: [u span][v span], each way in ascending order.
+std::vector<std::vector<SpanPatch>> bezier_patches(const geometry::NurbsSurface& surface) {
+  // Each row of the net (fixed u index) in Bézier form along v ...
+  std::vector<std::vector<geometry::BezierCurve<4>>> rows;
+  std::vector<glm::dvec2> v_spans, u_spans;
+  for (int i = 0; i < surface.count_u; ++i) {
+    geometry::NurbsCurve row{surface.order_v, surface.knots_v, {}};
+    for (int j = 0; j < surface.count_v; ++j) row.points.push_back(surface.at(i, j));
+    rows.push_back(geometry::to_bezier(row, &v_spans));
+  }
+  // ... then each column of those pieces in Bézier form along u.
+  std::vector<std::vector<SpanPatch>> patches;
+  for (std::size_t b = 0; b < v_spans.size(); ++b) {
+    std::vector<std::vector<geometry::BezierCurve<4>>> columns;
+    for (int j = 0; j < surface.order_v; ++j) {
+      geometry::NurbsCurve column{surface.order_u, surface.knots_u, {}};
+      for (int i = 0; i < surface.count_u; ++i) column.points.push_back(rows[std::size_t(i)][b].points()[std::size_t(j)]);
+      columns.push_back(geometry::to_bezier(column, &u_spans));
+    }
+    patches.resize(u_spans.size());
+    for (std::size_t a = 0; a < u_spans.size(); ++a) {
+      SpanPatch patch;
+      patch.net.order_u = patch.net.count_u = surface.order_u;
+      patch.net.order_v = patch.net.count_v = surface.order_v;
+      patch.net.knots_u.assign(std::size_t(surface.order_u), u_spans[a].x);
+      patch.net.knots_u.resize(2 * std::size_t(surface.order_u), u_spans[a].y);
+      patch.net.knots_v.assign(std::size_t(surface.order_v), v_spans[b].x);
+      patch.net.knots_v.resize(2 * std::size_t(surface.order_v), v_spans[b].y);
+      for (int i = 0; i < surface.order_u; ++i)
+        for (int j = 0; j < surface.order_v; ++j)
+          patch.net.points.push_back(columns[std::size_t(j)][a].points()[std::size_t(i)]);
+      patch.span = {float(u_spans[a].x), float(u_spans[a].y), float(v_spans[b].x), float(v_spans[b].y)};
+      patches[a].push_back(std::move(patch));
+    }
+  }
+  return patches;
+}
+
+// A surface of several knot spans inside one rectangle (the domain when
+// untrimmed): libnurbs splits it at the knots (Subdivider::splitInS, then
+// splitInT) and tessellates each patch's share of the rectangle with that
+// patch's own steps, u spans ascending and within each the v spans (and
+// reports the patches in the reverse order). The
+// sides along knot lines are arcs the split made, sampled at the patch's
+// side steps, as are the domain's sides when untrimmed; a trimming loop's
+// own sides keep their corners only. These splits report no flat
+// triangles where they cross an edge (libnurbs shows degenerate triangles
+// only after its sampling split).
+std::optional<geometry::Mesh> spans_in_rectangle(const geometry::NurbsSurface& surface,
+                                                 const geometry::Sampling& sampling, const Rectangle& outer,
+                                                 bool untrimmed) {
+  MeshBuilder out(surface);
+  for (const std::vector<SpanPatch>& column : bezier_patches(surface)) {
+    for (const SpanPatch& patch : column) {
+      const Rectangle piece{std::max(outer.u_min, patch.span.u_min), std::min(outer.u_max, patch.span.u_max),
+                            std::max(outer.v_min, patch.span.v_min), std::min(outer.v_max, patch.span.v_max)};
+      if (!(piece.u_min < piece.u_max && piece.v_min < piece.v_max)) continue;
+      const std::optional<Steps> steps = interior_steps(patch.net, sampling);
+      if (!steps) return std::nullopt;
+      auto sampled = [&](bool loop_side) { return untrimmed || !loop_side; };
+      const float v_low = piece.v_min, v_high = piece.v_max, u_low = piece.u_min, u_high = piece.u_max;
+      auto vs = [&](bool loop_side, float step) {
+        return sampled(loop_side) ? split_line_points(v_low, v_high, step) : std::vector<float>{v_low, v_high};
+      };
+      auto us = [&](bool loop_side, float step) {
+        return sampled(loop_side) ? split_line_points(u_low, u_high, step) : std::vector<float>{u_low, u_high};
+      };
+      const SidePoints sides{column_at_u(u_low, vs(u_low == outer.u_min, steps->v.low_side)),
+                             column_at_u(u_high, vs(u_high == outer.u_max, steps->v.high_side)),
+                             row_at_v(v_low, us(v_low == outer.v_min, steps->u.low_side)),
+                             row_at_v(v_high, us(v_high == outer.v_max, steps->u.high_side))};
+      out.begin_patch();
+      tessellate_rectangle(out, piece, *steps, sides);
+    }
+  }
+  return out.take_patches_reversed();
+}
+
 }  // namespace
 
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                         const geometry::Sampling& sampling,
                                                         std::span<const geometry::TrimLoop> loops) {
-  if (loops.empty() || !single_bezier_patch(surface)) return std::nullopt;
+  if (!single_bezier_patch(surface)) {
+    // Several knot spans: untrimmed, or inside one rectangle without holes.
+    if (loops.empty()) {
+      if (sampling.method == geometry::SamplingMethod::domain_distance) return std::nullopt;
+      const Rectangle domain{float(surface.knots_u[std::size_t(surface.order_u - 1)]),
+                             float(surface.knots_u[std::size_t(surface.count_u)]),
+                             float(surface.knots_v[std::size_t(surface.order_v - 1)]),
+                             float(surface.knots_v[std::size_t(surface.count_v)])};
+      return spans_in_rectangle(surface, sampling, domain, true);
+    }
+    const std::optional<Rectangle> outer = loops.size() == 1 ? rectangle_of(loops[0]) : std::nullopt;
+    if (!outer) return std::nullopt;
+    return spans_in_rectangle(surface, sampling, *outer, false);
+  }
+  if (loops.empty()) return untrimmed_patch(surface, sampling);
   // One counter-clockwise rectangle; any other loops are holes, checked below to lie inside it.
   // Rectangular holes (or none) take libnurbs' cuts; others the cell cutting.
   const std::optional<Rectangle> rect = rectangle_of(loops[0]);
@@ -603,7 +903,7 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
   const int u_lines = du > width ? 0 : 1 + int(width / du);
   const int v_lines = dv >= height ? 0 : int(height / dv);
-  if (u_lines < 1 || v_lines < 1) return std::nullopt;  // libnurbs' triangulateRect, not done here
+  if (u_lines < 1 || v_lines < 1) return std::nullopt;  // libnurbs' monotone triangulation, not done here
   const std::vector<float> us = grid_lines(rect->u_min, rect->u_max, u_lines);
   const std::vector<float> vs = grid_lines(rect->v_min, rect->v_max, v_lines);
 

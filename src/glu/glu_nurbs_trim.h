@@ -14,7 +14,9 @@
 // but for some pieces' corner fans, in another order. Other holes are not
 // libnurbs' way: its slicer triangulates the pieces as monotone polygons;
 // here one grid is kept over the rectangle and the cells the holes cross
-// are cut by GLU's polygon tessellator.
+// are cut by GLU's polygon tessellator. An untrimmed patch is trimmed to its
+// domain by libnurbs' own loop, and a surface of several knot spans is split
+// at its knots into Bézier patches, each tessellated with its own steps.
 
 #include <optional>
 #include <span>
@@ -29,9 +31,15 @@ namespace glint::glu {
 
 // The patch tessellated as above, or nothing where the case is not covered
 // (several knot spans, loops of another shape, a hole reaching the fans
-// along the sides, rectangular holes that overlap, a grid of no interior
-// line one way, a control net that crosses infinity): those keep glint's
-// own trimming (geometry::tessellate).
+// along the sides, rectangular holes that overlap, a piece without an
+// interior grid line one way whose side runs along a hole's edge, other
+// holes over a grid of no interior line one way, a control net that crosses
+// infinity, a step under the minimum below which libnurbs halves the
+// patch): those keep glint's own tessellation (geometry::tessellate). A
+// rectangle thinner than one grid step takes libnurbs' triangulateRect. An
+// untrimmed patch (no loops) is libnurbs' too: it trims it to the domain by
+// a loop whose sides it samples at its side steps; not under
+// GLU_DOMAIN_DISTANCE, where libnurbs meshes the whole patch instead.
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);

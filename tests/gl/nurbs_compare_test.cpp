@@ -279,16 +279,39 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
   EXPECT_LE(unmatched, total / 100) << unmatched << " of Mesa's " << total << " triangles are not glint's";
 }
 
-// Expected areas: the domain (or trim.c's smaller rectangle) less the holes.
+// Expected areas: the domain (or trim.c's smaller rectangle) less the holes. thin_row's and
+// thin_slab's pieces between the holes are thinner than a grid step, libnurbs' triangulateRect, which
+// on a bilinear patch always takes the top and bottom as the long sides.
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                          testing::Values(std::pair{"hole", 1 - 0.09}, std::pair{"two_squares", 0.72 - 0.04 - 0.09},
                                          std::pair{"one_row", 1 - 0.08}, std::pair{"shared_cut", 1 - 0.12},
-                                         std::pair{"cut_through", 1 - 0.06 - 0.08}));
+                                         std::pair{"cut_through", 1 - 0.06 - 0.08},
+                                         std::pair{"thin_row", 1 - 0.12 - 0.116},
+                                         std::pair{"thin_slab", 1 - 0.04 - 0.042},
+                                         std::pair{"bilinear_thin_row", 1 - 0.12 - 0.116},
+                                         std::pair{"bilinear_thin_slab", 1 - 0.04 - 0.042}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.
 INSTANTIATE_TEST_SUITE_P(Rectangles, NurbsCompare,
                          testing::Values("outer", "inner_rectangle", "outer_domain_distance",
                                          "outer_parametric_error", "rational_outer"));
+
+// Untrimmed patches: libnurbs trims them to the domain itself, its sides sampled at the side steps.
+INSTANTIATE_TEST_SUITE_P(Untrimmed, NurbsCompare,
+                         testing::Values("untrimmed", "untrimmed_parametric_error", "untrimmed outline_polygon"));
+
+// Several knot spans (a 6 x 6 bicubic net, knots at thirds): libnurbs splits the surface at its knots
+// and tessellates each Bézier patch with its own steps, untrimmed, inside the domain's boundary and
+// inside a rectangle across the knot lines.
+INSTANTIATE_TEST_SUITE_P(Spans, NurbsCompare,
+                         testing::Values("spans", "spans_parametric_error", "spans_outer", "spans_inner",
+                                         "spans_inner outline_polygon"));
+
+// GLU_OUTLINE_POLYGON: libnurbs tessellates as for GLU_FILL and in tessellator mode reports the same
+// primitives (renderer mode only draws them as GL_LINE polygons), so the streams must be Mesa's.
+INSTANTIATE_TEST_SUITE_P(OutlinePolygon, NurbsCompare,
+                         testing::Values("outer outline_polygon", "inner_rectangle outline_polygon",
+                                         "outer_parametric_error outline_polygon", "rational_outer outline_polygon"));
 
 }  // namespace
