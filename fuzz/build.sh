@@ -31,7 +31,7 @@ for module in $scene_modules; do
   libs="$libs $out/lib/src/$module/libglint_$module.a"
 done
 cmake --build "$out/lib" --parallel "$jobs" --target $targets
-$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp -fsanitize=fuzzer $sanitize \
+$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -pthread -fsanitize=fuzzer $sanitize \
   -I"$root/include" -I"$root/src/io" "$root/fuzz/obj_mtl_fuzzer.cpp" \
   "$root/src/io/obj_chunk.cpp" "$root/src/io/obj_reader.cpp" "$root/src/io/mtl_reader.cpp" \
   "$root/src/io/obj_mesh.cpp" "$root/src/io/triangulate.cpp" "$root/src/io/model.cpp" "$root"/src/core/*.cpp \
@@ -45,7 +45,7 @@ if [ -d "$models" ]; then
 fi
 echo "built $out/obj_mtl_fuzzer; corpus: $out/corpus ($(ls "$out/corpus" | wc -l) seeds)"
 
-$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -fopenmp -fsanitize=fuzzer $sanitize -I"$root/include" \
+$cxx -std=c++20 -O1 -g -fno-omit-frame-pointer -pthread -fsanitize=fuzzer $sanitize -I"$root/include" \
   "$root/fuzz/scene_fuzzer.cpp" $libs \
   $(pkg-config --libs libpng libjpeg libhwy) -lassimp -o "$out/scene_fuzzer"
 find "$root/examples" "$root/tests/golden" -name '*.json' | while read -r f; do

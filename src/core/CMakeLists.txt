@@ -1,1 +1,1 @@
-glint_module(core DEPS OpenMP::OpenMP_CXX PRIVATE_DEPS PNG::PNG JPEG::JPEG)
+glint_module(core DEPS Threads::Threads PRIVATE_DEPS PNG::PNG JPEG::JPEG)

@@ -99,7 +99,7 @@ Shell build_against_mesa(const std::string& source, const std::string& binary) {
   return shell(std::string(GLINT_CXX_COMPILER) + " " + GLINT_REDBOOK_FLAGS + " " + object +
                " -Wl,--whole-archive " + GLINT_MESA_CAPTURE_LIBRARY + " -Wl,--no-whole-archive " + GLINT_CORE_LIBRARY + " -o " + binary + " " +
                pkg_config("--libs libpng libjpeg libhwy zlib glew glut glu gl") +
-               " -fopenmp -lm " + GLINT_MESA_WRAPS);
+               " -pthread -lm " + GLINT_MESA_WRAPS);
 }
 
 // Runs `binary` in `folder` (the programs read their data files from it)
