@@ -45,6 +45,7 @@
 
 #include "double_double.h"
 #include "escape_internal.h"
+#include "fixed_orbit.h"
 #include "large_table.h"
 #include "reference.h"
 
@@ -103,25 +104,6 @@ struct Mpfr {
   Mpfr(const Mpfr&) = delete;
   Mpfr& operator=(const Mpfr&) = delete;
 };
-
-FloatExp extended_of(const mpfr_t x) {
-  if (mpfr_zero_p(x)) return FloatExp(0.0);
-  long exponent = 0;
-  const double mantissa = mpfr_get_d_2exp(&exponent, x, MPFR_RNDN);
-  return FloatExp::from_parts(mantissa, exponent);
-}
-
-// x to about 106 bits (x needs no more than MPFR's working range).
-DoubleDoubleExp wide_of(const mpfr_t x, mpfr_t remainder) {
-  if (mpfr_zero_p(x)) return DoubleDoubleExp(0.0);
-  long exponent = 0;
-  const double hi = mpfr_get_d_2exp(&exponent, x, MPFR_RNDN);  // x ~ hi 2^exponent
-  mpfr_set_d(remainder, hi, MPFR_RNDN);
-  mpfr_mul_2si(remainder, remainder, exponent, MPFR_RNDN);
-  mpfr_sub(remainder, x, remainder, MPFR_RNDN);  // exact: remainder has x's precision
-  mpfr_mul_2si(remainder, remainder, -exponent, MPFR_RNDN);
-  return DoubleDoubleExp::from_parts(hi, mpfr_get_d(remainder, MPFR_RNDN), exponent);
-}
 
 // The orbit's doubles handed from the thread that computes them to one that
 // reads them in order as they come (the restart series), a block at a time.
@@ -226,20 +208,30 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
     mpfr_set_str(zi.v, params.view.im.c_str(), 10, MPFR_RNDN);
   }
   const std::size_t max = params.max_iterations;
-  if (progress != nullptr) {
-    ref.z.reserve(max + 1);
-    if (extended) ref.z_ext.reserve(max + 1);
-    if (wide) ref.z_wide.reserve(max + 1);
-  } else {
-    ref.z.reserve(std::min<std::size_t>(max + 1, std::size_t{1} << 22));
-  }
+  // Every copy at once (growing one copies it and touches new pages), in
+  // whole huge pages from half of one on (see Reference).
+  const std::size_t room = progress != nullptr ? max + 1 : std::min<std::size_t>(max + 1, std::size_t{1} << 22);
+  auto reserve = [room](auto& copy) {
+    const std::size_t per_page = huge_page_bytes / sizeof(copy[0]);
+    copy.reserve(room < per_page / 2 ? room : (room + per_page - 1) / per_page * per_page);
+  };
+  reserve(ref.z);
+  if (extended) reserve(ref.z_ext);
+  if (wide) reserve(ref.z_wide);
+  // z^2 + c in fixed point where it applies (see fixed_orbit.h), else MPFR.
+  std::optional<FixedOrbit> fixed;
+  if (params.power == 2) fixed = FixedOrbit::start(zr.v, zi.v, cr.v, ci.v, precision);
   // Stores Z_n in every copy; true where the orbit ends at n.
-  auto store = [&](std::size_t n, mpfr_srcptr re, mpfr_srcptr im) {
-    const Complex<double> value{mpfr_get_d(re, MPFR_RNDN), mpfr_get_d(im, MPFR_RNDN)};
+  auto store = [&](std::size_t n) {
+    const Complex<double> value =
+        fixed ? fixed->z() : Complex<double>{mpfr_get_d(zr.v, MPFR_RNDN), mpfr_get_d(zi.v, MPFR_RNDN)};
     ref.z.push_back(value);
     if (feed != nullptr) feed->push(value);
-    if (extended) ref.z_ext.push_back({extended_of(re), extended_of(im)});
-    if (wide) ref.z_wide.push_back({wide_of(re, remainder.v), wide_of(im, remainder.v)});
+    if (extended)
+      ref.z_ext.push_back(fixed ? fixed->z_extended() : Complex<FloatExp>{extended_of(zr.v), extended_of(zi.v)});
+    if (wide)
+      ref.z_wide.push_back(fixed ? fixed->z_wide()
+                                 : Complex<DoubleDoubleExp>{wide_of(zr.v, remainder.v), wide_of(zi.v, remainder.v)});
     if (n == max || norm(value) > 4.0) {
       ref.length = n;
       if (progress != nullptr) progress->publish(n + 1);
@@ -249,10 +241,12 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
     return false;
   };
   for (std::size_t n = 0;; ++n) {
-    if (store(n, zr.v, zi.v)) break;
+    if (store(n)) break;
     if ((n & 4095) == 0 && control.cancel != nullptr && control.cancel->load(std::memory_order_relaxed))
       return make_error("interrupted");
-    if (params.power == 2) {  // two products, not three: x^2 - y^2 = (x + y)(x - y)
+    if (fixed) {
+      fixed->step();  // |Z|^2 <= 4, as step needs: store ends the orbit otherwise
+    } else if (params.power == 2) {  // two products, not three: x^2 - y^2 = (x + y)(x - y)
       mpfr_add(t1.v, zr.v, zi.v, MPFR_RNDN);
       mpfr_sub(t2.v, zr.v, zi.v, MPFR_RNDN);
       mpfr_mul(t3.v, zr.v, zi.v, MPFR_RNDN);

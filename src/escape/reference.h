@@ -11,6 +11,7 @@
 #include <glint/escape/extended_float.h>
 
 #include "double_double.h"
+#include "large_table.h"
 
 namespace glint::escape::detail {
 
@@ -36,10 +37,13 @@ T norm(const Complex<T>& a) {
   return a.re * a.re + a.im * a.im;
 }
 
+// The copies are LargeTables for their huge pages: an orbit's first touches
+// of 4 KiB pages cost a quarter of its time (page faults, about 25 ms of
+// 100 at 4e533 on the 2-core VM).
 struct Reference {
-  std::vector<Complex<double>> z;                // Z_0 .. Z_N
-  std::vector<Complex<FloatExp>> z_ext;          // the same, for extended views
-  std::vector<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
+  LargeTable<Complex<double>> z;                // Z_0 .. Z_N
+  LargeTable<Complex<FloatExp>> z_ext;          // the same, for extended views
+  LargeTable<Complex<DoubleDoubleExp>> z_wide;  // the same, for wide precision
   std::size_t length = 0;                        // N: the last stored index
 };
 

@@ -59,8 +59,8 @@ class Writer {
     value(std::uint64_t{s.size()});
     raw(s.data(), s.size());
   }
-  template <class T>
-  void values(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void values(const std::vector<T, Allocator>& v) {
     raw(v.data(), v.size() * sizeof(T));
   }
 
@@ -86,8 +86,8 @@ class Reader {
     at_ += size;
     return true;
   }
-  template <class T>
-  bool values(std::vector<T>& v, std::size_t count) {
+  template <class T, class Allocator>
+  bool values(std::vector<T, Allocator>& v, std::size_t count) {
     if (count > left() / sizeof(T)) return false;
     v.resize(count);
     return raw(v.data(), count * sizeof(T));

@@ -51,7 +51,7 @@ ViewAndPreview at_location(const std::string& name) {
 }
 
 template <class T>
-bool same_values(const std::vector<T>& a, const std::vector<T>& b) {
+bool same_values(const detail::LargeTable<T>& a, const detail::LargeTable<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
