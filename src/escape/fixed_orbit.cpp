@@ -106,10 +106,11 @@ DoubleDoubleExp fixed_to_wide(const FixedMagnitude& x, bool negative, std::span<
       mpn_neg(rest.data(), rest.data(), static_cast<mp_size_t>(width));
       if (top_bits < limb_bits) rest[width - 1] &= (mp_limb_t{1} << top_bits) - 1;
     }
-    // rest 2^-F 2^-(exponent + 53): the part below hi in hi's units.
-    lo = fixed_to_double({rest, x.fraction_bits + r.exponent + 53}, r.rounded_up);
+    // rest 2^-F 2^-(exponent + 53): the part below hi in hi's units (+0
+    // where none is left, as MPFR's exact difference is).
+    lo = fixed_to_double({rest, x.fraction_bits + r.exponent + 53}, negative != r.rounded_up);
   }
-  return DoubleDoubleExp::from_parts(negative ? -hi : hi, negative ? -lo : lo, r.exponent + 53);
+  return DoubleDoubleExp::from_parts(negative ? -hi : hi, lo, r.exponent + 53);
 }
 
 FloatExp extended_of(mpfr_srcptr x) {
