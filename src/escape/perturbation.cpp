@@ -3,8 +3,9 @@
 // types and invariants about radii and rebasing that must be read together;
 // the SIMD kernel is apart in perturbation_simd.cpp.)
 //
-// Deep zoom: one reference orbit Z_n at the centre, computed with MPFR at
-// the precision the zoom needs, and every pixel iterating only its small
+// Deep zoom: one reference orbit Z_n at the centre, computed at the
+// precision the zoom needs (in fixed point for z^2 + c, fixed_orbit.h, else
+// with MPFR), and every pixel iterating only its small
 // difference dz from it in hardware floating point:
 //   z_n = Z_m + dz,  dz' = dz (Z^(d-1) + Z^(d-2) z + ... + z^(d-1)) + dc
 // (for d = 2: dz' = dz (2 Z + dz) + dc), with
