@@ -71,7 +71,8 @@ Result<ReferenceOrbit> broadcast_reference_orbit(const cluster::Session& session
   ReferenceOrbit orbit;
   Status computed;
   if (session.is_root()) {
-    auto result = escape::compute_reference_orbit(params);
+    // The table of params' own view is built as the orbit is (its render then reads it).
+    auto result = escape::compute_reference_orbit_with_table(params, params);
     if (result)
       orbit = std::move(*result);
     else

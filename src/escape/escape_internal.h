@@ -144,7 +144,10 @@ bool wide_reference_wanted(const EscapeParams& params);
 // least its precision, with the copies the view reads), else against an
 // orbit of its own.
 // With `bla` (not null), the BLA table comes from it when it holds the one
-// for this view's spacing, and is kept there when built.
+// for this view's spacing, and is kept there when built. Against an orbit
+// of its own, the table is built alongside it (as compute_reference_with_table
+// does) where that applies and a thread is free: with 3 threads or more, or
+// where the restart series do not take the second one.
 Status render_perturbation(const EscapeParams& params, const ViewGeometry& geometry, bool extended, EscapeField& field,
                            const RenderControl& control, const Reference* given = nullptr, BlaCache* bla = nullptr);
 

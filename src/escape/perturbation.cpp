@@ -1424,18 +1424,36 @@ constexpr std::uint32_t scalar_plain_run = 1;
 constexpr std::size_t shortest_scalar_skip = 32;
 
 // The kernel's reference: Z_m and the squared radius of the BLA entry of
-// vector_exit_level starting at m (0 where none starts there) for every m.
-LargeTable<double> kernel_reference(const Reference& ref, const BlaTable<double>* bla) {
-  LargeTable<double> out;
-  out.resize(4 * (ref.length + 1));
-  for (std::size_t m = 0; m <= ref.length; ++m) {
-    out[4 * m] = ref.z[m].re;
-    out[4 * m + 1] = ref.z[m].im;
-    out[4 * m + 2] = 0.0;
-    out[4 * m + 3] = 0.0;
-    if (bla != nullptr && m > 0 && !bla->first.empty() && bla->first[m + 1] - bla->first[m] > vector_exit_level)
-      out[4 * m + 2] = bla->entries[bla->first[m] + vector_exit_level].radius2;
-  }
+// vector_exit_level starting at m (0 where none starts there) for every m,
+// filled in parallel (5e227's 37 MB: its page faults and writes were the
+// longest serial step between the table and the tiles); and the largest of
+// those radii.
+struct KernelReference {
+  LargeTable<double> values;
+  double max_exit_radius2 = 0.0;
+};
+
+KernelReference kernel_reference(const Reference& ref, const BlaTable<double>* bla, unsigned threads) {
+  KernelReference out;
+  out.values.resize(4 * (ref.length + 1));
+  constexpr std::size_t chunk = std::size_t{1} << 16;
+  const std::size_t chunks = ref.length / chunk + 1;
+  std::vector<double> chunk_max(chunks, 0.0);
+  parallel_for(chunks, threads, [&](std::size_t c) {
+    double largest = 0.0;
+    for (std::size_t m = c * chunk; m <= std::min(ref.length, (c + 1) * chunk - 1); ++m) {
+      double* v = &out.values[4 * m];
+      v[0] = ref.z[m].re;
+      v[1] = ref.z[m].im;
+      v[2] = 0.0;
+      v[3] = 0.0;
+      if (bla != nullptr && m > 0 && !bla->first.empty() && bla->first[m + 1] - bla->first[m] > vector_exit_level)
+        v[2] = bla->entries[bla->first[m] + vector_exit_level].radius2;
+      largest = std::max(largest, v[2]);
+    }
+    chunk_max[c] = largest;
+  });
+  out.max_exit_radius2 = *std::max_element(chunk_max.begin(), chunk_max.end());
   return out;
 }
 
@@ -1495,9 +1513,8 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
                            const RenderControl& control, const std::vector<RestartSeries>* series_runs = nullptr) {
   const bool mandelbrot = params.kind == SetKind::mandelbrot;
   const bool extended = extended_bla != nullptr;
-  const LargeTable<double> reference = kernel_reference(ref, bla);
-  double max_exit_radius2 = 0;
-  for (std::size_t m = 0; m <= ref.length; ++m) max_exit_radius2 = std::max(max_exit_radius2, reference[4 * m + 2]);
+  const KernelReference kernel = kernel_reference(ref, bla, params.threads);
+  const LargeTable<double>& reference = kernel.values;
   const BlaTable<double> no_bla;
   const BlaTable<FloatExp> no_extended_bla;
   Context<double> ctx{params, ref, bla != nullptr ? *bla : no_bla, mandelbrot, extended, false};
@@ -1649,7 +1666,7 @@ Status render_tiles_vector(const EscapeParams& params, const ViewGeometry& geome
       batch.ref_length = ref.length;
       batch.leave_for_bla = bla != nullptr;
       batch.leave_when_tiny = extended;
-      batch.max_exit_radius2 = max_exit_radius2;
+      batch.max_exit_radius2 = kernel.max_exit_radius2;
       batch.exit_index_mask = (std::uint32_t{2} << vector_exit_level) - 1;
       batch.restart_radius2 = restart_radius2;
       batch.dzr = batch_dzr;
@@ -1935,13 +1952,22 @@ class TableAlongside {
 constexpr std::uint32_t max_iterations_alongside = std::uint32_t{1} << 22;
 constexpr std::uint32_t min_iterations_alongside = std::uint32_t{1} << 14;
 
+// Whether a render of `table_params` has its table built alongside an orbit of its iterations.
+bool table_alongside_applies(const EscapeParams& table_params) {
+  return table_params.use_bla && table_params.max_iterations <= max_iterations_alongside &&
+         table_params.max_iterations >= min_iterations_alongside && thread_count(table_params) >= 2;
+}
+
+// The orbit, with the table of `table_params` alongside, kept in `cache`.
+// With a feed (the restart series), it is closed as soon as the orbit ends,
+// so that its reader does not wait for the rest of the table.
 template <class T>
 Status orbit_with_table(const EscapeParams& params, const ViewGeometry& geometry, bool extended, bool wide,
                         const EscapeParams& table_params, const T& dc_max, const FloatExp& cache_dc_max,
-                        const RenderControl& control, Reference& ref, BlaCache& cache) {
+                        const RenderControl& control, Reference& ref, BlaCache& cache, OrbitFeed* feed = nullptr) {
   TableAlongside<T> alongside(table_params, ref, dc_max);
-  const Status orbit =
-      compute_reference(params, geometry, extended, wide, control, ref, nullptr, &alongside.progress());
+  const Status orbit = compute_reference(params, geometry, extended, wide, control, ref, feed, &alongside.progress());
+  if (feed != nullptr) feed->close();
   GLINT_TRY(orbit);
   const auto table = alongside.finish(thread_count(table_params));
   const std::lock_guard guard(cache.lock);
@@ -1959,10 +1985,7 @@ Status compute_reference_with_table(const EscapeParams& params, const ViewGeomet
                                     const EscapeParams& table_params, const RenderControl& control, Reference& ref,
                                     BlaCache& cache) {
   auto alone = [&] { return compute_reference(params, geometry, extended, wide, control, ref, nullptr); };
-  if (!table_params.use_bla || table_params.max_iterations != params.max_iterations ||
-      params.max_iterations > max_iterations_alongside || params.max_iterations < min_iterations_alongside ||
-      thread_count(table_params) < 2)
-    return alone();
+  if (table_params.max_iterations != params.max_iterations || !table_alongside_applies(table_params)) return alone();
   auto table_geometry = decode_view(table_params);
   if (!table_geometry || renders_directly(*table_geometry)) return alone();
   const bool table_extended = renders_extended(*table_geometry);
@@ -2016,9 +2039,22 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
       thread_count(params) >= 2)
     series = std::make_unique<SeriesAlongside>(params, dc_max.to_double());
   Reference computed;
+  BlaCache own_cache;  // where the caller keeps no table: the one built alongside the orbit, for bla_for to find
   if (given == nullptr) {
-    const Status orbit = compute_reference(params, geometry, extended, wide, control, computed,
-                                           series != nullptr ? &series->feed() : nullptr);
+    OrbitFeed* feed = series != nullptr ? &series->feed() : nullptr;
+    Status orbit;
+    // The table takes the thread the restart series leave, if any: with
+    // both on the one spare core, their work is no less, and the table's
+    // separate levels (then gathered) touch more memory than build_bla.
+    if (table_alongside_applies(params) && (series == nullptr || thread_count(params) >= 3)) {
+      if (cache == nullptr) cache = &own_cache;
+      orbit = extended ? orbit_with_table<FloatExp>(params, geometry, true, wide, params, dc_max, dc_max, control,
+                                                    computed, *cache, feed)
+                       : orbit_with_table<double>(params, geometry, false, wide, params, dc_max.to_double(), dc_max,
+                                                  control, computed, *cache, feed);
+    } else {
+      orbit = compute_reference(params, geometry, extended, wide, control, computed, feed);
+    }
     if (series != nullptr) series->orbit_done();
     GLINT_TRY(orbit);
   }

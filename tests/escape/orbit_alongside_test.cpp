@@ -140,6 +140,48 @@ TEST(OrbitAlongside, TableIsTheRendersForAnOrbitRunningToItsIterations) {
   expect_same_orbit_and_table(views, false);
 }
 
+// A render that computes its own orbit (as the in-process renders do)
+// builds its table alongside it, beside the restart series: the table is the
+// one it builds after a given orbit, and so are the counts.
+void expect_render_alongside_is_render_after(const std::string& location, bool extended) {
+  EscapeParams view = at_location(location).view;
+  view.width = 64;
+  view.height = 48;
+  auto geometry = detail::decode_view(view);
+  ASSERT_TRUE(geometry.ok());
+  ASSERT_EQ(detail::renders_extended(*geometry), extended);
+  auto blank_field = [&] {
+    EscapeField field;
+    field.width = view.width;
+    field.height = view.height;
+    field.max_iterations = view.max_iterations;
+    field.power = view.power;
+    field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
+    field.smooth.assign(field.counts.size(), 0.0f);
+    return field;
+  };
+  detail::BlaCache built_alongside, built_after;
+  EscapeField alongside = blank_field(), after = blank_field();
+  ASSERT_TRUE(detail::render_perturbation(view, *geometry, extended, alongside, {}, nullptr, &built_alongside).ok());
+  detail::Reference plain;
+  ASSERT_TRUE(
+      detail::compute_reference(view, *geometry, extended, detail::wide_reference_wanted(view), {}, plain).ok());
+  ASSERT_TRUE(detail::render_perturbation(view, *geometry, extended, after, {}, &plain, &built_after).ok());
+  ASSERT_NE(built_alongside.table, nullptr);
+  EXPECT_TRUE(detail::same_bla_table(built_alongside, built_after));
+  EXPECT_EQ(alongside.counts, after.counts);
+  EXPECT_EQ(alongside.smooth, after.smooth);
+  EXPECT_GT(alongside.stats.bla_steps, 0u);
+}
+
+TEST(OrbitAlongside, RenderOfItsOwnOrbitBuildsTheSameTableAt1e50InDoubles) {
+  expect_render_alongside_is_render_after("1e50.txt", false);
+}
+
+TEST(OrbitAlongside, RenderOfItsOwnOrbitBuildsTheSameTableAt4e533InFloatExp) {
+  expect_render_alongside_is_render_after("4e533.txt", true);
+}
+
 TEST(OrbitAlongside, CancelledOrbitKeepsNoTable) {
   const ViewAndPreview views = at_location("1e50.txt");
   std::atomic<bool> cancel{true};

@@ -63,7 +63,8 @@ Result<ReferenceOrbit> compute_reference_orbit(const EscapeParams& params, const
 // and kept with the orbit as that render would keep it (the same entries:
 // its pixels are the same). For the explorer's first view of a location,
 // whose preview (the same view at an eighth of the size) can then start a
-// few ms after its orbit instead of building its table after it.
+// few ms after its orbit instead of building its table after it; and for
+// the CLI's renders, whose table is their own view's.
 // table_view must be a view the orbit serves but for its size (the same
 // set, centre and iterations). Without a second thread, or for a view of
 // under 2^14 or over 2^22 iterations, the table is left to the render.
