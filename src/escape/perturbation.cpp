@@ -793,6 +793,7 @@ std::vector<RestartSeries> restart_series_runs(const EscapeParams& params, Orbit
   runs.resize(bins);
   std::vector<std::size_t> entry_of(bins);
   std::vector<double> r(bins), eta(bins, 0.0), p(bins), tail(bins);
+  std::vector<double> next_eta(bins);
   for (std::size_t i = 0; i < bins; ++i) {
     entry_of[i] = i;
     r[i] = std::ldexp(1.0, static_cast<int>(RestartTable<double>::top - static_cast<std::int64_t>(i)));
@@ -851,17 +852,25 @@ std::vector<RestartSeries> restart_series_runs(const EscapeParams& params, Orbit
       for (std::size_t k = 2; k <= order; ++k) rho_power *= rho;
       tail[q] = high * rho_power;
     }
+    // Every open run's next bound first, in a loop of its own that the
+    // compiler vectorises (its divisions, one run at a time, were half the
+    // series' time); then the runs whose bound no longer holds are closed,
+    // from the last (a closed run's place takes the last open one's, seen
+    // already), and the others take theirs.
+    for (std::size_t q = 0; q < open; ++q) {
+      const double linear = a_abs * r[q];
+      const double half_linear_over_z = linear / (2.0 * z_abs);
+      next_eta[q] = eta[q] * (1.0 + (linear * p[q] + beta) / z_abs + eta[q] * half_linear_over_z) +
+                    half_linear_over_z * tail[q] + p[q] * beta / z_abs + beta * (beta / (2.0 * z_abs * linear));
+    }
     for (std::size_t q = open; q-- > 0;) {
       const double linear = a_abs * r[q];
       const bool valid = eta[q] <= bla_epsilon / 2 && p[q] <= 2.0 && z_abs + linear * (p[q] + eta[q]) + beta <= 2.0 &&
                          z_abs > 0.0 && linear > 0.0 && below_last;
-      if (!valid) {
+      if (valid)
+        eta[q] = next_eta[q];
+      else
         close(q, n);
-        continue;
-      }
-      const double half_linear_over_z = linear / (2.0 * z_abs);
-      eta[q] = eta[q] * (1.0 + (linear * p[q] + beta) / z_abs + eta[q] * half_linear_over_z) +
-               half_linear_over_z * tail[q] + p[q] * beta / z_abs + beta * (beta / (2.0 * z_abs * linear));
     }
     if (open == 0) break;
     previous_c = c;
