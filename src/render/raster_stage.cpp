@@ -482,6 +482,17 @@ class Rasterizer {
     return longest <= most;
   }
 
+  // The block kernel over the framebuffer, under the draw's depth and colour write state.
+  void shade_in_framebuffer(TriangleBlock& block) {
+    block.depth_test = state_.depth_test;
+    block.depth_write = state_.depth_write;
+    block.color_write_mask = state_.color_write_mask;
+    block.depth_pixels = fb_.depth_row(0);
+    block.color_pixels = fb_.color_row(0);
+    block.stride = fb_.width();
+    shade_triangle_block(block);
+  }
+
   // What triangle() does with a SmallSetup (the smooth kernel, short edges):
   // the same block, its edge functions moved from the box's first pixel to
   // the first of its part of the tile.
@@ -505,13 +516,7 @@ class Rasterizer {
     block.constant_q = t.q.fx == 0;
     block.smooth = true;
     for (int c = 0; c < 4; ++c) block.color[c] = t.color[c];
-    block.depth_test = state_.depth_test;
-    block.depth_write = state_.depth_write;
-    block.color_write_mask = state_.color_write_mask;
-    block.depth_pixels = fb_.depth_row(0);
-    block.color_pixels = fb_.color_row(0);
-    block.stride = fb_.width();
-    shade_triangle_block(block);
+    shade_in_framebuffer(block);
   }
 
   // A triangle with short edges: its part of the tile in one call of the block kernel.
@@ -537,13 +542,7 @@ class Rasterizer {
       for (int c = 0; c < 4; ++c) block.color[c] = planes[layout_.color + c];
     }
     block.flat_color = flat_packed;
-    block.depth_test = state_.depth_test;
-    block.depth_write = state_.depth_write;
-    block.color_write_mask = state_.color_write_mask;
-    block.depth_pixels = fb_.depth_row(0);
-    block.color_pixels = fb_.color_row(0);
-    block.stride = fb_.width();
-    shade_triangle_block(block);
+    shade_in_framebuffer(block);
   }
 
   // llvmpipe's lines (lp_setup_line.c), reproduced on purpose: the diamond-exit rule
