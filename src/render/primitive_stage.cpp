@@ -80,9 +80,8 @@ float polygon_depth_offset(const glm::vec4& v0, const glm::vec4& v1, const glm::
 // A vertex's window depth moved by an offset, clamped to the depth range's [0, 1] as the draw module clamps it.
 float offset_depth(float z, float offset) { return std::clamp(z + offset, 0.0f, 1.0f); }
 
-// Stores and bins the triangle the filter set up at `slot` (FilterBlock::set_up).
-void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot, bool back_facing) {
-  const auto s = std::size_t(slot);
+// The edge functions of the triangle the filter set up at `slot`, from its snapped corners.
+TriangleSetup filtered_edges(const FilterBlock& block, std::size_t s) {
   std::int64_t fx[3], fy[3];
   for (int k = 0; k < 3; ++k) {
     fx[k] = block.corner_x[k][s];
@@ -90,6 +89,13 @@ void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot,
   }
   TriangleSetup t;
   set_edges(t, fx, fy);
+  return t;
+}
+
+// Stores and bins the triangle the filter set up at `slot` (FilterBlock::set_up).
+void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot, bool back_facing) {
+  const auto s = std::size_t(slot);
+  TriangleSetup t = filtered_edges(block, s);
   t.x0 = block.box_x0[s];
   t.y0 = block.box_y0[s];
   t.x1 = block.box_x1[s];
@@ -109,13 +115,7 @@ void add_filtered_triangle(ScreenWork& work, const FilterBlock& block, int slot,
 // whose triangles take the smooth kernel) and bins it.
 void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
   const auto s = std::size_t(slot);
-  std::int64_t fx[3], fy[3];
-  for (int k = 0; k < 3; ++k) {
-    fx[k] = block.corner_x[k][s];
-    fy[k] = block.corner_y[k][s];
-  }
-  TriangleSetup edges;
-  set_edges(edges, fx, fy);
+  const TriangleSetup edges = filtered_edges(block, s);
   const int x0 = block.box_x0[s], y0 = block.box_y0[s], x1 = block.box_x1[s], y1 = block.box_y1[s];
   const auto index = std::uint32_t(work.small.size()) | small_flag;
   SmallSetup& t = work.small.emplace_back();
