@@ -1,9 +1,10 @@
 // Stage 2, primitive assembly and clipping, handing each primitive to
 // stage 3, set-up and binning (setup.h): the draw's ranges are cut into
-// chunks of about 16384 triangles, set up in parallel. A triangle goes
-// through the SIMD filter (triangle_filter.h) or straight to assembly, is
-// clipped where it crosses a plane, faced, culled, given its flat colour and
-// filled (set-up) or drawn as its edges or vertices (glPolygonMode).
+// chunks of about 16384 triangles (smaller towards the end on several
+// threads), set up in parallel. A triangle goes through the SIMD filter
+// (triangle_filter.h) or straight to assembly, is clipped where it crosses a
+// plane, faced, culled, given its flat colour and filled (set-up) or drawn as
+// its edges or vertices (glPolygonMode).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -23,15 +24,34 @@
 namespace glint::render::detail {
 namespace {
 
-// Cuts `ranges` into pieces, grouped into chunks of about chunk_triangles
-// triangles (lines and points count one each) in submission order: chunk c
-// is pieces [chunk_first[c], chunk_first[c + 1]).
-void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, std::vector<Piece>& pieces,
+// Cuts `ranges` into pieces, grouped into chunks in submission order: chunk
+// c is pieces [chunk_first[c], chunk_first[c + 1]). Chunks hold about
+// chunk_triangles triangles (lines and points count one each); on several
+// threads the last ones get smaller, each at most what is left over twice
+// the threads and at least min_chunk_triangles, because the loop's last chunk
+// is set up by one thread while the others wait for it (on the lit sphere a
+// full chunk is a millisecond of such waiting).
+void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, unsigned threads, std::vector<Piece>& pieces,
                        std::vector<std::size_t>& chunk_first) {
-  constexpr std::size_t chunk_triangles = 16384;
+  constexpr std::size_t chunk_triangles = 16384, min_chunk_triangles = 2048;
+  std::size_t left = 0;
+  for (const geometry::PrimitiveRange& range : ranges)
+    left += geometry::is_polygonal(range.type)
+                ? std::size_t(range.count / assembly_step(range.type)) * triangles_per_step(range.type)
+                : range.count;
+  const unsigned team = threads == 0 ? hardware_threads() : threads;
+  const auto chunk_target = [&] {
+    return team <= 1 ? chunk_triangles : std::clamp(left / (2 * std::size_t(team)), min_chunk_triangles, chunk_triangles);
+  };
   pieces.clear();
   chunk_first.assign(1, 0);
-  std::size_t chunk_size = 0;
+  std::size_t chunk_size = 0, target = chunk_target();
+  const auto close_chunk = [&] {
+    chunk_first.push_back(pieces.size());
+    left -= std::min(left, chunk_size);
+    chunk_size = 0;
+    target = chunk_target();
+  };
   for (std::uint32_t r = 0; r < ranges.size(); ++r) {
     const geometry::PrimitiveRange& range = ranges[r];
     if (!geometry::is_polygonal(range.type)) {
@@ -41,23 +61,17 @@ void split_into_chunks(std::span<const geometry::PrimitiveRange> ranges, std::ve
       const std::uint32_t step = assembly_step(range.type);
       const std::uint32_t per_step = triangles_per_step(range.type);
       for (std::uint32_t i = 0; i < range.count;) {
-        const std::size_t room = (chunk_triangles - std::min(chunk_size, chunk_triangles - 1)) / per_step;
+        const std::size_t room = (target - std::min(chunk_size, target - 1)) / per_step;
         const std::uint32_t end =
             std::uint32_t(std::min<std::size_t>(range.count, i + std::max<std::size_t>(room, 1) * step));
         pieces.push_back({r, i, end});
         chunk_size += std::size_t(end - i) / step * per_step;
         i = end;
-        if (chunk_size >= chunk_triangles) {
-          chunk_first.push_back(pieces.size());
-          chunk_size = 0;
-        }
+        if (chunk_size >= target) close_chunk();
       }
       continue;
     }
-    if (chunk_size >= chunk_triangles) {
-      chunk_first.push_back(pieces.size());
-      chunk_size = 0;
-    }
+    if (chunk_size >= target) close_chunk();
   }
   if (chunk_first.back() != pieces.size()) chunk_first.push_back(pieces.size());
 }
@@ -165,7 +179,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
   thread_local std::vector<std::size_t> chunk_buffer;
   std::vector<Piece>& pieces = piece_buffer;
   std::vector<std::size_t>& chunk_first = chunk_buffer;
-  split_into_chunks(ranges, pieces, chunk_first);
+  split_into_chunks(ranges, threads, pieces, chunk_first);
   const std::size_t chunk_count = chunk_first.size() - 1;
   thread_local std::vector<ScreenWork> work_buffer;
   std::vector<ScreenWork>& chunks = work_buffer;

@@ -101,6 +101,40 @@ TEST(ChunkedSetup, EqualsThePrimitivesDrawnCallByCall) {
   }
 }
 
+// On several threads the last chunks of a draw are smaller (down to 2,048
+// triangles), so their boundaries fall at other places for each thread
+// count. Added up with GL_ONE, GL_ONE in colours of about one unit, each
+// pixel counts the fragments that reach it whatever their order: a triangle
+// set up twice at a boundary, or lost there, changes the count.
+TEST(ChunkedSetup, EveryPrimitiveDrawnOnceWhateverTheThreads) {
+  Mesh mesh = walk_ranges(20000);
+  for (glm::vec4& color : mesh.colors) color = glm::vec4(glm::vec3(color) * (1.5f / 255), 1);
+  DrawState state = window_space_state();
+  state.blend.enabled = true;
+  state.blend.source = BlendFactor::one;
+  state.blend.destination = BlendFactor::one;
+  auto reference = Framebuffer::create(side, side);
+  ASSERT_TRUE(reference);
+  reference->clear({0, 0, 0, 1});
+  draw_piecewise(*reference, state, mesh);
+  const Image8 expected = reference->resolve(4);
+  // Nearly every sum stays below saturation, so that a fragment more or less shows.
+  std::size_t saturated = 0, counted = 0;
+  for (std::size_t i = 0; i < expected.samples.size(); i += 4) {
+    saturated += expected.samples[i] == 255;
+    counted += expected.samples[i] > 20 && expected.samples[i] < 255;
+  }
+  EXPECT_LT(saturated, std::size_t(side * side / 20));
+  EXPECT_GT(counted, std::size_t(side * side / 2));
+  for (const unsigned threads : {1u, 2u, 3u, 7u}) {
+    auto fb = Framebuffer::create(side, side);
+    ASSERT_TRUE(fb);
+    fb->clear({0, 0, 0, 1});
+    draw(*fb, state, mesh, threads);
+    EXPECT_EQ(fb->resolve(4).samples, expected.samples) << threads << " threads";
+  }
+}
+
 // Random small triangles (boxes of 1 to about 5 pixels a side, most of
 // them covering a handful of pixel centres or none) at random depths with
 // random vertex colours, some of them back-facing.
