@@ -33,11 +33,15 @@ namespace glint::gl {
 // The current-value setters and vertex call behind every glColor, glNormal,
 // glTexCoord and glVertex variant (each records itself inside glNewList).
 void set_color(const glm::vec4& c);
-void set_normal(const glm::vec3& n);
+// The normal and vertex, the calls of a mesh's every vertex, take their
+// values in registers: a reference made each caller store them for the
+// callee to load back, a load that waited for those stores (store-to-load
+// forwarding fails for a wider load than the stores that wrote it).
+void set_normal(glm::vec3 n);
 void set_texcoord(const glm::vec4& t);
 // glMultiTexCoord: unit `unit`'s current texture coordinates (recorded in display lists).
 void set_unit_texcoord(int unit, const glm::vec4& t);
-void send_vertex(const glm::vec4& p);
+void send_vertex(glm::vec4 p);
 
 // The values of a glGet of fog, stencil, accumulation, logic-op or depth
 // buffer state (gl_fragment.cpp); false for any other name.

@@ -522,7 +522,7 @@ void Context::start_unit_coords(std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) pending_units_[0][i] = glm::vec4(pending_.texcoords[i], 0, 1);
 }
 
-void Context::vertex(const glm::vec4& p) {
+void Context::vertex(glm::vec4 p) {
   if (!inside_begin_) return;  // a vertex outside glBegin/glEnd has no effect
   const CurrentState& c = attributes_.current;
   append_vertex(divided_by_w(p), c.normal, c.color, c.texcoord[0]);

@@ -535,7 +535,7 @@ class Context {
   // Drawing.
   void begin(GLenum mode);
   void end();
-  void vertex(const glm::vec4& position);
+  void vertex(glm::vec4 position);  // by value, as send_vertex (entry.h)
   // Appends `mesh` as if its primitives were sent with glBegin/glEnd now;
   // missing attributes take the current values.
   // Inside glNewList it records itself unless `record_it` is false (a caller that recorded its own call).

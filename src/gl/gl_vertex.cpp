@@ -44,7 +44,7 @@ void set_color(const glm::vec4& c) {
     ctx->attributes().lighting.material_holds_color = true;
   }
 }
-void set_normal(const glm::vec3& n) {
+void set_normal(glm::vec3 n) {
   GLINT_CONTEXT(ctx);
   if (ctx->recording()) {
     ctx->record_normal(n);
@@ -58,7 +58,7 @@ void set_unit_texcoord(int unit, const glm::vec4& t) {
   GLINT_LIST(ctx, set_unit_texcoord(unit, t));
   ctx->attributes().current.texcoord[std::size_t(unit)] = t;
 }
-void send_vertex(const glm::vec4& p) {
+void send_vertex(glm::vec4 p) {
   GLINT_CONTEXT(ctx);
   if (ctx->recording()) {
     ctx->record_vertex(p);
