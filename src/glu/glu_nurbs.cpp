@@ -373,6 +373,13 @@ void gluNurbsCurve(GLUnurbs* nurb, GLint knotCount, GLfloat* knots, GLint stride
     nurb->curve = std::move(curve);
     return;
   }
+  // libnurbs' samples where it can be reproduced (the surface given first, as GLU programs give it).
+  if (nurb->surface)
+    if (const std::optional<std::vector<glm::dvec2>> points =
+            trim_curve_like_libnurbs(*nurb->surface, sampling_of(nurb), curve)) {
+      add_trim_points(nurb, *points);
+      return;
+    }
   geometry::Sampling sampling;
   sampling.method = geometry::SamplingMethod::parametric_error;
   sampling.tolerance = 1e-3;  // in parameter units: trims are sampled finely in (u, v)

@@ -2,13 +2,16 @@
 // triangulateRect, the surface evaluator's evalUStrip / evalVStrip and
 // mapmesh2f), its subdivider's splits at the knots and cuts through
 // rectangular holes (splitInS / splitInT, monosplitInS, the pwl splitter)
-// and its border loop for untrimmed patches, written from their behaviour,
-// and glint's cutting of the grid cells that other holes cross.
+// and through the turns of holes of other shapes (findIrregularS), its
+// border loop for untrimmed patches and its arc tessellator's sampling of
+// NURBS trim curves, written from their behaviour, and glint's clipping of
+// the grid cells that holes of other shapes cross.
 #include "glu_nurbs_trim.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <vector>
 
 #include <GL/glu.h>
@@ -380,13 +383,32 @@ bool loop_meets_cell(const geometry::TrimLoop& loop, double u0, double u1, doubl
   return false;
 }
 
+// Whether the segment a-b meets the closed cell, its sides included.
+bool segment_touches_cell(glm::dvec2 a, glm::dvec2 b, double u0, double u1, double v0, double v1) {
+  double enter = 0, leave = 1;
+  const glm::dvec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - u0, u1 - a.x, a.y - v0, v1 - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0)
+      enter = std::max(enter, t);
+    else
+      leave = std::min(leave, t);
+  }
+  return enter <= leave;
+}
+
 // One grid cell less the holes that cross it, through GLU's polygon
 // tessellator (the cell counter-clockwise, the holes clockwise, the
 // positive winding rule), as triangles.
 class CellCutter {
  public:
   CellCutter() : tess_(gluNewTess()) {
-    gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
     gluTessNormal(tess_, 0, 0, 1);
     gluTessCallback(tess_, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
     gluTessCallback(tess_, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
@@ -401,11 +423,26 @@ class CellCutter {
                               std::span<const geometry::TrimLoop* const> holes) {
     corners_.clear();
     points_.clear();
+    gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
     gluTessBeginPolygon(tess_, this);
     const glm::dvec2 cell[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
     contour(cell);
     for (const geometry::TrimLoop* hole : holes)
       contour(std::span<const glm::dvec2>(hole->points.data(), hole->points.size() - 1));
+    gluTessEndPolygon(tess_);
+    return corners_;
+  }
+
+  // The same for the cell's part inside a counter-clockwise polygon (both
+  // contours counter-clockwise, where the winding is two).
+  std::vector<glm::dvec2> clip(double u0, double u1, double v0, double v1, std::span<const glm::dvec2> polygon) {
+    corners_.clear();
+    points_.clear();
+    gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
+    gluTessBeginPolygon(tess_, this);
+    const glm::dvec2 cell[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+    contour(cell);
+    contour(polygon);
     gluTessEndPolygon(tess_);
     return corners_;
   }
@@ -754,6 +791,381 @@ class RectanglePieces {
   std::vector<float> cuts_;  // interior u cuts, ascending
 };
 
+// Holes of any polygonal shape, cut as libnurbs' subdivider cuts them: along
+// u = const through every turning point (findIrregularS), so that each slab
+// between two cuts holds pieces without holes, and each piece has a grid of
+// its own over its bounding box (slice_new's gridWrap), its sides on a cut
+// sampled as the split arcs are. A rectangular piece is libnurbs' rectangle;
+// the others are not its monotone triangulation (sampleMonoPoly): their grid
+// cells are kept whole or clipped to the piece by GLU's polygon tessellator.
+using Polygon = std::vector<glm::dvec2>;  // counter-clockwise around the kept region, not closed
+
+// Where the edge a-b (not along u) crosses u = at, interpolated in float as
+// libnurbs' pwl splitter does; from the end of lower u, so that every use
+// of one edge gives the same point.
+glm::dvec2 crossing(glm::dvec2 a, glm::dvec2 b, double at) {
+  if (a.x > b.x) std::swap(a, b);
+  if (at == a.x) return a;
+  if (at == b.x) return b;
+  const float t = (float(at) - float(a.x)) / float(b.x - a.x);
+  return {at, double(float(a.y) + t * float(b.y - a.y))};
+}
+
+// The part of an edge not along u over low <= u <= high, in its direction.
+std::optional<std::pair<glm::dvec2, glm::dvec2>> clip_edge(glm::dvec2 a, glm::dvec2 b, double low, double high) {
+  const double from = std::max(std::min(a.x, b.x), low), to = std::min(std::max(a.x, b.x), high);
+  if (!(from < to)) return std::nullopt;
+  if (a.x < b.x) return std::pair{crossing(a, b, from), crossing(a, b, to)};
+  return std::pair{crossing(a, b, to), crossing(a, b, from)};
+}
+
+float cross(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// findIrregularS over a hole: at each end of its arcs (the loop cut where it
+// turns in u or in v) that is lowest or highest in v among it and the
+// neighbouring arc ends, a cut where the loop turns clockwise there.
+void add_turning_cuts(const Polygon& hole, std::vector<float>& cuts) {
+  const std::size_t n = hole.size();
+  auto at = [&](std::size_t k) { return hole[k % n]; };
+  auto direction = [&](std::size_t k) {
+    const glm::dvec2 d = at(k + 1) - at(k);
+    return std::pair{(d.x > 0) - (d.x < 0), (d.y > 0) - (d.y < 0)};
+  };
+  std::vector<std::size_t> ends;
+  for (std::size_t k = 0; k < n; ++k)
+    if (direction(k + n - 1) != direction(k)) ends.push_back(k);
+  const std::size_t m = ends.size();
+  for (std::size_t e = 0; e < m; ++e) {
+    glm::dvec2 a = hole[ends[(e + m - 1) % m]], c = hole[ends[(e + 1) % m]];
+    const glm::dvec2 b = hole[ends[e]];
+    if (b.y == a.y && b.y == c.y) continue;
+    if (!((b.y <= a.y && b.y <= c.y) || (b.y >= a.y && b.y >= c.y))) continue;
+    if (a == c) {
+      // Two arcs: the turn is measured against the point next to one end instead.
+      const std::size_t next_end = ends[(e + 1) % m] + n;
+      if ((next_end - ends[e]) % n > 1)
+        c = at(next_end - 1);
+      else
+        a = at(ends[e] + n - 1);
+    }
+    if (cross(glm::vec2(b - a), glm::vec2(c - a)) < 0) cuts.push_back(float(b.x));
+  }
+}
+
+// Whether the point just beside (at, v) towards +u (or -u) is inside the loops.
+bool inside_beside(std::span<const Polygon> loops, double at, double v, bool towards_high) {
+  bool inside = false;
+  for (const Polygon& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const glm::dvec2 a = loop[k], b = loop[(k + 1) % loop.size()];
+      if ((a.y > v) == (b.y > v)) continue;
+      const double x = a.x + (v - a.y) / (b.y - a.y) * (b.x - a.x);
+      if (towards_high ? x > at : x < at) inside = !inside;
+    }
+  return inside;
+}
+
+struct Segment {
+  glm::dvec2 from, to;
+};
+
+// The split arcs along the cut u = at on the slab's low side (running down)
+// or high side (running up): each stretch between two points where a loop
+// meets the cut and with the region beside it, sampled as pwl_left /
+// pwl_right sample them; where a loop's own edge lies along it, that edge.
+void add_split_arcs(std::span<const Polygon> loops, double at, bool low_side, float dv, std::vector<Segment>& out) {
+  std::vector<double> meets;
+  for (const Polygon& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const glm::dvec2 a = loop[k], b = loop[(k + 1) % loop.size()];
+      if (a.x == at) meets.push_back(a.y);
+      if ((a.x - at) * (b.x - at) < 0) meets.push_back(crossing(a, b, at).y);
+    }
+  std::sort(meets.begin(), meets.end());
+  meets.erase(std::unique(meets.begin(), meets.end()), meets.end());
+  for (std::size_t k = 0; k + 1 < meets.size(); ++k) {
+    const double low = meets[k], high = meets[k + 1];
+    bool along_edge = false;
+    for (const Polygon& loop : loops)
+      for (std::size_t j = 0; j < loop.size(); ++j) {
+        const glm::dvec2 a = loop[j], b = loop[(j + 1) % loop.size()];
+        if (a.x == at && b.x == at && std::min(a.y, b.y) <= low && std::max(a.y, b.y) >= high) along_edge = true;
+      }
+    if (along_edge || !inside_beside(loops, at, (low + high) / 2, low_side)) continue;
+    const std::vector<float> vs = split_line_points(float(low), float(high), dv);
+    for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
+      const glm::dvec2 p(at, vs[j]), q(at, vs[j + 1]);
+      out.push_back(low_side ? Segment{q, p} : Segment{p, q});
+    }
+  }
+}
+
+// The clockwise angle from the direction `back` to `ahead`, in (0, 2 pi].
+double clockwise_angle(glm::dvec2 back, glm::dvec2 ahead) {
+  const double angle = -std::atan2(back.x * ahead.y - back.y * ahead.x, glm::dot(back, ahead));
+  return angle <= 0 ? angle + 2 * std::acos(-1.0) : angle;
+}
+
+// The region's pieces between the cuts u = low and u = high (either may be
+// the outer loop's side instead of a cut), as counter-clockwise loops: the
+// loops' edges clipped to the slab and the split arcs, joined end to start
+// and, where several leave one point, to the first clockwise from the way
+// back, which keeps each piece's region on its left. Nothing where they do
+// not join up.
+std::optional<std::vector<Polygon>> slab_pieces(std::span<const Polygon> loops, double low, double high,
+                                                bool low_is_cut, bool high_is_cut, float dv) {
+  std::vector<Segment> segments;
+  for (const Polygon& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const glm::dvec2 a = loop[k], b = loop[(k + 1) % loop.size()];
+      if (a.x != b.x) {
+        if (const auto part = clip_edge(a, b, low, high)) segments.push_back({part->first, part->second});
+      } else if ((a.x > low && a.x < high) || (a.x == low && b.y < a.y) || (a.x == high && b.y > a.y)) {
+        // Along u: inside the slab, or on its side with the region inside it.
+        segments.push_back({a, b});
+      }
+    }
+  if (low_is_cut) add_split_arcs(loops, low, true, dv, segments);
+  if (high_is_cut) add_split_arcs(loops, high, false, dv, segments);
+
+  std::map<std::pair<double, double>, std::vector<std::size_t>> leaving;
+  for (std::size_t k = 0; k < segments.size(); ++k) leaving[{segments[k].from.x, segments[k].from.y}].push_back(k);
+  std::vector<bool> used(segments.size(), false);
+  std::vector<Polygon> pieces;
+  for (std::size_t first = 0; first < segments.size(); ++first) {
+    if (used[first]) continue;
+    Polygon piece;
+    for (std::size_t k = first;;) {
+      used[k] = true;
+      piece.push_back(segments[k].from);
+      const auto next = leaving.find({segments[k].to.x, segments[k].to.y});
+      if (next == leaving.end()) return std::nullopt;
+      const glm::dvec2 back = segments[k].from - segments[k].to;
+      std::size_t chosen = next->second.front();
+      for (std::size_t candidate : next->second)
+        if (clockwise_angle(back, segments[candidate].to - segments[candidate].from) <
+            clockwise_angle(back, segments[chosen].to - segments[chosen].from))
+          chosen = candidate;
+      if (chosen == first) break;
+      if (used[chosen]) return std::nullopt;
+      k = chosen;
+    }
+    if (piece.size() < 3) return std::nullopt;
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+// Whether any two edges of the holes meet (but a hole's neighbouring edges
+// at their shared corner), or a hole has a corner inside another.
+bool holes_overlap(std::span<const Polygon> holes) {
+  auto orientation = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+    const double d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    return (d > 0) - (d < 0);
+  };
+  auto on_segment = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
+    return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+           p.y <= std::max(a.y, b.y);
+  };
+  auto meet = [&](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
+    const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a),
+              o4 = orientation(c, d, b);
+    if (o1 != o2 && o3 != o4) return true;
+    return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) || (o3 == 0 && on_segment(c, d, a)) ||
+           (o4 == 0 && on_segment(c, d, b));
+  };
+  for (std::size_t h = 0; h < holes.size(); ++h)
+    for (std::size_t g = h; g < holes.size(); ++g) {
+      const Polygon &p = holes[h], &q = holes[g];
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = g == h ? i + 1 : 0; j < q.size(); ++j) {
+          if (g == h && (j == i + 1 || (i == 0 && j + 1 == p.size()))) continue;
+          if (meet(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()])) return true;
+        }
+      if (g != h && (inside_beside(std::span(&q, 1), p[0].x, p[0].y, true) ||
+                     inside_beside(std::span(&p, 1), q[0].x, q[0].y, true)))
+        return true;
+    }
+  return false;
+}
+
+// The piece's corners as an axis-aligned rectangle, with its points on each
+// side; nothing where it has another shape.
+std::optional<std::pair<Rectangle, SidePoints>> rectangle_piece(const Polygon& piece) {
+  Rectangle r{float(piece[0].x), float(piece[0].x), float(piece[0].y), float(piece[0].y)};
+  for (const glm::dvec2& p : piece) {
+    r.u_min = std::min(r.u_min, float(p.x));
+    r.u_max = std::max(r.u_max, float(p.x));
+    r.v_min = std::min(r.v_min, float(p.y));
+    r.v_max = std::max(r.v_max, float(p.y));
+  }
+  SidePoints sides;
+  for (const glm::dvec2& p : piece) {
+    const bool left = p.x == r.u_min, right = p.x == r.u_max, bottom = p.y == r.v_min, top = p.y == r.v_max;
+    if (!(left || right || bottom || top)) return std::nullopt;
+    if (left) sides.left.push_back({float(p.y), p});
+    if (right) sides.right.push_back({float(p.y), p});
+    if (bottom) sides.bottom.push_back({float(p.x), p});
+    if (top) sides.top.push_back({float(p.x), p});
+  }
+  // A loop round its bounding box: only the four corners are on two sides.
+  if (sides.left.size() + sides.right.size() + sides.bottom.size() + sides.top.size() != piece.size() + 4)
+    return std::nullopt;
+  auto by_along = [](const Sample& a, const Sample& b) { return a.along < b.along; };
+  for (std::vector<Sample>* side : {&sides.left, &sides.right, &sides.bottom, &sides.top})
+    std::sort(side->begin(), side->end(), by_along);
+  return std::pair{r, sides};
+}
+
+// Whether a side along u is one of libnurbs' arcs: its two corners, or a
+// split arc sampled from end to end.
+bool one_arc(std::span<const Sample> side, float dv) {
+  if (side.size() == 2) return true;
+  const std::vector<float> vs = split_line_points(side.front().along, side.back().along, dv);
+  return vs.size() == side.size() &&
+         std::equal(vs.begin(), vs.end(), side.begin(), [](float v, const Sample& s) { return v == s.along; });
+}
+
+// A piece of any other shape on its own grid (slice_new's line counts over
+// its bounding box, the outer lines on the box): the cells inside it whole,
+// those its boundary touches clipped to it.
+void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Steps& steps, CellCutter& cutter) {
+  float u_min = float(piece[0].x), u_max = u_min, v_min = float(piece[0].y), v_max = v_min;
+  for (const glm::dvec2& p : piece) {
+    u_min = std::min(u_min, float(p.x));
+    u_max = std::max(u_max, float(p.x));
+    v_min = std::min(v_min, float(p.y));
+    v_max = std::max(v_max, float(p.y));
+  }
+  const int u_lines = steps.du > u_max - u_min ? 2 : 3 + int((u_max - u_min) / steps.du);
+  const int v_lines = steps.dv >= v_max - v_min ? 2 : 2 + int((v_max - v_min) / steps.dv);
+  std::vector<float> us = grid_lines(u_min, u_max, u_lines - 2), vs = grid_lines(v_min, v_max, v_lines - 2);
+  us.insert(us.begin(), u_min);
+  us.push_back(u_max);
+  vs.insert(vs.begin(), v_min);
+  vs.push_back(v_max);
+  geometry::TrimLoop loop{piece};
+  loop.points.push_back(piece.front());
+  // Each row from the top: the cells the boundary touches as single triangles (reported as fans,
+  // as libnurbs reports its monotone triangulation), each run of whole cells between them a quad
+  // strip from high u to low u, as libnurbs' evalRBArray reports its blocks.
+  for (std::size_t row = vs.size() - 1; row-- > 0;) {
+    const double v0 = vs[row], v1 = vs[row + 1];
+    std::vector<int> kinds(us.size() - 1);  // 0 outside, 1 clipped, 2 whole
+    for (std::size_t column = 0; column + 1 < us.size(); ++column) {
+      const double u0 = us[column], u1 = us[column + 1];
+      // A cell the piece's boundary touches is clipped, so that it takes the boundary's points on
+      // its sides too (the pieces beside share them: no T-junctions along the cuts).
+      bool touches = false;
+      for (std::size_t k = 0; k < piece.size() && !touches; ++k)
+        touches = segment_touches_cell(piece[k], piece[(k + 1) % piece.size()], u0, u1, v0, v1);
+      kinds[column] = touches ? 1 : inside_loop(loop, glm::dvec2((u0 + u1) / 2, (v0 + v1) / 2)) ? 2 : 0;
+    }
+    for (std::size_t column = 0; column < kinds.size(); ++column) {
+      if (kinds[column] != 1) continue;
+      const std::vector<glm::dvec2> corners = cutter.clip(us[column], us[column + 1], v0, v1, piece);
+      for (std::size_t k = 0; k + 2 < corners.size(); k += 3) {
+        out.begin(geometry::Primitive::triangle_fan);
+        for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
+      }
+    }
+    for (std::size_t column = kinds.size(); column-- > 0;) {
+      if (kinds[column] != 2) continue;
+      std::size_t first = column;
+      while (first > 0 && kinds[first - 1] == 2) --first;
+      out.begin(geometry::Primitive::quad_strip);
+      for (std::size_t k = column + 2; k-- > first;) {
+        out.vertex(glm::dvec2(us[k], v0));
+        out.vertex(glm::dvec2(us[k], v1));
+      }
+      column = first;
+    }
+  }
+}
+
+class PolygonPieces {
+ public:
+  PolygonPieces(const geometry::NurbsSurface& surface, const Steps& steps, const Rectangle& outer,
+                std::vector<Polygon> holes)
+      : out_(surface), steps_(steps), outer_(outer) {
+    loops_.push_back({{outer.u_min, outer.v_min},
+                      {outer.u_max, outer.v_min},
+                      {outer.u_max, outer.v_max},
+                      {outer.u_min, outer.v_max}});
+    for (Polygon& hole : holes) {
+      add_turning_cuts(hole, cuts_);
+      loops_.push_back(std::move(hole));
+    }
+    std::sort(cuts_.begin(), cuts_.end());
+    cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
+  }
+
+  // Nothing where the pieces do not join up, or where libnurbs would cut a
+  // slab across in v too (findIrregularT: at a piece's corner with an edge
+  // along u), which this does not do.
+  std::optional<geometry::Mesh> tessellate() {
+    if (!split(0, cuts_.size(), outer_.u_min, outer_.u_max)) return std::nullopt;
+    return out_.take();
+  }
+
+ private:
+  // monosplitInS's order, as RectanglePieces::split.
+  bool split(std::size_t first, std::size_t last, float low, float high) {
+    if (first == last) return slab(low, high);
+    const std::size_t middle = first + (last - first) / 2;
+    const float cut = cuts_[middle];
+    // The pwl splitter's flat triangle where the cut crosses an edge between its ends.
+    for (const Polygon& loop : loops_)
+      for (std::size_t k = 0; k < loop.size(); ++k) {
+        const glm::dvec2 a = loop[k], b = loop[(k + 1) % loop.size()];
+        if (a.x == b.x) continue;
+        const auto part = clip_edge(a, b, low, high);
+        if (!part || !(std::min(part->first.x, part->second.x) < cut && cut < std::max(part->first.x, part->second.x)))
+          continue;
+        out_.begin(geometry::Primitive::triangle_fan);
+        out_.vertex(part->second);
+        out_.vertex(crossing(a, b, cut));
+        out_.vertex(part->first);
+      }
+    return split(first, middle, low, cut) && split(middle + 1, last, cut, high);
+  }
+
+  bool slab(float low, float high) {
+    const std::optional<std::vector<Polygon>> pieces =
+        slab_pieces(loops_, low, high, low != outer_.u_min, high != outer_.u_max, steps_.dv);
+    if (!pieces) return false;
+    for (const Polygon& piece : *pieces)
+      for (std::size_t k = 0; k < piece.size(); ++k) {
+        // A corner at the piece's extreme in u with an edge along u: findIrregularT may cut there.
+        const glm::dvec2 a = piece[(k + piece.size() - 1) % piece.size()], b = piece[k],
+                         c = piece[(k + 1) % piece.size()];
+        if (a.x == b.x && b.x == c.x) continue;
+        if (!((b.x <= a.x && b.x <= c.x) || (b.x >= a.x && b.x >= c.x)) || (a.y != b.y && b.y != c.y)) continue;
+        for (const Polygon& other : *pieces) {
+          const auto [low_v, high_v] =
+              std::minmax_element(other.begin(), other.end(), [](glm::dvec2 p, glm::dvec2 q) { return p.y < q.y; });
+          if (low_v->y < b.y && b.y < high_v->y) return false;
+        }
+      }
+    for (const Polygon& piece : *pieces) {
+      const auto rectangle = rectangle_piece(piece);
+      if (rectangle && (has_interior_grid(rectangle->first, steps_) ||
+                        (one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))))
+        tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
+      else
+        tessellate_other_piece(out_, piece, steps_, cutter_);
+    }
+    return true;
+  }
+
+  MeshBuilder out_;
+  Steps steps_;
+  Rectangle outer_;
+  std::vector<Polygon> loops_;  // the outer rectangle, then the holes
+  std::vector<float> cuts_;     // interior u cuts, ascending
+  CellCutter cutter_;
+};
+
 // An untrimmed patch: libnurbs trims it to its domain with a loop of its
 // own, whose sides it samples at the side steps (Subdivider::makeBorderTrim,
 // then its arc tessellator), and tessellates that rectangle. Under
@@ -902,6 +1314,22 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
     if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
     return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
   }
+  // Holes of other shapes: libnurbs' cuts and grids where the holes lie apart inside the rectangle,
+  // else (or where the pieces are not handled) the cell cutting below.
+  std::vector<Polygon> polygons;
+  bool inside = true;
+  for (const geometry::TrimLoop* hole : holes) {
+    Polygon polygon;
+    for (const glm::dvec2& p : hole->points) {
+      inside = inside && p.x > rect->u_min && p.x < rect->u_max && p.y > rect->v_min && p.y < rect->v_max;
+      if (polygon.empty() || polygon.back() != p) polygon.push_back(p);
+    }
+    while (polygon.size() > 1 && polygon.back() == polygon.front()) polygon.pop_back();
+    polygons.push_back(std::move(polygon));
+  }
+  if (inside && !holes_overlap(polygons))
+    if (std::optional<geometry::Mesh> mesh = PolygonPieces(surface, *steps, *rect, std::move(polygons)).tessellate())
+      return mesh;
 
   const float du = steps->du, dv = steps->dv;
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
@@ -926,6 +1354,85 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   join_rows(out, column_at_u(us.back(), vs), right);
   emit_grid_with_holes(out, us, vs, holes);
   return out.take();
+}
+
+std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                                const geometry::Sampling& sampling,
+                                                                const geometry::NurbsCurve& curve) {
+  if (curve.order < 3 || curve.order > 8) return std::nullopt;  // tessellateLinear, or beyond libnurbs' orders
+  for (const glm::dvec4& p : curve.points)
+    if (p.z != 0 || p.w != 1) return std::nullopt;  // GLU_MAP1_TRIM_3: libnurbs' rational arcs
+  // Quilt::findRates: per direction DEF_PATCH_STEPSIZE (0.4) of the surface's range, or any
+  // Bézier patch's interior step over its span (at most 1) where less; the curve's rate is the
+  // smaller of the two.
+  std::vector<std::pair<geometry::NurbsSurface, Rectangle>> patches;
+  if (single_bezier_patch(surface)) {
+    patches.push_back({surface, Rectangle{float(surface.knots_u.front()), float(surface.knots_u.back()),
+                                          float(surface.knots_v.front()), float(surface.knots_v.back())}});
+  } else {
+    for (std::vector<SpanPatch>& column : bezier_patches(surface))
+      for (SpanPatch& patch : column) patches.push_back({std::move(patch.net), patch.span});
+  }
+  const float u_range =
+      float(surface.knots_u[std::size_t(surface.count_u)] - surface.knots_u[std::size_t(surface.order_u - 1)]);
+  const float v_range =
+      float(surface.knots_v[std::size_t(surface.count_v)] - surface.knots_v[std::size_t(surface.order_v - 1)]);
+  float u_rate = 0.4f * u_range, v_rate = 0.4f * v_range;
+  for (const auto& [net, span] : patches) {
+    const std::optional<Steps> steps = interior_steps(net, sampling);
+    if (!steps) return std::nullopt;
+    u_rate = std::min(u_rate, steps->du / std::min(std::fabs(span.u_max - span.u_min), 1.0f));
+    v_rate = std::min(v_rate, steps->dv / std::min(std::fabs(span.v_max - span.v_min), 1.0f));
+  }
+  const float rate = std::min(u_rate, v_rate);
+
+  std::vector<glm::dvec2> out;
+  for (const geometry::BezierCurve<4>& arc : geometry::to_bezier(curve)) {
+    const std::span<const glm::dvec4> control = arc.points();
+    const int order = int(control.size()), degree = order - 1;
+    std::vector<glm::vec2> b;
+    for (const glm::dvec4& p : control) b.push_back(glm::vec2(float(p.x), float(p.y)));
+    // ArcTessellator::tessellateNonlinear: equal steps of the parameter, as many as the control
+    // points' extent over the rate scaled by the arc's largest speed (calcVelocityNonrational).
+    float speed = 0;
+    for (int j = 0; j < degree; ++j) speed = std::max(speed, glm::dot(b[j + 1] - b[j], b[j + 1] - b[j]));
+    speed = float(degree) * std::sqrt(speed);
+    const float stepsize = rate * (speed > 1 ? 1 / speed : 1.0f);
+    glm::vec2 low = b[0], high = b[0];
+    for (const glm::vec2& p : b) {
+      low = glm::min(low, p);
+      high = glm::max(high, p);
+    }
+    const float size = std::max(high.x - low.x, high.y - low.y);
+    const int steps = std::max(1, int(size / stepsize));
+    const float dp = float(1.0 / steps);
+    // The power basis, highest power first (the gl_Bernstein rows), summed in float.
+    std::vector<glm::vec2> power(std::size_t(order), glm::vec2(0));
+    for (int i = 0; i <= degree; ++i) {
+      const int k = degree - i;  // the power of row i
+      for (int j = 0; j <= k; ++j) {
+        double binomial = 1, inner = 1;
+        for (int m = 0; m < k; ++m) binomial = binomial * (degree - m) / (m + 1);
+        for (int m = 0; m < j; ++m) inner = inner * (k - m) / (m + 1);
+        const float coefficient = float(binomial * inner * ((k - j) % 2 == 0 ? 1 : -1));
+        power[std::size_t(i)].x += coefficient * b[std::size_t(j)].x;
+        power[std::size_t(i)].y += coefficient * b[std::size_t(j)].y;
+      }
+    }
+    // Every step is kept: libnurbs' dropping of close points is compiled out (NOELIMINATION).
+    std::vector<glm::vec2> points{b.front()};
+    for (int step = 1; step < steps; ++step) {
+      const float p = dp * float(step);
+      glm::vec2 value = power[0];
+      for (int i = 1; i < order; ++i)
+        value = glm::vec2(value.x * p + power[std::size_t(i)].x, value.y * p + power[std::size_t(i)].y);
+      points.push_back(value);
+    }
+    points.push_back(b.back());
+    for (const glm::vec2& p : points)
+      if (out.empty() || out.back() != glm::dvec2(p)) out.push_back(glm::dvec2(p));
+  }
+  return out;
 }
 
 std::optional<geometry::Mesh> outline_like_libnurbs(const geometry::NurbsSurface& surface,

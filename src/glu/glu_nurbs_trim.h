@@ -11,10 +11,15 @@
 // the holes' sides, and each rectangle between the cuts gets its own grid,
 // its cut sides sampled at the v step, and each cut through an edge adds
 // the flat triangle libnurbs reports there; this draws the same triangles
-// but for some pieces' corner fans, in another order. Other holes are not
-// libnurbs' way: its slicer triangulates the pieces as monotone polygons;
-// here one grid is kept over the rectangle and the cells the holes cross
-// are cut by GLU's polygon tessellator. An untrimmed patch is trimmed to its
+// but for some pieces' corner fans, in another order. Holes of other shapes
+// (apart from each other, inside the rectangle) are cut the same way, at
+// every turn of a hole in v, and each piece gets libnurbs' grid over its
+// bounding box, but a piece that is not a rectangle is not triangulated as
+// libnurbs' slicer does it (monotone polygons against the grid): its cells
+// are kept whole or clipped to it by GLU's polygon tessellator. Where that
+// is not done (holes that touch, a slab libnurbs would also cut in v), one
+// grid is kept over the rectangle and the cells the holes cross are cut by
+// GLU's polygon tessellator. An untrimmed patch is trimmed to its
 // domain by libnurbs' own loop, and a surface of several knot spans is split
 // at its knots into Bézier patches, each tessellated with its own steps.
 
@@ -43,6 +48,17 @@ namespace glint::glu {
 std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurface& surface,
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);
+
+// A NURBS trimming curve (GLU_MAP1_TRIM_2, order 3 or more) sampled as
+// libnurbs samples it on this surface: each Bézier arc of the curve at equal
+// steps of its parameter, their count from the arc's extent in (u, v), its
+// largest speed and the surface's smallest interior step (Quilt::findRates),
+// evaluated in float; nothing for other curves, or where the surface's
+// steps are not libnurbs' (the net crosses infinity, a step under the
+// minimum).
+std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                                const geometry::Sampling& sampling,
+                                                                const geometry::NurbsCurve& curve);
 
 // One trimming loop as the trim curves (gluPwlCurve, gluNurbsCurve) that
 // made it, each as its points in (u, v).

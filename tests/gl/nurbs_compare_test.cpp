@@ -102,6 +102,9 @@ TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
 INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
                          testing::Values("outer", "inner_rectangle", "hole", "triangle_hole", "two_squares", "one_row",
                                          "shared_cut", "cut_through"));
+// A gluNurbsCurve trim curve is sampled as libnurbs' arc tessellator samples it, so the outlines of
+// loops with a NURBS curve are Mesa's too.
+INSTANTIATE_TEST_SUITE_P(CurveLoops, NurbsOutlinePatch, testing::Values("curve_hole", "trim"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and
@@ -138,9 +141,10 @@ double covered_area(const std::vector<Line>& stream) {
   return area;
 }
 
-// Holes: glint keeps libnurbs' grid and its fans along the outer rectangle
-// but cuts the cells a hole crosses its own way (libnurbs' slicer is not
-// reproduced), so the streams differ; the region kept must be Mesa's.
+// Holes: glint cuts the domain and grids the pieces as libnurbs does but
+// triangulates the pieces that are not rectangles its own way (libnurbs'
+// slicer is not reproduced), so the streams differ; the region kept must be
+// Mesa's.
 class NurbsHoles : public testing::TestWithParam<std::pair<const char*, double>> {};
 
 TEST_P(NurbsHoles, KeepTheRegionMesaKeeps) {
@@ -155,7 +159,7 @@ TEST_P(NurbsHoles, KeepTheRegionMesaKeeps) {
   const double ours_area = covered_area(ours), theirs_area = covered_area(theirs);
   EXPECT_NEAR(theirs_area, expected_area, 2e-3);
   EXPECT_NEAR(ours_area, theirs_area, 1e-3);
-  // The first four primitives are the fans along the outer rectangle's sides, as in Mesa's stream.
+  // The first four primitives are fans (the flat ones at the first cut, then a piece's), as in Mesa's stream.
   std::vector<GLenum> types;
   for (const Line& line : ours)
     if (line.kind == "begin") types.push_back(GLenum(line.values.at(0)));
@@ -291,6 +295,56 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                                          std::pair{"thin_slab", 1 - 0.04 - 0.042},
                                          std::pair{"bilinear_thin_row", 1 - 0.12 - 0.116},
                                          std::pair{"bilinear_thin_slab", 1 - 0.04 - 0.042}));
+
+// Holes of other shapes: glint cuts the domain where libnurbs' subdivider
+// cuts it (u = const through each turning point of a hole in v), gives each
+// piece libnurbs' grid over the piece's bounding box and its cut lines
+// sampled as libnurbs samples them, and adds the flat triangles where a cut
+// crosses an edge, but triangulates the pieces that are not rectangles its
+// own way (the grid cells clipped to the piece, where libnurbs' monotone
+// triangulation joins the boundary to the grid). So every vertex of Mesa's
+// grid (its quad strips) must be one of glint's, and with pwl holes every
+// vertex Mesa draws (cut lines and crossings included); with a NURBS-curve
+// hole the curve's samples are glint's own.
+class NurbsPolygonHoles : public testing::TestWithParam<std::pair<const char*, bool>> {};
+
+TEST_P(NurbsPolygonHoles, DrawMesasVertices) {
+  const auto [name, every_vertex] = GetParam();
+  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, name);
+  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, name);
+  ASSERT_EQ(glint.status, 0);
+  ASSERT_EQ(mesa.status, 0);
+  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
+  ASSERT_GT(primitive_count(theirs), 10) << "the Mesa driver printed too little to compare";
+  for (const Line& line : ours) EXPECT_NE(line.kind, "error");
+  EXPECT_NEAR(covered_area(ours), covered_area(theirs), 1e-3);
+
+  VertexIds ids;
+  int glint_vertices = 0;
+  for (const Line& line : ours)
+    if (line.kind == "v")
+      glint_vertices = std::max(glint_vertices, ids.id({line.values[0], line.values[1], line.values[2]}) + 1);
+  int checked = 0, missing = 0;
+  std::string first_missing;
+  GLenum type = 0;
+  for (const Line& line : theirs) {
+    if (line.kind == "begin") type = GLenum(line.values.at(0));
+    if (line.kind != "v" || (!every_vertex && type != GL_QUAD_STRIP)) continue;
+    ++checked;
+    if (ids.id({line.values[0], line.values[1], line.values[2]}) < glint_vertices) continue;
+    if (missing++ == 0)
+      first_missing =
+          std::to_string(line.values[0]) + " " + std::to_string(line.values[1]) + " " + std::to_string(line.values[2]);
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_EQ(missing, 0) << missing << " of Mesa's " << checked << " vertices are not glint's, the first at "
+                        << first_missing;
+}
+
+INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
+                         testing::Values(std::pair{"triangle_hole", true}, std::pair{"grid_touching", true},
+                                         std::pair{"hole_shapes", true}, std::pair{"curve_hole", false},
+                                         std::pair{"trim", false}));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.

@@ -371,6 +371,14 @@ int main(int argc, char** argv) {
     GLfloat triangle[4][2] = {{0.3f, 0.5f}, {0.7f, 0.5f}, {0.5f, 0.2f}, {0.3f, 0.5f}};
     outer_boundary(nurb);
     pwl(nurb, &triangle[0][0], 4);
+  } else if (strcmp(name, "hole_shapes") == 0) {
+    /* The nurbs_hole_shapes example's loops: trim.c's smaller rectangle with a square and a triangle. */
+    GLfloat outer[5][2] = {{0.05f, 0.1f}, {0.95f, 0.1f}, {0.95f, 0.9f}, {0.05f, 0.9f}, {0.05f, 0.1f}};
+    GLfloat square[5][2] = {{0.2f, 0.25f}, {0.2f, 0.45f}, {0.4f, 0.45f}, {0.4f, 0.25f}, {0.2f, 0.25f}};
+    GLfloat triangle[4][2] = {{0.55f, 0.5f}, {0.7f, 0.8f}, {0.85f, 0.55f}, {0.55f, 0.5f}};
+    pwl(nurb, &outer[0][0], 5);
+    pwl(nurb, &square[0][0], 5);
+    pwl(nurb, &triangle[0][0], 4);
   } else if (strcmp(name, "spans_outer") == 0) {
     outer_boundary(nurb);
   } else if (strcmp(name, "spans_inner") == 0) {
