@@ -12,6 +12,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <set>
 #include <vector>
 
 #include <GL/glu.h>
@@ -433,8 +434,8 @@ class CellCutter {
     return corners_;
   }
 
-  // The same for the cell's part inside a counter-clockwise polygon (both
-  // contours counter-clockwise, where the winding is two).
+  // The cell's part inside a counter-clockwise polygon (both contours
+  // counter-clockwise, where the winding is two), as triangles.
   std::vector<glm::dvec2> clip(double u0, double u1, double v0, double v1, std::span<const glm::dvec2> polygon) {
     corners_.clear();
     points_.clear();
@@ -443,6 +444,19 @@ class CellCutter {
     const glm::dvec2 cell[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
     contour(cell);
     contour(polygon);
+    gluTessEndPolygon(tess_);
+    return corners_;
+  }
+
+  // A counter-clockwise polygon less clockwise contours inside it (the
+  // positive winding rule), as triangles: only the contours' own points.
+  std::vector<glm::dvec2> fill(std::span<const glm::dvec2> polygon, std::span<const std::vector<glm::dvec2>> holes) {
+    corners_.clear();
+    points_.clear();
+    gluTessProperty(tess_, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+    gluTessBeginPolygon(tess_, this);
+    contour(polygon);
+    for (const std::vector<glm::dvec2>& hole : holes) contour(hole);
     gluTessEndPolygon(tess_);
     return corners_;
   }
@@ -796,8 +810,8 @@ class RectanglePieces {
 // between two cuts holds pieces without holes, and each piece has a grid of
 // its own over its bounding box (slice_new's gridWrap), its sides on a cut
 // sampled as the split arcs are. A rectangular piece is libnurbs' rectangle;
-// the others are not its monotone triangulation (sampleMonoPoly): their grid
-// cells are kept whole or clipped to the piece by GLU's polygon tessellator.
+// the others are not its monotone triangulation (sampleMonoPoly), though on
+// its grid and from its points (tessellate_other_piece).
 using Polygon = std::vector<glm::dvec2>;  // counter-clockwise around the kept region, not closed
 
 // Where the edge a-b (not along u) crosses u = at, interpolated in float as
@@ -1027,9 +1041,9 @@ bool one_arc(std::span<const Sample> side, float dv) {
 }
 
 // A piece of any other shape on its own grid (slice_new's line counts over
-// its bounding box, the outer lines on the box): the cells inside it whole,
-// those its boundary touches clipped to it.
-void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Steps& steps, CellCutter& cutter) {
+// its bounding box, the outer lines on the box).
+void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectangle& outer, const Steps& steps,
+                            CellCutter& cutter) {
   float u_min = float(piece[0].x), u_max = u_min, v_min = float(piece[0].y), v_max = v_min;
   for (const glm::dvec2& p : piece) {
     u_min = std::min(u_min, float(p.x));
@@ -1046,39 +1060,107 @@ void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Steps&
   vs.push_back(v_max);
   geometry::TrimLoop loop{piece};
   loop.points.push_back(piece.front());
-  // Each row from the top: the cells the boundary touches as single triangles (reported as fans,
-  // as libnurbs reports its monotone triangulation), each run of whole cells between them a quad
-  // strip from high u to low u, as libnurbs' evalRBArray reports its blocks.
+  // Whole cells: inside the piece, its boundary touching none of them. Each row's runs of them
+  // are quad strips from high u to low u, as libnurbs' evalRBArray reports its blocks. A cell a
+  // cut touches is clipped to the piece on its own (libnurbs joins a cut's samples to the grid
+  // one grid step at a time). The rest of the band between the blocks and the boundary is filled
+  // from the boundary's own points and the cells' corners (as libnurbs' monotone triangulation
+  // joins them, though not with its triangles): no point is added on the outer loop's or a
+  // hole's edges, which keep their chords.
+  std::vector<std::vector<glm::dvec2>> runs;  // clockwise, every grid point on their sides
+  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> strips;  // row, columns
+  std::vector<std::vector<glm::dvec2>> cells_on_cuts;                               // clockwise
+  std::vector<glm::dvec2> clipped_corners;
   for (std::size_t row = vs.size() - 1; row-- > 0;) {
     const double v0 = vs[row], v1 = vs[row + 1];
-    std::vector<int> kinds(us.size() - 1);  // 0 outside, 1 clipped, 2 whole
+    std::vector<bool> whole(us.size() - 1);
     for (std::size_t column = 0; column + 1 < us.size(); ++column) {
       const double u0 = us[column], u1 = us[column + 1];
-      // A cell the piece's boundary touches is clipped, so that it takes the boundary's points on
-      // its sides too (the pieces beside share them: no T-junctions along the cuts).
-      bool touches = false;
-      for (std::size_t k = 0; k < piece.size() && !touches; ++k)
-        touches = segment_touches_cell(piece[k], piece[(k + 1) % piece.size()], u0, u1, v0, v1);
-      kinds[column] = touches ? 1 : inside_loop(loop, glm::dvec2((u0 + u1) / 2, (v0 + v1) / 2)) ? 2 : 0;
-    }
-    for (std::size_t column = 0; column < kinds.size(); ++column) {
-      if (kinds[column] != 1) continue;
-      const std::vector<glm::dvec2> corners = cutter.clip(us[column], us[column + 1], v0, v1, piece);
-      for (std::size_t k = 0; k + 2 < corners.size(); k += 3) {
-        out.begin(geometry::Primitive::triangle_fan);
-        for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
+      bool touches = false, touches_cut = false;
+      for (std::size_t k = 0; k < piece.size(); ++k) {
+        const glm::dvec2 a = piece[k], b = piece[(k + 1) % piece.size()];
+        if (!segment_touches_cell(a, b, u0, u1, v0, v1)) continue;
+        touches = true;
+        touches_cut =
+            touches_cut || (a.x == b.x && (a.x == u_min || a.x == u_max) && a.x != outer.u_min && a.x != outer.u_max);
+      }
+      whole[column] = !touches && inside_loop(loop, glm::dvec2((u0 + u1) / 2, (v0 + v1) / 2));
+      if (touches_cut) {
+        cells_on_cuts.push_back({glm::dvec2(u0, v0), glm::dvec2(u0, v1), glm::dvec2(u1, v1), glm::dvec2(u1, v0)});
+        for (const glm::dvec2& corner : cutter.clip(u0, u1, v0, v1, piece)) clipped_corners.push_back(corner);
       }
     }
-    for (std::size_t column = kinds.size(); column-- > 0;) {
-      if (kinds[column] != 2) continue;
+    for (std::size_t column = whole.size(); column-- > 0;) {
+      if (!whole[column]) continue;
       std::size_t first = column;
-      while (first > 0 && kinds[first - 1] == 2) --first;
-      out.begin(geometry::Primitive::quad_strip);
-      for (std::size_t k = column + 2; k-- > first;) {
-        out.vertex(glm::dvec2(us[k], v0));
-        out.vertex(glm::dvec2(us[k], v1));
-      }
+      while (first > 0 && whole[first - 1]) --first;
+      strips.push_back({row, {first, column + 1}});
+      std::vector<glm::dvec2> run;
+      for (std::size_t k = column + 2; k-- > first;) run.push_back(glm::dvec2(us[k], v0));
+      for (std::size_t k = first; k <= column + 1; ++k) run.push_back(glm::dvec2(us[k], v1));
+      runs.push_back(std::move(run));
       column = first;
+    }
+  }
+  runs.insert(runs.end(), cells_on_cuts.begin(), cells_on_cuts.end());
+  std::vector<glm::dvec2> corners = cutter.fill(piece, runs);
+  corners.insert(corners.end(), clipped_corners.begin(), clipped_corners.end());
+  // The grid points inside the band go into the triangles they fall in (or on the edge of), as
+  // libnurbs joins the boundary to every grid point inside it on each grid line. A point within
+  // rounding of an edge is on it, so that both triangles beside the edge take it (no T-junction).
+  auto orientation = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+    const double d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    return std::fabs(d) <= 1e-6 * glm::length(b - a) ? 0 : (d > 0) - (d < 0);  // c within 1e-6 of the line
+  };
+  // Within float rounding of the boundary: of its edges on the piece's box (the outer loop's and
+  // the cuts', which keep their own points), or of a hole's edge (where the point is taken, as
+  // libnurbs takes it).
+  auto near_boundary = [&](glm::dvec2 p, bool on_box) {
+    for (std::size_t k = 0; k < piece.size(); ++k) {
+      const glm::dvec2 a = piece[k], b = piece[(k + 1) % piece.size()];
+      const bool box_edge =
+          (a.x == b.x && (a.x == u_min || a.x == u_max)) || (a.y == b.y && (a.y == v_min || a.y == v_max));
+      if (box_edge != on_box) continue;
+      const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+      if (glm::distance(p, a + t * (b - a)) < 1e-6) return true;
+    }
+    return false;
+  };
+  std::set<std::pair<std::size_t, std::size_t>> run_corners;
+  for (const auto& [row, columns] : strips)
+    for (std::size_t k = columns.first; k <= columns.second; ++k) {
+      run_corners.insert({row, k});
+      run_corners.insert({row + 1, k});
+    }
+  for (std::size_t row = 1; row + 1 < vs.size(); ++row)
+    for (std::size_t column = 1; column + 1 < us.size(); ++column) {
+      const glm::dvec2 p(us[column], vs[row]);
+      if (run_corners.count({row, column}) != 0 || near_boundary(p, true) ||
+          !(near_boundary(p, false) || inside_loop(loop, p)))
+        continue;
+      std::vector<glm::dvec2> split;
+      for (std::size_t k = 0; k + 2 < corners.size(); k += 3) {
+        const glm::dvec2 a = corners[k], b = corners[k + 1], c = corners[k + 2];
+        const int ab = orientation(a, b, p), bc = orientation(b, c, p), ca = orientation(c, a, p);
+        if (ab < 0 || bc < 0 || ca < 0 || p == a || p == b || p == c) {
+          split.insert(split.end(), {a, b, c});
+          continue;
+        }
+        if (ab > 0) split.insert(split.end(), {a, b, p});
+        if (bc > 0) split.insert(split.end(), {b, c, p});
+        if (ca > 0) split.insert(split.end(), {c, a, p});
+      }
+      corners = std::move(split);
+    }
+  for (std::size_t k = 0; k + 2 < corners.size(); k += 3) {
+    out.begin(geometry::Primitive::triangle_fan);
+    for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
+  }
+  for (const auto& [row, columns] : strips) {
+    out.begin(geometry::Primitive::quad_strip);
+    for (std::size_t k = columns.second + 1; k-- > columns.first;) {
+      out.vertex(glm::dvec2(us[k], vs[row]));
+      out.vertex(glm::dvec2(us[k], vs[row + 1]));
     }
   }
 }
@@ -1153,7 +1235,7 @@ class PolygonPieces {
                         (one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))))
         tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
       else
-        tessellate_other_piece(out_, piece, steps_, cutter_);
+        tessellate_other_piece(out_, piece, outer_, steps_, cutter_);
     }
     return true;
   }

@@ -15,8 +15,11 @@
 // (apart from each other, inside the rectangle) are cut the same way, at
 // every turn of a hole in v, and each piece gets libnurbs' grid over its
 // bounding box, but a piece that is not a rectangle is not triangulated as
-// libnurbs' slicer does it (monotone polygons against the grid): its cells
-// are kept whole or clipped to it by GLU's polygon tessellator. Where that
+// libnurbs' slicer does it (monotone polygons against the grid): the band
+// between its boundary and its whole grid cells is filled by GLU's polygon
+// tessellator from the same points, so the vertices are libnurbs' and most
+// triangles too. NURBS trim curves are sampled as libnurbs samples them
+// (trim_curve_like_libnurbs). Where that
 // is not done (holes that touch, a slab libnurbs would also cut in v), one
 // grid is kept over the rectangle and the cells the holes cross are cut by
 // GLU's polygon tessellator. An untrimmed patch is trimmed to its

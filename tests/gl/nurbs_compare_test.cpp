@@ -299,17 +299,17 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
 // Holes of other shapes: glint cuts the domain where libnurbs' subdivider
 // cuts it (u = const through each turning point of a hole in v), gives each
 // piece libnurbs' grid over the piece's bounding box and its cut lines
-// sampled as libnurbs samples them, and adds the flat triangles where a cut
-// crosses an edge, but triangulates the pieces that are not rectangles its
-// own way (the grid cells clipped to the piece, where libnurbs' monotone
-// triangulation joins the boundary to the grid). So every vertex of Mesa's
-// grid (its quad strips) must be one of glint's, and with pwl holes every
-// vertex Mesa draws (cut lines and crossings included); with a NURBS-curve
-// hole the curve's samples are glint's own.
-class NurbsPolygonHoles : public testing::TestWithParam<std::pair<const char*, bool>> {};
+// sampled as libnurbs samples them, adds the flat triangles where a cut
+// crosses an edge, and samples a NURBS trim curve as libnurbs does, but
+// triangulates the band between a piece's boundary and its grid blocks its
+// own way (libnurbs' monotone triangulation is not reproduced). So every
+// vertex Mesa draws must be one of glint's (grid points, cut lines, crossings
+// and curve samples), and most of Mesa's triangles glint's: 94-97% of them
+// in these cases, where glint's cell cutting over one grid drew under 40%.
+class NurbsPolygonHoles : public testing::TestWithParam<const char*> {};
 
-TEST_P(NurbsPolygonHoles, DrawMesasVertices) {
-  const auto [name, every_vertex] = GetParam();
+TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
+  const char* name = GetParam();
   const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, name);
   const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, name);
   ASSERT_EQ(glint.status, 0);
@@ -326,10 +326,8 @@ TEST_P(NurbsPolygonHoles, DrawMesasVertices) {
       glint_vertices = std::max(glint_vertices, ids.id({line.values[0], line.values[1], line.values[2]}) + 1);
   int checked = 0, missing = 0;
   std::string first_missing;
-  GLenum type = 0;
   for (const Line& line : theirs) {
-    if (line.kind == "begin") type = GLenum(line.values.at(0));
-    if (line.kind != "v" || (!every_vertex && type != GL_QUAD_STRIP)) continue;
+    if (line.kind != "v") continue;
     ++checked;
     if (ids.id({line.values[0], line.values[1], line.values[2]}) < glint_vertices) continue;
     if (missing++ == 0)
@@ -339,12 +337,28 @@ TEST_P(NurbsPolygonHoles, DrawMesasVertices) {
   EXPECT_GT(checked, 500);
   EXPECT_EQ(missing, 0) << missing << " of Mesa's " << checked << " vertices are not glint's, the first at "
                         << first_missing;
+
+  auto keys = [&](const std::vector<Line>& stream) {
+    std::map<std::array<int, 3>, int> count;
+    for (const auto& t : triangles(stream)) {
+      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+    return count;
+  };
+  const auto mesa_triangles = keys(theirs), glint_triangles = keys(ours);
+  int total = 0, shared = 0;
+  for (const auto& [key, count] : mesa_triangles) {
+    total += count;
+    const auto found = glint_triangles.find(key);
+    shared += std::min(count, found == glint_triangles.end() ? 0 : found->second);
+  }
+  EXPECT_GE(shared, total * 9 / 10) << shared << " of Mesa's " << total << " triangles are glint's";
 }
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
-                         testing::Values(std::pair{"triangle_hole", true}, std::pair{"grid_touching", true},
-                                         std::pair{"hole_shapes", true}, std::pair{"curve_hole", false},
-                                         std::pair{"trim", false}));
+                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim"));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.
