@@ -305,7 +305,7 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
 // own way (libnurbs' monotone triangulation is not reproduced). So every
 // vertex Mesa draws must be one of glint's (grid points, cut lines, crossings
 // and curve samples), and most of Mesa's triangles glint's: 94-97% of them
-// in these cases, where glint's cell cutting over one grid drew under 40%.
+// in these cases, where glint's cell cutting over one grid shared none.
 class NurbsPolygonHoles : public testing::TestWithParam<const char*> {};
 
 TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
