@@ -1486,6 +1486,7 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
       high = glm::max(high, p);
     }
     const float size = std::max(high.x - low.x, high.y - low.y);
+    if (!(size / stepsize < 1e6f)) return std::nullopt;  // a zero rate: no sampling to reproduce
     const int steps = std::max(1, int(size / stepsize));
     const float dp = float(1.0 / steps);
     // The power basis, highest power first (the gl_Bernstein rows), summed in float.
