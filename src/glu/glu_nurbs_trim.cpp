@@ -1060,8 +1060,8 @@ void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectan
   vs.push_back(v_max);
   geometry::TrimLoop loop{piece};
   loop.points.push_back(piece.front());
-  // Whole cells: inside the piece, its boundary touching none of them. Each row's runs of them
-  // are quad strips from high u to low u, as libnurbs' evalRBArray reports its blocks. A cell a
+  // Whole cells: inside the piece, its boundary touching none of them, reported in rows from the
+  // top as libnurbs' evalRBArray reports its blocks (below). A cell a
   // cut touches is clipped to the piece on its own (libnurbs joins a cut's samples to the grid
   // one grid step at a time). The rest of the band between the blocks and the boundary is filled
   // from the boundary's own points and the cells' corners (as libnurbs' monotone triangulation
@@ -1156,7 +1156,19 @@ void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectan
     out.begin(geometry::Primitive::triangle_fan);
     for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
   }
+  // mapmesh2f's strips over the piece's grid: a strip per cell, its two rows of two from the
+  // bottom, where the grid has as many columns as rows or more; else a strip per run.
+  const bool strip_per_cell = us.size() >= vs.size();
   for (const auto& [row, columns] : strips) {
+    if (strip_per_cell) {
+      for (std::size_t k = columns.first; k < columns.second; ++k) {
+        out.begin(geometry::Primitive::quad_strip);
+        for (const glm::dvec2& corner : {glm::dvec2(us[k], vs[row]), glm::dvec2(us[k + 1], vs[row]),
+                                         glm::dvec2(us[k], vs[row + 1]), glm::dvec2(us[k + 1], vs[row + 1])})
+          out.vertex(corner);
+      }
+      continue;
+    }
     out.begin(geometry::Primitive::quad_strip);
     for (std::size_t k = columns.second + 1; k-- > columns.first;) {
       out.vertex(glm::dvec2(us[k], vs[row]));

@@ -304,7 +304,7 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
 // triangulates the band between a piece's boundary and its grid blocks its
 // own way (libnurbs' monotone triangulation is not reproduced). So every
 // vertex Mesa draws must be one of glint's (grid points, cut lines, crossings
-// and curve samples), and most of Mesa's triangles glint's: 94-97% of them
+// and curve samples), and most of Mesa's triangles glint's: 91-97% of them
 // in these cases, where glint's cell cutting over one grid shared none.
 class NurbsPolygonHoles : public testing::TestWithParam<const char*> {};
 
@@ -358,7 +358,8 @@ TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
-                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim"));
+                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim",
+                                         "wide_pieces"));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.

@@ -379,6 +379,13 @@ int main(int argc, char** argv) {
     pwl(nurb, &outer[0][0], 5);
     pwl(nurb, &square[0][0], 5);
     pwl(nurb, &triangle[0][0], 4);
+  } else if (strcmp(name, "wide_pieces") == 0) {
+    /* A band of the domain with a triangle in it: pieces wider than tall, whose grids have more
+     * columns than rows. */
+    GLfloat outer[5][2] = {{0.05f, 0.4f}, {0.95f, 0.4f}, {0.95f, 0.6f}, {0.05f, 0.6f}, {0.05f, 0.4f}};
+    GLfloat triangle[4][2] = {{0.3f, 0.45f}, {0.5f, 0.55f}, {0.7f, 0.47f}, {0.3f, 0.45f}};
+    pwl(nurb, &outer[0][0], 5);
+    pwl(nurb, &triangle[0][0], 4);
   } else if (strcmp(name, "spans_outer") == 0) {
     outer_boundary(nurb);
   } else if (strcmp(name, "spans_inner") == 0) {
