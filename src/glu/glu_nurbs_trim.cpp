@@ -4,8 +4,9 @@
 // rectangular holes (splitInS / splitInT, monosplitInS, the pwl splitter)
 // and through the turns of holes of other shapes (findIrregularS), its
 // border loop for untrimmed patches and its arc tessellator's sampling of
-// NURBS trim curves, written from their behaviour, and glint's clipping of
-// the grid cells that holes of other shapes cross.
+// NURBS trim curves, written from their behaviour, and glint's own
+// triangulation of the band between such a hole's pieces and their grids
+// (or, where the cuts are not done, of the grid cells the holes cross).
 #include "glu_nurbs_trim.h"
 
 #include <algorithm>
@@ -404,9 +405,10 @@ bool segment_touches_cell(glm::dvec2 a, glm::dvec2 b, double u0, double u1, doub
   return enter <= leave;
 }
 
-// One grid cell less the holes that cross it, through GLU's polygon
-// tessellator (the cell counter-clockwise, the holes clockwise, the
-// positive winding rule), as triangles.
+// GLU's polygon tessellator over grid cells and pieces: a cell less the
+// holes that cross it (the cell counter-clockwise, the holes clockwise, the
+// positive winding rule), a cell clipped to a piece, a piece less its grid
+// blocks, each as triangles.
 class CellCutter {
  public:
   CellCutter() : tess_(gluNewTess()) {
