@@ -102,6 +102,9 @@ TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
 INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
                          testing::Values("outer", "inner_rectangle", "hole", "triangle_hole", "two_squares", "one_row",
                                          "shared_cut", "cut_through"));
+// A gluNurbsCurve trim curve is sampled as libnurbs' arc tessellator samples it, so the outlines of
+// loops with a NURBS curve are Mesa's too.
+INSTANTIATE_TEST_SUITE_P(CurveLoops, NurbsOutlinePatch, testing::Values("curve_hole", "trim"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and
@@ -138,9 +141,10 @@ double covered_area(const std::vector<Line>& stream) {
   return area;
 }
 
-// Holes: glint keeps libnurbs' grid and its fans along the outer rectangle
-// but cuts the cells a hole crosses its own way (libnurbs' slicer is not
-// reproduced), so the streams differ; the region kept must be Mesa's.
+// Holes: glint cuts the domain and grids the pieces as libnurbs does but
+// triangulates the pieces that are not rectangles its own way (libnurbs'
+// slicer is not reproduced), so the streams differ; the region kept must be
+// Mesa's.
 class NurbsHoles : public testing::TestWithParam<std::pair<const char*, double>> {};
 
 TEST_P(NurbsHoles, KeepTheRegionMesaKeeps) {
@@ -155,7 +159,7 @@ TEST_P(NurbsHoles, KeepTheRegionMesaKeeps) {
   const double ours_area = covered_area(ours), theirs_area = covered_area(theirs);
   EXPECT_NEAR(theirs_area, expected_area, 2e-3);
   EXPECT_NEAR(ours_area, theirs_area, 1e-3);
-  // The first four primitives are the fans along the outer rectangle's sides, as in Mesa's stream.
+  // The first four primitives are fans (the flat ones at the first cut, then a piece's), as in Mesa's stream.
   std::vector<GLenum> types;
   for (const Line& line : ours)
     if (line.kind == "begin") types.push_back(GLenum(line.values.at(0)));
@@ -291,6 +295,71 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
                                          std::pair{"thin_slab", 1 - 0.04 - 0.042},
                                          std::pair{"bilinear_thin_row", 1 - 0.12 - 0.116},
                                          std::pair{"bilinear_thin_slab", 1 - 0.04 - 0.042}));
+
+// Holes of other shapes: glint cuts the domain where libnurbs' subdivider
+// cuts it (u = const through each turning point of a hole in v), gives each
+// piece libnurbs' grid over the piece's bounding box and its cut lines
+// sampled as libnurbs samples them, adds the flat triangles where a cut
+// crosses an edge, and samples a NURBS trim curve as libnurbs does, but
+// triangulates the band between a piece's boundary and its grid blocks its
+// own way (libnurbs' monotone triangulation is not reproduced). So every
+// vertex Mesa draws must be one of glint's (grid points, cut lines, crossings
+// and curve samples), and most of Mesa's triangles glint's: 91-97% of them
+// in these cases, where glint's cell cutting over one grid shared none.
+class NurbsPolygonHoles : public testing::TestWithParam<const char*> {};
+
+TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
+  const char* name = GetParam();
+  const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, name);
+  const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, name);
+  ASSERT_EQ(glint.status, 0);
+  ASSERT_EQ(mesa.status, 0);
+  const std::vector<Line> ours = parse(glint.output), theirs = parse(mesa.output);
+  ASSERT_GT(primitive_count(theirs), 10) << "the Mesa driver printed too little to compare";
+  for (const Line& line : ours) EXPECT_NE(line.kind, "error");
+  EXPECT_NEAR(covered_area(ours), covered_area(theirs), 1e-3);
+
+  VertexIds ids;
+  int glint_vertices = 0;
+  for (const Line& line : ours)
+    if (line.kind == "v")
+      glint_vertices = std::max(glint_vertices, ids.id({line.values[0], line.values[1], line.values[2]}) + 1);
+  int checked = 0, missing = 0;
+  std::string first_missing;
+  for (const Line& line : theirs) {
+    if (line.kind != "v") continue;
+    ++checked;
+    if (ids.id({line.values[0], line.values[1], line.values[2]}) < glint_vertices) continue;
+    if (missing++ == 0)
+      first_missing =
+          std::to_string(line.values[0]) + " " + std::to_string(line.values[1]) + " " + std::to_string(line.values[2]);
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_EQ(missing, 0) << missing << " of Mesa's " << checked << " vertices are not glint's, the first at "
+                        << first_missing;
+
+  auto keys = [&](const std::vector<Line>& stream) {
+    std::map<std::array<int, 3>, int> count;
+    for (const auto& t : triangles(stream)) {
+      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+    return count;
+  };
+  const auto mesa_triangles = keys(theirs), glint_triangles = keys(ours);
+  int total = 0, shared = 0;
+  for (const auto& [key, count] : mesa_triangles) {
+    total += count;
+    const auto found = glint_triangles.find(key);
+    shared += std::min(count, found == glint_triangles.end() ? 0 : found->second);
+  }
+  EXPECT_GE(shared, total * 9 / 10) << shared << " of Mesa's " << total << " triangles are glint's";
+}
+
+INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
+                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim",
+                                         "wide_pieces"));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.
