@@ -144,7 +144,8 @@ void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
                                                 std::span<const geometry::PrimitiveRange> ranges,
                                                 const VertexShader& shader, const VertexRecords& vertices,
-                                                const Framebuffer& fb, unsigned threads) {
+                                                const Framebuffer& fb, unsigned threads,
+                                                const std::atomic<bool>* cancel) {
   const std::span<const ShadedVertex> shaded = vertices.shaded;
   const std::span<const ScreenVertex> screen = vertices.screen;
   const bool lit = plan.lit, two_sided = plan.two_sided, per_vertex_colors = plan.per_vertex_colors;
@@ -182,6 +183,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
 
   // Primitive assembly, clipping, set-up and binning: chunks in parallel.
   parallel_for(chunk_count, threads, [&](std::size_t chunk) {
+    if (stopped(cancel)) return;
     ScreenWork& work = chunks[chunk];
     reset_work(work, tiles_x, tiles_y);
     // Room for the chunk's triangles as they come (clipping may add a few more).

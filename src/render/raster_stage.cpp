@@ -776,10 +776,11 @@ class Rasterizer {
 }  // namespace
 
 void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
-                      unsigned threads) {
+                      unsigned threads, const std::atomic<bool>* cancel) {
   const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
   const std::uint32_t clear_packed = pack_rgba8(state.clear_color);
   parallel_for(std::size_t(tiles_x) * std::size_t(tiles_y), threads, [&](std::size_t task) {
+    if (stopped(cancel)) return;
     // Tasks go down the columns of tiles: threads then shade tiles one above
     // the other, whose rows lie apart in memory, instead of side by side,
     // where a core's prefetching into the next tile's lines takes them from

@@ -22,6 +22,7 @@
 // headers or local to the stage's file, so that its loops compile as one.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -328,6 +329,12 @@ struct DrawPlan {
 DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView& mesh,
                    std::span<const geometry::PrimitiveRange> ranges);
 
+// Whether a cancellable draw (pipeline.h) was told to stop: each stage
+// looks once per batch, before a chunk or a tile, and leaves the batch out.
+inline bool stopped(const std::atomic<bool>* cancel) {
+  return cancel != nullptr && cancel->load(std::memory_order_relaxed);
+}
+
 // 1. What the vertex stage keeps of every vertex: the full record (none
 // where plan.screen_only) and what set-up reads.
 struct VertexRecords {
@@ -338,19 +345,20 @@ struct VertexRecords {
 class VertexShader;
 
 VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
-                               const VertexShader& shader, unsigned threads);
+                               const VertexShader& shader, unsigned threads, const std::atomic<bool>* cancel);
 
 // 2 and 3. Primitive assembly, clipping, set-up and binning of `ranges`, in
 // chunks set up in parallel: the primitives of every chunk, in submission order.
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
                                                 std::span<const geometry::PrimitiveRange> ranges,
                                                 const VertexShader& shader, const VertexRecords& vertices,
-                                                const Framebuffer& fb, unsigned threads);
+                                                const Framebuffer& fb, unsigned threads,
+                                                const std::atomic<bool>* cancel);
 
 // 4 and 5. Rasterization and the fragment operations, tiles in parallel,
 // each drawing the chunks' primitives in submission order (and first the
 // clear of clear_first).
 void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
-                      unsigned threads);
+                      unsigned threads, const std::atomic<bool>* cancel);
 
 }  // namespace glint::render::detail

@@ -160,7 +160,7 @@ void VertexShader::shade_separate(const Material& front, ShadedVertex& v) const 
 }
 
 VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
-                               const VertexShader& shader, unsigned threads) {
+                               const VertexShader& shader, unsigned threads, const std::atomic<bool>* cancel) {
   const std::size_t vertex_count = mesh.positions.size();
   const bool screen_only = plan.screen_only;
   const bool per_vertex_colors = plan.per_vertex_colors;
@@ -186,6 +186,7 @@ VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, con
                          batch_lights);
   constexpr std::size_t vertex_chunk = 4096;
   parallel_for((vertex_count + vertex_chunk - 1) / vertex_chunk, threads, [&](std::size_t c) {
+    if (stopped(cancel)) return;
     const std::size_t end = std::min(vertex_count, (c + 1) * vertex_chunk);
     if (batch) {
       shade_vertices(*batch, c * vertex_chunk, end - c * vertex_chunk);

@@ -147,7 +147,11 @@ Result<Image8> render_prepared(const PreparedScene& prepared, const RenderOption
   framebuffer->clear(glm::vec4(scene.image.background, 1.0f));
   const auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
   const Status drawn = detail::for_each_draw(prepared, options, width, height, [&](const detail::SceneDraw& draw) {
-    if (!cancelled()) render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges);
+    if (options.cancel == nullptr)
+      render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges);
+    else if (!cancelled())
+      // A cancelled draw stops at its next batch; the picture is discarded below.
+      (void)render::draw(*framebuffer, draw.state, draw.mesh, options.threads, draw.ranges, *options.cancel);
   });
   if (!drawn) return drawn.error();
   if (cancelled()) return make_error("cancelled");

@@ -7,9 +7,11 @@
 // attributes, GL_LESS depth test, diamond-exit lines).
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <span>
 
+#include <glint/core/result.h>
 #include <glint/geometry/mesh.h>
 #include <glint/render/framebuffer.h>
 #include <glint/render/state.h>
@@ -52,6 +54,20 @@ struct MeshView {
 // The same as the Mesh overloads, for vertex data viewed in place.
 void draw(Framebuffer& framebuffer, const DrawState& state, const MeshView& mesh, unsigned threads,
           std::span<const geometry::PrimitiveRange> ranges);
+
+// A draw that another thread can stop (a server's request superseded while
+// one big mesh is drawn): `cancel` is looked at before each batch, a chunk
+// of 4,096 vertices transformed, of about 16,384 primitives set up, or a
+// tile of 128 x 128 framebuffer pixels rasterized, never per primitive.
+// Once it is set the batches not yet begun are left out and the draw
+// returns the error "cancelled"; the framebuffer then holds whole tiles of
+// the picture beside tiles as they were (nothing at all when it stopped
+// before rasterizing), so the caller discards it. Never set, the picture
+// is draw()'s, byte for byte.
+Status draw(Framebuffer& framebuffer, const DrawState& state, const geometry::Mesh& mesh, unsigned threads,
+            std::span<const geometry::PrimitiveRange> ranges, const std::atomic<bool>& cancel);
+Status draw(Framebuffer& framebuffer, const DrawState& state, const MeshView& mesh, unsigned threads,
+            std::span<const geometry::PrimitiveRange> ranges, const std::atomic<bool>& cancel);
 
 // Phong shading's normal at a pixel: the weighted sum of the vertices'
 // normals, renormalised (a zero sum stays zero).

@@ -51,9 +51,10 @@ struct RenderOptions {
   // Not null: gets a line for each model texture that could not be read
   // (its material is drawn untextured), so the caller can warn of it.
   std::vector<std::string>* warnings = nullptr;
-  // Not null: once set (from any thread), the objects not yet drawn are left
-  // out and the render returns the error "cancelled"; checked after the scene
-  // is prepared and before each object's draw.
+  // Not null: once set (from any thread), the render returns the error
+  // "cancelled" and no picture; checked after the scene is prepared, before
+  // each object's draw and, within one, before each batch of its vertices,
+  // primitives or tiles (render::draw's cancellable overload).
   const std::atomic<bool>* cancel = nullptr;
 };
 
