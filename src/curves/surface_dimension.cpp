@@ -23,6 +23,10 @@ Status check_grid(std::span<const float> heights, int width, int height, int min
   return {};
 }
 
+bool stopped(const std::atomic<bool>* cancel) { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
+
+Error cancelled() { return make_error("cancelled"); }
+
 }  // namespace
 
 Result<DimensionFit> surface_dimension(std::span<const float> heights, int width, int height,
@@ -37,11 +41,13 @@ Result<DimensionFit> surface_dimension(std::span<const float> heights, int width
   if (!statistics) return statistics.error();
   std::vector<double> line;
   for (int y = 0; y < height; ++y) {
+    if (stopped(options.cancel)) return cancelled();
     line.assign(heights.begin() + std::ptrdiff_t(y) * width, heights.begin() + std::ptrdiff_t(y + 1) * width);
     statistics->add_series(line);
   }
   line.resize(std::size_t(height));
   for (int x = 0; x < width; ++x) {
+    if (stopped(options.cancel)) return cancelled();
     for (int y = 0; y < height; ++y)
       line[std::size_t(y)] = heights[std::size_t(y) * std::size_t(width) + std::size_t(x)];
     statistics->add_series(line);
@@ -71,9 +77,13 @@ Result<DimensionFit> surface_spectrum_dimension(std::span<const float> heights, 
   for (std::size_t y = 0; y < n; ++y)
     for (std::size_t x = 0; x < n; ++x)
       grid[y * n + x] = (heights[(y0 + y) * std::size_t(width) + x0 + x] - mean) * window[x] * window[y];
-  for (std::size_t y = 0; y < n; ++y) GLINT_TRY(fft(std::span(grid).subspan(y * n, n), false));
+  for (std::size_t y = 0; y < n; ++y) {
+    if (stopped(options.cancel)) return cancelled();
+    GLINT_TRY(fft(std::span(grid).subspan(y * n, n), false));
+  }
   std::vector<std::complex<double>> column(n);
   for (std::size_t x = 0; x < n; ++x) {
+    if (stopped(options.cancel)) return cancelled();
     for (std::size_t y = 0; y < n; ++y) column[y] = grid[y * n + x];
     GLINT_TRY(fft(column, false));
     for (std::size_t y = 0; y < n; ++y) grid[y * n + x] = column[y];
@@ -82,6 +92,7 @@ Result<DimensionFit> surface_spectrum_dimension(std::span<const float> heights, 
   const std::size_t rings = n / 2 + 1;
   std::vector<double> power(rings, 0), count(rings, 0);
   for (std::size_t y = 0; y < n; ++y) {
+    if (stopped(options.cancel)) return cancelled();
     const double ky = y < n / 2 ? double(y) : double(y) - double(n);
     for (std::size_t x = 0; x < n; ++x) {
       const double kx = x < n / 2 ? double(x) : double(x) - double(n);

@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <glint/curves/dimension.h>
 #include <glint/curves/profile.h>
+#include <glint/curves/surface_dimension.h>
 
 namespace glint::curves {
 namespace {
@@ -160,6 +164,39 @@ TEST(IncrementStatistics, UnevenlySpacedProfilesAreResampled) {
   auto fit = profile_dimension(uneven);
   ASSERT_TRUE(fit);
   EXPECT_NEAR(fit->dimension, 1.0, 1e-9);
+}
+
+// A surface's estimates given a cancel flag: never set, the same fits as
+// without one; set, the error "cancelled" (the server's superseded terrain).
+TEST(SurfaceDimension, ACancelFlagNeverSetChangesNothingAndASetOneStops) {
+  constexpr int side = 129;
+  std::vector<float> heights(side * side);
+  std::uint32_t seed = 3;
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) {
+      seed = seed * 1664525u + 1013904223u;
+      const float above = y > 0 ? heights[std::size_t((y - 1) * side + x)] : 0.0f;
+      const float left = x > 0 ? heights[std::size_t(y * side + x - 1)] : 0.0f;
+      heights[std::size_t(y * side + x)] = 0.5f * (above + left) + float(seed >> 8) / float(1u << 24) - 0.5f;
+    }
+  const std::atomic<bool> never{false}, set{true};
+  auto plain = surface_dimension(heights, side, side);
+  auto watched = surface_dimension(heights, side, side, {.cancel = &never});
+  ASSERT_TRUE(plain && watched);
+  EXPECT_EQ(watched->dimension, plain->dimension);
+  EXPECT_EQ(watched->values, plain->values);
+  auto spectrum = surface_spectrum_dimension(heights, side, side);
+  auto watched_spectrum = surface_spectrum_dimension(heights, side, side, {.cancel = &never});
+  ASSERT_TRUE(spectrum && watched_spectrum);
+  EXPECT_EQ(watched_spectrum->dimension, spectrum->dimension);
+  EXPECT_EQ(watched_spectrum->values, spectrum->values);
+
+  auto stopped = surface_dimension(heights, side, side, {.cancel = &set});
+  ASSERT_FALSE(stopped);
+  EXPECT_EQ(stopped.error().message(), "cancelled");
+  auto stopped_spectrum = surface_spectrum_dimension(heights, side, side, {.cancel = &set});
+  ASSERT_FALSE(stopped_spectrum);
+  EXPECT_EQ(stopped_spectrum.error().message(), "cancelled");
 }
 
 }  // namespace

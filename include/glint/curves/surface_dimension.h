@@ -2,6 +2,7 @@
 // Fractal dimensions of surfaces z(x, y) sampled on a grid (heightmaps,
 // terrain): pooled row and column increments, and the power spectrum.
 
+#include <atomic>
 #include <cstddef>
 #include <span>
 
@@ -14,6 +15,9 @@ namespace glint::curves {
 struct SurfaceDimensionOptions {
   double order = 1;         // 1 madogram, 2 variogram
   std::size_t max_lag = 0;  // 0: (shorter side - 1) / 64, at least 4 and at most 32
+  // Not null: once set (from any thread), the estimate stops before its next
+  // row or column and returns the error "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The increments along every row and every column pooled (the lags in
@@ -27,6 +31,9 @@ struct SpectrumDimensionOptions {
   // the highest carry the sampling's and the generator's artefacts).
   double min_frequency = 0;
   double max_frequency = 0;
+  // Not null: once set, the estimate stops before its next row or column
+  // (of either transform, or of the rings' sums) and returns "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The radially averaged power spectrum of the largest power-of-two square
