@@ -66,20 +66,18 @@ bool ClientConnection::still_open() const {
   return (entry.revents & (POLLRDHUP | POLLHUP | POLLERR | POLLNVAL)) == 0;
 }
 
-DisconnectWatch::DisconnectWatch(const ClientConnection& connection, std::function<void()> gone,
-                                 std::chrono::milliseconds period)
-    : thread_([this, connection, gone = std::move(gone), period] {
-        if (!connection.found()) return;
+RequestWatch::RequestWatch(const ClientConnection& connection, std::function<void()> gone,
+                           std::chrono::steady_clock::time_point deadline, std::function<void()> late,
+                           std::chrono::milliseconds period)
+    : thread_([this, connection, gone = std::move(gone), deadline, late = std::move(late), period] {
         std::unique_lock guard(lock_);
         while (!stop_.wait_for(guard, period, [this] { return stopping_; })) {
-          if (!connection.still_open()) {
-            gone();
-            return;
-          }
+          if (!connection.still_open()) return gone();
+          if (std::chrono::steady_clock::now() >= deadline) return late();
         }
       }) {}
 
-DisconnectWatch::~DisconnectWatch() {
+RequestWatch::~RequestWatch() {
   {
     const std::lock_guard guard(lock_);
     stopping_ = true;

@@ -38,16 +38,19 @@ class ClientConnection {
   int socket_ = -1;
 };
 
-// Calls `gone` once (on a thread of its own) when the client of `connection`
-// closes it, looking every `period`, until destroyed: for handlers that do
-// their work on their own thread (the workbench's terrains and planets).
-class DisconnectWatch {
+// Watches a request whose handler does its work on its own thread (the
+// workbench's terrains and planets), on a thread of its own, looking every
+// `period` until destroyed: calls `gone` once when the client of
+// `connection` closes it, or `late` once `deadline` has passed, and stops
+// looking.
+class RequestWatch {
  public:
-  DisconnectWatch(const ClientConnection& connection, std::function<void()> gone,
-                  std::chrono::milliseconds period = std::chrono::milliseconds(50));
-  DisconnectWatch(const DisconnectWatch&) = delete;
-  DisconnectWatch& operator=(const DisconnectWatch&) = delete;
-  ~DisconnectWatch();
+  RequestWatch(const ClientConnection& connection, std::function<void()> gone,
+               std::chrono::steady_clock::time_point deadline, std::function<void()> late,
+               std::chrono::milliseconds period = std::chrono::milliseconds(50));
+  RequestWatch(const RequestWatch&) = delete;
+  RequestWatch& operator=(const RequestWatch&) = delete;
+  ~RequestWatch();
 
  private:
   std::mutex lock_;

@@ -20,6 +20,38 @@ Result<RenderGate::Slot> RenderGate::acquire(const Cancellation& cancellation) {
 
 void RenderGate::wake_all() { changed_.notify_all(); }
 
+std::size_t RenderGate::held() const {
+  const std::lock_guard guard(lock_);
+  return slots_ - free_;
+}
+
+std::size_t RenderGate::waiting() const {
+  const std::lock_guard guard(lock_);
+  return waiting_;
+}
+
+void LiveRenders::add(const std::shared_ptr<Cancellation>& cancellation) {
+  const std::lock_guard guard(lock_);
+  live_.insert(cancellation);
+  if (stopping_) cancellation->cancel(CancelReason::stopping);
+}
+
+void LiveRenders::remove(const std::shared_ptr<Cancellation>& cancellation) {
+  const std::lock_guard guard(lock_);
+  live_.erase(cancellation);
+}
+
+void LiveRenders::stop_all() {
+  const std::lock_guard guard(lock_);
+  stopping_ = true;
+  for (const auto& cancellation : live_) cancellation->cancel(CancelReason::stopping);
+}
+
+std::size_t LiveRenders::size() const {
+  const std::lock_guard guard(lock_);
+  return live_.size();
+}
+
 void RenderGate::release() {
   {
     const std::lock_guard guard(lock_);

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include <glint/core/result.h>
@@ -38,7 +39,7 @@ class Cancellation {
 // At most `slots` renders at once; at most `max_waiting` more wait, in order.
 class RenderGate {
  public:
-  RenderGate(unsigned slots, std::size_t max_waiting) : free_(slots), max_waiting_(max_waiting) {}
+  RenderGate(unsigned slots, std::size_t max_waiting) : slots_(slots), free_(slots), max_waiting_(max_waiting) {}
 
   // Holds a slot until destroyed.
   class Slot {
@@ -60,14 +61,37 @@ class RenderGate {
   // Wakes every waiting render so that cancelled ones leave.
   void wake_all();
 
+  // Slots held now, and renders waiting for one: for tests that must know
+  // which request holds the slot before they send the next.
+  std::size_t held() const;
+  std::size_t waiting() const;
+
  private:
   void release();
 
-  std::mutex lock_;
+  mutable std::mutex lock_;
   std::condition_variable changed_;
+  unsigned slots_;
   unsigned free_;
   std::size_t waiting_ = 0;
   std::size_t max_waiting_;
+};
+
+// Every render in progress or waiting for a slot (the explorer's, the scene
+// viewer's, the workbench's), so that stopping the server cancels them all.
+class LiveRenders {
+ public:
+  // Registers `cancellation`, cancelled at once if the server is stopping.
+  void add(const std::shared_ptr<Cancellation>& cancellation);
+  void remove(const std::shared_ptr<Cancellation>& cancellation);
+  // Cancels every render registered, and each one registered from now on.
+  void stop_all();
+  std::size_t size() const;
+
+ private:
+  mutable std::mutex lock_;
+  std::set<std::shared_ptr<Cancellation>> live_;
+  bool stopping_ = false;
 };
 
 // Each session's render in progress; starting another cancels it.

@@ -182,12 +182,10 @@ struct Server::State {
   int port = 0;
   RenderGate gate;
   Sessions sessions;
-  std::mutex live_lock;
-  std::set<std::shared_ptr<Cancellation>> live;  // every render in progress or waiting
+  LiveRenders live;
   std::atomic<std::size_t> cancelled{0};
   std::unique_ptr<SceneCache> scenes;
   OrbitCache orbits{4, std::size_t{256} << 20};
-  std::atomic<bool> stopping{false};
   std::atomic<bool> listening{true};
   std::mutex stop_lock;
 
@@ -197,19 +195,14 @@ struct Server::State {
   // A render's cancellation, registered with its session and with the server.
   std::shared_ptr<Cancellation> begin_render(const std::string& session) {
     auto cancellation = std::make_shared<Cancellation>();
-    {
-      const std::lock_guard guard(live_lock);
-      live.insert(cancellation);
-    }
-    if (stopping) cancellation->cancel(CancelReason::stopping);
+    live.add(cancellation);
     sessions.begin(session, cancellation);
     return cancellation;
   }
   void end_render(const std::string& session, const std::shared_ptr<Cancellation>& cancellation) {
     sessions.end(session, cancellation);
     if (cancellation->cancelled()) ++cancelled;
-    const std::lock_guard guard(live_lock);
-    live.erase(cancellation);
+    live.remove(cancellation);
   }
 
   // Renders and colours one picture into a PNG, waiting for a slot first.
@@ -567,7 +560,7 @@ struct Server::State {
     add_scene_routes(http, {root, options.limits.max_pixels, options.max_upload_bytes, options.threads, &gate,
                             scenes.get(), [this](const std::string& relative) { return confined_path(relative); }});
     http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
-    add_workbench_routes(http, options, gate);
+    add_workbench_routes(http, options, gate, live);
     // The app's own files, by name; anything else is 404.
     http.Get(R"(/([A-Za-z0-9_.-]*))", [](const httplib::Request& q, httplib::Response& r) {
       const std::string name = q.matches[1].str().empty() ? "index.html" : q.matches[1].str();
@@ -677,11 +670,7 @@ std::string Server::url() const {
 void Server::stop() {
   State& s = *state_;
   const std::lock_guard stopping_guard(s.stop_lock);
-  s.stopping = true;
-  {
-    const std::lock_guard guard(s.live_lock);
-    for (const auto& cancellation : s.live) cancellation->cancel(CancelReason::stopping);
-  }
+  s.live.stop_all();
   s.gate.wake_all();
   s.http.stop();
   if (s.listener.joinable()) s.listener.join();
@@ -691,10 +680,11 @@ void Server::wait() {
   while (state_->listening) std::this_thread::sleep_for(std::chrono::milliseconds(200));
 }
 
-std::size_t Server::active_renders() const {
-  const std::lock_guard guard(state_->live_lock);
-  return state_->live.size();
-}
+std::size_t Server::active_renders() const { return state_->live.size(); }
+
+std::size_t Server::running_renders() const { return state_->gate.held(); }
+
+std::size_t Server::waiting_renders() const { return state_->gate.waiting(); }
 
 std::size_t Server::cancelled_renders() const { return state_->cancelled; }
 

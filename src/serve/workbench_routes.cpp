@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -314,7 +315,10 @@ Result<Image8> terrain_view(const TerrainRequest& request, const terrain::Height
 }
 
 // What `glint terrain` prints and `glint dimension` measures on its heightmap.
-json terrain_summary(const TerrainRequest& request, const terrain::Heightfield& field) {
+// Once `cancellation` is cancelled the measurements stop within a row and
+// the answer is incomplete: the caller answers 409 instead.
+json terrain_summary(const TerrainRequest& request, const terrain::Heightfield& field,
+                     const Cancellation& cancellation) {
   const terrain::TerrainLook& look = request.look;
   const float sea = look.sea_level > 0 ? terrain::height_quantile(field, look.sea_level)
                                        : *std::min_element(field.heights.begin(), field.heights.end());
@@ -324,9 +328,10 @@ json terrain_summary(const TerrainRequest& request, const terrain::Heightfield& 
                  {"seaHeight", double(sea)},     {"snowHeight", double(snow)}};
   const Image16 map = terrain::heightmap_image(field);
   const std::vector<float> heights(map.samples.begin(), map.samples.end());
-  auto measured = curves::surface_dimension(heights, map.width, map.height);
+  auto measured = curves::surface_dimension(heights, map.width, map.height, {.cancel = cancellation.flag()});
   answer["measured"] = measured ? fit_json(*measured) : json{{"error", measured.error().message()}};
-  auto spectrum = curves::surface_spectrum_dimension(heights, map.width, map.height);
+  auto spectrum =
+      curves::surface_spectrum_dimension(heights, map.width, map.height, {.cancel = cancellation.flag()});
   answer["spectrum"] = spectrum ? fit_json(*spectrum) : json{{"error", spectrum.error().message()}};
   return answer;
 }
@@ -454,36 +459,58 @@ Result<json> colour_answer(const Query& query) {
 // latter can.
 class SessionWork {
  public:
-  SessionWork(Sessions& sessions, const httplib::Request& request, const std::string& kind)
+  SessionWork(Sessions& sessions, LiveRenders& live, const httplib::Request& request, const std::string& kind,
+              double max_seconds)
       : sessions_(sessions),
+        live_(live),
+        max_seconds_(max_seconds),
         cancellation_(std::make_shared<Cancellation>()),
-        watch_(ClientConnection(request), [c = cancellation_] { c->cancel(CancelReason::disconnected); }) {
+        watch_(
+            ClientConnection(request), [c = cancellation_] { c->cancel(CancelReason::disconnected); },
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(max_seconds * 1000)),
+            [c = cancellation_] { c->cancel(CancelReason::over_time); }) {
     const std::string session = request.get_param_value(session_parameter);
     if (!session.empty()) key_ = session + " " + kind;
+    live_.add(cancellation_);
     sessions_.begin(key_, cancellation_);
   }
   SessionWork(const SessionWork&) = delete;
   SessionWork& operator=(const SessionWork&) = delete;
-  ~SessionWork() { sessions_.end(key_, cancellation_); }
+  ~SessionWork() {
+    sessions_.end(key_, cancellation_);
+    live_.remove(cancellation_);
+  }
 
   const Cancellation& cancellation() const { return *cancellation_; }
   bool cancelled() const { return cancellation_->cancelled(); }
+  double max_seconds() const { return max_seconds_; }
 
  private:
   Sessions& sessions_;
+  LiveRenders& live_;
+  double max_seconds_;
   std::string key_;
   std::shared_ptr<Cancellation> cancellation_;
-  DisconnectWatch watch_;
+  RequestWatch watch_;
 };
 
 // 409 Conflict: the answer was replaced by the session's newer request, so
 // the page, which ignores it, knows it was not an error in the parameters.
-// (One whose client left is answered alike, to nobody.)
+// (One whose client left is answered alike, to nobody, and so is one the
+// server's stop ended.) Over the time limit: 503, as a Mandelbrot picture.
 void answer_cancelled(httplib::Response& response, const std::string& command, const SessionWork& work) {
-  const bool gone = work.cancellation().reason() == CancelReason::disconnected;
-  answer_error(response, 409,
-               gone ? command + ": cancelled: the client went away"
-                    : command + ": cancelled: a newer request of this session replaced it");
+  switch (work.cancellation().reason()) {
+    case CancelReason::over_time: {
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%g", work.max_seconds());
+      return answer_error(response, 503,
+                          command + ": stopped after " + seconds +
+                              " s, this server's time limit for one picture; ask for a smaller size or fewer samples");
+    }
+    case CancelReason::disconnected: return answer_error(response, 409, command + ": cancelled: the client went away");
+    case CancelReason::stopping: return answer_error(response, 409, command + ": cancelled: the server is stopping");
+    default: return answer_error(response, 409, command + ": cancelled: a newer request of this session replaced it");
+  }
 }
 
 void answer_json(httplib::Response& response, const Result<json>& answer) {
@@ -504,7 +531,7 @@ void answer_png(httplib::Response& response, const Result<Image8>& image, const 
 
 }  // namespace
 
-void add_workbench_routes(httplib::Server& http, const ServerOptions& options, RenderGate& gate) {
+void add_workbench_routes(httplib::Server& http, const ServerOptions& options, RenderGate& gate, LiveRenders& live) {
   auto terrains = std::make_shared<TerrainCache>();
   auto sessions = std::make_shared<Sessions>();
   const unsigned threads = options.threads;
@@ -520,11 +547,12 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
   // generated (or found in the cache), then `answer` writes the response.
   // The three endpoints are one kind: the page asks them one after the
   // other for one terrain, and its next terrain cancels whichever is running.
-  auto terrain_route = [options, terrains, threads, slot, sessions](auto answer) {
-    return [options, terrains, threads, slot, sessions, answer](const httplib::Request& q, httplib::Response& r) {
+  auto terrain_route = [options, terrains, threads, slot, sessions, &live](auto answer) {
+    return [options, terrains, threads, slot, sessions, &live, answer](const httplib::Request& q,
+                                                                      httplib::Response& r) {
       auto request = terrain_request(q.params, options);
       if (!request) return answer_error(r, 400, request.error().message());
-      const SessionWork work(*sessions, q, "terrain");
+      const SessionWork work(*sessions, live, q, "terrain", options.limits.max_seconds);
       auto held = slot(work);
       if (work.cancelled()) return answer_cancelled(r, "terrain", work);
       if (!held) return answer_error(r, 503, held.error().message());
@@ -536,7 +564,7 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
   };
   http.Get("/api/terrain", terrain_route([](httplib::Response& r, const TerrainRequest& request,
                                             const terrain::Heightfield& field, const SessionWork& work) {
-             json summary = terrain_summary(request, field);
+             json summary = terrain_summary(request, field, work.cancellation());
              if (work.cancelled()) return answer_cancelled(r, "terrain", work);
              answer_json(r, summary);
            }));
@@ -551,10 +579,11 @@ void add_workbench_routes(httplib::Server& http, const ServerOptions& options, R
                                                        const terrain::Heightfield& field, const SessionWork& work) {
              answer_png(r, terrain_view(request, field, threads, work.cancellation()), "terrain", work);
            }));
-  http.Get("/api/planet.png", [options, threads, slot, sessions](const httplib::Request& q, httplib::Response& r) {
+  http.Get("/api/planet.png", [options, threads, slot, sessions, &live](const httplib::Request& q,
+                                                                         httplib::Response& r) {
     auto request = planet_request(q.params, options);
     if (!request) return answer_error(r, 400, request.error().message());
-    const SessionWork work(*sessions, q, "planet");
+    const SessionWork work(*sessions, live, q, "planet", options.limits.max_seconds);
     auto held = slot(work);
     if (work.cancelled()) return answer_cancelled(r, "planet", work);
     if (!held) return answer_error(r, 503, held.error().message());

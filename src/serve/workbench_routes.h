@@ -18,6 +18,7 @@ class Server;
 
 namespace glint::serve {
 
+class LiveRenders;
 class RenderGate;
 
 // A drawn curve is sent point by point: at most this many segments.
@@ -29,7 +30,9 @@ inline constexpr int max_served_terrain_size = 1025;
 inline constexpr int max_served_planet_subdivisions = 7;
 
 // Registers the endpoints on `http`. Pictures wait for a slot of `gate`, as
-// the Mandelbrot renders do, so that at most its number of them run at once.
-void add_workbench_routes(httplib::Server& http, const ServerOptions& options, RenderGate& gate);
+// the Mandelbrot renders do, so that at most its number of them run at once,
+// and each terrain and planet request is one of `live`, which the server's
+// stop cancels.
+void add_workbench_routes(httplib::Server& http, const ServerOptions& options, RenderGate& gate, LiveRenders& live);
 
 }  // namespace glint::serve

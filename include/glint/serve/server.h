@@ -56,8 +56,14 @@ class Server {
   // Blocks until stop() (from another thread) has stopped the server.
   void wait();
 
-  // Renders in progress or waiting for a slot, for tests of cancellation.
+  // Renders in progress or waiting for a slot (pictures, streams, terrains
+  // and planets), for tests of cancellation.
   std::size_t active_renders() const;
+  // Of all the server's pictures (scene frames too), those holding one of
+  // the `concurrent_renders` slots, and those waiting for one: for tests
+  // that must know which request holds the slot before sending the next.
+  std::size_t running_renders() const;
+  std::size_t waiting_renders() const;
   // Renders cancelled so far (superseded, abandoned or over time).
   std::size_t cancelled_renders() const;
 
