@@ -1,6 +1,7 @@
-// glint serve under load on loopback: 20 clients zooming for a bounded time
-// (GLINT_SERVE_LOAD_SECONDS, default 12), some leaving mid-render and some
-// superseding their own render. The server keeps answering, abandoned and
+// glint serve under load on loopback: 20 clients for a bounded time
+// (GLINT_SERVE_LOAD_SECONDS, default 12), 16 zooming, some of them leaving
+// mid-render and some superseding their own render, and 4 orbiting the
+// scene viewer's showcase. The server keeps answering, abandoned and
 // superseded work is cancelled, nothing is left running, and memory stays
 // bounded.
 
@@ -9,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <random>
@@ -19,6 +21,7 @@
 #include <httplib.h>
 
 #include "support/cli_runner.h"
+#include "support/image_compare.h"
 
 namespace glint::serve {
 namespace {
@@ -53,13 +56,28 @@ char last_record(const std::string& body, std::string* payload) {
 }
 
 struct Tally {
-  std::atomic<int> pictures{0}, superseded{0}, abandoned{0}, failures{0}, probes{0};
+  std::atomic<int> pictures{0}, superseded{0}, abandoned{0}, failures{0}, probes{0}, frames{0};
 };
 
-TEST(ServeLoad, TwentyClientsZoomingSomeLeavingMidRender) {
+// The scene viewer's frames while the mouse orbits (one sample, quick compression), 3 degrees a frame.
+template <class TimePoint>
+void orbit(httplib::Client& client, TimePoint end, Tally& tally) {
+  for (int step = 0; Clock::now() < end; ++step) {
+    const std::string query = "/api/scene.png?path=showcase.json&size=320x240&samples=1&compression=1&pitch=10&yaw=" +
+                              std::to_string(3 * step % 360);
+    auto frame = client.Get(query);
+    if (frame && frame->status == 200 && frame->body.rfind("\x89PNG", 0) == 0)
+      ++tally.frames;
+    else
+      ++tally.failures;
+  }
+}
+
+TEST(ServeLoad, TwentyClientsZoomingAndOrbitingSomeLeavingMidRender) {
   ServerOptions options;
   options.port = 0;
   options.root = test::fresh_folder("serve-load-root");
+  std::filesystem::copy_file(test::source_dir() + "/examples/showcase.json", options.root + "/showcase.json");
   options.threads = 2;
   auto started = Server::start(options);
   ASSERT_TRUE(started) << started.error().message();
@@ -96,6 +114,7 @@ TEST(ServeLoad, TwentyClientsZoomingSomeLeavingMidRender) {
       std::mt19937 random(static_cast<unsigned>(id));
       httplib::Client client("127.0.0.1", server.port());
       client.set_read_timeout(60);
+      if (id % 5 == 4) return orbit(client, end, tally);
       const std::string session = "client-" + std::to_string(id);
       double zoom = 1;
       for (int step = 0; Clock::now() < end; ++step) {
@@ -144,6 +163,7 @@ TEST(ServeLoad, TwentyClientsZoomingSomeLeavingMidRender) {
   EXPECT_EQ(tally.failures.load(), 0);
   EXPECT_GT(tally.pictures.load(), 20);
   EXPECT_GT(tally.abandoned.load(), 0);
+  EXPECT_GT(tally.frames.load(), 4);
   EXPECT_GT(tally.probes.load(), 5);
   EXPECT_TRUE([&] {
     const auto until = Clock::now() + std::chrono::seconds(15);
@@ -161,9 +181,11 @@ TEST(ServeLoad, TwentyClientsZoomingSomeLeavingMidRender) {
   // Two renders of 160 x 120 at a time need a few MB; sanitizer quarantine
   // and the threads' stacks account for the rest.
   EXPECT_LT(memory_peak.load() - memory_before, std::size_t{1} << 30);
-  std::printf("load: %d pictures, %d superseded, %d abandoned, %d other, %zu cancelled, %d probes, peak +%zu MB\n",
-              tally.pictures.load(), tally.superseded.load(), tally.abandoned.load(), tally.failures.load(),
-              server.cancelled_renders(), tally.probes.load(), (memory_peak.load() - memory_before) >> 20);
+  std::printf(
+      "load: %d pictures, %d superseded, %d abandoned, %d scene frames, %d other, %zu cancelled, %d probes, "
+      "peak +%zu MB\n",
+      tally.pictures.load(), tally.superseded.load(), tally.abandoned.load(), tally.frames.load(),
+      tally.failures.load(), server.cancelled_renders(), tally.probes.load(), (memory_peak.load() - memory_before) >> 20);
 }
 
 }  // namespace
