@@ -196,15 +196,17 @@ TEST(WorkbenchCancel, ATerrainWhoseClientLeavesIsCancelled) {
 // The view of a terrain already generated (its heightmap asked first, so the
 // heightfield is kept): the request goes from its slot to the terrain's mesh
 // and its one draw, most of the whole's time at this size (2 million
-// triangles into 3840 x 2160 samples). Superseded nearly half way through,
-// it stops within a batch of the draw; were the draw not cut, the answer
-// would come only after it, near the whole's time less the PNG's.
+// triangles into 4800 x 2700 samples). Superseded 0.4 of the way through,
+// it stops within a batch of the draw (measured on the sanitizer build,
+// loaded: answered at 0.43 to 0.54 of the whole's time); were the draw not
+// cut, the answer would come only after it (measured with the draw's flag
+// left out: at 0.87 to 1.0, the PNG's encoding being the rest).
 TEST(WorkbenchCancel, ATerrainSupersededWhileItsMeshIsDrawnAnswersSoon) {
   auto server = start_server(1);
   ASSERT_TRUE(server);
   const int port = server->port();
   httplib::Params view = {{"method", "midpoint"}, {"size", "1025"},       {"seed", "8"},
-                          {"image-size", "1920x1080"}, {"samples", "2"}};
+                          {"image-size", "1600x900"}, {"samples", "3"}};
   ASSERT_EQ(get(port, "/api/terrain-heightmap.png", view).status, 200);
   const Served whole = get(port, "/api/terrain.png", view);
   ASSERT_EQ(whole.status, 200) << whole.body;
@@ -212,12 +214,12 @@ TEST(WorkbenchCancel, ATerrainSupersededWhileItsMeshIsDrawnAnswersSoon) {
   view.emplace("session", "page");
   auto older = get_later(port, "/api/terrain.png", view);
   ASSERT_TRUE(eventually([&] { return server->running_renders() == 1; }));
-  std::this_thread::sleep_for(std::chrono::duration<double>(whole.seconds * 0.45));
+  std::this_thread::sleep_for(std::chrono::duration<double>(whole.seconds * 0.4));
   const Served newer = get(port, "/api/terrain.png", small_terrain);
   const Served superseded = older.get();
   EXPECT_EQ(superseded.status, 409);
   EXPECT_EQ(superseded.body, "terrain: cancelled: a newer request of this session replaced it\n");
-  EXPECT_LT(superseded.seconds, 0.7 * whole.seconds) << "the whole took " << whole.seconds << " s";
+  EXPECT_LT(superseded.seconds, 0.65 * whole.seconds) << "the whole took " << whole.seconds << " s";
   ASSERT_EQ(newer.status, 200) << newer.body;
   EXPECT_EQ(pixels(newer.body, "workbench-cancel-drawn.png"), pixels(command_view(), "workbench-cancel-command-4.png"));
 }
