@@ -1,6 +1,6 @@
 """The explorer page in headless Chromium: what it draws is, byte for byte,
-what `glint mandelbrot` writes for the same view, after a wheel zoom or a
-click at a pixel too; errors show the command's message; deep zooms are
+what `glint mandelbrot` writes for the same view, after a wheel zoom, a
+click at a pixel, a drag, a box zoom and the keys too; errors show the command's message; deep zooms are
 shown from their decimal strings."""
 
 import base64
@@ -11,6 +11,7 @@ from urllib.parse import parse_qsl
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
 from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
 
 from conftest import OUTPUT, cli_message, cli_picture, decode_png, wait_for
 
@@ -95,6 +96,67 @@ def test_click_zoom_at_a_pixel_matches_the_command(browser, server):
     next_picture(browser, count)
     after = assert_same_as_cli(browser, "browser-click")
     assert Decimal(after["zoom"]) == 16 and after["iterations"] == "400"
+
+
+def assert_centre_at(view, point, height):
+    """The view's centre is `point` (Decimal re, im) to a hundredth of its pixel."""
+    pixel = Decimal(4) / (Decimal(view["zoom"]) * height)
+    assert abs(Decimal(view["re"]) - point[0]) < pixel / 100, (view, point)
+    assert abs(Decimal(view["im"]) - point[1]) < pixel / 100, (view, point)
+
+
+def test_drag_pan_box_zoom_and_keys_match_the_command(browser, server):
+    count = open_page(browser, server, "?re=-0.75&im=0.1&zoom=2&iterations=300")
+    width, height = canvas_size(browser)
+    canvas = browser.find_element(By.ID, "picture")
+    cursor = "return document.getElementById('picture').dataset.cursor"
+
+    def pointer():
+        return tuple(float(v) for v in browser.execute_script(cursor).split(","))
+
+    # A drag moves the picture with the mouse: the point under the pointer
+    # where the drag began is under it where it ends.
+    before = dict(shown_query(browser))
+    actions = ActionChains(browser).move_to_element_with_offset(canvas, -40, 20)
+    actions.perform()
+    start = pointer()
+    ActionChains(browser).click_and_hold().move_by_offset(60, 0).move_by_offset(60, -50).release().perform()
+    count = next_picture(browser, count)
+    end = pointer()
+    panned = assert_same_as_cli(browser, "browser-pan")
+    assert panned["zoom"] == before["zoom"]
+    grabbed = point_at(before, *start, width, height)
+    under = point_at(panned, *end, width, height)
+    pixel = Decimal(4) / (Decimal(panned["zoom"]) * height)
+    assert abs(grabbed[0] - under[0]) < pixel / 100 and abs(grabbed[1] - under[1]) < pixel / 100, (start, end)
+
+    # Shift-drag: the box's centre becomes the view's, and the box fills it.
+    before = panned
+    ActionChains(browser).move_to_element_with_offset(canvas, -90, -60).perform()
+    corner = pointer()
+    ActionChains(browser).key_down(Keys.SHIFT).click_and_hold().move_by_offset(90, 60).move_by_offset(90, 60) \
+        .release().key_up(Keys.SHIFT).perform()
+    count = next_picture(browser, count)
+    opposite = pointer()
+    boxed = assert_same_as_cli(browser, "browser-box")
+    box_width, box_height = abs(opposite[0] - corner[0]), abs(opposite[1] - corner[1])
+    factor = Decimal(min(width / box_width, height / box_height))
+    # The page keeps a zoom to 6 significant digits (decimal.js, scaleZoom).
+    assert abs(Decimal(boxed["zoom"]) / Decimal(before["zoom"]) - factor) < factor * Decimal("1e-5"), boxed
+    assert_centre_at(boxed, point_at(before, (corner[0] + opposite[0]) / 2, (corner[1] + opposite[1]) / 2,
+                                     width, height), height)
+
+    # "+" zooms by 2 at the centre; the right arrow pans by an eighth of the height.
+    before = boxed
+    browser.find_element(By.TAG_NAME, "body").send_keys("+")
+    count = next_picture(browser, count)
+    zoomed = assert_same_as_cli(browser, "browser-key-zoom")
+    assert abs(Decimal(zoomed["zoom"]) / Decimal(before["zoom"]) - 2) < Decimal("2e-5"), zoomed
+    assert_centre_at(zoomed, (Decimal(before["re"]), Decimal(before["im"])), height)
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_RIGHT)
+    next_picture(browser, count)
+    moved = assert_same_as_cli(browser, "browser-key-pan")
+    assert_centre_at(moved, point_at(zoomed, width / 2 + height / 8, height / 2, width, height), height)
 
 
 def test_tiles_arrive_before_the_picture_which_is_the_commands(browser, server):

@@ -1,13 +1,16 @@
 """The scene viewer in headless Chromium: the wireframe toggle, the
 shininess slider and a dragged light change the picture as `glint render`'s
---wireframe, --shininess and --light-position do, byte for byte; clicking a
+--wireframe, --shininess and --light-position do, byte for byte, and so do
+an orbiting drag and a scene file opened from the computer; clicking a
 pixel shows the numbers `glint explain` prints for the same view (and
 leaves serve-scene-explain.png, the screenshot in docs/serve.md)."""
 
 import base64
 import json
 import os
+import shutil
 import subprocess
+import tempfile
 from urllib.parse import parse_qsl
 
 from selenium.webdriver.common.action_chains import ActionChains
@@ -48,12 +51,12 @@ def render_arguments(query):
     return args
 
 
-def assert_same_as_cli(browser, root_folder, name):
+def assert_same_as_cli(browser, root_folder, name, scene="showcase.json"):
     query = browser.execute_script("return document.getElementById('scene').dataset.query")
     url = browser.execute_script("return document.getElementById('scene').toDataURL('image/png')")
     page = decode_png(base64.b64decode(url.split(",", 1)[1]))
     path = os.path.join(OUTPUT, name + ".cli.png")
-    run = subprocess.run([CLI, "render", os.path.join(root_folder, "showcase.json"), *render_arguments(query),
+    run = subprocess.run([CLI, "render", os.path.join(root_folder, scene), *render_arguments(query),
                           "-o", path], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     with open(path, "rb") as f:
@@ -92,6 +95,42 @@ def test_a_dragged_light_draws_what_light_position_draws(browser, server, root_f
     query = browser.execute_script("return document.getElementById('scene').dataset.query")
     assert "light=0" in query and "light-position=" in query
     assert_same_as_cli(browser, root_folder, "browser-scene-light")
+
+
+def test_a_drag_orbits_as_orbit_does(browser, server, root_folder):
+    open_viewer(browser, server)
+    canvas = browser.find_element(By.ID, "scene")
+    before = browser.execute_script(FRAMES)
+    ActionChains(browser).move_to_element(canvas).click_and_hold().move_by_offset(40, 0) \
+        .move_by_offset(40, 25).release().perform()
+    next_frame(browser, before)
+    wait_for(browser, "return !document.getElementById('scene').dataset.query.includes('compression')")
+    query = dict(parse_qsl(browser.execute_script("return document.getElementById('scene').dataset.query")))
+    assert float(query["yaw"]) != 0 and float(query["pitch"]) != 0, query
+    assert_same_as_cli(browser, root_folder, "browser-scene-orbit")
+
+
+def test_a_scene_file_opened_from_the_computer_is_drawn(browser, server, root_folder):
+    open_viewer(browser, server)
+    # A scene outside the root, as a file on the student's computer.
+    folder = tempfile.mkdtemp(prefix="glint-browser-upload-")
+    scene = os.path.join(folder, "two-spheres.json")
+    with open(scene, "w") as f:
+        json.dump({"image": {"width": 320, "height": 240, "background": [0.1, 0.1, 0.2]},
+                   "camera": {"eye": [0, 0, 6], "center": [0, 0, 0]},
+                   "lights": [{"position": [1, 1, 1, 0]}],
+                   "materials": {"red": {"diffuse": [0.9, 0.3, 0.2, 1]}},
+                   "objects": [{"type": "sphere", "radius": 1, "slices": 24, "stacks": 16,
+                                "transform": [{"translate": [-1.2, 0, 0]}]},
+                               {"type": "sphere", "radius": 0.7, "slices": 24, "stacks": 16, "material": "red",
+                                "transform": [{"translate": [1.3, 0.3, 0]}]}]}, f)
+    before = browser.execute_script(FRAMES)
+    browser.find_element(By.ID, "upload").send_keys(scene)
+    next_frame(browser, before)
+    assert browser.execute_script("return document.getElementById('scene-file').value") == ""
+    assert browser.execute_script("return document.getElementById('text').value") == open(scene).read()
+    shutil.copy(scene, root_folder)
+    assert_same_as_cli(browser, root_folder, "browser-scene-upload", "two-spheres.json")
 
 
 def test_clicking_a_pixel_explains_it_with_the_commands_numbers(browser, server, root_folder):

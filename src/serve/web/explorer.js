@@ -327,12 +327,14 @@ function wireMouse() {
   canvas.addEventListener('contextmenu', (event) => event.preventDefault());
   canvas.addEventListener('pointerdown', (event) => {
     const [x, y] = canvasPoint(event);
+    canvas.dataset.cursor = `${x},${y}`;
     drag = { x, y, lastX: x, lastY: y, box: event.shiftKey, button: event.button, alt: event.altKey, moved: false };
     canvas.setPointerCapture(event.pointerId);
   });
   canvas.addEventListener('pointermove', (event) => {
     const [x, y] = canvasPoint(event);
     cursor = [x, y];
+    canvas.dataset.cursor = `${x},${y}`;
     if (state.set === 'mandelbrot' && !drag) previewJulia(pointAt(x, y));
     if (!drag) return;
     if (Math.hypot(x - drag.x, y - drag.y) > 3) drag.moved = true;
@@ -352,6 +354,7 @@ function wireMouse() {
   canvas.addEventListener('pointerup', (event) => {
     if (!drag) return;
     const [x, y] = canvasPoint(event);
+    canvas.dataset.cursor = `${x},${y}`;
     const start = drag;
     drag = null;
     $('box').hidden = true;

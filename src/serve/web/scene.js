@@ -318,6 +318,18 @@ $('light').addEventListener('change', () => {
 });
 $('explain-close').addEventListener('click', () => { $('explain').hidden = true; });
 $('scene-file').addEventListener('change', (event) => event.target.value && loadFile(event.target.value));
+// A scene file from the computer: its text, drawn as pasted text.
+$('upload').addEventListener('change', async (event) => {
+  const file = event.target.files[0];
+  if (!file) return;
+  $('scene-file').value = '';
+  loadedText = null;
+  $('text').value = await file.text();
+  Object.assign(camera, { yaw: 0, pitch: 0, dolly: 1, panX: 0, panY: 0 });
+  scene.moved = null;
+  draw();
+  loadLights();
+});
 $('reset-camera').addEventListener('click', () => {
   Object.assign(camera, { yaw: 0, pitch: 0, dolly: 1, panX: 0, panY: 0 });
   scene.moved = null;
