@@ -12,6 +12,8 @@
 #include <glint/core/png.h>
 #include <glint/core/text.h>
 
+#include "request_work.h"
+
 namespace glint::serve {
 namespace {
 
@@ -19,6 +21,11 @@ namespace {
 void answer_error(httplib::Response& response, int status, const std::string& message) {
   response.status = status;
   response.set_content(quoted_excerpt(message, 1000) + "\n", "text/plain; charset=utf-8");
+}
+
+void answer_cancelled(httplib::Response& response, const SessionWork& work) {
+  const CancelledAnswer answer = cancelled_answer("scene", work);
+  answer_error(response, answer.status, answer.message);
 }
 
 class SceneEndpoints {
@@ -34,9 +41,13 @@ class SceneEndpoints {
       return answer_error(response, 400, with_location(read.error(), "scene").message());
     if (Status source = read_source(http_request, from_body, request); !source)
       return answer_error(response, 400, source.error().message());
-    Cancellation never;
-    auto slot = routes_.gate->acquire(never);
+    // Bounded in time as the server's other pictures: the time limit, the
+    // client's leaving and the server's stop cancel the wait and the draw.
+    const SessionWork work(*routes_.sessions, *routes_.live, http_request, "scene", routes_.max_seconds);
+    auto slot = routes_.gate->acquire(work.cancellation());
+    if (work.cancelled()) return answer_cancelled(response, work);
     if (!slot) return answer_error(response, 503, slot.error().message());
+    request.options.cancel = work.cancellation().flag();
     response.set_header("Cache-Control", "no-store");
     if (kind == Answer::lights) {
       auto lights = routes_.scenes->lights(request, routes_.threads);
@@ -49,6 +60,7 @@ class SceneEndpoints {
       return response.set_content(scene::explanation_json(*explanation, -1), "application/json");
     }
     auto image = routes_.scenes->render(request, routes_.threads);
+    if (work.cancelled()) return answer_cancelled(response, work);
     if (!image) return answer_error(response, 400, image.error().message());
     auto png = encode_png(*image, request.png_level);
     if (!png) return answer_error(response, 500, png.error().message());

@@ -23,7 +23,10 @@ struct SceneRoutes {
   std::size_t max_pixels = 0;
   std::size_t max_upload_bytes = 0;
   unsigned threads = 0;
+  double max_seconds = 0;        // a picture's time limit, as the server's other pictures
   RenderGate* gate = nullptr;    // a picture or an explanation waits for a slot
+  LiveRenders* live = nullptr;   // the server's stop cancels a picture
+  Sessions* sessions = nullptr;  // a picture of a session cancels that session's older one
   SceneCache* scenes = nullptr;
   // A file under the root named by a relative path, or why it is refused.
   std::function<Result<std::string>(const std::string& relative)> confined_path;

@@ -557,8 +557,9 @@ struct Server::State {
     http.Get("/api/files", [this](const httplib::Request&, httplib::Response& r) {
       list_files(r, {".kfr", ".txt", ".location"});
     });
-    add_scene_routes(http, {root, options.limits.max_pixels, options.max_upload_bytes, options.threads, &gate,
-                            scenes.get(), [this](const std::string& relative) { return confined_path(relative); }});
+    add_scene_routes(http, {root, options.limits.max_pixels, options.max_upload_bytes, options.threads,
+                            options.limits.max_seconds, &gate, &live, &sessions, scenes.get(),
+                            [this](const std::string& relative) { return confined_path(relative); }});
     http.Get("/api/file", [this](const httplib::Request& q, httplib::Response& r) { read_location_file(q, r); });
     add_workbench_routes(http, options, gate, live);
     // The app's own files, by name; anything else is 404.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -34,8 +33,8 @@
 #include <glint/terrain/terrain.h>
 #include <glint/terrain/terrain_mesh.h>
 
-#include "client_connection.h"
 #include "render_control.h"
+#include "request_work.h"
 
 namespace glint::serve {
 namespace {
@@ -452,65 +451,10 @@ Result<json> colour_answer(const Query& query) {
 
 // ---- Routes -------------------------------------------------------------
 
-// A terrain or planet request, registered under its session and kind: the
-// page's next request of that kind cancels it (Sessions), as the explorer's
-// next view cancels its render, and so does its client's leaving (the
-// connection is watched while the work runs). Without a session only the
-// latter can.
-class SessionWork {
- public:
-  SessionWork(Sessions& sessions, LiveRenders& live, const httplib::Request& request, const std::string& kind,
-              double max_seconds)
-      : sessions_(sessions),
-        live_(live),
-        max_seconds_(max_seconds),
-        cancellation_(std::make_shared<Cancellation>()),
-        watch_(
-            ClientConnection(request), [c = cancellation_] { c->cancel(CancelReason::disconnected); },
-            std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(max_seconds * 1000)),
-            [c = cancellation_] { c->cancel(CancelReason::over_time); }) {
-    const std::string session = request.get_param_value(session_parameter);
-    if (!session.empty()) key_ = session + " " + kind;
-    live_.add(cancellation_);
-    sessions_.begin(key_, cancellation_);
-  }
-  SessionWork(const SessionWork&) = delete;
-  SessionWork& operator=(const SessionWork&) = delete;
-  ~SessionWork() {
-    sessions_.end(key_, cancellation_);
-    live_.remove(cancellation_);
-  }
-
-  const Cancellation& cancellation() const { return *cancellation_; }
-  bool cancelled() const { return cancellation_->cancelled(); }
-  double max_seconds() const { return max_seconds_; }
-
- private:
-  Sessions& sessions_;
-  LiveRenders& live_;
-  double max_seconds_;
-  std::string key_;
-  std::shared_ptr<Cancellation> cancellation_;
-  RequestWatch watch_;
-};
-
-// 409 Conflict: the answer was replaced by the session's newer request, so
-// the page, which ignores it, knows it was not an error in the parameters.
-// (One whose client left is answered alike, to nobody, and so is one the
-// server's stop ended.) Over the time limit: 503, as a Mandelbrot picture.
+// 409 Conflict or 503 over the time limit (request_work.h), with the command's one line.
 void answer_cancelled(httplib::Response& response, const std::string& command, const SessionWork& work) {
-  switch (work.cancellation().reason()) {
-    case CancelReason::over_time: {
-      char seconds[32];
-      std::snprintf(seconds, sizeof seconds, "%g", work.max_seconds());
-      return answer_error(response, 503,
-                          command + ": stopped after " + seconds +
-                              " s, this server's time limit for one picture; ask for a smaller size or fewer samples");
-    }
-    case CancelReason::disconnected: return answer_error(response, 409, command + ": cancelled: the client went away");
-    case CancelReason::stopping: return answer_error(response, 409, command + ": cancelled: the server is stopping");
-    default: return answer_error(response, 409, command + ": cancelled: a newer request of this session replaced it");
-  }
+  const CancelledAnswer answer = cancelled_answer(command, work);
+  answer_error(response, answer.status, answer.message);
 }
 
 void answer_json(httplib::Response& response, const Result<json>& answer) {

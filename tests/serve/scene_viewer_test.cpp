@@ -7,6 +7,7 @@
 
 #include <glint/serve/server.h>
 
+#include <chrono>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -28,10 +29,11 @@ struct Viewer {
   std::unique_ptr<Server> server;
   std::string showcase = test::source_dir() + "/examples/showcase.json";
 
-  Viewer() {
+  explicit Viewer(double max_seconds = RequestLimits{}.max_seconds) {
     ServerOptions options;
     options.port = 0;
     options.root = test::source_dir() + "/examples";
+    options.limits.max_seconds = max_seconds;
     auto started = Server::start(options);
     EXPECT_TRUE(started) << started.error().message();
     if (started) server = std::move(*started);
@@ -214,6 +216,40 @@ TEST(ServeSceneViewer, BadOverridesAreRefusedNamingTheParameter) {
   auto compare = client.Get("/api/scene.explain?path=showcase.json&pixel=1,1&compare=flat");
   ASSERT_TRUE(compare);
   EXPECT_EQ(compare->body, "scene: unknown parameter 'compare'\n");
+}
+
+// A scene's picture is bounded in time as the server's other pictures: past
+// the limit it stops within a batch of its draw and answers 503 naming the
+// limit, long before the whole picture would have come.
+TEST(ServeSceneViewer, APictureOverTheTimeLimitStops) {
+  struct Timed {
+    int status = 0;
+    std::string body;
+    double seconds = 0;
+  };
+  const auto timed_big_picture = [](const Viewer& viewer) {
+    httplib::Client client = viewer.client();
+    const auto start = std::chrono::steady_clock::now();
+    auto response = client.Get("/api/scene.png?path=showcase.json&size=1280x720&samples=2&shading=phong");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(response);
+    return response ? Timed{response->status, response->body, seconds} : Timed{};
+  };
+  Viewer unlimited;
+  ASSERT_TRUE(unlimited.server);
+  const Timed whole = timed_big_picture(unlimited);
+  ASSERT_EQ(whole.status, 200) << whole.body;
+  ASSERT_GT(whole.seconds, 0.5) << "the picture must take well over the 0.2 s limit below";
+
+  Viewer limited(0.2);
+  ASSERT_TRUE(limited.server);
+  const Timed over = timed_big_picture(limited);
+  EXPECT_EQ(over.status, 503);
+  EXPECT_EQ(over.body,
+            "scene: stopped after 0.2 s, this server's time limit for one picture; ask for a smaller size or fewer "
+            "samples\n");
+  EXPECT_LT(over.seconds, 0.6 * whole.seconds) << "the whole took " << whole.seconds << " s";
+  EXPECT_EQ(limited.server->active_renders(), 0u);
 }
 
 }  // namespace
