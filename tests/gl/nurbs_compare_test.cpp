@@ -241,6 +241,34 @@ class VertexIds {
   std::multimap<std::array<long, 3>, int> cells_;
 };
 
+// Mesa's and glint's triangles as multisets of vertex numbers (order and
+// winding left out): how many each stream has, and how many of Mesa's are
+// glint's too.
+struct SharedTriangles {
+  int mesa = 0, glint = 0, shared = 0;
+};
+
+SharedTriangles shared_triangles(const std::vector<Line>& ours, const std::vector<Line>& theirs, VertexIds& ids) {
+  auto counts = [&](const std::vector<Line>& stream) {
+    std::map<std::array<int, 3>, int> count;
+    for (const auto& t : triangles(stream)) {
+      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+    return count;
+  };
+  const auto mesa_triangles = counts(theirs), glint_triangles = counts(ours);
+  SharedTriangles result;
+  for (const auto& [key, count] : mesa_triangles) {
+    result.mesa += count;
+    const auto found = glint_triangles.find(key);
+    result.shared += std::min(count, found == glint_triangles.end() ? 0 : found->second);
+  }
+  for (const auto& [key, count] : glint_triangles) result.glint += count;
+  return result;
+}
+
 // Rectangular holes: glint cuts the domain through the holes' sides as
 // libnurbs does and gives each piece its own grid and sampled cut lines, so
 // the two draw the same triangles (flat ones in (u, v) where a cut crosses
@@ -262,25 +290,9 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
   EXPECT_NEAR(covered_area(ours), covered_area(theirs), 1e-4);
 
   VertexIds ids;
-  auto keys = [&](const std::vector<Line>& stream) {
-    std::map<std::array<int, 3>, int> count;
-    for (const auto& t : triangles(stream)) {
-      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
-      std::sort(key.begin(), key.end());
-      ++count[key];
-    }
-    return count;
-  };
-  const auto mesa_triangles = keys(theirs), glint_triangles = keys(ours);
-  int total = 0, unmatched = 0;
-  for (const auto& [key, count] : mesa_triangles) {
-    total += count;
-    const auto found = glint_triangles.find(key);
-    unmatched += std::max(0, count - (found == glint_triangles.end() ? 0 : found->second));
-  }
-  int glint_total = 0;
-  for (const auto& [key, count] : glint_triangles) glint_total += count;
-  EXPECT_EQ(glint_total, total) << "triangle counts differ";
+  const SharedTriangles match = shared_triangles(ours, theirs, ids);
+  const int total = match.mesa, unmatched = match.mesa - match.shared;
+  EXPECT_EQ(match.glint, total) << "triangle counts differ";
   EXPECT_LE(unmatched, total / 100) << unmatched << " of Mesa's " << total << " triangles are not glint's";
 }
 
@@ -338,23 +350,9 @@ TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
   EXPECT_EQ(missing, 0) << missing << " of Mesa's " << checked << " vertices are not glint's, the first at "
                         << first_missing;
 
-  auto keys = [&](const std::vector<Line>& stream) {
-    std::map<std::array<int, 3>, int> count;
-    for (const auto& t : triangles(stream)) {
-      std::array<int, 3> key{ids.id(t[0]), ids.id(t[1]), ids.id(t[2])};
-      std::sort(key.begin(), key.end());
-      ++count[key];
-    }
-    return count;
-  };
-  const auto mesa_triangles = keys(theirs), glint_triangles = keys(ours);
-  int total = 0, shared = 0;
-  for (const auto& [key, count] : mesa_triangles) {
-    total += count;
-    const auto found = glint_triangles.find(key);
-    shared += std::min(count, found == glint_triangles.end() ? 0 : found->second);
-  }
-  EXPECT_GE(shared, total * 9 / 10) << shared << " of Mesa's " << total << " triangles are glint's";
+  const SharedTriangles match = shared_triangles(ours, theirs, ids);
+  EXPECT_GE(match.shared, match.mesa * 9 / 10)
+      << match.shared << " of Mesa's " << match.mesa << " triangles are glint's";
 }
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
