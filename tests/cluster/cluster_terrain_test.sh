@@ -51,8 +51,9 @@ done
 # A tile's inner columns differ from its neighbour's (the edge check can fail).
 [[ $(column "$out/one/mesh-0-0.obj" 1) != "$(column "$out/one/mesh-1-0.obj" 1)" ]] || fail "tiles (0, 0) and (1, 0) are alike"
 
-# Killed and resumed: 12 larger tiles, one thread per rank, so that they appear one by one.
-kill_grid=(terrain --size 129 --tiles 4x3 --seed 9 --threads 1)
+# Killed and resumed: 12 larger tiles, one thread per rank, so that they appear one by one
+# (at 129 a fast moment of the machine once wrote all 12 before the kill).
+kill_grid=(terrain --size 257 --tiles 4x3 --seed 9 --threads 1)
 one_process "${kill_grid[@]}" -o "$out/whole" >/dev/null || fail "uninterrupted run: exit $?"
 check_kill_and_resume terrain mesh- tiles.json 12 2 "$out/whole" -- "${kill_grid[@]}"
 
