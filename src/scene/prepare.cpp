@@ -69,8 +69,10 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
   BuildContext context;
   context.base_dir = scene.base_dir;
   context.threads = options.threads;
+  context.cancel = options.cancel;
   if (options.confine) context.confine_to = options.confine_root.empty() ? scene.base_dir : options.confine_root;
   for (const SceneObject& object : scene.objects) {
+    if (options.cancel != nullptr && options.cancel->load()) return make_error("cancelled");
     PreparedObject& out = prepared.objects.emplace_back();
     const ObjectType* type = types.find(object.type);
     if (type == nullptr) {
@@ -82,6 +84,7 @@ Result<PreparedScene> prepare_scene(SceneDescription scene, const PrepareOptions
     context.labels.clear();
     context.eye = eye_in_object(scene.camera, object.transform);
     auto mesh = type->build(object.params, context);
+    if (options.cancel != nullptr && options.cancel->load()) return make_error("cancelled");
     if (!mesh) {
       Error error = mesh.error();
       error.where = object.path + (error.where.empty() ? "" : "." + error.where);

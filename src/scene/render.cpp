@@ -198,9 +198,9 @@ Result<Image8> render_scene(const SceneDescription& scene, const RenderOptions& 
   prepare.threads = options.threads;
   prepare.confine = options.confine;
   prepare.confine_root = options.confine_root;
+  prepare.cancel = options.cancel;
   auto prepared = prepare_scene(scene, prepare, types);
   if (!prepared) return prepared.error();
-  if (options.cancel != nullptr && options.cancel->load()) return make_error("cancelled");
   return render_prepared(*prepared, options);
 }
 

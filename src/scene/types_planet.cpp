@@ -19,7 +19,7 @@ Result<geometry::Mesh> build_planet(const ParamValues& v, BuildContext& ctx) {
   options.subdivisions = int(v.integer("subdivisions"));
   options.clouds = v.number("clouds");
   options.atmosphere = v.boolean("atmosphere");
-  auto planet = terrain::build_planet(options, ctx.eye, ctx.threads);
+  auto planet = terrain::build_planet(options, ctx.eye, ctx.threads, {}, ctx.cancel);
   if (!planet) return planet.error();
   return std::move(planet->mesh);
 }

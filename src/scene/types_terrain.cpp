@@ -107,9 +107,12 @@ void register_terrain_types(TypeRegistry& registry) {
          look.sea_level = v.number("seaLevel");
          look.snow_line = v.number("snowLine");
          GLINT_TRY(terrain::validate_terrain_look(look));
-         auto field = terrain::generate_terrain(*options, int(context.threads));
+         auto field = terrain::generate_terrain(*options, int(context.threads), context.cancel);
          if (!field) return field.error();
-         return std::move(terrain::terrain_model(*field, look).mesh);
+         if (context.cancel == nullptr) return std::move(terrain::terrain_model(*field, look).mesh);
+         auto model = terrain::terrain_model(*field, look, *context.cancel);
+         if (!model) return model.error();
+         return std::move(model->mesh);
        }});
 }
 

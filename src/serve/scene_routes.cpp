@@ -51,11 +51,13 @@ class SceneEndpoints {
     response.set_header("Cache-Control", "no-store");
     if (kind == Answer::lights) {
       auto lights = routes_.scenes->lights(request, routes_.threads);
+      if (work.cancelled()) return answer_cancelled(response, work);
       if (!lights) return answer_error(response, 400, lights.error().message());
       return response.set_content(*lights, "application/json");
     }
     if (kind == Answer::explanation) {
       auto explanation = routes_.scenes->explain(request, routes_.threads);
+      if (work.cancelled()) return answer_cancelled(response, work);
       if (!explanation) return answer_error(response, 400, explanation.error().message());
       return response.set_content(scene::explanation_json(*explanation, -1), "application/json");
     }

@@ -207,6 +207,7 @@ Result<std::shared_ptr<const SceneCache::Entry>> SceneCache::prepared(const Scen
   options.threads = threads;
   options.confine = true;
   options.confine_root = root_;
+  options.cancel = request.options.cancel;  // a cancelled preparation returns an error and is not kept
   auto prepared = scene::prepare_scene(std::move(*description), options);
   if (!prepared) return prepared.error();
   auto entry = std::make_shared<Entry>();

@@ -308,8 +308,9 @@ class TerrainCache {
 
 Result<Image8> terrain_view(const TerrainRequest& request, const terrain::Heightfield& field, unsigned threads,
                             const Cancellation& cancellation) {
-  terrain::TerrainModel model = terrain::terrain_model(field, request.look);
-  return scene::render_terrain_view(std::move(model.mesh), request.look, request.width, request.height, request.samples,
+  auto model = terrain::terrain_model(field, request.look, *cancellation.flag());
+  if (!model) return model.error();
+  return scene::render_terrain_view(std::move(model->mesh), request.look, request.width, request.height, request.samples,
                                     threads, cancellation.flag());
 }
 

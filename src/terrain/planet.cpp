@@ -17,6 +17,8 @@
 namespace glint::terrain {
 namespace {
 
+bool stopped(const std::atomic<bool>* cancel) { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
+
 double smoothstep(double edge0, double edge1, double x) {
   const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
   return t * t * (3 - 2 * t);
@@ -67,8 +69,9 @@ Status check_range(double value, double low, double high, const char* field, con
 // Its octaves stop where the wavelength reaches about four vertex spacings of
 // the cloud mesh (level `level`: spacing about 1.1 / 2^level), so that the
 // pattern is not aliased into the mesh's grid.
+// Once *cancel is set the chunks not yet started are left at 0.
 std::vector<float> cloud_density(const PlanetOptions& options, int level, std::span<const glm::vec3> points,
-                                 unsigned threads) {
+                                 unsigned threads, const std::atomic<bool>* cancel) {
   FbmOptions warp;
   warp.octaves = 3;
   warp.frequency = 1.2f;
@@ -82,6 +85,7 @@ std::vector<float> cloud_density(const PlanetOptions& options, int level, std::s
   std::vector<float> out(points.size());
   constexpr std::size_t chunk = 4096;
   parallel_for((points.size() + chunk - 1) / chunk, threads, [&](std::size_t c) {
+    if (stopped(cancel)) return;
     const std::size_t begin = c * chunk, end = std::min(points.size(), begin + chunk), n = end - begin;
     std::vector<float> x(n), y(n), z(n), wx(n), wy(n), wz(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -205,11 +209,15 @@ glm::vec3 unit_vector_from_lat_lon(double latitude_degrees, double longitude_deg
   return {float(cos_lat * cos_lon + 0.0), float(sin_lat + 0.0), float(-cos_lat * sin_lon + 0.0)};
 }
 
-void planet_elevations(const PlanetOptions& options, std::span<const glm::vec3> points, std::span<float> out,
-                       unsigned threads) {
+namespace {
+
+// planet_elevations; once *cancel is set the chunks not yet started are left alone.
+void elevations(const PlanetOptions& options, std::span<const glm::vec3> points, std::span<float> out,
+                unsigned threads, const std::atomic<bool>* cancel) {
   const FbmOptions fbm = elevation_fbm(options);
   constexpr std::size_t chunk = 4096;
   parallel_for((points.size() + chunk - 1) / chunk, threads, [&](std::size_t c) {
+    if (stopped(cancel)) return;
     const std::size_t begin = c * chunk, end = std::min(points.size(), begin + chunk), n = end - begin;
     std::vector<float> x(n), y(n), z(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -219,6 +227,13 @@ void planet_elevations(const PlanetOptions& options, std::span<const glm::vec3> 
     }
     fbm_3d(fbm, x, y, z, out.subspan(begin, n));
   });
+}
+
+}  // namespace
+
+void planet_elevations(const PlanetOptions& options, std::span<const glm::vec3> points, std::span<float> out,
+                       unsigned threads) {
+  elevations(options, points, out, threads, nullptr);
 }
 
 namespace {
@@ -258,9 +273,8 @@ void subdivide(Icosphere& sphere) {
   sphere.triangles = std::move(finer);
 }
 
-}  // namespace
-
-Icosphere make_icosphere(int level) {
+// make_icosphere; once *cancel is set the levels not yet made are left out.
+Icosphere icosphere(int level, const std::atomic<bool>* cancel) {
   Icosphere sphere;
   // The icosahedron with vertices (0, ±1, ±φ) and their cyclic permutations, normalised.
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0, norm = std::sqrt(1.0 + phi * phi);
@@ -271,9 +285,13 @@ Icosphere make_icosphere(int level) {
   sphere.triangles = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
                       4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
                       6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
-  for (int l = 0; l < level; ++l) subdivide(sphere);
+  for (int l = 0; l < level && !stopped(cancel); ++l) subdivide(sphere);
   return sphere;
 }
+
+}  // namespace
+
+Icosphere make_icosphere(int level) { return icosphere(level, nullptr); }
 
 Icosphere make_icosphere_patch(int level, int patch_level, std::size_t patch) {
   const Icosphere base = make_icosphere(0);
@@ -422,12 +440,15 @@ geometry::Mesh planet_surface(const PlanetOptions& options, const Icosphere& sph
 }
 
 Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, unsigned threads,
-                            const PlanetParts& parts) {
+                            const PlanetParts& parts, const std::atomic<bool>* cancel) {
   GLINT_TRY(validate_planet_options(options));
-  const Icosphere sphere = make_icosphere(options.subdivisions);
+  const Error cancelled = make_error("cancelled");
+  const Icosphere sphere = icosphere(options.subdivisions, cancel);
+  if (stopped(cancel)) return cancelled;
   const std::size_t n = sphere.vertices.size();
   std::vector<float> elevation(n);
-  planet_elevations(options, sphere.vertices, elevation, threads);
+  elevations(options, sphere.vertices, elevation, threads, cancel);
+  if (stopped(cancel)) return cancelled;
 
   const PlanetLevels levels = [&] {
     SurfaceSample sample;
@@ -438,7 +459,9 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
   planet.lowest = levels.lowest;
   planet.highest = levels.highest;
   planet.sea_level = levels.sea_level;
+  if (stopped(cancel)) return cancelled;
   planet.mesh = planet_surface(options, sphere, elevation, levels);
+  if (stopped(cancel)) return cancelled;
   geometry::Mesh& mesh = planet.mesh;
 
   // The cloud layer: a third of the way up the mountains (the highest peaks
@@ -449,8 +472,9 @@ Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, 
   double top_radius = options.radius * (1 + 0.35 * options.relief + 0.003);
   if (parts.clouds && options.clouds > 0) {
     const int sky_level = std::min(options.subdivisions, max_cloud_subdivisions);
-    const Icosphere sky = make_icosphere(sky_level);
-    const std::vector<float> density = cloud_density(options, sky_level, sky.vertices, threads);
+    const Icosphere sky = icosphere(sky_level, cancel);
+    const std::vector<float> density = cloud_density(options, sky_level, sky.vertices, threads, cancel);
+    if (stopped(cancel)) return cancelled;
     const std::vector<double> sky_area = vertex_areas(sky);
     SurfaceSample sky_sample;
     append_surface_sample(sky_sample, sky, density);

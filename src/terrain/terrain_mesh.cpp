@@ -20,10 +20,11 @@ glm::vec3 unit_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c
   return length > 0 ? n / length : glm::vec3(0);
 }
 
-}  // namespace
+bool stopped(const std::atomic<bool>* cancel) { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
 
-geometry::Mesh heightfield_mesh(const Heightfield& field, double extent, double height_scale,
-                                const std::vector<glm::vec4>& colors) {
+// heightfield_mesh; once *cancel is set the rows not yet started are left alone.
+geometry::Mesh grid_mesh(const Heightfield& field, double extent, double height_scale,
+                         const std::vector<glm::vec4>& colors, const std::atomic<bool>* cancel) {
   geometry::Mesh mesh;
   const int w = field.width, h = field.height;
   if (w < 2 || h < 2) return mesh;
@@ -38,6 +39,7 @@ geometry::Mesh heightfield_mesh(const Heightfield& field, double extent, double 
     return glm::vec3(float(x) * dx, float(extent) - float(y) * dy, float(height_scale) * field.at(x, y));
   };
   parallel_for(std::size_t(h), 0, [&](std::size_t row) {
+    if (stopped(cancel)) return;
     const int y = int(row);
     for (int x = 0; x < w; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
@@ -64,6 +66,7 @@ geometry::Mesh heightfield_mesh(const Heightfield& field, double extent, double 
   if (colors.size() == count) mesh.colors = colors;
   mesh.indices.resize(std::size_t(w - 1) * std::size_t(h - 1) * 6);
   parallel_for(std::size_t(h - 1), 0, [&](std::size_t row) {
+    if (stopped(cancel)) return;
     std::uint32_t* out = mesh.indices.data() + row * std::size_t(w - 1) * 6;
     for (int x = 0; x + 1 < w; ++x) {
       const auto a = std::uint32_t(row * std::size_t(w) + std::size_t(x));
@@ -76,8 +79,9 @@ geometry::Mesh heightfield_mesh(const Heightfield& field, double extent, double 
   return mesh;
 }
 
-std::vector<glm::vec4> terrain_colors(const Heightfield& field, float sea_level, float snow_line, double extent,
-                                      double height_scale) {
+// terrain_colors; once *cancel is set the rows not yet started are left alone.
+std::vector<glm::vec4> elevation_colors(const Heightfield& field, float sea_level, float snow_line, double extent,
+                                        double height_scale, const std::atomic<bool>* cancel) {
   const glm::vec3 shallow(0.16f, 0.44f, 0.68f), deep(0.02f, 0.09f, 0.32f);
   const glm::vec3 sand(0.78f, 0.72f, 0.52f), grass(0.27f, 0.52f, 0.19f), forest(0.13f, 0.33f, 0.12f);
   const glm::vec3 rock(0.46f, 0.41f, 0.36f), snow(0.94f, 0.95f, 0.97f);
@@ -89,6 +93,7 @@ std::vector<glm::vec4> terrain_colors(const Heightfield& field, float sea_level,
   const float land_range = std::max(snow_line - sea_level, 1e-12f);
   const double spacing = extent / (w - 1);
   parallel_for(std::size_t(h), 0, [&](std::size_t row) {
+    if (stopped(cancel)) return;
     const int y = int(row);
     for (int x = 0; x < w; ++x) {
       const float height = field.at(x, y);
@@ -113,9 +118,33 @@ std::vector<glm::vec4> terrain_colors(const Heightfield& field, float sea_level,
   return colors;
 }
 
-}  // namespace glint::terrain
+// terrain_model; once *cancel is set its stages and rows not yet started are left undone.
+TerrainModel landscape(const Heightfield& field, const TerrainLook& look, const std::atomic<bool>* cancel) {
+  TerrainModel model;
+  model.sea_height = look.sea_level > 0 ? height_quantile(field, look.sea_level)
+                                        : *std::min_element(field.heights.begin(), field.heights.end());
+  model.snow_height = std::max(height_quantile(field, look.snow_line), model.sea_height);
+  if (stopped(cancel)) return model;
+  model.colors = elevation_colors(field, model.sea_height, model.snow_height, look.extent, look.height_scale, cancel);
+  if (stopped(cancel)) return model;
+  model.mesh = grid_mesh(look.sea_level > 0 ? flooded(field, model.sea_height) : field, look.extent,
+                         look.height_scale, model.colors, cancel);
+  const float half = float(look.extent / 2);
+  for (glm::vec3& p : model.mesh.positions) p -= glm::vec3(half, half, 0);
+  return model;
+}
 
-namespace glint::terrain {
+}  // namespace
+
+geometry::Mesh heightfield_mesh(const Heightfield& field, double extent, double height_scale,
+                                const std::vector<glm::vec4>& colors) {
+  return grid_mesh(field, extent, height_scale, colors, nullptr);
+}
+
+std::vector<glm::vec4> terrain_colors(const Heightfield& field, float sea_level, float snow_line, double extent,
+                                      double height_scale) {
+  return elevation_colors(field, sea_level, snow_line, extent, height_scale, nullptr);
+}
 
 Status validate_terrain_look(const TerrainLook& look) {
   if (!(look.extent > 0) || look.extent > 1e9) return make_error("must be in (0, 1e9]", "extent");
@@ -128,15 +157,13 @@ Status validate_terrain_look(const TerrainLook& look) {
 }
 
 TerrainModel terrain_model(const Heightfield& field, const TerrainLook& look) {
-  TerrainModel model;
-  model.sea_height = look.sea_level > 0 ? height_quantile(field, look.sea_level)
-                                        : *std::min_element(field.heights.begin(), field.heights.end());
-  model.snow_height = std::max(height_quantile(field, look.snow_line), model.sea_height);
-  model.colors = terrain_colors(field, model.sea_height, model.snow_height, look.extent, look.height_scale);
-  model.mesh = heightfield_mesh(look.sea_level > 0 ? flooded(field, model.sea_height) : field, look.extent,
-                                look.height_scale, model.colors);
-  const float half = float(look.extent / 2);
-  for (glm::vec3& p : model.mesh.positions) p -= glm::vec3(half, half, 0);
+  return landscape(field, look, nullptr);
+}
+
+Result<TerrainModel> terrain_model(const Heightfield& field, const TerrainLook& look,
+                                   const std::atomic<bool>& cancel) {
+  TerrainModel model = landscape(field, look, &cancel);
+  if (cancel.load()) return make_error("cancelled");
   return model;
 }
 

@@ -1,11 +1,15 @@
-// RenderOptions::cancel: a flag set ends the render with "cancelled" before
-// any drawing; a flag never set gives the same pixels as none.
+// RenderOptions::cancel and PrepareOptions::cancel: a flag set ends the
+// render with "cancelled" before any drawing, one set while an object is
+// built ends the preparation before the next object, and a flag never set
+// gives the same pixels as none.
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 
 #include <glint/scene/generated_views.h>
+#include <glint/scene/prepare.h>
+#include <glint/scene/registry.h>
 #include <glint/scene/render.h>
 
 namespace glint::scene {
@@ -40,6 +44,42 @@ TEST(SceneCancel, AFlagSetEndsTheRenderWithCancelled) {
   auto drawn = render_prepared(*prepared, options);
   ASSERT_FALSE(drawn);
   EXPECT_EQ(drawn.error().message(), "cancelled");
+}
+
+TEST(SceneCancel, AFlagSetWhileAnObjectIsBuiltEndsThePreparation) {
+  std::atomic<bool> cancel{false};
+  int builds = 0;
+  TypeRegistry types;
+  types.add({"cancelling", "sets the flag while it builds", {}, [&](const ParamValues&, BuildContext& context) {
+               ++builds;
+               EXPECT_EQ(context.cancel, &cancel);
+               cancel = true;
+               return Result<geometry::Mesh>(geometry::Mesh{});
+             }});
+  SceneDescription scene = small_planet();
+  scene.objects.assign(3, SceneObject{});
+  for (SceneObject& object : scene.objects) object.type = "cancelling";
+  PrepareOptions options;
+  options.cancel = &cancel;
+  auto prepared = prepare_scene(scene, options, types);
+  ASSERT_FALSE(prepared);
+  EXPECT_EQ(prepared.error().message(), "cancelled");
+  EXPECT_EQ(builds, 1);
+}
+
+TEST(SceneCancel, APlanetsBuildSeesTheRendersFlag) {
+  // The flag reaches the planet's own build through the preparation: the
+  // type's builder returns "cancelled" itself, not a later check.
+  const std::atomic<bool> set{true};
+  BuildContext context;
+  context.cancel = &set;
+  const ObjectType* planet = builtin_types().find("planet");
+  ASSERT_NE(planet, nullptr);
+  auto mesh = planet->build(small_planet().objects[0].params, context);
+  ASSERT_FALSE(mesh);
+  EXPECT_EQ(mesh.error().message(), "cancelled");
+  context.cancel = nullptr;
+  EXPECT_TRUE(planet->build(small_planet().objects[0].params, context));
 }
 
 }  // namespace

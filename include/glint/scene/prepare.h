@@ -4,6 +4,7 @@
 // texture the scene names, so that every error is reported, with its key
 // path, before a pixel is drawn; drawing then reads only what was prepared.
 
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct PrepareOptions {
   // error names the key's path and the file.
   bool confine = false;
   std::string confine_root;  // with `confine`: the folder to stay in; empty: the scene file's folder
+  // Not null: once set (from any thread), preparing stops before the next
+  // object, and within a terrain's or planet's build, and returns "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // No texture: the value of PreparedObject's texture indices.

@@ -3,6 +3,7 @@
 // parameters (validated by shared code: see params.h) and a builder that
 // turns validated values into a mesh. `glint mesh` uses the same registry.
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct BuildContext {
   // the default camera's eye otherwise.
   glm::vec3 eye{0, 0, 5};
   unsigned threads = 0;  // for builders that work in parallel (0 = all cores)
+  // PrepareOptions::cancel: builders that take long (terrains, planets) stop
+  // once it is set and return the error "cancelled".
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ObjectType {

@@ -52,9 +52,11 @@ struct RenderOptions {
   // (its material is drawn untextured), so the caller can warn of it.
   std::vector<std::string>* warnings = nullptr;
   // Not null: once set (from any thread), the render returns the error
-  // "cancelled" and no picture; checked after the scene is prepared, before
-  // each object's draw and, within one, before each batch of its vertices,
-  // primitives or tiles (render::draw's cancellable overload).
+  // "cancelled" and no picture; render_scene passes it to the preparation
+  // (PrepareOptions::cancel: between objects and inside terrains' and
+  // planets' builds), and the draw looks at it before each object and,
+  // within one, before each batch of its vertices, primitives or tiles
+  // (render::draw's cancellable overload).
   const std::atomic<bool>* cancel = nullptr;
 };
 

@@ -23,6 +23,7 @@
 // a land vertex stands at radius * (1 + relief * (e - s) / (e_max - s)): the
 // highest peak is relief * radius above the sea.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -161,9 +162,12 @@ struct PlanetParts {
 };
 
 // Builds the planet seen from `eye` (object coordinates; the glow is a ring
-// facing it). Fails only for options that validate_planet_options refuses.
+// facing it). Fails for options that validate_planet_options refuses, and
+// with "cancelled" once *cancel is set (from any thread): the sphere's
+// levels, the elevations' and clouds' chunks not yet started and the later
+// stages are left undone.
 Result<Planet> build_planet(const PlanetOptions& options, const glm::vec3& eye, unsigned threads = 0,
-                            const PlanetParts& parts = {});
+                            const PlanetParts& parts = {}, const std::atomic<bool>* cancel = nullptr);
 
 // The colour of land at normalised height h (0 = shore, 1 = highest peak)
 // and latitude sine `sin_latitude` (the unit point's y), and of water at

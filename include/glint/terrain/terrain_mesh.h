@@ -3,6 +3,7 @@
 // coordinates, colours by elevation, and the look (extent, height scale,
 // sea level, snow line) that turns a heightfield into a coloured model.
 
+#include <atomic>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -44,5 +45,11 @@ struct TerrainModel {
 };
 
 TerrainModel terrain_model(const Heightfield& field, const TerrainLook& look);
+
+// The same, stopped once `cancel` is set (from any thread): the rows not yet
+// coloured or meshed are left alone and the call returns "cancelled". An
+// unset flag gives terrain_model's model, bit for bit.
+Result<TerrainModel> terrain_model(const Heightfield& field, const TerrainLook& look,
+                                   const std::atomic<bool>& cancel);
 
 }  // namespace glint::terrain
