@@ -9,6 +9,8 @@
 // (or, where the cuts are not done, of the grid cells the holes cross).
 #include "glu_nurbs_trim.h"
 
+#include "glu_nurbs_mono.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -1042,24 +1044,112 @@ bool one_arc(std::span<const Sample> side, float dv) {
          std::equal(vs.begin(), vs.end(), side.begin(), [](float v, const Sample& s) { return v == s.along; });
 }
 
-// A piece of any other shape on its own grid (slice_new's line counts over
-// its bounding box, the outer lines on the box).
+// A piece's own grid: slice_new's line counts over its bounding box, the
+// outer lines on the box.
+struct PieceGrid {
+  std::vector<float> us, vs;
+  float u_min, u_max, v_min, v_max;
+};
+
+PieceGrid piece_grid(const Polygon& piece, const Steps& steps) {
+  PieceGrid grid{{}, {}, float(piece[0].x), float(piece[0].x), float(piece[0].y), float(piece[0].y)};
+  for (const glm::dvec2& p : piece) {
+    grid.u_min = std::min(grid.u_min, float(p.x));
+    grid.u_max = std::max(grid.u_max, float(p.x));
+    grid.v_min = std::min(grid.v_min, float(p.y));
+    grid.v_max = std::max(grid.v_max, float(p.y));
+  }
+  const float width = grid.u_max - grid.u_min, height = grid.v_max - grid.v_min;
+  const int u_lines = steps.du > width ? 2 : 3 + int(width / steps.du);
+  const int v_lines = steps.dv >= height ? 2 : 2 + int(height / steps.dv);
+  grid.us = grid_lines(grid.u_min, grid.u_max, u_lines - 2);
+  grid.vs = grid_lines(grid.v_min, grid.v_max, v_lines - 2);
+  grid.us.insert(grid.us.begin(), grid.u_min);
+  grid.us.push_back(grid.u_max);
+  grid.vs.insert(grid.vs.begin(), grid.v_min);
+  grid.vs.push_back(grid.v_max);
+  return grid;
+}
+
+// mapmesh2f's strips over a piece's grid, each (lower line, first and last
+// grid point): a strip per cell, its two rows of two from the bottom, where
+// the grid has as many columns as rows or more; else a strip per run, from
+// high u to low u.
+void emit_cell_strips(MeshBuilder& out, std::span<const float> us, std::span<const float> vs,
+                      std::span<const std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> strips) {
+  const bool strip_per_cell = us.size() >= vs.size();
+  for (const auto& [row, columns] : strips) {
+    if (strip_per_cell) {
+      for (std::size_t k = columns.first; k < columns.second; ++k) {
+        out.begin(geometry::Primitive::quad_strip);
+        for (const glm::dvec2& corner : {glm::dvec2(us[k], vs[row]), glm::dvec2(us[k + 1], vs[row]),
+                                         glm::dvec2(us[k], vs[row + 1]), glm::dvec2(us[k + 1], vs[row + 1])})
+          out.vertex(corner);
+      }
+      continue;
+    }
+    out.begin(geometry::Primitive::quad_strip);
+    for (std::size_t k = columns.second + 1; k-- > columns.first;) {
+      out.vertex(glm::dvec2(us[k], vs[row]));
+      out.vertex(glm::dvec2(us[k], vs[row + 1]));
+    }
+  }
+}
+
+// The piece as libnurbs' polygon of lines (arcToMultDLines): a run of
+// points along one u or one v is one straight arc, kept as one line; every
+// other edge is a line of its own.
+std::vector<MonoLine> mono_lines(const Polygon& piece) {
+  const std::size_t n = piece.size();
+  auto along_axis = [&](std::size_t k) {  // 1: the edge from k runs along v (u fixed), 2: along u
+    const glm::dvec2 a = piece[k % n], b = piece[(k + 1) % n];
+    return a.x == b.x ? 1 : a.y == b.y ? 2 : 0;
+  };
+  auto continues = [&](std::size_t k) {  // the point k is inside a straight run
+    const int before = along_axis(k + n - 1), after = along_axis(k);
+    if (before == 0 || before != after) return false;
+    const glm::dvec2 a = piece[(k + n - 1) % n], b = piece[k % n], c = piece[(k + 1) % n];
+    return glm::dot(b - a, c - b) > 0;
+  };
+  std::size_t start = 0;
+  while (start < n && continues(start)) ++start;
+  std::vector<MonoLine> lines;
+  if (start == n) return lines;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t at = (start + k) % n;
+    if (k == 0 || !continues(at)) lines.push_back({glm::vec2(piece[at])});
+    lines.back().push_back(glm::vec2(piece[(at + 1) % n]));
+  }
+  return lines;
+}
+
+// A piece of another shape as libnurbs' sampleMonoPoly triangulates it on
+// the piece's grid: its fans, then its whole cells. False where that is not
+// reproduced (glu_nurbs_mono.h).
+bool tessellate_mono_piece(MeshBuilder& out, const Polygon& piece, const Steps& steps) {
+  const PieceGrid grid = piece_grid(piece, steps);
+  const std::vector<MonoLine> lines = mono_lines(piece);
+  if (lines.size() < 3) return false;
+  const std::optional<MonoPieceTriangulation> triangulation = sample_mono_poly(lines, grid.us, grid.vs);
+  if (!triangulation) return false;
+  for (const std::vector<glm::vec2>& fan : triangulation->fans) {
+    out.begin(geometry::Primitive::triangle_fan);
+    for (const glm::vec2& p : fan) out.vertex(glm::dvec2(p));
+  }
+  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> strips;
+  for (const MonoPieceTriangulation::Row& row : triangulation->rows)
+    strips.push_back({std::size_t(row.lower_line), {std::size_t(row.first_point), std::size_t(row.last_point)}});
+  emit_cell_strips(out, grid.us, grid.vs, strips);
+  return true;
+}
+
+// A piece of any other shape on its own grid, where libnurbs' triangulation
+// is not reproduced.
 void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectangle& outer, const Steps& steps,
                             CellCutter& cutter) {
-  float u_min = float(piece[0].x), u_max = u_min, v_min = float(piece[0].y), v_max = v_min;
-  for (const glm::dvec2& p : piece) {
-    u_min = std::min(u_min, float(p.x));
-    u_max = std::max(u_max, float(p.x));
-    v_min = std::min(v_min, float(p.y));
-    v_max = std::max(v_max, float(p.y));
-  }
-  const int u_lines = steps.du > u_max - u_min ? 2 : 3 + int((u_max - u_min) / steps.du);
-  const int v_lines = steps.dv >= v_max - v_min ? 2 : 2 + int((v_max - v_min) / steps.dv);
-  std::vector<float> us = grid_lines(u_min, u_max, u_lines - 2), vs = grid_lines(v_min, v_max, v_lines - 2);
-  us.insert(us.begin(), u_min);
-  us.push_back(u_max);
-  vs.insert(vs.begin(), v_min);
-  vs.push_back(v_max);
+  const PieceGrid grid = piece_grid(piece, steps);
+  const std::vector<float>&us = grid.us, &vs = grid.vs;
+  const float u_min = grid.u_min, u_max = grid.u_max, v_min = grid.v_min, v_max = grid.v_max;
   geometry::TrimLoop loop{piece};
   loop.points.push_back(piece.front());
   // Whole cells: inside the piece, its boundary touching none of them, reported in rows from the
@@ -1158,25 +1248,7 @@ void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectan
     out.begin(geometry::Primitive::triangle_fan);
     for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
   }
-  // mapmesh2f's strips over the piece's grid: a strip per cell, its two rows of two from the
-  // bottom, where the grid has as many columns as rows or more; else a strip per run.
-  const bool strip_per_cell = us.size() >= vs.size();
-  for (const auto& [row, columns] : strips) {
-    if (strip_per_cell) {
-      for (std::size_t k = columns.first; k < columns.second; ++k) {
-        out.begin(geometry::Primitive::quad_strip);
-        for (const glm::dvec2& corner : {glm::dvec2(us[k], vs[row]), glm::dvec2(us[k + 1], vs[row]),
-                                         glm::dvec2(us[k], vs[row + 1]), glm::dvec2(us[k + 1], vs[row + 1])})
-          out.vertex(corner);
-      }
-      continue;
-    }
-    out.begin(geometry::Primitive::quad_strip);
-    for (std::size_t k = columns.second + 1; k-- > columns.first;) {
-      out.vertex(glm::dvec2(us[k], vs[row]));
-      out.vertex(glm::dvec2(us[k], vs[row + 1]));
-    }
-  }
+  emit_cell_strips(out, us, vs, strips);
 }
 
 class PolygonPieces {
@@ -1244,9 +1316,14 @@ class PolygonPieces {
         }
       }
     for (const Polygon& piece : *pieces) {
+      // libnurbs' is_rect: four arcs. A rectangle whose side is several arcs (a hole's edge on a
+      // cut) goes to its monotone triangulation.
       const auto rectangle = rectangle_piece(piece);
-      if (rectangle && (has_interior_grid(rectangle->first, steps_) ||
-                        (one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))))
+      if (rectangle && one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))
+        tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
+      else if (tessellate_mono_piece(out_, piece, steps_))
+        continue;
+      else if (rectangle && has_interior_grid(rectangle->first, steps_))
         tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
       else
         tessellate_other_piece(out_, piece, outer_, steps_, cutter_);
@@ -1406,12 +1483,9 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   const auto strictly_inside = [&](const Rectangle& hole) {
     return hole.u_min > rect->u_min && hole.u_max < rect->u_max && hole.v_min > rect->v_min && hole.v_max < rect->v_max;
   };
-  if (rectangular_holes.size() == holes.size()) {
-    if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
-    return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
-  }
-  // Holes of other shapes: libnurbs' cuts and grids where the holes lie apart inside the rectangle,
-  // else (or where the pieces are not handled) the cell cutting below.
+  // Holes of any shape: libnurbs' cuts and grids where the holes lie apart inside the rectangle,
+  // else (or where the pieces are not handled) rectangular holes' own cutting, or the cell cutting
+  // below.
   std::vector<Polygon> polygons;
   bool inside = true;
   for (const geometry::TrimLoop* hole : holes) {
@@ -1426,6 +1500,10 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   if (inside && !holes_overlap(polygons))
     if (std::optional<geometry::Mesh> mesh = PolygonPieces(surface, *steps, *rect, std::move(polygons)).tessellate())
       return mesh;
+  if (rectangular_holes.size() == holes.size()) {
+    if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
+    return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
+  }
 
   const float du = steps->du, dv = steps->dv;
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
