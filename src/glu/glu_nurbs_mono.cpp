@@ -630,7 +630,8 @@ void MonoSampler::sample_rec(Point top, Point bot, const Chain& left, int left_s
              down_right);
     for (int k = index1; k < index2; ++k) {
       const int first = inner_of(left_grid, k + 1), last = inner_of(right_grid, k + 1);
-      if (last > first) result_.rows.push_back({left_grid.line(k + 1), first, last});
+      // A row without cells still gives mapmesh2f's strip of one column, where it makes them by rows.
+      if (last >= first) result_.rows.push_back({left_grid.line(k + 1), first, last});
     }
 
     top = next_top;

@@ -270,11 +270,11 @@ SharedTriangles shared_triangles(const std::vector<Line>& ours, const std::vecto
 }
 
 // Rectangular holes: glint cuts the domain through the holes' sides as
-// libnurbs does and gives each piece its own grid and sampled cut lines, so
-// the two draw the same triangles (flat ones in (u, v) where a cut crosses
-// an edge included) but for the fans at some pieces' corners, which
-// libnurbs' monotone triangulation starts from the other corner; the order
-// of the primitives differs too.
+// libnurbs does and gives each piece its own grid and sampled cut lines, and
+// a piece whose side is several arcs (a hole's edge on a cut) libnurbs'
+// monotone triangulation, so the two draw the same triangles (flat ones in
+// (u, v) where a cut crosses an edge included); the order of the primitives
+// differs.
 class NurbsRectangleHoles : public testing::TestWithParam<std::pair<const char*, double>> {};
 
 TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
@@ -293,7 +293,7 @@ TEST_P(NurbsRectangleHoles, DrawMesasTriangles) {
   const SharedTriangles match = shared_triangles(ours, theirs, ids);
   const int total = match.mesa, unmatched = match.mesa - match.shared;
   EXPECT_EQ(match.glint, total) << "triangle counts differ";
-  EXPECT_LE(unmatched, total / 100) << unmatched << " of Mesa's " << total << " triangles are not glint's";
+  EXPECT_EQ(unmatched, 0) << unmatched << " of Mesa's " << total << " triangles are not glint's";
 }
 
 // Expected areas: the domain (or trim.c's smaller rectangle) less the holes. thin_row's and
@@ -312,15 +312,15 @@ INSTANTIATE_TEST_SUITE_P(Holes, NurbsRectangleHoles,
 // cuts it (u = const through each turning point of a hole in v), gives each
 // piece libnurbs' grid over the piece's bounding box and its cut lines
 // sampled as libnurbs samples them, adds the flat triangles where a cut
-// crosses an edge, and samples a NURBS trim curve as libnurbs does, but
-// triangulates the band between a piece's boundary and its grid blocks its
-// own way (libnurbs' monotone triangulation is not reproduced). So every
-// vertex Mesa draws must be one of glint's (grid points, cut lines, crossings
-// and curve samples), and most of Mesa's triangles glint's: 91-97% of them
-// in these cases, where glint's cell cutting over one grid shared none.
+// crosses an edge, samples a NURBS trim curve as libnurbs does, and
+// triangulates each piece as libnurbs' sampleMonoPoly does. So every vertex
+// Mesa draws must be one of glint's (grid points, cut lines, crossings and
+// curve samples), and the triangles the same, as many of each; the order of
+// the primitives differs (trim.c's alone is Mesa's, compared line by line in
+// NurbsCompare).
 class NurbsPolygonHoles : public testing::TestWithParam<const char*> {};
 
-TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
+TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndTriangles) {
   const char* name = GetParam();
   const DriverRun glint = run_driver(GLINT_NURBS_DRIVER_GLINT, name);
   const DriverRun mesa = run_driver(GLINT_NURBS_DRIVER_MESA, name);
@@ -351,13 +351,17 @@ TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndMostOfItsTriangles) {
                         << first_missing;
 
   const SharedTriangles match = shared_triangles(ours, theirs, ids);
-  EXPECT_GE(match.shared, match.mesa * 9 / 10)
-      << match.shared << " of Mesa's " << match.mesa << " triangles are glint's";
+  EXPECT_EQ(match.glint, match.mesa) << "triangle counts differ";
+  EXPECT_EQ(match.shared, match.mesa) << match.shared << " of Mesa's " << match.mesa << " triangles are glint's";
 }
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
                          testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim",
                                          "wide_pieces"));
+
+// trim.c's patch (its outer rectangle and a hole of a NURBS curve and a pwl curve): Mesa's stream
+// line by line, the pieces and their primitives in libnurbs' order.
+INSTANTIATE_TEST_SUITE_P(PolygonHoles, NurbsCompare, testing::Values("trim"));
 
 // The rectangle path: the domain's boundary as the only loop under each sampling method and on a
 // rational patch, and a smaller rectangle inside the domain.
