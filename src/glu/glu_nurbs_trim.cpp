@@ -1534,8 +1534,13 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
                                                                 const geometry::Sampling& sampling,
                                                                 const geometry::NurbsCurve& curve) {
   if (curve.order < 3 || curve.order > 8) return std::nullopt;  // tessellateLinear, or beyond libnurbs' orders
-  for (const glm::dvec4& p : curve.points)
-    if (p.z != 0 || p.w != 1) return std::nullopt;  // GLU_MAP1_TRIM_3: libnurbs' rational arcs
+  // GLU_MAP1_TRIM_3's homogeneous points (u w, v w, w); libnurbs projects them only where all the
+  // weights have one sign.
+  bool rational = false;
+  for (const glm::dvec4& p : curve.points) {
+    if (p.z != 0 || !(p.w * curve.points.front().w > 0)) return std::nullopt;
+    rational = rational || p.w != 1;
+  }
   // Quilt::findRates: per direction DEF_PATCH_STEPSIZE (0.4) of the surface's range, or any
   // Bézier patch's interior step over its span (at most 1) where less; the curve's rate is the
   // smaller of the two.
@@ -1564,12 +1569,21 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
   for (const geometry::BezierCurve<4>& arc : geometry::to_bezier(curve)) {
     const std::span<const glm::dvec4> control = arc.points();
     const int order = int(control.size()), degree = order - 1;
-    std::vector<glm::vec2> b;
-    for (const glm::dvec4& p : control) b.push_back(glm::vec2(float(p.x), float(p.y)));
+    std::vector<glm::vec2> b, projected;
+    std::vector<float> w;
+    for (const glm::dvec4& p : control) {
+      b.push_back(glm::vec2(float(p.x), float(p.y)));
+      w.push_back(rational ? float(p.w) : 1.0f);
+      projected.push_back(rational ? b.back() / w.back() : b.back());
+    }
     // ArcTessellator::tessellateNonlinear: equal steps of the parameter, as many as the control
-    // points' extent over the rate scaled by the arc's largest speed (calcVelocityNonrational).
+    // points' extent over the rate scaled by the arc's largest speed (calcVelocityNonrational, or
+    // calcVelocityRational over the projected points; the extent is the homogeneous points' even then).
     float speed = 0;
-    for (int j = 0; j < degree; ++j) speed = std::max(speed, glm::dot(b[j + 1] - b[j], b[j + 1] - b[j]));
+    for (int j = 0; j < degree; ++j) {
+      const glm::vec2 d = projected[std::size_t(j + 1)] - projected[std::size_t(j)];
+      speed = std::max(speed, glm::dot(d, d));
+    }
     speed = float(degree) * std::sqrt(speed);
     const float stepsize = rate * (speed > 1 ? 1 / speed : 1.0f);
     glm::vec2 low = b[0], high = b[0];
@@ -1583,6 +1597,7 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
     const float dp = float(1.0 / steps);
     // The power basis, highest power first (the gl_Bernstein rows), summed in float.
     std::vector<glm::vec2> power(std::size_t(order), glm::vec2(0));
+    std::vector<float> power_w(std::size_t(order), 0.0f);
     for (int i = 0; i <= degree; ++i) {
       const int k = degree - i;  // the power of row i
       for (int j = 0; j <= k; ++j) {
@@ -1592,18 +1607,23 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
         const float coefficient = float(binomial * inner * ((k - j) % 2 == 0 ? 1 : -1));
         power[std::size_t(i)].x += coefficient * b[std::size_t(j)].x;
         power[std::size_t(i)].y += coefficient * b[std::size_t(j)].y;
+        power_w[std::size_t(i)] += coefficient * w[std::size_t(j)];
       }
     }
-    // Every step is kept: libnurbs' dropping of close points is compiled out (NOELIMINATION).
-    std::vector<glm::vec2> points{b.front()};
+    // Every step is kept: libnurbs' dropping of close points is compiled out (NOELIMINATION). The
+    // ends are the control points' own (divided by their weights).
+    std::vector<glm::vec2> points{projected.front()};
     for (int step = 1; step < steps; ++step) {
       const float p = dp * float(step);
       glm::vec2 value = power[0];
-      for (int i = 1; i < order; ++i)
+      float weight = power_w[0];
+      for (int i = 1; i < order; ++i) {
         value = glm::vec2(value.x * p + power[std::size_t(i)].x, value.y * p + power[std::size_t(i)].y);
-      points.push_back(value);
+        weight = weight * p + power_w[std::size_t(i)];
+      }
+      points.push_back(rational ? value / weight : value);
     }
-    points.push_back(b.back());
+    points.push_back(projected.back());
     for (const glm::vec2& p : points)
       if (out.empty() || out.back() != glm::dvec2(p)) out.push_back(glm::dvec2(p));
   }

@@ -102,9 +102,9 @@ TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
 INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
                          testing::Values("outer", "inner_rectangle", "hole", "triangle_hole", "two_squares", "one_row",
                                          "shared_cut", "cut_through"));
-// A gluNurbsCurve trim curve is sampled as libnurbs' arc tessellator samples it, so the outlines of
-// loops with a NURBS curve are Mesa's too.
-INSTANTIATE_TEST_SUITE_P(CurveLoops, NurbsOutlinePatch, testing::Values("curve_hole", "trim"));
+// A gluNurbsCurve trim curve (GLU_MAP1_TRIM_2, or GLU_MAP1_TRIM_3's rational one) is sampled as
+// libnurbs' arc tessellator samples it, so the outlines of loops with a NURBS curve are Mesa's too.
+INSTANTIATE_TEST_SUITE_P(CurveLoops, NurbsOutlinePatch, testing::Values("curve_hole", "rational_curve_hole", "trim"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and
@@ -356,8 +356,8 @@ TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndTriangles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
-                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole", "trim",
-                                         "wide_pieces"));
+                         testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole",
+                                         "rational_curve_hole", "trim", "wide_pieces"));
 
 // trim.c's patch (its outer rectangle and a hole of a NURBS curve and a pwl curve): Mesa's stream
 // line by line, the pieces and their primitives in libnurbs' order.

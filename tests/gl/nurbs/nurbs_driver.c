@@ -315,6 +315,15 @@ int main(int argc, char** argv) {
     gluNurbsCurve(nurb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
     gluPwlCurve(nurb, 2, &back[0][0], 2, GLU_MAP1_TRIM_2);
     gluEndTrim(nurb);
+  } else if (strcmp(name, "rational_curve_hole") == 0) {
+    /* curve_hole's arch as a rational curve (GLU_MAP1_TRIM_3: u w, v w, w), its inner points weighted 2. */
+    GLfloat curve[4][3] = {{0.25f, 0.5f, 1.0f}, {0.5f, 1.5f, 2.0f}, {1.5f, 1.5f, 2.0f}, {0.75f, 0.5f, 1.0f}};
+    GLfloat back[2][2] = {{0.75f, 0.5f}, {0.25f, 0.5f}};
+    outer_boundary(nurb);
+    gluBeginTrim(nurb);
+    gluNurbsCurve(nurb, 8, knots, 3, &curve[0][0], 4, GLU_MAP1_TRIM_3);
+    gluPwlCurve(nurb, 2, &back[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nurb);
   } else if (strcmp(name, "trim") == 0) {
     GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
     GLfloat back[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
