@@ -813,9 +813,10 @@ class RectanglePieces {
 // u = const through every turning point (findIrregularS), so that each slab
 // between two cuts holds pieces without holes, and each piece has a grid of
 // its own over its bounding box (slice_new's gridWrap), its sides on a cut
-// sampled as the split arcs are. A rectangular piece is libnurbs' rectangle;
-// the others are not its monotone triangulation (sampleMonoPoly), though on
-// its grid and from its points (tessellate_other_piece).
+// sampled as the split arcs are. A rectangular piece of four arcs is
+// libnurbs' rectangle; the others take its monotone triangulation
+// (sampleMonoPoly, tessellate_mono_piece), or where that is not reproduced
+// glint's own on the same grid and points (tessellate_other_piece).
 using Polygon = std::vector<glm::dvec2>;  // counter-clockwise around the kept region, not closed
 
 // Where the edge a-b (not along u) crosses u = at, interpolated in float as

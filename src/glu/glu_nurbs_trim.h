@@ -7,22 +7,19 @@
 // with quad strips; this reproduces those primitives in the order and
 // vertex order the GLU_NURBS_TESSELLATOR callbacks report them (checked
 // against Mesa's libGLU at test time, tests/gl/nurbs_compare_test.cpp).
-// Rectangular holes: libnurbs first cuts the domain along u = const through
-// the holes' sides, and each rectangle between the cuts gets its own grid,
-// its cut sides sampled at the v step, and each cut through an edge adds
-// the flat triangle libnurbs reports there; this draws the same triangles
-// but for some pieces' corner fans, in another order. Holes of other shapes
-// (apart from each other, inside the rectangle) are cut the same way, at
-// every turn of a hole in v, and each piece gets libnurbs' grid over its
-// bounding box, but a piece that is not a rectangle is not triangulated as
-// libnurbs' slicer does it (monotone polygons against the grid): the band
-// between its boundary and its whole grid cells is filled by GLU's polygon
-// tessellator from the same points, so the vertices are libnurbs' and most
-// triangles too. NURBS trim curves are sampled as libnurbs samples them
-// (trim_curve_like_libnurbs). Where that
-// is not done (holes that touch, a slab libnurbs would also cut in v), one
-// grid is kept over the rectangle and the cells the holes cross are cut by
-// GLU's polygon tessellator. An untrimmed patch is trimmed to its
+// Holes (apart from each other, inside the rectangle): libnurbs first cuts
+// the domain along u = const at every turn of a hole in v (a rectangular
+// hole's sides), each cut through an edge adding the flat triangle libnurbs
+// reports there, and each piece between the cuts gets its own grid over its
+// bounding box, its cut sides sampled at the v step; a rectangle of four
+// arcs is triangulated as above, any other piece as libnurbs' slicer does it
+// (sampleMonoPoly, glu_nurbs_mono.h), so the triangles are libnurbs', in
+// another order but for trim.c's patch. NURBS trim curves, rational ones
+// too, are sampled as libnurbs samples them (trim_curve_like_libnurbs).
+// Where that is not done (holes that touch, a slab libnurbs would also cut
+// in v), rectangular holes keep a cutting of their own and other holes one
+// grid over the rectangle, the cells the holes cross cut by GLU's polygon
+// tessellator. An untrimmed patch is trimmed to its
 // domain by libnurbs' own loop, and a surface of several knot spans is split
 // at its knots into Bézier patches, each tessellated with its own steps.
 
@@ -52,7 +49,7 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
                                                        const geometry::Sampling& sampling,
                                                        std::span<const geometry::TrimLoop> loops);
 
-// A NURBS trimming curve (GLU_MAP1_TRIM_2, order 3 or more) sampled as
+// A NURBS trimming curve (GLU_MAP1_TRIM_2 or _3, order 3 or more) sampled as
 // libnurbs samples it on this surface: each Bézier arc of the curve at equal
 // steps of its parameter, their count from the arc's extent in (u, v), its
 // largest speed and the surface's smallest interior step (Quilt::findRates),
