@@ -43,7 +43,7 @@ class MonoSampler {
   bool failed() const { return failed_; }
   MonoPieceTriangulation take() { return std::move(result_); }
 
-  void sample(std::span<const MonoLine> piece);
+  void sample(std::span<const MonoLine> piece, bool u_linear, bool v_linear);
 
  private:
   // gridBoundaryChain: one grid point per grid line, lines first_line, first_line - 1, ...
@@ -526,10 +526,18 @@ void MonoSampler::mono_chain(Point top, Point bot, const Chain& chain, int small
   }
 }
 
-void MonoSampler::sample(std::span<const MonoLine> piece) {
+void MonoSampler::sample(std::span<const MonoLine> piece, bool u_linear, bool v_linear) {
   const int nu = int(us_.size()), nv = int(vs_.size());
-  if (nu <= 2 || nv <= 2 || piece.size() < 3) {
-    // sampleMonoPoly's own paths for a grid of two lines (convex pieces, cusps in u): not reproduced.
+  if (piece.size() < 3) {
+    failed_ = true;
+    return;
+  }
+  // slice_new: a grid of two lines along u on a surface not linear either way (or of two lines
+  // either way on one linear in u) is one monotone triangulation of the whole piece, top down
+  // (monoTriangulationFunBackend); sampleMonoPoly's own paths for other grids of two lines
+  // (convex pieces, cusps in u) are not reproduced.
+  const bool whole_piece = ((nu <= 2 || nv <= 2) && u_linear) || (!u_linear && !v_linear && nu == 2 && nv > 2);
+  if (!whole_piece && (nu <= 2 || nv <= 2)) {
     failed_ = true;
     return;
   }
@@ -539,14 +547,6 @@ void MonoSampler::sample(std::span<const MonoLine> piece) {
     if (compare_y(piece[bot].front(), piece[k].front()) > 0) bot = k;
   }
   const Point top_vertex = piece[top].front(), bot_vertex = piece[bot].front();
-  const float v_min = vs_.front(), v_max = vs_.back();
-  const int first = int((top_vertex.y - v_min) / (v_max - v_min) * float(nv - 1));
-  const int last = int((bot_vertex.y - v_min) / (v_max - v_min) * float(nv - 1)) + 1;
-  GridChain left_grid{first, {}, {}}, right_grid{first, {}, {}};
-  grid_indices_left(piece, top, first, last, left_grid);
-  grid_indices_right(piece, top, first, last, right_grid);
-  if (failed_) return;
-
   Chain left, right;
   for (std::size_t i = 1; i + 1 < piece[top].size(); ++i) left.push_back(piece[top][i]);
   for (std::size_t k = (top + 1) % piece.size(); k != bot; k = (k + 1) % piece.size())
@@ -554,7 +554,18 @@ void MonoSampler::sample(std::span<const MonoLine> piece) {
   for (std::size_t k = (top + piece.size() - 1) % piece.size(); k != bot; k = (k + piece.size() - 1) % piece.size())
     for (std::size_t i = piece[k].size() - 1; i-- > 0;) right.push_back(piece[k][i]);
   for (std::size_t i = piece[bot].size() - 1; i-- > 1;) right.push_back(piece[bot][i]);
+  if (whole_piece) {
+    mono_rec(top_vertex, bot_vertex, left, 0, int(left.size()) - 1, right, 0, int(right.size()) - 1, compare_y);
+    return;
+  }
 
+  const float v_min = vs_.front(), v_max = vs_.back();
+  const int first = int((top_vertex.y - v_min) / (v_max - v_min) * float(nv - 1));
+  const int last = int((bot_vertex.y - v_min) / (v_max - v_min) * float(nv - 1)) + 1;
+  GridChain left_grid{first, {}, {}}, right_grid{first, {}, {}};
+  grid_indices_left(piece, top, first, last, left_grid);
+  grid_indices_right(piece, top, first, last, right_grid);
+  if (failed_) return;
   sample_rec(top_vertex, bot_vertex, left, 0, right, 0, left_grid, right_grid, 0);
 }
 
@@ -1457,9 +1468,9 @@ void MonoSampler::comp_bot_simple(Point bot, const Chain& left, int left_end, co
 }  // namespace
 
 std::optional<MonoPieceTriangulation> sample_mono_poly(std::span<const MonoLine> piece, std::span<const float> us,
-                                                       std::span<const float> vs) {
+                                                       std::span<const float> vs, bool u_linear, bool v_linear) {
   MonoSampler sampler(us, vs);
-  sampler.sample(piece);
+  sampler.sample(piece, u_linear, v_linear);
   if (sampler.failed()) return std::nullopt;
   return sampler.take();
 }

@@ -7,8 +7,9 @@
 // ends with monotone triangulations (reflex chains) one grid step at a time,
 // in float as libnurbs computes it. Reproduced here from the algorithm, so
 // that a piece gives libnurbs' triangles; the paths this does not cover
-// (a grid of two lines one way, and the splitting of polygons with interior
-// cusps in u) report nothing, and the caller keeps its own triangulation.
+// (sampleMonoPoly's for a grid of two lines, and the partition of a
+// polygon with several interior cusps in u) report nothing, and the caller
+// keeps its own triangulation.
 
 #include <optional>
 #include <span>
@@ -37,8 +38,12 @@ using MonoLine = std::vector<glm::vec2>;
 
 // The piece (its lines counter-clockwise, each ending where the next starts)
 // on the grid whose lines are us and vs (ascending, the outer ones on the
-// piece's bounding box), or nothing where the case is not covered.
+// piece's bounding box), on a surface of order 2 along u (u_linear) or v or
+// neither, or nothing where the case is not covered. As libnurbs' slice_new
+// chooses, a grid of two lines along u is one monotone triangulation of the
+// whole piece (monoTriangulationFunBackend) on a surface not linear either
+// way, or of two lines either way on one linear in u.
 std::optional<MonoPieceTriangulation> sample_mono_poly(std::span<const MonoLine> piece, std::span<const float> us,
-                                                       std::span<const float> vs);
+                                                       std::span<const float> vs, bool u_linear, bool v_linear);
 
 }  // namespace glint::glu

@@ -1131,7 +1131,7 @@ bool tessellate_mono_piece(MeshBuilder& out, const Polygon& piece, const Steps& 
   const PieceGrid grid = piece_grid(piece, steps);
   const std::vector<MonoLine> lines = mono_lines(piece);
   if (lines.size() < 3) return false;
-  const std::optional<MonoPieceTriangulation> triangulation = sample_mono_poly(lines, grid.us, grid.vs);
+  const std::optional<MonoPieceTriangulation> triangulation = sample_mono_poly(lines, grid.us, grid.vs, steps.u_linear, steps.v_linear);
   if (!triangulation) return false;
   for (const std::vector<glm::vec2>& fan : triangulation->fans) {
     out.begin(geometry::Primitive::triangle_fan);

@@ -357,7 +357,7 @@ TEST_P(NurbsPolygonHoles, DrawMesasVerticesAndTriangles) {
 
 INSTANTIATE_TEST_SUITE_P(Holes, NurbsPolygonHoles,
                          testing::Values("triangle_hole", "grid_touching", "hole_shapes", "curve_hole",
-                                         "rational_curve_hole", "trim", "wide_pieces"));
+                                         "rational_curve_hole", "trim", "wide_pieces", "thin_slab_triangles"));
 
 // trim.c's patch (its outer rectangle and a hole of a NURBS curve and a pwl curve): Mesa's stream
 // line by line, the pieces and their primitives in libnurbs' order.

@@ -324,6 +324,14 @@ int main(int argc, char** argv) {
     gluNurbsCurve(nurb, 8, knots, 3, &curve[0][0], 4, GLU_MAP1_TRIM_3);
     gluPwlCurve(nurb, 2, &back[0][0], 2, GLU_MAP1_TRIM_2);
     gluEndTrim(nurb);
+  } else if (strcmp(name, "thin_slab_triangles") == 0) {
+    /* Two triangles whose cuts (at their lowest and highest corners) u = 0.5 and 0.505 leave a slab
+       thinner than a grid step, its sides broken at the corners: a grid of two lines along u. */
+    GLfloat first[4][2] = {{0.3f, 0.3f}, {0.5f, 0.45f}, {0.4f, 0.2f}, {0.3f, 0.3f}};
+    GLfloat second[4][2] = {{0.6f, 0.65f}, {0.505f, 0.55f}, {0.7f, 0.8f}, {0.6f, 0.65f}};
+    outer_boundary(nurb);
+    pwl(nurb, &first[0][0], 4);
+    pwl(nurb, &second[0][0], 4);
   } else if (strcmp(name, "trim") == 0) {
     GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
     GLfloat back[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
