@@ -108,8 +108,8 @@ class MonoSampler {
   void grid_indices_right(std::span<const MonoLine> piece, std::size_t top, int first, int last, GridChain& out);
 
   class ReflexChain;
-  void mono_rec(Point top, Point bot, const Chain& inc, int inc_current, int inc_end, const Chain& dec,
-                int dec_current, int dec_end, Compare compare);
+  void mono_rec(Point top, Point bot, const Chain& inc, int inc_current, int inc_end, const Chain& dec, int dec_current,
+                int dec_end, Compare compare);
   void mono_polygon(const std::vector<Point>& heads, Compare compare);
   std::vector<std::size_t> interior_cusps_in_u(const std::vector<Point>& heads);
   void split_at_cusp(const std::vector<Point>& heads, std::size_t cusp);
@@ -127,12 +127,12 @@ class MonoSampler {
     int index = 0;
   };
   bool intersects_chain(const Chain& chain, int start, int end, Point a, Point b);
-  void find_up_corners(Point top, const Chain& left, int left_start, int left_end, const Chain& right,
-                       int right_start, int right_end, float at_v, float u_left, float u_right, Corner& left_corner,
+  void find_up_corners(Point top, const Chain& left, int left_start, int left_end, const Chain& right, int right_start,
+                       int right_end, float at_v, float u_left, float u_right, Corner& left_corner,
                        Corner& right_corner);
   void find_down_corners(Point bot, const Chain& left, int left_start, int left_end, const Chain& right,
-                         int right_start, int right_end, float at_v, float u_left, float u_right,
-                         Corner& left_corner, Corner& right_corner);
+                         int right_start, int right_end, float at_v, float u_left, float u_right, Corner& left_corner,
+                         Corner& right_corner);
 
   void left_end_fan(const GridChain& g, int i);
   void right_end_fan(const GridChain& g, int i);
@@ -148,14 +148,13 @@ class MonoSampler {
   void left_region_gen(Point top, Point bot, const Chain& left, int left_start, int left_end, const GridChain& g,
                        int grid_begin, int grid_end, const Chain& right, int up_begin, int up_end, int down_begin,
                        int down_end);
-  void right_region_gen(Point top, Point bot, const Chain& right, int right_start, int right_end,
-                        const GridChain& g, int grid_begin, int grid_end, const Chain& left, int up_begin,
-                        int up_end, int down_begin, int down_end);
+  void right_region_gen(Point top, Point bot, const Chain& right, int right_start, int right_end, const GridChain& g,
+                        int grid_begin, int grid_end, const Chain& left, int up_begin, int up_end, int down_begin,
+                        int down_end);
   void left_region(Point upper, Point lower, const GridChain& g, int begin, int end);
   void right_region(Point upper, Point lower, const GridChain& g, int begin, int end);
   void left_strip(const Chain& left, int top_index, int bot_index, const GridChain& g, int grid_start, int grid_end);
-  void right_strip(const Chain& right, int top_index, int bot_index, const GridChain& g, int grid_start,
-                   int grid_end);
+  void right_strip(const Chain& right, int top_index, int bot_index, const GridChain& g, int grid_start, int grid_end);
   int check_middle(const Chain& chain, int begin, int end, float v_up, float v_below);
   void left_one_step(const Chain& left, int begin, int end, const GridChain& g, int grid_start);
   void right_one_step(const Chain& right, int begin, int end, const GridChain& g, int grid_start);
@@ -170,10 +169,9 @@ class MonoSampler {
   void comp_top_simple_opt(int line, Point top, Point bot, const Chain& inc, int inc_current, int inc_end,
                            const Chain& dec, int dec_current, int dec_end);
   void comp_bot(Point bot, const Chain& left, int left_end, const Chain& right, int right_end,
-                const GridChain& left_grid, const GridChain& right_grid, int grid, Corner down_left,
-                Corner down_right);
-  void bot_right_with_grid_line(Point bot, const Chain& right, int right_end, int right_corner, int line,
-                                int u_left, int u_right);
+                const GridChain& left_grid, const GridChain& right_grid, int grid, Corner down_left, Corner down_right);
+  void bot_right_with_grid_line(Point bot, const Chain& right, int right_end, int right_corner, int line, int u_left,
+                                int u_right);
   void bot_left_with_grid_line(Point bot, const Chain& left, int left_end, int left_corner, int line, int u_left,
                                int u_right);
   void comp_bot_simple(Point bot, const Chain& left, int left_end, const Chain& right, int right_end,
@@ -313,9 +311,8 @@ void MonoSampler::grid_indices_right(std::span<const MonoLine> piece, std::size_
     else if (crossing > u_max)
       crossing = u_max;
     min_u = std::min(min_u, crossing);
-    out.point.push_back(crossing == u_min
-                            ? 0
-                            : int(std::ceil((crossing - u_min) / (u_max - u_min) * float(nu - 1))) - 1);
+    out.point.push_back(crossing == u_min ? 0
+                                          : int(std::ceil((crossing - u_min) / (u_max - u_min) * float(nu - 1))) - 1);
     out.inner.push_back(int(std::ceil((min_u - u_min) / (u_max - u_min) * float(nu - 1))) - 1);
     min_u = crossing;
   }
@@ -572,8 +569,7 @@ void MonoSampler::sample(std::span<const MonoLine> piece, bool u_linear, bool v_
 // sampleMonoPolyRec: the piece cut into connected components of grid lines
 // with inner points, each sampled on its own, at the necks between them.
 void MonoSampler::sample_rec(Point top, Point bot, const Chain& left, int left_start, const Chain& right,
-                             int right_start, const GridChain& left_grid, const GridChain& right_grid,
-                             int grid_start) {
+                             int right_start, const GridChain& left_grid, const GridChain& right_grid, int grid_start) {
   const int lines = left_grid.lines();
   for (;;) {
     if (failed_ || top.y <= bot.y) return;
@@ -587,8 +583,7 @@ void MonoSampler::sample_rec(Point top, Point bot, const Chain& left, int left_s
     if (index1 >= lines) {
       // No grid line with an inner point: a narrow piece, top down if it spans two lines or more.
       if (skipped < 2)
-        mono_rec_gen_opt(top, bot, left, left_start, int(left.size()) - 1, right, right_start,
-                         int(right.size()) - 1);
+        mono_rec_gen_opt(top, bot, left, left_start, int(left.size()) - 1, right, right_start, int(right.size()) - 1);
       else
         mono_rec(top, bot, left, left_start, int(left.size()) - 1, right, right_start, int(right.size()) - 1,
                  compare_y);
@@ -626,19 +621,17 @@ void MonoSampler::sample_rec(Point top, Point bot, const Chain& left, int left_s
     Corner up_left, up_right, down_left, down_right;
     find_up_corners(top, left, left_start, bot_left, right, right_start, bot_right, v_of(left_grid, index1),
                     u_of(left_grid, index1), u_of(right_grid, index1), up_left, up_right);
-    find_down_corners(component_bot, left, left_start, bot_left, right, right_start, bot_right,
-                      v_of(left_grid, index2), u_of(left_grid, index2), u_of(right_grid, index2), down_left,
-                      down_right);
+    find_down_corners(component_bot, left, left_start, bot_left, right, right_start, bot_right, v_of(left_grid, index2),
+                      u_of(left_grid, index2), u_of(right_grid, index2), down_left, down_right);
     if (failed_) return;
 
     // sampleConnectedComp: the left and right bands, the top and the bottom, then the whole cells.
-    comp_left(top, component_bot, left, left_start, bot_left, right, right_start, bot_right, left_grid, index1,
-              index2, up_left, down_left);
+    comp_left(top, component_bot, left, left_start, bot_left, right, right_start, bot_right, left_grid, index1, index2,
+              up_left, down_left);
     comp_right(top, component_bot, left, left_start, bot_left, right, right_start, bot_right, right_grid, index1,
                index2, up_right, down_right);
     comp_top(top, left, left_start, right, right_start, left_grid, right_grid, index1, up_left, up_right);
-    comp_bot(component_bot, left, bot_left, right, bot_right, left_grid, right_grid, index2, down_left,
-             down_right);
+    comp_bot(component_bot, left, bot_left, right, bot_right, left_grid, right_grid, index2, down_left, down_right);
     for (int k = index1; k < index2; ++k) {
       const int first = inner_of(left_grid, k + 1), last = inner_of(right_grid, k + 1);
       // A row without cells still gives mapmesh2f's strip of one column, where it makes them by rows.
@@ -768,9 +761,9 @@ void MonoSampler::find_up_corners(Point top, const Chain& left, int left_start, 
 }
 
 // findDownCorners: the same at the component's bottom.
-void MonoSampler::find_down_corners(Point bot, const Chain& left, int left_start, int left_end,
-                                    const Chain& right, int right_start, int right_end, float at_v, float u_left,
-                                    float u_right, Corner& left_corner, Corner& right_corner) {
+void MonoSampler::find_down_corners(Point bot, const Chain& left, int left_start, int left_end, const Chain& right,
+                                    int right_start, int right_end, float at_v, float u_left, float u_right,
+                                    Corner& left_corner, Corner& right_corner) {
   const Point left_grid_point(u_left, at_v), right_grid_point(u_right, at_v);
   const int index1 = find_index_below(left, at_v, left_start, left_end);
   int index2 = find_index_below(right, at_v, right_start, right_end);
@@ -975,9 +968,9 @@ int MonoSampler::check_middle(const Chain& chain, int begin, int end, float v_up
 }
 
 // sampleCompLeft: the band between the left chain and the component's left grid points.
-void MonoSampler::comp_left(Point top, Point bot, const Chain& left, int left_start, int left_end,
-                            const Chain& right, int right_start, int right_end, const GridChain& g, int grid1,
-                            int grid2, Corner up, Corner down) {
+void MonoSampler::comp_left(Point top, Point bot, const Chain& left, int left_start, int left_end, const Chain& right,
+                            int right_start, int right_end, const GridChain& g, int grid1, int grid2, Corner up,
+                            Corner down) {
   const int mid1 = find_index_below(left, v_of(g, grid1), left_start, left_end);
   int mid2 = -1, grid_mid1 = 0, grid_mid2 = 0;
   if (mid1 <= left_end && grid1 < grid2 && at(left, mid1).y >= v_of(g, grid2)) {
@@ -1013,9 +1006,9 @@ void MonoSampler::comp_left(Point top, Point bot, const Chain& left, int left_st
 }
 
 // sampleCompRight, its mirror.
-void MonoSampler::comp_right(Point top, Point bot, const Chain& left, int left_start, int left_end,
-                             const Chain& right, int right_start, int right_end, const GridChain& g, int grid1,
-                             int grid2, Corner up, Corner down) {
+void MonoSampler::comp_right(Point top, Point bot, const Chain& left, int left_start, int left_end, const Chain& right,
+                             int right_start, int right_end, const GridChain& g, int grid1, int grid2, Corner up,
+                             Corner down) {
   const int mid1 = find_index_below(right, v_of(g, grid1), right_start, right_end);
   int mid2 = -1, grid_mid1 = 0, grid_mid2 = 0;
   if (mid1 <= right_end && grid1 < grid2 && at(right, mid1).y >= v_of(g, grid2)) {
@@ -1048,8 +1041,8 @@ void MonoSampler::comp_right(Point top, Point bot, const Chain& left, int left_s
   if (mid2 >= 0) {
     right_region_gen(corner_top, at(right, mid1), right, corner_right_start, mid1 - 1, g, grid1, grid_mid1, left,
                      left_start, corner_left_up_end, 0, -1);
-    right_region_gen(at(right, mid2), corner_bot, right, mid2 + 1, corner_right_end, g, grid_mid2, grid2, left, 0,
-                     -1, corner_left_down_start, left_end);
+    right_region_gen(at(right, mid2), corner_bot, right, mid2 + 1, corner_right_end, g, grid_mid2, grid2, left, 0, -1,
+                     corner_left_down_start, left_end);
     right_strip(right, mid1, mid2, g, grid_mid1, grid_mid2);
   } else {
     right_region_gen(corner_top, corner_bot, right, corner_right_start, corner_right_end, g, grid1, grid2, left,
@@ -1060,8 +1053,8 @@ void MonoSampler::comp_right(Point top, Point bot, const Chain& left, int left_s
 // sampleLeftSingleTrimEdgeRegionGen: the chain against the grid points
 // g[grid_begin..grid_end] and the right chain's sections above and below them.
 void MonoSampler::left_region_gen(Point top, Point bot, const Chain& left, int left_start, int left_end,
-                                  const GridChain& g, int grid_begin, int grid_end, const Chain& right,
-                                  int up_begin, int up_end, int down_begin, int down_end) {
+                                  const GridChain& g, int grid_begin, int grid_end, const Chain& right, int up_begin,
+                                  int up_end, int down_begin, int down_end) {
   Chain other;
   for (int i = up_begin; i <= up_end; ++i) other.push_back(at(right, i));
   other.push_back(vertex_of(g, grid_begin));
@@ -1074,8 +1067,8 @@ void MonoSampler::left_region_gen(Point top, Point bot, const Chain& left, int l
 }
 
 void MonoSampler::right_region_gen(Point top, Point bot, const Chain& right, int right_start, int right_end,
-                                   const GridChain& g, int grid_begin, int grid_end, const Chain& left,
-                                   int up_begin, int up_end, int down_begin, int down_end) {
+                                   const GridChain& g, int grid_begin, int grid_end, const Chain& left, int up_begin,
+                                   int up_end, int down_begin, int down_end) {
   Chain other;
   for (int i = up_begin; i <= up_end; ++i) other.push_back(at(left, i));
   other.push_back(vertex_of(g, grid_begin));
@@ -1170,8 +1163,7 @@ void MonoSampler::left_one_step(const Chain& left, int begin, int end, const Gri
     mono_chain(vertex_of(g, grid_start), vertex_of(g, grid_start + 1), left, begin, end, true);
     return;
   }
-  const int inner = inner_of(g, grid_start + 1), upper = point_of(g, grid_start),
-            lower = point_of(g, grid_start + 1);
+  const int inner = inner_of(g, grid_start + 1), upper = point_of(g, grid_start), lower = point_of(g, grid_start + 1);
   const float upper_v = v_of(g, grid_start), lower_v = v_of(g, grid_start + 1);
   std::vector<Point> heads;
   for (int i = inner; i > upper; --i) heads.push_back({u(i), upper_v});
@@ -1189,8 +1181,7 @@ void MonoSampler::right_one_step(const Chain& right, int begin, int end, const G
     mono_chain(vertex_of(g, grid_start), vertex_of(g, grid_start + 1), right, begin, end, false);
     return;
   }
-  const int inner = inner_of(g, grid_start + 1), upper = point_of(g, grid_start),
-            lower = point_of(g, grid_start + 1);
+  const int inner = inner_of(g, grid_start + 1), upper = point_of(g, grid_start), lower = point_of(g, grid_start + 1);
   const float upper_v = v_of(g, grid_start), lower_v = v_of(g, grid_start + 1);
   std::vector<Point> heads;
   for (int i = upper; i > inner; --i) heads.push_back({u(i), upper_v});
@@ -1251,9 +1242,9 @@ void MonoSampler::top_right_with_grid_line(Point top, const Chain& right, int ri
 
 // sampleCompTopSimple: the top corners' chains and the first grid line's
 // inner points as one monotone polygon, cut at the grid lines above.
-void MonoSampler::comp_top_simple(Point top, const Chain& left, int left_start, const Chain& right,
-                                  int right_start, const GridChain& left_grid, const GridChain& right_grid, int grid1,
-                                  Corner up_left, Corner up_right) {
+void MonoSampler::comp_top_simple(Point top, const Chain& left, int left_start, const Chain& right, int right_start,
+                                  const GridChain& left_grid, const GridChain& right_grid, int grid1, Corner up_left,
+                                  Corner up_right) {
   const int line = left_grid.line(grid1);
   const int grid_left = point_of(left_grid, grid1), grid_right = point_of(right_grid, grid1);
   if (grid_right < grid_left) {
@@ -1285,8 +1276,8 @@ void MonoSampler::comp_top_simple(Point top, const Chain& left, int left_start, 
 
 // sampleCompTopSimpleOpt: where both chains reach below the next grid line
 // up, the part below it (from the closest pair of vertices there) first.
-void MonoSampler::comp_top_simple_opt(int line, Point top, Point bot, const Chain& inc, int inc_current,
-                                      int inc_end, const Chain& dec, int dec_current, int dec_end) {
+void MonoSampler::comp_top_simple_opt(int line, Point top, Point bot, const Chain& inc, int inc_current, int inc_end,
+                                      const Chain& dec, int dec_current, int dec_end) {
   while (!failed_) {
     if (line <= 0 || dec_end < dec_current || inc_end < inc_current || v(line + 1) >= top.y) {
       mono_rec_gen_opt(top, bot, inc, inc_current, inc_end, dec, dec_current, dec_end);
@@ -1436,8 +1427,8 @@ void MonoSampler::bot_left_with_grid_line(Point bot, const Chain& left, int left
 // sampleCompBotSimple: the last grid line's inner points and the bottom
 // corners' chains as one monotone polygon.
 void MonoSampler::comp_bot_simple(Point bot, const Chain& left, int left_end, const Chain& right, int right_end,
-                                  const GridChain& left_grid, const GridChain& right_grid, int grid,
-                                  Corner down_left, Corner down_right) {
+                                  const GridChain& left_grid, const GridChain& right_grid, int grid, Corner down_left,
+                                  Corner down_right) {
   const int line = left_grid.line(grid);
   const int grid_left = point_of(left_grid, grid), grid_right = point_of(right_grid, grid);
   if (grid_right < grid_left) {
@@ -1461,8 +1452,7 @@ void MonoSampler::comp_bot_simple(Point bot, const Chain& left, int left_end, co
     mono_rec_gen_opt(at(right, right_from), actual_bot, actual_left, 0, int(actual_left.size()) - 1, right,
                      right_from + 1, right_to);
   else
-    mono_rec_gen_opt(actual_top, actual_bot, actual_left, 1, int(actual_left.size()) - 1, right, right_from,
-                     right_to);
+    mono_rec_gen_opt(actual_top, actual_bot, actual_left, 1, int(actual_left.size()) - 1, right, right_from, right_to);
 }
 
 }  // namespace
