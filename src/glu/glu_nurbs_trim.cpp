@@ -9,6 +9,8 @@
 // (or, where the cuts are not done, of the grid cells the holes cross).
 #include "glu_nurbs_trim.h"
 
+#include "glu_nurbs_mono.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -811,9 +813,10 @@ class RectanglePieces {
 // u = const through every turning point (findIrregularS), so that each slab
 // between two cuts holds pieces without holes, and each piece has a grid of
 // its own over its bounding box (slice_new's gridWrap), its sides on a cut
-// sampled as the split arcs are. A rectangular piece is libnurbs' rectangle;
-// the others are not its monotone triangulation (sampleMonoPoly), though on
-// its grid and from its points (tessellate_other_piece).
+// sampled as the split arcs are. A rectangular piece of four arcs is
+// libnurbs' rectangle; the others take its monotone triangulation
+// (sampleMonoPoly, tessellate_mono_piece), or where that is not reproduced
+// glint's own on the same grid and points (tessellate_other_piece).
 using Polygon = std::vector<glm::dvec2>;  // counter-clockwise around the kept region, not closed
 
 // Where the edge a-b (not along u) crosses u = at, interpolated in float as
@@ -1042,24 +1045,112 @@ bool one_arc(std::span<const Sample> side, float dv) {
          std::equal(vs.begin(), vs.end(), side.begin(), [](float v, const Sample& s) { return v == s.along; });
 }
 
-// A piece of any other shape on its own grid (slice_new's line counts over
-// its bounding box, the outer lines on the box).
+// A piece's own grid: slice_new's line counts over its bounding box, the
+// outer lines on the box.
+struct PieceGrid {
+  std::vector<float> us, vs;
+  float u_min, u_max, v_min, v_max;
+};
+
+PieceGrid piece_grid(const Polygon& piece, const Steps& steps) {
+  PieceGrid grid{{}, {}, float(piece[0].x), float(piece[0].x), float(piece[0].y), float(piece[0].y)};
+  for (const glm::dvec2& p : piece) {
+    grid.u_min = std::min(grid.u_min, float(p.x));
+    grid.u_max = std::max(grid.u_max, float(p.x));
+    grid.v_min = std::min(grid.v_min, float(p.y));
+    grid.v_max = std::max(grid.v_max, float(p.y));
+  }
+  const float width = grid.u_max - grid.u_min, height = grid.v_max - grid.v_min;
+  const int u_lines = steps.du > width ? 2 : 3 + int(width / steps.du);
+  const int v_lines = steps.dv >= height ? 2 : 2 + int(height / steps.dv);
+  grid.us = grid_lines(grid.u_min, grid.u_max, u_lines - 2);
+  grid.vs = grid_lines(grid.v_min, grid.v_max, v_lines - 2);
+  grid.us.insert(grid.us.begin(), grid.u_min);
+  grid.us.push_back(grid.u_max);
+  grid.vs.insert(grid.vs.begin(), grid.v_min);
+  grid.vs.push_back(grid.v_max);
+  return grid;
+}
+
+// mapmesh2f's strips over a piece's grid, each (lower line, first and last
+// grid point): a strip per cell, its two rows of two from the bottom, where
+// the grid has as many columns as rows or more; else a strip per run, from
+// high u to low u.
+void emit_cell_strips(MeshBuilder& out, std::span<const float> us, std::span<const float> vs,
+                      std::span<const std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> strips) {
+  const bool strip_per_cell = us.size() >= vs.size();
+  for (const auto& [row, columns] : strips) {
+    if (strip_per_cell) {
+      for (std::size_t k = columns.first; k < columns.second; ++k) {
+        out.begin(geometry::Primitive::quad_strip);
+        for (const glm::dvec2& corner : {glm::dvec2(us[k], vs[row]), glm::dvec2(us[k + 1], vs[row]),
+                                         glm::dvec2(us[k], vs[row + 1]), glm::dvec2(us[k + 1], vs[row + 1])})
+          out.vertex(corner);
+      }
+      continue;
+    }
+    out.begin(geometry::Primitive::quad_strip);
+    for (std::size_t k = columns.second + 1; k-- > columns.first;) {
+      out.vertex(glm::dvec2(us[k], vs[row]));
+      out.vertex(glm::dvec2(us[k], vs[row + 1]));
+    }
+  }
+}
+
+// The piece as libnurbs' polygon of lines (arcToMultDLines): a run of
+// points along one u or one v is one straight arc, kept as one line; every
+// other edge is a line of its own.
+std::vector<MonoLine> mono_lines(const Polygon& piece) {
+  const std::size_t n = piece.size();
+  auto along_axis = [&](std::size_t k) {  // 1: the edge from k runs along v (u fixed), 2: along u
+    const glm::dvec2 a = piece[k % n], b = piece[(k + 1) % n];
+    return a.x == b.x ? 1 : a.y == b.y ? 2 : 0;
+  };
+  auto continues = [&](std::size_t k) {  // the point k is inside a straight run
+    const int before = along_axis(k + n - 1), after = along_axis(k);
+    if (before == 0 || before != after) return false;
+    const glm::dvec2 a = piece[(k + n - 1) % n], b = piece[k % n], c = piece[(k + 1) % n];
+    return glm::dot(b - a, c - b) > 0;
+  };
+  std::size_t start = 0;
+  while (start < n && continues(start)) ++start;
+  std::vector<MonoLine> lines;
+  if (start == n) return lines;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t at = (start + k) % n;
+    if (k == 0 || !continues(at)) lines.push_back({glm::vec2(piece[at])});
+    lines.back().push_back(glm::vec2(piece[(at + 1) % n]));
+  }
+  return lines;
+}
+
+// A piece of another shape as libnurbs' sampleMonoPoly triangulates it on
+// the piece's grid: its fans, then its whole cells. False where that is not
+// reproduced (glu_nurbs_mono.h).
+bool tessellate_mono_piece(MeshBuilder& out, const Polygon& piece, const Steps& steps) {
+  const PieceGrid grid = piece_grid(piece, steps);
+  const std::vector<MonoLine> lines = mono_lines(piece);
+  if (lines.size() < 3) return false;
+  const std::optional<MonoPieceTriangulation> triangulation = sample_mono_poly(lines, grid.us, grid.vs, steps.u_linear, steps.v_linear);
+  if (!triangulation) return false;
+  for (const std::vector<glm::vec2>& fan : triangulation->fans) {
+    out.begin(geometry::Primitive::triangle_fan);
+    for (const glm::vec2& p : fan) out.vertex(glm::dvec2(p));
+  }
+  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> strips;
+  for (const MonoPieceTriangulation::Row& row : triangulation->rows)
+    strips.push_back({std::size_t(row.lower_line), {std::size_t(row.first_point), std::size_t(row.last_point)}});
+  emit_cell_strips(out, grid.us, grid.vs, strips);
+  return true;
+}
+
+// A piece of any other shape on its own grid, where libnurbs' triangulation
+// is not reproduced.
 void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectangle& outer, const Steps& steps,
                             CellCutter& cutter) {
-  float u_min = float(piece[0].x), u_max = u_min, v_min = float(piece[0].y), v_max = v_min;
-  for (const glm::dvec2& p : piece) {
-    u_min = std::min(u_min, float(p.x));
-    u_max = std::max(u_max, float(p.x));
-    v_min = std::min(v_min, float(p.y));
-    v_max = std::max(v_max, float(p.y));
-  }
-  const int u_lines = steps.du > u_max - u_min ? 2 : 3 + int((u_max - u_min) / steps.du);
-  const int v_lines = steps.dv >= v_max - v_min ? 2 : 2 + int((v_max - v_min) / steps.dv);
-  std::vector<float> us = grid_lines(u_min, u_max, u_lines - 2), vs = grid_lines(v_min, v_max, v_lines - 2);
-  us.insert(us.begin(), u_min);
-  us.push_back(u_max);
-  vs.insert(vs.begin(), v_min);
-  vs.push_back(v_max);
+  const PieceGrid grid = piece_grid(piece, steps);
+  const std::vector<float>&us = grid.us, &vs = grid.vs;
+  const float u_min = grid.u_min, u_max = grid.u_max, v_min = grid.v_min, v_max = grid.v_max;
   geometry::TrimLoop loop{piece};
   loop.points.push_back(piece.front());
   // Whole cells: inside the piece, its boundary touching none of them, reported in rows from the
@@ -1158,25 +1249,7 @@ void tessellate_other_piece(MeshBuilder& out, const Polygon& piece, const Rectan
     out.begin(geometry::Primitive::triangle_fan);
     for (std::size_t j = k; j < k + 3; ++j) out.vertex(corners[j]);
   }
-  // mapmesh2f's strips over the piece's grid: a strip per cell, its two rows of two from the
-  // bottom, where the grid has as many columns as rows or more; else a strip per run.
-  const bool strip_per_cell = us.size() >= vs.size();
-  for (const auto& [row, columns] : strips) {
-    if (strip_per_cell) {
-      for (std::size_t k = columns.first; k < columns.second; ++k) {
-        out.begin(geometry::Primitive::quad_strip);
-        for (const glm::dvec2& corner : {glm::dvec2(us[k], vs[row]), glm::dvec2(us[k + 1], vs[row]),
-                                         glm::dvec2(us[k], vs[row + 1]), glm::dvec2(us[k + 1], vs[row + 1])})
-          out.vertex(corner);
-      }
-      continue;
-    }
-    out.begin(geometry::Primitive::quad_strip);
-    for (std::size_t k = columns.second + 1; k-- > columns.first;) {
-      out.vertex(glm::dvec2(us[k], vs[row]));
-      out.vertex(glm::dvec2(us[k], vs[row + 1]));
-    }
-  }
+  emit_cell_strips(out, us, vs, strips);
 }
 
 class PolygonPieces {
@@ -1244,9 +1317,14 @@ class PolygonPieces {
         }
       }
     for (const Polygon& piece : *pieces) {
+      // libnurbs' is_rect: four arcs. A rectangle whose side is several arcs (a hole's edge on a
+      // cut) goes to its monotone triangulation.
       const auto rectangle = rectangle_piece(piece);
-      if (rectangle && (has_interior_grid(rectangle->first, steps_) ||
-                        (one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))))
+      if (rectangle && one_arc(rectangle->second.left, steps_.dv) && one_arc(rectangle->second.right, steps_.dv))
+        tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
+      else if (tessellate_mono_piece(out_, piece, steps_))
+        continue;
+      else if (rectangle && has_interior_grid(rectangle->first, steps_))
         tessellate_rectangle(out_, rectangle->first, steps_, rectangle->second);
       else
         tessellate_other_piece(out_, piece, outer_, steps_, cutter_);
@@ -1406,12 +1484,9 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   const auto strictly_inside = [&](const Rectangle& hole) {
     return hole.u_min > rect->u_min && hole.u_max < rect->u_max && hole.v_min > rect->v_min && hole.v_max < rect->v_max;
   };
-  if (rectangular_holes.size() == holes.size()) {
-    if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
-    return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
-  }
-  // Holes of other shapes: libnurbs' cuts and grids where the holes lie apart inside the rectangle,
-  // else (or where the pieces are not handled) the cell cutting below.
+  // Holes of any shape: libnurbs' cuts and grids where the holes lie apart inside the rectangle,
+  // else (or where the pieces are not handled) rectangular holes' own cutting, or the cell cutting
+  // below.
   std::vector<Polygon> polygons;
   bool inside = true;
   for (const geometry::TrimLoop* hole : holes) {
@@ -1426,6 +1501,10 @@ std::optional<geometry::Mesh> tessellate_like_libnurbs(const geometry::NurbsSurf
   if (inside && !holes_overlap(polygons))
     if (std::optional<geometry::Mesh> mesh = PolygonPieces(surface, *steps, *rect, std::move(polygons)).tessellate())
       return mesh;
+  if (rectangular_holes.size() == holes.size()) {
+    if (!std::all_of(rectangular_holes.begin(), rectangular_holes.end(), strictly_inside)) return std::nullopt;
+    return RectanglePieces(surface, *steps, *rect, rectangular_holes).tessellate();
+  }
 
   const float du = steps->du, dv = steps->dv;
   const float width = rect->u_max - rect->u_min, height = rect->v_max - rect->v_min;
@@ -1456,8 +1535,13 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
                                                                 const geometry::Sampling& sampling,
                                                                 const geometry::NurbsCurve& curve) {
   if (curve.order < 3 || curve.order > 8) return std::nullopt;  // tessellateLinear, or beyond libnurbs' orders
-  for (const glm::dvec4& p : curve.points)
-    if (p.z != 0 || p.w != 1) return std::nullopt;  // GLU_MAP1_TRIM_3: libnurbs' rational arcs
+  // GLU_MAP1_TRIM_3's homogeneous points (u w, v w, w); libnurbs projects them only where all the
+  // weights have one sign.
+  bool rational = false;
+  for (const glm::dvec4& p : curve.points) {
+    if (p.z != 0 || !(p.w * curve.points.front().w > 0)) return std::nullopt;
+    rational = rational || p.w != 1;
+  }
   // Quilt::findRates: per direction DEF_PATCH_STEPSIZE (0.4) of the surface's range, or any
   // Bézier patch's interior step over its span (at most 1) where less; the curve's rate is the
   // smaller of the two.
@@ -1486,12 +1570,21 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
   for (const geometry::BezierCurve<4>& arc : geometry::to_bezier(curve)) {
     const std::span<const glm::dvec4> control = arc.points();
     const int order = int(control.size()), degree = order - 1;
-    std::vector<glm::vec2> b;
-    for (const glm::dvec4& p : control) b.push_back(glm::vec2(float(p.x), float(p.y)));
+    std::vector<glm::vec2> b, projected;
+    std::vector<float> w;
+    for (const glm::dvec4& p : control) {
+      b.push_back(glm::vec2(float(p.x), float(p.y)));
+      w.push_back(rational ? float(p.w) : 1.0f);
+      projected.push_back(rational ? b.back() / w.back() : b.back());
+    }
     // ArcTessellator::tessellateNonlinear: equal steps of the parameter, as many as the control
-    // points' extent over the rate scaled by the arc's largest speed (calcVelocityNonrational).
+    // points' extent over the rate scaled by the arc's largest speed (calcVelocityNonrational, or
+    // calcVelocityRational over the projected points; the extent is the homogeneous points' even then).
     float speed = 0;
-    for (int j = 0; j < degree; ++j) speed = std::max(speed, glm::dot(b[j + 1] - b[j], b[j + 1] - b[j]));
+    for (int j = 0; j < degree; ++j) {
+      const glm::vec2 d = projected[std::size_t(j + 1)] - projected[std::size_t(j)];
+      speed = std::max(speed, glm::dot(d, d));
+    }
     speed = float(degree) * std::sqrt(speed);
     const float stepsize = rate * (speed > 1 ? 1 / speed : 1.0f);
     glm::vec2 low = b[0], high = b[0];
@@ -1505,6 +1598,7 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
     const float dp = float(1.0 / steps);
     // The power basis, highest power first (the gl_Bernstein rows), summed in float.
     std::vector<glm::vec2> power(std::size_t(order), glm::vec2(0));
+    std::vector<float> power_w(std::size_t(order), 0.0f);
     for (int i = 0; i <= degree; ++i) {
       const int k = degree - i;  // the power of row i
       for (int j = 0; j <= k; ++j) {
@@ -1514,18 +1608,23 @@ std::optional<std::vector<glm::dvec2>> trim_curve_like_libnurbs(const geometry::
         const float coefficient = float(binomial * inner * ((k - j) % 2 == 0 ? 1 : -1));
         power[std::size_t(i)].x += coefficient * b[std::size_t(j)].x;
         power[std::size_t(i)].y += coefficient * b[std::size_t(j)].y;
+        power_w[std::size_t(i)] += coefficient * w[std::size_t(j)];
       }
     }
-    // Every step is kept: libnurbs' dropping of close points is compiled out (NOELIMINATION).
-    std::vector<glm::vec2> points{b.front()};
+    // Every step is kept: libnurbs' dropping of close points is compiled out (NOELIMINATION). The
+    // ends are the control points' own (divided by their weights).
+    std::vector<glm::vec2> points{projected.front()};
     for (int step = 1; step < steps; ++step) {
       const float p = dp * float(step);
       glm::vec2 value = power[0];
-      for (int i = 1; i < order; ++i)
+      float weight = power_w[0];
+      for (int i = 1; i < order; ++i) {
         value = glm::vec2(value.x * p + power[std::size_t(i)].x, value.y * p + power[std::size_t(i)].y);
-      points.push_back(value);
+        weight = weight * p + power_w[std::size_t(i)];
+      }
+      points.push_back(rational ? value / weight : value);
     }
-    points.push_back(b.back());
+    points.push_back(projected.back());
     for (const glm::vec2& p : points)
       if (out.empty() || out.back() != glm::dvec2(p)) out.push_back(glm::dvec2(p));
   }
