@@ -14,6 +14,7 @@
 //   the frames while the mouse moves and once it stops.
 //   glint_bench_serve [FRAMES=60] [THREADS=0] [DEEP_SIZE=512x384] [zooms: the zoom series only]
 //   glint_bench_serve RUNS THREADS DEEP_SIZE firstviews: the deep locations' first views, RUNS each
+//   glint_bench_serve RUNS 1 DEEP_SIZE previewcpu: a first view's preview phase by phase, in CPU time
 // bench/serve/browser_bench.py measures the same milestones in the page.
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <future>
 #include <string>
@@ -363,6 +365,55 @@ void bench_first_views(const glint::serve::ServerOptions& options, const std::st
   std::fflush(stdout);
 }
 
+// CPU time of this thread, for phases measured under a loaded machine.
+double thread_cpu_now() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
+// A first view's preview in CPU time, every phase on this one thread (so
+// the figures hold under load): the orbit, the preview's BLA table (the
+// preview's first render against the orbit less its second, which finds
+// the table kept with the orbit), its pixels (the second render: the
+// render's set-up against a kept table, then every pixel), its colouring
+// and its PNG. THREADS is not read: one thread, so that the phases add up.
+void bench_preview_cpu(const std::string& name, const glint::serve::Query& query, int runs) {
+  using namespace glint;
+  serve::RequestLimits limits;
+  limits.max_iterations = escape::max_deep_iterations;
+  auto request = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
+  if (!request) return;
+  request->params.threads = 1;
+  const escape::EscapeParams preview = preview_params(request->params);
+  for (int run = 0; run < runs; ++run) {
+    const double orbit_start = thread_cpu_now();
+    auto orbit = escape::compute_reference_orbit(request->params);
+    const double orbit_cpu = thread_cpu_now() - orbit_start;
+    if (!orbit) return;
+    const double first_start = thread_cpu_now();
+    auto first = escape::render_escape_time(preview, *orbit);
+    const double first_cpu = thread_cpu_now() - first_start;
+    const double again_start = thread_cpu_now();
+    auto again = escape::render_escape_time(preview, *orbit);
+    const double pixels_cpu = thread_cpu_now() - again_start;
+    if (!first || !again) return;
+    const double color_start = thread_cpu_now();
+    auto image = escape::color_field8(*first, request->palette, request->color);
+    const double color_cpu = thread_cpu_now() - color_start;
+    if (!image) return;
+    const double png_start = thread_cpu_now();
+    auto png = encode_png(*image);
+    const double png_cpu = thread_cpu_now() - png_start;
+    std::printf("mandelbrot %s preview %dx%d, one thread, CPU: orbit %.1f ms (%zu iterations), table %.1f ms, "
+                "pixels %.1f ms, colouring %.2f ms, PNG %.2f ms (%zu bytes)%s\n",
+                name.c_str(), preview.width, preview.height, orbit_cpu * 1e3, orbit->length(),
+                (first_cpu - pixels_cpu) * 1e3, pixels_cpu * 1e3, color_cpu * 1e3, png_cpu * 1e3,
+                png ? png->size() : std::size_t{0}, first->counts != again->counts ? " DIFFERENT" : "");
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -374,6 +425,8 @@ int main(int argc, char** argv) {
   const bool zooms_only = argc > 4 && std::string(argv[4]) == "zooms";
   // "firstviews": only the first views of the deep locations, FRAMES times each, each on a fresh server.
   const bool first_views_only = argc > 4 && std::string(argv[4]) == "firstviews";
+  // "previewcpu": a first view's preview phase by phase in CPU time on one thread, FRAMES times each.
+  const bool preview_cpu_only = argc > 4 && std::string(argv[4]) == "previewcpu";
   serve::ServerOptions options;
   options.port = 0;
   options.root = std::string(GLINT_SOURCE_DIR) + "/examples";
@@ -388,6 +441,20 @@ int main(int argc, char** argv) {
   httplib::Client client("127.0.0.1", (*server)->port());
   client.set_read_timeout(3600);
   const std::string shared = std::string(GLINT_SOURCE_DIR) + "/../shared/mandelbrot";
+  if (preview_cpu_only) {
+    for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
+      auto location = escape::read_location(shared + "/" + name + ".txt");
+      if (!location) continue;
+      bench_preview_cpu(name,
+                        {{"re", location->view.re},
+                         {"im", location->view.im},
+                         {"zoom", location->view.zoom},
+                         {"iterations", std::to_string(location->iterations)},
+                         {"size", deep_size}},
+                        frames);
+    }
+    return 0;
+  }
   if (first_views_only) {
     for (const char* name : {"1e14", "1e50", "5e113", "4e533"}) {
       auto location = escape::read_location(shared + "/" + name + ".txt");
