@@ -381,8 +381,16 @@ T magnitude(const Complex<T>& a) {
   return sqrt_real(norm(a));
 }
 
-// The quadratic radius of x then y (out: their merged a, b, c). y applied
-// to x's quadratic gives, beyond out's terms, what the merge drops:
+// The magnitudes of a merge's coefficients that its radii read, each
+// taken once (a square root each).
+template <class T>
+struct MergeMagnitudes {
+  T ax, bx, cx, cy, a, b;
+};
+
+// The quadratic radius of x then y (magnitudes: of their coefficients and
+// their merge's a and b). y applied to x's quadratic gives, beyond the
+// merge's terms, what it drops:
 //   c_y (2 a_x c_x dz^3 + c_x^2 dz^4 + 2 a_x b_x dz dc + 2 b_x c_x dz^2 dc + b_x^2 dc^2);
 // the radius keeps each of its four dz terms within epsilon / 4 of |a dz|
 // and the dc^2 term within epsilon / 2 of |b| dc_max, so the merge drops
@@ -390,10 +398,10 @@ T magnitude(const Complex<T>& a) {
 // And dz after x, at most |a_x| t + |c_x| t^2 + |b_x| dc_max, stays
 // within y's quadratic radius.
 template <class T>
-T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const BlaEntry<T>& out, const T& dc_max) {
+T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const MergeMagnitudes<T>& magnitudes,
+                         const T& dc_max) {
   const T zero(0.0);
-  const T ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), cy = magnitude(y.c);
-  const T a = magnitude(out.a), b = magnitude(out.b);
+  const auto& [ax, bx, cx, cy, a, b] = magnitudes;
   const T slack = y.quadratic_radius - bx * dc_max;
   if (!(slack > zero)) return zero;
   T radius = x.quadratic_radius;
@@ -429,12 +437,12 @@ T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const BlaEn
 // t are one interval from 0, whose end a bisection on log t finds.
 constexpr double nonlinear_share = 0.5;
 double cubic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
-                          double dc_max) {
-  const double ax = magnitude(x.a), bx = magnitude(x.b), cx = magnitude(x.c), ex = magnitude(x.cubic.e);
-  const double cy = magnitude(y.c), ey = magnitude(y.cubic.e);
-  const double a = magnitude(out.a), c = magnitude(out.c), e = magnitude(out.cubic.e);
+                          const MergeMagnitudes<double>& magnitudes, double dc_max) {
+  const auto& [ax, bx, cx, cy, a, out_b] = magnitudes;
+  const double ex = magnitude(x.cubic.e), ey = magnitude(y.cubic.e);
+  const double c = magnitude(out.c), e = magnitude(out.cubic.e);
   if (!std::isfinite(a) || !std::isfinite(c) || !std::isfinite(e)) return 0.0;  // a run past double's range
-  const double budget_dz = bla_epsilon * a, budget_dc = bla_epsilon / 2.0 * magnitude(out.b) * dc_max;
+  const double budget_dz = bla_epsilon * a, budget_dc = bla_epsilon / 2.0 * out_b * dc_max;
   const double bdc = bx * dc_max;
   auto valid = [&](double t) {
     const double t2 = t * t, t3 = t2 * t;
@@ -446,7 +454,7 @@ double cubic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, 
   const double top = x.cubic.radius;
   if (!(top > 0.0) || !valid(0.0)) return 0.0;
   if (valid(top)) return top;
-  double low = std::ldexp(top, -64), high = top;
+  double low = top * 0x1p-64, high = top;  // exactly ldexp(top, -64), without the call
   if (!valid(low)) return 0.0;
   for (int i = 0; i < 12; ++i) {  // high / low from 2^64 down to 2^(64 / 4096)
     const double middle = std::sqrt(low * high);
@@ -462,16 +470,17 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   BlaEntry<T> out;
   out.a = y.a * x.a;
   out.b = y.a * x.b + y.b;
-  const T ax = magnitude(x.a);
-  const T slack = y.radius - magnitude(x.b) * dc_max;
+  const T ax = magnitude(x.a), bx = magnitude(x.b);
+  const T slack = y.radius - bx * dc_max;
   T radius_y_limit = T(0.0);
   if (slack > T(0.0)) radius_y_limit = ax > T(0.0) ? slack / ax : x.radius;
   out.radius = std::min(x.radius, radius_y_limit);
   out.c = y.a * x.c + y.c * (x.a * x.a);
-  out.quadratic_radius = quadratic_merge_radius(x, y, out, dc_max);
+  const MergeMagnitudes<T> magnitudes{ax, bx, magnitude(x.c), magnitude(y.c), magnitude(out.a), magnitude(out.b)};
+  out.quadratic_radius = quadratic_merge_radius(x, y, magnitudes, dc_max);
   if constexpr (std::is_same_v<T, double>) {
     out.cubic.e = y.a * x.cubic.e + Complex<double>{2.0, 0.0} * (y.c * (x.a * x.c)) + y.cubic.e * (x.a * x.a * x.a);
-    out.cubic.radius = cubic_merge_radius(x, y, out, dc_max);
+    out.cubic.radius = cubic_merge_radius(x, y, out, magnitudes, dc_max);
   }
   out.set_radius2();
   return out;
