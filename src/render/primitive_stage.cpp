@@ -132,7 +132,9 @@ void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
   const TriangleSetup edges = filtered_edges(block, s);
   const int x0 = block.box_x0[s], y0 = block.box_y0[s], x1 = block.box_x1[s], y1 = block.box_y1[s];
   const auto index = std::uint32_t(work.small.size()) | small_flag;
-  SmallSetup& t = work.small.emplace_back();
+  // Filled here and copied in: emplace_back() would value-initialise the
+  // record in place first, a `rep stos` into a line no cache holds.
+  SmallSetup t;
   const std::int64_t cx0 = std::int64_t(x0) * subpixel_one + subpixel_one / 2;
   const std::int64_t cy0 = std::int64_t(y0) * subpixel_one + subpixel_one / 2;
   for (int k = 0; k < 3; ++k) {
@@ -148,6 +150,7 @@ void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
   t.q = {block.planes[3][s], block.planes[4][s], block.planes[5][s]};
   for (int c = 0; c < 4; ++c)
     t.color[c] = {block.planes[6 + 3 * c][s], block.planes[7 + 3 * c][s], block.planes[8 + 3 * c][s]};
+  work.small.push_back(t);
   for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty)
     for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
       work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);

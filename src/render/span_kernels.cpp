@@ -206,13 +206,106 @@ void ShadeTriangleRowPairs(const TriangleBlock& b) {
 }
 #endif
 
-// Row by row, a vector at a time (on 16 lanes two rows a vector when the box is narrow).
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+// Sixteen lanes as 4 x 4 pixels, four rows a vector, for boxes at most 4
+// wide and over 2 tall (a quarter of the lit sphere's triangles, which two
+// rows a vector would leave half the lanes of): each row's lanes do what
+// ShadeTriangleRowPairs' do, so every pixel and depth is the same.
+void ShadeTriangleRowQuads(const TriangleBlock& b) {
+  const DF d;
+  const DI di;
+  const DU du;
+  const hn::Half<hn::Half<DF>> dq;
+  const hn::Half<hn::Half<DU>> duq;
+  const auto lane = hn::Iota(di, 0);
+  const auto column = hn::And(lane, hn::Set(di, 3)), row_of_lane = hn::ShiftRight<2>(lane);
+  const auto x = hn::Add(hn::Set(d, float(b.x_first)), hn::ConvertTo(d, column));
+  const auto row_offset = hn::ConvertTo(d, row_of_lane);
+  const auto in_box = hn::Lt(column, hn::Set(di, b.width));
+  hn::Vec<DI> edge_lanes[3];
+  for (int k = 0; k < 3; ++k)
+    edge_lanes[k] =
+        hn::Add(hn::Mul(column, hn::Set(di, b.edge_dx[k])), hn::Mul(row_of_lane, hn::Set(di, b.edge_dy[k])));
+  auto at = [&](const Plane& p, hn::Vec<DF> y) {
+    return hn::Add(hn::Add(hn::Set(d, p.f0), hn::Mul(hn::Set(d, p.fy), y)), hn::Mul(hn::Set(d, p.fx), x));
+  };
+  // Row r's four lanes of a vector and of a mask, for its loads and stores.
+  auto quarter_of = [&](hn::Vec<DU> v, int r) {
+    const hn::Half<DU> duh;
+    const auto half = r < 2 ? hn::LowerHalf(duh, v) : hn::UpperHalf(duh, v);
+    return r % 2 == 0 ? hn::LowerHalf(duq, half) : hn::UpperHalf(duq, half);
+  };
+  auto mask_of = [&](hn::Mask<DF> m, int r) {
+    return hn::MaskFromVec(quarter_of(hn::VecFromMask(du, hn::RebindMask(du, m)), r));
+  };
+  std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
+  for (int j = 0; j < b.height; j += 4) {
+    const int py = b.y_first + j;
+    hn::Vec<DI> edges[3];
+    for (int k = 0; k < 3; ++k) {
+      edges[k] = hn::Add(hn::Set(di, edge_row[k]), edge_lanes[k]);
+      edge_row[k] += 4 * b.edge_dy[k];
+    }
+    const auto rows = hn::RebindMask(d, hn::And(in_box, hn::Lt(row_of_lane, hn::Set(di, b.height - j))));
+    auto mask = hn::And(rows, Covered(d, edges));
+    if (hn::AllFalse(d, mask)) continue;
+    const auto y = hn::Add(hn::Set(d, float(py)), row_offset);
+    std::ptrdiff_t offsets[4];  // each row's first pixel; no row past the box
+    for (int r = 0; r < 4; ++r) offsets[r] = std::ptrdiff_t(py + (j + r < b.height ? r : 0)) * b.stride + b.x_first;
+    if (b.depth_test) {
+      const auto z = at(b.z, y);
+      float* depth = b.depth_pixels;
+      hn::Vec<decltype(dq)> stored[4];
+      for (int r = 0; r < 4; ++r)
+        stored[r] = hn::MaskedLoad(hn::RebindMask(dq, mask_of(mask, r)), dq, depth + offsets[r]);
+      const hn::Half<DF> dh;
+      mask = hn::And(mask, hn::Lt(z, hn::Combine(d, hn::Combine(dh, stored[3], stored[2]),
+                                                 hn::Combine(dh, stored[1], stored[0]))));
+      if (hn::AllFalse(d, mask)) continue;
+      if (b.depth_write) {
+        const auto z_bits = hn::BitCast(du, z);
+        for (int r = 0; r < 4; ++r)
+          hn::BlendedStore(hn::BitCast(dq, quarter_of(z_bits, r)), hn::RebindMask(dq, mask_of(mask, r)), dq,
+                           depth + offsets[r]);
+      }
+    }
+    hn::Vec<DU> packed = hn::Set(du, b.flat_color);
+    if (b.smooth) {
+      const auto q = at(b.q, y);
+      const auto inv_q = b.constant_q
+                             ? hn::Div(hn::Set(d, 1.0f), hn::Add(hn::Set(d, b.q.f0), hn::Mul(hn::Set(d, b.q.fy), y)))
+                             : hn::Div(hn::Set(d, 1.0f), q);
+      packed = hn::Zero(du);
+      for (int c = 0; c < 4; ++c) {
+        const auto channel = ToUnorm8(d, hn::Mul(at(b.color[c], y), inv_q));
+        packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
+      }
+    }
+    std::uint32_t* color = b.color_pixels;
+    for (int r = 0; r < 4; ++r) {
+      const auto row_mask = mask_of(mask, r);
+      auto row = quarter_of(packed, r);
+      if (b.color_write_mask != 0xffffffffu) {
+        const auto write = hn::Set(duq, b.color_write_mask);
+        row = hn::Or(hn::And(row, write), hn::AndNot(write, hn::MaskedLoad(row_mask, duq, color + offsets[r])));
+      }
+      hn::BlendedStore(row, row_mask, duq, color + offsets[r]);
+    }
+  }
+}
+#endif
+
+// Row by row, a vector at a time (on 16 lanes four or two rows a vector when the box is narrow).
 void ShadeTriangleBlock(const TriangleBlock& b) {
   const DF d;
   const DI di;
   const DU du;
   const int lanes = int(hn::Lanes(d));
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
+  if (lanes == 16 && b.width <= 4 && b.height > 2) {
+    ShadeTriangleRowQuads(b);
+    return;
+  }
   if (lanes == 16 && b.width <= 8) {
     ShadeTriangleRowPairs(b);
     return;

@@ -224,18 +224,46 @@ Mesh triangles_of_every_size(int count, int width, int height, const glm::mat4& 
   return mesh;
 }
 
+// Triangles of `count` whose boxes are at most 4 pixels wide and 1 to 17
+// tall (the block kernel draws those four rows a vector on 16 lanes), over
+// the view and across its tiles' edges, a third on the half-pixel grid.
+Mesh narrow_triangles(int count, int width, int height, const glm::mat4& projection) {
+  Mesh mesh;
+  std::uint32_t seed = 23;
+  mesh.begin(Primitive::triangles);
+  const glm::vec4 viewport(0, 0, width, height);
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 centre(uniform(seed) * float(width + 20) - 10, uniform(seed) * float(height + 20) - 10,
+                           0.2f + uniform(seed) * 0.75f);
+    const float extent_x = 0.3f + uniform(seed) * 3.3f, extent_y = 0.5f + uniform(seed) * 16.5f;
+    // One corner at the bottom, one at the top and one at a side, so that
+    // the triangle fills about half its box.
+    const glm::vec2 corners[3] = {
+        {uniform(seed) - 0.5f, -0.5f}, {uniform(seed) - 0.5f, 0.5f}, {i % 2 == 0 ? -0.5f : 0.5f, uniform(seed) - 0.5f}};
+    for (const glm::vec2& corner : corners) {
+      glm::vec3 window = centre + glm::vec3(corner.x * extent_x, corner.y * extent_y, (uniform(seed) - 0.5f) * 0.05f);
+      if (i % 3 == 1) window = glm::vec3(glm::round(glm::vec2(window) * 2.0f) / 2.0f, window.z);
+      mesh.positions.push_back(glm::unProject(window, glm::mat4(1.0f), projection, viewport));
+      mesh.colors.push_back({uniform(seed), uniform(seed), uniform(seed), uniform(seed)});
+      mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+      mesh.ranges.back().count += 1;
+    }
+  }
+  return mesh;
+}
+
 // Flat and Gouraud triangles with short edges are drawn whole by the block
 // kernel (coverage per lane, span_kernels.h); blending with GL_ONE, GL_ZERO
 // sends them through the general per-pixel path, which must give the same
 // colour and depth bytes: orthographic and perspective, with the depth
 // write or colour channels masked, within a scissor box, on every thread
 // count and every instruction set.
-TEST(SmallTriangles, DrawnWholeEqualTheGeneralPath) {
+void expect_block_kernel_equals_general_path(Mesh (*triangles)(int, int, int, const glm::mat4&), int count) {
   constexpr int width = 300, height = 200;  // tiles of 128 pixels: three by two
   const glm::mat4 projections[] = {glm::ortho(0.0f, float(width), 0.0f, float(height), -1.0f, 1.0f),
                                    glm::perspective(0.9f, float(width) / float(height), 1.0f, 6.0f)};
   for (const glm::mat4& projection : projections) {
-    const Mesh mesh = triangles_of_every_size(6000, width, height, projection);
+    const Mesh mesh = triangles(count, width, height, projection);
     for (int variant = 0; variant < 6; ++variant) {
       DrawState state;
       state.projection = projection;
@@ -280,6 +308,16 @@ TEST(SmallTriangles, DrawnWholeEqualTheGeneralPath) {
       hwy::SetSupportedTargetsForTest(0);
     }
   }
+}
+
+TEST(SmallTriangles, DrawnWholeEqualTheGeneralPath) {
+  expect_block_kernel_equals_general_path(triangles_of_every_size, 6000);
+}
+
+// Boxes at most 4 wide, which AVX-512 draws four rows a vector: every row of
+// the vector must land on its own row of the framebuffer and depth buffer.
+TEST(SmallTriangles, NarrowBoxesEqualTheGeneralPath) {
+  expect_block_kernel_equals_general_path(narrow_triangles, 12000);
 }
 
 // A framebuffer's colour, then its depth (which shows a vertex moved by 1/256 pixel more often).
