@@ -2,6 +2,8 @@
 #define HWY_TARGET_INCLUDE "span_kernels.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <type_traits>
+
 #include <hwy/highway.h>
 
 #include "span_kernels.h"
@@ -125,17 +127,28 @@ HWY_INLINE hn::Mask<D> Covered(D d, const hn::Vec<hn::RebindToSigned<D>> (&edges
 }
 
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-// Sixteen lanes as 8 x 2 pixels, two rows a vector, for boxes at most 8
-// wide: the lanes of each row are the pixels of a plain span's vector, each
-// with the same arithmetic ((f0 + fy y) + fx x, as Plane::at).
-void ShadeTriangleRowPairs(const TriangleBlock& b) {
+// Sixteen lanes as kRows rows of 16 / kRows pixels, for boxes at most that
+// wide: two rows of 8 or four rows of 4 (a quarter of the lit sphere's
+// boxes are at most 4 wide, which two rows a vector would leave half the
+// lanes of). The lanes of each row are the pixels of a plain span's vector,
+// each with the same arithmetic ((f0 + fy y) + fx x, as Plane::at), so
+// every pixel and depth is the same whatever the rows a vector.
+template <int kRows>
+void ShadeTriangleRows(const TriangleBlock& b) {
+  static_assert(kRows == 2 || kRows == 4);
+  constexpr int columns = 16 / kRows, column_bits = kRows == 2 ? 3 : 2;
   const DF d;
   const DI di;
   const DU du;
   const hn::Half<DF> dh;
   const hn::Half<DU> duh;
+  using DRowU = std::conditional_t<kRows == 2, hn::Half<DU>, hn::Half<hn::Half<DU>>>;
+  using DRowF = std::conditional_t<kRows == 2, hn::Half<DF>, hn::Half<hn::Half<DF>>>;
+  const DRowU dru;
+  const DRowF drf;
   const auto lane = hn::Iota(di, 0);
-  const auto column = hn::And(lane, hn::Set(di, 7)), row_of_lane = hn::ShiftRight<3>(lane);
+  const auto column = hn::And(lane, hn::Set(di, columns - 1));
+  const auto row_of_lane = hn::ShiftRight<column_bits>(lane);
   const auto x = hn::Add(hn::Set(d, float(b.x_first)), hn::ConvertTo(d, column));
   const auto row_offset = hn::ConvertTo(d, row_of_lane);
   const auto in_box = hn::Lt(column, hn::Set(di, b.width));
@@ -146,126 +159,50 @@ void ShadeTriangleRowPairs(const TriangleBlock& b) {
   auto at = [&](const Plane& p, hn::Vec<DF> y) {
     return hn::Add(hn::Add(hn::Set(d, p.f0), hn::Mul(hn::Set(d, p.fy), y)), hn::Mul(hn::Set(d, p.fx), x));
   };
-  // A mask's halves, for the two rows' loads and stores.
-  auto lower = [&](hn::Mask<DF> m) {
-    return hn::MaskFromVec(hn::LowerHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m))));
-  };
-  auto upper = [&](hn::Mask<DF> m) {
-    return hn::MaskFromVec(hn::UpperHalf(duh, hn::VecFromMask(du, hn::RebindMask(du, m))));
-  };
-  std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
-  for (int j = 0; j < b.height; j += 2) {
-    const int py = b.y_first + j;
-    hn::Vec<DI> edges[3];
-    for (int k = 0; k < 3; ++k) {
-      edges[k] = hn::Add(hn::Set(di, edge_row[k]), edge_lanes[k]);
-      edge_row[k] += 2 * b.edge_dy[k];
+  // Row r's lanes of a vector and of a mask, for its loads and stores.
+  auto row_of = [&](hn::Vec<DU> v, int r) {
+    if constexpr (kRows == 2) {
+      return r == 0 ? hn::LowerHalf(duh, v) : hn::UpperHalf(duh, v);
+    } else {
+      const auto half = r < 2 ? hn::LowerHalf(duh, v) : hn::UpperHalf(duh, v);
+      return r % 2 == 0 ? hn::LowerHalf(dru, half) : hn::UpperHalf(dru, half);
     }
-    const auto rows = hn::RebindMask(d, hn::And(in_box, hn::Lt(row_of_lane, hn::Set(di, b.height - j))));
-    auto mask = hn::And(rows, Covered(d, edges));
-    if (hn::AllFalse(d, mask)) continue;
-    const auto y = hn::Add(hn::Set(d, float(py)), row_offset);
-    const std::ptrdiff_t first = std::ptrdiff_t(py) * b.stride + b.x_first;
-    const std::ptrdiff_t second = j + 1 < b.height ? first + b.stride : first;  // no row past the box
-    if (b.depth_test) {
-      const auto z = at(b.z, y);
-      float* depth = b.depth_pixels;
-      const auto lower_mask = hn::RebindMask(dh, lower(mask)), upper_mask = hn::RebindMask(dh, upper(mask));
-      const auto stored =
-          hn::Combine(d, hn::MaskedLoad(upper_mask, dh, depth + second), hn::MaskedLoad(lower_mask, dh, depth + first));
-      mask = hn::And(mask, hn::Lt(z, stored));
-      if (hn::AllFalse(d, mask)) continue;
-      if (b.depth_write) {
-        hn::BlendedStore(hn::LowerHalf(dh, z), hn::RebindMask(dh, lower(mask)), dh, depth + first);
-        hn::BlendedStore(hn::UpperHalf(dh, z), hn::RebindMask(dh, upper(mask)), dh, depth + second);
-      }
-    }
-    hn::Vec<DU> packed = hn::Set(du, b.flat_color);
-    if (b.smooth) {
-      const auto q = at(b.q, y);
-      const auto inv_q = b.constant_q
-                             ? hn::Div(hn::Set(d, 1.0f), hn::Add(hn::Set(d, b.q.f0), hn::Mul(hn::Set(d, b.q.fy), y)))
-                             : hn::Div(hn::Set(d, 1.0f), q);
-      packed = hn::Zero(du);
-      for (int c = 0; c < 4; ++c) {
-        const auto channel = ToUnorm8(d, hn::Mul(at(b.color[c], y), inv_q));
-        packed = hn::Or(packed, hn::ShiftLeftSame(channel, 8 * c));
-      }
-    }
-    const auto lower_mask = lower(mask), upper_mask = upper(mask);
-    std::uint32_t* color = b.color_pixels;
-    auto low = hn::LowerHalf(duh, packed), high = hn::UpperHalf(duh, packed);
-    if (b.color_write_mask != 0xffffffffu) {
-      const auto write = hn::Set(duh, b.color_write_mask);
-      low = hn::Or(hn::And(low, write), hn::AndNot(write, hn::MaskedLoad(lower_mask, duh, color + first)));
-      high = hn::Or(hn::And(high, write), hn::AndNot(write, hn::MaskedLoad(upper_mask, duh, color + second)));
-    }
-    hn::BlendedStore(low, lower_mask, duh, color + first);
-    hn::BlendedStore(high, upper_mask, duh, color + second);
-  }
-}
-#endif
-
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-// Sixteen lanes as 4 x 4 pixels, four rows a vector, for boxes at most 4
-// wide and over 2 tall (a quarter of the lit sphere's triangles, which two
-// rows a vector would leave half the lanes of): each row's lanes do what
-// ShadeTriangleRowPairs' do, so every pixel and depth is the same.
-void ShadeTriangleRowQuads(const TriangleBlock& b) {
-  const DF d;
-  const DI di;
-  const DU du;
-  const hn::Half<hn::Half<DF>> dq;
-  const hn::Half<hn::Half<DU>> duq;
-  const auto lane = hn::Iota(di, 0);
-  const auto column = hn::And(lane, hn::Set(di, 3)), row_of_lane = hn::ShiftRight<2>(lane);
-  const auto x = hn::Add(hn::Set(d, float(b.x_first)), hn::ConvertTo(d, column));
-  const auto row_offset = hn::ConvertTo(d, row_of_lane);
-  const auto in_box = hn::Lt(column, hn::Set(di, b.width));
-  hn::Vec<DI> edge_lanes[3];
-  for (int k = 0; k < 3; ++k)
-    edge_lanes[k] =
-        hn::Add(hn::Mul(column, hn::Set(di, b.edge_dx[k])), hn::Mul(row_of_lane, hn::Set(di, b.edge_dy[k])));
-  auto at = [&](const Plane& p, hn::Vec<DF> y) {
-    return hn::Add(hn::Add(hn::Set(d, p.f0), hn::Mul(hn::Set(d, p.fy), y)), hn::Mul(hn::Set(d, p.fx), x));
-  };
-  // Row r's four lanes of a vector and of a mask, for its loads and stores.
-  auto quarter_of = [&](hn::Vec<DU> v, int r) {
-    const hn::Half<DU> duh;
-    const auto half = r < 2 ? hn::LowerHalf(duh, v) : hn::UpperHalf(duh, v);
-    return r % 2 == 0 ? hn::LowerHalf(duq, half) : hn::UpperHalf(duq, half);
   };
   auto mask_of = [&](hn::Mask<DF> m, int r) {
-    return hn::MaskFromVec(quarter_of(hn::VecFromMask(du, hn::RebindMask(du, m)), r));
+    return hn::MaskFromVec(row_of(hn::VecFromMask(du, hn::RebindMask(du, m)), r));
   };
   std::int32_t edge_row[3] = {b.edge[0], b.edge[1], b.edge[2]};
-  for (int j = 0; j < b.height; j += 4) {
+  for (int j = 0; j < b.height; j += kRows) {
     const int py = b.y_first + j;
     hn::Vec<DI> edges[3];
     for (int k = 0; k < 3; ++k) {
       edges[k] = hn::Add(hn::Set(di, edge_row[k]), edge_lanes[k]);
-      edge_row[k] += 4 * b.edge_dy[k];
+      edge_row[k] += kRows * b.edge_dy[k];
     }
     const auto rows = hn::RebindMask(d, hn::And(in_box, hn::Lt(row_of_lane, hn::Set(di, b.height - j))));
     auto mask = hn::And(rows, Covered(d, edges));
     if (hn::AllFalse(d, mask)) continue;
     const auto y = hn::Add(hn::Set(d, float(py)), row_offset);
-    std::ptrdiff_t offsets[4];  // each row's first pixel; no row past the box
-    for (int r = 0; r < 4; ++r) offsets[r] = std::ptrdiff_t(py + (j + r < b.height ? r : 0)) * b.stride + b.x_first;
+    std::ptrdiff_t offsets[kRows];  // each row's first pixel; no row past the box
+    for (int r = 0; r < kRows; ++r) offsets[r] = std::ptrdiff_t(py + (j + r < b.height ? r : 0)) * b.stride + b.x_first;
     if (b.depth_test) {
       const auto z = at(b.z, y);
       float* depth = b.depth_pixels;
-      hn::Vec<decltype(dq)> stored[4];
-      for (int r = 0; r < 4; ++r)
-        stored[r] = hn::MaskedLoad(hn::RebindMask(dq, mask_of(mask, r)), dq, depth + offsets[r]);
-      const hn::Half<DF> dh;
-      mask = hn::And(mask, hn::Lt(z, hn::Combine(d, hn::Combine(dh, stored[3], stored[2]),
-                                                 hn::Combine(dh, stored[1], stored[0]))));
+      hn::Vec<DRowF> stored[kRows];
+      for (int r = 0; r < kRows; ++r)
+        stored[r] = hn::MaskedLoad(hn::RebindMask(drf, mask_of(mask, r)), drf, depth + offsets[r]);
+      hn::Vec<DF> stored_rows;
+      if constexpr (kRows == 2) {
+        stored_rows = hn::Combine(d, stored[1], stored[0]);
+      } else {
+        stored_rows = hn::Combine(d, hn::Combine(dh, stored[3], stored[2]), hn::Combine(dh, stored[1], stored[0]));
+      }
+      mask = hn::And(mask, hn::Lt(z, stored_rows));
       if (hn::AllFalse(d, mask)) continue;
       if (b.depth_write) {
         const auto z_bits = hn::BitCast(du, z);
-        for (int r = 0; r < 4; ++r)
-          hn::BlendedStore(hn::BitCast(dq, quarter_of(z_bits, r)), hn::RebindMask(dq, mask_of(mask, r)), dq,
+        for (int r = 0; r < kRows; ++r)
+          hn::BlendedStore(hn::BitCast(drf, row_of(z_bits, r)), hn::RebindMask(drf, mask_of(mask, r)), drf,
                            depth + offsets[r]);
       }
     }
@@ -282,14 +219,14 @@ void ShadeTriangleRowQuads(const TriangleBlock& b) {
       }
     }
     std::uint32_t* color = b.color_pixels;
-    for (int r = 0; r < 4; ++r) {
+    for (int r = 0; r < kRows; ++r) {
       const auto row_mask = mask_of(mask, r);
-      auto row = quarter_of(packed, r);
+      auto row = row_of(packed, r);
       if (b.color_write_mask != 0xffffffffu) {
-        const auto write = hn::Set(duq, b.color_write_mask);
-        row = hn::Or(hn::And(row, write), hn::AndNot(write, hn::MaskedLoad(row_mask, duq, color + offsets[r])));
+        const auto write = hn::Set(dru, b.color_write_mask);
+        row = hn::Or(hn::And(row, write), hn::AndNot(write, hn::MaskedLoad(row_mask, dru, color + offsets[r])));
       }
-      hn::BlendedStore(row, row_mask, duq, color + offsets[r]);
+      hn::BlendedStore(row, row_mask, dru, color + offsets[r]);
     }
   }
 }
@@ -303,11 +240,11 @@ void ShadeTriangleBlock(const TriangleBlock& b) {
   const int lanes = int(hn::Lanes(d));
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
   if (lanes == 16 && b.width <= 4 && b.height > 2) {
-    ShadeTriangleRowQuads(b);
+    ShadeTriangleRows<4>(b);
     return;
   }
   if (lanes == 16 && b.width <= 8) {
-    ShadeTriangleRowPairs(b);
+    ShadeTriangleRows<2>(b);
     return;
   }
 #endif
