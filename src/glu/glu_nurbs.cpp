@@ -525,12 +525,18 @@ void gluEndSurface(GLUnurbs* nurb) {
   // The trimmed patches whose libnurbs tessellation glint reproduces take it; the rest glint's own clipping.
   // GLU_OUTLINE_POLYGON is libnurbs' GLU_FILL tessellation: in tessellator mode the same primitives
   // (Mesa's stream is GLU_FILL's, line for line), in renderer mode drawn with GL_LINE polygons.
-  const bool outline_patch = mode == GLU_OUTLINE_PATCH && !nurb->trims.empty();
+  // An untrimmed surface's GLU_OUTLINE_PATCH that glint cannot draw as libnurbs does is drawn as its fill.
   std::optional<geometry::Mesh> libnurbs;
-  if (outline_patch) libnurbs = outline_like_libnurbs(*nurb->surface, nurb->trim_curves);
-  else if (added.empty()) libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
-  if (mode == GLU_OUTLINE_PATCH && nurb->trims.empty())
-    gl::diagnostic("GLU_OUTLINE_PATCH of an untrimmed surface is drawn as GLU_OUTLINE_POLYGON");
+  const bool outline_trims = mode == GLU_OUTLINE_PATCH && !nurb->trims.empty();
+  const bool outline_border = mode == GLU_OUTLINE_PATCH && nurb->trims.empty() && added.empty();
+  if (outline_trims) libnurbs = outline_like_libnurbs(*nurb->surface, nurb->trim_curves);
+  else if (outline_border) libnurbs = outline_untrimmed_like_libnurbs(*nurb->surface, sampling);
+  const bool border_drawn = outline_border && libnurbs;
+  if (!outline_trims && !libnurbs && added.empty())
+    libnurbs = tessellate_like_libnurbs(*nurb->surface, sampling, nurb->trims);
+  if (mode == GLU_OUTLINE_PATCH && nurb->trims.empty() && !border_drawn)
+    gl::diagnostic("GLU_OUTLINE_PATCH of an untrimmed surface whose steps glint does not reproduce is drawn as "
+                   "GLU_OUTLINE_POLYGON");
   Result<geometry::Mesh> mesh =
       libnurbs ? Result<geometry::Mesh>(std::move(*libnurbs))
                : geometry::tessellate(*nurb->surface, sampling, nurb->trims, geometry::SurfaceStyle::fill);

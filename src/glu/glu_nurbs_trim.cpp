@@ -12,6 +12,7 @@
 #include "glu_nurbs_mono.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -1653,6 +1654,68 @@ std::optional<geometry::Mesh> outline_like_libnurbs(const geometry::NurbsSurface
       for (auto piece = pieces.rbegin(); piece != pieces.rend(); ++piece) {
         out.begin(geometry::Primitive::line_strip);
         for (std::size_t k = piece->second + 1; k-- > piece->first;) out.vertex(points[k]);
+      }
+    }
+  }
+  return out.take();
+}
+
+
+// For each of a surface's v spans, whether libnurbs' last split of it in v
+// (Subdivider::splitInT halving the breakpoints 0 .. spans, the domain's
+// ends included, so that span k lies between breakpoints k - 1 and k) was
+// along its top edge, leaving it the lower part. That split ends with the
+// loop's right side at the head of the span's bin, a split along its bottom
+// edge with its left side: the side libnurbs' outline starts from.
+std::vector<bool> split_last_along_top(std::size_t spans) {
+  std::vector<bool> along_top(spans + 2, false);
+  auto split = [&](auto& self, std::size_t start, std::size_t end, bool lower_part) -> void {
+    if (start == end) {
+      along_top[start] = lower_part;
+      return;
+    }
+    const std::size_t middle = start + (end - start) / 2;
+    self(self, start, middle, true);
+    self(self, middle + 1, end, false);
+  };
+  split(split, 0, spans + 1, false);
+  return {along_top.begin() + 1, along_top.end() - 1};
+}
+
+std::optional<geometry::Mesh> outline_untrimmed_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                              const geometry::Sampling& sampling) {
+  std::vector<std::vector<SpanPatch>> patches;
+  if (single_bezier_patch(surface)) {
+    const Rectangle domain{float(surface.knots_u.front()), float(surface.knots_u.back()),
+                           float(surface.knots_v.front()), float(surface.knots_v.back())};
+    patches = {{SpanPatch{surface, domain}}};
+  } else {
+    patches = bezier_patches(surface);
+  }
+  const std::vector<bool> right_side_first = split_last_along_top(patches.front().size());
+  MeshBuilder out(surface);
+  // libnurbs reports the patches in the reverse order: u spans descending, and v spans within them.
+  for (auto column = patches.rbegin(); column != patches.rend(); ++column) {
+    for (auto patch = column->rbegin(); patch != column->rend(); ++patch) {
+      const std::optional<Steps> steps = interior_steps(patch->net, sampling);
+      if (!steps) return std::nullopt;
+      const Rectangle& r = patch->span;
+      // Each side is one of makeBorderTrim's (or a split's) arcs, sampled at the patch's side step and
+      // drawn from its last point to its first: the left side upwards, the top rightwards, the right
+      // side downwards, the bottom leftwards, following the loop backwards.
+      std::vector<float> left = split_line_points(r.v_min, r.v_max, steps->v.low_side);
+      std::vector<float> top = split_line_points(r.u_min, r.u_max, steps->u.high_side);
+      std::vector<float> right = split_line_points(r.v_min, r.v_max, steps->v.high_side);
+      std::vector<float> bottom = split_line_points(r.u_min, r.u_max, steps->u.low_side);
+      std::reverse(right.begin(), right.end());
+      std::reverse(bottom.begin(), bottom.end());
+      const std::array<std::vector<Sample>, 4> sides{column_at_u(r.u_min, left), row_at_v(r.v_max, top),
+                                                     column_at_u(r.u_max, right), row_at_v(r.v_min, bottom)};
+      const auto v_span = std::size_t(column->rend() - patch) - 1;
+      const std::size_t first = right_side_first[v_span] ? 2 : 0;
+      for (std::size_t k = 0; k < sides.size(); ++k) {
+        out.begin(geometry::Primitive::line_strip);
+        for (const Sample& sample : sides[(first + k) % sides.size()]) out.vertex(sample.uv);
       }
     }
   }

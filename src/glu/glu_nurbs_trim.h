@@ -73,4 +73,16 @@ using TrimCurves = std::vector<std::vector<glm::dvec2>>;
 std::optional<geometry::Mesh> outline_like_libnurbs(const geometry::NurbsSurface& surface,
                                                     std::span<const TrimCurves> loops);
 
+// GLU_OUTLINE_PATCH as libnurbs draws an untrimmed surface: each Bézier
+// patch's border (makeBorderTrim's loop around the domain, split at the
+// knots), its four sides sampled at the patch's side steps, each a line
+// strip from its last point to its first, following the loop backwards from
+// the side libnurbs' last split in v left at the head of its bin (the right
+// side where that split ran along the patch's top edge, else the left), the
+// patches in the reverse order. Nothing where the
+// steps are not libnurbs' (the net crosses infinity, a step under the
+// minimum).
+std::optional<geometry::Mesh> outline_untrimmed_like_libnurbs(const geometry::NurbsSurface& surface,
+                                                              const geometry::Sampling& sampling);
+
 }  // namespace glint::glu

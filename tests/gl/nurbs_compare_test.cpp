@@ -80,8 +80,9 @@ TEST_P(NurbsCompare, CallbackStreamMatchesMesa) {
   expect_same_stream(ours, theirs);
 }
 
-// GLU_OUTLINE_PATCH: libnurbs draws the trim curves, a line strip for each
-// piece its monotonizer cuts them into; the pwl loops' streams must be Mesa's.
+// GLU_OUTLINE_PATCH: libnurbs draws the trim curves (of an untrimmed surface,
+// the border loop it trims it with), a line strip for each piece its
+// monotonizer cuts them into; the streams must be Mesa's.
 class NurbsOutlinePatch : public testing::TestWithParam<const char*> {};
 
 TEST_P(NurbsOutlinePatch, CallbackStreamMatchesMesa) {
@@ -105,6 +106,13 @@ INSTANTIATE_TEST_SUITE_P(PwlLoops, NurbsOutlinePatch,
 // A gluNurbsCurve trim curve (GLU_MAP1_TRIM_2, or GLU_MAP1_TRIM_3's rational one) is sampled as
 // libnurbs' arc tessellator samples it, so the outlines of loops with a NURBS curve are Mesa's too.
 INSTANTIATE_TEST_SUITE_P(CurveLoops, NurbsOutlinePatch, testing::Values("curve_hole", "rational_curve_hole", "trim"));
+// An untrimmed surface: libnurbs outlines the border loop it trims the domain with, split at the
+// knots, each Bézier patch's four sides at that patch's side steps, under each sampling method, on a
+// single patch and on surfaces of several spans (three each way, three in u or in v only, and two
+// uneven ones in u by six in v, where the side each patch's outline starts from alternates).
+INSTANTIATE_TEST_SUITE_P(Untrimmed, NurbsOutlinePatch,
+                         testing::Values("untrimmed", "untrimmed_parametric_error", "untrimmed_domain_distance",
+                                         "spans", "spans_parametric_error", "spans_u", "spans_v", "spans_uneven"));
 
 // The (u, v) area the primitives cover: trim.c's hill spans x = 6 u - 3 and
 // y = 6 v - 3, so the triangles' areas in (x, y) over 36. Strips, fans and
@@ -375,10 +383,11 @@ INSTANTIATE_TEST_SUITE_P(Untrimmed, NurbsCompare,
 
 // Several knot spans (a 6 x 6 bicubic net, knots at thirds): libnurbs splits the surface at its knots
 // and tessellates each Bézier patch with its own steps, untrimmed, inside the domain's boundary and
-// inside a rectangle across the knot lines.
+// inside a rectangle across the knot lines; untrimmed nets of three spans in u or in v only, and of
+// two uneven spans in u by six in v.
 INSTANTIATE_TEST_SUITE_P(Spans, NurbsCompare,
                          testing::Values("spans", "spans_parametric_error", "spans_outer", "spans_inner",
-                                         "spans_inner outline_polygon"));
+                                         "spans_inner outline_polygon", "spans_u", "spans_v", "spans_uneven"));
 
 // GLU_OUTLINE_POLYGON: libnurbs tessellates as for GLU_FILL and in tessellator mode reports the same
 // primitives (renderer mode only draws them as GL_LINE polygons), so the streams must be Mesa's.

@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  if (strcmp(name, "outer_domain_distance") == 0) {
+  if (strcmp(name, "outer_domain_distance") == 0 || strcmp(name, "untrimmed_domain_distance") == 0) {
     gluNurbsProperty(nurb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     gluNurbsProperty(nurb, GLU_U_STEP, 20);
     gluNurbsProperty(nurb, GLU_V_STEP, 30);
@@ -262,17 +262,36 @@ int main(int argc, char** argv) {
 
   gluBeginSurface(nurb);
   if (strncmp(name, "spans", 5) == 0) {
-    /* A bicubic 6 x 6 net with knots at thirds: three Bézier spans each way. */
+    /* A bicubic net with knots at thirds (6 x 6 points: three Bézier spans each way); spans_u and
+     * spans_v keep one span the other way, spans_uneven has two uneven spans in u and six in v. */
     static GLfloat span_knots[10] = {0, 0, 0, 0, 1.0f / 3, 2.0f / 3, 1, 1, 1, 1};
-    GLfloat net[6][6][3];
+    static GLfloat bezier_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat uneven_u_knots[9] = {0, 0, 0, 0, 0.25f, 1, 1, 1, 1};
+    static GLfloat uneven_v_knots[13] = {0, 0, 0, 0, 0.1f, 0.3f, 0.4f, 0.6f, 0.8f, 1, 1, 1, 1};
+    const GLfloat *u_knots = span_knots, *v_knots = span_knots;
+    GLint u_count = 6, v_count = 6;
+    GLfloat net[6][9][3];
     int u, v;
-    for (u = 0; u < 6; ++u)
-      for (v = 0; v < 6; ++v) {
-        net[u][v][0] = 1.2f * ((GLfloat)u - 2.5f);
-        net[u][v][1] = 1.2f * ((GLfloat)v - 2.5f);
+    if (strcmp(name, "spans_u") == 0) {
+      v_knots = bezier_knots;
+      v_count = 4;
+    } else if (strcmp(name, "spans_v") == 0) {
+      u_knots = bezier_knots;
+      u_count = 4;
+    } else if (strcmp(name, "spans_uneven") == 0) {
+      u_knots = uneven_u_knots;
+      v_knots = uneven_v_knots;
+      u_count = 5;
+      v_count = 9;
+    }
+    for (u = 0; u < u_count; ++u)
+      for (v = 0; v < v_count; ++v) {
+        net[u][v][0] = 1.2f * ((GLfloat)u - 0.5f * (GLfloat)(u_count - 1));
+        net[u][v][1] = 1.2f * ((GLfloat)v - 0.5f * (GLfloat)(v_count - 1));
         net[u][v][2] = (GLfloat)(1.5 * sin(1.3 * u) * cos(1.1 * v));
       }
-    gluNurbsSurface(nurb, 10, span_knots, 10, span_knots, 6 * 3, 3, &net[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    gluNurbsSurface(nurb, u_count + 4, (GLfloat*)u_knots, v_count + 4, (GLfloat*)v_knots, 9 * 3, 3, &net[0][0][0],
+                    4, 4, GL_MAP2_VERTEX_3);
   } else if (strncmp(name, "bilinear", 8) == 0) {
     /* A bilinear patch (order 2 both ways), its corners at different heights. */
     static GLfloat linear_knots[4] = {0, 0, 1, 1};
@@ -410,7 +429,9 @@ int main(int argc, char** argv) {
     GLfloat rectangle[5][2] = {{0.2f, 0.1f}, {0.8f, 0.1f}, {0.8f, 0.9f}, {0.2f, 0.9f}, {0.2f, 0.1f}};
     pwl(nurb, &rectangle[0][0], 5);
   } else if (strcmp(name, "untrimmed") != 0 && strcmp(name, "untrimmed_parametric_error") != 0 &&
-             strcmp(name, "spans") != 0 && strcmp(name, "spans_parametric_error") != 0) {
+             strcmp(name, "untrimmed_domain_distance") != 0 && strcmp(name, "spans") != 0 &&
+             strcmp(name, "spans_parametric_error") != 0 && strcmp(name, "spans_u") != 0 &&
+             strcmp(name, "spans_v") != 0 && strcmp(name, "spans_uneven") != 0) {
     fprintf(stderr, "nurbs_driver: unknown case %s\n", name);
     return 2;
   }
