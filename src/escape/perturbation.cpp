@@ -556,6 +556,15 @@ std::vector<std::size_t> bla_level_sizes(std::size_t n) {
   return size;
 }
 
+// How many levels of a table of an orbit of length n, of `levels` levels,
+// have entries starting at m: a prefix of them, as their spacings grow and
+// their skips must end by n.
+std::size_t bla_levels_at(std::size_t m, std::size_t n, std::size_t levels) {
+  std::size_t k = 0;
+  while (k < levels && m % bla_spacing(k) == 0 && m + bla_skip(k) <= n) ++k;
+  return k;
+}
+
 // The entries of a table of an orbit of length n, which grows with n.
 std::size_t bla_entry_count(std::size_t n) {
   std::size_t count = 0;
@@ -607,35 +616,17 @@ class BlaBuilder {
     table_.first[n + 1] = static_cast<std::uint32_t>(total);
     table_.entries.resize(total);
   }
-  // The entries per level.
-  [[nodiscard]] std::span<const std::size_t> sizes() const { return size_; }
-  // Sets every entry from `levels`, where level k's entry j is levels[k][j]
-  // (entries made apart from the table's layout), in parallel.
-  template <class Levels>
-  void gather(const Levels& levels, unsigned threads) {
-    const std::size_t n = table_.first.size() < 2 ? 0 : table_.first.size() - 2;
-    constexpr std::size_t chunk = std::size_t{1} << 14;
-    parallel_for((n + chunk - 1) / chunk, threads, [&](std::size_t c) {
-      for (std::size_t m = c * chunk; m < std::min(n, (c + 1) * chunk); ++m)
-        for (std::size_t k = 0, count = levels_at(m); k < count; ++k)
-          table_.entries[table_.first[m] + k] = levels[k][m / bla_spacing(k)];
-    });
-  }
-  // Makes every entry in the table's own layout.
-  void fill(unsigned threads) {
-    fill_levels(params_, ref_, dc_max_, size_, {}, threads,
+  // Makes every entry in the table's own layout from done[k] on (level k's
+  // entries before it already there).
+  void fill(unsigned threads, std::span<const std::size_t> done = {}) {
+    fill_levels(params_, ref_, dc_max_, size_, done, threads,
                 [this](std::size_t k, std::size_t j) -> BlaEntry<T>& { return at(k, j); });
   }
   BlaTable<T> take() { return std::move(table_); }
 
  private:
-  // The levels whose entries start at m: a prefix of them, as their
-  // spacings grow and their skips must end by n.
   [[nodiscard]] std::size_t levels_at(std::size_t m) const {
-    const std::size_t n = table_.first.size() - 2;
-    std::size_t k = 0;
-    while (k < size_.size() && m % bla_spacing(k) == 0 && m + bla_skip(k) <= n) ++k;
-    return k;
+    return bla_levels_at(m, table_.first.size() - 2, size_.size());
   }
   BlaEntry<T>& at(std::size_t k, std::size_t j) { return table_.entries[table_.first[j * bla_spacing(k)] + k]; }
   const EscapeParams& params_;
@@ -2069,12 +2060,18 @@ class OffCpu {
 };
 
 // The BLA table of one view built on a thread of its own while the orbit
-// is computed: each level's entries, kept level by level (the table's
-// layout depends on the orbit's length, unknown until it ends), as soon as
-// the orbit's values or the level below's entries they merge exist. Once
-// the orbit ends, finish() makes the rest on every thread and gathers them
-// into the table's layout. The entries are build_bla's merges of the same
-// values, made in another order, so the table is the same bit for bit.
+// is computed, as soon as the orbit's values or the level below's entries
+// they merge exist. The table's layout depends on the orbit's length,
+// unknown until it ends, so the entries are made in the layout of the
+// longest orbit (the view's iterations), in storage the table then keeps:
+// at every index a table of a shorter orbit has a prefix of those levels,
+// so once the orbit ends, finish() moves the entries made down to their
+// places (never above where they were, so in place), makes the rest there
+// on every thread, and the table keeps that storage. Gathering separate
+// levels into a new table touched twice the table's fresh memory (a first
+// view's page faults) and copied it once. The entries are build_bla's merges
+// of the same values, made in another order, so the table is the same bit
+// for bit.
 template <class T>
 class TableAlongside {
  public:
@@ -2087,10 +2084,10 @@ class TableAlongside {
   // Once the orbit is complete: its table.
   std::shared_ptr<const BlaTable<T>> finish(unsigned threads) {
     stop();
-    BlaBuilder<T> builder(params_, ref_, ref_.length, dc_max_);
-    fill_levels(params_, ref_, dc_max_, builder.sizes(), done_, threads,
-                [this](std::size_t k, std::size_t j) -> BlaEntry<T>& { return levels_[k][j]; });
-    builder.gather(levels_, threads);
+    const std::size_t n = ref_.length;
+    if (n >= 2) move_down_for(n);
+    BlaBuilder<T> builder(params_, ref_, n, dc_max_, std::move(entries_));
+    builder.fill(threads, done_);
     return std::make_shared<const BlaTable<T>>(builder.take());
   }
 
@@ -2100,14 +2097,37 @@ class TableAlongside {
     progress_.end();
     if (thread_.joinable()) thread_.join();
   }
+  // Level k's entry j in the longest orbit's layout.
+  BlaEntry<T>& at(std::size_t k, std::size_t j) { return entries_[longest_first_[j * bla_spacing(k)] + k]; }
+  // Moves the entries made to their places in the layout of an orbit of
+  // length n: in order of their start m, each to at most where it was, and
+  // below every place of the entries after it, so each is read before
+  // anything is written over it.
+  void move_down_for(std::size_t n) {
+    const std::size_t levels = bla_level_sizes(n).size();
+    std::size_t place = 0;
+    for (std::size_t m = 0; m <= n; ++m) {
+      const std::size_t count = bla_levels_at(m, n, levels);
+      for (std::size_t k = 0; k < count; ++k)
+        if (m / bla_spacing(k) < done_[k]) entries_[place + k] = entries_[longest_first_[m] + k];
+      place += count;
+    }
+  }
   void follow() {
     OffCpu off_orbits_cpu(orbit_cpu_);
     int late = 0;
-    // Room for the longest orbit: every level of one of the view's iterations.
-    const std::vector<std::size_t> most = bla_level_sizes(params_.max_iterations);
-    levels_.resize(most.size());
-    for (std::size_t k = 0; k < most.size(); ++k) levels_[k].resize(most[k]);
-    done_.assign(most.size(), 0);
+    // Room for the longest orbit: every level of one of the view's
+    // iterations, its pages touched only as the entries come.
+    const std::size_t longest = params_.max_iterations;
+    most_ = bla_level_sizes(longest);
+    longest_first_.resize(longest + 1);
+    std::size_t total = 0;
+    for (std::size_t m = 0; m <= longest; ++m) {
+      longest_first_[m] = static_cast<std::uint32_t>(total);
+      total += bla_levels_at(m, longest, most_.size());
+    }
+    entries_.resize(total);
+    done_.assign(most_.size(), 0);
     std::uint64_t seen = 0;
     for (;;) {
       seen = progress_.wait_past(seen, late);
@@ -2122,13 +2142,13 @@ class TableAlongside {
   // Makes every entry the first `stored` orbit values allow, a chunk at a
   // time; false once the orbit has ended (finish() takes over).
   bool catch_up(std::size_t stored) {
-    for (std::size_t k = 0; k < levels_.size(); ++k) {
-      const std::size_t ready = std::min(levels_[k].size(), bla_entries_ready(k, k == 0 ? stored : done_[k - 1]));
+    for (std::size_t k = 0; k < most_.size(); ++k) {
+      const std::size_t ready = std::min(most_[k], bla_entries_ready(k, k == 0 ? stored : done_[k - 1]));
       while (done_[k] < ready) {
         const std::size_t to = std::min(ready, done_[k] + follow_chunk);
         for (std::size_t j = done_[k]; j < to; ++j)
-          levels_[k][j] = level_entry(params_, ref_, k, j, dc_max_,
-                                      [&](std::size_t i) -> const BlaEntry<T>& { return levels_[k - 1][i]; });
+          at(k, j) = level_entry(params_, ref_, k, j, dc_max_,
+                                 [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
         done_[k] = to;
         if (progress_.ended()) return false;
       }
@@ -2140,9 +2160,12 @@ class TableAlongside {
   T dc_max_;
   int orbit_cpu_;  // where the orbit's thread was when the table began (-1: unknown)
   OrbitProgress progress_;
-  std::vector<LargeTable<BlaEntry<T>>> levels_;  // level k's entry j at levels_[k][j]; the follower's until joined
-  std::vector<std::size_t> done_;                // entries made, per level
-  std::thread thread_;                           // last: it starts once the others exist
+  // The follower's until joined:
+  std::vector<std::size_t> most_;               // the longest orbit's entries per level
+  LargeTable<std::uint32_t> longest_first_;     // where the longest orbit's entries starting at m begin
+  LargeTable<BlaEntry<T>> entries_;             // the table's storage, in the longest orbit's layout until finish()
+  std::vector<std::size_t> done_;               // entries made, per level
+  std::thread thread_;                          // last: it starts once the others exist
 };
 
 // Past this many iterations the table is not built alongside: room for
@@ -2278,8 +2301,8 @@ Status render_perturbation(const EscapeParams& params, const ViewGeometry& geome
     OrbitFeed* feed = series != nullptr ? &series->feed() : nullptr;
     Status orbit;
     // The table takes the thread the restart series leave, if any: with
-    // both on the one spare core, their work is no less, and the table's
-    // separate levels (then gathered) touch more memory than build_bla.
+    // both on the one spare core, their work is no less (and was measured
+    // so when the table's levels were still gathered into a second copy).
     if (table_alongside) {
       if (cache == nullptr) cache = &own_cache;
       orbit = extended ? orbit_with_table<FloatExp>(params, geometry, true, wide, params, dc_max, dc_max, control,
