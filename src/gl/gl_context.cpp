@@ -271,6 +271,8 @@ void Context::render_now(render::DrawState state, const render::MeshView& mesh,
 void Context::flush() {
   if (pending_.ranges.empty()) return;
   if (!renders_directly()) keep_every_color();
+  if (!pending_materials_.empty())
+    pending_material_of_.resize(pending_.positions.size(), std::uint32_t(pending_materials_.size() - 1));
   if (render_mode_ == GL_SELECT) {
     select_primitives(draw_state(), pending_);
   } else if (render_mode_ == GL_FEEDBACK) {
@@ -299,7 +301,25 @@ void Context::flush() {
   units_pending_ = false;
   pending_edge_flags_.clear();
   edge_flags_pending_ = false;
+  pending_materials_.clear();
+  pending_material_of_.clear();
   uniform_pending_ = true;
+}
+
+void Context::change_vertex_material(
+    const std::function<void(render::Material& front, render::Material& back)>& change) {
+  LightingState& lighting = attributes_.lighting;
+  if (pending_materials_.empty()) pending_materials_.push_back({lighting.front, lighting.back});
+  const auto last = std::uint32_t(pending_materials_.size() - 1);
+  pending_material_of_.resize(pending_.positions.size(), last);
+  change(lighting.front, lighting.back);
+  // Several calls before the next vertex make one material.
+  const bool last_taken = !pending_material_of_.empty() && pending_material_of_.back() == last;
+  if (last_taken) {
+    pending_materials_.push_back({lighting.front, lighting.back});
+  } else {
+    pending_materials_.back() = {lighting.front, lighting.back};
+  }
 }
 
 render::MeshView Context::pending_view() const {
@@ -308,6 +328,10 @@ render::MeshView Context::pending_view() const {
   if (units_pending_)
     for (std::size_t u = 0; u < pending_units_.size(); ++u) view.unit_texcoords[u] = pending_units_[u];
   if (edge_flags_pending_) view.edge_flags = pending_edge_flags_;
+  if (!pending_materials_.empty()) {
+    view.materials = pending_materials_;
+    view.material_of = pending_material_of_;
+  }
   return view;
 }
 
@@ -433,6 +457,7 @@ void Context::end() {
     if (units_pending_)
       for (std::vector<glm::vec4>& coords : pending_units_) coords.resize(keep);
     if (edge_flags_pending_) pending_edge_flags_.resize(keep);
+    if (pending_material_of_.size() > keep) pending_material_of_.resize(keep);
     pending_.indices.resize(pending_.indices.size() - extra);
   }
   if (range.count == 0) {

@@ -549,6 +549,9 @@ class Context {
   void touch() {
     if (!pending_.ranges.empty()) flush();
   }
+  // glMaterial between glBegin and glEnd: `change` applied to the lighting
+  // state's materials, which the vertices from now on take and those before it do not.
+  void change_vertex_material(const std::function<void(render::Material& front, render::Material& back)>& change);
   void clear(GLbitfield mask);
   // Pixel rectangles (gl_pixels.cpp). `storage` says how the client's
   // memory holds the image (the pack or unpack state, or a display list's
@@ -754,6 +757,14 @@ class Context {
   // flagged false to the end of the batch: while edge_flags_pending_, as long as the positions.
   std::vector<std::uint8_t> pending_edge_flags_;
   bool edge_flags_pending_ = false;
+  // Materials per pending vertex, kept from the first glMaterial between
+  // glBegin and glEnd to the end of the batch (Mesa lights each vertex with
+  // the material current at its glVertex): vertex i's are
+  // pending_materials_[pending_material_of_[i]]. The list of indices is
+  // filled up to the positions only where a material changes and when the
+  // batch is drawn (vertices appended since take the last material).
+  std::vector<render::FaceMaterials> pending_materials_;
+  std::vector<std::uint32_t> pending_material_of_;
   // While true, every pending vertex has the colour uniform_color_ and the
   // first unit's (s, t) uniform_texcoord_, and pending_.colors and
   // .texcoords are empty: a lit, untextured batch (the common one) stores

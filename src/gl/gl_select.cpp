@@ -244,7 +244,9 @@ void Context::feedback_primitives(const render::DrawState& state, const geometry
     v.position = to_clip * object;
     v.color = mesh.colors.empty() ? state.current_color : mesh.colors[index];
     if (state.lighting.enabled) {
-      render::Material material = state.front_material;
+      // A vertex's own material where glMaterial came between glBegin and glEnd.
+      render::Material material =
+          pending_material_of_.empty() ? state.front_material : pending_materials_[pending_material_of_[index]].front;
       if (state.color_material)
         render::apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, material);
       const glm::vec3 normal = mesh.normals.empty() ? state.current_normal : mesh.normals[index];

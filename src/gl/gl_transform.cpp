@@ -154,11 +154,6 @@ void material(GLenum face, GLenum pname, std::array<float, 4> p) {
   if (!is_material_parameter(pname)) return ctx->set_error(GL_INVALID_ENUM);
   if (pname == GL_SHININESS && (p[0] < 0 || p[0] > 128)) return ctx->set_error(GL_INVALID_VALUE);
   if (pname == GL_COLOR_INDEXES) return;  // colour-index lighting does not exist in an RGBA context
-  if (ctx->inside_begin()) {
-    diagnostic("glMaterial between glBegin and glEnd: applied to the whole primitive");
-  } else {
-    ctx->touch();
-  }
   const glm::vec4 v(p[0], p[1], p[2], p[3]);
   auto set = [&](render::Material& m) {
     switch (pname) {
@@ -170,8 +165,13 @@ void material(GLenum face, GLenum pname, std::array<float, 4> p) {
       default: m.ambient = m.diffuse = v; break;
     }
   };
-  if (face != GL_BACK) set(ctx->attributes().lighting.front);
-  if (face != GL_FRONT) set(ctx->attributes().lighting.back);
+  auto set_faces = [&](render::Material& front, render::Material& back) {
+    if (face != GL_BACK) set(front);
+    if (face != GL_FRONT) set(back);
+  };
+  if (ctx->inside_begin()) return ctx->change_vertex_material(set_faces);
+  ctx->touch();
+  set_faces(ctx->attributes().lighting.front, ctx->attributes().lighting.back);
 }
 
 // Integer forms of colour parameters map the integer range onto [-1, 1].

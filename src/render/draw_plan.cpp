@@ -99,7 +99,8 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   plan.directional = lit && !plan.secondary && DirectionalLighting::applies(state.lighting);
   const bool color_material_front = state.color_material && state.color_material_face != Face::back;
   const bool tracks_specular = color_material_front && state.color_material_mode == ColorMaterialMode::specular;
-  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes;
+  plan.simd_vertices = plan.screen_only && plan.directional && !tracks_specular && plan.clip.count == frustum_planes &&
+                       (!lit || mesh.material_of.empty());
 
   // 3. What set-up interpolates (planned before assembly, which reads it).
   plan.flat = state.shading == Shading::flat;

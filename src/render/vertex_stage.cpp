@@ -115,22 +115,26 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
   if (!plan_.lit) {
     v.front = v.back = v.color;
   } else if (plan_.per_vertex_colors) {
-    // The materials are copied only where the vertex colour changes them.
+    // The vertex's own materials, if it has them; copied only where the
+    // vertex colour changes them.
+    const FaceMaterials* own = mesh.material_of.empty() ? nullptr : &mesh.materials[mesh.material_of[i]];
+    const Material& front_base = own != nullptr ? own->front : state.front_material;
+    const Material& back_base = own != nullptr ? own->back : state.back_material;
     Material tracked;
-    const Material* front = &state.front_material;
+    const Material* front = &front_base;
     if (state.color_material) {
-      tracked = state.front_material;
+      tracked = front_base;
       apply_color_material(state.color_material_face, state.color_material_mode, false, v.color, tracked);
       front = &tracked;
     }
     if (plan_.secondary) {
-      shade_separate(*front, v);
+      shade_separate(*front, back_base, v);
       return;
     }
     v.front =
         directional_ ? directional_->illuminate(*front, v.normal) : illuminate(state.lighting, *front, v.eye, v.normal);
     if (plan_.two_sided) {
-      Material back = state.back_material;
+      Material back = back_base;
       if (state.color_material)
         apply_color_material(state.color_material_face, state.color_material_mode, true, v.color, back);
       v.back =
@@ -141,7 +145,7 @@ void VertexShader::shade(std::size_t i, ShadedVertex& v) const {
   }
 }
 
-void VertexShader::shade_separate(const Material& front, ShadedVertex& v) const {
+void VertexShader::shade_separate(const Material& front, const Material& back_base, ShadedVertex& v) const {
   const DrawState& state = state_;
   const SeparateColors lit_front = illuminate_separate(state.lighting, front, v.eye, v.normal);
   v.front = lit_front.primary;
@@ -151,7 +155,7 @@ void VertexShader::shade_separate(const Material& front, ShadedVertex& v) const 
     v.back_secondary = v.front_secondary;
     return;
   }
-  Material back = state.back_material;
+  Material back = back_base;
   if (state.color_material)
     apply_color_material(state.color_material_face, state.color_material_mode, true, v.color, back);
   const SeparateColors lit_back = illuminate_separate(state.lighting, back, v.eye, -v.normal);

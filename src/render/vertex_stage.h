@@ -87,8 +87,9 @@ class VertexShader {
   [[nodiscard]] const std::optional<DirectionalLighting>& directional() const { return directional_; }
 
  private:
-  // Lighting with GL_SEPARATE_SPECULAR_COLOR: primary and secondary colours of both faces.
-  void shade_separate(const Material& front, ShadedVertex& v) const;
+  // Lighting with GL_SEPARATE_SPECULAR_COLOR: primary and secondary colours
+  // of both faces, `back_base` the back material before colour tracking.
+  void shade_separate(const Material& front, const Material& back_base, ShadedVertex& v) const;
 
   const DrawPlan& plan_;
   const DrawState& state_;

@@ -337,4 +337,125 @@ TEST_F(GlDraw, GluSphereCoversItsDisk) {
   EXPECT_NEAR(covered, M_PI * 12 * 12, 12);
 }
 
+// Lit with no light and no scene ambient, a vertex's colour is its
+// material's emission: which material each vertex took shows exactly.
+void emission_only_lighting() {
+  const GLfloat none[] = {0, 0, 0, 1};
+  glEnable(GL_LIGHTING);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+}
+
+void emission(GLfloat r, GLfloat g, GLfloat b) {
+  const GLfloat e[] = {r, g, b, 1};
+  glMaterialfv(GL_FRONT, GL_EMISSION, e);
+}
+
+// Two flat-shaded triangles in one glBegin, a material change before each
+// one's last (provoking) vertex and another before the first's second vertex.
+void flat_triangles_with_materials() {
+  glShadeModel(GL_FLAT);
+  glBegin(GL_TRIANGLES);
+  emission(1, 0, 0);
+  glVertex2f(-1, -1);
+  emission(0, 0, 1);  // replaced before the next vertex by the two calls below, which make one material
+  emission(0, 1, 0);
+  glMaterialf(GL_FRONT, GL_SHININESS, 10);
+  glVertex2f(0, -1);
+  emission(1, 1, 0);
+  glVertex2f(-1, 0);
+  glVertex2f(1, 1);
+  glVertex2f(0, 1);
+  emission(0, 1, 1);
+  glVertex2f(1, 0);
+  emission(1, 0, 1);  // an incomplete last triangle: dropped, its material change kept
+  glVertex2f(0, 0);
+  glEnd();
+}
+
+TEST_F(GlDraw, MaterialBetweenBeginAndEndLightsTheVerticesThatFollow) {
+  emission_only_lighting();
+  emission(0.5f, 0.5f, 0.5f);
+  glBegin(GL_QUADS);  // an earlier primitive of the same batch keeps its material
+  glVertex2f(0.5f, -1), glVertex2f(1, -1), glVertex2f(1, -0.5f), glVertex2f(0.5f, -0.5f);
+  glEnd();
+  flat_triangles_with_materials();
+  const auto p = pixels();
+  const GLubyte* first = at(p, 6, 6);
+  EXPECT_EQ(first[0], 255);  // its provoking vertex's yellow
+  EXPECT_EQ(first[1], 255);
+  EXPECT_EQ(first[2], 0);
+  const GLubyte* second = at(p, 40, 40);
+  EXPECT_EQ(second[0], 0);  // cyan
+  EXPECT_EQ(second[1], 255);
+  EXPECT_EQ(second[2], 255);
+  const GLubyte* earlier = at(p, 42, 6);
+  EXPECT_NEAR(earlier[0], 128, 1);  // 0.5 grey
+  EXPECT_NEAR(earlier[2], 128, 1);
+  // After glEnd the last change stays.
+  GLfloat e[4], shininess = 0;
+  glGetMaterialfv(GL_FRONT, GL_EMISSION, e);
+  glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
+  EXPECT_EQ(e[0], 1);
+  EXPECT_EQ(e[1], 0);
+  EXPECT_EQ(e[2], 1);
+  EXPECT_EQ(shininess, 10);
+}
+
+TEST_F(GlDraw, MaterialsBetweenBeginAndEndBlendAlongASmoothTriangle) {
+  emission_only_lighting();
+  glBegin(GL_TRIANGLES);
+  emission(1, 0, 0);
+  glVertex2f(-1, -1);
+  emission(0, 1, 0);
+  glVertex2f(1, -1);
+  emission(0, 0, 1);
+  glVertex2f(-1, 1);
+  glEnd();
+  const auto p = pixels();
+  // Near the first corner mostly red, and a mixture of the three inside.
+  EXPECT_GT(at(p, 0, 0)[0], 240);
+  EXPECT_LT(at(p, 0, 0)[1], 10);
+  const GLubyte* inside = at(p, 16, 16);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(inside[c], 255 / 3.0, 8) << c;
+}
+
+TEST_F(GlDraw, MaterialsBetweenBeginAndEndReplayFromADisplayList) {
+  emission_only_lighting();
+  flat_triangles_with_materials();
+  const auto immediate = pixels();
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  emission(0, 0, 0);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  flat_triangles_with_materials();
+  glEndList();
+  glCallList(list);
+  EXPECT_EQ(pixels(), immediate);
+  glDeleteLists(list, 1);
+}
+
+TEST_F(GlDraw, BackMaterialBetweenBeginAndEndChangesOnItsOwn) {
+  // GL's rule; Mesa 22's llvmpipe reads a back material given alone
+  // between glBegin and glEnd wrongly (docs/opengl.md), so this is checked
+  // against the closed form, not against Mesa.
+  emission_only_lighting();
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glShadeModel(GL_FLAT);
+  const GLfloat front[] = {0.2f, 0.2f, 0.2f, 1}, back_first[] = {1, 0, 0, 1}, back_last[] = {0, 0, 1, 1};
+  glMaterialfv(GL_FRONT, GL_EMISSION, front);
+  glBegin(GL_TRIANGLES);
+  glMaterialfv(GL_BACK, GL_EMISSION, back_first);
+  glVertex2f(-1, -1), glVertex2f(-1, 0), glVertex2f(0, -1);  // clockwise: its back is seen
+  glMaterialfv(GL_BACK, GL_EMISSION, back_last);
+  glVertex2f(1, 1), glVertex2f(1, 0), glVertex2f(0, 1);     // clockwise
+  glVertex2f(-1, 1), glVertex2f(-1, 0.5f), glVertex2f(-0.5f, 1);  // counter-clockwise: its front
+  glEnd();
+  const auto p = pixels();
+  EXPECT_EQ(at(p, 6, 6)[0], 255);
+  EXPECT_EQ(at(p, 6, 6)[2], 0);
+  EXPECT_EQ(at(p, 40, 40)[0], 0);
+  EXPECT_EQ(at(p, 40, 40)[2], 255);
+  EXPECT_NEAR(at(p, 3, 44)[1], 51, 1);
+}
+
 }  // namespace

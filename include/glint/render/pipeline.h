@@ -49,6 +49,14 @@ struct MeshView {
   // edge, and each vertex, whose edge starts at a vertex flagged false
   // (strips and fans too, as Mesa's draw module). Empty: every edge is drawn.
   std::span<const std::uint8_t> edge_flags{};
+  // Materials per vertex, as glMaterial between glBegin and glEnd gives
+  // them: where material_of is not empty (as long as the positions), vertex
+  // i is lit with materials[material_of[i]] in place of the state's front
+  // and back materials (GL_COLOR_MATERIAL still tracks the colour over
+  // them). The colours lit at the vertices take them, as flat and Gouraud
+  // shading use; Phong shading's lighting per pixel uses the state's.
+  std::span<const FaceMaterials> materials{};
+  std::span<const std::uint32_t> material_of{};
 };
 
 // The same as the Mesh overloads, for vertex data viewed in place.

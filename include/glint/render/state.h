@@ -40,6 +40,13 @@ struct Material {
   float shininess = 0;
 };
 
+// The two sides' materials of a vertex that has its own (glMaterial
+// between glBegin and glEnd).
+struct FaceMaterials {
+  Material front;
+  Material back;
+};
+
 enum class SpecularModel {
   halfway,     // N.H with H = normalise(L + V): OpenGL's (Blinn's) model
   reflection,  // R.V with R = 2(N.L)N - L: Phong's original
