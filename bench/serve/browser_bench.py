@@ -4,7 +4,7 @@ chromium, chromium-driver and python3-selenium) loads `glint serve`'s page at
 a view, zooms in with the wheel, and reads the times the page records with
 performance.now() after each view change (window.glintExplorer.timings):
 the preview drawn, the first tile drawn, the full picture drawn (and when
-its record had come in).
+the preview's and the picture's records had come in).
 
     /usr/bin/python3 bench/serve/browser_bench.py GLINT [RUNS=3] [LOCATION...]
 
@@ -71,7 +71,8 @@ def next_timings(browser, count):
 def show(name, what, t):
     def ms(value):
         return "-" if value is None else f"{value:.0f} ms"
-    print(f"{name} ({what}): preview {ms(t['preview'])}, first tile {ms(t['firstTile'])} "
+    print(f"{name} ({what}): preview {ms(t['preview'])} (its record in at {ms(t['previewArrived'])}), "
+          f"first tile {ms(t['firstTile'])} "
           f"({t['tiles']} tiles), full picture {ms(t['picture'])} (its record in at {ms(t['pictureArrived'])})",
           flush=True)
 

@@ -630,6 +630,10 @@ Result<std::unique_ptr<Server>> Server::start(const ServerOptions& options) {
   s.http.set_read_timeout(10);
   s.http.set_write_timeout(10);
   s.http.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
+  // A stream's records are small writes one after another: with Nagle's
+  // algorithm one can wait for the client's (delayed, up to 40 ms)
+  // acknowledgement of the one before.
+  s.http.set_tcp_nodelay(true);
   // httplib's default adds SO_REUSEPORT, with which a second server on the
   // same port would share it silently instead of being refused.
   s.http.set_socket_options([](socket_t socket) {

@@ -133,12 +133,14 @@ let controller = null;
 // The last stream's milestones in milliseconds after the view changed, each
 // once drawn (performance.now()): preview, firstTile, picture; the tiles
 // drawn before the picture; and when the picture's record had arrived
-// (pictureArrived: the rest is its decoding). Read by the browser test and
-// bench/serve.
-const timings = { preview: null, firstTile: null, picture: null, pictureArrived: null, tiles: 0 };
+// (pictureArrived: the rest is its decoding), and the same for the preview
+// (previewArrived). Read by the browser test and bench/serve.
+const timings = { preview: null, firstTile: null, picture: null, pictureArrived: null, previewArrived: null, tiles: 0 };
 
 // A canvas the picture in progress is put together in: the preview scaled
-// up, each tile drawn over it as it comes.
+// up, each tile drawn over it as it comes. Made when the first tile comes:
+// the preview itself is drawn straight onto the page's canvas (one scaled
+// copy, not two: each costs several ms in a software-drawn page).
 function compositeOf(bitmap) {
   const composite = document.createElement('canvas');
   composite.width = canvas.width;
@@ -160,9 +162,10 @@ function render() {
   document.body.dataset.state = 'rendering';
   $('progress-bar').style.width = '0';
   const started = performance.now();
-  Object.assign(timings, { preview: null, firstTile: null, picture: null, pictureArrived: null, tiles: 0 });
+  Object.assign(timings, { preview: null, firstTile: null, picture: null, pictureArrived: null, previewArrived: null, tiles: 0 });
   // Pictures are decoded and drawn in the order they came.
   let drawn = Promise.resolve();
+  let preview = null;
   let composite = null;
   const onRecord = (type, payload) => {
     if (mine !== generation) return;
@@ -181,7 +184,11 @@ function render() {
       const x = place.getUint32(0), y = place.getUint32(4);
       const png = payload.subarray(16);
       drawn = drawn.then(() => decode(png)).then((bitmap) => {
-        if (mine !== generation || !composite) return;
+        if (mine !== generation || !preview) return;
+        if (!composite) {
+          composite = compositeOf(preview);
+          if (shown?.bitmap === preview) shown.bitmap = composite;
+        }
         composite.getContext('2d').drawImage(bitmap, x, y);
         timings.tiles += 1;
         timings.firstTile ??= performance.now() - started;
@@ -189,11 +196,12 @@ function render() {
       });
     } else if (type === 'P' || type === 'F') {
       if (type === 'F') timings.pictureArrived = performance.now() - started;
+      if (type === 'P') timings.previewArrived = performance.now() - started;
       drawn = drawn.then(() => decode(payload)).then((bitmap) => {
         if (mine !== generation) return;
         if (type === 'P') {
-          composite = compositeOf(bitmap);
-          shown = { bitmap: composite, scale: 1, x: 0, y: 0 };
+          preview = bitmap;
+          shown = { bitmap, scale: 1, x: 0, y: 0 };
           drawShown();
           timings.preview = performance.now() - started;
           return;
@@ -470,6 +478,11 @@ function wireControls() {
     const response = await fetchOrShow('/api/file?' + new URLSearchParams({ path: event.target.value }));
     if (response) applyLocation(await response.json());
   });
+}
+
+// The root's location files for the "Open from the root" list, asked for
+// after the first picture's stream so that it never waits behind them.
+function listRootFiles() {
   fetch('/api/files').then((r) => r.json()).then((names) => {
     for (const name of names) $('root-files').add(new Option(name, name));
   }).catch(() => {});
@@ -488,4 +501,5 @@ wireMouse();
 wireKeys();
 wireControls();
 render();
+listRootFiles();
 window.glintExplorer = { state, timings, pictureQuery, zoomAt, pan, boxZoom, showJulia, loadLocationText };
