@@ -52,6 +52,7 @@
 
 #include <glint/core/parallel.h>
 
+#include "bla_radius.h"
 #include "double_double.h"
 #include "escape_internal.h"
 #include "fixed_orbit.h"
@@ -436,35 +437,36 @@ T quadratic_merge_radius(const BlaEntry<T>& x, const BlaEntry<T>& y, const Merge
 // with non-negative coefficients and the budget linear in t, so the valid
 // t are one interval from 0, whose end a bisection on log t finds.
 constexpr double nonlinear_share = 0.5;
-double cubic_merge_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
-                          const MergeMagnitudes<double>& magnitudes, double dc_max) {
+// The radius's inputs in lane `lane` of `cubic`, whose bisection
+// (bla_radius.h) a block of merges then runs at once.
+void defer_cubic_radius(const BlaEntry<double>& x, const BlaEntry<double>& y, const BlaEntry<double>& out,
+                        const MergeMagnitudes<double>& magnitudes, double dc_max, CubicRadiusInputs& cubic,
+                        std::size_t lane) {
   const auto& [ax, bx, cx, cy, a, out_b] = magnitudes;
   const double ex = magnitude(x.cubic.e), ey = magnitude(y.cubic.e);
   const double c = magnitude(out.c), e = magnitude(out.cubic.e);
-  if (!std::isfinite(a) || !std::isfinite(c) || !std::isfinite(e)) return 0.0;  // a run past double's range
-  const double budget_dz = bla_epsilon * a, budget_dc = bla_epsilon / 2.0 * out_b * dc_max;
-  const double bdc = bx * dc_max;
-  auto valid = [&](double t) {
-    const double t2 = t * t, t3 = t2 * t;
-    const double v = ax * t, w = bdc + cx * t2 + ex * t3, u = v + w;
-    if (!(u <= y.cubic.radius) || !(c * t2 + e * t3 <= nonlinear_share * a * t)) return false;
-    const double dropped = cy * (2.0 * v * (bdc + ex * t3) + w * w) + ey * w * (u * u + u * v + v * v);
-    return dropped <= budget_dz * t + budget_dc;
-  };
-  const double top = x.cubic.radius;
-  if (!(top > 0.0) || !valid(0.0)) return 0.0;
-  if (valid(top)) return top;
-  double low = top * 0x1p-64, high = top;  // exactly ldexp(top, -64), without the call
-  if (!valid(low)) return 0.0;
-  for (int i = 0; i < 12; ++i) {  // high / low from 2^64 down to 2^(64 / 4096)
-    const double middle = std::sqrt(low * high);
-    (valid(middle) ? low : high) = middle;
-  }
-  return low;
+  // A run past double's range gets no cubic radius: a top of 0 makes it 0.
+  const bool finite = std::isfinite(a) && std::isfinite(c) && std::isfinite(e);
+  cubic.ax[lane] = ax;
+  cubic.cx[lane] = cx;
+  cubic.ex[lane] = ex;
+  cubic.bdc[lane] = bx * dc_max;
+  cubic.y_radius[lane] = y.cubic.radius;
+  cubic.c[lane] = c;
+  cubic.e[lane] = e;
+  cubic.half_a[lane] = nonlinear_share * a;
+  cubic.cy[lane] = cy;
+  cubic.ey[lane] = ey;
+  cubic.budget_dz[lane] = bla_epsilon * a;
+  cubic.budget_dc[lane] = bla_epsilon / 2.0 * out_b * dc_max;
+  cubic.top[lane] = finite ? x.cubic.radius : 0.0;
 }
 
+// For doubles the cubic radius is left to `cubic`'s lane `lane`
+// (defer_cubic_radius), and radius2 to be set once it is known.
 template <class T>
-BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
+BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max, CubicRadiusInputs* cubic,
+                  std::size_t lane) {
   // x first, then y: dz after x is at most |a_x| |dz| + |b_x| |dc|, which
   // must be below y's radius.
   BlaEntry<T> out;
@@ -480,9 +482,10 @@ BlaEntry<T> merge(const BlaEntry<T>& x, const BlaEntry<T>& y, const T& dc_max) {
   out.quadratic_radius = quadratic_merge_radius(x, y, magnitudes, dc_max);
   if constexpr (std::is_same_v<T, double>) {
     out.cubic.e = y.a * x.cubic.e + Complex<double>{2.0, 0.0} * (y.c * (x.a * x.c)) + y.cubic.e * (x.a * x.a * x.a);
-    out.cubic.radius = cubic_merge_radius(x, y, out, magnitudes, dc_max);
+    defer_cubic_radius(x, y, out, magnitudes, dc_max, *cubic, lane);
+  } else {
+    out.set_radius2();
   }
-  out.set_radius2();
   return out;
 }
 
@@ -530,13 +533,39 @@ constexpr std::size_t bla_spacing(std::size_t k) { return std::min(bla_skip(k), 
 // Entry j of level k: level 0's merges the orbit's plain steps m and m + 1
 // (m its start), level k's the entries of level k - 1 that start at m and
 // at m + 2^k, which below(i) reads by their index in that level.
+// (For doubles, its cubic radius and radius2 are left as merge leaves them.)
 template <class T, class Below>
 BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j, const T& dc_max,
-                        Below&& below) {
+                        Below&& below, CubicRadiusInputs* cubic, std::size_t lane) {
   const std::size_t m = j * bla_spacing(k);
-  if (k == 0) return merge(single_step<T>(params, ref, m), single_step<T>(params, ref, m + 1), dc_max);
+  if (k == 0) return merge(single_step<T>(params, ref, m), single_step<T>(params, ref, m + 1), dc_max, cubic, lane);
   const std::size_t below_spacing = bla_spacing(k - 1);
-  return merge(below(m / below_spacing), below((m + bla_skip(k) / 2) / below_spacing), dc_max);
+  return merge(below(m / below_spacing), below((m + bla_skip(k) / 2) / below_spacing), dc_max, cubic, lane);
+}
+
+// Level k's entries j from `from` to `to`, each stored at at(k, j) (level
+// k - 1's read from there); a double table's cubic radii are found a block
+// of entries at a time.
+template <class T, class At>
+void make_entries(const EscapeParams& params, const Reference& ref, const T& dc_max, std::size_t k, std::size_t from,
+                  std::size_t to, At&& at) {
+  auto below = [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); };
+  if constexpr (std::is_same_v<T, double>) {
+    CubicRadiusInputs cubic;
+    for (std::size_t first = from; first < to; first += CubicRadiusInputs::capacity) {
+      const std::size_t count = std::min(CubicRadiusInputs::capacity, to - first);
+      for (std::size_t i = 0; i < count; ++i)
+        at(k, first + i) = level_entry(params, ref, k, first + i, dc_max, below, &cubic, i);
+      cubic_radii(cubic, count);
+      for (std::size_t i = 0; i < count; ++i) {
+        BlaEntry<double>& entry = at(k, first + i);
+        entry.cubic.radius = cubic.radius[i];
+        entry.set_radius2();
+      }
+    }
+  } else {
+    for (std::size_t j = from; j < to; ++j) at(k, j) = level_entry(params, ref, k, j, dc_max, below, nullptr, 0);
+  }
 }
 
 // How many entries of level k can be made once the level below has its
@@ -583,9 +612,7 @@ void fill_levels(const EscapeParams& params, const Reference& ref, const T& dc_m
   for (std::size_t k = 0; k < size.size(); ++k) {
     const std::size_t from = k < done.size() ? std::min(done[k], size[k]) : 0;
     parallel_for((size[k] - from + chunk - 1) / chunk, threads, [&](std::size_t c) {
-      for (std::size_t j = from + c * chunk; j < std::min(size[k], from + (c + 1) * chunk); ++j)
-        at(k, j) =
-            level_entry(params, ref, k, j, dc_max, [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
+      make_entries(params, ref, dc_max, k, from + c * chunk, std::min(size[k], from + (c + 1) * chunk), at);
     });
   }
 }
@@ -2146,9 +2173,8 @@ class TableAlongside {
       const std::size_t ready = std::min(most_[k], bla_entries_ready(k, k == 0 ? stored : done_[k - 1]));
       while (done_[k] < ready) {
         const std::size_t to = std::min(ready, done_[k] + follow_chunk);
-        for (std::size_t j = done_[k]; j < to; ++j)
-          at(k, j) = level_entry(params_, ref_, k, j, dc_max_,
-                                 [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); });
+        make_entries(params_, ref_, dc_max_, k, done_[k], to,
+                     [this](std::size_t level, std::size_t j) -> BlaEntry<T>& { return at(level, j); });
         done_[k] = to;
         if (progress_.ended()) return false;
       }
@@ -2265,6 +2291,23 @@ bool same_bla_table(const BlaCache& a, const BlaCache& b) {
                 *std::static_pointer_cast<const BlaTable<FloatExp>>(b.table));
   return same(*std::static_pointer_cast<const BlaTable<double>>(a.table),
               *std::static_pointer_cast<const BlaTable<double>>(b.table));
+}
+
+std::uint64_t bla_table_hash(const BlaCache& cache) {
+  if (cache.table == nullptr) return 0;
+  std::uint64_t hash = 0xcbf29ce484222325u;
+  auto add = [&hash](const void* data, std::size_t bytes) {
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ static_cast<const unsigned char*>(data)[i]) * 0x100000001b3u;
+  };
+  auto add_table = [&](const auto& table) {
+    add(table.first.data(), table.first.size() * sizeof(table.first[0]));
+    add(table.entries.data(), table.entries.size() * sizeof(table.entries[0]));
+  };
+  if (cache.extended)
+    add_table(*std::static_pointer_cast<const BlaTable<FloatExp>>(cache.table));
+  else
+    add_table(*std::static_pointer_cast<const BlaTable<double>>(cache.table));
+  return hash;
 }
 
 bool wide_reference_wanted(const EscapeParams& params) {

@@ -4,6 +4,7 @@
 // reference_orbit.cpp, which serialises it for reuse across frames and ranks.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -75,5 +76,8 @@ struct BlaCache {
 // Whether two caches hold the same table, for the same spacing, entry for
 // entry and bit for bit (the tests of tables built in another order).
 bool same_bla_table(const BlaCache& a, const BlaCache& b);
+// A 64-bit FNV-1a hash of a cache's table (its layout and every entry's
+// bytes; 0 without a table), for tests that pin a table's bits.
+std::uint64_t bla_table_hash(const BlaCache& cache);
 
 }  // namespace glint::escape::detail
