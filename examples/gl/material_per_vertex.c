@@ -13,28 +13,24 @@ static void face_material(const GLfloat* color) { glMaterialfv(GL_FRONT, GL_AMBI
 
 /* A unit cube in one glBegin(GL_QUADS), a material before each face. */
 static void cube(void) {
-  static const GLfloat red[] = {0.9f, 0.1f, 0.1f, 1.0f}, green[] = {0.1f, 0.8f, 0.2f, 1.0f};
-  static const GLfloat blue[] = {0.2f, 0.3f, 0.9f, 1.0f}, yellow[] = {0.9f, 0.8f, 0.1f, 1.0f};
-  static const GLfloat cyan[] = {0.1f, 0.8f, 0.8f, 1.0f}, magenta[] = {0.8f, 0.2f, 0.8f, 1.0f};
+  static const GLfloat colors[6][4] = {{0.9f, 0.1f, 0.1f, 1.0f}, {0.1f, 0.8f, 0.2f, 1.0f}, {0.2f, 0.3f, 0.9f, 1.0f},
+                                       {0.9f, 0.8f, 0.1f, 1.0f}, {0.1f, 0.8f, 0.8f, 1.0f}, {0.8f, 0.2f, 0.8f, 1.0f}};
+  static const GLfloat normals[6][3] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  /* Each face's corners, counter-clockwise seen from outside (times 0.5). */
+  static const GLfloat corners[6][4][3] = {
+      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}},
+      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}}, {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}},
+      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}}, {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}}};
+  int face, corner;
   glBegin(GL_QUADS);
-  face_material(red);
-  glNormal3f(0, 0, 1);
-  glVertex3f(-0.5f, -0.5f, 0.5f), glVertex3f(0.5f, -0.5f, 0.5f), glVertex3f(0.5f, 0.5f, 0.5f), glVertex3f(-0.5f, 0.5f, 0.5f);
-  face_material(green);
-  glNormal3f(0, 0, -1);
-  glVertex3f(-0.5f, -0.5f, -0.5f), glVertex3f(-0.5f, 0.5f, -0.5f), glVertex3f(0.5f, 0.5f, -0.5f), glVertex3f(0.5f, -0.5f, -0.5f);
-  face_material(blue);
-  glNormal3f(1, 0, 0);
-  glVertex3f(0.5f, -0.5f, -0.5f), glVertex3f(0.5f, 0.5f, -0.5f), glVertex3f(0.5f, 0.5f, 0.5f), glVertex3f(0.5f, -0.5f, 0.5f);
-  face_material(yellow);
-  glNormal3f(-1, 0, 0);
-  glVertex3f(-0.5f, -0.5f, -0.5f), glVertex3f(-0.5f, -0.5f, 0.5f), glVertex3f(-0.5f, 0.5f, 0.5f), glVertex3f(-0.5f, 0.5f, -0.5f);
-  face_material(cyan);
-  glNormal3f(0, 1, 0);
-  glVertex3f(-0.5f, 0.5f, -0.5f), glVertex3f(-0.5f, 0.5f, 0.5f), glVertex3f(0.5f, 0.5f, 0.5f), glVertex3f(0.5f, 0.5f, -0.5f);
-  face_material(magenta);
-  glNormal3f(0, -1, 0);
-  glVertex3f(-0.5f, -0.5f, -0.5f), glVertex3f(0.5f, -0.5f, -0.5f), glVertex3f(0.5f, -0.5f, 0.5f), glVertex3f(-0.5f, -0.5f, 0.5f);
+  for (face = 0; face < 6; ++face) {
+    face_material(colors[face]);
+    glNormal3fv(normals[face]);
+    for (corner = 0; corner < 4; ++corner) {
+      const GLfloat* p = corners[face][corner];
+      glVertex3f(0.5f * p[0], 0.5f * p[1], 0.5f * p[2]);
+    }
+  }
   glEnd();
 }
 
@@ -82,10 +78,12 @@ static void flat_triangles(void) {
   glShadeModel(GL_FLAT);
   glBegin(GL_TRIANGLES);
   glNormal3f(0.0f, 0.0f, 1.0f);
-  glVertex2f(-0.2f, -0.85f), glVertex2f(0.3f, -0.85f);
+  glVertex2f(-0.2f, -0.85f);
+  glVertex2f(0.3f, -0.85f);
   face_material(orange);
   glVertex2f(0.05f, -0.35f);
-  glVertex2f(0.35f, -0.85f), glVertex2f(0.85f, -0.85f);
+  glVertex2f(0.35f, -0.85f);
+  glVertex2f(0.85f, -0.85f);
   face_material(teal);
   glVertex2f(0.6f, -0.35f);
   glEnd();
@@ -106,15 +104,20 @@ static void back_faces(void) {
   glBegin(GL_QUADS);
   glNormal3f(0.0f, 0.0f, 1.0f);
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, side_a);
-  glVertex2f(-0.2f, -0.25f), glVertex2f(0.2f, -0.25f);
+  glVertex2f(-0.2f, -0.25f);
+  glVertex2f(0.2f, -0.25f);
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, side_b);
-  glVertex2f(0.2f, 0.25f), glVertex2f(-0.2f, 0.25f);
+  glVertex2f(0.2f, 0.25f);
+  glVertex2f(-0.2f, 0.25f);
   glEnd();
   glPopMatrix();
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   glBegin(GL_QUADS);
   glNormal3f(0.0f, 0.0f, 1.0f);
-  glVertex2f(1.0f, 0.5f), glVertex2f(1.4f, 0.5f), glVertex2f(1.4f, 0.9f), glVertex2f(1.0f, 0.9f);
+  glVertex2f(1.0f, 0.5f);
+  glVertex2f(1.4f, 0.5f);
+  glVertex2f(1.4f, 0.9f);
+  glVertex2f(1.0f, 0.9f);
   glEnd();
 }
 
@@ -127,10 +130,12 @@ static void tracked(void) {
   glBegin(GL_TRIANGLE_FAN);
   glNormal3f(0.0f, 0.0f, 1.0f);
   glColor3f(0.2f, 0.7f, 0.3f);
-  glVertex2f(-0.1f, 0.55f), glVertex2f(0.4f, 0.55f);
+  glVertex2f(-0.1f, 0.55f);
+  glVertex2f(0.4f, 0.55f);
   glMaterialfv(GL_FRONT, GL_EMISSION, glow);
   glColor3f(0.8f, 0.8f, 0.8f);
-  glVertex2f(0.4f, 0.95f), glVertex2f(-0.1f, 0.95f);
+  glVertex2f(0.4f, 0.95f);
+  glVertex2f(-0.1f, 0.95f);
   glEnd();
   glDisable(GL_COLOR_MATERIAL);
   glMaterialfv(GL_FRONT, GL_EMISSION, none);

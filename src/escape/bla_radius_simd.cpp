@@ -39,7 +39,8 @@ void CubicRadii(CubicRadiusInputs& in, std::size_t count) {
       const auto v = hn::Mul(ax, t);
       const auto w = hn::Add(hn::Add(bdc, hn::Mul(cx, t2)), hn::Mul(ex, t3));
       const auto u = hn::Add(v, w);
-      const auto within = hn::And(hn::Le(u, y_radius), hn::Le(hn::Add(hn::Mul(c, t2), hn::Mul(e, t3)), hn::Mul(half_a, t)));
+      const auto within =
+          hn::And(hn::Le(u, y_radius), hn::Le(hn::Add(hn::Mul(c, t2), hn::Mul(e, t3)), hn::Mul(half_a, t)));
       const auto dropped =
           hn::Add(hn::Mul(cy, hn::Add(hn::Mul(hn::Mul(two, v), hn::Add(bdc, hn::Mul(ex, t3))), hn::Mul(w, w))),
                   hn::Mul(hn::Mul(ey, w), hn::Add(hn::Add(hn::Mul(u, u), hn::Mul(u, v)), hn::Mul(v, v))));

@@ -447,7 +447,7 @@ TEST_F(GlDraw, BackMaterialBetweenBeginAndEndChangesOnItsOwn) {
   glMaterialfv(GL_BACK, GL_EMISSION, back_first);
   glVertex2f(-1, -1), glVertex2f(-1, 0), glVertex2f(0, -1);  // clockwise: its back is seen
   glMaterialfv(GL_BACK, GL_EMISSION, back_last);
-  glVertex2f(1, 1), glVertex2f(1, 0), glVertex2f(0, 1);     // clockwise
+  glVertex2f(1, 1), glVertex2f(1, 0), glVertex2f(0, 1);           // clockwise
   glVertex2f(-1, 1), glVertex2f(-1, 0.5f), glVertex2f(-0.5f, 1);  // counter-clockwise: its front
   glEnd();
   const auto p = pixels();
