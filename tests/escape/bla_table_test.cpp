@@ -38,15 +38,8 @@ std::uint64_t preview_table_hash(const std::string& name, bool extended) {
   EXPECT_TRUE(geometry.ok());
   if (!geometry.ok()) return 0;
   EXPECT_EQ(detail::renders_extended(*geometry), extended);
-  EscapeField field;
-  field.width = view.width;
-  field.height = view.height;
-  field.max_iterations = view.max_iterations;
-  field.power = view.power;
-  field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
-  field.smooth.assign(field.counts.size(), 0.0f);
   detail::BlaCache cache;
-  EXPECT_TRUE(detail::render_perturbation(view, *geometry, extended, field, {}, nullptr, &cache).ok());
+  EXPECT_TRUE(detail::render_view(view, nullptr, {}, 0, -1, &cache).ok());
   return detail::bla_table_hash(cache);
 }
 
