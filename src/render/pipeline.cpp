@@ -33,6 +33,13 @@ bool run_stages(Framebuffer& fb, const DrawState& state, const MeshView& mesh, u
   const detail::VertexShader shader(plan, state, mesh);
   const detail::VertexRecords vertices = detail::run_vertex_stage(plan, state, mesh, shader, threads, cancel);
   if (detail::stopped(cancel)) return false;
+  detail::RegionSplit regions;
+  regions.count = detail::region_count(plan, threads);
+  if (regions.count != 0) {
+    regions.rasterize = [&](const detail::ScreenWork& work) { detail::run_raster_rows(plan, state, work, fb, cancel); };
+    detail::run_primitive_stage(plan, state, mesh, ranges, shader, vertices, fb, threads, cancel, regions);
+    return !detail::stopped(cancel);
+  }
   const std::span<const detail::ScreenWork> work =
       detail::run_primitive_stage(plan, state, mesh, ranges, shader, vertices, fb, threads, cancel);
   if (detail::stopped(cancel)) return false;

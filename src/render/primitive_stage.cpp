@@ -151,18 +151,27 @@ void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
   for (int c = 0; c < 4; ++c)
     t.color[c] = {block.planes[6 + 3 * c][s], block.planes[7 + 3 * c][s], block.planes[8 + 3 * c][s]};
   work.small.push_back(t);
-  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty)
+  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
+    if (!in_rows(work.row_mask, ty)) continue;
     for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
       work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+  }
 }
 
 }  // namespace
+
+static_assert(tile_size == 1 << tile_shift);
+
+unsigned region_count(const DrawPlan& plan, unsigned threads) {
+  const unsigned team = threads == 0 ? hardware_threads() : threads;
+  return plan.regions_pay && team >= 2 && plan.tiles_y >= 2 * int(team) ? team : 0;
+}
 
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
                                                 std::span<const geometry::PrimitiveRange> ranges,
                                                 const VertexShader& shader, const VertexRecords& vertices,
                                                 const Framebuffer& fb, unsigned threads,
-                                                const std::atomic<bool>* cancel) {
+                                                const std::atomic<bool>* cancel, const RegionSplit& regions) {
   const std::span<const ShadedVertex> shaded = vertices.shaded;
   const std::span<const ScreenVertex> screen = vertices.screen;
   const bool lit = plan.lit, two_sided = plan.two_sided, per_vertex_colors = plan.per_vertex_colors;
@@ -183,8 +192,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
   thread_local std::vector<std::size_t> chunk_buffer;
   std::vector<Piece>& pieces = piece_buffer;
   std::vector<std::size_t>& chunk_first = chunk_buffer;
-  split_into_chunks(ranges, threads, pieces, chunk_first);
-  const std::size_t chunk_count = chunk_first.size() - 1;
+  // By regions: every region's task goes through all the pieces (one chunk's worth).
+  split_into_chunks(ranges, regions.count != 0 ? 1 : threads, pieces, chunk_first);
+  const std::size_t chunk_count = regions.count != 0 ? regions.count : chunk_first.size() - 1;
   thread_local std::vector<ScreenWork> work_buffer;
   std::vector<ScreenWork>& chunks = work_buffer;
   if (chunks.size() < chunk_count) chunks.resize(chunk_count);
@@ -203,9 +213,17 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     if (stopped(cancel)) return;
     ScreenWork& work = chunks[chunk];
     reset_work(work, tiles_x, tiles_y);
+    std::size_t first_piece = 0, end_piece = pieces.size();
+    if (regions.count != 0) {
+      work.row_mask = 0;
+      for (int row = int(chunk); row < tiles_y; row += int(regions.count)) work.row_mask |= 1u << row;
+    } else {
+      first_piece = chunk_first[chunk];
+      end_piece = chunk_first[chunk + 1];
+    }
     // Room for the chunk's triangles as they come (clipping may add a few more).
     std::size_t expected = 0;
-    for (std::size_t piece = chunk_first[chunk]; piece < chunk_first[chunk + 1]; ++piece) {
+    for (std::size_t piece = first_piece; piece < end_piece; ++piece) {
       const Primitive type = ranges[pieces[piece].range].type;
       if (!geometry::is_polygonal(type)) continue;
       expected += (pieces[piece].end - pieces[piece].begin) / assembly_step(type) * triangles_per_step(type);
@@ -328,7 +346,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     thread_local FilterBlock filtered;
     Corner window[max_clipped_corners];
     glm::vec4 clipped_positions[max_clipped_corners];
-    for (std::size_t piece = chunk_first[chunk]; piece < chunk_first[chunk + 1]; ++piece) {
+    for (std::size_t piece = first_piece; piece < end_piece; ++piece) {
       const geometry::PrimitiveRange& range = ranges[pieces[piece].range];
       const std::uint32_t* idx = mesh.indices.data() + range.first;
       const std::uint32_t n = range.count;
@@ -517,7 +535,7 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
             // The vertex records of the next block, fetched while this one is filtered.
             const std::uint32_t next = i + 3 * block, next_end = std::min(end, next + 3 * block);
             for (std::uint32_t k = next; k < next_end; ++k) __builtin_prefetch(&screen[idx[k]]);
-            filter_triangles(idx + i, count, filter_vertices, fb.width(), fb.height(), filtered);
+            filter_triangles(idx + i, count, filter_vertices, fb.width(), fb.height(), work.row_mask, filtered);
             take_filtered([i](int t) {
               const std::uint32_t first = i + 3 * std::uint32_t(t);
               return AssembledTriangle{first, first + 1, first + 2, first + 2, 0, 0};
@@ -531,7 +549,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
           std::uint32_t block_corners[3 * block];
           std::uint32_t count = 0;
           auto filter_block = [&] {
-            filter_triangles(block_corners, int(count), filter_vertices, fb.width(), fb.height(), filtered);
+            filter_triangles(block_corners, int(count), filter_vertices, fb.width(), fb.height(), work.row_mask,
+                             filtered);
             take_filtered([&](int t) { return assembled[t]; });
             count = 0;
           };
@@ -576,8 +595,9 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
         }
       }
     }
+    if (regions.count != 0 && !stopped(cancel)) regions.rasterize(work);
   });
-
+  if (regions.count != 0) return {};
   return {chunks.data(), chunk_count};
 }
 

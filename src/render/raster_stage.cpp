@@ -773,32 +773,49 @@ class Rasterizer {
   int x_begin_ = 0, y_begin_ = 0, x_end_ = 0, y_end_ = 0;
 };
 
+// One tile: clear_first's clear, then the chunks' primitives binned there.
+void raster_tile(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
+                 int tile_x, int tile_y) {
+  if (state.clear_first) {
+    const std::uint32_t clear_packed = pack_rgba8(state.clear_color);
+    const PixelBox box = writable_box(state, fb, tile_x, tile_y);
+    for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
+      std::fill_n(fb.color_row(y) + box.x0, box.x1 - box.x0, clear_packed);
+      std::fill_n(fb.depth_row(y) + box.x0, box.x1 - box.x0, state.clear_depth);
+    }
+  }
+  const auto tile = std::size_t(tile_y) * std::size_t(plan.tiles_x) + std::size_t(tile_x);
+  bool empty = true;
+  for (const ScreenWork& w : work) empty = empty && w.bins[tile].empty();
+  if (empty) return;
+  Rasterizer rasterizer(fb, state, plan);
+  rasterizer.draw_tile(work, tile_x, tile_y);
+}
+
 }  // namespace
 
 void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
                       unsigned threads, const std::atomic<bool>* cancel) {
-  const int tiles_x = plan.tiles_x, tiles_y = plan.tiles_y;
-  const std::uint32_t clear_packed = pack_rgba8(state.clear_color);
-  parallel_for(std::size_t(tiles_x) * std::size_t(tiles_y), threads, [&](std::size_t task) {
+  const auto tiles_x = std::size_t(plan.tiles_x), tiles_y = std::size_t(plan.tiles_y);
+  parallel_for(tiles_x * tiles_y, threads, [&](std::size_t task) {
     if (stopped(cancel)) return;
     // Tasks go down the columns of tiles: threads then shade tiles one above
     // the other, whose rows lie apart in memory, instead of side by side,
     // where a core's prefetching into the next tile's lines takes them from
     // the core shading it.
-    const std::size_t tile = task % std::size_t(tiles_y) * std::size_t(tiles_x) + task / std::size_t(tiles_y);
-    if (state.clear_first) {
-      const PixelBox box = writable_box(state, fb, int(tile % std::size_t(tiles_x)), int(tile / std::size_t(tiles_x)));
-      for (int y = box.y0; y < box.y1 && box.x0 < box.x1; ++y) {
-        std::fill_n(fb.color_row(y) + box.x0, box.x1 - box.x0, clear_packed);
-        std::fill_n(fb.depth_row(y) + box.x0, box.x1 - box.x0, state.clear_depth);
-      }
-    }
-    bool empty = true;
-    for (const ScreenWork& w : work) empty = empty && w.bins[tile].empty();
-    if (empty) return;
-    Rasterizer rasterizer(fb, state, plan);
-    rasterizer.draw_tile(work, int(tile % std::size_t(tiles_x)), int(tile / std::size_t(tiles_x)));
+    raster_tile(plan, state, work, fb, int(task / tiles_y), int(task % tiles_y));
   });
+}
+
+void run_raster_rows(const DrawPlan& plan, const DrawState& state, const ScreenWork& work, Framebuffer& fb,
+                     const std::atomic<bool>* cancel) {
+  for (int tile_y = 0; tile_y < plan.tiles_y; ++tile_y) {
+    if (!in_rows(work.row_mask, tile_y)) continue;
+    for (int tile_x = 0; tile_x < plan.tiles_x; ++tile_x) {
+      if (stopped(cancel)) return;
+      raster_tile(plan, state, {&work, 1}, fb, tile_x, tile_y);
+    }
+  }
 }
 
 }  // namespace glint::render::detail

@@ -31,6 +31,7 @@ inline const glm::vec4& corner_color(const Corner& c, bool back_facing) {
 
 // Lists a fragment shaded before rasterization in its tile's bin.
 inline void bin_fragment(ScreenWork& work, const Fragment& f) {
+  if (!in_rows(work.row_mask, f.y / tile_size)) return;
   const auto index = std::uint32_t(work.fragments.size()) | fragment_flag;
   work.fragments.push_back(f);
   work.bins[std::size_t((f.y / tile_size) * work.tiles_x + f.x / tile_size)].push_back(index);
@@ -58,9 +59,11 @@ inline void set_edges(TriangleSetup& t, const std::int64_t fx[3], const std::int
 inline void bin_triangle(ScreenWork& work, const TriangleSetup& t) {
   const auto index = std::uint32_t(work.triangles.size());
   work.triangles.push_back(t);
-  for (int ty = t.y0 / tile_size; ty <= t.y1 / tile_size; ++ty)
+  for (int ty = t.y0 / tile_size; ty <= t.y1 / tile_size; ++ty) {
+    if (!in_rows(work.row_mask, ty)) continue;
     for (int tx = t.x0 / tile_size; tx <= t.x1 / tile_size; ++tx)
       work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+  }
 }
 
 // Sets up one window-space triangle (any winding) and bins it, or its
@@ -96,7 +99,7 @@ inline void add_triangle(ScreenWork& work, const Framebuffer& fb, const Attribut
   t.x1 = std::min(fb.width() - 1, last_pixel(max_x));
   t.y0 = std::max(0, first_pixel(min_y));
   t.y1 = std::min(fb.height() - 1, last_pixel(max_y));
-  if (t.x0 > t.x1 || t.y0 > t.y1) return;
+  if (t.x0 > t.x1 || t.y0 > t.y1 || !meets_rows(work.row_mask, t.y0 / tile_size, t.y1 / tile_size)) return;
 
   set_edges(t, fx, fy);
   // A small triangle's box may hold pixel centres that the triangle misses
@@ -228,12 +231,14 @@ inline void add_linear(ScreenWork& work, const Framebuffer& fb, const ScreenPrim
   }
   const int x0 = std::max(0, int(std::floor(min_x - extent))), x1 = std::min(fb.width() - 1, int(max_x + extent));
   const int y0 = std::max(0, int(std::floor(min_y - extent))), y1 = std::min(fb.height() - 1, int(max_y + extent));
-  if (x0 > x1 || y0 > y1) return;
+  if (x0 > x1 || y0 > y1 || !meets_rows(work.row_mask, y0 / tile_size, y1 / tile_size)) return;
   const auto index = std::uint32_t(work.linear.size()) | linear_flag;
   work.linear.push_back(p);
-  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty)
+  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
+    if (!in_rows(work.row_mask, ty)) continue;
     for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
       work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+  }
 }
 
 // Empties a chunk's buffers, keeping their capacity, so that many small
@@ -246,6 +251,7 @@ inline void reset_work(ScreenWork& work, int tiles_x, int tiles_y) {
   work.linear.clear();
   work.tiles_x = tiles_x;
   work.tiles_y = tiles_y;
+  work.row_mask = ~0u;
   work.bins.resize(std::size_t(tiles_x) * std::size_t(tiles_y));
   for (auto& bin : work.bins) bin.clear();
 }

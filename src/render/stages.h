@@ -21,10 +21,12 @@
 // What a stage calls per vertex, triangle or pixel is inline in these
 // headers or local to the stage's file, so that its loops compile as one.
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -223,9 +225,20 @@ struct alignas(64) ScreenWork {
   std::vector<ScreenPrimitive> linear;  // lines and points
   std::vector<std::vector<std::uint32_t>> bins;
   int tiles_x = 0, tiles_y = 0;
+  // The rows of tiles binned here (bit r: row r; rows from 31 on are bit
+  // 31): all of them for a chunk, a region's for a region (RegionSplit).
+  // A primitive that meets none of them is neither stored nor binned.
+  std::uint32_t row_mask = ~0u;
 };
 
 constexpr int tile_size = 128;
+
+// Whether tile row `ty`, or any of rows ty0 to ty1, is one of `row_mask`'s.
+inline bool in_rows(std::uint32_t row_mask, int ty) { return (row_mask >> std::min(ty, 31) & 1) != 0; }
+inline bool meets_rows(std::uint32_t row_mask, int ty0, int ty1) {
+  const int first = std::min(ty0, 31), last = std::min(ty1, 31);
+  return first <= last && (row_mask & (~0u >> (31 - last)) & (~0u << first)) != 0;
+}
 constexpr std::uint32_t linear_flag = 0x80000000u;
 constexpr std::uint32_t fragment_flag = 0x40000000u;
 constexpr std::uint32_t small_flag = 0x20000000u;
@@ -264,6 +277,9 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
   advise_huge_pages(v.data(), n * sizeof(T));
 }
 
+// Draws of fewer triangles never run by regions (DrawPlan::regions_pay).
+inline constexpr std::size_t region_min_triangles = 16384;
+
 // What a draw's state implies for each stage, derived once per draw call
 // (plan_draw) so that the stages read decisions instead of state.
 struct DrawPlan {
@@ -299,6 +315,16 @@ struct DrawPlan {
   // It also shades the small Gouraud triangles add_triangle would shade at
   // set-up where every vertex has one colour for both faces and nothing is culled.
   bool filter_shades = false;
+  // Whether, on several threads, stages 2 to 5 may run by regions
+  // (RegionSplit, region_count): a filtered draw of at least
+  // region_min_triangles triangles of 4 pixels of the framebuffer or more
+  // each, on at most 32 rows of tiles. Set-up then writes a record for most
+  // triangles, and moving those between cores costs more than every
+  // region's pass of the filter; in denser meshes most triangles cover no
+  // pixel centre and leave no record, and the repeated pass costs more (a
+  // 1.1M-triangle model 4 % and a 2M-triangle terrain 14 % slower at 1920 x
+  // 1080 by regions, measured).
+  bool regions_pay = false;
 
   // 3. Set-up and binning: small triangles of the plain flat and Gouraud
   // cases are shaded at set-up (see add_triangle).
@@ -347,18 +373,44 @@ class VertexShader;
 VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
                                const VertexShader& shader, unsigned threads, const std::atomic<bool>* cancel);
 
+// A draw whose stages 2 to 5 run by regions of the framebuffer instead:
+// tile row r is region r % count's, and each region's primitives are set up
+// and then rasterized by one thread (every region goes through all of the
+// draw's primitives, in submission order, and keeps those that meet its
+// rows). A fine mesh's set-up records, written by one core and read by
+// another when chunks and tiles go to any thread, cost more in the moving
+// (on two cores, a third of the lit sphere's frame) than setting up twice
+// the few triangles that straddle two regions' rows.
+struct RegionSplit {
+  unsigned count = 0;  // 0: chunks, then tiles, each on any thread
+  // Rasterizes a region's work (run_raster_rows), on the thread that set it up.
+  std::function<void(const ScreenWork&)> rasterize;
+};
+
+// The regions a draw on `threads` threads (0: all cores) is split into: as
+// many as the threads, for a draw that plan.regions_pay on at least two
+// threads, where the framebuffer has at least two rows of tiles for each;
+// else 0.
+unsigned region_count(const DrawPlan& plan, unsigned threads);
+
 // 2 and 3. Primitive assembly, clipping, set-up and binning of `ranges`, in
-// chunks set up in parallel: the primitives of every chunk, in submission order.
+// chunks set up in parallel: the primitives of every chunk, in submission
+// order. With regions.count, by region instead, each region rasterized as
+// soon as it is set up; nothing is returned then.
 std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const DrawState& state, const MeshView& mesh,
                                                 std::span<const geometry::PrimitiveRange> ranges,
                                                 const VertexShader& shader, const VertexRecords& vertices,
                                                 const Framebuffer& fb, unsigned threads,
-                                                const std::atomic<bool>* cancel);
+                                                const std::atomic<bool>* cancel, const RegionSplit& regions = {});
 
 // 4 and 5. Rasterization and the fragment operations, tiles in parallel,
 // each drawing the chunks' primitives in submission order (and first the
 // clear of clear_first).
 void run_raster_stage(const DrawPlan& plan, const DrawState& state, std::span<const ScreenWork> work, Framebuffer& fb,
                       unsigned threads, const std::atomic<bool>* cancel);
+// The same for one region's work, its tiles (those of work.row_mask's rows)
+// on the calling thread.
+void run_raster_rows(const DrawPlan& plan, const DrawState& state, const ScreenWork& work, Framebuffer& fb,
+                     const std::atomic<bool>* cancel);
 
 }  // namespace glint::render::detail

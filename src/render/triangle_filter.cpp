@@ -138,7 +138,7 @@ HWY_INLINE void MakePlanes(const Corners& corners, const VI x[3], const VI y[3],
 }
 
 void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
-                     FilterBlock& block) {
+                     std::uint32_t row_mask, FilterBlock& block) {
   const DI d;
   const DF df;
   const int lanes = int(hn::Lanes(d));
@@ -146,6 +146,8 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
   const auto* float_words = reinterpret_cast<const float*>(vertices.words);
   const VI zero = hn::Zero(d);
   block.may_draw = block.shaded = block.set_up = block.counter_clockwise = 0;
+  const bool some_rows = row_mask != ~0u;
+  const VI wanted_rows = hn::Set(d, std::int32_t(row_mask));
   // The small triangles to shade, packed (CompressStore may write a whole
   // vector past the last one).
   constexpr int size = 64 + HWY_MAX_BYTES / 4;
@@ -202,7 +204,15 @@ void FilterTriangles(const std::uint32_t* indices, int count, const FilterVertic
     const VI x1 = hn::Min(hn::Set(d, width - 1), hn::ShiftRight<8>(hn::Sub(max_x, hn::Set(d, 128))));
     const VI y0 = hn::Max(zero, hn::ShiftRight<8>(hn::Add(min_y, hn::Set(d, 127))));
     const VI y1 = hn::Min(hn::Set(d, height - 1), hn::ShiftRight<8>(hn::Sub(max_y, hn::Set(d, 128))));
-    const MI box_empty = hn::Or(hn::Gt(x0, x1), hn::Gt(y0, y1));
+    MI box_empty = hn::Or(hn::Gt(x0, x1), hn::Gt(y0, y1));
+    if (some_rows) {
+      // Rows ty0 to ty1 of tiles as bits: (2^ty1 - 2^ty0) | 2^ty1, in wrapping arithmetic.
+      const VI last_row = hn::Set(d, 31), one = hn::Set(d, 1);
+      const VI ty0 = hn::Min(hn::Max(hn::ShiftRight<tile_shift>(y0), zero), last_row);
+      const VI ty1 = hn::Min(hn::Max(hn::ShiftRight<tile_shift>(y1), zero), last_row);
+      const VI rows = hn::Or(hn::Sub(one << ty1, one << ty0), one << ty1);
+      box_empty = hn::Or(box_empty, hn::Eq(hn::And(rows, wanted_rows), zero));
+    }
     // Under 8 pixels each way, every product below stays under 2^24 (so
     // that the area converts to float exactly).
     const VI extent_limit = hn::Set(d, 8 << 8);
@@ -406,8 +416,8 @@ namespace glint::render::detail {
 HWY_EXPORT(FilterTriangles);
 
 void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
-                      FilterBlock& block) {
-  HWY_DYNAMIC_DISPATCH(FilterTriangles)(indices, count, vertices, width, height, block);
+                      std::uint32_t row_mask, FilterBlock& block) {
+  HWY_DYNAMIC_DISPATCH(FilterTriangles)(indices, count, vertices, width, height, row_mask, block);
 }
 
 }  // namespace glint::render::detail

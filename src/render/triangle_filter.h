@@ -26,9 +26,10 @@ struct FilterVertices {
 // What the filter found for a block of up to 64 triangles. may_draw: bit t
 // is clear only if filling triangle t in a width x height framebuffer draws
 // nothing whatever way it faces: it is wholly outside one clip plane, or
-// inside them all with a box that holds no pixel centre, a zero fixed-point
-// area, or a box of at most 4 x 4 pixel centres none of which the
-// rasterizer's edge functions (fill rule included) put inside.
+// inside them all with a box that holds no pixel centre (in row_mask's
+// rows), a zero fixed-point area, or a box of at most 4 x 4 pixel centres
+// none of which the rasterizer's edge functions (fill rule included) put
+// inside.
 //
 // With FilterVertices::shade, shaded (a subset of may_draw) marks the small
 // Gouraud triangles that add_triangle would shade at set-up (a box of at most
@@ -68,7 +69,11 @@ struct FilterBlock {
 
 // Filters `count` (at most 64) triangles, corners indices[3 t],
 // indices[3 t + 1] and indices[3 t + 2] (each below 2^27).
+// Only triangles whose box meets one of the rows of tiles of tile_size
+// pixels that row_mask has (bit r: row r; rows from 31 on are bit 31) may
+// draw: a region's (stages.h, RegionSplit); ~0u for all.
+inline constexpr int tile_shift = 7;  // log2 of stages.h's tile_size
 void filter_triangles(const std::uint32_t* indices, int count, const FilterVertices& vertices, int width, int height,
-                      FilterBlock& block);
+                      std::uint32_t row_mask, FilterBlock& block);
 
 }  // namespace glint::render::detail
