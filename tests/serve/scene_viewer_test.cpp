@@ -230,7 +230,7 @@ TEST(ServeSceneViewer, APictureOverTheTimeLimitStops) {
   const auto timed_big_picture = [](const Viewer& viewer) {
     httplib::Client client = viewer.client();
     const auto start = std::chrono::steady_clock::now();
-    auto response = client.Get("/api/scene.png?path=showcase.json&size=1280x720&samples=2&shading=phong");
+    auto response = client.Get("/api/scene.png?path=showcase.json&size=1280x720&samples=4&shading=phong");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(response);
     return response ? Timed{response->status, response->body, seconds} : Timed{};
