@@ -164,7 +164,7 @@ DrawPlan plan_draw(const Framebuffer& fb, const DrawState& state, const MeshView
   for (const geometry::PrimitiveRange& range : ranges) listed_triangles += triangle_count(range.type, range.count);
   plan.filter_triangles = plan.fill_only && !state.polygon_offset_fill && vertex_count < (std::size_t{1} << 27) &&
                           listed_triangles * 8 >= std::size_t(fb.width()) * std::size_t(fb.height());
-  plan.regions_pay = plan.filter_triangles && listed_triangles >= region_min_triangles &&
+  plan.regions_pay = plan.fill_only && listed_triangles >= region_min_triangles &&
                      listed_triangles * 4 <= std::size_t(fb.width()) * std::size_t(fb.height()) && plan.tiles_y <= 32;
   plan.filter_shades = plan.shade_small && layout.color >= 0 && !plan.two_sided && !state.cull &&
                        state.sample_offset == glm::vec2(0);  // it shades at the (moved) pixel centres

@@ -316,12 +316,12 @@ struct DrawPlan {
   // set-up where every vertex has one colour for both faces and nothing is culled.
   bool filter_shades = false;
   // Whether, on several threads, stages 2 to 5 may run by regions
-  // (RegionSplit, region_count): a filtered draw of at least
+  // (RegionSplit, region_count): a filled draw of at least
   // region_min_triangles triangles of 4 pixels of the framebuffer or more
   // each, on at most 32 rows of tiles. Set-up then writes a record for most
   // triangles, and moving those between cores costs more than every
-  // region's pass of the filter; in denser meshes most triangles cover no
-  // pixel centre and leave no record, and the repeated pass costs more (a
+  // region's pass over them; in denser meshes most triangles cover no pixel
+  // centre and leave no record, and the repeated pass costs more (a
   // 1.1M-triangle model 4 % and a 2M-triangle terrain 14 % slower at 1920 x
   // 1080 by regions, measured).
   bool regions_pay = false;

@@ -70,33 +70,41 @@ Mesh sweeping_ranges(int count) {
 
 // Added up with GL_ONE, GL_ONE, each pixel counts the fragments that reach
 // it whatever their order: a primitive that straddles two regions and is
-// drawn by both, or by neither, changes a count.
+// drawn by both, or by neither, changes a count. With 8,000 vertices a range
+// the SIMD triangle filter takes the triangles (one per 5 pixels); with
+// 5,000 (one per 8.5) the general path does.
 TEST(RegionSplit, EveryPrimitiveDrawnOnceWhateverTheRegions) {
-  const Mesh mesh = sweeping_ranges(8000);
   DrawState state;
   state.projection = glm::ortho(0.0f, float(width), 0.0f, float(height), -1.0f, 1.0f);
   state.viewport = {0, 0, width, height};
   state.blend.enabled = true;
   state.blend.source = BlendFactor::one;
   state.blend.destination = BlendFactor::one;
-  auto draw_on = [&](unsigned threads) {
-    auto fb = Framebuffer::create(width, height);
-    EXPECT_TRUE(fb);
-    fb->clear({0, 0, 0, 1});
-    draw(*fb, state, mesh, threads);
-    return fb->resolve(4).samples;
-  };
   auto probe = Framebuffer::create(width, height);
   ASSERT_TRUE(probe);
-  EXPECT_EQ(regions_for(*probe, state, mesh, 1), 0u);
-  for (unsigned threads = 2; threads <= 4; ++threads) EXPECT_EQ(regions_for(*probe, state, mesh, threads), threads);
-  EXPECT_EQ(regions_for(*probe, state, mesh, 5), 0u) << "five regions need ten rows of tiles";
+  for (const int count : {8000, 5000}) {
+    const Mesh mesh = sweeping_ranges(count);
+    auto draw_on = [&](unsigned threads) {
+      auto fb = Framebuffer::create(width, height);
+      EXPECT_TRUE(fb);
+      fb->clear({0, 0, 0, 1});
+      draw(*fb, state, mesh, threads);
+      return fb->resolve(4).samples;
+    };
+    const bool filtered = detail::plan_draw(*probe, state, view_of(mesh), mesh.ranges).filter_triangles;
+    EXPECT_EQ(filtered, count == 8000) << count << " vertices a range";
+    EXPECT_EQ(regions_for(*probe, state, mesh, 1), 0u);
+    for (unsigned threads = 2; threads <= 4; ++threads)
+      EXPECT_EQ(regions_for(*probe, state, mesh, threads), threads) << count << " vertices a range";
+    EXPECT_EQ(regions_for(*probe, state, mesh, 5), 0u) << "five regions need ten rows of tiles";
 
-  const std::vector<std::uint8_t> expected = draw_on(1);
-  std::size_t counted = 0;
-  for (std::size_t i = 0; i < expected.size(); i += 4) counted += expected[i] > 0 && expected[i] < 255;
-  EXPECT_GT(counted, std::size_t(width * height / 3));
-  for (const unsigned threads : {2u, 3u, 4u, 5u}) EXPECT_EQ(draw_on(threads), expected) << threads << " threads";
+    const std::vector<std::uint8_t> expected = draw_on(1);
+    std::size_t counted = 0;
+    for (std::size_t i = 0; i < expected.size(); i += 4) counted += expected[i] > 0 && expected[i] < 255;
+    EXPECT_GT(counted, std::size_t(width * height / 4));
+    for (const unsigned threads : {2u, 3u, 4u, 5u})
+      EXPECT_EQ(draw_on(threads), expected) << threads << " threads, " << count << " vertices a range";
+  }
 }
 
 // A lit, depth-tested sphere of 32,768 triangles, cleared first by the draw
