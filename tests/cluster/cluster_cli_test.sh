@@ -34,11 +34,22 @@ done
 
 # Killed and resumed: larger frames, one thread per rank, so that frames appear
 # one by one; enough of them that a fast build on a loaded machine, whose look
-# below may wait for a core, cannot finish the run between two looks.
+# below may wait for a core, cannot finish the run between two looks. The
+# frames are made larger until the uninterrupted run takes 2 s (a Release
+# build draws 160 x 120 ones in a tenth of the sanitizer build's time).
 kill_frames=32
-kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size 160x120 --frames $kill_frames --threads 1)
-mkdir -p "$out/whole" "$out/killed"
-one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
+width=160 height=120
+for _ in 1 2 3; do
+  kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size "${width}x$height" --frames $kill_frames
+    --threads 1)
+  rm -rf "$out/whole"
+  mkdir -p "$out/whole"
+  started=$(date +%s%N)
+  one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
+  (($(date +%s%N) - started >= 2000000000)) && break
+  width=$((width * 2)) height=$((height * 2))
+done
+mkdir -p "$out/killed"
 # Frames are handed out deepest first, and the deep ones take the longest: the
 # run is stopped once the first two exist, while the next deep frames still
 # render, so that a fast machine cannot finish the run between two looks.

@@ -32,27 +32,46 @@ def python_ticks_during(call):
     return ticks, elapsed, result["value"]
 
 
+def long_mandelbrot(scale):
+    return lambda: glint.mandelbrot(size=(400 * scale, 300), zoom="3", iterations=20000, threads=1)
+
+
+def slow_enough(make_call, seconds):
+    """make_call(scale)'s call for the least scale of 1, 2, 4 ... 32 that takes
+    `seconds` alone on this build (a Release build draws in a fraction of
+    the sanitizer build's time), and its result."""
+    scale = 1
+    while True:
+        call = make_call(scale)
+        started = time.perf_counter()
+        value = call()
+        if time.perf_counter() - started >= seconds or scale == 32:
+            return call, value
+        scale *= 2
+
+
 @pytest.mark.parametrize("name", ["render", "mandelbrot", "terrain"])
 def test_python_runs_during_a_long_call(source_dir, name):
-    calls = {
-        "render": lambda: glint.render(source_dir / SCENE, size=(400, 300), samples=4, threads=1),
-        "mandelbrot": lambda: glint.mandelbrot(size=(400, 300), zoom="3", iterations=20000, threads=1),
-        "terrain": lambda: glint.terrain("spectral", 2.2, 1024, 5, threads=1),
+    makers = {
+        "render": lambda scale: lambda: glint.render(source_dir / SCENE, size=(400 * scale, 300), samples=4,
+                                                     threads=1),
+        "mandelbrot": long_mandelbrot,
+        "terrain": lambda scale: lambda: glint.terrain("spectral", 2.2, 1024, 5, threads=1),
     }
-    ticks, elapsed, _ = python_ticks_during(calls[name])
+    call, _ = slow_enough(makers[name], 0.1)
+    ticks, elapsed, _ = python_ticks_during(call)
     assert elapsed > 0.05, "the call is too short to tell"
     # With the GIL held, the main thread would stand still until the call returned.
     assert ticks > 1000 * elapsed
 
 
 def test_two_threads_render_at_once(source_dir):
-    def long_call():
-        return glint.mandelbrot(size=(400, 300), zoom="3", iterations=20000, threads=1)
+    long_call, long_alone = slow_enough(long_mandelbrot, 0.2)
 
     def short_call():
         return glint.render(source_dir / SCENE, size=(100, 75), threads=1)
 
-    alone = [long_call(), short_call()]
+    alone = [long_alone, short_call()]
     results, finished = [None, None], []
     started = threading.Event()
 

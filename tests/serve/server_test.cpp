@@ -28,9 +28,10 @@ using Clock = std::chrono::steady_clock;
 using test::run_glint;
 using test::scratch_path;
 
-// A view whose pixels near the boundary run to a million iterations: many
-// seconds of work, for the tests that cancel it.
-const std::string slow_view = "re=-0.75&im=0.1&zoom=50&iterations=1000000&size=512x512";
+// A view whose pixels near the boundary run to a million iterations, at the
+// largest size a server takes by default: seconds of work even in a Release
+// build on two cores (2 s measured), for the tests that stop or cancel it.
+const std::string slow_view = "re=-0.75&im=0.1&zoom=50&iterations=1000000&size=2048x2048";
 
 std::unique_ptr<Server> start_server(ServerOptions options = {}) {
   options.port = 0;
@@ -228,10 +229,21 @@ TEST(ServeEndpoints, StreamSendsTilesAsTheyFinishThenThePicture) {
   auto server = start_server();
   ASSERT_TRUE(server);
   httplib::Client client = client_for(*server);
-  const int width = 200, height = 136;
+  const std::string location = "re=-0.7436438870371587&im=0.1318259042053119&zoom=1e12&iterations=3000&size=";
+  // Tiles are sent from stream_tile_delay after the preview on: the picture
+  // must take longer than that, so it is drawn larger where this build draws
+  // fast (a Release build in a tenth of the sanitizer build's time).
+  int width = 200, height = 136;
+  for (int scale = 1; scale < 4; ++scale) {
+    const auto start = Clock::now();
+    auto timed = client.Get("/api/mandelbrot.png?" + location + std::to_string(width) + "x" + std::to_string(height));
+    ASSERT_TRUE(timed);
+    if (std::chrono::duration<double>(Clock::now() - start).count() >= 0.3) break;
+    width = 200 * (scale + 1);
+    height = 136 * (scale + 1);
+  }
   for (const std::string coloring : {"&bands=1", ""}) {
-    const std::string view = "re=-0.7436438870371587&im=0.1318259042053119&zoom=1e12&iterations=3000&size=" +
-                             std::to_string(width) + "x" + std::to_string(height) + coloring;
+    const std::string view = location + std::to_string(width) + "x" + std::to_string(height) + coloring;
     auto response = client.Get("/api/mandelbrot.stream?" + view);
     ASSERT_TRUE(response);
     ASSERT_EQ(response->status, 200);
