@@ -56,7 +56,7 @@ def test_python_runs_during_a_long_call(source_dir, name):
         "render": lambda scale: lambda: glint.render(source_dir / SCENE, size=(400 * scale, 300), samples=4,
                                                      threads=1),
         "mandelbrot": long_mandelbrot,
-        "terrain": lambda scale: lambda: glint.terrain("spectral", 2.2, 1024, 5, threads=1),
+        "terrain": lambda scale: lambda: glint.terrain("spectral", 2.2, 1024 * min(scale, 8), 5, threads=1),
     }
     call, _ = slow_enough(makers[name], 0.1)
     ticks, elapsed, _ = python_ticks_during(call)
