@@ -347,6 +347,8 @@ std::span<const ScreenWork> run_primitive_stage(const DrawPlan& plan, const Draw
     Corner window[max_clipped_corners];
     glm::vec4 clipped_positions[max_clipped_corners];
     for (std::size_t piece = first_piece; piece < end_piece; ++piece) {
+      // A region goes through every piece: the flag is looked at once a piece, as a chunk's once a chunk.
+      if (regions.count != 0 && stopped(cancel)) break;
       const geometry::PrimitiveRange& range = ranges[pieces[piece].range];
       const std::uint32_t* idx = mesh.indices.data() + range.first;
       const std::uint32_t n = range.count;

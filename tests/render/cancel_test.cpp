@@ -18,6 +18,8 @@
 #include <glint/render/lighting.h>
 #include <glint/render/pipeline.h>
 
+#include "../../src/render/stages.h"
+
 namespace glint::render {
 namespace {
 
@@ -181,24 +183,11 @@ bool same_tile(const Framebuffer& fb, const Framebuffer& reference, int tx, int 
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Layers of full-screen quads, enough for the whole draw to take about half
-// a second on this build and machine; the flag is set a quarter of the way
-// through, while tiles are being rasterized.
-TEST(DrawCancel, AFlagSetDuringTheDrawStopsItBetweenTiles) {
-  constexpr int width = 512, height = 512;
-  const DrawState state = blending_state(width, height);
-  int layers = 1;
-  double whole_seconds = 0;
-  for (;;) {
-    Framebuffer fb = cleared(width, height);
-    const Mesh mesh = blended_layers(layers, width, height);
-    const Clock::time_point start = Clock::now();
-    draw(fb, state, mesh, 2);
-    whole_seconds = seconds_since(start);
-    if (whole_seconds >= 0.5 || layers >= 4096) break;
-    layers = std::min(4096, int(layers * std::clamp(0.6 / std::max(whole_seconds, 1e-3), 2.0, 16.0)));
-  }
-  const Mesh mesh = blended_layers(layers, width, height);
+// Draws `mesh` whole, then again with the flag set a quarter of
+// `whole_seconds` in: the draw must stop long before the whole, every tile
+// either drawn whole or left as it was, and its buffers as a draw that ran
+// to its end would leave them.
+void expect_stops_between_tiles(const DrawState& state, const Mesh& mesh, int width, int height, double whole_seconds) {
   Framebuffer whole = cleared(width, height);
   draw(whole, state, mesh, 2);
   const Framebuffer untouched = cleared(width, height);
@@ -219,7 +208,7 @@ TEST(DrawCancel, AFlagSetDuringTheDrawStopsItBetweenTiles) {
 
   ASSERT_FALSE(drawn.ok()) << "the draw ended before the flag was set";
   EXPECT_EQ(drawn.error().message(), "cancelled");
-  EXPECT_LT(seconds, 0.6 * whole_seconds) << layers << " layers, the whole draw took " << whole_seconds << " s";
+  EXPECT_LT(seconds, 0.6 * whole_seconds) << "the whole draw took " << whole_seconds << " s";
   int drawn_tiles = 0, left_tiles = 0;
   for (int ty = 0; ty < height / tile; ++ty)
     for (int tx = 0; tx < width / tile; ++tx) {
@@ -237,6 +226,69 @@ TEST(DrawCancel, AFlagSetDuringTheDrawStopsItBetweenTiles) {
   const std::atomic<bool> never{false};
   EXPECT_TRUE(draw(again, state, mesh, 2, mesh.ranges, never).ok());
   EXPECT_EQ(planes(again), planes(whole));
+}
+
+// Layers of full-screen quads, enough for the whole draw to take about half
+// a second on this build and machine; the flag is set a quarter of the way
+// through, while tiles are being rasterized.
+TEST(DrawCancel, AFlagSetDuringTheDrawStopsItBetweenTiles) {
+  constexpr int width = 512, height = 512;
+  const DrawState state = blending_state(width, height);
+  int layers = 1;
+  double whole_seconds = 0;
+  for (;;) {
+    Framebuffer fb = cleared(width, height);
+    const Mesh mesh = blended_layers(layers, width, height);
+    const Clock::time_point start = Clock::now();
+    draw(fb, state, mesh, 2);
+    whole_seconds = seconds_since(start);
+    if (whole_seconds >= 0.5 || layers >= 4096) break;
+    layers = std::min(4096, int(layers * std::clamp(0.6 / std::max(whole_seconds, 1e-3), 2.0, 16.0)));
+  }
+  expect_stops_between_tiles(state, blended_layers(layers, width, height), width, height, whole_seconds);
+}
+
+// 8,192 blended bands across the framebuffer at random heights (16,384
+// triangles of 4 pixels or more each): on two threads the draw runs by
+// regions of tile rows (src/render/stages.h), each region's thread looking
+// at the flag once a piece of its set-up and once a tile. The bands are
+// made taller until the whole draw takes half a second.
+Mesh blended_bands(int bands, int band_height, int width, int height) {
+  Mesh mesh;
+  std::uint32_t seed = 13;
+  mesh.begin(Primitive::quads);
+  for (int band = 0; band < bands; ++band) {
+    const glm::vec4 color(uniform(seed), uniform(seed), uniform(seed), 0.25f);
+    const float bottom = uniform(seed) * float(height - band_height);
+    for (const glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+      mesh.positions.push_back({corner.x * float(width), bottom + corner.y * float(band_height), 0});
+      mesh.colors.push_back(color);
+      mesh.indices.push_back(std::uint32_t(mesh.positions.size() - 1));
+    }
+  }
+  mesh.ranges.back().count = std::uint32_t(mesh.indices.size());
+  return mesh;
+}
+
+TEST(DrawCancel, ARegionDrawStopsBetweenTilesToo) {
+  constexpr int width = 512, height = 512, bands = 8192;
+  const DrawState state = blending_state(width, height);
+  int band_height = 8;
+  double whole_seconds = 0;
+  for (;;) {
+    Framebuffer fb = cleared(width, height);
+    const Mesh mesh = blended_bands(bands, band_height, width, height);
+    const Clock::time_point start = Clock::now();
+    draw(fb, state, mesh, 2);
+    whole_seconds = seconds_since(start);
+    if (whole_seconds >= 0.5 || band_height >= height) break;
+    band_height = std::min(height, band_height * 2);
+  }
+  const Mesh mesh = blended_bands(bands, band_height, width, height);
+  const Framebuffer probe = cleared(width, height);
+  const MeshView view{mesh.positions, mesh.normals, mesh.texcoords, mesh.colors, mesh.indices, {}, {}};
+  ASSERT_EQ(detail::region_count(detail::plan_draw(probe, state, view, mesh.ranges), 2), 2u);
+  expect_stops_between_tiles(state, mesh, width, height, whole_seconds);
 }
 
 }  // namespace
