@@ -301,7 +301,10 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads, 
     length /= std::sqrt(3.0);
     std::vector<std::array<std::uint32_t, 3>> next;
     next.reserve(triangles.size() * 3);
-    for (const auto& t : triangles) {
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+      // The last levels take most of the time: the flag is looked at every 65,536 triangles.
+      if ((k & 0xffff) == 0 && stopped(cancel)) return flat_field(options.size);
+      const auto& t = triangles[k];
       // Barycentric weights near (1/3, 1/3, 1/3): "a point near the centre".
       double w[3];
       for (double& weight : w) weight = 1 + 0.5 * (random.uniform() - 0.5);
@@ -322,6 +325,7 @@ Heightfield course_triangle_terrain(const TerrainOptions& options, int threads, 
   // Rows in parallel: each row takes the triangles whose y range covers it.
   std::vector<std::vector<std::uint32_t>> by_row(std::size_t(options.size));
   for (std::uint32_t i = 0; i < triangles.size(); ++i) {
+    if ((i & 0xffff) == 0 && stopped(cancel)) return field;
     const auto& t = triangles[i];
     const double low = std::min({vertices[t[0]].y, vertices[t[1]].y, vertices[t[2]].y}) * last;
     const double high = std::max({vertices[t[0]].y, vertices[t[1]].y, vertices[t[2]].y}) * last;
