@@ -35,18 +35,20 @@ done
 # Killed and resumed: larger frames, one thread per rank, so that frames appear
 # one by one; enough of them that a fast build on a loaded machine, whose look
 # below may wait for a core, cannot finish the run between two looks. The
-# frames are made larger until the uninterrupted run takes 2 s (a Release
-# build draws 160 x 120 ones in a tenth of the sanitizer build's time).
+# frames are made larger until the uninterrupted run takes 2 s of CPU (a
+# Release build draws 160 x 120 ones in a tenth of the sanitizer build's
+# time; CPU time, which other tests running beside this one do not stretch).
 kill_frames=32
 width=160 height=120
+children_cpu_ticks() { awk '{print $16 + $17}' "/proc/$$/stat"; }
 for _ in 1 2 3; do
   kill_view=(mandelbrot --re "$re" --im "$im" --zoom 1e12 --iterations 3000 --size "${width}x$height" --frames $kill_frames
     --threads 1)
   rm -rf "$out/whole"
   mkdir -p "$out/whole"
-  started=$(date +%s%N)
+  ticks_before=$(children_cpu_ticks)
   one_process "${kill_view[@]}" -q -o "$out/whole/f.png" || fail "uninterrupted run: exit $?"
-  (($(date +%s%N) - started >= 2000000000)) && break
+  (($(children_cpu_ticks) - ticks_before >= 2 * $(getconf CLK_TCK))) && break
   width=$((width * 2)) height=$((height * 2))
 done
 mkdir -p "$out/killed"
