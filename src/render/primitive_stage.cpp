@@ -151,11 +151,7 @@ void add_small_setup(ScreenWork& work, const FilterBlock& block, int slot) {
   for (int c = 0; c < 4; ++c)
     t.color[c] = {block.planes[6 + 3 * c][s], block.planes[7 + 3 * c][s], block.planes[8 + 3 * c][s]};
   work.small.push_back(t);
-  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
-    if (!in_rows(work.row_mask, ty)) continue;
-    for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
-      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
-  }
+  bin_box(work, x0, y0, x1, y1, index);
 }
 
 }  // namespace

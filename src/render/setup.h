@@ -55,15 +55,21 @@ inline void set_edges(TriangleSetup& t, const std::int64_t fx[3], const std::int
   }
 }
 
+// Lists primitive `index` in the bins of the tiles (of work.row_mask's rows)
+// that the pixel box x0..x1, y0..y1 meets.
+inline void bin_box(ScreenWork& work, int x0, int y0, int x1, int y1, std::uint32_t index) {
+  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
+    if (!in_rows(work.row_mask, ty)) continue;
+    for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
+      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
+  }
+}
+
 // Stores a set-up triangle (its planes already stored) and lists it in the bins of the tiles its box meets.
 inline void bin_triangle(ScreenWork& work, const TriangleSetup& t) {
   const auto index = std::uint32_t(work.triangles.size());
   work.triangles.push_back(t);
-  for (int ty = t.y0 / tile_size; ty <= t.y1 / tile_size; ++ty) {
-    if (!in_rows(work.row_mask, ty)) continue;
-    for (int tx = t.x0 / tile_size; tx <= t.x1 / tile_size; ++tx)
-      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
-  }
+  bin_box(work, t.x0, t.y0, t.x1, t.y1, index);
 }
 
 // Sets up one window-space triangle (any winding) and bins it, or its
@@ -234,11 +240,7 @@ inline void add_linear(ScreenWork& work, const Framebuffer& fb, const ScreenPrim
   if (x0 > x1 || y0 > y1 || !meets_rows(work.row_mask, y0 / tile_size, y1 / tile_size)) return;
   const auto index = std::uint32_t(work.linear.size()) | linear_flag;
   work.linear.push_back(p);
-  for (int ty = y0 / tile_size; ty <= y1 / tile_size; ++ty) {
-    if (!in_rows(work.row_mask, ty)) continue;
-    for (int tx = x0 / tile_size; tx <= x1 / tile_size; ++tx)
-      work.bins[std::size_t(ty * work.tiles_x + tx)].push_back(index);
-  }
+  bin_box(work, x0, y0, x1, y1, index);
 }
 
 // Empties a chunk's buffers, keeping their capacity, so that many small

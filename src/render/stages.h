@@ -379,8 +379,8 @@ VertexRecords run_vertex_stage(const DrawPlan& plan, const DrawState& state, con
 // draw's primitives, in submission order, and keeps those that meet its
 // rows). A fine mesh's set-up records, written by one core and read by
 // another when chunks and tiles go to any thread, cost more in the moving
-// (on two cores, a third of the lit sphere's frame) than setting up twice
-// the few triangles that straddle two regions' rows.
+// (the lit sphere's two-thread frame went from 9.4 to 8.0 ms by regions)
+// than setting up twice the few triangles that straddle two regions' rows.
 struct RegionSplit {
   unsigned count = 0;  // 0: chunks, then tiles, each on any thread
   // Rasterizes a region's work (run_raster_rows), on the thread that set it up.
