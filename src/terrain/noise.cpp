@@ -1,13 +1,13 @@
 // Gradient noise and fBm: the scalar reference, option checks, the octave plan
 // and the public entry points (the batch ones hand over to noise_simd.cpp).
 //
-// Compiled with -ffp-contract=off: every product is rounded before it is
-// added, as in the SIMD kernels, so the two agree bit for bit.
+// Compiled with -ffp-contract=off: the only fused multiply-adds are the
+// std::fma calls, each matched by one in the SIMD kernels, so the two agree
+// bit for bit.
 
 #include <glint/terrain/noise.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -23,42 +23,38 @@ namespace {
 
 using detail::lattice_hash;
 
-// The kernel's contribution of one corner, given the gradient's dot product.
-float kernel(float dx, float dy, float dot) {
-  float t = (detail::kernel_radius_squared - dx * dx) - dy * dy;
-  t = t > 0.0f ? t : 0.0f;  // t is never NaN or -0 here, so this is also max(t, 0)
-  const float t2 = t * t;
-  return (t2 * t2) * dot;
+// r0^2 - d^2 for the offset d from a corner (negative outside the kernel).
+float falloff(float dx, float dy) { return std::fma(-dy, dy, std::fma(-dx, dx, detail::kernel_radius_squared)); }
+float falloff(float dx, float dy, float dz) {
+  return std::fma(-dz, dz, std::fma(-dy, dy, std::fma(-dx, dx, detail::kernel_radius_squared)));
 }
 
-float kernel(float dx, float dy, float dz, float dot) {
-  float t = ((detail::kernel_radius_squared - dx * dx) - dy * dy) - dz * dz;
-  t = t > 0.0f ? t : 0.0f;  // t is never NaN or -0 here, so this is also max(t, 0)
+// The kernel's weight (r0^2 - d^2)^4 inside its radius, 0 outside.
+float kernel_weight(float falloff) {
+  const float t = falloff > 0.0f ? falloff : 0.0f;  // never NaN or -0 here, so this is also max(t, 0)
   const float t2 = t * t;
-  return (t2 * t2) * dot;
+  return t2 * t2;
 }
 
-// The integer lattice coordinate, offset by a constant (see lattice_magic).
-std::uint32_t lattice_bits(float cell) { return std::bit_cast<std::uint32_t>(cell + detail::lattice_magic); }
+// The integral cell (|cell| < 2^22) as an integer, as the hash takes it.
+std::uint32_t lattice_bits(float cell) { return static_cast<std::uint32_t>(static_cast<std::int32_t>(cell)); }
 
 float flip_if(bool flip, float v) { return flip ? -v : v; }
 
-// Bit 29 swaps the axes, bits 31 and 30 give the signs.
+// Bit 29 swaps the axes, bits 31 and 30 give the signs: +-major +- a * minor.
 float gradient_dot_2d(std::uint32_t hash, float dx, float dy) {
   const bool swap = (hash & 0x20000000u) != 0;
   const float major = swap ? dy : dx;
   const float minor = swap ? dx : dy;
-  return flip_if((hash & 0x80000000u) != 0, major) +
-         flip_if((hash & 0x40000000u) != 0, minor * detail::gradient_2d_minor);
+  return std::fma(flip_if((hash & 0x40000000u) != 0, detail::gradient_2d_minor), minor,
+                  flip_if((hash & 0x80000000u) != 0, major));
 }
 
-// Perlin's twelve cube-edge gradients from the top four bits (four of them
-// twice); bits 28 and 29 give the signs.
+// The reflected gradient of the top four bits (noise_internal.h).
 float gradient_dot_3d(std::uint32_t hash, float dx, float dy, float dz) {
   const std::uint32_t top = hash >> 28;
-  const float u = top < 8 ? dx : dy;
-  const float v = top < 4 ? dy : ((top | 2u) == 14 ? dx : dz);
-  return flip_if((hash & 0x10000000u) != 0, u) + flip_if((hash & 0x20000000u) != 0, v);
+  const detail::GradientTable3& g = detail::reflected_gradients_3d;
+  return std::fma(g.z[top], dz, std::fma(g.y[top], dy, g.x[top] * dx));
 }
 
 // Skewing is linear, so fBm skews each point once and scales the skewed
@@ -105,12 +101,14 @@ float simplex_2d(float u, float v, std::uint32_t seed) {
   const std::uint32_t h1 = lattice_hash(seed, lower ? px1 : px, lower ? py : py1);
   const std::uint32_t h2 = lattice_hash(seed, px1, py1);
 
-  const float n0 = kernel(x0, y0, gradient_dot_2d(h0, x0, y0));
-  const float n1 = kernel(x1, y1, gradient_dot_2d(h1, x1, y1));
-  const float n2 = kernel(x2, y2, gradient_dot_2d(h2, x2, y2));
-  return (n0 + n1) + n2;
+  const float n = kernel_weight(falloff(x0, y0)) * gradient_dot_2d(h0, x0, y0);
+  const float n01 = std::fma(kernel_weight(falloff(x1, y1)), gradient_dot_2d(h1, x1, y1), n);
+  return std::fma(kernel_weight(falloff(x2, y2)), gradient_dot_2d(h2, x2, y2), n01);
 }
 
+// In offsets reflected through the plane x + y + z = 0 (FastNoise2's
+// formulation, see noise_internal.h), where the corners lie 0, +-1 and 1/2
+// from the first one along each axis.
 float simplex_3d(float u, float v, float w, std::uint32_t seed) {
   const float cell_x = std::floor(u);
   const float cell_y = std::floor(v);
@@ -118,10 +116,10 @@ float simplex_3d(float u, float v, float w, std::uint32_t seed) {
   const float a = u - cell_x;
   const float b = v - cell_y;
   const float c = w - cell_z;
-  const float t = ((a + b) + c) * detail::unskew_3d;
-  const float x0 = a - t;
-  const float y0 = b - t;
-  const float z0 = c - t;
+  const float sum = (a + b) + c;
+  const float x0 = std::fma(sum, detail::reflected_unskew_3d, a);
+  const float y0 = std::fma(sum, detail::reflected_unskew_3d, b);
+  const float z0 = std::fma(sum, detail::reflected_unskew_3d, c);
   // The simplex is picked by the order of a, b, c: the second corner steps
   // along the largest, the third along the two largest.
   const bool x_ge_y = a >= b;
@@ -133,15 +131,15 @@ float simplex_3d(float u, float v, float w, std::uint32_t seed) {
   const bool i2 = x_ge_y || x_ge_z;
   const bool j2 = !x_ge_y || y_ge_z;
   const bool k2 = !x_ge_z || !y_ge_z;
-  const float x1 = x0 + (i1 ? detail::unskew_3d_minus_one : detail::unskew_3d);
-  const float y1 = y0 + (j1 ? detail::unskew_3d_minus_one : detail::unskew_3d);
-  const float z1 = z0 + (k1 ? detail::unskew_3d_minus_one : detail::unskew_3d);
-  const float x2 = x0 + (i2 ? detail::two_unskew_3d_minus_one : detail::two_unskew_3d);
-  const float y2 = y0 + (j2 ? detail::two_unskew_3d_minus_one : detail::two_unskew_3d);
-  const float z2 = z0 + (k2 ? detail::two_unskew_3d_minus_one : detail::two_unskew_3d);
-  const float x3 = x0 + detail::three_unskew_3d_minus_one;
-  const float y3 = y0 + detail::three_unskew_3d_minus_one;
-  const float z3 = z0 + detail::three_unskew_3d_minus_one;
+  const float x3 = x0 + detail::reflected_last_corner;
+  const float y3 = y0 + detail::reflected_last_corner;
+  const float z3 = z0 + detail::reflected_last_corner;
+  const float x1 = i1 ? x3 - 1.0f : x3;
+  const float y1 = j1 ? y3 - 1.0f : y3;
+  const float z1 = k1 ? z3 - 1.0f : z3;
+  const float x2 = i2 ? x0 : x0 + 1.0f;
+  const float y2 = j2 ? y0 : y0 + 1.0f;
+  const float z2 = k2 ? z0 : z0 + 1.0f;
 
   const std::uint32_t px = lattice_bits(cell_x) * detail::prime_x;
   const std::uint32_t py = lattice_bits(cell_y) * detail::prime_y;
@@ -154,11 +152,13 @@ float simplex_3d(float u, float v, float w, std::uint32_t seed) {
   const std::uint32_t h2 = lattice_hash(seed, i2 ? px1 : px, j2 ? py1 : py, k2 ? pz1 : pz);
   const std::uint32_t h3 = lattice_hash(seed, px1, py1, pz1);
 
-  const float n0 = kernel(x0, y0, z0, gradient_dot_3d(h0, x0, y0, z0));
-  const float n1 = kernel(x1, y1, z1, gradient_dot_3d(h1, x1, y1, z1));
-  const float n2 = kernel(x2, y2, z2, gradient_dot_3d(h2, x2, y2, z2));
-  const float n3 = kernel(x3, y3, z3, gradient_dot_3d(h3, x3, y3, z3));
-  return ((n0 + n1) + n2) + n3;
+  const float falloff0 = falloff(x0, y0, z0);
+  // |d3|^2 = |d0|^2 + (x0 + y0 + z0) + 3/4, and x0 + y0 + z0 = -sum / 2.
+  const float falloff3 = falloff0 - std::fma(sum, detail::reflected_unskew_3d, detail::reflected_last_corner_distance);
+  const float n = kernel_weight(falloff0) * gradient_dot_3d(h0, x0, y0, z0);
+  const float n01 = std::fma(kernel_weight(falloff(x1, y1, z1)), gradient_dot_3d(h1, x1, y1, z1), n);
+  const float n012 = std::fma(kernel_weight(falloff(x2, y2, z2)), gradient_dot_3d(h2, x2, y2, z2), n01);
+  return std::fma(kernel_weight(falloff3), gradient_dot_3d(h3, x3, y3, z3), n012);
 }
 
 bool within_limit(float v) { return std::fabs(v) < detail::coordinate_limit; }
@@ -187,16 +187,26 @@ detail::OctavePlan make_plan(const FbmOptions& options, float scale) {
     frequency = frequency * options.lacunarity;
     amplitude = amplitude * options.gain;
   }
+  plan.frequencies_double = options.lacunarity == 2.0f;
   return plan;
 }
 
 float fbm_2d_point(const detail::OctavePlan& plan, float x, float y) {
   if (!within_limit(x * plan.highest_frequency) || !within_limit(y * plan.highest_frequency)) return 0.0f;
   const Skewed2 p = skew(x, y);
+  float u = p.u * plan.frequency[0];
+  float v = p.v * plan.frequency[0];
   float sum = 0.0f;
   for (int i = 0; i < plan.count; ++i) {
-    const float f = plan.frequency[i];
-    sum = sum + plan.weight[i] * simplex_2d(p.u * f, p.v * f, plan.seed[i]);
+    if (!plan.frequencies_double) {
+      u = p.u * plan.frequency[i];
+      v = p.v * plan.frequency[i];
+    }
+    sum = std::fma(plan.weight[i], simplex_2d(u, v, plan.seed[i]), sum);
+    if (plan.frequencies_double) {
+      u = u + u;
+      v = v + v;
+    }
   }
   return sum;
 }
@@ -206,10 +216,22 @@ float fbm_3d_point(const detail::OctavePlan& plan, float x, float y, float z) {
       !within_limit(z * plan.highest_frequency))
     return 0.0f;
   const Skewed3 p = skew(x, y, z);
+  float u = p.u * plan.frequency[0];
+  float v = p.v * plan.frequency[0];
+  float w = p.w * plan.frequency[0];
   float sum = 0.0f;
   for (int i = 0; i < plan.count; ++i) {
-    const float f = plan.frequency[i];
-    sum = sum + plan.weight[i] * simplex_3d(p.u * f, p.v * f, p.w * f, plan.seed[i]);
+    if (!plan.frequencies_double) {
+      u = p.u * plan.frequency[i];
+      v = p.v * plan.frequency[i];
+      w = p.w * plan.frequency[i];
+    }
+    sum = std::fma(plan.weight[i], simplex_3d(u, v, w, plan.seed[i]), sum);
+    if (plan.frequencies_double) {
+      u = u + u;
+      v = v + v;
+      w = w + w;
+    }
   }
   return sum;
 }

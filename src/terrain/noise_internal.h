@@ -1,8 +1,9 @@
 #pragma once
 // Shared by the scalar reference (noise.cpp) and the SIMD kernels
 // (noise_simd.cpp): the lattice constants, the hash and the per-octave plan.
-// Both files spell out the same operations in the same order, so the two agree
-// bit for bit; the constants live here so that they are the same floats.
+// Both files spell out the same operations in the same order (the same fused
+// multiply-adds), so the two agree bit for bit; the constants live here so
+// that they are the same floats.
 
 #include <cstddef>
 #include <cstdint>
@@ -18,11 +19,19 @@ inline constexpr float unskew_2d = 0.21132486540518711775f;
 inline constexpr float unskew_2d_minus_one = unskew_2d - 1.0f;
 inline constexpr float two_unskew_2d_minus_one = 2.0f * unskew_2d - 1.0f;
 inline constexpr float skew_3d = 1.0f / 3.0f;
-inline constexpr float unskew_3d = 1.0f / 6.0f;
-inline constexpr float unskew_3d_minus_one = unskew_3d - 1.0f;
-inline constexpr float two_unskew_3d = 2.0f * unskew_3d;
-inline constexpr float two_unskew_3d_minus_one = 2.0f * unskew_3d - 1.0f;
-inline constexpr float three_unskew_3d_minus_one = 3.0f * unskew_3d - 1.0f;
+
+// 3D offsets are taken reflected through the plane x + y + z = 0, R(d) =
+// d - (2/3) (d . 1) 1 (FastNoise2's formulation). R keeps lengths and dot
+// products, so with each gradient g replaced by R(g) the noise is the same
+// function; and where the unskewed offsets from the cell's four corners are
+// d0, d0 - e_i + G, d0 - e_i - e_j + 2G and d0 - 1 + 3G (G = 1/6), the
+// reflected ones are d0' = f - (f . 1) / 2 for the cell fraction f, then
+// d0' + 1/2 - e_i, d0' + 1 - e_i - e_j and d0' + 1/2: each corner an add or
+// none per axis. |d3'|^2 = |d0'|^2 + (d0' . 1) + 3/4, which gives the last
+// corner's kernel from the first one's.
+inline constexpr float reflected_unskew_3d = -0.5f;
+inline constexpr float reflected_last_corner = 0.5f;
+inline constexpr float reflected_last_corner_distance = 0.75f;
 
 // Squared radius of the kernel (r0^2 - d^2)^4: 0.5 is the largest that keeps
 // every kernel inside the simplices around its corner, so the sum is continuous.
@@ -31,6 +40,30 @@ inline constexpr float kernel_radius_squared = 0.5f;
 // 2D gradients are (+-1, +-a) and (+-a, +-1) with a = tan(pi / 8): eight
 // directions 45 degrees apart, none along an axis.
 inline constexpr float gradient_2d_minor = 0.41421356237309504880f;
+
+// Perlin's twelve cube-edge gradients (four of them twice), indexed by a
+// hash's top four bits, reflected as above: an edge g with g . 1 = 0 stays
+// as it is, one with g . 1 = +-2 becomes g -+ 4/3 (components +-1/3, +-4/3).
+struct GradientTable3 {
+  alignas(64) float x[16], y[16], z[16];
+};
+
+constexpr GradientTable3 make_reflected_gradients_3d() {
+  GradientTable3 table{};
+  for (int top = 0; top < 16; ++top) {
+    // Components u and v are picked by top < 8, top < 4 and (top | 2) == 14; bits 0 and 1 give their signs.
+    double g[3] = {0.0, 0.0, 0.0};
+    g[top < 8 ? 0 : 1] = (top & 1) ? -1.0 : 1.0;
+    g[top < 4 ? 1 : ((top | 2) == 14 ? 0 : 2)] = (top & 2) ? -1.0 : 1.0;
+    const double reflect = 2.0 / 3.0 * (g[0] + g[1] + g[2]);
+    table.x[top] = static_cast<float>(g[0] - reflect);
+    table.y[top] = static_cast<float>(g[1] - reflect);
+    table.z[top] = static_cast<float>(g[2] - reflect);
+  }
+  return table;
+}
+
+inline constexpr GradientTable3 reflected_gradients_3d = make_reflected_gradients_3d();
 
 // Multiply the raw kernel sums into [-1, 1] (see noise.h for the bound).
 inline constexpr float noise_2d_scale = 92.4f;
@@ -51,14 +84,8 @@ inline constexpr std::uint32_t lattice_hash(std::uint32_t seed, std::uint32_t x_
   return (seed ^ x_primed ^ y_primed ^ z_primed) * hash_multiplier;
 }
 
-// Lattice cells become integers without a float-to-int conversion: for an
-// integral float |c| < 2^22, the bits of c + 1.5 * 2^23 are those of the
-// constant plus c, which is all the hash needs (and one add, where Highway's
-// ConvertTo spends five instructions guarding against overflow).
-inline constexpr float lattice_magic = 12582912.0f;
-
 // Scaled coordinates must stay below this in magnitude so that every lattice
-// cell (under twice the coordinate) is below 2^22; a point beyond it at its
+// cell (under twice the coordinate) is below 2^22, well inside an int32; a point beyond it at its
 // highest octave, or not finite, gives 0. At 2^20 a float resolves 1/8 of a
 // cycle, so nothing useful is lost.
 inline constexpr float coordinate_limit = 1048576.0f;  // 2^20
@@ -71,6 +98,10 @@ struct OctavePlan {
   float weight[max_fbm_octaves] = {};
   std::uint32_t seed[max_fbm_octaves] = {};
   float highest_frequency = 0.0f;
+  // Lacunarity 2: each octave's point is the one before doubled (an add
+  // where a multiply by the frequency would be; the same numbers but where
+  // the point is subnormal), in the scalar code and the kernels alike.
+  bool frequencies_double = false;
 };
 
 OctavePlan make_octave_plan_2d(const FbmOptions& options);

@@ -3,10 +3,10 @@
 // dispatched at run time to the best one the CPU has.
 //
 // Each function below mirrors its scalar twin in noise.cpp operation for
-// operation, in the same order; with -ffp-contract=off (no fused multiply-add)
-// every lane gives the scalar's bits. Gradients come from the hash's top bits,
-// through in-register permutes on AVX-512 and sign flips and selects
-// elsewhere: no gathers from memory.
+// operation, in the same order, its fused multiply-adds where the scalar's
+// std::fma are (-ffp-contract=off: no others), so every lane gives the
+// scalar's bits. Gradients come from the hash's top bits: 2D through sign
+// flips and selects, 3D from tables in registers on AVX-512 and AVX2.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "noise_simd.cpp"
@@ -15,6 +15,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -32,81 +33,44 @@ using VF = hn::Vec<DF>;
 using VU = hn::Vec<DU>;
 using MF = hn::Mask<DF>;
 
-HWY_INLINE VF Kernel2(VF dx, VF dy, VF dot) {
-  const DF df;
-  VF t = hn::Sub(hn::Sub(hn::Set(df, kernel_radius_squared), hn::Mul(dx, dx)), hn::Mul(dy, dy));
-  t = hn::Max(t, hn::Zero(df));  // t is never NaN or -0, so this is the scalar's t > 0 ? t : 0
-  const VF t2 = hn::Mul(t, t);
-  return hn::Mul(hn::Mul(t2, t2), dot);
-}
+constexpr std::size_t max_lanes = HWY_MAX_BYTES / sizeof(float);
 
-HWY_INLINE VF Kernel3(VF dx, VF dy, VF dz, VF dot) {
-  const DF df;
-  VF t =
-      hn::Sub(hn::Sub(hn::Sub(hn::Set(df, kernel_radius_squared), hn::Mul(dx, dx)), hn::Mul(dy, dy)), hn::Mul(dz, dz));
-  t = hn::Max(t, hn::Zero(df));  // t is never NaN or -0, so this is the scalar's t > 0 ? t : 0
-  const VF t2 = hn::Mul(t, t);
-  return hn::Mul(hn::Mul(t2, t2), dot);
-}
-
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-// With 16 lanes, the gradient's components come from 16-entry tables held in
-// registers (one permute each), indexed by the hash's top four bits. Their
-// entries are the gradients the select-and-flip code below picks, so the
-// products are the same numbers and the sums the same bits: a component that
-// is 1 multiplies exactly, one that is 0 adds a zero, which changes no sum.
-struct GradientTables {
-  alignas(64) float x2[16], y2[16], x3[16], y3[16], z3[16];
-};
-
-constexpr GradientTables MakeGradientTables() {
-  GradientTables t{};
-  for (int top = 0; top < 16; ++top) {
-    // 2D: bit 3 is the sign of the major component, bit 2 of the minor one, bit 1 swaps.
-    const float major = (top & 8) ? -1.0f : 1.0f;
-    const float minor = (top & 4) ? -gradient_2d_minor : gradient_2d_minor;
-    t.x2[top] = (top & 2) ? minor : major;
-    t.y2[top] = (top & 2) ? major : minor;
-    // 3D: Perlin's u, v choice, with the signs from bits 0 and 1.
-    const float su = (top & 1) ? -1.0f : 1.0f;
-    const float sv = (top & 2) ? -1.0f : 1.0f;
-    float g[3] = {0.0f, 0.0f, 0.0f};
-    g[top < 8 ? 0 : 1] = su;
-    g[top < 4 ? 1 : ((top | 2) == 14 ? 0 : 2)] = sv;
-    t.x3[top] = g[0];
-    t.y3[top] = g[1];
-    t.z3[top] = g[2];
-  }
-  return t;
-}
-
-constexpr GradientTables gradient_tables = MakeGradientTables();
-
-HWY_INLINE hn::Indices512<float> TopFourBits(VU hash) {
-  const DF df;
-  const DI di;
-  return hn::IndicesFromVec(df, hn::BitCast(di, hn::ShiftRight<28>(hash)));
-}
-
-HWY_INLINE VF GradientDot2(VU hash, VF dx, VF dy) {
-  const DF df;
-  const auto index = TopFourBits(hash);
-  const VF gx = hn::TableLookupLanes(hn::Load(df, gradient_tables.x2), index);
-  const VF gy = hn::TableLookupLanes(hn::Load(df, gradient_tables.y2), index);
-  return hn::Add(hn::Mul(gx, dx), hn::Mul(gy, dy));
-}
-
-HWY_INLINE VF GradientDot3(VU hash, VF dx, VF dy, VF dz) {
-  const DF df;
-  const auto index = TopFourBits(hash);
-  const VF gx = hn::TableLookupLanes(hn::Load(df, gradient_tables.x3), index);
-  const VF gy = hn::TableLookupLanes(hn::Load(df, gradient_tables.y3), index);
-  const VF gz = hn::TableLookupLanes(hn::Load(df, gradient_tables.z3), index);
-  return hn::Add(hn::Add(hn::Mul(gx, dx), hn::Mul(gy, dy)), hn::Mul(gz, dz));
-}
-
+#if HWY_NATIVE_FMA
+HWY_INLINE VF FusedMulAdd(VF mul, VF x, VF add) { return hn::MulAdd(mul, x, add); }
+HWY_INLINE VF FusedNegMulAdd(VF mul, VF x, VF add) { return hn::NegMulAdd(mul, x, add); }
 #else
-// Fewer lanes than table entries: select and flip, exactly as the scalar code.
+// No fused multiply-add instruction: each lane through std::fma, which rounds
+// once as the instruction does (slow, but the same bits).
+HWY_INLINE VF FusedMulAdd(VF mul, VF x, VF add) {
+  const DF df;
+  HWY_ALIGN float m[max_lanes], v[max_lanes], a[max_lanes];
+  hn::Store(mul, df, m);
+  hn::Store(x, df, v);
+  hn::Store(add, df, a);
+  for (std::size_t i = 0; i < hn::Lanes(df); ++i) a[i] = std::fma(m[i], v[i], a[i]);
+  return hn::Load(df, a);
+}
+HWY_INLINE VF FusedNegMulAdd(VF mul, VF x, VF add) { return FusedMulAdd(hn::Neg(mul), x, add); }
+#endif
+
+// r0^2 - d^2 (noise.cpp: falloff).
+HWY_INLINE VF Falloff2(VF dx, VF dy) {
+  const DF df;
+  return FusedNegMulAdd(dy, dy, FusedNegMulAdd(dx, dx, hn::Set(df, kernel_radius_squared)));
+}
+
+HWY_INLINE VF Falloff3(VF dx, VF dy, VF dz) {
+  const DF df;
+  return FusedNegMulAdd(dz, dz, FusedNegMulAdd(dy, dy, FusedNegMulAdd(dx, dx, hn::Set(df, kernel_radius_squared))));
+}
+
+HWY_INLINE VF KernelWeight(VF falloff) {
+  const DF df;
+  const VF t = hn::Max(falloff, hn::Zero(df));  // never NaN or -0, so this is the scalar's t > 0 ? t : 0
+  const VF t2 = hn::Mul(t, t);
+  return hn::Mul(t2, t2);
+}
+
 constexpr std::uint32_t sign_bit = 0x80000000u;
 
 // v with its sign flipped where `bits` has bit 31 set (in the integer domain,
@@ -117,33 +81,85 @@ HWY_INLINE VF FlipSign(VF v, VU bits) {
   return hn::BitCast(df, hn::Xor(hn::BitCast(du, v), hn::And(bits, hn::Set(du, sign_bit))));
 }
 
+// noise.cpp: gradient_dot_2d.
 HWY_INLINE VF GradientDot2(VU hash, VF dx, VF dy) {
   const DF df;
   const DU du;
   const MF swap = hn::RebindMask(df, hn::TestBit(hash, hn::Set(du, 0x20000000u)));
   const VF major = hn::IfThenElse(swap, dy, dx);
   const VF minor = hn::IfThenElse(swap, dx, dy);
-  return hn::Add(FlipSign(major, hash),
-                 FlipSign(hn::Mul(minor, hn::Set(df, gradient_2d_minor)), hn::ShiftLeft<1>(hash)));
+  return FusedMulAdd(FlipSign(hn::Set(df, gradient_2d_minor), hn::ShiftLeft<1>(hash)), minor, FlipSign(major, hash));
 }
 
-HWY_INLINE VF GradientDot3(VU hash, VF dx, VF dy, VF dz) {
+// The reflected 3D gradient's components for each lane's top four hash bits
+// (noise_internal.h), from tables held in registers where a vector has room.
+struct Gradient3 {
+  VF x, y, z;
+};
+
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+HWY_INLINE Gradient3 LookUpGradient3(VU hash) {
+  const DF df;
+  const DI di;
+  const auto index = hn::IndicesFromVec(df, hn::BitCast(di, hn::ShiftRight<28>(hash)));
+  const GradientTable3& g = reflected_gradients_3d;
+  return {hn::TableLookupLanes(hn::Load(df, g.x), index), hn::TableLookupLanes(hn::Load(df, g.y), index),
+          hn::TableLookupLanes(hn::Load(df, g.z), index)};
+}
+#elif HWY_TARGET == HWY_AVX2
+// Eight lanes: the two halves of each table, chosen by the top bit.
+HWY_INLINE Gradient3 LookUpGradient3(VU hash) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const auto index = hn::IndicesFromVec(df, hn::BitCast(di, hn::And(hn::ShiftRight<28>(hash), hn::Set(du, 7u))));
+  const VF top_bit = hn::BitCast(df, hash);
+  auto look_up = [&](const float* table) {
+    return hn::IfNegativeThenElse(top_bit, hn::TableLookupLanes(hn::Load(df, table + 8), index),
+                                  hn::TableLookupLanes(hn::Load(df, table), index));
+  };
+  const GradientTable3& g = reflected_gradients_3d;
+  return {look_up(g.x), look_up(g.y), look_up(g.z)};
+}
+#else
+HWY_INLINE Gradient3 LookUpGradient3(VU hash) {
   const DF df;
   const DU du;
-  // top = hash >> 28; top < 8, top < 4 and (top | 2) == 14 read off the top bits.
-  const MF top_at_least_8 = hn::RebindMask(df, hn::TestBit(hash, hn::Set(du, 0x80000000u)));
-  const MF top_below_4 = hn::RebindMask(df, hn::Eq(hn::And(hash, hn::Set(du, 0xC0000000u)), hn::Zero(du)));
-  const MF top_12_or_14 = hn::RebindMask(df, hn::Eq(hn::And(hash, hn::Set(du, 0xD0000000u)), hn::Set(du, 0xC0000000u)));
-  const VF u = hn::IfThenElse(top_at_least_8, dy, dx);
-  const VF v = hn::IfThenElse(top_below_4, dy, hn::IfThenElse(top_12_or_14, dx, dz));
-  return hn::Add(FlipSign(u, hn::ShiftLeft<3>(hash)), FlipSign(v, hn::ShiftLeft<2>(hash)));
+  HWY_ALIGN std::uint32_t h[max_lanes];
+  HWY_ALIGN float gx[max_lanes], gy[max_lanes], gz[max_lanes];
+  hn::Store(hash, du, h);
+  const GradientTable3& g = reflected_gradients_3d;
+  for (std::size_t i = 0; i < hn::Lanes(df); ++i) {
+    const std::uint32_t top = h[i] >> 28;
+    gx[i] = g.x[top];
+    gy[i] = g.y[top];
+    gz[i] = g.z[top];
+  }
+  return {hn::Load(df, gx), hn::Load(df, gy), hn::Load(df, gz)};
 }
 #endif
 
+// noise.cpp: gradient_dot_3d.
+HWY_INLINE VF GradientDot3(VU hash, VF dx, VF dy, VF dz) {
+  const Gradient3 g = LookUpGradient3(hash);
+  return FusedMulAdd(g.z, dz, FusedMulAdd(g.y, dy, hn::Mul(g.x, dx)));
+}
+
+// The integral cell (|cell| < 2^22) as an integer, times the axis's prime:
+// one truncating conversion where Highway's ConvertTo adds a guard for lanes
+// out of the int32 range, which these never are.
 HWY_INLINE VU Primed(VF cell, std::uint32_t prime) {
-  const DF df;
   const DU du;
-  return hn::Mul(hn::BitCast(du, hn::Add(cell, hn::Set(df, lattice_magic))), hn::Set(du, prime));
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  const hn::Vec512<std::int32_t> integer{_mm512_cvttps_epi32(cell.raw)};
+#elif HWY_TARGET == HWY_AVX2
+  const hn::Vec256<std::int32_t> integer{_mm256_cvttps_epi32(cell.raw)};
+#elif HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_SSSE3
+  const hn::Vec128<std::int32_t> integer{_mm_cvttps_epi32(cell.raw)};
+#else
+  const auto integer = hn::ConvertTo(DI(), cell);
+#endif
+  return hn::Mul(hn::BitCast(du, integer), hn::Set(du, prime));
 }
 
 HWY_INLINE VU Hash(VU seed, VU a, VU b) {
@@ -179,13 +195,12 @@ HWY_INLINE VF Simplex2(VF u, VF v, VU seed) {
   const VU h1 = Hash(seed, hn::IfThenElse(lower_u, px1, px), hn::IfThenElse(lower_u, py, py1));
   const VU h2 = Hash(seed, px1, py1);
 
-  const VF n0 = Kernel2(x0, y0, GradientDot2(h0, x0, y0));
-  const VF n1 = Kernel2(x1, y1, GradientDot2(h1, x1, y1));
-  const VF n2 = Kernel2(x2, y2, GradientDot2(h2, x2, y2));
-  return hn::Add(hn::Add(n0, n1), n2);
+  const VF n = hn::Mul(KernelWeight(Falloff2(x0, y0)), GradientDot2(h0, x0, y0));
+  const VF n01 = FusedMulAdd(KernelWeight(Falloff2(x1, y1)), GradientDot2(h1, x1, y1), n);
+  return FusedMulAdd(KernelWeight(Falloff2(x2, y2)), GradientDot2(h2, x2, y2), n01);
 }
 
-// Unscaled simplex noise at a skewed point (noise.cpp: simplex_3d).
+// Unscaled simplex noise at a skewed point, in reflected offsets (noise.cpp: simplex_3d).
 HWY_INLINE VF Simplex3(VF u, VF v, VF w, VU seed) {
   const DF df;
   const DU du;
@@ -195,32 +210,33 @@ HWY_INLINE VF Simplex3(VF u, VF v, VF w, VU seed) {
   const VF a = hn::Sub(u, cell_x);
   const VF b = hn::Sub(v, cell_y);
   const VF c = hn::Sub(w, cell_z);
-  const VF t = hn::Mul(hn::Add(hn::Add(a, b), c), hn::Set(df, unskew_3d));
-  const VF x0 = hn::Sub(a, t);
-  const VF y0 = hn::Sub(b, t);
-  const VF z0 = hn::Sub(c, t);
+  const VF sum = hn::Add(hn::Add(a, b), c);
+  const VF unskew = hn::Set(df, reflected_unskew_3d);
+  const VF x0 = FusedMulAdd(sum, unskew, a);
+  const VF y0 = FusedMulAdd(sum, unskew, b);
+  const VF z0 = FusedMulAdd(sum, unskew, c);
   const MF x_ge_y = hn::Ge(a, b);
   const MF y_ge_z = hn::Ge(b, c);
   const MF x_ge_z = hn::Ge(a, c);
+  // The scalar's i1, j1, i2 and the complements of k1, j2, k2 (one mask
+  // operation each).
   const MF i1 = hn::And(x_ge_y, x_ge_z);
   const MF j1 = hn::AndNot(x_ge_y, y_ge_z);
-  const MF k1 = hn::Not(hn::Or(x_ge_z, y_ge_z));
+  const MF not_k1 = hn::Or(x_ge_z, y_ge_z);
   const MF i2 = hn::Or(x_ge_y, x_ge_z);
-  const MF j2 = hn::Or(hn::Not(x_ge_y), y_ge_z);
-  const MF k2 = hn::Not(hn::And(x_ge_z, y_ge_z));
-  const VF g = hn::Set(df, unskew_3d);
-  const VF g_minus_one = hn::Set(df, unskew_3d_minus_one);
-  const VF g2 = hn::Set(df, two_unskew_3d);
-  const VF g2_minus_one = hn::Set(df, two_unskew_3d_minus_one);
-  const VF x1 = hn::Add(x0, hn::IfThenElse(i1, g_minus_one, g));
-  const VF y1 = hn::Add(y0, hn::IfThenElse(j1, g_minus_one, g));
-  const VF z1 = hn::Add(z0, hn::IfThenElse(k1, g_minus_one, g));
-  const VF x2 = hn::Add(x0, hn::IfThenElse(i2, g2_minus_one, g2));
-  const VF y2 = hn::Add(y0, hn::IfThenElse(j2, g2_minus_one, g2));
-  const VF z2 = hn::Add(z0, hn::IfThenElse(k2, g2_minus_one, g2));
-  const VF x3 = hn::Add(x0, hn::Set(df, three_unskew_3d_minus_one));
-  const VF y3 = hn::Add(y0, hn::Set(df, three_unskew_3d_minus_one));
-  const VF z3 = hn::Add(z0, hn::Set(df, three_unskew_3d_minus_one));
+  const MF not_j2 = hn::AndNot(y_ge_z, x_ge_y);
+  const MF not_k2 = hn::And(x_ge_z, y_ge_z);
+  const VF half = hn::Set(df, reflected_last_corner);
+  const VF one = hn::Set(df, 1.0f);
+  const VF x3 = hn::Add(x0, half);
+  const VF y3 = hn::Add(y0, half);
+  const VF z3 = hn::Add(z0, half);
+  const VF x1 = hn::IfThenElse(i1, hn::Sub(x3, one), x3);
+  const VF y1 = hn::IfThenElse(j1, hn::Sub(y3, one), y3);
+  const VF z1 = hn::IfThenElse(not_k1, z3, hn::Sub(z3, one));
+  const VF x2 = hn::IfThenElse(i2, x0, hn::Add(x0, one));
+  const VF y2 = hn::IfThenElse(not_j2, hn::Add(y0, one), y0);
+  const VF z2 = hn::IfThenElse(not_k2, hn::Add(z0, one), z0);
 
   const VU px = Primed(cell_x, prime_x);
   const VU py = Primed(cell_y, prime_y);
@@ -237,18 +253,19 @@ HWY_INLINE VF Simplex3(VF u, VF v, VF w, VU seed) {
   const VU in1 = hn::Xor(
       in0, hn::IfThenElse(hn::RebindMask(du, i1), step_x, hn::IfThenElse(hn::RebindMask(du, j1), step_y, step_z)));
   const VU in2 = hn::Xor(
-      in3, hn::IfThenElse(hn::RebindMask(du, i2), hn::IfThenElse(hn::RebindMask(du, j2), step_z, step_y), step_x));
+      in3, hn::IfThenElse(hn::RebindMask(du, i2), hn::IfThenElse(hn::RebindMask(du, not_j2), step_y, step_z), step_x));
   const VU multiplier = hn::Set(du, hash_multiplier);
   const VU h0 = hn::Mul(in0, multiplier);
   const VU h1 = hn::Mul(in1, multiplier);
   const VU h2 = hn::Mul(in2, multiplier);
   const VU h3 = hn::Mul(in3, multiplier);
 
-  const VF n0 = Kernel3(x0, y0, z0, GradientDot3(h0, x0, y0, z0));
-  const VF n1 = Kernel3(x1, y1, z1, GradientDot3(h1, x1, y1, z1));
-  const VF n2 = Kernel3(x2, y2, z2, GradientDot3(h2, x2, y2, z2));
-  const VF n3 = Kernel3(x3, y3, z3, GradientDot3(h3, x3, y3, z3));
-  return hn::Add(hn::Add(hn::Add(n0, n1), n2), n3);
+  const VF falloff0 = Falloff3(x0, y0, z0);
+  const VF falloff3 = hn::Sub(falloff0, FusedMulAdd(sum, unskew, hn::Set(df, reflected_last_corner_distance)));
+  const VF n = hn::Mul(KernelWeight(falloff0), GradientDot3(h0, x0, y0, z0));
+  const VF n01 = FusedMulAdd(KernelWeight(Falloff3(x1, y1, z1)), GradientDot3(h1, x1, y1, z1), n);
+  const VF n012 = FusedMulAdd(KernelWeight(Falloff3(x2, y2, z2)), GradientDot3(h2, x2, y2, z2), n01);
+  return FusedMulAdd(KernelWeight(falloff3), GradientDot3(h3, x3, y3, z3), n012);
 }
 
 HWY_INLINE MF WithinLimit(VF v, VF highest_frequency) {
@@ -260,8 +277,8 @@ HWY_INLINE MF WithinLimit(VF v, VF highest_frequency) {
 // scaled per octave. Lanes outside the limit are evaluated at the origin and
 // then zeroed. Several vectors per call give the core independent chains of
 // dependent instructions to interleave.
-template <int N>
-HWY_INLINE void Fbm2(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], VF (&out)[N]) {
+template <int N, bool kDoubling>
+HWY_INLINE void Fbm2Octaves(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], VF (&out)[N]) {
   const DF df;
   const DU du;
   const VF highest = hn::Set(df, plan.highest_frequency);
@@ -276,20 +293,43 @@ HWY_INLINE void Fbm2(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N],
     v[k] = hn::Add(yk, s);
     sum[k] = hn::Zero(df);
   }
+  VF su[N], sv[N];  // the octave's point (noise.cpp: fbm_2d_point)
+  for (int k = 0; k < N; ++k) {
+    su[k] = hn::Mul(u[k], hn::Set(df, plan.frequency[0]));
+    sv[k] = hn::Mul(v[k], hn::Set(df, plan.frequency[0]));
+  }
   for (int octave = 0; octave < plan.count; ++octave) {
     const VF f = hn::Set(df, plan.frequency[octave]);
     const VU seed = hn::Set(du, plan.seed[octave]);
     const VF weight = hn::Set(df, plan.weight[octave]);
     // Unrolled, so that the blocks' vectors interleave (a loop kept the sums in memory).
 #pragma GCC unroll 4
-    for (int k = 0; k < N; ++k)
-      sum[k] = hn::Add(sum[k], hn::Mul(weight, Simplex2(hn::Mul(u[k], f), hn::Mul(v[k], f), seed)));
+    for (int k = 0; k < N; ++k) {
+      if constexpr (!kDoubling) {
+        su[k] = hn::Mul(u[k], f);
+        sv[k] = hn::Mul(v[k], f);
+      }
+      sum[k] = FusedMulAdd(weight, Simplex2(su[k], sv[k], seed), sum[k]);
+      if constexpr (kDoubling) {
+        su[k] = hn::Add(su[k], su[k]);
+        sv[k] = hn::Add(sv[k], sv[k]);
+      }
+    }
   }
   for (int k = 0; k < N; ++k) out[k] = hn::IfThenElseZero(valid[k], sum[k]);
 }
 
 template <int N>
-HWY_INLINE void Fbm3(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], const VF (&z)[N], VF (&out)[N]) {
+HWY_INLINE void Fbm2(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], VF (&out)[N]) {
+  if (plan.frequencies_double)
+    Fbm2Octaves<N, true>(plan, x, y, out);
+  else
+    Fbm2Octaves<N, false>(plan, x, y, out);
+}
+
+template <int N, bool kDoubling>
+HWY_INLINE void Fbm3Octaves(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], const VF (&z)[N],
+                            VF (&out)[N]) {
   const DF df;
   const DU du;
   const VF highest = hn::Set(df, plan.highest_frequency);
@@ -306,19 +346,42 @@ HWY_INLINE void Fbm3(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N],
     w[k] = hn::Add(zk, s);
     sum[k] = hn::Zero(df);
   }
+  VF su[N], sv[N], sw[N];  // the octave's point (noise.cpp: fbm_3d_point)
+  for (int k = 0; k < N; ++k) {
+    su[k] = hn::Mul(u[k], hn::Set(df, plan.frequency[0]));
+    sv[k] = hn::Mul(v[k], hn::Set(df, plan.frequency[0]));
+    sw[k] = hn::Mul(w[k], hn::Set(df, plan.frequency[0]));
+  }
   for (int octave = 0; octave < plan.count; ++octave) {
     const VF f = hn::Set(df, plan.frequency[octave]);
     const VU seed = hn::Set(du, plan.seed[octave]);
     const VF weight = hn::Set(df, plan.weight[octave]);
     // Unrolled, so that the blocks' vectors interleave (a loop kept the sums in memory).
 #pragma GCC unroll 4
-    for (int k = 0; k < N; ++k)
-      sum[k] = hn::Add(sum[k], hn::Mul(weight, Simplex3(hn::Mul(u[k], f), hn::Mul(v[k], f), hn::Mul(w[k], f), seed)));
+    for (int k = 0; k < N; ++k) {
+      if constexpr (!kDoubling) {
+        su[k] = hn::Mul(u[k], f);
+        sv[k] = hn::Mul(v[k], f);
+        sw[k] = hn::Mul(w[k], f);
+      }
+      sum[k] = FusedMulAdd(weight, Simplex3(su[k], sv[k], sw[k], seed), sum[k]);
+      if constexpr (kDoubling) {
+        su[k] = hn::Add(su[k], su[k]);
+        sv[k] = hn::Add(sv[k], sv[k]);
+        sw[k] = hn::Add(sw[k], sw[k]);
+      }
+    }
   }
   for (int k = 0; k < N; ++k) out[k] = hn::IfThenElseZero(valid[k], sum[k]);
 }
 
-constexpr std::size_t max_lanes = HWY_MAX_BYTES / sizeof(float);
+template <int N>
+HWY_INLINE void Fbm3(const OctavePlan& plan, const VF (&x)[N], const VF (&y)[N], const VF (&z)[N], VF (&out)[N]) {
+  if (plan.frequencies_double)
+    Fbm3Octaves<N, true>(plan, x, y, z, out);
+  else
+    Fbm3Octaves<N, false>(plan, x, y, z, out);
+}
 
 // Points (x[i], y[i]), or (x[i], y_row) where y is null (a grid row). Blocks
 // of vectors, then single vectors, then the last partial vector through a

@@ -68,41 +68,44 @@ TEST(NoiseTargets, EveryInstructionSetGivesTheScalarBits) {
   const auto x = random_coordinates(random, count, -50.0, 50.0);
   const auto y = random_coordinates(random, count, -50.0, 50.0);
   const auto z = random_coordinates(random, count, -50.0, 50.0);
-  const FbmOptions options{6, 2.1f, 0.55f, 0.8f, 3};
-  std::vector<float> reference_2d(count), reference_3d(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    reference_2d[i] = fbm_2d(options, x[i], y[i]);
-    reference_3d[i] = fbm_3d(options, x[i], y[i], z[i]);
-  }
-  std::vector<float> reference_grid(37 * 5);
-  for (int row = 0; row < 5; ++row)
-    for (int column = 0; column < 37; ++column)
-      reference_grid[row * 37 + column] =
-          fbm_2d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37));
-  std::vector<float> reference_volume(37 * 3 * 2);
-  for (int layer = 0; layer < 2; ++layer)
-    for (int row = 0; row < 3; ++row)
-      for (int column = 0; column < 37; ++column)
-        reference_volume[(layer * 3 + row) * 37 + column] =
-            fbm_3d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37),
-                   static_cast<float>(0.25 + layer * 0.37));
   std::vector<std::string> tested;
-  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
-    hwy::SetSupportedTargetsForTest(target);
-    ASSERT_STREQ(fbm_kernel_target(), hwy::TargetName(target));
-    tested.push_back(fbm_kernel_target());
-    std::vector<float> out_2d(count), out_3d(count), grid(reference_grid.size()), volume(reference_volume.size());
-    fbm_2d(options, x, y, out_2d);
-    fbm_3d(options, x, y, z, out_3d);
-    fbm_grid_2d(options, 1.5, -2.0, 0.37, 37, 5, grid, 1);
-    fbm_grid_3d(options, 1.5, -2.0, 0.25, 0.37, 37, 3, 2, volume, 1);
-    EXPECT_EQ(std::memcmp(out_2d.data(), reference_2d.data(), count * sizeof(float)), 0) << tested.back();
-    EXPECT_EQ(std::memcmp(out_3d.data(), reference_3d.data(), count * sizeof(float)), 0) << tested.back();
-    EXPECT_EQ(std::memcmp(grid.data(), reference_grid.data(), grid.size() * sizeof(float)), 0) << tested.back();
-    EXPECT_EQ(std::memcmp(volume.data(), reference_volume.data(), volume.size() * sizeof(float)), 0)
-        << tested.back();
+  // Lacunarity 2.1 scales each octave's point by its frequency, 2 doubles the one before.
+  for (const FbmOptions& options : {FbmOptions{6, 2.1f, 0.55f, 0.8f, 3}, FbmOptions{8, 2.0f, 0.5f, 0.7f, 4}}) {
+    std::vector<float> reference_2d(count), reference_3d(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      reference_2d[i] = fbm_2d(options, x[i], y[i]);
+      reference_3d[i] = fbm_3d(options, x[i], y[i], z[i]);
+    }
+    std::vector<float> reference_grid(37 * 5);
+    for (int row = 0; row < 5; ++row)
+      for (int column = 0; column < 37; ++column)
+        reference_grid[row * 37 + column] =
+            fbm_2d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37));
+    std::vector<float> reference_volume(37 * 3 * 2);
+    for (int layer = 0; layer < 2; ++layer)
+      for (int row = 0; row < 3; ++row)
+        for (int column = 0; column < 37; ++column)
+          reference_volume[(layer * 3 + row) * 37 + column] =
+              fbm_3d(options, static_cast<float>(1.5 + column * 0.37), static_cast<float>(-2.0 + row * 0.37),
+                     static_cast<float>(0.25 + layer * 0.37));
+    tested.clear();
+    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+      hwy::SetSupportedTargetsForTest(target);
+      ASSERT_STREQ(fbm_kernel_target(), hwy::TargetName(target));
+      tested.push_back(fbm_kernel_target());
+      std::vector<float> out_2d(count), out_3d(count), grid(reference_grid.size()), volume(reference_volume.size());
+      fbm_2d(options, x, y, out_2d);
+      fbm_3d(options, x, y, z, out_3d);
+      fbm_grid_2d(options, 1.5, -2.0, 0.37, 37, 5, grid, 1);
+      fbm_grid_3d(options, 1.5, -2.0, 0.25, 0.37, 37, 3, 2, volume, 1);
+      const std::string where = tested.back() + ", lacunarity " + std::to_string(options.lacunarity);
+      EXPECT_EQ(std::memcmp(out_2d.data(), reference_2d.data(), count * sizeof(float)), 0) << where;
+      EXPECT_EQ(std::memcmp(out_3d.data(), reference_3d.data(), count * sizeof(float)), 0) << where;
+      EXPECT_EQ(std::memcmp(grid.data(), reference_grid.data(), grid.size() * sizeof(float)), 0) << where;
+      EXPECT_EQ(std::memcmp(volume.data(), reference_volume.data(), volume.size() * sizeof(float)), 0) << where;
+    }
+    hwy::SetSupportedTargetsForTest(0);
   }
-  hwy::SetSupportedTargetsForTest(0);
   std::string names;
   for (const std::string& name : tested) names += name + " ";
   std::printf("noise kernels compared: %s(dispatch now picks %s)\n", names.c_str(), fbm_kernel_target());

@@ -16,9 +16,11 @@
 // largest value any choice of gradients can give (found by a dense search over
 // the simplex: 0.0108196 in 2D, 0.0130072 in 3D), so the noise stays in
 // [-1, 1]; over 10^6 random points one octave ranged over [-0.9997, 0.9997]
-// in 2D and [-0.9985, 0.9986] in 3D, with mean 0 (within 0.001) and variance
+// in 2D and [-0.9984, 0.9987] in 3D, with mean 0 (within 0.001) and variance
 // 0.295 (2D) and 0.154 (3D). It is zero at every lattice point (to float
-// rounding of the point).
+// rounding of the point). 3D evaluates the same function in offsets
+// reflected through the plane x + y + z = 0 (FastNoise2's formulation, fewer
+// operations; src/terrain/noise_internal.h).
 //
 // fBm sums octaves:
 //   fbm(p) = sum over i < octaves of gain^i * noise(frequency * lacunarity^i * p, seed_i)
@@ -33,7 +35,9 @@
 // Every function gives the same bits on every machine, instruction set and
 // thread count: the batch functions run in SIMD (Highway, dispatched at run
 // time to the best target: 16 float lanes on AVX-512) with the same
-// arithmetic in the same order as the scalar ones, and no fused multiply-adds.
+// arithmetic in the same order as the scalar ones, fused multiply-adds at the
+// same places (each rounded once: the instruction where the target has one,
+// std::fma lane by lane where it has not, as on SSE4, which is slow there).
 //
 // Coordinates: a point whose |x|, |y| or |z| times the highest octave's
 // frequency is 2^20 or more, or is not finite, gives 0 (at that scale a float
