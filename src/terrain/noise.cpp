@@ -107,8 +107,8 @@ float simplex_2d(float u, float v, std::uint32_t seed) {
 }
 
 // In offsets reflected through the plane x + y + z = 0 (FastNoise2's
-// formulation, see noise_internal.h), where the corners lie 0, +-1 and 1/2
-// from the first one along each axis.
+// formulation, see noise_internal.h), where each corner's offset is the
+// first one's plus 0, +-1/2 or 1 along each axis.
 float simplex_3d(float u, float v, float w, std::uint32_t seed) {
   const float cell_x = std::floor(u);
   const float cell_y = std::floor(v);

@@ -85,9 +85,9 @@ inline constexpr std::uint32_t lattice_hash(std::uint32_t seed, std::uint32_t x_
 }
 
 // Scaled coordinates must stay below this in magnitude so that every lattice
-// cell (under twice the coordinate) is below 2^22, well inside an int32; a point beyond it at its
-// highest octave, or not finite, gives 0. At 2^20 a float resolves 1/8 of a
-// cycle, so nothing useful is lost.
+// cell (under twice the coordinate) is below 2^22, well inside an int32; a
+// point beyond it at its highest octave, or not finite, gives 0. At 2^20 a
+// float resolves 1/8 of a cycle, so nothing useful is lost.
 inline constexpr float coordinate_limit = 1048576.0f;  // 2^20
 
 // Everything an fBm evaluation needs, computed once per call. weight[i] is
