@@ -183,6 +183,14 @@ bool same_tile(const Framebuffer& fb, const Framebuffer& reference, int tx, int 
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// How long `mesh` takes to draw whole on two threads.
+double draw_seconds(const DrawState& state, const Mesh& mesh, int width, int height) {
+  Framebuffer fb = cleared(width, height);
+  const Clock::time_point start = Clock::now();
+  draw(fb, state, mesh, 2);
+  return seconds_since(start);
+}
+
 // Draws `mesh` whole, then again with the flag set a quarter of
 // `whole_seconds` in: the draw must stop long before the whole, every tile
 // either drawn whole or left as it was, and its buffers as a draw that ran
@@ -237,11 +245,7 @@ TEST(DrawCancel, AFlagSetDuringTheDrawStopsItBetweenTiles) {
   int layers = 1;
   double whole_seconds = 0;
   for (;;) {
-    Framebuffer fb = cleared(width, height);
-    const Mesh mesh = blended_layers(layers, width, height);
-    const Clock::time_point start = Clock::now();
-    draw(fb, state, mesh, 2);
-    whole_seconds = seconds_since(start);
+    whole_seconds = draw_seconds(state, blended_layers(layers, width, height), width, height);
     if (whole_seconds >= 0.5 || layers >= 4096) break;
     layers = std::min(4096, int(layers * std::clamp(0.6 / std::max(whole_seconds, 1e-3), 2.0, 16.0)));
   }
@@ -276,11 +280,7 @@ TEST(DrawCancel, ARegionDrawStopsBetweenTilesToo) {
   int band_height = 8;
   double whole_seconds = 0;
   for (;;) {
-    Framebuffer fb = cleared(width, height);
-    const Mesh mesh = blended_bands(bands, band_height, width, height);
-    const Clock::time_point start = Clock::now();
-    draw(fb, state, mesh, 2);
-    whole_seconds = seconds_since(start);
+    whole_seconds = draw_seconds(state, blended_bands(bands, band_height, width, height), width, height);
     if (whole_seconds >= 0.5 || band_height >= height) break;
     band_height = std::min(height, band_height * 2);
   }
