@@ -1,5 +1,7 @@
 #include "fixed_orbit.h"
 
+#include "ifma_orbit.h"
+
 #include <algorithm>
 #include <bit>
 #include <cassert>
@@ -280,13 +282,19 @@ Complex<double> FixedOrbit::z_and_extended(Complex<FloatExp>& extended) const {
   return z;
 }
 
-Complex<FloatExp> FixedOrbit::z_extended() const {
-  return {fixed_to_extended(magnitude(re_), re_.negative), fixed_to_extended(magnitude(im_), im_.negative)};
-}
-
 Complex<DoubleDoubleExp> FixedOrbit::z_wide() {
   const std::span<mp_limb_t> scratch(storage_.data() + product_at_, limbs_);
   return {fixed_to_wide(magnitude(re_), re_.negative, scratch), fixed_to_wide(magnitude(im_), im_.negative, scratch)};
+}
+
+std::unique_ptr<FixedPointOrbit> start_fixed_point_orbit(mpfr_srcptr z_re, mpfr_srcptr z_im, mpfr_srcptr c_re,
+                                                         mpfr_srcptr c_im, long precision_bits, FixedKernel kernel) {
+  if (kernel == FixedKernel::fastest) {
+    if (auto orbit = IfmaOrbit::start(z_re, z_im, c_re, c_im, precision_bits)) return orbit;
+  }
+  auto orbit = FixedOrbit::start(z_re, z_im, c_re, c_im, precision_bits);
+  if (!orbit) return nullptr;
+  return std::make_unique<FixedOrbit>(std::move(*orbit));
 }
 
 }  // namespace glint::escape::detail

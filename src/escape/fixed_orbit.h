@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -53,7 +54,33 @@ DoubleDoubleExp fixed_to_wide(const FixedMagnitude& x, bool negative, std::span<
 FloatExp extended_of(mpfr_srcptr x);
 DoubleDoubleExp wide_of(mpfr_srcptr x, mpfr_ptr remainder);
 
-class FixedOrbit {
+// An orbit of z^2 + c in fixed point: FixedOrbit's (GMP's mpn layer) or,
+// where the CPU has AVX-512 IFMA, IfmaOrbit's (ifma_orbit.h).
+class FixedPointOrbit {
+ public:
+  virtual ~FixedPointOrbit() = default;
+  // Z <- Z^2 + c; Z must have |Z|^2 <= 4 (plus a double's rounding), which
+  // keeps every value of the step below 16.
+  virtual void step() = 0;
+  [[nodiscard]] virtual Complex<double> z() const = 0;
+  // z() and Z as FloatExp at once, for extended views (one rounding of each coordinate).
+  [[nodiscard]] virtual Complex<double> z_and_extended(Complex<FloatExp>& extended) const = 0;
+  [[nodiscard]] virtual Complex<DoubleDoubleExp> z_wide() = 0;
+};
+
+enum class FixedKernel {
+  fastest,  // IFMA where the CPU has it, else mpn
+  mpn,
+};
+
+// The orbit from Z = z, for c, at least as fine as MPFR's at
+// precision_bits; null where a coordinate of z or c is 4 or more (MPFR's
+// loop serves them).
+std::unique_ptr<FixedPointOrbit> start_fixed_point_orbit(mpfr_srcptr z_re, mpfr_srcptr z_im, mpfr_srcptr c_re,
+                                                         mpfr_srcptr c_im, long precision_bits,
+                                                         FixedKernel kernel = FixedKernel::fastest);
+
+class FixedOrbit final : public FixedPointOrbit {
  public:
   static constexpr int integer_bits = 4;
   // Limbs for an orbit as fine as MPFR's at precision_bits: the least n
@@ -65,15 +92,10 @@ class FixedOrbit {
   static std::optional<FixedOrbit> start(mpfr_srcptr z_re, mpfr_srcptr z_im, mpfr_srcptr c_re, mpfr_srcptr c_im,
                                          long precision_bits);
 
-  // Z <- Z^2 + c; Z must have |Z|^2 <= 4 (plus a double's rounding), which
-  // keeps every value of the step below 16.
-  void step();
-
-  [[nodiscard]] Complex<double> z() const;
-  [[nodiscard]] Complex<FloatExp> z_extended() const;
-  // z() and z_extended() at once, for extended views (one rounding of each coordinate).
-  [[nodiscard]] Complex<double> z_and_extended(Complex<FloatExp>& extended) const;
-  [[nodiscard]] Complex<DoubleDoubleExp> z_wide();
+  void step() override;
+  [[nodiscard]] Complex<double> z() const override;
+  [[nodiscard]] Complex<double> z_and_extended(Complex<FloatExp>& extended) const override;
+  [[nodiscard]] Complex<DoubleDoubleExp> z_wide() override;
   [[nodiscard]] std::size_t limbs() const { return limbs_; }
   [[nodiscard]] long fraction_bits() const { return fraction_bits_; }
 

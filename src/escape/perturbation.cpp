@@ -249,8 +249,8 @@ Status compute_reference(const EscapeParams& params, const ViewGeometry& geometr
   if (extended) reserve(ref.z_ext);
   if (wide) reserve(ref.z_wide);
   // z^2 + c in fixed point where it applies (see fixed_orbit.h), else MPFR.
-  std::optional<FixedOrbit> fixed;
-  if (params.power == 2) fixed = FixedOrbit::start(zr.v, zi.v, cr.v, ci.v, precision);
+  std::unique_ptr<FixedPointOrbit> fixed;
+  if (params.power == 2) fixed = start_fixed_point_orbit(zr.v, zi.v, cr.v, ci.v, precision);
   // The copies' sizes change a block at a time (within what is reserved,
   // growing a LargeTable writes none of its elements), not with every
   // value: each size shares a cache line with the copies' data pointers,
