@@ -1582,7 +1582,12 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
   out.entries.resize(table.entries.size());
   for (std::size_t e = 0; e < table.entries.size(); ++e) {
     const BlaEntry<FloatExp>& in = table.entries[e];
-    BlaEntry<double>& entry = out.entries[e];
+    // Made whole, then stored: the table's elements are not zeroed first
+    // (large_table.h), and its cubic term, none here (0: an extended table
+    // keeps no cubic step), is read by set_radius2 and run_phase. Left
+    // unwritten, it held what an earlier table left in that memory: a
+    // process's later deep views took cubic steps of garbage.
+    BlaEntry<double> entry;
     entry.a = to_double(in.a);
     entry.b = to_double(Complex<FloatExp>{in.b.re * scale, in.b.im * scale});
     entry.c = to_double(in.c);
@@ -1593,6 +1598,7 @@ BlaTable<double> scaled_for_doubles(const BlaTable<FloatExp>& table, const Float
     entry.radius = linear_finite ? in.radius.to_double() : 0.0;
     entry.quadratic_radius = finite ? in.quadratic_radius.to_double() : 0.0;
     entry.set_radius2();
+    out.entries[e] = entry;
   }
   return out;
 }

@@ -18,6 +18,10 @@
 
 #include "support/image_compare.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace glint::escape {
 namespace {
 
@@ -369,6 +373,32 @@ TEST(MandelbrotEscape, ExtendedKernelPathAgreesWithScalarFloatExp) {
   ASSERT_TRUE(plain.ok());
   EXPECT_EQ(kernel->counts, plain->counts);
 }
+
+#if defined(__GLIBC__)
+// A deep view's tables are large tables, whose elements are not zeroed
+// first (large_table.h), so what their memory held before (the views a
+// long-lived process such as glint serve drew earlier) must never reach
+// the counts. glibc's M_PERTURB fills every allocation with the complement
+// of its byte (0x80: 0x7f bytes, large positive doubles; 0x01: 0xfe bytes,
+// large negative ones), and the two renders must be the same. The extended
+// table's copy in doubles once left its cubic radii unwritten, and a large
+// positive one made every skip valid with a cubic term of garbage.
+TEST(MandelbrotEscape, ExtendedViewIsTheSameWhateverItsTablesMemoryHeld) {
+  const auto location = read_location(test::source_dir() + "/tests/data/mandelbrot/4e533.txt");
+  ASSERT_TRUE(location.ok());
+  const EscapeParams p = view(location->view.re, location->view.im, location->view.zoom, 24, 24, location->iterations);
+  auto render_over = [&p](int perturb_byte) {
+    mallopt(M_PERTURB, perturb_byte);
+    auto field = render_escape_time(p);
+    mallopt(M_PERTURB, 0);
+    EXPECT_TRUE(field.ok());
+    if (!field.ok()) return std::vector<std::uint32_t>{};
+    EXPECT_EQ(field->stats.method, Method::perturbation_extended);
+    return field->counts;
+  };
+  EXPECT_EQ(render_over(0x80), render_over(0x01));
+}
+#endif
 
 TEST(MandelbrotEscape, CancelStopsTheRender) {
   std::atomic<bool> cancel{true};
