@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstring>
 #include <span>
 #include <tuple>
 
@@ -92,8 +91,8 @@ GLINT_IFMA_TARGET __attribute__((always_inline)) inline void add_row(const std::
 
 // Block a's column sums, not yet doubled: the upper triangle's low halves
 // in `low`, its high halves (which belong one column up) in `high`. Two
-// chains each (alternate rows): a multiply-add's latency is four times its
-// issue interval.
+// chains each (alternate rows), so that one row's multiply-adds need not
+// wait for the row before.
 template <int V, int A, std::size_t... I>
 GLINT_IFMA_TARGET __attribute__((always_inline)) inline void add_rows(const std::uint64_t* x, const Shifted<V>& shifted,
                                                                       __m512i& low, __m512i& high,
@@ -154,7 +153,7 @@ GLINT_IFMA_TARGET void square(const std::uint64_t* x, __m512i* result) {
 }
 
 // Whether a limb below the top is outside [0, 2^52): -1 and 2^52 (the
-// only ones left after carry_passes) read as unsigned are both above 2^52 - 1.
+// only ones carry's two passes leave) read as unsigned are both above 2^52 - 1.
 template <int V>
 GLINT_IFMA_TARGET __attribute__((always_inline)) inline bool any_limb_outside(const __m512i* v) {
   const __m512i mask = _mm512_set1_epi64(static_cast<long long>(limb_mask));

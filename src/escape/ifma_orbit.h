@@ -67,7 +67,7 @@ class IfmaOrbit final : public FixedPointOrbit {
   };
 
  private:
-  IfmaOrbit(int vectors);
+  explicit IfmaOrbit(int vectors);
   // The 4-limb (64-bit) window of a magnitude's top that rounds as the
   // whole does: its leading limb and the three below, the rest as a sticky bit.
   [[nodiscard]] FixedMagnitude window(const std::uint64_t* magnitude, mp_limb_t (&limbs)[4]) const;
