@@ -31,6 +31,15 @@
 
 namespace glint::escape::detail {
 
+// An MPFR number that clears itself.
+struct Mpfr {
+  mpfr_t v;
+  explicit Mpfr(long precision) { mpfr_init2(v, precision); }
+  ~Mpfr() { mpfr_clear(v); }
+  Mpfr(const Mpfr&) = delete;
+  Mpfr& operator=(const Mpfr&) = delete;
+};
+
 // A fixed-point number's magnitude M (least significant limb first) and the
 // position of its binary point: |value| = M 2^-fraction_bits.
 struct FixedMagnitude {

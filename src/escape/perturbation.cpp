@@ -107,14 +107,6 @@ FloatExp sqrt_real(const FloatExp& x) { return x.sqrt(); }
 double cbrt_real(double x) { return std::cbrt(x); }
 FloatExp cbrt_real(const FloatExp& x) { return x.cbrt(); }
 
-struct Mpfr {
-  mpfr_t v;
-  explicit Mpfr(long precision) { mpfr_init2(v, precision); }
-  ~Mpfr() { mpfr_clear(v); }
-  Mpfr(const Mpfr&) = delete;
-  Mpfr& operator=(const Mpfr&) = delete;
-};
-
 // The orbit's doubles handed from the thread that computes them to one that
 // reads them in order as they come (the restart series), a block at a time.
 class OrbitFeed {

@@ -32,14 +32,6 @@
 namespace glint::escape::detail {
 namespace {
 
-struct Mpfr {
-  mpfr_t v;
-  explicit Mpfr(long precision) { mpfr_init2(v, precision); }
-  ~Mpfr() { mpfr_clear(v); }
-  Mpfr(const Mpfr&) = delete;
-  Mpfr& operator=(const Mpfr&) = delete;
-};
-
 // The fixed-point value +-M 2^-fraction_bits exactly in MPFR.
 void set_exact(mpfr_ptr out, const std::vector<mp_limb_t>& m, long fraction_bits, bool negative) {
   mpz_t integer;

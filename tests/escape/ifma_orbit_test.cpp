@@ -29,14 +29,6 @@
 namespace glint::escape::detail {
 namespace {
 
-struct Mpfr {
-  mpfr_t v;
-  explicit Mpfr(long precision) { mpfr_init2(v, precision); }
-  ~Mpfr() { mpfr_clear(v); }
-  Mpfr(const Mpfr&) = delete;
-  Mpfr& operator=(const Mpfr&) = delete;
-};
-
 #define SKIP_WITHOUT_IFMA()                                                   \
   if (!IfmaOrbit::available()) {                                              \
     GTEST_SKIP() << "this CPU has no AVX-512 IFMA: the mpn kernel serves it"; \
