@@ -46,10 +46,10 @@ class FloatExp {
     return is_zero() ? -HUGE_VAL : static_cast<double>(exponent_) + std::log2(std::fabs(mantissa_));
   }
 
-  friend FloatExp operator*(const FloatExp& a, const FloatExp& b) {
+  [[gnu::always_inline]] friend FloatExp operator*(const FloatExp& a, const FloatExp& b) {
     return normalized(a.mantissa_ * b.mantissa_, a.exponent_ + b.exponent_);
   }
-  friend FloatExp operator+(const FloatExp& a, const FloatExp& b) {
+  [[gnu::always_inline]] friend FloatExp operator+(const FloatExp& a, const FloatExp& b) {
     if (a.exponent_ < b.exponent_) return add_smaller(b, a);
     return add_smaller(a, b);
   }
@@ -113,25 +113,30 @@ class FloatExp {
  private:
   // Splits x * 2^exponent into a mantissa in [1, 2) and an exponent by
   // reading the double's exponent bits (no frexp call on the hot path).
-  static FloatExp normalized(double x, std::int64_t exponent) {
-    FloatExp result;
+  // Always inlined: it ends every product and sum, and a BLA table's merge
+  // in FloatExp makes some eighty of them, which GCC otherwise left as calls.
+  [[gnu::always_inline]] static FloatExp normalized(double x, std::int64_t exponent) {
     const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
     const auto biased = static_cast<std::int64_t>((bits >> 52) & 0x7ff);
-    if (biased == 0) {
-      if (x == 0.0) return result;  // zero (a negative zero becomes +0)
-      int e = 0;                    // a subnormal double: rare, take the slow path
-      const double m = std::frexp(x, &e);
-      result.mantissa_ = m * 2.0;
-      result.exponent_ = exponent + e - 1;
-      return result;
-    }
+    if (biased == 0) return zero_or_subnormal(x, exponent);
+    FloatExp result;
     result.mantissa_ = std::bit_cast<double>((bits & ~(std::uint64_t{0x7ff} << 52)) | (std::uint64_t{1023} << 52));
     result.exponent_ = exponent + biased - 1023;
     return result;
   }
+  // normalized for a zero or subnormal x (a negative zero becomes +0): rare.
+  [[gnu::noinline]] static FloatExp zero_or_subnormal(double x, std::int64_t exponent) {
+    FloatExp result;
+    if (x == 0.0) return result;
+    int e = 0;
+    const double m = std::frexp(x, &e);
+    result.mantissa_ = m * 2.0;
+    result.exponent_ = exponent + e - 1;
+    return result;
+  }
 
   // a + b where b's exponent is at most a's.
-  static FloatExp add_smaller(const FloatExp& a, const FloatExp& b) {
+  [[gnu::always_inline]] static FloatExp add_smaller(const FloatExp& a, const FloatExp& b) {
     const std::int64_t shift = a.exponent_ - b.exponent_;
     if (shift > 64) return a;
     const double scaled = b.mantissa_ * std::bit_cast<double>(static_cast<std::uint64_t>(1023 - shift) << 52);
