@@ -600,7 +600,10 @@ std::size_t bla_entry_count(std::size_t n) {
 template <class T, class At>
 void fill_levels(const EscapeParams& params, const Reference& ref, const T& dc_max, std::span<const std::size_t> size,
                  std::span<const std::size_t> done, unsigned threads, At&& at) {
-  constexpr std::size_t chunk = 4096;
+  // Levels past skips of bla_start_stride each hold a thirty-second of the
+  // orbit (3,300 entries at 4e533, about a millisecond in FloatExp), so the
+  // chunks are small enough to split every level across the threads.
+  constexpr std::size_t chunk = 512;
   for (std::size_t k = 0; k < size.size(); ++k) {
     const std::size_t from = k < done.size() ? std::min(done[k], size[k]) : 0;
     parallel_for((size[k] - from + chunk - 1) / chunk, threads, [&](std::size_t c) {
