@@ -587,19 +587,35 @@ struct Server::State {
       } catch (...) {}
       answer_error(r, 500, what);
     });
-    // A page from another site must not reach a loopback server through a
-    // name that resolves to 127.0.0.1 (DNS rebinding): the Host header must
-    // name the loopback address the server was asked for.
-    if (is_loopback_host(options.host)) {
-      http.set_pre_routing_handler([this](const httplib::Request& q, httplib::Response& r) {
-        const std::string host = q.get_header_value("Host");
-        const std::string port_suffix = ":" + std::to_string(port);
-        for (const char* name : {"127.0.0.1", "localhost", "[::1]"})
-          if (host == name + port_suffix || host == name) return httplib::Server::HandlerResponse::Unhandled;
-        answer_error(r, 403, "the Host header must name this loopback server, not '" + quoted_excerpt(host) + "'");
-        return httplib::Server::HandlerResponse::Handled;
-      });
-    }
+    const bool loopback = is_loopback_host(options.host);
+    http.set_pre_routing_handler([this, loopback](const httplib::Request& q, httplib::Response& r) {
+      accept_gzip_at_most(q);
+      if (!loopback) return httplib::Server::HandlerResponse::Unhandled;
+      // A page from another site must not reach a loopback server through a
+      // name that resolves to 127.0.0.1 (DNS rebinding): the Host header must
+      // name the loopback address the server was asked for.
+      const std::string host = q.get_header_value("Host");
+      const std::string port_suffix = ":" + std::to_string(port);
+      for (const char* name : {"127.0.0.1", "localhost", "[::1]"})
+        if (host == name + port_suffix || host == name) return httplib::Server::HandlerResponse::Unhandled;
+      answer_error(r, 403, "the Host header must name this loopback server, not '" + quoted_excerpt(host) + "'");
+      return httplib::Server::HandlerResponse::Handled;
+    });
+  }
+
+  // Debian's cpp-httplib compresses every text and JSON response in the
+  // first encoding the client accepts of brotli and gzip, and brotli at its
+  // default quality (11) took 20 ms for explorer.js's 19 KB (gzip: 0.5 ms):
+  // Chromium, which accepts br, waited 35-60 ms for each of the page's
+  // scripts, and the page asked for its picture only after them. So a
+  // request's Accept-Encoding is cut down to gzip, or to nothing. (httplib
+  // hands handlers its own non-const request as const, so the header may be
+  // changed; it has no setting for the encodings it offers.)
+  static void accept_gzip_at_most(const httplib::Request& q) {
+    auto& headers = const_cast<httplib::Request&>(q).headers;
+    const bool gzip = q.get_header_value("Accept-Encoding").find("gzip") != std::string::npos;
+    headers.erase("Accept-Encoding");
+    if (gzip) headers.emplace("Accept-Encoding", "gzip");
   }
 };
 

@@ -435,6 +435,27 @@ TEST(ServeEndpoints, AppIsServedAndForeignHostNamesAreRefused) {
   EXPECT_EQ(rebound->status, 403);
 }
 
+// Chromium accepts "gzip, deflate, br"; httplib would answer brotli at its
+// default quality, about 20 ms for explorer.js (the page waits for its
+// scripts before it asks for a picture), so text goes as gzip at most.
+TEST(ServeEndpoints, TextIsSentAsGzipAtMost) {
+  auto server = start_server();
+  ASSERT_TRUE(server);
+  httplib::Client client = client_for(*server);
+  client.set_decompress(false);
+  auto plain = client.Get("/explorer.js");
+  ASSERT_TRUE(plain);
+  EXPECT_FALSE(plain->has_header("Content-Encoding"));
+  auto chromiums = client.Get("/explorer.js", {{"Accept-Encoding", "gzip, deflate, br"}});
+  ASSERT_TRUE(chromiums);
+  EXPECT_EQ(chromiums->get_header_value("Content-Encoding"), "gzip");
+  EXPECT_LT(chromiums->body.size(), plain->body.size());
+  auto brotli_only = client.Get("/explorer.js", {{"Accept-Encoding", "br"}});
+  ASSERT_TRUE(brotli_only);
+  EXPECT_FALSE(brotli_only->has_header("Content-Encoding"));
+  EXPECT_TRUE(brotli_only->body == plain->body);
+}
+
 TEST(ServeServer, RefusesABadRootAndABusyPort) {
   ServerOptions options;
   options.port = 0;
