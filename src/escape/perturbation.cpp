@@ -52,6 +52,7 @@
 
 #include <glint/core/parallel.h>
 
+#include "bla_merge.h"
 #include "bla_radius.h"
 #include "double_double.h"
 #include "escape_internal.h"
@@ -522,17 +523,103 @@ constexpr std::size_t bla_start_stride = 32;
 constexpr std::size_t bla_skip(std::size_t k) { return std::size_t{2} << k; }
 constexpr std::size_t bla_spacing(std::size_t k) { return std::min(bla_skip(k), bla_start_stride); }
 
-// Entry j of level k: level 0's merges the orbit's plain steps m and m + 1
-// (m its start), level k's the entries of level k - 1 that start at m and
-// at m + 2^k, which below(i) reads by their index in that level.
-// (For doubles, its cubic radius and radius2 are left as merge leaves them.)
+// The two entries that entry j of level k merges: level 0's the orbit's
+// plain steps m and m + 1 (m its start), level k's the entries of level
+// k - 1 that start at m and at m + 2^k, which below(i) reads by their index
+// in that level.
+template <class T, class Below>
+std::pair<BlaEntry<T>, BlaEntry<T>> level_halves(const EscapeParams& params, const Reference& ref, std::size_t k,
+                                                 std::size_t j, Below&& below) {
+  const std::size_t m = j * bla_spacing(k);
+  if (k == 0) return {single_step<T>(params, ref, m), single_step<T>(params, ref, m + 1)};
+  const std::size_t below_spacing = bla_spacing(k - 1);
+  return {below(m / below_spacing), below((m + bla_skip(k) / 2) / below_spacing)};
+}
+
+// Entry j of level k. (For doubles, its cubic radius and radius2 are left
+// as merge leaves them.)
 template <class T, class Below>
 BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t j, const T& dc_max,
                         Below&& below, CubicRadiusInputs* cubic, std::size_t lane) {
-  const std::size_t m = j * bla_spacing(k);
-  if (k == 0) return merge(single_step<T>(params, ref, m), single_step<T>(params, ref, m + 1), dc_max, cubic, lane);
-  const std::size_t below_spacing = bla_spacing(k - 1);
-  return merge(below(m / below_spacing), below((m + bla_skip(k) / 2) / below_spacing), dc_max, cubic, lane);
+  const auto [x, y] = level_halves<T>(params, ref, k, j, below);
+  return merge(x, y, dc_max, cubic, lane);
+}
+
+// Whether FloatExp tables are merged one entry at a time by merge<FloatExp>
+// (the definition bla_merge.h's lanes follow; for tests) rather than a block
+// at a time.
+std::atomic<bool> scalar_extended_merges{false};
+
+void put_lane(FloatExpLanes& lanes, std::size_t i, const FloatExp& x) {
+  lanes.m[i] = x.mantissa();
+  lanes.e[i] = x.exponent();
+}
+void put_lane(ComplexExpLanes& lanes, std::size_t i, const Complex<FloatExp>& x) {
+  put_lane(lanes.re, i, x.re);
+  put_lane(lanes.im, i, x.im);
+}
+FloatExp lane_of(const FloatExpLanes& lanes, std::size_t i) { return FloatExp::from_parts(lanes.m[i], lanes.e[i]); }
+Complex<FloatExp> lane_of(const ComplexExpLanes& lanes, std::size_t i) {
+  return {lane_of(lanes.re, i), lane_of(lanes.im, i)};
+}
+
+// Level k's entries j from `from` to `to` of a FloatExp table, a block of
+// merges at a time (bla_merge.h).
+template <class At>
+void make_extended_entries(const EscapeParams& params, const Reference& ref, const FloatExp& dc_max, std::size_t k,
+                           std::size_t from, std::size_t to, At&& at) {
+  auto below = [&](std::size_t i) -> const BlaEntry<FloatExp>& { return at(k - 1, i); };
+  ExtendedMergeConstants constants;
+  const FloatExp epsilon(bla_epsilon), quarter_epsilon(bla_epsilon / 4.0), half_epsilon(bla_epsilon / 2.0);
+  constants.dc_max_m = dc_max.mantissa();
+  constants.dc_max_e = dc_max.exponent();
+  constants.epsilon_m = epsilon.mantissa();
+  constants.epsilon_e = epsilon.exponent();
+  constants.quarter_epsilon_m = quarter_epsilon.mantissa();
+  constants.quarter_epsilon_e = quarter_epsilon.exponent();
+  constants.half_epsilon_m = half_epsilon.mantissa();
+  constants.half_epsilon_e = half_epsilon.exponent();
+  // The first level's plain steps for z^2 + c made in the lanes too.
+  const bool plain_steps_in_lanes = k == 0 && params.power == 2;
+  auto room = [&ref](std::size_t m) { return std::max(0.0, 2.0 - std::sqrt(norm(ref.z[m]))); };
+  ExtendedPlainSteps steps;
+  ExtendedMerges merges;
+  for (std::size_t first = from; first < to; first += ExtendedMerges::capacity) {
+    const std::size_t count = std::min(ExtendedMerges::capacity, to - first);
+    if (plain_steps_in_lanes) {
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t m = (first + i) * bla_spacing(0);
+        put_lane(steps.x_z, i, ref.z_ext[m]);
+        put_lane(steps.y_z, i, ref.z_ext[m + 1]);
+        steps.x_room[i] = room(m);
+        steps.y_room[i] = room(m + 1);
+      }
+      plain_steps_extended(steps, count, params.kind == SetKind::mandelbrot, constants, merges);
+    }
+    for (std::size_t i = 0; i < count && !plain_steps_in_lanes; ++i) {
+      const auto [x, y] = level_halves<FloatExp>(params, ref, k, first + i, below);
+      put_lane(merges.xa, i, x.a);
+      put_lane(merges.xb, i, x.b);
+      put_lane(merges.xc, i, x.c);
+      put_lane(merges.x_radius, i, x.radius);
+      put_lane(merges.x_quadratic_radius, i, x.quadratic_radius);
+      put_lane(merges.ya, i, y.a);
+      put_lane(merges.yb, i, y.b);
+      put_lane(merges.yc, i, y.c);
+      put_lane(merges.y_radius, i, y.radius);
+      put_lane(merges.y_quadratic_radius, i, y.quadratic_radius);
+    }
+    merge_extended(merges, count, constants);
+    for (std::size_t i = 0; i < count; ++i) {
+      BlaEntry<FloatExp>& entry = at(k, first + i);
+      entry.a = lane_of(merges.a, i);
+      entry.b = lane_of(merges.b, i);
+      entry.c = lane_of(merges.c, i);
+      entry.radius = lane_of(merges.radius, i);
+      entry.quadratic_radius = lane_of(merges.quadratic_radius, i);
+      entry.radius2 = lane_of(merges.radius2, i);
+    }
+  }
 }
 
 // Level k's entries j from `from` to `to`, each stored at at(k, j) (level
@@ -555,8 +642,10 @@ void make_entries(const EscapeParams& params, const Reference& ref, const T& dc_
         entry.set_radius2();
       }
     }
-  } else {
+  } else if (scalar_extended_merges.load(std::memory_order_relaxed)) {
     for (std::size_t j = from; j < to; ++j) at(k, j) = level_entry(params, ref, k, j, dc_max, below, nullptr, 0);
+  } else {
+    make_extended_entries(params, ref, dc_max, k, from, to, at);
   }
 }
 
@@ -2241,6 +2330,8 @@ Status orbit_with_table(const EscapeParams& params, const ViewGeometry& geometry
 }
 
 }  // namespace
+
+void set_scalar_extended_merges(bool scalar) { scalar_extended_merges.store(scalar, std::memory_order_relaxed); }
 
 double thread_cpu_seconds() {
   timespec now{};

@@ -1,0 +1,63 @@
+// BLA merges in FloatExp a block at a time (bla_merge_simd.cpp): the
+// merges of a table for a view past 1e290, one merge a lane, mantissas and
+// exponents in vectors of their own. Each FloatExp operation is an IEEE
+// operation on the mantissas and an exact rescaling by a power of two, so
+// the lanes do perturbation.cpp's merge<FloatExp> operation for operation
+// and give its bits (its order of operations is this file's contract); a
+// table's eighty-odd FloatExp operations a merge, each a call, were most of
+// a deep first view's CPU time.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace glint::escape::detail {
+
+// FloatExp values, one a lane: value = m 2^e, m in [1, 2) or negative, or
+// m = 0 with FloatExp's zero exponent.
+struct FloatExpLanes {
+  static constexpr std::size_t capacity = 64;  // a multiple of every target's lanes
+  double m[capacity]{};
+  std::int64_t e[capacity]{};
+};
+
+struct ComplexExpLanes {
+  FloatExpLanes re, im;
+};
+
+// One merge a lane: x then y, each an entry's coefficients a, b, c and its
+// two radii; then the merged entry's.
+struct ExtendedMerges {
+  static constexpr std::size_t capacity = FloatExpLanes::capacity;
+  ComplexExpLanes xa, xb, xc, ya, yb, yc;
+  FloatExpLanes x_radius, x_quadratic_radius, y_radius, y_quadratic_radius;
+  ComplexExpLanes a, b, c;
+  FloatExpLanes radius, quadratic_radius, radius2;
+};
+
+// The scalars every merge of a table shares, each as FloatExp's parts.
+struct ExtendedMergeConstants {
+  double dc_max_m = 0.0, epsilon_m = 0.0, quarter_epsilon_m = 0.0, half_epsilon_m = 0.0;
+  std::int64_t dc_max_e = 0, epsilon_e = 0, quarter_epsilon_e = 0, half_epsilon_e = 0;
+};
+
+// A table's first level, for z^2 + c: lane i merges the plain steps from
+// Z_m and Z_(m+1) (x and y), each given by Z (FloatExp) and its room,
+// max(0, 2 - |Z|) (doubles, as single_step<FloatExp> takes it).
+struct ExtendedPlainSteps {
+  static constexpr std::size_t capacity = FloatExpLanes::capacity;
+  ComplexExpLanes x_z, y_z;
+  double x_room[capacity]{}, y_room[capacity]{};
+};
+
+// Sets lanes 0 .. count - 1 of merges' x and y to single_step<FloatExp>'s
+// entries for power 2 (b = 1 for the Mandelbrot set, 0 for a Julia set).
+void plain_steps_extended(const ExtendedPlainSteps& steps, std::size_t count, bool mandelbrot,
+                          const ExtendedMergeConstants& constants, ExtendedMerges& merges);
+
+// Merges lanes 0 .. count - 1 (count at most capacity); the lanes past
+// count up to the next multiple of the vector's lanes are computed too and
+// their results left unread.
+void merge_extended(ExtendedMerges& merges, std::size_t count, const ExtendedMergeConstants& constants);
+
+}  // namespace glint::escape::detail

@@ -1,0 +1,257 @@
+// BLA merges in FloatExp, one merge a lane, with Highway (runtime dispatch;
+// bla_merge.h). Each FloatExp operation is spelt out as extended_float.h
+// does it: the product, quotient, sum or square root of the mantissas,
+// correctly rounded on every target (this file is compiled with
+// -ffp-contract=off), then the exponent bits read back into the exponent;
+// a sum first scales the smaller addend by an exact power of two. The
+// mantissas of the values merged are in [1, 2) or zero, so no result is
+// subnormal and the normalisation needs no slow path. Cube roots are taken
+// lane by lane with FloatExp::cbrt.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "bla_merge_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glint/escape/extended_float.h>
+
+#include "bla_merge.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace glint::escape::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<double>;
+using DI = hn::RebindToSigned<D>;
+using VD = hn::Vec<D>;
+using VI = hn::Vec<DI>;
+using MD = hn::Mask<D>;
+
+// FloatExp values, one a lane.
+struct Fx {
+  VD m;
+  VI e;
+};
+
+struct Cx {
+  Fx re, im;
+};
+
+HWY_INLINE Fx Normalized(VD x, VI exponent) {
+  const D d;
+  const DI di;
+  const VI bits = hn::BitCast(di, x);
+  const VI biased = hn::And(hn::ShiftRight<52>(bits), hn::Set(di, 0x7ff));
+  const VI mantissa =
+      hn::Or(hn::And(bits, hn::Set(di, ~(std::int64_t{0x7ff} << 52))), hn::Set(di, std::int64_t{1023} << 52));
+  const auto zero = hn::Eq(biased, hn::Zero(di));
+  return {hn::IfThenZeroElse(hn::RebindMask(d, zero), hn::BitCast(d, mantissa)),
+          hn::IfThenElse(zero, hn::Set(di, FloatExp::zero_exponent),
+                         hn::Add(exponent, hn::Sub(biased, hn::Set(di, 1023))))};
+}
+
+HWY_INLINE Fx Constant(double m, std::int64_t e) {
+  const D d;
+  const DI di;
+  return {hn::Set(d, m), hn::Set(di, e)};
+}
+
+HWY_INLINE Fx Constant(const FloatExp& x) { return Constant(x.mantissa(), x.exponent()); }
+
+HWY_INLINE Fx Load(const FloatExpLanes& lanes, std::size_t i) {
+  const D d;
+  const DI di;
+  return {hn::LoadU(d, lanes.m + i), hn::LoadU(di, lanes.e + i)};
+}
+
+HWY_INLINE Cx Load(const ComplexExpLanes& lanes, std::size_t i) { return {Load(lanes.re, i), Load(lanes.im, i)}; }
+
+HWY_INLINE void Store(const Fx& x, FloatExpLanes& lanes, std::size_t i) {
+  const D d;
+  const DI di;
+  hn::StoreU(x.m, d, lanes.m + i);
+  hn::StoreU(x.e, di, lanes.e + i);
+}
+
+HWY_INLINE void Store(const Cx& x, ComplexExpLanes& lanes, std::size_t i) {
+  Store(x.re, lanes.re, i);
+  Store(x.im, lanes.im, i);
+}
+
+HWY_INLINE Fx Select(MD mask, const Fx& yes, const Fx& no) {
+  const DI di;
+  return {hn::IfThenElse(mask, yes.m, no.m), hn::IfThenElse(hn::RebindMask(di, mask), yes.e, no.e)};
+}
+
+HWY_INLINE Fx Mul(const Fx& a, const Fx& b) { return Normalized(hn::Mul(a.m, b.m), hn::Add(a.e, b.e)); }
+HWY_INLINE Fx Div(const Fx& a, const Fx& b) { return Normalized(hn::Div(a.m, b.m), hn::Sub(a.e, b.e)); }
+HWY_INLINE Fx Neg(const Fx& a) { return {hn::Neg(a.m), a.e}; }
+
+// a + b: the addend of the smaller exponent (b where they are equal)
+// scaled to the other's, or left out 65 binary places or more below it.
+HWY_INLINE Fx Add(const Fx& a, const Fx& b) {
+  const D d;
+  const DI di;
+  const auto swap = hn::Lt(a.e, b.e);
+  const Fx big{hn::IfThenElse(hn::RebindMask(d, swap), b.m, a.m), hn::IfThenElse(swap, b.e, a.e)};
+  const Fx small{hn::IfThenElse(hn::RebindMask(d, swap), a.m, b.m), hn::IfThenElse(swap, a.e, b.e)};
+  const VI shift = hn::Sub(big.e, small.e);
+  const auto far = hn::Gt(shift, hn::Set(di, 64));
+  // 2^-shift from its bits, for shift <= 64 (the far lanes' value is unused).
+  const VD scale = hn::BitCast(d, hn::ShiftLeft<52>(hn::Sub(hn::Set(di, 1023), hn::Min(shift, hn::Set(di, 64)))));
+  return Select(hn::RebindMask(d, far), big, Normalized(hn::Add(big.m, hn::Mul(small.m, scale)), big.e));
+}
+
+HWY_INLINE Fx Sub(const Fx& a, const Fx& b) { return Add(a, Neg(b)); }
+
+HWY_INLINE Fx Sqrt(const Fx& a) {
+  const D d;
+  const DI di;
+  const auto odd = hn::RebindMask(d, hn::Ne(hn::And(a.e, hn::Set(di, 1)), hn::Zero(di)));
+  const VD m = hn::IfThenElse(odd, hn::Mul(a.m, hn::Set(d, 2.0)), a.m);
+  const VI e = hn::ShiftRight<1>(hn::Sub(a.e, hn::And(a.e, hn::Set(di, 1))));  // even: exact
+  return Select(hn::Eq(a.m, hn::Zero(d)), a, Normalized(hn::Sqrt(m), e));
+}
+
+HWY_INLINE MD Choose(MD condition, MD yes, MD no) { return hn::Or(hn::And(condition, yes), hn::AndNot(condition, no)); }
+
+// FloatExp's operator<: by sign, then (for zero) by mantissa, then by
+// exponent, then by mantissa.
+HWY_INLINE MD Less(const Fx& a, const Fx& b) {
+  const D d;
+  const VD zero = hn::Zero(d);
+  const MD a_negative = hn::Lt(a.m, zero), b_negative = hn::Lt(b.m, zero);
+  const MD by_mantissa = hn::Lt(a.m, b.m);
+  const MD exponents_differ = hn::RebindMask(d, hn::Ne(a.e, b.e));
+  const MD by_exponent = Choose(a_negative, hn::RebindMask(d, hn::Gt(a.e, b.e)), hn::RebindMask(d, hn::Lt(a.e, b.e)));
+  const MD either_zero = hn::Or(hn::Eq(a.m, zero), hn::Eq(b.m, zero));
+  const MD same_sign = Choose(either_zero, by_mantissa, Choose(exponents_differ, by_exponent, by_mantissa));
+  return Choose(hn::Xor(a_negative, b_negative), a_negative, same_sign);
+}
+
+HWY_INLINE Fx Min(const Fx& a, const Fx& b) { return Select(Less(b, a), b, a); }  // std::min
+HWY_INLINE Fx Max(const Fx& a, const Fx& b) { return Select(Less(a, b), b, a); }  // std::max
+
+HWY_INLINE Cx Mul(const Cx& a, const Cx& b) {
+  return {Sub(Mul(a.re, b.re), Mul(a.im, b.im)), Add(Mul(a.re, b.im), Mul(a.im, b.re))};
+}
+HWY_INLINE Cx Add(const Cx& a, const Cx& b) { return {Add(a.re, b.re), Add(a.im, b.im)}; }
+HWY_INLINE Fx Magnitude(const Cx& a) { return Sqrt(Add(Mul(a.re, a.re), Mul(a.im, a.im))); }
+
+Fx Cbrt(const Fx& a) {
+  const D d;
+  const DI di;
+  HWY_ALIGN double m[hn::MaxLanes(d)];
+  HWY_ALIGN std::int64_t e[hn::MaxLanes(d)];
+  hn::Store(a.m, d, m);
+  hn::Store(a.e, di, e);
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) {
+    const FloatExp root = FloatExp::from_parts(m[i], e[i]).cbrt();
+    m[i] = root.mantissa();
+    e[i] = root.exponent();
+  }
+  return {hn::Load(d, m), hn::Load(di, e)};
+}
+
+void MergeExtended(ExtendedMerges& in, std::size_t count, const ExtendedMergeConstants& k) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const Fx zero = Constant(0.0, FloatExp::zero_exponent), two = Constant(FloatExp(2.0)), four = Constant(FloatExp(4.0));
+  const Fx dc_max = Constant(k.dc_max_m, k.dc_max_e);
+  const Fx quarter_epsilon = Constant(k.quarter_epsilon_m, k.quarter_epsilon_e);
+  const Fx half_epsilon = Constant(k.half_epsilon_m, k.half_epsilon_e);
+  for (std::size_t i = 0; i < count; i += lanes) {
+    const Cx xa = Load(in.xa, i), xb = Load(in.xb, i), xc = Load(in.xc, i);
+    const Cx ya = Load(in.ya, i), yb = Load(in.yb, i), yc = Load(in.yc, i);
+    const Fx x_radius = Load(in.x_radius, i), x_quadratic = Load(in.x_quadratic_radius, i);
+    const Fx y_radius = Load(in.y_radius, i), y_quadratic = Load(in.y_quadratic_radius, i);
+    // merge<FloatExp>, operation for operation.
+    const Cx a = Mul(ya, xa);
+    const Cx b = Add(Mul(ya, xb), yb);
+    const Fx ax = Magnitude(xa), bx = Magnitude(xb);
+    const Fx slack = Sub(y_radius, Mul(bx, dc_max));
+    const MD ax_positive = Less(zero, ax);
+    const Fx y_limit = Select(Less(zero, slack), Select(ax_positive, Div(slack, ax), x_radius), zero);
+    const Fx radius = Min(x_radius, y_limit);
+    const Cx c = Add(Mul(ya, xc), Mul(yc, Mul(xa, xa)));
+    const Fx cx = Magnitude(xc), cy = Magnitude(yc), a_magnitude = Magnitude(a), b_magnitude = Magnitude(b);
+    // quadratic_merge_radius, its early returns as masks.
+    const Fx quadratic_slack = Sub(y_quadratic, Mul(bx, dc_max));
+    const Fx reach = Add(ax, Sqrt(Add(Mul(ax, ax), Mul(Mul(four, cx), quadratic_slack))));
+    Fx quadratic = Select(Less(zero, reach), Min(x_quadratic, Div(Mul(two, quadratic_slack), reach)), x_quadratic);
+    const Fx before_cy = quadratic;
+    const Fx quarter = Mul(quarter_epsilon, a_magnitude);
+    const Fx two_cy = Mul(two, cy);
+    const MD too_large = hn::Or(Less(quarter, Mul(Mul(Mul(two_cy, ax), bx), dc_max)),
+                                Less(Mul(half_epsilon, b_magnitude), Mul(Mul(Mul(cy, bx), bx), dc_max)));
+    const MD cx_positive = Less(zero, cx);
+    quadratic = Select(hn::And(cx_positive, ax_positive), Min(quadratic, Sqrt(Div(quarter, Mul(Mul(two_cy, ax), cx)))),
+                       quadratic);
+    quadratic = Select(cx_positive, Min(quadratic, Cbrt(Div(quarter, Mul(Mul(cy, cx), cx)))), quadratic);
+    const MD with_dc = hn::And(cx_positive, hn::And(Less(zero, bx), Less(zero, dc_max)));
+    quadratic = Select(with_dc, Min(quadratic, Div(quarter, Mul(Mul(Mul(two_cy, bx), cx), dc_max))), quadratic);
+    quadratic = Select(too_large, zero, quadratic);
+    quadratic = Select(Less(zero, cy), quadratic, before_cy);
+    quadratic = Select(Less(zero, quadratic_slack), quadratic, zero);
+    const Fx largest = Max(radius, quadratic);
+    Store(a, in.a, i);
+    Store(b, in.b, i);
+    Store(c, in.c, i);
+    Store(radius, in.radius, i);
+    Store(quadratic, in.quadratic_radius, i);
+    Store(Mul(largest, largest), in.radius2, i);
+  }
+}
+
+// single_step<FloatExp> for power 2, operation for operation: a = (2, 0)
+// ((1, 0) Z), b = (1 or 0, 0), c = (1, 0), the radius the smaller of
+// |Z| epsilon and the room, the quadratic radius the room.
+void PlainStepsExtended(const ExtendedPlainSteps& steps, std::size_t count, bool mandelbrot,
+                        const ExtendedMergeConstants& k, ExtendedMerges& out) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const Fx zero = Constant(0.0, FloatExp::zero_exponent), one = Constant(FloatExp(1.0)), two = Constant(FloatExp(2.0));
+  const Fx b_re = mandelbrot ? one : zero;
+  const Fx epsilon = Constant(k.epsilon_m, k.epsilon_e);
+  auto step = [&](const Cx& z, const double* room_lanes, std::size_t i, ComplexExpLanes& a, ComplexExpLanes& b,
+                  ComplexExpLanes& c, FloatExpLanes& radius, FloatExpLanes& quadratic_radius) HWY_ATTR {
+    const Cx power = Mul(Cx{one, zero}, z);
+    Store(Mul(Cx{two, zero}, power), a, i);
+    Store(Cx{b_re, zero}, b, i);
+    Store(Cx{one, zero}, c, i);
+    const Fx room = Normalized(hn::LoadU(d, room_lanes + i), hn::Zero(DI()));
+    Store(Min(Mul(Magnitude(z), epsilon), room), radius, i);
+    Store(room, quadratic_radius, i);
+  };
+  for (std::size_t i = 0; i < count; i += lanes) {
+    step(Load(steps.x_z, i), steps.x_room, i, out.xa, out.xb, out.xc, out.x_radius, out.x_quadratic_radius);
+    step(Load(steps.y_z, i), steps.y_room, i, out.ya, out.yb, out.yc, out.y_radius, out.y_quadratic_radius);
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace glint::escape::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace glint::escape::detail {
+
+HWY_EXPORT(MergeExtended);
+HWY_EXPORT(PlainStepsExtended);
+
+void plain_steps_extended(const ExtendedPlainSteps& steps, std::size_t count, bool mandelbrot,
+                          const ExtendedMergeConstants& constants, ExtendedMerges& merges) {
+  HWY_DYNAMIC_DISPATCH(PlainStepsExtended)(steps, count, mandelbrot, constants, merges);
+}
+
+void merge_extended(ExtendedMerges& merges, std::size_t count, const ExtendedMergeConstants& constants) {
+  HWY_DYNAMIC_DISPATCH(MergeExtended)(merges, count, constants);
+}
+
+}  // namespace glint::escape::detail
+#endif
