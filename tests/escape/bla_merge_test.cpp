@@ -17,6 +17,7 @@
 
 #include "../../src/escape/escape_internal.h"
 #include "../../src/escape/reference.h"
+#include "blank_field.h"
 #include "support/image_compare.h"
 
 namespace glint::escape {
@@ -25,13 +26,7 @@ namespace {
 // The view's table built by its render against `orbit`, and the counts.
 std::vector<std::uint32_t> render_keeping_table(const EscapeParams& view, const detail::ViewGeometry& geometry,
                                                 const detail::Reference& orbit, detail::BlaCache& table) {
-  EscapeField field;
-  field.width = view.width;
-  field.height = view.height;
-  field.max_iterations = view.max_iterations;
-  field.power = view.power;
-  field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
-  field.smooth.assign(field.counts.size(), 0.0f);
+  EscapeField field = test::blank_field(view);
   EXPECT_TRUE(detail::render_perturbation(view, geometry, true, field, {}, &orbit, &table).ok());
   return field.counts;
 }

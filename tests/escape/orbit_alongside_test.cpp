@@ -20,6 +20,7 @@
 
 #include "../../src/escape/escape_internal.h"
 #include "../../src/escape/reference.h"
+#include "blank_field.h"
 #include "support/image_compare.h"
 
 namespace glint::escape {
@@ -80,13 +81,7 @@ void expect_same_orbit_and_table(const ViewAndPreview& views, bool extended) {
   auto preview_geometry = detail::decode_view(views.preview);
   ASSERT_TRUE(preview_geometry.ok());
   detail::BlaCache built_after;
-  EscapeField field;
-  field.width = views.preview.width;
-  field.height = views.preview.height;
-  field.max_iterations = views.preview.max_iterations;
-  field.power = views.preview.power;
-  field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
-  field.smooth.assign(field.counts.size(), 0.0f);
+  EscapeField field = test::blank_field(views.preview);
   ASSERT_TRUE(
       detail::render_perturbation(views.preview, *preview_geometry, extended, field, {}, &plain, &built_after).ok());
   EXPECT_TRUE(detail::same_bla_table(built_alongside, built_after));
@@ -169,18 +164,8 @@ void expect_render_alongside_is_render_after(const std::string& location, bool e
   auto geometry = detail::decode_view(view);
   ASSERT_TRUE(geometry.ok());
   ASSERT_EQ(detail::renders_extended(*geometry), extended);
-  auto blank_field = [&] {
-    EscapeField field;
-    field.width = view.width;
-    field.height = view.height;
-    field.max_iterations = view.max_iterations;
-    field.power = view.power;
-    field.counts.assign(static_cast<std::size_t>(field.width) * static_cast<std::size_t>(field.height), never_escaped);
-    field.smooth.assign(field.counts.size(), 0.0f);
-    return field;
-  };
   detail::BlaCache built_alongside, built_after;
-  EscapeField alongside = blank_field(), after = blank_field();
+  EscapeField alongside = test::blank_field(view), after = test::blank_field(view);
   ASSERT_TRUE(detail::render_perturbation(view, *geometry, extended, alongside, {}, nullptr, &built_alongside).ok());
   detail::Reference plain;
   ASSERT_TRUE(
