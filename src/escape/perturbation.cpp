@@ -595,19 +595,20 @@ void make_extended_entries(const EscapeParams& params, const Reference& ref, con
         steps.y_room[i] = room(m + 1);
       }
       plain_steps_extended(steps, count, params.kind == SetKind::mandelbrot, constants, merges);
-    }
-    for (std::size_t i = 0; i < count && !plain_steps_in_lanes; ++i) {
-      const auto [x, y] = level_halves<FloatExp>(params, ref, k, first + i, below);
-      put_lane(merges.xa, i, x.a);
-      put_lane(merges.xb, i, x.b);
-      put_lane(merges.xc, i, x.c);
-      put_lane(merges.x_radius, i, x.radius);
-      put_lane(merges.x_quadratic_radius, i, x.quadratic_radius);
-      put_lane(merges.ya, i, y.a);
-      put_lane(merges.yb, i, y.b);
-      put_lane(merges.yc, i, y.c);
-      put_lane(merges.y_radius, i, y.radius);
-      put_lane(merges.y_quadratic_radius, i, y.quadratic_radius);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        const auto [x, y] = level_halves<FloatExp>(params, ref, k, first + i, below);
+        put_lane(merges.xa, i, x.a);
+        put_lane(merges.xb, i, x.b);
+        put_lane(merges.xc, i, x.c);
+        put_lane(merges.x_radius, i, x.radius);
+        put_lane(merges.x_quadratic_radius, i, x.quadratic_radius);
+        put_lane(merges.ya, i, y.a);
+        put_lane(merges.yb, i, y.b);
+        put_lane(merges.yc, i, y.c);
+        put_lane(merges.y_radius, i, y.radius);
+        put_lane(merges.y_quadratic_radius, i, y.quadratic_radius);
+      }
     }
     merge_extended(merges, count, constants);
     for (std::size_t i = 0; i < count; ++i) {
