@@ -4,8 +4,8 @@
 // correctly rounded on every target (this file is compiled with
 // -ffp-contract=off), then the exponent bits read back into the exponent;
 // a sum first scales the smaller addend by an exact power of two. The
-// mantissas of the values merged are in [1, 2) or zero, so no result is
-// subnormal and the normalisation needs no slow path. Cube roots are taken
+// mantissas of the values merged are zero or in [1, 2) in magnitude, so no
+// result is subnormal and the normalisation needs no slow path. Cube roots are taken
 // lane by lane with FloatExp::cbrt.
 
 #undef HWY_TARGET_INCLUDE
