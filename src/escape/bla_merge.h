@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <glint/escape/extended_float.h>
+
 namespace glint::escape::detail {
 
 // FloatExp values, one a lane: value = m 2^e, m in [1, 2) or negative, or
@@ -25,20 +27,22 @@ struct ComplexExpLanes {
   FloatExpLanes re, im;
 };
 
-// One merge a lane: x then y, each an entry's coefficients a, b, c and its
-// two radii; then the merged entry's.
-struct ExtendedMerges {
-  static constexpr std::size_t capacity = FloatExpLanes::capacity;
-  ComplexExpLanes xa, xb, xc, ya, yb, yc;
-  FloatExpLanes x_radius, x_quadratic_radius, y_radius, y_quadratic_radius;
+// BLA entries, one a lane: their coefficients a, b, c and their two radii.
+struct EntryLanes {
   ComplexExpLanes a, b, c;
-  FloatExpLanes radius, quadratic_radius, radius2;
+  FloatExpLanes radius, quadratic_radius;
 };
 
-// The scalars every merge of a table shares, each as FloatExp's parts.
+// One merge a lane: x then y, and the merged entry with its radius2.
+struct ExtendedMerges {
+  static constexpr std::size_t capacity = FloatExpLanes::capacity;
+  EntryLanes x, y, out;
+  FloatExpLanes radius2;
+};
+
+// The scalars every merge of a table shares.
 struct ExtendedMergeConstants {
-  double dc_max_m = 0.0, epsilon_m = 0.0, quarter_epsilon_m = 0.0, half_epsilon_m = 0.0;
-  std::int64_t dc_max_e = 0, epsilon_e = 0, quarter_epsilon_e = 0, half_epsilon_e = 0;
+  FloatExp dc_max, epsilon, quarter_epsilon, half_epsilon;
 };
 
 // A table's first level, for z^2 + c: lane i merges the plain steps from

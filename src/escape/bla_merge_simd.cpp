@@ -55,13 +55,11 @@ HWY_INLINE Fx Normalized(VD x, VI exponent) {
                          hn::Add(exponent, hn::Sub(biased, hn::Set(di, 1023))))};
 }
 
-HWY_INLINE Fx Constant(double m, std::int64_t e) {
+HWY_INLINE Fx Constant(const FloatExp& x) {
   const D d;
   const DI di;
-  return {hn::Set(d, m), hn::Set(di, e)};
+  return {hn::Set(d, x.mantissa()), hn::Set(di, x.exponent())};
 }
-
-HWY_INLINE Fx Constant(const FloatExp& x) { return Constant(x.mantissa(), x.exponent()); }
 
 HWY_INLINE Fx Load(const FloatExpLanes& lanes, std::size_t i) {
   const D d;
@@ -161,15 +159,14 @@ Fx Cbrt(const Fx& a) {
 void MergeExtended(ExtendedMerges& in, std::size_t count, const ExtendedMergeConstants& k) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
-  const Fx zero = Constant(0.0, FloatExp::zero_exponent), two = Constant(FloatExp(2.0)), four = Constant(FloatExp(4.0));
-  const Fx dc_max = Constant(k.dc_max_m, k.dc_max_e);
-  const Fx quarter_epsilon = Constant(k.quarter_epsilon_m, k.quarter_epsilon_e);
-  const Fx half_epsilon = Constant(k.half_epsilon_m, k.half_epsilon_e);
+  const Fx zero = Constant(FloatExp(0.0)), two = Constant(FloatExp(2.0)), four = Constant(FloatExp(4.0));
+  const Fx dc_max = Constant(k.dc_max), quarter_epsilon = Constant(k.quarter_epsilon),
+           half_epsilon = Constant(k.half_epsilon);
   for (std::size_t i = 0; i < count; i += lanes) {
-    const Cx xa = Load(in.xa, i), xb = Load(in.xb, i), xc = Load(in.xc, i);
-    const Cx ya = Load(in.ya, i), yb = Load(in.yb, i), yc = Load(in.yc, i);
-    const Fx x_radius = Load(in.x_radius, i), x_quadratic = Load(in.x_quadratic_radius, i);
-    const Fx y_radius = Load(in.y_radius, i), y_quadratic = Load(in.y_quadratic_radius, i);
+    const Cx xa = Load(in.x.a, i), xb = Load(in.x.b, i), xc = Load(in.x.c, i);
+    const Cx ya = Load(in.y.a, i), yb = Load(in.y.b, i), yc = Load(in.y.c, i);
+    const Fx x_radius = Load(in.x.radius, i), x_quadratic = Load(in.x.quadratic_radius, i);
+    const Fx y_radius = Load(in.y.radius, i), y_quadratic = Load(in.y.quadratic_radius, i);
     // merge<FloatExp>, operation for operation.
     const Cx a = Mul(ya, xa);
     const Cx b = Add(Mul(ya, xb), yb);
@@ -199,11 +196,11 @@ void MergeExtended(ExtendedMerges& in, std::size_t count, const ExtendedMergeCon
     quadratic = Select(Less(zero, cy), quadratic, before_cy);
     quadratic = Select(Less(zero, quadratic_slack), quadratic, zero);
     const Fx largest = Max(radius, quadratic);
-    Store(a, in.a, i);
-    Store(b, in.b, i);
-    Store(c, in.c, i);
-    Store(radius, in.radius, i);
-    Store(quadratic, in.quadratic_radius, i);
+    Store(a, in.out.a, i);
+    Store(b, in.out.b, i);
+    Store(c, in.out.c, i);
+    Store(radius, in.out.radius, i);
+    Store(quadratic, in.out.quadratic_radius, i);
     Store(Mul(largest, largest), in.radius2, i);
   }
 }
@@ -215,22 +212,21 @@ void PlainStepsExtended(const ExtendedPlainSteps& steps, std::size_t count, bool
                         const ExtendedMergeConstants& k, ExtendedMerges& out) {
   const D d;
   const std::size_t lanes = hn::Lanes(d);
-  const Fx zero = Constant(0.0, FloatExp::zero_exponent), one = Constant(FloatExp(1.0)), two = Constant(FloatExp(2.0));
+  const Fx zero = Constant(FloatExp(0.0)), one = Constant(FloatExp(1.0)), two = Constant(FloatExp(2.0));
   const Fx b_re = mandelbrot ? one : zero;
-  const Fx epsilon = Constant(k.epsilon_m, k.epsilon_e);
-  auto step = [&](const Cx& z, const double* room_lanes, std::size_t i, ComplexExpLanes& a, ComplexExpLanes& b,
-                  ComplexExpLanes& c, FloatExpLanes& radius, FloatExpLanes& quadratic_radius) HWY_ATTR {
+  const Fx epsilon = Constant(k.epsilon);
+  auto step = [&](const Cx& z, const double* room_lanes, std::size_t i, EntryLanes& entry) HWY_ATTR {
     const Cx power = Mul(Cx{one, zero}, z);
-    Store(Mul(Cx{two, zero}, power), a, i);
-    Store(Cx{b_re, zero}, b, i);
-    Store(Cx{one, zero}, c, i);
+    Store(Mul(Cx{two, zero}, power), entry.a, i);
+    Store(Cx{b_re, zero}, entry.b, i);
+    Store(Cx{one, zero}, entry.c, i);
     const Fx room = Normalized(hn::LoadU(d, room_lanes + i), hn::Zero(DI()));
-    Store(Min(Mul(Magnitude(z), epsilon), room), radius, i);
-    Store(room, quadratic_radius, i);
+    Store(Min(Mul(Magnitude(z), epsilon), room), entry.radius, i);
+    Store(room, entry.quadratic_radius, i);
   };
   for (std::size_t i = 0; i < count; i += lanes) {
-    step(Load(steps.x_z, i), steps.x_room, i, out.xa, out.xb, out.xc, out.x_radius, out.x_quadratic_radius);
-    step(Load(steps.y_z, i), steps.y_room, i, out.ya, out.yb, out.yc, out.y_radius, out.y_quadratic_radius);
+    step(Load(steps.x_z, i), steps.x_room, i, out.x);
+    step(Load(steps.y_z, i), steps.y_room, i, out.y);
   }
 }
 

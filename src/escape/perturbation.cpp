@@ -558,6 +558,13 @@ void put_lane(ComplexExpLanes& lanes, std::size_t i, const Complex<FloatExp>& x)
   put_lane(lanes.re, i, x.re);
   put_lane(lanes.im, i, x.im);
 }
+void put_lane(EntryLanes& lanes, std::size_t i, const BlaEntry<FloatExp>& entry) {
+  put_lane(lanes.a, i, entry.a);
+  put_lane(lanes.b, i, entry.b);
+  put_lane(lanes.c, i, entry.c);
+  put_lane(lanes.radius, i, entry.radius);
+  put_lane(lanes.quadratic_radius, i, entry.quadratic_radius);
+}
 FloatExp lane_of(const FloatExpLanes& lanes, std::size_t i) { return FloatExp::from_parts(lanes.m[i], lanes.e[i]); }
 Complex<FloatExp> lane_of(const ComplexExpLanes& lanes, std::size_t i) {
   return {lane_of(lanes.re, i), lane_of(lanes.im, i)};
@@ -569,16 +576,8 @@ template <class At>
 void make_extended_entries(const EscapeParams& params, const Reference& ref, const FloatExp& dc_max, std::size_t k,
                            std::size_t from, std::size_t to, At&& at) {
   auto below = [&](std::size_t i) -> const BlaEntry<FloatExp>& { return at(k - 1, i); };
-  ExtendedMergeConstants constants;
-  const FloatExp epsilon(bla_epsilon), quarter_epsilon(bla_epsilon / 4.0), half_epsilon(bla_epsilon / 2.0);
-  constants.dc_max_m = dc_max.mantissa();
-  constants.dc_max_e = dc_max.exponent();
-  constants.epsilon_m = epsilon.mantissa();
-  constants.epsilon_e = epsilon.exponent();
-  constants.quarter_epsilon_m = quarter_epsilon.mantissa();
-  constants.quarter_epsilon_e = quarter_epsilon.exponent();
-  constants.half_epsilon_m = half_epsilon.mantissa();
-  constants.half_epsilon_e = half_epsilon.exponent();
+  const ExtendedMergeConstants constants{dc_max, FloatExp(bla_epsilon), FloatExp(bla_epsilon / 4.0),
+                                         FloatExp(bla_epsilon / 2.0)};
   // The first level's plain steps for z^2 + c made in the lanes too.
   const bool plain_steps_in_lanes = k == 0 && params.power == 2;
   auto room = [&ref](std::size_t m) { return std::max(0.0, 2.0 - std::sqrt(norm(ref.z[m]))); };
@@ -598,26 +597,18 @@ void make_extended_entries(const EscapeParams& params, const Reference& ref, con
     } else {
       for (std::size_t i = 0; i < count; ++i) {
         const auto [x, y] = level_halves<FloatExp>(params, ref, k, first + i, below);
-        put_lane(merges.xa, i, x.a);
-        put_lane(merges.xb, i, x.b);
-        put_lane(merges.xc, i, x.c);
-        put_lane(merges.x_radius, i, x.radius);
-        put_lane(merges.x_quadratic_radius, i, x.quadratic_radius);
-        put_lane(merges.ya, i, y.a);
-        put_lane(merges.yb, i, y.b);
-        put_lane(merges.yc, i, y.c);
-        put_lane(merges.y_radius, i, y.radius);
-        put_lane(merges.y_quadratic_radius, i, y.quadratic_radius);
+        put_lane(merges.x, i, x);
+        put_lane(merges.y, i, y);
       }
     }
     merge_extended(merges, count, constants);
     for (std::size_t i = 0; i < count; ++i) {
       BlaEntry<FloatExp>& entry = at(k, first + i);
-      entry.a = lane_of(merges.a, i);
-      entry.b = lane_of(merges.b, i);
-      entry.c = lane_of(merges.c, i);
-      entry.radius = lane_of(merges.radius, i);
-      entry.quadratic_radius = lane_of(merges.quadratic_radius, i);
+      entry.a = lane_of(merges.out.a, i);
+      entry.b = lane_of(merges.out.b, i);
+      entry.c = lane_of(merges.out.c, i);
+      entry.radius = lane_of(merges.out.radius, i);
+      entry.quadratic_radius = lane_of(merges.out.quadratic_radius, i);
       entry.radius2 = lane_of(merges.radius2, i);
     }
   }
