@@ -1,17 +1,21 @@
-// BLA merges in FloatExp a block at a time (bla_merge_simd.cpp): the
-// merges of a table for a view past 1e290, one merge a lane, mantissas and
-// exponents in vectors of their own. Each FloatExp operation is an IEEE
-// operation on the mantissas and an exact rescaling by a power of two, so
-// the lanes do perturbation.cpp's merge<FloatExp> operation for operation
-// and give its bits (its order of operations is this file's contract); a
-// table's eighty-odd FloatExp operations a merge, each a call, were most of
-// a deep first view's CPU time.
+// BLA merges a block at a time (bla_merge_simd.cpp), one merge a lane: in
+// FloatExp for a table for a view past 1e290, mantissas and exponents in
+// vectors of their own, and in doubles, with the cubic term. Each FloatExp
+// operation is an IEEE operation on the mantissas and an exact rescaling by
+// a power of two, and each double operation the IEEE one, so the lanes do
+// perturbation.cpp's merge<FloatExp> and merge<double> operation for
+// operation and give their bits (their order of operations is this file's
+// contract); a table's eighty-odd FloatExp operations a merge, each a call,
+// were most of a deep first view's CPU time, and a double table's merges
+// one at a time a quarter of 1e50's preview table's.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include <glint/escape/extended_float.h>
+
+#include "bla_radius.h"
 
 namespace glint::escape::detail {
 
@@ -63,5 +67,45 @@ void plain_steps_extended(const ExtendedPlainSteps& steps, std::size_t count, bo
 // count up to the next multiple of the vector's lanes are computed too and
 // their results left unread.
 void merge_extended(ExtendedMerges& merges, std::size_t count, const ExtendedMergeConstants& constants);
+
+// Complex doubles, one a lane.
+struct ComplexLanes {
+  static constexpr std::size_t capacity = 64;  // a multiple of every target's lanes
+  double re[capacity]{}, im[capacity]{};
+};
+
+// Double BLA entries, one a lane: their coefficients a, b, c, their cubic
+// term's e and their three radii.
+struct DoubleEntryLanes {
+  static constexpr std::size_t capacity = ComplexLanes::capacity;
+  ComplexLanes a, b, c, e;
+  double radius[capacity]{}, quadratic_radius[capacity]{}, cubic_radius[capacity]{};
+};
+
+// One merge a lane: x then y, the merged entry but its cubic radius, and
+// the inputs of that radius's bisection (bla_radius.h).
+struct DoubleMerges {
+  static constexpr std::size_t capacity = ComplexLanes::capacity;
+  static_assert(capacity == CubicRadiusInputs::capacity);
+  DoubleEntryLanes x, y, out;
+  CubicRadiusInputs cubic;
+};
+
+// The scalars every merge of a double table shares.
+struct DoubleMergeConstants {
+  double dc_max, epsilon, nonlinear_share;
+};
+
+// Sets lanes 0 .. count - 1 of merges' x and y to single_step<double>'s
+// entries for power 2 from Z_m and Z_(m+1) (x_z and y_z; b = 1 for the
+// Mandelbrot set, 0 for a Julia set).
+void plain_steps_doubles(const ComplexLanes& x_z, const ComplexLanes& y_z, std::size_t count, bool mandelbrot,
+                         const DoubleMergeConstants& constants, DoubleMerges& merges);
+
+// Merges lanes 0 .. count - 1 (count at most capacity), as merge<double>
+// does with defer_cubic_radius: out but its cubic radius, and cubic; the
+// lanes past count up to the next multiple of the vector's lanes are
+// computed too and their results left unread.
+void merge_doubles(DoubleMerges& merges, std::size_t count, const DoubleMergeConstants& constants);
 
 }  // namespace glint::escape::detail

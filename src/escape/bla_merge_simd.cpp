@@ -14,6 +14,7 @@
 
 #include <hwy/highway.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -230,6 +231,146 @@ void PlainStepsExtended(const ExtendedPlainSteps& steps, std::size_t count, bool
   }
 }
 
+// Doubles, one a lane: the operations of merge<double> and
+// defer_cubic_radius, the same IEEE operations in the same order.
+struct Cd {
+  VD re, im;
+};
+
+HWY_INLINE Cd Load(const ComplexLanes& lanes, std::size_t i) {
+  const D d;
+  return {hn::LoadU(d, lanes.re + i), hn::LoadU(d, lanes.im + i)};
+}
+
+HWY_INLINE void Store(const Cd& x, ComplexLanes& lanes, std::size_t i) {
+  const D d;
+  hn::StoreU(x.re, d, lanes.re + i);
+  hn::StoreU(x.im, d, lanes.im + i);
+}
+
+HWY_INLINE Cd Mul(const Cd& a, const Cd& b) {
+  return {hn::Sub(hn::Mul(a.re, b.re), hn::Mul(a.im, b.im)), hn::Add(hn::Mul(a.re, b.im), hn::Mul(a.im, b.re))};
+}
+HWY_INLINE Cd Add(const Cd& a, const Cd& b) { return {hn::Add(a.re, b.re), hn::Add(a.im, b.im)}; }
+HWY_INLINE VD Magnitude(const Cd& a) { return hn::Sqrt(hn::Add(hn::Mul(a.re, a.re), hn::Mul(a.im, a.im))); }
+
+// std::min and std::max: b where it is less (greater), else a.
+HWY_INLINE VD MinOf(VD a, VD b) { return hn::IfThenElse(hn::Lt(b, a), b, a); }
+HWY_INLINE VD MaxOf(VD a, VD b) { return hn::IfThenElse(hn::Lt(a, b), b, a); }
+
+VD CbrtOf(VD a) {
+  const D d;
+  HWY_ALIGN double lanes[hn::MaxLanes(d)];
+  hn::Store(a, d, lanes);
+  for (std::size_t i = 0; i < hn::Lanes(d); ++i) lanes[i] = std::cbrt(lanes[i]);
+  return hn::Load(d, lanes);
+}
+
+void MergeDoubles(DoubleMerges& in, std::size_t count, const DoubleMergeConstants& k) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const VD zero = hn::Zero(d), two = hn::Set(d, 2.0), four = hn::Set(d, 4.0);
+  const VD dc_max = hn::Set(d, k.dc_max), epsilon = hn::Set(d, k.epsilon);
+  const VD quarter_epsilon = hn::Set(d, k.epsilon / 4.0), half_epsilon = hn::Set(d, k.epsilon / 2.0);
+  const VD nonlinear_share = hn::Set(d, k.nonlinear_share);
+  const Cd complex_two{two, zero};
+  CubicRadiusInputs& cubic = in.cubic;
+  for (std::size_t i = 0; i < count; i += lanes) {
+    const Cd xa = Load(in.x.a, i), xb = Load(in.x.b, i), xc = Load(in.x.c, i), xe = Load(in.x.e, i);
+    const Cd ya = Load(in.y.a, i), yb = Load(in.y.b, i), yc = Load(in.y.c, i), ye = Load(in.y.e, i);
+    const VD x_radius = hn::LoadU(d, in.x.radius + i), x_quadratic = hn::LoadU(d, in.x.quadratic_radius + i);
+    const VD y_radius = hn::LoadU(d, in.y.radius + i), y_quadratic = hn::LoadU(d, in.y.quadratic_radius + i);
+    // merge<double>, operation for operation.
+    const Cd a = Mul(ya, xa);
+    const Cd b = Add(Mul(ya, xb), yb);
+    const VD ax = Magnitude(xa), bx = Magnitude(xb);
+    const VD bdc = hn::Mul(bx, dc_max);
+    const VD slack = hn::Sub(y_radius, bdc);
+    const MD ax_positive = hn::Lt(zero, ax);
+    const VD y_limit =
+        hn::IfThenElseZero(hn::Lt(zero, slack), hn::IfThenElse(ax_positive, hn::Div(slack, ax), x_radius));
+    const VD radius = MinOf(x_radius, y_limit);
+    const Cd xa2 = Mul(xa, xa);
+    const Cd c = Add(Mul(ya, xc), Mul(yc, xa2));
+    const VD cx = Magnitude(xc), cy = Magnitude(yc), a_magnitude = Magnitude(a), b_magnitude = Magnitude(b);
+    // quadratic_merge_radius, its early returns as masks.
+    const VD quadratic_slack = hn::Sub(y_quadratic, bdc);
+    const VD reach = hn::Add(ax, hn::Sqrt(hn::Add(hn::Mul(ax, ax), hn::Mul(hn::Mul(four, cx), quadratic_slack))));
+    VD quadratic = hn::IfThenElse(hn::Lt(zero, reach),
+                                  MinOf(x_quadratic, hn::Div(hn::Mul(two, quadratic_slack), reach)), x_quadratic);
+    const VD before_cy = quadratic;
+    const VD quarter = hn::Mul(quarter_epsilon, a_magnitude);
+    const VD two_cy = hn::Mul(two, cy);
+    const MD too_large =
+        hn::Or(hn::Lt(quarter, hn::Mul(hn::Mul(hn::Mul(two_cy, ax), bx), dc_max)),
+               hn::Lt(hn::Mul(half_epsilon, b_magnitude), hn::Mul(hn::Mul(hn::Mul(cy, bx), bx), dc_max)));
+    const MD cx_positive = hn::Lt(zero, cx);
+    quadratic =
+        hn::IfThenElse(hn::And(cx_positive, ax_positive),
+                       MinOf(quadratic, hn::Sqrt(hn::Div(quarter, hn::Mul(hn::Mul(two_cy, ax), cx)))), quadratic);
+    quadratic = hn::IfThenElse(cx_positive, MinOf(quadratic, CbrtOf(hn::Div(quarter, hn::Mul(hn::Mul(cy, cx), cx)))),
+                               quadratic);
+    const MD with_dc = hn::And(cx_positive, hn::And(hn::Lt(zero, bx), hn::Lt(zero, dc_max)));
+    quadratic = hn::IfThenElse(
+        with_dc, MinOf(quadratic, hn::Div(quarter, hn::Mul(hn::Mul(hn::Mul(two_cy, bx), cx), dc_max))), quadratic);
+    quadratic = hn::IfThenZeroElse(too_large, quadratic);
+    quadratic = hn::IfThenElse(hn::Lt(zero, cy), quadratic, before_cy);
+    quadratic = hn::IfThenElseZero(hn::Lt(zero, quadratic_slack), quadratic);
+    // The cubic term, then defer_cubic_radius's inputs.
+    const Cd e = Add(Add(Mul(ya, xe), Mul(complex_two, Mul(yc, Mul(xa, xc)))), Mul(ye, Mul(xa2, xa)));
+    const VD c_magnitude = Magnitude(c), e_magnitude = Magnitude(e);
+    const MD finite = hn::And(hn::IsFinite(a_magnitude), hn::And(hn::IsFinite(c_magnitude), hn::IsFinite(e_magnitude)));
+    Store(a, in.out.a, i);
+    Store(b, in.out.b, i);
+    Store(c, in.out.c, i);
+    Store(e, in.out.e, i);
+    hn::StoreU(radius, d, in.out.radius + i);
+    hn::StoreU(quadratic, d, in.out.quadratic_radius + i);
+    hn::StoreU(ax, d, cubic.ax + i);
+    hn::StoreU(cx, d, cubic.cx + i);
+    hn::StoreU(Magnitude(xe), d, cubic.ex + i);
+    hn::StoreU(bdc, d, cubic.bdc + i);
+    hn::StoreU(hn::LoadU(d, in.y.cubic_radius + i), d, cubic.y_radius + i);
+    hn::StoreU(c_magnitude, d, cubic.c + i);
+    hn::StoreU(e_magnitude, d, cubic.e + i);
+    hn::StoreU(hn::Mul(nonlinear_share, a_magnitude), d, cubic.half_a + i);
+    hn::StoreU(cy, d, cubic.cy + i);
+    hn::StoreU(Magnitude(ye), d, cubic.ey + i);
+    hn::StoreU(hn::Mul(epsilon, a_magnitude), d, cubic.budget_dz + i);
+    hn::StoreU(hn::Mul(hn::Mul(half_epsilon, b_magnitude), dc_max), d, cubic.budget_dc + i);
+    hn::StoreU(hn::IfThenElseZero(finite, hn::LoadU(d, in.x.cubic_radius + i)), d, cubic.top + i);
+  }
+}
+
+// single_step<double> for power 2, operation for operation: a = (2, 0)
+// ((1, 0) Z), b = (1 or 0, 0), c = (1, 0), e = 0, the radius the smaller
+// of |Z| epsilon and the room max(0, 2 - |Z|), the quadratic and cubic
+// radii the room.
+void PlainStepsDoubles(const ComplexLanes& x_z, const ComplexLanes& y_z, std::size_t count, bool mandelbrot,
+                       const DoubleMergeConstants& k, DoubleMerges& out) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const VD zero = hn::Zero(d), one = hn::Set(d, 1.0), two = hn::Set(d, 2.0);
+  const VD b_re = mandelbrot ? one : zero;
+  const VD epsilon = hn::Set(d, k.epsilon);
+  auto step = [&](const Cd& z, std::size_t i, DoubleEntryLanes& entry) HWY_ATTR {
+    const Cd power = Mul(Cd{one, zero}, z);
+    Store(Mul(Cd{two, zero}, power), entry.a, i);
+    Store(Cd{b_re, zero}, entry.b, i);
+    Store(Cd{one, zero}, entry.c, i);
+    Store(Cd{zero, zero}, entry.e, i);
+    const VD magnitude = Magnitude(z);
+    const VD room = MaxOf(zero, hn::Sub(two, magnitude));
+    hn::StoreU(MinOf(hn::Mul(magnitude, epsilon), room), d, entry.radius + i);
+    hn::StoreU(room, d, entry.quadratic_radius + i);
+    hn::StoreU(room, d, entry.cubic_radius + i);
+  };
+  for (std::size_t i = 0; i < count; i += lanes) {
+    step(Load(x_z, i), i, out.x);
+    step(Load(y_z, i), i, out.y);
+  }
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace glint::escape::detail
 HWY_AFTER_NAMESPACE();
@@ -239,6 +380,8 @@ namespace glint::escape::detail {
 
 HWY_EXPORT(MergeExtended);
 HWY_EXPORT(PlainStepsExtended);
+HWY_EXPORT(MergeDoubles);
+HWY_EXPORT(PlainStepsDoubles);
 
 void plain_steps_extended(const ExtendedPlainSteps& steps, std::size_t count, bool mandelbrot,
                           const ExtendedMergeConstants& constants, ExtendedMerges& merges) {
@@ -247,6 +390,15 @@ void plain_steps_extended(const ExtendedPlainSteps& steps, std::size_t count, bo
 
 void merge_extended(ExtendedMerges& merges, std::size_t count, const ExtendedMergeConstants& constants) {
   HWY_DYNAMIC_DISPATCH(MergeExtended)(merges, count, constants);
+}
+
+void plain_steps_doubles(const ComplexLanes& x_z, const ComplexLanes& y_z, std::size_t count, bool mandelbrot,
+                         const DoubleMergeConstants& constants, DoubleMerges& merges) {
+  HWY_DYNAMIC_DISPATCH(PlainStepsDoubles)(x_z, y_z, count, mandelbrot, constants, merges);
+}
+
+void merge_doubles(DoubleMerges& merges, std::size_t count, const DoubleMergeConstants& constants) {
+  HWY_DYNAMIC_DISPATCH(MergeDoubles)(merges, count, constants);
 }
 
 }  // namespace glint::escape::detail

@@ -545,10 +545,9 @@ BlaEntry<T> level_entry(const EscapeParams& params, const Reference& ref, std::s
   return merge(x, y, dc_max, cubic, lane);
 }
 
-// Whether FloatExp tables are merged one entry at a time by merge<FloatExp>
-// (the definition bla_merge.h's lanes follow; for tests) rather than a block
-// at a time.
-std::atomic<bool> scalar_extended_merges{false};
+// Whether tables are merged one entry at a time by merge<T> (the definition
+// bla_merge.h's lanes follow; for tests) rather than a block at a time.
+std::atomic<bool> scalar_merges{false};
 
 void put_lane(FloatExpLanes& lanes, std::size_t i, const FloatExp& x) {
   lanes.m[i] = x.mantissa();
@@ -614,14 +613,75 @@ void make_extended_entries(const EscapeParams& params, const Reference& ref, con
   }
 }
 
+void put_lane(ComplexLanes& lanes, std::size_t i, const Complex<double>& x) {
+  lanes.re[i] = x.re;
+  lanes.im[i] = x.im;
+}
+void put_lane(DoubleEntryLanes& lanes, std::size_t i, const BlaEntry<double>& entry) {
+  put_lane(lanes.a, i, entry.a);
+  put_lane(lanes.b, i, entry.b);
+  put_lane(lanes.c, i, entry.c);
+  put_lane(lanes.e, i, entry.cubic.e);
+  lanes.radius[i] = entry.radius;
+  lanes.quadratic_radius[i] = entry.quadratic_radius;
+  lanes.cubic_radius[i] = entry.cubic.radius;
+}
+Complex<double> lane_of(const ComplexLanes& lanes, std::size_t i) { return {lanes.re[i], lanes.im[i]}; }
+
+// Level k's entries j from `from` to `to` of a double table, a block of
+// merges at a time (bla_merge.h), their cubic radii a block at a time too.
+template <class At>
+void make_double_entries(const EscapeParams& params, const Reference& ref, double dc_max, std::size_t k,
+                         std::size_t from, std::size_t to, At&& at) {
+  auto below = [&](std::size_t i) -> const BlaEntry<double>& { return at(k - 1, i); };
+  const DoubleMergeConstants constants{dc_max, bla_epsilon, nonlinear_share};
+  // The first level's plain steps for z^2 + c made in the lanes too.
+  const bool plain_steps_in_lanes = k == 0 && params.power == 2;
+  ComplexLanes x_z, y_z;
+  DoubleMerges merges;
+  for (std::size_t first = from; first < to; first += DoubleMerges::capacity) {
+    const std::size_t count = std::min(DoubleMerges::capacity, to - first);
+    if (plain_steps_in_lanes) {
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t m = (first + i) * bla_spacing(0);
+        put_lane(x_z, i, ref.z[m]);
+        put_lane(y_z, i, ref.z[m + 1]);
+      }
+      plain_steps_doubles(x_z, y_z, count, params.kind == SetKind::mandelbrot, constants, merges);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        const auto [x, y] = level_halves<double>(params, ref, k, first + i, below);
+        put_lane(merges.x, i, x);
+        put_lane(merges.y, i, y);
+      }
+    }
+    merge_doubles(merges, count, constants);
+    cubic_radii(merges.cubic, count);
+    for (std::size_t i = 0; i < count; ++i) {
+      BlaEntry<double>& entry = at(k, first + i);
+      entry.a = lane_of(merges.out.a, i);
+      entry.b = lane_of(merges.out.b, i);
+      entry.c = lane_of(merges.out.c, i);
+      entry.cubic.e = lane_of(merges.out.e, i);
+      entry.radius = merges.out.radius[i];
+      entry.quadratic_radius = merges.out.quadratic_radius[i];
+      entry.cubic.radius = merges.cubic.radius[i];
+      entry.set_radius2();
+    }
+  }
+}
+
 // Level k's entries j from `from` to `to`, each stored at at(k, j) (level
-// k - 1's read from there); a double table's cubic radii are found a block
-// of entries at a time.
+// k - 1's read from there): a block of merges at a time, or (for tests)
+// one at a time by merge<T>, a double table's cubic radii then found a
+// block of entries at a time.
 template <class T, class At>
 void make_entries(const EscapeParams& params, const Reference& ref, const T& dc_max, std::size_t k, std::size_t from,
                   std::size_t to, At&& at) {
   auto below = [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); };
+  const bool scalar = scalar_merges.load(std::memory_order_relaxed);
   if constexpr (std::is_same_v<T, double>) {
+    if (!scalar) return make_double_entries(params, ref, dc_max, k, from, to, at);
     CubicRadiusInputs cubic;
     for (std::size_t first = from; first < to; first += CubicRadiusInputs::capacity) {
       const std::size_t count = std::min(CubicRadiusInputs::capacity, to - first);
@@ -634,7 +694,7 @@ void make_entries(const EscapeParams& params, const Reference& ref, const T& dc_
         entry.set_radius2();
       }
     }
-  } else if (scalar_extended_merges.load(std::memory_order_relaxed)) {
+  } else if (scalar) {
     for (std::size_t j = from; j < to; ++j) at(k, j) = level_entry(params, ref, k, j, dc_max, below, nullptr, 0);
   } else {
     make_extended_entries(params, ref, dc_max, k, from, to, at);
@@ -2323,7 +2383,7 @@ Status orbit_with_table(const EscapeParams& params, const ViewGeometry& geometry
 
 }  // namespace
 
-void set_scalar_extended_merges(bool scalar) { scalar_extended_merges.store(scalar, std::memory_order_relaxed); }
+void set_scalar_merges(bool scalar) { scalar_merges.store(scalar, std::memory_order_relaxed); }
 
 double thread_cpu_seconds() {
   timespec now{};

@@ -76,10 +76,10 @@ struct BlaCache {
 // Whether two caches hold the same table, for the same spacing, entry for
 // entry and bit for bit (the tests of tables built in another order).
 bool same_bla_table(const BlaCache& a, const BlaCache& b);
-// For tests: FloatExp tables merged one entry at a time by merge<FloatExp>,
-// the definition that bla_merge.h's block merges follow bit for bit, or
-// (false, the default) a block at a time.
-void set_scalar_extended_merges(bool scalar);
+// For tests: tables merged one entry at a time by merge<double> and
+// merge<FloatExp>, the definitions that bla_merge.h's block merges follow
+// bit for bit, or (false, the default) a block at a time.
+void set_scalar_merges(bool scalar);
 // A 64-bit FNV-1a hash of a cache's table (its layout and every entry's
 // bytes; 0 without a table), for tests that pin a table's bits.
 std::uint64_t bla_table_hash(const BlaCache& cache);

@@ -47,9 +47,9 @@ std::uint64_t preview_table_hash(const std::string& name, bool extended) {
 constexpr std::uint64_t hash_1e50 = 8540278367027926980u, hash_5e113 = 17561372368011204824u,
                         hash_4e533 = 5854512096572131133u;
 
-// The doubles' tables take their cubic radii from the vectorised bisection
-// (every instruction set this CPU has, and the scalar one); the FloatExp
-// table's merges are scalar.
+// The doubles' tables, merged a block at a time, take their cubic radii
+// from the vectorised bisection, on every instruction set this CPU has and
+// the scalar one.
 TEST(BlaTable, DoubleTablesKeepTheirBitsOnEveryInstructionSet) {
   for (std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
