@@ -359,7 +359,7 @@ struct Server::State {
     phases.mark(phases.preview_pixels);
     auto preview_image = escape::color_field8(*preview_field, preview.palette, preview.color);
     if (!preview_image) return preview_image.error();
-    auto preview_png = encode_png(*preview_image);
+    auto preview_png = encode_png(*preview_image, stream_png_level);
     if (!preview_png) return preview_png.error();
     phases.mark(phases.preview_png);
     outbox.send_preview(record(Record::preview, *preview_png), tile_coloring(request.color, *preview_field));
@@ -378,7 +378,7 @@ struct Server::State {
     stats = field->stats;
     auto image = escape::color_field8(*field, request.palette, request.color);
     if (!image) return image.error();
-    auto png = encode_png(*image);
+    auto png = encode_png(*image, stream_png_level);
     phases.mark(phases.picture_png);
     return png;
   }

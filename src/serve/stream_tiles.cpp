@@ -84,7 +84,7 @@ Result<std::string> tile_payload(const FinishedTile& tile, const color::Palette&
                                  const escape::ColorParams& coloring) {
   auto image = escape::color_field8(tile.values, palette, coloring);
   if (!image) return image.error();
-  auto png = encode_png(*image);
+  auto png = encode_png(*image, stream_png_level);
   if (!png) return png.error();
   std::string payload;
   payload.reserve(16 + png->size());

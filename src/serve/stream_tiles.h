@@ -27,6 +27,12 @@ namespace glint::serve {
 
 inline constexpr int stream_tile_side = 64;
 
+// zlib's level for a stream's PNGs (the preview, the tiles, the full
+// picture): each is drawn as it comes and replaced, so speed comes before
+// size. Level 6, the files' default, took some 100 ms of zlib for a 740 x
+// 710 picture, against 17 ms at level 1 for a fifth more bytes.
+inline constexpr int stream_png_level = 1;
+
 // Tiles are coloured and sent from this long after the preview on (those
 // finished sooner wait until then): a picture done within it comes whole,
 // with no colouring and PNG work spent on tiles nobody would see, which on

@@ -129,9 +129,9 @@ TEST(ServeStreamOrbit, AZoomsPreviewIsDrawnAgainstThePreviousViewsOrbit) {
 }
 
 // A first view's preview reads the BLA table built alongside its orbit:
-// its PNG is byte for byte the preview drawn after a plain orbit (the
-// server's preview parameters, coloured as the server colours it), and the
-// full picture is the command's.
+// its pixels are, sample for sample, the preview drawn after a plain orbit
+// (the server's preview parameters, coloured as the server colours it), and
+// the full picture is the command's.
 TEST(ServeStreamOrbit, AFirstViewsPreviewIsThePreviewDrawnAfterAPlainOrbit) {
   ServerOptions options;
   options.port = 0;
@@ -169,9 +169,8 @@ TEST(ServeStreamOrbit, AFirstViewsPreviewIsThePreviewDrawnAfterAPlainOrbit) {
   ASSERT_TRUE(field);
   auto image = escape::color_field8(*field, request->palette, request->color);
   ASSERT_TRUE(image);
-  auto png = encode_png(*image);
-  ASSERT_TRUE(png);
-  EXPECT_TRUE(first.preview == *png) << "the preview is not the one drawn after a plain orbit";
+  EXPECT_TRUE(decode(first.preview, "serve-orbit-first-preview.png").samples == image->samples)
+      << "the preview is not the one drawn after a plain orbit";
 }
 
 }  // namespace
