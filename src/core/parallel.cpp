@@ -15,6 +15,11 @@
 #include <thread>
 #include <vector>
 
+#if defined(__linux__)
+#include <sched.h>
+#include <unistd.h>
+#endif
+
 namespace glint {
 namespace {
 
@@ -111,7 +116,18 @@ class Team {
 
 }  // namespace
 
-unsigned hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+unsigned hardware_threads() {
+#if defined(__linux__)
+  // The CPUs this process may run on (taskset, a container's cpuset, an MPI
+  // rank bound to its cores), not every CPU the machine has: more threads
+  // than those would only take turns. The process's own mask (its main
+  // thread's), as a worker may have narrowed its own.
+  cpu_set_t allowed;
+  if (sched_getaffinity(getpid(), sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0)
+    return static_cast<unsigned>(CPU_COUNT(&allowed));
+#endif
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& body) {
   if (threads == 0) threads = hardware_threads();

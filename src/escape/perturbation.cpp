@@ -2180,9 +2180,7 @@ std::shared_ptr<const BlaTable<double>> scaled_bla_for(const std::shared_ptr<con
   return std::static_pointer_cast<const BlaTable<double>>(cache->scaled);
 }
 
-unsigned thread_count(const EscapeParams& params) {
-  return params.threads != 0 ? params.threads : std::max(1u, std::thread::hardware_concurrency());
-}
+unsigned thread_count(const EscapeParams& params) { return params.threads != 0 ? params.threads : hardware_threads(); }
 
 // The CPU the calling thread runs on, or -1 where that is not known.
 int current_cpu() {

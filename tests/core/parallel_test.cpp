@@ -7,8 +7,32 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 namespace glint {
 namespace {
+
+#if defined(__linux__)
+// "All cores" are those the process may run on: one when it is bound to one
+// (taskset, a cpuset, an MPI rank bound to a core), however many the
+// machine has.
+TEST(HardwareThreads, AreTheCpusTheProcessMayRunOn) {
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(hardware_threads(), static_cast<unsigned>(CPU_COUNT(&allowed)));
+  int first = 0;
+  while (!CPU_ISSET(first, &allowed)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const unsigned bound = hardware_threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(bound, 1u);
+}
+#endif
 
 TEST(ParallelFor, CallsEveryIndexOnceForAnyThreadCount) {
   for (unsigned threads : {0u, 1u, 2u, 3u, 5u, 2u, 1u}) {

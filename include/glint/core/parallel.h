@@ -8,7 +8,8 @@
 
 namespace glint {
 
-// The number of threads used when the caller asks for 0 ("all cores").
+// The number of threads used when the caller asks for 0 ("all cores"): the
+// CPUs this process may run on.
 unsigned hardware_threads();
 
 // Calls body(i) for every i in [0, count), on up to `threads` threads
