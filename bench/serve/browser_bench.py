@@ -4,7 +4,9 @@ chromium, chromium-driver and python3-selenium) loads `glint serve`'s page at
 a view, zooms in with the wheel, and reads the times the page records with
 performance.now() after each view change (window.glintExplorer.timings):
 the preview drawn, the first tile drawn, the full picture drawn (and when
-the preview's and the picture's records had come in).
+the preview's and the picture's records had come in), beside the server's
+own phases for that stream (its stats record: when its orbit and table were
+ready and its preview sent, from the request's arrival).
 
     /usr/bin/python3 bench/serve/browser_bench.py GLINT [RUNS=3] [LOCATION...]
 
@@ -71,9 +73,12 @@ def next_timings(browser, count):
 def show(name, what, t):
     def ms(value):
         return "-" if value is None else f"{value:.0f} ms"
+    server = t.get("server") or {}
     print(f"{name} ({what}): preview {ms(t['preview'])} (its record in at {ms(t['previewArrived'])}), "
           f"first tile {ms(t['firstTile'])} "
-          f"({t['tiles']} tiles), full picture {ms(t['picture'])} (its record in at {ms(t['pictureArrived'])})",
+          f"({t['tiles']} tiles), full picture {ms(t['picture'])} (its record in at {ms(t['pictureArrived'])}); "
+          f"server, from the request: orbit {ms(server.get('orbitEnd'))}, its table {ms(server.get('orbit'))}, "
+          f"preview sent {ms(server.get('previewSent'))}",
           flush=True)
 
 

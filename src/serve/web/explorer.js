@@ -132,10 +132,14 @@ let controller = null;
 
 // The last stream's milestones in milliseconds after the view changed, each
 // once drawn (performance.now()): preview, firstTile, picture; the tiles
-// drawn before the picture; and when the picture's record had arrived
+// drawn before the picture; when the picture's record had arrived
 // (pictureArrived: the rest is its decoding), and the same for the preview
-// (previewArrived). Read by the browser test and bench/serve.
-const timings = { preview: null, firstTile: null, picture: null, pictureArrived: null, previewArrived: null, tiles: 0 };
+// (previewArrived); and the server's own phases, in ms from its handler's
+// start (server: the stats record's). Read by the browser test and
+// bench/serve.
+const noTimings = { preview: null, firstTile: null, picture: null, pictureArrived: null, previewArrived: null, tiles: 0,
+                    server: null };
+const timings = { ...noTimings };
 
 // A canvas the picture in progress is put together in: the preview scaled
 // up, each tile drawn over it as it comes. Made when the first tile comes:
@@ -162,7 +166,7 @@ function render() {
   document.body.dataset.state = 'rendering';
   $('progress-bar').style.width = '0';
   const started = performance.now();
-  Object.assign(timings, { preview: null, firstTile: null, picture: null, pictureArrived: null, previewArrived: null, tiles: 0 });
+  Object.assign(timings, noTimings);
   // Pictures are decoded and drawn in the order they came.
   let drawn = Promise.resolve();
   let preview = null;
@@ -175,6 +179,7 @@ function render() {
     } else if (type === 's') {
       const stats = JSON.parse(text(payload));
       $('stats').textContent = `${stats.method}, ${stats.seconds.toFixed(2)} s`;
+      timings.server = stats.phases ?? null;
     } else if (type === 'e') {
       showMessage(text(payload));
       document.body.dataset.state = 'error';
