@@ -21,6 +21,13 @@ With FRESH_SERVER=1, each page load is on a `glint serve` of its own, so
 that it is a first view (no orbit kept from the run before: the time a
 shared link or a loaded location file takes to preview).
 
+With SPLIT_CPUS=1, Chromium (with this script and its driver) runs on the
+first CPU and the server on the others: the browser on a machine of its
+own, as on a student's computer, emulated on one machine (on 2 CPUs the
+server has one). Otherwise they share every CPU, and a page load's own work
+in Chromium (on the 2-core VM, 140-310 ms of CPU for a navigation to a
+blank data: page) takes CPU time the server's first view needs.
+
 Then the scene viewer's orbit: the mouse drags across the showcase scene
 (examples/showcase.json at 640x480) for ORBIT_SECONDS (default 5), and the
 frames the page decoded and drew in that time (its canvas's frame count)
@@ -46,6 +53,7 @@ EXAMPLES = os.path.join(HERE, "..", "..", "examples")
 ORBIT_SECONDS = float(os.environ.get("ORBIT_SECONDS", "5"))
 ZOOMS = int(os.environ.get("ZOOMS", "1"))
 FRESH_SERVER = os.environ.get("FRESH_SERVER", "0") == "1"
+SPLIT_CPUS = os.environ.get("SPLIT_CPUS", "0") == "1"
 
 
 def wait_for(browser, condition, seconds=3600):
@@ -136,9 +144,18 @@ def main():
     names = ("1e14.txt", "1e50.txt", "5e113.txt", "4e533.txt")
     locations = sys.argv[3:] or [p for p in (os.path.join(SHARED, n) for n in names) if os.path.exists(p)]
     views = [("whole set", "")] + [(os.path.basename(p), location_query(p)) for p in locations]
+    server_cpus = None
+    if SPLIT_CPUS:
+        cpus = sorted(os.sched_getaffinity(0))
+        if len(cpus) < 2:
+            raise SystemExit("SPLIT_CPUS=1 needs two CPUs or more")
+        os.sched_setaffinity(0, {cpus[0]})  # this script, and so the driver and Chromium it starts
+        server_cpus = set(cpus[1:])
+
     def start_server():
         started = subprocess.Popen([glint, "serve", "--port", "0", "--time-limit", "3600", "--root", EXAMPLES],
-                                   stdout=subprocess.PIPE, text=True)
+                                   stdout=subprocess.PIPE, text=True,
+                                   preexec_fn=(lambda: os.sched_setaffinity(0, server_cpus)) if server_cpus else None)
         return started, re.search(r"http://\S+", started.stdout.readline()).group(0)
 
     def stop_server(running):
