@@ -569,50 +569,6 @@ Complex<FloatExp> lane_of(const ComplexExpLanes& lanes, std::size_t i) {
   return {lane_of(lanes.re, i), lane_of(lanes.im, i)};
 }
 
-// Level k's entries j from `from` to `to` of a FloatExp table, a block of
-// merges at a time (bla_merge.h).
-template <class At>
-void make_extended_entries(const EscapeParams& params, const Reference& ref, const FloatExp& dc_max, std::size_t k,
-                           std::size_t from, std::size_t to, At&& at) {
-  auto below = [&](std::size_t i) -> const BlaEntry<FloatExp>& { return at(k - 1, i); };
-  const ExtendedMergeConstants constants{dc_max, FloatExp(bla_epsilon), FloatExp(bla_epsilon / 4.0),
-                                         FloatExp(bla_epsilon / 2.0)};
-  // The first level's plain steps for z^2 + c made in the lanes too.
-  const bool plain_steps_in_lanes = k == 0 && params.power == 2;
-  auto room = [&ref](std::size_t m) { return std::max(0.0, 2.0 - std::sqrt(norm(ref.z[m]))); };
-  ExtendedPlainSteps steps;
-  ExtendedMerges merges;
-  for (std::size_t first = from; first < to; first += ExtendedMerges::capacity) {
-    const std::size_t count = std::min(ExtendedMerges::capacity, to - first);
-    if (plain_steps_in_lanes) {
-      for (std::size_t i = 0; i < count; ++i) {
-        const std::size_t m = (first + i) * bla_spacing(0);
-        put_lane(steps.x_z, i, ref.z_ext[m]);
-        put_lane(steps.y_z, i, ref.z_ext[m + 1]);
-        steps.x_room[i] = room(m);
-        steps.y_room[i] = room(m + 1);
-      }
-      plain_steps_extended(steps, count, params.kind == SetKind::mandelbrot, constants, merges);
-    } else {
-      for (std::size_t i = 0; i < count; ++i) {
-        const auto [x, y] = level_halves<FloatExp>(params, ref, k, first + i, below);
-        put_lane(merges.x, i, x);
-        put_lane(merges.y, i, y);
-      }
-    }
-    merge_extended(merges, count, constants);
-    for (std::size_t i = 0; i < count; ++i) {
-      BlaEntry<FloatExp>& entry = at(k, first + i);
-      entry.a = lane_of(merges.out.a, i);
-      entry.b = lane_of(merges.out.b, i);
-      entry.c = lane_of(merges.out.c, i);
-      entry.radius = lane_of(merges.out.radius, i);
-      entry.quadratic_radius = lane_of(merges.out.quadratic_radius, i);
-      entry.radius2 = lane_of(merges.radius2, i);
-    }
-  }
-}
-
 void put_lane(ComplexLanes& lanes, std::size_t i, const Complex<double>& x) {
   lanes.re[i] = x.re;
   lanes.im[i] = x.im;
@@ -628,47 +584,95 @@ void put_lane(DoubleEntryLanes& lanes, std::size_t i, const BlaEntry<double>& en
 }
 Complex<double> lane_of(const ComplexLanes& lanes, std::size_t i) { return {lanes.re[i], lanes.im[i]}; }
 
-// Level k's entries j from `from` to `to` of a double table, a block of
-// merges at a time (bla_merge.h), their cubic radii a block at a time too.
-template <class At>
-void make_double_entries(const EscapeParams& params, const Reference& ref, double dc_max, std::size_t k,
-                         std::size_t from, std::size_t to, At&& at) {
-  auto below = [&](std::size_t i) -> const BlaEntry<double>& { return at(k - 1, i); };
-  const DoubleMergeConstants constants{dc_max, bla_epsilon, nonlinear_share};
-  // The first level's plain steps for z^2 + c made in the lanes too.
+// Level k's entries j from `from` to `to`, a block of merges (bla_merge.h's
+// Merges) at a time: the halves of each merge put in its lane (for z^2 + c
+// the first level's plain steps are made in the lanes too, by
+// plain_steps(first, count, merges)), merged by merge(merges, count), and
+// lane i's entry written by store(merges, i, entry).
+template <class T, class Merges, class At, class PlainSteps, class Merge, class Store>
+void make_entries_in_blocks(const EscapeParams& params, const Reference& ref, std::size_t k, std::size_t from,
+                            std::size_t to, At&& at, PlainSteps&& plain_steps, Merge&& merge, Store&& store) {
+  auto below = [&](std::size_t i) -> const BlaEntry<T>& { return at(k - 1, i); };
   const bool plain_steps_in_lanes = k == 0 && params.power == 2;
-  ComplexLanes x_z, y_z;
-  DoubleMerges merges;
-  for (std::size_t first = from; first < to; first += DoubleMerges::capacity) {
-    const std::size_t count = std::min(DoubleMerges::capacity, to - first);
+  Merges merges;
+  for (std::size_t first = from; first < to; first += Merges::capacity) {
+    const std::size_t count = std::min(Merges::capacity, to - first);
     if (plain_steps_in_lanes) {
-      for (std::size_t i = 0; i < count; ++i) {
-        const std::size_t m = (first + i) * bla_spacing(0);
-        put_lane(x_z, i, ref.z[m]);
-        put_lane(y_z, i, ref.z[m + 1]);
-      }
-      plain_steps_doubles(x_z, y_z, count, params.kind == SetKind::mandelbrot, constants, merges);
+      plain_steps(first, count, merges);
     } else {
       for (std::size_t i = 0; i < count; ++i) {
-        const auto [x, y] = level_halves<double>(params, ref, k, first + i, below);
+        const auto [x, y] = level_halves<T>(params, ref, k, first + i, below);
         put_lane(merges.x, i, x);
         put_lane(merges.y, i, y);
       }
     }
-    merge_doubles(merges, count, constants);
-    cubic_radii(merges.cubic, count);
-    for (std::size_t i = 0; i < count; ++i) {
-      BlaEntry<double>& entry = at(k, first + i);
-      entry.a = lane_of(merges.out.a, i);
-      entry.b = lane_of(merges.out.b, i);
-      entry.c = lane_of(merges.out.c, i);
-      entry.cubic.e = lane_of(merges.out.e, i);
-      entry.radius = merges.out.radius[i];
-      entry.quadratic_radius = merges.out.quadratic_radius[i];
-      entry.cubic.radius = merges.cubic.radius[i];
-      entry.set_radius2();
-    }
+    merge(merges, count);
+    for (std::size_t i = 0; i < count; ++i) store(merges, i, at(k, first + i));
   }
+}
+
+// Level k's entries j from `from` to `to` of a FloatExp table.
+template <class At>
+void make_extended_entries(const EscapeParams& params, const Reference& ref, const FloatExp& dc_max, std::size_t k,
+                           std::size_t from, std::size_t to, At&& at) {
+  const ExtendedMergeConstants constants{dc_max, FloatExp(bla_epsilon), FloatExp(bla_epsilon / 4.0),
+                                         FloatExp(bla_epsilon / 2.0)};
+  auto room = [&ref](std::size_t m) { return std::max(0.0, 2.0 - std::sqrt(norm(ref.z[m]))); };
+  ExtendedPlainSteps steps;
+  make_entries_in_blocks<FloatExp, ExtendedMerges>(
+      params, ref, k, from, to, at,
+      [&](std::size_t first, std::size_t count, ExtendedMerges& merges) {
+        for (std::size_t i = 0; i < count; ++i) {
+          const std::size_t m = (first + i) * bla_spacing(0);
+          put_lane(steps.x_z, i, ref.z_ext[m]);
+          put_lane(steps.y_z, i, ref.z_ext[m + 1]);
+          steps.x_room[i] = room(m);
+          steps.y_room[i] = room(m + 1);
+        }
+        plain_steps_extended(steps, count, params.kind == SetKind::mandelbrot, constants, merges);
+      },
+      [&](ExtendedMerges& merges, std::size_t count) { merge_extended(merges, count, constants); },
+      [](const ExtendedMerges& merges, std::size_t i, BlaEntry<FloatExp>& entry) {
+        entry.a = lane_of(merges.out.a, i);
+        entry.b = lane_of(merges.out.b, i);
+        entry.c = lane_of(merges.out.c, i);
+        entry.radius = lane_of(merges.out.radius, i);
+        entry.quadratic_radius = lane_of(merges.out.quadratic_radius, i);
+        entry.radius2 = lane_of(merges.radius2, i);
+      });
+}
+
+// Level k's entries j from `from` to `to` of a double table, their cubic
+// radii a block at a time too.
+template <class At>
+void make_double_entries(const EscapeParams& params, const Reference& ref, double dc_max, std::size_t k,
+                         std::size_t from, std::size_t to, At&& at) {
+  const DoubleMergeConstants constants{dc_max, bla_epsilon, nonlinear_share};
+  ComplexLanes x_z, y_z;
+  make_entries_in_blocks<double, DoubleMerges>(
+      params, ref, k, from, to, at,
+      [&](std::size_t first, std::size_t count, DoubleMerges& merges) {
+        for (std::size_t i = 0; i < count; ++i) {
+          const std::size_t m = (first + i) * bla_spacing(0);
+          put_lane(x_z, i, ref.z[m]);
+          put_lane(y_z, i, ref.z[m + 1]);
+        }
+        plain_steps_doubles(x_z, y_z, count, params.kind == SetKind::mandelbrot, constants, merges);
+      },
+      [&](DoubleMerges& merges, std::size_t count) {
+        merge_doubles(merges, count, constants);
+        cubic_radii(merges.cubic, count);
+      },
+      [](const DoubleMerges& merges, std::size_t i, BlaEntry<double>& entry) {
+        entry.a = lane_of(merges.out.a, i);
+        entry.b = lane_of(merges.out.b, i);
+        entry.c = lane_of(merges.out.c, i);
+        entry.cubic.e = lane_of(merges.out.e, i);
+        entry.radius = merges.out.radius[i];
+        entry.quadratic_radius = merges.out.quadratic_radius[i];
+        entry.cubic.radius = merges.cubic.radius[i];
+        entry.set_radius2();
+      });
 }
 
 // Level k's entries j from `from` to `to`, each stored at at(k, j) (level
