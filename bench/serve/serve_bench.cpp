@@ -305,15 +305,6 @@ void bench_zooms(httplib::Client& client, const std::string& name, glint::serve:
   std::fflush(stdout);
 }
 
-glint::escape::EscapeParams preview_params(glint::escape::EscapeParams params) {
-  params.width = std::max(1, params.width / 8);
-  params.height = std::max(1, params.height / 8);
-  params.wide_precision = glint::escape::WidePrecision::off;
-  params.restart_series = false;
-  params.vector_perturbation = false;
-  return params;
-}
-
 // The first view of a location, `runs` times, each on a server of its own
 // (so no orbit is kept from before): the server's phases; then called
 // directly, the orbit and the preview building its BLA table after it,
@@ -337,7 +328,7 @@ void bench_first_views(const glint::serve::ServerOptions& options, const std::st
   auto request = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
   if (!request) return;
   request->params.threads = options.threads;
-  const escape::EscapeParams preview = preview_params(request->params);
+  const escape::EscapeParams preview = serve::stream_preview_params(request->params);
   for (int run = 0; run < runs; ++run) {
     const auto alone_start = Clock::now();
     auto alone = escape::compute_reference_orbit(request->params);
@@ -385,7 +376,7 @@ void bench_preview_cpu(const std::string& name, const glint::serve::Query& query
   auto request = serve::escape_request(escape::SetKind::mandelbrot, query, limits);
   if (!request) return;
   request->params.threads = 1;
-  const escape::EscapeParams preview = preview_params(request->params);
+  const escape::EscapeParams preview = serve::stream_preview_params(request->params);
   for (int run = 0; run < runs; ++run) {
     const double orbit_start = thread_cpu_now();
     auto orbit = escape::compute_reference_orbit(request->params);

@@ -1,5 +1,6 @@
 #include <glint/serve/escape_query.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -151,6 +152,26 @@ Result<EscapeRequest> escape_request(SetKind kind, const Query& query, const Req
                           std::to_string(limits.max_iterations),
                       cmd + ": --iterations");
   return request;
+}
+
+escape::EscapeParams stream_preview_params(const escape::EscapeParams& picture) {
+  const double pixels = static_cast<double>(picture.width) * static_cast<double>(picture.height);
+  const int scale = std::max(8, static_cast<int>(std::ceil(std::sqrt(pixels / stream_preview_max_pixels))));
+  escape::EscapeParams preview = picture;
+  preview.width = std::max(1, picture.width / scale);
+  preview.height = std::max(1, picture.height / scale);
+  // The full picture's orbit has the copies its view reads; a preview of
+  // a few thousand pixels gains nothing from the 106-bit pass.
+  preview.wide_precision = escape::WidePrecision::off;
+  // Nor from the restart series, whose serial set-up is most of a deep
+  // preview's time (escape_time.h), nor from the vectorised kernel: past
+  // 1e290 it reads a copy of the BLA table in doubles made for its pixel
+  // spacing (tens of MB at 4e533, made for each preview), and a few
+  // thousand pixels take the scalar BLA loop in about 0.6 of its time
+  // (4e533 and 1e50 against a kept table, measured).
+  preview.restart_series = false;
+  preview.vector_perturbation = false;
+  return preview;
 }
 
 }  // namespace glint::serve

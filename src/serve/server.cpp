@@ -44,7 +44,7 @@ using escape::SetKind;
 // A stream's records: one type byte, the payload's length (4 bytes, big
 // endian), the payload. The page reads them as they arrive.
 enum class Record : char {
-  preview = 'P',   // a PNG at an eighth of the size
+  preview = 'P',   // a PNG at an eighth of the size or less (stream_preview_params)
   tile = 'T',      // a tile of the full picture as it finishes: x, y, w, h, its PNG (stream_tiles.h)
   picture = 'F',   // the full PNG
   progress = 'p',  // "DONE TOTAL" of the full picture
@@ -314,19 +314,7 @@ struct Server::State {
     escape::RenderControl control;
     control.cancel = cancellation.flag();
     EscapeRequest preview = request;
-    preview.params.width = std::max(1, request.params.width / 8);
-    preview.params.height = std::max(1, request.params.height / 8);
-    // The full picture's orbit has the copies its view reads; a preview of
-    // a few thousand pixels gains nothing from the 106-bit pass.
-    preview.params.wide_precision = escape::WidePrecision::off;
-    // Nor from the restart series, whose serial set-up is most of a deep
-    // preview's time (escape_time.h), nor from the vectorised kernel: past
-    // 1e290 it reads a copy of the BLA table in doubles made for its pixel
-    // spacing (tens of MB at 4e533, made for each preview), and a few
-    // thousand pixels take the scalar BLA loop in about 0.6 of its time
-    // (4e533 and 1e50 against a kept table, measured).
-    preview.params.restart_series = false;
-    preview.params.vector_perturbation = false;
+    preview.params = stream_preview_params(request.params);
 
     escape::ReferenceOrbit own = orbits.own(request.params);
     const escape::ReferenceOrbit nearby = own.empty() ? orbits.nearby(preview.params) : escape::ReferenceOrbit{};

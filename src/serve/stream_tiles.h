@@ -64,7 +64,7 @@ class TileGatherer {
 
 // The colouring of tiles coloured before the whole field is known: the
 // picture's, with range mode's range or equalisation's values taken from
-// the preview (the view's range to within its eighth-size sampling).
+// the preview (the view's range to within the preview's coarser sampling).
 escape::ColorParams tile_coloring(const escape::ColorParams& picture, const escape::EscapeField& preview);
 
 // A tile record's payload: x, y, width and height (4 bytes each, big

@@ -157,12 +157,9 @@ TEST(ServeStreamOrbit, AFirstViewsPreviewIsThePreviewDrawnAfterAPlainOrbit) {
   const Query query = {{"re", re}, {"im", im}, {"zoom", "1e12"}, {"iterations", "20000"}, {"size", "160x120"}};
   auto request = escape_request(escape::SetKind::mandelbrot, query, RequestLimits{});
   ASSERT_TRUE(request) << request.error().message();
-  escape::EscapeParams preview = request->params;
-  preview.width = 20;
-  preview.height = 15;
-  preview.wide_precision = escape::WidePrecision::off;
-  preview.restart_series = false;
-  preview.vector_perturbation = false;
+  const escape::EscapeParams preview = stream_preview_params(request->params);
+  ASSERT_EQ(preview.width, 20);
+  ASSERT_EQ(preview.height, 15);
   auto orbit = escape::compute_reference_orbit(request->params);
   ASSERT_TRUE(orbit);
   auto field = escape::render_escape_time(preview, *orbit);
@@ -171,6 +168,40 @@ TEST(ServeStreamOrbit, AFirstViewsPreviewIsThePreviewDrawnAfterAPlainOrbit) {
   ASSERT_TRUE(image);
   EXPECT_TRUE(decode(first.preview, "serve-orbit-first-preview.png").samples == image->samples)
       << "the preview is not the one drawn after a plain orbit";
+}
+
+// A stream's preview is an eighth of each side up to its pixel budget and
+// coarser past it, so that a big canvas's preview comes as soon as the
+// page's: 1280 x 960 would take 19,200 pixels at an eighth.
+TEST(ServeStreamPreview, IsAnEighthOfEachSideWithinItsPixelBudget) {
+  auto preview_of = [](int width, int height) {
+    escape::EscapeParams picture;
+    picture.width = width;
+    picture.height = height;
+    picture.restart_series = true;
+    picture.vector_perturbation = true;
+    return stream_preview_params(picture);
+  };
+  for (const auto& [width, height] :
+       {std::pair{96, 64}, std::pair{160, 120}, std::pair{740, 710}, std::pair{800, 800}}) {
+    const escape::EscapeParams preview = preview_of(width, height);
+    EXPECT_EQ(preview.width, width / 8) << width << "x" << height;
+    EXPECT_EQ(preview.height, height / 8) << width << "x" << height;
+  }
+  for (const auto& [width, height] : {std::pair{1280, 960}, std::pair{2048, 2048}, std::pair{4096, 1024}}) {
+    const escape::EscapeParams preview = preview_of(width, height);
+    EXPECT_LE(preview.width * preview.height, stream_preview_max_pixels) << width << "x" << height;
+    EXPECT_GT(preview.width * preview.height, stream_preview_max_pixels / 2) << width << "x" << height;
+    const double aspect = static_cast<double>(width) / height;
+    EXPECT_NEAR(static_cast<double>(preview.width) / preview.height, aspect, 0.03 * aspect)
+        << width << "x" << height << ": the preview keeps the picture's shape";
+  }
+  const escape::EscapeParams tiny = preview_of(3, 2);
+  EXPECT_EQ(tiny.width, 1);
+  EXPECT_EQ(tiny.height, 1);
+  EXPECT_FALSE(tiny.restart_series);
+  EXPECT_FALSE(tiny.vector_perturbation);
+  EXPECT_EQ(tiny.wide_precision, escape::WidePrecision::off);
 }
 
 }  // namespace

@@ -47,4 +47,12 @@ inline constexpr const char* session_parameter = "session";
 // not known is refused too.
 Result<EscapeRequest> escape_request(escape::SetKind kind, const Query& query, const RequestLimits& limits);
 
+// The coarse preview a stream sends before the picture: an eighth of each
+// side, or coarser where that would pass stream_preview_max_pixels (a big
+// canvas's preview would take as much longer: its time is its pixels'),
+// with none of the picture's passes that only pay over many pixels (the
+// 106-bit pass, the restart series, the vectorised kernel).
+inline constexpr int stream_preview_max_pixels = 10'000;
+escape::EscapeParams stream_preview_params(const escape::EscapeParams& picture);
+
 }  // namespace glint::serve
