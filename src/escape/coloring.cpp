@@ -5,9 +5,24 @@
 #include <cstdio>
 
 #include <glint/color/srgb.h>
+#include <glint/core/parallel.h>
 
 namespace glint::escape {
 namespace {
+
+// Calls body(i) for every pixel i, in blocks across the cores: each pixel's
+// colour is its own (the same bytes for any thread count), and a picture's
+// colours and their sRGB encoding (three pows a pixel) took some 50 ms of
+// a 740 x 710 picture on one thread. A tile's few thousand pixels are one
+// block, coloured on the calling thread.
+template <class Body>
+void for_each_pixel(std::size_t pixels, Body&& body) {
+  constexpr std::size_t block = 16384;
+  parallel_for((pixels + block - 1) / block, 0, [&](std::size_t b) {
+    const std::size_t end = std::min(pixels, (b + 1) * block);
+    for (std::size_t i = b * block; i < end; ++i) body(i);
+  });
+}
 
 // The value a colouring reads of pixel i: mu where the field has it.
 double field_value(const EscapeField& field, std::size_t i) {
@@ -41,10 +56,10 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
   const double size = static_cast<double>(palette.size());
   const double cycle = params.cycle > 0 ? params.cycle : size;
   std::vector<glm::vec3> out(pixels);
-  for (std::size_t i = 0; i < pixels; ++i) {
+  auto color_pixel = [&](std::size_t i) {
     if (field.counts[i] == never_escaped) {
       out[i] = params.interior;
-      continue;
+      return;
     }
     glm::vec3 rgb;
     switch (params.mode) {
@@ -68,7 +83,8 @@ Result<std::vector<glm::vec3>> color_linear(const EscapeField& field, const colo
     }
     if (params.distance_shading) rgb *= static_cast<float>(std::tanh(0.5 * static_cast<double>(field.distance[i])));
     out[i] = rgb;
-  }
+  };
+  for_each_pixel(pixels, color_pixel);
   return out;
 }
 
@@ -77,7 +93,7 @@ Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette
   auto linear = color_linear(field, palette, params);
   if (!linear) return linear.error();
   Image<Sample> image(field.width, field.height, 3);
-  for (std::size_t i = 0; i < linear->size(); ++i) {
+  for_each_pixel(linear->size(), [&](std::size_t i) {
     const glm::vec3& c = (*linear)[i];
     Sample* px = image.samples.data() + 3 * i;
     if constexpr (sizeof(Sample) == 1) {
@@ -89,7 +105,7 @@ Result<Image<Sample>> color_field(const EscapeField& field, const color::Palette
       for (int k = 0; k < 3; ++k)
         px[k] = to_unorm16(static_cast<float>(color::linear_to_srgb(std::clamp(static_cast<double>(c[k]), 0.0, 1.0))));
     }
-  }
+  });
   return image;
 }
 
